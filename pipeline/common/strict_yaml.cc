@@ -1,0 +1,206 @@
+#include "pipeline/common/strict_yaml.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace smc {
+namespace {
+
+int NodeLine(const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  return mark.line >= 0 ? mark.line + 1 : 0;
+}
+
+std::string Describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "nothing";
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list of " + std::to_string(node.size());
+  return "a mapping";
+}
+
+}  // namespace
+
+YAML::Node LoadYamlFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", 0, "the file cannot be opened");
+  try {
+    return YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, "", e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                     "valid YAML (" + e.msg + ")");
+  }
+}
+
+double ScalarNumber(const YAML::Node& node, const std::string& file, const std::string& key) {
+  if (!node.IsScalar())
+    throw InputError(file, key, NodeLine(node), "a number, got " + Describe(node));
+  const std::string& text = node.Scalar();
+  double value = 0.0;
+  try {
+    size_t used = 0;
+    value = std::stod(text, &used);
+    if (used != text.size()) throw std::invalid_argument(text);
+  } catch (const std::exception&) {
+    if (text == ".inf" || text == ".nan" || text == "-.inf")
+      throw InputError(file, key, NodeLine(node), "a finite number, got '" + text + "'");
+    throw InputError(file, key, NodeLine(node), "a number, got '" + text + "'");
+  }
+  if (!std::isfinite(value))
+    throw InputError(file, key, NodeLine(node), "a finite number, got '" + text + "'");
+  return value;
+}
+
+std::vector<double> NumberList(const YAML::Node& node, const std::string& file,
+                               const std::string& key, size_t expected_size) {
+  if (!node.IsSequence() || node.size() == 0)
+    throw InputError(file, key, NodeLine(node),
+                     "a list of " +
+                         (expected_size ? std::to_string(expected_size) : std::string("some")) +
+                         " numbers, got " + Describe(node));
+  if (expected_size != 0 && node.size() != expected_size)
+    throw InputError(file, key, NodeLine(node),
+                     "a list of " + std::to_string(expected_size) + " numbers, got " +
+                         std::to_string(node.size()));
+  std::vector<double> out;
+  for (size_t i = 0; i < node.size(); ++i)
+    out.push_back(ScalarNumber(node[i], file, key + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+YamlMap::YamlMap(const YAML::Node& node, std::string file, std::string path)
+    : node_(node), file_(std::move(file)), path_(std::move(path)) {
+  if (!node_.IsMap())
+    throw InputError(file_, path_, NodeLine(node_), "a mapping, got " + Describe(node_));
+}
+
+std::string YamlMap::KeyPath(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+int YamlMap::line() const { return NodeLine(node_); }
+
+int YamlMap::LineOf(const std::string& key) const {
+  for (const auto& kv : node_)
+    if (kv.first.Scalar() == key) return NodeLine(kv.second);
+  return NodeLine(node_);
+}
+
+void YamlMap::Fail(const std::string& key, const std::string& expected) const {
+  throw InputError(file_, KeyPath(key), LineOf(key), expected);
+}
+
+bool YamlMap::Has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+
+YAML::Node YamlMap::Require(const std::string& key) {
+  read_.insert(key);
+  YAML::Node child = node_[key];
+  if (!child) throw InputError(file_, KeyPath(key), line(), "this key is missing");
+  return child;
+}
+
+double YamlMap::Number(const std::string& key) {
+  return ScalarNumber(Require(key), file_, KeyPath(key));
+}
+
+std::optional<double> YamlMap::OptionalNumber(const std::string& key) {
+  read_.insert(key);
+  if (!Has(key) || node_[key].IsNull()) return std::nullopt;
+  return Number(key);
+}
+
+double YamlMap::NumberOr(const std::string& key, double fallback) {
+  read_.insert(key);
+  return Has(key) ? Number(key) : fallback;
+}
+
+int YamlMap::Integer(const std::string& key) {
+  const double v = Number(key);
+  if (v != std::floor(v) || std::abs(v) > 1e9) Fail(key, "a whole number, got " + node_[key].Scalar());
+  return static_cast<int>(v);
+}
+
+std::string YamlMap::String(const std::string& key) {
+  YAML::Node child = Require(key);
+  if (!child.IsScalar() || child.Scalar().empty()) Fail(key, "a text value, got " + Describe(child));
+  return child.Scalar();
+}
+
+std::string YamlMap::StringOr(const std::string& key, const std::string& fallback) {
+  read_.insert(key);
+  return Has(key) ? String(key) : fallback;
+}
+
+std::string YamlMap::Choice(const std::string& key, const std::vector<std::string>& allowed) {
+  const std::string value = String(key);
+  for (const auto& a : allowed)
+    if (a == value) return value;
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  Fail(key, "one of [" + list + "], got '" + value + "'");
+}
+
+bool YamlMap::Bool(const std::string& key) {
+  YAML::Node child = Require(key);
+  const std::string s = child.IsScalar() ? child.Scalar() : "";
+  if (s == "true") return true;
+  if (s == "false") return false;
+  Fail(key, "true or false, got " + Describe(child));
+}
+
+bool YamlMap::BoolOr(const std::string& key, bool fallback) {
+  read_.insert(key);
+  return Has(key) ? Bool(key) : fallback;
+}
+
+std::vector<double> YamlMap::Vector(const std::string& key, size_t expected_size) {
+  return NumberList(Require(key), file_, KeyPath(key), expected_size);
+}
+
+std::vector<std::string> YamlMap::Strings(const std::string& key) {
+  YAML::Node child = Require(key);
+  if (!child.IsSequence() || child.size() == 0) Fail(key, "a list of names, got " + Describe(child));
+  std::vector<std::string> out;
+  for (const auto& item : child) {
+    if (!item.IsScalar()) Fail(key, "a list of names, got an entry that is " + Describe(item));
+    out.push_back(item.Scalar());
+  }
+  return out;
+}
+
+Eigen::MatrixXd YamlMap::Matrix(const std::string& key, int rows, int cols) {
+  YAML::Node child = Require(key);
+  const std::string shape = std::to_string(rows) + "x" + std::to_string(cols);
+  if (!child.IsSequence() || static_cast<int>(child.size()) != rows)
+    Fail(key, "a " + shape + " matrix (a list of " + std::to_string(rows) + " rows), got " +
+                  Describe(child));
+  Eigen::MatrixXd m(rows, cols);
+  for (int r = 0; r < rows; ++r) {
+    const std::string row_key = KeyPath(key) + "[" + std::to_string(r) + "]";
+    if (!child[r].IsSequence() || static_cast<int>(child[r].size()) != cols)
+      throw InputError(file_, row_key, NodeLine(child[r]),
+                       "a row of " + std::to_string(cols) + " numbers (" + shape + " matrix), got " +
+                           Describe(child[r]));
+    for (int c = 0; c < cols; ++c)
+      m(r, c) = ScalarNumber(child[r][c], file_, row_key + "[" + std::to_string(c) + "]");
+  }
+  return m;
+}
+
+YamlMap YamlMap::Map(const std::string& key) { return YamlMap(Require(key), file_, KeyPath(key)); }
+
+YAML::Node YamlMap::Raw(const std::string& key) { return Require(key); }
+
+void YamlMap::Finish() const {
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.Scalar();
+    if (!read_.count(key)) {
+      std::string known;
+      for (const auto& k : read_) known += (known.empty() ? "" : ", ") + k;
+      throw InputError(file_, KeyPath(key), NodeLine(kv.first),
+                       "unknown key (known here: " + known + ")");
+    }
+  }
+}
+
+}  // namespace smc

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs the Debian packages the pipeline builds against (see README.md).
+# Idempotent: when everything is installed it only runs dpkg-query and exits.
+set -euo pipefail
+
+PACKAGES=(
+  cmake g++ make pkg-config
+  libeigen3-dev libceres-dev libnlopt-cxx-dev libslicot-dev libboost-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libosmesa6-dev libfreetype-dev fonts-dejavu-core libpng-dev libgtest-dev
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
+  [ "$status" = "installed" ] || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "setup: installing missing Debian packages: ${missing[*]}"
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then
+    SUDO=sudo
+  else
+    echo "setup: these packages are missing and this user is not root: ${missing[*]}" >&2
+    echo "setup: run as root (or with sudo):  apt-get update && apt-get install -y ${missing[*]}" >&2
+    exit 1
+  fi
+else
+  SUDO=
+fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
