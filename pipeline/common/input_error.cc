@@ -4,9 +4,11 @@ namespace smc {
 namespace {
 std::string Compose(const std::string& file, const std::string& key, int line,
                     const std::string& expected) {
-  std::string where = file.empty() ? std::string("<input>") : file;
-  if (line > 0) where += ":" + std::to_string(line);
-  return where + ": key '" + (key.empty() ? std::string("<root>") : key) + "': " + expected;
+  std::string out = file.empty() ? std::string("<input>") : file;
+  if (line > 0) out.append(":").append(std::to_string(line));
+  out.append(": key '").append(key.empty() ? std::string("<root>") : key);
+  out.append("': ").append(expected);
+  return out;
 }
 }  // namespace
 

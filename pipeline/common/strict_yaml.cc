@@ -111,7 +111,9 @@ std::optional<double> YamlMap::OptionalNumber(const std::string& key) {
 
 double YamlMap::NumberOr(const std::string& key, double fallback) {
   read_.insert(key);
-  return Has(key) ? Number(key) : fallback;
+  if (Has(key)) return Number(key);
+  node_[key] = fallback;  // the resolved scenario shows the default
+  return fallback;
 }
 
 int YamlMap::Integer(const std::string& key) {
@@ -128,7 +130,9 @@ std::string YamlMap::String(const std::string& key) {
 
 std::string YamlMap::StringOr(const std::string& key, const std::string& fallback) {
   read_.insert(key);
-  return Has(key) ? String(key) : fallback;
+  if (Has(key)) return String(key);
+  node_[key] = fallback;
+  return fallback;
 }
 
 std::string YamlMap::Choice(const std::string& key, const std::vector<std::string>& allowed) {
@@ -150,7 +154,9 @@ bool YamlMap::Bool(const std::string& key) {
 
 bool YamlMap::BoolOr(const std::string& key, bool fallback) {
   read_.insert(key);
-  return Has(key) ? Bool(key) : fallback;
+  if (Has(key)) return Bool(key);
+  node_[key] = fallback;
+  return fallback;
 }
 
 std::vector<double> YamlMap::Vector(const std::string& key, size_t expected_size) {

@@ -1,0 +1,48 @@
+#include "pipeline/compare/cells.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace smc::compare {
+
+std::string CellComparison::Verdict() const {
+  if (!has_published) return "n/a";
+  return within ? "ok" : "EXCEEDS";
+}
+
+CellComparison CompareCell(const Printed& published, double reproduced, double tolerance_percent) {
+  CellComparison c;
+  if (!published.present) return c;
+  c.has_published = true;
+  if (published.infinite || std::isinf(reproduced)) {
+    // The thesis prints an unsigned "Infinity" (a drifting depth): either sign agrees.
+    c.within = published.infinite && std::isinf(reproduced);
+    c.deviation_percent = c.within ? 0.0 : INFINITY;
+    return c;
+  }
+  if (published.value == 0.0) {
+    c.deviation_percent = reproduced == 0.0 ? 0.0 : INFINITY;
+    c.within = std::abs(reproduced) <= published.HalfUnit();
+    return c;
+  }
+  c.deviation_percent = 100.0 * std::abs(reproduced - published.value) / std::abs(published.value);
+  c.within = c.deviation_percent <= tolerance_percent;
+  return c;
+}
+
+std::string FormatNumber(double value, int decimals) {
+  if (std::isnan(value)) return "failed";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+  return buf;
+}
+
+std::string FormatPercent(double percent) {
+  if (std::isinf(percent)) return "inf";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", percent);
+  return buf;
+}
+
+}  // namespace smc::compare

@@ -1,0 +1,45 @@
+#include "pipeline/runner/job.h"
+
+#include <chrono>
+#include <ctime>
+
+namespace smc::runner {
+
+std::string ReportHeader(const scenario::Scenario& s, const std::string& title,
+                         const report::Provenance& p) {
+  std::string md = "# " + title + "\n\n" + s.description + "\n\n";
+  md += "Scenario `" + s.file + "` (kind `" + s.kind + "`), model `" + s.model_file + "`";
+  if (!s.reference_file.empty()) md += ", published numbers from `" + s.reference_file + "`";
+  md += ". Revision " + p.git_revision + ", " + p.started_utc + ", host " + p.host +
+        "; the resolved scenario and library versions are in result.json.\n\n";
+  return md;
+}
+
+JobOutput RunJob(const scenario::Scenario& s) {
+  report::Provenance prov = report::CollectProvenance();
+  const auto wall0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
+  JobOutput out;
+  if (s.kind == "steady_state") out = RunSteadyState(s);
+  else if (s.kind == "control_laws") out = RunControlLaws(s);
+  else if (s.kind == "gain_audit") out = RunGainAudit(s);
+  else {
+    out.title = s.name + ": kind '" + s.kind + "' is not implemented in this build";
+    out.markdown = "Nothing was computed.\n";
+    out.solver_failures = true;
+  }
+  prov.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  prov.process_time_s = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  nlohmann::json result = out.result;
+  result["scenario"] = s.resolved;
+  result["provenance"] = report::ToJson(prov);
+  result["summary"] = {{"cells_compared", out.cells_compared},
+                       {"cells_outside_tolerance", out.cells_exceeding},
+                       {"solver_failures", out.solver_failures},
+                       {"text", out.summary}};
+  out.files.Add("table.md", ReportHeader(s, out.title, prov) + out.markdown);
+  out.files.Add("result.json", result.dump(2) + "\n");
+  return out;
+}
+
+}  // namespace smc::runner

@@ -1,0 +1,38 @@
+#pragma once
+// A job turns one resolved scenario into one report: it calls the stages, then
+// assembles table.md, table.csv, result.json (and figures) in memory. Nothing is
+// written here; the runner commits the ReportDir atomically.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "pipeline/report/provenance.h"
+#include "pipeline/report/report_dir.h"
+#include "pipeline/scenario/scenario.h"
+
+namespace smc::runner {
+
+struct JobOutput {
+  report::ReportDir files;
+  nlohmann::json result;               // the kind's numbers (merged into result.json)
+  std::string title;                   // first heading of table.md
+  std::string markdown;                // body of table.md (RunJob adds the header)
+  std::string summary;                 // one line for reports/index.md
+  std::vector<std::string> figures;    // PNG file names inside the report folder
+  int cells_compared = 0;
+  int cells_exceeding = 0;
+  bool solver_failures = false;
+};
+
+JobOutput RunSteadyState(const scenario::Scenario& s);
+JobOutput RunControlLaws(const scenario::Scenario& s);
+JobOutput RunGainAudit(const scenario::Scenario& s);
+
+// Dispatch on s.kind; adds result.json with the resolved scenario and provenance.
+JobOutput RunJob(const scenario::Scenario& s);
+
+// Markdown header common to every table.md: title, description, provenance, inputs.
+std::string ReportHeader(const scenario::Scenario& s, const std::string& title,
+                         const report::Provenance& p);
+
+}  // namespace smc::runner

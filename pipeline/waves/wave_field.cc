@@ -1,0 +1,221 @@
+#include "pipeline/waves/wave_field.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+
+namespace smc::waves {
+namespace {
+
+constexpr double kDegToRad = kPi / 180.0;
+
+void ThrowIfInvalid(const WaveFieldOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw std::invalid_argument(why);
+}
+
+// cos(mu), with the exact zero and unit values at multiples of 90 deg, so beam seas have the
+// same phase at every station bit for bit.
+double CosHeading(double heading_deg) {
+  const double r = std::remainder(heading_deg, 360.0);
+  if (r == 90.0 || r == -90.0) return 0.0;
+  if (r == 0.0) return 1.0;
+  if (r == 180.0 || r == -180.0) return -1.0;
+  return std::cos(heading_deg * kDegToRad);
+}
+
+}  // namespace
+
+bool WaveFieldOptions::IsValid(std::string* why) const {
+  std::ostringstream msg;
+  if (!std::isfinite(heading_deg)) {
+    msg << "wave heading_deg = " << heading_deg << ": must be finite";
+  } else if (speed_ft_s && !std::isfinite(*speed_ft_s)) {
+    msg << "wave speed_ft_s = " << *speed_ft_s << ": must be finite";
+  } else if (!(std::isfinite(first_order_scale) && first_order_scale >= 0.0)) {
+    msg << "wave first_order_scale = " << first_order_scale << ": must be finite and >= 0";
+  } else if (!(std::isfinite(suction_scale) && suction_scale >= 0.0)) {
+    msg << "wave suction_scale = " << suction_scale << ": must be finite and >= 0";
+  } else if (!(table_max_pitch_deg > 0.0 && table_max_pitch_deg < 90.0)) {
+    msg << "wave table_max_pitch_deg = " << table_max_pitch_deg << ": need 0 < it < 90";
+  } else if (table_points < 2) {
+    msg << "wave table_points = " << table_points << ": need at least 2";
+  } else {
+    return realisation.IsValid(why);
+  }
+  if (why) *why = msg.str();
+  return false;
+}
+
+WaveField::WaveField(const SuboffModel& model, const SeaState& sea, const WaveFieldOptions& options)
+    : hull_(HullProfile::SuboffForHeaveInertia(model.hull, model.disturbance_inertia(0, 0))),
+      options_(options),
+      rho_(model.hull.water_density_slug_ft3),
+      gravity_ft_s2_(model.hull.gravity_ft_s2),
+      speed_ft_s_(options.speed_ft_s.value_or(model.speed_ft_s)) {
+  ThrowIfInvalid(options_);
+  components_ = RealiseSea(sea, options_.realisation, gravity_ft_s2_);
+  Build();
+}
+
+WaveField::WaveField(HullProfile hull, std::vector<WaveComponent> components,
+                     const WaveFieldOptions& options, double water_density_slug_ft3,
+                     double gravity_ft_s2)
+    : hull_(std::move(hull)),
+      components_(std::move(components)),
+      options_(options),
+      rho_(water_density_slug_ft3),
+      gravity_ft_s2_(gravity_ft_s2) {
+  ThrowIfInvalid(options_);
+  if (!options_.speed_ft_s) {
+    throw std::invalid_argument("wave speed_ft_s must be set when no model is given");
+  }
+  if (!(rho_ > 0.0 && gravity_ft_s2_ > 0.0)) {
+    throw std::invalid_argument("water density and gravity must both be > 0");
+  }
+  speed_ft_s_ = *options_.speed_ft_s;
+  Build();
+}
+
+void WaveField::Build() {
+  const double cos_mu = CosHeading(options_.heading_deg);
+  constants_.clear();
+  for (const WaveComponent& c : components_) {
+    Component k;
+    k.k = c.wavenumber_per_ft;
+    k.kx = -c.wavenumber_per_ft * cos_mu;
+    k.encounter_rad_s = c.omega_rad_s + k.kx * speed_ft_s_;
+    k.phase_rad = c.phase_rad;
+    k.first_order =
+        options_.first_order_scale * 2.0 * rho_ * c.omega_rad_s * c.omega_rad_s * c.amplitude_ft;
+    k.suction = options_.suction_scale * 2.0 * rho_ * gravity_ft_s2_ * c.wavenumber_per_ft *
+                c.wavenumber_per_ft * c.amplitude_ft * c.amplitude_ft;
+    constants_.push_back(k);
+  }
+
+  const double s_max = std::sin(options_.table_max_pitch_deg * kDegToRad);
+  s_points_ = options_.table_points;
+  s_min_ = -s_max;
+  s_step_ = 2.0 * s_max / (s_points_ - 1);
+
+  const std::vector<double>& x = hull_.nodes_ft();
+  const std::vector<double>& wa = hull_.area_weights_ft3();
+  const std::size_t nodes = x.size();
+  const std::size_t n = constants_.size();
+  table_.assign(static_cast<std::size_t>(s_points_) * n, TableEntry{});
+  // exp(k s_m x_j) by recurrence in m (one multiply), recomputed exactly every 16 rows.
+  constexpr int kReseedRows = 16;
+  std::vector<double> cos_kx(nodes), sin_kx(nodes), grow(nodes), ratio(nodes);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Component& c = constants_[i];
+    for (std::size_t j = 0; j < nodes; ++j) {
+      cos_kx[j] = std::cos(c.kx * x[j]);
+      sin_kx[j] = std::sin(c.kx * x[j]);
+      ratio[j] = std::exp(c.k * s_step_ * x[j]);
+    }
+    for (int m = 0; m < s_points_; ++m) {
+      const double s = s_min_ + m * s_step_;
+      const bool reseed = (m % kReseedRows) == 0;
+      TableEntry e{};
+      for (std::size_t j = 0; j < nodes; ++j) {
+        grow[j] = reseed ? std::exp(c.k * s * x[j]) : grow[j] * ratio[j];
+        const double g = grow[j];
+        const double w0 = wa[j] * g, w1 = w0 * x[j], w2 = w1 * x[j];
+        e.i0_re += w0 * cos_kx[j];
+        e.i0_im += w0 * sin_kx[j];
+        e.i1_re += w1 * cos_kx[j];
+        e.i1_im += w1 * sin_kx[j];
+        e.i2_re += w2 * cos_kx[j];
+        e.i2_im += w2 * sin_kx[j];
+        e.j0 += w0 * g;
+        e.j1 += w1 * g;
+        e.j2 += w2 * g;
+      }
+      table_[static_cast<std::size_t>(m) * n + i] = e;
+    }
+  }
+}
+
+WaveLoads WaveField::Loads(double t_s, double depth_ft, double theta_rad) const {
+  const double s = std::sin(theta_rad);
+  const double u = (s - s_min_) / s_step_;
+  if (!(u >= 0.0 && u <= s_points_ - 1)) return LoadsByQuadrature(t_s, depth_ft, theta_rad);
+  int m = static_cast<int>(u);
+  if (m >= s_points_ - 1) m = s_points_ - 2;
+  const double r = u - m;
+  // Cubic Hermite basis on [s_m, s_m+1]; slopes enter multiplied by the step h.
+  const double r2 = r * r, r3 = r2 * r;
+  const double h00 = 2.0 * r3 - 3.0 * r2 + 1.0;
+  const double h01 = -2.0 * r3 + 3.0 * r2;
+  const double h10 = (r3 - 2.0 * r2 + r) * s_step_;
+  const double h11 = (r3 - r2) * s_step_;
+
+  const std::size_t n = constants_.size();
+  const TableEntry* a = &table_[static_cast<std::size_t>(m) * n];
+  const TableEntry* b = a + n;
+  double force = 0.0, moment = 0.0, suction = 0.0, suction_moment = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Component& c = constants_[i];
+    const TableEntry& ea = a[i];
+    const TableEntry& eb = b[i];
+    const double d0 = c.k * h10, d1 = c.k * h11;  // slope weights for I (2k for J)
+    const double i0_re = h00 * ea.i0_re + h01 * eb.i0_re + d0 * ea.i1_re + d1 * eb.i1_re;
+    const double i0_im = h00 * ea.i0_im + h01 * eb.i0_im + d0 * ea.i1_im + d1 * eb.i1_im;
+    const double i1_re = h00 * ea.i1_re + h01 * eb.i1_re + d0 * ea.i2_re + d1 * eb.i2_re;
+    const double i1_im = h00 * ea.i1_im + h01 * eb.i1_im + d0 * ea.i2_im + d1 * eb.i2_im;
+    const double j0 = h00 * ea.j0 + h01 * eb.j0 + 2.0 * (d0 * ea.j1 + d1 * eb.j1);
+    const double j1 = h00 * ea.j1 + h01 * eb.j1 + 2.0 * (d0 * ea.j2 + d1 * eb.j2);
+    const double decay = std::exp(-c.k * depth_ft);
+    const double chi = c.encounter_rad_s * t_s + c.phase_rad;
+    const double cs = std::cos(chi), sn = std::sin(chi);
+    const double amp = c.first_order * decay;
+    force += amp * (cs * i0_re - sn * i0_im);
+    moment -= amp * (cs * i1_re - sn * i1_im);
+    const double amp2 = c.suction * decay * decay;
+    suction += amp2 * j0;
+    suction_moment += amp2 * j1;
+  }
+  return WaveLoads{force, moment, suction, suction_moment};
+}
+
+WaveLoads WaveField::LoadsByQuadrature(double t_s, double depth_ft, double theta_rad) const {
+  const double s = std::sin(theta_rad);
+  const std::vector<double>& x = hull_.nodes_ft();
+  const std::vector<double>& wa = hull_.area_weights_ft3();
+  WaveLoads out;
+  for (const Component& c : constants_) {
+    const double chi = c.encounter_rad_s * t_s + c.phase_rad;
+    double f = 0.0, m = 0.0, sf = 0.0, sm = 0.0;
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      const double decay = std::exp(-c.k * (depth_ft - x[j] * s));
+      const double w = wa[j] * decay * std::cos(c.kx * x[j] + chi);
+      f += w;
+      m += w * x[j];
+      const double w2 = wa[j] * decay * decay;
+      sf += w2;
+      sm += w2 * x[j];
+    }
+    out.force_down_lb += c.first_order * f;
+    out.moment_bow_up_lb_ft -= c.first_order * m;
+    out.suction_up_lb += c.suction * sf;
+    out.suction_moment_bow_up_lb_ft += c.suction * sm;
+  }
+  return out;
+}
+
+Eigen::Vector2d WaveField::Disturbance(const SuboffModel& model, const WaveLoads& loads) {
+  return model.DisturbanceFromLoads(loads.TotalForceDownLb(), loads.TotalMomentBowUpLbFt());
+}
+
+double WaveField::SurfaceElevationFt(double t_s, double x_station_ft) const {
+  double eta = 0.0;
+  for (std::size_t i = 0; i < constants_.size(); ++i) {
+    const Component& c = constants_[i];
+    eta += components_[i].amplitude_ft *
+           std::cos(c.kx * x_station_ft + c.encounter_rad_s * t_s + c.phase_rad);
+  }
+  return eta;
+}
+
+}  // namespace smc::waves

@@ -1,0 +1,144 @@
+#pragma once
+// Wave loads on the submerged hull (DECODED.md section 9; the thesis's Chapter III is not in
+// the seed: this is the documented reconstruction). Units ft, s, rad, lb, slug.
+//
+// Geometry. Body station x (ft, forward positive, origin at the hull's centre of buoyancy),
+// depth z (ft, positive down) of that origin, pitch theta (rad, bow up positive). The axis at
+// station x lies at depth d(x) = z - x sin(theta). The boat advances at u along its heading;
+// the waves travel at heading mu relative to the bow (180 deg head seas, 90 deg beam seas,
+// 0 following; any value is accepted). Component i then has, at station x and time t, the phase
+//   psi_i(x, t) = kx_i (u t + x) + omega_i t + phi_i,    kx_i = -k_i cos(mu)
+// so head seas give k_i (u t + x) + omega_i t + phi_i (encounter frequency omega_i + k_i u) and
+// beam seas omega_i t + phi_i at every station (DECODED.md section 9). Stations are placed
+// along x, not x cos(theta) (small-pitch approximation in the horizontal).
+//
+// First-order force: G. I. Taylor's long-wave slender-body force (Taylor 1928; Newman, Marine
+// Hydrodynamics, 1977, section 4.17): per unit length the upward force is
+//   f_up(x, t) = (rho A(x) + m33(x)) a_up(x, t),   m33 = rho A for a circular section,
+// Froude-Krylov (pressure gradient) plus added-mass (diffraction) part, with the incident
+// vertical fluid acceleration at the axis
+//   a_up(x, t) = -sum_i omega_i^2 a_i exp(-k_i d(x)) cos(psi_i(x, t)).
+// omega_i is the absolute (earth-frame) frequency: the incident fluid acceleration at a fixed
+// point; the encounter frequency enters only through psi. Loads, small pitch (normal to the
+// axis taken as vertical):
+//   heave force, downward positive (z is down):   F_z = -integral f_up dx
+//   pitch moment, bow up positive:                M   = +integral x f_up dx = -integral x f_z dx
+// (an upward force at the bow, x > 0, pitches the bow up). With s = sin(theta),
+// exp(-k d(x)) = exp(-k z) exp(k s x), and the station integrals
+//   I_n,i(s) = integral x^n A(x) exp(k_i s x) exp(i kx_i x) dx     (complex, n = 0, 1, 2)
+//   J_n,i(s) = integral x^n A(x) exp(2 k_i s x) dx                 (real)
+// give, with C_i = 2 rho omega_i^2 a_i and chi_i(t) = (omega_i + kx_i u) t + phi_i:
+//   F_z = +sum_i C_i exp(-k_i z) Re[exp(i chi_i) I_0,i(s)]
+//   M   = -sum_i C_i exp(-k_i z) Re[exp(i chi_i) I_1,i(s)].
+//
+// Second-order mean (suction) force, upward, leading order for slender circular sections
+// (DECODED.md section 9): the time mean of the quadratic pressure,
+//   S_up = sum_i 2 rho g k_i^2 a_i^2 integral A(x) exp(-2 k_i d(x)) dx
+//        = sum_i D_i exp(-2 k_i z) J_0,i(s),       D_i = 2 rho g k_i^2 a_i^2,
+// and its moment about the origin, bow up positive, sum_i D_i exp(-2 k_i z) J_1,i(s), which is
+// zero at zero pitch because the origin is the centroid of the volume.
+// Both grow as the boat rises (z smaller), the suction force twice as fast in k.
+//
+// Evaluation. I_n and J_n depend on the pitch only through s; they are tabulated per
+// component at construction on a uniform grid of s over |theta| <= table_max_pitch_deg and
+// interpolated by cubic Hermite polynomials whose end slopes are exact,
+//   dI_0/ds = k I_1,  dI_1/ds = k I_2,  dJ_0/ds = 2k J_1,  dJ_1/ds = 2k J_2,
+// so the loads are continuously differentiable in theta with O(h^4) error. A call is then one
+// exp and one sin/cos per component. Beyond the table range the loads come from direct
+// quadrature over the hull (exact, some 500 times slower). The model assumes the whole axis
+// stays submerged (d(x) > 0): it does not clip a broaching bow.
+//
+// Scale factors: DECODED.md section 9 allows one calibration per case, a factor on the
+// first-order loads and one on the suction loads (default 1).
+#include <Eigen/Dense>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "models/suboff_model.h"
+#include "pipeline/waves/hull_profile.h"
+#include "pipeline/waves/sea_spectrum.h"
+
+namespace smc::waves {
+
+inline constexpr double kHeadSeasDeg = 180.0;
+inline constexpr double kBeamSeasDeg = 90.0;
+
+struct WaveLoads {
+  double force_down_lb = 0.0;                // first-order heave force F_z, downward positive
+  double moment_bow_up_lb_ft = 0.0;          // first-order pitch moment M, bow up positive
+  double suction_up_lb = 0.0;                // second-order mean force S_up, upward positive
+  double suction_moment_bow_up_lb_ft = 0.0;  // its moment about the centre of buoyancy
+
+  // What enters the equations of motion: the net downward force and the net moment.
+  double TotalForceDownLb() const { return force_down_lb - suction_up_lb; }
+  double TotalMomentBowUpLbFt() const { return moment_bow_up_lb_ft + suction_moment_bow_up_lb_ft; }
+};
+
+struct WaveFieldOptions {
+  double heading_deg = kHeadSeasDeg;  // mu: 180 head seas, 90 beam seas
+  std::optional<double> speed_ft_s;   // u; from the model when not set
+  RealisationOptions realisation;     // N, seed, band, jitter (sea_spectrum.h)
+  double first_order_scale = 1.0;     // factor on F_z and M
+  double suction_scale = 1.0;         // factor on the suction force and moment
+  double table_max_pitch_deg = 35.0;  // tabulated range |theta| <= this
+  int table_points = 401;             // grid points in s = sin(theta) over that range
+
+  bool IsValid(std::string* why) const;
+};
+
+class WaveField {
+ public:
+  // The case of the pipeline: the SUBOFF hull sized to model.disturbance_inertia(0, 0),
+  // rho and g from model.hull, the sea realised from (sea, options.realisation).
+  // Throws std::invalid_argument on invalid options or sea.
+  WaveField(const SuboffModel& model, const SeaState& sea, const WaveFieldOptions& options);
+  // Any hull and any set of components (e.g. one regular wave); options.speed_ft_s must be set
+  // and options.realisation is ignored.
+  WaveField(HullProfile hull, std::vector<WaveComponent> components,
+            const WaveFieldOptions& options, double water_density_slug_ft3, double gravity_ft_s2);
+
+  // All four loads at time t_s for the origin at depth_ft and pitch theta_rad. Thread-safe.
+  WaveLoads Loads(double t_s, double depth_ft, double theta_rad) const;
+  // The same by direct quadrature over the hull (reference; also used beyond the table).
+  WaveLoads LoadsByQuadrature(double t_s, double depth_ft, double theta_rad) const;
+  // [F_d (ft/s^2), M_d (rad/s^2)] of the net loads through model.DisturbanceFromLoads.
+  static Eigen::Vector2d Disturbance(const SuboffModel& model, const WaveLoads& loads);
+
+  // Surface elevation (ft, up) above body station x at time t: sum_i a_i cos(psi_i(x, t)).
+  double SurfaceElevationFt(double t_s, double x_station_ft) const;
+
+  const HullProfile& hull() const { return hull_; }
+  const std::vector<WaveComponent>& components() const { return components_; }
+  const WaveFieldOptions& options() const { return options_; }
+  double speed_ft_s() const { return speed_ft_s_; }
+
+ private:
+  struct Component {         // per-component constants of the evaluation
+    double k;                // k_i
+    double kx;               // kx_i = -k_i cos(mu)
+    double encounter_rad_s;  // omega_i + kx_i u
+    double phase_rad;        // phi_i
+    double first_order;      // C_i = 2 rho omega_i^2 a_i, times first_order_scale
+    double suction;          // D_i = 2 rho g k_i^2 a_i^2, times suction_scale
+  };
+  struct TableEntry {  // I_0, I_1, I_2 (complex), J_0, J_1, J_2 at one grid point
+    double i0_re, i0_im, i1_re, i1_im, i2_re, i2_im, j0, j1, j2;
+  };
+
+  void Build();
+
+  HullProfile hull_;
+  std::vector<WaveComponent> components_;
+  WaveFieldOptions options_;
+  double rho_ = 0.0;
+  double gravity_ft_s2_ = 0.0;
+  double speed_ft_s_ = 0.0;
+  std::vector<Component> constants_;
+  double s_min_ = 0.0;
+  double s_step_ = 0.0;
+  int s_points_ = 0;
+  std::vector<TableEntry> table_;  // [grid point][component]
+};
+
+}  // namespace smc::waves

@@ -1,0 +1,88 @@
+// Benchmark and summary of the rebuilt wave model (not a test): hull size, the RMS of the
+// disturbance accelerations at 55 ft for the four cases, the mean suction, and the time per
+// Loads() call. Usage: waves_bench [components] [seed]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "models/model_loader.h"
+#include "pipeline/waves/wave_field.h"
+
+int main(int argc, char** argv) {
+  using smc::waves::WaveField;
+  using smc::waves::WaveFieldOptions;
+  const smc::SuboffModel model =
+      smc::LoadModel(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml");
+  WaveFieldOptions base;
+  if (argc > 1) base.realisation.components = std::atoi(argv[1]);
+  if (argc > 2) base.realisation.seed = std::strtoull(argv[2], nullptr, 10);
+
+  const auto hull =
+      smc::waves::HullProfile::SuboffForHeaveInertia(model.hull, model.disturbance_inertia(0, 0));
+  const double rho = model.hull.water_density_slug_ft3;
+  std::printf(
+      "hull: L = %.2f ft, D = %.2f ft, V = %.0f ft^3, 2 rho V = %.4g slug, "
+      "CB %.2f ft aft of the nose (%.3f L), %zu quadrature nodes\n",
+      hull.length_ft(), 2.0 * hull.max_radius_ft(), hull.volume_ft3(),
+      2.0 * rho * hull.volume_ft3(), hull.x_fwd_ft(), hull.x_fwd_ft() / hull.length_ft(),
+      hull.nodes_ft().size());
+  std::printf("prismatic coefficient V / (pi R^2 L) = %.4f\n",
+              hull.volume_ft3() / (smc::waves::kPi * hull.max_radius_ft() * hull.max_radius_ft() *
+                                   hull.length_ft()));
+  std::printf("N = %d, seed = %llu, u = %.4f ft/s, depth 55 ft, theta 0, 600 s at 0.1 s\n",
+              base.realisation.components, static_cast<unsigned long long>(base.realisation.seed),
+              model.speed_ft_s);
+  std::printf("%-4s %-5s %12s %12s %12s %12s %12s %10s\n", "sea", "head", "rms F (klb)",
+              "rms M(klbft)", "rms F_d", "rms M_d", "suction klb", "build ms");
+  for (int ss : {3, 4}) {
+    for (double heading : {smc::waves::kHeadSeasDeg, smc::waves::kBeamSeasDeg}) {
+      WaveFieldOptions o = base;
+      o.heading_deg = heading;
+      const auto t0 = std::chrono::steady_clock::now();
+      const WaveField field(model, smc::waves::SeaStateByNumber(ss), o);
+      const double build_ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      double f2 = 0, m2 = 0, fd2 = 0, md2 = 0, suction = 0;
+      const int steps = 6000;
+      for (int i = 0; i < steps; ++i) {
+        const smc::waves::WaveLoads l = field.Loads(0.1 * i, 55.0, 0.0);
+        const Eigen::Vector2d d =
+            model.DisturbanceFromLoads(l.force_down_lb, l.moment_bow_up_lb_ft);
+        f2 += l.force_down_lb * l.force_down_lb;
+        m2 += l.moment_bow_up_lb_ft * l.moment_bow_up_lb_ft;
+        fd2 += d(0) * d(0);
+        md2 += d(1) * d(1);
+        suction += l.suction_up_lb;
+      }
+      std::printf("SS%-2d %-5s %12.2f %12.1f %12.5f %12.4e %12.2f %10.1f\n", ss,
+                  heading == smc::waves::kHeadSeasDeg ? "head" : "beam",
+                  std::sqrt(f2 / steps) / 1e3, std::sqrt(m2 / steps) / 1e3, std::sqrt(fd2 / steps),
+                  std::sqrt(md2 / steps), suction / steps / 1e3, build_ms);
+    }
+  }
+
+  // Timing: varying t, depth and pitch so nothing is hoisted out of the loop.
+  const WaveField field(model, smc::waves::SeaStateByNumber(4), base);
+  const int calls = 2000000;
+  double sink = 0.0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < calls; ++i) {
+    const double t = 1e-3 * i;
+    const smc::waves::WaveLoads l = field.Loads(t, 50.0 + 1e-6 * i, 0.1 * std::sin(1e-4 * i));
+    sink += l.force_down_lb + l.moment_bow_up_lb_ft + l.suction_up_lb;
+  }
+  const double us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  const int qcalls = 20000;
+  const auto q0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < qcalls; ++i) {
+    sink += field.LoadsByQuadrature(1e-3 * i, 50.0, 0.05).force_down_lb;
+  }
+  const double qus =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - q0).count();
+  std::printf("Loads(): %.3f us per call (N = %d); LoadsByQuadrature(): %.1f us (checksum %g)\n",
+              us / calls, base.realisation.components, qus / qcalls, sink);
+  return 0;
+}

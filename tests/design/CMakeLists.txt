@@ -1,0 +1,1 @@
+smc_add_test(design_test design_test.cc LIBS smc_design smc_models)

@@ -1,0 +1,307 @@
+#include "pipeline/waves/wave_field.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "models/model_loader.h"
+
+namespace smc::waves {
+namespace {
+
+constexpr double kRho = 1.9905;
+constexpr double kG = 32.174;
+constexpr double kU = 10.1269;
+constexpr double kDeg = kPi / 180.0;
+
+SuboffModel Model() { return LoadModel(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml"); }
+
+WaveComponent RegularWave(double omega, double amplitude_ft, double phase) {
+  return WaveComponent{omega, omega * omega / kG, amplitude_ft, phase};
+}
+
+WaveFieldOptions Options(double heading_deg) {
+  WaveFieldOptions o;
+  o.heading_deg = heading_deg;
+  o.speed_ft_s = kU;
+  return o;
+}
+
+// One regular head wave on a uniform cylinder, level: the hand-integrated closed form
+//   F_z = C e^{-kz} A int cos(kx + c) dx          = C e^{-kz} A (2/k) sin(kh) cos c
+//   M   = -C e^{-kz} A int x cos(kx + c) dx       = C e^{-kz} A sin c 2 (sin(kh)/k^2 - h cos(kh)/k)
+//   S   = D e^{-2kz} A L
+// with h = L/2, c = (omega + k u) t + phi, C = 2 rho omega^2 a, D = 2 rho g k^2 a^2.
+TEST(WavesLoads, RegularHeadWaveOnCylinderMatchesClosedForm) {
+  const double L = 300.0, R = 17.0, A = kPi * R * R, h = 0.5 * L, z = 55.0;
+  const WaveComponent w = RegularWave(0.7, 3.0, 0.4);
+  const WaveField field(HullProfile::Cylinder(L, R), {w}, Options(kHeadSeasDeg), kRho, kG);
+  const double k = w.wavenumber_per_ft;
+  const double C =
+      2.0 * kRho * w.omega_rad_s * w.omega_rad_s * w.amplitude_ft * std::exp(-k * z) * A;
+  const double D = 2.0 * kRho * kG * k * k * w.amplitude_ft * w.amplitude_ft;
+  const double f_env = C * 2.0 / k * std::abs(std::sin(k * h));
+  const double m_env = C * 2.0 * std::abs(std::sin(k * h) / (k * k) - h * std::cos(k * h) / k);
+  for (double t : {0.0, 1.3, 7.9, 42.0, 555.5}) {
+    const double c = (w.omega_rad_s + k * kU) * t + w.phase_rad;
+    const double f = C * 2.0 / k * std::sin(k * h) * std::cos(c);
+    const double m = C * std::sin(c) * 2.0 * (std::sin(k * h) / (k * k) - h * std::cos(k * h) / k);
+    const double s = D * std::exp(-2.0 * k * z) * A * L;
+    for (const WaveLoads& l : {field.Loads(t, z, 0.0), field.LoadsByQuadrature(t, z, 0.0)}) {
+      EXPECT_NEAR(l.force_down_lb, f, 1e-6 * f_env) << "t " << t;
+      EXPECT_NEAR(l.moment_bow_up_lb_ft, m, 1e-6 * m_env) << "t " << t;
+      EXPECT_NEAR(l.suction_up_lb / s, 1.0, 1e-6);
+      EXPECT_NEAR(l.suction_moment_bow_up_lb_ft, 0.0, 1e-9 * s * L);
+    }
+  }
+}
+
+// The same with pitch: int x^n e^{beta x} over [-h, h], beta = k sin(theta) + i kx.
+TEST(WavesLoads, RegularWaveOnPitchedCylinderMatchesClosedForm) {
+  using Cx = std::complex<double>;
+  const double L = 300.0, R = 17.0, A = kPi * R * R, h = 0.5 * L, z = 60.0;
+  const WaveComponent w = RegularWave(0.9, 2.0, 1.1);
+  const double k = w.wavenumber_per_ft;
+  for (double heading : {kHeadSeasDeg, kBeamSeasDeg, 135.0}) {
+    const WaveField field(HullProfile::Cylinder(L, R), {w}, Options(heading), kRho, kG);
+    const double kx = -k * std::cos(heading * kDeg);
+    for (double theta_deg : {5.0, -12.0}) {
+      const double s = std::sin(theta_deg * kDeg);
+      const Cx beta(k * s, kx);
+      const Cx i0 = 2.0 * std::sinh(beta * h) / beta;
+      const Cx i1 =
+          2.0 * h * std::cosh(beta * h) / beta - 2.0 * std::sinh(beta * h) / (beta * beta);
+      const double C =
+          2.0 * kRho * w.omega_rad_s * w.omega_rad_s * w.amplitude_ft * std::exp(-k * z) * A;
+      const double D =
+          2.0 * kRho * kG * k * k * w.amplitude_ft * w.amplitude_ft * std::exp(-2.0 * k * z) * A;
+      const double b2 = 2.0 * k * s;
+      const double j0 = 2.0 * std::sinh(b2 * h) / b2;
+      const double j1 = 2.0 * h * std::cosh(b2 * h) / b2 - 2.0 * std::sinh(b2 * h) / (b2 * b2);
+      for (double t : {0.0, 3.7, 101.0}) {
+        const Cx rot = std::polar(1.0, (w.omega_rad_s + kx * kU) * t + w.phase_rad);
+        const double f = C * (rot * i0).real(), m = -C * (rot * i1).real();
+        for (const WaveLoads& l : {field.Loads(t, z, theta_deg * kDeg),
+                                   field.LoadsByQuadrature(t, z, theta_deg * kDeg)}) {
+          EXPECT_NEAR(l.force_down_lb, f, 1e-6 * C * std::abs(i0)) << heading << " " << theta_deg;
+          EXPECT_NEAR(l.moment_bow_up_lb_ft, m, 1e-6 * C * std::abs(i1))
+              << heading << " " << theta_deg;
+          EXPECT_NEAR(l.suction_up_lb / (D * j0), 1.0, 1e-6);
+          EXPECT_NEAR(l.suction_moment_bow_up_lb_ft / (D * j1), 1.0, 1e-6);
+        }
+      }
+    }
+  }
+}
+
+// Sign convention: an upward load on a body lying entirely forward of its origin gives a
+// negative (upward) heave force and a bow-up moment. Beam wave at phase pi: under a trough the
+// fluid accelerates upward.
+TEST(WavesLoads, UpwardLoadForwardPitchesBowUp) {
+  const HullProfile fwd =
+      HullProfile::FromRadius([](double) { return 5.0; }, 0.0, 100.0, {}, "fwd");
+  const WaveField field(fwd, {RegularWave(0.8, 2.0, kPi)}, Options(kBeamSeasDeg), kRho, kG);
+  const WaveLoads l = field.Loads(0.0, 50.0, 0.0);
+  EXPECT_LT(l.force_down_lb, 0.0);
+  EXPECT_GT(l.moment_bow_up_lb_ft, 0.0);
+  EXPECT_NEAR(l.moment_bow_up_lb_ft / -l.force_down_lb, 50.0, 1e-9);  // acts at mid-body
+  EXPECT_GT(l.suction_moment_bow_up_lb_ft, 0.0);
+}
+
+// Beam seas have one phase along the hull, so about the centre of buoyancy the level moment
+// vanishes for a fore-aft symmetric hull (and for any hull, since the origin is the centroid).
+TEST(WavesLoads, BeamSeasGiveNoMomentOnASymmetricHull) {
+  const std::vector<WaveComponent> sea = RealiseSea(SeaStateByNumber(4), RealisationOptions{}, kG);
+  const HullProfile cyl = HullProfile::Cylinder(295.0, 17.0);
+  const WaveField beam(cyl, sea, Options(kBeamSeasDeg), kRho, kG);
+  const WaveField head(cyl, sea, Options(kHeadSeasDeg), kRho, kG);
+  double f_max = 0.0, m_head_max = 0.0, m_beam_max = 0.0;
+  for (int i = 0; i < 600; ++i) {
+    const WaveLoads b = beam.Loads(0.5 * i, 55.0, 0.0);
+    f_max = std::max(f_max, std::abs(b.force_down_lb));
+    m_beam_max = std::max(m_beam_max, std::abs(b.moment_bow_up_lb_ft));
+    m_head_max = std::max(m_head_max, std::abs(head.Loads(0.5 * i, 55.0, 0.0).moment_bow_up_lb_ft));
+  }
+  EXPECT_GT(f_max, 1e5);
+  EXPECT_LT(m_beam_max, 1e-10 * f_max * 295.0);
+  EXPECT_GT(m_head_max, 1e6);
+
+  const WaveField suboff_beam(Model(), SeaStateByNumber(4), [] {
+    WaveFieldOptions o;
+    o.heading_deg = kBeamSeasDeg;
+    return o;
+  }());
+  const WaveLoads l = suboff_beam.Loads(12.0, 55.0, 0.0);
+  EXPECT_LT(std::abs(l.moment_bow_up_lb_ft), 1e-9 * std::abs(l.force_down_lb) * 295.0);
+}
+
+// The tabulated (Hermite-interpolated) station integrals agree with direct quadrature to 1e-4
+// of the largest value over the record (the loads cross zero, so a pointwise relative error is
+// not meaningful for them; the suction is positive and compared pointwise). Pitch up to the
+// edge of the table (34.9 deg) and depths from 25 to 90 ft.
+TEST(WavesLoads, TableAgreesWithDirectQuadrature) {
+  const SuboffModel model = Model();
+  double worst = 0.0;
+  for (int ss : {3, 4}) {
+    for (double heading : {kHeadSeasDeg, kBeamSeasDeg, 150.0}) {
+      WaveFieldOptions o;
+      o.heading_deg = heading;
+      const WaveField field(model, SeaStateByNumber(ss), o);
+      for (double theta_deg : {-20.0, -7.3, -0.4, 0.0, 1.05, 3.3, 11.0, 34.9}) {
+        for (double z : {25.0, 55.0, 90.0}) {
+          std::vector<WaveLoads> tab, quad;
+          double f_scale = 0.0, m_scale = 0.0;
+          for (double t : {0.0, 2.1, 5.3, 17.7, 33.0, 61.2, 123.4, 299.9}) {
+            tab.push_back(field.Loads(t, z, theta_deg * kDeg));
+            quad.push_back(field.LoadsByQuadrature(t, z, theta_deg * kDeg));
+            f_scale = std::max(f_scale, std::abs(quad.back().force_down_lb));
+            m_scale = std::max(m_scale, std::abs(quad.back().moment_bow_up_lb_ft));
+          }
+          // Level in beam seas the moment is zero up to round-off: floor its scale at 1e-6 F L.
+          m_scale = std::max(m_scale, 1e-6 * f_scale * field.hull().length_ft());
+          for (std::size_t i = 0; i < tab.size(); ++i) {
+            const double ef = std::abs(tab[i].force_down_lb - quad[i].force_down_lb) / f_scale;
+            const double em =
+                std::abs(tab[i].moment_bow_up_lb_ft - quad[i].moment_bow_up_lb_ft) / m_scale;
+            const double es = std::abs(tab[i].suction_up_lb / quad[i].suction_up_lb - 1.0);
+            worst = std::max({worst, ef, em, es});
+            EXPECT_LT(ef, 1e-4) << "SS" << ss << " mu " << heading << " theta " << theta_deg
+                                << " z " << z;
+            EXPECT_LT(em, 1e-4) << "SS" << ss << " mu " << heading << " theta " << theta_deg
+                                << " z " << z;
+            EXPECT_LT(es, 1e-4) << "SS" << ss << " mu " << heading << " theta " << theta_deg
+                                << " z " << z;
+          }
+        }
+      }
+    }
+  }
+  RecordProperty("worst_relative_error", std::to_string(worst));
+}
+
+TEST(WavesLoads, BeyondTheTableTheLoadsAreTheQuadrature) {
+  const WaveField field(Model(), SeaStateByNumber(3), WaveFieldOptions{});
+  for (double theta_deg : {36.0, -40.0}) {
+    const WaveLoads a = field.Loads(3.0, 70.0, theta_deg * kDeg);
+    const WaveLoads b = field.LoadsByQuadrature(3.0, 70.0, theta_deg * kDeg);
+    EXPECT_EQ(a.force_down_lb, b.force_down_lb);
+    EXPECT_EQ(a.moment_bow_up_lb_ft, b.moment_bow_up_lb_ft);
+    EXPECT_EQ(a.suction_up_lb, b.suction_up_lb);
+  }
+}
+
+double RmsForce(const WaveField& field, double z) {
+  double sum2 = 0.0;
+  const int n = 1200;
+  for (int i = 0; i < n; ++i) {
+    const double f = field.Loads(0.25 * i, z, 0.0).force_down_lb;
+    sum2 += f * f;
+  }
+  return std::sqrt(sum2 / n);
+}
+
+TEST(WavesLoads, LoadsGrowAsTheBoatRises) {
+  const SuboffModel model = Model();
+  for (double heading : {kHeadSeasDeg, kBeamSeasDeg}) {
+    WaveFieldOptions o;
+    o.heading_deg = heading;
+    const WaveField field(model, SeaStateByNumber(4), o);
+    double previous_rms = 0.0, previous_suction = 0.0;
+    for (double z : {90.0, 70.0, 55.0, 40.0, 30.0}) {
+      const double rms = RmsForce(field, z);
+      const double suction = field.Loads(0.0, z, 0.0).suction_up_lb;
+      EXPECT_GT(rms, previous_rms) << "depth " << z;
+      EXPECT_GT(suction, previous_suction) << "depth " << z;
+      previous_rms = rms;
+      previous_suction = suction;
+    }
+  }
+}
+
+TEST(WavesLoads, SameSeedSameLoadsOtherSeedOtherLoads) {
+  const SuboffModel model = Model();
+  WaveFieldOptions o;
+  o.realisation.seed = 11;
+  const WaveField a(model, SeaStateByNumber(3), o);
+  const WaveField b(model, SeaStateByNumber(3), o);
+  o.realisation.seed = 12;
+  const WaveField c(model, SeaStateByNumber(3), o);
+  for (double t : {0.0, 10.0, 250.0}) {
+    const WaveLoads la = a.Loads(t, 55.0, 0.02), lb = b.Loads(t, 55.0, 0.02),
+                    lc = c.Loads(t, 55.0, 0.02);
+    EXPECT_EQ(la.force_down_lb, lb.force_down_lb);
+    EXPECT_EQ(la.moment_bow_up_lb_ft, lb.moment_bow_up_lb_ft);
+    EXPECT_EQ(la.suction_up_lb, lb.suction_up_lb);
+    EXPECT_NE(la.force_down_lb, lc.force_down_lb);
+    EXPECT_NE(la.moment_bow_up_lb_ft, lc.moment_bow_up_lb_ft);
+  }
+}
+
+TEST(WavesLoads, ScaleFactorsScaleTheirOwnLoadsOnly) {
+  const SuboffModel model = Model();
+  const WaveField base(model, SeaStateByNumber(4), WaveFieldOptions{});
+  WaveFieldOptions o;
+  o.first_order_scale = 2.5;
+  o.suction_scale = 4.0;
+  const WaveField scaled(model, SeaStateByNumber(4), o);
+  const WaveLoads a = base.Loads(9.0, 50.0, 0.03), b = scaled.Loads(9.0, 50.0, 0.03);
+  EXPECT_NEAR(b.force_down_lb / a.force_down_lb, 2.5, 1e-12);
+  EXPECT_NEAR(b.moment_bow_up_lb_ft / a.moment_bow_up_lb_ft, 2.5, 1e-12);
+  EXPECT_NEAR(b.suction_up_lb / a.suction_up_lb, 4.0, 1e-12);
+  EXPECT_NEAR(b.suction_moment_bow_up_lb_ft / a.suction_moment_bow_up_lb_ft, 4.0, 1e-12);
+}
+
+TEST(WavesLoads, DisturbanceIsTheInverseInertiaOfTheNetLoads) {
+  const SuboffModel model = Model();
+  const WaveField field(model, SeaStateByNumber(4), WaveFieldOptions{});
+  const WaveLoads l = field.Loads(20.0, 55.0, 0.01);
+  const Eigen::Vector2d d = WaveField::Disturbance(model, l);
+  const Eigen::Vector2d back = model.disturbance_inertia * d;
+  EXPECT_NEAR(back(0), l.force_down_lb - l.suction_up_lb, 1e-9 * std::abs(l.force_down_lb));
+  EXPECT_NEAR(back(1), l.moment_bow_up_lb_ft + l.suction_moment_bow_up_lb_ft,
+              1e-9 * std::abs(l.moment_bow_up_lb_ft));
+  EXPECT_DOUBLE_EQ(field.speed_ft_s(), model.speed_ft_s);
+}
+
+// The elevation the moving hull sees is the earth-frame sea at X = u t + x (head seas) and the
+// same at every station in beam seas.
+TEST(WavesLoads, EncounterFrameElevation) {
+  const SuboffModel model = Model();
+  WaveFieldOptions o;
+  const WaveField head(model, SeaStateByNumber(3), o);
+  o.heading_deg = kBeamSeasDeg;
+  const WaveField beam(model, SeaStateByNumber(3), o);
+  for (double t : {0.0, 13.0, 400.0}) {
+    for (double x : {-120.0, 0.0, 150.0}) {
+      EXPECT_NEAR(head.SurfaceElevationFt(t, x),
+                  SurfaceElevationFt(head.components(), x + model.speed_ft_s * t, t), 1e-9);
+      EXPECT_EQ(beam.SurfaceElevationFt(t, x), beam.SurfaceElevationFt(t, 0.0));
+    }
+  }
+}
+
+TEST(WavesLoads, InvalidOptionsNameTheField) {
+  WaveFieldOptions o;
+  o.table_points = 1;
+  try {
+    WaveField(Model(), SeaStateByNumber(3), o);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("table_points = 1"), std::string::npos) << e.what();
+  }
+  try {
+    WaveField(HullProfile::Cylinder(10.0, 1.0), {RegularWave(1.0, 1.0, 0.0)}, WaveFieldOptions{},
+              kRho, kG);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("speed_ft_s must be set"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace smc::waves
