@@ -13,6 +13,7 @@ add_compile_options(-Wall -Wextra -Werror -Wno-restrict)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(NLopt REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Odeint
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)

@@ -1,6 +1,9 @@
-add_library(smc_runner job.cc steady_state_job.cc control_laws_job.cc gain_audit_job.cc)
-target_link_libraries(smc_runner PUBLIC smc_scenario smc_steady_state smc_design smc_compare smc_report)
+# One job file per scenario kind (*_job.cc) plus the dispatch in job.cc.
+file(GLOB job_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_job.cc)
+add_library(smc_runner job.cc ${job_sources})
+target_link_libraries(smc_runner PUBLIC smc_scenario smc_steady_state smc_design smc_compare
+                      smc_report smc_simulate smc_render smc_waves NLopt::nlopt Threads::Threads)
 
 add_executable(smc_repro main.cc)
-target_link_libraries(smc_repro PRIVATE smc_runner CLI11::CLI11 Threads::Threads)
+target_link_libraries(smc_repro PRIVATE smc_runner CLI11::CLI11)
 set_target_properties(smc_repro PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/pipeline)

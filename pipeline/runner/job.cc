@@ -23,6 +23,10 @@ JobOutput RunJob(const scenario::Scenario& s) {
   if (s.kind == "steady_state") out = RunSteadyState(s);
   else if (s.kind == "control_laws") out = RunControlLaws(s);
   else if (s.kind == "gain_audit") out = RunGainAudit(s);
+  else if (s.kind == "simulation") out = RunSimulation(s);
+  else if (s.kind == "approach") out = RunApproach(s);
+  else if (s.kind == "optimisation") out = RunOptimisation(s);
+  else if (s.kind == "comparison_summary") out = RunComparisonSummary(s);
   else {
     out.title = s.name + ": kind '" + s.kind + "' is not implemented in this build";
     out.markdown = "Nothing was computed.\n";

@@ -24,9 +24,13 @@ struct JobOutput {
   bool solver_failures = false;
 };
 
-JobOutput RunSteadyState(const scenario::Scenario& s);
-JobOutput RunControlLaws(const scenario::Scenario& s);
-JobOutput RunGainAudit(const scenario::Scenario& s);
+JobOutput RunSteadyState(const scenario::Scenario& s);   // steady_state_job.cc
+JobOutput RunControlLaws(const scenario::Scenario& s);   // control_laws_job.cc
+JobOutput RunGainAudit(const scenario::Scenario& s);     // gain_audit_job.cc
+JobOutput RunSimulation(const scenario::Scenario& s);    // simulation_job.cc (Figures 28-33)
+JobOutput RunApproach(const scenario::Scenario& s);      // approach_job.cc (Figures 35-36)
+JobOutput RunOptimisation(const scenario::Scenario& s);  // optimisation_job.cc (Tables 15-17, Figures 37-39)
+JobOutput RunComparisonSummary(const scenario::Scenario& s);  // summary_job.cc (Table 18)
 
 // Dispatch on s.kind; adds result.json with the resolved scenario and provenance.
 JobOutput RunJob(const scenario::Scenario& s);

@@ -1,4 +1,2 @@
-# Boost.Odeint is header-only.
-find_package(Boost 1.74 REQUIRED)
 add_library(smc_simulate integrator.cc simulate.cc metrics.cc)
 target_link_libraries(smc_simulate PUBLIC smc_control Eigen3::Eigen Boost::headers)
