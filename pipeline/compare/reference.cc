@@ -13,13 +13,17 @@ double Printed::HalfUnit() const { return 0.5 * std::pow(10.0, -decimals); }
 Reference::Reference(const std::string& path) : file_(path), root_(LoadYamlFile(path)) {}
 
 YAML::Node Reference::At(const std::string& dotted) const {
-  YAML::Node node = YAML::Clone(root_);
+  // Node::reset rebinds without assigning through (operator= would overwrite the tree).
+  YAML::Node node;
+  node.reset(root_);
   std::stringstream ss(dotted);
   std::string part;
   while (std::getline(ss, part, '.')) {
-    if (!node.IsMap() || !node[part])
+    const YAML::Node& current = node;
+    const YAML::Node child = current[part];
+    if (!current.IsMap() || !child)
       throw InputError(file_, dotted, 0, "this entry of the published tables (missing '" + part + "')");
-    node = node[part];
+    node.reset(child);
   }
   return node;
 }

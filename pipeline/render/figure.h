@@ -146,6 +146,10 @@ Image RenderFigure(const FigureSpec& spec, const RenderOptions& options = {});
 // when the file cannot be opened or written, or when the image is malformed.
 void WritePng(const Image& image, const std::string& path);
 
+// The bytes of the PNG file WritePng would write (for reports assembled in memory).
+// Throws RenderError when the image is malformed or libpng fails.
+std::string EncodePng(const Image& image);
+
 // Reads a PNG written by WritePng (or any 8-bit PNG; converted to RGBA).
 // Throws RenderError naming path when the file is missing or not a PNG.
 Image ReadPng(const std::string& path);

@@ -29,6 +29,35 @@ void WritePng(const Image& image, const std::string& path) {
   }
 }
 
+std::string EncodePng(const Image& image) {
+  if (image.width <= 0 || image.height <= 0 ||
+      image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
+    throw RenderError("Cannot encode PNG: the image is " + std::to_string(image.width) + " x " +
+                      std::to_string(image.height) + " px with " +
+                      std::to_string(image.rgba.size()) + " bytes, not width * height * 4.");
+  }
+  png_image png;
+  std::memset(&png, 0, sizeof png);
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(image.width);
+  png.height = static_cast<png_uint_32>(image.height);
+  png.format = PNG_FORMAT_RGBA;
+  png_alloc_size_t size = 0;  // first call: the size needed
+  if (!png_image_write_to_memory(&png, nullptr, &size, 0, image.rgba.data(), 0, nullptr)) {
+    const std::string why = png.message;
+    png_image_free(&png);
+    throw RenderError("Cannot encode PNG: " + why + ".");
+  }
+  std::string bytes(size, '\0');
+  if (!png_image_write_to_memory(&png, bytes.data(), &size, 0, image.rgba.data(), 0, nullptr)) {
+    const std::string why = png.message;
+    png_image_free(&png);
+    throw RenderError("Cannot encode PNG: " + why + ".");
+  }
+  bytes.resize(size);
+  return bytes;
+}
+
 Image ReadPng(const std::string& path) {
   png_image png;
   std::memset(&png, 0, sizeof png);

@@ -1,15 +1,616 @@
-// Placeholder until this kind is built: it computes nothing and says so.
-#include "pipeline/runner/job.h"
+// Figures 28-33: nonlinear simulations under a constant disturbance, cross-checked
+// against the steady states (simulation_job.h).
+#include "pipeline/runner/simulation_job.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <numbers>
+
+#include "pipeline/compare/cells.h"
+#include "pipeline/compare/reference.h"
+#include "pipeline/report/markdown.h"
 
 namespace smc::runner {
+namespace {
+
+using compare::FormatNumber;
+using scenario::SimulationRun;
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+steady::Request SteadyRequest(const scenario::Scenario& s, const ControlLaw& law, double F_d,
+                              double M_d) {
+  return steady::Request{s.model, law, F_d, M_d, {}, -1};
+}
+
+// Tolerance-normalised deviation of every checked quantity at sample i; the worst is
+// returned (ratio = |v - v*| / max(relative |v*|, absolute)), its name in *name.
+double WorstRatioAt(const sim::Samples& s, const sim::SteadyTarget& t,
+                    const scenario::CrossCheckSpec& tol, std::size_t i, std::string* name) {
+  double worst = 0.0;
+  auto check = [&](const char* n, const std::vector<double>& v, const std::optional<double>& x) {
+    if (!x) return;
+    const double r = std::abs(v[i] - *x) / std::max(tol.relative * std::abs(*x), tol.absolute);
+    if (!(r <= worst)) {
+      worst = r;
+      if (name) *name = n;
+    }
+  };
+  check("w", s.w_ft_s, t.w_ft_s);
+  check("q", s.q_rad_s, t.q_rad_s);
+  check("theta", s.theta_rad, t.theta_rad);
+  check("delta", s.delta_stern_rad, t.delta_stern_rad);
+  check("z", s.z_ft, t.z_ft);
+  return worst;
+}
+
+// Least-squares slope of v over samples with t >= t_from.
+double Slope(const std::vector<double>& t, const std::vector<double>& v, double t_from) {
+  double st = 0, sv = 0, n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= t_from) st += t[i], sv += v[i], n += 1;
+  if (n < 2) return kNaN;
+  const double tm = st / n, vm = sv / n;
+  double stt = 0, stv = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= t_from) stt += (t[i] - tm) * (t[i] - tm), stv += (t[i] - tm) * (v[i] - vm);
+  return stv / stt;
+}
+
+std::string Num(double v, int decimals) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return FormatNumber(v, decimals);
+}
+
+nlohmann::json JsonNumber(double v) {
+  if (std::isnan(v)) return nullptr;
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return v;
+}
+
+std::string VariantText(const std::string& v) {
+  if (v == "basic") return "basic";
+  if (v == "linear") return "linear law alone (eta = 0)";
+  if (v == "feedforward_nonlinear") return "feedforward, nonlinear S_f";
+  if (v == "feedforward_linear") return "feedforward, linear S_f";
+  return "integral";
+}
+
+std::string LegendLabel(const PreparedRun& r, const std::string& controller_variant) {
+  std::string l = "η/η_crit = " + compare::FormatNumber(r.spec.eta_over_eta_crit, 1);
+  if (r.spec.variant == "linear") l = "linear law alone (η = 0)";
+  if (r.spec.variant != controller_variant && r.spec.variant != "linear")
+    l += r.spec.variant == "feedforward_linear"      ? " (linear S_f)"
+         : r.spec.variant == "feedforward_nonlinear" ? " (nonlinear S_f)"
+                                                     : " (" + r.spec.variant + ")";
+  return l;
+}
+
+RunTarget MakeTarget(const steady::Request& rq, double eta, const std::string& variant,
+                     double eta_crit, std::optional<double> z_settled_override) {
+  RunTarget t;
+  t.row = steady::SolveSteadyState(rq, steady::Mode::kConsistent, eta);
+  t.ok = t.row.ok;
+  t.status = t.row.status;
+  if (!t.ok) return t;
+  t.state.w_ft_s = t.row.w_ft_s;
+  t.state.q_rad_s = 0.0;
+  t.state.theta_rad = t.row.theta_rad;
+  t.state.delta_stern_rad = t.row.delta_rad;
+  const bool settled = eta >= eta_crit && eta > 0.0;
+  if (variant == "integral") {
+    t.kind = settled ? RunTarget::Kind::kSettled : RunTarget::Kind::kWindup;
+    t.state.z_ft = t.row.z_ft;  // 0 (= z_cmd) when settled; Eq. 199 otherwise
+    if (!settled) t.zIdot_ft_s = t.row.z_ft;
+  } else if (settled) {
+    t.kind = RunTarget::Kind::kSettled;
+    t.state.z_ft = z_settled_override ? *z_settled_override : t.row.z_ft;
+  } else {
+    t.kind = RunTarget::Kind::kDrifting;
+    t.zdot_ft_s = t.row.zdot_ft_s;
+  }
+  return t;
+}
+
+// z at which the settled loop sits with a sigma offset S_f (Eq. 178 with the offset):
+// delta = K_w w + K_th theta + K_z z + Ks eta (S_w w + S_th theta + S_z z + S_f) / phi.
+double SettledDepthWithOffset(const ControlLaw& law, double eta, const steady::Row& row,
+                              double S_f) {
+  const double Kw = law.K(0, 0), Kth = law.K(0, 2), Kz = law.K(0, 3);
+  const double Sw = law.S(0, 0), Sth = law.S(2, 0), Sz = law.S(3, 0);
+  const double g = law.Ks(0, 0) * eta / law.phi(0);
+  return (row.delta_rad - Kw * row.w_ft_s - Kth * row.theta_rad -
+          g * (Sw * row.w_ft_s + Sth * row.theta_rad + S_f)) /
+         (Kz + g * Sz);
+}
+
+// S_f of Eq. 190 from settled w, theta, delta.
+double OffsetFromSettled(const ControlLaw& law, double eta, double w, double theta, double delta) {
+  return law.phi(0) * (delta - law.K(0, 0) * w - law.K(0, 2) * theta) / (law.Ks(0, 0) * eta) -
+         law.S(0, 0) * w - law.S(2, 0) * theta;
+}
+
+}  // namespace
+
+const char* ToString(CrossCheckStatus status) {
+  switch (status) {
+    case CrossCheckStatus::kPass: return "pass";
+    case CrossCheckStatus::kFail: return "fail";
+    case CrossCheckStatus::kTooShort: return "too_short";
+    case CrossCheckStatus::kNotChecked: return "not_checked";
+  }
+  return "?";
+}
+
+PreparedFigure PrepareFigure(const scenario::Scenario& s) {
+  PreparedFigure f;
+  f.spec = scenario::ParseSimulationSpec(s);
+  const scenario::SimulationSpec& spec = f.spec;
+  const double F_d = spec.disturbance.F_d_ft_s2, M_d = spec.disturbance.M_d_rad_s2;
+  if (!spec.published_eta_crit.empty()) {
+    const compare::Reference ref(s.reference_file);
+    const compare::Printed p = ref.Number(spec.published_eta_crit);
+    if (p.present) {
+      f.published_eta_crit = p.value;
+      f.published_eta_crit_text = p.text;
+    }
+  }
+  design::LawRequest lr = spec.controller.law;
+  lr.eta.assign(lr.planes.size(), 1.0);
+  f.law = design::BuildLaw(s.model, lr);
+  if (!f.law.ok) {
+    f.message = "control law not built: " + f.law.message;
+    return f;
+  }
+  const ControlLaw& law = f.law.law;
+  const steady::Request rq = SteadyRequest(s, law, F_d, M_d);
+  f.eta_crit_consistent = steady::CriticalGain(rq, steady::Mode::kConsistent);
+  f.eta_crit_as_printed = steady::CriticalGain(rq, steady::Mode::kAsPrinted);
+  f.eta_crit_linear = steady::CriticalGain(rq, steady::Mode::kLinear);
+  const steady::EtaCrit& used =
+      spec.eta_crit_mode == "consistent" ? f.eta_crit_consistent : f.eta_crit_as_printed;
+  if (!used.ok) {
+    f.message = "critical gain (" + spec.eta_crit_mode + ") not solved: " + used.status;
+    return f;
+  }
+  f.eta_crit = used.value;
+
+  // Law-independent settled branch (Eq. 174-177, consistent) and the linear closed form
+  // per unit disturbance (Eq. 158-160) for the feedforward offsets.
+  const steady::Row settled =
+      steady::SolveSteadyState(rq, steady::Mode::kConsistent, 2.0 * f.eta_crit_consistent.value);
+  const double big = std::numeric_limits<double>::max();
+  const steady::Row unit_F =
+      steady::SolveSteadyState(SteadyRequest(s, law, 1.0, 0.0), steady::Mode::kLinear, big);
+  const steady::Row unit_M =
+      steady::SolveSteadyState(SteadyRequest(s, law, 0.0, 1.0), steady::Mode::kLinear, big);
+
+  const auto source = std::make_shared<sim::ConstantDisturbance>(F_d, M_d);
+  for (const SimulationRun& run : spec.runs) {
+    PreparedRun r;
+    r.spec = run;
+    r.eta = run.variant == "linear" ? 0.0 : run.eta_over_eta_crit * f.eta_crit;
+    sim::Problem& p = r.problem;
+    p.model = s.model;
+    p.law = law;
+    p.law.eta = Eigen::VectorXd::Constant(1, r.eta);
+    p.initial_plant = {spec.initial.w_ft_s, spec.initial.q_rad_s, spec.initial.theta_rad,
+                       spec.initial.z_ft, spec.initial.x_e_ft};
+    p.initial_integral_ft_s = spec.initial.zI_ft_s;
+    p.disturbance = source;
+    std::optional<double> z_settled;
+    if (run.variant == "feedforward_nonlinear") {
+      if (!settled.ok) {
+        r.target.status = "settled branch for S_f not solved: " + settled.status;
+      } else {
+        r.feedforward_S_f = OffsetFromSettled(law, r.eta, settled.w_ft_s, settled.theta_rad,
+                                              settled.delta_rad);
+        p.feedforward.kind = sim::FeedforwardKind::kConstantOffset;
+        p.feedforward.sigma_offset = Eigen::VectorXd::Constant(1, *r.feedforward_S_f);
+        z_settled = 0.0;
+      }
+    } else if (run.variant == "feedforward_linear") {
+      auto g = [&](const steady::Row& u) {  // Eq. 192-193: S_f per unit disturbance
+        return OffsetFromSettled(law, r.eta, u.w_ft_s, u.theta_rad, u.delta_rad);
+      };
+      r.feedforward_G = Eigen::Vector2d(g(unit_F), g(unit_M));
+      p.feedforward.kind = sim::FeedforwardKind::kDisturbanceGain;
+      p.feedforward.gain = r.feedforward_G->transpose();
+      if (settled.ok)
+        z_settled = SettledDepthWithOffset(law, r.eta, settled, r.feedforward_G->dot(
+                                                                    Eigen::Vector2d(F_d, M_d)));
+    }
+    const bool ff_failed = run.variant == "feedforward_nonlinear" && !r.feedforward_S_f;
+    if (!ff_failed) r.target = MakeTarget(rq, r.eta, run.variant, f.eta_crit_consistent.value,
+                                          z_settled);
+    f.runs.push_back(std::move(r));
+  }
+  f.ok = true;
+  return f;
+}
+
+CrossCheck CrossCheckRun(const sim::SimulationResult& result, const RunTarget& target,
+                         const scenario::CrossCheckSpec& tol) {
+  CrossCheck c;
+  c.settled_from_s = kNaN;
+  c.measured_rate = kNaN;
+  const sim::Samples& s = result.samples;
+  if (!result.ok()) {
+    c.detail = "run stopped (" + std::string(sim::ToString(result.status)) + " at t = " +
+               Num(result.t_stopped_s, 2) + " s): not checked";
+    return c;
+  }
+  if (!target.ok) {
+    c.detail = "steady state not solved (" + target.status + "): not checked";
+    return c;
+  }
+  if (s.size() < 3) {
+    c.detail = "fewer than three samples: not checked";
+    return c;
+  }
+  const double t_end = s.t_s.back();
+  const double t_window = t_end - tol.drift_window_fraction * t_end;
+  std::size_t i_window = 0;
+  while (i_window + 1 < s.size() && s.t_s[i_window] < t_window) ++i_window;
+  const sim::SettleResult settle = sim::FindSettling(s, target.state, {tol.relative, tol.absolute});
+  const std::size_t last = s.size() - 1;
+  c.max_relative_deviation = WorstRatioAt(s, target.state, tol, last, &c.worst_quantity) *
+                             tol.relative;
+  c.settled_from_s = settle.settled_from_s;
+  double expected_rate = 0.0;
+  const char* rate_name = nullptr;
+  if (target.kind == RunTarget::Kind::kDrifting) {
+    c.measured_rate = sim::EstimateDepthDrift(s, tol.drift_window_fraction).dz_dt_ft_s;
+    expected_rate = target.zdot_ft_s;
+    rate_name = "dz/dt";
+  } else if (target.kind == RunTarget::Kind::kWindup) {
+    c.measured_rate = Slope(s.t_s, s.z_integral_ft_s, t_window);
+    expected_rate = target.zIdot_ft_s;
+    rate_name = "dzI/dt";
+  }
+  if (rate_name) {
+    const double dev = std::abs(c.measured_rate - expected_rate) /
+                       std::max(std::abs(expected_rate), tol.absolute / tol.relative);
+    if (!(dev <= c.max_relative_deviation)) {
+      c.max_relative_deviation = dev;
+      c.worst_quantity = rate_name;
+    }
+  }
+  const bool settled_in_time = settle.settled && settle.settled_from_s <= s.t_s[i_window];
+  const bool need_window = rate_name != nullptr;
+  if (settle.settled && (!need_window || settled_in_time)) {
+    c.status = c.max_relative_deviation <= tol.relative ? CrossCheckStatus::kPass
+                                                        : CrossCheckStatus::kFail;
+    c.detail = std::string(c.status == CrossCheckStatus::kPass ? "settled" : "settled, but ") +
+               (c.status == CrossCheckStatus::kPass
+                    ? " from t = " + Num(settle.settled_from_s, 1) + " s"
+                    : std::string(rate_name ? rate_name : "state") + " off its steady value") +
+               (rate_name ? std::string(", ") + rate_name + " = " + Num(c.measured_rate, 5) +
+                                " ft/s (steady " + Num(expected_rate, 5) + ")"
+                          : std::string());
+    return c;
+  }
+  // Not settled by the end: still converging (too short) or settling elsewhere (fail).
+  std::string earlier_name;
+  const double earlier = WorstRatioAt(s, target.state, tol, i_window, &earlier_name);
+  const double now = c.max_relative_deviation / tol.relative;
+  if (now < 0.5 * earlier || (settle.settled && need_window)) {
+    c.status = CrossCheckStatus::kTooShort;
+    c.detail = "run too short to settle: " + c.worst_quantity + " still converging (" +
+               Num(now, 2) + "x its tolerance at the end, " + Num(earlier, 2) + "x at t = " +
+               Num(s.t_s[i_window], 0) + " s)";
+  } else {
+    c.status = CrossCheckStatus::kFail;
+    c.detail = "does not settle on the steady state: " + c.worst_quantity + " at " +
+               Num(now, 2) + "x its tolerance at the end (" + Num(earlier, 2) + "x at t = " +
+               Num(s.t_s[i_window], 0) + " s)";
+  }
+  return c;
+}
+
+std::vector<RunOutcome> SimulateFigure(const PreparedFigure& figure) {
+  std::vector<RunOutcome> out;
+  if (!figure.ok) return out;
+  out.reserve(figure.runs.size());
+  for (const PreparedRun& r : figure.runs) {
+    RunOutcome o;
+    o.result = sim::Simulate(r.problem, figure.spec.integrator);
+    o.check = CrossCheckRun(o.result, r.target, figure.spec.crosscheck);
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+render::FigureSpec PathFigure(const PreparedFigure& f, const std::vector<RunOutcome>& runs) {
+  const scenario::SimulationSpec& spec = f.spec;
+  render::FigureSpec fig;
+  fig.title = spec.figure.title;
+  render::Panel panel;
+  const auto& d = spec.disturbance;
+  const std::string dist = d.M_d_rad_s2 != 0.0 && d.F_d_ft_s2 == 0.0
+                               ? "M_d = " + FormatNumber(d.M_d_rad_s2, 4) + " rad/s²"
+                           : d.F_d_ft_s2 != 0.0 && d.M_d_rad_s2 == 0.0
+                               ? "F_d = " + FormatNumber(d.F_d_ft_s2, 3) + " ft/s²"
+                               : "F_d = " + FormatNumber(d.F_d_ft_s2, 3) + " ft/s², M_d = " +
+                                     FormatNumber(d.M_d_rad_s2, 4) + " rad/s²";
+  panel.title = (spec.controller.variant == "integral" ? "Integral sliding mode law (Eq. 201-202)"
+                 : spec.controller.variant.rfind("feedforward", 0) == 0
+                     ? "Sliding mode law with feedforward (Eq. 186-190)"
+                     : "Sliding mode law (Eq. 186-188)") +
+                std::string(", ") + dist + ", η_crit = " + FormatNumber(f.eta_crit, 4) +
+                ", start at rest at depth 0";
+  panel.x.title = "Horizontal distance x_e (ft)";
+  panel.x.min = 0.0;
+  panel.x.max = spec.figure.x_max_ft;
+  panel.y.title = "Depth z (ft, positive down; 0 = start)";
+  panel.y.reversed = true;
+  panel.y.min = spec.figure.depth_min_ft;
+  panel.y.max = spec.figure.depth_max_ft;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const sim::Samples& s = runs[i].result.samples;
+    render::Series series;
+    series.label = LegendLabel(f.runs[i], spec.controller.variant);
+    if (!runs[i].result.ok()) series.label += " [" + std::string(sim::ToString(runs[i].result.status)) + "]";
+    series.dashed = f.runs[i].spec.variant == "feedforward_linear";
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      series.x.push_back(s.x_e_ft[k]);
+      series.y.push_back(s.z_ft[k]);
+      if (s.x_e_ft[k] > spec.figure.x_max_ft) break;
+    }
+    panel.series.push_back(std::move(series));
+  }
+  fig.panels.push_back(std::move(panel));
+  return fig;
+}
+
+JobOutput AssembleFigureReport(const scenario::Scenario& s, const PreparedFigure& f,
+                               const std::vector<RunOutcome>& runs,
+                               const render::RenderOptions& render_options) {
+  JobOutput out;
+  const scenario::SimulationSpec& spec = f.spec;
+  char stem_buf[32];
+  std::snprintf(stem_buf, sizeof stem_buf, "figure%02d", spec.figure.number);
+  const std::string stem = stem_buf;
+  out.title = spec.figure.title;
+  nlohmann::json sim_json;
+  if (!f.ok) {
+    out.solver_failures = true;
+    out.summary = f.message;
+    out.markdown = "Nothing was simulated: " + f.message + ".\n";
+    out.result["simulation"] = {{"status", f.message}};
+    return out;
+  }
+  const ControlLaw& law = f.law.law;
+  const scenario::CrossCheckSpec& tol = spec.crosscheck;
+
+  // ---- critical gain
+  std::string md;
+  report::Table crit({"eta_crit", "value", "published", "deviation %", "note"});
+  auto crit_row = [&](const std::string& mode, const steady::EtaCrit& c) {
+    std::string dev, note;
+    if (c.ok && f.published_eta_crit) {
+      const double pct = 100.0 * (c.value - *f.published_eta_crit) / *f.published_eta_crit;
+      dev = compare::FormatPercent(pct);
+      if (mode == spec.checked_eta_crit_mode) {
+        const bool within = std::abs(pct) <= spec.eta_crit_tolerance_percent;
+        ++out.cells_compared;
+        out.cells_exceeding += !within;
+        note = std::string(within ? "within " : "OUTSIDE ") +
+               FormatNumber(spec.eta_crit_tolerance_percent, 1) + " % of the published value";
+      }
+    }
+    if (!c.ok) note = "not solved: " + c.status;
+    if (mode == spec.eta_crit_mode) note += std::string(note.empty() ? "" : "; ") + "the runs use this one";
+    crit.Row({mode, c.ok ? FormatNumber(c.value, 5) : "-",
+              f.published_eta_crit ? f.published_eta_crit_text : "", dev, note});
+  };
+  crit_row("consistent", f.eta_crit_consistent);
+  crit_row("as_printed", f.eta_crit_as_printed);
+  crit_row("linear", f.eta_crit_linear);
+
+  // ---- runs
+  report::Table table({"run", "variant", "eta/eta_crit", "eta", "status", "t (s)", "x_e (ft)",
+                       "w (ft/s)", "q (rad/s)", "theta (deg)", "z (ft)", "delta (rad)",
+                       "steady state", "cross-check", "max rel. dev.", "RHS evals", "steps"});
+  std::string csv = "run,t,x_e,w,q,theta_deg,z,delta\n";
+  int passed = 0, checked = 0, failed_runs = 0;
+  std::string ff_notes;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const PreparedRun& pr = f.runs[i];
+    const RunOutcome& ro = runs[i];
+    const sim::Samples& smp = ro.result.samples;
+    nlohmann::json rj = {{"label", pr.spec.label},
+                         {"variant", pr.spec.variant},
+                         {"eta", pr.eta},
+                         {"eta_over_eta_crit", pr.spec.eta_over_eta_crit},
+                         {"status", sim::ToString(ro.result.status)},
+                         {"message", ro.result.message},
+                         {"rhs_evaluations", ro.result.rhs_evaluations},
+                         {"steps", ro.result.steps}};
+    std::vector<std::string> cells = {pr.spec.label, VariantText(pr.spec.variant),
+                                      FormatNumber(pr.spec.eta_over_eta_crit, 2),
+                                      FormatNumber(pr.eta, 5), sim::ToString(ro.result.status)};
+    if (smp.size() > 0) {
+      const std::size_t k = smp.size() - 1;
+      rj["final"] = {{"t", smp.t_s[k]},           {"x_e", smp.x_e_ft[k]},
+                     {"w", smp.w_ft_s[k]},        {"q", smp.q_rad_s[k]},
+                     {"theta_deg", smp.theta_rad[k] * kRadToDeg},
+                     {"z", smp.z_ft[k]},          {"delta", smp.delta_stern_rad[k]}};
+      if (!smp.z_integral_ft_s.empty()) rj["final"]["zI"] = smp.z_integral_ft_s[k];
+      for (const std::string& c :
+           {FormatNumber(smp.t_s[k], 1), FormatNumber(smp.x_e_ft[k], 1), FormatNumber(smp.w_ft_s[k], 4),
+            FormatNumber(smp.q_rad_s[k], 5), FormatNumber(smp.theta_rad[k] * kRadToDeg, 4),
+            FormatNumber(smp.z_ft[k], 4), FormatNumber(smp.delta_stern_rad[k], 4)})
+        cells.push_back(c);
+    } else {
+      rj["final"] = nullptr;
+      for (int j = 0; j < 7; ++j) cells.push_back("-");
+    }
+    const RunTarget& t = pr.target;
+    std::string target_text = "-";
+    nlohmann::json tj = {{"ok", t.ok}, {"status", t.status}};
+    if (t.ok) {
+      tj["w"] = t.row.w_ft_s;
+      tj["theta_deg"] = t.row.theta_rad * kRadToDeg;
+      tj["delta"] = t.row.delta_rad;
+      if (t.kind == RunTarget::Kind::kDrifting) {
+        tj["kind"] = "drifting";
+        tj["zdot"] = t.zdot_ft_s;
+        target_text = "z' = " + FormatNumber(t.zdot_ft_s, 4) + " ft/s";
+      } else if (t.kind == RunTarget::Kind::kWindup) {
+        tj["kind"] = "windup";
+        tj["z"] = *t.state.z_ft;
+        tj["zIdot"] = t.zIdot_ft_s;
+        target_text = "z = " + FormatNumber(*t.state.z_ft, 4) + " ft, zI winds up";
+      } else {
+        tj["kind"] = "settled";
+        tj["z"] = *t.state.z_ft;
+        target_text = "z = " + FormatNumber(*t.state.z_ft, 4) + " ft";
+      }
+    }
+    rj["steady_state"] = tj;
+    const CrossCheck& cc = ro.check;
+    rj["crosscheck"] = {{"status", ToString(cc.status)},
+                        {"max_relative_deviation", JsonNumber(cc.max_relative_deviation)},
+                        {"worst_quantity", cc.worst_quantity},
+                        {"settled_from_s", JsonNumber(cc.settled_from_s)},
+                        {"measured_rate", JsonNumber(cc.measured_rate)},
+                        {"detail", cc.detail}};
+    if (pr.feedforward_S_f) {
+      rj["feedforward"] = {{"form", "nonlinear"}, {"S_f", *pr.feedforward_S_f}};
+      ff_notes += "- " + pr.spec.label + ": S_f = " + FormatNumber(*pr.feedforward_S_f, 5) +
+                  " (Eq. 190 from the consistent steady state).\n";
+    }
+    if (pr.feedforward_G) {
+      const double Sf = pr.feedforward_G->dot(
+          Eigen::Vector2d(spec.disturbance.F_d_ft_s2, spec.disturbance.M_d_rad_s2));
+      rj["feedforward"] = {{"form", "linear"}, {"G_F", (*pr.feedforward_G)(0)},
+                           {"G_M", (*pr.feedforward_G)(1)}, {"S_f", Sf}};
+      ff_notes += "- " + pr.spec.label + ": G_F = " + FormatNumber((*pr.feedforward_G)(0), 4) +
+                  ", G_M = " + FormatNumber((*pr.feedforward_G)(1), 4) + " (Eq. 191-193), S_f = " +
+                  FormatNumber(Sf, 5) +
+                  (t.ok && t.state.z_ft ? "; residual depth error z_ss = " +
+                                              FormatNumber(*t.state.z_ft, 4) + " ft"
+                                        : std::string()) +
+                  ".\n";
+    }
+    cells.push_back(target_text);
+    cells.push_back(ToString(cc.status) + std::string(cc.detail.empty() ? "" : ": " + cc.detail));
+    char dev[32];
+    std::snprintf(dev, sizeof dev, "%.2e", cc.max_relative_deviation);
+    cells.push_back(cc.status == CrossCheckStatus::kNotChecked ? "-" : dev);
+    cells.push_back(std::to_string(ro.result.rhs_evaluations));
+    cells.push_back(std::to_string(ro.result.steps));
+    table.Row(cells);
+    sim_json.push_back(rj);
+    if (!ro.result.ok() || !t.ok) {
+      out.solver_failures = true;
+      ++failed_runs;
+    }
+    if (cc.status != CrossCheckStatus::kNotChecked) {
+      ++checked;
+      ++out.cells_compared;
+      if (cc.status == CrossCheckStatus::kPass) ++passed;
+      else ++out.cells_exceeding;
+    }
+    for (std::size_t k = 0; k < smp.size(); ++k) {
+      char line[256];
+      std::snprintf(line, sizeof line, "%s,%.6g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g\n",
+                    pr.spec.label.c_str(), smp.t_s[k], smp.x_e_ft[k], smp.w_ft_s[k],
+                    smp.q_rad_s[k], smp.theta_rad[k] * kRadToDeg, smp.z_ft[k],
+                    smp.delta_stern_rad[k]);
+      csv += line;
+      if (smp.x_e_ft[k] > spec.figure.x_max_ft) break;
+    }
+  }
+  out.result["simulations"] = sim_json;
+  out.result["simulation_setup"] = {
+      {"law", {{"S", law.S.col(0).transpose().eval()}, {"K", law.K.row(0).eval()},
+               {"Ks", law.Ks(0, 0)}, {"phi", law.phi(0)}, {"delta_max_rad", law.delta_max_rad}}},
+      {"disturbance", {{"F_d", spec.disturbance.F_d_ft_s2}, {"M_d", spec.disturbance.M_d_rad_s2}}},
+      {"eta_crit", {{"used", f.eta_crit}, {"mode", spec.eta_crit_mode},
+                    {"consistent", f.eta_crit_consistent.ok ? nlohmann::json(f.eta_crit_consistent.value) : nlohmann::json(f.eta_crit_consistent.status)},
+                    {"as_printed", f.eta_crit_as_printed.ok ? nlohmann::json(f.eta_crit_as_printed.value) : nlohmann::json(f.eta_crit_as_printed.status)},
+                    {"linear", f.eta_crit_linear.value},
+                    {"published", f.published_eta_crit ? nlohmann::json(*f.published_eta_crit) : nlohmann::json(nullptr)}}},
+      {"integrator", {{"method", "Dormand-Prince 4(5), dense output (Boost.Odeint)"},
+                      {"duration_s", spec.integrator.t_end_s}, {"sample_dt_s", spec.integrator.sample_dt_s},
+                      {"rtol", spec.integrator.rtol}, {"atol", spec.integrator.atol},
+                      {"max_step_s", spec.integrator.max_step_s}}},
+      {"crosscheck", {{"relative", tol.relative}, {"absolute", tol.absolute},
+                      {"drift_window_fraction", tol.drift_window_fraction}}},
+      {"figure", {{"number", spec.figure.number}, {"x_max_ft", spec.figure.x_max_ft}}}};
+
+  // ---- figure
+  std::string figure_md;
+  try {
+    const render::Image image = render::RenderFigure(PathFigure(f, runs), render_options);
+    out.files.Add(stem + ".png", render::EncodePng(image));
+    out.figures.push_back(stem + ".png");
+    figure_md = "![](" + stem + ".png)\n\n";
+  } catch (const render::RenderError& e) {
+    out.solver_failures = true;
+    out.result["figure_error"] = e.what();
+    figure_md = "**Figure not rendered**: " + std::string(e.what()) +
+                " The plotted data are in " + stem + ".csv.\n\n";
+  }
+  out.files.Add(stem + ".csv", csv);
+
+  // ---- markdown
+  const double x_max = spec.figure.x_max_ft;
+  const auto& d = spec.disturbance;
+  md += figure_md;
+  md += "*" + spec.figure.title + ".* Path in the x_e-depth plane (depth positive down, plotted "
+        "downward; 0 is the start depth) for x_e up to " + FormatNumber(x_max, 0) +
+        " ft, about the first " + FormatNumber(x_max / s.model.speed_ft_s, 0) +
+        " s of each run, as the thesis plots it. The cross-check below uses the end of the "
+        "full " + FormatNumber(spec.integrator.t_end_s, 0) + "-s run. Data: " + stem + ".csv.\n\n";
+  md += "Each run starts at rest at depth 0 (w = q = theta = 0";
+  if (law.states() == 5) md += ", zI = 0";
+  md += ") with the constant disturbance F_d = " + FormatNumber(d.F_d_ft_s2, 3) +
+        " ft/s^2, M_d = " + FormatNumber(d.M_d_rad_s2, 4) +
+        " rad/s^2 on from t = 0, entering as F_d cos(theta), M_d cos(theta) (Eq. 169-170). "
+        "The full nonlinear model (Eq. 169-173) is integrated with Dormand-Prince 4(5), rtol " +
+        Num(spec.integrator.rtol, 8) + ", atol " + Num(spec.integrator.atol, 10) +
+        ", sampled every " + FormatNumber(spec.integrator.sample_dt_s, 2) + " s for " +
+        FormatNumber(spec.integrator.t_end_s, 0) + " s. Why this duration: " +
+        spec.duration_reason + "\n\n";
+  md += "Law: S = [";
+  for (int i = 0; i < law.S.rows(); ++i) md += (i ? ", " : "") + FormatNumber(law.S(i, 0), 4);
+  md += "], K = [";
+  for (int i = 0; i < law.K.cols(); ++i) md += (i ? ", " : "") + FormatNumber(law.K(0, i), 4);
+  md += "], Ks = -(S^T B)^-1 = " + FormatNumber(law.Ks(0, 0), 4) + ", phi = " +
+        FormatNumber(law.phi(0), 2) + ", |delta| <= " + FormatNumber(law.delta_max_rad, 2) +
+        " rad; eta = (eta/eta_crit) x eta_crit (" + spec.eta_crit_mode + ").\n\n";
+  md += "## Critical switching gain (Eq. 179)\n\n" + crit.Markdown() + "\n";
+  md += "## Runs and their steady-state cross-check\n\n";
+  md += "Final state at the end of each run. A run with eta >= eta_crit must settle on the "
+        "consistent steady state (w, q = 0, theta, delta, z) within " + Num(tol.relative, 6) +
+        " relative (" + Num(tol.absolute, 6) +
+        " absolute near zero); below eta_crit w, q, theta, delta settle and depth must drift at "
+        "z'_ss within " + Num(tol.relative, 6) + " (integral law: z settles at Eq. 199 and zI "
+        "winds up at zI' = z_ss), fitted over the last " +
+        FormatNumber(100 * tol.drift_window_fraction, 0) + " % of the run. `too_short`: the run "
+        "ended while still converging.\n\n";
+  md += table.Markdown() + "\n";
+  if (!ff_notes.empty()) md += "## Feedforward offsets\n\n" + ff_notes + "\n";
+  out.markdown = md;
+  out.summary = std::to_string(runs.size()) + " runs, " + std::to_string(passed) + "/" +
+                std::to_string(checked) + " cross-checks pass" +
+                (failed_runs ? ", " + std::to_string(failed_runs) + " runs failed" : "") +
+                "; eta_crit consistent " + Num(f.eta_crit_consistent.value, 4) + ", as printed " +
+                Num(f.eta_crit_as_printed.value, 4) +
+                (f.published_eta_crit ? " (published " + f.published_eta_crit_text + ")" : "");
+  if (out.result.contains("figure_error")) out.summary += "; FIGURE NOT RENDERED";
+  return out;
+}
 
 JobOutput RunSimulation(const scenario::Scenario& s) {
-  JobOutput out;
-  out.title = s.name + ": kind '" + s.kind + "' is not built yet";
-  out.markdown = "Nothing was computed.\n";
-  out.summary = "not built";
-  out.solver_failures = true;
-  return out;
+  const PreparedFigure figure = PrepareFigure(s);
+  return AssembleFigureReport(s, figure, SimulateFigure(figure));
 }
 
 }  // namespace smc::runner

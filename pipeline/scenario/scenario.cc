@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "models/model_loader.h"
+#include "pipeline/scenario/simulation_spec.h"
 
 namespace smc::scenario {
 namespace fs = std::filesystem;
@@ -240,10 +241,11 @@ Scenario LoadScenario(const std::string& path) {
     }
     for (const std::string key : {"controller", "controllers", "disturbance", "simulation",
                                   "runs", "figure", "waves", "cases", "optimisation", "approach",
-                                  "calibration", "sources", "designs_compared"})
+                                  "calibration", "sources", "designs_compared", "crosscheck"})
       if (root.Has(key)) root.Raw(key);
   }
   root.Finish();
+  if (s.kind == "simulation") ParseSimulationSpec(s);  // bad sections fail at load time
   s.resolved = YamlToJson(doc);
   s.resolved["model"] = s.model_file;
   if (!s.reference_file.empty()) s.resolved["reference"] = s.reference_file;

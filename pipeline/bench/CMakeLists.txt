@@ -1,0 +1,4 @@
+add_executable(smc_bench bench_main.cc)
+target_link_libraries(smc_bench PRIVATE smc_runner)
+target_compile_definitions(smc_bench PRIVATE SMC_SOURCE_ROOT="${SMC_SOURCE_ROOT}")
+set_target_properties(smc_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/pipeline)

@@ -1,0 +1,74 @@
+// smc_bench (make bench): process time of each stage against the targets of the
+// issues. Timing lives here, never in tests. Each item is repeated and the mean
+// process time (CPU of all threads, getrusage) per repetition is printed.
+#include <sys/resource.h>
+
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "pipeline/design/law_builder.h"
+#include "pipeline/runner/job.h"
+#include "pipeline/steady_state/steady_state.h"
+
+using namespace smc;
+
+namespace {
+
+double ProcessSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+struct Item {
+  std::string name;
+  double target_ms;
+  int repetitions;
+  std::function<std::string()> run;  // returns a detail for the line
+};
+
+scenario::Scenario Load(const std::string& name) {
+  return scenario::LoadScenario(std::string(SMC_SOURCE_ROOT) + "/scenarios/" + name + ".yaml");
+}
+
+std::string SteadyStateOnly(const scenario::Scenario& s) {
+  design::LawRequest lr = s.steady_state->controller.law;
+  lr.eta.assign(1, 1.0);
+  const design::BuiltLaw b = design::BuildLaw(s.model, lr);
+  const steady::Request rq{s.model, b.law, s.steady_state->disturbance.F_d_ft_s2,
+                           s.steady_state->disturbance.M_d_rad_s2,
+                           s.steady_state->eta_over_eta_crit, s.steady_state->as_printed_sign_sigma};
+  const steady::Result r = steady::SolveAll(rq);
+  return std::to_string(r.rows.size()) + " rows (as printed, consistent, linear)";
+}
+
+}  // namespace
+
+int main() {
+  report::CollectProvenance();  // git and dpkg look-ups once, outside the timings
+  const scenario::Scenario t13 = Load("table13"), t14 = Load("table14"), audit = Load("gain_audit"),
+                           laws = Load("control_laws");
+  std::vector<Item> items = {
+      {"table13 steady states (stage)", 20, 50, [&] { return SteadyStateOnly(t13); }},
+      {"table14 steady states (stage)", 20, 50, [&] { return SteadyStateOnly(t14); }},
+      {"table13 report (stage + tables + json)", 20, 20, [&] { return runner::RunJob(t13).summary; }},
+      {"table14 report (stage + tables + json)", 20, 20, [&] { return runner::RunJob(t14).summary; }},
+      {"gain audit report", 20, 20, [&] { return runner::RunJob(audit).summary; }},
+      {"control laws report", 20, 20, [&] { return runner::RunJob(laws).summary; }},
+  };
+  std::printf("%-44s %12s %10s  %s\n", "item", "ms/run", "target", "detail");
+  int missed = 0;
+  for (const Item& item : items) {
+    std::string detail;
+    const double t0 = ProcessSeconds();
+    for (int i = 0; i < item.repetitions; ++i) detail = item.run();
+    const double ms = 1e3 * (ProcessSeconds() - t0) / item.repetitions;
+    const bool ok = ms <= item.target_ms;
+    missed += !ok;
+    std::printf("%-44s %12.3f %8.0f ms %s %s\n", item.name.c_str(), ms, item.target_ms,
+                ok ? "ok  " : "SLOW", detail.c_str());
+  }
+  return missed == 0 ? 0 : 1;
+}

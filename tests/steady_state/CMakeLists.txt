@@ -1,0 +1,1 @@
+smc_add_test(steady_state_test steady_state_test.cc LIBS smc_steady_state smc_design smc_models)
