@@ -17,14 +17,15 @@ controller:
     K: [[-0.2803, 84.8578, 7.06, 0.0]]
   phi: [1.0]                   # DECODED.md section 4
   delta_max_rad: 0.4           # Eq. 188
-disturbance: {F_d: 0.0, M_d: 0.001}
+disturbance: {F_d: 0.0, M_d: 0.001}    # constant, on from t = 0
 simulation:
   duration_s: 600
   duration_reason: >-
     the slowest sliding-surface eigenvalue of the law is -0.0504 1/s; after the reaching
-    phase (under 100 s) 500 s more shrink the transient by exp(-25), far below the 1e-3
-    cross-check tolerance; the drifting runs need their last 20 % (120 s) past their own
-    transient. The path plot shows only the first 3000 ft (about 300 s).
+    phase (under 150 s) 450 s more shrink the transient by exp(-22), far below the 1e-3
+    cross-check tolerance, and the drifting runs have settled before the last 20 % (120 s)
+    over which their drift rate is fitted. The path plot shows only the first 3000 ft
+    (about 300 s), as the thesis does.
   sample_dt_s: 0.5
   rtol: 1.0e-6
   atol: 1.0e-8
@@ -37,7 +38,7 @@ runs:
   cases:
     - {eta_over_eta_crit: 0}
     - {eta_over_eta_crit: 0.5}
-    - {eta_over_eta_crit: 0.9}  # the sixth ratio: just below critical, the slowest drift
+    - {eta_over_eta_crit: 0.9}   # the sixth ratio (not in Table 13): just below critical, slowest drift
     - {eta_over_eta_crit: 1.1}
     - {eta_over_eta_crit: 2}
     - {eta_over_eta_crit: 4}
@@ -49,3 +50,5 @@ figure:
   number: 28
   title: "Figure 28. Nonlinear simulation of vertical plane response to a pure moment disturbance"
   x_max_ft: 3000
+  depth_min_ft: -250
+  depth_max_ft: 25

@@ -32,18 +32,15 @@ void ValidateVariables(const std::vector<Variable>& variables) {
     if (!(v.scale > 0.0) || !std::isfinite(v.scale))
       throw std::invalid_argument(who + ": scale is " + Num(v.scale) +
                                   "; it must be positive and finite.");
-    if (v.lower && std::isnan(*v.lower))
-      throw std::invalid_argument(who + ": lower is NaN.");
-    if (v.upper && std::isnan(*v.upper))
-      throw std::invalid_argument(who + ": upper is NaN.");
+    if (v.lower && std::isnan(*v.lower)) throw std::invalid_argument(who + ": lower is NaN.");
+    if (v.upper && std::isnan(*v.upper)) throw std::invalid_argument(who + ": upper is NaN.");
     if (v.lower && v.upper && !(*v.lower < *v.upper))
       throw std::invalid_argument(who + ": lower " + Num(*v.lower) + " is not below upper " +
                                   Num(*v.upper) + ".");
     if ((v.lower && v.initial < *v.lower) || (v.upper && v.initial > *v.upper))
-      throw std::invalid_argument(who + ": initial " + Num(v.initial) +
-                                  " lies outside its bounds [" +
-                                  (v.lower ? Num(*v.lower) : "-inf") + ", " +
-                                  (v.upper ? Num(*v.upper) : "inf") + "].");
+      throw std::invalid_argument(
+          who + ": initial " + Num(v.initial) + " lies outside its bounds [" +
+          (v.lower ? Num(*v.lower) : "-inf") + ", " + (v.upper ? Num(*v.upper) : "inf") + "].");
   }
 }
 
@@ -189,8 +186,7 @@ std::string Options::IsValid() const {
     return "Options.max_evaluations is " + std::to_string(max_evaluations) +
            "; it must be at least 1.";
   if (!(xtol_rel_scaled >= 0.0) || !std::isfinite(xtol_rel_scaled))
-    return "Options.xtol_rel_scaled is " + Num(xtol_rel_scaled) +
-           "; it must be finite and >= 0.";
+    return "Options.xtol_rel_scaled is " + Num(xtol_rel_scaled) + "; it must be finite and >= 0.";
   if (!(ftol_rel >= 0.0) || !std::isfinite(ftol_rel))
     return "Options.ftol_rel is " + Num(ftol_rel) + "; it must be finite and >= 0.";
   if (!(initial_step_scaled > 0.0) || !std::isfinite(initial_step_scaled))
@@ -206,18 +202,30 @@ std::string Options::IsValid() const {
 
 std::string ResultCodeName(int nlopt_code) {
   switch (static_cast<nlopt::result>(nlopt_code)) {
-    case nlopt::FAILURE: return "NLOPT_FAILURE";
-    case nlopt::INVALID_ARGS: return "NLOPT_INVALID_ARGS";
-    case nlopt::OUT_OF_MEMORY: return "NLOPT_OUT_OF_MEMORY";
-    case nlopt::ROUNDOFF_LIMITED: return "NLOPT_ROUNDOFF_LIMITED";
-    case nlopt::FORCED_STOP: return "NLOPT_FORCED_STOP";
-    case nlopt::SUCCESS: return "NLOPT_SUCCESS";
-    case nlopt::STOPVAL_REACHED: return "NLOPT_STOPVAL_REACHED";
-    case nlopt::FTOL_REACHED: return "NLOPT_FTOL_REACHED";
-    case nlopt::XTOL_REACHED: return "NLOPT_XTOL_REACHED";
-    case nlopt::MAXEVAL_REACHED: return "NLOPT_MAXEVAL_REACHED";
-    case nlopt::MAXTIME_REACHED: return "NLOPT_MAXTIME_REACHED";
-    default: return "NLOPT_UNKNOWN_RESULT_" + std::to_string(nlopt_code);
+    case nlopt::FAILURE:
+      return "NLOPT_FAILURE";
+    case nlopt::INVALID_ARGS:
+      return "NLOPT_INVALID_ARGS";
+    case nlopt::OUT_OF_MEMORY:
+      return "NLOPT_OUT_OF_MEMORY";
+    case nlopt::ROUNDOFF_LIMITED:
+      return "NLOPT_ROUNDOFF_LIMITED";
+    case nlopt::FORCED_STOP:
+      return "NLOPT_FORCED_STOP";
+    case nlopt::SUCCESS:
+      return "NLOPT_SUCCESS";
+    case nlopt::STOPVAL_REACHED:
+      return "NLOPT_STOPVAL_REACHED";
+    case nlopt::FTOL_REACHED:
+      return "NLOPT_FTOL_REACHED";
+    case nlopt::XTOL_REACHED:
+      return "NLOPT_XTOL_REACHED";
+    case nlopt::MAXEVAL_REACHED:
+      return "NLOPT_MAXEVAL_REACHED";
+    case nlopt::MAXTIME_REACHED:
+      return "NLOPT_MAXTIME_REACHED";
+    default:
+      return "NLOPT_UNKNOWN_RESULT_" + std::to_string(nlopt_code);
   }
 }
 
@@ -225,8 +233,7 @@ Result Minimise(const std::vector<Variable>& variables, const Objective& objecti
                 const std::vector<Constraint>& constraints, const Options& options,
                 const std::function<void(const Progress&)>& progress) {
   ValidateVariables(variables);
-  if (const std::string why = options.IsValid(); !why.empty())
-    throw std::invalid_argument(why);
+  if (const std::string why = options.IsValid(); !why.empty()) throw std::invalid_argument(why);
   if (!objective) throw std::invalid_argument("Minimise: the objective is empty.");
   for (size_t j = 0; j < constraints.size(); ++j)
     if (!constraints[j])
@@ -341,8 +348,8 @@ Result Minimise(const std::vector<Variable>& variables, const Objective& objecti
   if (!r.feasible) r.message += " No evaluated point satisfied every constraint.";
   if (r.failed_evaluations > 0)
     r.message += " " + std::to_string(r.failed_evaluations) + " of " +
-                 std::to_string(r.evaluations) + " evaluations failed (first: " +
-                 r.first_failure_status + ") and were penalised.";
+                 std::to_string(r.evaluations) +
+                 " evaluations failed (first: " + r.first_failure_status + ") and were penalised.";
 
   if (progress) {
     Progress p;
@@ -377,8 +384,8 @@ std::function<void(const Progress&)> TerminalProgress(std::string label, std::FI
     if (p.best_feasible_value) std::snprintf(best, sizeof best, "%.4g", *p.best_feasible_value);
     if (p.last_ok) std::snprintf(last, sizeof last, "%.4g", p.last_value);
     const std::string line = std::string(terminal ? "\r" : "") + "  [" + label + "] eval " +
-                             std::to_string(p.evaluations) + "  best " + best + "  last " +
-                             last + (p.finished ? "\n" : "   ");
+                             std::to_string(p.evaluations) + "  best " + best + "  last " + last +
+                             (p.finished ? "\n" : "   ");
     std::fputs(line.c_str(), stream);
     std::fflush(stream);
   };

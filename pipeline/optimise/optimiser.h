@@ -59,12 +59,12 @@ struct Variable {
 };
 
 struct Options {
-  int max_evaluations = 200;         // objective evaluations, >= 1 (NLopt maxeval)
-  double xtol_rel_scaled = 1e-4;     // final trust radius in z (see Scaling), >= 0
-  double ftol_rel = 1e-6;            // NLopt ftol_rel, >= 0 (0 disables)
-  double initial_step_scaled = 1.0;  // initial trust radius in z, > 0
-  double constraint_tolerance = 0.0; // c_j(x) <= tolerance counts as feasible, >= 0
-  double failure_penalty = 1e6;      // f assigned to a failed evaluation, finite
+  int max_evaluations = 200;          // objective evaluations, >= 1 (NLopt maxeval)
+  double xtol_rel_scaled = 1e-4;      // final trust radius in z (see Scaling), >= 0
+  double ftol_rel = 1e-6;             // NLopt ftol_rel, >= 0 (0 disables)
+  double initial_step_scaled = 1.0;   // initial trust radius in z, > 0
+  double constraint_tolerance = 0.0;  // c_j(x) <= tolerance counts as feasible, >= 0
+  double failure_penalty = 1e6;       // f assigned to a failed evaluation, finite
   // "" when valid, otherwise one sentence naming the field, its value and the rule.
   std::string IsValid() const;
 };
@@ -101,33 +101,33 @@ struct EvaluationRecord {
 
 // A point with everything known about it.
 struct Point {
-  std::vector<double> x;            // unscaled
+  std::vector<double> x;  // unscaled
   bool ok = false;
   double value = 0.0;
   std::vector<double> constraints;
-  double max_constraint = 0.0;      // max_j c_j (-inf when there are no constraints)
+  double max_constraint = 0.0;  // max_j c_j (-inf when there are no constraints)
   bool feasible = false;
 };
 
 struct Result {
-  int nlopt_code = 0;         // nlopt::result value
-  std::string status;         // its name, e.g. "NLOPT_XTOL_REACHED"
-  bool converged = false;     // SUCCESS, STOPVAL, FTOL or XTOL reached
-  std::string message;        // one or more sentences: what stopped, what was chosen
+  int nlopt_code = 0;      // nlopt::result value
+  std::string status;      // its name, e.g. "NLOPT_XTOL_REACHED"
+  bool converged = false;  // SUCCESS, STOPVAL, FTOL or XTOL reached
+  std::string message;     // one or more sentences: what stopped, what was chosen
 
   // The answer: see "Best feasible point" above.
   std::vector<double> x;
   double value = 0.0;
   std::vector<double> constraints;
   bool feasible = false;
-  std::string chosen;         // "nlopt" or "best_feasible"
+  std::string chosen;  // "nlopt" or "best_feasible"
 
-  Point nlopt_point;                  // the evaluated point COBYLA returned (its x may
-                                      // differ from NLopt's returned x by rounding)
-  std::optional<Point> best_feasible; // tracked here; empty if none was feasible
+  Point nlopt_point;                   // the evaluated point COBYLA returned (its x may
+                                       // differ from NLopt's returned x by rounding)
+  std::optional<Point> best_feasible;  // tracked here; empty if none was feasible
 
-  bool initial_ok = false;    // the objective succeeded at the initial point
-  double initial_value = 0.0; // f at the initial point (COBYLA's first evaluation)
+  bool initial_ok = false;     // the objective succeeded at the initial point
+  double initial_value = 0.0;  // f at the initial point (COBYLA's first evaluation)
   int evaluations = 0;
   int failed_evaluations = 0;
   std::string first_failure_status;  // Evaluation::status of the first failure

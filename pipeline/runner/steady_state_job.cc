@@ -141,6 +141,10 @@ JobOutput RunSteadyState(const scenario::Scenario& s) {
     std::string flag = cp.Verdict();
     if (cp.has_published && std::abs(cp.deviation_percent - cc.deviation_percent) > tol("eta_crit"))
       flag += "; PARTS: eta_crit follows delta_ss, which Eq. 177 computes without cos(theta) on F_d";
+    else if (cc.has_published && !cc.within)
+      flag += "; the consistent eta_crit is " + FormatPercent(cc.deviation_percent) +
+              " % off: it follows delta_ss of Eq. 169 (with cos(theta) on F_d), smaller than "
+              "Eq. 177's";
     crit.Row({"eta_crit", pub.present ? pub.text : "", FormatNumber(res.eta_crit_as_printed.value, 5),
               FormatPercent(cp.deviation_percent), FormatNumber(res.eta_crit_consistent.value, 5),
               FormatPercent(cc.deviation_percent), FormatNumber(res.eta_crit_linear.value, 5), flag});
@@ -170,6 +174,9 @@ JobOutput RunSteadyState(const scenario::Scenario& s) {
       out.cells_compared += cp.has_published;
       out.cells_exceeding += cp.has_published && !cp.within;
       std::string flag = p.ok ? cp.Verdict() : "SOLVER FAILED: " + p.status;
+      if (p.ok && cp.has_published && !cp.within)
+        flag += ": the thesis's own formulas with the printed coefficients give this value; the "
+                "gap is the rounding of the printed A, B and K (3-4 digits, DECODED.md section 5)";
       if (!c.ok) flag += "; consistent solve failed: " + c.status;
       // Where as printed and consistent part by more than the tolerance, say why.
       if (p.ok && c.ok && published.present) {

@@ -48,7 +48,12 @@ TEST(OnceCache, DistinctKeysAreComputedSeparately) {
   const std::vector<std::string> keys = {"a", "b", "a", "c", "b", "a"};
   for (const std::string& key : keys)
     threads.emplace_back([&, key] {
-      EXPECT_EQ(cache.Get(key, [&] { ++computations; return key + "!"; }), key + "!");
+      EXPECT_EQ(cache.Get(key,
+                          [&] {
+                            ++computations;
+                            return key + "!";
+                          }),
+                key + "!");
     });
   for (std::thread& th : threads) th.join();
   EXPECT_EQ(computations, 3);

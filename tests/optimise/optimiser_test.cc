@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -55,8 +54,7 @@ TEST(Minimise, ConstrainedOptimumOnTheConstraint) {
   Options o;
   o.xtol_rel_scaled = 1e-7;
   o.ftol_rel = 0.0;  // stop on x alone, so x is accurate to about xtol
-  const Result r =
-      Minimise({Free("x", 2.0), Free("y", 0.0)}, Smooth(SumOfSquares), {HalfPlane}, o);
+  const Result r = Minimise({Free("x", 2.0), Free("y", 0.0)}, Smooth(SumOfSquares), {HalfPlane}, o);
   EXPECT_EQ(r.status, "NLOPT_XTOL_REACHED") << r.BriefReport();
   EXPECT_TRUE(r.feasible);
   EXPECT_NEAR(r.x[0], 0.5, 1e-5);
@@ -103,7 +101,7 @@ TEST(Minimise, ScalesMakeBadlyScaledVariablesConverge) {
   EXPECT_LT(scaled.value, 1e-8);
 
   // The same problem with unit scales: a trust radius of 1 is nothing for the first
-  // variable and huge for the second, and the budget runs out far from the minimum.
+  // variable and huge for the second; COBYLA stalls far from the minimum.
   const Result unscaled =
       Minimise({Free("big", 1e4), Free("small", 1e-3)}, Smooth(BadlyScaled), {}, o);
   EXPECT_GT(unscaled.value, 1e3 * scaled.value + 1e-6) << unscaled.BriefReport();
@@ -135,16 +133,12 @@ TEST(Minimise, FailedEvaluationsArePenalisedCountedAndNeverChosen) {
     ++failed_in_history;
     EXPECT_EQ(e.value, o.failure_penalty);
     EXPECT_FALSE(e.feasible);
+    EXPECT_NE(e.x, r.x);
   }
   EXPECT_EQ(failed_in_history, r.failed_evaluations);
   // Default ftol_rel = 1e-6 stops on f: x is then good to about sqrt(ftol_rel).
   EXPECT_TRUE(r.converged) << r.BriefReport();
   EXPECT_TRUE(r.feasible);
-  EXPECT_TRUE(r.history[static_cast<size_t>(
-                  std::find_if(r.history.begin(), r.history.end(),
-                               [&](const EvaluationRecord& e) { return e.x == r.x; }) -
-                  r.history.begin())]
-                  .ok);
   EXPECT_NEAR(r.x[0], 1.5, 1e-3);
   EXPECT_NEAR(r.x[1], 0.0, 1e-3);
   EXPECT_NEAR(r.value, 0.25, 1e-6);
@@ -186,8 +180,7 @@ TEST(Minimise, BestFeasiblePointReplacesAnInfeasibleNloptPoint) {
   // the best feasible point evaluated so far is the answer.
   Options o;
   o.max_evaluations = 8;
-  const Result r =
-      Minimise({Free("x", 1.0), Free("y", 1.0)}, Smooth(SumOfSquares), {HalfPlane}, o);
+  const Result r = Minimise({Free("x", 1.0), Free("y", 1.0)}, Smooth(SumOfSquares), {HalfPlane}, o);
   EXPECT_FALSE(r.nlopt_point.feasible) << r.BriefReport();
   EXPECT_GT(r.nlopt_point.max_constraint, 0.0);
   ASSERT_TRUE(r.best_feasible.has_value());
@@ -195,8 +188,7 @@ TEST(Minimise, BestFeasiblePointReplacesAnInfeasibleNloptPoint) {
   EXPECT_TRUE(r.feasible);
   EXPECT_EQ(r.x, r.best_feasible->x);
   EXPECT_LE(r.constraints[0], 0.0);
-  EXPECT_NE(r.message.find("best feasible evaluated point is reported instead"),
-            std::string::npos)
+  EXPECT_NE(r.message.find("best feasible evaluated point is reported instead"), std::string::npos)
       << r.message;
   for (const EvaluationRecord& e : r.history) {
     if (e.feasible) {
@@ -210,8 +202,8 @@ TEST(Minimise, NoFeasiblePointIsReported) {
   const Constraint other_side = [](const Vec& x) { return x[0] + x[1] + 1.0; };
   Options o;
   o.max_evaluations = 60;
-  const Result r = Minimise({Free("x", 0.0), Free("y", 0.0)}, Smooth(SumOfSquares),
-                            {HalfPlane, other_side}, o);
+  const Result r =
+      Minimise({Free("x", 0.0), Free("y", 0.0)}, Smooth(SumOfSquares), {HalfPlane, other_side}, o);
   EXPECT_FALSE(r.feasible);
   EXPECT_FALSE(r.best_feasible.has_value());
   EXPECT_EQ(r.chosen, "nlopt");
@@ -282,12 +274,13 @@ TEST(Options, IsValidNamesTheField) {
             std::string::npos);
   EXPECT_EQ(message([](Options& o) { o.initial_step_scaled = 0; }),
             "Options.initial_step_scaled is 0; it must be finite and > 0.");
-  EXPECT_NE(message([](Options& o) { o.constraint_tolerance = -1e-3; })
-                .find("Options.constraint_tolerance is -0.001"),
+  EXPECT_NE(message([](Options& o) {
+              o.constraint_tolerance = -1e-3;
+            }).find("Options.constraint_tolerance is -0.001"),
             std::string::npos);
-  EXPECT_NE(message([](Options& o) { o.failure_penalty = INFINITY; })
-                .find("Options.failure_penalty"),
-            std::string::npos);
+  EXPECT_NE(
+      message([](Options& o) { o.failure_penalty = INFINITY; }).find("Options.failure_penalty"),
+      std::string::npos);
 }
 
 template <class Fn>
@@ -304,16 +297,24 @@ TEST(Minimise, BadInputThrowsNamingTheCulprit) {
   const Objective f = Smooth(SumOfSquares);
   Options bad;
   bad.max_evaluations = -3;
-  EXPECT_EQ(InvalidArgumentText([&] { Minimise({Free("x", 0), Free("y", 0)}, f, {}, bad); }),
+  EXPECT_EQ(InvalidArgumentText([&] {
+              Minimise({Free("x", 0), Free("y", 0)}, f, {}, bad);
+            }),
             "Options.max_evaluations is -3; it must be at least 1.");
-  EXPECT_EQ(InvalidArgumentText([&] { Minimise({Free("eta1", 0, 0.0), Free("y", 0)}, f, {}, {}); }),
+  EXPECT_EQ(InvalidArgumentText([&] {
+              Minimise({Free("eta1", 0, 0.0), Free("y", 0)}, f, {}, {});
+            }),
             "Variable 'eta1': scale is 0; it must be positive and finite.");
   Variable h = Free("H_klb", 30.0);
   h.upper = 25.0;
-  EXPECT_EQ(InvalidArgumentText([&] { Minimise({h, Free("y", 0)}, f, {}, {}); }),
+  EXPECT_EQ(InvalidArgumentText([&] {
+              Minimise({h, Free("y", 0)}, f, {}, {});
+            }),
             "Variable 'H_klb': initial 30 lies outside its bounds [-inf, 25].");
   h.lower = 25.0;
-  EXPECT_EQ(InvalidArgumentText([&] { Minimise({h, Free("y", 0)}, f, {}, {}); }),
+  EXPECT_EQ(InvalidArgumentText([&] {
+              Minimise({h, Free("y", 0)}, f, {}, {});
+            }),
             "Variable 'H_klb': lower 25 is not below upper 25.");
   EXPECT_EQ(InvalidArgumentText([&] { Minimise({}, f, {}, {}); }),
             "Minimise: no variables were given.");
