@@ -39,7 +39,8 @@ runs:
     - {eta_over_eta_crit: 0.9}
     - {eta_over_eta_crit: 1.1}
     - {eta_over_eta_crit: 2}
-    - {eta_over_eta_crit: 4}
+    - {eta_over_eta_crit: 3}
+    - {eta_over_eta_crit: 4}    # does not settle here: a sustained oscillation with the planes at +-0.4 rad
 crosscheck:
   relative: 1.0e-3
   absolute: 1.0e-4

@@ -49,3 +49,5 @@ figure:
   number: 33
   title: "Figure 33. Nonlinear simulation of force disturbance using sliding mode integral control"
   x_max_ft: 3000
+  depth_min_ft: -2
+  depth_max_ft: 26

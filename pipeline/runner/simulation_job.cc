@@ -60,6 +60,12 @@ double Slope(const std::vector<double>& t, const std::vector<double>& v, double 
   return stv / stt;
 }
 
+std::string Sci(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0e", v);
+  return buf;
+}
+
 std::string Num(double v, int decimals) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   return FormatNumber(v, decimals);
@@ -81,7 +87,7 @@ std::string VariantText(const std::string& v) {
 
 std::string LegendLabel(const PreparedRun& r, const std::string& controller_variant) {
   std::string l = "η/η_crit = " + compare::FormatNumber(r.spec.eta_over_eta_crit, 1);
-  if (r.spec.variant == "linear") l = "linear law alone (η = 0)";
+  if (r.eta == 0.0) l = "η = 0 (linear part of the law alone)";
   if (r.spec.variant != controller_variant && r.spec.variant != "linear")
     l += r.spec.variant == "feedforward_linear"      ? " (linear S_f)"
          : r.spec.variant == "feedforward_nonlinear" ? " (nonlinear S_f)"
@@ -233,7 +239,7 @@ PreparedFigure PrepareFigure(const scenario::Scenario& s) {
 }
 
 CrossCheck CrossCheckRun(const sim::SimulationResult& result, const RunTarget& target,
-                         const scenario::CrossCheckSpec& tol) {
+                         const scenario::CrossCheckSpec& tol, double delta_max_rad) {
   CrossCheck c;
   c.settled_from_s = kNaN;
   c.measured_rate = kNaN;
@@ -293,20 +299,30 @@ CrossCheck CrossCheckRun(const sim::SimulationResult& result, const RunTarget& t
                           : std::string());
     return c;
   }
-  // Not settled by the end: still converging (too short) or settling elsewhere (fail).
-  std::string earlier_name;
-  const double earlier = WorstRatioAt(s, target.state, tol, i_window, &earlier_name);
-  const double now = c.max_relative_deviation / tol.relative;
-  if (now < 0.5 * earlier || (settle.settled && need_window)) {
+  // Not settled by the end: still converging (too short) or not settling (fail). Compare
+  // the largest deviation over the last window with that over the window before it.
+  const double t_prev = t_window - tol.drift_window_fraction * t_end;
+  double last_max = 0.0, prev_max = 0.0;
+  int at_limit = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.t_s[i] < t_prev) continue;
+    const double r = WorstRatioAt(s, target.state, tol, i, nullptr);
+    double& window_max = s.t_s[i] >= t_window ? last_max : prev_max;
+    window_max = std::max(window_max, r);
+    if (s.t_s[i] >= t_window && std::abs(s.delta_stern_rad[i]) >= delta_max_rad - 1e-9) ++at_limit;
+  }
+  const std::string windows = " (largest " + Num(last_max, 1) + "x its tolerance over t >= " +
+                              Num(t_window, 0) + " s, " + Num(prev_max, 1) + "x over the " +
+                              FormatNumber(t_window - t_prev, 0) + " s before)";
+  if (last_max < 0.5 * prev_max) {
     c.status = CrossCheckStatus::kTooShort;
-    c.detail = "run too short to settle: " + c.worst_quantity + " still converging (" +
-               Num(now, 2) + "x its tolerance at the end, " + Num(earlier, 2) + "x at t = " +
-               Num(s.t_s[i_window], 0) + " s)";
+    c.detail = "run too short to settle: " + c.worst_quantity + " still converging" + windows;
   } else {
     c.status = CrossCheckStatus::kFail;
-    c.detail = "does not settle on the steady state: " + c.worst_quantity + " at " +
-               Num(now, 2) + "x its tolerance at the end (" + Num(earlier, 2) + "x at t = " +
-               Num(s.t_s[i_window], 0) + " s)";
+    c.detail = "does not settle on the steady state: " + c.worst_quantity + " off" + windows +
+               (at_limit ? "; sustained oscillation, the planes at their limit in " +
+                               std::to_string(at_limit) + " samples of the last window"
+                         : std::string());
   }
   return c;
 }
@@ -318,7 +334,8 @@ std::vector<RunOutcome> SimulateFigure(const PreparedFigure& figure) {
   for (const PreparedRun& r : figure.runs) {
     RunOutcome o;
     o.result = sim::Simulate(r.problem, figure.spec.integrator);
-    o.check = CrossCheckRun(o.result, r.target, figure.spec.crosscheck);
+    o.check = CrossCheckRun(o.result, r.target, figure.spec.crosscheck,
+                            r.problem.law.delta_max_rad);
     out.push_back(std::move(o));
   }
   return out;
@@ -574,7 +591,7 @@ JobOutput AssembleFigureReport(const scenario::Scenario& s, const PreparedFigure
         " ft/s^2, M_d = " + FormatNumber(d.M_d_rad_s2, 4) +
         " rad/s^2 on from t = 0, entering as F_d cos(theta), M_d cos(theta) (Eq. 169-170). "
         "The full nonlinear model (Eq. 169-173) is integrated with Dormand-Prince 4(5), rtol " +
-        Num(spec.integrator.rtol, 8) + ", atol " + Num(spec.integrator.atol, 10) +
+        Sci(spec.integrator.rtol) + ", atol " + Sci(spec.integrator.atol) +
         ", sampled every " + FormatNumber(spec.integrator.sample_dt_s, 2) + " s for " +
         FormatNumber(spec.integrator.t_end_s, 0) + " s. Why this duration: " +
         spec.duration_reason + "\n\n";
@@ -588,10 +605,10 @@ JobOutput AssembleFigureReport(const scenario::Scenario& s, const PreparedFigure
   md += "## Critical switching gain (Eq. 179)\n\n" + crit.Markdown() + "\n";
   md += "## Runs and their steady-state cross-check\n\n";
   md += "Final state at the end of each run. A run with eta >= eta_crit must settle on the "
-        "consistent steady state (w, q = 0, theta, delta, z) within " + Num(tol.relative, 6) +
-        " relative (" + Num(tol.absolute, 6) +
+        "consistent steady state (w, q = 0, theta, delta, z) within " + Sci(tol.relative) +
+        " relative (" + Sci(tol.absolute) +
         " absolute near zero); below eta_crit w, q, theta, delta settle and depth must drift at "
-        "z'_ss within " + Num(tol.relative, 6) + " (integral law: z settles at Eq. 199 and zI "
+        "z'_ss within " + Sci(tol.relative) + " (integral law: z settles at Eq. 199 and zI "
         "winds up at zI' = z_ss), fitted over the last " +
         FormatNumber(100 * tol.drift_window_fraction, 0) + " % of the run. `too_short`: the run "
         "ended while still converging.\n\n";

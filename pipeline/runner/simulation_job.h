@@ -21,7 +21,8 @@
 //  - eta < eta_crit, integral (windup, Eq. 198-199): w, q, theta, delta and z settle (z at
 //    Eq. 199) and zI winds up at zI' = z_ss.
 //  A run that has not settled by its end is "too_short" when its deviation is still
-//  shrinking (last sample against the start of the drift window), otherwise "fail".
+//  shrinking (its largest value over the last drift window is under half of that over the
+//  window before), otherwise "fail" (it settles elsewhere or keeps oscillating).
 #include <Eigen/Dense>
 #include <optional>
 #include <string>
@@ -95,9 +96,10 @@ PreparedFigure PrepareFigure(const scenario::Scenario& s);
 // Every run, in order, with its cross-check (a failed run does not stop the others).
 std::vector<RunOutcome> SimulateFigure(const PreparedFigure& figure);
 
-// One run's cross-check against its target.
+// One run's cross-check against its target (delta_max_rad: to say when a run that does
+// not settle has its planes at the limit).
 CrossCheck CrossCheckRun(const sim::SimulationResult& result, const RunTarget& target,
-                         const scenario::CrossCheckSpec& tolerance);
+                         const scenario::CrossCheckSpec& tolerance, double delta_max_rad);
 
 // The figure (1600 x 1000, path in the x_e-depth plane) as drawn in the report.
 render::FigureSpec PathFigure(const PreparedFigure& figure, const std::vector<RunOutcome>& runs);
