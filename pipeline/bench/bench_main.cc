@@ -10,6 +10,7 @@
 
 #include "pipeline/design/law_builder.h"
 #include "pipeline/runner/job.h"
+#include "pipeline/runner/simulation_job.h"
 #include "pipeline/steady_state/steady_state.h"
 
 using namespace smc;
@@ -50,6 +51,19 @@ int main() {
   report::CollectProvenance();  // git and dpkg look-ups once, outside the timings
   const scenario::Scenario t13 = Load("table13"), t14 = Load("table14"), audit = Load("gain_audit"),
                            laws = Load("control_laws");
+  std::vector<scenario::Scenario> figures;
+  for (const char* f : {"figure28", "figure29", "figure30", "figure31", "figure32", "figure33"})
+    figures.push_back(Load(f));
+  // One 1000-s stern-plane run at rtol 1e-6: Figure 28's eta/eta_crit = 2 run, lengthened.
+  runner::PreparedFigure f28 = runner::PrepareFigure(figures[0]);
+  sim::IntegratorOptions opts1000;
+  opts1000.t_end_s = 1000.0;
+  opts1000.rtol = 1e-6;
+  opts1000.atol = 1e-8;
+  opts1000.sample_dt_s = 1000.0;
+  const sim::Problem* p1000 = nullptr;
+  for (const auto& r : f28.runs)
+    if (r.spec.eta_over_eta_crit == 2.0) p1000 = &r.problem;
   std::vector<Item> items = {
       {"table13 steady states (stage)", 20, 50, [&] { return SteadyStateOnly(t13); }},
       {"table14 steady states (stage)", 20, 50, [&] { return SteadyStateOnly(t14); }},
@@ -57,7 +71,23 @@ int main() {
       {"table14 report (stage + tables + json)", 20, 20, [&] { return runner::RunJob(t14).summary; }},
       {"gain audit report", 20, 20, [&] { return runner::RunJob(audit).summary; }},
       {"control laws report", 20, 20, [&] { return runner::RunJob(laws).summary; }},
+      {"one 1000-s stern-plane run, rtol 1e-6", 1, 200, [&] {
+         const sim::SimulationResult r = sim::Simulate(*p1000, opts1000);
+         return std::string(sim::ToString(r.status)) + ", " + std::to_string(r.rhs_evaluations) +
+                " rhs evaluations, " + std::to_string(r.steps) + " steps";
+       }},
   };
+  for (const auto& fig : figures) {
+    items.push_back({fig.name + " runs (no rendering)", 300, 10, [&fig] {
+                       const runner::PreparedFigure p = runner::PrepareFigure(fig);
+                       const auto runs = runner::SimulateFigure(p);
+                       std::string d = "rhs evaluations per run:";
+                       for (const auto& r : runs) d += " " + std::to_string(r.result.rhs_evaluations);
+                       return d;
+                     }});
+    items.push_back({fig.name + " runs + rendering + report", 300, 3,
+                     [&fig] { return runner::RunJob(fig).summary; }});
+  }
   std::printf("%-44s %12s %10s  %s\n", "item", "ms/run", "target", "detail");
   int missed = 0;
   for (const Item& item : items) {
