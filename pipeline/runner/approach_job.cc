@@ -1,14 +1,238 @@
-// Placeholder until this kind is built: it computes nothing and says so.
+// Figures 35-36: the basic MIMO sliding mode law (Eq. 216-219) steps the boat from 140 ft to
+// periscope depth in sea state 3 head seas, 25 klb heavy, no moment correction; the wave
+// forces are those of the calibrated ss3_head case (DECODED.md section 9).
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "pipeline/compare/cells.h"
+#include "pipeline/periscope/approach.h"
+#include "pipeline/periscope/calibration.h"
+#include "pipeline/render/figure.h"
+#include "pipeline/report/markdown.h"
 #include "pipeline/runner/job.h"
+#include "pipeline/scenario/periscope_spec.h"
 
 namespace smc::runner {
+namespace {
+
+using compare::FormatNumber;
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+std::vector<double> Scaled(const std::vector<double>& v, double k) {
+  std::vector<double> out(v);
+  for (double& x : out) x *= k;
+  return out;
+}
+
+nlohmann::json CalibrationJson(const periscope::CalibrationResult& c) {
+  nlohmann::json path = nlohmann::json::array();
+  for (const auto& it : c.path)
+    path.push_back({{"first_order_scale", it.scales.first_order},
+                    {"suction_scale", it.scales.suction},
+                    {"mean_depth_ft", it.mean_depth_ft},
+                    {"rms_about_mean_ft", it.rms_about_mean_ft},
+                    {"status", it.status}});
+  return {{"converged", c.converged},
+          {"message", c.message},
+          {"case", c.case_name},
+          {"design",
+           {{"S_lower", {{c.design.S_lower(0, 0), c.design.S_lower(0, 1)},
+                         {c.design.S_lower(1, 0), c.design.S_lower(1, 1)}}},
+            {"eta", {c.design.eta(0), c.design.eta(1)}},
+            {"H_F_klb", {c.design.trim.heavy_klb, c.design.trim.shift_aft_klb}}}},
+          {"target", {{"mean_depth_ft", c.target.mean_depth_ft},
+                      {"rms_about_mean_ft", c.target.rms_about_mean_ft}}},
+          {"tolerance_ft", {{"mean", c.options.mean_tolerance_ft}, {"rms", c.options.rms_tolerance_ft}}},
+          {"first_order_scale", c.scales.first_order},
+          {"suction_scale", c.scales.suction},
+          {"achieved", {{"mean_depth_ft", c.achieved_mean_depth_ft},
+                        {"rms_about_mean_ft", c.achieved_rms_about_mean_ft}}},
+          {"iterations", c.iterations},
+          {"evaluations", c.evaluations},
+          {"path", path}};
+}
+
+render::FigureSpec PathFigure(const sim::Samples& s, const periscope::ApproachSpec& a) {
+  render::FigureSpec f;
+  f.title = "Figure 35. Basic sliding mode performance, step change approach to periscope depth";
+  render::Panel p;
+  p.title = "Path in the vertical plane: sea state 3 head seas, 25 klb heavy, no moment correction";
+  p.x.title = "Horizontal distance x_e (ft)";
+  p.y.title = "Depth (ft)";
+  p.y.reversed = true;
+  p.series.push_back({"depth z", s.x_e_ft, s.z_ft, false});
+  p.series.push_back({"commanded depth", s.x_e_ft, s.z_cmd_ft, true});
+  (void)a;
+  f.panels = {p};
+  return f;
+}
+
+render::FigureSpec StateFigure(const sim::Samples& s) {
+  render::FigureSpec f;
+  f.title = "Figure 36. State parameters for basic sliding mode approach to periscope depth";
+  f.rows = 3;
+  f.cols = 2;
+  f.height = 1400;
+  auto panel = [&](const std::string& title, const std::string& y, std::vector<double> v,
+                   bool reversed = false) {
+    render::Panel p;
+    p.title = title;
+    p.x.title = "Time (s)";
+    p.y.title = y;
+    p.y.reversed = reversed;
+    p.legend = false;
+    p.series.push_back({"", s.t_s, std::move(v), false});
+    return p;
+  };
+  render::Panel depth = panel("Depth z (commanded dashed)", "z (ft)", s.z_ft, true);
+  depth.series.push_back({"", s.t_s, s.z_cmd_ft, true});
+  f.panels = {panel("Heave velocity w", "w (ft/s)", s.w_ft_s),
+              panel("Pitch rate q", "q (deg/s)", Scaled(s.q_rad_s, kDeg)),
+              panel("Pitch angle theta (bow up +)", "theta (deg)", Scaled(s.theta_rad, kDeg)),
+              depth,
+              panel("Bow planes", "delta_bow (deg)", Scaled(s.delta_bow_rad, kDeg)),
+              panel("Stern planes", "delta_stern (deg)", Scaled(s.delta_stern_rad, kDeg))};
+  return f;
+}
+
+std::string Csv(const sim::Samples& s) {
+  std::ostringstream o;
+  o.precision(10);
+  o << "t,x_e,w,q,theta_deg,z,delta_bow,delta_stern,F_d,M_d\n";
+  for (std::size_t i = 0; i < s.size(); ++i)
+    o << s.t_s[i] << ',' << s.x_e_ft[i] << ',' << s.w_ft_s[i] << ',' << s.q_rad_s[i] << ','
+      << s.theta_rad[i] * kDeg << ',' << s.z_ft[i] << ',' << s.delta_bow_rad[i] << ','
+      << s.delta_stern_rad[i] << ',' << s.F_d_ft_s2[i] << ',' << s.M_d_rad_s2[i] << '\n';
+  return o.str();
+}
+
+}  // namespace
 
 JobOutput RunApproach(const scenario::Scenario& s) {
+  const scenario::ApproachScenario spec = scenario::ParseApproachScenario(s);
   JobOutput out;
-  out.title = s.name + ": kind '" + s.kind + "' is not built yet";
-  out.markdown = "Nothing was computed.\n";
-  out.summary = "not built";
-  out.solver_failures = true;
+  const std::string fig = "figure" + std::to_string(spec.figure);
+
+  periscope::SeaCase sea = periscope::MakeSeaCase(s.model, spec.sea_case);
+  const periscope::CalibrationResult cal =
+      periscope::Calibrate(s.model, sea, spec.calibration.design, spec.calibration.protocol,
+                           spec.calibration.target, spec.calibration.options);
+  out.result["calibration"] = CalibrationJson(cal);
+  if (!cal.converged) out.solver_failures = true;
+  sea.spec.scales = cal.scales;
+
+  const periscope::ApproachSpec& a = spec.approach;
+  const periscope::ApproachResult r = periscope::RunApproach(s.model, sea, spec.design, a);
+  out.title = s.name + ": " +
+              (spec.figure == 35 ? "Figure 35, path of the approach to periscope depth"
+                                 : "Figure 36, state parameters of the approach to periscope depth");
+  if (!r.ok) {
+    out.solver_failures = true;
+    out.result["approach"] = {{"ok", false}, {"message", r.message}};
+    out.summary = "approach run failed: " + r.message;
+    out.markdown = "The approach run failed: " + r.message + "\n";
+    return out;
+  }
+  const sim::Samples& smp = r.run.samples;
+
+  // ---- checks against the chapter's observations
+  const double mean_window_tol_ft = 0.25;  // |mean - 50.75| for "consistent"
+  report::Table checks({"claim", "thesis", "reproduced", "verdict"});
+  auto verdict = [](bool ok) { return std::string(ok ? "agrees" : "DIFFERS"); };
+  checks.Row({"no overshoot on reaching periscope depth", "no overshoot",
+              "shallowest " + FormatNumber(r.min_depth_before_window_ft, 2) +
+                  " ft before the window, " + FormatNumber(r.overshoot_ft, 2) +
+                  " ft above the mean (wave band +-" + FormatNumber(r.wave_band_ft, 2) + " ft)",
+              verdict(r.no_overshoot)});
+  const bool theta_ok = std::abs(r.max_theta_deg - 10.0) <= 2.0;
+  checks.Row({"maximum trim angle during the depth change", "about 10 deg",
+              FormatNumber(r.max_theta_deg, 1) + " deg at t = " + FormatNumber(r.t_max_theta_s, 0) +
+                  " s",
+              verdict(theta_ok) + " (within +-2 deg)"});
+  const bool mean_ok = std::abs(r.mean_depth_ft - 50.75) <= mean_window_tol_ft;
+  checks.Row({"mean depth at periscope depth (command 50 ft)", "50.75 ft",
+              FormatNumber(r.mean_depth_ft, 2) + " ft over t = " + FormatNumber(a.mean_from_s, 0) +
+                  "-" + FormatNumber(a.t_end_s, 0) + " s (RMS " +
+                  FormatNumber(r.rms_about_mean_ft, 2) + " ft)",
+              std::string(mean_ok ? "agrees" : "DIFFERS") + " (within +-" +
+                  FormatNumber(mean_window_tol_ft, 2) + " ft); a prediction"});
+  checks.Row({"commanded depth not achieved (waves + trim)", "mean below command by 0.75 ft",
+              FormatNumber(r.mean_depth_ft - a.target_depth_ft, 2) + " ft",
+              verdict((r.mean_depth_ft - a.target_depth_ft) > 0.0) + " (sign)"});
+  const int agree = int(r.no_overshoot) + int(theta_ok) + int(mean_ok);
+  out.cells_compared = 3;
+  out.cells_exceeding = 3 - agree;
+
+  nlohmann::json ev = nlohmann::json::array();
+  for (const auto& e : r.eigenvalues) ev.push_back({e.real(), e.imag()});
+  out.result["approach"] = {
+      {"ok", true},
+      {"case", sea.spec.name},
+      {"start_depth_ft", a.start_depth_ft},
+      {"target_depth_ft", a.target_depth_ft},
+      {"step_time_s", a.step_time_s},
+      {"t_end_s", a.t_end_s},
+      {"mean_window_s", {a.mean_from_s, a.t_end_s}},
+      {"H_F_klb", {a.trim.heavy_klb, a.trim.shift_aft_klb}},
+      {"trim_shift_lever_ft", s.model.trim_shift_lever_ft},
+      {"sliding_eigenvalues", ev},
+      {"mean_depth_ft", r.mean_depth_ft},
+      {"rms_about_mean_ft", r.rms_about_mean_ft},
+      {"wave_band_ft", r.wave_band_ft},
+      {"min_depth_before_window_ft", r.min_depth_before_window_ft},
+      {"overshoot_ft", r.overshoot_ft},
+      {"no_overshoot", r.no_overshoot},
+      {"max_theta_deg", r.max_theta_deg},
+      {"t_max_theta_s", r.t_max_theta_s},
+      {"max_abs_plane_deg", r.max_abs_plane_deg},
+      {"time_to_band_s", r.time_to_band_s},
+      {"steps", r.run.steps},
+      {"rhs_evaluations", r.run.rhs_evaluations},
+      {"checks", {{"no_overshoot", r.no_overshoot}, {"max_theta_about_10_deg", theta_ok},
+                  {"mean_depth_50_75", mean_ok}}}};
+
+  // ---- figure and data
+  const render::FigureSpec f = spec.figure == 35 ? PathFigure(smp, a) : StateFigure(smp);
+  out.files.Add(fig + ".png", render::EncodePng(render::RenderFigure(f)));
+  out.files.Add(fig + ".csv", Csv(smp));
+  out.figures = {fig + ".png"};
+
+  std::ostringstream md;
+  md << "![](" << fig << ".png)\n\n";
+  md << "## Checks against the chapter\n\n" << checks.Markdown() << "\n";
+  md << "## Set-up\n\n"
+     << "- Law: basic MIMO sliding mode (Eq. 209-219), S_lower = [[" << spec.design.S_lower(0, 0)
+     << ", " << spec.design.S_lower(0, 1) << "], [" << spec.design.S_lower(1, 0) << ", "
+     << spec.design.S_lower(1, 1) << "]] (rows theta, z), eta = " << spec.design.eta(0) << "/"
+     << spec.design.eta(1) << ", phi = " << spec.design.phi(0) << "/" << spec.design.phi(1)
+     << "; K and Ks follow from S (Eq. 129, 149).\n"
+     << "- Command: " << a.start_depth_ft << " ft until t = " << a.step_time_s << " s, then "
+     << a.target_depth_ft << " ft; start trimmed at " << a.start_depth_ft
+     << " ft (linear closed-loop steady state under trim and suction there); run to t = "
+     << a.t_end_s << " s; mean window t = " << a.mean_from_s << "-" << a.t_end_s << " s.\n"
+     << "- Trim: " << a.trim.heavy_klb << " klb heavy at the centre of buoyancy, F = "
+     << a.trim.shift_aft_klb << " klb (no moment correction); trim model rebuilt (Chapter IV "
+     << "not in the seed); lever of F = " << s.model.trim_shift_lever_ft
+     << " ft is an assumption of models/suboff_6kt.yaml (unused here since F = 0).\n"
+     << "- Waves: rebuilt model (Chapter III not in the seed; DECODED.md section 9), case "
+     << sea.spec.name << ", N = " << sea.spec.realisation.components << " components, seed "
+     << sea.spec.realisation.seed << "; scales calibrated on the Table 15 initial design: "
+     << cal.message << "\n"
+     << "- Integration: Dormand-Prince 4(5), rtol " << a.rtol << ", atol " << a.atol
+     << ", max step " << a.max_step_s << " s; " << r.run.steps << " steps, "
+     << r.run.rhs_evaluations << " right-hand-side evaluations; samples every " << a.sample_dt_s
+     << " s in " << fig << ".csv (theta in deg, q in rad/s, planes in rad, F_d ft/s^2, "
+     << "M_d rad/s^2).\n"
+     << "- Overshoot is measured as the largest rise above the periscope-depth mean before the "
+     << "mean window; it counts as none when it stays inside the wave band (the largest "
+     << "excursion about the mean inside the window).\n"
+     << "- Second-order hydrodynamic terms g1, c1, g2, c2 are 0 (Chapter I not in the seed).\n";
+  out.markdown = md.str();
+  out.summary = fig + ": mean depth at PD " + FormatNumber(r.mean_depth_ft, 2) +
+                " ft (printed 50.75), max trim " + FormatNumber(r.max_theta_deg, 1) +
+                " deg (about 10), overshoot " + (r.no_overshoot ? "none" : "yes") + "; " +
+                std::to_string(agree) + "/3 observations agree";
   return out;
 }
 

@@ -1,0 +1,89 @@
+#include "pipeline/periscope/approach.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace smc::periscope {
+
+bool ApproachSpec::IsValid(std::string* why) const {
+  if (!(step_time_s >= 0.0 && mean_from_s > step_time_s && t_end_s > mean_from_s)) {
+    *why = "approach: need 0 <= step_time_s < mean_from_s < t_end_s.";
+    return false;
+  }
+  if (!(sample_dt_s > 0.0 && rtol > 0.0 && rtol < 1.0 && atol > 0.0 && max_step_s >= 0.0)) {
+    *why = "approach: need sample_dt_s > 0, 0 < rtol < 1, atol > 0, max_step_s >= 0.";
+    return false;
+  }
+  return true;
+}
+
+ApproachResult RunApproach(const SuboffModel& model, const SeaCase& sea, const Design& design,
+                           const ApproachSpec& spec) {
+  ApproachResult res;
+  std::string why;
+  if (!spec.IsValid(&why)) {
+    res.message = why;
+    return res;
+  }
+  Design d = design;
+  d.trim = spec.trim;
+  Protocol pr;
+  pr.z_cmd_ft = spec.start_depth_ft;
+  pr.start = StartCondition::kTrimmed;
+  pr.settle_s = 0.0;
+  pr.t_end_s = spec.t_end_s;
+  pr.sample_dt_s = spec.sample_dt_s;
+  pr.rtol = spec.rtol;
+  pr.atol = spec.atol;
+  pr.max_step_s = spec.max_step_s;
+  pr.max_steps = 1'000'000;
+  BuiltScheme b = BuildScheme(model, sea, d, pr);
+  if (!b.ok) {
+    res.message = std::string(ToString(b.status)) + ": " + b.message;
+    return res;
+  }
+  res.eigenvalues = b.eigenvalues;
+  b.problem.depth_commands = {{0.0, spec.start_depth_ft}, {spec.step_time_s, spec.target_depth_ft}};
+  sim::IntegratorOptions o;
+  o.t_end_s = spec.t_end_s;
+  o.sample_dt_s = spec.sample_dt_s;
+  o.rtol = spec.rtol;
+  o.atol = spec.atol;
+  o.max_step_s = spec.max_step_s;
+  o.initial_step_s = 0.05;
+  res.run = sim::Simulate(b.problem, o);
+  if (!res.run.ok()) {
+    res.message = res.run.message;
+    return res;
+  }
+  const sim::Samples& s = res.run.samples;
+  const sim::DepthMetrics m = sim::ComputeDepthMetrics(s, spec.mean_from_s, spec.t_end_s);
+  res.mean_depth_ft = m.mean_depth_ft;
+  res.rms_about_mean_ft = m.rms_about_mean_ft;
+  res.wave_band_ft = m.max_abs_about_mean_ft;
+  constexpr double kDeg = 180.0 / std::numbers::pi;
+  res.min_depth_before_window_ft = INFINITY;
+  res.time_to_band_s = NAN;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double t = s.t_s[i];
+    res.max_abs_plane_deg = std::max({res.max_abs_plane_deg, std::abs(s.delta_bow_rad[i]) * kDeg,
+                                      std::abs(s.delta_stern_rad[i]) * kDeg});
+    if (t < spec.step_time_s) continue;
+    if (s.theta_rad[i] * kDeg > res.max_theta_deg) {
+      res.max_theta_deg = s.theta_rad[i] * kDeg;
+      res.t_max_theta_s = t;
+    }
+    if (t < spec.mean_from_s)
+      res.min_depth_before_window_ft = std::min(res.min_depth_before_window_ft, s.z_ft[i]);
+    if (std::isnan(res.time_to_band_s) && std::abs(s.z_ft[i] - m.mean_depth_ft) <= res.wave_band_ft)
+      res.time_to_band_s = t - spec.step_time_s;
+  }
+  res.overshoot_ft = std::max(0.0, res.mean_depth_ft - res.min_depth_before_window_ft);
+  res.no_overshoot = res.overshoot_ft <= res.wave_band_ft;
+  res.ok = true;
+  res.message = res.run.message;
+  return res;
+}
+
+}  // namespace smc::periscope

@@ -1,0 +1,50 @@
+#pragma once
+// Approach to periscope depth (Figures 35-36, DECODED.md section 7): commanded depth steps from
+// start_depth_ft to target_depth_ft at step_time_s; the boat starts trimmed at the start depth
+// (the linear closed-loop steady state under the steady disturbance there). The chapter's
+// observations are checked on the run:
+//   - no overshoot: before the mean window, the boat never rises above the periscope-depth
+//     mean by more than the largest wave-induced excursion about that mean inside the window
+//     (overshoot_ft <= wave_band_ft);
+//   - the largest trim angle during the approach (printed: about 10 deg);
+//   - the mean depth at periscope depth over [mean_from_s, t_end_s] (printed: 50.75 ft).
+#include <string>
+
+#include "pipeline/periscope/evaluate.h"
+
+namespace smc::periscope {
+
+struct ApproachSpec {
+  double start_depth_ft = 140.0;
+  double target_depth_ft = 50.0;
+  double step_time_s = 20.0;
+  double t_end_s = 700.0;
+  double mean_from_s = 400.0;  // mean window [mean_from_s, t_end_s]
+  TrimLoads trim{25.0, 0.0};   // 25 klb heavy, no moment correction
+  double sample_dt_s = 0.25;
+  double rtol = 1e-6, atol = 1e-8, max_step_s = 0.5;
+
+  bool IsValid(std::string* why) const;
+};
+
+struct ApproachResult {
+  bool ok = false;
+  std::string message;
+  sim::SimulationResult run;  // samples on the grid
+  std::vector<Complex> eigenvalues;
+  double mean_depth_ft = 0.0;         // over the mean window
+  double rms_about_mean_ft = 0.0;     // over the mean window
+  double wave_band_ft = 0.0;          // max |z - mean| over the mean window
+  double min_depth_before_window_ft = 0.0;  // shallowest point after the step, before the window
+  double overshoot_ft = 0.0;          // max(0, mean - min_depth_before_window)
+  bool no_overshoot = false;          // overshoot_ft <= wave_band_ft
+  double max_theta_deg = 0.0;         // largest bow-up trim angle after the step
+  double t_max_theta_s = 0.0;
+  double max_abs_plane_deg = 0.0;
+  double time_to_band_s = 0.0;  // first time after the step that |z - mean| <= wave_band_ft
+};
+
+ApproachResult RunApproach(const SuboffModel& model, const SeaCase& sea, const Design& design,
+                           const ApproachSpec& spec);
+
+}  // namespace smc::periscope

@@ -1,0 +1,390 @@
+#include "pipeline/periscope/evaluate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "pipeline/design/law_builder.h"
+#include "pipeline/design/utkin.h"
+
+namespace smc::periscope {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+const std::vector<std::pair<Scheme, const char*>>& SchemeNames() {
+  static const std::vector<std::pair<Scheme, const char*>> names = {
+      {Scheme::kSmcBasic, "smc_basic"},
+      {Scheme::kSmcFeedforward, "smc_feedforward"},
+      {Scheme::kSmcIntegral, "smc_integral"},
+      {Scheme::kFullState, "full_state"},
+      {Scheme::kFullStateFeedforward, "full_state_feedforward"},
+      {Scheme::kFullStateIntegral, "full_state_integral"}};
+  return names;
+}
+
+void SortEigenvalues(std::vector<Complex>* ev) {
+  std::sort(ev->begin(), ev->end(), [](const Complex& a, const Complex& b) {
+    if (a.real() != b.real()) return a.real() < b.real();
+    return a.imag() > b.imag();
+  });
+}
+
+double MaxReal(const std::vector<Complex>& ev) {
+  double m = -INFINITY;
+  for (const Complex& c : ev) m = std::max(m, c.real());
+  return m;
+}
+
+BuiltScheme Fail(EvalStatus status, std::string message) {
+  BuiltScheme b;
+  b.status = status;
+  b.message = std::move(message);
+  return b;
+}
+
+bool AllFinite(const Eigen::MatrixXd& m) { return m.allFinite(); }
+
+}  // namespace
+
+const char* ToString(Scheme scheme) {
+  for (const auto& [s, n] : SchemeNames())
+    if (s == scheme) return n;
+  return "?";
+}
+
+std::optional<Scheme> SchemeFromString(const std::string& name) {
+  for (const auto& [s, n] : SchemeNames())
+    if (name == n) return s;
+  return std::nullopt;
+}
+
+bool IsSlidingMode(Scheme s) {
+  return s == Scheme::kSmcBasic || s == Scheme::kSmcFeedforward || s == Scheme::kSmcIntegral;
+}
+bool HasIntegral(Scheme s) { return s == Scheme::kSmcIntegral || s == Scheme::kFullStateIntegral; }
+bool HasFeedforward(Scheme s) {
+  return s == Scheme::kSmcFeedforward || s == Scheme::kFullStateFeedforward;
+}
+
+const char* ToString(EvalStatus status) {
+  switch (status) {
+    case EvalStatus::kOk: return "ok";
+    case EvalStatus::kInvalidInput: return "invalid_input";
+    case EvalStatus::kDesignFailed: return "design_failed";
+    case EvalStatus::kSimulationFailed: return "simulation_failed";
+    case EvalStatus::kLeftEnvelope: return "left_envelope";
+  }
+  return "?";
+}
+
+Design InitialDesign(Scheme scheme) {
+  Design d;
+  d.scheme = scheme;
+  if (scheme == Scheme::kSmcIntegral) {
+    d.S_lower.resize(3, 2);
+    d.S_lower << -0.1038, 1.7582, 0.0179, -0.1038, 0.0005, -0.0031;  // Table 17 initial
+  } else if (IsSlidingMode(scheme)) {
+    d.S_lower.resize(2, 2);
+    d.S_lower << -0.0985, 1.7281, 0.0170, -0.0985;  // Eq. 216, Tables 15-16 initial
+  } else {
+    d.log10_Q = {2.0, 2.0, 2.0, 0.0};  // Q = diag(100, 100, 100, 1), as Eq. 215
+    if (scheme == Scheme::kFullStateIntegral) d.log10_Q.push_back(-3.0);  // Q55 = 0.001
+  }
+  return d;
+}
+
+std::vector<std::string> VariableNames(Scheme scheme) {
+  std::vector<std::string> v;
+  if (IsSlidingMode(scheme)) {
+    v = {"S_theta_1", "S_theta_2", "S_z_1", "S_z_2"};
+    if (HasIntegral(scheme)) v.insert(v.end(), {"S_zI_1", "S_zI_2"});
+    v.insert(v.end(), {"eta_1", "eta_2"});
+  } else {
+    v = {"log10_Q_w", "log10_Q_q", "log10_Q_theta", "log10_Q_z"};
+    if (HasIntegral(scheme)) v.push_back("log10_Q_zI");
+  }
+  v.insert(v.end(), {"H_klb", "F_klb"});
+  if (HasFeedforward(scheme)) v.push_back("w_co_rad_s");
+  return v;
+}
+
+std::vector<double> ToVector(const Design& d) {
+  std::vector<double> v;
+  if (IsSlidingMode(d.scheme)) {
+    for (int i = 0; i < d.S_lower.rows(); ++i)
+      for (int j = 0; j < d.S_lower.cols(); ++j) v.push_back(d.S_lower(i, j));
+    v.push_back(d.eta(0));
+    v.push_back(d.eta(1));
+  } else {
+    v = d.log10_Q;
+  }
+  v.push_back(d.trim.heavy_klb);
+  v.push_back(d.trim.shift_aft_klb);
+  if (HasFeedforward(d.scheme)) v.push_back(d.w_co_rad_s);
+  return v;
+}
+
+Design FromVector(const Design& base, const std::vector<double>& v) {
+  const std::size_t n = VariableNames(base.scheme).size();
+  if (v.size() != n)
+    throw std::invalid_argument(std::string("FromVector: scheme ") + ToString(base.scheme) +
+                                " has " + std::to_string(n) + " design variables, got " +
+                                std::to_string(v.size()) + ".");
+  Design d = base;
+  std::size_t k = 0;
+  if (IsSlidingMode(d.scheme)) {
+    d.S_lower.resize(HasIntegral(d.scheme) ? 3 : 2, 2);
+    for (int i = 0; i < d.S_lower.rows(); ++i)
+      for (int j = 0; j < 2; ++j) d.S_lower(i, j) = v[k++];
+    d.eta(0) = v[k++];
+    d.eta(1) = v[k++];
+  } else {
+    d.log10_Q.assign(v.begin(), v.begin() + (HasIntegral(d.scheme) ? 5 : 4));
+    k = d.log10_Q.size();
+  }
+  d.trim.heavy_klb = v[k++];
+  d.trim.shift_aft_klb = v[k++];
+  if (HasFeedforward(d.scheme)) d.w_co_rad_s = v[k++];
+  return d;
+}
+
+bool Protocol::IsValid(std::string* why) const {
+  auto bad = [why](const std::string& s) {
+    *why = "Protocol." + s;
+    return false;
+  };
+  if (!std::isfinite(z_cmd_ft)) return bad("z_cmd_ft must be finite.");
+  if (!(settle_s >= 0.0 && t_end_s > settle_s && std::isfinite(t_end_s)))
+    return bad("settle_s and t_end_s must satisfy 0 <= settle_s < t_end_s < inf.");
+  if (!(sample_dt_s > 0.0 && sample_dt_s < t_end_s - settle_s))
+    return bad("sample_dt_s must satisfy 0 < sample_dt_s < t_end_s - settle_s.");
+  if (!(rtol > 0.0 && rtol < 1.0)) return bad("rtol must satisfy 0 < rtol < 1.");
+  if (!(atol > 0.0)) return bad("atol must be > 0.");
+  if (!(max_step_s >= 0.0)) return bad("max_step_s must be >= 0 (0: none).");
+  if (max_steps < 1) return bad("max_steps must be >= 1.");
+  if (!(envelope_pitch_deg > 0.0 && envelope_pitch_deg < 35.0))
+    return bad("envelope_pitch_deg must satisfy 0 < value < 35 (the wave table's range).");
+  return true;
+}
+
+SeaCase MakeSeaCase(const SuboffModel& model, const Case& spec) {
+  return SeaCase{spec, BuildWaveField(model, spec)};
+}
+
+std::optional<Eigen::VectorXd> LinearSteadyError(const BuiltScheme& b, const Eigen::Vector2d& d) {
+  const long n = b.A_cl.rows();
+  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(n, 2);
+  E(0, 0) = 1.0;
+  E(1, 1) = 1.0;
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(b.A_cl);
+  if (!lu.isInvertible()) return std::nullopt;
+  Eigen::VectorXd e = -lu.solve((E + b.E_cl) * d);
+  if (!e.allFinite()) return std::nullopt;
+  return e;
+}
+
+BuiltScheme BuildScheme(const SuboffModel& model, const SeaCase& sea, const Design& design,
+                        const Protocol& protocol) {
+  std::string why;
+  if (!protocol.IsValid(&why)) return Fail(EvalStatus::kInvalidInput, why);
+  if (!sea.spec.IsValid(&why)) return Fail(EvalStatus::kInvalidInput, why);
+  const Scheme sc = design.scheme;
+  const bool integral = HasIntegral(sc);
+  const bool ff = HasFeedforward(sc);
+  const int n = integral ? 5 : 4;
+  if (!std::isfinite(design.trim.heavy_klb) || !std::isfinite(design.trim.shift_aft_klb))
+    return Fail(EvalStatus::kInvalidInput, "Design.trim: H and F must be finite.");
+  if (ff && !(design.w_co_rad_s > 0.0 && std::isfinite(design.w_co_rad_s)))
+    return Fail(EvalStatus::kInvalidInput, "Design.w_co_rad_s = " +
+                                               std::to_string(design.w_co_rad_s) +
+                                               " must satisfy 0 < w_co < inf.");
+  const std::vector<int> planes = {kBow, kStern};
+  const Eigen::MatrixXd A = design::DesignA(model, integral);
+  const Eigen::MatrixXd B = design::DesignB(model, planes, integral);
+  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(n, 2);
+  E(0, 0) = 1.0;
+  E(1, 1) = 1.0;
+
+  BuiltScheme b;
+  sim::Problem& p = b.problem;
+  p.model = model;
+  ControlLaw& law = p.law;
+  law.name = ToString(sc);
+  law.planes = planes;
+  law.delta_max_rad = model.delta_max_rad;
+  b.E_cl = Eigen::MatrixXd::Zero(n, 2);
+
+  if (IsSlidingMode(sc)) {
+    if (design.S_lower.rows() != n - 2 || design.S_lower.cols() != 2 || !AllFinite(design.S_lower))
+      return Fail(EvalStatus::kInvalidInput,
+                  "Design.S_lower must be a finite " + std::to_string(n - 2) +
+                      " x 2 matrix (rows theta, z" + (integral ? ", zI" : "") + ").");
+    if (!(design.eta.array() >= 0.0).all() || !design.eta.allFinite())
+      return Fail(EvalStatus::kInvalidInput, "Design.eta must be finite and non-negative.");
+    if (!(design.phi.array() > 0.0).all() || !design.phi.allFinite())
+      return Fail(EvalStatus::kInvalidInput, "Design.phi must be finite and positive.");
+    Eigen::MatrixXd S(n, 2);
+    S.topRows(2).setIdentity();
+    S.bottomRows(n - 2) = design.S_lower;
+    const design::SurfaceDesign gd = design::GainsFromSurface(A, B, S);
+    if (!gd.ok || !gd.K.allFinite() || !gd.Ks.allFinite())
+      return Fail(EvalStatus::kDesignFailed, "GainsFromSurface: " + gd.message);
+    law.family = LawFamily::kSlidingMode;
+    law.S = S;
+    law.K = gd.K;
+    law.Ks = gd.Ks;
+    law.eta = design.eta;
+    law.phi = design.phi;
+    b.eigenvalues = gd.eigenvalues;
+    const Eigen::MatrixXd L = (design.eta.array() / design.phi.array()).matrix().asDiagonal();
+    b.A_cl = A + B * (gd.K + gd.Ks * L * S.transpose());
+    if (ff) {
+      // Eq. 223-224: G = S_z^T [G_F, G_M], [G_F, G_M] the z row of -A_cl^-1 E.
+      const Eigen::FullPivLU<Eigen::MatrixXd> lu(b.A_cl);
+      if (!lu.isInvertible())
+        return Fail(EvalStatus::kDesignFailed,
+                    "the linear loop inside the boundary layer is singular (eta = 0?): no "
+                    "feedforward gain (Eq. 223).");
+      const Eigen::RowVector2d g = (-lu.solve(E)).row(kZ);
+      b.feedforward_gain = S.row(kZ).transpose() * g;
+      b.E_cl = B * gd.Ks * L * b.feedforward_gain;
+    }
+  } else {
+    if (static_cast<int>(design.log10_Q.size()) != n)
+      return Fail(EvalStatus::kInvalidInput,
+                  "Design.log10_Q must have " + std::to_string(n) + " entries.");
+    design::LawRequest rq;
+    rq.planes = planes;
+    rq.integral = integral;
+    rq.family = LawFamily::kStateFeedback;
+    rq.delta_max_rad = model.delta_max_rad;
+    rq.spec.source = "lqr";
+    for (double l : design.log10_Q) {
+      if (!std::isfinite(l) || std::abs(l) > 12.0)
+        return Fail(EvalStatus::kInvalidInput, "Design.log10_Q entries must lie in [-12, 12].");
+      rq.spec.Q_diag.push_back(std::pow(10.0, l));
+    }
+    if (!(design.R_diag.array() > 0.0).all())
+      return Fail(EvalStatus::kInvalidInput, "Design.R_diag must be positive.");
+    rq.spec.R_diag = {design.R_diag(0), design.R_diag(1)};
+    const design::BuiltLaw bl = design::BuildLaw(model, rq);
+    if (!bl.ok || !bl.law.K.allFinite())
+      return Fail(EvalStatus::kDesignFailed, "LQR: " + bl.message);
+    law = bl.law;
+    law.name = ToString(sc);
+    b.eigenvalues = bl.design.eigenvalues;
+    b.A_cl = A + B * law.K;
+    if (ff) {
+      // u = K e - B1^-1 d_f through the feedforward channel (see the header).
+      const Eigen::Matrix2d B1 = B.topRows(2);
+      law.family = LawFamily::kSlidingMode;
+      law.S = Eigen::MatrixXd::Zero(n, 2);
+      law.Ks = -B1.inverse();
+      law.eta = Eigen::Vector2d::Constant(kCancelScale);
+      law.phi = Eigen::Vector2d::Constant(kCancelScale);
+      b.feedforward_gain = Eigen::Matrix2d::Identity();
+      b.E_cl = B * law.Ks;
+    }
+  }
+  SortEigenvalues(&b.eigenvalues);
+  b.max_real_eigenvalue = MaxReal(b.eigenvalues);
+  b.S = law.family == LawFamily::kSlidingMode && IsSlidingMode(sc) ? law.S : Eigen::MatrixXd();
+  b.K = law.K;
+  b.Ks = IsSlidingMode(sc) ? law.Ks : Eigen::MatrixXd();
+
+  if (ff) {
+    p.feedforward.kind = sim::FeedforwardKind::kFilteredDisturbanceGain;
+    p.feedforward.gain = b.feedforward_gain;
+    p.feedforward.cutoff_rad_s = design.w_co_rad_s;
+    p.feedforward.filter_starts_at_disturbance = true;
+  }
+  auto source = std::make_shared<const TrimWaveDisturbance>(
+      model, sea.field, design.trim, sea.spec.scales, protocol.envelope_pitch_deg);
+  p.disturbance = source;
+  p.depth_commands = {sim::DepthCommand{0.0, protocol.z_cmd_ft}};
+  p.initial_plant = {0.0, 0.0, 0.0, protocol.z_cmd_ft, 0.0};
+  p.initial_integral_ft_s = 0.0;
+  if (protocol.start == StartCondition::kTrimmed) {
+    const Eigen::Vector2d d0 = source->SteadyAccelerations(protocol.z_cmd_ft, 0.0);
+    if (const auto e = LinearSteadyError(b, d0)) {
+      p.initial_plant = {(*e)(kW), 0.0, (*e)(kTheta), protocol.z_cmd_ft + (*e)(kZ), 0.0};
+      if (integral) p.initial_integral_ft_s = (*e)(4);
+    } else {
+      b.message = "linear loop singular: started at rest. ";
+    }
+  }
+  b.ok = true;
+  return b;
+}
+
+Evaluation Evaluate(const SuboffModel& model, const SeaCase& sea, const Design& design,
+                    const Protocol& protocol, bool keep_samples) {
+  Evaluation ev;
+  ev.metrics.mean_depth_ft = ev.metrics.rms_about_mean_ft = ev.metrics.rms_about_command_ft =
+      ev.metrics.max_abs_about_mean_ft = ev.metrics.max_abs_about_command_ft = NAN;
+  const BuiltScheme b = BuildScheme(model, sea, design, protocol);
+  if (!b.ok) {
+    ev.status = b.status;
+    ev.message = b.message;
+    return ev;
+  }
+  ev.eigenvalues = b.eigenvalues;
+  ev.max_real_eigenvalue = b.max_real_eigenvalue;
+  ev.S = b.S;
+  ev.K = b.K;
+  ev.Ks = b.Ks;
+  ev.feedforward_gain = b.feedforward_gain;
+
+  sim::IntegratorOptions o;
+  o.t_end_s = protocol.t_end_s;
+  o.sample_dt_s = protocol.sample_dt_s;
+  o.rtol = protocol.rtol;
+  o.atol = protocol.atol;
+  o.max_step_s = protocol.max_step_s;
+  o.max_steps = protocol.max_steps;
+  o.initial_step_s = 0.05;
+  sim::SimulationResult r;
+  try {
+    r = sim::Simulate(b.problem, o);
+  } catch (const std::invalid_argument& e) {
+    ev.status = EvalStatus::kInvalidInput;
+    ev.message = e.what();
+    return ev;
+  }
+  ev.steps = r.steps;
+  ev.rhs_evaluations = r.rhs_evaluations;
+  const sim::Samples& s = r.samples;
+  const double pitch_limit = protocol.envelope_pitch_deg / kRadToDeg;
+  bool left = false;
+  double t_left = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    ev.max_abs_theta_deg = std::max(ev.max_abs_theta_deg, std::abs(s.theta_rad[i]) * kRadToDeg);
+    ev.max_abs_plane_rad = std::max(
+        {ev.max_abs_plane_rad, std::abs(s.delta_bow_rad[i]), std::abs(s.delta_stern_rad[i])});
+    if (!left && (std::abs(s.theta_rad[i]) >= pitch_limit ||
+                  s.z_ft[i] <= protocol.envelope_min_depth_ft)) {
+      left = true;
+      t_left = s.t_s[i];
+    }
+  }
+  ev.message = b.message;
+  if (!r.ok()) {
+    ev.status = EvalStatus::kSimulationFailed;
+    ev.message += r.message;
+  } else if (left) {
+    ev.status = EvalStatus::kLeftEnvelope;
+    ev.message += "left the model's range (|theta| >= " +
+                  std::to_string(protocol.envelope_pitch_deg) + " deg or depth <= " +
+                  std::to_string(protocol.envelope_min_depth_ft) + " ft) at t = " +
+                  std::to_string(t_left) + " s.";
+  } else {
+    ev.metrics = sim::ComputeDepthMetrics(s, protocol.settle_s, protocol.t_end_s);
+    ev.message += r.message;
+  }
+  if (keep_samples) ev.samples = std::move(r.samples);
+  return ev;
+}
+
+}  // namespace smc::periscope

@@ -1,0 +1,51 @@
+#include "pipeline/periscope/periscope_case.h"
+
+#include <stdexcept>
+
+namespace smc::periscope {
+
+bool Case::IsValid(std::string* why) const {
+  if (sea_state != 3 && sea_state != 4) {
+    *why = "Case " + name + ": sea_state = " + std::to_string(sea_state) + " must be 3 or 4.";
+    return false;
+  }
+  if (!(scales.first_order >= 0.0) || !(scales.suction >= 0.0)) {
+    *why = "Case " + name + ": wave scales must be finite and non-negative.";
+    return false;
+  }
+  return realisation.IsValid(why);
+}
+
+Case CaseByName(const std::string& name) {
+  Case c;
+  c.name = name;
+  if (name == "ss3_head" || name == "ss3_beam") c.sea_state = 3;
+  else if (name == "ss4_head" || name == "ss4_beam") c.sea_state = 4;
+  else
+    throw std::invalid_argument("case '" + name +
+                                "' is not one of ss3_head, ss3_beam, ss4_head, ss4_beam");
+  c.heading_deg = name.ends_with("head") ? waves::kHeadSeasDeg : waves::kBeamSeasDeg;
+  return c;
+}
+
+std::vector<Case> ChapterCases(const waves::RealisationOptions& realisation,
+                               std::uint64_t seed_base) {
+  std::vector<Case> out;
+  std::uint64_t i = 0;
+  for (const char* n : {"ss3_head", "ss3_beam", "ss4_head", "ss4_beam"}) {
+    Case c = CaseByName(n);
+    c.realisation = realisation;
+    c.realisation.seed = seed_base + i++;
+    out.push_back(c);
+  }
+  return out;
+}
+
+std::shared_ptr<const waves::WaveField> BuildWaveField(const SuboffModel& model, const Case& c) {
+  waves::WaveFieldOptions o;
+  o.heading_deg = c.heading_deg;
+  o.realisation = c.realisation;
+  return std::make_shared<const waves::WaveField>(model, waves::SeaStateByNumber(c.sea_state), o);
+}
+
+}  // namespace smc::periscope

@@ -1,0 +1,40 @@
+#pragma once
+// The four sea cases of Tables 15-18 (DECODED.md section 7): sea state 3 or 4, head (180 deg)
+// or beam (90 deg) seas, at six knots. One case is one fixed realisation of the sea (seed, N
+// components, band), so every controller compared within a case meets the same waves, and its
+// calibrated wave-force scales (DECODED.md section 9).
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "models/suboff_model.h"
+#include "pipeline/periscope/trim_wave_disturbance.h"
+#include "pipeline/waves/wave_field.h"
+
+namespace smc::periscope {
+
+struct Case {
+  std::string name;                 // ss3_head, ss3_beam, ss4_head, ss4_beam
+  int sea_state = 3;                // 3 or 4 (Bales 1983, sea_spectrum.h)
+  double heading_deg = waves::kHeadSeasDeg;
+  waves::RealisationOptions realisation;  // N, seed, band
+  WaveScales scales;                // calibrated (calibration.h) or given
+
+  // False (with a sentence naming the field) when a field is out of range.
+  bool IsValid(std::string* why) const;
+};
+
+// The four cases of the chapter, with the given realisation options and seed_base + index as
+// seed (ss3_head 0, ss3_beam 1, ss4_head 2, ss4_beam 3); unit scales.
+std::vector<Case> ChapterCases(const waves::RealisationOptions& realisation,
+                               std::uint64_t seed_base);
+
+// "ss3_head" -> sea state 3, 180 deg, etc.; throws std::invalid_argument otherwise.
+Case CaseByName(const std::string& name);
+
+// The case's wave field with unit scales (the scales are applied by TrimWaveDisturbance).
+// Construction costs some 40-100 ms: build it once per case and share it (immutable).
+std::shared_ptr<const waves::WaveField> BuildWaveField(const SuboffModel& model, const Case& c);
+
+}  // namespace smc::periscope

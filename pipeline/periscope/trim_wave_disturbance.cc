@@ -1,0 +1,52 @@
+#include "pipeline/periscope/trim_wave_disturbance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace smc::periscope {
+
+Eigen::Vector2d TrimForceMoment(const SuboffModel& model, const TrimLoads& trim) {
+  return {1000.0 * trim.heavy_klb, 1000.0 * trim.shift_aft_klb * model.trim_shift_lever_ft};
+}
+
+TrimWaveDisturbance::TrimWaveDisturbance(const SuboffModel& model,
+                                         std::shared_ptr<const waves::WaveField> waves,
+                                         const TrimLoads& trim, const WaveScales& scales,
+                                         double envelope_pitch_deg)
+    : inverse_inertia_(model.disturbance_inertia.inverse()),
+      waves_(std::move(waves)),
+      trim_(TrimForceMoment(model, trim)),
+      scales_(scales),
+      envelope_pitch_rad_(envelope_pitch_deg * std::numbers::pi / 180.0) {}
+
+Eigen::Vector2d TrimWaveDisturbance::ForceMoment(double t_s, double depth_ft,
+                                                 double theta_rad) const {
+  Eigen::Vector2d fm = trim_;
+  if (!waves_) return fm;
+  const double d = std::max(depth_ft, 0.0);
+  const double th = std::clamp(theta_rad, -envelope_pitch_rad_, envelope_pitch_rad_);
+  const waves::WaveLoads l = waves_->Loads(t_s, d, th);
+  fm(0) += scales_.first_order * l.force_down_lb - scales_.suction * l.suction_up_lb;
+  fm(1) += scales_.first_order * l.moment_bow_up_lb_ft +
+           scales_.suction * l.suction_moment_bow_up_lb_ft;
+  return fm;
+}
+
+Eigen::Vector2d TrimWaveDisturbance::Accelerations(double t_s, const double* x) const {
+  return inverse_inertia_ * ForceMoment(t_s, x[kZ], x[kTheta]);
+}
+
+Eigen::Vector2d TrimWaveDisturbance::SteadyAccelerations(double depth_ft, double theta_rad) const {
+  Eigen::Vector2d fm = trim_;
+  if (waves_) {
+    const double d = std::max(depth_ft, 0.0);
+    const double th = std::clamp(theta_rad, -envelope_pitch_rad_, envelope_pitch_rad_);
+    const waves::WaveLoads l = waves_->Loads(0.0, d, th);
+    fm(0) -= scales_.suction * l.suction_up_lb;
+    fm(1) += scales_.suction * l.suction_moment_bow_up_lb_ft;
+  }
+  return inverse_inertia_ * fm;
+}
+
+}  // namespace smc::periscope

@@ -1,0 +1,175 @@
+#include "pipeline/scenario/periscope_spec.h"
+
+#include <cmath>
+
+namespace smc::scenario {
+namespace {
+
+void Positive(YamlMap& m, const std::string& key, double v) {
+  if (!(v > 0.0)) m.Fail(key, "a positive number");
+}
+
+YAML::Node Walk(const std::string& file, const std::string& dotted) {
+  YAML::Node n = LoadYamlFile(file);
+  std::string rest = dotted;
+  while (!rest.empty()) {
+    const auto dot = rest.find('.');
+    const std::string key = rest.substr(0, dot);
+    rest = dot == std::string::npos ? "" : rest.substr(dot + 1);
+    if (!n.IsMap() || !n[key]) throw InputError(file, dotted, 0, "a printed value at this key");
+    n = n[key];
+  }
+  return n;
+}
+
+}  // namespace
+
+periscope::Case ParsePeriscopeCase(YamlMap& m) {
+  const std::string name =
+      m.Choice("case", {"ss3_head", "ss3_beam", "ss4_head", "ss4_beam"});
+  periscope::Case c = periscope::CaseByName(name);
+  const int n = m.Integer("components");
+  if (n < 1 || n > 4096) m.Fail("components", "an integer number of wave components in [1, 4096]");
+  c.realisation.components = n;
+  const int seed = m.Integer("seed");
+  if (seed < 0) m.Fail("seed", "a non-negative integer seed");
+  c.realisation.seed = static_cast<std::uint64_t>(seed);
+  c.realisation.band_low_over_peak = m.NumberOr("band_low_over_peak", 0.5);
+  c.realisation.band_high_over_peak = m.NumberOr("band_high_over_peak", 4.0);
+  c.realisation.jitter_fraction = m.NumberOr("jitter_fraction", 0.8);
+  std::string why;
+  if (!c.realisation.IsValid(&why)) m.Fail("band_low_over_peak", why);
+  m.Finish();
+  return c;
+}
+
+periscope::Protocol ParsePeriscopeProtocol(YamlMap& m) {
+  periscope::Protocol p;
+  p.z_cmd_ft = m.Number("z_cmd_ft");
+  p.start = m.Choice("start", {"trimmed", "rest"}) == "trimmed" ? periscope::StartCondition::kTrimmed
+                                                               : periscope::StartCondition::kRest;
+  p.settle_s = m.Number("settle_s");
+  p.t_end_s = m.Number("t_end_s");
+  p.sample_dt_s = m.Number("sample_dt_s");
+  p.rtol = m.Number("rtol");
+  p.atol = m.NumberOr("atol", p.atol);
+  p.max_step_s = m.Number("max_step_s");
+  p.max_steps = m.Has("max_steps") ? m.Integer("max_steps") : p.max_steps;
+  p.envelope_pitch_deg = m.NumberOr("envelope_pitch_deg", p.envelope_pitch_deg);
+  std::string why;
+  if (!p.IsValid(&why)) m.Fail("t_end_s", why);
+  m.Finish();
+  return p;
+}
+
+periscope::Design PrintedSmcDesign(const std::string& ref, const std::string& table,
+                                   const std::string& stage, const std::string& case_name) {
+  const std::string base = table + "." + stage + ".";
+  periscope::Design d = periscope::InitialDesign(table == "table17" ? periscope::Scheme::kSmcIntegral
+                                                 : table == "table16"
+                                                     ? periscope::Scheme::kSmcFeedforward
+                                                     : periscope::Scheme::kSmcBasic);
+  const YAML::Node S = Walk(ref, base + "S_lower." + case_name);
+  const int rows = table == "table17" ? 3 : 2;
+  if (!S.IsSequence() || static_cast<int>(S.size()) != rows)
+    throw InputError(ref, base + "S_lower." + case_name, S.Mark().line + 1,
+                     "a " + std::to_string(rows) + " x 2 matrix");
+  d.S_lower.resize(rows, 2);
+  for (int i = 0; i < rows; ++i) {
+    const auto row = NumberList(S[i], ref, base + "S_lower." + case_name, 2);
+    d.S_lower(i, 0) = row[0];
+    d.S_lower(i, 1) = row[1];
+  }
+  const auto eta = NumberList(Walk(ref, base + "eta." + case_name), ref, base + "eta", 2);
+  d.eta = {eta[0], eta[1]};
+  const auto hf = NumberList(Walk(ref, base + "H_F_klb." + case_name), ref, base + "H_F_klb", 2);
+  d.trim = {hf[0], hf[1]};
+  if (table == "table16")
+    d.w_co_rad_s = ScalarNumber(Walk(ref, base + "w_co_rad_s." + case_name), ref, base + "w_co");
+  return d;
+}
+
+periscope::CalibrationTarget PrintedTargets(const std::string& ref, const std::string& table,
+                                            const std::string& stage, const std::string& case_name) {
+  const std::string base = table + "." + stage + ".";
+  periscope::CalibrationTarget t;
+  t.mean_depth_ft =
+      ScalarNumber(Walk(ref, base + "mean_depth_ft." + case_name), ref, base + "mean_depth_ft");
+  t.rms_about_mean_ft =
+      ScalarNumber(Walk(ref, base + "rms_error_ft." + case_name), ref, base + "rms_error_ft");
+  return t;
+}
+
+CalibrationSpec ParseCalibration(YamlMap& m, const std::string& ref, const std::string& case_name) {
+  CalibrationSpec c;
+  c.design_source = m.Choice("design", {"table15.initial"});
+  if (ref.empty()) m.Fail("design", "a top-level 'reference' file holding " + c.design_source);
+  c.design = PrintedSmcDesign(ref, "table15", "initial", case_name);
+  c.target = PrintedTargets(ref, "table15", "initial", case_name);
+  YamlMap p = m.Map("protocol");
+  c.protocol = ParsePeriscopeProtocol(p);
+  c.options.mean_tolerance_ft = m.Number("mean_tolerance_ft");
+  Positive(m, "mean_tolerance_ft", c.options.mean_tolerance_ft);
+  c.options.rms_tolerance_ft = m.Number("rms_tolerance_ft");
+  Positive(m, "rms_tolerance_ft", c.options.rms_tolerance_ft);
+  c.options.max_iterations = m.Integer("max_iterations");
+  if (c.options.max_iterations < 1) m.Fail("max_iterations", "an integer >= 1");
+  m.Finish();
+  return c;
+}
+
+periscope::ApproachSpec ParseApproach(YamlMap& m) {
+  periscope::ApproachSpec a;
+  a.start_depth_ft = m.Number("start_depth_ft");
+  a.target_depth_ft = m.Number("target_depth_ft");
+  a.step_time_s = m.Number("step_time_s");
+  a.t_end_s = m.Number("t_end_s");
+  a.mean_from_s = m.Number("mean_from_s");
+  a.trim.heavy_klb = m.Number("heavy_klb");
+  a.trim.shift_aft_klb = m.Number("shift_aft_klb");
+  a.sample_dt_s = m.Number("sample_dt_s");
+  a.rtol = m.Number("rtol");
+  a.atol = m.NumberOr("atol", a.atol);
+  a.max_step_s = m.Number("max_step_s");
+  std::string why;
+  if (!a.IsValid(&why)) m.Fail("mean_from_s", why);
+  m.Finish();
+  return a;
+}
+
+periscope::Design ParseSmcController(YamlMap& m) {
+  m.Choice("scheme", {"smc_basic"});
+  periscope::Design d = periscope::InitialDesign(periscope::Scheme::kSmcBasic);
+  d.S_lower = m.Matrix("S_lower", 2, 2);
+  const auto eta = m.Vector("eta", 2);
+  for (double e : eta)
+    if (e < 0) m.Fail("eta", "non-negative switching gains");
+  d.eta = {eta[0], eta[1]};
+  const auto phi = m.Vector("phi", 2);
+  for (double p : phi)
+    if (p <= 0) m.Fail("phi", "positive boundary-layer thicknesses");
+  d.phi = {phi[0], phi[1]};
+  m.Finish();
+  return d;
+}
+
+ApproachScenario ParseApproachScenario(const Scenario& s) {
+  YamlMap root(s.extra, s.file, "");
+  for (const char* key : {"name", "kind", "description", "model", "reference"})
+    if (root.Has(key)) root.Raw(key);  // read by LoadScenario
+  ApproachScenario a;
+  a.figure = root.Integer("figure");
+  if (a.figure != 35 && a.figure != 36) root.Fail("figure", "35 (path) or 36 (state parameters)");
+  YamlMap w = root.Map("waves");
+  a.sea_case = ParsePeriscopeCase(w);
+  YamlMap c = root.Map("calibration");
+  a.calibration = ParseCalibration(c, s.reference_file, a.sea_case.name);
+  YamlMap ap = root.Map("approach");
+  a.approach = ParseApproach(ap);
+  YamlMap ct = root.Map("controller");
+  a.design = ParseSmcController(ct);
+  root.Finish();
+  return a;
+}
+
+}  // namespace smc::scenario

@@ -1,0 +1,44 @@
+name: figure35
+kind: approach
+description: >-
+  Figure 35: path of the
+  basic MIMO sliding mode law (Eq. 216-219) on a step in commanded depth from 140 ft to
+  periscope depth (50 ft), sea state 3 head seas, trimmed 25 klb heavy with no moment
+  correction. Wave forces: the rebuilt model (Chapter III is not in the seed) with the
+  ss3_head scales calibrated on the Table 15 initial design (DECODED.md section 9).
+model: ../models/suboff_6kt.yaml
+reference: ../reference/thesis_tables.yaml
+figure: 35
+waves:
+  case: ss3_head
+  components: 32             # wave components (speed: see scenarios/README_periscope.md)
+  seed: 1
+calibration:
+  design: table15.initial    # the printed initial design of the case
+  protocol:
+    z_cmd_ft: 55.0
+    start: trimmed
+    settle_s: 100.0
+    t_end_s: 400.0
+    sample_dt_s: 0.5
+    rtol: 1.0e-6
+    max_step_s: 1.0
+  mean_tolerance_ft: 0.005
+  rms_tolerance_ft: 0.005
+  max_iterations: 12
+approach:
+  start_depth_ft: 140.0
+  target_depth_ft: 50.0
+  step_time_s: 20.0
+  t_end_s: 700.0
+  mean_from_s: 400.0         # mean depth at periscope depth over t = 400-700 s
+  heavy_klb: 25.0
+  shift_aft_klb: 0.0         # no moment correction
+  sample_dt_s: 0.25
+  rtol: 1.0e-6
+  max_step_s: 0.5
+controller:
+  scheme: smc_basic
+  S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]]   # Eq. 216, rows theta, z
+  eta: [0.05, 0.05]                                 # Eq. 218
+  phi: [1.0, 1.0]                                   # Eq. 219

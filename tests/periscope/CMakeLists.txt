@@ -1,0 +1,1 @@
+smc_add_test(periscope_test periscope_test.cc LIBS smc_periscope smc_scenario smc_models)
