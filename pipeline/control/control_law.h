@@ -81,12 +81,16 @@ T ClipPlane(const T& delta, double delta_max_rad) {
 }
 
 // Full evaluation: plane angles [bow, stern] (clipped) from the error state.
+// `offset` is the feedforward: for sliding mode it enters inside the surfaces
+// (S_f of Eq. 189, 222); for state feedback it is added to the control (u = K e + u_ff).
 template <typename T>
-void PlaneCommands(const ControlLaw& law, const T* e, const T* sigma_offset, T* planes_out) {
+void PlaneCommands(const ControlLaw& law, const T* e, const T* offset, T* planes_out) {
   T sigma[2] = {T(0.0), T(0.0)};
   T u[2] = {T(0.0), T(0.0)};
-  if (law.family == LawFamily::kSlidingMode) SlidingSurfaces(law, e, sigma_offset, sigma);
+  if (law.family == LawFamily::kSlidingMode) SlidingSurfaces(law, e, offset, sigma);
   UnclippedControl(law, e, sigma, u);
+  if (law.family == LawFamily::kStateFeedback && offset)
+    for (int j = 0; j < law.controls(); ++j) u[j] += offset[j];
   planes_out[kBow] = T(0.0);
   planes_out[kStern] = T(0.0);
   for (int j = 0; j < law.controls(); ++j)

@@ -277,15 +277,10 @@ BuiltScheme BuildScheme(const SuboffModel& model, const SeaCase& sea, const Desi
     b.eigenvalues = bl.design.eigenvalues;
     b.A_cl = A + B * law.K;
     if (ff) {
-      // u = K e - B1^-1 d_f through the feedforward channel (see the header).
+      // u = K e - B1^-1 d_f: the feedforward enters the control directly (control_law.h).
       const Eigen::Matrix2d B1 = B.topRows(2);
-      law.family = LawFamily::kSlidingMode;
-      law.S = Eigen::MatrixXd::Zero(n, 2);
-      law.Ks = -B1.inverse();
-      law.eta = Eigen::Vector2d::Constant(kCancelScale);
-      law.phi = Eigen::Vector2d::Constant(kCancelScale);
-      b.feedforward_gain = Eigen::Matrix2d::Identity();
-      b.E_cl = B * law.Ks;
+      b.feedforward_gain = -B1.inverse();
+      b.E_cl = B * b.feedforward_gain;
     }
   }
   SortEigenvalues(&b.eigenvalues);

@@ -27,9 +27,7 @@
 //     (BuildLaw source "lqr") with Q = diag(10^log10_Q), R = diag(R_diag).
 //   kFullStateFeedforward: u = K e - B1^-1 d_f, B1 = top 2 x 2 of B: the planes cancel the
 //     filtered disturbance accelerations in the w', q' rows (linear steady error zero).
-//     Carried by the simulator's feedforward channel as a sliding-mode law with S = 0,
-//     Ks = -B1^-1, eta = phi = kCancelScale and G = I2, so that
-//     Ks eta satsign(G d_f / phi) = -B1^-1 d_f while |d_f| <= kCancelScale (ft/s^2, rad/s^2).
+//     The simulator adds G d_f (G = -B1^-1) to the state-feedback control.
 //   kFullStateIntegral: the same LQR on the 5 states with zI.
 //
 // Start (Protocol::start): kTrimmed starts the plant at the linear closed-loop steady state
@@ -70,8 +68,6 @@ std::optional<Scheme> SchemeFromString(const std::string& name);
 bool IsSlidingMode(Scheme scheme);
 bool HasIntegral(Scheme scheme);
 bool HasFeedforward(Scheme scheme);
-
-inline constexpr double kCancelScale = 1000.0;  // see kFullStateFeedforward above
 
 struct Design {
   Scheme scheme = Scheme::kSmcBasic;

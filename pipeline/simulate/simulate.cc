@@ -153,8 +153,6 @@ std::string ValidateProblem(const Problem& p) {
              std::to_string(i - 1) + "; sort by start time.";
   }
   const Feedforward& ff = p.feedforward;
-  if (ff.kind != FeedforwardKind::kNone && law.family != LawFamily::kSlidingMode)
-    return "Problem.feedforward needs a sliding mode law (it enters through sigma).";
   if (ff.kind == FeedforwardKind::kConstantOffset && ff.sigma_offset.size() != m)
     return SizeMismatch("feedforward.sigma_offset", ff.sigma_offset, m, 1, "one per control");
   if ((ff.kind == FeedforwardKind::kDisturbanceGain ||
