@@ -14,7 +14,17 @@ waves:
   components: 32             # wave components (speed: see scenarios/README_periscope.md)
   seed: 1
 calibration:
-  design: table15.initial    # the printed initial design of the case
+  # The one calibration of DECODED.md section 9: the wave-force scales (a first order, b >= 0
+  # suction) that make this initial design meet this target in this sea (format:
+  # scenarios/README_periscope.md).
+  design:                    # printed Table 15 initial values, ss3_head
+    S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]]   # rows theta, z
+    eta: [0.05, 0.05]
+    H_klb: 20.0
+    F_klb: 0.0
+  target:                    # printed Table 15 initial values, ss3_head
+    mean_depth_ft: 53.46
+    rms_error_ft: 1.48       # about the mean
   protocol:
     z_cmd_ft: 55.0
     start: trimmed
@@ -23,9 +33,16 @@ calibration:
     sample_dt_s: 0.5
     rtol: 1.0e-6
     max_step_s: 1.0
-  mean_tolerance_ft: 0.005
+  mean_tolerance_ft: 0.005   # half the last printed digit
   rms_tolerance_ft: 0.005
-  max_iterations: 12
+  search:                    # coarse grid, then COBYLA from the best cells (calibration.h)
+    a_min: 0.25
+    a_max: 16.0
+    a_points: 10             # log-spaced
+    b_max: 32.0
+    b_points: 4              # b = b_max (j / 3)^2, j = 0..3
+    refine_starts: 2
+    max_iterations: 15       # simulations per refinement
 approach:
   start_depth_ft: 140.0
   target_depth_ft: 50.0

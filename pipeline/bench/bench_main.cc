@@ -88,6 +88,29 @@ int main() {
     items.push_back({fig.name + " runs + rendering + report", 300, 3,
                      [&fig] { return runner::RunJob(fig).summary; }});
   }
+  // Tables 15-18: one repetition each (a second would hit the process-wide optimisation
+  // cache); the detail lists the NLopt status and evaluations of every optimisation.
+  for (const char* t : {"table15", "table16", "table17", "table18"}) {
+    items.push_back({std::string(t) + " optimisations + report (first run)", 15000, 1, [t] {
+                       const runner::JobOutput o = runner::RunJob(Load(t));
+                       std::string d;
+                       auto add = [&d](const nlohmann::json& c, const std::string& name) {
+                         d += " " + name + ":" + c.at("optimiser_status").get<std::string>().substr(6) +
+                              "/" + std::to_string(c.at("evaluations").get<int>());
+                       };
+                       if (o.result.contains("optimisation"))
+                         for (const auto& c : o.result.at("optimisation").at("cases"))
+                           add({{"optimiser_status", c.at("optimiser").at("status")},
+                                {"evaluations", c.at("optimiser").at("evaluations")}},
+                               c.at("case").get<std::string>());
+                       else
+                         for (const auto& r : o.result.at("comparison").at("rows"))
+                           if (r.at("scheme").get<std::string>().rfind("full_state", 0) == 0)
+                             for (const auto& [name, c] : r.at("cases").items())
+                               add(c, r.at("scheme").get<std::string>() + "." + name);
+                       return d;
+                     }});
+  }
   std::printf("%-44s %12s %10s  %s\n", "item", "ms/run", "target", "detail");
   int missed = 0;
   for (const Item& item : items) {

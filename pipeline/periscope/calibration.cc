@@ -1,133 +1,316 @@
 #include "pipeline/periscope/calibration.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numeric>
 #include <sstream>
+#include <stdexcept>
+
+#include "pipeline/optimise/once_cache.h"
+#include "pipeline/optimise/optimiser.h"
 
 namespace smc::periscope {
 namespace {
 
-struct Point {
-  bool ok = false;
-  std::string status;
-  Eigen::Vector2d f = Eigen::Vector2d::Zero();  // [mean - mean*, rms - rms*]
-  double mean = NAN, rms = NAN;
-};
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+std::string Num(double v, int digits = 4) {
+  std::ostringstream o;
+  o.precision(digits);
+  o << v;
+  return o.str();
+}
+
+// Thrown by the refinement objective at the first point meeting both tolerances: it ends the
+// COBYLA run (Minimise rethrows an objective's exception unchanged) without more simulations.
+struct TargetsMet {};
+
+// Why the best point misses the targets, from what the evaluated points show (see header).
+std::string WhyNotMet(const std::vector<CalibrationIterate>& path, const CalibrationIterate& best,
+                      const CalibrationTarget& t, const CalibrationOptions& o) {
+  double m_lo = kInf, m_hi = -kInf, r_lo = kInf, r_hi = -kInf;
+  for (const auto& p : path) {
+    if (p.status != "ok") continue;
+    m_lo = std::min(m_lo, p.mean_depth_ft);
+    m_hi = std::max(m_hi, p.mean_depth_ft);
+    r_lo = std::min(r_lo, p.rms_about_mean_ft);
+    r_hi = std::max(r_hi, p.rms_about_mean_ft);
+  }
+  const std::string range = "a in [" + Num(o.a_min) + ", " + Num(o.a_max) + "], b in [0, " +
+                            Num(o.b_max) + "]";
+  std::ostringstream s;
+  s << "Not converged: at the best point a = " << Num(best.scales.first_order)
+    << ", b = " << Num(best.scales.suction) << " the mean depth is "
+    << Num(best.mean_depth_ft, 5) << " ft (target " << Num(t.mean_depth_ft, 5) << " +- "
+    << Num(o.mean_tolerance_ft) << ") and the RMS " << Num(best.rms_about_mean_ft, 4)
+    << " ft (target " << Num(t.rms_about_mean_ft, 4) << " +- " << Num(o.rms_tolerance_ft)
+    << "). ";
+  const bool mean_out = t.mean_depth_ft < m_lo - o.mean_tolerance_ft ||
+                        t.mean_depth_ft > m_hi + o.mean_tolerance_ft;
+  const bool rms_out = t.rms_about_mean_ft < r_lo - o.rms_tolerance_ft ||
+                       t.rms_about_mean_ft > r_hi + o.rms_tolerance_ft;
+  if (best.scales.suction <= 1e-3 * o.b_max) {
+    s << "The best point lies on the physical bound b = 0: the search pressed towards b < 0, "
+         "a downward mean (suction) force, which is not allowed. ";
+  }
+  if (mean_out) {
+    s << "The mean depth target " << Num(t.mean_depth_ft, 5) << " ft is out of reach: the "
+      << "evaluated points (" << range << ") give means from " << Num(m_lo, 5) << " to "
+      << Num(m_hi, 5) << " ft; "
+      << (t.mean_depth_ft > m_hi
+              ? "it needs a deeper mean, i.e. more downward force than any b >= 0 gives (a "
+                "negative suction scale, which is not physical). "
+              : "it needs a shallower mean, i.e. more upward force than any b <= b_max gives "
+                "without the boat leaving its envelope. ");
+  }
+  if (rms_out) {
+    s << "The RMS target " << Num(t.rms_about_mean_ft, 4) << " ft is out of reach: the "
+      << "evaluated points give RMS from " << Num(r_lo, 4) << " to " << Num(r_hi, 4) << " ft. ";
+  }
+  if (!mean_out && !rms_out) {
+    // Both reachable alone: what RMS do the points nearest the mean target have?
+    std::vector<const CalibrationIterate*> near;
+    for (const auto& p : path)
+      if (p.status == "ok") near.push_back(&p);
+    std::stable_sort(near.begin(), near.end(), [&](const auto* x, const auto* y) {
+      return std::abs(x->mean_depth_ft - t.mean_depth_ft) < std::abs(y->mean_depth_ft - t.mean_depth_ft);
+    });
+    near.resize(std::min<std::size_t>(near.size(), 5));
+    double lo = kInf, hi = -kInf, off = 0.0;
+    for (const auto* p : near) {
+      lo = std::min(lo, p->rms_about_mean_ft);
+      hi = std::max(hi, p->rms_about_mean_ft);
+      off = std::max(off, std::abs(p->mean_depth_ft - t.mean_depth_ft));
+    }
+    s << "Each target is reachable alone but not together: the " << near.size()
+      << " evaluated points nearest the mean target (within " << Num(off, 3)
+      << " ft of it) have RMS from " << Num(lo, 4) << " to " << Num(hi, 4) << " ft"
+      << (t.rms_about_mean_ft < lo || t.rms_about_mean_ft > hi
+              ? ", which excludes the RMS target: wherever the search looked (b >= 0) the "
+                "rebuilt sea does not give this mean and this RMS at once."
+              : "; the RMS target lies inside, so the search may have missed it on a rough "
+                "landscape (more grid points or refinements may find it).");
+  }
+  return s.str();
+}
 
 }  // namespace
+
+std::string CalibrationOptions::IsValid() const {
+  auto bad = [](const std::string& field, double v, const std::string& rule) {
+    return "CalibrationOptions." + field + " = " + Num(v, 6) + ": " + rule + ".";
+  };
+  if (!(mean_tolerance_ft > 0)) return bad("mean_tolerance_ft", mean_tolerance_ft, "must be > 0");
+  if (!(rms_tolerance_ft > 0)) return bad("rms_tolerance_ft", rms_tolerance_ft, "must be > 0");
+  if (!(a_min > 0)) return bad("a_min", a_min, "must be > 0");
+  if (!(a_max > a_min) || !std::isfinite(a_max)) return bad("a_max", a_max, "must be finite and > a_min");
+  if (a_points < 2) return bad("a_points", a_points, "must be >= 2");
+  if (!(b_max > 0) || !std::isfinite(b_max)) return bad("b_max", b_max, "must be finite and > 0");
+  if (b_points < 2) return bad("b_points", b_points, "must be >= 2");
+  if (refine_starts < 0) return bad("refine_starts", refine_starts, "must be >= 0");
+  if (max_iterations < 1) return bad("max_iterations", max_iterations, "must be >= 1");
+  if (!(start.first_order >= a_min && start.first_order <= a_max))
+    return bad("start.first_order", start.first_order, "must lie in [a_min, a_max]");
+  if (!(start.suction >= 0 && start.suction <= b_max))
+    return bad("start.suction", start.suction, "must lie in [0, b_max]");
+  return "";
+}
+
+CalibrationResult CalibrateWith(const CalibrationEvaluator& evaluate,
+                                const CalibrationTarget& target,
+                                const CalibrationOptions& options) {
+  if (const std::string why = options.IsValid(); !why.empty()) throw std::invalid_argument(why);
+  const double cpu0 = ThreadCpuSeconds();
+  const CalibrationOptions& o = options;
+  CalibrationResult res;
+  res.target = target;
+  res.options = options;
+
+  auto met = [&](const CalibrationIterate& p) {
+    return p.status == "ok" &&
+           std::abs(p.mean_depth_ft - target.mean_depth_ft) <= o.mean_tolerance_ft &&
+           std::abs(p.rms_about_mean_ft - target.rms_about_mean_ft) <= o.rms_tolerance_ft;
+  };
+  auto eval = [&](double a, double b, const std::string& phase) -> const CalibrationIterate& {
+    CalibrationIterate p = evaluate(WaveScales{a, b});
+    p.scales = WaveScales{a, b};
+    p.phase = phase;
+    const bool ok = p.status == "ok" && std::isfinite(p.mean_depth_ft) &&
+                    std::isfinite(p.rms_about_mean_ft);
+    if (!ok) {
+      if (p.status == "ok") p.status = "non-finite mean or RMS";
+      p.mean_depth_ft = p.rms_about_mean_ft = NAN;
+      p.mismatch = kInf;
+      ++res.failed_evaluations;
+    } else {
+      const double em = (p.mean_depth_ft - target.mean_depth_ft) / o.mean_tolerance_ft;
+      const double er = (p.rms_about_mean_ft - target.rms_about_mean_ft) / o.rms_tolerance_ft;
+      p.mismatch = em * em + er * er;
+    }
+    ++res.evaluations;
+    res.path.push_back(std::move(p));
+    return res.path.back();
+  };
+
+  // 1. Coarse grid and the start point.
+  const double log_a_min = std::log(o.a_min), log_a_max = std::log(o.a_max);
+  const double log_a_step = (log_a_max - log_a_min) / (o.a_points - 1);
+  for (int i = 0; i < o.a_points; ++i) {
+    const double a = i == o.a_points - 1 ? o.a_max : std::exp(log_a_min + i * log_a_step);
+    for (int j = 0; j < o.b_points; ++j) {
+      const double f = static_cast<double>(j) / (o.b_points - 1);
+      eval(a, o.b_max * f * f, "grid");
+    }
+  }
+  eval(o.start.first_order, o.start.suction, "start");
+
+  auto best_index = [&]() {
+    std::size_t k = 0;
+    for (std::size_t i = 1; i < res.path.size(); ++i)
+      if (res.path[i].mismatch < res.path[k].mismatch) k = i;
+    return k;
+  };
+
+  // 2. Refine from the best grid points (distinct cells, lowest J first, ties by index).
+  std::vector<std::size_t> order(res.path.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return res.path[x].mismatch < res.path[y].mismatch;
+  });
+  const double b_scale = o.b_max / (o.b_points - 1) / 2.0;
+  for (int k = 0; k < o.refine_starts && k < static_cast<int>(order.size()); ++k) {
+    const CalibrationIterate s = res.path[order[k]];
+    if (!std::isfinite(s.mismatch) || met(res.path[best_index()])) break;
+    ++res.iterations;
+    const std::string phase = "refine " + std::to_string(k + 1);
+    std::vector<opt::Variable> vars = {
+        {"log_first_order_scale", std::log(s.scales.first_order), log_a_step / 2.0, log_a_min,
+         log_a_max},
+        {"suction_scale", s.scales.suction, b_scale, 0.0, o.b_max}};
+    opt::Options mo;
+    mo.max_evaluations = o.max_iterations;
+    mo.initial_step_scaled = 1.0;
+    mo.xtol_rel_scaled = 1e-3;
+    mo.ftol_rel = 0.0;
+    mo.failure_penalty = 1e12;
+    auto objective = [&](const std::vector<double>& x) {
+      const CalibrationIterate& p = eval(std::exp(x[0]), x[1], phase);
+      if (met(p)) throw TargetsMet{};
+      return opt::Evaluation{std::isfinite(p.mismatch), p.mismatch, p.status};
+    };
+    // The tolerance box as four constraints, linear in the normalised errors: COBYLA's linear
+    // models of them give Newton-like steps towards the box, J ranks the points.
+    // Minimise computes the constraints right after the objective at the same x (optimiser.h),
+    // so they read the point just recorded.
+    auto err = [&](int which) {
+      const CalibrationIterate& p = res.path.back();
+      return which == 0 ? (p.mean_depth_ft - target.mean_depth_ft) / o.mean_tolerance_ft
+                        : (p.rms_about_mean_ft - target.rms_about_mean_ft) / o.rms_tolerance_ft;
+    };
+    std::vector<opt::Constraint> box;
+    for (int w = 0; w < 2; ++w)
+      for (double sign : {1.0, -1.0})
+        box.push_back([&err, w, sign](const std::vector<double>&) { return sign * err(w) - 1.0; });
+    try {
+      opt::Minimise(vars, objective, box, mo);
+    } catch (const TargetsMet&) {
+    }
+  }
+
+  // 3. The best evaluated point.
+  const CalibrationIterate& best = res.path[best_index()];
+  res.scales = best.scales;
+  res.achieved_mean_depth_ft = best.mean_depth_ft;
+  res.achieved_rms_about_mean_ft = best.rms_about_mean_ft;
+  res.mismatch = best.mismatch;
+  res.converged = met(best);
+  std::ostringstream m;
+  if (!std::isfinite(best.mismatch)) {
+    m << "Not converged: every one of the " << res.evaluations
+      << " simulations failed (first: " << res.path.front().status << ").";
+  } else if (res.converged) {
+    m << "Converged: a = " << Num(best.scales.first_order, 6) << ", b = "
+      << Num(best.scales.suction, 6) << " give mean depth " << Num(best.mean_depth_ft, 6)
+      << " ft (target " << Num(target.mean_depth_ft, 6) << ") and RMS "
+      << Num(best.rms_about_mean_ft, 5) << " ft (target " << Num(target.rms_about_mean_ft, 5)
+      << ").";
+  } else {
+    m << WhyNotMet(res.path, best, target, o);
+  }
+  m << " Grid " << o.a_points << " x " << o.b_points << " (a log-spaced in [" << Num(o.a_min)
+    << ", " << Num(o.a_max) << "], b in [0, " << Num(o.b_max) << "]), " << res.iterations
+    << " COBYLA refinements; " << res.evaluations << " simulations (" << res.failed_evaluations
+    << " failed).";
+  res.message = m.str();
+  res.cpu_s = ThreadCpuSeconds() - cpu0;
+  return res;
+}
 
 CalibrationResult Calibrate(const SuboffModel& model, const SeaCase& sea, const Design& initial,
                             const Protocol& protocol, const CalibrationTarget& target,
                             const CalibrationOptions& options) {
-  CalibrationResult res;
-  res.case_name = sea.spec.name;
-  res.design = initial;
-  res.target = target;
-  res.options = options;
-  auto eval = [&](const Eigen::Vector2d& ab) {
+  auto evaluate = [&](const WaveScales& scales) {
     SeaCase c = sea;
-    c.spec.scales = WaveScales{ab(0), ab(1)};
+    c.spec.scales = scales;
     const Evaluation e = Evaluate(model, c, initial, protocol, false);
-    ++res.evaluations;
-    Point p;
-    p.ok = e.ok();
+    CalibrationIterate p;
     p.status = e.ok() ? "ok" : std::string(ToString(e.status)) + ": " + e.message;
-    if (p.ok) {
-      p.mean = e.metrics.mean_depth_ft;
-      p.rms = e.metrics.rms_about_mean_ft;
-      p.f = {p.mean - target.mean_depth_ft, p.rms - target.rms_about_mean_ft};
-    }
+    p.mean_depth_ft = e.metrics.mean_depth_ft;
+    p.rms_about_mean_ft = e.metrics.rms_about_mean_ft;
     return p;
   };
-  auto converged = [&](const Point& p) {
-    return p.ok && std::abs(p.f(0)) <= options.mean_tolerance_ft &&
-           std::abs(p.f(1)) <= options.rms_tolerance_ft;
-  };
-  auto record = [&](const Eigen::Vector2d& ab, const Point& p) {
-    res.path.push_back({WaveScales{ab(0), ab(1)}, p.mean, p.rms, p.status});
-    res.scales = WaveScales{ab(0), ab(1)};
-    res.achieved_mean_depth_ft = p.mean;
-    res.achieved_rms_about_mean_ft = p.rms;
-  };
-
-  Eigen::Vector2d x(options.start.first_order, options.start.suction);
-  Point px = eval(x);
-  record(x, px);
-  if (!px.ok) {
-    res.message = "the initial design fails at the starting scales: " + px.status;
-    return res;
-  }
-  while (!converged(px) && res.iterations < options.max_iterations) {
-    ++res.iterations;
-    Eigen::Matrix2d J;
-    const double h[2] = {0.01 * std::max(x(0), 0.1), 0.01 * std::max(x(1), 1.0)};
-    bool fd_ok = true;
-    for (int k = 0; k < 2; ++k) {
-      Eigen::Vector2d xk = x;
-      xk(k) += h[k];
-      const Point pk = eval(xk);
-      if (!pk.ok) {
-        fd_ok = false;
-        break;
-      }
-      J.col(k) = (pk.f - px.f) / h[k];
-    }
-    const Eigen::FullPivLU<Eigen::Matrix2d> lu(J);
-    if (!fd_ok || !lu.isInvertible()) {
-      res.message = "the finite-difference Jacobian failed or is singular at iteration " +
-                    std::to_string(res.iterations);
-      return res;
-    }
-    const Eigen::Vector2d step = -lu.solve(px.f);
-    bool accepted = false;
-    for (double lambda = 1.0; lambda >= 1.0 / 64.0; lambda *= 0.5) {
-      const Eigen::Vector2d xn = (x + lambda * step).cwiseMax(0.0);
-      const Point pn = eval(xn);
-      if (pn.ok && pn.f.norm() < px.f.norm()) {
-        x = xn;
-        px = pn;
-        record(x, px);
-        accepted = true;
-        break;
-      }
-    }
-    if (!accepted) {
-      res.message = "no decrease along the Newton step at iteration " +
-                    std::to_string(res.iterations) + "; ";
-      break;
-    }
-  }
-  if (!converged(px) && x(1) == 0.0) {
-    // The suction scale sits at its bound b = 0: the mean-depth target is out of reach with a
-    // non-negative suction force. Fit a to the RMS alone (secant), keep b = 0, and say so.
-    res.message += "suction scale at its bound 0 (mean target unreachable with b >= 0): a fitted "
-                   "to the RMS alone; ";
-    Eigen::Vector2d x0 = x, x1 = x;
-    x1(0) = x(0) * (1.0 + 0.02 * (px.f(1) > 0 ? -1.0 : 1.0));
-    Point p0 = px, p1 = eval(x1);
-    for (int k = 0; k < options.max_iterations && p1.ok; ++k) {
-      if (std::abs(p1.f(1)) <= options.rms_tolerance_ft || p1.f(1) == p0.f(1)) break;
-      const double a2 = std::max(0.0, x1(0) - p1.f(1) * (x1(0) - x0(0)) / (p1.f(1) - p0.f(1)));
-      x0 = x1;
-      p0 = p1;
-      x1(0) = a2;
-      p1 = eval(x1);
-    }
-    if (p1.ok && std::abs(p1.f(1)) < std::abs(px.f(1))) {
-      x = x1;
-      px = p1;
-      record(x, px);
-    }
-  }
-  res.converged = converged(px);
-  std::ostringstream m;
-  m.precision(6);
-  m << res.message << (res.converged ? "converged" : "not converged") << " after " << res.iterations
-    << " Newton iterations (" << res.evaluations << " simulations): a = " << x(0)
-    << ", b = " << x(1) << ", mean " << px.mean << " ft (target " << target.mean_depth_ft
-    << "), RMS " << px.rms << " ft (target " << target.rms_about_mean_ft << ").";
-  res.message = m.str();
+  CalibrationResult res = CalibrateWith(evaluate, target, options);
+  res.case_name = sea.spec.name;
+  res.design = initial;
   return res;
+}
+
+std::string CalibrationKey(const SuboffModel& model, const SeaCase& sea, const Design& d,
+                           const Protocol& p, const CalibrationTarget& t,
+                           const CalibrationOptions& o) {
+  std::ostringstream k;
+  k.precision(17);
+  const auto& r = sea.spec.realisation;
+  k << "model " << model.source_file << " " << model.name << "; case " << sea.spec.name << " "
+    << sea.spec.sea_state << " " << sea.spec.heading_deg << " N " << r.components << " seed "
+    << r.seed << " band " << r.band_low_over_peak << " " << r.band_high_over_peak << " "
+    << r.jitter_fraction << " field " << (sea.field ? "yes" : "none") << "; design "
+    << ToString(d.scheme) << " S";
+  for (Eigen::Index i = 0; i < d.S_lower.size(); ++i) k << " " << d.S_lower(i);
+  k << " eta " << d.eta(0) << " " << d.eta(1) << " phi " << d.phi(0) << " " << d.phi(1) << " Q";
+  for (double q : d.log10_Q) k << " " << q;
+  k << " R " << d.R_diag(0) << " " << d.R_diag(1) << " HF " << d.trim.heavy_klb << " "
+    << d.trim.shift_aft_klb << " wco " << d.w_co_rad_s << "; protocol " << p.z_cmd_ft << " "
+    << (p.start == StartCondition::kTrimmed ? "trimmed" : "rest") << " " << p.settle_s << " "
+    << p.t_end_s << " " << p.sample_dt_s << " " << p.rtol << " " << p.atol << " "
+    << p.max_step_s << " " << p.max_steps << " " << p.envelope_pitch_deg << " "
+    << p.envelope_min_depth_ft << "; target " << t.mean_depth_ft << " " << t.rms_about_mean_ft
+    << "; options " << o.start.first_order << " " << o.start.suction << " "
+    << o.mean_tolerance_ft << " " << o.rms_tolerance_ft << " " << o.a_min << " " << o.a_max
+    << " " << o.a_points << " " << o.b_max << " " << o.b_points << " " << o.refine_starts << " "
+    << o.max_iterations;
+  return k.str();
+}
+
+const CalibrationResult& CalibrateCached(const SuboffModel& model, const SeaCase& sea,
+                                         const Design& initial, const Protocol& protocol,
+                                         const CalibrationTarget& target,
+                                         const CalibrationOptions& options) {
+  // The one process-wide memo the brief of this stage asks for: a calibration is a pure
+  // function of its key, so sharing it cannot change what any caller sees.
+  static opt::OnceCache<CalibrationResult> cache;
+  return cache.Get(CalibrationKey(model, sea, initial, protocol, target, options), [&] {
+    return Calibrate(model, sea, initial, protocol, target, options);
+  });
 }
 
 }  // namespace smc::periscope

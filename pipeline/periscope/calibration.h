@@ -1,18 +1,43 @@
 #pragma once
 // The one calibration DECODED.md section 9 allows: per case, the wave-force scales
 // (a = first_order_scale, b = suction_scale) are chosen so that the INITIAL basic sliding mode
-// controller of Table 15 (its printed S, eta, H/F for the case) meets the printed mean depth and
-// RMS depth error about that mean (table15.initial.mean_depth_ft, rms_error_ft). Every other
-// number of Tables 15-18 is then a prediction.
+// controller of Table 15 (its printed S, eta, H/F for the case, declared in the scenario) meets
+// the printed mean depth and RMS depth error about that mean. Every other number of Tables 15-18
+// is then a prediction.
 //
-// Method: Newton's method on the two equations
-//   mean(a, b) - mean*  = 0,   rms(a, b) - rms* = 0,
-// each evaluation a full simulation (Evaluate with the given protocol), with the Jacobian from
-// forward differences (steps 1 % of max(a, 0.1) and of max(b, 1)) at every iterate, the step
-// halved until the residual norm (in ft) decreases, and a, b kept >= 0. Converged when both
-// residuals are within their tolerances. When the Newton iteration stalls with b at its bound
-// 0 (the mean target needs a negative suction), a alone is fitted to the RMS by a secant and
-// the result is reported as not converged, with the reason in message.
+// Unknowns and physical range: a > 0 (first-order force), b >= 0 (the second-order mean force
+// is suction, upward: a negative scale would turn it into a downward push, which is not allowed).
+//
+// Mismatch (normalised by the tolerances, so each target counts in units of "one tolerance"):
+//   J(a, b) = ((mean(a, b) - mean*) / tol_mean)^2 + ((rms(a, b) - rms*) / tol_rms)^2,
+// each evaluation a full simulation of the initial design (Evaluate with the given protocol).
+// Converged when |mean - mean*| <= tol_mean and |rms - rms*| <= tol_rms at the chosen point.
+//
+// Why not Newton: the basic MIMO law saturates the planes bang-bang in waves, so rms(a, b) is
+// rough (ss3_head, b = 0: 1.32, 0.99, 1.42 ft at a = 5, 6, 7) and mean(b) is not monotonic;
+// finite-difference Jacobians then point anywhere. Method (deterministic, no random restarts):
+//   1. Coarse grid: a on a log grid [a_min, a_max] (a_points), b on [0, b_max] (b_points,
+//      b = 0 included, spacing quadratic so that small suction is resolved), plus `start`.
+//   2. The refine_starts best grid points by J (ties: the lower index) are refined with
+//      smc::opt::Minimise (NLopt COBYLA) on (log a, b) with bounds a in [a_min, a_max],
+//      b in [0, b_max], scales half a grid step, minimising J subject to the tolerance box
+//      |mean - mean*| <= tol_mean, |rms - rms*| <= tol_rms as four linear constraints in the
+//      normalised errors (COBYLA's linear models of them give Newton-like steps; J alone
+//      converges slowly on an ill-conditioned pair); at most max_iterations evaluations each,
+//      and the search ends at the first point inside the box. COBYLA is deterministic, so the
+//      whole calibration is.
+//   3. The result is the evaluated point of lowest J (grid or refinement).
+// A failed simulation (e.g. the boat broaches at a large a) is a penalised point, never chosen.
+//
+// When the targets are not met (converged = false) the result still carries the best point and
+// its achieved values, and `message` says which target is out of reach and why, from what the
+// evaluated points show: the mean depth outside the range any evaluated (a, b >= 0) gives, the
+// RMS outside its range, or both reachable alone but not together (the RMS where the mean fits).
+//
+// Cost: (a_points * b_points + 1 + refine_starts * max_iterations) simulations at most; with the
+// defaults (10 x 4 + 1 + 2 x 15 = 71) some 0.4-0.9 s of CPU per case at N = 32, 400 s. The
+// calibration is a pure function of its inputs: CalibrateCached computes it once per process.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,35 +52,74 @@ struct CalibrationTarget {
 };
 
 struct CalibrationOptions {
-  WaveScales start{1.0, 1.0};
-  double mean_tolerance_ft = 0.005;
+  WaveScales start{1.0, 1.0};  // one more point evaluated with the grid (e.g. a known answer)
+  double mean_tolerance_ft = 0.005;  // half the last printed digit
   double rms_tolerance_ft = 0.005;
-  int max_iterations = 12;
+  // Coarse grid (step 1).
+  double a_min = 0.25, a_max = 16.0;  // first-order scale, log-spaced, 0 < a_min < a_max
+  int a_points = 10;                 // >= 2
+  double b_max = 32.0;               // suction scale on [0, b_max], b_max > 0
+  int b_points = 4;                  // >= 2: b_j = b_max (j / (b_points - 1))^2
+  // Local refinement (step 2).
+  int refine_starts = 2;   // best grid points refined, >= 0
+  int max_iterations = 15;  // COBYLA evaluations per refinement, >= 1
+
+  // "" when valid, otherwise a sentence naming the field, its value and the rule.
+  std::string IsValid() const;
 };
 
 struct CalibrationIterate {
   WaveScales scales;
-  double mean_depth_ft = 0.0, rms_about_mean_ft = 0.0;
-  std::string status;  // ok, or the evaluation status
+  double mean_depth_ft = 0.0, rms_about_mean_ft = 0.0;  // NaN when the evaluation failed
+  std::string status;  // "ok", or the evaluation status and message
+  std::string phase;   // "grid", "start" or "refine <k>"
+  double mismatch = 0.0;  // J (failure_penalty-like +inf when failed)
 };
 
 struct CalibrationResult {
-  bool converged = false;
-  std::string message;
+  bool converged = false;  // both targets met within tolerance at `scales`
+  std::string message;     // sentences: what was found; when !converged, which target is
+                           // out of reach and why
   std::string case_name;
   Design design;  // the initial design calibrated against
   CalibrationTarget target;
   CalibrationOptions options;
-  WaveScales scales;  // the calibrated scales (the last accepted iterate when not converged)
+  WaveScales scales;  // the best point found (lowest J), also when not converged
   double achieved_mean_depth_ft = 0.0, achieved_rms_about_mean_ft = 0.0;
-  int iterations = 0;   // Newton iterations
-  int evaluations = 0;  // simulations, finite differences included
-  std::vector<CalibrationIterate> path;  // accepted iterates, the start first
+  double mismatch = 0.0;  // J at scales
+  int iterations = 0;     // local refinements run
+  int evaluations = 0;    // simulations in all (grid, start, refinements)
+  int failed_evaluations = 0;
+  std::vector<CalibrationIterate> path;  // every evaluated point, in order
+  double cpu_s = 0.0;  // process CPU time of the calibration (provenance, not a result)
 };
+
+// One simulation of the initial design at the given scales: the dependency the algorithm sees
+// (tests inject a closed-form landscape). Must be deterministic.
+using CalibrationEvaluator = std::function<CalibrationIterate(const WaveScales& scales)>;
+
+// The algorithm above on any evaluator. Throws std::invalid_argument when options are invalid.
+CalibrationResult CalibrateWith(const CalibrationEvaluator& evaluate,
+                                const CalibrationTarget& target,
+                                const CalibrationOptions& options = {});
 
 // sea.spec.scales is ignored (the scales are the unknowns); sea.field must be set.
 CalibrationResult Calibrate(const SuboffModel& model, const SeaCase& sea, const Design& initial,
                             const Protocol& protocol, const CalibrationTarget& target,
                             const CalibrationOptions& options = {});
+
+// The inputs that determine a calibration, as text (model source and name, case, realisation,
+// design, protocol, target, options; numbers to 17 digits): the key of CalibrateCached.
+std::string CalibrationKey(const SuboffModel& model, const SeaCase& sea, const Design& initial,
+                           const Protocol& protocol, const CalibrationTarget& target,
+                           const CalibrationOptions& options);
+
+// Calibrate, computed once per process per CalibrationKey (an opt::OnceCache shared by all
+// callers, thread-safe; concurrent callers of one key wait for the first). The returned
+// reference lives as long as the process. cpu_s is that of the one computation.
+const CalibrationResult& CalibrateCached(const SuboffModel& model, const SeaCase& sea,
+                                         const Design& initial, const Protocol& protocol,
+                                         const CalibrationTarget& target,
+                                         const CalibrationOptions& options = {});
 
 }  // namespace smc::periscope

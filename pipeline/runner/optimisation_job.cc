@@ -1,15 +1,465 @@
-// Placeholder until this kind is built: it computes nothing and says so.
+// Tables 15-17 (one scheme optimised in each of the four sea cases, Eq. 220-221, 228-229,
+// 233-234) and Figures 37-39 (the optimised responses in sea state 3 head seas). The sea of
+// each case is the rebuilt wave model (Chapter III not in the seed) with the scales calibrated
+// on the Table 15 initial design; each calibration and each optimisation is computed once per
+// process (optimise_design.h), so the tables, Table 18 and the figures share them.
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "pipeline/common/parallel_map.h"
+#include "pipeline/compare/cells.h"
+#include "pipeline/compare/reference.h"
+#include "pipeline/periscope/optimise_design.h"
+#include "pipeline/render/figure.h"
+#include "pipeline/report/markdown.h"
 #include "pipeline/runner/job.h"
+#include "pipeline/scenario/optimisation_spec.h"
+#include "pipeline/scenario/periscope_spec.h"
 
 namespace smc::runner {
+namespace {
+
+using compare::FormatNumber;
+using periscope::Scheme;
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+nlohmann::json MatrixJson(const Eigen::MatrixXd& m) {
+  nlohmann::json a = nlohmann::json::array();
+  for (int i = 0; i < m.rows(); ++i) {
+    nlohmann::json r = nlohmann::json::array();
+    for (int j = 0; j < m.cols(); ++j) r.push_back(m(i, j));
+    a.push_back(r);
+  }
+  return a;
+}
+
+nlohmann::json EigJson(const std::vector<periscope::Complex>& ev) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& e : ev) a.push_back({e.real(), e.imag()});
+  return a;
+}
+
+nlohmann::json DesignJson(const periscope::Design& d) {
+  nlohmann::json j = {{"scheme", periscope::ToString(d.scheme)},
+                      {"H_F_klb", {d.trim.heavy_klb, d.trim.shift_aft_klb}}};
+  if (periscope::IsSlidingMode(d.scheme)) {
+    j["S_lower"] = MatrixJson(d.S_lower);
+    j["eta"] = {d.eta(0), d.eta(1)};
+    j["phi"] = {d.phi(0), d.phi(1)};
+  } else {
+    j["log10_Q"] = d.log10_Q;
+    j["R_diag"] = {d.R_diag(0), d.R_diag(1)};
+  }
+  if (periscope::HasFeedforward(d.scheme)) j["w_co_rad_s"] = d.w_co_rad_s;
+  const auto names = periscope::VariableNames(d.scheme);
+  const auto x = periscope::ToVector(d);
+  for (std::size_t i = 0; i < names.size(); ++i) j["variables"][names[i]] = x[i];
+  return j;
+}
+
+nlohmann::json MetricsJson(const periscope::ErrorMetrics& m) {
+  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return {{"mean_depth_ft", num(m.mean_depth_ft)},
+          {"rms_error_ft", num(m.rms_error_ft)},
+          {"max_error_ft", num(m.max_error_ft)}};
+}
+
+nlohmann::json EvaluatedJson(const periscope::Design& d, const periscope::Evaluation& e,
+                             const periscope::ErrorMetrics& m) {
+  nlohmann::json j = {{"design", DesignJson(d)},
+                      {"status", periscope::ToString(e.status)},
+                      {"message", e.message},
+                      {"metrics", MetricsJson(m)},
+                      {"eigenvalues", EigJson(e.eigenvalues)},
+                      {"max_real_eigenvalue", e.max_real_eigenvalue},
+                      {"K_T", MatrixJson(e.K.transpose())},
+                      {"max_abs_theta_deg", e.max_abs_theta_deg},
+                      {"max_abs_plane_rad", e.max_abs_plane_rad}};
+  if (e.S.size()) j["S"] = MatrixJson(e.S);
+  if (e.Ks.size()) j["Ks"] = MatrixJson(e.Ks);
+  if (e.feedforward_gain.size()) j["feedforward_gain"] = MatrixJson(e.feedforward_gain);
+  return j;
+}
+
+nlohmann::json CalibrationJson(const periscope::CalibrationResult& c,
+                               const periscope::Protocol& p) {
+  return {{"converged", c.converged},
+          {"message", c.message},
+          {"case", c.case_name},
+          {"inputs",
+           {{"design", DesignJson(c.design)},
+            {"target", {{"mean_depth_ft", c.target.mean_depth_ft},
+                        {"rms_about_mean_ft", c.target.rms_about_mean_ft}}},
+            {"tolerance_ft", {{"mean", c.options.mean_tolerance_ft}, {"rms", c.options.rms_tolerance_ft}}},
+            {"protocol", {{"z_cmd_ft", p.z_cmd_ft}, {"settle_s", p.settle_s}, {"t_end_s", p.t_end_s},
+                          {"rtol", p.rtol}, {"sample_dt_s", p.sample_dt_s}}}}},
+          {"first_order_scale", c.scales.first_order},
+          {"suction_scale", c.scales.suction},
+          {"achieved", {{"mean_depth_ft", c.achieved_mean_depth_ft},
+                        {"rms_about_mean_ft", c.achieved_rms_about_mean_ft}}},
+          {"evaluations", c.evaluations}};
+}
+
+nlohmann::json OptimiserJson(const periscope::OptimisedDesign& od, double E) {
+  const opt::Result& r = od.optimiser;
+  nlohmann::json vars = nlohmann::json::array();
+  for (const auto& v : od.variables)
+    vars.push_back({{"name", v.name}, {"initial", v.initial}, {"scale", v.scale},
+                    {"lower", v.lower ? nlohmann::json(*v.lower) : nlohmann::json(nullptr)},
+                    {"upper", v.upper ? nlohmann::json(*v.upper) : nlohmann::json(nullptr)}});
+  return {{"status", r.status},
+          {"converged", r.converged},
+          {"message", r.message},
+          {"evaluations", r.evaluations},
+          {"failed_evaluations", r.failed_evaluations},
+          {"chosen", r.chosen},
+          {"feasible", r.feasible},
+          {"objective_initial_search", r.initial_value},
+          {"objective_best_search", r.value},
+          {"variables", vars},
+          {"constraint", {{"max_real_eigenvalue_below", E}, {"met", od.constraint_met},
+                          {"flag", od.flag}}}};
+}
+
+// Printed numbers of a table cell as text ("n/a" when absent or unreadable).
+struct Published {
+  const compare::Reference* ref;
+  std::string base;  // e.g. "table15.initial."
+  std::string c;     // case
+  std::string Num(const std::string& key, int decimals = -1) const {
+    const std::string k = base + key + "." + c;
+    if (!ref->Has(k)) return "n/a";
+    const compare::Printed p = ref->Number(k);
+    if (!p.present) return "n/a (unreadable)";
+    return decimals < 0 ? p.text : FormatNumber(p.value, decimals);
+  }
+  std::string Row(const std::string& key, int row) const {
+    const std::string k = base + key + "." + c;
+    if (!ref->Has(k)) return "n/a";
+    const auto m = ref->Matrix(k);
+    if (row >= int(m.size())) return "n/a";
+    std::string s;
+    for (const auto& p : m[row]) s += (s.empty() ? "" : ", ") + (p.present ? p.text : "?");
+    return s;
+  }
+  std::string Eig() const {
+    const std::string k = base + "eigenvalues." + c;
+    if (!ref->Has(k)) return "n/a";
+    std::string s;
+    for (const auto& item : ref->At(k)) s += (s.empty() ? "" : ", ") + item.Scalar();
+    return s;
+  }
+  std::string List(const std::string& key) const {
+    const std::string k = base + key + "." + c;
+    if (!ref->Has(k)) return "n/a";
+    std::string s;
+    for (const auto& item : ref->At(k)) s += (s.empty() ? "" : " / ") + item.Scalar();
+    return s;
+  }
+};
+
+std::string RowText(const Eigen::MatrixXd& m, int row, int decimals) {
+  if (row >= m.rows()) return "n/a";
+  std::string s;
+  for (int j = 0; j < m.cols(); ++j) s += (j ? ", " : "") + FormatNumber(m(row, j), decimals);
+  return s;
+}
+
+std::string EigText(const std::vector<periscope::Complex>& ev) {
+  std::string s;
+  for (const auto& e : ev) {
+    s += (s.empty() ? "" : ", ") + FormatNumber(e.real(), 4);
+    if (std::abs(e.imag()) > 1e-9)
+      s += (e.imag() > 0 ? "+" : "-") + FormatNumber(std::abs(e.imag()), 4) + "i";
+  }
+  return s.empty() ? "n/a" : s;
+}
+
+std::string Percent(double v, double ref) {
+  if (!std::isfinite(v) || !std::isfinite(ref) || ref == 0) return "";
+  return " (" + FormatNumber(100.0 * v / ref, 0) + " %)";
+}
+
+struct CaseRun {
+  periscope::CaseOptimum opt;
+  periscope::Design printed_optimised;
+  periscope::Evaluation printed_eval;
+  periscope::ErrorMetrics printed_metrics;
+  bool has_printed = false;
+};
+
+std::vector<CaseRun> RunCases(const scenario::Scenario& s, const scenario::OptimisationScenario& o,
+                              bool evaluate_printed) {
+  std::vector<std::size_t> idx(o.sea.cases.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  const std::string table = "table" + std::to_string(o.table);
+  return ParallelMap(idx, o.threads, [&](std::size_t i) {
+    const periscope::Case& c = o.sea.cases[i];
+    const scenario::CalibrationCase& cc = o.sea.calibration.at(c.name);
+    const periscope::CaseCalibration cal{cc.design, cc.target, o.sea.calibration_protocol,
+                                         o.sea.calibration_options};
+    periscope::OptimisationSetup setup = o.setup;
+    setup.label = "table" + std::to_string(o.table ? o.table : o.figure - 22) + " " + c.name +
+                  " " + periscope::ToString(o.scheme);
+    CaseRun r;
+    r.opt = periscope::CalibrateAndOptimise(s.model, c, cal, o.initial[i], setup);
+    if (evaluate_printed && !s.reference_file.empty()) {
+      r.printed_optimised = scenario::PrintedSmcDesign(s.reference_file, table, "optimized", c.name);
+      r.printed_eval = periscope::Evaluate(s.model, r.opt.sea, r.printed_optimised, o.setup.reporting);
+      r.printed_metrics = periscope::Score(r.printed_eval, o.setup.objective);
+      r.has_printed = true;
+    }
+    return r;
+  });
+}
+
+std::string ObjectiveWords(periscope::ObjectiveKind k) {
+  return k == periscope::ObjectiveKind::kRmsAboutMean
+             ? "RMS of depth about its own mean over the window (Eq. 220)"
+             : "RMS of depth about the commanded depth over the window (Eq. 228, 233)";
+}
+
+std::string ProtocolWords(const periscope::Protocol& p) {
+  std::ostringstream o;
+  o << "command " << p.z_cmd_ft << " ft, start "
+    << (p.start == periscope::StartCondition::kTrimmed ? "trimmed (linear closed-loop steady state)"
+                                                       : "at rest at the command")
+    << ", transient 0-" << p.settle_s << " s not counted, window " << p.settle_s << "-" << p.t_end_s
+    << " s sampled every " << p.sample_dt_s << " s, Dormand-Prince rtol " << p.rtol << ", max step "
+    << p.max_step_s << " s";
+  return o.str();
+}
+
+JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScenario& o) {
+  JobOutput out;
+  const std::string table = "table" + std::to_string(o.table);
+  const compare::Reference ref(s.reference_file);
+  const std::vector<CaseRun> runs = RunCases(s, o, true);
+  const bool integral = periscope::HasIntegral(o.scheme);
+  const bool ff = periscope::HasFeedforward(o.scheme);
+  const char* state_names[] = {"w", "q", "theta", "z", "zI"};
+
+  std::ostringstream md;
+  nlohmann::json cases = nlohmann::json::array();
+  std::string summary;
+  bool all_better = true;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const CaseRun& r = runs[i];
+    const periscope::OptimisedDesign& od = *r.opt.optimum;
+    const periscope::CalibrationResult& cal = *r.opt.calibration;
+    const std::string c = o.sea.cases[i].name;
+    const Published pi{&ref, table + ".initial.", c}, po{&ref, table + ".optimized.", c};
+    const periscope::ErrorMetrics& m0 = od.initial_metrics;
+    const periscope::ErrorMetrics& m1 = od.optimised_metrics;
+    if (!cal.converged || !od.optimised_report.ok()) out.solver_failures = true;
+
+    report::Table t({"quantity", "published initial", "reproduced initial", "published optimised",
+                     "reproduced optimised", "printed optimised in rebuilt sea", "label"});
+    const std::string calib_or_pred =
+        o.table != 15 ? "prediction" : cal.converged ? "calibrated" : "calibration target (not met)";
+    t.Row({"S, theta row", pi.Row("S_lower", 0), RowText(od.initial.S_lower, 0, 4), po.Row("S_lower", 0),
+           RowText(od.optimised.S_lower, 0, 4), RowText(r.printed_optimised.S_lower, 0, 4), "input / design"});
+    t.Row({"S, z row", pi.Row("S_lower", 1), RowText(od.initial.S_lower, 1, 4), po.Row("S_lower", 1),
+           RowText(od.optimised.S_lower, 1, 4), RowText(r.printed_optimised.S_lower, 1, 4), "input / design"});
+    if (integral)
+      t.Row({"S, zI row", pi.Row("S_lower", 2), RowText(od.initial.S_lower, 2, 4), po.Row("S_lower", 2),
+             RowText(od.optimised.S_lower, 2, 4), RowText(r.printed_optimised.S_lower, 2, 4), "input / design"});
+    const Eigen::MatrixXd K0 = od.initial_report.K.transpose(), K1 = od.optimised_report.K.transpose(),
+                          Kp = r.printed_eval.K.transpose();
+    for (int k = 0; k < (integral ? 5 : 4); ++k)
+      t.Row({std::string("K^T, ") + state_names[k] + " row", pi.Row("K_T", k), RowText(K0, k, 3),
+             po.Row("K_T", k), RowText(K1, k, 3), RowText(Kp, k, 3), "from S (Eq. 129)"});
+    auto pair = [](double a, double b, int d) { return FormatNumber(a, d) + " / " + FormatNumber(b, d); };
+    t.Row({"eta1 / eta2", pi.List("eta"), pair(od.initial.eta(0), od.initial.eta(1), 4), po.List("eta"),
+           pair(od.optimised.eta(0), od.optimised.eta(1), 4),
+           pair(r.printed_optimised.eta(0), r.printed_optimised.eta(1), 4), "design"});
+    t.Row({"H / F (klb)", pi.List("H_F_klb"), pair(od.initial.trim.heavy_klb, od.initial.trim.shift_aft_klb, 1),
+           po.List("H_F_klb"), pair(od.optimised.trim.heavy_klb, od.optimised.trim.shift_aft_klb, 2),
+           pair(r.printed_optimised.trim.heavy_klb, r.printed_optimised.trim.shift_aft_klb, 1), "design"});
+    if (ff)
+      t.Row({"w_co (rad/s)", pi.Num("w_co_rad_s"), FormatNumber(od.initial.w_co_rad_s, 3),
+             po.Num("w_co_rad_s"), FormatNumber(od.optimised.w_co_rad_s, 3),
+             FormatNumber(r.printed_optimised.w_co_rad_s, 3), "design"});
+    t.Row({"mean depth (ft)", pi.Num("mean_depth_ft"), FormatNumber(m0.mean_depth_ft, 2),
+           po.Num("mean_depth_ft"), FormatNumber(m1.mean_depth_ft, 2),
+           FormatNumber(r.printed_metrics.mean_depth_ft, 2),
+           calib_or_pred + " (initial), prediction (others)"});
+    t.Row({"RMS error (ft, % of initial)", pi.Num("rms_error_ft"), FormatNumber(m0.rms_error_ft, 3),
+           po.Num("rms_error_ft") + " (" + po.Num("rms_percent_of_initial") + " %)",
+           FormatNumber(m1.rms_error_ft, 3) + Percent(m1.rms_error_ft, m0.rms_error_ft),
+           FormatNumber(r.printed_metrics.rms_error_ft, 3) + Percent(r.printed_metrics.rms_error_ft, m0.rms_error_ft),
+           calib_or_pred + " (initial), prediction (others)"});
+    t.Row({"max error (ft, % of initial)", pi.Num("max_error_ft"), FormatNumber(m0.max_error_ft, 2),
+           po.Num("max_error_ft") + " (" + po.Num("max_percent_of_initial") + " %)",
+           FormatNumber(m1.max_error_ft, 2) + Percent(m1.max_error_ft, m0.max_error_ft),
+           FormatNumber(r.printed_metrics.max_error_ft, 2) + Percent(r.printed_metrics.max_error_ft, m0.max_error_ft),
+           "prediction"});
+    t.Row({"sliding-surface eigenvalues", pi.Eig(), EigText(od.initial_report.eigenvalues), po.Eig(),
+           EigText(od.optimised_report.eigenvalues), EigText(r.printed_eval.eigenvalues), "from S"});
+    md << "## " << c << "\n\n" << t.Markdown() << "\n";
+    md << "- Optimiser: " << od.optimiser.status << ", " << od.optimiser.evaluations << " evaluations ("
+       << od.optimiser.failed_evaluations << " failed, penalised), chosen " << od.optimiser.chosen
+       << "; constraint max Re(eig) < " << o.setup.max_real_eigenvalue << ": "
+       << (od.constraint_met ? "met" : "NOT MET") << (od.flag.empty() ? "" : " — " + od.flag) << "\n";
+    md << "- Sea: N = " << o.sea.cases[i].realisation.components << ", seed "
+       << o.sea.cases[i].realisation.seed << "; calibrated scales a = "
+       << FormatNumber(cal.scales.first_order, 4) << ", b = " << FormatNumber(cal.scales.suction, 4)
+       << " (" << (cal.converged ? "converged" : "NOT converged") << "; " << cal.message << ")\n";
+    const bool printed_better = r.has_printed && r.printed_eval.ok() &&
+                                r.printed_metrics.rms_error_ft < m0.rms_error_ft;
+    if (r.has_printed && !printed_better) {
+      all_better = false;
+      md << "- The printed optimised design does NOT beat the printed initial design in the rebuilt "
+            "sea (RMS "
+         << FormatNumber(r.printed_metrics.rms_error_ft, 3) << " ft vs " << FormatNumber(m0.rms_error_ft, 3)
+         << " ft" << (r.printed_eval.ok() ? "" : std::string(", ") + periscope::ToString(r.printed_eval.status))
+         << "): the rebuilt sea differs from the thesis's in a way that matters for the optimum.\n";
+    }
+    md << "\n";
+
+    nlohmann::json cj = {
+        {"case", c},
+        {"sea", {{"components", o.sea.cases[i].realisation.components},
+                 {"seed", o.sea.cases[i].realisation.seed},
+                 {"sea_state", o.sea.cases[i].sea_state},
+                 {"heading_deg", o.sea.cases[i].heading_deg}}},
+        {"calibration", CalibrationJson(cal, o.sea.calibration_protocol)},
+        {"initial", EvaluatedJson(od.initial, od.initial_report, m0)},
+        {"optimised", EvaluatedJson(od.optimised, od.optimised_report, m1)},
+        {"optimiser", OptimiserJson(od, o.setup.max_real_eigenvalue)},
+        {"printed_optimised_in_rebuilt_sea",
+         r.has_printed ? EvaluatedJson(r.printed_optimised, r.printed_eval, r.printed_metrics)
+                       : nlohmann::json(nullptr)},
+        {"printed_optimised_beats_initial", printed_better},
+        {"labels", {{"initial_mean_and_rms", o.table == 15 ? "calibrated" : "prediction"},
+                    {"everything_else", "prediction"}}}};
+    cases.push_back(cj);
+    summary += (summary.empty() ? "" : "; ") + c + " RMS " + FormatNumber(m0.rms_error_ft, 2) + " -> " +
+               FormatNumber(m1.rms_error_ft, 3) + " ft (published " + pi.Num("rms_error_ft") + " -> " +
+               po.Num("rms_error_ft") + ")";
+  }
+
+  std::ostringstream head;
+  head << "Scheme `" << periscope::ToString(o.scheme) << "`; objective: " << ObjectiveWords(o.setup.objective)
+       << "; constraint max Re(eig(A22 - A21 S2^T)) < E = " << o.setup.max_real_eigenvalue
+       << "; NLopt COBYLA (in place of MATLAB CONSTR), at most " << o.setup.options.max_evaluations
+       << " evaluations, initial trust radius " << o.setup.options.initial_step_scaled
+       << " in scaled variables, xtol " << o.setup.options.xtol_rel_scaled
+       << ". Scaled variables (optimise_design.h): S theta row 0.25 max(|x0|, 0.05), z row 0.25 max(|x0|, 0.01), "
+          "zI row 0.25 max(|x0|, 0.001), eta 0.01, H and F 1 klb, w_co 0.05 rad/s.\n\n"
+       << "- Search protocol: " << ProtocolWords(o.setup.search) << ".\n"
+       << "- Reporting protocol (all numbers below): " << ProtocolWords(o.setup.reporting) << ".\n"
+       << "- Initial designs: the printed initial values of Table " << o.table
+       << ", declared in the scenario file. Published columns from the reference file.\n"
+       << "- Labels: the initial Table 15 mean depth and RMS error are CALIBRATED (the wave scales are "
+          "fitted to them); every other reproduced number is a PREDICTION.\n"
+       << "- Rebuilt parts (not in the seed): the wave model (Chapter III, DECODED.md section 9), the "
+          "trim model and the lever arm of F (" << s.model.trim_shift_lever_ft
+       << " ft, models file), and the full-state controllers of Table 18 (Chapter IV).\n"
+       << "- The column \"printed optimised in rebuilt sea\" evaluates the thesis's optimised design in "
+          "the rebuilt sea. "
+       << (all_better ? "In every case it beats the printed initial design there.\n"
+                      : "Where it does not beat the printed initial design (noted per case), the rebuilt "
+                        "sea differs from the thesis's in a way that matters for the optimum.\n")
+       << "\n";
+  out.title = s.name + ": Table " + std::to_string(o.table) + ", optimised " +
+              (o.table == 15 ? "basic sliding mode" : o.table == 16 ? "sliding mode with disturbance feedforward"
+                                                                   : "sliding mode with integral control");
+  out.markdown = head.str() + md.str();
+  out.result["optimisation"] = {{"table", o.table},
+                                {"scheme", periscope::ToString(o.scheme)},
+                                {"objective", periscope::ToString(o.setup.objective)},
+                                {"max_real_eigenvalue_below", o.setup.max_real_eigenvalue},
+                                {"cases", cases}};
+  out.summary = summary;
+  return out;
+}
+
+std::string Csv(const sim::Samples& s) {
+  std::ostringstream o;
+  o.precision(10);
+  o << "t,x_e,w,q,theta_deg,z,delta_bow,delta_stern\n";
+  for (std::size_t i = 0; i < s.size(); ++i)
+    o << s.t_s[i] << ',' << s.x_e_ft[i] << ',' << s.w_ft_s[i] << ',' << s.q_rad_s[i] << ','
+      << s.theta_rad[i] * kDeg << ',' << s.z_ft[i] << ',' << s.delta_bow_rad[i] << ','
+      << s.delta_stern_rad[i] << '\n';
+  return o.str();
+}
+
+std::vector<double> Scaled(const std::vector<double>& v, double k) {
+  std::vector<double> out(v);
+  for (double& x : out) x *= k;
+  return out;
+}
+
+JobOutput FigureJob(const scenario::Scenario& s, const scenario::OptimisationScenario& o) {
+  JobOutput out;
+  const std::string fig = "figure" + std::to_string(o.figure);
+  const std::vector<CaseRun> runs = RunCases(s, o, false);
+  const periscope::OptimisedDesign& od = *runs[0].opt.optimum;
+  const periscope::Evaluation e =
+      periscope::Evaluate(s.model, runs[0].opt.sea, od.optimised, o.setup.reporting, true);
+  const std::string what = o.scheme == Scheme::kSmcBasic       ? "basic sliding mode"
+                           : o.scheme == Scheme::kSmcFeedforward ? "sliding mode with disturbance feedforward"
+                                                                 : "sliding mode with integral control";
+  out.title = s.name + ": Figure " + std::to_string(o.figure) + ", optimised " + what + ", " + o.figure_case;
+  out.result["figure"] = {{"figure", o.figure}, {"case", o.figure_case},
+                          {"scheme", periscope::ToString(o.scheme)},
+                          {"optimised", EvaluatedJson(od.optimised, e, periscope::Score(e, o.setup.objective))},
+                          {"optimiser", OptimiserJson(od, o.setup.max_real_eigenvalue)},
+                          {"calibration", CalibrationJson(*runs[0].opt.calibration, o.sea.calibration_protocol)}};
+  if (!e.samples || !e.ok()) {
+    out.solver_failures = true;
+    out.summary = fig + ": the optimised design failed at the reporting protocol: " + e.message;
+    out.markdown = out.summary + "\n";
+    return out;
+  }
+  const sim::Samples& smp = *e.samples;
+  render::FigureSpec f;
+  f.title = "Figure " + std::to_string(o.figure) + ". Optimised " + what +
+            ", sea state 3 head seas (rebuilt waves)";
+  f.rows = 2;
+  f.cols = 1;
+  render::Panel depth;
+  depth.title = "Depth (commanded dashed)";
+  depth.x.title = "Time (s)";
+  depth.y.title = "Depth z (ft)";
+  depth.y.reversed = true;
+  depth.series.push_back({"depth z", smp.t_s, smp.z_ft, false});
+  depth.series.push_back({"commanded depth", smp.t_s, smp.z_cmd_ft, true});
+  render::Panel planes;
+  planes.title = "Planes";
+  planes.x.title = "Time (s)";
+  planes.y.title = "Plane angle (deg)";
+  planes.series.push_back({"bow", smp.t_s, Scaled(smp.delta_bow_rad, kDeg), false});
+  planes.series.push_back({"stern", smp.t_s, Scaled(smp.delta_stern_rad, kDeg), true});
+  f.panels = {depth, planes};
+  out.files.Add(fig + ".png", render::EncodePng(render::RenderFigure(f)));
+  out.files.Add(fig + ".csv", Csv(smp));
+  out.figures = {fig + ".png"};
+  const periscope::ErrorMetrics m = periscope::Score(e, o.setup.objective);
+  std::ostringstream md;
+  md << "![](" << fig << ".png)\n\n"
+     << "The optimised design of `" << o.source_file << "` in case " << o.figure_case
+     << " (computed once per process and shared with that table), run at the reporting protocol: "
+     << ProtocolWords(o.setup.reporting) << ". Over the window: mean depth " << FormatNumber(m.mean_depth_ft, 2)
+     << " ft, RMS error " << FormatNumber(m.rms_error_ft, 3) << " ft, max error "
+     << FormatNumber(m.max_error_ft, 2) << " ft (" << ObjectiveWords(o.setup.objective)
+     << "; predictions). Optimiser " << od.optimiser.status << ", " << od.optimiser.evaluations
+     << " evaluations. Data in " << fig << ".csv (theta in deg, q rad/s, planes rad). Waves: the rebuilt "
+        "model (Chapter III not in the seed), calibrated on the Table 15 initial design.\n";
+  out.markdown = md.str();
+  out.summary = fig + ": " + o.figure_case + " RMS " + FormatNumber(m.rms_error_ft, 3) + " ft, mean " +
+                FormatNumber(m.mean_depth_ft, 2) + " ft (" + od.optimiser.status + ")";
+  return out;
+}
+
+}  // namespace
 
 JobOutput RunOptimisation(const scenario::Scenario& s) {
-  JobOutput out;
-  out.title = s.name + ": kind '" + s.kind + "' is not built yet";
-  out.markdown = "Nothing was computed.\n";
-  out.summary = "not built";
-  out.solver_failures = true;
-  return out;
+  const scenario::OptimisationScenario o = scenario::ParseOptimisationScenario(s);
+  return o.figure ? FigureJob(s, o) : TableJob(s, o);
 }
 
 }  // namespace smc::runner

@@ -1,14 +1,217 @@
-// Placeholder until this kind is built: it computes nothing and says so.
+// Table 18: optimised RMS depth error of the six schemes (three sliding mode, Tables 15-17; three
+// full-state, Chapter IV rebuilt) in the four sea cases, published beside reproduced, and the
+// chapter's claims checked case by case. Each optimisation is the one the tables compute (the
+// process-wide cache of optimise_design.h): Table 18 adds only the full-state rows.
+#include <cmath>
+#include <sstream>
+
+#include "pipeline/common/input_error.h"
+#include "pipeline/common/parallel_map.h"
+#include "pipeline/compare/cells.h"
+#include "pipeline/compare/reference.h"
+#include "pipeline/periscope/optimise_design.h"
+#include "pipeline/report/markdown.h"
 #include "pipeline/runner/job.h"
+#include "pipeline/scenario/optimisation_spec.h"
 
 namespace smc::runner {
+namespace {
+
+using compare::FormatNumber;
+using periscope::Scheme;
+
+struct Row {
+  std::string key;    // table18.rows key
+  std::string label;  // as printed
+  Scheme scheme;
+  periscope::OptimisationSetup setup;
+  std::vector<periscope::Design> initial;  // per case
+  int threads;
+};
+
+struct Cell {
+  periscope::CaseOptimum opt;
+};
+
+}  // namespace
 
 JobOutput RunComparisonSummary(const scenario::Scenario& s) {
+  const scenario::SummaryScenario sc = scenario::ParseSummaryScenario(s);
   JobOutput out;
-  out.title = s.name + ": kind '" + s.kind + "' is not built yet";
-  out.markdown = "Nothing was computed.\n";
-  out.summary = "not built";
-  out.solver_failures = true;
+  const compare::Reference ref(s.reference_file);
+  const std::vector<periscope::Case>& cases = sc.sea.cases;
+  const std::size_t nc = cases.size();
+
+  const char* smc_keys[] = {"basic_sliding_mode", "sliding_mode_disturbance_feedforward",
+                            "sliding_mode_integral"};
+  const char* fs_keys[] = {"full_state", "full_state_feedforward", "full_state_integral"};
+  std::vector<Row> rows;  // order of the printed table
+  for (int k = 0; k < 3; ++k) {
+    Row f{fs_keys[k], fs_keys[k], sc.full_state[k].scheme, sc.setup, {}, sc.threads};
+    f.setup.objective = sc.full_state[k].objective;
+    f.initial.assign(nc, sc.full_state[k].initial);
+    const scenario::OptimisationScenario& t = sc.sources[k];
+    Row m{smc_keys[k], smc_keys[k], t.scheme, t.setup, {}, t.threads};
+    for (const auto& c : cases)
+      for (std::size_t j = 0; j < t.sea.cases.size(); ++j)
+        if (t.sea.cases[j].name == c.name) m.initial.push_back(t.initial[j]);
+    if (m.initial.size() != nc)
+      throw InputError(s.file, "sources", 0, "table scenarios that optimise every case of " + sc.sea.file);
+    rows.push_back(f);
+    rows.push_back(m);
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> jobs;  // (row, case)
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    for (std::size_t c = 0; c < nc; ++c) jobs.push_back({r, c});
+  const std::vector<Cell> cells = ParallelMap(jobs, sc.threads, [&](const std::pair<std::size_t, std::size_t>& j) {
+    const Row& row = rows[j.first];
+    const periscope::Case& c = cases[j.second];
+    const scenario::CalibrationCase& cc = sc.sea.calibration.at(c.name);
+    periscope::OptimisationSetup setup = row.setup;
+    setup.label = "table18 " + c.name + " " + periscope::ToString(row.scheme);
+    return Cell{periscope::CalibrateAndOptimise(
+        s.model, c, {cc.design, cc.target, sc.sea.calibration_protocol, sc.sea.calibration_options},
+        row.initial[j.second], setup)};
+  });
+  auto at = [&](std::size_t r, std::size_t c) -> const periscope::OptimisedDesign& {
+    return *cells[r * nc + c].opt.optimum;
+  };
+  auto published = [&](std::size_t r, std::size_t c) {
+    const std::string k = "table18.rows." + rows[r].key + "." + cases[c].name;
+    return ref.Has(k) ? ref.Number(k) : compare::Printed{};
+  };
+
+  // ---- the table
+  std::vector<std::string> header = {"scheme", "objective"};
+  for (const auto& c : cases) {
+    header.push_back(c.name + " published");
+    header.push_back(c.name + " reproduced");
+    header.push_back(c.name + " factor");
+  }
+  report::Table t(header);
+  nlohmann::json jrows = nlohmann::json::array();
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    std::vector<std::string> cellsx = {rows[r].label, periscope::ToString(rows[r].setup.objective)};
+    nlohmann::json jr = {{"row", rows[r].key}, {"scheme", periscope::ToString(rows[r].scheme)},
+                         {"objective", periscope::ToString(rows[r].setup.objective)}};
+    for (std::size_t c = 0; c < nc; ++c) {
+      const periscope::OptimisedDesign& od = at(r, c);
+      const compare::Printed p = published(r, c);
+      const double v = od.optimised_metrics.rms_error_ft;
+      const double factor = p.present && p.value != 0 ? v / p.value : NAN;
+      cellsx.push_back(p.present ? p.text : "n/a");
+      cellsx.push_back(FormatNumber(v, 3) + (od.constraint_met ? "" : " (constraint NOT met)"));
+      cellsx.push_back(std::isfinite(factor) ? FormatNumber(factor, 2) : "n/a");
+      jr["cases"][cases[c].name] = {
+          {"published_rms_error_ft", p.present ? nlohmann::json(p.value) : nlohmann::json(nullptr)},
+          {"initial", {{"mean_depth_ft", od.initial_metrics.mean_depth_ft},
+                       {"rms_error_ft", od.initial_metrics.rms_error_ft},
+                       {"max_error_ft", od.initial_metrics.max_error_ft}}},
+          {"optimised", {{"mean_depth_ft", od.optimised_metrics.mean_depth_ft},
+                         {"rms_error_ft", od.optimised_metrics.rms_error_ft},
+                         {"max_error_ft", od.optimised_metrics.max_error_ft}}},
+          {"factor_reproduced_over_published", std::isfinite(factor) ? nlohmann::json(factor) : nlohmann::json(nullptr)},
+          {"optimiser_status", od.optimiser.status},
+          {"evaluations", od.optimiser.evaluations},
+          {"constraint_met", od.constraint_met},
+          {"flag", od.flag},
+          {"calibration_converged", cells[r * nc + c].opt.calibration->converged}};
+      if (!od.optimised_report.ok()) out.solver_failures = true;
+    }
+    t.Row(cellsx);
+    jrows.push_back(jr);
+  }
+
+  // ---- the claims, case by case
+  report::Table claims({"claim", "case", "thesis", "reproduced", "verdict"});
+  int agree = 0, total = 0;
+  auto claim = [&](const std::string& what, const std::string& c, bool thesis, bool repro) {
+    claims.Row({what, c, thesis ? "yes" : "no", repro ? "yes" : "no", thesis == repro ? "agrees" : "DIFFERS"});
+    ++total;
+    agree += thesis == repro;
+  };
+  auto pub = [&](std::size_t r, std::size_t c) { return published(r, c).value; };
+  auto rep = [&](std::size_t r, std::size_t c) { return at(r, c).optimised_metrics.rms_error_ft; };
+  const char* pair_names[] = {"basic", "feedforward", "integral"};
+  for (std::size_t c = 0; c < nc; ++c)
+    for (int k = 0; k < 3; ++k)
+      claim(std::string("full state below sliding mode (") + pair_names[k] + ")", cases[c].name,
+            pub(2 * k, c) < pub(2 * k + 1, c), rep(2 * k, c) < rep(2 * k + 1, c));
+  auto index_of = [&](const std::string& name) -> int {
+    for (std::size_t c = 0; c < nc; ++c)
+      if (cases[c].name == name) return int(c);
+    return -1;
+  };
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    for (const char* ss : {"ss3", "ss4"}) {
+      const int h = index_of(std::string(ss) + "_head"), b = index_of(std::string(ss) + "_beam");
+      if (h >= 0 && b >= 0)
+        claim("beam seas harder than head (" + rows[r].label + ")", std::string(ss),
+              pub(r, b) > pub(r, h), rep(r, b) > rep(r, h));
+    }
+    for (const char* hd : {"head", "beam"}) {
+      const int a = index_of(std::string("ss3_") + hd), b = index_of(std::string("ss4_") + hd);
+      if (a >= 0 && b >= 0)
+        claim("sea state 4 harder than 3 (" + rows[r].label + ")", hd, pub(r, b) > pub(r, a),
+              rep(r, b) > rep(r, a));
+    }
+  }
+  // Optimisation lowers the RMS: the thesis's Tables 15-17 print initial and optimised RMS.
+  const char* tables[] = {"table15", "table16", "table17"};
+  for (int k = 0; k < 3; ++k)
+    for (std::size_t c = 0; c < nc; ++c) {
+      const std::string base = std::string(tables[k]) + ".";
+      const compare::Printed p0 = ref.Number(base + "initial.rms_error_ft." + cases[c].name);
+      const compare::Printed p1 = ref.Number(base + "optimized.rms_error_ft." + cases[c].name);
+      const periscope::OptimisedDesign& od = at(2 * k + 1, c);
+      claim(std::string("optimisation lowers the RMS error (") + rows[2 * k + 1].label + ")", cases[c].name,
+            p0.present && p1.present && p1.value < p0.value,
+            od.optimised_metrics.rms_error_ft < od.initial_metrics.rms_error_ft);
+    }
+  for (std::size_t r = 0; r < rows.size(); r += 2)
+    for (std::size_t c = 0; c < nc; ++c) {
+      const periscope::OptimisedDesign& od = at(r, c);
+      claim("optimisation lowers the RMS error (" + rows[r].label + ", rebuilt)", cases[c].name, true,
+            od.optimised_metrics.rms_error_ft < od.initial_metrics.rms_error_ft);
+    }
+  const double mean_tol_ft = 0.5;
+  for (int k = 1; k < 3; ++k)
+    for (std::size_t c = 0; c < nc; ++c) {
+      const std::string key = std::string(tables[k]) + ".optimized.mean_depth_ft." + cases[c].name;
+      const compare::Printed p = ref.Has(key) ? ref.Number(key) : compare::Printed{};
+      const periscope::OptimisedDesign& od = at(2 * k + 1, c);
+      const double z_cmd = sc.sources[k].setup.reporting.z_cmd_ft;
+      claim(std::string("mean depth error removed, |mean - command| <= 0.5 ft (") + rows[2 * k + 1].label + ")",
+            cases[c].name, p.present && std::abs(p.value - z_cmd) <= mean_tol_ft,
+            std::abs(od.optimised_metrics.mean_depth_ft - z_cmd) <= mean_tol_ft);
+    }
+
+  std::ostringstream md;
+  md << "Optimised RMS depth error (ft); factor = reproduced / published. Each row is optimised with its "
+        "own objective: basic schemes the RMS about their own mean (Table 15), feedforward and integral "
+        "schemes the RMS about the commanded depth (Tables 16-17); the full-state rows use the objective "
+        "of their sliding mode partner. Sliding mode rows: the optima of Tables 15-17 (the same "
+        "computations, cached). Full-state rows: LQR u = K e on the same model (Chapter IV is not in the "
+        "seed: rebuilt), design variables log10 of the Q diagonal, H, F (and w_co), constraint the "
+        "closed-loop eigenvalues max Re(eig(A + B K)) < E = "
+     << sc.setup.max_real_eigenvalue << ", at most " << sc.setup.options.max_evaluations
+     << " evaluations each.\n\n"
+     << "Every reproduced number is a PREDICTION of the rebuilt model (waves: Chapter III rebuilt, "
+        "calibrated on the Table 15 initial design only; trim lever arm of F an assumption; full-state "
+        "controllers rebuilt).\n\n"
+     << t.Markdown() << "\n## The chapter's claims, case by case\n\n"
+     << "A claim holds in the thesis when the published numbers satisfy it, in the reproduction when the "
+        "reproduced ones do. \"Mean depth error removed\" is |mean - command| <= "
+     << mean_tol_ft << " ft for the sliding mode feedforward and integral rows (Tables 16-17).\n\n"
+     << claims.Markdown() << "\n" << agree << " of " << total << " checks agree.\n";
+  out.title = s.name + ": Table 18, optimised RMS depth error, sliding mode vs full-state feedback";
+  out.markdown = md.str();
+  out.result["comparison"] = {{"rows", jrows}, {"claims_agree", agree}, {"claims_checked", total}};
+  out.cells_compared = total;
+  out.cells_exceeding = total - agree;
+  out.summary = std::to_string(agree) + "/" + std::to_string(total) + " claim checks agree; ss3_head RMS " +
+                "basic SMC " + FormatNumber(rep(1, 0), 3) + " (published 0.27), full state " +
+                FormatNumber(rep(0, 0), 3) + " (0.037)";
   return out;
 }
 

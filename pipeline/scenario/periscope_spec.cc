@@ -100,20 +100,70 @@ periscope::CalibrationTarget PrintedTargets(const std::string& ref, const std::s
   return t;
 }
 
-CalibrationSpec ParseCalibration(YamlMap& m, const std::string& ref, const std::string& case_name) {
+CaseCalibrationSpec ParseCaseCalibration(YamlMap& m) {
+  CaseCalibrationSpec c;
+  YamlMap d = m.Map("design");
+  c.design = periscope::InitialDesign(periscope::Scheme::kSmcBasic);
+  c.design.S_lower = d.Matrix("S_lower", 2, 2);
+  const auto eta = d.Vector("eta", 2);
+  for (double e : eta)
+    if (!(e >= 0)) d.Fail("eta", "non-negative switching gains [eta_1, eta_2]");
+  c.design.eta = {eta[0], eta[1]};
+  if (d.Has("phi")) {
+    const auto phi = d.Vector("phi", 2);
+    for (double p : phi)
+      if (!(p > 0)) d.Fail("phi", "positive boundary-layer thicknesses [phi_1, phi_2]");
+    c.design.phi = {phi[0], phi[1]};
+  }
+  c.design.trim.heavy_klb = d.Number("H_klb");
+  c.design.trim.shift_aft_klb = d.Number("F_klb");
+  d.Finish();
+  YamlMap t = m.Map("target");
+  c.target.mean_depth_ft = t.Number("mean_depth_ft");
+  Positive(t, "mean_depth_ft", c.target.mean_depth_ft);
+  c.target.rms_about_mean_ft = t.Number("rms_error_ft");
+  Positive(t, "rms_error_ft", c.target.rms_about_mean_ft);
+  t.Finish();
+  return c;
+}
+
+periscope::CalibrationOptions ParseCalibrationOptions(YamlMap& m) {
+  periscope::CalibrationOptions o;
+  o.mean_tolerance_ft = m.Number("mean_tolerance_ft");
+  Positive(m, "mean_tolerance_ft", o.mean_tolerance_ft);
+  o.rms_tolerance_ft = m.Number("rms_tolerance_ft");
+  Positive(m, "rms_tolerance_ft", o.rms_tolerance_ft);
+  if (m.Has("search")) {
+    YamlMap s = m.Map("search");
+    o.a_min = s.NumberOr("a_min", o.a_min);
+    Positive(s, "a_min", o.a_min);
+    o.a_max = s.NumberOr("a_max", o.a_max);
+    if (!(o.a_max > o.a_min)) s.Fail("a_max", "a number > a_min (" + std::to_string(o.a_min) + ")");
+    o.a_points = s.Has("a_points") ? s.Integer("a_points") : o.a_points;
+    if (o.a_points < 2) s.Fail("a_points", "an integer >= 2");
+    o.b_max = s.NumberOr("b_max", o.b_max);
+    Positive(s, "b_max", o.b_max);
+    o.b_points = s.Has("b_points") ? s.Integer("b_points") : o.b_points;
+    if (o.b_points < 2) s.Fail("b_points", "an integer >= 2");
+    o.refine_starts = s.Has("refine_starts") ? s.Integer("refine_starts") : o.refine_starts;
+    if (o.refine_starts < 0) s.Fail("refine_starts", "an integer >= 0");
+    o.max_iterations = s.Has("max_iterations") ? s.Integer("max_iterations") : o.max_iterations;
+    if (o.max_iterations < 1) s.Fail("max_iterations", "an integer >= 1");
+    s.Finish();
+  }
+  // The start point must lie in the search box; put it at the box's geometric centre, b = 0.
+  o.start = {std::sqrt(o.a_min * o.a_max), 0.0};
+  return o;
+}
+
+CalibrationSpec ParseCalibration(YamlMap& m) {
   CalibrationSpec c;
-  c.design_source = m.Choice("design", {"table15.initial"});
-  if (ref.empty()) m.Fail("design", "a top-level 'reference' file holding " + c.design_source);
-  c.design = PrintedSmcDesign(ref, "table15", "initial", case_name);
-  c.target = PrintedTargets(ref, "table15", "initial", case_name);
+  const CaseCalibrationSpec cc = ParseCaseCalibration(m);
+  c.design = cc.design;
+  c.target = cc.target;
   YamlMap p = m.Map("protocol");
   c.protocol = ParsePeriscopeProtocol(p);
-  c.options.mean_tolerance_ft = m.Number("mean_tolerance_ft");
-  Positive(m, "mean_tolerance_ft", c.options.mean_tolerance_ft);
-  c.options.rms_tolerance_ft = m.Number("rms_tolerance_ft");
-  Positive(m, "rms_tolerance_ft", c.options.rms_tolerance_ft);
-  c.options.max_iterations = m.Integer("max_iterations");
-  if (c.options.max_iterations < 1) m.Fail("max_iterations", "an integer >= 1");
+  c.options = ParseCalibrationOptions(m);
   m.Finish();
   return c;
 }
@@ -163,7 +213,7 @@ ApproachScenario ParseApproachScenario(const Scenario& s) {
   YamlMap w = root.Map("waves");
   a.sea_case = ParsePeriscopeCase(w);
   YamlMap c = root.Map("calibration");
-  a.calibration = ParseCalibration(c, s.reference_file, a.sea_case.name);
+  a.calibration = ParseCalibration(c);
   YamlMap ap = root.Map("approach");
   a.approach = ParseApproach(ap);
   YamlMap ct = root.Map("controller");

@@ -3,7 +3,8 @@
 // parsed strictly from Scenario::extra: an unknown, missing or out-of-range key is an
 // InputError naming the file, the key, the line and what was expected.
 //   waves:        the sea case (case name, components, seed, band)
-//   calibration:  the printed initial design to calibrate against, its protocol, tolerances
+//   calibration:  the initial design and targets to calibrate against (scenario inputs:
+//                 the printed Table 15 initial values), its protocol, tolerances, search
 //   approach:     the depth step of Figures 35-36
 //   controller:   a basic MIMO sliding mode law (S_lower, eta, phi)
 //   figure:       35 (path) or 36 (state parameters)
@@ -29,22 +30,42 @@ periscope::Protocol ParsePeriscopeProtocol(YamlMap& map);
 // naming the reference file and the dotted key when a cell is missing or unreadable.
 periscope::Design PrintedSmcDesign(const std::string& reference_file, const std::string& table,
                                    const std::string& stage, const std::string& case_name);
-// Its printed mean depth and RMS error, the calibration targets.
+// Its printed mean depth and RMS error (a published column, for comparison; the calibration
+// targets are scenario inputs, ParseCaseCalibration).
 periscope::CalibrationTarget PrintedTargets(const std::string& reference_file,
                                             const std::string& table, const std::string& stage,
                                             const std::string& case_name);
 
+// The per-case part of a calibration block (DECODED.md section 9): the initial design the wave
+// scales are calibrated on and the mean depth / RMS error it must meet. Both are scenario inputs
+// (the printed Table 15 initial values, copied into the scenario), not read from the reference.
+//   design: {S_lower: [[S_theta_1, S_theta_2], [S_z_1, S_z_2]], eta: [e1, e2],
+//            phi: [p1, p2] (opt., default [1, 1]), H_klb: 20, F_klb: 0}
+//   target: {mean_depth_ft: 53.46, rms_error_ft: 1.48}
+struct CaseCalibrationSpec {
+  periscope::Design design;  // scheme smc_basic
+  periscope::CalibrationTarget target;
+};
+// Reads the keys `design` and `target` of `map` (each strictly, finished); the caller finishes
+// `map` itself, so the block may hold other keys (a case name, the protocol). Works for one case
+// block of a four-case scenario as for the single block of Figures 35-36.
+CaseCalibrationSpec ParseCaseCalibration(YamlMap& map);
+
+// Reads mean_tolerance_ft, rms_tolerance_ft (> 0) and the optional `search` map
+//   search: {a_min, a_max, a_points, b_max, b_points, refine_starts, max_iterations} (each opt.,
+//            defaults of CalibrationOptions)
+// from `map`; the caller finishes `map`.
+periscope::CalibrationOptions ParseCalibrationOptions(YamlMap& map);
+
 struct CalibrationSpec {
-  std::string design_source;  // "table15.initial"
   periscope::Design design;
   periscope::CalibrationTarget target;
   periscope::Protocol protocol;
   periscope::CalibrationOptions options;
 };
-// calibration: {design: table15.initial, protocol: {...}, mean_tolerance_ft, rms_tolerance_ft,
-//               max_iterations}
-CalibrationSpec ParseCalibration(YamlMap& map, const std::string& reference_file,
-                                 const std::string& case_name);
+// calibration: {design: {...}, target: {...}, protocol: {...}, mean_tolerance_ft,
+//               rms_tolerance_ft, search: {...} (opt.)}  (finished)
+CalibrationSpec ParseCalibration(YamlMap& map);
 
 // approach: {start_depth_ft, target_depth_ft, step_time_s, t_end_s, mean_from_s, heavy_klb,
 //            shift_aft_klb, sample_dt_s, rtol, atol (opt), max_step_s}

@@ -241,7 +241,9 @@ Scenario LoadScenario(const std::string& path) {
     }
     for (const std::string key : {"controller", "controllers", "disturbance", "simulation",
                                   "runs", "figure", "waves", "cases", "optimisation", "approach",
-                                  "calibration", "sources", "designs_compared", "crosscheck"})
+                                  "calibration", "sources", "designs_compared", "crosscheck",
+                                  "table", "scheme", "sea_from", "initial_designs", "full_state",
+                                  "case"})
       if (root.Has(key)) root.Raw(key);
   }
   root.Finish();

@@ -1,1 +1,3 @@
 smc_add_test(periscope_test periscope_test.cc LIBS smc_periscope smc_scenario smc_models)
+smc_add_test(calibration_test calibration_test.cc LIBS smc_periscope smc_scenario smc_models)
+smc_add_test(optimise_design_test optimise_design_test.cc LIBS smc_periscope smc_models)

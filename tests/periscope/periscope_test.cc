@@ -4,7 +4,6 @@
 
 #include "models/model_loader.h"
 #include "pipeline/common/parallel_map.h"
-#include "pipeline/periscope/calibration.h"
 #include "pipeline/periscope/evaluate.h"
 
 namespace smc::periscope {
@@ -111,22 +110,6 @@ TEST(Feedforward, FullStateCancelsAConstantDisturbance) {
   ASSERT_TRUE(r.ok()) << r.message;
   EXPECT_NEAR(r.final_state[kZ], 55.0, 1e-3);
   EXPECT_NEAR(r.final_state[kTheta], 0.0, 1e-5);
-}
-
-TEST(Calibration, HitsItsTargets) {
-  const Design d = InitialDesign(Scheme::kSmcBasic);
-  SeaCase sea = Sea();
-  sea.spec.scales = {2.0, 6.0};
-  const Evaluation truth = Evaluate(Model(), sea, d, Short());
-  ASSERT_TRUE(truth.ok());
-  CalibrationOptions o;
-  o.start = {1.5, 3.0};
-  const CalibrationTarget t{truth.metrics.mean_depth_ft, truth.metrics.rms_about_mean_ft};
-  const CalibrationResult c = Calibrate(Model(), Sea(), d, Short(), t, o);
-  ASSERT_TRUE(c.converged) << c.message;
-  EXPECT_LE(std::abs(c.achieved_mean_depth_ft - t.mean_depth_ft), o.mean_tolerance_ft);
-  EXPECT_LE(std::abs(c.achieved_rms_about_mean_ft - t.rms_about_mean_ft), o.rms_tolerance_ft);
-  EXPECT_GE(c.evaluations, 1 + 3 * c.iterations);
 }
 
 TEST(Determinism, RepeatAndParallelAreBitIdentical) {

@@ -1,0 +1,221 @@
+#include "pipeline/periscope/optimise_design.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+
+namespace smc::periscope {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string Num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string ProtocolKey(const Protocol& p) {
+  return "{z_cmd " + Num(p.z_cmd_ft) + " start " +
+         (p.start == StartCondition::kTrimmed ? "trimmed" : "rest") + " settle " +
+         Num(p.settle_s) + " t_end " + Num(p.t_end_s) + " dt " + Num(p.sample_dt_s) + " rtol " +
+         Num(p.rtol) + " atol " + Num(p.atol) + " max_step " + Num(p.max_step_s) +
+         " max_steps " + std::to_string(p.max_steps) + " env " + Num(p.envelope_pitch_deg) + " " +
+         Num(p.envelope_min_depth_ft) + "}";
+}
+
+std::string CaseKey(const SeaCase& sea) {
+  const Case& c = sea.spec;
+  const auto& r = c.realisation;
+  return "{case " + c.name + " ss " + std::to_string(c.sea_state) + " heading " +
+         Num(c.heading_deg) + " N " + std::to_string(r.components) + " seed " +
+         std::to_string(r.seed) + " band " + Num(r.band_low_over_peak) + " " +
+         Num(r.band_high_over_peak) + " jitter " + Num(r.jitter_fraction) + " scales " +
+         Num(c.scales.first_order) + " " + Num(c.scales.suction) + " waves " +
+         (sea.field ? "yes" : "none") + "}";
+}
+
+std::string DesignKey(const Design& d) {
+  std::string k = std::string("{") + ToString(d.scheme) + " x";
+  for (double v : ToVector(d)) k += " " + Num(v);
+  k += " phi " + Num(d.phi(0)) + " " + Num(d.phi(1)) + " R " + Num(d.R_diag(0)) + " " +
+       Num(d.R_diag(1)) + "}";
+  return k;
+}
+
+std::string OptionsKey(const opt::Options& o) {
+  return "{maxeval " + std::to_string(o.max_evaluations) + " xtol " + Num(o.xtol_rel_scaled) +
+         " ftol " + Num(o.ftol_rel) + " step " + Num(o.initial_step_scaled) + " ctol " +
+         Num(o.constraint_tolerance) + " penalty " + Num(o.failure_penalty) + "}";
+}
+
+// Scale and bounds of one design variable (optimise_design.h).
+opt::Variable MakeVariable(const std::string& name, double x0) {
+  opt::Variable v;
+  v.name = name;
+  v.initial = x0;
+  auto rel = [&](double floor) { return 0.25 * std::max(std::abs(x0), floor); };
+  if (name.rfind("S_theta", 0) == 0) v.scale = rel(0.05);
+  else if (name.rfind("S_zI", 0) == 0) v.scale = rel(0.001);
+  else if (name.rfind("S_z", 0) == 0) v.scale = rel(0.01);
+  else if (name.rfind("eta", 0) == 0) {
+    v.scale = 0.01;
+    v.lower = 0.001;
+    v.upper = 0.5;
+  } else if (name == "H_klb") {
+    v.scale = 1.0;
+    v.lower = 0.0;
+    v.upper = 40.0;
+  } else if (name == "F_klb") {
+    v.scale = 1.0;
+    v.lower = -10.0;
+    v.upper = 10.0;
+  } else if (name == "w_co_rad_s") {
+    v.scale = 0.05;
+    v.lower = 0.02;
+    v.upper = 2.0;
+  } else if (name.rfind("log10_Q", 0) == 0) {
+    v.scale = 0.5;
+    v.lower = -4.0;
+    v.upper = 6.0;
+  } else {
+    throw std::logic_error("MakeVariable: no scale for design variable '" + name + "'");
+  }
+  // Keep the initial value inside its bounds (a printed value outside is still a start).
+  if (v.lower) v.lower = std::min(*v.lower, x0);
+  if (v.upper) v.upper = std::max(*v.upper, x0);
+  return v;
+}
+
+}  // namespace
+
+const char* ToString(ObjectiveKind kind) {
+  return kind == ObjectiveKind::kRmsAboutMean ? "rms_about_mean" : "rms_about_command";
+}
+
+ErrorMetrics Score(const Evaluation& e, ObjectiveKind kind) {
+  if (!e.ok()) return {kNaN, kNaN, kNaN};
+  const sim::DepthMetrics& m = e.metrics;
+  if (kind == ObjectiveKind::kRmsAboutMean)
+    return {m.mean_depth_ft, m.rms_about_mean_ft, m.max_abs_about_mean_ft};
+  return {m.mean_depth_ft, m.rms_about_command_ft, m.max_abs_about_command_ft};
+}
+
+std::vector<opt::Variable> DesignVariables(const Design& initial) {
+  const std::vector<std::string> names = VariableNames(initial.scheme);
+  const std::vector<double> x0 = ToVector(initial);
+  std::vector<opt::Variable> vars;
+  for (std::size_t i = 0; i < names.size(); ++i) vars.push_back(MakeVariable(names[i], x0[i]));
+  return vars;
+}
+
+OptimisedDesign OptimiseDesign(const SuboffModel& model, const SeaCase& sea, const Design& initial,
+                               const OptimisationSetup& setup) {
+  std::string why;
+  if (!setup.search.IsValid(&why)) throw std::invalid_argument("OptimisationSetup.search: " + why);
+  if (!setup.reporting.IsValid(&why))
+    throw std::invalid_argument("OptimisationSetup.reporting: " + why);
+  if (!std::isfinite(setup.max_real_eigenvalue))
+    throw std::invalid_argument("OptimisationSetup.max_real_eigenvalue must be finite.");
+
+  OptimisedDesign out;
+  out.case_name = sea.spec.name;
+  out.scheme = initial.scheme;
+  out.initial = initial;
+  out.variables = DesignVariables(initial);
+
+  // The constraint is asked right after the objective at the same x (optimiser.cc): reuse the
+  // eigenvalue of that evaluation, else build the loop (cheap: no simulation).
+  struct Last {
+    std::vector<double> x;
+    double max_real = 0.0;
+    bool built = false;
+  };
+  auto last = std::make_shared<Last>();
+  const opt::Objective objective = [&, last](const std::vector<double>& x) {
+    const Design d = FromVector(initial, x);
+    const Evaluation e = Evaluate(model, sea, d, setup.search);
+    last->x = x;
+    last->built = e.status != EvalStatus::kDesignFailed && e.status != EvalStatus::kInvalidInput;
+    last->max_real = e.max_real_eigenvalue;
+    opt::Evaluation r;
+    r.ok = e.ok();
+    r.status = e.ok() ? "" : std::string(ToString(e.status)) + ": " + e.message;
+    r.value = e.ok() ? Score(e, setup.objective).rms_error_ft : 0.0;
+    return r;
+  };
+  const opt::Constraint constraint = [&, last](const std::vector<double>& x) {
+    if (x == last->x && last->built) return last->max_real - setup.max_real_eigenvalue;
+    const BuiltScheme b = BuildScheme(model, sea, FromVector(initial, x), setup.search);
+    if (!b.ok) return std::numeric_limits<double>::infinity();
+    return b.max_real_eigenvalue - setup.max_real_eigenvalue;
+  };
+  std::function<void(const opt::Progress&)> progress;
+  if (!setup.label.empty()) progress = opt::TerminalProgress(setup.label);
+  out.optimiser = opt::Minimise(out.variables, objective, {constraint}, setup.options, progress);
+
+  out.optimised = FromVector(initial, out.optimiser.x);
+  out.initial_report = Evaluate(model, sea, initial, setup.reporting);
+  out.optimised_report = Evaluate(model, sea, out.optimised, setup.reporting);
+  out.initial_metrics = Score(out.initial_report, setup.objective);
+  out.optimised_metrics = Score(out.optimised_report, setup.objective);
+  const BuiltScheme b = BuildScheme(model, sea, out.optimised, setup.reporting);
+  out.constraint_met = b.ok && b.max_real_eigenvalue < setup.max_real_eigenvalue;
+  if (!out.optimiser.feasible)
+    out.flag = "no evaluated design met the constraint max Re(eig) < " +
+               Num(setup.max_real_eigenvalue) + "; the result is COBYLA's last point.";
+  else if (!out.constraint_met)
+    out.flag = "the optimised design breaks the constraint max Re(eig) < " +
+               Num(setup.max_real_eigenvalue) + " (" +
+               (b.ok ? "max Re = " + Num(b.max_real_eigenvalue) : b.message) + ").";
+  if (!out.optimised_report.ok())
+    out.flag += std::string(out.flag.empty() ? "" : " ") +
+                "The optimised design fails at the reporting protocol: " +
+                ToString(out.optimised_report.status) + ": " + out.optimised_report.message;
+  return out;
+}
+
+std::string OptimisationKey(const SeaCase& sea, const Design& initial,
+                            const OptimisationSetup& setup) {
+  return "optimise model " + setup.model_id + " " + CaseKey(sea) + " " + DesignKey(initial) +
+         " objective " + ToString(setup.objective) + " E " + Num(setup.max_real_eigenvalue) +
+         " search " + ProtocolKey(setup.search) + " reporting " + ProtocolKey(setup.reporting) +
+         " options " + OptionsKey(setup.options);
+}
+
+const OptimisedDesign& OptimiseDesignOnce(opt::OnceCache<OptimisedDesign>& cache,
+                                          const SuboffModel& model, const SeaCase& sea,
+                                          const Design& initial, const OptimisationSetup& setup) {
+  return cache.Get(OptimisationKey(sea, initial, setup),
+                   [&] { return OptimiseDesign(model, sea, initial, setup); });
+}
+
+opt::OnceCache<OptimisedDesign>& ProcessOptimisationCache() {
+  static opt::OnceCache<OptimisedDesign> cache;
+  return cache;
+}
+
+SeaCase SharedSeaCase(const SuboffModel& model, const std::string& model_id, const Case& spec) {
+  static opt::OnceCache<std::shared_ptr<const waves::WaveField>> fields;
+  Case unit = spec;
+  unit.scales = WaveScales{};
+  const std::string key = "field model " + model_id + " " + CaseKey(SeaCase{unit, nullptr});
+  return SeaCase{spec, fields.Get(key, [&] { return BuildWaveField(model, unit); })};
+}
+
+CaseOptimum CalibrateAndOptimise(const SuboffModel& model, const Case& spec,
+                                 const CaseCalibration& c, const Design& initial,
+                                 const OptimisationSetup& setup) {
+  CaseOptimum out;
+  out.sea = SharedSeaCase(model, setup.model_id, spec);
+  out.calibration = &CalibrateCached(model, out.sea, c.design, c.protocol, c.target, c.options);
+  out.sea.spec.scales = out.calibration->scales;
+  out.optimum = &OptimiseDesignOnce(ProcessOptimisationCache(), model, out.sea, initial, setup);
+  return out;
+}
+
+}  // namespace smc::periscope

@@ -1,0 +1,119 @@
+#pragma once
+// The optimisation of one design in one sea case (Tables 15-18, DECODED.md section 7): the
+// glue between evaluate.h (one nonlinear simulation scores one design) and the generic
+// optimiser (pipeline/optimise/optimiser.h, NLopt COBYLA in place of MATLAB's CONSTR).
+//
+// Problem (Eq. 220-221 basic, 228-229 feedforward, 233-234 integral)
+//   minimise    J(x) = RMS depth error over the evaluation window of the nonlinear run
+//                 kRmsAboutMean:    sqrt(mean (z - mean z)^2)   (Table 15, Eq. 220)
+//                 kRmsAboutCommand: sqrt(mean (z - z_cmd)^2)    (Tables 16-17, Eq. 228, 233)
+//   subject to  max real(eig(A22 - A21 S2^T)) - E <= 0   (sliding surface, Eq. 221, 229, 234)
+//               max real(eig(A + B K)) - E <= 0          (full state, Chapter IV rebuilt)
+//   over x = VariableNames(scheme) (evaluate.h):
+//     sliding mode: the theta and z rows of S (and zI, integral), eta1, eta2, H, F (+ w_co);
+//                   K and Ks follow from S (Eq. 129, 149);
+//     full state:   log10 of the Q diagonal, H, F (+ w_co); K from the LQR.
+//   The RMS (not the mean square) is minimised: same minimiser, better conditioned.
+//
+// Scales (the optimiser works on (x - x0) / scale, optimiser.h) and bounds
+//   S row theta:  0.25 max(|x0|, 0.05)        S row z:  0.25 max(|x0|, 0.01)
+//   S row zI:     0.25 max(|x0|, 0.001)       eta:      0.01, in [0.001, 0.5]
+//   H, F:         1 klb, H in [0, 40], F in [-10, 10]
+//   w_co:         0.05 rad/s, in [0.02, 2]    log10 Q:  0.5, in [-4, 6]
+//
+// A design that fails (surface singular, simulation diverges, leaves the envelope) is a
+// penalised point (smc::opt::Evaluation ok = false), never an exception. The best design is
+// evaluated again at the reporting protocol (which may use a tighter rtol than the search).
+//
+// Thread safety: OptimiseDesign is a pure function of its inputs (the wave field is shared
+// and immutable), so optimisations of different cases may run in parallel and give the same
+// numbers as one after another. OptimiseDesignOnce shares one process-wide cache keyed by a
+// string of every input, so report jobs running in one process compute each optimisation
+// once (calibrations likewise through CalibrateCached, calibration.h).
+#include <string>
+#include <vector>
+
+#include "models/suboff_model.h"
+#include "pipeline/optimise/once_cache.h"
+#include "pipeline/optimise/optimiser.h"
+#include "pipeline/periscope/calibration.h"
+#include "pipeline/periscope/evaluate.h"
+
+namespace smc::periscope {
+
+enum class ObjectiveKind { kRmsAboutMean, kRmsAboutCommand };
+const char* ToString(ObjectiveKind kind);  // rms_about_mean | rms_about_command
+
+struct OptimisationSetup {
+  ObjectiveKind objective = ObjectiveKind::kRmsAboutMean;
+  double max_real_eigenvalue = -0.01;  // E of the constraint (< E)
+  Protocol search;                     // each evaluation inside the loop
+  Protocol reporting;                  // the initial and the best design, reported
+  opt::Options options;
+  std::string model_id;  // identifies the model in the cache key (e.g. its file path)
+  // Progress label ("table15 ss3_head smc_basic"); empty: no progress line. Not in the key.
+  std::string label;
+};
+
+// The three numbers of Tables 15-17 for one evaluation, about the mean (kRmsAboutMean) or
+// about the command (kRmsAboutCommand); NaN when the evaluation failed.
+struct ErrorMetrics {
+  double mean_depth_ft = 0.0;
+  double rms_error_ft = 0.0;
+  double max_error_ft = 0.0;
+};
+ErrorMetrics Score(const Evaluation& e, ObjectiveKind kind);
+
+struct OptimisedDesign {
+  std::string case_name;
+  Scheme scheme = Scheme::kSmcBasic;
+  std::vector<opt::Variable> variables;  // names, initial values, scales, bounds
+  opt::Result optimiser;                 // status string, evaluations, history
+  Design initial, optimised;
+  Evaluation initial_report, optimised_report;  // at the reporting protocol
+  ErrorMetrics initial_metrics, optimised_metrics;
+  // The optimised design at the reporting protocol meets max Re eig < E; when it does not
+  // (or no evaluated point was feasible) `flag` says so in a sentence.
+  bool constraint_met = false;
+  std::string flag;
+};
+
+// The optimiser's variables for `initial` (scales and bounds as above).
+std::vector<opt::Variable> DesignVariables(const Design& initial);
+
+// Throws std::invalid_argument when a protocol or the options are invalid.
+OptimisedDesign OptimiseDesign(const SuboffModel& model, const SeaCase& sea, const Design& initial,
+                               const OptimisationSetup& setup);
+
+// Every input that determines the result, as text (numbers to 17 digits).
+std::string OptimisationKey(const SeaCase& sea, const Design& initial, const OptimisationSetup& setup);
+// OptimiseDesign through `cache` (first caller computes, others wait).
+const OptimisedDesign& OptimiseDesignOnce(opt::OnceCache<OptimisedDesign>& cache,
+                                          const SuboffModel& model, const SeaCase& sea,
+                                          const Design& initial, const OptimisationSetup& setup);
+// The process-wide cache used by the report jobs (calibrations: CalibrateCached).
+opt::OnceCache<OptimisedDesign>& ProcessOptimisationCache();
+
+// The case's sea with unit scales, its wave field built once per process per realisation
+// (model_id, case name, N, seed, band) and shared.
+SeaCase SharedSeaCase(const SuboffModel& model, const std::string& model_id, const Case& spec);
+
+// What a report needs for one case: the calibrated sea and the optimum (both cached).
+struct CaseCalibration {
+  Design design;  // Table 15 initial design of the case
+  CalibrationTarget target;
+  Protocol protocol;
+  CalibrationOptions options;
+};
+struct CaseOptimum {
+  const CalibrationResult* calibration = nullptr;  // process lifetime
+  SeaCase sea;                                     // scales = calibration->scales
+  const OptimisedDesign* optimum = nullptr;        // process lifetime
+};
+// SharedSeaCase, CalibrateCached, then OptimiseDesignOnce(ProcessOptimisationCache()) in the
+// calibrated sea.
+CaseOptimum CalibrateAndOptimise(const SuboffModel& model, const Case& spec,
+                                 const CaseCalibration& calibration, const Design& initial,
+                                 const OptimisationSetup& setup);
+
+}  // namespace smc::periscope

@@ -1,0 +1,70 @@
+#pragma once
+// Scenario sections of the optimisation kinds (Tables 15-18, Figures 37-39; format in
+// scenarios/README_periscope.md, section "Optimisation scenarios"), parsed strictly from
+// Scenario::extra: an unknown, missing or out-of-range key is an InputError naming the file,
+// the key, the line and what was expected.
+//
+//   kind optimisation, `table: 15|16|17`: one scheme optimised in every case of `waves.cases`
+//     from the printed initial designs DECLARED in `initial_designs` (copied from the thesis
+//     table, not read from the reference file). The sea (`waves`) and its calibration
+//     (`calibration`) are given here or taken from another scenario with `sea_from: FILE`, so
+//     that every table meets the same calibrated sea.
+//   kind optimisation, `figure: 37|38|39`: `sources: [tableNN.yaml]` and `case: ss3_head`:
+//     the response of that table's optimised design in that case.
+//   kind comparison_summary (Table 18): `sources: [table15.yaml, table16.yaml, table17.yaml]`
+//     for the sliding mode rows (and the sea), and `full_state` for the three rebuilt
+//     full-state rows (Chapter IV).
+#include <map>
+#include <string>
+#include <vector>
+
+#include "pipeline/periscope/calibration.h"
+#include "pipeline/periscope/evaluate.h"
+#include "pipeline/periscope/optimise_design.h"
+#include "pipeline/scenario/scenario.h"
+
+namespace smc::scenario {
+
+struct CalibrationCase {
+  periscope::Design design;  // Table 15 initial design of the case (as declared)
+  periscope::CalibrationTarget target;
+};
+
+// waves + calibration: the four (or fewer) cases and how their scales are calibrated.
+struct SeaSpec {
+  std::string file;  // scenario file that declares them
+  std::vector<periscope::Case> cases;
+  periscope::Protocol calibration_protocol;
+  periscope::CalibrationOptions calibration_options;
+  std::map<std::string, CalibrationCase> calibration;  // by case name
+};
+
+struct OptimisationScenario {
+  int table = 0;   // 15, 16 or 17 (0 for a figure)
+  int figure = 0;  // 37, 38 or 39 (0 for a table)
+  periscope::Scheme scheme = periscope::Scheme::kSmcBasic;
+  SeaSpec sea;
+  periscope::OptimisationSetup setup;     // model_id = the model file
+  int threads = 2;                        // cases in parallel (results do not depend on it)
+  std::vector<periscope::Design> initial;  // per case, in sea.cases order
+  std::string source_file;                 // a figure: the table scenario it shows
+  std::string figure_case;                 // a figure: the case shown
+};
+OptimisationScenario ParseOptimisationScenario(const Scenario& s);
+
+struct FullStateRow {
+  periscope::Scheme scheme = periscope::Scheme::kFullState;
+  periscope::ObjectiveKind objective = periscope::ObjectiveKind::kRmsAboutMean;
+  periscope::Design initial;  // same in every case
+};
+
+struct SummaryScenario {
+  std::vector<OptimisationScenario> sources;  // Tables 15, 16, 17 in that order
+  SeaSpec sea;                                // that of sources[0]
+  periscope::OptimisationSetup setup;         // for the full-state rows (objective per row)
+  int threads = 2;
+  std::vector<FullStateRow> full_state;       // full_state, _feedforward, _integral
+};
+SummaryScenario ParseSummaryScenario(const Scenario& s);
+
+}  // namespace smc::scenario

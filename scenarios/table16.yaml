@@ -1,0 +1,41 @@
+name: table16
+kind: optimisation
+description: >-
+  Table 16: MIMO sliding mode with disturbance feedforward inside the sliding surfaces
+  (Eq. 222-227) optimised in each sea case (Eq. 228-229): design variables the theta and z rows
+  of S, eta1, eta2, H, F and the filter cut-off w_co; objective the RMS of depth about the
+  commanded depth; constraint real(eig(A22 - A21 S2^T)) < E. Sea and calibration as Table 15.
+model: ../models/suboff_6kt.yaml
+reference: ../reference/thesis_tables.yaml
+table: 16
+scheme: smc_feedforward
+sea_from: table15.yaml       # waves and calibration (the same calibrated sea for every table)
+optimisation:
+  objective: rms_about_command
+  max_real_eigenvalue: -0.01 # E
+  search_protocol:
+    z_cmd_ft: 55.0
+    start: trimmed
+    settle_s: 100.0
+    t_end_s: 400.0
+    sample_dt_s: 0.5
+    rtol: 1.0e-4
+    max_step_s: 1.0
+  reporting_protocol:        # as the calibration protocol of table15.yaml
+    z_cmd_ft: 55.0
+    start: trimmed
+    settle_s: 100.0
+    t_end_s: 400.0
+    sample_dt_s: 0.5
+    rtol: 1.0e-6
+    max_step_s: 1.0
+  max_evaluations: 120
+  xtol_rel_scaled: 1.0e-3
+  initial_step_scaled: 1.0
+  threads: 2
+# The printed initial values of Table 16, copied from the thesis table (K follows from S).
+initial_designs:
+  ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], H_F_klb: [20, 0], w_co_rad_s: 0.25}
+  ss3_beam: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], H_F_klb: [20, 0], w_co_rad_s: 0.25}
+  ss4_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], H_F_klb: [20, 0], w_co_rad_s: 0.25}
+  ss4_beam: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], H_F_klb: [20, 0], w_co_rad_s: 0.25}

@@ -1,0 +1,41 @@
+name: table17
+kind: optimisation
+description: >-
+  Table 17: MIMO sliding mode with integral control on depth (Eq. 230-232, states w, q, theta,
+  z, zI) optimised in each sea case (Eq. 233-234): design variables the theta, z and zI rows of
+  S, eta1, eta2, H and F; objective the RMS of depth about the commanded depth; constraint
+  real(eig(A22 - A21 S2^T)) < E. Sea and calibration as Table 15.
+model: ../models/suboff_6kt.yaml
+reference: ../reference/thesis_tables.yaml
+table: 17
+scheme: smc_integral
+sea_from: table15.yaml       # waves and calibration (the same calibrated sea for every table)
+optimisation:
+  objective: rms_about_command
+  max_real_eigenvalue: -0.01 # E
+  search_protocol:
+    z_cmd_ft: 55.0
+    start: trimmed
+    settle_s: 100.0
+    t_end_s: 400.0
+    sample_dt_s: 0.5
+    rtol: 1.0e-4
+    max_step_s: 1.0
+  reporting_protocol:        # as the calibration protocol of table15.yaml
+    z_cmd_ft: 55.0
+    start: trimmed
+    settle_s: 100.0
+    t_end_s: 400.0
+    sample_dt_s: 0.5
+    rtol: 1.0e-6
+    max_step_s: 1.0
+  max_evaluations: 120
+  xtol_rel_scaled: 1.0e-3
+  initial_step_scaled: 1.0
+  threads: 2
+# The printed initial values of Table 17, copied from the thesis table (K follows from S).
+initial_designs:
+  ss3_head: {S_lower: [[-0.1038, 1.7582], [0.0179, -0.1038], [0.0005, -0.0031]], eta: [0.05, 0.05], H_F_klb: [20, 0]}
+  ss3_beam: {S_lower: [[-0.1038, 1.7582], [0.0179, -0.1038], [0.0005, -0.0031]], eta: [0.05, 0.05], H_F_klb: [20, 0]}
+  ss4_head: {S_lower: [[-0.1038, 1.7582], [0.0179, -0.1038], [0.0005, -0.0031]], eta: [0.025, 0.025], H_F_klb: [20, 0]}
+  ss4_beam: {S_lower: [[-0.1038, 1.7582], [0.0179, -0.1038], [0.0005, -0.0031]], eta: [0.05, 0.05], H_F_klb: [20, 0]}

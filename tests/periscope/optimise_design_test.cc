@@ -1,0 +1,112 @@
+#include "pipeline/periscope/optimise_design.h"
+
+#include <gtest/gtest.h>
+
+#include "models/model_loader.h"
+#include "pipeline/common/parallel_map.h"
+
+namespace smc::periscope {
+namespace {
+
+const SuboffModel& Model() {
+  static const SuboffModel m = LoadModel(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml");
+  return m;
+}
+
+SeaCase Sea(int index) {  // a cheap sea: 16 components, scales of the order calibrated
+  waves::RealisationOptions ro;
+  ro.components = 16;
+  SeaCase s = MakeSeaCase(Model(), ChapterCases(ro, 1)[index]);
+  s.spec.scales = {5.0, 0.5};
+  return s;
+}
+
+OptimisationSetup Cheap() {
+  OptimisationSetup s;
+  s.search.settle_s = 50.0;
+  s.search.t_end_s = 150.0;
+  s.search.rtol = 1e-4;
+  s.reporting = s.search;
+  s.reporting.rtol = 1e-5;
+  s.options.max_evaluations = 14;
+  s.max_real_eigenvalue = -0.01;
+  s.model_id = "suboff_6kt";
+  return s;
+}
+
+TEST(OptimiseDesign, FeasibleAndNoWorseThanTheInitialDesign) {
+  const OptimisedDesign r = OptimiseDesign(Model(), Sea(0), InitialDesign(Scheme::kSmcBasic), Cheap());
+  ASSERT_TRUE(r.optimiser.initial_ok) << r.optimiser.BriefReport();
+  EXPECT_TRUE(r.optimiser.feasible);
+  EXPECT_TRUE(r.constraint_met) << r.flag;
+  EXPECT_TRUE(r.flag.empty()) << r.flag;
+  EXPECT_LE(r.optimiser.value, r.optimiser.initial_value);
+  EXPECT_LE(r.optimiser.evaluations, 14);
+  EXPECT_FALSE(r.optimiser.status.empty());
+  ASSERT_TRUE(r.optimised_report.ok()) << r.optimised_report.message;
+  EXPECT_LT(r.optimised_report.max_real_eigenvalue, -0.01);
+  EXPECT_EQ(r.variables.size(), VariableNames(Scheme::kSmcBasic).size());
+}
+
+TEST(OptimiseDesign, ABrokenConstraintIsFlagged) {
+  OptimisationSetup s = Cheap();
+  s.max_real_eigenvalue = -5.0;  // no sliding surface near the printed one is this fast
+  s.options.max_evaluations = 6;
+  const OptimisedDesign r = OptimiseDesign(Model(), Sea(0), InitialDesign(Scheme::kSmcBasic), s);
+  if (r.constraint_met) {
+    EXPECT_LT(r.optimised_report.max_real_eigenvalue, -5.0);
+  } else {
+    EXPECT_FALSE(r.flag.empty());
+    EXPECT_NE(r.flag.find("constraint"), std::string::npos) << r.flag;
+  }
+}
+
+TEST(OptimiseDesign, FullStateVariablesAndScales) {
+  const auto v = DesignVariables(InitialDesign(Scheme::kFullStateFeedforward));
+  ASSERT_EQ(v.size(), 7u);
+  EXPECT_EQ(v[0].name, "log10_Q_w");
+  EXPECT_DOUBLE_EQ(v[0].scale, 0.5);
+  EXPECT_EQ(v[6].name, "w_co_rad_s");
+  EXPECT_DOUBLE_EQ(*v[6].lower, 0.02);
+}
+
+TEST(OptimiseDesign, DeterministicSerialAndParallel) {
+  const std::vector<int> idx = {0, 1};
+  auto run = [&](int i) {
+    return OptimiseDesign(Model(), Sea(i), InitialDesign(Scheme::kSmcBasic), Cheap());
+  };
+  const auto serial = ParallelMap(idx, 1, run);
+  const auto parallel = ParallelMap(idx, 2, run);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(serial[i].optimiser.x, parallel[i].optimiser.x);
+    EXPECT_EQ(serial[i].optimiser.value, parallel[i].optimiser.value);
+    EXPECT_EQ(serial[i].optimiser.evaluations, parallel[i].optimiser.evaluations);
+    EXPECT_EQ(serial[i].optimised_metrics.rms_error_ft, parallel[i].optimised_metrics.rms_error_ft);
+  }
+  EXPECT_NE(serial[0].optimiser.x, serial[1].optimiser.x);  // different seas, different optima
+}
+
+TEST(OptimiseDesign, CacheComputesOnce) {
+  opt::OnceCache<OptimisedDesign> cache;
+  OptimisationSetup s = Cheap();
+  s.options.max_evaluations = 4;
+  const SeaCase sea = Sea(0);
+  const Design d = InitialDesign(Scheme::kSmcBasic);
+  const std::vector<int> callers = {0, 1, 2, 3};
+  const auto ptrs = ParallelMap(callers, 2, [&](int) { return &OptimiseDesignOnce(cache, Model(), sea, d, s); });
+  EXPECT_EQ(cache.Size(), 1u);
+  for (const auto* p : ptrs) EXPECT_EQ(p, ptrs[0]);
+  // Any input changes the key.
+  OptimisationSetup s2 = s;
+  s2.max_real_eigenvalue = -0.02;
+  EXPECT_NE(OptimisationKey(sea, d, s), OptimisationKey(sea, d, s2));
+  SeaCase sea2 = sea;
+  sea2.spec.realisation.seed += 1;
+  EXPECT_NE(OptimisationKey(sea, d, s), OptimisationKey(sea2, d, s));
+  s2 = s;
+  s2.label = "another label";  // not an input
+  EXPECT_EQ(OptimisationKey(sea, d, s), OptimisationKey(sea, d, s2));
+}
+
+}  // namespace
+}  // namespace smc::periscope

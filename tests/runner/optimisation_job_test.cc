@@ -1,0 +1,99 @@
+// The optimisation job on a reduced scenario (one case, short protocols, few evaluations):
+// result.json holds per case the initial and optimised designs, the three metrics, the
+// optimiser status and evaluation count and the calibration with its inputs; a figure
+// scenario reuses the table's optimum; bad keys fail with the key named.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "pipeline/common/input_error.h"
+#include "pipeline/runner/job.h"
+
+namespace smc::runner {
+namespace {
+namespace fs = std::filesystem;
+
+const char* kProtocol = R"(
+    z_cmd_ft: 55.0
+    start: trimmed
+    settle_s: 50.0
+    t_end_s: 150.0
+    sample_dt_s: 0.5
+    rtol: 1.0e-4
+    max_step_s: 1.0
+)";
+
+std::string TableText(const std::string& extra_opt = "") {
+  const std::string root = SMC_SOURCE_ROOT;
+  return "name: t15_reduced\nkind: optimisation\ndescription: reduced Table 15\n"
+         "model: " + root + "/models/suboff_6kt.yaml\nreference: " + root +
+         "/reference/thesis_tables.yaml\ntable: 15\nscheme: smc_basic\n"
+         "waves:\n  components: 12\n  seed_base: 1\n  cases: [ss3_head]\n"
+         "calibration:\n  protocol:" + kProtocol +
+         "  mean_tolerance_ft: 0.01\n  rms_tolerance_ft: 0.01\n  max_iterations: 2\n"
+         "  designs:\n    ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05],"
+         " H_F_klb: [20, 0], mean_depth_ft: 53.46, rms_error_ft: 1.48}\n"
+         "optimisation:\n  objective: rms_about_mean\n  max_real_eigenvalue: -0.01\n"
+         "  search_protocol:" + std::string(kProtocol) + "  reporting_protocol:" + kProtocol +
+         "  max_evaluations: 6\n  xtol_rel_scaled: 1.0e-3\n  initial_step_scaled: 1.0\n  threads: 2\n" +
+         extra_opt +
+         "initial_designs:\n  ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05],"
+         " H_F_klb: [20, 0]}\n";
+}
+
+fs::path Write(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "smc_optimisation_job_test";
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+TEST(OptimisationJob, ResultJsonHoldsTheDesignsMetricsStatusAndCalibration) {
+  const auto s = scenario::LoadScenario(Write("t15_reduced.yaml", TableText()).string());
+  const JobOutput o = RunJob(s);
+  const auto& cases = o.result.at("optimisation").at("cases");
+  ASSERT_EQ(cases.size(), 1u);
+  const auto& c = cases[0];
+  EXPECT_EQ(c.at("case"), "ss3_head");
+  for (const char* stage : {"initial", "optimised"}) {
+    ASSERT_TRUE(c.contains(stage));
+    EXPECT_TRUE(c.at(stage).contains("design"));
+    for (const char* m : {"mean_depth_ft", "rms_error_ft", "max_error_ft"})
+      EXPECT_TRUE(c.at(stage).at("metrics").contains(m)) << stage << " " << m;
+  }
+  EXPECT_TRUE(c.at("optimiser").at("status").get<std::string>().rfind("NLOPT_", 0) == 0);
+  EXPECT_LE(c.at("optimiser").at("evaluations").get<int>(), 6);
+  EXPECT_GE(c.at("optimiser").at("evaluations").get<int>(), 1);
+  EXPECT_TRUE(c.at("calibration").contains("inputs"));
+  EXPECT_TRUE(c.at("calibration").at("inputs").contains("target"));
+  EXPECT_TRUE(c.contains("printed_optimised_in_rebuilt_sea"));
+  EXPECT_LE(c.at("optimised").at("metrics").at("rms_error_ft").get<double>(),
+            c.at("initial").at("metrics").at("rms_error_ft").get<double>() + 1e-9);
+  EXPECT_NE(o.markdown.find("ss3_head"), std::string::npos);
+  EXPECT_NE(o.markdown.find("PREDICTION"), std::string::npos);
+
+  // A figure over the same table: the same optimum (cached), a PNG and the CSV columns.
+  const std::string fig = std::string("name: f37_reduced\nkind: optimisation\ndescription: reduced\n") +
+                          "model: " + SMC_SOURCE_ROOT + "/models/suboff_6kt.yaml\nfigure: 37\n"
+                          "sources: [t15_reduced.yaml]\ncase: ss3_head\n";
+  const JobOutput f = RunJob(scenario::LoadScenario(Write("f37_reduced.yaml", fig).string()));
+  EXPECT_EQ(f.figures, std::vector<std::string>{"figure37.png"});
+  EXPECT_EQ(f.result.at("figure").at("optimiser").at("evaluations"),
+            c.at("optimiser").at("evaluations"));
+  EXPECT_EQ(f.result.at("figure").at("optimised").at("design"), c.at("optimised").at("design"));
+}
+
+TEST(OptimisationJob, UnknownOptimisationKeyIsNamed) {
+  const auto s = scenario::LoadScenario(Write("bad.yaml", TableText("  max_evalutions: 3\n")).string());
+  try {
+    RunJob(s);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("max_evalutions"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace smc::runner
