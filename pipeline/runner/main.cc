@@ -2,7 +2,8 @@
 //   smc_repro run --scenario scenarios/table13.yaml [--out reports/table13]
 //   smc_repro reproduce --scenarios scenarios --out reports [--jobs 2]
 //   smc_repro check --scenario FILE        (parse only)
-// Exit status: 0 done, 2 bad input (nothing written), 1 a solver failed (reported).
+// Exit status: 0 done, 2 bad input (nothing written), 1 a solver failed (reported in the
+// report; for `reproduce` only with --strict, otherwise the failing reports are listed).
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <filesystem>
@@ -48,7 +49,7 @@ std::string IndexMarkdown(const std::vector<scenario::Scenario>& scenarios,
   return md;
 }
 
-int Reproduce(const std::string& dir, const std::string& out, int jobs) {
+int Reproduce(const std::string& dir, const std::string& out, int jobs, bool strict) {
   std::vector<scenario::Scenario> scenarios;
   for (const auto& f : ScenarioFiles(dir)) scenarios.push_back(scenario::LoadScenario(f));
   for (size_t i = 0; i < scenarios.size(); ++i)
@@ -61,14 +62,17 @@ int Reproduce(const std::string& dir, const std::string& out, int jobs) {
     std::cerr << "running " << s.name << " (" << s.kind << ")\n";
     return runner::RunJob(s);
   });
-  bool failures = false;
+  std::string failing;
   for (size_t i = 0; i < scenarios.size(); ++i) {
     outputs[i].files.Commit((fs::path(out) / scenarios[i].name).string());
-    failures |= outputs[i].solver_failures;
+    if (outputs[i].solver_failures) failing += " " + scenarios[i].name;
     std::cout << scenarios[i].name << ": " << outputs[i].summary << "\n";
   }
   report::WriteFileAtomically((fs::path(out) / "index.md").string(), IndexMarkdown(scenarios, outputs));
-  return failures ? 1 : 0;
+  if (!failing.empty())
+    std::cerr << "note: these reports record a solver that did not converge (see their table.md):"
+              << failing << "\n";
+  return strict && !failing.empty() ? 1 : 0;
 }
 
 }  // namespace
@@ -85,6 +89,8 @@ int main(int argc, char** argv) {
   reproduce->add_option("--scenarios", scenarios_dir, "folder of scenario files");
   reproduce->add_option("--out", out_dir, "reports folder (default reports)");
   reproduce->add_option("--jobs", jobs, "parallel runs")->check(CLI::Range(1, 64));
+  bool strict = false;
+  reproduce->add_flag("--strict", strict, "exit 1 when any report records a solver failure");
   auto* check = app.add_subcommand("check", "parse a scenario and print the resolved form");
   check->add_option("--scenario", scenario_file, "scenario YAML file")->required();
   try {
@@ -102,7 +108,7 @@ int main(int argc, char** argv) {
       std::cout << s.name << ": " << o.summary << "\nreport: " << out_dir << "/table.md\n";
       return o.solver_failures ? 1 : 0;
     }
-    if (*reproduce) return Reproduce(scenarios_dir, out_dir.empty() ? "reports" : out_dir, jobs);
+    if (*reproduce) return Reproduce(scenarios_dir, out_dir.empty() ? "reports" : out_dir, jobs, strict);
     if (*check) {
       const scenario::Scenario s = scenario::LoadScenario(scenario_file);
       std::cout << s.resolved.dump(2) << "\n";

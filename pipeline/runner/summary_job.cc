@@ -181,7 +181,7 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
       const compare::Printed p = ref.Has(key) ? ref.Number(key) : compare::Printed{};
       const periscope::OptimisedDesign& od = at(2 * k + 1, c);
       const double z_cmd = sc.sources[k].setup.reporting.z_cmd_ft;
-      claim(std::string("mean depth error removed, |mean - command| <= 0.5 ft (") + rows[2 * k + 1].label + ")",
+      claim(std::string("mean depth error removed, abs(mean - command) <= 0.5 ft (") + rows[2 * k + 1].label + ")",
             cases[c].name, p.present && std::abs(p.value - z_cmd) <= mean_tol_ft,
             std::abs(od.optimised_metrics.mean_depth_ft - z_cmd) <= mean_tol_ft);
     }
