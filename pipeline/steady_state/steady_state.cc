@@ -72,58 +72,30 @@ struct ForceBalance {
   }
 };
 
-// Full equilibrium under the unsaturated law: p = [w, theta, delta, z or zI].
-struct SettledUnderLaw {
-  const SuboffModel& m;
-  const ControlLaw& law;
-  double F_d, M_d;
-  template <typename T>
-  bool operator()(const T* p, T* r) const {
-    const bool integral = law.states() == 5;
-    T dx[kPlantStates];
-    Derivatives(m, law.planes[0], F_d, M_d, p[0], p[1], p[2], dx);
-    T e[5] = {p[0], T(0.0), p[1], integral ? T(0.0) : p[3], integral ? p[3] : T(0.0)};
-    r[0] = dx[kW];
-    r[1] = dx[kQ];
-    r[2] = dx[kZ];
-    r[3] = p[2] - LawOutput(law, e, 0);
-    return true;
-  }
-};
-
-// Basic law, saturated: p = [w, theta, delta]; depth drifts (Eq. 180).
-struct DriftingUnderLaw {
+// Equilibrium of Eq. 169-172 under the law, p = [w, theta, delta(, fourth)] with q = 0.
+//   settled (Eq. 174-178):     kUnknowns = 4, fourth = z (zI for the integral law), sign = 0
+//   drifting (basic, Eq. 180): kUnknowns = 3, depth drifts (no z' residual; K_z = 0, so the
+//                              law does not see the drifting z), sign = +-1
+//   windup (integral, Eq. 198-199): kUnknowns = 4, fourth = z (K_zI = 0), sign = +-1
+// sign != 0 replaces satsign(sigma / phi) by the saturated switching term.
+template <int kUnknowns>
+struct UnderLaw {
   const SuboffModel& m;
   const ControlLaw& law;
   double F_d, M_d;
   int sign;
+  bool fourth_is_zI;
   template <typename T>
   bool operator()(const T* p, T* r) const {
     T dx[kPlantStates];
     Derivatives(m, law.planes[0], F_d, M_d, p[0], p[1], p[2], dx);
-    T e[4] = {p[0], T(0.0), p[1], T(0.0)};  // K_z = 0: the law does not see the drifting z
-    r[0] = dx[kW];
-    r[1] = dx[kQ];
-    r[2] = p[2] - LawOutput(law, e, sign);
-    return true;
-  }
-};
-
-// Integral law, saturated: p = [w, theta, delta, z]; z settles, zI winds up (Eq. 198-199).
-struct WindupUnderLaw {
-  const SuboffModel& m;
-  const ControlLaw& law;
-  double F_d, M_d;
-  int sign;
-  template <typename T>
-  bool operator()(const T* p, T* r) const {
-    T dx[kPlantStates];
-    Derivatives(m, law.planes[0], F_d, M_d, p[0], p[1], p[2], dx);
-    T e[5] = {p[0], T(0.0), p[1], p[3], T(0.0)};  // K_zI = 0
-    r[0] = dx[kW];
-    r[1] = dx[kQ];
-    r[2] = dx[kZ];
-    r[3] = p[2] - LawOutput(law, e, sign);
+    T e[5] = {p[0], T(0.0), p[1], T(0.0), T(0.0)};
+    if constexpr (kUnknowns == 4) e[fourth_is_zI ? 4 : 3] = p[3];
+    int k = 0;
+    r[k++] = dx[kW];
+    r[k++] = dx[kQ];
+    if constexpr (kUnknowns == 4) r[k++] = dx[kZ];
+    r[k] = p[2] - LawOutput(law, e, sign);
     return true;
   }
 };
@@ -333,8 +305,8 @@ Row Consistent(const Request& rq, double eta, double eta_crit) {
       p[2] = b[2];
       p[3] = v.integral() ? guess.zI_ft_s : guess.z_ft;
     }
-    const SolveReport r =
-        SolveWithCeres<SettledUnderLaw, 4, 4>(SettledUnderLaw{m, law, rq.F_d, rq.M_d}, p);
+    const SolveReport r = SolveWithCeres<UnderLaw<4>, 4, 4>(
+        UnderLaw<4>{m, law, rq.F_d, rq.M_d, 0, v.integral()}, p);
     row.status = r.status;
     row.iterations = r.iterations;
     if (!r.ok) return row;
@@ -367,7 +339,7 @@ Row Consistent(const Request& rq, double eta, double eta_crit) {
     SolveReport r;
     if (v.integral()) {
       double p[4] = {lin.w, lin.theta, lin.delta, 0.0};
-      r = SolveWithCeres<WindupUnderLaw, 4, 4>(WindupUnderLaw{m, law, rq.F_d, rq.M_d, sign}, p);
+      r = SolveWithCeres<UnderLaw<4>, 4, 4>(UnderLaw<4>{m, law, rq.F_d, rq.M_d, sign, false}, p);
       cand.w_ft_s = p[0];
       cand.theta_rad = p[1];
       cand.delta_rad = p[2];
@@ -379,8 +351,7 @@ Row Consistent(const Request& rq, double eta, double eta_crit) {
       if (!r.ok || !consistent) continue;
     } else {
       double p[3] = {lin.w, lin.theta, lin.delta};
-      r = SolveWithCeres<DriftingUnderLaw, 3, 3>(DriftingUnderLaw{m, law, rq.F_d, rq.M_d, sign},
-                                                 p);
+      r = SolveWithCeres<UnderLaw<3>, 3, 3>(UnderLaw<3>{m, law, rq.F_d, rq.M_d, sign, false}, p);
       cand.w_ft_s = p[0];
       cand.theta_rad = p[1];
       cand.delta_rad = p[2];
