@@ -29,7 +29,7 @@ optimisation:
     sample_dt_s: 0.5
     rtol: 1.0e-6
     max_step_s: 1.0
-  max_evaluations: 120
+  max_evaluations: 250          # 120 ended every case at NLOPT_MAXEVAL_REACHED (9 variables)
   xtol_rel_scaled: 1.0e-3
   initial_step_scaled: 1.0
   threads: 2

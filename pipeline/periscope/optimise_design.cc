@@ -166,8 +166,11 @@ OptimisedDesign OptimiseDesign(const SuboffModel& model, const SeaCase& sea, con
   const BuiltScheme b = BuildScheme(model, sea, out.optimised, setup.reporting);
   out.constraint_met = b.ok && b.max_real_eigenvalue < setup.max_real_eigenvalue;
   if (!out.optimiser.feasible)
-    out.flag = "no evaluated design met the constraint max Re(eig) < " +
-               Num(setup.max_real_eigenvalue) + "; the result is COBYLA's last point.";
+    out.flag = out.optimiser.failed_evaluations == out.optimiser.evaluations
+                   ? "every evaluated design failed in simulation (a failed point counts as "
+                     "infeasible); the result is COBYLA's last point."
+                   : "no evaluated design met the constraint max Re(eig) < " +
+                         Num(setup.max_real_eigenvalue) + "; the result is COBYLA's last point.";
   else if (!out.constraint_met)
     out.flag = "the optimised design breaks the constraint max Re(eig) < " +
                Num(setup.max_real_eigenvalue) + " (" +

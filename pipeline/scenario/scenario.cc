@@ -4,6 +4,8 @@
 #include <filesystem>
 
 #include "models/model_loader.h"
+#include "pipeline/scenario/optimisation_spec.h"
+#include "pipeline/scenario/periscope_spec.h"
 #include "pipeline/scenario/simulation_spec.h"
 
 namespace smc::scenario {
@@ -247,7 +249,12 @@ Scenario LoadScenario(const std::string& path) {
       if (root.Has(key)) root.Raw(key);
   }
   root.Finish();
-  if (s.kind == "simulation") ParseSimulationSpec(s);  // bad sections fail at load time
+  // Every kind's sections are parsed here too, so that a bad scenario fails at load time
+  // (before any report is written, and for `smc_repro check`).
+  if (s.kind == "simulation") ParseSimulationSpec(s);
+  if (s.kind == "approach") ParseApproachScenario(s);
+  if (s.kind == "optimisation") ParseOptimisationScenario(s);
+  if (s.kind == "comparison_summary") ParseSummaryScenario(s);
   s.resolved = YamlToJson(doc);
   s.resolved["model"] = s.model_file;
   if (!s.reference_file.empty()) s.resolved["reference"] = s.reference_file;

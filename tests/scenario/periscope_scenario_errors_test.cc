@@ -1,0 +1,81 @@
+// Bad periscope-depth scenarios (approach and optimisation kinds) are InputErrors that
+// name the file, the key and the line, as for every other kind.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "pipeline/common/input_error.h"
+#include "pipeline/scenario/scenario.h"
+
+namespace smc::scenario {
+namespace {
+namespace fs = std::filesystem;
+
+std::string Variant(const std::string& base, const std::string& name, const std::string& from,
+                    const std::string& to) {
+  std::ifstream in(std::string(SMC_SOURCE_ROOT) + "/scenarios/" + base + ".yaml");
+  std::string text(std::istreambuf_iterator<char>(in), {});
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  // One folder below the repository root, like scenarios/, so relative paths resolve.
+  const fs::path dir = fs::path(SMC_SOURCE_ROOT) / "build-test-scenarios";
+  fs::create_directories(dir);
+  const std::string path = (dir / (name + ".yaml")).string();
+  std::ofstream(path) << text;
+  // sea_from / sources name sibling scenarios: copy them beside the variant
+  for (const char* sibling : {"table15.yaml", "table16.yaml", "table17.yaml"})
+    fs::copy_file(fs::path(SMC_SOURCE_ROOT) / "scenarios" / sibling, dir / sibling,
+                  fs::copy_options::overwrite_existing);
+  return path;
+}
+
+int LineOf(const std::string& base, const std::string& needle) {
+  std::ifstream in(std::string(SMC_SOURCE_ROOT) + "/scenarios/" + base + ".yaml");
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n)
+    if (line.find(needle) != std::string::npos) return n;
+  return -1;
+}
+
+TEST(PeriscopeScenario, UnknownApproachKeyNamesFileKeyAndLine) {
+  const std::string path = Variant("figure35", "approach_unknown", "  step_time_s: 20.0",
+                                   "  step_time_s: 20.0\n  step_tme_s: 1.0");
+  try {
+    LoadScenario(path);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.key(), "approach.step_tme_s") << e.what();
+    EXPECT_EQ(e.line(), LineOf("figure35", "  step_time_s: 20.0") + 1) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown key"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PeriscopeScenario, NonFiniteApproachValueIsAnError) {
+  const std::string path =
+      Variant("figure35", "approach_nan", "  t_end_s: 700.0", "  t_end_s: .nan");
+  try {
+    LoadScenario(path);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "approach.t_end_s") << e.what();
+    EXPECT_NE(std::string(e.what()).find("finite"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PeriscopeScenario, OptimisationMaxEvaluationsMustBeAWholeNumber) {
+  const std::string path =
+      Variant("table17", "optimisation_bad_evals", "  max_evaluations: 120", "  max_evaluations: many");
+  try {
+    LoadScenario(path);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.key().find("max_evaluations"), std::string::npos) << e.what();
+    EXPECT_EQ(e.line(), LineOf("table17", "  max_evaluations: 120")) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace smc::scenario
