@@ -86,9 +86,9 @@ TEST(OptimisationJob, ResultJsonHoldsTheDesignsMetricsStatusAndCalibration) {
 }
 
 TEST(OptimisationJob, UnknownOptimisationKeyIsNamed) {
-  const auto s = scenario::LoadScenario(Write("bad.yaml", TableText("  max_evalutions: 3\n")).string());
+  // Caught when the scenario is loaded, before any job runs or any report is written.
   try {
-    RunJob(s);
+    scenario::LoadScenario(Write("bad.yaml", TableText("  max_evalutions: 3\n")).string());
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("max_evalutions"), std::string::npos) << e.what();
