@@ -59,3 +59,8 @@ controller:
   S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]]   # Eq. 216, rows theta, z
   eta: [0.05, 0.05]                                 # Eq. 218
   phi: [1.0, 1.0]                                   # Eq. 219
+chapter_claims:              # what the chapter reports for this approach (text around Figures 35-36)
+  max_trim_deg: 10.0         # "the maximum trim angle achieved was about ten degrees"
+  max_trim_tolerance_deg: 2.0
+  mean_depth_ft: 50.75       # "The average depth at periscope depth was 50.75 feet"
+  mean_depth_tolerance_ft: 0.25

@@ -70,14 +70,23 @@ ApproachResult RunApproach(const SuboffModel& model, const SeaCase& sea, const D
     res.max_abs_plane_deg = std::max({res.max_abs_plane_deg, std::abs(s.delta_bow_rad[i]) * kDeg,
                                       std::abs(s.delta_stern_rad[i]) * kDeg});
     if (t < spec.step_time_s) continue;
-    if (s.theta_rad[i] * kDeg > res.max_theta_deg) {
-      res.max_theta_deg = s.theta_rad[i] * kDeg;
-      res.t_max_theta_s = t;
-    }
+    res.max_theta_whole_run_deg = std::max(res.max_theta_whole_run_deg, s.theta_rad[i] * kDeg);
     if (t < spec.mean_from_s)
       res.min_depth_before_window_ft = std::min(res.min_depth_before_window_ft, s.z_ft[i]);
     if (std::isnan(res.time_to_band_s) && std::abs(s.z_ft[i] - m.mean_depth_ft) <= res.wave_band_ft)
       res.time_to_band_s = t - spec.step_time_s;
+  }
+  // The chapter's "during the depth change": from the step until depth first enters the
+  // periscope-depth band (the whole run when it never does).
+  const double t_arrive =
+      std::isnan(res.time_to_band_s) ? spec.t_end_s : spec.step_time_s + res.time_to_band_s;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double t = s.t_s[i];
+    if (t < spec.step_time_s || t > t_arrive) continue;
+    if (s.theta_rad[i] * kDeg > res.max_theta_deg) {
+      res.max_theta_deg = s.theta_rad[i] * kDeg;
+      res.t_max_theta_s = t;
+    }
   }
   res.overshoot_ft = std::max(0.0, res.mean_depth_ft - res.min_depth_before_window_ft);
   res.no_overshoot = res.overshoot_ft <= res.wave_band_ft;

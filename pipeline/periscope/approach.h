@@ -38,7 +38,9 @@ struct ApproachResult {
   double min_depth_before_window_ft = 0.0;  // shallowest point after the step, before the window
   double overshoot_ft = 0.0;          // max(0, mean - min_depth_before_window)
   bool no_overshoot = false;          // overshoot_ft <= wave_band_ft
-  double max_theta_deg = 0.0;         // largest bow-up trim angle after the step
+  double max_theta_deg = 0.0;         // largest bow-up trim angle during the depth change
+                                      // (from the step until depth enters the band)
+  double max_theta_whole_run_deg = 0.0;  // the same over the whole run after the step
   double t_max_theta_s = 0.0;
   double max_abs_plane_deg = 0.0;
   double time_to_band_s = 0.0;  // first time after the step that |z - mean| <= wave_band_ft

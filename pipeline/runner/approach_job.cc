@@ -137,7 +137,7 @@ JobOutput RunApproach(const scenario::Scenario& s) {
   const sim::Samples& smp = r.run.samples;
 
   // ---- checks against the chapter's observations
-  const double mean_window_tol_ft = 0.25;  // |mean - 50.75| for "consistent"
+  const scenario::ApproachClaims& claim = spec.claims;
   report::Table checks({"claim", "thesis", "reproduced", "verdict"});
   auto verdict = [](bool ok) { return std::string(ok ? "agrees" : "DIFFERS"); };
   checks.Row({"no overshoot on reaching periscope depth", "no overshoot",
@@ -145,21 +145,29 @@ JobOutput RunApproach(const scenario::Scenario& s) {
                   " ft before the window, " + FormatNumber(r.overshoot_ft, 2) +
                   " ft above the mean (wave band +-" + FormatNumber(r.wave_band_ft, 2) + " ft)",
               verdict(r.no_overshoot)});
-  const bool theta_ok = std::abs(r.max_theta_deg - 10.0) <= 2.0;
-  checks.Row({"maximum trim angle during the depth change", "about 10 deg",
+  const bool theta_ok = std::abs(r.max_theta_deg - claim.max_trim_deg) <= claim.max_trim_tolerance_deg;
+  checks.Row({"maximum trim angle during the depth change",
+              "about " + FormatNumber(claim.max_trim_deg, 0) + " deg",
               FormatNumber(r.max_theta_deg, 1) + " deg at t = " + FormatNumber(r.t_max_theta_s, 0) +
-                  " s",
-              verdict(theta_ok) + " (within +-2 deg)"});
-  const bool mean_ok = std::abs(r.mean_depth_ft - 50.75) <= mean_window_tol_ft;
-  checks.Row({"mean depth at periscope depth (command 50 ft)", "50.75 ft",
+                  " s, between the step and the arrival in the periscope-depth band (" +
+                  FormatNumber(r.max_theta_whole_run_deg, 1) + " deg over the whole run)",
+              verdict(theta_ok) + " (within +-" + FormatNumber(claim.max_trim_tolerance_deg, 1) +
+                  " deg)"});
+  const bool mean_ok =
+      std::abs(r.mean_depth_ft - claim.mean_depth_ft) <= claim.mean_depth_tolerance_ft;
+  checks.Row({"mean depth at periscope depth (command " + FormatNumber(a.target_depth_ft, 0) + " ft)",
+              FormatNumber(claim.mean_depth_ft, 2) + " ft",
               FormatNumber(r.mean_depth_ft, 2) + " ft over t = " + FormatNumber(a.mean_from_s, 0) +
                   "-" + FormatNumber(a.t_end_s, 0) + " s (RMS " +
                   FormatNumber(r.rms_about_mean_ft, 2) + " ft)",
               std::string(mean_ok ? "agrees" : "DIFFERS") + " (within +-" +
-                  FormatNumber(mean_window_tol_ft, 2) + " ft); a prediction"});
-  checks.Row({"commanded depth not achieved (waves + trim)", "mean below command by 0.75 ft",
+                  FormatNumber(claim.mean_depth_tolerance_ft, 2) + " ft); a prediction"});
+  const double printed_offset = claim.mean_depth_ft - a.target_depth_ft;
+  checks.Row({"commanded depth not achieved (waves + trim)",
+              "mean " + FormatNumber(std::abs(printed_offset), 2) + " ft " +
+                  (printed_offset > 0 ? "deeper" : "shallower") + " than the command",
               FormatNumber(r.mean_depth_ft - a.target_depth_ft, 2) + " ft",
-              verdict((r.mean_depth_ft - a.target_depth_ft) > 0.0) + " (sign)"});
+              verdict((r.mean_depth_ft - a.target_depth_ft) * printed_offset > 0.0) + " (sign)"});
   const int agree = int(r.no_overshoot) + int(theta_ok) + int(mean_ok);
   out.cells_compared = 3;
   out.cells_exceeding = 3 - agree;
@@ -184,13 +192,14 @@ JobOutput RunApproach(const scenario::Scenario& s) {
       {"overshoot_ft", r.overshoot_ft},
       {"no_overshoot", r.no_overshoot},
       {"max_theta_deg", r.max_theta_deg},
+      {"max_theta_whole_run_deg", r.max_theta_whole_run_deg},
       {"t_max_theta_s", r.t_max_theta_s},
       {"max_abs_plane_deg", r.max_abs_plane_deg},
       {"time_to_band_s", r.time_to_band_s},
       {"steps", r.run.steps},
       {"rhs_evaluations", r.run.rhs_evaluations},
-      {"checks", {{"no_overshoot", r.no_overshoot}, {"max_theta_about_10_deg", theta_ok},
-                  {"mean_depth_50_75", mean_ok}}}};
+      {"checks", {{"no_overshoot", r.no_overshoot}, {"max_trim_as_printed", theta_ok},
+                  {"mean_depth_as_printed", mean_ok}}}};
 
   // ---- figure and data
   const render::FigureSpec f = spec.figure == 35 ? PathFigure(smp, a) : StateFigure(smp);
@@ -230,8 +239,8 @@ JobOutput RunApproach(const scenario::Scenario& s) {
      << "- Second-order hydrodynamic terms g1, c1, g2, c2 are 0 (Chapter I not in the seed).\n";
   out.markdown = md.str();
   out.summary = fig + ": mean depth at PD " + FormatNumber(r.mean_depth_ft, 2) +
-                " ft (printed 50.75), max trim " + FormatNumber(r.max_theta_deg, 1) +
-                " deg (about 10), overshoot " + (r.no_overshoot ? "none" : "yes") + "; " +
+                " ft (printed " + FormatNumber(claim.mean_depth_ft, 2) + "), max trim " + FormatNumber(r.max_theta_deg, 1) +
+                " deg (about " + FormatNumber(claim.max_trim_deg, 0) + "), overshoot " + (r.no_overshoot ? "none" : "yes") + "; " +
                 std::to_string(agree) + "/3 observations agree";
   return out;
 }

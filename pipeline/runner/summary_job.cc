@@ -210,8 +210,8 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
   out.cells_compared = total;
   out.cells_exceeding = total - agree;
   out.summary = std::to_string(agree) + "/" + std::to_string(total) + " claim checks agree; ss3_head RMS " +
-                "basic SMC " + FormatNumber(rep(1, 0), 3) + " (published 0.27), full state " +
-                FormatNumber(rep(0, 0), 3) + " (0.037)";
+                "basic SMC " + FormatNumber(rep(1, 0), 3) + " (published " + published(1, 0).text +
+                "), full state " + FormatNumber(rep(0, 0), 3) + " (" + published(0, 0).text + ")";
   return out;
 }
 

@@ -218,6 +218,14 @@ ApproachScenario ParseApproachScenario(const Scenario& s) {
   a.approach = ParseApproach(ap);
   YamlMap ct = root.Map("controller");
   a.design = ParseSmcController(ct);
+  YamlMap cl = root.Map("chapter_claims");
+  a.claims.max_trim_deg = cl.Number("max_trim_deg");
+  a.claims.max_trim_tolerance_deg = cl.Number("max_trim_tolerance_deg");
+  a.claims.mean_depth_ft = cl.Number("mean_depth_ft");
+  a.claims.mean_depth_tolerance_ft = cl.Number("mean_depth_tolerance_ft");
+  if (a.claims.max_trim_tolerance_deg < 0 || a.claims.mean_depth_tolerance_ft < 0)
+    cl.Fail("mean_depth_tolerance_ft", "non-negative tolerances");
+  cl.Finish();
   root.Finish();
   return a;
 }

@@ -74,7 +74,18 @@ periscope::ApproachSpec ParseApproach(YamlMap& map);
 // controller: {scheme: smc_basic, S_lower: [[..], [..]], eta: [e1, e2], phi: [p1, p2]}
 periscope::Design ParseSmcController(YamlMap& map);
 
+// chapter_claims: what the chapter reports for the approach (Figures 35-36), the targets of
+// the report's checks: {max_trim_deg, max_trim_tolerance_deg, mean_depth_ft,
+// mean_depth_tolerance_ft}.
+struct ApproachClaims {
+  double max_trim_deg = 0.0;
+  double max_trim_tolerance_deg = 0.0;
+  double mean_depth_ft = 0.0;
+  double mean_depth_tolerance_ft = 0.0;
+};
+
 struct ApproachScenario {
+  ApproachClaims claims;
   int figure = 35;
   periscope::Case sea_case;
   CalibrationSpec calibration;
