@@ -268,6 +268,7 @@ CrossCheck CrossCheckRun(const sim::SimulationResult& result, const RunTarget& t
   c.settled_from_s = settle.settled_from_s;
   double expected_rate = 0.0;
   const char* rate_name = nullptr;
+  const char* rate_unit = " ft/s";  // dz/dt; zI' = z - z_cmd is in ft
   if (target.kind == RunTarget::Kind::kDrifting) {
     c.measured_rate = sim::EstimateDepthDrift(s, tol.drift_window_fraction).dz_dt_ft_s;
     expected_rate = target.zdot_ft_s;
@@ -276,6 +277,7 @@ CrossCheck CrossCheckRun(const sim::SimulationResult& result, const RunTarget& t
     c.measured_rate = Slope(s.t_s, s.z_integral_ft_s, t_window);
     expected_rate = target.zIdot_ft_s;
     rate_name = "dzI/dt";
+    rate_unit = " ft";
   }
   if (rate_name) {
     const double dev = std::abs(c.measured_rate - expected_rate) /
@@ -295,7 +297,7 @@ CrossCheck CrossCheckRun(const sim::SimulationResult& result, const RunTarget& t
                     ? " from t = " + Num(settle.settled_from_s, 1) + " s"
                     : std::string(rate_name ? rate_name : "state") + " off its steady value") +
                (rate_name ? std::string(", ") + rate_name + " = " + Num(c.measured_rate, 5) +
-                                " ft/s (steady " + Num(expected_rate, 5) + ")"
+                                rate_unit + " (steady " + Num(expected_rate, 5) + ")"
                           : std::string());
     return c;
   }
