@@ -33,8 +33,8 @@ calibration:
     sample_dt_s: 0.5
     rtol: 1.0e-6
     max_step_s: 1.0
-  mean_tolerance_ft: 0.005   # half the last printed digit
-  rms_tolerance_ft: 0.005
+  mean_tolerance_ft: 0.01    # as table15.yaml: one calibration per case, shared
+  rms_tolerance_ft: 0.01
   search:                    # coarse grid, then COBYLA from the best cells (calibration.h)
     a_min: 0.25
     a_max: 16.0
@@ -42,7 +42,7 @@ calibration:
     b_max: 32.0
     b_points: 4              # b = b_max (j / 3)^2, j = 0..3
     refine_starts: 2
-    max_iterations: 15       # simulations per refinement
+    max_iterations: 20       # simulations per refinement (as table15.yaml)
 approach:
   start_depth_ft: 140.0
   target_depth_ft: 50.0

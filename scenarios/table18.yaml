@@ -9,10 +9,10 @@ reference: ../reference/thesis_tables.yaml
 sources: [table15.yaml, table16.yaml, table17.yaml]   # sliding mode rows; sea and calibration of table15
 full_state:
   H_F_klb: [20, 0]           # initial trim, as the sliding mode tables
-  schemes:                   # initial Q = diag(100, 100, 100, 1) as Eq. 215 (integral: Q55 = 0.001), R = I
-    full_state: {objective: rms_about_mean, log10_Q: [2, 2, 2, 0]}
-    full_state_feedforward: {objective: rms_about_command, log10_Q: [2, 2, 2, 0], w_co_rad_s: 0.25}
-    full_state_integral: {objective: rms_about_command, log10_Q: [2, 2, 2, 0, -3]}
+  schemes:                   # initial Q = diag(100, 100, 100, 1) as Eq. 215 (integral: Q55 = 0.001); R = I (a choice: Chapter IV is not in the seed)
+    full_state: {objective: rms_about_mean, log10_Q: [2, 2, 2, 0], R_diag: [1, 1]}
+    full_state_feedforward: {objective: rms_about_command, log10_Q: [2, 2, 2, 0], R_diag: [1, 1], w_co_rad_s: 0.25}
+    full_state_integral: {objective: rms_about_command, log10_Q: [2, 2, 2, 0, -3], R_diag: [1, 1]}
   optimisation:
     max_real_eigenvalue: -0.01   # E, on the closed-loop eigenvalues
     search_protocol:
@@ -35,3 +35,5 @@ full_state:
     xtol_rel_scaled: 1.0e-3
     initial_step_scaled: 1.0
     threads: 2
+claims:
+  mean_depth_tolerance_ft: 0.5   # "feedforward and integral control remove the mean depth error": |mean - 55| <= this

@@ -151,7 +151,7 @@ JobOutput RunApproach(const scenario::Scenario& s) {
               FormatNumber(r.max_theta_deg, 1) + " deg at t = " + FormatNumber(r.t_max_theta_s, 0) +
                   " s, between the step and the arrival in the periscope-depth band (" +
                   FormatNumber(r.max_theta_whole_run_deg, 1) + " deg over the whole run)",
-              verdict(theta_ok) + " (within +-" + FormatNumber(claim.max_trim_tolerance_deg, 1) +
+              verdict(theta_ok) + " (tolerance +-" + FormatNumber(claim.max_trim_tolerance_deg, 1) +
                   " deg)"});
   const bool mean_ok =
       std::abs(r.mean_depth_ft - claim.mean_depth_ft) <= claim.mean_depth_tolerance_ft;
@@ -160,7 +160,7 @@ JobOutput RunApproach(const scenario::Scenario& s) {
               FormatNumber(r.mean_depth_ft, 2) + " ft over t = " + FormatNumber(a.mean_from_s, 0) +
                   "-" + FormatNumber(a.t_end_s, 0) + " s (RMS " +
                   FormatNumber(r.rms_about_mean_ft, 2) + " ft)",
-              std::string(mean_ok ? "agrees" : "DIFFERS") + " (within +-" +
+              std::string(mean_ok ? "agrees" : "DIFFERS") + " (tolerance +-" +
                   FormatNumber(claim.mean_depth_tolerance_ft, 2) + " ft); a prediction"});
   const double printed_offset = claim.mean_depth_ft - a.target_depth_ft;
   checks.Row({"commanded depth not achieved (waves + trim)",
@@ -168,9 +168,10 @@ JobOutput RunApproach(const scenario::Scenario& s) {
                   (printed_offset > 0 ? "deeper" : "shallower") + " than the command",
               FormatNumber(r.mean_depth_ft - a.target_depth_ft, 2) + " ft",
               verdict((r.mean_depth_ft - a.target_depth_ft) * printed_offset > 0.0) + " (sign)"});
-  const int agree = int(r.no_overshoot) + int(theta_ok) + int(mean_ok);
-  out.cells_compared = 3;
-  out.cells_exceeding = 3 - agree;
+  const bool side_ok = (r.mean_depth_ft - a.target_depth_ft) * printed_offset > 0.0;
+  const int agree = int(r.no_overshoot) + int(theta_ok) + int(mean_ok) + int(side_ok);
+  out.cells_compared = 4;
+  out.cells_exceeding = 4 - agree;
 
   nlohmann::json ev = nlohmann::json::array();
   for (const auto& e : r.eigenvalues) ev.push_back({e.real(), e.imag()});
@@ -241,7 +242,7 @@ JobOutput RunApproach(const scenario::Scenario& s) {
   out.summary = fig + ": mean depth at PD " + FormatNumber(r.mean_depth_ft, 2) +
                 " ft (printed " + FormatNumber(claim.mean_depth_ft, 2) + "), max trim " + FormatNumber(r.max_theta_deg, 1) +
                 " deg (about " + FormatNumber(claim.max_trim_deg, 0) + "), overshoot " + (r.no_overshoot ? "none" : "yes") + "; " +
-                std::to_string(agree) + "/3 observations agree";
+                std::to_string(agree) + "/4 observations agree";
   return out;
 }
 

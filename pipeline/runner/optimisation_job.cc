@@ -301,20 +301,34 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
     md << "- Optimiser: " << od.optimiser.status << ", " << od.optimiser.evaluations << " evaluations ("
        << od.optimiser.failed_evaluations << " failed, penalised), chosen " << od.optimiser.chosen
        << "; constraint max Re(eig) < " << o.setup.max_real_eigenvalue << ": "
-       << (od.constraint_met ? "met" : "NOT MET") << (od.flag.empty() ? "" : " — " + od.flag) << "\n";
+       << (!od.optimiser.feasible ? "no feasible point was found"
+                                  : (od.constraint_met ? "met" : "NOT MET"))
+       << (od.flag.empty() ? "" : " — " + od.flag) << "\n";
     md << "- Sea: N = " << o.sea.cases[i].realisation.components << ", seed "
        << o.sea.cases[i].realisation.seed << "; calibrated scales a = "
        << FormatNumber(cal.scales.first_order, 4) << ", b = " << FormatNumber(cal.scales.suction, 4)
        << " (" << (cal.converged ? "converged" : "NOT converged") << "; " << cal.message << ")\n";
-    const bool printed_better = r.has_printed && r.printed_eval.ok() &&
+    const bool initial_ok = od.initial_report.ok();
+    const bool printed_better = r.has_printed && r.printed_eval.ok() && initial_ok &&
                                 r.printed_metrics.rms_error_ft < m0.rms_error_ft;
     if (r.has_printed && !printed_better) {
       all_better = false;
-      md << "- The printed optimised design does NOT beat the printed initial design in the rebuilt "
-            "sea (RMS "
-         << FormatNumber(r.printed_metrics.rms_error_ft, 3) << " ft vs " << FormatNumber(m0.rms_error_ft, 3)
-         << " ft" << (r.printed_eval.ok() ? "" : std::string(", ") + periscope::ToString(r.printed_eval.status))
-         << "): the rebuilt sea differs from the thesis's in a way that matters for the optimum.\n";
+      if (!r.printed_eval.ok()) {
+        md << "- The printed optimised design FAILS in the rebuilt sea ("
+           << periscope::ToString(r.printed_eval.status) << ": " << r.printed_eval.message
+           << "): the rebuilt sea differs from the thesis's in a way that matters for the optimum.\n";
+      } else if (!initial_ok) {
+        md << "- The printed initial design fails in the rebuilt sea ("
+           << periscope::ToString(od.initial_report.status)
+           << "), so the printed optimum (RMS " << FormatNumber(r.printed_metrics.rms_error_ft, 3)
+           << " ft) cannot be compared with it.\n";
+      } else {
+        md << "- The printed optimised design does NOT beat the printed initial design in the "
+              "rebuilt sea (RMS "
+           << FormatNumber(r.printed_metrics.rms_error_ft, 3) << " ft vs "
+           << FormatNumber(m0.rms_error_ft, 3)
+           << " ft): the rebuilt sea differs from the thesis's in a way that matters for the optimum.\n";
+      }
     }
     md << "\n";
 

@@ -3,6 +3,7 @@
 // chapter's claims checked case by case. Each optimisation is the one the tables compute (the
 // process-wide cache of optimise_design.h): Table 18 adds only the full-state rows.
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "pipeline/common/input_error.h"
@@ -124,19 +125,46 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
 
   // ---- the claims, case by case
   report::Table claims({"claim", "case", "thesis", "reproduced", "verdict"});
-  int agree = 0, total = 0;
-  auto claim = [&](const std::string& what, const std::string& c, bool thesis, bool repro) {
-    claims.Row({what, c, thesis ? "yes" : "no", repro ? "yes" : "no", thesis == repro ? "agrees" : "DIFFERS"});
+  int agree = 0, total = 0, self_checks = 0, not_checked = 0;
+  // A claim is checked only where both sides exist: a published cell that the OCR lost, or a
+  // reproduced value from a failed solve, makes the row "not checked" and keeps it out of the count.
+  auto claim = [&](const std::string& what, const std::string& c, std::optional<bool> thesis,
+                   std::optional<bool> repro) {
+    auto text = [](std::optional<bool> v, const char* none) {
+      return v ? std::string(*v ? "yes" : "no") : std::string(none);
+    };
+    if (!thesis || !repro) {
+      claims.Row({what, c, text(thesis, "not printed"), text(repro, "failed"), "not checked"});
+      ++not_checked;
+      return;
+    }
+    claims.Row({what, c, text(thesis, ""), text(repro, ""), *thesis == *repro ? "agrees" : "DIFFERS"});
     ++total;
-    agree += thesis == repro;
+    agree += *thesis == *repro;
   };
-  auto pub = [&](std::size_t r, std::size_t c) { return published(r, c).value; };
-  auto rep = [&](std::size_t r, std::size_t c) { return at(r, c).optimised_metrics.rms_error_ft; };
+  auto self_check = [&](const std::string& what, const std::string& c, std::optional<bool> repro) {
+    claims.Row({what, c, "(not a claim of the chapter)", repro ? (*repro ? "yes" : "no") : "failed",
+                "self-check, not counted"});
+    ++self_checks;
+  };
+  auto known = [](double v) { return std::isfinite(v); };
+  auto less = [&](double a, double b) -> std::optional<bool> {
+    if (!known(a) || !known(b)) return std::nullopt;
+    return a < b;
+  };
+  auto pub = [&](std::size_t r, std::size_t c) {
+    const compare::Printed p = published(r, c);
+    return p.present ? p.value : NAN;
+  };
+  auto rep = [&](std::size_t r, std::size_t c) {
+    const periscope::OptimisedDesign& od = at(r, c);
+    return od.optimised_report.ok() ? od.optimised_metrics.rms_error_ft : NAN;
+  };
   const char* pair_names[] = {"basic", "feedforward", "integral"};
   for (std::size_t c = 0; c < nc; ++c)
     for (int k = 0; k < 3; ++k)
       claim(std::string("full state below sliding mode (") + pair_names[k] + ")", cases[c].name,
-            pub(2 * k, c) < pub(2 * k + 1, c), rep(2 * k, c) < rep(2 * k + 1, c));
+            less(pub(2 * k, c), pub(2 * k + 1, c)), less(rep(2 * k, c), rep(2 * k + 1, c)));
   auto index_of = [&](const std::string& name) -> int {
     for (std::size_t c = 0; c < nc; ++c)
       if (cases[c].name == name) return int(c);
@@ -147,43 +175,52 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
       const int h = index_of(std::string(ss) + "_head"), b = index_of(std::string(ss) + "_beam");
       if (h >= 0 && b >= 0)
         claim("beam seas harder than head (" + rows[r].label + ")", std::string(ss),
-              pub(r, b) > pub(r, h), rep(r, b) > rep(r, h));
+              less(pub(r, h), pub(r, b)), less(rep(r, h), rep(r, b)));
     }
     for (const char* hd : {"head", "beam"}) {
       const int a = index_of(std::string("ss3_") + hd), b = index_of(std::string("ss4_") + hd);
       if (a >= 0 && b >= 0)
-        claim("sea state 4 harder than 3 (" + rows[r].label + ")", hd, pub(r, b) > pub(r, a),
-              rep(r, b) > rep(r, a));
+        claim("sea state 4 harder than 3 (" + rows[r].label + ")", hd, less(pub(r, a), pub(r, b)),
+              less(rep(r, a), rep(r, b)));
     }
   }
   // Optimisation lowers the RMS: the thesis's Tables 15-17 print initial and optimised RMS.
+  auto lowers = [&](const periscope::OptimisedDesign& od) -> std::optional<bool> {
+    if (!od.optimised_report.ok() || !od.initial_report.ok()) return std::nullopt;
+    return less(od.optimised_metrics.rms_error_ft, od.initial_metrics.rms_error_ft);
+  };
   const char* tables[] = {"table15", "table16", "table17"};
   for (int k = 0; k < 3; ++k)
     for (std::size_t c = 0; c < nc; ++c) {
       const std::string base = std::string(tables[k]) + ".";
       const compare::Printed p0 = ref.Number(base + "initial.rms_error_ft." + cases[c].name);
       const compare::Printed p1 = ref.Number(base + "optimized.rms_error_ft." + cases[c].name);
-      const periscope::OptimisedDesign& od = at(2 * k + 1, c);
-      claim(std::string("optimisation lowers the RMS error (") + rows[2 * k + 1].label + ")", cases[c].name,
-            p0.present && p1.present && p1.value < p0.value,
-            od.optimised_metrics.rms_error_ft < od.initial_metrics.rms_error_ft);
+      claim(std::string("optimisation lowers the RMS error (") + rows[2 * k + 1].label + ")",
+            cases[c].name,
+            p0.present && p1.present ? std::optional<bool>(p1.value < p0.value) : std::nullopt,
+            lowers(at(2 * k + 1, c)));
     }
+  // The full-state rows print no initial RMS: whether their optimisation helped is only a check
+  // of the pipeline itself.
   for (std::size_t r = 0; r < rows.size(); r += 2)
-    for (std::size_t c = 0; c < nc; ++c) {
-      const periscope::OptimisedDesign& od = at(r, c);
-      claim("optimisation lowers the RMS error (" + rows[r].label + ", rebuilt)", cases[c].name, true,
-            od.optimised_metrics.rms_error_ft < od.initial_metrics.rms_error_ft);
-    }
-  const double mean_tol_ft = 0.5;
+    for (std::size_t c = 0; c < nc; ++c)
+      self_check("optimisation lowers the RMS error (" + rows[r].label + ", rebuilt)", cases[c].name,
+                 lowers(at(r, c)));
+  const double mean_tol_ft = sc.mean_depth_tolerance_ft;
   for (int k = 1; k < 3; ++k)
     for (std::size_t c = 0; c < nc; ++c) {
       const std::string key = std::string(tables[k]) + ".optimized.mean_depth_ft." + cases[c].name;
       const compare::Printed p = ref.Has(key) ? ref.Number(key) : compare::Printed{};
       const periscope::OptimisedDesign& od = at(2 * k + 1, c);
       const double z_cmd = sc.sources[k].setup.reporting.z_cmd_ft;
-      claim(std::string("mean depth error removed, abs(mean - command) <= 0.5 ft (") + rows[2 * k + 1].label + ")",
-            cases[c].name, p.present && std::abs(p.value - z_cmd) <= mean_tol_ft,
-            std::abs(od.optimised_metrics.mean_depth_ft - z_cmd) <= mean_tol_ft);
+      std::optional<bool> repro;
+      if (od.optimised_report.ok())
+        repro = std::abs(od.optimised_metrics.mean_depth_ft - z_cmd) <= mean_tol_ft;
+      claim("mean depth error removed, abs(mean - command) <= " + FormatNumber(mean_tol_ft, 2) +
+                " ft (" + rows[2 * k + 1].label + ")",
+            cases[c].name,
+            p.present ? std::optional<bool>(std::abs(p.value - z_cmd) <= mean_tol_ft) : std::nullopt,
+            repro);
     }
 
   std::ostringstream md;
@@ -203,7 +240,9 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
      << "A claim holds in the thesis when the published numbers satisfy it, in the reproduction when the "
         "reproduced ones do. \"Mean depth error removed\" is |mean - command| <= "
      << mean_tol_ft << " ft for the sliding mode feedforward and integral rows (Tables 16-17).\n\n"
-     << claims.Markdown() << "\n" << agree << " of " << total << " checks agree.\n";
+     << claims.Markdown() << "\n" << agree << " of " << total << " checks agree; " << not_checked
+     << " not checked (a published cell unreadable in the OCR, or a failed solve); " << self_checks
+     << " self-checks of the rebuilt full-state rows are listed but not counted.\n";
   out.title = s.name + ": Table 18, optimised RMS depth error, sliding mode vs full-state feedback";
   out.markdown = md.str();
   out.result["comparison"] = {{"rows", jrows}, {"claims_agree", agree}, {"claims_checked", total}};

@@ -233,6 +233,9 @@ SummaryScenario ParseSummaryScenario(const Scenario& s) {
     row.objective = ParseObjective(r, "objective");
     row.initial = periscope::InitialDesign(sc);
     row.initial.log10_Q = r.Vector("log10_Q", periscope::HasIntegral(sc) ? 5 : 4);
+    const std::vector<double> R = r.Vector("R_diag", 2);
+    if (!(R[0] > 0 && R[1] > 0)) r.Fail("R_diag", "two positive control weights");
+    row.initial.R_diag = Eigen::Vector2d(R[0], R[1]);
     row.initial.trim = {hf[0], hf[1]};
     if (periscope::HasFeedforward(sc)) {
       row.initial.w_co_rad_s = r.Number("w_co_rad_s");
@@ -243,6 +246,10 @@ SummaryScenario ParseSummaryScenario(const Scenario& s) {
   }
   rows.Finish();
   fs_.Finish();
+  YamlMap cl = root.Map("claims");
+  o.mean_depth_tolerance_ft = cl.Number("mean_depth_tolerance_ft");
+  if (!(o.mean_depth_tolerance_ft >= 0)) cl.Fail("mean_depth_tolerance_ft", "a non-negative depth in ft");
+  cl.Finish();
   root.Finish();
   return o;
 }

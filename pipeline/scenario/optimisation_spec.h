@@ -64,6 +64,7 @@ struct SummaryScenario {
   periscope::OptimisationSetup setup;         // for the full-state rows (objective per row)
   int threads = 2;
   std::vector<FullStateRow> full_state;       // full_state, _feedforward, _integral
+  double mean_depth_tolerance_ft = 0.0;       // "mean depth error removed": |mean - command| <= this
 };
 SummaryScenario ParseSummaryScenario(const Scenario& s);
 

@@ -223,8 +223,10 @@ ApproachScenario ParseApproachScenario(const Scenario& s) {
   a.claims.max_trim_tolerance_deg = cl.Number("max_trim_tolerance_deg");
   a.claims.mean_depth_ft = cl.Number("mean_depth_ft");
   a.claims.mean_depth_tolerance_ft = cl.Number("mean_depth_tolerance_ft");
-  if (a.claims.max_trim_tolerance_deg < 0 || a.claims.mean_depth_tolerance_ft < 0)
-    cl.Fail("mean_depth_tolerance_ft", "non-negative tolerances");
+  if (!(a.claims.max_trim_tolerance_deg >= 0))
+    cl.Fail("max_trim_tolerance_deg", "a non-negative tolerance in deg");
+  if (!(a.claims.mean_depth_tolerance_ft >= 0))
+    cl.Fail("mean_depth_tolerance_ft", "a non-negative tolerance in ft");
   cl.Finish();
   root.Finish();
   return a;

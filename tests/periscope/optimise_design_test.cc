@@ -53,12 +53,10 @@ TEST(OptimiseDesign, ABrokenConstraintIsFlagged) {
   s.max_real_eigenvalue = -5.0;  // no sliding surface near the printed one is this fast
   s.options.max_evaluations = 6;
   const OptimisedDesign r = OptimiseDesign(Model(), Sea(0), InitialDesign(Scheme::kSmcBasic), s);
-  if (r.constraint_met) {
-    EXPECT_LT(r.optimised_report.max_real_eigenvalue, -5.0);
-  } else {
-    EXPECT_FALSE(r.flag.empty());
-    EXPECT_NE(r.flag.find("constraint"), std::string::npos) << r.flag;
-  }
+  // Six evaluations from the printed surface (eigenvalues -0.87 +- 0.51i) cannot reach -5.
+  ASSERT_FALSE(r.constraint_met);
+  EXPECT_FALSE(r.flag.empty());
+  EXPECT_NE(r.flag.find("constraint"), std::string::npos) << r.flag;
 }
 
 TEST(OptimiseDesign, FullStateVariablesAndScales) {

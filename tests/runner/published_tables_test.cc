@@ -51,24 +51,37 @@ INSTANTIATE_TEST_SUITE_P(Published, SteadyStateTable, testing::Values("table13",
 
 TEST(SteadyStateTable, Table14HalfCriticalRowIsFlaggedAsTheOtherBranch) {
   const JobOutput out = RunScenarioNamed("table14");
-  bool flagged = false;
-  for (const auto& cell : out.result["steady_state"]["comparison"])
-    if (cell["quantity"] == "theta_ss_deg" && cell["eta_over_eta_crit"].get<double>() == 0.5)
-      flagged = cell["flag"].get<std::string>().find("other saturated branch") != std::string::npos;
-  EXPECT_TRUE(flagged);
+  int cells = 0;
+  double printed_zdot = 0.0;
+  for (const auto& cell : out.result["steady_state"]["comparison"]) {
+    if (!cell.contains("eta_over_eta_crit") || cell["eta_over_eta_crit"].get<double>() != 0.5) continue;
+    if (cell["quantity"] == "theta_ss_deg") {
+      ++cells;
+      EXPECT_NE(cell["flag"].get<std::string>().find("other saturated branch"), std::string::npos);
+    }
+    if (cell["quantity"] == "zdot_ss") printed_zdot = cell["published"].get<double>();
+  }
+  EXPECT_EQ(cells, 1);
+  ASSERT_GT(printed_zdot, 0.0);
   // and the consistent branch drifts more slowly than the printed one (DECODED.md s. 5)
+  int rows = 0;
   for (const auto& row : out.result["steady_state"]["rows"])
     if (row["eta_over_eta_crit"].get<double>() == 0.5 && row["mode"] == "consistent") {
-      EXPECT_LT(row["zdot_ss"].get<double>(), 0.8902);
+      ++rows;
+      EXPECT_LT(row["zdot_ss"].get<double>(), printed_zdot);
     }
+  EXPECT_EQ(rows, 1);
 }
 
 TEST(SteadyStateTable, Table14DeltaPartsBecauseEq177DropsCosTheta) {
   const JobOutput out = RunScenarioNamed("table14");
+  int cells = 0;
   for (const auto& cell : out.result["steady_state"]["comparison"])
     if (cell["quantity"] == "delta_ss" && cell["eta_over_eta_crit"].get<double>() == 2.0) {
+      ++cells;
       EXPECT_NE(cell["flag"].get<std::string>().find("Eq. 177 drops the cos(theta)"), std::string::npos);
     }
+  EXPECT_EQ(cells, 1);
 }
 
 TEST(ControlLaws, EveryPrintedCoefficientWithin2PercentOrItsPrintedDigits) {

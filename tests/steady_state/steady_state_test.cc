@@ -53,11 +53,14 @@ TEST(SteadyState, ConsistentSettledRowsSatisfyTheEquationsTo1e10) {
     for (auto [F, M] : {std::pair{0.0, 0.001}, std::pair{0.05, 0.0}}) {
       const Request rq{m, law, F, M, {1.1, 2.0, 4.0}, -1};
       const Result res = SolveAll(rq);
+      int checked = 0;
       for (const Row& r : res.rows) {
         if (r.mode != Mode::kConsistent) continue;
+        ++checked;
         ASSERT_TRUE(r.ok) << r.status;
         EXPECT_LT(SettledResidual(m, law, rq, r), 1e-10) << "integral " << integral << " F " << F;
       }
+      EXPECT_EQ(checked, 3);
     }
   }
 }
@@ -66,8 +69,10 @@ TEST(SteadyState, ConsistentDriftingRowsBalanceForcesAndDriftAtZdot) {
   const SuboffModel m = Model();
   const ControlLaw law = PrintedLaw(m, false);
   const Request rq{m, law, 0.05, 0.0, {0.0, 0.5}, -1};
+  int checked = 0;
   for (const Row& r : SolveAll(rq).rows) {
     if (r.mode != Mode::kConsistent) continue;
+    ++checked;
     ASSERT_TRUE(r.ok) << r.status;
     EXPECT_TRUE(r.drifting);
     EXPECT_LT(r.max_equation_residual, 1e-10);
@@ -78,6 +83,7 @@ TEST(SteadyState, ConsistentDriftingRowsBalanceForcesAndDriftAtZdot) {
       EXPECT_EQ(r.sign_sigma, r.zdot_ft_s > 0 ? 1 : -1);
     }
   }
+  EXPECT_EQ(checked, 2);
 }
 
 TEST(SteadyState, AsPrintedThetaIsLawIndependentAndMatchesConsistent) {
