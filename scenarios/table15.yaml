@@ -28,10 +28,10 @@ calibration:                 # shared by Tables 16-18 and Figures 37-39 (sea_fro
   # Table 15 initial designs and their printed mean depth / RMS error (the calibration
   # targets), copied from the printed Table 15.
   designs:
-    ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], H_F_klb: [20, 0], mean_depth_ft: 53.46, rms_error_ft: 1.48}
-    ss3_beam: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], H_F_klb: [20, 0], mean_depth_ft: 49.55, rms_error_ft: 3.37}
-    ss4_head: {S_lower: [[-0.1388, 1.377], [0.0191, -0.0694]], eta: [0.05, 0.05], H_F_klb: [20, 0], mean_depth_ft: 52.83, rms_error_ft: 1.63}
-    ss4_beam: {S_lower: [[-0.0932, 1.7281], [0.0170, -0.0903]], eta: [0.0445, 0.0445], H_F_klb: [20, 0], mean_depth_ft: 54.53, rms_error_ft: 2.75}
+    ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0], mean_depth_ft: 53.46, rms_error_ft: 1.48}
+    ss3_beam: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0], mean_depth_ft: 49.55, rms_error_ft: 3.37}
+    ss4_head: {S_lower: [[-0.1388, 1.377], [0.0191, -0.0694]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0], mean_depth_ft: 52.83, rms_error_ft: 1.63}
+    ss4_beam: {S_lower: [[-0.0932, 1.7281], [0.0170, -0.0903]], eta: [0.0445, 0.0445], phi: [1, 1], H_F_klb: [20, 0], mean_depth_ft: 54.53, rms_error_ft: 2.75}
 optimisation:
   objective: rms_about_mean  # Table 15 (Eq. 220)
   max_real_eigenvalue: -0.01 # E
@@ -50,7 +50,7 @@ optimisation:
   threads: 2
 # The printed initial values of Table 15, copied from the thesis table (K follows from S).
 initial_designs:
-  ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], H_F_klb: [20, 0]}
-  ss3_beam: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], H_F_klb: [20, 0]}
-  ss4_head: {S_lower: [[-0.1388, 1.377], [0.0191, -0.0694]], eta: [0.05, 0.05], H_F_klb: [20, 0]}
-  ss4_beam: {S_lower: [[-0.0932, 1.7281], [0.0170, -0.0903]], eta: [0.0445, 0.0445], H_F_klb: [20, 0]}
+  ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0]}
+  ss3_beam: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0]}
+  ss4_head: {S_lower: [[-0.1388, 1.377], [0.0191, -0.0694]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0]}
+  ss4_beam: {S_lower: [[-0.0932, 1.7281], [0.0170, -0.0903]], eta: [0.0445, 0.0445], phi: [1, 1], H_F_klb: [20, 0]}

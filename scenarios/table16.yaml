@@ -35,7 +35,7 @@ optimisation:
   threads: 2
 # The printed initial values of Table 16, copied from the thesis table (K follows from S).
 initial_designs:
-  ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], H_F_klb: [20, 0], w_co_rad_s: 0.25}
-  ss3_beam: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], H_F_klb: [20, 0], w_co_rad_s: 0.25}
-  ss4_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], H_F_klb: [20, 0], w_co_rad_s: 0.25}
-  ss4_beam: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], H_F_klb: [20, 0], w_co_rad_s: 0.25}
+  ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0], w_co_rad_s: 0.25}
+  ss3_beam: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0], w_co_rad_s: 0.25}
+  ss4_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0], w_co_rad_s: 0.25}
+  ss4_beam: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0], w_co_rad_s: 0.25}

@@ -52,7 +52,7 @@ std::vector<periscope::Case> ParseCases(YamlMap& w) {
   return cases;
 }
 
-// {S_lower, eta, H_F_klb, [phi], [w_co_rad_s]} for a sliding mode scheme.
+// {S_lower, eta, phi, H_F_klb, [w_co_rad_s]} for a sliding mode scheme.
 periscope::Design ParseSmcDesign(YamlMap& m, Scheme scheme) {
   periscope::Design d = periscope::InitialDesign(scheme);
   d.S_lower = m.Matrix("S_lower", periscope::HasIntegral(scheme) ? 3 : 2, 2);
@@ -60,12 +60,10 @@ periscope::Design ParseSmcDesign(YamlMap& m, Scheme scheme) {
   for (double e : eta)
     if (!(e > 0)) m.Fail("eta", "positive switching gains");
   d.eta = {eta[0], eta[1]};
-  if (m.Has("phi")) {
-    const auto phi = m.Vector("phi", 2);
-    for (double p : phi)
-      if (!(p > 0)) m.Fail("phi", "positive boundary-layer thicknesses");
-    d.phi = {phi[0], phi[1]};
-  }
+  const auto phi = m.Vector("phi", 2);  // Eq. 219: phi1 = phi2 = 1 in the chapter
+  for (double p : phi)
+    if (!(p > 0)) m.Fail("phi", "positive boundary-layer thicknesses");
+  d.phi = {phi[0], phi[1]};
   const auto hf = m.Vector("H_F_klb", 2);
   d.trim = {hf[0], hf[1]};
   if (periscope::HasFeedforward(scheme)) {

@@ -32,13 +32,13 @@ std::string TableText(const std::string& extra_opt = "") {
          "waves:\n  components: 12\n  seed_base: 1\n  cases: [ss3_head]\n"
          "calibration:\n  protocol:" + kProtocol +
          "  mean_tolerance_ft: 0.01\n  rms_tolerance_ft: 0.01\n  max_iterations: 2\n"
-         "  designs:\n    ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05],"
+         "  designs:\n    ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1],"
          " H_F_klb: [20, 0], mean_depth_ft: 53.46, rms_error_ft: 1.48}\n"
          "optimisation:\n  objective: rms_about_mean\n  max_real_eigenvalue: -0.01\n"
          "  search_protocol:" + std::string(kProtocol) + "  reporting_protocol:" + kProtocol +
          "  max_evaluations: 6\n  xtol_rel_scaled: 1.0e-3\n  initial_step_scaled: 1.0\n  threads: 2\n" +
          extra_opt +
-         "initial_designs:\n  ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05],"
+         "initial_designs:\n  ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1],"
          " H_F_klb: [20, 0]}\n";
 }
 
