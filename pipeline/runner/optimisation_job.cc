@@ -193,7 +193,6 @@ std::vector<CaseRun> RunCases(const scenario::Scenario& s, const scenario::Optim
                               bool evaluate_printed) {
   std::vector<std::size_t> idx(o.sea.cases.size());
   for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-  const std::string table = "table" + std::to_string(o.table);
   return ParallelMap(idx, o.threads, [&](std::size_t i) {
     const periscope::Case& c = o.sea.cases[i];
     const scenario::CalibrationCase& cc = o.sea.calibration.at(c.name);
@@ -204,8 +203,8 @@ std::vector<CaseRun> RunCases(const scenario::Scenario& s, const scenario::Optim
                   " " + periscope::ToString(o.scheme);
     CaseRun r;
     r.opt = periscope::CalibrateAndOptimise(s.model, c, cal, o.initial[i], setup);
-    if (evaluate_printed && !s.reference_file.empty()) {
-      r.printed_optimised = scenario::PrintedSmcDesign(s.reference_file, table, "optimized", c.name);
+    if (evaluate_printed && !o.printed_optimised.empty()) {
+      r.printed_optimised = o.printed_optimised[i];
       r.printed_eval = periscope::Evaluate(s.model, r.opt.sea, r.printed_optimised, o.setup.reporting);
       r.printed_metrics = periscope::Score(r.printed_eval, o.setup.objective);
       r.has_printed = true;

@@ -201,6 +201,21 @@ OptimisationScenario ParseOptimisationScenario(const Scenario& s) {
     if (!listed) init.Raw(kv.first.Scalar());  // a declared case not run (reduced scenarios)
   }
   init.Finish();
+  if (root.Has("printed_optimised_designs")) {
+    YamlMap po = root.Map("printed_optimised_designs");
+    for (const auto& c : o.sea.cases) {
+      YamlMap d = po.Map(c.name);
+      o.printed_optimised.push_back(ParseSmcDesign(d, o.scheme));
+      d.Finish();
+    }
+    for (const auto& kv : po.node()) {  // declared cases not run (reduced scenarios)
+      bool known = false;
+      for (const auto& n : kCaseNames) known |= n == kv.first.Scalar();
+      if (!known) po.Fail(kv.first.Scalar(), "a case name from ss3_head, ss3_beam, ss4_head, ss4_beam");
+      po.Raw(kv.first.Scalar());
+    }
+    po.Finish();
+  }
   root.Finish();
   return o;
 }

@@ -47,6 +47,9 @@ struct OptimisationScenario {
   periscope::OptimisationSetup setup;     // model_id = the model file
   int threads = 2;                        // cases in parallel (results do not depend on it)
   std::vector<periscope::Design> initial;  // per case, in sea.cases order
+  // The thesis's printed optimised designs (optional `printed_optimised_designs`, declared in
+  // the scenario), evaluated in the rebuilt sea; empty when the section is absent.
+  std::vector<periscope::Design> printed_optimised;
   std::string source_file;                 // a figure: the table scenario it shows
   std::string figure_case;                 // a figure: the case shown
 };

@@ -9,19 +9,6 @@ void Positive(YamlMap& m, const std::string& key, double v) {
   if (!(v > 0.0)) m.Fail(key, "a positive number");
 }
 
-YAML::Node Walk(const std::string& file, const std::string& dotted) {
-  YAML::Node n = LoadYamlFile(file);
-  std::string rest = dotted;
-  while (!rest.empty()) {
-    const auto dot = rest.find('.');
-    const std::string key = rest.substr(0, dot);
-    rest = dot == std::string::npos ? "" : rest.substr(dot + 1);
-    if (!n.IsMap() || !n[key]) throw InputError(file, dotted, 0, "a printed value at this key");
-    n = n[key];
-  }
-  return n;
-}
-
 }  // namespace
 
 periscope::Case ParsePeriscopeCase(YamlMap& m) {
@@ -60,44 +47,6 @@ periscope::Protocol ParsePeriscopeProtocol(YamlMap& m) {
   if (!p.IsValid(&why)) m.Fail("t_end_s", why);
   m.Finish();
   return p;
-}
-
-periscope::Design PrintedSmcDesign(const std::string& ref, const std::string& table,
-                                   const std::string& stage, const std::string& case_name) {
-  const std::string base = table + "." + stage + ".";
-  periscope::Design d = periscope::InitialDesign(table == "table17" ? periscope::Scheme::kSmcIntegral
-                                                 : table == "table16"
-                                                     ? periscope::Scheme::kSmcFeedforward
-                                                     : periscope::Scheme::kSmcBasic);
-  const YAML::Node S = Walk(ref, base + "S_lower." + case_name);
-  const int rows = table == "table17" ? 3 : 2;
-  if (!S.IsSequence() || static_cast<int>(S.size()) != rows)
-    throw InputError(ref, base + "S_lower." + case_name, S.Mark().line + 1,
-                     "a " + std::to_string(rows) + " x 2 matrix");
-  d.S_lower.resize(rows, 2);
-  for (int i = 0; i < rows; ++i) {
-    const auto row = NumberList(S[i], ref, base + "S_lower." + case_name, 2);
-    d.S_lower(i, 0) = row[0];
-    d.S_lower(i, 1) = row[1];
-  }
-  const auto eta = NumberList(Walk(ref, base + "eta." + case_name), ref, base + "eta", 2);
-  d.eta = {eta[0], eta[1]};
-  const auto hf = NumberList(Walk(ref, base + "H_F_klb." + case_name), ref, base + "H_F_klb", 2);
-  d.trim = {hf[0], hf[1]};
-  if (table == "table16")
-    d.w_co_rad_s = ScalarNumber(Walk(ref, base + "w_co_rad_s." + case_name), ref, base + "w_co");
-  return d;
-}
-
-periscope::CalibrationTarget PrintedTargets(const std::string& ref, const std::string& table,
-                                            const std::string& stage, const std::string& case_name) {
-  const std::string base = table + "." + stage + ".";
-  periscope::CalibrationTarget t;
-  t.mean_depth_ft =
-      ScalarNumber(Walk(ref, base + "mean_depth_ft." + case_name), ref, base + "mean_depth_ft");
-  t.rms_about_mean_ft =
-      ScalarNumber(Walk(ref, base + "rms_error_ft." + case_name), ref, base + "rms_error_ft");
-  return t;
 }
 
 CaseCalibrationSpec ParseCaseCalibration(YamlMap& m) {

@@ -25,17 +25,6 @@ periscope::Case ParsePeriscopeCase(YamlMap& map);
 //  max_step_s, max_steps (opt), envelope_pitch_deg (opt)}
 periscope::Protocol ParsePeriscopeProtocol(YamlMap& map);
 
-// The printed design of a table stage for one case, from the reference file, e.g.
-// ("table15", "initial", "ss3_head"): S_lower, eta, H/F (w_co for table16). Throws InputError
-// naming the reference file and the dotted key when a cell is missing or unreadable.
-periscope::Design PrintedSmcDesign(const std::string& reference_file, const std::string& table,
-                                   const std::string& stage, const std::string& case_name);
-// Its printed mean depth and RMS error (a published column, for comparison; the calibration
-// targets are scenario inputs, ParseCaseCalibration).
-periscope::CalibrationTarget PrintedTargets(const std::string& reference_file,
-                                            const std::string& table, const std::string& stage,
-                                            const std::string& case_name);
-
 // The per-case part of a calibration block (DECODED.md section 9): the initial design the wave
 // scales are calibrated on and the mean depth / RMS error it must meet. Both are scenario inputs
 // (the printed Table 15 initial values, copied into the scenario), not read from the reference.

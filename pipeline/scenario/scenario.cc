@@ -245,7 +245,8 @@ Scenario LoadScenario(const std::string& path) {
                                   "runs", "figure", "waves", "cases", "optimisation", "approach",
                                   "calibration", "sources", "designs_compared", "crosscheck",
                                   "table", "scheme", "sea_from", "initial_designs", "full_state",
-                                  "case", "chapter_claims", "claims"})
+                                  "case", "chapter_claims", "claims",
+                                  "printed_optimised_designs"})
       if (root.Has(key)) root.Raw(key);
   }
   root.Finish();
