@@ -79,18 +79,13 @@ const char* ToString(EvalStatus status) {
   return "?";
 }
 
-Design InitialDesign(Scheme scheme) {
+Design EmptyDesign(Scheme scheme) {
   Design d;
   d.scheme = scheme;
-  if (scheme == Scheme::kSmcIntegral) {
-    d.S_lower.resize(3, 2);
-    d.S_lower << -0.1038, 1.7582, 0.0179, -0.1038, 0.0005, -0.0031;  // Table 17 initial
-  } else if (IsSlidingMode(scheme)) {
-    d.S_lower.resize(2, 2);
-    d.S_lower << -0.0985, 1.7281, 0.0170, -0.0985;  // Eq. 216, Tables 15-16 initial
+  if (IsSlidingMode(scheme)) {
+    d.S_lower = Eigen::MatrixXd::Zero(HasIntegral(scheme) ? 3 : 2, 2);
   } else {
-    d.log10_Q = {2.0, 2.0, 2.0, 0.0};  // Q = diag(100, 100, 100, 1), as Eq. 215
-    if (scheme == Scheme::kFullStateIntegral) d.log10_Q.push_back(-3.0);  // Q55 = 0.001
+    d.log10_Q.assign(HasIntegral(scheme) ? 5 : 4, 0.0);
   }
   return d;
 }

@@ -73,18 +73,19 @@ struct Design {
   Scheme scheme = Scheme::kSmcBasic;
   // Sliding mode: rows theta, z (and zI for kSmcIntegral) of S, one column per surface.
   Eigen::MatrixXd S_lower;
-  Eigen::Vector2d eta{0.05, 0.05};  // switching gains (Eq. 218)
+  Eigen::Vector2d eta{0.0, 0.0};    // switching gains (Eq. 218)
   Eigen::Vector2d phi{1.0, 1.0};    // boundary layers (Eq. 219)
   // Full state: log10 of the Q diagonal, [w, q, theta, z] (and zI), and the R diagonal.
   std::vector<double> log10_Q;
   Eigen::Vector2d R_diag{1.0, 1.0};
-  TrimLoads trim{20.0, 0.0};  // H, F (klb), design variables of Eq. 220
-  double w_co_rad_s = 0.25;   // feedforward cut-off (Eq. 228)
+  TrimLoads trim{0.0, 0.0};   // H, F (klb), design variables of Eq. 220
+  double w_co_rad_s = 0.0;    // feedforward cut-off (Eq. 228)
 };
 
-// The printed initial designs: Table 15-17 initial S_lower (ss3_head column), eta 0.05/0.05,
-// H/F 20/0, w_co 0.25; full state Q = diag(100, 100, 100, 1) (integral: Q55 = 0.001), R = I.
-Design InitialDesign(Scheme scheme);
+// A design of the right shape for the scheme with every value zero (S_lower, log10_Q; eta,
+// trim and w_co as the struct's defaults): the scenario parsers fill in what the scenario
+// declares. The chapter's designs live in the scenario files, not here.
+Design EmptyDesign(Scheme scheme);
 
 // The optimiser's view: names and values of the design variables, in this order
 //   sliding mode:  S_theta_1, S_theta_2, S_z_1, S_z_2, [S_zI_1, S_zI_2], eta_1, eta_2, H, F, [w_co]

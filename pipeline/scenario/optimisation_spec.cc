@@ -54,7 +54,7 @@ std::vector<periscope::Case> ParseCases(YamlMap& w) {
 
 // {S_lower, eta, phi, H_F_klb, [w_co_rad_s]} for a sliding mode scheme.
 periscope::Design ParseSmcDesign(YamlMap& m, Scheme scheme) {
-  periscope::Design d = periscope::InitialDesign(scheme);
+  periscope::Design d = periscope::EmptyDesign(scheme);
   d.S_lower = m.Matrix("S_lower", periscope::HasIntegral(scheme) ? 3 : 2, 2);
   const auto eta = m.Vector("eta", 2);
   for (double e : eta)
@@ -244,7 +244,7 @@ SummaryScenario ParseSummaryScenario(const Scenario& s) {
     FullStateRow row;
     row.scheme = sc;
     row.objective = ParseObjective(r, "objective");
-    row.initial = periscope::InitialDesign(sc);
+    row.initial = periscope::EmptyDesign(sc);
     row.initial.log10_Q = r.Vector("log10_Q", periscope::HasIntegral(sc) ? 5 : 4);
     const std::vector<double> R = r.Vector("R_diag", 2);
     if (!(R[0] > 0 && R[1] > 0)) r.Fail("R_diag", "two positive control weights");

@@ -52,7 +52,7 @@ periscope::Protocol ParsePeriscopeProtocol(YamlMap& m) {
 CaseCalibrationSpec ParseCaseCalibration(YamlMap& m) {
   CaseCalibrationSpec c;
   YamlMap d = m.Map("design");
-  c.design = periscope::InitialDesign(periscope::Scheme::kSmcBasic);
+  c.design = periscope::EmptyDesign(periscope::Scheme::kSmcBasic);
   c.design.S_lower = d.Matrix("S_lower", 2, 2);
   const auto eta = d.Vector("eta", 2);
   for (double e : eta)
@@ -138,7 +138,7 @@ periscope::ApproachSpec ParseApproach(YamlMap& m) {
 
 periscope::Design ParseSmcController(YamlMap& m) {
   m.Choice("scheme", {"smc_basic"});
-  periscope::Design d = periscope::InitialDesign(periscope::Scheme::kSmcBasic);
+  periscope::Design d = periscope::EmptyDesign(periscope::Scheme::kSmcBasic);
   d.S_lower = m.Matrix("S_lower", 2, 2);
   const auto eta = m.Vector("eta", 2);
   for (double e : eta)

@@ -1,3 +1,4 @@
+#include "tests/periscope/printed_designs.h"
 #include "pipeline/periscope/calibration.h"
 
 #include <gtest/gtest.h>
@@ -99,7 +100,7 @@ TEST(Calibration, SimulatedCaseIsDeterministicAndCachedOnce) {
   o.start = {2.0, 0.0};
   o.refine_starts = 1;
   o.max_iterations = 6;
-  const Design d = InitialDesign(Scheme::kSmcBasic);
+  const Design d = PrintedInitialDesign(Scheme::kSmcBasic);
   const CalibrationTarget t{54.5, 0.6};
   const CalibrationResult r1 = Calibrate(Model(), sea, d, p, t, o);
   const CalibrationResult r2 = Calibrate(Model(), sea, d, p, t, o);

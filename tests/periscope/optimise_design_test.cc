@@ -1,3 +1,4 @@
+#include "tests/periscope/printed_designs.h"
 #include "pipeline/periscope/optimise_design.h"
 
 #include <gtest/gtest.h>
@@ -35,7 +36,7 @@ OptimisationSetup Cheap() {
 }
 
 TEST(OptimiseDesign, FeasibleAndNoWorseThanTheInitialDesign) {
-  const OptimisedDesign r = OptimiseDesign(Model(), Sea(0), InitialDesign(Scheme::kSmcBasic), Cheap());
+  const OptimisedDesign r = OptimiseDesign(Model(), Sea(0), PrintedInitialDesign(Scheme::kSmcBasic), Cheap());
   ASSERT_TRUE(r.optimiser.initial_ok) << r.optimiser.BriefReport();
   EXPECT_TRUE(r.optimiser.feasible);
   EXPECT_TRUE(r.constraint_met) << r.flag;
@@ -52,7 +53,7 @@ TEST(OptimiseDesign, ABrokenConstraintIsFlagged) {
   OptimisationSetup s = Cheap();
   s.max_real_eigenvalue = -5.0;  // no sliding surface near the printed one is this fast
   s.options.max_evaluations = 6;
-  const OptimisedDesign r = OptimiseDesign(Model(), Sea(0), InitialDesign(Scheme::kSmcBasic), s);
+  const OptimisedDesign r = OptimiseDesign(Model(), Sea(0), PrintedInitialDesign(Scheme::kSmcBasic), s);
   // Six evaluations from the printed surface (eigenvalues -0.87 +- 0.51i) cannot reach -5.
   ASSERT_FALSE(r.constraint_met);
   EXPECT_FALSE(r.flag.empty());
@@ -60,7 +61,7 @@ TEST(OptimiseDesign, ABrokenConstraintIsFlagged) {
 }
 
 TEST(OptimiseDesign, FullStateVariablesAndScales) {
-  const auto v = DesignVariables(InitialDesign(Scheme::kFullStateFeedforward));
+  const auto v = DesignVariables(PrintedInitialDesign(Scheme::kFullStateFeedforward));
   ASSERT_EQ(v.size(), 7u);
   EXPECT_EQ(v[0].name, "log10_Q_w");
   EXPECT_DOUBLE_EQ(v[0].scale, 0.5);
@@ -71,7 +72,7 @@ TEST(OptimiseDesign, FullStateVariablesAndScales) {
 TEST(OptimiseDesign, DeterministicSerialAndParallel) {
   const std::vector<int> idx = {0, 1};
   auto run = [&](int i) {
-    return OptimiseDesign(Model(), Sea(i), InitialDesign(Scheme::kSmcBasic), Cheap());
+    return OptimiseDesign(Model(), Sea(i), PrintedInitialDesign(Scheme::kSmcBasic), Cheap());
   };
   const auto serial = ParallelMap(idx, 1, run);
   const auto parallel = ParallelMap(idx, 2, run);
@@ -89,7 +90,7 @@ TEST(OptimiseDesign, CacheComputesOnce) {
   OptimisationSetup s = Cheap();
   s.options.max_evaluations = 4;
   const SeaCase sea = Sea(0);
-  const Design d = InitialDesign(Scheme::kSmcBasic);
+  const Design d = PrintedInitialDesign(Scheme::kSmcBasic);
   const std::vector<int> callers = {0, 1, 2, 3};
   const auto ptrs = ParallelMap(callers, 2, [&](int) { return &OptimiseDesignOnce(cache, Model(), sea, d, s); });
   EXPECT_EQ(cache.Size(), 1u);

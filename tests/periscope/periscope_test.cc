@@ -5,6 +5,7 @@
 #include "models/model_loader.h"
 #include "pipeline/common/parallel_map.h"
 #include "pipeline/periscope/evaluate.h"
+#include "tests/periscope/printed_designs.h"
 
 namespace smc::periscope {
 namespace {
@@ -34,7 +35,7 @@ TEST(Trim, HeavyTrimSinksRelativeToNeutral) {
   SeaCase calm{Sea().spec, nullptr};
   Protocol p = Short();
   p.start = StartCondition::kRest;
-  Design neutral = InitialDesign(Scheme::kSmcBasic);
+  Design neutral = PrintedInitialDesign(Scheme::kSmcBasic);
   neutral.trim = {0.0, 0.0};
   Design heavy = neutral;
   heavy.trim = {20.0, 0.0};
@@ -54,9 +55,9 @@ TEST(Trim, HeavyTrimSinksRelativeToNeutral) {
 TEST(Trim, SuctionPullsTheBoatUp) {
   SeaCase only_suction = Sea();
   only_suction.spec.scales = {0.0, 0.0};
-  const Evaluation e0 = Evaluate(Model(), only_suction, InitialDesign(Scheme::kSmcBasic), Short());
+  const Evaluation e0 = Evaluate(Model(), only_suction, PrintedInitialDesign(Scheme::kSmcBasic), Short());
   only_suction.spec.scales = {0.0, 30.0};
-  const Evaluation e1 = Evaluate(Model(), only_suction, InitialDesign(Scheme::kSmcBasic), Short());
+  const Evaluation e1 = Evaluate(Model(), only_suction, PrintedInitialDesign(Scheme::kSmcBasic), Short());
   ASSERT_TRUE(e0.ok() && e1.ok());
   EXPECT_LT(e1.metrics.mean_depth_ft, e0.metrics.mean_depth_ft - 0.1);
 }
@@ -82,8 +83,8 @@ TEST(Disturbance, MatchesWaveFieldPlusTrimByHand) {
 
 TEST(Feedforward, GainZeroesTheLinearSteadyDepthError) {
   const Eigen::Vector2d d(0.03, -0.0007);
-  const BuiltScheme basic = BuildScheme(Model(), Sea(), InitialDesign(Scheme::kSmcBasic), Short());
-  const BuiltScheme ff = BuildScheme(Model(), Sea(), InitialDesign(Scheme::kSmcFeedforward), Short());
+  const BuiltScheme basic = BuildScheme(Model(), Sea(), PrintedInitialDesign(Scheme::kSmcBasic), Short());
+  const BuiltScheme ff = BuildScheme(Model(), Sea(), PrintedInitialDesign(Scheme::kSmcFeedforward), Short());
   ASSERT_TRUE(basic.ok && ff.ok);
   const auto eb = LinearSteadyError(basic, d);
   const auto ef = LinearSteadyError(ff, d);
@@ -96,7 +97,7 @@ TEST(Feedforward, GainZeroesTheLinearSteadyDepthError) {
 }
 
 TEST(Feedforward, FullStateCancelsAConstantDisturbance) {
-  BuiltScheme b = BuildScheme(Model(), Sea(), InitialDesign(Scheme::kFullStateFeedforward), Short());
+  BuiltScheme b = BuildScheme(Model(), Sea(), PrintedInitialDesign(Scheme::kFullStateFeedforward), Short());
   ASSERT_TRUE(b.ok) << b.message;
   const Eigen::Vector2d d(0.01, -0.0003);  // needs planes -B1^-1 d inside +-0.4 rad
   const auto e = LinearSteadyError(b, d);
@@ -116,7 +117,7 @@ TEST(Determinism, RepeatAndParallelAreBitIdentical) {
   std::vector<Design> designs;
   for (Scheme s : {Scheme::kSmcBasic, Scheme::kSmcFeedforward, Scheme::kSmcIntegral,
                    Scheme::kFullState, Scheme::kFullStateFeedforward, Scheme::kFullStateIntegral})
-    designs.push_back(InitialDesign(s));
+    designs.push_back(PrintedInitialDesign(s));
   auto run = [](const Design& d) { return Evaluate(Model(), Sea(), d, Short()).metrics; };
   const auto serial = ParallelMap(designs, 1, run);
   const auto parallel = ParallelMap(designs, 2, run);
@@ -129,7 +130,7 @@ TEST(Determinism, RepeatAndParallelAreBitIdentical) {
 }
 
 TEST(Evaluate, FailingDesignsAreStatusesNotThrows) {
-  Design unstable = InitialDesign(Scheme::kSmcBasic);
+  Design unstable = PrintedInitialDesign(Scheme::kSmcBasic);
   unstable.S_lower << 0.0985, -1.7281, -0.0170, 0.0985;  // sliding dynamics unstable
   Evaluation e;
   EXPECT_NO_THROW(e = Evaluate(Model(), Sea(), unstable, Short()));
@@ -137,31 +138,31 @@ TEST(Evaluate, FailingDesignsAreStatusesNotThrows) {
   EXPECT_FALSE(e.ok());
   EXPECT_TRUE(std::isnan(e.metrics.rms_about_mean_ft));
 
-  Design bad_size = InitialDesign(Scheme::kSmcIntegral);
+  Design bad_size = PrintedInitialDesign(Scheme::kSmcIntegral);
   bad_size.S_lower.resize(2, 2);
   EXPECT_NO_THROW(e = Evaluate(Model(), Sea(), bad_size, Short()));
   EXPECT_EQ(e.status, EvalStatus::kInvalidInput);
   EXPECT_NE(e.message.find("3 x 2"), std::string::npos);
 
-  Design ff = InitialDesign(Scheme::kSmcFeedforward);
+  Design ff = PrintedInitialDesign(Scheme::kSmcFeedforward);
   ff.w_co_rad_s = -1.0;
   EXPECT_NO_THROW(e = Evaluate(Model(), Sea(), ff, Short()));
   EXPECT_EQ(e.status, EvalStatus::kInvalidInput);
 
   SeaCase rough = Sea();
   rough.spec.scales = {40.0, 0.0};
-  EXPECT_NO_THROW(e = Evaluate(Model(), rough, InitialDesign(Scheme::kSmcBasic), Short()));
+  EXPECT_NO_THROW(e = Evaluate(Model(), rough, PrintedInitialDesign(Scheme::kSmcBasic), Short()));
   EXPECT_FALSE(e.ok());
 }
 
 TEST(Design, VectorRoundTrip) {
   for (Scheme s : {Scheme::kSmcIntegral, Scheme::kFullStateFeedforward}) {
-    const Design d = InitialDesign(s);
+    const Design d = PrintedInitialDesign(s);
     const std::vector<double> v = ToVector(d);
     EXPECT_EQ(v.size(), VariableNames(s).size());
     EXPECT_EQ(ToVector(FromVector(d, v)), v);
   }
-  EXPECT_THROW(FromVector(InitialDesign(Scheme::kSmcBasic), {1.0}), std::invalid_argument);
+  EXPECT_THROW(FromVector(PrintedInitialDesign(Scheme::kSmcBasic), {1.0}), std::invalid_argument);
 }
 
 }  // namespace
