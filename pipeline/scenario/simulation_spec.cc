@@ -1,5 +1,7 @@
 #include "pipeline/scenario/simulation_spec.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -105,6 +107,19 @@ bool ReferenceHas(const std::string& file, const std::string& dotted) {
 
 SimulationSpec ParseSimulationSpec(const Scenario& s) {
   SimulationSpec spec;
+  // A section that belongs to another kind is an error, not silently ignored.
+  static const std::vector<std::string> kSections = {
+      "name",       "kind",       "description", "model",  "reference", "compare",
+      "controller", "crosscheck", "disturbance", "figure", "runs",      "simulation"};
+  for (const auto& kv : s.extra) {
+    const std::string key = kv.first.Scalar();
+    if (std::find(kSections.begin(), kSections.end(), key) == kSections.end()) {
+      const YAML::Mark mark = kv.second.Mark();
+      throw InputError(s.file, key, mark.line >= 0 ? mark.line + 1 : 0,
+                       "a section of kind simulation (controller, crosscheck, disturbance, "
+                       "figure, runs, simulation)");
+    }
+  }
   {
     YamlMap ctrl = Section(s, "controller");
     spec.controller = ParseController(ctrl, s.model);

@@ -77,5 +77,18 @@ TEST(PeriscopeScenario, OptimisationMaxEvaluationsMustBeAWholeNumber) {
   }
 }
 
+TEST(SimulationScenario, ASectionOfAnotherKindIsAnError) {
+  const std::string path =
+      Variant("figure28", "foreign_section", "name: figure28", "name: figure28\nwaves: {case: ss3_head}");
+  try {
+    LoadScenario(path);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "waves") << e.what();
+    EXPECT_EQ(e.line(), 2) << e.what();
+    EXPECT_NE(std::string(e.what()).find("a section of kind simulation"), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace smc::scenario
