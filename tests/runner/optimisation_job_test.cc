@@ -95,5 +95,44 @@ TEST(OptimisationJob, UnknownOptimisationKeyIsNamed) {
   }
 }
 
+
+// Two cases optimised on one thread and on two, each in a fresh process (so that no cache
+// is shared): the optimisation numbers are identical.
+TEST(OptimisationJob, OneThreadAndTwoGiveIdenticalOptima) {
+  auto variant = [](const std::string& threads) {
+    std::string t = TableText();
+    auto replace = [&t](const std::string& from, const std::string& to) {
+      const auto pos = t.find(from);
+      ASSERT_NE(pos, std::string::npos) << from;
+      t.replace(pos, from.size(), to);
+    };
+    replace("cases: [ss3_head]", "cases: [ss3_head, ss3_beam]");
+    replace("mean_depth_ft: 53.46, rms_error_ft: 1.48}\n",
+            "mean_depth_ft: 53.46, rms_error_ft: 1.48}\n    ss3_beam: {S_lower: [[-0.0985, 1.7281], "
+            "[0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0], "
+            "mean_depth_ft: 49.55, rms_error_ft: 3.37}\n");
+    t += "  ss3_beam: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], "
+         "phi: [1, 1], H_F_klb: [20, 0]}\n";
+    replace("threads: 2", "threads: " + threads);
+    return t;
+  };
+  nlohmann::json results[2];
+  const char* threads[] = {"1", "2"};
+  for (int k = 0; k < 2; ++k) {
+    const fs::path scenario = Write(std::string("t15_threads") + threads[k] + ".yaml", variant(threads[k]));
+    const fs::path out = scenario.parent_path() / (std::string("out_threads") + threads[k]);
+    fs::remove_all(out);
+    const std::string cmd = std::string(SMC_REPRO_BIN) + " run --scenario " + scenario.string() +
+                            " --out " + out.string() + " > /dev/null 2>&1";
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    ASSERT_LE(WEXITSTATUS(status), 1);  // 1: the reduced calibration may not converge (reported)
+    std::ifstream in(out / "result.json");
+    results[k] = nlohmann::json::parse(in).at("optimisation");
+  }
+  ASSERT_EQ(results[0].at("cases").size(), 2u);
+  EXPECT_EQ(results[0].dump(), results[1].dump());
+}
+
 }  // namespace
 }  // namespace smc::runner
