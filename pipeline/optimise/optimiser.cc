@@ -85,7 +85,9 @@ struct Run {
     if (e.ok && !r.ok)
       r.status = "objective returned a non-finite value (" + Num(e.value) + ")" +
                  (r.status.empty() ? "" : ": " + r.status);
-    r.value = r.ok ? e.value : options.failure_penalty;
+    const double severity =
+        std::isfinite(e.failure_severity) ? std::clamp(e.failure_severity, 0.0, 1.0) : 1.0;
+    r.value = r.ok ? e.value : options.failure_penalty * (1.0 + (e.ok ? 1.0 : severity)) / 2.0;
     r.constraints.reserve(constraints.size());
     for (const Constraint& c : constraints) r.constraints.push_back(c(x));
     r.feasible = r.ok && MaxOf(r.constraints) <= options.constraint_tolerance;

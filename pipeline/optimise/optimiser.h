@@ -22,8 +22,13 @@
 //
 // Failed evaluations
 //   An objective returning Evaluation{ok = false} (the simulation diverged) or a
-//   non-finite value is not an error: the point is given f = Options::failure_penalty,
-//   counted in Result::failed_evaluations and never chosen as the result. An
+//   non-finite value is not an error: the point is given the penalty
+//     f = Options::failure_penalty * (1 + severity) / 2,   severity in [0, 1]
+//   (Evaluation::failure_severity, 1 unless the objective grades it; e.g. the fraction of
+//   the simulated horizon lost), counted in Result::failed_evaluations and never chosen as
+//   the result. The grading gives COBYLA a slope out of a region where every design fails
+//   (a start that diverges late is nearer to one that survives than a start that diverges
+//   at once); any successful point, f << failure_penalty / 2, is still far better. An
 //   exception thrown by the objective or a constraint stops the optimisation and is
 //   rethrown from Minimise unchanged (it is a bug or bad input, not a divergence).
 //   A non-finite constraint value makes the point infeasible; COBYLA is handed
@@ -74,6 +79,7 @@ struct Evaluation {
   bool ok = true;      // false: the simulation diverged (point penalised)
   double value = 0.0;  // objective, meaningful only when ok
   std::string status;  // why it failed (or any note), reported with the count
+  double failure_severity = 1.0;  // when !ok: in [0, 1] (clamped), grades the penalty
 };
 
 using Objective = std::function<Evaluation(const std::vector<double>& x)>;
@@ -93,7 +99,7 @@ struct Progress {
 struct EvaluationRecord {
   std::vector<double> x;            // unscaled
   bool ok = true;                   // objective succeeded with a finite value
-  double value = 0.0;               // objective, or failure_penalty when !ok
+  double value = 0.0;               // objective, or the graded failure penalty when !ok
   std::string status;               // Evaluation::status
   std::vector<double> constraints;  // c_j(x)
   bool feasible = false;            // ok and every c_j <= constraint_tolerance

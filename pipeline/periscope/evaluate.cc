@@ -360,6 +360,7 @@ Evaluation Evaluate(const SuboffModel& model, const SeaCase& sea, const Design& 
     }
   }
   ev.message = b.message;
+  ev.survived_s = left ? t_left : (s.size() ? s.t_s.back() : 0.0);
   if (!r.ok()) {
     ev.status = EvalStatus::kSimulationFailed;
     ev.message += r.message;

@@ -164,6 +164,9 @@ struct Evaluation {
   Eigen::MatrixXd S, K, Ks, feedforward_gain;
   double max_abs_theta_deg = 0.0;  // over the whole run
   double max_abs_plane_rad = 0.0;  // over the whole run, either plane
+  // Time the run stayed valid: t_end_s when ok, the time it left the envelope, the last time
+  // reached when the integration failed, 0 when nothing was simulated.
+  double survived_s = 0.0;
   long steps = 0;
   long rhs_evaluations = 0;
   std::optional<sim::Samples> samples;  // when keep_samples (also for a failed run)

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -150,6 +151,38 @@ TEST(Minimise, FailedEvaluationsArePenalisedCountedAndNeverChosen) {
   EXPECT_EQ(seen[r.evaluations - 1].evaluations, r.evaluations);
   ASSERT_TRUE(seen.back().best_feasible_value.has_value());
   EXPECT_EQ(*seen.back().best_feasible_value, r.best_feasible->value);
+}
+
+TEST(Minimise, GradedFailuresLeadOutOfARegionWhereEverythingFails) {
+  // Every x < 4 "diverges", later the nearer it is to 4 (severity (4 - x) / 10); beyond, the
+  // objective is (x - 5)^2. From x = -3 a flat penalty gives COBYLA no direction; the graded
+  // one is a slope towards the designs that survive.
+  const Objective graded = [](const Vec& x) {
+    if (x[0] < 4.0) {
+      Evaluation e{false, 0.0, "diverged"};
+      e.failure_severity = (4.0 - x[0]) / 10.0;
+      return e;
+    }
+    return Evaluation{true, (x[0] - 5.0) * (x[0] - 5.0), ""};
+  };
+  Options o;
+  o.max_evaluations = 60;
+  o.initial_step_scaled = 1.0;
+  const Result r = Minimise({Free("x", -3.0)}, graded, {}, o);
+  ASSERT_TRUE(r.feasible) << r.BriefReport();
+  EXPECT_NEAR(r.x[0], 5.0, 1e-2);
+  for (const EvaluationRecord& e : r.history) {
+    if (e.ok) continue;
+    const double severity = (4.0 - e.x[0]) / 10.0;
+    EXPECT_DOUBLE_EQ(e.value, o.failure_penalty * (1.0 + std::clamp(severity, 0.0, 1.0)) / 2.0);
+  }
+  // The same problem with ungraded failures (severity 1) stays where it started.
+  const Objective flat = [](const Vec& x) {
+    if (x[0] < 4.0) return Evaluation{false, 0.0, "diverged"};
+    return Evaluation{true, (x[0] - 5.0) * (x[0] - 5.0), ""};
+  };
+  const Result stuck = Minimise({Free("x", -3.0)}, flat, {}, o);
+  EXPECT_FALSE(stuck.feasible) << stuck.BriefReport();
 }
 
 TEST(Minimise, NonFiniteObjectiveCountsAsFailure) {
