@@ -283,7 +283,8 @@ std::string CalibrationKey(const SuboffModel& model, const SeaCase& sea, const D
   k << "model " << model.source_file << " " << model.name << "; case " << sea.spec.name << " "
     << sea.spec.sea_state << " " << sea.spec.heading_deg << " N " << r.components << " seed "
     << r.seed << " band " << r.band_low_over_peak << " " << r.band_high_over_peak << " "
-    << r.jitter_fraction << " field " << (sea.field ? "yes" : "none") << "; design "
+    << r.jitter_fraction << " second_order "
+    << (sea.spec.slowly_varying_suction ? "slowly_varying" : "mean") << " field " << (sea.field ? "yes" : "none") << "; design "
     << ToString(d.scheme) << " S";
   for (Eigen::Index i = 0; i < d.S_lower.size(); ++i) k << " " << d.S_lower(i);
   k << " eta " << d.eta(0) << " " << d.eta(1) << " phi " << d.phi(0) << " " << d.phi(1) << " Q";

@@ -35,7 +35,8 @@ std::string CaseKey(const SeaCase& sea) {
          Num(c.heading_deg) + " N " + std::to_string(r.components) + " seed " +
          std::to_string(r.seed) + " band " + Num(r.band_low_over_peak) + " " +
          Num(r.band_high_over_peak) + " jitter " + Num(r.jitter_fraction) + " scales " +
-         Num(c.scales.first_order) + " " + Num(c.scales.suction) + " waves " +
+         Num(c.scales.first_order) + " " + Num(c.scales.suction) + " second_order " +
+         (c.slowly_varying_suction ? "slowly_varying" : "mean") + " waves " +
          (sea.field ? "yes" : "none") + "}";
 }
 
@@ -146,6 +147,8 @@ OptimisedDesign OptimiseDesign(const SuboffModel& model, const SeaCase& sea, con
     r.ok = e.ok();
     r.status = e.ok() ? "" : std::string(ToString(e.status)) + ": " + e.message;
     r.value = e.ok() ? Score(e, setup.objective).rms_error_ft : 0.0;
+    // A run that diverges late is graded nearer to one that survives (optimiser.h).
+    r.failure_severity = 1.0 - std::clamp(e.survived_s / setup.search.t_end_s, 0.0, 1.0);
     return r;
   };
   const opt::Constraint constraint = [&, last](const std::vector<double>& x) {

@@ -22,7 +22,10 @@
 //   w_co:         0.05 rad/s, in [0.02, 2]    log10 Q:  0.5, in [-4, 6]
 //
 // A design that fails (surface singular, simulation diverges, leaves the envelope) is a
-// penalised point (smc::opt::Evaluation ok = false), never an exception. The best design is
+// penalised point (smc::opt::Evaluation ok = false), never an exception; the penalty is graded
+// by the fraction of the search horizon it did not survive (failure_severity = 1 -
+// survived_s / t_end_s, optimiser.h), so that from a diverging start COBYLA can move towards
+// designs that last longer. The best design is
 // evaluated again at the reporting protocol (which may use a tighter rtol than the search).
 //
 // Thread safety: OptimiseDesign is a pure function of its inputs (the wave field is shared

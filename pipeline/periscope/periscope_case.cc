@@ -45,6 +45,7 @@ std::shared_ptr<const waves::WaveField> BuildWaveField(const SuboffModel& model,
   waves::WaveFieldOptions o;
   o.heading_deg = c.heading_deg;
   o.realisation = c.realisation;
+  o.slowly_varying_suction = c.slowly_varying_suction;
   return std::make_shared<const waves::WaveField>(model, waves::SeaStateByNumber(c.sea_state), o);
 }
 

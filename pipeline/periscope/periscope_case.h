@@ -20,6 +20,9 @@ struct Case {
   double heading_deg = waves::kHeadSeasDeg;
   waves::RealisationOptions realisation;  // N, seed, band
   WaveScales scales;                // calibrated (calibration.h) or given
+  // Second-order force: the mean suction alone (false) or with its slowly varying part
+  // (true; waves::WaveFieldOptions::slowly_varying_suction).
+  bool slowly_varying_suction = false;
 
   // False (with a sentence naming the field) when a field is out of range.
   bool IsValid(std::string* why) const;

@@ -27,9 +27,9 @@ Eigen::Vector2d TrimWaveDisturbance::ForceMoment(double t_s, double depth_ft,
   const double d = std::max(depth_ft, 0.0);
   const double th = std::clamp(theta_rad, -envelope_pitch_rad_, envelope_pitch_rad_);
   const waves::WaveLoads l = waves_->Loads(t_s, d, th);
-  fm(0) += scales_.first_order * l.force_down_lb - scales_.suction * l.suction_up_lb;
+  fm(0) += scales_.first_order * l.force_down_lb - scales_.suction * l.SecondOrderUpLb();
   fm(1) += scales_.first_order * l.moment_bow_up_lb_ft +
-           scales_.suction * l.suction_moment_bow_up_lb_ft;
+           scales_.suction * l.SecondOrderMomentBowUpLbFt();
   return fm;
 }
 

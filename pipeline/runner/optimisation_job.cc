@@ -11,6 +11,7 @@
 #include "pipeline/compare/cells.h"
 #include "pipeline/compare/reference.h"
 #include "pipeline/periscope/optimise_design.h"
+#include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/render/figure.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/job.h"
@@ -134,6 +135,12 @@ struct Published {
     if (!p.present) return "n/a (unreadable)";
     return decimals < 0 ? p.text : FormatNumber(p.value, decimals);
   }
+  double Value(const std::string& key) const {  // NaN when absent or unreadable
+    const std::string k = base + key + "." + c;
+    if (!ref->Has(k)) return NAN;
+    const compare::Printed p = ref->Number(k);
+    return p.present ? p.value : NAN;
+  }
   std::string Row(const std::string& key, int row) const {
     const std::string k = base + key + "." + c;
     if (!ref->Has(k)) return "n/a";
@@ -181,13 +188,126 @@ std::string Percent(double v, double ref) {
   return " (" + FormatNumber(100.0 * v / ref, 0) + " %)";
 }
 
+std::string SpreadText(const periscope::Spread& s, int decimals) {
+  if (s.n == 0) return "n/a (every run failed)";
+  return FormatNumber(s.mean, decimals) + " +- " + (std::isfinite(s.sd) ? FormatNumber(s.sd, decimals) : "n/a") +
+         " [" + FormatNumber(s.min, decimals) + ", " + FormatNumber(s.max, decimals) + "]";
+}
+
+nlohmann::json SpreadJson(const periscope::Spread& s) {
+  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return {{"n", s.n}, {"mean", num(s.mean)}, {"sd", num(s.sd)}, {"min", num(s.min)},
+          {"p10", num(s.p10)}, {"p90", num(s.p90)}, {"max", num(s.max)}};
+}
+
+nlohmann::json DesignSpreadJson(const periscope::DesignSpread& d) {
+  nlohmann::json members = nlohmann::json::array();
+  for (std::size_t j = 0; j < d.members.size(); ++j) {
+    nlohmann::json m = MetricsJson(d.members[j]);
+    m["status"] = d.status[j];
+    members.push_back(m);
+  }
+  return {{"failed", d.failed}, {"mean_depth_ft", SpreadJson(d.mean_depth_ft)},
+          {"rms_error_ft", SpreadJson(d.rms_error_ft)}, {"max_error_ft", SpreadJson(d.max_error_ft)},
+          {"members", members}};
+}
+
 struct CaseRun {
   periscope::CaseOptimum opt;
   periscope::Design printed_optimised;
   periscope::Evaluation printed_eval;
   periscope::ErrorMetrics printed_metrics;
   bool has_printed = false;
+  // Realisation spread (scenario `realisation_spread`), at the reporting protocol.
+  bool has_spread = false;
+  std::vector<std::uint64_t> spread_seeds;
+  periscope::DesignSpread spread_initial, spread_optimised, spread_printed;
 };
+
+// The realisation-spread paragraph of one case (realisation_spread.h) and its JSON.
+std::string SpreadMarkdown(const CaseRun& r, const Published& pi, const Published& po,
+                           nlohmann::json* json) {
+  const std::size_t m = r.spread_seeds.size();
+  std::ostringstream md;
+  md << "\n**Realisation spread.** The designs again in " << m
+     << " realisations of this case's sea (seeds " << r.spread_seeds.front() << ", "
+     << r.spread_seeds[1] << ", ..., " << r.spread_seeds.back()
+     << "; the same N, band, calibrated scales and reporting protocol). Member 0 is the realisation "
+        "of the table above (calibrated on and optimised in); the others are out of sample. Each cell "
+        "is mean +- sd [min, max] over the realisations that ran.\n\n";
+  report::Table t({"design", "mean depth (ft)", "RMS error (ft)", "max error (ft)", "failed runs"});
+  auto row = [&](const std::string& name, const periscope::DesignSpread& d) {
+    t.Row({name, SpreadText(d.mean_depth_ft, 2), SpreadText(d.rms_error_ft, 3),
+           SpreadText(d.max_error_ft, 2), std::to_string(d.failed) + " of " + std::to_string(m)});
+  };
+  row("printed initial", r.spread_initial);
+  row("pipeline optimised", r.spread_optimised);
+  if (r.has_printed) row("printed optimised", r.spread_printed);
+  md << t.Markdown() << "\n";
+
+  const double pub_rms0 = pi.Value("rms_error_ft"), pub_rms1 = po.Value("rms_error_ft");
+  const double pub_mean0 = pi.Value("mean_depth_ft");
+  auto lies = [](double v, const periscope::Spread& s) {
+    const std::string w = periscope::Locate(v, s);
+    return w == "not comparable" ? std::string("cannot be placed (no realisation of that design ran)")
+                                 : "lies " + w;
+  };
+  auto band = [](const periscope::Spread& s, int d) {
+    return s.n ? " (10th-90th percentiles " + FormatNumber(s.p10, d) + " to " + FormatNumber(s.p90, d) + ")"
+               : std::string();
+  };
+  md << "- Published initial: mean depth " << FormatNumber(pub_mean0, 2) << " ft "
+     << lies(pub_mean0, r.spread_initial.mean_depth_ft)
+     << band(r.spread_initial.mean_depth_ft, 2) << "; RMS error " << FormatNumber(pub_rms0, 3)
+     << " ft " << lies(pub_rms0, r.spread_initial.rms_error_ft)
+     << band(r.spread_initial.rms_error_ft, 3) << " of the printed initial design over the realisations.\n";
+  nlohmann::json j = {{"realisations", m}, {"seeds", r.spread_seeds},
+                      {"printed_initial", DesignSpreadJson(r.spread_initial)},
+                      {"pipeline_optimised", DesignSpreadJson(r.spread_optimised)},
+                      {"published_initial_rms_lies", periscope::Locate(pub_rms0, r.spread_initial.rms_error_ft)},
+                      {"published_initial_mean_depth_lies",
+                       periscope::Locate(pub_mean0, r.spread_initial.mean_depth_ft)}};
+  if (r.has_printed) {
+    const periscope::Spread ratio = periscope::PairedRmsRatio(r.spread_initial, r.spread_printed);
+    const double pub_ratio = pub_rms1 / pub_rms0;
+    const std::string where = periscope::Locate(pub_ratio, ratio);
+    md << "- Published optimised RMS error " << FormatNumber(pub_rms1, 3) << " ft "
+       << lies(pub_rms1, r.spread_printed.rms_error_ft) << band(r.spread_printed.rms_error_ft, 3)
+       << " of the printed optimised design over the realisations.\n";
+    md << "- Paired, realisation by realisation: RMS of the printed optimised design / RMS of the printed "
+          "initial design = "
+       << SpreadText(ratio, 3) << " (n = " << ratio.n << "); the thesis printed "
+       << FormatNumber(pub_ratio, 3) << ", which " << lies(pub_ratio, ratio) << ".";
+    if (ratio.n > 0 && pub_ratio < ratio.min)
+      md << " The published reduction is larger than the printed design change gives in any of the "
+         << ratio.n
+         << " realisations of the rebuilt sea: here it cannot come from the change of design alone.";
+    md << "\n";
+    j["printed_optimised"] = DesignSpreadJson(r.spread_printed);
+    j["paired_rms_ratio_printed_optimised_over_initial"] = SpreadJson(ratio);
+    j["published_rms_ratio"] = std::isfinite(pub_ratio) ? nlohmann::json(pub_ratio) : nlohmann::json(nullptr);
+    j["published_ratio_lies"] = where;
+  }
+  // The pipeline's optimum: in sample (member 0) and out of sample (members 1 ..).
+  std::vector<double> out_of_sample;
+  for (std::size_t k = 1; k < m; ++k) {
+    const double a = r.spread_initial.members[k].rms_error_ft, b = r.spread_optimised.members[k].rms_error_ft;
+    if (std::isfinite(a) && std::isfinite(b) && a > 0) out_of_sample.push_back(b / a);
+  }
+  const periscope::Spread oos = periscope::Summarise(out_of_sample);
+  const double a0 = r.spread_initial.members[0].rms_error_ft, b0 = r.spread_optimised.members[0].rms_error_ft;
+  const double in_sample = b0 / a0;
+  int better = 0;
+  for (double x : out_of_sample) better += x < 1.0;
+  md << "- The pipeline's optimum, paired: RMS optimised / initial = " << FormatNumber(in_sample, 3)
+     << " in the realisation it was optimised in, " << SpreadText(oos, 3) << " in the " << oos.n
+     << " others (lower in " << better << " of them).\n";
+  j["pipeline_optimum_rms_ratio_in_sample"] = std::isfinite(in_sample) ? nlohmann::json(in_sample) : nlohmann::json(nullptr);
+  j["pipeline_optimum_rms_ratio_out_of_sample"] = SpreadJson(oos);
+  j["pipeline_optimum_better_out_of_sample"] = better;
+  *json = j;
+  return md.str();
+}
 
 std::vector<CaseRun> RunCases(const scenario::Scenario& s, const scenario::OptimisationScenario& o,
                               bool evaluate_printed) {
@@ -208,6 +328,22 @@ std::vector<CaseRun> RunCases(const scenario::Scenario& s, const scenario::Optim
       r.printed_eval = periscope::Evaluate(s.model, r.opt.sea, r.printed_optimised, o.setup.reporting);
       r.printed_metrics = periscope::Score(r.printed_eval, o.setup.objective);
       r.has_printed = true;
+    }
+    if (evaluate_printed && o.spread.realisations > 0) {
+      std::vector<periscope::SeaCase> members;
+      for (const periscope::Case& m : periscope::EnsembleMembers(r.opt.sea.spec, o.spread)) {
+        members.push_back(periscope::SharedSeaCase(s.model, o.setup.model_id, m));
+        r.spread_seeds.push_back(m.realisation.seed);
+      }
+      const periscope::OptimisedDesign& od = *r.opt.optimum;
+      r.spread_initial = periscope::EvaluateSpread(s.model, members, od.initial, o.setup.reporting,
+                                                   o.setup.objective);
+      r.spread_optimised = periscope::EvaluateSpread(s.model, members, od.optimised,
+                                                     o.setup.reporting, o.setup.objective);
+      if (r.has_printed)
+        r.spread_printed = periscope::EvaluateSpread(s.model, members, r.printed_optimised,
+                                                     o.setup.reporting, o.setup.objective);
+      r.has_spread = true;
     }
     return r;
   });
@@ -329,6 +465,8 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
            << " ft): the rebuilt sea differs from the thesis's in a way that matters for the optimum.\n";
       }
     }
+    nlohmann::json spread_json = nullptr;
+    if (r.has_spread) md << SpreadMarkdown(r, pi, po, &spread_json);
     md << "\n";
 
     nlohmann::json cj = {
@@ -345,6 +483,7 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
          r.has_printed ? EvaluatedJson(r.printed_optimised, r.printed_eval, r.printed_metrics)
                        : nlohmann::json(nullptr)},
         {"printed_optimised_beats_initial", printed_better},
+        {"realisation_spread", spread_json},
         {"labels", {{"initial_mean_and_rms", o.table == 15 ? "calibrated" : "prediction"},
                     {"everything_else", "prediction"}}}};
     cases.push_back(cj);
@@ -370,6 +509,13 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
        << "- Rebuilt parts (not in the seed): the wave model (Chapter III, DECODED.md section 9), the "
           "trim model and the lever arm of F (" << s.model.trim_shift_lever_ft
        << " ft, models file), and the full-state controllers of Table 18 (Chapter IV).\n"
+       << (o.spread.realisations > 0
+               ? "- Realisation spread (after each case): the printed initial, the pipeline's optimised and "
+                 "the printed optimised designs again in " + std::to_string(o.spread.realisations) +
+                     " realisations of the case's sea (seeds s + " + std::to_string(o.spread.seed_stride) +
+                     " j), compared realisation by realisation; one 300-s realisation is a sample, and this "
+                     "shows how far a published number can sit from its expectation.\n"
+               : std::string())
        << "- The column \"printed optimised in rebuilt sea\" evaluates the thesis's optimised design in "
           "the rebuilt sea. "
        << (all_better ? "In every case it beats the printed initial design there.\n"

@@ -34,7 +34,9 @@ std::vector<periscope::Case> ParseCases(YamlMap& w) {
   ro.jitter_fraction = w.NumberOr("jitter_fraction", 0.8);
   std::string why;
   if (!ro.IsValid(&why)) w.Fail("band_low_over_peak", why);
-  const std::vector<periscope::Case> all = periscope::ChapterCases(ro, std::uint64_t(seed_base));
+  const bool slowly_varying = ParseSecondOrder(w);
+  std::vector<periscope::Case> all = periscope::ChapterCases(ro, std::uint64_t(seed_base));
+  for (auto& c : all) c.slowly_varying_suction = slowly_varying;
   std::vector<periscope::Case> cases;
   for (const std::string& name : w.Strings("cases")) {
     bool found = false;
@@ -215,6 +217,16 @@ OptimisationScenario ParseOptimisationScenario(const Scenario& s) {
       po.Raw(kv.first.Scalar());
     }
     po.Finish();
+  }
+  if (root.Has("realisation_spread")) {
+    YamlMap rs = root.Map("realisation_spread");
+    const int m = rs.Integer("realisations");
+    if (m < 2 || m > 256)
+      rs.Fail("realisations", "an integer in [2, 256] (member 0 is the case's own realisation)");
+    const int stride = rs.Integer("seed_stride");
+    if (stride < 1) rs.Fail("seed_stride", "a positive integer");
+    o.spread = periscope::SpreadOptions{m, static_cast<std::uint64_t>(stride)};
+    rs.Finish();
   }
   root.Finish();
   return o;

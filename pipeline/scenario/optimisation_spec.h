@@ -21,6 +21,7 @@
 #include "pipeline/periscope/calibration.h"
 #include "pipeline/periscope/evaluate.h"
 #include "pipeline/periscope/optimise_design.h"
+#include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/scenario/scenario.h"
 
 namespace smc::scenario {
@@ -50,6 +51,10 @@ struct OptimisationScenario {
   // The thesis's printed optimised designs (optional `printed_optimised_designs`, declared in
   // the scenario), evaluated in the rebuilt sea; empty when the section is absent.
   std::vector<periscope::Design> printed_optimised;
+  // Optional `realisation_spread: {realisations, seed_stride}` (a table): the initial, the
+  // optimised and the printed optimised designs evaluated over that ensemble of each case's sea
+  // (realisation_spread.h); realisations = 0 when the section is absent.
+  periscope::SpreadOptions spread{0, 1000};
   std::string source_file;                 // a figure: the table scenario it shows
   std::string figure_case;                 // a figure: the case shown
 };

@@ -11,6 +11,11 @@ void Positive(YamlMap& m, const std::string& key, double v) {
 
 }  // namespace
 
+bool ParseSecondOrder(YamlMap& m) {
+  if (!m.Has("second_order")) return false;
+  return m.Choice("second_order", {"mean", "slowly_varying"}) == "slowly_varying";
+}
+
 periscope::Case ParsePeriscopeCase(YamlMap& m) {
   const std::string name =
       m.Choice("case", {"ss3_head", "ss3_beam", "ss4_head", "ss4_beam"});
@@ -26,6 +31,7 @@ periscope::Case ParsePeriscopeCase(YamlMap& m) {
   c.realisation.jitter_fraction = m.NumberOr("jitter_fraction", 0.8);
   std::string why;
   if (!c.realisation.IsValid(&why)) m.Fail("band_low_over_peak", why);
+  c.slowly_varying_suction = ParseSecondOrder(m);
   m.Finish();
   return c;
 }

@@ -20,6 +20,9 @@ namespace smc::scenario {
 // waves: {case: ss3_head, components: 32, seed: 3, band_low_over_peak: 0.5 (opt),
 //         band_high_over_peak: 4.0 (opt), jitter_fraction: 0.8 (opt)}
 periscope::Case ParsePeriscopeCase(YamlMap& map);
+// Optional `second_order: mean | slowly_varying` (default mean): the second-order wave force
+// as its mean alone or with its slowly varying part (waves::WaveFieldOptions).
+bool ParseSecondOrder(YamlMap& map);
 
 // {z_cmd_ft, start: trimmed|rest, settle_s, t_end_s, sample_dt_s, rtol, atol (opt),
 //  max_step_s, max_steps (opt), envelope_pitch_deg (opt)}

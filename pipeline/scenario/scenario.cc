@@ -246,7 +246,7 @@ Scenario LoadScenario(const std::string& path) {
                                   "calibration", "sources", "designs_compared", "crosscheck",
                                   "table", "scheme", "sea_from", "initial_designs", "full_state",
                                   "case", "chapter_claims", "claims",
-                                  "printed_optimised_designs"})
+                                  "printed_optimised_designs", "realisation_spread"})
       if (root.Has(key)) root.Raw(key);
   }
   root.Finish();

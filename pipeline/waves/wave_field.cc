@@ -41,6 +41,8 @@ bool WaveFieldOptions::IsValid(std::string* why) const {
     msg << "wave table_max_pitch_deg = " << table_max_pitch_deg << ": need 0 < it < 90";
   } else if (table_points < 2) {
     msg << "wave table_points = " << table_points << ": need at least 2";
+  } else if (second_order_stations < 3 || second_order_stations % 2 == 0) {
+    msg << "wave second_order_stations = " << second_order_stations << ": need an odd number >= 3";
   } else {
     return realisation.IsValid(why);
   }
@@ -92,6 +94,27 @@ void WaveField::Build() {
     k.suction = options_.suction_scale * 2.0 * rho_ * gravity_ft_s2_ * c.wavenumber_per_ft *
                 c.wavenumber_per_ft * c.amplitude_ft * c.amplitude_ft;
     constants_.push_back(k);
+  }
+
+  stations_.clear();
+  station_cos_.clear();
+  station_sin_.clear();
+  orbital_.clear();
+  if (options_.slowly_varying_suction) {
+    const int m = options_.second_order_stations;
+    const double h = hull_.length_ft() / (m - 1);
+    for (int j = 0; j < m; ++j) {
+      const double x = hull_.x_aft_ft() + j * h;
+      const double simpson = (j == 0 || j == m - 1) ? 1.0 : (j % 2 ? 4.0 : 2.0);
+      stations_.push_back({x, simpson * h / 3.0 * hull_.SectionAreaFt2(x)});
+    }
+    for (std::size_t i = 0; i < constants_.size(); ++i) {
+      orbital_.push_back(components_[i].omega_rad_s * components_[i].amplitude_ft);
+      for (const Station& st : stations_) {
+        station_cos_.push_back(std::cos(constants_[i].kx * st.x_ft));
+        station_sin_.push_back(std::sin(constants_[i].kx * st.x_ft));
+      }
+    }
   }
 
   const double s_max = std::sin(options_.table_max_pitch_deg * kDegToRad);
@@ -176,7 +199,52 @@ WaveLoads WaveField::Loads(double t_s, double depth_ft, double theta_rad) const 
     suction += amp2 * j0;
     suction_moment += amp2 * j1;
   }
-  return WaveLoads{force, moment, suction, suction_moment};
+  WaveLoads out{force, moment, suction, suction_moment};
+  if (options_.slowly_varying_suction) AddFluctuation(t_s, depth_ft, s, &out);
+  return out;
+}
+
+void WaveField::AddFluctuation(double t_s, double depth_ft, double s, WaveLoads* loads) const {
+  const std::size_t m = stations_.size();
+  // V, W and the diagonal sum per station (see the header), accumulated component by component;
+  // exp(k_i s x_j) by recurrence along the uniform stations.
+  thread_local std::vector<double> v_re, v_im, w_re, w_im, diag;
+  v_re.assign(m, 0.0);
+  v_im.assign(m, 0.0);
+  w_re.assign(m, 0.0);
+  w_im.assign(m, 0.0);
+  diag.assign(m, 0.0);
+  const double x0 = stations_.front().x_ft;
+  const double h = m > 1 ? stations_[1].x_ft - x0 : 0.0;
+  for (std::size_t i = 0; i < constants_.size(); ++i) {
+    const Component& c = constants_[i];
+    const double amp = orbital_[i] * std::exp(-c.k * depth_ft);
+    const double chi = c.encounter_rad_s * t_s + c.phase_rad;
+    const double ac = amp * std::cos(chi), as = amp * std::sin(chi);
+    double g = std::exp(c.k * s * x0);
+    const double ratio = std::exp(c.k * s * h);
+    const double* pc = &station_cos_[i * m];
+    const double* ps = &station_sin_[i * m];
+    for (std::size_t j = 0; j < m; ++j, g *= ratio) {
+      // term = amp exp(i chi) g exp(i kx x_j)
+      const double tr = g * (ac * pc[j] - as * ps[j]);
+      const double ti = g * (ac * ps[j] + as * pc[j]);
+      v_re[j] += tr;
+      v_im[j] += ti;
+      w_re[j] += c.k * tr;
+      w_im[j] += c.k * ti;
+      diag[j] += c.k * (tr * tr + ti * ti);
+    }
+  }
+  const double factor = 2.0 * rho_ * options_.suction_scale;
+  double f = 0.0, mo = 0.0;
+  for (std::size_t j = 0; j < m; ++j) {
+    const double density = v_re[j] * w_re[j] + v_im[j] * w_im[j] - diag[j];  // Re(conj V W) - diag
+    f += stations_[j].weight_ft3 * density;
+    mo += stations_[j].weight_ft3 * stations_[j].x_ft * density;
+  }
+  loads->suction_fluctuation_up_lb = factor * f;
+  loads->suction_fluctuation_moment_bow_up_lb_ft = factor * mo;
 }
 
 WaveLoads WaveField::LoadsByQuadrature(double t_s, double depth_ft, double theta_rad) const {
@@ -201,6 +269,7 @@ WaveLoads WaveField::LoadsByQuadrature(double t_s, double depth_ft, double theta
     out.suction_up_lb += c.suction * sf;
     out.suction_moment_bow_up_lb_ft += c.suction * sm;
   }
+  if (options_.slowly_varying_suction) AddFluctuation(t_s, depth_ft, s, &out);
   return out;
 }
 

@@ -39,6 +39,19 @@
 // zero at zero pitch because the origin is the centroid of the volume.
 // Both grow as the boat rises (z smaller), the suction force twice as fast in k.
 //
+// Slowly varying second-order force (WaveFieldOptions::slowly_varying_suction). The mean
+// suction above is the time mean of the quadratic pressure p2 = -rho |v|^2 / 2 of the incident
+// orbital velocity. In deep water that velocity at the axis of station x is, as a complex
+// number, V(x, t) = sum_i omega_i a_i exp(-k_i d(x)) exp(i psi_i(x, t)), so
+//   |v|^2 = |V|^2 = sum_i sum_j omega_i omega_j a_i a_j exp(-(k_i + k_j) d) cos(psi_i - psi_j):
+// no sum-frequency terms, and the i != j terms vary at the difference frequencies. Its upward
+// gradient, with the same factor 2 (body interaction) as the mean, gives per unit length
+//   f2_up(x, t) = 2 rho A(x) Re(conj(V) W),   W = sum_i k_i omega_i a_i exp(-k_i d) exp(i psi_i),
+// whose i = j terms are exactly the mean suction density 2 rho g k_i^2 a_i^2 A exp(-2 k_i d).
+// The fluctuation reported is f2_up minus those diagonal terms, integrated by Simpson's rule
+// on second_order_stations uniform stations (so its time mean is zero to rounding), with its
+// moment +integral x f2 dx. The suction scale multiplies it as it does the mean.
+//
 // Evaluation. I_n and J_n depend on the pitch only through s; they are tabulated per
 // component at construction on a uniform grid of s over |theta| <= table_max_pitch_deg and
 // interpolated by cubic Hermite polynomials whose end slopes are exact,
@@ -69,10 +82,18 @@ struct WaveLoads {
   double moment_bow_up_lb_ft = 0.0;          // first-order pitch moment M, bow up positive
   double suction_up_lb = 0.0;                // second-order mean force S_up, upward positive
   double suction_moment_bow_up_lb_ft = 0.0;  // its moment about the centre of buoyancy
+  // The slowly varying (difference-frequency) part of the second-order force about that mean,
+  // upward positive, and its moment; zero unless WaveFieldOptions::slowly_varying_suction.
+  double suction_fluctuation_up_lb = 0.0;
+  double suction_fluctuation_moment_bow_up_lb_ft = 0.0;
 
+  double SecondOrderUpLb() const { return suction_up_lb + suction_fluctuation_up_lb; }
+  double SecondOrderMomentBowUpLbFt() const {
+    return suction_moment_bow_up_lb_ft + suction_fluctuation_moment_bow_up_lb_ft;
+  }
   // What enters the equations of motion: the net downward force and the net moment.
-  double TotalForceDownLb() const { return force_down_lb - suction_up_lb; }
-  double TotalMomentBowUpLbFt() const { return moment_bow_up_lb_ft + suction_moment_bow_up_lb_ft; }
+  double TotalForceDownLb() const { return force_down_lb - SecondOrderUpLb(); }
+  double TotalMomentBowUpLbFt() const { return moment_bow_up_lb_ft + SecondOrderMomentBowUpLbFt(); }
 };
 
 struct WaveFieldOptions {
@@ -81,6 +102,11 @@ struct WaveFieldOptions {
   RealisationOptions realisation;     // N, seed, band, jitter (sea_spectrum.h)
   double first_order_scale = 1.0;     // factor on F_z and M
   double suction_scale = 1.0;         // factor on the suction force and moment
+  // Second order: false, the mean suction alone (the i = j terms below); true, the whole
+  // quadratic pressure force, whose i != j terms vary slowly at the difference frequencies
+  // (wave groups) about that mean (see "Slowly varying second-order force" above).
+  bool slowly_varying_suction = false;
+  int second_order_stations = 49;     // odd: Simpson's rule on a uniform grid over the hull
   double table_max_pitch_deg = 35.0;  // tabulated range |theta| <= this
   int table_points = 401;             // grid points in s = sin(theta) over that range
 
@@ -122,6 +148,9 @@ class WaveField {
     double first_order;      // C_i = 2 rho omega_i^2 a_i, times first_order_scale
     double suction;          // D_i = 2 rho g k_i^2 a_i^2, times suction_scale
   };
+  struct Station {  // uniform second-order station: x, Simpson weight times A(x)
+    double x_ft, weight_ft3;
+  };
   struct TableEntry {  // I_0, I_1, I_2 (complex), J_0, J_1, J_2 at one grid point
     double i0_re, i0_im, i1_re, i1_im, i2_re, i2_im, j0, j1, j2;
   };
@@ -139,6 +168,11 @@ class WaveField {
   double s_step_ = 0.0;
   int s_points_ = 0;
   std::vector<TableEntry> table_;  // [grid point][component]
+  // Slowly varying second order: stations, and exp(i kx_i x_m) as [component][station].
+  std::vector<Station> stations_;
+  std::vector<double> station_cos_, station_sin_;
+  std::vector<double> orbital_;  // omega_i a_i (ft/s)
+  void AddFluctuation(double t_s, double depth_ft, double s, WaveLoads* loads) const;
 };
 
 }  // namespace smc::waves

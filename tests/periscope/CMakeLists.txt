@@ -1,3 +1,4 @@
 smc_add_test(periscope_test periscope_test.cc LIBS smc_periscope smc_scenario smc_models)
 smc_add_test(calibration_test calibration_test.cc LIBS smc_periscope smc_scenario smc_models)
 smc_add_test(optimise_design_test optimise_design_test.cc LIBS smc_periscope smc_models)
+smc_add_test(realisation_spread_test realisation_spread_test.cc LIBS smc_periscope smc_models)

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "pipeline/common/input_error.h"
+#include "pipeline/scenario/optimisation_spec.h"
 #include "pipeline/scenario/scenario.h"
 
 namespace smc::scenario {
@@ -75,6 +76,56 @@ TEST(PeriscopeScenario, OptimisationMaxEvaluationsMustBeAWholeNumber) {
     EXPECT_NE(e.key().find("max_evaluations"), std::string::npos) << e.what();
     EXPECT_EQ(e.line(), LineOf("table17", "  max_evaluations: 120")) << e.what();
   }
+}
+
+TEST(PeriscopeScenario, RealisationSpreadNeedsAtLeastTwoRealisations) {
+  const std::string path =
+      Variant("table16", "spread_one_member", "  realisations: 16", "  realisations: 1");
+  try {
+    LoadScenario(path);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "realisation_spread.realisations") << e.what();
+    EXPECT_EQ(e.line(), LineOf("table16", "  realisations: 16")) << e.what();
+    EXPECT_NE(std::string(e.what()).find("[2, 256]"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PeriscopeScenario, RealisationSpreadUnknownKeyIsAnError) {
+  const std::string path =
+      Variant("table15", "spread_unknown_key", "  seed_stride: 1000", "  seed_stride: 1000\n  members: 3");
+  try {
+    LoadScenario(path);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.key().find("members"), std::string::npos) << e.what();
+    EXPECT_EQ(e.line(), LineOf("table15", "  seed_stride: 1000") + 1) << e.what();
+  }
+}
+
+TEST(PeriscopeScenario, SecondOrderMustBeMeanOrSlowlyVarying) {
+  const std::string path = Variant("table15", "second_order_bad", "  cases: [ss3_head, ss3_beam, ss4_head, ss4_beam]",
+                                   "  cases: [ss3_head, ss3_beam, ss4_head, ss4_beam]\n  second_order: quadratic");
+  try {
+    LoadScenario(path);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "waves.second_order") << e.what();
+    EXPECT_EQ(e.line(), LineOf("table15", "  cases: [ss3_head, ss3_beam, ss4_head, ss4_beam]") + 1) << e.what();
+    EXPECT_NE(std::string(e.what()).find("slowly_varying"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PeriscopeScenario, TheSlowlyVaryingVariantSetsEveryCaseAndTheTablesDoNot) {
+  const OptimisationScenario variant = ParseOptimisationScenario(
+      LoadScenario(std::string(SMC_SOURCE_ROOT) + "/scenarios/variants/table15_slowly_varying.yaml"));
+  ASSERT_EQ(variant.sea.cases.size(), 4u);
+  for (const auto& c : variant.sea.cases) EXPECT_TRUE(c.slowly_varying_suction) << c.name;
+  const OptimisationScenario table =
+      ParseOptimisationScenario(LoadScenario(std::string(SMC_SOURCE_ROOT) + "/scenarios/table15.yaml"));
+  for (const auto& c : table.sea.cases) EXPECT_FALSE(c.slowly_varying_suction) << c.name;
+  EXPECT_EQ(table.spread.realisations, 16);
+  EXPECT_EQ(table.spread.seed_stride, 1000u);
 }
 
 TEST(SimulationScenario, ASectionOfAnotherKindIsAnError) {

@@ -285,6 +285,74 @@ TEST(WavesLoads, EncounterFrameElevation) {
   }
 }
 
+// Slowly varying second order (WaveFieldOptions::slowly_varying_suction). One regular wave has
+// no difference frequency: the fluctuation is zero and the mean is unchanged.
+TEST(WavesSecondOrder, OneRegularWaveHasNoFluctuation) {
+  WaveFieldOptions o = Options(kHeadSeasDeg);
+  o.slowly_varying_suction = true;
+  const WaveComponent w = RegularWave(0.7, 3.0, 0.4);
+  const WaveField sv(HullProfile::Cylinder(300.0, 17.0), {w}, o, kRho, kG);
+  const WaveField mean(HullProfile::Cylinder(300.0, 17.0), {w}, Options(kHeadSeasDeg), kRho, kG);
+  for (double t : {0.0, 3.3, 70.0}) {
+    const WaveLoads a = sv.Loads(t, 55.0, 0.05), b = mean.Loads(t, 55.0, 0.05);
+    EXPECT_NEAR(a.suction_fluctuation_up_lb, 0.0, 1e-9 * b.suction_up_lb);
+    EXPECT_NEAR(a.suction_fluctuation_moment_bow_up_lb_ft, 0.0, 1e-9 * b.suction_up_lb * 300.0);
+    EXPECT_EQ(a.suction_up_lb, b.suction_up_lb);
+    EXPECT_EQ(b.suction_fluctuation_up_lb, 0.0);  // off by default
+  }
+}
+
+// Two beam waves on a level uniform cylinder, by hand: V = c1 + c2, W = k1 c1 + k2 c2 with
+// c_i = omega_i a_i e^{-k_i z} e^{i chi_i}, so Re(conj(V) W) minus its diagonal is
+// (k1 + k2) |c1| |c2| cos(chi1 - chi2), the same at every station (beam seas):
+//   fluctuation = 2 rho A L (k1 + k2) omega1 omega2 a1 a2 e^{-(k1 + k2) z} cos(chi1 - chi2),
+// at the difference frequency omega1 - omega2, and no moment.
+TEST(WavesSecondOrder, TwoBeamWavesOnACylinderMatchTheClosedForm) {
+  WaveFieldOptions o = Options(kBeamSeasDeg);
+  o.slowly_varying_suction = true;
+  const double L = 300.0, R = 17.0, A = kPi * R * R, z = 55.0;
+  const WaveComponent w1 = RegularWave(0.70, 2.0, 0.3), w2 = RegularWave(0.78, 1.5, 2.1);
+  const WaveField field(HullProfile::Cylinder(L, R), {w1, w2}, o, kRho, kG);
+  const double k1 = w1.wavenumber_per_ft, k2 = w2.wavenumber_per_ft;
+  const double amp = 2.0 * kRho * A * L * (k1 + k2) * w1.omega_rad_s * w2.omega_rad_s *
+                     w1.amplitude_ft * w2.amplitude_ft * std::exp(-(k1 + k2) * z);
+  for (double t : {0.0, 11.0, 40.0, 77.7}) {
+    const double chi = (w1.omega_rad_s - w2.omega_rad_s) * t + w1.phase_rad - w2.phase_rad;
+    const WaveLoads l = field.Loads(t, z, 0.0);
+    EXPECT_NEAR(l.suction_fluctuation_up_lb, amp * std::cos(chi), 1e-6 * amp) << "t " << t;
+    EXPECT_NEAR(l.suction_fluctuation_moment_bow_up_lb_ft, 0.0, 1e-6 * amp * L);
+    const WaveLoads q = field.LoadsByQuadrature(t, z, 0.0);
+    EXPECT_NEAR(q.suction_fluctuation_up_lb, l.suction_fluctuation_up_lb, 1e-9 * amp);
+  }
+}
+
+// In an irregular sea the fluctuation averages to zero (difference-frequency cosines), has a
+// size of the order of the mean (wave groups), and enters the net force with the mean.
+TEST(WavesSecondOrder, IrregularSeaFluctuationHasZeroMeanAndTheSizeOfTheMean) {
+  const SuboffModel m = Model();
+  WaveFieldOptions o;
+  o.heading_deg = kBeamSeasDeg;
+  o.realisation.components = 24;
+  o.realisation.seed = 7;
+  o.slowly_varying_suction = true;
+  const WaveField field(m, SeaStateByNumber(4), o);
+  double mean = 0.0, fluct = 0.0, fluct2 = 0.0;
+  int n = 0;
+  for (double t = 0.0; t < 4000.0; t += 0.5, ++n) {
+    const WaveLoads l = field.Loads(t, 55.0, 0.0);
+    mean += l.suction_up_lb;
+    fluct += l.suction_fluctuation_up_lb;
+    fluct2 += l.suction_fluctuation_up_lb * l.suction_fluctuation_up_lb;
+    EXPECT_EQ(l.TotalForceDownLb(),
+              l.force_down_lb - (l.suction_up_lb + l.suction_fluctuation_up_lb));
+  }
+  mean /= n;
+  const double sd = std::sqrt(fluct2 / n);
+  EXPECT_LT(std::abs(fluct / n), 0.1 * mean);
+  EXPECT_GT(sd, 0.3 * mean);
+  EXPECT_LT(sd, 3.0 * mean);
+}
+
 TEST(WavesLoads, InvalidOptionsNameTheField) {
   WaveFieldOptions o;
   o.table_points = 1;
