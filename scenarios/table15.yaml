@@ -48,13 +48,13 @@ optimisation:
   xtol_rel_scaled: 1.0e-3
   initial_step_scaled: 1.0
   threads: 2
-# The printed initial values of Table 15, copied from the thesis table (K follows from S).
 # Realisation spread (realisation_spread.h): the initial, the optimised and the printed
 # optimised designs again in 16 realisations of each case's sea, seeds s, s + 1000, ...
 # (member 0 = the case's own realisation), to show how much one 300-s realisation decides.
 realisation_spread:
   realisations: 16
   seed_stride: 1000
+# The printed initial values of Table 15, copied from the thesis table (K follows from S).
 initial_designs:
   ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0]}
   ss3_beam: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0]}

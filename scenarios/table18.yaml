@@ -37,3 +37,8 @@ full_state:
     threads: 2
 claims:
   mean_depth_tolerance_ft: 0.5   # "feedforward and integral control remove the mean depth error": |mean - 55| <= this
+# Realisation spread (realisation_spread.h): each optimised design also in 16 realisations of
+# its case's sea (the ensembles of tables 15-17), and the claims checked on those means too.
+realisation_spread:
+  realisations: 16
+  seed_stride: 1000

@@ -19,6 +19,8 @@ std::string Num(double v) {
   return buf;
 }
 
+}  // namespace
+
 std::string ProtocolKey(const Protocol& p) {
   return "{z_cmd " + Num(p.z_cmd_ft) + " start " +
          (p.start == StartCondition::kTrimmed ? "trimmed" : "rest") + " settle " +
@@ -47,6 +49,8 @@ std::string DesignKey(const Design& d) {
        Num(d.R_diag(1)) + "}";
   return k;
 }
+
+namespace {
 
 std::string OptionsKey(const opt::Options& o) {
   return "{maxeval " + std::to_string(o.max_evaluations) + " xtol " + Num(o.xtol_rel_scaled) +

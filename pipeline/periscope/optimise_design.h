@@ -88,6 +88,12 @@ std::vector<opt::Variable> DesignVariables(const Design& initial);
 OptimisedDesign OptimiseDesign(const SuboffModel& model, const SeaCase& sea, const Design& initial,
                                const OptimisationSetup& setup);
 
+// Cache keys: every input of a protocol, a case (realisation, scales, second order; whether
+// it has a wave field) and a design, as text (numbers to 17 digits).
+std::string ProtocolKey(const Protocol& protocol);
+std::string CaseKey(const SeaCase& sea);
+std::string DesignKey(const Design& design);
+
 // Every input that determines the result, as text (numbers to 17 digits).
 std::string OptimisationKey(const SeaCase& sea, const Design& initial, const OptimisationSetup& setup);
 // OptimiseDesign through `cache` (first caller computes, others wait).

@@ -330,19 +330,17 @@ std::vector<CaseRun> RunCases(const scenario::Scenario& s, const scenario::Optim
       r.has_printed = true;
     }
     if (evaluate_printed && o.spread.realisations > 0) {
-      std::vector<periscope::SeaCase> members;
-      for (const periscope::Case& m : periscope::EnsembleMembers(r.opt.sea.spec, o.spread)) {
-        members.push_back(periscope::SharedSeaCase(s.model, o.setup.model_id, m));
-        r.spread_seeds.push_back(m.realisation.seed);
-      }
+      const std::vector<periscope::SeaCase> members =
+          periscope::SpreadMembers(s.model, o.setup.model_id, r.opt.sea, o.spread);
+      for (const auto& m : members) r.spread_seeds.push_back(m.spec.realisation.seed);
       const periscope::OptimisedDesign& od = *r.opt.optimum;
-      r.spread_initial = periscope::EvaluateSpread(s.model, members, od.initial, o.setup.reporting,
-                                                   o.setup.objective);
-      r.spread_optimised = periscope::EvaluateSpread(s.model, members, od.optimised,
-                                                     o.setup.reporting, o.setup.objective);
-      if (r.has_printed)
-        r.spread_printed = periscope::EvaluateSpread(s.model, members, r.printed_optimised,
-                                                     o.setup.reporting, o.setup.objective);
+      auto spread = [&](const periscope::Design& d) {
+        return periscope::EvaluateSpreadCached(s.model, o.setup.model_id, members, d, o.setup.reporting,
+                                               o.setup.objective);
+      };
+      r.spread_initial = spread(od.initial);
+      r.spread_optimised = spread(od.optimised);
+      if (r.has_printed) r.spread_printed = spread(r.printed_optimised);
       r.has_spread = true;
     }
     return r;

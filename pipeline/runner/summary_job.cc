@@ -11,6 +11,7 @@
 #include "pipeline/compare/cells.h"
 #include "pipeline/compare/reference.h"
 #include "pipeline/periscope/optimise_design.h"
+#include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/scenario/optimisation_spec.h"
@@ -32,7 +33,15 @@ struct Row {
 
 struct Cell {
   periscope::CaseOptimum opt;
+  // Over the realisation spread (scenario `realisation_spread`), at the reporting protocol.
+  const periscope::DesignSpread* initial_spread = nullptr;
+  const periscope::DesignSpread* optimised_spread = nullptr;
 };
+
+std::string MeanSd(const periscope::Spread& s, int d) {
+  if (s.n == 0) return "failed";
+  return FormatNumber(s.mean, d) + (std::isfinite(s.sd) ? " +- " + FormatNumber(s.sd, d) : "");
+}
 
 }  // namespace
 
@@ -70,10 +79,22 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
     const scenario::CalibrationCase& cc = sc.sea.calibration.at(c.name);
     periscope::OptimisationSetup setup = row.setup;
     setup.label = "table18 " + c.name + " " + periscope::ToString(row.scheme);
-    return Cell{periscope::CalibrateAndOptimise(
+    Cell cell{periscope::CalibrateAndOptimise(
         s.model, c, {cc.design, cc.target, sc.sea.calibration_protocol, sc.sea.calibration_options},
         row.initial[j.second], setup)};
+    if (sc.spread.realisations > 0) {
+      const auto members = periscope::SpreadMembers(s.model, setup.model_id, cell.opt.sea, sc.spread);
+      cell.initial_spread = &periscope::EvaluateSpreadCached(s.model, setup.model_id, members,
+                                                             cell.opt.optimum->initial, setup.reporting,
+                                                             setup.objective);
+      cell.optimised_spread = &periscope::EvaluateSpreadCached(s.model, setup.model_id, members,
+                                                               cell.opt.optimum->optimised,
+                                                               setup.reporting, setup.objective);
+    }
+    return cell;
   });
+  const bool spread = sc.spread.realisations > 0;
+  const int m = sc.spread.realisations;
   auto at = [&](std::size_t r, std::size_t c) -> const periscope::OptimisedDesign& {
     return *cells[r * nc + c].opt.optimum;
   };
@@ -123,28 +144,87 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
     jrows.push_back(jr);
   }
 
+  // ---- the same over the realisation spread
+  std::vector<std::string> sheader = {"scheme", "objective"};
+  for (const auto& c : cases) {
+    sheader.push_back(c.name + " published");
+    sheader.push_back(c.name + " mean +- sd");
+    sheader.push_back(c.name + " factor");
+  }
+  report::Table st(sheader);
+  if (spread) {
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      std::vector<std::string> cellsx = {rows[r].label, periscope::ToString(rows[r].setup.objective)};
+      for (std::size_t c = 0; c < nc; ++c) {
+        const periscope::DesignSpread& d = *cells[r * nc + c].optimised_spread;
+        const compare::Printed p = published(r, c);
+        const double factor = p.present && p.value != 0 && d.rms_error_ft.n ? d.rms_error_ft.mean / p.value : NAN;
+        cellsx.push_back(p.present ? p.text : "n/a");
+        cellsx.push_back(MeanSd(d.rms_error_ft, 3) +
+                         (d.failed ? " (" + std::to_string(d.failed) + " of " + std::to_string(m) + " failed)" : ""));
+        cellsx.push_back(std::isfinite(factor) ? FormatNumber(factor, 2) : "n/a");
+        auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+        jrows[r]["cases"][cases[c].name]["realisation_spread"] = {
+            {"realisations", m},
+            {"failed", d.failed},
+            {"rms_error_ft_mean", num(d.rms_error_ft.mean)},
+            {"rms_error_ft_sd", num(d.rms_error_ft.sd)},
+            {"rms_error_ft_min", num(d.rms_error_ft.min)},
+            {"rms_error_ft_max", num(d.rms_error_ft.max)},
+            {"mean_depth_ft_mean", num(d.mean_depth_ft.mean)},
+            {"factor_mean_over_published", num(factor)}};
+      }
+      st.Row(cellsx);
+    }
+  }
+
   // ---- the claims, case by case
-  report::Table claims({"claim", "case", "thesis", "reproduced", "verdict"});
+  std::vector<std::string> claim_header = {"claim", "case", "thesis", "reproduced", "verdict"};
+  if (spread) {
+    claim_header.push_back("reproduced, mean of " + std::to_string(m) + " realisations");
+    claim_header.push_back("verdict (realisations)");
+  }
+  report::Table claims(claim_header);
   int agree = 0, total = 0, self_checks = 0, not_checked = 0;
+  int agree_ens = 0, total_ens = 0, not_checked_ens = 0;
   // A claim is checked only where both sides exist: a published cell that the OCR lost, or a
   // reproduced value from a failed solve, makes the row "not checked" and keeps it out of the count.
-  auto claim = [&](const std::string& what, const std::string& c, std::optional<bool> thesis,
-                   std::optional<bool> repro) {
-    auto text = [](std::optional<bool> v, const char* none) {
-      return v ? std::string(*v ? "yes" : "no") : std::string(none);
-    };
-    if (!thesis || !repro) {
-      claims.Row({what, c, text(thesis, "not printed"), text(repro, "failed"), "not checked"});
-      ++not_checked;
-      return;
-    }
-    claims.Row({what, c, text(thesis, ""), text(repro, ""), *thesis == *repro ? "agrees" : "DIFFERS"});
-    ++total;
-    agree += *thesis == *repro;
+  auto text = [](std::optional<bool> v, const char* none) {
+    return v ? std::string(*v ? "yes" : "no") : std::string(none);
   };
-  auto self_check = [&](const std::string& what, const std::string& c, std::optional<bool> repro) {
-    claims.Row({what, c, "(not a claim of the chapter)", repro ? (*repro ? "yes" : "no") : "failed",
-                "self-check, not counted"});
+  auto claim = [&](const std::string& what, const std::string& c, std::optional<bool> thesis,
+                   std::optional<bool> repro, std::optional<bool> repro_ens = std::nullopt) {
+    std::vector<std::string> row = {what, c, text(thesis, "not printed"), text(repro, "failed")};
+    if (!thesis || !repro) {
+      row.push_back("not checked");
+      ++not_checked;
+    } else {
+      row.push_back(*thesis == *repro ? "agrees" : "DIFFERS");
+      ++total;
+      agree += *thesis == *repro;
+    }
+    if (spread) {
+      row.push_back(text(repro_ens, "failed"));
+      if (!thesis || !repro_ens) {
+        row.push_back("not checked");
+        ++not_checked_ens;
+      } else {
+        row.push_back(*thesis == *repro_ens ? "agrees" : "DIFFERS");
+        ++total_ens;
+        agree_ens += *thesis == *repro_ens;
+      }
+    }
+    claims.Row(row);
+  };
+  auto self_check = [&](const std::string& what, const std::string& c, std::optional<bool> repro,
+                        std::optional<bool> repro_ens = std::nullopt) {
+    std::vector<std::string> row = {what, c, "(not a claim of the chapter)", text(repro, "failed"),
+                                    "self-check, not counted"};
+    if (spread) {
+      row.push_back(text(repro_ens, "failed"));
+      row.push_back("self-check, not counted");
+    }
+    claims.Row(row);
     ++self_checks;
   };
   auto known = [](double v) { return std::isfinite(v); };
@@ -160,11 +240,18 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
     const periscope::OptimisedDesign& od = at(r, c);
     return od.optimised_report.ok() ? od.optimised_metrics.rms_error_ft : NAN;
   };
+  // Over the realisations: the mean RMS of the optimised design (NaN when no realisation ran).
+  auto ens = [&](std::size_t r, std::size_t c) {
+    if (!spread) return double(NAN);
+    const periscope::Spread& x = cells[r * nc + c].optimised_spread->rms_error_ft;
+    return x.n ? x.mean : double(NAN);
+  };
   const char* pair_names[] = {"basic", "feedforward", "integral"};
   for (std::size_t c = 0; c < nc; ++c)
     for (int k = 0; k < 3; ++k)
       claim(std::string("full state below sliding mode (") + pair_names[k] + ")", cases[c].name,
-            less(pub(2 * k, c), pub(2 * k + 1, c)), less(rep(2 * k, c), rep(2 * k + 1, c)));
+            less(pub(2 * k, c), pub(2 * k + 1, c)), less(rep(2 * k, c), rep(2 * k + 1, c)),
+            less(ens(2 * k, c), ens(2 * k + 1, c)));
   auto index_of = [&](const std::string& name) -> int {
     for (std::size_t c = 0; c < nc; ++c)
       if (cases[c].name == name) return int(c);
@@ -175,19 +262,27 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
       const int h = index_of(std::string(ss) + "_head"), b = index_of(std::string(ss) + "_beam");
       if (h >= 0 && b >= 0)
         claim("beam seas harder than head (" + rows[r].label + ")", std::string(ss),
-              less(pub(r, h), pub(r, b)), less(rep(r, h), rep(r, b)));
+              less(pub(r, h), pub(r, b)), less(rep(r, h), rep(r, b)), less(ens(r, h), ens(r, b)));
     }
     for (const char* hd : {"head", "beam"}) {
       const int a = index_of(std::string("ss3_") + hd), b = index_of(std::string("ss4_") + hd);
       if (a >= 0 && b >= 0)
         claim("sea state 4 harder than 3 (" + rows[r].label + ")", hd, less(pub(r, a), pub(r, b)),
-              less(rep(r, a), rep(r, b)));
+              less(rep(r, a), rep(r, b)), less(ens(r, a), ens(r, b)));
     }
   }
   // Optimisation lowers the RMS: the thesis's Tables 15-17 print initial and optimised RMS.
   auto lowers = [&](const periscope::OptimisedDesign& od) -> std::optional<bool> {
     if (!od.optimised_report.ok() || !od.initial_report.ok()) return std::nullopt;
     return less(od.optimised_metrics.rms_error_ft, od.initial_metrics.rms_error_ft);
+  };
+  // Over the realisations, paired: the mean of RMS(optimised) / RMS(initial) below 1.
+  auto lowers_ens = [&](std::size_t r, std::size_t c) -> std::optional<bool> {
+    if (!spread) return std::nullopt;
+    const periscope::Spread q = periscope::PairedRmsRatio(*cells[r * nc + c].initial_spread,
+                                                          *cells[r * nc + c].optimised_spread);
+    if (q.n == 0) return std::nullopt;
+    return q.mean < 1.0;
   };
   const char* tables[] = {"table15", "table16", "table17"};
   for (int k = 0; k < 3; ++k)
@@ -198,14 +293,14 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
       claim(std::string("optimisation lowers the RMS error (") + rows[2 * k + 1].label + ")",
             cases[c].name,
             p0.present && p1.present ? std::optional<bool>(p1.value < p0.value) : std::nullopt,
-            lowers(at(2 * k + 1, c)));
+            lowers(at(2 * k + 1, c)), lowers_ens(2 * k + 1, c));
     }
   // The full-state rows print no initial RMS: whether their optimisation helped is only a check
   // of the pipeline itself.
   for (std::size_t r = 0; r < rows.size(); r += 2)
     for (std::size_t c = 0; c < nc; ++c)
       self_check("optimisation lowers the RMS error (" + rows[r].label + ", rebuilt)", cases[c].name,
-                 lowers(at(r, c)));
+                 lowers(at(r, c)), lowers_ens(r, c));
   const double mean_tol_ft = sc.mean_depth_tolerance_ft;
   for (int k = 1; k < 3; ++k)
     for (std::size_t c = 0; c < nc; ++c) {
@@ -216,11 +311,15 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
       std::optional<bool> repro;
       if (od.optimised_report.ok())
         repro = std::abs(od.optimised_metrics.mean_depth_ft - z_cmd) <= mean_tol_ft;
+      std::optional<bool> repro_ens;
+      if (spread && cells[(2 * k + 1) * nc + c].optimised_spread->mean_depth_ft.n)
+        repro_ens = std::abs(cells[(2 * k + 1) * nc + c].optimised_spread->mean_depth_ft.mean - z_cmd) <=
+                    mean_tol_ft;
       claim("mean depth error removed, abs(mean - command) <= " + FormatNumber(mean_tol_ft, 2) +
                 " ft (" + rows[2 * k + 1].label + ")",
             cases[c].name,
             p.present ? std::optional<bool>(std::abs(p.value - z_cmd) <= mean_tol_ft) : std::nullopt,
-            repro);
+            repro, repro_ens);
     }
 
   std::ostringstream md;
@@ -236,19 +335,40 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
      << "Every reproduced number is a PREDICTION of the rebuilt model (waves: Chapter III rebuilt, "
         "calibrated on the Table 15 initial design only; trim lever arm of F an assumption; full-state "
         "controllers rebuilt).\n\n"
-     << t.Markdown() << "\n## The chapter's claims, case by case\n\n"
+     << t.Markdown() << "\n";
+  if (spread)
+    md << "## Over " << m << " realisations of each case's sea\n\n"
+       << "The same optimised designs again in " << m << " realisations of their case's sea (seeds s + "
+       << sc.spread.seed_stride << " j, member 0 the realisation they were optimised in; realisation_spread.h), "
+          "reporting protocol: mean +- sd of the RMS error over the realisations that ran; factor = mean / "
+          "published. One 300-s realisation is a sample; these means are the reproduction's expectation.\n\n"
+       << st.Markdown() << "\n";
+  md << "## The chapter's claims, case by case\n\n"
      << "A claim holds in the thesis when the published numbers satisfy it, in the reproduction when the "
         "reproduced ones do. \"Mean depth error removed\" is |mean - command| <= "
      << mean_tol_ft << " ft for the sliding mode feedforward and integral rows (Tables 16-17).\n\n"
      << claims.Markdown() << "\n" << agree << " of " << total << " checks agree; " << not_checked
      << " not checked (a published cell unreadable in the OCR, or a failed solve); " << self_checks
      << " self-checks of the rebuilt full-state rows are listed but not counted.\n";
+  if (spread)
+    md << "\nOver the " << m << " realisations (the means of the RMS and of the mean depth; \"optimisation "
+          "lowers\" from the mean of the paired ratio optimised / initial): "
+       << agree_ens << " of " << total_ens << " checks agree; " << not_checked_ens << " not checked.\n";
   out.title = s.name + ": Table 18, optimised RMS depth error, sliding mode vs full-state feedback";
   out.markdown = md.str();
   out.result["comparison"] = {{"rows", jrows}, {"claims_agree", agree}, {"claims_checked", total}};
+  if (spread)
+    out.result["comparison"]["over_realisations"] = {{"realisations", m},
+                                                     {"seed_stride", sc.spread.seed_stride},
+                                                     {"claims_agree", agree_ens},
+                                                     {"claims_checked", total_ens}};
   out.cells_compared = total;
   out.cells_exceeding = total - agree;
-  out.summary = std::to_string(agree) + "/" + std::to_string(total) + " claim checks agree; ss3_head RMS " +
+  out.summary = std::to_string(agree) + "/" + std::to_string(total) + " claim checks agree" +
+                (spread ? " (" + std::to_string(agree_ens) + "/" + std::to_string(total_ens) + " over " +
+                              std::to_string(m) + " realisations)"
+                        : std::string()) +
+                "; ss3_head RMS " +
                 "basic SMC " + FormatNumber(rep(1, 0), 3) + " (published " + published(1, 0).text +
                 "), full state " + FormatNumber(rep(0, 0), 3) + " (" + published(0, 0).text + ")";
   return out;

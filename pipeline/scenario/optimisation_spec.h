@@ -73,6 +73,9 @@ struct SummaryScenario {
   int threads = 2;
   std::vector<FullStateRow> full_state;       // full_state, _feedforward, _integral
   double mean_depth_tolerance_ft = 0.0;       // "mean depth error removed": |mean - command| <= this
+  // Optional `realisation_spread`: every optimised (and initial) design of the table also over
+  // that ensemble of each case's sea, and the claims checked on its means; 0 when absent.
+  periscope::SpreadOptions spread{0, 1000};
 };
 SummaryScenario ParseSummaryScenario(const Scenario& s);
 

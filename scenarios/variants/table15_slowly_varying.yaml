@@ -2,7 +2,8 @@ name: table15_slowly_varying
 kind: optimisation
 description: >-
   VARIANT of table15 (not part of make reproduce): the second-order wave force with its
-  slowly varying part.   Table 15: basic MIMO sliding mode (Eq. 209-219) optimised in each sea case (Eq. 220-221):
+  slowly varying part.
+  Table 15: basic MIMO sliding mode (Eq. 209-219) optimised in each sea case (Eq. 220-221):
   design variables the theta and z rows of S, eta1, eta2, H and F; objective the RMS of depth
   about its own mean; constraint real(eig(A22 - A21 S2^T)) < E. Waves: the rebuilt model
   (Chapter III is not in the seed) with scales calibrated per case on the Table 15 initial design.
@@ -52,13 +53,13 @@ optimisation:
   xtol_rel_scaled: 1.0e-3
   initial_step_scaled: 1.0
   threads: 2
-# The printed initial values of Table 15, copied from the thesis table (K follows from S).
 # Realisation spread (realisation_spread.h): the initial, the optimised and the printed
 # optimised designs again in 16 realisations of each case's sea, seeds s, s + 1000, ...
 # (member 0 = the case's own realisation), to show how much one 300-s realisation decides.
 realisation_spread:
   realisations: 16
   seed_stride: 1000
+# The printed initial values of Table 15, copied from the thesis table (K follows from S).
 initial_designs:
   ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0]}
   ss3_beam: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0]}

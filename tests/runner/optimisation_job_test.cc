@@ -38,6 +38,7 @@ std::string TableText(const std::string& extra_opt = "") {
          "  search_protocol:" + std::string(kProtocol) + "  reporting_protocol:" + kProtocol +
          "  max_evaluations: 6\n  xtol_rel_scaled: 1.0e-3\n  initial_step_scaled: 1.0\n  threads: 2\n" +
          extra_opt +
+         "realisation_spread:\n  realisations: 3\n  seed_stride: 1000\n"
          "initial_designs:\n  ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1],"
          " H_F_klb: [20, 0]}\n";
 }
@@ -73,6 +74,20 @@ TEST(OptimisationJob, ResultJsonHoldsTheDesignsMetricsStatusAndCalibration) {
             c.at("initial").at("metrics").at("rms_error_ft").get<double>() + 1e-9);
   EXPECT_NE(o.markdown.find("ss3_head"), std::string::npos);
   EXPECT_NE(o.markdown.find("PREDICTION"), std::string::npos);
+
+  // The realisation spread: member 0 is the case's own realisation, so its numbers are the
+  // table's; the other members are other seeds.
+  const auto& sp = c.at("realisation_spread");
+  EXPECT_EQ(sp.at("seeds"), nlohmann::json({1, 1001, 2001}));
+  ASSERT_EQ(sp.at("printed_initial").at("members").size(), 3u);
+  EXPECT_EQ(sp.at("printed_initial").at("members")[0].at("rms_error_ft"),
+            c.at("initial").at("metrics").at("rms_error_ft"));
+  EXPECT_EQ(sp.at("pipeline_optimised").at("members")[0].at("rms_error_ft"),
+            c.at("optimised").at("metrics").at("rms_error_ft"));
+  EXPECT_NE(sp.at("printed_initial").at("members")[1].at("rms_error_ft"),
+            sp.at("printed_initial").at("members")[0].at("rms_error_ft"));
+  EXPECT_TRUE(sp.at("printed_initial").at("rms_error_ft").contains("p90"));
+  EXPECT_NE(o.markdown.find("Realisation spread"), std::string::npos);
 
   // A figure over the same table: the same optimum (cached), a PNG and the CSV columns.
   const std::string fig = std::string("name: f37_reduced\nkind: optimisation\ndescription: reduced\n") +
