@@ -312,6 +312,7 @@ BuiltScheme BuildScheme(const SuboffModel& model, const SeaCase& sea, const Desi
 Evaluation Evaluate(const SuboffModel& model, const SeaCase& sea, const Design& design,
                     const Protocol& protocol, bool keep_samples) {
   Evaluation ev;
+  ev.plane_saturation_fraction = NAN;
   ev.metrics.mean_depth_ft = ev.metrics.rms_about_mean_ft = ev.metrics.rms_about_command_ft =
       ev.metrics.max_abs_about_mean_ft = ev.metrics.max_abs_about_command_ft = NAN;
   const BuiltScheme b = BuildScheme(model, sea, design, protocol);
@@ -349,7 +350,13 @@ Evaluation Evaluate(const SuboffModel& model, const SeaCase& sea, const Design& 
   const double pitch_limit = protocol.envelope_pitch_deg / kRadToDeg;
   bool left = false;
   double t_left = 0.0;
+  const double limit = model.delta_max_rad * (1.0 - 1e-9);
+  std::size_t window = 0, saturated = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.t_s[i] >= protocol.settle_s && s.t_s[i] <= protocol.t_end_s) {
+      ++window;
+      saturated += std::abs(s.delta_bow_rad[i]) >= limit || std::abs(s.delta_stern_rad[i]) >= limit;
+    }
     ev.max_abs_theta_deg = std::max(ev.max_abs_theta_deg, std::abs(s.theta_rad[i]) * kRadToDeg);
     ev.max_abs_plane_rad = std::max(
         {ev.max_abs_plane_rad, std::abs(s.delta_bow_rad[i]), std::abs(s.delta_stern_rad[i])});
@@ -372,6 +379,7 @@ Evaluation Evaluate(const SuboffModel& model, const SeaCase& sea, const Design& 
                   std::to_string(t_left) + " s.";
   } else {
     ev.metrics = sim::ComputeDepthMetrics(s, protocol.settle_s, protocol.t_end_s);
+    ev.plane_saturation_fraction = window ? double(saturated) / double(window) : NAN;
     ev.message += r.message;
   }
   if (keep_samples) ev.samples = std::move(r.samples);

@@ -164,6 +164,9 @@ struct Evaluation {
   Eigen::MatrixXd S, K, Ks, feedforward_gain;
   double max_abs_theta_deg = 0.0;  // over the whole run
   double max_abs_plane_rad = 0.0;  // over the whole run, either plane
+  // Share of the samples of the evaluation window with at least one plane at its limit
+  // (|delta| >= delta_max (1 - 1e-9)): near 1, the law is bang-bang; NaN unless ok.
+  double plane_saturation_fraction = 0.0;
   // Time the run stayed valid: t_end_s when ok, the time it left the envelope, the last time
   // reached when the integration failed, 0 when nothing was simulated.
   double survived_s = 0.0;

@@ -76,7 +76,10 @@ nlohmann::json EvaluatedJson(const periscope::Design& d, const periscope::Evalua
                       {"max_real_eigenvalue", e.max_real_eigenvalue},
                       {"K_T", MatrixJson(e.K.transpose())},
                       {"max_abs_theta_deg", e.max_abs_theta_deg},
-                      {"max_abs_plane_rad", e.max_abs_plane_rad}};
+                      {"max_abs_plane_rad", e.max_abs_plane_rad},
+                      {"plane_saturation_fraction", std::isfinite(e.plane_saturation_fraction)
+                                                        ? nlohmann::json(e.plane_saturation_fraction)
+                                                        : nlohmann::json(nullptr)}};
   if (e.S.size()) j["S"] = MatrixJson(e.S);
   if (e.Ks.size()) j["Ks"] = MatrixJson(e.Ks);
   if (e.feedforward_gain.size()) j["feedforward_gain"] = MatrixJson(e.feedforward_gain);
@@ -428,6 +431,12 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
            FormatNumber(m1.max_error_ft, 2) + Percent(m1.max_error_ft, m0.max_error_ft),
            FormatNumber(r.printed_metrics.max_error_ft, 2) + Percent(r.printed_metrics.max_error_ft, m0.max_error_ft),
            "prediction"});
+    auto sat = [](const periscope::Evaluation& e) {
+      return std::isfinite(e.plane_saturation_fraction) ? FormatNumber(100.0 * e.plane_saturation_fraction, 0) + " %"
+                                                        : std::string("n/a");
+    };
+    t.Row({"planes at their limit (% of window)", "not printed", sat(od.initial_report), "not printed",
+           sat(od.optimised_report), sat(r.printed_eval), "diagnostic"});
     t.Row({"sliding-surface eigenvalues", pi.Eig(), EigText(od.initial_report.eigenvalues), po.Eig(),
            EigText(od.optimised_report.eigenvalues), EigText(r.printed_eval.eigenvalues), "from S"});
     md << "## " << c << "\n\n" << t.Markdown() << "\n";
@@ -507,6 +516,11 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
        << "- Rebuilt parts (not in the seed): the wave model (Chapter III, DECODED.md section 9), the "
           "trim model and the lever arm of F (" << s.model.trim_shift_lever_ft
        << " ft, models file), and the full-state controllers of Table 18 (Chapter IV).\n"
+       << "- Row \"planes at their limit\": the share of the evaluation window with a plane at |delta| = delta_max "
+          "(a diagnostic, not printed in the thesis). Near 100 % the law is bang-bang: the equivalent control "
+          "K = -(S^T B)^-1 S^T A of the printed surfaces is stiff (the printed K^T w row, about 40 / -25, turns "
+          "0.01 ft/s of heave velocity into 0.4 rad of bow plane), so the RMS comes from the saturated, "
+          "nonlinear motion rather than from the linear wave response.\n"
        << (o.spread.realisations > 0
                ? "- Realisation spread (after each case): the printed initial, the pipeline's optimised and "
                  "the printed optimised designs again in " + std::to_string(o.spread.realisations) +

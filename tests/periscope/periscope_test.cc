@@ -155,6 +155,27 @@ TEST(Evaluate, FailingDesignsAreStatusesNotThrows) {
   EXPECT_FALSE(e.ok());
 }
 
+TEST(Evaluate, PlaneSaturationFractionSeparatesLinearFromBangBang) {
+  // The printed initial law's gains (K from S) are stiff: in a gentle sea (scale 0.003) the
+  // planes never reach their limit; in the calibrated order of the sea (scale 3) they sit at
+  // it most of the window.
+  SeaCase gentle = Sea(), rough = Sea();
+  gentle.spec.scales = {0.003, 0.0};
+  rough.spec.scales = {3.0, 0.0};
+  const Design d = PrintedInitialDesign(Scheme::kSmcBasic);
+  const Evaluation g = Evaluate(Model(), gentle, d, Short());
+  const Evaluation r = Evaluate(Model(), rough, d, Short());
+  ASSERT_TRUE(g.ok()) << g.message;
+  ASSERT_TRUE(r.ok()) << r.message;
+  EXPECT_EQ(g.plane_saturation_fraction, 0.0);
+  EXPECT_LT(g.max_abs_plane_rad, Model().delta_max_rad);
+  EXPECT_GT(r.plane_saturation_fraction, 0.5);
+  EXPECT_LE(r.plane_saturation_fraction, 1.0);
+  SeaCase broken = Sea();
+  broken.spec.scales = {400.0, 0.0};
+  EXPECT_TRUE(std::isnan(Evaluate(Model(), broken, d, Short()).plane_saturation_fraction));
+}
+
 TEST(Design, VectorRoundTrip) {
   for (Scheme s : {Scheme::kSmcIntegral, Scheme::kFullStateFeedforward}) {
     const Design d = PrintedInitialDesign(s);
