@@ -259,11 +259,11 @@ std::string SpreadMarkdown(const CaseRun& r, const Published& pi, const Publishe
     return s.n ? " (10th-90th percentiles " + FormatNumber(s.p10, d) + " to " + FormatNumber(s.p90, d) + ")"
                : std::string();
   };
-  md << "- Published initial: mean depth " << FormatNumber(pub_mean0, 2) << " ft "
-     << lies(pub_mean0, r.spread_initial.mean_depth_ft)
-     << band(r.spread_initial.mean_depth_ft, 2) << "; RMS error " << FormatNumber(pub_rms0, 3)
-     << " ft " << lies(pub_rms0, r.spread_initial.rms_error_ft)
-     << band(r.spread_initial.rms_error_ft, 3) << " of the printed initial design over the realisations.\n";
+  md << "- Against the printed initial design over the realisations: the published mean depth "
+     << FormatNumber(pub_mean0, 2) << " ft " << lies(pub_mean0, r.spread_initial.mean_depth_ft)
+     << band(r.spread_initial.mean_depth_ft, 2) << "; the published RMS error " << FormatNumber(pub_rms0, 3)
+     << " ft " << lies(pub_rms0, r.spread_initial.rms_error_ft) << band(r.spread_initial.rms_error_ft, 3)
+     << ".\n";
   nlohmann::json j = {{"realisations", m}, {"seeds", r.spread_seeds},
                       {"printed_initial", DesignSpreadJson(r.spread_initial)},
                       {"pipeline_optimised", DesignSpreadJson(r.spread_optimised)},
@@ -274,9 +274,9 @@ std::string SpreadMarkdown(const CaseRun& r, const Published& pi, const Publishe
     const periscope::Spread ratio = periscope::PairedRmsRatio(r.spread_initial, r.spread_printed);
     const double pub_ratio = pub_rms1 / pub_rms0;
     const std::string where = periscope::Locate(pub_ratio, ratio);
-    md << "- Published optimised RMS error " << FormatNumber(pub_rms1, 3) << " ft "
-       << lies(pub_rms1, r.spread_printed.rms_error_ft) << band(r.spread_printed.rms_error_ft, 3)
-       << " of the printed optimised design over the realisations.\n";
+    md << "- Against the printed optimised design over the realisations: the published RMS error "
+       << FormatNumber(pub_rms1, 3) << " ft " << lies(pub_rms1, r.spread_printed.rms_error_ft)
+       << band(r.spread_printed.rms_error_ft, 3) << ".\n";
     md << "- Paired, realisation by realisation: RMS of the printed optimised design / RMS of the printed "
           "initial design = "
        << SpreadText(ratio, 3) << " (n = " << ratio.n << "); the thesis printed "
@@ -302,9 +302,14 @@ std::string SpreadMarkdown(const CaseRun& r, const Published& pi, const Publishe
   const double in_sample = b0 / a0;
   int better = 0;
   for (double x : out_of_sample) better += x < 1.0;
-  md << "- The pipeline's optimum, paired: RMS optimised / initial = " << FormatNumber(in_sample, 3)
-     << " in the realisation it was optimised in, " << SpreadText(oos, 3) << " in the " << oos.n
-     << " others (lower in " << better << " of them).\n";
+  if (!std::isfinite(in_sample) && oos.n == 0)
+    md << "- The pipeline's optimum cannot be paired with the printed initial design: the two never ran in the "
+          "same realisation.\n";
+  else
+    md << "- The pipeline's optimum, paired: RMS optimised / initial = "
+       << (std::isfinite(in_sample) ? FormatNumber(in_sample, 3) : std::string("n/a (a run failed)"))
+       << " in the realisation it was optimised in, " << SpreadText(oos, 3) << " in the " << oos.n
+       << " others where both ran (lower in " << better << " of them).\n";
   j["pipeline_optimum_rms_ratio_in_sample"] = std::isfinite(in_sample) ? nlohmann::json(in_sample) : nlohmann::json(nullptr);
   j["pipeline_optimum_rms_ratio_out_of_sample"] = SpreadJson(oos);
   j["pipeline_optimum_better_out_of_sample"] = better;
