@@ -84,9 +84,13 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
         row.initial[j.second], setup)};
     if (sc.spread.realisations > 0) {
       const auto members = periscope::SpreadMembers(s.model, setup.model_id, cell.opt.sea, sc.spread);
-      cell.initial_spread = &periscope::EvaluateSpreadCached(s.model, setup.model_id, members,
-                                                             cell.opt.optimum->initial, setup.reporting,
-                                                             setup.objective);
+      // The initial design's spread serves the claim "optimisation lowers the RMS error", a claim
+      // of the sliding mode tables (and computed there already); the full-state rows print no
+      // initial RMS, so their self-check stays on the one realisation.
+      if (periscope::IsSlidingMode(row.scheme))
+        cell.initial_spread = &periscope::EvaluateSpreadCached(s.model, setup.model_id, members,
+                                                               cell.opt.optimum->initial,
+                                                               setup.reporting, setup.objective);
       cell.optimised_spread = &periscope::EvaluateSpreadCached(s.model, setup.model_id, members,
                                                                cell.opt.optimum->optimised,
                                                                setup.reporting, setup.objective);
@@ -221,7 +225,7 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
     std::vector<std::string> row = {what, c, "(not a claim of the chapter)", text(repro, "failed"),
                                     "self-check, not counted"};
     if (spread) {
-      row.push_back(text(repro_ens, "failed"));
+      row.push_back(text(repro_ens, "not computed"));
       row.push_back("self-check, not counted");
     }
     claims.Row(row);
@@ -278,7 +282,7 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
   };
   // Over the realisations, paired: the mean of RMS(optimised) / RMS(initial) below 1.
   auto lowers_ens = [&](std::size_t r, std::size_t c) -> std::optional<bool> {
-    if (!spread) return std::nullopt;
+    if (!spread || !cells[r * nc + c].initial_spread) return std::nullopt;
     const periscope::Spread q = periscope::PairedRmsRatio(*cells[r * nc + c].initial_spread,
                                                           *cells[r * nc + c].optimised_spread);
     if (q.n == 0) return std::nullopt;
@@ -300,7 +304,7 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
   for (std::size_t r = 0; r < rows.size(); r += 2)
     for (std::size_t c = 0; c < nc; ++c)
       self_check("optimisation lowers the RMS error (" + rows[r].label + ", rebuilt)", cases[c].name,
-                 lowers(at(r, c)), lowers_ens(r, c));
+                 lowers(at(r, c)));
   const double mean_tol_ft = sc.mean_depth_tolerance_ft;
   for (int k = 1; k < 3; ++k)
     for (std::size_t c = 0; c < nc; ++c) {
