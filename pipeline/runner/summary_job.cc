@@ -107,14 +107,17 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
     return ref.Has(k) ? ref.Number(k) : compare::Printed{};
   };
 
+  // Columns: scheme, objective, then per case published / `what` / factor.
+  auto header = [&](const std::string& what) {
+    std::vector<std::string> h = {"scheme", "objective"};
+    for (const auto& c : cases)
+      for (const std::string& col : {std::string("published"), what, std::string("factor")})
+        h.push_back(c.name + " " + col);
+    return h;
+  };
+
   // ---- the table
-  std::vector<std::string> header = {"scheme", "objective"};
-  for (const auto& c : cases) {
-    header.push_back(c.name + " published");
-    header.push_back(c.name + " reproduced");
-    header.push_back(c.name + " factor");
-  }
-  report::Table t(header);
+  report::Table t(header("reproduced"));
   nlohmann::json jrows = nlohmann::json::array();
   for (std::size_t r = 0; r < rows.size(); ++r) {
     std::vector<std::string> cellsx = {rows[r].label, periscope::ToString(rows[r].setup.objective)};
@@ -149,13 +152,7 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
   }
 
   // ---- the same over the realisation spread
-  std::vector<std::string> sheader = {"scheme", "objective"};
-  for (const auto& c : cases) {
-    sheader.push_back(c.name + " published");
-    sheader.push_back(c.name + " mean +- sd");
-    sheader.push_back(c.name + " factor");
-  }
-  report::Table st(sheader);
+  report::Table st(header("mean +- sd"));
   if (spread) {
     for (std::size_t r = 0; r < rows.size(); ++r) {
       std::vector<std::string> cellsx = {rows[r].label, periscope::ToString(rows[r].setup.objective)};
@@ -189,34 +186,33 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
     claim_header.push_back("verdict (realisations)");
   }
   report::Table claims(claim_header);
-  int agree = 0, total = 0, self_checks = 0, not_checked = 0;
-  int agree_ens = 0, total_ens = 0, not_checked_ens = 0;
+  int self_checks = 0;
   // A claim is checked only where both sides exist: a published cell that the OCR lost, or a
   // reproduced value from a failed solve, makes the row "not checked" and keeps it out of the count.
   auto text = [](std::optional<bool> v, const char* none) {
     return v ? std::string(*v ? "yes" : "no") : std::string(none);
   };
+  struct Count {
+    int agree = 0, total = 0, not_checked = 0;
+  };
+  Count one, ens_count;
+  // The verdict of one reproduced side against the thesis, counted in `n`.
+  auto verdict = [](std::optional<bool> thesis, std::optional<bool> repro, Count& n) {
+    if (!thesis || !repro) {
+      ++n.not_checked;
+      return std::string("not checked");
+    }
+    ++n.total;
+    n.agree += *thesis == *repro;
+    return std::string(*thesis == *repro ? "agrees" : "DIFFERS");
+  };
   auto claim = [&](const std::string& what, const std::string& c, std::optional<bool> thesis,
                    std::optional<bool> repro, std::optional<bool> repro_ens = std::nullopt) {
-    std::vector<std::string> row = {what, c, text(thesis, "not printed"), text(repro, "failed")};
-    if (!thesis || !repro) {
-      row.push_back("not checked");
-      ++not_checked;
-    } else {
-      row.push_back(*thesis == *repro ? "agrees" : "DIFFERS");
-      ++total;
-      agree += *thesis == *repro;
-    }
+    std::vector<std::string> row = {what, c, text(thesis, "not printed"), text(repro, "failed"),
+                                    verdict(thesis, repro, one)};
     if (spread) {
       row.push_back(text(repro_ens, "failed"));
-      if (!thesis || !repro_ens) {
-        row.push_back("not checked");
-        ++not_checked_ens;
-      } else {
-        row.push_back(*thesis == *repro_ens ? "agrees" : "DIFFERS");
-        ++total_ens;
-        agree_ens += *thesis == *repro_ens;
-      }
+      row.push_back(verdict(thesis, repro_ens, ens_count));
     }
     claims.Row(row);
   };
@@ -351,25 +347,25 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
      << "A claim holds in the thesis when the published numbers satisfy it, in the reproduction when the "
         "reproduced ones do. \"Mean depth error removed\" is |mean - command| <= "
      << mean_tol_ft << " ft for the sliding mode feedforward and integral rows (Tables 16-17).\n\n"
-     << claims.Markdown() << "\n" << agree << " of " << total << " checks agree; " << not_checked
+     << claims.Markdown() << "\n" << one.agree << " of " << one.total << " checks agree; " << one.not_checked
      << " not checked (a published cell unreadable in the OCR, or a failed solve); " << self_checks
      << " self-checks of the rebuilt full-state rows are listed but not counted.\n";
   if (spread)
     md << "\nOver the " << m << " realisations (the means of the RMS and of the mean depth; \"optimisation "
           "lowers\" from the mean of the paired ratio optimised / initial): "
-       << agree_ens << " of " << total_ens << " checks agree; " << not_checked_ens << " not checked.\n";
+       << ens_count.agree << " of " << ens_count.total << " checks agree; " << ens_count.not_checked << " not checked.\n";
   out.title = s.name + ": Table 18, optimised RMS depth error, sliding mode vs full-state feedback";
   out.markdown = md.str();
-  out.result["comparison"] = {{"rows", jrows}, {"claims_agree", agree}, {"claims_checked", total}};
+  out.result["comparison"] = {{"rows", jrows}, {"claims_agree", one.agree}, {"claims_checked", one.total}};
   if (spread)
     out.result["comparison"]["over_realisations"] = {{"realisations", m},
                                                      {"seed_stride", sc.spread.seed_stride},
-                                                     {"claims_agree", agree_ens},
-                                                     {"claims_checked", total_ens}};
-  out.cells_compared = total;
-  out.cells_exceeding = total - agree;
-  out.summary = std::to_string(agree) + "/" + std::to_string(total) + " claim checks agree" +
-                (spread ? " (" + std::to_string(agree_ens) + "/" + std::to_string(total_ens) + " over " +
+                                                     {"claims_agree", ens_count.agree},
+                                                     {"claims_checked", ens_count.total}};
+  out.cells_compared = one.total;
+  out.cells_exceeding = one.total - one.agree;
+  out.summary = std::to_string(one.agree) + "/" + std::to_string(one.total) + " claim checks agree" +
+                (spread ? " (" + std::to_string(ens_count.agree) + "/" + std::to_string(ens_count.total) + " over " +
                               std::to_string(m) + " realisations)"
                         : std::string()) +
                 "; ss3_head RMS " +

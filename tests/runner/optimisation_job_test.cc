@@ -9,20 +9,14 @@
 
 #include "pipeline/common/input_error.h"
 #include "pipeline/runner/job.h"
+#include "tests/runner/reduced_scenarios.h"
 
 namespace smc::runner {
 namespace {
 namespace fs = std::filesystem;
 
-const char* kProtocol = R"(
-    z_cmd_ft: 55.0
-    start: trimmed
-    settle_s: 50.0
-    t_end_s: 150.0
-    sample_dt_s: 0.5
-    rtol: 1.0e-4
-    max_step_s: 1.0
-)";
+using testing::kReducedProtocol;
+const char* const kProtocol = kReducedProtocol;
 
 std::string TableText(const std::string& extra_opt = "") {
   const std::string root = SMC_SOURCE_ROOT;
@@ -44,11 +38,7 @@ std::string TableText(const std::string& extra_opt = "") {
 }
 
 fs::path Write(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "smc_optimisation_job_test";
-  fs::create_directories(dir);
-  const fs::path p = dir / name;
-  std::ofstream(p) << text;
-  return p;
+  return testing::WriteScenario("smc_optimisation_job_test", name, text);
 }
 
 TEST(OptimisationJob, ResultJsonHoldsTheDesignsMetricsStatusAndCalibration) {
