@@ -64,3 +64,8 @@ chapter_claims:              # what the chapter reports for this approach (text 
   max_trim_tolerance_deg: 2.0
   mean_depth_ft: 50.75       # "The average depth at periscope depth was 50.75 feet"
   mean_depth_tolerance_ft: 0.25
+# Realisation spread (realisation_spread.h): the same approach in 16 realisations of the sea
+# (seeds s + 1000 j; member 0 is the run of the figure), to show how much one realisation decides.
+realisation_spread:
+  realisations: 16
+  seed_stride: 1000

@@ -7,6 +7,7 @@
 
 #include "pipeline/compare/cells.h"
 #include "pipeline/periscope/approach.h"
+#include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/periscope/calibration.h"
 #include "pipeline/render/figure.h"
 #include "pipeline/report/markdown.h"
@@ -208,9 +209,64 @@ JobOutput RunApproach(const scenario::Scenario& s) {
   out.files.Add(fig + ".csv", Csv(smp));
   out.figures = {fig + ".png"};
 
+  // ---- the same approach in other realisations of the sea (realisation_spread.h)
+  std::string spread_md;
+  if (spec.spread.realisations > 0) {
+    const std::vector<periscope::SeaCase> members =
+        periscope::SpreadMembers(s.model, s.model_file, sea, spec.spread);
+    std::vector<double> means, trims;
+    int ran = 0, no_overshoot = 0, deeper = 0;
+    nlohmann::json jm = nlohmann::json::array();
+    for (const periscope::SeaCase& m : members) {
+      const periscope::ApproachResult x = periscope::RunApproach(s.model, m, spec.design, a);
+      jm.push_back({{"seed", m.spec.realisation.seed}, {"ok", x.ok},
+                    {"mean_depth_ft", x.ok ? nlohmann::json(x.mean_depth_ft) : nlohmann::json(nullptr)},
+                    {"max_theta_deg", x.ok ? nlohmann::json(x.max_theta_deg) : nlohmann::json(nullptr)},
+                    {"no_overshoot", x.ok && x.no_overshoot}});
+      if (!x.ok) continue;
+      ++ran;
+      means.push_back(x.mean_depth_ft);
+      trims.push_back(x.max_theta_deg);
+      no_overshoot += x.no_overshoot;
+      deeper += (x.mean_depth_ft - a.target_depth_ft) * printed_offset > 0.0;
+    }
+    const periscope::Spread ms = periscope::Summarise(means), ts = periscope::Summarise(trims);
+    auto text = [](const periscope::Spread& x, int d) {
+      return x.n ? FormatNumber(x.mean, d) + " +- " + FormatNumber(x.sd, d) + " [" + FormatNumber(x.min, d) +
+                       ", " + FormatNumber(x.max, d) + "]"
+                 : std::string("n/a (no run succeeded)");
+    };
+    report::Table st({"observation", "thesis", "over the realisations", "the thesis value lies"});
+    st.Row({"no overshoot", "no overshoot", std::to_string(no_overshoot) + " of " + std::to_string(ran) + " runs",
+            "-"});
+    st.Row({"maximum trim angle during the depth change (deg)", "about " + FormatNumber(claim.max_trim_deg, 0),
+            text(ts, 1), periscope::Locate(claim.max_trim_deg, ts)});
+    st.Row({"mean depth at periscope depth (ft)", FormatNumber(claim.mean_depth_ft, 2), text(ms, 2),
+            periscope::Locate(claim.mean_depth_ft, ms)});
+    st.Row({"on the printed side of the command", printed_offset > 0 ? "deeper" : "shallower",
+            std::to_string(deeper) + " of " + std::to_string(ran) + " runs", "-"});
+    std::ostringstream o;
+    o << "## Over " << members.size() << " realisations of the sea\n\n"
+      << "The same approach in " << members.size() << " realisations of the case's sea (seeds "
+      << members.front().spec.realisation.seed << ", " << members[1].spec.realisation.seed << ", ..., "
+      << members.back().spec.realisation.seed << "; the same calibrated scales; member 0 is the run above), "
+      << ran << " of which ran to the end: mean +- sd [min, max].\n\n"
+      << st.Markdown() << "\n";
+    spread_md = o.str();
+    out.result["approach"]["realisation_spread"] = {
+        {"realisations", members.size()}, {"ran", ran}, {"no_overshoot", no_overshoot},
+        {"on_printed_side", deeper}, {"members", jm},
+        {"mean_depth_ft", {{"mean", ms.n ? nlohmann::json(ms.mean) : nlohmann::json(nullptr)},
+                           {"min", ms.n ? nlohmann::json(ms.min) : nlohmann::json(nullptr)},
+                           {"max", ms.n ? nlohmann::json(ms.max) : nlohmann::json(nullptr)}}},
+        {"max_theta_deg", {{"mean", ts.n ? nlohmann::json(ts.mean) : nlohmann::json(nullptr)},
+                           {"min", ts.n ? nlohmann::json(ts.min) : nlohmann::json(nullptr)},
+                           {"max", ts.n ? nlohmann::json(ts.max) : nlohmann::json(nullptr)}}}};
+  }
+
   std::ostringstream md;
   md << "![](" << fig << ".png)\n\n";
-  md << "## Checks against the chapter\n\n" << checks.Markdown() << "\n";
+  md << "## Checks against the chapter\n\n" << checks.Markdown() << "\n" << spread_md;
   md << "## Set-up\n\n"
      << "- Law: basic MIMO sliding mode (Eq. 209-219), S_lower = [[" << spec.design.S_lower(0, 0)
      << ", " << spec.design.S_lower(0, 1) << "], [" << spec.design.S_lower(1, 0) << ", "

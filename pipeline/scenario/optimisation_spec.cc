@@ -135,19 +135,6 @@ periscope::OptimisationSetup ParseSetup(YamlMap& o, bool with_objective, int* th
   return s;
 }
 
-// Optional `realisation_spread: {realisations, seed_stride}`; realisations = 0 when absent.
-periscope::SpreadOptions ParseSpread(YamlMap& root) {
-  if (!root.Has("realisation_spread")) return periscope::SpreadOptions{0, 1000};
-  YamlMap rs = root.Map("realisation_spread");
-  const int m = rs.Integer("realisations");
-  if (m < 2 || m > 256)
-    rs.Fail("realisations", "an integer in [2, 256] (member 0 is the case's own realisation)");
-  const int stride = rs.Integer("seed_stride");
-  if (stride < 1) rs.Fail("seed_stride", "a positive integer");
-  rs.Finish();
-  return periscope::SpreadOptions{m, static_cast<std::uint64_t>(stride)};
-}
-
 Scheme TableScheme(int table) {
   return table == 15 ? Scheme::kSmcBasic : table == 16 ? Scheme::kSmcFeedforward : Scheme::kSmcIntegral;
 }

@@ -16,6 +16,18 @@ bool ParseSecondOrder(YamlMap& m) {
   return m.Choice("second_order", {"mean", "slowly_varying"}) == "slowly_varying";
 }
 
+periscope::SpreadOptions ParseSpread(YamlMap& root) {
+  if (!root.Has("realisation_spread")) return periscope::SpreadOptions{0, 1000};
+  YamlMap rs = root.Map("realisation_spread");
+  const int m = rs.Integer("realisations");
+  if (m < 2 || m > 256)
+    rs.Fail("realisations", "an integer in [2, 256] (member 0 is the case's own realisation)");
+  const int stride = rs.Integer("seed_stride");
+  if (stride < 1) rs.Fail("seed_stride", "a positive integer");
+  rs.Finish();
+  return periscope::SpreadOptions{m, static_cast<std::uint64_t>(stride)};
+}
+
 periscope::Case ParsePeriscopeCase(YamlMap& m) {
   const std::string name =
       m.Choice("case", {"ss3_head", "ss3_beam", "ss4_head", "ss4_beam"});
@@ -173,6 +185,7 @@ ApproachScenario ParseApproachScenario(const Scenario& s) {
   a.approach = ParseApproach(ap);
   YamlMap ct = root.Map("controller");
   a.design = ParseSmcController(ct);
+  a.spread = ParseSpread(root);
   YamlMap cl = root.Map("chapter_claims");
   a.claims.max_trim_deg = cl.Number("max_trim_deg");
   a.claims.max_trim_tolerance_deg = cl.Number("max_trim_tolerance_deg");

@@ -13,6 +13,7 @@
 #include "pipeline/periscope/approach.h"
 #include "pipeline/periscope/calibration.h"
 #include "pipeline/periscope/evaluate.h"
+#include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/scenario/scenario.h"
 
 namespace smc::scenario {
@@ -63,6 +64,10 @@ CalibrationSpec ParseCalibration(YamlMap& map);
 //            shift_aft_klb, sample_dt_s, rtol, atol (opt), max_step_s}
 periscope::ApproachSpec ParseApproach(YamlMap& map);
 
+// Optional `realisation_spread: {realisations (2..256), seed_stride (>= 1)}` at the root of a
+// scenario (realisation_spread.h); realisations = 0 when absent.
+periscope::SpreadOptions ParseSpread(YamlMap& root);
+
 // controller: {scheme: smc_basic, S_lower: [[..], [..]], eta: [e1, e2], phi: [p1, p2]}
 periscope::Design ParseSmcController(YamlMap& map);
 
@@ -83,6 +88,7 @@ struct ApproachScenario {
   CalibrationSpec calibration;
   periscope::ApproachSpec approach;
   periscope::Design design;
+  periscope::SpreadOptions spread{0, 1000};  // the approach also in those realisations
 };
 ApproachScenario ParseApproachScenario(const Scenario& s);
 
