@@ -97,7 +97,7 @@ const DesignSpread& EvaluateSpreadCached(const SuboffModel& model, const std::st
   return cache.Get(key, [&] { return EvaluateSpread(model, members, design, protocol, objective); });
 }
 
-Spread PairedRmsRatio(const DesignSpread& a, const DesignSpread& b) {
+std::vector<double> PairedRmsRatios(const DesignSpread& a, const DesignSpread& b) {
   if (a.members.size() != b.members.size())
     throw std::invalid_argument("PairedRmsRatio: the two spreads have " +
                                 std::to_string(a.members.size()) + " and " +
@@ -105,9 +105,13 @@ Spread PairedRmsRatio(const DesignSpread& a, const DesignSpread& b) {
   std::vector<double> r;
   for (std::size_t j = 0; j < a.members.size(); ++j) {
     const double x = a.members[j].rms_error_ft, y = b.members[j].rms_error_ft;
-    if (std::isfinite(x) && std::isfinite(y) && x > 0) r.push_back(y / x);
+    r.push_back(std::isfinite(x) && std::isfinite(y) && x > 0 ? y / x : NAN);
   }
-  return Summarise(r);
+  return r;
+}
+
+Spread PairedRmsRatio(const DesignSpread& a, const DesignSpread& b) {
+  return Summarise(PairedRmsRatios(a, b));
 }
 
 std::string Locate(double value, const Spread& s) {

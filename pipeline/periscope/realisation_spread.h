@@ -64,8 +64,10 @@ const DesignSpread& EvaluateSpreadCached(const SuboffModel& model, const std::st
                                          const std::vector<SeaCase>& members, const Design& design,
                                          const Protocol& protocol, ObjectiveKind objective);
 
-// rms(b) / rms(a) member by member, over the members where both ran (a and b from the same
-// members, in the same order; throws std::invalid_argument when their sizes differ).
+// rms(b) / rms(a) member by member (a and b from the same members, in the same order), NaN
+// where either run failed; throws std::invalid_argument when their sizes differ.
+std::vector<double> PairedRmsRatios(const DesignSpread& a, const DesignSpread& b);
+// Summarise(PairedRmsRatios(a, b)): over the members where both ran.
 Spread PairedRmsRatio(const DesignSpread& a, const DesignSpread& b);
 
 // Where `value` lies against the spread: "below the minimum", "between the minimum and the

@@ -7,11 +7,12 @@
 
 #include "pipeline/compare/cells.h"
 #include "pipeline/periscope/approach.h"
-#include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/periscope/calibration.h"
+#include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/render/figure.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/job.h"
+#include "pipeline/runner/spread_report.h"
 #include "pipeline/scenario/periscope_spec.h"
 
 namespace smc::runner {
@@ -220,8 +221,8 @@ JobOutput RunApproach(const scenario::Scenario& s) {
     for (const periscope::SeaCase& m : members) {
       const periscope::ApproachResult x = periscope::RunApproach(s.model, m, spec.design, a);
       jm.push_back({{"seed", m.spec.realisation.seed}, {"ok", x.ok},
-                    {"mean_depth_ft", x.ok ? nlohmann::json(x.mean_depth_ft) : nlohmann::json(nullptr)},
-                    {"max_theta_deg", x.ok ? nlohmann::json(x.max_theta_deg) : nlohmann::json(nullptr)},
+                    {"mean_depth_ft", x.ok ? JsonNumber(x.mean_depth_ft) : nullptr},
+                    {"max_theta_deg", x.ok ? JsonNumber(x.max_theta_deg) : nullptr},
                     {"no_overshoot", x.ok && x.no_overshoot}});
       if (!x.ok) continue;
       ++ran;
@@ -231,11 +232,7 @@ JobOutput RunApproach(const scenario::Scenario& s) {
       deeper += (x.mean_depth_ft - a.target_depth_ft) * printed_offset > 0.0;
     }
     const periscope::Spread ms = periscope::Summarise(means), ts = periscope::Summarise(trims);
-    auto text = [](const periscope::Spread& x, int d) {
-      return x.n ? FormatNumber(x.mean, d) + " +- " + FormatNumber(x.sd, d) + " [" + FormatNumber(x.min, d) +
-                       ", " + FormatNumber(x.max, d) + "]"
-                 : std::string("n/a (no run succeeded)");
-    };
+    auto text = [](const periscope::Spread& x, int d) { return SpreadText(x, d, "n/a (no run succeeded)"); };
     report::Table st({"observation", "thesis", "over the realisations", "the thesis value lies"});
     st.Row({"no overshoot", "no overshoot", std::to_string(no_overshoot) + " of " + std::to_string(ran) + " runs",
             "-"});
@@ -256,12 +253,8 @@ JobOutput RunApproach(const scenario::Scenario& s) {
     out.result["approach"]["realisation_spread"] = {
         {"realisations", members.size()}, {"ran", ran}, {"no_overshoot", no_overshoot},
         {"on_printed_side", deeper}, {"members", jm},
-        {"mean_depth_ft", {{"mean", ms.n ? nlohmann::json(ms.mean) : nlohmann::json(nullptr)},
-                           {"min", ms.n ? nlohmann::json(ms.min) : nlohmann::json(nullptr)},
-                           {"max", ms.n ? nlohmann::json(ms.max) : nlohmann::json(nullptr)}}},
-        {"max_theta_deg", {{"mean", ts.n ? nlohmann::json(ts.mean) : nlohmann::json(nullptr)},
-                           {"min", ts.n ? nlohmann::json(ts.min) : nlohmann::json(nullptr)},
-                           {"max", ts.n ? nlohmann::json(ts.max) : nlohmann::json(nullptr)}}}};
+        {"mean_depth_ft", {{"mean", JsonNumber(ms.mean)}, {"min", JsonNumber(ms.min)}, {"max", JsonNumber(ms.max)}}},
+        {"max_theta_deg", {{"mean", JsonNumber(ts.mean)}, {"min", JsonNumber(ts.min)}, {"max", JsonNumber(ts.max)}}}};
   }
 
   std::ostringstream md;

@@ -15,6 +15,8 @@
 #include "pipeline/render/figure.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/job.h"
+#include "pipeline/runner/matrix_json.h"
+#include "pipeline/runner/spread_report.h"
 #include "pipeline/scenario/optimisation_spec.h"
 #include "pipeline/scenario/periscope_spec.h"
 
@@ -25,27 +27,11 @@ using compare::FormatNumber;
 using periscope::Scheme;
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-nlohmann::json MatrixJson(const Eigen::MatrixXd& m) {
-  nlohmann::json a = nlohmann::json::array();
-  for (int i = 0; i < m.rows(); ++i) {
-    nlohmann::json r = nlohmann::json::array();
-    for (int j = 0; j < m.cols(); ++j) r.push_back(m(i, j));
-    a.push_back(r);
-  }
-  return a;
-}
-
-nlohmann::json EigJson(const std::vector<periscope::Complex>& ev) {
-  nlohmann::json a = nlohmann::json::array();
-  for (const auto& e : ev) a.push_back({e.real(), e.imag()});
-  return a;
-}
-
 nlohmann::json DesignJson(const periscope::Design& d) {
   nlohmann::json j = {{"scheme", periscope::ToString(d.scheme)},
                       {"H_F_klb", {d.trim.heavy_klb, d.trim.shift_aft_klb}}};
   if (periscope::IsSlidingMode(d.scheme)) {
-    j["S_lower"] = MatrixJson(d.S_lower);
+    j["S_lower"] = Rows(d.S_lower);
     j["eta"] = {d.eta(0), d.eta(1)};
     j["phi"] = {d.phi(0), d.phi(1)};
   } else {
@@ -60,10 +46,9 @@ nlohmann::json DesignJson(const periscope::Design& d) {
 }
 
 nlohmann::json MetricsJson(const periscope::ErrorMetrics& m) {
-  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-  return {{"mean_depth_ft", num(m.mean_depth_ft)},
-          {"rms_error_ft", num(m.rms_error_ft)},
-          {"max_error_ft", num(m.max_error_ft)}};
+  return {{"mean_depth_ft", JsonNumber(m.mean_depth_ft)},
+          {"rms_error_ft", JsonNumber(m.rms_error_ft)},
+          {"max_error_ft", JsonNumber(m.max_error_ft)}};
 }
 
 nlohmann::json EvaluatedJson(const periscope::Design& d, const periscope::Evaluation& e,
@@ -72,17 +57,15 @@ nlohmann::json EvaluatedJson(const periscope::Design& d, const periscope::Evalua
                       {"status", periscope::ToString(e.status)},
                       {"message", e.message},
                       {"metrics", MetricsJson(m)},
-                      {"eigenvalues", EigJson(e.eigenvalues)},
+                      {"eigenvalues", Eigen(e.eigenvalues)},
                       {"max_real_eigenvalue", e.max_real_eigenvalue},
-                      {"K_T", MatrixJson(e.K.transpose())},
+                      {"K_T", Rows(e.K.transpose())},
                       {"max_abs_theta_deg", e.max_abs_theta_deg},
                       {"max_abs_plane_rad", e.max_abs_plane_rad},
-                      {"plane_saturation_fraction", std::isfinite(e.plane_saturation_fraction)
-                                                        ? nlohmann::json(e.plane_saturation_fraction)
-                                                        : nlohmann::json(nullptr)}};
-  if (e.S.size()) j["S"] = MatrixJson(e.S);
-  if (e.Ks.size()) j["Ks"] = MatrixJson(e.Ks);
-  if (e.feedforward_gain.size()) j["feedforward_gain"] = MatrixJson(e.feedforward_gain);
+                      {"plane_saturation_fraction", JsonNumber(e.plane_saturation_fraction)}};
+  if (e.S.size()) j["S"] = Rows(e.S);
+  if (e.Ks.size()) j["Ks"] = Rows(e.Ks);
+  if (e.feedforward_gain.size()) j["feedforward_gain"] = Rows(e.feedforward_gain);
   return j;
 }
 
@@ -191,18 +174,6 @@ std::string Percent(double v, double ref) {
   return " (" + FormatNumber(100.0 * v / ref, 0) + " %)";
 }
 
-std::string SpreadText(const periscope::Spread& s, int decimals) {
-  if (s.n == 0) return "n/a (every run failed)";
-  return FormatNumber(s.mean, decimals) + " +- " + (std::isfinite(s.sd) ? FormatNumber(s.sd, decimals) : "n/a") +
-         " [" + FormatNumber(s.min, decimals) + ", " + FormatNumber(s.max, decimals) + "]";
-}
-
-nlohmann::json SpreadJson(const periscope::Spread& s) {
-  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-  return {{"n", s.n}, {"mean", num(s.mean)}, {"sd", num(s.sd)}, {"min", num(s.min)},
-          {"p10", num(s.p10)}, {"p90", num(s.p90)}, {"max", num(s.max)}};
-}
-
 nlohmann::json DesignSpreadJson(const periscope::DesignSpread& d) {
   nlohmann::json members = nlohmann::json::array();
   for (std::size_t j = 0; j < d.members.size(); ++j) {
@@ -288,20 +259,16 @@ std::string SpreadMarkdown(const CaseRun& r, const Published& pi, const Publishe
     md << "\n";
     j["printed_optimised"] = DesignSpreadJson(r.spread_printed);
     j["paired_rms_ratio_printed_optimised_over_initial"] = SpreadJson(ratio);
-    j["published_rms_ratio"] = std::isfinite(pub_ratio) ? nlohmann::json(pub_ratio) : nlohmann::json(nullptr);
+    j["published_rms_ratio"] = JsonNumber(pub_ratio);
     j["published_ratio_lies"] = where;
   }
   // The pipeline's optimum: in sample (member 0) and out of sample (members 1 ..).
-  std::vector<double> out_of_sample;
-  for (std::size_t k = 1; k < m; ++k) {
-    const double a = r.spread_initial.members[k].rms_error_ft, b = r.spread_optimised.members[k].rms_error_ft;
-    if (std::isfinite(a) && std::isfinite(b) && a > 0) out_of_sample.push_back(b / a);
-  }
+  const std::vector<double> ratios = periscope::PairedRmsRatios(r.spread_initial, r.spread_optimised);
+  const double in_sample = ratios.front();
+  const std::vector<double> out_of_sample(ratios.begin() + 1, ratios.end());
   const periscope::Spread oos = periscope::Summarise(out_of_sample);
-  const double a0 = r.spread_initial.members[0].rms_error_ft, b0 = r.spread_optimised.members[0].rms_error_ft;
-  const double in_sample = b0 / a0;
   int better = 0;
-  for (double x : out_of_sample) better += x < 1.0;
+  for (double x : out_of_sample) better += x < 1.0;  // NaN (a run failed) counts as not lower
   if (!std::isfinite(in_sample) && oos.n == 0)
     md << "- The pipeline's optimum cannot be paired with the printed initial design: the two never ran in the "
           "same realisation.\n";
@@ -310,7 +277,7 @@ std::string SpreadMarkdown(const CaseRun& r, const Published& pi, const Publishe
        << (std::isfinite(in_sample) ? FormatNumber(in_sample, 3) : std::string("n/a (a run failed)"))
        << " in the realisation it was optimised in, " << SpreadText(oos, 3) << " in the " << oos.n
        << " others where both ran (lower in " << better << " of them).\n";
-  j["pipeline_optimum_rms_ratio_in_sample"] = std::isfinite(in_sample) ? nlohmann::json(in_sample) : nlohmann::json(nullptr);
+  j["pipeline_optimum_rms_ratio_in_sample"] = JsonNumber(in_sample);
   j["pipeline_optimum_rms_ratio_out_of_sample"] = SpreadJson(oos);
   j["pipeline_optimum_better_out_of_sample"] = better;
   *json = j;

@@ -14,6 +14,7 @@
 #include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/job.h"
+#include "pipeline/runner/spread_report.h"
 #include "pipeline/scenario/optimisation_spec.h"
 
 namespace smc::runner {
@@ -139,7 +140,7 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
           {"optimised", {{"mean_depth_ft", od.optimised_metrics.mean_depth_ft},
                          {"rms_error_ft", od.optimised_metrics.rms_error_ft},
                          {"max_error_ft", od.optimised_metrics.max_error_ft}}},
-          {"factor_reproduced_over_published", std::isfinite(factor) ? nlohmann::json(factor) : nlohmann::json(nullptr)},
+          {"factor_reproduced_over_published", JsonNumber(factor)},
           {"optimiser_status", od.optimiser.status},
           {"evaluations", od.optimiser.evaluations},
           {"constraint_met", od.constraint_met},
@@ -164,16 +165,15 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
         cellsx.push_back(MeanSd(d.rms_error_ft, 3) +
                          (d.failed ? " (" + std::to_string(d.failed) + " of " + std::to_string(m) + " failed)" : ""));
         cellsx.push_back(std::isfinite(factor) ? FormatNumber(factor, 2) : "n/a");
-        auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
         jrows[r]["cases"][cases[c].name]["realisation_spread"] = {
             {"realisations", m},
             {"failed", d.failed},
-            {"rms_error_ft_mean", num(d.rms_error_ft.mean)},
-            {"rms_error_ft_sd", num(d.rms_error_ft.sd)},
-            {"rms_error_ft_min", num(d.rms_error_ft.min)},
-            {"rms_error_ft_max", num(d.rms_error_ft.max)},
-            {"mean_depth_ft_mean", num(d.mean_depth_ft.mean)},
-            {"factor_mean_over_published", num(factor)}};
+            {"rms_error_ft_mean", JsonNumber(d.rms_error_ft.mean)},
+            {"rms_error_ft_sd", JsonNumber(d.rms_error_ft.sd)},
+            {"rms_error_ft_min", JsonNumber(d.rms_error_ft.min)},
+            {"rms_error_ft_max", JsonNumber(d.rms_error_ft.max)},
+            {"mean_depth_ft_mean", JsonNumber(d.mean_depth_ft.mean)},
+            {"factor_mean_over_published", JsonNumber(factor)}};
       }
       st.Row(cellsx);
     }
