@@ -218,8 +218,10 @@ JobOutput RunApproach(const scenario::Scenario& s) {
     std::vector<double> means, trims;
     int ran = 0, no_overshoot = 0, deeper = 0;
     nlohmann::json jm = nlohmann::json::array();
-    for (const periscope::SeaCase& m : members) {
-      const periscope::ApproachResult x = periscope::RunApproach(s.model, m, spec.design, a);
+    for (std::size_t j = 0; j < members.size(); ++j) {
+      const periscope::SeaCase& m = members[j];
+      // Member 0 is the sea of the run above (same seed, scales and field): reuse that run.
+      const periscope::ApproachResult x = j == 0 ? r : periscope::RunApproach(s.model, m, spec.design, a);
       jm.push_back({{"seed", m.spec.realisation.seed}, {"ok", x.ok},
                     {"mean_depth_ft", x.ok ? JsonNumber(x.mean_depth_ft) : nullptr},
                     {"max_theta_deg", x.ok ? JsonNumber(x.max_theta_deg) : nullptr},
