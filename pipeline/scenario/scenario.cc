@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "models/model_loader.h"
+#include "pipeline/scenario/ensemble_spec.h"
 #include "pipeline/scenario/optimisation_spec.h"
 #include "pipeline/scenario/periscope_spec.h"
 #include "pipeline/scenario/simulation_spec.h"
@@ -15,7 +16,7 @@ namespace {
 
 const std::vector<std::string> kKinds = {"steady_state", "control_laws", "gain_audit",
                                          "simulation", "approach", "optimisation",
-                                         "comparison_summary"};
+                                         "comparison_summary", "ensemble"};
 
 std::string Relative(const std::string& scenario_file, const std::string& path) {
   const fs::path p(path);
@@ -246,7 +247,7 @@ Scenario LoadScenario(const std::string& path) {
                                   "calibration", "sources", "designs_compared", "crosscheck",
                                   "table", "scheme", "sea_from", "initial_designs", "full_state",
                                   "case", "chapter_claims", "claims",
-                                  "printed_optimised_designs", "realisation_spread"})
+                                  "printed_optimised_designs", "realisation_spread", "ensemble"})
       if (root.Has(key)) root.Raw(key);
   }
   root.Finish();
@@ -256,6 +257,7 @@ Scenario LoadScenario(const std::string& path) {
   if (s.kind == "approach") ParseApproachScenario(s);
   if (s.kind == "optimisation") ParseOptimisationScenario(s);
   if (s.kind == "comparison_summary") ParseSummaryScenario(s);
+  if (s.kind == "ensemble") ParseEnsembleSpec(s);
   s.resolved = YamlToJson(doc);
   s.resolved["model"] = s.model_file;
   if (!s.reference_file.empty()) s.resolved["reference"] = s.reference_file;

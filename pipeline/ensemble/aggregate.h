@@ -1,0 +1,51 @@
+#pragma once
+// Aggregates of an ensemble (statistics.h) per case and design, and the paired
+// comparisons between designs on the same member plants. Members enter in member
+// order, so the numbers do not depend on how the members were split or scheduled.
+//
+// A diverged member (member_metrics.h) is counted in p_diverged and excluded from every
+// summary of a number (it has none); in a paired comparison it loses to a design that
+// did not diverge on the same plant, and a pair where both diverged is left out.
+#include <string>
+#include <vector>
+
+#include "pipeline/ensemble/ensemble.h"
+#include "pipeline/ensemble/statistics.h"
+
+namespace smc::ensemble {
+
+struct MetricAggregate {
+  std::string name;  // member_metrics.h field name
+  Summary summary;
+  std::vector<QuantileEstimate> quantiles;  // p = 0.05, 0.5, 0.95
+};
+
+struct DesignAggregate {
+  std::size_t members = 0;
+  Proportion diverged, broached, settled, within;  // within: within_fraction >= required
+  std::vector<MetricAggregate> metrics;
+  std::vector<RunningPoint> running_rms;  // rms_about_command_ft against member count
+  std::vector<double> rms_values;         // rms_about_command_ft per member (NaN: diverged)
+};
+
+struct PairedComparison {
+  std::size_t design_a = 0, design_b = 0;
+  Proportion a_beats_b;  // lower rms_about_command_ft on the same member plant
+};
+
+struct CaseAggregate {
+  std::vector<DesignAggregate> designs;
+  std::vector<PairedComparison> pairs;  // every ordered pair a < b
+};
+
+// within_required_fraction: a member is "within" when its within_fraction is at least this.
+std::vector<CaseAggregate> Aggregate(const PreparedEnsemble& e,
+                                     const std::vector<MemberResult>& members,
+                                     double within_required_fraction);
+
+// The metric names summarised, in report order.
+const std::vector<std::string>& AggregatedMetricNames();
+// The named number of a record (NaN for a diverged member).
+double MetricValue(const Record& r, const std::string& name);
+
+}  // namespace smc::ensemble

@@ -1,0 +1,252 @@
+// kind: ensemble: runs every member on local threads and reports (ensemble_job.h).
+#include "pipeline/runner/ensemble_job.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+#include "pipeline/compare/cells.h"
+#include "pipeline/ensemble/aggregate.h"
+#include "pipeline/ensemble/member_json.h"
+#include "pipeline/report/markdown.h"
+#include "pipeline/runner/spread_report.h"
+
+namespace smc::runner {
+namespace {
+
+using compare::FormatNumber;
+using ensemble::CaseAggregate;
+using ensemble::DesignAggregate;
+using ensemble::MetricAggregate;
+using ensemble::Proportion;
+using nlohmann::json;
+
+std::string Num(double v, int decimals) {
+  if (std::isnan(v)) return "n/a";
+  return FormatNumber(v, decimals);
+}
+
+std::string ProbText(const Proportion& p) {
+  if (p.n == 0) return "n/a";
+  return FormatNumber(p.estimate, 3) + " [" + FormatNumber(p.ci.low, 3) + ", " +
+         FormatNumber(p.ci.high, 3) + "]";
+}
+
+json ProbJson(const Proportion& p) {
+  return {{"k", p.k}, {"n", p.n}, {"estimate", JsonNumber(p.estimate)},
+          {"wilson95", {p.ci.low, p.ci.high}}};
+}
+
+const MetricAggregate& Metric(const DesignAggregate& d, const std::string& name) {
+  for (const MetricAggregate& m : d.metrics)
+    if (m.name == name) return m;
+  throw std::logic_error("no metric " + name);
+}
+
+// "mean [low, high]" of the mean's 95 % interval.
+std::string MeanText(const MetricAggregate& m, int decimals) {
+  if (m.summary.n == 0) return "n/a";
+  std::string t = Num(m.summary.mean, decimals);
+  if (m.summary.n >= 2)
+    t += " [" + Num(m.summary.mean_ci.low, decimals) + ", " + Num(m.summary.mean_ci.high, decimals) + "]";
+  return t;
+}
+
+// "median [low, high]" with the exact order-statistic interval.
+std::string MedianText(const MetricAggregate& m, int decimals) {
+  const ensemble::QuantileEstimate& q = m.quantiles[1];
+  if (m.summary.n == 0) return "n/a";
+  std::string t = Num(q.value, decimals);
+  if (std::isfinite(q.ci.low)) t += " [" + Num(q.ci.low, decimals) + ", " + Num(q.ci.high, decimals) + "]";
+  return t;
+}
+
+json MetricJson(const MetricAggregate& m) {
+  json q = json::array();
+  for (const auto& e : m.quantiles)
+    q.push_back({{"p", e.p}, {"value", JsonNumber(e.value)},
+                 {"exact95", {JsonNumber(e.ci.low), JsonNumber(e.ci.high)}},
+                 {"coverage", e.coverage}});
+  return {{"n", m.summary.n}, {"mean", JsonNumber(m.summary.mean)}, {"sd", JsonNumber(m.summary.sd)},
+          {"mean95", {JsonNumber(m.summary.mean_ci.low), JsonNumber(m.summary.mean_ci.high)}},
+          {"min", JsonNumber(m.summary.min)}, {"max", JsonNumber(m.summary.max)}, {"quantiles", q}};
+}
+
+std::string SpreadText(const ensemble::SpreadSpec& s) {
+  if (s.IsZero()) return "none (nominal plant)";
+  const bool blanket = s.A.minCoeff() == s.A.maxCoeff() && s.B.minCoeff() == s.B.maxCoeff() &&
+                       s.A(0, 0) == s.B(0, 0);
+  std::string t = std::string(ToString(s.distribution)) + ", ";
+  t += blanket ? FormatNumber(100 * s.A(0, 0), 1) + " % on every hydrodynamic entry of A and B"
+               : "per entry, widest " + FormatNumber(100 * std::max(s.A.maxCoeff(), s.B.maxCoeff()), 1) + " %";
+  t += ", trim " + FormatNumber(100 * s.trim, 1) + " %";
+  return t;
+}
+
+json SpreadJson(const ensemble::SpreadSpec& s) {
+  json a = json::array(), b = json::array();
+  for (int r = 0; r < 2; ++r) {
+    a.push_back({s.A(r, 0), s.A(r, 1), s.A(r, 2), s.A(r, 3)});
+    b.push_back({s.B(r, 0), s.B(r, 1)});
+  }
+  return {{"distribution", ToString(s.distribution)}, {"A_rows_w_q", a}, {"B_rows_w_q", b},
+          {"trim", s.trim}};
+}
+
+void CheckMembers(const std::vector<ensemble::MemberResult>& members, std::uint64_t n) {
+  if (members.size() != n)
+    throw std::invalid_argument("ensemble: " + std::to_string(members.size()) + " members given, " +
+                                std::to_string(n) + " expected");
+  for (std::uint64_t i = 0; i < n; ++i)
+    if (members[i].member != i)
+      throw std::invalid_argument("ensemble: member " + std::to_string(i) + " missing (found " +
+                                  std::to_string(members[i].member) + " in its place)");
+}
+
+std::string CaseMarkdown(const ensemble::PreparedEnsemble& e, std::size_t c, const CaseAggregate& a,
+                         double required, double band_ft) {
+  const auto& plan = e.plan;
+  std::string md = "## " + plan.cases[c].label + "\n\nSteady load F_d = " +
+                   FormatNumber(plan.cases[c].F_d_ft_s2, 4) + " ft/s^2, M_d = " +
+                   FormatNumber(plan.cases[c].M_d_rad_s2, 5) + " rad/s^2; spread: " +
+                   SpreadText(plan.cases[c].spread) + ".\n\n";
+  report::Table t({"design", "nominal eta_crit", "P(diverged)", "P(settled)",
+                   "P(within ±" + FormatNumber(band_ft, 1) + " ft for >= " + FormatNumber(100 * required, 0) + " % of time)",
+                   "P(broach)", "RMS about command, ft: mean [95 %]", "median [exact 95 %]",
+                   "95th percentile", "steady error, ft: mean [95 %]", "saturation fraction",
+                   "RMS plane rate, rad/s", "member eta_crit: mean [95 %]", "overshoot, ft"});
+  for (std::size_t d = 0; d < plan.designs.size(); ++d) {
+    const DesignAggregate& x = a.designs[d];
+    t.Row({plan.designs[d].label, Num(e.designs[c][d].nominal_eta_crit, 5), ProbText(x.diverged),
+           ProbText(x.settled), ProbText(x.within), ProbText(x.broached),
+           MeanText(Metric(x, "rms_about_command_ft"), 3), MedianText(Metric(x, "rms_about_command_ft"), 3),
+           Num(Metric(x, "rms_about_command_ft").quantiles[2].value, 3),
+           MeanText(Metric(x, "steady_error_ft"), 3), MeanText(Metric(x, "saturation_fraction"), 3),
+           MeanText(Metric(x, "rms_plane_rate_rad_s"), 4), MeanText(Metric(x, "eta_crit"), 5),
+           MeanText(Metric(x, "overshoot_ft"), 2)});
+  }
+  md += t.Markdown() + "\n";
+  if (!a.pairs.empty()) {
+    report::Table p({"A", "B", "P(A has the lower RMS on the same plant) [Wilson 95 %]", "members compared"});
+    for (const auto& pc : a.pairs)
+      p.Row({plan.designs[pc.design_a].label, plan.designs[pc.design_b].label,
+             ProbText(pc.a_beats_b), std::to_string(pc.a_beats_b.n)});
+    md += "Paired comparison (the same member plants for both designs; a diverged run loses):\n\n" +
+          p.Markdown() + "\n";
+  }
+  return md;
+}
+
+json EtaJson(const ControlLaw& law) {
+  json a = json::array();
+  for (int i = 0; i < law.eta.size(); ++i) a.push_back(law.eta(i));
+  return a;
+}
+
+}  // namespace
+
+int DefaultEnsembleThreads() {
+  const unsigned hw = std::thread::hardware_concurrency();
+  return static_cast<int>(std::clamp(hw, 1u, 2u));
+}
+
+JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::EnsembleSpec& spec,
+                                 const ensemble::PreparedEnsemble& e,
+                                 const std::vector<ensemble::MemberResult>& members) {
+  const auto& plan = e.plan;
+  CheckMembers(members, plan.members);
+  JobOutput out;
+  out.title = s.name + ": ensemble of " + std::to_string(plan.members) + " members";
+  const std::vector<CaseAggregate> agg =
+      ensemble::Aggregate(e, members, spec.within_required_fraction);
+  std::string md =
+      std::to_string(plan.members) + " members (the study's full size: " +
+      std::to_string(spec.full_size_members) + "), seed " + std::to_string(plan.seed) +
+      ". Member i's plant depends only on (seed, i) (pipeline/ensemble/member_stream.h); every "
+      "design is designed on the nominal model and runs on the same member plants. Runs of " +
+      FormatNumber(plan.integrator.t_end_s, 0) + " s, numbers over t >= " +
+      FormatNumber(plan.metrics.window_from_s, 0) + " s; settled: |z - z_end| <= " +
+      FormatNumber(plan.metrics.settle_band_ft, 2) + " ft over the last " +
+      FormatNumber(plan.metrics.settle_window_s, 0) + " s. Intervals: the mean's normal 95 %, "
+      "exact order-statistic 95 % for the median, Wilson 95 % for probabilities. Every member's "
+      "draws and numbers are in members.jsonl.\n\n";
+  report::Table csv({"case", "design", "quantity", "n", "mean", "sd", "mean_low95", "mean_high95",
+                     "q05", "q50", "q50_low95", "q50_high95", "q95", "k", "p", "p_low95", "p_high95"});
+  json cases = json::array();
+  for (std::size_t c = 0; c < plan.cases.size(); ++c) {
+    md += CaseMarkdown(e, c, agg[c], spec.within_required_fraction, plan.metrics.within_band_ft);
+    json designs = json::array();
+    for (std::size_t d = 0; d < plan.designs.size(); ++d) {
+      const DesignAggregate& x = agg[c].designs[d];
+      json metrics = json::object();
+      for (const MetricAggregate& m : x.metrics) {
+        metrics[m.name] = MetricJson(m);
+        csv.Row({plan.cases[c].label, plan.designs[d].label, m.name, std::to_string(m.summary.n),
+                 Num(m.summary.mean, 6), Num(m.summary.sd, 6), Num(m.summary.mean_ci.low, 6),
+                 Num(m.summary.mean_ci.high, 6), Num(m.quantiles[0].value, 6),
+                 Num(m.quantiles[1].value, 6), Num(m.quantiles[1].ci.low, 6),
+                 Num(m.quantiles[1].ci.high, 6), Num(m.quantiles[2].value, 6), "", "", "", ""});
+      }
+      json probs = json::object();
+      for (const auto& [name, p] : {std::pair{"diverged", x.diverged}, {"settled", x.settled},
+                                    {"within", x.within}, {"broached", x.broached}}) {
+        probs[name] = ProbJson(p);
+        csv.Row({plan.cases[c].label, plan.designs[d].label, std::string("P(") + name + ")", "",
+                 "", "", "", "", "", "", "", "", "", std::to_string(p.k), Num(p.estimate, 6),
+                 Num(p.ci.low, 6), Num(p.ci.high, 6)});
+      }
+      json running = json::array();
+      for (const auto& r : x.running_rms)
+        running.push_back({{"members", r.members}, {"mean", JsonNumber(r.mean)},
+                           {"mean95", {JsonNumber(r.ci.low), JsonNumber(r.ci.high)}}});
+      designs.push_back({{"label", plan.designs[d].label},
+                         {"variant", ToString(plan.designs[d].variant)},
+                         {"nominal_eta_crit", JsonNumber(e.designs[c][d].nominal_eta_crit)},
+                         {"eta", EtaJson(e.designs[c][d].law)},
+                         {"probabilities", probs}, {"metrics", metrics},
+                         {"running_rms_about_command_ft", running}});
+    }
+    json pairs = json::array();
+    for (const auto& pc : agg[c].pairs)
+      pairs.push_back({{"a", plan.designs[pc.design_a].label}, {"b", plan.designs[pc.design_b].label},
+                       {"a_lower_rms", ProbJson(pc.a_beats_b)}});
+    cases.push_back({{"label", plan.cases[c].label}, {"F_d_ft_s2", plan.cases[c].F_d_ft_s2},
+                     {"M_d_rad_s2", plan.cases[c].M_d_rad_s2},
+                     {"spread", SpreadJson(plan.cases[c].spread)}, {"designs", designs},
+                     {"pairs", pairs}});
+  }
+  std::string lines;
+  long rhs = 0;
+  for (const auto& m : members) {
+    lines += ensemble::ToJson(m).dump() + "\n";
+    for (const auto& row : m.records)
+      for (const auto& r : row) rhs += r.rhs_evaluations;
+  }
+  out.result["ensemble"] = {{"members", plan.members}, {"seed", plan.seed},
+                            {"full_size_members", spec.full_size_members},
+                            {"rhs_evaluations", rhs}, {"cases", cases}};
+  out.markdown = md;
+  out.files.Add("table.csv", csv.Csv());
+  out.files.Add("members.jsonl", lines);
+  out.summary = std::to_string(plan.members) + " members x " + std::to_string(plan.cases.size()) +
+                " cases x " + std::to_string(plan.designs.size()) + " designs";
+  return out;
+}
+
+JobOutput RunEnsemble(const scenario::Scenario& s) {
+  const scenario::EnsembleSpec spec = scenario::ParseEnsembleSpec(s);
+  const ensemble::PreparedEnsemble e = ensemble::PrepareEnsemble(spec.plan);
+  if (!e.ok()) {
+    JobOutput out;
+    out.title = s.name + ": ensemble not run";
+    out.markdown = "A design could not be prepared on the nominal model: " + e.Failures() + "\n";
+    out.summary = "not run: " + e.Failures();
+    out.solver_failures = true;
+    return out;
+  }
+  const auto members = ensemble::RunMembers(e, 0, spec.plan.members, DefaultEnsembleThreads());
+  return AssembleEnsembleReport(s, spec, e, members);
+}
+
+}  // namespace smc::runner

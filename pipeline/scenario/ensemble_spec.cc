@@ -1,0 +1,214 @@
+#include "pipeline/scenario/ensemble_spec.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace smc::scenario {
+namespace {
+
+using ensemble::SpreadDistribution;
+using ensemble::SpreadSpec;
+using ensemble::Variant;
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+sim::IntegratorOptions ParseIntegrator(YamlMap sim) {
+  sim::IntegratorOptions o;
+  o.t_end_s = sim.Number("duration_s");
+  if (!(o.t_end_s > 0)) sim.Fail("duration_s", "a positive run length in s");
+  o.sample_dt_s = sim.Number("sample_dt_s");
+  if (!(o.sample_dt_s > 0) || o.sample_dt_s > o.t_end_s)
+    sim.Fail("sample_dt_s", "a positive output spacing in s, at most duration_s");
+  o.rtol = sim.Number("rtol");
+  if (!(o.rtol > 0 && o.rtol < 1)) sim.Fail("rtol", "a relative tolerance with 0 < rtol < 1");
+  o.atol = sim.Number("atol");
+  if (!(o.atol > 0)) sim.Fail("atol", "a positive absolute tolerance");
+  if (const std::string why = o.Validate(); !why.empty()) sim.Fail("duration_s", why);
+  sim.Finish();
+  return o;
+}
+
+std::array<double, kPlantStates> ParseInitial(YamlMap m) {
+  std::array<double, kPlantStates> x{};
+  x[kW] = m.Number("w");
+  x[kQ] = m.Number("q");
+  x[kTheta] = m.Number("theta_deg") * kDegToRad;
+  if (std::abs(x[kTheta]) >= std::numbers::pi / 2)
+    m.Fail("theta_deg", "a pitch angle strictly between -90 and 90 deg");
+  x[kZ] = m.Number("z");
+  x[kXe] = m.Number("x_e");
+  m.Finish();
+  return x;
+}
+
+std::vector<sim::DepthCommand> ParseCommands(YamlMap& root, double t_end_s) {
+  const YAML::Node list = root.Raw("depth_commands");
+  if (!list.IsSequence() || list.size() == 0)
+    root.Fail("depth_commands", "a list of {t_s, z_ft}, the first at t_s = 0");
+  std::vector<sim::DepthCommand> out;
+  for (size_t i = 0; i < list.size(); ++i) {
+    YamlMap c(list[i], root.file(), root.KeyPath("depth_commands") + "[" + std::to_string(i) + "]");
+    sim::DepthCommand d{c.Number("t_s"), c.Number("z_ft")};
+    if (i == 0 && d.t_start_s != 0) c.Fail("t_s", "0 for the first command");
+    if (i > 0 && !(d.t_start_s > out.back().t_start_s && d.t_start_s < t_end_s))
+      c.Fail("t_s", "increasing command times inside the run");
+    c.Finish();
+    out.push_back(d);
+  }
+  return out;
+}
+
+// Relative spreads of rows w', q' (2 x cols) from a list of lists.
+template <int Cols>
+void ParseRows(YamlMap& m, const std::string& key, Eigen::Matrix<double, 2, Cols>* out) {
+  *out = m.Matrix(key, 2, Cols);
+}
+
+SpreadSpec ParseSpread(YamlMap m) {
+  SpreadSpec s;
+  s.distribution = m.Choice("distribution", {"normal", "uniform"}) == "normal"
+                       ? SpreadDistribution::kNormal
+                       : SpreadDistribution::kUniform;
+  const bool blanket = m.Has("blanket");
+  if (blanket && (m.Has("A") || m.Has("B")))
+    m.Fail("blanket", "either one blanket spread or per-entry A and B, not both");
+  if (blanket) {
+    const double b = m.Number("blanket");
+    const SpreadDistribution d = s.distribution;
+    s = SpreadSpec::Blanket(d, b);
+  } else {
+    if (m.Has("A")) ParseRows<4>(m, "A", &s.A);
+    if (m.Has("B")) ParseRows<2>(m, "B", &s.B);
+  }
+  s.trim = m.NumberOr("trim", 0.0);
+  if (const std::string why = ensemble::ValidateSpread(s); !why.empty()) {
+    const std::string key = why.rfind("trim", 0) == 0 ? "trim" : blanket ? "blanket" : why.substr(0, 1);
+    m.Fail(key, "meaningful relative spreads: " + why);
+  }
+  m.Finish();
+  return s;
+}
+
+std::vector<ensemble::PlantCase> ParseCases(YamlMap& root) {
+  const YAML::Node list = root.Raw("cases");
+  if (!list.IsSequence() || list.size() == 0)
+    root.Fail("cases", "a list of plant cases {label, disturbance, spread}");
+  std::vector<ensemble::PlantCase> out;
+  for (size_t i = 0; i < list.size(); ++i) {
+    YamlMap c(list[i], root.file(), root.KeyPath("cases") + "[" + std::to_string(i) + "]");
+    ensemble::PlantCase pc;
+    pc.label = c.String("label");
+    YamlMap d = c.Map("disturbance");
+    pc.F_d_ft_s2 = d.Number("F_d");
+    pc.M_d_rad_s2 = d.Number("M_d");
+    d.Finish();
+    pc.spread = ParseSpread(c.Map("spread"));
+    c.Finish();
+    out.push_back(pc);
+  }
+  return out;
+}
+
+Variant ToVariant(YamlMap& ctrl_owner, const ControllerSpec& c) {
+  if (c.family_name == "state_feedback") return Variant::kStateFeedback;
+  if (c.variant == "basic") return Variant::kBasic;
+  if (c.variant == "integral") return Variant::kIntegral;
+  if (c.variant == "linear") return Variant::kLinear;
+  if (c.variant == "feedforward_nonlinear") return Variant::kFeedforwardNonlinear;
+  ctrl_owner.Fail("controller", "variant basic, feedforward_nonlinear, integral or linear "
+                                "(feedforward_linear is not available in ensembles)");
+}
+
+std::vector<ensemble::DesignSpec> ParseDesigns(YamlMap& root, const SuboffModel& model) {
+  const YAML::Node list = root.Raw("designs");
+  if (!list.IsSequence() || list.size() == 0)
+    root.Fail("designs", "a list of designs {label, controller[, eta_over_eta_crit]}");
+  std::vector<ensemble::DesignSpec> out;
+  for (size_t i = 0; i < list.size(); ++i) {
+    YamlMap d(list[i], root.file(), root.KeyPath("designs") + "[" + std::to_string(i) + "]");
+    ensemble::DesignSpec ds;
+    ds.label = d.String("label");
+    for (const auto& prev : out)
+      if (prev.label == ds.label) d.Fail("label", "a label no other design has");
+    YamlMap ctrl = d.Map("controller");
+    const ControllerSpec c = ParseController(ctrl, model);
+    ds.law = c.law;
+    ds.variant = ToVariant(d, c);
+    if (d.Has("eta_over_eta_crit")) {
+      ds.eta_over_eta_crit = d.Number("eta_over_eta_crit");
+      if (ds.eta_over_eta_crit < 0) d.Fail("eta_over_eta_crit", "a non-negative ratio");
+      if (c.family_name != "sliding_mode" || c.law.planes != std::vector<int>{kStern})
+        d.Fail("eta_over_eta_crit", "a stern-plane sliding mode controller (Eq. 179)");
+    }
+    if (ds.variant == Variant::kFeedforwardNonlinear && !(ds.eta_over_eta_crit > 0))
+      d.Fail("eta_over_eta_crit", "a positive ratio with feedforward: S_f (Eq. 190) divides by eta");
+    d.Finish();
+    out.push_back(ds);
+  }
+  return out;
+}
+
+ensemble::MetricOptions ParseMetrics(YamlMap m, double* required, double t_end_s) {
+  ensemble::MetricOptions o;
+  o.window_from_s = m.Number("window_from_s");
+  if (!(o.window_from_s >= 0 && o.window_from_s < t_end_s))
+    m.Fail("window_from_s", "a start of the evaluation window inside the run");
+  o.within_band_ft = m.Number("within_band_ft");
+  if (!(o.within_band_ft > 0)) m.Fail("within_band_ft", "a positive band in ft");
+  *required = m.Number("within_required_fraction");
+  if (!(*required > 0 && *required <= 1))
+    m.Fail("within_required_fraction", "a fraction of time with 0 < f <= 1");
+  o.reach_band_ft = m.NumberOr("reach_band_ft", 1.0);
+  if (!(o.reach_band_ft > 0)) m.Fail("reach_band_ft", "a positive band in ft");
+  if (m.Has("broach_depth_ft")) o.broach_depth_ft = m.Number("broach_depth_ft");
+  o.settle_window_s = m.Number("settle_window_s");
+  if (!(o.settle_window_s > 0 && o.settle_window_s < t_end_s))
+    m.Fail("settle_window_s", "a positive window shorter than the run");
+  o.settle_band_ft = m.Number("settle_band_ft");
+  if (!(o.settle_band_ft > 0)) m.Fail("settle_band_ft", "a positive band in ft");
+  o.divergence_ft = m.Number("divergence_ft");
+  if (!(o.divergence_ft > 0)) m.Fail("divergence_ft", "a positive depth error in ft");
+  m.Finish();
+  return o;
+}
+
+}  // namespace
+
+EnsembleSpec ParseEnsembleSpec(const Scenario& s) {
+  static const std::vector<std::string> kSections = {"name", "kind", "description", "model",
+                                                     "reference", "ensemble"};
+  for (const auto& kv : s.extra) {
+    const std::string key = kv.first.Scalar();
+    if (std::find(kSections.begin(), kSections.end(), key) == kSections.end())
+      throw InputError(s.file, key, kv.second.Mark().line + 1,
+                       "only the section 'ensemble' with kind ensemble");
+  }
+  const YAML::Node node = s.extra["ensemble"];
+  if (!node.IsDefined()) throw InputError(s.file, "ensemble", 0, "an 'ensemble' section");
+  YamlMap root(node, s.file, "ensemble");
+  EnsembleSpec spec;
+  ensemble::EnsemblePlan& p = spec.plan;
+  p.nominal = s.model;
+  const int members = root.Integer("members");
+  if (members < 1 || members > 10'000'000) root.Fail("members", "a member count in [1, 10^7]");
+  p.members = static_cast<std::uint64_t>(members);
+  const int seed = root.Integer("seed");
+  if (seed < 0) root.Fail("seed", "a non-negative integer seed");
+  p.seed = static_cast<std::uint64_t>(seed);
+  const int full = root.Integer("full_size_members");
+  if (full < members) root.Fail("full_size_members", "at least `members`");
+  spec.full_size_members = static_cast<std::uint64_t>(full);
+  p.integrator = ParseIntegrator(root.Map("simulation"));
+  p.initial_plant = ParseInitial(root.Map("initial_state"));
+  if (root.Has("depth_commands")) p.depth_commands = ParseCommands(root, p.integrator.t_end_s);
+  else p.depth_commands = {sim::DepthCommand{0.0, 0.0}};
+  p.metrics = ParseMetrics(root.Map("metrics"), &spec.within_required_fraction, p.integrator.t_end_s);
+  p.member_critical_gain = root.BoolOr("member_critical_gain", false);
+  p.cases = ParseCases(root);
+  p.designs = ParseDesigns(root, s.model);
+  root.Finish();
+  return spec;
+}
+
+}  // namespace smc::scenario

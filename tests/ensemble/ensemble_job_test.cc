@@ -1,0 +1,120 @@
+// The ensemble scenario kind end to end: parsing and its errors, determinism over thread
+// counts and single-member recomputation, the exact JSON round trip, the assembled report.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "pipeline/common/input_error.h"
+#include "pipeline/ensemble/aggregate.h"
+#include "pipeline/ensemble/member_json.h"
+#include "pipeline/runner/ensemble_job.h"
+#include "pipeline/scenario/ensemble_spec.h"
+#include "tests/ensemble/reduced_ensemble.h"
+
+namespace smc::ensemble {
+namespace {
+
+using testing::ReducedEnsembleYaml;
+using testing::TempDir;
+using testing::WriteFile;
+
+scenario::Scenario Load(const std::string& name, const std::string& yaml) {
+  return scenario::LoadScenario(WriteFile(TempDir(name) / "s.yaml", yaml));
+}
+
+std::string Dump(const std::vector<MemberResult>& ms) {
+  std::string out;
+  for (const auto& m : ms) out += ToJson(m).dump() + "\n";
+  return out;
+}
+
+TEST(EnsembleJob, SameNumbersOnOneAndTwoThreadsAndAlone) {
+  const scenario::Scenario s = Load("threads", ReducedEnsembleYaml(6));
+  const scenario::EnsembleSpec spec = scenario::ParseEnsembleSpec(s);
+  const PreparedEnsemble e = PrepareEnsemble(spec.plan);
+  ASSERT_TRUE(e.ok()) << e.Failures();
+  const auto one = RunMembers(e, 0, 6, 1);
+  const auto two = RunMembers(e, 0, 6, 2);
+  EXPECT_EQ(Dump(one), Dump(two));
+  EXPECT_EQ(ToJson(RunMember(e, 4)).dump(), ToJson(one[4]).dump());
+  // Split ranges give the same members as one range.
+  auto a = RunMembers(e, 0, 2, 2), b = RunMembers(e, 2, 6, 1);
+  a.insert(a.end(), b.begin(), b.end());
+  EXPECT_EQ(Dump(a), Dump(one));
+}
+
+TEST(EnsembleJob, NominalCaseMembersAreIdenticalAndSpreadMembersDiffer) {
+  const scenario::Scenario s = Load("nominal", ReducedEnsembleYaml(3));
+  const PreparedEnsemble e = PrepareEnsemble(scenario::ParseEnsembleSpec(s).plan);
+  const auto ms = RunMembers(e, 0, 3, 2);
+  for (std::size_t d = 0; d < 2; ++d) {
+    EXPECT_EQ(ms[0].records[1][d].metrics.rms_about_command_ft,
+              ms[2].records[1][d].metrics.rms_about_command_ft);
+    EXPECT_NE(ms[0].records[0][d].metrics.rms_about_command_ft,
+              ms[2].records[0][d].metrics.rms_about_command_ft);
+  }
+  // The basic law at twice its critical gain settles on the nominal plant, off z = 0
+  // (Eq. 178: the basic law keeps a steady depth error under a moment).
+  const MemberMetrics& m = ms[0].records[1][0].metrics;
+  EXPECT_FALSE(m.diverged);
+  EXPECT_TRUE(m.settled);
+  EXPECT_GT(std::abs(m.steady_error_ft), 0.1);
+}
+
+TEST(EnsembleJob, MemberJsonRoundTripIsExact) {
+  const scenario::Scenario s = Load("json", ReducedEnsembleYaml(2));
+  const PreparedEnsemble e = PrepareEnsemble(scenario::ParseEnsembleSpec(s).plan);
+  const MemberResult m = RunMember(e, 1);
+  const MemberResult back = MemberFromJson(nlohmann::json::parse(ToJson(m).dump()));
+  EXPECT_EQ(ToJson(back).dump(), ToJson(m).dump());
+  for (std::size_t c = 0; c < 2; ++c)
+    for (std::size_t d = 0; d < 2; ++d)
+      EXPECT_EQ(back.records[c][d].metrics.rms_plane_rate_rad_s, m.records[c][d].metrics.rms_plane_rate_rad_s);
+  EXPECT_THROW(MemberFromJson(nlohmann::json::parse(R"({"member": 1})")), std::invalid_argument);
+}
+
+TEST(EnsembleJob, ReportFromMembers) {
+  const scenario::Scenario s = Load("report", ReducedEnsembleYaml(4));
+  const scenario::EnsembleSpec spec = scenario::ParseEnsembleSpec(s);
+  const PreparedEnsemble e = PrepareEnsemble(spec.plan);
+  auto ms = RunMembers(e, 0, 4, 2);
+  const runner::JobOutput out = runner::AssembleEnsembleReport(s, spec, e, ms);
+  const auto& c0 = out.result["ensemble"]["cases"][0];
+  EXPECT_EQ(c0["designs"][0]["probabilities"]["diverged"]["n"], 4);
+  EXPECT_EQ(c0["pairs"].size(), 1u);
+  EXPECT_NE(out.markdown.find("Paired comparison"), std::string::npos);
+  ms.pop_back();
+  EXPECT_THROW(runner::AssembleEnsembleReport(s, spec, e, ms), std::invalid_argument);
+}
+
+struct BadCase {
+  std::string name, spread, key, expected;
+};
+
+class BadSpread : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadSpread, NamesKeyAndExpectation) {
+  const BadCase& c = GetParam();
+  try {
+    Load("bad", ReducedEnsembleYaml(2, c.spread));
+    FAIL() << c.spread;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), c.key) << e.what();
+    EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << e.what();
+    EXPECT_GT(e.line(), 0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Spreads, BadSpread,
+    ::testing::Values(BadCase{"negative", "blanket: -0.1", "ensemble.cases[0].spread.blanket", "negative"},
+                      BadCase{"too_wide", "blanket: 0.5", "ensemble.cases[0].spread.blanket", "wider than"},
+                      BadCase{"entry_too_wide", "A: [[0, 0, 0, 0], [0, 0, 0.4, 0]]", "ensemble.cases[0].spread.A",
+                              "A[1][2]"},
+                      BadCase{"blanket_and_entries", "blanket: 0.1, A: [[0, 0, 0, 0], [0, 0, 0, 0]]",
+                              "ensemble.cases[0].spread.blanket", "not both"},
+                      BadCase{"wrong_size", "B: [[0, 0]]", "ensemble.cases[0].spread.B", ""}),
+    [](const ::testing::TestParamInfo<BadCase>& i) { return i.param.name; });
+
+}  // namespace
+}  // namespace smc::ensemble
