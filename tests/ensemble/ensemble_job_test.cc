@@ -96,7 +96,7 @@ class BadSpread : public ::testing::TestWithParam<BadCase> {};
 TEST_P(BadSpread, NamesKeyAndExpectation) {
   const BadCase& c = GetParam();
   try {
-    Load("bad", ReducedEnsembleYaml(2, c.spread));
+    Load("bad_" + c.name, ReducedEnsembleYaml(2, c.spread));
     FAIL() << c.spread;
   } catch (const InputError& e) {
     EXPECT_EQ(e.key(), c.key) << e.what();
