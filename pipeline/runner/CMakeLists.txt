@@ -5,5 +5,5 @@ target_link_libraries(smc_runner PUBLIC smc_scenario smc_steady_state smc_design
                       smc_report smc_simulate smc_render smc_waves smc_periscope NLopt::nlopt Threads::Threads)
 
 add_executable(smc_repro main.cc)
-target_link_libraries(smc_repro PRIVATE smc_runner CLI11::CLI11)
+target_link_libraries(smc_repro PRIVATE smc_runner smc_diff CLI11::CLI11)
 set_target_properties(smc_repro PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/pipeline)

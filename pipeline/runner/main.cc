@@ -2,6 +2,7 @@
 //   smc_repro run --scenario scenarios/table13.yaml [--out reports/table13]
 //   smc_repro reproduce --scenarios scenarios --out reports [--jobs 2]
 //   smc_repro check --scenario FILE        (parse only)
+//   smc_repro diff OLD NEW                 (report trees cell by cell; pipeline/diff/)
 // Exit status: 0 done, 2 bad input (nothing written), 1 a solver failed (reported in the
 // report; for `reproduce` only with --strict, otherwise the failing reports are listed).
 #include <CLI/CLI.hpp>
@@ -11,6 +12,7 @@
 
 #include "pipeline/common/input_error.h"
 #include "pipeline/common/parallel_map.h"
+#include "pipeline/diff/diff_command.h"
 #include "pipeline/report/report_dir.h"
 #include "pipeline/runner/job.h"
 
@@ -93,6 +95,7 @@ int main(int argc, char** argv) {
   reproduce->add_flag("--strict", strict, "exit 1 when any report records a solver failure");
   auto* check = app.add_subcommand("check", "parse a scenario and print the resolved form");
   check->add_option("--scenario", scenario_file, "scenario YAML file")->required();
+  diff::DiffCommand diff_command(app);  // smc_repro diff OLD NEW (pipeline/diff/)
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -109,6 +112,7 @@ int main(int argc, char** argv) {
       return o.solver_failures ? 1 : 0;
     }
     if (*reproduce) return Reproduce(scenarios_dir, out_dir.empty() ? "reports" : out_dir, jobs, strict);
+    if (diff_command.Chosen()) return diff_command.Run(std::cout);
     if (*check) {
       const scenario::Scenario s = scenario::LoadScenario(scenario_file);
       std::cout << s.resolved.dump(2) << "\n";

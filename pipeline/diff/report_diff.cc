@@ -1,0 +1,273 @@
+#include "pipeline/diff/report_diff.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "pipeline/common/input_error.h"
+#include "pipeline/diff/cells.h"
+#include "pipeline/diff/tolerance.h"
+#include "pipeline/diff/tree_io.h"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace smc::diff {
+
+namespace {
+
+// Keys whose values say where and when a report was made, not what it found.
+bool IsProvenanceKey(const std::string& key) {
+  static const std::set<std::string> keys = {"provenance", "git_revision", "host",          "started_utc",
+                                             "libraries",  "wall_time_s",  "process_time_s"};
+  return keys.count(key) > 0;
+}
+
+// What a report folder's result.json says about the whole folder: its scenario kind and the
+// provenance strings to mask in its text files.
+struct ReportInfo {
+  std::string kind;
+  std::vector<std::string> provenance_values;
+};
+
+void CollectProvenance(const json& j, std::vector<std::string>* out) {
+  if (j.is_object() || j.is_array()) {
+    for (const auto& v : j) CollectProvenance(v, out);
+  } else if (j.is_string()) {
+    out->push_back(j.get<std::string>());
+  }
+}
+
+void CollectProvenanceValues(const json& j, std::vector<std::string>* out) {
+  if (!j.is_object()) return;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (IsProvenanceKey(it.key())) CollectProvenance(it.value(), out);
+    else CollectProvenanceValues(it.value(), out);
+  }
+}
+
+ReportInfo ReadReportInfo(const fs::path& tree, const std::string& file) {
+  ReportInfo info;
+  const auto slash = file.find('/');
+  if (slash == std::string::npos) {
+    info.kind = "index";
+    return info;
+  }
+  const fs::path result = tree / file.substr(0, slash) / "result.json";
+  if (!fs::is_regular_file(result)) return info;
+  const json j = ParseJson(result);
+  if (j.contains("scenario") && j["scenario"].is_object() && j["scenario"].contains("kind") &&
+      j["scenario"]["kind"].is_string())
+    info.kind = j["scenario"]["kind"].get<std::string>();
+  CollectProvenanceValues(j, &info.provenance_values);
+  std::sort(info.provenance_values.begin(), info.provenance_values.end(),
+            [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
+  return info;
+}
+
+// Replaces each whole-word occurrence of a provenance value by "<provenance>".
+std::string MaskProvenance(std::string text, const std::vector<std::string>& values) {
+  auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (const auto& v : values) {
+    if (v.empty()) continue;
+    for (size_t pos = text.find(v); pos != std::string::npos; pos = text.find(v, pos)) {
+      const bool left = pos == 0 || !word(text[pos - 1]);
+      const bool right = pos + v.size() >= text.size() || !word(text[pos + v.size()]);
+      if (left && right) {
+        text.replace(pos, v.size(), "<provenance>");
+        pos += 12;
+      } else {
+        pos += v.size();
+      }
+    }
+  }
+  return text;
+}
+
+std::string Describe(const Tolerance& t) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%s: rel %g, abs %g", t.name.c_str(), t.relative, t.absolute);
+  return buf;
+}
+
+// ---- result.json -------------------------------------------------------------------
+
+void Flatten(const json& j, const std::string& path, const std::string& key, std::vector<std::pair<std::string, const json*>>* out) {
+  if (IsProvenanceKey(key)) return;
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) Flatten(it.value(), path + "/" + it.key(), it.key(), out);
+  } else if (j.is_array()) {
+    for (size_t i = 0; i < j.size(); ++i) Flatten(j[i], path + "/" + std::to_string(i), key, out);
+  } else {
+    out->emplace_back(path, &j);
+  }
+}
+
+std::string LastKey(const std::string& path, const std::string& fallback) {
+  // The last path element that is a name, not an array index.
+  size_t end = path.size();
+  while (end > 0) {
+    const size_t start = path.rfind('/', end - 1);
+    const std::string part = path.substr(start + 1, end - start - 1);
+    if (!part.empty() && !std::all_of(part.begin(), part.end(), ::isdigit)) return part;
+    if (start == 0 || start == std::string::npos) break;
+    end = start;
+  }
+  return fallback;
+}
+
+void DiffJson(const std::string& file, const json& a, const json& b, const std::string& kind, TreeDiff* d) {
+  std::vector<std::pair<std::string, const json*>> fa, fb;
+  Flatten(a, "", "", &fa);
+  Flatten(b, "", "", &fb);
+  std::map<std::string, const json*> mb(fb.begin(), fb.end());
+  std::set<std::string> in_a;
+  for (const auto& [path, va] : fa) {
+    in_a.insert(path);
+    const auto it = mb.find(path);
+    if (it == mb.end()) {
+      d->changes.push_back({file, path, va->dump(), "", "", Change::Type::kRemoved});
+      continue;
+    }
+    const json* vb = it->second;
+    ++d->cells_compared;
+    if (va->is_number() && vb->is_number()) {
+      const Tolerance& t = ToleranceFor(kind, LastKey(path, ""));
+      if (!Within(va->get<double>(), vb->get<double>(), t))
+        d->changes.push_back({file, path, va->dump(), vb->dump(), Describe(t), Change::Type::kNumber});
+    } else if (va->dump() != vb->dump()) {
+      d->changes.push_back({file, path, va->dump(), vb->dump(), "", Change::Type::kText});
+    }
+  }
+  for (const auto& [path, vb] : fb)
+    if (!in_a.count(path)) d->changes.push_back({file, path, "", vb->dump(), "", Change::Type::kAdded});
+}
+
+// ---- rows of CSV and text files ----------------------------------------------------
+
+// Pairs of row indices (-1 for "absent on that side") in file order, matching equal
+// skeletons by a longest common subsequence.
+std::vector<std::pair<int, int>> Align(const std::vector<Row>& a, const std::vector<Row>& b) {
+  const int n = int(a.size()), m = int(b.size());
+  int lo = 0;
+  while (lo < n && lo < m && a[lo].skeleton == b[lo].skeleton) ++lo;
+  int hi_a = n, hi_b = m;
+  while (hi_a > lo && hi_b > lo && a[hi_a - 1].skeleton == b[hi_b - 1].skeleton) --hi_a, --hi_b;
+  const int na = hi_a - lo, nb = hi_b - lo;
+  std::vector<std::pair<int, int>> pairs;
+  for (int k = 0; k < lo; ++k) pairs.emplace_back(k, k);
+  if (double(na) * double(nb) > 4e6) {  // too large to align: the middle is removed, then added
+    for (int i = 0; i < na; ++i) pairs.emplace_back(lo + i, -1);
+    for (int j = 0; j < nb; ++j) pairs.emplace_back(-1, lo + j);
+    for (int k = 0; k < n - hi_a; ++k) pairs.emplace_back(hi_a + k, hi_b + k);
+    return pairs;
+  }
+  std::vector<std::vector<int>> lcs(size_t(na + 1), std::vector<int>(size_t(nb + 1), 0));
+  for (int i = na - 1; i >= 0; --i)
+    for (int j = nb - 1; j >= 0; --j)
+      lcs[i][j] = a[lo + i].skeleton == b[lo + j].skeleton ? lcs[i + 1][j + 1] + 1
+                                                            : std::max(lcs[i + 1][j], lcs[i][j + 1]);
+  int i = 0, j = 0;
+  while (i < na || j < nb) {
+    if (i < na && j < nb && a[lo + i].skeleton == b[lo + j].skeleton) pairs.emplace_back(lo + i++, lo + j++);
+    else if (j < nb && (i == na || lcs[i][j + 1] >= lcs[i + 1][j])) pairs.emplace_back(-1, lo + j++);
+    else pairs.emplace_back(lo + i++, -1);
+  }
+  for (int k = 0; k < n - hi_a; ++k) pairs.emplace_back(hi_a + k, hi_b + k);
+  return pairs;
+}
+
+std::string Shorten(const std::string& s) { return s.size() <= 160 ? s : s.substr(0, 157) + "..."; }
+
+void DiffRows(const std::string& file, const std::vector<Row>& a, const std::vector<Row>& b, const std::string& kind,
+              TreeDiff* d) {
+  for (const auto& [i, j] : Align(a, b)) {
+    if (j < 0) {
+      d->changes.push_back({file, "line " + std::to_string(a[i].line), Shorten(a[i].display), "", "", Change::Type::kRemoved});
+      continue;
+    }
+    if (i < 0) {
+      d->changes.push_back({file, "line " + std::to_string(b[j].line), "", Shorten(b[j].display), "", Change::Type::kAdded});
+      continue;
+    }
+    ++d->cells_compared;  // the row's text
+    for (size_t k = 0; k < a[i].numbers.size(); ++k) {
+      const NumberCell& x = a[i].numbers[k];
+      const NumberCell& y = b[j].numbers[k];
+      ++d->cells_compared;
+      const Tolerance& t = ToleranceFor(kind, x.column);
+      if (Within(x.value, y.value, t, std::max(x.printed_unit, y.printed_unit))) continue;
+      std::string where = "line " + std::to_string(b[j].line);
+      where += x.column.empty() ? ", number " + std::to_string(k + 1) : ", column " + x.column;
+      where += " (in: " + Shorten(b[j].display) + ")";
+      d->changes.push_back({file, where, x.text, y.text, Describe(t), Change::Type::kNumber});
+    }
+  }
+}
+
+bool IsBinary(const std::string& file, const std::string& content) {
+  return fs::path(file).extension() == ".png" || content.find('\0') != std::string::npos;
+}
+
+void DiffFile(const fs::path& old_dir, const fs::path& new_dir, const std::string& file, TreeDiff* d) {
+  const std::string a = ReadFile(old_dir / file), b = ReadFile(new_dir / file);
+  if (IsBinary(file, a) || IsBinary(file, b)) return;
+  const ReportInfo ia = ReadReportInfo(old_dir, file), ib = ReadReportInfo(new_dir, file);
+  const std::string kind = ib.kind.empty() ? ia.kind : ib.kind;
+  const std::string ext = fs::path(file).extension().string();
+  if (ext == ".json") {
+    DiffJson(file, ParseJson(old_dir / file), ParseJson(new_dir / file), kind, d);
+  } else if (ext == ".csv") {
+    DiffRows(file, CsvRows((old_dir / file).string(), MaskProvenance(a, ia.provenance_values)),
+             CsvRows((new_dir / file).string(), MaskProvenance(b, ib.provenance_values)), kind, d);
+  } else {
+    DiffRows(file, TextRows(MaskProvenance(a, ia.provenance_values)), TextRows(MaskProvenance(b, ib.provenance_values)),
+             kind, d);
+  }
+}
+
+}  // namespace
+
+TreeDiff DiffTrees(const std::string& old_dir, const std::string& new_dir) {
+  const std::vector<std::string> a = ListFiles(old_dir), b = ListFiles(new_dir);
+  TreeDiff d;
+  std::vector<std::string> both;
+  std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(both));
+  for (const auto& f : a)
+    if (!std::binary_search(b.begin(), b.end(), f)) d.changes.push_back({f, "", "", "", "", Change::Type::kRemovedFile});
+  for (const auto& f : b)
+    if (!std::binary_search(a.begin(), a.end(), f)) d.changes.push_back({f, "", "", "", "", Change::Type::kAddedFile});
+  for (const auto& f : both) {
+    DiffFile(old_dir, new_dir, f, &d);
+    ++d.files_compared;
+  }
+  return d;
+}
+
+std::string FormatDiff(const TreeDiff& d) {
+  std::string out;
+  int added = 0, removed = 0;
+  for (const auto& c : d.changes) {
+    switch (c.type) {
+      case Change::Type::kAddedFile: out += "added file: " + c.file + "\n", ++added; break;
+      case Change::Type::kRemovedFile: out += "removed file: " + c.file + "\n", ++removed; break;
+      case Change::Type::kAdded: out += c.file + " " + c.where + ": added: " + c.new_text + "\n"; break;
+      case Change::Type::kRemoved: out += c.file + " " + c.where + ": removed: " + c.old_text + "\n"; break;
+      case Change::Type::kNumber:
+        out += c.file + " " + c.where + ": " + c.old_text + " -> " + c.new_text + " (outside " + c.tolerance + ")\n";
+        break;
+      case Change::Type::kText: out += c.file + " " + c.where + ": " + c.old_text + " -> " + c.new_text + "\n"; break;
+    }
+  }
+  const int cells = int(d.changes.size()) - added - removed;
+  out += d.Equal() ? "equal: " : "CHANGED: ";
+  out += std::to_string(d.files_compared) + " files and " + std::to_string(d.cells_compared) +
+         " cells compared; " + std::to_string(cells) + " changed cells, " + std::to_string(added) +
+         " added files, " + std::to_string(removed) + " removed files\n";
+  return out;
+}
+
+}  // namespace smc::diff

@@ -1,0 +1,162 @@
+#include "pipeline/diff/report_diff.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "pipeline/common/input_error.h"
+#include "pipeline/diff/diff_command.h"
+#include "tests/diff/tree_fixture.h"
+
+namespace smc::diff {
+namespace {
+
+using Type = Change::Type;
+
+bool Has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST_F(Trees, IdenticalTreesAreEqual) {
+  Both("t/result.json", Result("steady_state", "-0.9767773015321464"));
+  Both("t/table.csv", "quantity,value,flag\nw_ss,-0.9768,ok\n");
+  Both("index.md", "# index\n| t | 31 cells |\n");
+  const TreeDiff d = DiffTrees(Old(), New());
+  EXPECT_TRUE(d.Equal()) << FormatDiff(d);
+  EXPECT_EQ(d.files_compared, 3);
+  EXPECT_GT(d.cells_compared, 5);
+  EXPECT_TRUE(Has(FormatDiff(d), "equal: 3 files"));
+}
+
+TEST_F(Trees, ProvenanceIsIgnoredInJsonAndMaskedInText) {
+  Write("old", "t/result.json", Result("steady_state", "1.5", "ok", "b96f9d2bddf6", "vm"));
+  Write("new", "t/result.json", Result("steady_state", "1.5", "ok", "0123456789ab", "ci-runner"));
+  Write("old", "t/table.md", "Revision b96f9d2bddf6, 2026-12-13T03:34:20Z, host vm; 1.5 ft\n");
+  Write("new", "t/table.md", "Revision 0123456789ab, 2026-12-13T03:34:20Z, host ci-runner; 1.5 ft\n");
+  const TreeDiff d = DiffTrees(Old(), New());
+  EXPECT_TRUE(d.Equal()) << FormatDiff(d);
+}
+
+TEST_F(Trees, ANumberIsHeldToTheClassOfItsReportKind) {
+  // 1e-5 relative: inside optimiser_path (1e-3), outside converged_solver (1e-7).
+  Write("old", "opt/result.json", Result("optimisation", "1.098"));
+  Write("new", "opt/result.json", Result("optimisation", "1.09801"));
+  Write("old", "ss/result.json", Result("steady_state", "1.098"));
+  Write("new", "ss/result.json", Result("steady_state", "1.09801"));
+  const TreeDiff d = DiffTrees(Old(), New());
+  ASSERT_EQ(d.changes.size(), 1u) << FormatDiff(d);
+  EXPECT_EQ(d.changes[0].file, "ss/result.json");
+  EXPECT_EQ(d.changes[0].where, "/rows/0/value");
+  EXPECT_EQ(d.changes[0].type, Type::kNumber);
+  const std::string text = FormatDiff(d);
+  EXPECT_TRUE(Has(text, "ss/result.json /rows/0/value: 1.098 -> 1.09801 (outside converged_solver")) << text;
+  EXPECT_TRUE(Has(text, "CHANGED: 2 files")) << text;
+}
+
+TEST_F(Trees, TextMustBeEqualExactly) {
+  Write("old", "t/result.json", Result("optimisation", "1.0", "ok"));
+  Write("new", "t/result.json", Result("optimisation", "1.0", "EXCEEDS"));
+  const TreeDiff d = DiffTrees(Old(), New());
+  ASSERT_EQ(d.changes.size(), 1u) << FormatDiff(d);
+  EXPECT_EQ(d.changes[0].type, Type::kText);
+  EXPECT_TRUE(Has(FormatDiff(d), "/rows/0/flag: \"ok\" -> \"EXCEEDS\"")) << FormatDiff(d);
+}
+
+TEST_F(Trees, AJsonLeafOnOneSideOnlyIsAChange) {
+  Both("t/result.json", Result("optimisation", "1.0"));
+  Write("old", "u/result.json", "{\"scenario\": {\"kind\": \"optimisation\"}, \"a\": 1}");
+  Write("new", "u/result.json", "{\"scenario\": {\"kind\": \"optimisation\"}, \"b\": 1}");
+  const TreeDiff d = DiffTrees(Old(), New());
+  ASSERT_EQ(d.changes.size(), 2u) << FormatDiff(d);
+  EXPECT_EQ(d.changes[0].type, Type::kRemoved);
+  EXPECT_EQ(d.changes[1].type, Type::kAdded);
+}
+
+TEST_F(Trees, CsvCellsAreComparedPerColumnWithTheirPrintedDigit) {
+  Both("t/result.json", Result("steady_state", "1.0"));
+  Write("old", "t/table.csv", "quantity,Published,Reproduced,flag\nw_ss,-0.9606,-0.9768,ok\nq_ss,0,0.1234,ok\n");
+  // -0.9769: one unit of the printed digit (a rounding of values within tolerance);
+  // 0.1240: six units, a change.
+  Write("new", "t/table.csv", "quantity,Published,Reproduced,flag\nw_ss,-0.9606,-0.9769,ok\nq_ss,0,0.1240,ok\n");
+  const TreeDiff d = DiffTrees(Old(), New());
+  ASSERT_EQ(d.changes.size(), 1u) << FormatDiff(d);
+  EXPECT_TRUE(Has(FormatDiff(d), "t/table.csv line 3, column Reproduced (in: q_ss,0,0.1240,ok): 0.1234 -> 0.1240"))
+      << FormatDiff(d);
+}
+
+TEST_F(Trees, ACountInProseIsNotRoundedAway) {
+  Both("t/result.json", Result("optimisation", "1.0"));
+  Write("old", "t/table.md", "3 of 4 observations agree\n");
+  Write("new", "t/table.md", "4 of 4 observations agree\n");
+  const TreeDiff d = DiffTrees(Old(), New());
+  ASSERT_EQ(d.changes.size(), 1u) << FormatDiff(d);
+  EXPECT_TRUE(Has(FormatDiff(d), "line 1, number 1")) << FormatDiff(d);
+}
+
+TEST_F(Trees, AnInsertedRowIsOneAddedRow) {
+  Both("t/result.json", Result("optimisation", "1.0"));
+  Write("old", "t/table.md", "| a | 1.0 |\n| b | 2.0 |\n| c | 3.0 |\n");
+  Write("new", "t/table.md", "| a | 1.0 |\n| b | 2.0 |\n| planes at limit | 97 % |\n| c | 3.0 |\n");
+  const TreeDiff d = DiffTrees(Old(), New());
+  ASSERT_EQ(d.changes.size(), 1u) << FormatDiff(d);
+  EXPECT_EQ(d.changes[0].type, Type::kAdded);
+  EXPECT_TRUE(Has(FormatDiff(d), "t/table.md line 3: added: | planes at limit | 97 % |")) << FormatDiff(d);
+}
+
+TEST_F(Trees, AChangedTextRowShowsBothVersions) {
+  Both("t/result.json", Result("optimisation", "1.0"));
+  Write("old", "t/table.md", "verdict: agrees\n");
+  Write("new", "t/table.md", "verdict: disagrees\n");
+  const std::string text = FormatDiff(DiffTrees(Old(), New()));
+  EXPECT_TRUE(Has(text, "removed: verdict: agrees")) << text;
+  EXPECT_TRUE(Has(text, "added: verdict: disagrees")) << text;
+}
+
+TEST_F(Trees, AFileOnOneSideOnlyIsAChange) {
+  Both("t/result.json", Result("simulation", "1.0"));
+  Write("new", "t/diagram.svg", "<svg/>\n");
+  Write("old", "t/old.csv", "a\n1\n");
+  const TreeDiff d = DiffTrees(Old(), New());
+  ASSERT_EQ(d.changes.size(), 2u) << FormatDiff(d);
+  const std::string text = FormatDiff(d);
+  EXPECT_TRUE(Has(text, "added file: t/diagram.svg")) << text;
+  EXPECT_TRUE(Has(text, "removed file: t/old.csv")) << text;
+  EXPECT_TRUE(Has(text, "0 changed cells, 1 added files, 1 removed files")) << text;
+}
+
+TEST_F(Trees, ImagesAreComparedByPresenceOnly) {
+  Write("old", "t/figure28.png", std::string("\x89PNG\0old", 8));
+  Write("new", "t/figure28.png", std::string("\x89PNG\0new", 8));
+  EXPECT_TRUE(DiffTrees(Old(), New()).Equal());
+  Write("old", "t/figure29.png", "x");
+  EXPECT_FALSE(DiffTrees(Old(), New()).Equal());
+}
+
+TEST_F(Trees, AMissingTreeIsBadInput) {
+  Both("t/result.json", Result("simulation", "1.0"));
+  EXPECT_THROW(DiffTrees(Old(), Old() + "-missing"), InputError);
+}
+
+TEST_F(Trees, BrokenJsonIsBadInputNamingTheFileAndLine) {
+  Write("old", "t/result.json", "{\n  \"a\": 1,\n  \"b\": \n}\n");
+  Write("new", "t/result.json", "{\"a\": 1}");
+  try {
+    DiffTrees(Old(), New());
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(Has(e.file(), "old/t/result.json")) << e.file();
+    EXPECT_EQ(e.line(), 4);
+  }
+}
+
+TEST_F(Trees, TheCommandExitsZeroWhenEqualOneOnAChange) {
+  Both("t/result.json", Result("steady_state", "1.0"));
+  std::ostringstream out;
+  EXPECT_EQ(RunDiff({Old(), New()}, false, out), 0);
+  Write("new", "t/result.json", Result("steady_state", "2.0"));
+  EXPECT_EQ(RunDiff({Old(), New()}, false, out), 1);
+  EXPECT_TRUE(Has(out.str(), "1.0 -> 2.0")) << out.str();
+  EXPECT_THROW(RunDiff({Old()}, false, out), InputError);
+  EXPECT_THROW(RunDiff({Old(), New(), New()}, true, out), InputError);
+}
+
+}  // namespace
+}  // namespace smc::diff
