@@ -40,7 +40,8 @@ namespace {
 std::string KindClass(const std::string& kind) {
   if (kind == "control_laws" || kind == "gain_audit") return "closed_form";
   if (kind == "steady_state") return "converged_solver";
-  if (kind == "simulation") return "integration";
+  // An ensemble runs the stern-plane laws on drawn plants with the same integrator settings.
+  if (kind == "simulation" || kind == "ensemble") return "integration";
   if (kind == "optimisation" || kind == "approach" || kind == "comparison_summary") return "optimiser_path";
   // index.md repeats every report's summary line; each number is held to its own class in
   // its own report, so the index uses the loosest.

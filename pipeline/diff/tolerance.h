@@ -9,7 +9,7 @@
 //   closed_form       arithmetic on printed numbers and the model: Utkin's method, the
 //                     Riccati solution (SLICOT), eigenvalues, the audit of printed surfaces.
 //   converged_solver  roots found by Ceres to a tight tolerance (steady states, eta_crit).
-//   integration       results of the Dormand-Prince runs at rtol 1e-6 (Figures 28-33):
+//   integration       results of the Dormand-Prince runs at rtol 1e-6 (Figures 28-33, ensembles):
 //                     a flipped step acceptance moves them at the level of the error control.
 //   step_counts       accepted steps and right-hand-side evaluations of an adaptive run.
 //   optimiser_path    numbers at the end of an optimiser's path (calibrated wave scales,

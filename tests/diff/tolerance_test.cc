@@ -45,6 +45,7 @@ TEST(Tolerance, ClassFollowsTheScenarioKindAndTheKey) {
   EXPECT_EQ(ToleranceFor("simulation", "z").name, "integration");
   EXPECT_EQ(ToleranceFor("simulation", "steps").name, "step_counts");
   EXPECT_EQ(ToleranceFor("simulation", "rhs_evaluations").name, "step_counts");
+  EXPECT_EQ(ToleranceFor("ensemble", "rms_error_ft").name, "integration");
   EXPECT_EQ(ToleranceFor("optimisation", "rms_error_ft").name, "optimiser_path");
   EXPECT_EQ(ToleranceFor("optimisation", "steps").name, "optimiser_path");
   EXPECT_EQ(ToleranceFor("approach", "mean_depth_ft").name, "optimiser_path");
