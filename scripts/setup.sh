@@ -8,6 +8,7 @@ PACKAGES=(
   libeigen3-dev libceres-dev libnlopt-cxx-dev libslicot-dev libboost-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libosmesa6-dev libfreetype-dev fonts-dejavu-core libpng-dev libgtest-dev
+  openmpi-bin libopenmpi-dev
 )
 
 missing=()

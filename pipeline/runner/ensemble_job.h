@@ -4,6 +4,7 @@
 // order, so one process, threads, shards merged by `smc_repro merge`, or MPI ranks
 // gathered on rank 0 give the same report (provenance aside).
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "pipeline/ensemble/ensemble.h"
@@ -20,5 +21,25 @@ int DefaultEnsembleThreads();
 JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::EnsembleSpec& spec,
                                  const ensemble::PreparedEnsemble& e,
                                  const std::vector<ensemble::MemberResult>& members);
+
+// `smc_repro ensemble`: the scenario's members (or `members` when > 0) on `threads` local
+// threads (0: DefaultEnsembleThreads), one shard of them ("i/n": members
+// [floor(i N / n), floor((i + 1) N / n)) into <out>/shard-i-of-n.jsonl), or under MPI (`mpi`,
+// or started by mpirun / srun) every rank its share, gathered on rank 0 which writes the
+// report. A shard file is its own checkpoint; `checkpoint` names one for the other modes
+// (per rank: FILE.rank-r-of-K). Resuming skips the members already there; rerun_failed
+// re-runs those with a numerical failure. Progress and the time left go to stderr.
+// Returns the exit status; bad input is an InputError (exit 2 in main).
+struct EnsembleCommand {
+  std::string scenario_file, out_dir, shard, checkpoint;
+  int threads = 0;
+  long long members = 0;
+  bool mpi = false, rerun_failed = false, quiet = false;
+};
+int RunEnsembleCommand(const EnsembleCommand& command);
+
+// `smc_repro merge`: the report from shard files (any order, every member exactly once).
+int MergeEnsembleCommand(const std::string& scenario_file, const std::vector<std::string>& shard_files,
+                         const std::string& out_dir);
 
 }  // namespace smc::runner

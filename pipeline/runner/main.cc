@@ -3,6 +3,8 @@
 //   smc_repro reproduce --scenarios scenarios --out reports [--jobs 2]
 //   smc_repro check --scenario FILE        (parse only)
 //   smc_repro diff OLD NEW                 (report trees cell by cell; pipeline/diff/)
+//   smc_repro ensemble --scenario F [--threads N] [--shard i/n] [--members N]   (or under mpirun)
+//   smc_repro merge --scenario F --out DIR shard-*.jsonl
 // Exit status: 0 done, 2 bad input (nothing written), 1 a solver failed (reported in the
 // report; for `reproduce` only with --strict, otherwise the failing reports are listed).
 #include <CLI/CLI.hpp>
@@ -14,6 +16,7 @@
 #include "pipeline/common/parallel_map.h"
 #include "pipeline/diff/diff_command.h"
 #include "pipeline/report/report_dir.h"
+#include "pipeline/runner/ensemble_job.h"
 #include "pipeline/runner/job.h"
 
 namespace fs = std::filesystem;
@@ -96,6 +99,22 @@ int main(int argc, char** argv) {
   auto* check = app.add_subcommand("check", "parse a scenario and print the resolved form");
   check->add_option("--scenario", scenario_file, "scenario YAML file")->required();
   diff::DiffCommand diff_command(app);  // smc_repro diff OLD NEW (pipeline/diff/)
+  runner::EnsembleCommand ens;  // kind ensemble: threads, shards, MPI (ensemble_job.h)
+  auto* ensemble = app.add_subcommand("ensemble", "run an ensemble scenario (threads, --shard i/n, mpirun)");
+  ensemble->add_option("--scenario", ens.scenario_file, "ensemble scenario YAML file")->required();
+  ensemble->add_option("--out", ens.out_dir, "report (or shard) folder (default reports/<name>)");
+  ensemble->add_option("--threads", ens.threads, "local threads (default 2)")->check(CLI::Range(1, 256));
+  ensemble->add_option("--members", ens.members, "member count instead of the scenario's");
+  ensemble->add_option("--shard", ens.shard, "i/n: run shard i of n into <out>/shard-i-of-n.jsonl");
+  ensemble->add_option("--checkpoint", ens.checkpoint, "members file to resume from and append to");
+  ensemble->add_flag("--mpi", ens.mpi, "split members over MPI ranks (implied under mpirun / srun)");
+  ensemble->add_flag("--rerun-failed", ens.rerun_failed, "re-run checkpointed members that failed");
+  ensemble->add_flag("--quiet", ens.quiet, "no progress lines");
+  std::vector<std::string> shard_files;
+  auto* merge = app.add_subcommand("merge", "join ensemble shard files into the report");
+  merge->add_option("--scenario", scenario_file, "the ensemble scenario of the shards")->required();
+  merge->add_option("--out", out_dir, "report folder (default reports/<name>)");
+  merge->add_option("shards", shard_files, "shard files (shard-i-of-n.jsonl)")->required();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -113,6 +132,8 @@ int main(int argc, char** argv) {
     }
     if (*reproduce) return Reproduce(scenarios_dir, out_dir.empty() ? "reports" : out_dir, jobs, strict);
     if (diff_command.Chosen()) return diff_command.Run(std::cout);
+    if (*ensemble) return runner::RunEnsembleCommand(ens);
+    if (*merge) return runner::MergeEnsembleCommand(scenario_file, shard_files, out_dir);
     if (*check) {
       const scenario::Scenario s = scenario::LoadScenario(scenario_file);
       std::cout << s.resolved.dump(2) << "\n";

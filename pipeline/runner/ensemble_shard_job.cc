@@ -1,0 +1,235 @@
+// `smc_repro ensemble` (threads, --shard i/n, MPI ranks, checkpoint / resume) and
+// `smc_repro merge` (shards into the report): ensemble_job.h.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+
+#include "pipeline/common/input_error.h"
+#include "pipeline/common/parallel_map.h"
+#include "pipeline/ensemble/mpi_members.h"
+#include "pipeline/ensemble/shards.h"
+#include "pipeline/runner/ensemble_job.h"
+
+namespace smc::runner {
+namespace {
+
+namespace fs = std::filesystem;
+using ensemble::MemberResult;
+
+struct Loaded {
+  scenario::Scenario s;
+  scenario::EnsembleSpec spec;
+};
+
+Loaded Load(const std::string& file, long long members_override) {
+  Loaded l{scenario::LoadScenario(file), {}};
+  if (l.s.kind != "ensemble")
+    throw InputError(file, "kind", 0, "kind ensemble for `smc_repro ensemble` / `merge`");
+  l.spec = scenario::ParseEnsembleSpec(l.s);
+  if (members_override < 0) throw InputError(file, "--members", 0, "a positive member count");
+  if (members_override > 0) {
+    l.spec.plan.members = static_cast<std::uint64_t>(members_override);
+    l.spec.full_size_members = std::max(l.spec.full_size_members, l.spec.plan.members);
+  }
+  // An integer in every path (YAML numbers are read as doubles): the fingerprint of the
+  // resolved scenario must not depend on whether the count was overridden.
+  l.s.resolved["ensemble"]["members"] = l.spec.plan.members;
+  return l;
+}
+
+ensemble::MembersFileHeader Header(const Loaded& l, std::uint64_t shard, std::uint64_t shards) {
+  return {l.s.name, ensemble::Fingerprint(l.s.resolved.dump()), l.spec.plan.seed,
+          l.spec.plan.members, shard, shards};
+}
+
+// "members 120/1000 (12 %), 3.1 s elapsed, about 22 s left", at most once a second and at
+// the end.
+class Progress {
+ public:
+  Progress(std::uint64_t total, std::string prefix, bool quiet)
+      : total_(total), prefix_(std::move(prefix)), quiet_(quiet),
+        start_(std::chrono::steady_clock::now()) {}
+  void Done() {
+    ++done_;
+    if (quiet_ || total_ == 0) return;
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (t - last_print_s_ < 1.0 && done_ != total_) return;
+    last_print_s_ = t;
+    const double left = t / double(done_) * double(total_ - done_);
+    std::fprintf(stderr, "%smembers %llu/%llu (%.0f %%), %.1f s elapsed, about %.0f s left\n",
+                 prefix_.c_str(), static_cast<unsigned long long>(done_),
+                 static_cast<unsigned long long>(total_), 100.0 * double(done_) / double(total_), t, left);
+  }
+
+ private:
+  std::uint64_t total_, done_ = 0;
+  std::string prefix_;
+  bool quiet_;
+  std::chrono::steady_clock::time_point start_;
+  double last_print_s_ = 0.0;
+};
+
+// Members [range) not yet in `done`, run on threads; finished ones go to `writer` (if any).
+std::vector<MemberResult> RunRange(const ensemble::PreparedEnsemble& e, ensemble::ShardRange range,
+                                   std::vector<MemberResult> done, int threads,
+                                   ensemble::MembersWriter* writer, const std::string& prefix,
+                                   bool quiet) {
+  std::vector<bool> have(range.last - range.first, false);
+  for (const MemberResult& m : done)
+    if (m.member >= range.first && m.member < range.last) have[m.member - range.first] = true;
+  std::vector<std::uint64_t> todo;
+  for (std::uint64_t i = range.first; i < range.last; ++i)
+    if (!have[i - range.first]) todo.push_back(i);
+  if (!quiet && !done.empty())
+    std::fprintf(stderr, "%sresuming: %zu members already done, %zu to run\n", prefix.c_str(),
+                 done.size(), todo.size());
+  Progress progress(todo.size(), prefix, quiet);
+  std::mutex mutex;
+  std::vector<MemberResult> fresh = ParallelMap(todo, threads, [&](std::uint64_t i) {
+    MemberResult r = ensemble::RunMember(e, i);
+    if (writer) writer->Append(r);
+    const std::lock_guard<std::mutex> lock(mutex);
+    progress.Done();
+    return r;
+  });
+  done.insert(done.end(), fresh.begin(), fresh.end());
+  std::sort(done.begin(), done.end(),
+            [](const MemberResult& a, const MemberResult& b) { return a.member < b.member; });
+  return done;
+}
+
+// Adds table.md's header and result.json (scenario, provenance, execution) as RunJob does.
+void Finish(const scenario::Scenario& s, JobOutput& out, report::Provenance prov,
+            double wall_s, double cpu_s, std::uint64_t members_run, int workers) {
+  prov.wall_time_s = wall_s;
+  prov.process_time_s = cpu_s;
+  nlohmann::json result = out.result;
+  result["scenario"] = s.resolved;
+  result["provenance"] = report::ToJson(prov);
+  result["execution"] = {{"members_computed_here", members_run},
+                         {"workers", workers},
+                         {"members_per_second_per_core",
+                          cpu_s > 0 ? nlohmann::json(double(members_run) / cpu_s) : nlohmann::json(nullptr)}};
+  result["summary"] = {{"cells_compared", 0}, {"cells_outside_tolerance", 0},
+                       {"solver_failures", out.solver_failures}, {"text", out.summary}};
+  out.files.Add("table.md", ReportHeader(s, out.title, prov) + out.markdown);
+  out.files.Add("result.json", result.dump(2) + "\n");
+}
+
+}  // namespace
+
+int RunEnsembleCommand(const EnsembleCommand& c) {
+  const report::Provenance prov = report::CollectProvenance();
+  const auto wall0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
+  Loaded l = Load(c.scenario_file, c.members);
+  const int threads = c.threads > 0 ? c.threads : DefaultEnsembleThreads();
+  std::uint64_t shard = 0, shards = 1;
+  if (!c.shard.empty()) {
+    try {
+      ensemble::ParseShard(c.shard, &shard, &shards);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(c.scenario_file, "--shard", 0, e.what());
+    }
+  }
+  const bool mpi = c.mpi || ensemble::LaunchedByMpi();
+  if (mpi && !c.shard.empty())
+    throw InputError(c.scenario_file, "--shard", 0, "either MPI ranks or --shard, not both");
+  ensemble::MpiContext ctx;
+  if (mpi) {
+    ctx = ensemble::MpiStart();
+    shard = static_cast<std::uint64_t>(ctx.rank);
+    shards = static_cast<std::uint64_t>(ctx.size);
+  }
+  const std::string out_dir = c.out_dir.empty() ? (fs::path("reports") / l.s.name).string() : c.out_dir;
+  const std::string prefix = shards > 1 ? "[" + std::to_string(shard) + "/" + std::to_string(shards) + "] " : "";
+  try {
+    const ensemble::PreparedEnsemble e = ensemble::PrepareEnsemble(l.spec.plan);
+    if (!e.ok()) {
+      std::cerr << "error: " << l.s.file << ": a design could not be prepared: " << e.Failures() << "\n";
+      if (mpi) ensemble::MpiAbort(ctx, 1);
+      return 1;
+    }
+    const ensemble::ShardRange range = ensemble::ShardMembers(l.spec.plan.members, shard, shards);
+    // The members file: the shard's output, or the checkpoint asked for (one per rank).
+    std::string file;
+    if (!c.shard.empty())
+      file = (fs::path(out_dir) / ("shard-" + std::to_string(shard) + "-of-" + std::to_string(shards) + ".jsonl")).string();
+    else if (!c.checkpoint.empty())
+      file = mpi ? c.checkpoint + ".rank-" + std::to_string(shard) + "-of-" + std::to_string(shards) : c.checkpoint;
+    std::vector<MemberResult> done;
+    std::unique_ptr<ensemble::MembersWriter> writer;
+    if (!file.empty())
+      writer = std::make_unique<ensemble::MembersWriter>(file, Header(l, shard, shards),
+                                                         c.rerun_failed, &done);
+    const std::vector<MemberResult> mine =
+        RunRange(e, range, std::move(done), threads, writer.get(), prefix, c.quiet);
+    if (!c.shard.empty()) {
+      std::cout << l.s.name << ": shard " << shard << "/" << shards << ", members [" << range.first
+                << ", " << range.last << ") in " << file << "\njoin the shards with: smc_repro merge --scenario "
+                << c.scenario_file << " --out DIR " << out_dir << "/shard-*-of-" << shards << ".jsonl\n";
+      return 0;
+    }
+    const std::vector<MemberResult> all = ensemble::GatherMembers(ctx, mine);
+    if (ctx.rank == 0) {
+      JobOutput out = AssembleEnsembleReport(l.s, l.spec, e, all);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      Finish(l.s, out, prov, wall, double(std::clock() - cpu0) / CLOCKS_PER_SEC,
+             range.last - range.first, threads * int(shards));
+      out.files.Commit(out_dir);
+      std::cout << l.s.name << ": " << out.summary << "\nreport: " << out_dir << "/table.md\n";
+    }
+    ensemble::MpiStop(ctx);
+    return 0;
+  } catch (const std::exception& ex) {
+    std::cerr << "error: " << prefix << ex.what() << "\n";
+    if (mpi) ensemble::MpiAbort(ctx, 2);
+    return 2;
+  }
+}
+
+int MergeEnsembleCommand(const std::string& scenario_file, const std::vector<std::string>& files,
+                         const std::string& out_dir_in) {
+  const report::Provenance prov = report::CollectProvenance();
+  const auto wall0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
+  std::vector<ensemble::MembersFile> shards;
+  for (const std::string& f : files) {
+    try {
+      shards.push_back(ensemble::ReadMembersFile(f));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(f, "--shards", 0, e.what());
+    }
+  }
+  if (shards.empty()) throw InputError(scenario_file, "--shards", 0, "at least one shard file");
+  Loaded l = Load(scenario_file, static_cast<long long>(shards[0].header.members));
+  const std::string fp = ensemble::Fingerprint(l.s.resolved.dump());
+  if (shards[0].header.fingerprint != fp)
+    throw InputError(files[0], "--shards", 0,
+                     "shards of this scenario as it is now (fingerprint " + fp + ", the shard has " +
+                         shards[0].header.fingerprint + ": the scenario changed since)");
+  std::vector<MemberResult> all;
+  try {
+    all = ensemble::MergeMembers(shards);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(files[0], "--shards", 0, e.what());
+  }
+  const ensemble::PreparedEnsemble e = ensemble::PrepareEnsemble(l.spec.plan);
+  if (!e.ok()) throw InputError(scenario_file, "ensemble", 0, "designs that prepare: " + e.Failures());
+  const std::string out_dir = out_dir_in.empty() ? (fs::path("reports") / l.s.name).string() : out_dir_in;
+  JobOutput out = AssembleEnsembleReport(l.s, l.spec, e, all);
+  Finish(l.s, out, prov, std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(),
+         double(std::clock() - cpu0) / CLOCKS_PER_SEC, 0, 1);
+  out.files.Commit(out_dir);
+  std::cout << l.s.name << ": merged " << files.size() << " shards, " << out.summary
+            << "\nreport: " << out_dir << "/table.md\n";
+  return 0;
+}
+
+}  // namespace smc::runner

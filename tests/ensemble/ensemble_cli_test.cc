@@ -1,0 +1,126 @@
+// `smc_repro ensemble` / `merge` as processes: the same numbers for 1 thread, 2 threads,
+// 3 merged shards and mpirun -np 2; a killed shard resumes without redoing its members.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "pipeline/ensemble/shards.h"
+#include "tests/ensemble/reduced_ensemble.h"
+
+namespace smc::ensemble {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ReducedEnsembleYaml;
+using testing::TempDir;
+using testing::WriteFile;
+
+std::string Read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int Repro(const std::string& args, const fs::path& log) {
+  const std::string cmd = std::string(SMC_REPRO_BIN) + " " + args + " > " + log.string() + " 2>&1";
+  return WEXITSTATUS(std::system(cmd.c_str()));
+}
+
+// The numbers of a report: every member line and the aggregates (provenance, execution
+// and wall times are allowed to differ).
+std::string Numbers(const fs::path& report) {
+  const auto j = nlohmann::json::parse(Read(report / "result.json"));
+  return Read(report / "members.jsonl") + j.at("ensemble").dump() + Read(report / "table.csv");
+}
+
+TEST(EnsembleCli, IdenticalOnThreadsShardsAndMpiRanks) {
+  const fs::path dir = TempDir("cli_split");
+  const std::string s = WriteFile(dir / "s.yaml", ReducedEnsembleYaml(7));
+  ASSERT_EQ(Repro("ensemble --quiet --threads 1 --scenario " + s + " --out " + (dir / "t1").string(), dir / "t1.log"), 0)
+      << Read(dir / "t1.log");
+  ASSERT_EQ(Repro("ensemble --quiet --threads 2 --scenario " + s + " --out " + (dir / "t2").string(), dir / "t2.log"), 0);
+  for (int i = 0; i < 3; ++i)
+    ASSERT_EQ(Repro("ensemble --quiet --shard " + std::to_string(i) + "/3 --scenario " + s + " --out " +
+                      (dir / "shards").string(), dir / "sh.log"), 0) << Read(dir / "sh.log");
+  // Shards in any order.
+  ASSERT_EQ(Repro("merge --scenario " + s + " --out " + (dir / "merged").string() + " " +
+                    (dir / "shards/shard-2-of-3.jsonl").string() + " " +
+                    (dir / "shards/shard-0-of-3.jsonl").string() + " " +
+                    (dir / "shards/shard-1-of-3.jsonl").string(), dir / "m.log"), 0)
+      << Read(dir / "m.log");
+  const std::string mpi =
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
+      "mpirun -np 2 --oversubscribe " + std::string(SMC_REPRO_BIN) + " ensemble --quiet --threads 1 --scenario " +
+      s + " --out " + (dir / "mpi").string() + " > " + (dir / "mpi.log").string() + " 2>&1";
+  ASSERT_EQ(WEXITSTATUS(std::system(mpi.c_str())), 0) << Read(dir / "mpi.log");
+  const std::string reference = Numbers(dir / "t1");
+  EXPECT_EQ(Numbers(dir / "t2"), reference);
+  EXPECT_EQ(Numbers(dir / "merged"), reference);
+  EXPECT_EQ(Numbers(dir / "mpi"), reference);
+  const auto j = nlohmann::json::parse(Read(dir / "mpi/result.json"));
+  EXPECT_EQ(j["execution"]["workers"], 2);
+}
+
+TEST(EnsembleCli, KilledShardResumesWithoutRedoingMembers) {
+  const fs::path dir = TempDir("cli_resume");
+  const std::string s = WriteFile(dir / "s.yaml", ReducedEnsembleYaml(5));
+  const std::string args = "ensemble --shard 0/1 --threads 1 --scenario " + s + " --out " + (dir / "a").string();
+  ASSERT_EQ(Repro(args, dir / "full.log"), 0) << Read(dir / "full.log");
+  const fs::path file = dir / "a/shard-0-of-1.jsonl";
+  const std::string complete = Read(file);
+  // What a kill leaves: the header, two finished members and a torn third line.
+  std::istringstream lines(complete);
+  std::string header, m0, m1, m2;
+  std::getline(lines, header), std::getline(lines, m0), std::getline(lines, m1), std::getline(lines, m2);
+  std::ofstream(file, std::ios::trunc) << header << "\n" << m0 << "\n" << m1 << "\n" << m2.substr(0, m2.size() / 2);
+  ASSERT_EQ(Repro(args, dir / "resume.log"), 0) << Read(dir / "resume.log");
+  EXPECT_NE(Read(dir / "resume.log").find("resuming: 2 members already done, 3 to run"), std::string::npos)
+      << Read(dir / "resume.log");
+  ASSERT_EQ(Repro("merge --scenario " + s + " --out " + (dir / "r").string() + " " + file.string(), dir / "m.log"), 0)
+      << Read(dir / "m.log");
+  ASSERT_EQ(Repro("ensemble --quiet --threads 2 --scenario " + s + " --out " + (dir / "b").string(), dir / "b.log"), 0);
+  EXPECT_EQ(Numbers(dir / "r"), Numbers(dir / "b"));
+  // A members file of another run is refused, not mixed in.
+  const std::string other = WriteFile(dir / "o.yaml", ReducedEnsembleYaml(5, "blanket: 0.1"));
+  EXPECT_EQ(Repro("ensemble --shard 0/1 --scenario " + other + " --out " + (dir / "a").string(), dir / "o.log"), 2);
+  EXPECT_NE(Read(dir / "o.log").find("another run"), std::string::npos) << Read(dir / "o.log");
+}
+
+TEST(EnsembleCli, MergeRefusesMissingMembersAndBadShards) {
+  const fs::path dir = TempDir("cli_merge_errors");
+  const std::string s = WriteFile(dir / "s.yaml", ReducedEnsembleYaml(4));
+  ASSERT_EQ(Repro("ensemble --quiet --shard 0/2 --scenario " + s + " --out " + dir.string(), dir / "a.log"), 0);
+  EXPECT_EQ(Repro("merge --scenario " + s + " --out " + (dir / "r").string() + " " +
+                    (dir / "shard-0-of-2.jsonl").string(), dir / "m.log"), 2);
+  EXPECT_NE(Read(dir / "m.log").find("member 2 of 4 is in none of the files"), std::string::npos)
+      << Read(dir / "m.log");
+  EXPECT_FALSE(fs::exists(dir / "r"));
+  EXPECT_EQ(Repro("ensemble --shard 3/3 --scenario " + s, dir / "b.log"), 2);
+  EXPECT_NE(Read(dir / "b.log").find("0 <= i < n"), std::string::npos) << Read(dir / "b.log");
+}
+
+TEST(Shards, RangesPartitionTheMembers) {
+  for (std::uint64_t n : {1, 2, 3, 7}) {
+    std::uint64_t next = 0;
+    for (std::uint64_t i = 0; i < n; ++i) {
+      const ShardRange r = ShardMembers(10, i, n);
+      EXPECT_EQ(r.first, next);
+      EXPECT_LE(r.last - r.first, 10 / n + 1);
+      next = r.last;
+    }
+    EXPECT_EQ(next, 10u);
+  }
+  std::uint64_t i = 0, n = 0;
+  ParseShard("2/5", &i, &n);
+  EXPECT_EQ(i, 2u);
+  EXPECT_EQ(n, 5u);
+  for (const char* bad : {"5/5", "1/0", "-1/3", "1/3x", "a/b", "1"})
+    EXPECT_THROW(ParseShard(bad, &i, &n), std::invalid_argument) << bad;
+}
+
+}  // namespace
+}  // namespace smc::ensemble
