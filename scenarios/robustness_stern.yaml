@@ -11,17 +11,17 @@ description: >-
   "reliable control given uncertain hydrodynamic coefficients".
 model: ../models/suboff_6kt.yaml
 ensemble:
-  members: 32
+  members: 200                # fits make reproduce's budget; full size below
   full_size_members: 10000
   seed: 20261214
   member_critical_gain: true
-  simulation: {duration_s: 1000, sample_dt_s: 1.0, rtol: 1.0e-6, atol: 1.0e-8}
+  simulation: {duration_s: 1500, sample_dt_s: 1.0, rtol: 1.0e-6, atol: 1.0e-8}   # Figures 32-33: the integral law needs 1500 s
   initial_state: {w: 0.0, q: 0.0, theta_deg: 0.0, z: 0.0, x_e: 0.0}
   metrics:
     window_from_s: 0
     within_band_ft: 1.0
     within_required_fraction: 0.95
-    settle_window_s: 200
+    settle_window_s: 300
     settle_band_ft: 0.05
     divergence_ft: 1000
   cases:
@@ -37,6 +37,19 @@ ensemble:
     - label: "force, 20 %"
       disturbance: {F_d: 0.05, M_d: 0.0}
       spread: {distribution: normal, blanket: 0.20, trim: 0.20}
+  claims:
+    - text: >-
+        Sliding mode control gives "reliable control given uncertain hydrodynamic
+        coefficients": each stern-plane law still settles on at least 90 % of the plants.
+      quantity: settled
+      at_least: 0.9
+      designs: [basic, feedforward, integral]
+    - text: >-
+        The same, for the LQR stern-plane baseline (the chapter's comparison is with full
+        state feedback).
+      quantity: settled
+      at_least: 0.9
+      designs: [LQR]
   designs:
     - label: basic
       eta_over_eta_crit: 2

@@ -3,12 +3,15 @@
 // process time (CPU of all threads, getrusage) per repetition is printed.
 #include <sys/resource.h>
 
+#include <chrono>
 #include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "pipeline/design/law_builder.h"
+#include "pipeline/ensemble/ensemble.h"
+#include "pipeline/scenario/ensemble_spec.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/runner/simulation_job.h"
 #include "pipeline/steady_state/steady_state.h"
@@ -111,6 +114,22 @@ int main() {
                        return d;
                      }});
   }
+  // Issue 10: 10^4 stern-plane members of robustness_stern's first case and design (1000 s
+  // each) on 2 threads; the target is 2 s wall on 2 cores, i.e. 4 s of process time.
+  const scenario::Scenario stern = Load("robustness_stern");
+  items.push_back({"1e4 stern-plane ensemble members, 2 threads", 4000, 1, [&stern] {
+                     scenario::EnsembleSpec spec = scenario::ParseEnsembleSpec(stern);
+                     spec.plan.cases.resize(1);
+                     spec.plan.designs.resize(1);
+                     spec.plan.members = 10000;
+                     spec.plan.member_critical_gain = false;
+                     const auto e = ensemble::PrepareEnsemble(spec.plan);
+                     const auto w0 = std::chrono::steady_clock::now();
+                     const auto m = ensemble::RunMembers(e, 0, spec.plan.members, 2);
+                     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+                     return "wall " + std::to_string(wall) + " s (target 2 s), " +
+                            std::to_string(m.size()) + " members";
+                   }});
   std::printf("%-44s %12s %10s  %s\n", "item", "ms/run", "target", "detail");
   int missed = 0;
   for (const Item& item : items) {

@@ -10,6 +10,7 @@
 #include "pipeline/ensemble/aggregate.h"
 #include "pipeline/ensemble/member_json.h"
 #include "pipeline/report/markdown.h"
+#include "pipeline/runner/ensemble_figures.h"
 #include "pipeline/runner/spread_report.h"
 
 namespace smc::runner {
@@ -111,20 +112,37 @@ std::string CaseMarkdown(const ensemble::PreparedEnsemble& e, std::size_t c, con
                    FormatNumber(plan.cases[c].F_d_ft_s2, 4) + " ft/s^2, M_d = " +
                    FormatNumber(plan.cases[c].M_d_rad_s2, 5) + " rad/s^2; spread: " +
                    SpreadText(plan.cases[c].spread) + ".\n\n";
-  report::Table t({"design", "nominal eta_crit", "P(diverged)", "P(settled)",
-                   "P(within ±" + FormatNumber(band_ft, 1) + " ft for >= " + FormatNumber(100 * required, 0) + " % of time)",
-                   "P(broach)", "RMS about command, ft: mean [95 %]", "median [exact 95 %]",
-                   "95th percentile", "steady error, ft: mean [95 %]", "saturation fraction",
-                   "RMS plane rate, rad/s", "member eta_crit: mean [95 %]", "overshoot, ft"});
+  const bool step = Metric(a.designs[0], "overshoot_ft").summary.n > 0;
+  const bool broach = plan.metrics.broach_depth_ft > -1e299;
+  std::vector<std::string> head = {
+      "design", "nominal eta_crit", "P(diverged)", "P(settled)",
+      "P(within ±" + FormatNumber(band_ft, 1) + " ft for >= " + FormatNumber(100 * required, 0) + " % of time)",
+      "RMS about command, ft: mean [95 %]", "median [exact 95 %]", "95th percentile",
+      "steady error, ft: mean [95 %]", "saturation fraction", "RMS plane rate, rad/s",
+      "member eta_crit: mean [95 %]"};
+  if (broach) head.push_back("P(broach)");
+  if (step) head.insert(head.end(), {"overshoot, ft: mean [95 %]", "time to reach, s: mean [95 %]",
+                                     "max pitch, deg: mean [95 %]"});
+  report::Table t(head);
   for (std::size_t d = 0; d < plan.designs.size(); ++d) {
     const DesignAggregate& x = a.designs[d];
-    t.Row({plan.designs[d].label, Num(e.designs[c][d].nominal_eta_crit, 5), ProbText(x.diverged),
-           ProbText(x.settled), ProbText(x.within), ProbText(x.broached),
-           MeanText(Metric(x, "rms_about_command_ft"), 3), MedianText(Metric(x, "rms_about_command_ft"), 3),
-           Num(Metric(x, "rms_about_command_ft").quantiles[2].value, 3),
-           MeanText(Metric(x, "steady_error_ft"), 3), MeanText(Metric(x, "saturation_fraction"), 3),
-           MeanText(Metric(x, "rms_plane_rate_rad_s"), 4), MeanText(Metric(x, "eta_crit"), 5),
-           MeanText(Metric(x, "overshoot_ft"), 2)});
+    std::vector<std::string> row = {
+        plan.designs[d].label, Num(e.designs[c][d].nominal_eta_crit, 5), ProbText(x.diverged),
+        ProbText(x.settled), ProbText(x.within), MeanText(Metric(x, "rms_about_command_ft"), 3),
+        MedianText(Metric(x, "rms_about_command_ft"), 3),
+        Num(Metric(x, "rms_about_command_ft").quantiles[2].value, 3),
+        MeanText(Metric(x, "steady_error_ft"), 3), MeanText(Metric(x, "saturation_fraction"), 3),
+        MeanText(Metric(x, "rms_plane_rate_rad_s"), 4), MeanText(Metric(x, "eta_crit"), 5)};
+    if (broach) row.push_back(ProbText(x.broached));
+    if (step) {
+      row.push_back(MeanText(Metric(x, "overshoot_ft"), 2));
+      row.push_back(MeanText(Metric(x, "time_to_reach_s"), 1));
+      MetricAggregate pitch = Metric(x, "max_abs_pitch_rad");
+      const double k = 180.0 / 3.141592653589793;
+      pitch.summary.mean *= k, pitch.summary.mean_ci.low *= k, pitch.summary.mean_ci.high *= k;
+      row.push_back(MeanText(pitch, 2));
+    }
+    t.Row(row);
   }
   md += t.Markdown() + "\n";
   if (!a.pairs.empty()) {
@@ -136,6 +154,67 @@ std::string CaseMarkdown(const ensemble::PreparedEnsemble& e, std::size_t c, con
           p.Markdown() + "\n";
   }
   return md;
+}
+
+// P(quantity) of a claim (claims are worded positively: not diverged, not broached).
+Proportion ClaimProbability(const DesignAggregate& a, const std::string& quantity) {
+  if (quantity == "settled") return a.settled;
+  if (quantity == "within") return a.within;
+  const Proportion& bad = quantity == "not_diverged" ? a.diverged : a.broached;
+  return {bad.n - bad.k, bad.n, 1.0 - bad.estimate, {1.0 - bad.ci.high, 1.0 - bad.ci.low}};
+}
+
+// holds | fails | undecided, from where the Wilson interval lies against the threshold.
+std::string Verdict(const Proportion& p, double at_least) {
+  if (p.n == 0) return "undecided";
+  if (p.ci.low >= at_least) return "holds";
+  if (p.ci.high < at_least) return "fails";
+  return "undecided";
+}
+
+std::string VerdictWords(const std::string& verdict, const Proportion& p, double at_least,
+                         std::uint64_t members) {
+  const std::string ci = "[" + FormatNumber(p.ci.low, 3) + ", " + FormatNumber(p.ci.high, 3) + "]";
+  if (verdict == "holds") return "holds: the 95 % interval " + ci + " lies at or above " + FormatNumber(at_least, 2);
+  if (verdict == "fails") return "fails: the 95 % interval " + ci + " lies below " + FormatNumber(at_least, 2);
+  return "undecided at " + std::to_string(members) + " members: the 95 % interval " + ci +
+         " contains " + FormatNumber(at_least, 2) + " (run the full size)";
+}
+
+struct ClaimsOut {
+  std::string markdown;
+  json result = json::array();
+  int holds = 0, fails = 0, undecided = 0;
+};
+
+ClaimsOut Claims(const scenario::EnsembleSpec& spec, const std::vector<CaseAggregate>& agg) {
+  ClaimsOut out;
+  const auto& plan = spec.plan;
+  if (spec.claims.empty()) return out;
+  out.markdown = "## The chapter's claims\n\n";
+  for (const scenario::ClaimSpec& claim : spec.claims) {
+    out.markdown += "> " + claim.text + "\n\nChecked as P(" + claim.quantity + ") >= " +
+                    FormatNumber(claim.at_least, 2) + " in every case, for each design named.\n\n";
+    report::Table t({"case", "design", "P(" + claim.quantity + ") [Wilson 95 %]", "verdict"});
+    json rows = json::array();
+    for (std::size_t c = 0; c < plan.cases.size(); ++c)
+      for (std::size_t d = 0; d < plan.designs.size(); ++d) {
+        if (std::find(claim.designs.begin(), claim.designs.end(), plan.designs[d].label) ==
+            claim.designs.end())
+          continue;
+        const Proportion p = ClaimProbability(agg[c].designs[d], claim.quantity);
+        const std::string v = Verdict(p, claim.at_least);
+        (v == "holds" ? out.holds : v == "fails" ? out.fails : out.undecided) += 1;
+        t.Row({plan.cases[c].label, plan.designs[d].label, ProbText(p),
+               VerdictWords(v, p, claim.at_least, plan.members)});
+        rows.push_back({{"case", plan.cases[c].label}, {"design", plan.designs[d].label},
+                        {"probability", ProbJson(p)}, {"verdict", v}});
+      }
+    out.markdown += t.Markdown() + "\n";
+    out.result.push_back({{"text", claim.text}, {"quantity", claim.quantity},
+                          {"at_least", claim.at_least}, {"rows", rows}});
+  }
+  return out;
 }
 
 json EtaJson(const ControlLaw& law) {
@@ -170,7 +249,12 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
       FormatNumber(plan.metrics.settle_band_ft, 2) + " ft over the last " +
       FormatNumber(plan.metrics.settle_window_s, 0) + " s. Intervals: the mean's normal 95 %, "
       "exact order-statistic 95 % for the median, Wilson 95 % for probabilities. Every member's "
-      "draws and numbers are in members.jsonl.\n\n";
+      "draws and numbers are in members.jsonl. The full size runs with `scripts/mpi_ensemble.sh " +
+      s.file + " " + std::to_string(spec.full_size_members) + " RANKS` (or `smc_repro ensemble --scenario " +
+      s.file + " --members " + std::to_string(spec.full_size_members) +
+      "`, or a Slurm array of shards, scenarios/README_ensemble.md).\n\n";
+  const ClaimsOut claims = Claims(spec, agg);
+  md += claims.markdown;
   report::Table csv({"case", "design", "quantity", "n", "mean", "sd", "mean_low95", "mean_high95",
                      "q05", "q50", "q50_low95", "q50_high95", "q95", "k", "p", "p_low95", "p_high95"});
   json cases = json::array();
@@ -216,6 +300,12 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
                      {"spread", SpreadJson(plan.cases[c].spread)}, {"designs", designs},
                      {"pairs", pairs}});
   }
+  for (const EnsembleFigure& f : EnsembleFigures(s.name, plan, agg)) {
+    out.files.Add(f.stem + ".png", render::EncodePng(render::RenderFigure(f.spec)));
+    out.files.Add(f.stem + ".csv", f.csv);
+    out.figures.push_back(f.stem + ".png");
+    md += "![" + f.stem + "](" + f.stem + ".png)\n\n";
+  }
   std::string lines;
   long rhs = 0;
   for (const auto& m : members) {
@@ -225,12 +315,16 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
   }
   out.result["ensemble"] = {{"members", plan.members}, {"seed", plan.seed},
                             {"full_size_members", spec.full_size_members},
-                            {"rhs_evaluations", rhs}, {"cases", cases}};
+                            {"rhs_evaluations", rhs}, {"cases", cases}, {"claims", claims.result}};
   out.markdown = md;
   out.files.Add("table.csv", csv.Csv());
   out.files.Add("members.jsonl", lines);
   out.summary = std::to_string(plan.members) + " members x " + std::to_string(plan.cases.size()) +
                 " cases x " + std::to_string(plan.designs.size()) + " designs";
+  if (!spec.claims.empty())
+    out.summary += "; claims: " + std::to_string(claims.holds) + " hold, " +
+                   std::to_string(claims.fails) + " fail, " + std::to_string(claims.undecided) +
+                   " undecided";
   return out;
 }
 

@@ -173,6 +173,31 @@ ensemble::MetricOptions ParseMetrics(YamlMap m, double* required, double t_end_s
   return o;
 }
 
+std::vector<ClaimSpec> ParseClaims(YamlMap& root, const std::vector<ensemble::DesignSpec>& designs) {
+  std::vector<ClaimSpec> out;
+  if (!root.Has("claims")) return out;
+  const YAML::Node list = root.Raw("claims");
+  if (!list.IsSequence()) root.Fail("claims", "a list of {text, quantity, at_least, designs}");
+  for (size_t i = 0; i < list.size(); ++i) {
+    YamlMap c(list[i], root.file(), root.KeyPath("claims") + "[" + std::to_string(i) + "]");
+    ClaimSpec claim;
+    claim.text = c.String("text");
+    claim.quantity = c.Choice("quantity", {"settled", "within", "not_diverged", "not_broached"});
+    claim.at_least = c.Number("at_least");
+    if (!(claim.at_least > 0 && claim.at_least <= 1))
+      c.Fail("at_least", "a probability with 0 < p <= 1");
+    claim.designs = c.Strings("designs");
+    for (const std::string& d : claim.designs) {
+      bool known = false;
+      for (const auto& ds : designs) known = known || ds.label == d;
+      if (!known) c.Fail("designs", "labels of the ensemble's designs, got '" + d + "'");
+    }
+    c.Finish();
+    out.push_back(claim);
+  }
+  return out;
+}
+
 }  // namespace
 
 EnsembleSpec ParseEnsembleSpec(const Scenario& s) {
@@ -207,6 +232,7 @@ EnsembleSpec ParseEnsembleSpec(const Scenario& s) {
   p.member_critical_gain = root.BoolOr("member_critical_gain", false);
   p.cases = ParseCases(root);
   p.designs = ParseDesigns(root, s.model);
+  spec.claims = ParseClaims(root, p.designs);
   root.Finish();
   return spec;
 }

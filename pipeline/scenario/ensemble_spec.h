@@ -10,10 +10,21 @@
 
 namespace smc::scenario {
 
+// A claim of the chapter checked against a probability of the ensemble, per case and design:
+// it holds when the Wilson 95 % interval of P(quantity) lies at or above `at_least`, fails
+// when it lies below, and is undecided at this member count otherwise.
+struct ClaimSpec {
+  std::string text;                  // the chapter's words
+  std::string quantity;              // settled | within | not_diverged | not_broached
+  double at_least = 0.9;
+  std::vector<std::string> designs;  // design labels the claim is about
+};
+
 struct EnsembleSpec {
   ensemble::EnsemblePlan plan;
   double within_required_fraction = 0.95;  // "within +-1 ft" means at least this fraction of time
   std::uint64_t full_size_members = 0;     // the study's intended size (documented command)
+  std::vector<ClaimSpec> claims;
 };
 
 // Throws InputError (file, key, line, expectation) on any defect, including a spread that

@@ -2,6 +2,7 @@
 // counts and single-member recomputation, the exact JSON round trip, the assembled report.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "pipeline/common/input_error.h"
@@ -85,6 +86,33 @@ TEST(EnsembleJob, ReportFromMembers) {
   EXPECT_NE(out.markdown.find("Paired comparison"), std::string::npos);
   ms.pop_back();
   EXPECT_THROW(runner::AssembleEnsembleReport(s, spec, e, ms), std::invalid_argument);
+}
+
+// Claims: a verdict from where the Wilson interval lies against the threshold. On the
+// nominal case (no spread) the basic law never diverges: 4 of 4 gives [0.510, 1].
+TEST(EnsembleJob, ClaimVerdictsFollowTheWilsonInterval) {
+  const std::string claims = R"(  claims:
+    - {text: "t", quantity: not_diverged, at_least: 0.5, designs: [basic]}
+    - {text: "u", quantity: not_diverged, at_least: 0.9, designs: [basic]}
+)";
+  const scenario::Scenario s = Load("claims", ReducedEnsembleYaml(4) + claims);
+  const scenario::EnsembleSpec spec = scenario::ParseEnsembleSpec(s);
+  const PreparedEnsemble e = PrepareEnsemble(spec.plan);
+  const runner::JobOutput out = runner::AssembleEnsembleReport(s, spec, e, RunMembers(e, 0, 4, 2));
+  const auto& c = out.result["ensemble"]["claims"];
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0]["rows"][1]["case"], "nominal");
+  EXPECT_EQ(c[0]["rows"][1]["verdict"], "holds");
+  EXPECT_EQ(c[1]["rows"][1]["verdict"], "undecided");
+  EXPECT_NE(out.markdown.find("undecided at 4 members"), std::string::npos);
+  // The three figures, each with its CSV.
+  std::vector<std::string> names;
+  for (const auto& [name, content] : out.files.files()) names.push_back(name);
+  for (const char* f : {"ens_test_ecdf.png", "ens_test_probabilities.csv", "ens_test_convergence.png"})
+    EXPECT_NE(std::find(names.begin(), names.end(), f), names.end()) << f;
+  EXPECT_THROW(Load("claims_bad", ReducedEnsembleYaml(4) + "  claims:\n    - {text: t, quantity: settled, "
+                                                         "at_least: 0.5, designs: [nope]}\n"),
+               InputError);
 }
 
 struct BadCase {
