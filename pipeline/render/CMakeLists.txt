@@ -1,2 +1,6 @@
-add_library(smc_render figure.cc png_io.cc text.cc)
-target_link_libraries(smc_render PUBLIC PkgConfig::OSMESA PRIVATE Freetype::Freetype PNG::PNG)
+add_library(smc_render figure.cc osmesa_api.cc png_io.cc text.cc)
+# OSMesa is not linked: osmesa_api.cc loads it with dlopen when a figure is drawn.
+list(GET OSMESA_LINK_LIBRARIES 0 osmesa_library)
+target_include_directories(smc_render PRIVATE ${OSMESA_INCLUDE_DIRS})
+target_compile_definitions(smc_render PRIVATE SMC_OSMESA_LIBRARY="${osmesa_library}")
+target_link_libraries(smc_render PRIVATE Freetype::Freetype PNG::PNG ${CMAKE_DL_LIBS})

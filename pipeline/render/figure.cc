@@ -1,14 +1,13 @@
 #include "pipeline/render/figure.h"
 
-#include <GL/gl.h>
-#include <GL/osmesa.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <mutex>
 
+#include "pipeline/render/osmesa_api.h"
 #include "pipeline/render/text.h"
 
 namespace smc::render {
@@ -17,6 +16,8 @@ namespace {
 using internal::Font;
 using internal::HAlign;
 using internal::VAlign;
+
+const internal::OsMesaApi& GL() { return internal::OsMesa(); }
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -380,24 +381,68 @@ FigureLayout Layout(const FigureSpec& spec, const Sizes& z, Font& font) {
 
 // ---- OpenGL ---------------------------------------------------------------------------
 
-struct OsMesaContext {
-  OSMesaContext ctx = nullptr;
-  ~OsMesaContext() {
-    if (ctx) OSMesaDestroyContext(ctx);
+// OSMesa contexts are kept for the process and handed to one rendering at a time:
+// creating one costs more than drawing a figure (llvmpipe compiles its shaders with
+// LLVM per context). A lease returns its context to the pool; the contexts of the pool
+// are never destroyed (the process's end frees them).
+class ContextPool {
+ public:
+  class Lease {
+   public:
+    explicit Lease(ContextPool& pool) : pool_(pool), ctx_(pool.Take()) {}
+    ~Lease() {
+      GL().MakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+      pool_.Give(ctx_);
+    }
+    Lease(const Lease&) = delete;
+    Lease& operator=(const Lease&) = delete;
+    OSMesaContext get() const { return ctx_; }
+
+   private:
+    ContextPool& pool_;
+    OSMesaContext ctx_;
+  };
+  static ContextPool& Instance() {
+    static ContextPool* pool = new ContextPool;  // never destroyed, like its contexts
+    return *pool;
   }
+
+ private:
+  OSMesaContext Take() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!idle_.empty()) {
+        OSMesaContext ctx = idle_.back();
+        idle_.pop_back();
+        return ctx;
+      }
+    }
+    OSMesaContext ctx = GL().CreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+    if (ctx == nullptr) {
+      throw RenderError(
+          "OSMesa could not create an off-screen RGBA context (is libosmesa6 installed?).");
+    }
+    return ctx;
+  }
+  void Give(OSMesaContext ctx) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    idle_.push_back(ctx);
+  }
+  std::mutex mutex_;
+  std::vector<OSMesaContext> idle_;
 };
 
-void Colour(Rgb c) { glColor4ub(c.r, c.g, c.b, 255); }
+void Colour(Rgb c) { GL().Color4ub(c.r, c.g, c.b, 255); }
 
 // Axis-aligned rectangle snapped to whole pixels (crisp frames, ticks and gridlines).
 void FillRect(double l, double t, double r, double b, Rgb c) {
   Colour(c);
-  glBegin(GL_QUADS);
-  glVertex2d(std::round(l), std::round(t));
-  glVertex2d(std::round(r), std::round(t));
-  glVertex2d(std::round(r), std::round(b));
-  glVertex2d(std::round(l), std::round(b));
-  glEnd();
+  GL().Begin(GL_QUADS);
+  GL().Vertex2d(std::round(l), std::round(t));
+  GL().Vertex2d(std::round(r), std::round(t));
+  GL().Vertex2d(std::round(r), std::round(b));
+  GL().Vertex2d(std::round(l), std::round(b));
+  GL().End();
 }
 
 void StrokeRect(const PixelRect& r, double w, Rgb c) {
@@ -443,14 +488,14 @@ void StrokeSolid(const std::vector<double>& xy, const Stroke& st) {
   auto emit = [&] {
     const double bands[3][2] = {{outer, inner}, {inner, -inner}, {-inner, -outer}};
     for (const auto& band : bands) {
-      glBegin(GL_TRIANGLE_STRIP);
+      GL().Begin(GL_TRIANGLE_STRIP);
       for (const Vertex& v : strip) {
         for (double off : band) {
-          glColor4ub(c.r, c.g, c.b, std::abs(off) > inner ? 0 : 255);
-          glVertex2d(v.x + off * v.nx, v.y + off * v.ny);
+          GL().Color4ub(c.r, c.g, c.b, std::abs(off) > inner ? 0 : 255);
+          GL().Vertex2d(v.x + off * v.nx, v.y + off * v.ny);
         }
       }
-      glEnd();
+      GL().End();
     }
     strip.clear();
   };
@@ -512,10 +557,10 @@ void DrawSeries(const Series& s, const PanelLayout& pl, const Stroke& st, std::v
   auto flush = [&] {
     if (xy.size() == 2) {  // an isolated point: a dot of the line's width
       const Rgb c = st.colour;
-      glColor4ub(c.r, c.g, c.b, 255);
-      glBegin(GL_POINTS);
-      glVertex2d(xy[0], xy[1]);
-      glEnd();
+      GL().Color4ub(c.r, c.g, c.b, 255);
+      GL().Begin(GL_POINTS);
+      GL().Vertex2d(xy[0], xy[1]);
+      GL().End();
     }
     StrokePolyline(xy, st);
     xy.clear();
@@ -555,18 +600,18 @@ void DrawPanelGl(const Panel& panel, const PanelLayout& pl, const Sizes& z, int 
     }
   }
 
-  glEnable(GL_SCISSOR_TEST);
+  GL().Enable(GL_SCISSOR_TEST);
   const int sl = static_cast<int>(std::round(p.left)), st = static_cast<int>(std::round(p.top));
   const int sr = static_cast<int>(std::round(p.right)), sb = static_cast<int>(std::round(p.bottom));
-  glScissor(sl, image_h - sb, sr - sl, sb - st);  // GL's window origin is bottom-left
-  glEnable(GL_POINT_SMOOTH);
-  glPointSize(static_cast<GLfloat>(1.6 * z.line_w));
+  GL().Scissor(sl, image_h - sb, sr - sl, sb - st);  // GL's window origin is bottom-left
+  GL().Enable(GL_POINT_SMOOTH);
+  GL().PointSize(static_cast<GLfloat>(1.6 * z.line_w));
   std::vector<double> xy;
   for (std::size_t i = 0; i < panel.series.size(); ++i) {
     DrawSeries(panel.series[i], pl, SeriesStroke(panel.series[i], i, z), xy);
   }
-  glDisable(GL_POINT_SMOOTH);
-  glDisable(GL_SCISSOR_TEST);
+  GL().Disable(GL_POINT_SMOOTH);
+  GL().Disable(GL_SCISSOR_TEST);
 
   for (double t : pl.x.ticks) {
     const double px = DataToPixel(pl, t, pl.y.min)[0];
@@ -593,47 +638,38 @@ void DrawPanelGl(const Panel& panel, const PanelLayout& pl, const Sizes& z, int 
   }
 }
 
-Image DrawGl(const FigureSpec& spec, const FigureLayout& layout, const Sizes& z) {
+// Draws the figure's lines and frames into image.rgba, which OSMesa fills whole
+// (top row first, OSMESA_Y_UP = 0) when the drawing finishes. Alpha is masked after
+// the opaque clear: blending leaves the figure opaque and the colours are unaffected.
+void DrawGl(const FigureSpec& spec, const FigureLayout& layout, const Sizes& z, Image& image) {
+  const internal::OsMesaApi& gl = GL();
   const int W = spec.width, H = spec.height;
-  std::vector<uint8_t> buffer(static_cast<std::size_t>(W) * H * 4);
-  OsMesaContext context;
-  context.ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
-  if (context.ctx == nullptr) {
-    throw RenderError(
-        "OSMesa could not create an off-screen RGBA context (is libosmesa6 installed?).");
-  }
-  if (!OSMesaMakeCurrent(context.ctx, buffer.data(), GL_UNSIGNED_BYTE, W, H)) {
+  ContextPool::Lease context(ContextPool::Instance());
+  if (!gl.MakeCurrent(context.get(), image.rgba.data(), GL_UNSIGNED_BYTE, W, H)) {
     throw RenderError("OSMesa could not bind a " + std::to_string(W) + " x " + std::to_string(H) +
                       " px buffer to its context.");
   }
-  glViewport(0, 0, W, H);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, W, H, 0, -1, 1);  // pixel coordinates, y down
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glClearColor(1, 1, 1, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl.PixelStore(OSMESA_Y_UP, 0);
+  gl.Viewport(0, 0, W, H);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.LoadIdentity();
+  gl.Ortho(0, W, H, 0, -1, 1);  // pixel coordinates, y down
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.LoadIdentity();
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl.ClearColor(1, 1, 1, 1);
+  gl.Clear(GL_COLOR_BUFFER_BIT);
+  gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+  gl.Enable(GL_BLEND);
+  gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   for (std::size_t i = 0; i < spec.panels.size(); ++i)
     DrawPanelGl(spec.panels[i], layout.panels[i], z, H);
-  glFinish();
-  const GLenum error = glGetError();
-  OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+  gl.Finish();
+  const GLenum error = gl.GetError();
   if (error != GL_NO_ERROR) {
     throw RenderError("OpenGL reported error " + std::to_string(error) +
                       " while drawing the figure.");
   }
-  Image image{W, H, std::vector<uint8_t>(buffer.size())};
-  const std::size_t stride = static_cast<std::size_t>(W) * 4;
-  for (int r = 0; r < H; ++r) {  // OSMesa's buffer is bottom row first
-    std::copy_n(buffer.begin() + static_cast<std::ptrdiff_t>((H - 1 - r) * stride), stride,
-                image.rgba.begin() + static_cast<std::ptrdiff_t>(r * stride));
-  }
-  // Blending also blends the destination alpha; the figure is opaque.
-  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
-  return image;
 }
 
 void DrawPanelText(const Panel& panel, const PanelLayout& pl, const Sizes& z, Font& font,
@@ -709,7 +745,9 @@ Image RenderFigure(const FigureSpec& spec, const RenderOptions& options) {
   Font font(FontPath(options));
   const Sizes z(spec);
   const FigureLayout layout = Layout(spec, z, font);
-  Image image = DrawGl(spec, layout, z);
+  Image image{spec.width, spec.height, {}};
+  image.rgba.resize(static_cast<std::size_t>(spec.width) * spec.height * 4);
+  DrawGl(spec, layout, z, image);
   for (std::size_t i = 0; i < spec.panels.size(); ++i) {
     DrawPanelText(spec.panels[i], layout.panels[i], z, font, image);
   }
