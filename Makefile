@@ -16,25 +16,42 @@ all: build
 setup:
 	@bash scripts/setup.sh
 
-configure: setup
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+# Packages are checked again only when setup.sh or the dpkg database changed since.
+SETUP_STAMP = $(BUILD)/.setup-done
+$(SETUP_STAMP): scripts/setup.sh $(wildcard /var/lib/dpkg/status)
+	@bash scripts/setup.sh
+	@mkdir -p $(BUILD) && touch $@
+
+# Configured once, with Ninja (its no-op check takes milliseconds); afterwards the
+# build itself re-runs CMake when a CMakeLists.txt changes. A build folder that
+# another generator configured is used as it is.
+configure: $(SETUP_STAMP)
+	@test -f $(BUILD)/CMakeCache.txt || cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
+# Builds the given targets, showing the build's output only when it does work or fails.
+QUIET_BUILD = bash -c 'set -o pipefail; cmake --build "$$0" -j "$$1" --target "$${@:2}" 2>&1 | \
+  { grep -v -x -E "ninja: no work to do\.|\[ *[0-9]+%\] Built target .*|Consolidate compiler generated dependencies of target .*" || true; }' $(BUILD) $(JOBS)
+
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-reproduce: build
+REPRODUCE_START := $(if $(filter reproduce,$(MAKECMDGOALS)),$(shell date +%s.%N))
+reproduce: configure
+	@$(QUIET_BUILD) smc_repro
 	@$(RUNNER) reproduce --scenarios scenarios --out reports --jobs $(JOBS)
+	@echo "make reproduce: $$(awk "BEGIN { printf \"%.1f\", $$(date +%s.%N) - $(REPRODUCE_START) }") s wall time"
 
 check: build
 	@tmp=$$(mktemp -d) && trap 'rm -rf "$$tmp"' EXIT && \
 	  $(RUNNER) reproduce --scenarios scenarios --out "$$tmp/reports" --jobs $(JOBS) >/dev/null && \
 	  $(RUNNER) diff reports "$$tmp/reports"
 
-run: build
+run: configure
 	@test -n "$(SCENARIO)" || { echo "usage: make run SCENARIO=scenarios/NAME.yaml [OUT=dir]" >&2; exit 2; }
+	@$(QUIET_BUILD) smc_repro
 	@$(RUNNER) run --scenario $(SCENARIO) $(if $(OUT),--out $(OUT),)
 
 bench: build

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the pipeline builds against (see README.md).
-# Idempotent: when everything is installed it only runs dpkg-query and exits.
+# Idempotent: when everything is installed it runs one dpkg-query and exits.
 set -euo pipefail
 
 PACKAGES=(
@@ -9,12 +9,17 @@ PACKAGES=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libosmesa6-dev libfreetype-dev fonts-dejavu-core libpng-dev libgtest-dev
   openmpi-bin libopenmpi-dev
+  ninja-build nettle-dev
 )
 
+# One dpkg-query for all packages; a package it does not know is missing too.
+declare -A status=()
+while read -r name state; do
+  status[${name%%:*}]=$state
+done < <(dpkg-query -W -f='${Package} ${db:Status-Status}\n' "${PACKAGES[@]}" 2>/dev/null || true)
 missing=()
 for p in "${PACKAGES[@]}"; do
-  status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
-  [ "$status" = "installed" ] || missing+=("$p")
+  [ "${status[$p]:-}" = "installed" ] || missing+=("$p")
 done
 
 if [ ${#missing[@]} -eq 0 ]; then

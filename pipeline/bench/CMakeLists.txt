@@ -1,4 +1,5 @@
-add_executable(smc_bench bench_main.cc)
+add_executable(smc_bench bench_main.cc whole_process.cc)
 target_link_libraries(smc_bench PRIVATE smc_runner)
-target_compile_definitions(smc_bench PRIVATE SMC_SOURCE_ROOT="${SMC_SOURCE_ROOT}")
+target_compile_definitions(smc_bench PRIVATE SMC_SOURCE_ROOT="${SMC_SOURCE_ROOT}"
+                           SMC_BUILD_DIR="${CMAKE_BINARY_DIR}")
 set_target_properties(smc_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/pipeline)

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/bench/whole_process.h"
 #include "pipeline/design/law_builder.h"
 #include "pipeline/ensemble/ensemble.h"
 #include "pipeline/scenario/ensemble_spec.h"
@@ -51,7 +52,8 @@ std::string SteadyStateOnly(const scenario::Scenario& s) {
 }  // namespace
 
 int main() {
-  report::CollectProvenance();  // git and dpkg look-ups once, outside the timings
+  const int whole_process_missed = bench::RunWholeProcessBench();
+  report::CollectProvenance();  // read once, outside the timings
   const scenario::Scenario t13 = Load("table13"), t14 = Load("table14"), audit = Load("gain_audit"),
                            laws = Load("control_laws");
   std::vector<scenario::Scenario> figures;
@@ -142,5 +144,5 @@ int main() {
     std::printf("%-44s %12.3f %8.0f ms %s %s\n", item.name.c_str(), ms, item.target_ms,
                 ok ? "ok  " : "SLOW", detail.c_str());
   }
-  return missed == 0 ? 0 : 1;
+  return missed + whole_process_missed == 0 ? 0 : 1;
 }

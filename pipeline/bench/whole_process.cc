@@ -1,0 +1,122 @@
+#include "pipeline/bench/whole_process.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace smc::bench {
+namespace {
+
+// Environment of a user's shell: without the variables of the make that runs the
+// bench (a jobserver, MAKELEVEL), which would change what a nested make does.
+std::vector<char*> UserEnvironment() {
+  std::vector<char*> env;
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string v = *e;
+    if (v.rfind("MAKEFLAGS=", 0) == 0 || v.rfind("MFLAGS=", 0) == 0 ||
+        v.rfind("MAKELEVEL=", 0) == 0 || v.rfind("MAKEOVERRIDES=", 0) == 0)
+      continue;
+    env.push_back(*e);
+  }
+  env.push_back(nullptr);
+  return env;
+}
+
+// Wall seconds of one run of argv (output discarded); negative when it fails.
+double WallSeconds(const std::vector<std::string>& argv) {
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  std::vector<char*> env = UserEnvironment();
+  const auto t0 = std::chrono::steady_clock::now();
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), env.data());
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) return -1;
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? s : -1;
+}
+
+struct Timing {
+  double median_s = -1, fastest_s = -1;
+};
+
+Timing Time(const std::vector<std::string>& argv, int repetitions) {
+  WallSeconds(argv);  // warm the page cache
+  std::vector<double> s;
+  for (int i = 0; i < repetitions; ++i) {
+    const double t = WallSeconds(argv);
+    if (t < 0) return {};
+    s.push_back(t);
+  }
+  std::sort(s.begin(), s.end());
+  return {s[s.size() / 2], s.front()};
+}
+
+struct Command {
+  std::string name;
+  std::vector<std::string> argv;
+  double target_ms, before_ms;  // before: measured before issue 12's work
+  int repetitions;
+  const Command* subtract = nullptr;  // report the time added to this command's
+};
+
+}  // namespace
+
+int RunWholeProcessBench() {
+  const std::string root = SMC_SOURCE_ROOT, build = SMC_BUILD_DIR;
+  const std::string repro = build + "/pipeline/smc_repro";
+  const std::string out = (std::filesystem::temp_directory_path() / "smc_bench_reports").string();
+  auto run = [&](const std::string& name) {
+    return std::vector<std::string>{repro, "run", "--scenario", root + "/scenarios/" + name + ".yaml",
+                                    "--out", out + "/" + name};
+  };
+  const Command figure28{"smc_repro run figure28 (render, report)", run("figure28"), 100, 520, 10};
+  const std::vector<Command> commands = {
+      {"smc_repro --help", {repro, "--help"}, 20, 80, 20},
+      {"smc_repro run table13", run("table13"), 30, 310, 10},
+      figure28,
+      {"make run figure28 (nothing to build), added", {"make", "-s", "-C", root, "BUILD=" + build,
+        "run", "SCENARIO=scenarios/figure28.yaml", "OUT=" + out + "/make_figure28"},
+       300, 3700 - 520, 5, &figure28},
+  };
+  std::printf("%-46s %10s %10s %10s %10s\n", "whole process (wall)", "median ms", "fastest", "target",
+              "before");
+  int missed = 0;
+  double figure28_median_s = 0, figure28_fastest_s = 0;
+  for (const Command& c : commands) {
+    Timing t = Time(c.argv, c.repetitions);
+    if (c.name == figure28.name) figure28_median_s = t.median_s, figure28_fastest_s = t.fastest_s;
+    if (t.median_s < 0) {
+      std::printf("%-46s failed: %s\n", c.name.c_str(), c.argv[0].c_str());
+      ++missed;
+      continue;
+    }
+    if (c.subtract != nullptr) t = {t.median_s - figure28_median_s, t.fastest_s - figure28_fastest_s};
+    const bool ok = 1e3 * t.median_s <= c.target_ms;
+    missed += !ok;
+    std::printf("%-46s %10.1f %10.1f %7.0f ms %7.0f ms %s\n", c.name.c_str(), 1e3 * t.median_s,
+                1e3 * t.fastest_s, c.target_ms, c.before_ms, ok ? "ok" : "SLOW");
+  }
+  std::filesystem::remove_all(out);
+  return missed;
+}
+
+}  // namespace smc::bench
