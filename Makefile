@@ -26,7 +26,8 @@ $(SETUP_STAMP): scripts/setup.sh $(wildcard /var/lib/dpkg/status)
 # build itself re-runs CMake when a CMakeLists.txt changes. A build folder that
 # another generator configured is used as it is.
 configure: $(SETUP_STAMP)
-	@test -f $(BUILD)/CMakeCache.txt || cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@test -f $(BUILD)/build.ninja || test -f $(BUILD)/Makefile || \
+	  cmake -S . -B $(BUILD) $$(test -f $(BUILD)/CMakeCache.txt || echo -G Ninja) -DCMAKE_BUILD_TYPE=Release >/dev/null
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
