@@ -32,9 +32,14 @@ configure: $(SETUP_STAMP)
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# Builds the given targets, showing the build's output only when it does work or fails.
-QUIET_BUILD = bash -c 'set -o pipefail; cmake --build "$$0" -j "$$1" --target "$${@:2}" 2>&1 | \
-  { grep -v -x -E "ninja: no work to do\.|\[ *[0-9]+%\] Built target .*|Consolidate compiler generated dependencies of target .*" || true; }' $(BUILD) $(JOBS)
+# Builds the given targets, showing the build's output only when it does work or fails
+# (the lines of a no-op build, Ninja's or Make's, are dropped).
+NOOP_NINJA = ninja: no work to do\.|\[[0-9]+/[0-9]+\] Re-checking globbed directories\.\.\.
+NOOP_MAKE = \[ *[0-9]+%\] Built target .*|Consolidate compiler generated dependencies of target .*
+NOOP_LINES = $(NOOP_NINJA)|$(NOOP_MAKE)
+QUIET_BUILD = bash -c 'set -o pipefail; cmake --build "$$0" -j "$$1" --target "$${@:3}" 2>&1 | \
+  { grep -v -x -E "$$2" || true; }' $(BUILD) $(JOBS) '$(NOOP_LINES)'
+
 
 test: build
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
