@@ -34,10 +34,12 @@ build: configure
 
 # Builds the given targets, showing the build's output only when it does work or fails
 # (the lines of a no-op build, Ninja's or Make's, are dropped).
-NOOP_NINJA = ninja: no work to do\.|\[[0-9]+/[0-9]+\] Re-checking globbed directories\.\.\.
+NOOP_NINJA = ninja: no work to do\.|ninja: Entering directory .*|\[[0-9]+/[0-9]+\] Re-checking globbed directories\.\.\.
 NOOP_MAKE = \[ *[0-9]+%\] Built target .*|Consolidate compiler generated dependencies of target .*
 NOOP_LINES = $(NOOP_NINJA)|$(NOOP_MAKE)
-QUIET_BUILD = bash -c 'set -o pipefail; cmake --build "$$0" -j "$$1" --target "$${@:3}" 2>&1 | \
+# Ninja is called directly when it is the generator (one process fewer than cmake --build).
+QUIET_BUILD = bash -c 'set -o pipefail; \
+  if [ -f "$$0/build.ninja" ]; then ninja -C "$$0" -j "$$1" "$${@:3}"; else cmake --build "$$0" -j "$$1" --target "$${@:3}"; fi 2>&1 | \
   { grep -v -x -E "$$2" || true; }' $(BUILD) $(JOBS) '$(NOOP_LINES)'
 
 
