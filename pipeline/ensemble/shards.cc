@@ -9,6 +9,7 @@
 
 #include "pipeline/ensemble/member_json.h"
 #include "pipeline/ensemble/member_stream.h"
+#include "pipeline/simulate/integrator.h"
 
 namespace smc::ensemble {
 namespace {
@@ -93,9 +94,11 @@ MembersFile ReadMembersFile(const std::string& path) {
 }
 
 bool MemberFailed(const MemberResult& m) {
+  const std::string collapse = sim::ToString(sim::RunStatus::kStepSizeCollapse);
+  const std::string max_steps = sim::ToString(sim::RunStatus::kMaxStepsExceeded);
   for (const auto& row : m.records)
     for (const Record& r : row)
-      if (r.metrics.status != "ok" && r.metrics.status != "diverged") return true;
+      if (r.metrics.status == collapse || r.metrics.status == max_steps) return true;
   return false;
 }
 
@@ -103,6 +106,7 @@ MembersWriter::MembersWriter(const std::string& path, const MembersFileHeader& h
                              bool rerun_failed, std::vector<MemberResult>* done) {
   done->clear();
   if (std::filesystem::exists(path)) {
+    resumed_ = true;
     const MembersFile f = ReadMembersFile(path);
     if (!SameRun(f.header, header) || f.header.shard != header.shard ||
         f.header.shards != header.shards)
@@ -113,7 +117,10 @@ MembersWriter::MembersWriter(const std::string& path, const MembersFileHeader& h
     // Rewrite without a torn last line (and without failed members when asked).
     std::string text = HeaderJson(header).dump() + "\n";
     for (const MemberResult& m : f.members) {
-      if (rerun_failed && MemberFailed(m)) continue;
+      if (rerun_failed && MemberFailed(m)) {
+        ++rerun_;
+        continue;
+      }
       text += ToJson(m).dump() + "\n";
       done->push_back(m);
     }

@@ -45,8 +45,9 @@ struct MembersFile {
 // the last line.
 MembersFile ReadMembersFile(const std::string& path);
 
-// True when any record of the member has a status other than ok / diverged (a numerical
-// failure of the integrator, re-run only on request).
+// True when a record of the member ended in a numerical failure of the integrator (step-size
+// collapse, too many steps), as opposed to a divergence of the loop (non-finite state, pitch
+// past 90 deg, depth error beyond divergence_ft): such members are re-run only on request.
 bool MemberFailed(const MemberResult& m);
 
 // Appends finished members to a members file (creating it with its header when absent;
@@ -58,8 +59,12 @@ class MembersWriter {
   MembersWriter(const std::string& path, const MembersFileHeader& header, bool rerun_failed,
                 std::vector<MemberResult>* already_done);
   void Append(const MemberResult& m);
+  bool resumed() const { return resumed_; }          // the file existed
+  std::size_t dropped_failed() const { return rerun_; }  // failed members dropped to re-run
 
  private:
+  bool resumed_ = false;
+  std::size_t rerun_ = 0;
   std::ofstream out_;
   std::mutex mutex_;
 };

@@ -86,9 +86,9 @@ std::vector<MemberResult> RunRange(const ensemble::PreparedEnsemble& e, ensemble
   std::vector<std::uint64_t> todo;
   for (std::uint64_t i = range.first; i < range.last; ++i)
     if (!have[i - range.first]) todo.push_back(i);
-  if (!quiet && !done.empty())
-    std::fprintf(stderr, "%sresuming: %zu members already done, %zu to run\n", prefix.c_str(),
-                 done.size(), todo.size());
+  if (!quiet && writer && writer->resumed())
+    std::fprintf(stderr, "%sresuming: %zu members already done, %zu to run (%zu failed ones re-run)\n",
+                 prefix.c_str(), done.size(), todo.size(), writer->dropped_failed());
   Progress progress(todo.size(), prefix, quiet);
   std::mutex mutex;
   std::vector<MemberResult> fresh = ParallelMap(todo, threads, [&](std::uint64_t i) {

@@ -24,6 +24,10 @@ sim::IntegratorOptions ParseIntegrator(YamlMap sim) {
   if (!(o.rtol > 0 && o.rtol < 1)) sim.Fail("rtol", "a relative tolerance with 0 < rtol < 1");
   o.atol = sim.Number("atol");
   if (!(o.atol > 0)) sim.Fail("atol", "a positive absolute tolerance");
+  if (sim.Has("max_steps")) {  // bounds the cost of a pathological member (a failure, re-run on request)
+    o.max_steps = sim.Integer("max_steps");
+    if (o.max_steps < 1) sim.Fail("max_steps", "a positive step count");
+  }
   if (const std::string why = o.Validate(); !why.empty()) sim.Fail("duration_s", why);
   sim.Finish();
   return o;

@@ -78,7 +78,7 @@ TEST(EnsembleCli, KilledShardResumesWithoutRedoingMembers) {
   std::getline(lines, header), std::getline(lines, m0), std::getline(lines, m1), std::getline(lines, m2);
   std::ofstream(file, std::ios::trunc) << header << "\n" << m0 << "\n" << m1 << "\n" << m2.substr(0, m2.size() / 2);
   ASSERT_EQ(Repro(args, dir / "resume.log"), 0) << Read(dir / "resume.log");
-  EXPECT_NE(Read(dir / "resume.log").find("resuming: 2 members already done, 3 to run"), std::string::npos)
+  EXPECT_NE(Read(dir / "resume.log").find("resuming: 2 members already done, 3 to run (0 failed"), std::string::npos)
       << Read(dir / "resume.log");
   ASSERT_EQ(Repro("merge --scenario " + s + " --out " + (dir / "r").string() + " " + file.string(), dir / "m.log"), 0)
       << Read(dir / "m.log");
@@ -88,6 +88,28 @@ TEST(EnsembleCli, KilledShardResumesWithoutRedoingMembers) {
   const std::string other = WriteFile(dir / "o.yaml", ReducedEnsembleYaml(5, "blanket: 0.1"));
   EXPECT_EQ(Repro("ensemble --shard 0/1 --scenario " + other + " --out " + (dir / "a").string(), dir / "o.log"), 2);
   EXPECT_NE(Read(dir / "o.log").find("another run"), std::string::npos) << Read(dir / "o.log");
+}
+
+// Members whose integration failed (here: too many steps) are kept with their status and
+// re-run only with --rerun-failed.
+TEST(EnsembleCli, FailedMembersAreKeptAndRerunOnlyOnRequest) {
+  const fs::path dir = TempDir("cli_failed");
+  std::string yaml = ReducedEnsembleYaml(3);
+  const std::string sim = "atol: 1.0e-8}";
+  yaml.replace(yaml.find(sim), sim.size(), "atol: 1.0e-8, max_steps: 20}");
+  const std::string s = WriteFile(dir / "s.yaml", yaml);
+  const std::string args = "ensemble --shard 0/1 --threads 1 --scenario " + s + " --out " + dir.string();
+  ASSERT_EQ(Repro(args, dir / "a.log"), 0) << Read(dir / "a.log");
+  const MembersFile f = ReadMembersFile((dir / "shard-0-of-1.jsonl").string());
+  ASSERT_EQ(f.members.size(), 3u);
+  EXPECT_TRUE(MemberFailed(f.members[0]));
+  EXPECT_EQ(f.members[0].records[0][0].metrics.status, "max steps exceeded");
+  ASSERT_EQ(Repro(args, dir / "b.log"), 0);
+  EXPECT_NE(Read(dir / "b.log").find("3 members already done, 0 to run (0 failed"), std::string::npos)
+      << Read(dir / "b.log");
+  ASSERT_EQ(Repro(args + " --rerun-failed", dir / "c.log"), 0);
+  EXPECT_NE(Read(dir / "c.log").find("0 members already done, 3 to run (3 failed ones re-run)"),
+            std::string::npos) << Read(dir / "c.log");
 }
 
 TEST(EnsembleCli, MergeRefusesMissingMembersAndBadShards) {
