@@ -1,5 +1,5 @@
 # Full-scale SUBOFF-form submarine at six knots, vertical plane.
-# Decoded from the chapter (spec DECODED.md sections 1-3, 8); units are feet, seconds, radians.
+# Decoded from the chapter (docs/model.md); units are feet, seconds, radians.
 # States [w (ft/s), q (rad/s), theta (rad), z (ft, down)]; controls [bow, stern] plane angles (rad).
 name: suboff_6kt
 speed_ft_s: 10.1269            # u = 6 kn x 1.68781 ft/s per kn (Eq. 185: A[3][2] = -u)
@@ -12,7 +12,7 @@ A:
   - [ 0.0,     1.0,      0.0,    0.0]
   - [ 1.0,     0.0,    -10.1269, 0.0]
 # Control matrix, columns [bow, stern] (Eq. 215-217; the stern column is B of Eq. 185).
-# The bow column was recovered from Ks = -(S^T B)^-1 of Eq. 217 (DECODED.md section 2).
+# The bow column was recovered from Ks = -(S^T B)^-1 of Eq. 217 (docs/decoding.md).
 B:
   - [-0.0628,  -0.1009]
   - [ 0.00077, -0.00272]
@@ -28,7 +28,7 @@ second_order:
   c2_per_ft: 0.0               # q' per q w
   source: "none: Chapter I of the thesis is not in the seed; all four set to 0"
 # Maps the disturbance accelerations [F_d (ft/s^2), M_d (rad/s^2)] to [force (lb), moment (lb ft)]
-# (DECODED.md section 8, from the two pairs printed in the seed: 43 klb, 220.4 klb ft -> F_d = 0.05;
+# (docs/model.md, from the two pairs printed in the seed: 43 klb, 220.4 klb ft -> F_d = 0.05;
 # 5 klb, 4573 klb ft -> M_d = 0.001).
 disturbance_inertia:
   - [8.6e5,   5.0e6]               # slug,    slug ft
@@ -38,7 +38,7 @@ disturbance_inertia:
 # a trim tank spacing of half the hull length (about 147 ft) split about the centre.
 trim:
   shift_lever_ft: 147.0
-# Hull used by the rebuilt wave model (DECODED.md section 9): SUBOFF proportions.
+# Hull used by the rebuilt wave model (docs/rebuilt.md): SUBOFF proportions.
 hull:
   length_over_diameter: 8.6
   bow_end_fraction: 0.23        # bow from 0 to 23 % of length

@@ -22,7 +22,7 @@ struct SecondOrderTerms {  // Eq. 169-170: w' += g1 q|q| + c1 q w, q' += g2 q|q|
   std::string source;
 };
 
-struct HullShape {  // DECODED.md section 9 (rebuilt wave model)
+struct HullShape {  // docs/rebuilt.md (rebuilt wave model)
   double length_over_diameter = 8.6;
   double bow_end_fraction = 0.23;
   double parallel_end_fraction = 0.74;
@@ -38,7 +38,7 @@ struct SuboffModel {
   Eigen::Matrix<double, 4, 2> B = Eigen::Matrix<double, 4, 2>::Zero();  // columns [bow, stern]
   double delta_max_rad = 0.0;
   SecondOrderTerms second_order;
-  // [force lb; moment lb ft] = disturbance_inertia * [F_d ft/s^2; M_d rad/s^2] (DECODED.md s. 8)
+  // [force lb; moment lb ft] = disturbance_inertia * [F_d ft/s^2; M_d rad/s^2] (docs/model.md)
   Eigen::Matrix2d disturbance_inertia = Eigen::Matrix2d::Identity();
   double trim_shift_lever_ft = 0.0;
   HullShape hull;

@@ -15,7 +15,7 @@ controller:
     source: printed            # Eq. 186-187
     S_T: [[1.0, -67.5592, -15.4082, 0.0830]]
     K: [[-0.2803, 84.8578, 7.06, 0.0]]
-  phi: [1.0]                   # DECODED.md section 4
+  phi: [1.0]                   # docs/control_laws.md
   delta_max_rad: 0.4           # Eq. 188
 disturbance: {F_d: 0.0, M_d: 0.001}    # constant, on from t = 0
 simulation:

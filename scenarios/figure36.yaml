@@ -5,7 +5,7 @@ description: >-
   basic MIMO sliding mode law (Eq. 216-219) on a step in commanded depth from 140 ft to
   periscope depth (50 ft), sea state 3 head seas, trimmed 25 klb heavy with no moment
   correction. Wave forces: the rebuilt model (Chapter III is not in the seed) with the
-  ss3_head scales calibrated on the Table 15 initial design (DECODED.md section 9).
+  ss3_head scales calibrated on the Table 15 initial design (docs/rebuilt.md).
 model: ../models/suboff_6kt.yaml
 reference: ../reference/thesis_tables.yaml
 figure: 36
@@ -14,7 +14,7 @@ waves:
   components: 32             # wave components (speed: see scenarios/README_periscope.md)
   seed: 1
 calibration:
-  # The one calibration of DECODED.md section 9: the wave-force scales (a first order, b >= 0
+  # The one calibration of docs/rebuilt.md: the wave-force scales (a first order, b >= 0
   # suction) that make this initial design meet this target in this sea (format:
   # scenarios/README_periscope.md).
   design:                    # printed Table 15 initial values, ss3_head

@@ -14,7 +14,7 @@ controller:
     source: printed            # Eq. 186-187
     S_T: [[1.0, -67.5592, -15.4082, 0.0830]]
     K: [[-0.2803, 84.8578, 7.06, 0.0]]
-  phi: [1.0]                   # recovered from Table 13 z_ss (DECODED.md section 4)
+  phi: [1.0]                   # recovered from Table 13 z_ss (docs/decoding.md)
   delta_max_rad: 0.4           # Eq. 188
 disturbance: {F_d: 0.05, M_d: 0.0}   # caption "F_d = .05" (the narrative's 0.005 does not fit)
 steady_state:

@@ -1,7 +1,7 @@
 #pragma once
 // The optimisation stage: derivative-free constrained minimisation of an objective
 // computed by simulation, as the thesis did with MATLAB's CONSTR for Eq. 220-221,
-// 228-229 and 233-234 (DECODED.md section 7). NLopt's COBYLA (nlopt::LN_COBYLA,
+// 228-229 and 233-234 (docs/periscope_depth.md). NLopt's COBYLA (nlopt::LN_COBYLA,
 // Powell 1994) takes CONSTR's place. The stage is generic: it sees a vector of
 // named real variables, an objective and inequality constraints, nothing else.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Approach to periscope depth (Figures 35-36, DECODED.md section 7): commanded depth steps from
+// Approach to periscope depth (Figures 35-36, docs/periscope_depth.md): commanded depth steps from
 // start_depth_ft to target_depth_ft at step_time_s; the boat starts trimmed at the start depth
 // (the linear closed-loop steady state under the steady disturbance there). The chapter's
 // observations are checked on the run:

@@ -1,5 +1,5 @@
 #pragma once
-// The one calibration DECODED.md section 9 allows: per case, the wave-force scales
+// The one calibration docs/rebuilt.md allows: per case, the wave-force scales
 // (a = first_order_scale, b = suction_scale) are chosen so that the INITIAL basic sliding mode
 // controller of Table 15 (its printed S, eta, H/F for the case, declared in the scenario) meets
 // the printed mean depth and RMS depth error about that mean. Every other number of Tables 15-18

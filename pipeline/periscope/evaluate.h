@@ -23,7 +23,7 @@
 //     of the loop with offset, with z = z_cmd exactly.
 //   kSmcIntegral (Eq. 230-232): states [w, q, theta, z, zI], zI' = z - z_cmd; S = [I2; S_lower]
 //     with S_lower rows theta, z, zI (3 x 2).
-//   kFullState (Chapter IV rebuilt, DECODED.md section 10): LQR u = K e, K = -R^-1 B^T P
+//   kFullState (Chapter IV rebuilt, docs/rebuilt.md): LQR u = K e, K = -R^-1 B^T P
 //     (BuildLaw source "lqr") with Q = diag(10^log10_Q), R = diag(R_diag).
 //   kFullStateFeedforward: u = K e - B1^-1 d_f, B1 = top 2 x 2 of B: the planes cancel the
 //     filtered disturbance accelerations in the w', q' rows (linear steady error zero).
@@ -99,7 +99,7 @@ Design FromVector(const Design& base, const std::vector<double>& values);
 enum class StartCondition { kTrimmed, kRest };
 
 struct Protocol {
-  double z_cmd_ft = 55.0;      // commanded depth (DECODED.md section 7)
+  double z_cmd_ft = 55.0;      // commanded depth (docs/periscope_depth.md)
   StartCondition start = StartCondition::kTrimmed;
   double settle_s = 100.0;     // not counted
   double t_end_s = 400.0;      // evaluation window [settle_s, t_end_s]

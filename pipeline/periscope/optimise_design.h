@@ -1,5 +1,5 @@
 #pragma once
-// The optimisation of one design in one sea case (Tables 15-18, DECODED.md section 7): the
+// The optimisation of one design in one sea case (Tables 15-18, docs/periscope_depth.md): the
 // glue between evaluate.h (one nonlinear simulation scores one design) and the generic
 // optimiser (pipeline/optimise/optimiser.h, NLopt COBYLA in place of MATLAB's CONSTR).
 //

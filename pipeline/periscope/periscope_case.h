@@ -1,8 +1,8 @@
 #pragma once
-// The four sea cases of Tables 15-18 (DECODED.md section 7): sea state 3 or 4, head (180 deg)
+// The four sea cases of Tables 15-18 (docs/periscope_depth.md): sea state 3 or 4, head (180 deg)
 // or beam (90 deg) seas, at six knots. One case is one fixed realisation of the sea (seed, N
 // components, band), so every controller compared within a case meets the same waves, and its
-// calibrated wave-force scales (DECODED.md section 9).
+// calibrated wave-force scales (docs/rebuilt.md).
 #include <cstdint>
 #include <memory>
 #include <string>

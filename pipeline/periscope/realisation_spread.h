@@ -1,6 +1,6 @@
 #pragma once
 // Realisation spread: how much the statistics of Tables 15-17 depend on the one random-phase
-// realisation of the sea a case is optimised in (DECODED.md section 9 leaves the thesis's sea
+// realisation of the sea a case is optimised in (docs/rebuilt.md leaves the thesis's sea
 // open; a 300-s window of an irregular sea is a sample, not an expectation).
 //
 // The ensemble of a case: member j = 0 .. M-1 is the case with seed s + j * seed_stride (s the

@@ -1,5 +1,5 @@
 #pragma once
-// Disturbance of the periscope-depth problem (Eq. 204-205, DECODED.md sections 8-9): trim plus
+// Disturbance of the periscope-depth problem (Eq. 204-205, docs/rebuilt.md): trim plus
 // waves, as the accelerations [F_d, M_d] that the dynamics multiply by cos(theta).
 //
 // Signs: z is positive down, force positive down, moment positive bow up.
@@ -9,7 +9,7 @@
 //     lever = model.trim_shift_lever_ft (an assumption stated in models/suboff_6kt.yaml).
 //   Waves (smc::waves::WaveField, built once per case with unit scales and shared):
 //     force_down = a F_z - b S_up,   moment = a M + b M_suction,
-//     a = first_order_scale, b = suction_scale (the calibration of DECODED.md section 9;
+//     a = first_order_scale, b = suction_scale (the calibration of docs/rebuilt.md;
 //     applied here, not in the WaveField, so that a calibration does not rebuild the field).
 //   [F_d, M_d] = model.DisturbanceFromLoads(force_down, moment)  (inverse of the s. 8 inertia).
 //

@@ -1,6 +1,6 @@
 // Figures 35-36: the basic MIMO sliding mode law (Eq. 216-219) steps the boat from 140 ft to
 // periscope depth in sea state 3 head seas, 25 klb heavy, no moment correction; the wave
-// forces are those of the calibrated ss3_head case (DECODED.md section 9).
+// forces are those of the calibrated ss3_head case (docs/rebuilt.md).
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -276,7 +276,7 @@ JobOutput RunApproach(const scenario::Scenario& s) {
      << a.trim.shift_aft_klb << " klb (no moment correction); trim model rebuilt (Chapter IV "
      << "not in the seed); lever of F = " << s.model.trim_shift_lever_ft
      << " ft is an assumption of models/suboff_6kt.yaml (unused here since F = 0).\n"
-     << "- Waves: rebuilt model (Chapter III not in the seed; DECODED.md section 9), case "
+     << "- Waves: rebuilt model (Chapter III not in the seed; docs/rebuilt.md), case "
      << sea.spec.name << ", N = " << sea.spec.realisation.components << " components, seed "
      << sea.spec.realisation.seed << "; scales calibrated on the Table 15 initial design: "
      << cal.message << "\n"

@@ -485,7 +485,7 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
        << ", declared in the scenario file. Published columns from the reference file.\n"
        << "- Labels: the initial Table 15 mean depth and RMS error are CALIBRATED (the wave scales are "
           "fitted to them); every other reproduced number is a PREDICTION.\n"
-       << "- Rebuilt parts (not in the seed): the wave model (Chapter III, DECODED.md section 9), the "
+       << "- Rebuilt parts (not in the seed): the wave model (Chapter III, docs/rebuilt.md), the "
           "trim model and the lever arm of F (" << s.model.trim_shift_lever_ft
        << " ft, models file), and the full-state controllers of Table 18 (Chapter IV).\n"
        << "- Row \"planes at their limit\": the share of the evaluation window with a plane at |delta| = delta_max "

@@ -176,7 +176,7 @@ JobOutput RunSteadyState(const scenario::Scenario& s) {
       std::string flag = p.ok ? cp.Verdict() : "SOLVER FAILED: " + p.status;
       if (p.ok && cp.has_published && !cp.within)
         flag += ": the thesis's own formulas with the printed coefficients give this value; the "
-                "gap is the rounding of the printed A, B and K (3-4 digits, DECODED.md section 5)";
+                "gap is the rounding of the printed A, B and K (3-4 digits, docs/steady_states.md)";
       if (!c.ok) flag += "; consistent solve failed: " + c.status;
       // Where as printed and consistent part by more than the tolerance, say why.
       if (p.ok && c.ok && published.present) {

@@ -29,7 +29,7 @@ bool ParseSecondOrder(YamlMap& map);
 //  max_step_s, max_steps (opt), envelope_pitch_deg (opt)}
 periscope::Protocol ParsePeriscopeProtocol(YamlMap& map);
 
-// The per-case part of a calibration block (DECODED.md section 9): the initial design the wave
+// The per-case part of a calibration block (docs/rebuilt.md): the initial design the wave
 // scales are calibrated on and the mean depth / RMS error it must meet. Both are scenario inputs
 // (the printed Table 15 initial values, copied into the scenario), not read from the reference.
 //   design: {S_lower: [[S_theta_1, S_theta_2], [S_z_1, S_z_2]], eta: [e1, e2],

@@ -2,7 +2,7 @@
 // Disturbance accelerations [F_d (ft/s^2, heave, down positive), M_d (rad/s^2, pitch,
 // bow up positive)] entering the dynamics as F_d cos(theta), M_d cos(theta)
 // (Eq. 169-170, 204-205). A source may depend on time and on the plant state
-// (a wave force depends on depth and pitch, DECODED.md section 9).
+// (a wave force depends on depth and pitch, docs/rebuilt.md).
 #include <Eigen/Dense>
 
 namespace smc::sim {

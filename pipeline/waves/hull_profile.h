@@ -1,5 +1,5 @@
 #pragma once
-// The hull of the rebuilt wave model (DECODED.md section 9): a body of revolution, described
+// The hull of the rebuilt wave model (docs/rebuilt.md): a body of revolution, described
 // by its section area A(x) = pi r(x)^2 along the body axis, with x (ft) the body station,
 // forward positive. Immutable after construction; it carries the Gauss-Legendre quadrature
 // (nodes x_j, weights w_j, areas A_j) that every station integral of the wave model uses:
@@ -23,10 +23,10 @@
 // parallel_end_fraction, afterbody plus cap to 100 %), and the radius is scaled to
 // r_max = L / (2 length_over_diameter). The station origin x = 0 is the centre of buoyancy
 // (the centroid of the volume), so that integral x A dx = 0: a uniform vertical load (the
-// trim weight H of DECODED.md section 8, the suction force at zero pitch) has no moment.
+// trim weight H of docs/rebuilt.md, the suction force at zero pitch) has no moment.
 //
 // Size: mass plus heave added mass of slender circular sections, rho V + rho V = 2 rho V,
-// must equal the heave inertia disturbance_inertia(0, 0) of DECODED.md section 8 (8.6e5 slug).
+// must equal the heave inertia disturbance_inertia(0, 0) of docs/model.md (8.6e5 slug).
 // V scales with L^3, so L follows in closed form from the unit-length body.
 #include <functional>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// The sea of the rebuilt wave model (DECODED.md section 9; Chapter III of the thesis is not in
+// The sea of the rebuilt wave model (docs/rebuilt.md; Chapter III of the thesis is not in
 // the seed, so every choice below is a documented reconstruction).
 //
 // Spectrum: the two-parameter Bretschneider / ITTC spectrum in terms of the modal (peak)
@@ -7,7 +7,7 @@
 //   S(omega) = A omega^-5 exp(-B omega^-4)        [m^2 s],  omega in rad/s
 //   A = (5/16) omega_p^4 Hs^2,  B = (5/4) omega_p^4,  omega_p = 2 pi / T0.
 // Since (2 pi)^4 = 1558.55, A = 487.05 Hs^2 / T0^4 and B = 1948.2 / T0^4: the constants 487
-// and 1949 of DECODED.md section 9 are these values rounded. The exact ones are used here
+// and 1949 of docs/rebuilt.md are these values rounded. The exact ones are used here
 // because they make the variance exactly the definition of significant height:
 //   m0 = integral_0^inf S d omega = A / (4 B) = Hs^2 / 16.
 // (The rounded pair gives A/(4B) = 0.062468 Hs^2, 0.05 % low.) The cumulative distribution

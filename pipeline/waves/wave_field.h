@@ -1,5 +1,5 @@
 #pragma once
-// Wave loads on the submerged hull (DECODED.md section 9; the thesis's Chapter III is not in
+// Wave loads on the submerged hull (docs/rebuilt.md; the thesis's Chapter III is not in
 // the seed: this is the documented reconstruction). Units ft, s, rad, lb, slug.
 //
 // Geometry. Body station x (ft, forward positive, origin at the hull's centre of buoyancy),
@@ -9,7 +9,7 @@
 // 0 following; any value is accepted). Component i then has, at station x and time t, the phase
 //   psi_i(x, t) = kx_i (u t + x) + omega_i t + phi_i,    kx_i = -k_i cos(mu)
 // so head seas give k_i (u t + x) + omega_i t + phi_i (encounter frequency omega_i + k_i u) and
-// beam seas omega_i t + phi_i at every station (DECODED.md section 9). Stations are placed
+// beam seas omega_i t + phi_i at every station (docs/rebuilt.md). Stations are placed
 // along x, not x cos(theta) (small-pitch approximation in the horizontal).
 //
 // First-order force: G. I. Taylor's long-wave slender-body force (Taylor 1928; Newman, Marine
@@ -32,7 +32,7 @@
 //   M   = -sum_i C_i exp(-k_i z) Re[exp(i chi_i) I_1,i(s)].
 //
 // Second-order mean (suction) force, upward, leading order for slender circular sections
-// (DECODED.md section 9): the time mean of the quadratic pressure,
+// (docs/rebuilt.md): the time mean of the quadratic pressure,
 //   S_up = sum_i 2 rho g k_i^2 a_i^2 integral A(x) exp(-2 k_i d(x)) dx
 //        = sum_i D_i exp(-2 k_i z) J_0,i(s),       D_i = 2 rho g k_i^2 a_i^2,
 // and its moment about the origin, bow up positive, sum_i D_i exp(-2 k_i z) J_1,i(s), which is
@@ -61,7 +61,7 @@
 // quadrature over the hull (exact, some 500 times slower). The model assumes the whole axis
 // stays submerged (d(x) > 0): it does not clip a broaching bow.
 //
-// Scale factors: DECODED.md section 9 allows one calibration per case, a factor on the
+// Scale factors: docs/rebuilt.md allows one calibration per case, a factor on the
 // first-order loads and one on the suction loads (default 1).
 #include <Eigen/Dense>
 #include <optional>

@@ -63,7 +63,7 @@ TEST(SteadyStateTable, Table14HalfCriticalRowIsFlaggedAsTheOtherBranch) {
   }
   EXPECT_EQ(cells, 1);
   ASSERT_GT(printed_zdot, 0.0);
-  // and the consistent branch drifts more slowly than the printed one (DECODED.md s. 5)
+  // and the consistent branch drifts more slowly than the printed one (docs/decoding.md, errata)
   int rows = 0;
   for (const auto& row : out.result["steady_state"]["rows"])
     if (row["eta_over_eta_crit"].get<double>() == 0.5 && row["mode"] == "consistent") {

@@ -350,7 +350,7 @@ TEST(SimulateTable13, AboveCriticalGainSettlesOnTheNonlinearEquilibrium) {
   EXPECT_TRUE(settled.settled) << settled.worst_quantity << " ratio " << settled.worst_ratio;
   EXPECT_LT(settled.settled_from_s, 500.0);
   // Printed row: w -1.3965, theta -7.8518 deg, z -14.6467, delta 0.2208. The printed
-  // coefficients are rounded; DECODED.md section 5 puts the gap at up to about 3 %.
+  // coefficients are rounded; docs/steady_states.md puts the gap at up to about 3 %.
   EXPECT_NEAR(r.final_state[kW], -1.3965, 0.03 * 1.3965);
   EXPECT_NEAR(r.final_state[kTheta] / kDeg, -7.8518, 0.03 * 7.8518);
   EXPECT_NEAR(r.final_state[kZ], -14.6467, 0.03 * 14.6467);

@@ -39,7 +39,7 @@ TEST(WavesHull, SuboffOffsetsAreContinuous) {
   }
 }
 
-// 2 rho V = disturbance_inertia(0, 0) = 8.6e5 slug (DECODED.md sections 8 and 9) gives a hull
+// 2 rho V = disturbance_inertia(0, 0) = 8.6e5 slug (docs/model.md, docs/rebuilt.md) gives a hull
 // of about 295 ft with L/D = 8.6 and its centre of buoyancy at the station origin.
 TEST(WavesHull, SuboffSizedToTheHeaveInertia) {
   const SuboffModel m = Model();
