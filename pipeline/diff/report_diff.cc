@@ -93,6 +93,27 @@ std::string Describe(const Tolerance& t) {
   return buf;
 }
 
+std::string Shorten(const std::string& s) { return s.size() <= 160 ? s : s.substr(0, 157) + "..."; }
+
+// The two texts cut down to where they differ, with the same context on both sides, so that
+// a change inside a long line is visible: "...context[old part]context...".
+std::pair<std::string, std::string> DifferingSpans(const std::string& a, const std::string& b) {
+  if (a.size() <= 160 && b.size() <= 160) return {a, b};
+  size_t pre = 0;
+  while (pre < a.size() && pre < b.size() && a[pre] == b[pre]) ++pre;
+  size_t suf = 0;
+  while (suf < a.size() - pre && suf < b.size() - pre && a[a.size() - 1 - suf] == b[b.size() - 1 - suf]) ++suf;
+  const size_t context = 30;
+  const size_t from = pre > context ? pre - context : 0;
+  auto cut = [&](const std::string& t) {
+    const size_t end = std::min(t.size(), t.size() - suf + context);
+    std::string middle = t.substr(from, end - from);
+    if (middle.size() > 200) middle = middle.substr(0, 197) + "...";
+    return (from > 0 ? "..." : "") + middle + (end < t.size() ? "..." : "");
+  };
+  return {cut(a), cut(b)};
+}
+
 // ---- result.json -------------------------------------------------------------------
 
 void Flatten(const json& j, const std::string& path, const std::string& key, std::vector<std::pair<std::string, const json*>>* out) {
@@ -139,7 +160,8 @@ void DiffJson(const std::string& file, const json& a, const json& b, const std::
       if (!Within(va->get<double>(), vb->get<double>(), t))
         d->changes.push_back({file, path, va->dump(), vb->dump(), Describe(t), Change::Type::kNumber});
     } else if (va->dump() != vb->dump()) {
-      d->changes.push_back({file, path, va->dump(), vb->dump(), "", Change::Type::kText});
+      const auto [x, y] = DifferingSpans(va->dump(), vb->dump());
+      d->changes.push_back({file, path, x, y, "", Change::Type::kText});
     }
   }
   for (const auto& [path, vb] : fb)
@@ -180,19 +202,35 @@ std::vector<std::pair<int, int>> Align(const std::vector<Row>& a, const std::vec
   return pairs;
 }
 
-std::string Shorten(const std::string& s) { return s.size() <= 160 ? s : s.substr(0, 157) + "..."; }
+
+// A run of rows present on one side only: the first removed rows paired with the first added
+// ones are changed rows (both versions shown where they differ), the rest removed or added.
+void ReportUnmatched(const std::string& file, const std::vector<Row>& a, const std::vector<Row>& b,
+                     const std::vector<int>& removed, const std::vector<int>& added, TreeDiff* d) {
+  const size_t paired = std::min(removed.size(), added.size());
+  for (size_t k = 0; k < paired; ++k) {
+    const auto [x, y] = DifferingSpans(a[removed[k]].display, b[added[k]].display);
+    d->changes.push_back({file, "line " + std::to_string(b[added[k]].line), x, y, "", Change::Type::kText});
+  }
+  for (size_t k = paired; k < removed.size(); ++k)
+    d->changes.push_back({file, "line " + std::to_string(a[removed[k]].line), Shorten(a[removed[k]].display), "", "",
+                          Change::Type::kRemoved});
+  for (size_t k = paired; k < added.size(); ++k)
+    d->changes.push_back({file, "line " + std::to_string(b[added[k]].line), "", Shorten(b[added[k]].display), "",
+                          Change::Type::kAdded});
+}
 
 void DiffRows(const std::string& file, const std::vector<Row>& a, const std::vector<Row>& b, const std::string& kind,
               TreeDiff* d) {
+  std::vector<int> removed, added;
   for (const auto& [i, j] : Align(a, b)) {
-    if (j < 0) {
-      d->changes.push_back({file, "line " + std::to_string(a[i].line), Shorten(a[i].display), "", "", Change::Type::kRemoved});
+    if (j < 0 || i < 0) {
+      (j < 0 ? removed : added).push_back(j < 0 ? i : j);
       continue;
     }
-    if (i < 0) {
-      d->changes.push_back({file, "line " + std::to_string(b[j].line), "", Shorten(b[j].display), "", Change::Type::kAdded});
-      continue;
-    }
+    ReportUnmatched(file, a, b, removed, added, d);
+    removed.clear();
+    added.clear();
     ++d->cells_compared;  // the row's text
     for (size_t k = 0; k < a[i].numbers.size(); ++k) {
       const NumberCell& x = a[i].numbers[k];
@@ -206,6 +244,7 @@ void DiffRows(const std::string& file, const std::vector<Row>& a, const std::vec
       d->changes.push_back({file, where, x.text, y.text, Describe(t), Change::Type::kNumber});
     }
   }
+  ReportUnmatched(file, a, b, removed, added, d);
 }
 
 bool IsBinary(const std::string& file, const std::string& content) {

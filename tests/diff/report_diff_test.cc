@@ -103,11 +103,23 @@ TEST_F(Trees, AnInsertedRowIsOneAddedRow) {
 
 TEST_F(Trees, AChangedTextRowShowsBothVersions) {
   Both("t/result.json", Result("optimisation", "1.0"));
-  Write("old", "t/table.md", "verdict: agrees\n");
-  Write("new", "t/table.md", "verdict: disagrees\n");
+  Write("old", "t/table.md", "first\nverdict: agrees\nlast\n");
+  Write("new", "t/table.md", "first\nverdict: disagrees\nlast\n");
+  const TreeDiff d = DiffTrees(Old(), New());
+  ASSERT_EQ(d.changes.size(), 1u) << FormatDiff(d);
+  EXPECT_EQ(d.changes[0].type, Type::kText);
+  EXPECT_TRUE(Has(FormatDiff(d), "t/table.md line 2: verdict: agrees -> verdict: disagrees")) << FormatDiff(d);
+}
+
+TEST_F(Trees, AChangeInsideALongLineIsShownWhereItIs) {
+  Both("t/result.json", Result("optimisation", "1.0"));
+  const std::string head(200, 'a'), tail(200, 'z');
+  Write("old", "t/table.md", head + " DECODED.md section 9 " + tail + "\n");
+  Write("new", "t/table.md", head + " docs/rebuilt.md " + tail + "\n");
   const std::string text = FormatDiff(DiffTrees(Old(), New()));
-  EXPECT_TRUE(Has(text, "removed: verdict: agrees")) << text;
-  EXPECT_TRUE(Has(text, "added: verdict: disagrees")) << text;
+  EXPECT_TRUE(Has(text, "a DECODED.md section 9 z")) << text;
+  EXPECT_TRUE(Has(text, "a docs/rebuilt.md z")) << text;
+  EXPECT_LT(text.size(), 400u) << text;
 }
 
 TEST_F(Trees, AFileOnOneSideOnlyIsAChange) {
