@@ -13,7 +13,7 @@
 //   result.json are masked first (table.md prints the revision, time and host).
 // - binary files (*.png): compared by presence only; the plotted data is in the CSV beside.
 // - a file present on one side only is a change ("added file" / "removed file"), and so is
-//   a cell or row present on one side only.
+//   a cell or row present on one side only; a changed row is shown old -> new where it differs.
 #include <string>
 #include <vector>
 

@@ -114,10 +114,10 @@ TEST_F(Trees, AChangedTextRowShowsBothVersions) {
 TEST_F(Trees, AChangeInsideALongLineIsShownWhereItIs) {
   Both("t/result.json", Result("optimisation", "1.0"));
   const std::string head(200, 'a'), tail(200, 'z');
-  Write("old", "t/table.md", head + " DECODED.md section 9 " + tail + "\n");
+  Write("old", "t/table.md", head + " an outside file, section 9 " + tail + "\n");
   Write("new", "t/table.md", head + " docs/rebuilt.md " + tail + "\n");
   const std::string text = FormatDiff(DiffTrees(Old(), New()));
-  EXPECT_TRUE(Has(text, "a DECODED.md section 9 z")) << text;
+  EXPECT_TRUE(Has(text, "a an outside file, section 9 z")) << text;
   EXPECT_TRUE(Has(text, "a docs/rebuilt.md z")) << text;
   EXPECT_LT(text.size(), 400u) << text;
 }
