@@ -156,7 +156,9 @@ void DiffJson(const std::string& file, const json& a, const json& b, const std::
     const json* vb = it->second;
     ++d->cells_compared;
     if (va->is_number() && vb->is_number()) {
-      const Tolerance& t = ToleranceFor(kind, LastKey(path, ""));
+      // The resolved scenario is the input of the run: held to the strictest class.
+      const bool input = path.rfind("/scenario/", 0) == 0;
+      const Tolerance& t = input ? ToleranceNamed("closed_form") : ToleranceFor(kind, LastKey(path, ""));
       if (!Within(va->get<double>(), vb->get<double>(), t))
         d->changes.push_back({file, path, va->dump(), vb->dump(), Describe(t), Change::Type::kNumber});
     } else if (va->dump() != vb->dump()) {

@@ -1,6 +1,7 @@
 #include "pipeline/diff/tolerance.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -52,6 +53,10 @@ std::string KindClass(const std::string& kind) {
 }  // namespace
 
 const Tolerance& ToleranceFor(const std::string& kind, const std::string& key) {
+  // A printed number copied from the reference file is not computed at all.
+  std::string lower = key.substr(0, 9);
+  for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (lower == "published") return ToleranceNamed("closed_form");
   const std::string cls = KindClass(kind);
   // Step counts of an adaptive integrator, wherever the integration itself is not already
   // held to a looser class.

@@ -37,7 +37,9 @@ const Tolerance& ToleranceNamed(const std::string& name);  // aborts on an unkno
 // The class of one quantity of a report of scenario kind `kind` (result.json
 // `scenario.kind`; "index" for the reports' index.md). `key` is the last name of the
 // quantity's path (a JSON key or a CSV column). A kind the table does not know is held to
-// the strictest class.
+// the strictest class, and so are numbers copied from the reference (keys and columns that
+// start with "published"); the report diff also holds the resolved scenario of result.json
+// (inputs, not results) to it.
 const Tolerance& ToleranceFor(const std::string& kind, const std::string& key);
 
 // |a - b| <= absolute + relative * max(|a|, |b|) + printed_unit. Equal infinities and two

@@ -51,6 +51,15 @@ TEST_F(Trees, ANumberIsHeldToTheClassOfItsReportKind) {
   EXPECT_TRUE(Has(text, "CHANGED: 2 files")) << text;
 }
 
+TEST_F(Trees, TheResolvedScenarioIsAnInputHeldToTheStrictestClass) {
+  Write("old", "t/result.json", "{\"scenario\": {\"kind\": \"optimisation\", \"z_cmd_ft\": 55.0}, \"rms\": 1.0}");
+  Write("new", "t/result.json", "{\"scenario\": {\"kind\": \"optimisation\", \"z_cmd_ft\": 55.0001}, \"rms\": 1.0001}");
+  const TreeDiff d = DiffTrees(Old(), New());
+  ASSERT_EQ(d.changes.size(), 1u) << FormatDiff(d);
+  EXPECT_EQ(d.changes[0].where, "/scenario/z_cmd_ft");
+  EXPECT_TRUE(Has(FormatDiff(d), "outside closed_form")) << FormatDiff(d);
+}
+
 TEST_F(Trees, TextMustBeEqualExactly) {
   Write("old", "t/result.json", Result("optimisation", "1.0", "ok"));
   Write("new", "t/result.json", Result("optimisation", "1.0", "EXCEEDS"));

@@ -52,6 +52,9 @@ TEST(Tolerance, ClassFollowsTheScenarioKindAndTheKey) {
   EXPECT_EQ(ToleranceFor("comparison_summary", "factor").name, "optimiser_path");
   EXPECT_EQ(ToleranceFor("index", "").name, "optimiser_path");
   EXPECT_EQ(ToleranceFor("a_kind_nobody_classified", "x").name, "closed_form");
+  EXPECT_EQ(ToleranceFor("optimisation", "published_rms_error_ft").name, "closed_form");
+  EXPECT_EQ(ToleranceFor("comparison_summary", "published").name, "closed_form");
+  EXPECT_EQ(ToleranceFor("steady_state", "Published").name, "closed_form");  // a CSV column
 }
 
 TEST(Tolerance, ClassesGoFromStrictToLoose) {
