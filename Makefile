@@ -1,5 +1,5 @@
 # Two commands do everything on a fresh Debian 12 machine:
-#   make reproduce   install packages, build, regenerate reports/ from scenarios/
+#   make reproduce   install packages, build, regenerate reports/ from scenarios/ [OUT=dir]
 #   make test        install packages, build, run the test suite (ctest)
 #   make check       regenerate every report into a temporary folder and diff it against
 #                    the committed reports/ (smc_repro diff; exit 1 on a changed cell)
@@ -49,7 +49,7 @@ test: build
 REPRODUCE_START := $(if $(filter reproduce,$(MAKECMDGOALS)),$(shell date +%s.%N))
 reproduce: configure
 	@$(QUIET_BUILD) smc_repro
-	@$(RUNNER) reproduce --scenarios scenarios --out reports --jobs $(JOBS)
+	@$(RUNNER) reproduce --scenarios scenarios --out $(or $(OUT),reports) --jobs $(JOBS)
 	@echo "make reproduce: $$(awk "BEGIN { printf \"%.1f\", $$(date +%s.%N) - $(REPRODUCE_START) }") s wall time"
 
 check: build

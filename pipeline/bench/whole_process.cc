@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -33,8 +34,12 @@ std::vector<char*> UserEnvironment() {
   return env;
 }
 
-// Wall seconds of one run of argv (output discarded); negative when it fails.
-double WallSeconds(const std::vector<std::string>& argv) {
+struct Seconds {
+  double wall = -1, cpu = -1;  // cpu: user + system of the process and its children
+};
+
+// Times one run of argv (output discarded); negative times when it fails.
+Seconds Run(const std::vector<std::string>& argv) {
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -47,27 +52,35 @@ double WallSeconds(const std::vector<std::string>& argv) {
   pid_t pid = 0;
   const int spawned = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), env.data());
   posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) return -1;
+  if (spawned != 0) return {};
   int status = 0;
-  waitpid(pid, &status, 0);
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? s : -1;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double cpu = usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+                     1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return {};
+  return {wall, cpu};
 }
 
+// Median and fastest wall time, median CPU time. On a machine shared with other work
+// the wall times grow with the load; the CPU times much less.
 struct Timing {
-  double median_s = -1, fastest_s = -1;
+  double median_s = -1, fastest_s = -1, cpu_s = -1;
 };
 
 Timing Time(const std::vector<std::string>& argv, int repetitions) {
-  WallSeconds(argv);  // warm the page cache
-  std::vector<double> s;
+  Run(argv);  // warm the page cache
+  std::vector<double> wall, cpu;
   for (int i = 0; i < repetitions; ++i) {
-    const double t = WallSeconds(argv);
-    if (t < 0) return {};
-    s.push_back(t);
+    const Seconds t = Run(argv);
+    if (t.wall < 0) return {};
+    wall.push_back(t.wall);
+    cpu.push_back(t.cpu);
   }
-  std::sort(s.begin(), s.end());
-  return {s[s.size() / 2], s.front()};
+  std::sort(wall.begin(), wall.end());
+  std::sort(cpu.begin(), cpu.end());
+  return {wall[wall.size() / 2], wall.front(), cpu[cpu.size() / 2]};
 }
 
 struct Command {
@@ -97,23 +110,26 @@ int RunWholeProcessBench() {
         "run", "SCENARIO=scenarios/figure28.yaml", "OUT=" + out + "/make_figure28"},
        300, 3700 - 520, 5, &figure28},
   };
-  std::printf("%-46s %10s %10s %10s %10s\n", "whole process (wall)", "median ms", "fastest", "target",
-              "before");
+  std::printf("%-46s %10s %10s %10s %10s %10s\n", "whole process (wall; cpu)", "median ms",
+              "fastest", "cpu", "target", "before");
   int missed = 0;
-  double figure28_median_s = 0, figure28_fastest_s = 0;
+  Timing figure28_timing;
   for (const Command& c : commands) {
     Timing t = Time(c.argv, c.repetitions);
-    if (c.name == figure28.name) figure28_median_s = t.median_s, figure28_fastest_s = t.fastest_s;
+    if (c.name == figure28.name) figure28_timing = t;
     if (t.median_s < 0) {
       std::printf("%-46s failed: %s\n", c.name.c_str(), c.argv[0].c_str());
       ++missed;
       continue;
     }
-    if (c.subtract != nullptr) t = {t.median_s - figure28_median_s, t.fastest_s - figure28_fastest_s};
+    if (c.subtract != nullptr)
+      t = {t.median_s - figure28_timing.median_s, t.fastest_s - figure28_timing.fastest_s,
+           t.cpu_s - figure28_timing.cpu_s};
     const bool ok = 1e3 * t.median_s <= c.target_ms;
     missed += !ok;
-    std::printf("%-46s %10.1f %10.1f %7.0f ms %7.0f ms %s\n", c.name.c_str(), 1e3 * t.median_s,
-                1e3 * t.fastest_s, c.target_ms, c.before_ms, ok ? "ok" : "SLOW");
+    std::printf("%-46s %10.1f %10.1f %10.1f %7.0f ms %7.0f ms %s\n", c.name.c_str(),
+                1e3 * t.median_s, 1e3 * t.fastest_s, 1e3 * t.cpu_s, c.target_ms, c.before_ms,
+                ok ? "ok" : "SLOW");
   }
   std::filesystem::remove_all(out);
   return missed;
