@@ -1,14 +1,21 @@
 cmake_minimum_required(VERSION 3.25)
-project(smc_depth_control LANGUAGES C CXX)
+project(smc_depth_control VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# A static library does not wait for the libraries it links to be archived.
+set(CMAKE_OPTIMIZE_DEPENDENCIES ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-# -Wno-restrict: GCC 12 reports false positives on std::string concatenation
-# (GCC bug 105651) in -O2 builds.
-add_compile_options(-Wall -Wextra -Werror -Wno-restrict)
+
+# SMC_WERROR: warnings are errors. ON by default so that every developer build fails where CI
+# would (the Makefile and .ci/run pass it explicitly); a packager may turn it off.
+option(SMC_WERROR "Treat compiler warnings as errors" ON)
+# SMC_PCH: precompile the heavy third-party headers once for all targets (cmake/SmcTargets.cmake).
+# ON in the Makefile (a clean build); OFF by default because ccache does not cache a
+# translation unit that uses a precompiled header (without sloppiness=pch_defines,time_macros).
+option(SMC_PCH "Precompile the heavy third-party headers" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
@@ -25,8 +32,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 # Repository root, for tests that read scenarios/, models/ and reference/.
-set(SMC_SOURCE_ROOT ${CMAKE_SOURCE_DIR})
-include_directories(${CMAKE_SOURCE_DIR})
+set(SMC_SOURCE_ROOT ${PROJECT_SOURCE_DIR})
+
+include(cmake/SmcTargets.cmake)
 
 enable_testing()
 include(GoogleTest)
@@ -37,10 +45,13 @@ function(smc_add_test name)
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SMC_SOURCE_ROOT="${SMC_SOURCE_ROOT}")
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                        TEST_PREFIX "${name}.")
 endfunction()
 
 add_subdirectory(models)
 add_subdirectory(pipeline)
 add_subdirectory(tests)
+
+smc_apply_target_defaults(${PROJECT_SOURCE_DIR})
+include(cmake/SmcInstall.cmake)

@@ -9,7 +9,7 @@ RUNNER    = $(BUILD)/pipeline/smc_repro
 SCENARIO ?=
 OUT      ?=
 
-.PHONY: all setup configure build test reproduce check run bench clean
+.PHONY: all setup configure build test reproduce check run bench build-time clean
 
 all: build
 
@@ -27,7 +27,7 @@ $(SETUP_STAMP): scripts/setup.sh $(wildcard /var/lib/dpkg/status)
 # another generator configured is used as it is.
 configure: $(SETUP_STAMP)
 	@test -f $(BUILD)/build.ninja || test -f $(BUILD)/Makefile || \
-	  cmake -S . -B $(BUILD) $$(test -f $(BUILD)/CMakeCache.txt || echo -G Ninja) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	  cmake -S . -B $(BUILD) $$(test -f $(BUILD)/CMakeCache.txt || echo -G Ninja) -DCMAKE_BUILD_TYPE=Release -DSMC_WERROR=ON >/dev/null
 
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
@@ -64,6 +64,9 @@ run: configure
 
 bench: build
 	@$(BUILD)/pipeline/smc_bench
+
+build-time:
+	@bash scripts/build_time.sh
 
 clean:
 	rm -rf $(BUILD)

@@ -1,15 +1,11 @@
 # tests/ mirrors pipeline/: one folder per stage.
 
-# Every *_test.cc of the calling folder is one test program linked against the runner (and so
-# every stage), with the path of smc_repro for tests that run it as a process.
+# Every *_test.cc of the calling folder joins the one test program linked against the runner
+# (and so every stage), runner_test, defined below once every folder has been read: one link
+# of the runner instead of one per file. Its tests are named runner_test.<Suite>.<Case>.
 function(smc_add_runner_tests)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
-  foreach(src ${test_sources})
-    get_filename_component(name ${src} NAME_WE)
-    smc_add_test(${name} ${src} LIBS smc_runner)
-    target_compile_definitions(${name} PRIVATE SMC_REPRO_BIN="$<TARGET_FILE:smc_repro>")
-    add_dependencies(${name} smc_repro)
-  endforeach()
+  set_property(GLOBAL APPEND PROPERTY SMC_RUNNER_TEST_SOURCES ${test_sources})
 endfunction()
 
 file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
@@ -19,3 +15,11 @@ foreach(dir ${test_dirs})
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The runner-linked tests, with the path of smc_repro for those that run it as a process
+# (built by the default target, as `make test` does, before ctest runs).
+get_property(runner_test_sources GLOBAL PROPERTY SMC_RUNNER_TEST_SOURCES)
+if(runner_test_sources)
+  smc_add_test(runner_test ${runner_test_sources} LIBS smc_runner)
+  target_compile_definitions(runner_test PRIVATE SMC_REPRO_BIN="$<TARGET_FILE:smc_repro>")
+endif()

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pipeline/simulate/advance_dense.h"
+
 namespace smc::sim {
 namespace {
 

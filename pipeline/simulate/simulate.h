@@ -1,7 +1,7 @@
 #pragma once
 // SIMULATE stage: the closed loop of the nonlinear vertical-plane model
 // (Eq. 169-173, 204-208) under a sliding mode or state-feedback law (Eq. 129, 149,
-// 151, 196, 211-212), integrated by integrator.h.
+// 151, 196, 211-212), integrated by advance_dense.h (options in integrator.h).
 //
 // Simulated state (fixed capacity kSimStates; the controller's memory lives here
 // and nowhere else):

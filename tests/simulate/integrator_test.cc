@@ -1,5 +1,5 @@
 // The dense-output stepper wrapper against closed-form solutions, and its statuses.
-#include "pipeline/simulate/integrator.h"
+#include "pipeline/simulate/advance_dense.h"
 
 #include <gtest/gtest.h>
 
