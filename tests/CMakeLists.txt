@@ -1,10 +1,15 @@
 # tests/ mirrors pipeline/: one folder per stage.
 
-# Every *_test.cc of the calling folder joins the one test program linked against the runner
-# (and so every stage), runner_test, defined below once every folder has been read: one link
-# of the runner instead of one per file. Its tests are named runner_test.<Suite>.<Case>.
+# smc_add_runner_tests([source...]): the given test sources of the calling folder (every
+# *_test.cc when none is given) join the one test program linked against the runner (and so
+# every stage), runner_test, defined below once every folder has been read: one link of the
+# runner instead of one per file. Its tests are named runner_test.<Suite>.<Case>.
 function(smc_add_runner_tests)
-  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+  if(ARGN)
+    list(TRANSFORM ARGN PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE test_sources)
+  else()
+    file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+  endif()
   set_property(GLOBAL APPEND PROPERTY SMC_RUNNER_TEST_SOURCES ${test_sources})
 endfunction()
 
