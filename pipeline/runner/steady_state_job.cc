@@ -6,6 +6,7 @@
 #include "pipeline/compare/reference.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/job.h"
+#include "pipeline/steady_state/rounding.h"
 #include "pipeline/steady_state/steady_state.h"
 
 namespace smc::runner {
@@ -79,6 +80,82 @@ std::string Why(const std::string& key, const Row& printed, const Row& consisten
   return "the two modes solve different equations (see the mode notes)";
 }
 
+
+// Item 8 of issue 11: the interval each as-printed cell spans under the rounding of the
+// printed coefficients (pipeline/steady_state/rounding.h).
+steady::RoundingResult AsPrintedRounding(const scenario::Scenario& s, const steady::Request& rq) {
+  const steady::PrintedText text = steady::ReadPrintedText(s.model_file, s.file);
+  return steady::RoundingIntervals(rq, Mode::kAsPrinted,
+                                   steady::RoundedCoefficients(text, rq.law.planes.at(0)));
+}
+
+// The interval of a report column (theta in degrees, as the table prints it).
+steady::Interval IntervalOf(const std::array<steady::Interval, steady::kCells>& row,
+                            const std::string& key) {
+  using steady::Cell;
+  if (key == "theta_ss_deg")
+    return {row[int(Cell::kTheta)].low * kRadToDeg, row[int(Cell::kTheta)].high * kRadToDeg,
+            row[int(Cell::kTheta)].dominant};
+  const Cell c = key == "w_ss" ? Cell::kW : key == "q_ss" ? Cell::kQ : key == "z_ss" ? Cell::kZ
+                 : key == "delta_ss" ? Cell::kDelta : Cell::kZdot;
+  return row[int(c)];
+}
+
+// "[low, high]" ("inf" cells have no width).
+std::string IntervalText(const steady::Interval& i, int decimals) {
+  if (!std::isfinite(i.low)) return FormatNumber(i.low, decimals);
+  return "[" + FormatNumber(i.low, decimals + 1) + ", " + FormatNumber(i.high, decimals + 1) + "]" +
+         (i.dominant.empty() ? "" : " (mostly " + i.dominant + ")");
+}
+
+nlohmann::json IntervalJson(const steady::Interval& i) {
+  return {{"low", NumberOrInf(i.low)}, {"high", NumberOrInf(i.high)}, {"dominant", i.dominant}};
+}
+
+struct RoundingCount {
+  int inside = 0, outside = 0;
+  std::map<std::string, int> dominant;  // how many compared cells each coefficient moves most
+  void Add(bool compared, bool in, const std::string& most) {
+    if (!compared) return;
+    (in ? inside : outside) += 1;
+    if (!most.empty()) ++dominant[most];
+  }
+  std::string Dominant() const {
+    std::string best;
+    for (const auto& [name, n] : dominant)
+      if (best.empty() || n > dominant.at(best)) best = name;
+    return best.empty() ? "" : best + " (in " + std::to_string(dominant.at(best)) + " of them)";
+  }
+};
+
+std::string RoundingNote(const steady::RoundingResult& r, const RoundingCount& n) {
+  if (!r.ok) return "\nRounding intervals not computed: " + r.status + ".\n";
+  return "\n**Rounding intervals.** `rounding interval` is the span of each as-printed cell when "
+         "the " + std::to_string(r.coefficients) +
+         " printed coefficients (rows w', q' and u of A, the stern column of B, S and K) each move "
+         "by half a unit of their last printed digit: propagated to first order (the sum over "
+         "coefficients of half the change between the two moves, as the gain audit does for K) "
+         "and widened to the exact values at the two corners of the rounding box that those "
+         "changes point to (the cells are not linear in the coefficients). "
+         "Exact values are not moved: S_w = 1, the zeros of A, B and K, phi and the disturbance. A "
+         "published value inside the interval (widened by its own half unit) agrees within the "
+         "rounding of the printed coefficients; outside it is a real difference. " +
+         std::to_string(n.inside) + " published cells inside, " + std::to_string(n.outside) +
+         " outside." +
+         (n.Dominant().empty() ? std::string()
+                               : " The coefficient whose rounding moves a cell most: " + n.Dominant() +
+                                     (n.Dominant().rfind("A(q,w)", 0) == 0
+                                          ? "; A(q,w) is printed as 0.0006, one significant digit, "
+                                            "so its rounding alone is +-8 %."
+                                          : ".")) +
+         "\n";
+}
+
+std::string RoundingVerdict(bool inside) {
+  return inside ? "agrees within the rounding of the printed coefficients"
+                : "outside the rounding interval: a real difference";
+}
+
 }  // namespace
 
 JobOutput RunSteadyState(const scenario::Scenario& s) {
@@ -108,6 +185,8 @@ JobOutput RunSteadyState(const scenario::Scenario& s) {
   steady::Request rq{s.model, built.law, spec.disturbance.F_d_ft_s2, spec.disturbance.M_d_rad_s2,
                      spec.eta_over_eta_crit, spec.as_printed_sign_sigma};
   const steady::Result res = steady::SolveAll(rq);
+  const steady::RoundingResult rounding = AsPrintedRounding(s, rq);
+  RoundingCount rounding_count;
 
   // ---- result.json
   nlohmann::json ss;
@@ -130,7 +209,8 @@ JobOutput RunSteadyState(const scenario::Scenario& s) {
 
   // ---- comparison tables
   report::Table crit({"quantity", "Published", "Reproduced as printed", "deviation %",
-                      "Consistent", "deviation %", "Linear (Eq. 163)", "flag"});
+                      "Consistent", "deviation %", "Linear (Eq. 163)", "flag",
+                      "rounding interval", "rounding"});
   nlohmann::json cells = nlohmann::json::array();
   {
     const compare::Printed pub = ref ? ref->Number(table + ".eta_crit") : compare::Printed{};
@@ -145,17 +225,29 @@ JobOutput RunSteadyState(const scenario::Scenario& s) {
       flag += "; the consistent eta_crit is " + FormatPercent(cc.deviation_percent) +
               " % off: it follows delta_ss of Eq. 169 (with cos(theta) on F_d), smaller than "
               "Eq. 177's";
+    const steady::Interval span = rounding.eta_crit;
+    const bool inside = rounding.ok && pub.present &&
+                        steady::InsideRounding(pub.value, pub.HalfUnit(), span);
     crit.Row({"eta_crit", pub.present ? pub.text : "", FormatNumber(res.eta_crit_as_printed.value, 5),
               FormatPercent(cp.deviation_percent), FormatNumber(res.eta_crit_consistent.value, 5),
-              FormatPercent(cc.deviation_percent), FormatNumber(res.eta_crit_linear.value, 5), flag});
-    cells.push_back({{"row", "eta_crit"}, {"quantity", "eta_crit"}, {"published", pub.value},
-                     {"as_printed", res.eta_crit_as_printed.value},
-                     {"consistent", res.eta_crit_consistent.value},
-                     {"deviation_percent", cp.deviation_percent}, {"within", cp.within}});
+              FormatPercent(cc.deviation_percent), FormatNumber(res.eta_crit_linear.value, 5), flag,
+              rounding.ok ? IntervalText(span, 5) : "",
+              rounding.ok && pub.present ? RoundingVerdict(inside) : ""});
+    nlohmann::json cell = {{"row", "eta_crit"}, {"quantity", "eta_crit"}, {"published", pub.value},
+                           {"as_printed", res.eta_crit_as_printed.value},
+                           {"consistent", res.eta_crit_consistent.value},
+                           {"deviation_percent", cp.deviation_percent}, {"within", cp.within}};
+    rounding_count.Add(rounding.ok && pub.present, inside, span.dominant);
+    if (rounding.ok) {
+      cell["rounding_interval"] = IntervalJson(span);
+      cell["inside_rounding"] = inside;
+    }
+    cells.push_back(cell);
   }
 
   report::Table cells_table({"eta/eta_crit", "quantity", "Published", "Reproduced as printed",
-                             "deviation %", "Consistent", "Linear", "flag"});
+                             "deviation %", "Consistent", "Linear", "flag", "rounding interval",
+                             "rounding"});
   std::vector<std::vector<compare::Printed>> pub_rows;
   if (ref) pub_rows = ref->Matrix(table + ".rows");
   for (size_t i = 0; i < spec.eta_over_eta_crit.size(); ++i) {
@@ -171,12 +263,19 @@ JobOutput RunSteadyState(const scenario::Scenario& s) {
       const double vp = p.ok ? col.get(p) : NAN, vc = c.ok ? col.get(c) : NAN,
                    vl = l.ok ? col.get(l) : NAN;
       const auto cp = compare::CompareCell(published, vp, tol(col.key));
+      const steady::Interval span = rounding.ok ? IntervalOf(rounding.rows[i], col.key)
+                                                : steady::Interval{vp, vp, ""};
+      const bool inside = rounding.ok && p.ok && published.present &&
+                          steady::InsideRounding(published.value, published.HalfUnit(), span);
       out.cells_compared += cp.has_published;
       out.cells_exceeding += cp.has_published && !cp.within;
       std::string flag = p.ok ? cp.Verdict() : "SOLVER FAILED: " + p.status;
       if (p.ok && cp.has_published && !cp.within)
-        flag += ": the thesis's own formulas with the printed coefficients give this value; the "
-                "gap is the rounding of the printed A, B and K (3-4 digits, docs/steady_states.md)";
+        flag += inside ? ": the thesis's own formulas with the printed coefficients give this "
+                         "value; the gap is the rounding of the printed A, B and K (3-4 digits, "
+                         "docs/steady_states.md): the published value is inside the rounding interval"
+                       : ": the thesis's own formulas with the printed coefficients give this "
+                         "value, and the published one lies outside its rounding interval";
       if (!c.ok) flag += "; consistent solve failed: " + c.status;
       // Where as printed and consistent part by more than the tolerance, say why.
       if (p.ok && c.ok && published.present) {
@@ -190,13 +289,20 @@ JobOutput RunSteadyState(const scenario::Scenario& s) {
       cells_table.Row({FormatNumber(spec.eta_over_eta_crit[i], 1), col.key,
                        published.present ? published.text : "", FormatNumber(vp, col.decimals),
                        cp.has_published ? FormatPercent(cp.deviation_percent) : "",
-                       FormatNumber(vc, col.decimals), FormatNumber(vl, col.decimals), flag});
+                       FormatNumber(vc, col.decimals), FormatNumber(vl, col.decimals), flag,
+                       rounding.ok && p.ok ? IntervalText(span, col.decimals) : "",
+                       rounding.ok && p.ok && published.present ? RoundingVerdict(inside) : ""});
       nlohmann::json cell = {{"eta_over_eta_crit", spec.eta_over_eta_crit[i]},
                              {"quantity", col.key},
                              {"as_printed", NumberOrInf(vp)},
                              {"consistent", NumberOrInf(vc)},
                              {"within", cp.within},
                              {"flag", flag}};
+      rounding_count.Add(rounding.ok && p.ok && published.present, inside, span.dominant);
+      if (rounding.ok && p.ok) {
+        cell["rounding_interval"] = IntervalJson(span);
+        if (published.present) cell["inside_rounding"] = inside;
+      }
       if (published.present) {
         cell["published"] = NumberOrInf(published.value);
         cell["deviation_percent"] = NumberOrInf(cp.deviation_percent);
@@ -205,6 +311,8 @@ JobOutput RunSteadyState(const scenario::Scenario& s) {
     }
   }
   ss["comparison"] = cells;
+  ss["rounding"] = {{"mode", "as_printed"}, {"ok", rounding.ok}, {"status", rounding.status},
+                    {"coefficients_moved", rounding.coefficients}};
   out.result["steady_state"] = ss;
 
   // ---- table.md
@@ -217,6 +325,7 @@ JobOutput RunSteadyState(const scenario::Scenario& s) {
         " % on the as-printed cells. Angles in degrees, w and z' in ft/s, z in ft, delta in rad. "
         "`inf`: depth drifts (\"Infinity\" in the thesis).\n\n";
   md += cells_table.Markdown() + "\n";
+  md += RoundingNote(rounding, rounding_count);
   md += "## Modes\n\n"
         "- **As printed**: the thesis's own formulas. theta from Eq. 174, w = u tan(theta) "
         "(Eq. 175), delta from Eq. 177 as printed (without the cos(theta) on F_d), z from the "

@@ -1,2 +1,2 @@
-add_library(smc_steady_state steady_state.cc)
-target_link_libraries(smc_steady_state PUBLIC smc_control Ceres::ceres)
+add_library(smc_steady_state steady_state.cc rounding.cc)
+target_link_libraries(smc_steady_state PUBLIC smc_control smc_common Ceres::ceres yaml-cpp)

@@ -1,0 +1,237 @@
+#include "pipeline/steady_state/rounding.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "pipeline/common/input_error.h"
+
+namespace smc::steady {
+namespace {
+
+const char* const kStateNames[] = {"w", "q", "theta", "z", "zI"};
+
+// Half a unit of the last printed digit of a decimal text ("-0.0680" -> 5e-5); 0 for a
+// text that is not a finite number, or whose value is 0 (structural zeros are exact).
+double HalfUnitOfText(const std::string& text) {
+  if (text.empty()) return 0.0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || !std::isfinite(v) || v == 0.0) return 0.0;
+  const auto e = text.find_first_of("eE");
+  const std::string mantissa = text.substr(0, e);
+  const int exponent = e == std::string::npos ? 0 : std::atoi(text.c_str() + e + 1);
+  const auto dot = mantissa.find('.');
+  const int decimals = dot == std::string::npos ? 0 : static_cast<int>(mantissa.size() - dot - 1);
+  return 0.5 * std::pow(10.0, -(decimals - exponent));
+}
+
+std::vector<std::string> RowText(const YAML::Node& row) {
+  std::vector<std::string> out;
+  if (!row || !row.IsSequence()) return out;
+  for (const auto& cell : row) out.push_back(cell.IsScalar() ? cell.Scalar() : "");
+  return out;
+}
+
+std::vector<std::vector<std::string>> MatrixText(const YAML::Node& m) {
+  std::vector<std::vector<std::string>> out;
+  if (!m || !m.IsSequence()) return out;
+  for (const auto& row : m) out.push_back(RowText(row));
+  return out;
+}
+
+YAML::Node LoadFile(const std::string& path) {
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, "", static_cast<int>(e.mark.line) + 1, "a readable YAML file");
+  }
+}
+
+// Ks = -(S^T B)^-1 for the law's planes (Eq. 151); B has no zI row.
+void RefreshKs(Request& rq) {
+  Eigen::MatrixXd Bp = Eigen::MatrixXd::Zero(rq.law.states(), rq.law.controls());
+  for (int j = 0; j < rq.law.controls(); ++j) Bp.col(j).head(4) = rq.model.B.col(rq.law.planes[j]);
+  rq.law.Ks = -(rq.law.S.transpose() * Bp).inverse();
+}
+
+// Critical gain and rows of one mode; ok = false with the failing status.
+struct ModeSolution {
+  bool ok = false;
+  std::string status;
+  double eta_crit = 0.0;
+  std::vector<Row> rows;
+};
+
+ModeSolution SolveMode(const Request& rq, Mode mode) {
+  ModeSolution out;
+  const EtaCrit crit = CriticalGain(rq, mode);
+  if (!crit.ok) {
+    out.status = "critical gain: " + crit.status;
+    return out;
+  }
+  out.eta_crit = crit.value;
+  for (double ratio : rq.eta_over_eta_crit) {
+    Row r = SolveSteadyState(rq, mode, ratio * crit.value);
+    if (!r.ok) {
+      out.status = r.status;
+      return out;
+    }
+    out.rows.push_back(r);
+  }
+  out.ok = true;
+  return out;
+}
+
+// Finite a, b: their difference; otherwise 0 (an infinite cell does not move).
+double Change(double a, double b) {
+  if (!std::isfinite(a) || !std::isfinite(b)) return 0.0;
+  return a - b;
+}
+
+Interval Widen(Interval i, double v) {
+  if (!std::isfinite(v)) return i;
+  return {std::min(i.low, v), std::max(i.high, v), i.dominant};
+}
+
+}  // namespace
+
+PrintedText ReadPrintedText(const std::string& model_file, const std::string& scenario_file) {
+  PrintedText t;
+  const YAML::Node model = LoadFile(model_file);
+  t.A = MatrixText(model["A"]);
+  t.B = MatrixText(model["B"]);
+  const YAML::Node scenario = LoadFile(scenario_file);
+  const YAML::Node law = scenario["controller"] ? scenario["controller"]["law"] : YAML::Node();
+  if (law && law.IsMap() && law["source"] && law["source"].Scalar() == "printed") {
+    const auto S = MatrixText(law["S_T"]);
+    const auto K = MatrixText(law["K"]);
+    if (S.size() == 1) t.S_T = S[0];
+    if (K.size() == 1) t.K = K[0];
+  }
+  return t;
+}
+
+std::vector<PrintedCoefficient> RoundedCoefficients(const PrintedText& text, int plane) {
+  std::vector<PrintedCoefficient> out;
+  auto add = [&](std::string name, const std::string& printed, auto shift) {
+    const double h = HalfUnitOfText(printed);
+    if (h > 0.0) out.push_back({std::move(name), h, shift});
+  };
+  // Rows w', q' of A (Eq. 185); rows theta', z' are kinematics, but for u = -A(z,theta).
+  for (int i = 0; i < 2 && i < static_cast<int>(text.A.size()); ++i)
+    for (int j = 0; j < 3 && j < static_cast<int>(text.A[i].size()); ++j)
+      add(std::string("A(") + kStateNames[i] + "," + kStateNames[j] + ")", text.A[i][j],
+          [i, j](Request& rq, double d) { rq.model.A(i, j) += d; });
+  if (text.A.size() > 3 && text.A[3].size() > 2)
+    add("u", text.A[3][2], [](Request& rq, double d) {
+      rq.model.speed_ft_s += d;
+      rq.model.A(3, 2) -= d;
+    });
+  for (int i = 0; i < 2 && i < static_cast<int>(text.B.size()); ++i)
+    if (plane < static_cast<int>(text.B[i].size()))
+      add(std::string("B(") + kStateNames[i] + ")", text.B[i][plane], [i, plane](Request& rq, double d) {
+        rq.model.B(i, plane) += d;
+        RefreshKs(rq);
+      });
+  // S_w = 1 is the normalisation of the surface, not a rounded number.
+  for (size_t i = 1; i < text.S_T.size(); ++i)
+    add(std::string("S(") + kStateNames[i] + ")", text.S_T[i], [i](Request& rq, double d) {
+      rq.law.S(static_cast<int>(i), 0) += d;
+      RefreshKs(rq);
+    });
+  for (size_t i = 0; i < text.K.size(); ++i)
+    add(std::string("K(") + kStateNames[i] + ")", text.K[i],
+        [i](Request& rq, double d) { rq.law.K(0, static_cast<int>(i)) += d; });
+  return out;
+}
+
+double CellValue(const Row& r, Cell cell) {
+  switch (cell) {
+    case Cell::kW: return r.w_ft_s;
+    case Cell::kQ: return r.q_rad_s;
+    case Cell::kTheta: return r.theta_rad;
+    case Cell::kZ: return r.z_ft;
+    case Cell::kDelta: return r.delta_rad;
+    case Cell::kZdot: return r.zdot_ft_s;
+  }
+  return 0.0;
+}
+
+RoundingResult RoundingIntervals(const Request& rq, Mode mode,
+                                 const std::vector<PrintedCoefficient>& coefficients) {
+  RoundingResult out;
+  const ModeSolution base = SolveMode(rq, mode);
+  if (!base.ok) {
+    out.status = "unmoved coefficients: " + base.status;
+    return out;
+  }
+  const std::size_t n_rows = rq.eta_over_eta_crit.size(), n_c = coefficients.size();
+  // Change of each cell (and of eta_crit, index kCells) between c + h_c and c - h_c.
+  std::vector<std::vector<std::array<double, kCells + 1>>> change(n_rows,
+      std::vector<std::array<double, kCells + 1>>(n_c));
+  for (std::size_t c = 0; c < n_c; ++c) {
+    Request up = rq, dn = rq;
+    coefficients[c].shift(up, +coefficients[c].half_unit);
+    coefficients[c].shift(dn, -coefficients[c].half_unit);
+    const ModeSolution su = SolveMode(up, mode), sd = SolveMode(dn, mode);
+    if (!su.ok || !sd.ok) {
+      out.status = coefficients[c].name + " moved by half a unit: " + (su.ok ? sd.status : su.status);
+      return out;
+    }
+    for (std::size_t r = 0; r < n_rows; ++r) {
+      for (int k = 0; k < kCells; ++k)
+        change[r][c][k] = Change(CellValue(su.rows[r], Cell(k)), CellValue(sd.rows[r], Cell(k)));
+      change[r][c][kCells] = Change(su.eta_crit, sd.eta_crit);
+    }
+  }
+  // The corner of the box along the signs of `which` (cell k of row r), moved by `sign`.
+  auto corner = [&](std::size_t r, int k, double sign) {
+    Request q = rq;
+    for (std::size_t c = 0; c < n_c; ++c)
+      coefficients[c].shift(q, (change[r][c][k] >= 0 ? sign : -sign) * coefficients[c].half_unit);
+    return SolveMode(q, mode);
+  };
+  auto interval = [&](std::size_t r, int k, double value, auto pick) {
+    if (!std::isfinite(value)) return Interval{value, value, ""};
+    double half = 0.0, largest = 0.0;
+    std::string dominant;
+    for (std::size_t c = 0; c < n_c; ++c) {
+      half += 0.5 * std::abs(change[r][c][k]);
+      if (std::abs(change[r][c][k]) > largest) {
+        largest = std::abs(change[r][c][k]);
+        dominant = coefficients[c].name;
+      }
+    }
+    Interval i{value - half, value + half, dominant};
+    for (double sign : {1.0, -1.0}) {
+      const ModeSolution s = corner(r, k, sign);
+      if (s.ok) i = Widen(i, pick(s));
+    }
+    return i;
+  };
+  for (std::size_t r = 0; r < n_rows; ++r) {
+    std::array<Interval, kCells> row;
+    for (int k = 0; k < kCells; ++k)
+      row[k] = interval(r, k, CellValue(base.rows[r], Cell(k)),
+                        [&](const ModeSolution& s) { return CellValue(s.rows[r], Cell(k)); });
+    out.rows.push_back(row);
+  }
+  out.eta_crit = n_rows ? interval(0, kCells, base.eta_crit,
+                                   [](const ModeSolution& s) { return s.eta_crit; })
+                        : Interval{base.eta_crit, base.eta_crit, ""};
+  out.coefficients = static_cast<int>(n_c);
+  out.ok = true;
+  return out;
+}
+
+bool InsideRounding(double published, double published_half_unit, const Interval& i) {
+  if (std::isinf(published) || std::isinf(i.low) || std::isinf(i.high))
+    return std::isinf(published) && std::isinf(i.low) && i.low == i.high && published == i.low;
+  return published >= i.low - published_half_unit - 1e-12 &&
+         published <= i.high + published_half_unit + 1e-12;
+}
+
+}  // namespace smc::steady
