@@ -64,6 +64,8 @@ struct Run {
   std::string first_failure_status;
   std::optional<size_t> best_feasible;  // index into history
   std::exception_ptr error;             // thrown by a user function; rethrown later
+  std::vector<double> lb, ub;           // bounds in z
+  bool budget_spent = false;            // SLSQP: a gradient would pass max_evaluations
 
   std::vector<double> Unscale(const std::vector<double>& z) const {
     std::vector<double> x(z.size());
@@ -118,6 +120,42 @@ struct Run {
     return value;
   }
 
+  // Forward-difference step along z_i, backward where the upper bound is nearer.
+  double Step(const std::vector<double>& z, size_t i) const {
+    const double h = options.fd_step_scaled;
+    return z[i] + h > ub[i] ? -h : h;
+  }
+
+  // SLSQP: f(z) and, when asked, its forward-difference gradient (n more evaluations).
+  double ObjectiveWithGradient(const std::vector<double>& z, std::vector<double>& grad) {
+    const size_t needed = 1 + grad.size();
+    if (history.size() + needed > static_cast<size_t>(options.max_evaluations)) {
+      if (history.empty()) ObjectiveAt(z);  // the initial point is always evaluated
+      budget_spent = true;
+      throw nlopt::forced_stop();
+    }
+    const double f = ObjectiveAt(z);
+    for (size_t i = 0; i < grad.size(); ++i) {
+      std::vector<double> zi = z;
+      const double h = Step(z, i);
+      zi[i] += h;
+      grad[i] = (ObjectiveAt(zi) - f) / h;
+    }
+    return f;
+  }
+
+  double ConstraintWithGradient(size_t j, const std::vector<double>& z, std::vector<double>& grad) {
+    const double c = ConstraintAt(j, z);
+    for (size_t i = 0; i < grad.size(); ++i) {
+      std::vector<double> zi = z;
+      const double h = Step(z, i);
+      zi[i] += h;
+      const double ci = constraints[j](Unscale(zi));
+      grad[i] = ((std::isfinite(ci) ? ci : options.failure_penalty) - c) / h;
+    }
+    return c;
+  }
+
   double ConstraintAt(size_t j, const std::vector<double>& z) {
     const double c = (!history.empty() && z == last_z) ? history.back().constraints[j]
                                                        : constraints[j](Unscale(z));
@@ -131,20 +169,26 @@ struct ConstraintData {
 };
 
 // Exceptions must not cross NLopt's C code: keep the user's, stop NLopt with its own.
-double ObjectiveThunk(const std::vector<double>& z, std::vector<double>&, void* data) {
+double ObjectiveThunk(const std::vector<double>& z, std::vector<double>& grad, void* data) {
   Run& run = *static_cast<Run*>(data);
+  if (run.budget_spent) throw nlopt::forced_stop();
   try {
-    return run.ObjectiveAt(z);
+    return run.options.algorithm == Algorithm::kSlsqp ? run.ObjectiveWithGradient(z, grad)
+                                                      : run.ObjectiveAt(z);
+  } catch (const nlopt::forced_stop&) {
+    throw;
   } catch (...) {
     run.error = std::current_exception();
     throw nlopt::forced_stop();
   }
 }
 
-double ConstraintThunk(const std::vector<double>& z, std::vector<double>&, void* data) {
+double ConstraintThunk(const std::vector<double>& z, std::vector<double>& grad, void* data) {
   auto& d = *static_cast<ConstraintData*>(data);
   try {
-    return d.run->ConstraintAt(d.index, z);
+    return d.run->options.algorithm == Algorithm::kSlsqp
+               ? d.run->ConstraintWithGradient(d.index, z, grad)
+               : d.run->ConstraintAt(d.index, z);
   } catch (...) {
     d.run->error = std::current_exception();
     throw nlopt::forced_stop();
@@ -163,9 +207,11 @@ Point MakePoint(const EvaluationRecord& r) {
 }
 
 std::string StopSentence(nlopt::result code, const Options& o) {
+  const bool sqp = o.algorithm == Algorithm::kSlsqp;
   switch (code) {
     case nlopt::XTOL_REACHED:
-      return "COBYLA's trust radius fell to xtol_rel_scaled = " + Num(o.xtol_rel_scaled) + ".";
+      return sqp ? "SLSQP's step fell to xtol_rel_scaled = " + Num(o.xtol_rel_scaled) + "."
+                 : "COBYLA's trust radius fell to xtol_rel_scaled = " + Num(o.xtol_rel_scaled) + ".";
     case nlopt::FTOL_REACHED:
       return "The best objective changed by less than ftol_rel = " + Num(o.ftol_rel) +
              " (relative) between trust radii.";
@@ -175,15 +221,19 @@ std::string StopSentence(nlopt::result code, const Options& o) {
     case nlopt::STOPVAL_REACHED:
       return "The stop value was reached.";
     case nlopt::SUCCESS:
-      return "COBYLA reported success.";
+      return sqp ? "SLSQP reported success." : "COBYLA reported success.";
     default:
-      return "COBYLA stopped with " + ResultCodeName(code) + ".";
+      return std::string(sqp ? "SLSQP" : "COBYLA") + " stopped with " + ResultCodeName(code) + ".";
   }
 }
 
 }  // namespace
 
+const char* ToString(Algorithm a) { return a == Algorithm::kSlsqp ? "sqp" : "cobyla"; }
+
 std::string Options::IsValid() const {
+  if (!(fd_step_scaled > 0.0) || !std::isfinite(fd_step_scaled))
+    return "Options.fd_step_scaled is " + Num(fd_step_scaled) + "; it must be finite and > 0.";
   if (max_evaluations < 1)
     return "Options.max_evaluations is " + std::to_string(max_evaluations) +
            "; it must be at least 1.";
@@ -242,16 +292,19 @@ Result Minimise(const std::vector<Variable>& variables, const Objective& objecti
       throw std::invalid_argument("Minimise: constraint " + std::to_string(j) + " is empty.");
 
   const size_t n = variables.size();
-  Run run{variables, objective, constraints, options, progress, {}, {}, 0, {}, {}, {}};
+  Run run{variables, objective, constraints, options, progress, {}, {}, 0, {}, {}, {}, {}, {}, false};
   run.history.reserve(static_cast<size_t>(options.max_evaluations));
 
-  nlopt::opt opt(nlopt::LN_COBYLA, static_cast<unsigned>(n));
+  nlopt::opt opt(options.algorithm == Algorithm::kSlsqp ? nlopt::LD_SLSQP : nlopt::LN_COBYLA,
+                 static_cast<unsigned>(n));
   std::vector<double> lb(n, -HUGE_VAL), ub(n, HUGE_VAL);
   for (size_t i = 0; i < n; ++i) {
     const Variable& v = variables[i];
     if (v.lower) lb[i] = (*v.lower - v.initial) / v.scale;
     if (v.upper) ub[i] = (*v.upper - v.initial) / v.scale;
   }
+  run.lb = lb;
+  run.ub = ub;
   opt.set_lower_bounds(lb);
   opt.set_upper_bounds(ub);
   opt.set_min_objective(ObjectiveThunk, &run);
@@ -278,6 +331,10 @@ Result Minimise(const std::vector<Variable>& variables, const Objective& objecti
   } catch (const nlopt::forced_stop&) {
     code = nlopt::FORCED_STOP;
     failure_text = "COBYLA was stopped.";
+    if (run.budget_spent && !run.error) {
+      code = nlopt::MAXEVAL_REACHED;
+      failure_text = "";
+    }
   } catch (const std::bad_alloc&) {
     code = nlopt::OUT_OF_MEMORY;
     failure_text = "NLopt ran out of memory.";

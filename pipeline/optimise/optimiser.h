@@ -42,6 +42,16 @@
 //   best feasible one, otherwise the best feasible one; when no evaluated point was
 //   feasible it is NLopt's point with feasible = false. Both are kept in the Result.
 //
+// Second algorithm: SQP (issue 11, item 5)
+//   Options::algorithm = kSlsqp runs NLopt's SLSQP (NLOPT_LD_SLSQP, Kraft 1988), sequential
+//   quadratic programming as MATLAB's CONSTR that the thesis used, with forward-difference
+//   gradients in z: each gradient costs n more evaluations of the objective at
+//   z + fd_step_scaled e_i (backward where the bound is nearer than the step), each recorded
+//   in the history like any other evaluation; the constraint's gradient differences the
+//   constraint functions alone (no objective call). max_evaluations bounds every objective
+//   evaluation, differences included: a gradient that would pass it stops the search with
+//   NLOPT_MAXEVAL_REACHED.
+//
 // Determinism and threads
 //   COBYLA is deterministic (its simplex perturbations use a local LCG with a fixed
 //   seed); there is no restart, no clock, no global state. The same inputs give
@@ -63,7 +73,12 @@ struct Variable {
   std::optional<double> lower, upper;  // lower < upper, lower <= initial <= upper
 };
 
+enum class Algorithm { kCobyla, kSlsqp };
+const char* ToString(Algorithm a);  // "cobyla" | "sqp"
+
 struct Options {
+  Algorithm algorithm = Algorithm::kCobyla;
+  double fd_step_scaled = 1e-3;       // SLSQP: forward-difference step in z, > 0
   int max_evaluations = 200;          // objective evaluations, >= 1 (NLopt maxeval)
   double xtol_rel_scaled = 1e-4;      // final trust radius in z (see Scaling), >= 0
   double ftol_rel = 1e-6;             // NLopt ftol_rel, >= 0 (0 disables)

@@ -1,1 +1,1 @@
-smc_add_test(optimise_test optimiser_test.cc once_cache_test.cc LIBS smc_optimise)
+smc_add_test(optimise_test optimiser_test.cc once_cache_test.cc sqp_test.cc LIBS smc_optimise)
