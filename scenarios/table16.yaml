@@ -39,6 +39,13 @@ optimisation:
 realisation_spread:
   realisations: 16
   seed_stride: 1000
+# Replicate searches (replicates.h; issue 11): R whole optimisations per case and protocol, each
+# with its own stream of realisations (fixed: one sea per search; redraw: a fresh sea per
+# evaluation), and where the printed ratio optimised / initial RMS falls among them. make
+# reproduce runs a reduced R; the full-size study (R = 64) is scenarios/variants/replicates/.
+replicates:
+  count: 1
+  protocols: [fixed, redraw]
 # The printed initial values of Table 16, copied from the thesis table (K follows from S).
 initial_designs:
   ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0], w_co_rad_s: 0.25}

@@ -314,4 +314,225 @@ const CalibrationResult& CalibrateCached(const SuboffModel& model, const SeaCase
   });
 }
 
+const char* ToString(CalibrationMode mode) {
+  return mode == CalibrationMode::kShared ? "shared" : mode == CalibrationMode::kNone ? "none" : "per_case";
+}
+
+namespace {
+
+// J_c of one case's iterate (kInf when it failed).
+double CaseMismatch(const CalibrationIterate& p, const CalibrationTarget& t,
+                    const CalibrationOptions& o) {
+  if (p.status != "ok" || !std::isfinite(p.mean_depth_ft) || !std::isfinite(p.rms_about_mean_ft))
+    return kInf;
+  const double em = (p.mean_depth_ft - t.mean_depth_ft) / o.mean_tolerance_ft;
+  const double er = (p.rms_about_mean_ft - t.rms_about_mean_ft) / o.rms_tolerance_ft;
+  return em * em + er * er;
+}
+
+bool CaseMet(const CalibrationIterate& p, const CalibrationTarget& t, const CalibrationOptions& o) {
+  return std::isfinite(CaseMismatch(p, t, o)) &&
+         std::abs(p.mean_depth_ft - t.mean_depth_ft) <= o.mean_tolerance_ft &&
+         std::abs(p.rms_about_mean_ft - t.rms_about_mean_ft) <= o.rms_tolerance_ft;
+}
+
+// One point (a, b) of the shared search: every case's iterate there.
+struct SharedPoint {
+  WaveScales scales;
+  std::vector<CalibrationIterate> cases;
+  double mismatch = 0.0;
+};
+
+}  // namespace
+
+SharedCalibrationResult CalibrateSharedWith(const std::vector<CalibrationEvaluator>& evaluators,
+                                            const std::vector<CalibrationTarget>& targets,
+                                            const std::vector<std::string>& names,
+                                            const CalibrationOptions& o) {
+  if (const std::string why = o.IsValid(); !why.empty()) throw std::invalid_argument(why);
+  if (evaluators.empty() || evaluators.size() != targets.size() || names.size() != targets.size())
+    throw std::invalid_argument("CalibrateSharedWith: one evaluator, target and name per case.");
+  SharedCalibrationResult res;
+  std::vector<SharedPoint> path;
+  auto eval = [&](double a, double b) -> const SharedPoint& {
+    SharedPoint p;
+    p.scales = WaveScales{a, b};
+    bool failed = false;
+    for (std::size_t c = 0; c < evaluators.size(); ++c) {
+      CalibrationIterate it = evaluators[c](p.scales);
+      it.scales = p.scales;
+      it.phase = "shared";
+      it.mismatch = CaseMismatch(it, targets[c], o);
+      p.mismatch += it.mismatch;
+      failed |= !std::isfinite(it.mismatch);
+      p.cases.push_back(std::move(it));
+    }
+    res.failed_evaluations += failed;
+    ++res.evaluations;
+    path.push_back(std::move(p));
+    return path.back();
+  };
+  const double log_a_min = std::log(o.a_min), log_a_max = std::log(o.a_max);
+  const double log_a_step = (log_a_max - log_a_min) / (o.a_points - 1);
+  for (int i = 0; i < o.a_points; ++i) {
+    const double a = i == o.a_points - 1 ? o.a_max : std::exp(log_a_min + i * log_a_step);
+    for (int j = 0; j < o.b_points; ++j) {
+      const double f = static_cast<double>(j) / (o.b_points - 1);
+      eval(a, o.b_max * f * f);
+    }
+  }
+  eval(o.start.first_order, o.start.suction);
+  std::vector<std::size_t> order(path.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t x, std::size_t y) { return path[x].mismatch < path[y].mismatch; });
+  const double b_scale = o.b_max / (o.b_points - 1) / 2.0;
+  std::vector<WaveScales> starts;
+  for (int k = 0; k < o.refine_starts && k < static_cast<int>(order.size()); ++k)
+    if (std::isfinite(path[order[k]].mismatch)) starts.push_back(path[order[k]].scales);
+  for (const WaveScales& st : starts) {
+    std::vector<opt::Variable> vars = {
+        {"log_first_order_scale", std::log(st.first_order), log_a_step / 2.0, log_a_min, log_a_max},
+        {"suction_scale", st.suction, b_scale, 0.0, o.b_max}};
+    opt::Options mo;
+    mo.max_evaluations = o.max_iterations;
+    mo.initial_step_scaled = 1.0;
+    mo.xtol_rel_scaled = 1e-3;
+    mo.ftol_rel = 0.0;
+    mo.failure_penalty = 1e12;
+    auto all_met = [&](const SharedPoint& p) {
+      for (std::size_t c = 0; c < targets.size(); ++c)
+        if (!CaseMet(p.cases[c], targets[c], o)) return false;
+      return true;
+    };
+    auto objective = [&](const std::vector<double>& x) {
+      const SharedPoint& p = eval(std::exp(x[0]), x[1]);
+      if (all_met(p)) throw TargetsMet{};
+      return opt::Evaluation{std::isfinite(p.mismatch), p.mismatch, ""};
+    };
+    // Every case's tolerance box as constraints (as CalibrateWith does for one): Newton-like steps
+    // where the cases agree; where they cannot all be met the lowest J_shared seen is kept anyway.
+    auto err = [&](std::size_t c, int which) {
+      const CalibrationIterate& p = path.back().cases[c];
+      return which == 0 ? (p.mean_depth_ft - targets[c].mean_depth_ft) / o.mean_tolerance_ft
+                        : (p.rms_about_mean_ft - targets[c].rms_about_mean_ft) / o.rms_tolerance_ft;
+    };
+    std::vector<opt::Constraint> box;
+    for (std::size_t c = 0; c < targets.size(); ++c)
+      for (int w = 0; w < 2; ++w)
+        for (double sign : {1.0, -1.0})
+          box.push_back([&err, c, w, sign](const std::vector<double>&) { return sign * err(c, w) - 1.0; });
+    try {
+      opt::Minimise(vars, objective, box, mo);
+    } catch (const TargetsMet&) {
+      break;
+    }
+  }
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    if (path[i].mismatch < path[best].mismatch) best = i;
+  const SharedPoint& bp = path[best];
+  res.scales = bp.scales;
+  res.mismatch = bp.mismatch;
+  res.converged = std::isfinite(bp.mismatch);
+  std::ostringstream m;
+  m << "Shared calibration: one pair a = " << Num(bp.scales.first_order, 5) << ", b = "
+    << Num(bp.scales.suction, 5) << " for the " << names.size() << " cases (lowest sum of the "
+    << "cases' normalised mismatches over " << res.evaluations << " points, each a simulation of "
+    << "every case).";
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    const CalibrationIterate& it = bp.cases[c];
+    CalibrationResult cr;
+    cr.case_name = names[c];
+    cr.target = targets[c];
+    cr.options = o;
+    cr.scales = bp.scales;
+    cr.achieved_mean_depth_ft = it.mean_depth_ft;
+    cr.achieved_rms_about_mean_ft = it.rms_about_mean_ft;
+    cr.mismatch = it.mismatch;
+    cr.converged = CaseMet(it, targets[c], o);
+    res.converged = res.converged && cr.converged;
+    cr.evaluations = res.evaluations;
+    std::ostringstream cm;
+    cm << m.str() << " Here it gives mean depth " << Num(it.mean_depth_ft, 5) << " ft (target "
+       << Num(targets[c].mean_depth_ft, 5) << ") and RMS " << Num(it.rms_about_mean_ft, 4)
+       << " ft (target " << Num(targets[c].rms_about_mean_ft, 4) << "): "
+       << (cr.converged ? "both targets met." : "not both within tolerance.");
+    cr.message = cm.str();
+    res.cases.push_back(std::move(cr));
+  }
+  res.message = m.str();
+  return res;
+}
+
+namespace {
+
+CalibrationIterate SimulateAt(const SuboffModel& model, const SeaCase& sea, const Design& initial,
+                              const Protocol& protocol, const WaveScales& scales) {
+  SeaCase c = sea;
+  c.spec.scales = scales;
+  const Evaluation e = Evaluate(model, c, initial, protocol, false);
+  CalibrationIterate p;
+  p.scales = scales;
+  p.status = e.ok() ? "ok" : std::string(ToString(e.status)) + ": " + e.message;
+  p.mean_depth_ft = e.metrics.mean_depth_ft;
+  p.rms_about_mean_ft = e.metrics.rms_about_mean_ft;
+  return p;
+}
+
+}  // namespace
+
+const SharedCalibrationResult& CalibrateSharedCached(const SuboffModel& model,
+                                                     const std::vector<SharedCalibrationMember>& members,
+                                                     const Protocol& protocol,
+                                                     const CalibrationOptions& options) {
+  static opt::OnceCache<SharedCalibrationResult> cache;
+  std::string key = "shared";
+  for (const auto& m : members)
+    key += " | " + CalibrationKey(model, m.sea, m.design, protocol, m.target, options);
+  return cache.Get(key, [&] {
+    std::vector<CalibrationEvaluator> evals;
+    std::vector<CalibrationTarget> targets;
+    std::vector<std::string> names;
+    for (const auto& m : members) {
+      evals.push_back([&model, &m, &protocol](const WaveScales& s) {
+        return SimulateAt(model, m.sea, m.design, protocol, s);
+      });
+      targets.push_back(m.target);
+      names.push_back(m.sea.spec.name);
+    }
+    SharedCalibrationResult r = CalibrateSharedWith(evals, targets, names, options);
+    for (std::size_t c = 0; c < r.cases.size(); ++c) r.cases[c].design = members[c].design;
+    return r;
+  });
+}
+
+const CalibrationResult& UncalibratedCached(const SuboffModel& model, const SeaCase& sea,
+                                            const Design& initial, const Protocol& protocol,
+                                            const CalibrationTarget& target,
+                                            const CalibrationOptions& options) {
+  static opt::OnceCache<CalibrationResult> cache;
+  return cache.Get("none " + CalibrationKey(model, sea, initial, protocol, target, options), [&] {
+    const CalibrationIterate p = SimulateAt(model, sea, initial, protocol, WaveScales{1.0, 1.0});
+    CalibrationResult r;
+    r.case_name = sea.spec.name;
+    r.design = initial;
+    r.target = target;
+    r.options = options;
+    r.scales = WaveScales{1.0, 1.0};
+    r.achieved_mean_depth_ft = p.mean_depth_ft;
+    r.achieved_rms_about_mean_ft = p.rms_about_mean_ft;
+    r.mismatch = CaseMismatch(p, target, options);
+    r.converged = CaseMet(p, target, options);
+    r.evaluations = 1;
+    r.failed_evaluations = p.status == "ok" ? 0 : 1;
+    r.message = "No calibration (mode none): unit scales a = b = 1, the rebuilt wave physics "
+                "alone. The initial design gives mean depth " + Num(p.mean_depth_ft, 5) +
+                " ft (printed " + Num(target.mean_depth_ft, 5) + ") and RMS " +
+                Num(p.rms_about_mean_ft, 4) + " ft (printed " + Num(target.rms_about_mean_ft, 4) +
+                ")" + (p.status == "ok" ? "." : "; the run failed: " + p.status + ".");
+    return r;
+  });
+}
+
 }  // namespace smc::periscope

@@ -94,6 +94,15 @@ struct CalibrationResult {
   double cpu_s = 0.0;  // process CPU time of the calibration (provenance, not a result)
 };
 
+// Calibration modes (issue 11, item 6), so that a claim across cases compares seas, not fits:
+//   kPerCase  each case its own (a, b), as above (the default);
+//   kShared   one pair (a, b) for every case at once: the same grid and COBYLA refinement on
+//             J_shared(a, b) = sum over cases of J_c(a, b) (each J_c as above; no tolerance box),
+//             converged when every case meets both its targets at the chosen pair;
+//   kNone     a = b = 1: the rebuilt wave physics alone, not fitted to anything.
+enum class CalibrationMode { kPerCase, kShared, kNone };
+const char* ToString(CalibrationMode mode);  // per_case | shared | none
+
 // One simulation of the initial design at the given scales: the dependency the algorithm sees
 // (tests inject a closed-form landscape). Must be deterministic.
 using CalibrationEvaluator = std::function<CalibrationIterate(const WaveScales& scales)>;
@@ -113,6 +122,43 @@ CalibrationResult Calibrate(const SuboffModel& model, const SeaCase& sea, const 
 std::string CalibrationKey(const SuboffModel& model, const SeaCase& sea, const Design& initial,
                            const Protocol& protocol, const CalibrationTarget& target,
                            const CalibrationOptions& options);
+
+// kShared on any evaluators (one per case, with its target; names for the messages). The result
+// holds the shared scales and, per case, what they achieve: `cases[c]` is a CalibrationResult of
+// that case at the shared point (converged = that case meets both targets there; path empty).
+struct SharedCalibrationResult {
+  bool converged = false;  // every case meets its targets at `scales`
+  std::string message;
+  WaveScales scales;
+  double mismatch = 0.0;  // J_shared at scales
+  int evaluations = 0;    // points (a, b) evaluated, each a simulation of every case
+  int failed_evaluations = 0;
+  std::vector<CalibrationResult> cases;
+};
+SharedCalibrationResult CalibrateSharedWith(const std::vector<CalibrationEvaluator>& evaluators,
+                                            const std::vector<CalibrationTarget>& targets,
+                                            const std::vector<std::string>& names,
+                                            const CalibrationOptions& options = {});
+
+// One case of a shared calibration: its sea (field set), initial design and targets.
+struct SharedCalibrationMember {
+  SeaCase sea;
+  Design design;
+  CalibrationTarget target;
+};
+// CalibrateSharedWith on the simulations of the members, once per process per key (every
+// member's CalibrationKey); the reference lives as long as the process.
+const SharedCalibrationResult& CalibrateSharedCached(const SuboffModel& model,
+                                                     const std::vector<SharedCalibrationMember>& members,
+                                                     const Protocol& protocol,
+                                                     const CalibrationOptions& options = {});
+
+// kNone: the case at a = b = 1, its initial design evaluated once to say what the rebuilt physics
+// gives against the targets (converged = both met, which is not asked). Cached per process.
+const CalibrationResult& UncalibratedCached(const SuboffModel& model, const SeaCase& sea,
+                                            const Design& initial, const Protocol& protocol,
+                                            const CalibrationTarget& target,
+                                            const CalibrationOptions& options = {});
 
 // Calibrate, computed once per process per CalibrationKey (an opt::OnceCache shared by all
 // callers, thread-safe; concurrent callers of one key wait for the first). The returned

@@ -53,7 +53,7 @@ std::string DesignKey(const Design& d) {
 namespace {
 
 std::string OptionsKey(const opt::Options& o) {
-  return "{maxeval " + std::to_string(o.max_evaluations) + " xtol " + Num(o.xtol_rel_scaled) +
+  return std::string("{") + opt::ToString(o.algorithm) + " fd " + Num(o.fd_step_scaled) + " maxeval " + std::to_string(o.max_evaluations) + " xtol " + Num(o.xtol_rel_scaled) +
          " ftol " + Num(o.ftol_rel) + " step " + Num(o.initial_step_scaled) + " ctol " +
          Num(o.constraint_tolerance) + " penalty " + Num(o.failure_penalty) + "}";
 }
@@ -94,6 +94,63 @@ opt::Variable MakeVariable(const std::string& name, double x0) {
   if (v.lower) v.lower = std::min(*v.lower, x0);
   if (v.upper) v.upper = std::max(*v.upper, x0);
   return v;
+}
+
+}  // namespace
+
+const char* ToString(SeaPerEvaluation p) {
+  return p == SeaPerEvaluation::kRedraw ? "redraw" : "fixed";
+}
+
+std::uint64_t EvaluationSeed(std::uint64_t stream_seed, int evaluation) {
+  if (evaluation == 0) return stream_seed;
+  std::uint64_t z = stream_seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(evaluation);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;  // splitmix64 finaliser
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+namespace {
+
+// The sea evaluation k meets (see SeaPerEvaluation); its wave field is built here, not cached
+// (each is used once).
+SeaCase SeaOfEvaluation(const SuboffModel& model, const SeaCase& sea, SeaPerEvaluation p, int k) {
+  if (p == SeaPerEvaluation::kFixed || k == 0 || !sea.field) return sea;
+  SeaCase drawn = sea;
+  drawn.spec.realisation.seed = EvaluationSeed(sea.spec.realisation.seed, k);
+  drawn.field = BuildWaveField(model, drawn.spec);
+  return drawn;
+}
+
+// What the objective saw at each evaluation, beside the optimiser's own history.
+struct SeenEvaluation {
+  std::uint64_t seed = 0;
+  double mean_depth_ft = kNaN;
+};
+
+std::vector<TraceEntry> MakeTrace(const opt::Result& r, const std::vector<SeenEvaluation>& seen) {
+  std::vector<TraceEntry> trace;
+  for (std::size_t k = 0; k < r.history.size(); ++k) {
+    const opt::EvaluationRecord& h = r.history[k];
+    TraceEntry t;
+    t.index = static_cast<int>(k);
+    t.seed = k < seen.size() ? seen[k].seed : 0;
+    t.x = h.x;
+    t.ok = h.ok;
+    t.feasible = h.feasible;
+    t.rms_error_ft = h.ok ? h.value : kNaN;
+    t.mean_depth_ft = h.ok && k < seen.size() ? seen[k].mean_depth_ft : kNaN;
+    t.status = h.ok ? (h.feasible ? "ok" : "constraint not met") : h.status;
+    trace.push_back(std::move(t));
+  }
+  return trace;
+}
+
+int BestSeen(const std::vector<TraceEntry>& trace) {
+  int best = -1;
+  for (const TraceEntry& t : trace)
+    if (t.feasible && (best < 0 || t.rms_error_ft < trace[best].rms_error_ft)) best = t.index;
+  return best;
 }
 
 }  // namespace
@@ -141,9 +198,13 @@ OptimisedDesign OptimiseDesign(const SuboffModel& model, const SeaCase& sea, con
     bool built = false;
   };
   auto last = std::make_shared<Last>();
-  const opt::Objective objective = [&, last](const std::vector<double>& x) {
+  auto seen = std::make_shared<std::vector<SeenEvaluation>>();
+  const opt::Objective objective = [&, last, seen](const std::vector<double>& x) {
     const Design d = FromVector(initial, x);
-    const Evaluation e = Evaluate(model, sea, d, setup.search);
+    const int k = static_cast<int>(seen->size());
+    const SeaCase here = SeaOfEvaluation(model, sea, setup.sea_per_evaluation, k);
+    const Evaluation e = Evaluate(model, here, d, setup.search);
+    seen->push_back({here.spec.realisation.seed, e.ok() ? e.metrics.mean_depth_ft : kNaN});
     last->x = x;
     last->built = e.status != EvalStatus::kDesignFailed && e.status != EvalStatus::kInvalidInput;
     last->max_real = e.max_real_eigenvalue;
@@ -164,6 +225,9 @@ OptimisedDesign OptimiseDesign(const SuboffModel& model, const SeaCase& sea, con
   std::function<void(const opt::Progress&)> progress;
   if (!setup.label.empty()) progress = opt::TerminalProgress(setup.label);
   out.optimiser = opt::Minimise(out.variables, objective, {constraint}, setup.options, progress);
+  out.sea_per_evaluation = setup.sea_per_evaluation;
+  out.trace = MakeTrace(out.optimiser, *seen);
+  out.best_seen = BestSeen(out.trace);
 
   out.optimised = FromVector(initial, out.optimiser.x);
   out.initial_report = Evaluate(model, sea, initial, setup.reporting);
@@ -194,7 +258,7 @@ std::string OptimisationKey(const SeaCase& sea, const Design& initial,
   return "optimise model " + setup.model_id + " " + CaseKey(sea) + " " + DesignKey(initial) +
          " objective " + ToString(setup.objective) + " E " + Num(setup.max_real_eigenvalue) +
          " search " + ProtocolKey(setup.search) + " reporting " + ProtocolKey(setup.reporting) +
-         " options " + OptionsKey(setup.options);
+         " options " + OptionsKey(setup.options) + " sea " + ToString(setup.sea_per_evaluation);
 }
 
 const OptimisedDesign& OptimiseDesignOnce(opt::OnceCache<OptimisedDesign>& cache,
@@ -217,12 +281,32 @@ SeaCase SharedSeaCase(const SuboffModel& model, const std::string& model_id, con
   return SeaCase{spec, fields.Get(key, [&] { return BuildWaveField(model, unit); })};
 }
 
+namespace {
+
+const CalibrationResult& CalibrationOfMode(const SuboffModel& model, const std::string& model_id,
+                                           const SeaCase& sea, const CaseCalibration& c) {
+  if (c.mode == CalibrationMode::kNone)
+    return UncalibratedCached(model, sea, c.design, c.protocol, c.target, c.options);
+  if (c.mode == CalibrationMode::kPerCase)
+    return CalibrateCached(model, sea, c.design, c.protocol, c.target, c.options);
+  std::vector<SharedCalibrationMember> members;
+  for (const CalibrationPeer& p : c.peers)
+    members.push_back({SharedSeaCase(model, model_id, p.spec), p.design, p.target});
+  const SharedCalibrationResult& shared = CalibrateSharedCached(model, members, c.protocol, c.options);
+  for (const CalibrationResult& r : shared.cases)
+    if (r.case_name == sea.spec.name) return r;
+  throw std::invalid_argument("CalibrateAndOptimise: case " + sea.spec.name +
+                              " is not among the peers of its shared calibration.");
+}
+
+}  // namespace
+
 CaseOptimum CalibrateAndOptimise(const SuboffModel& model, const Case& spec,
                                  const CaseCalibration& c, const Design& initial,
                                  const OptimisationSetup& setup) {
   CaseOptimum out;
   out.sea = SharedSeaCase(model, setup.model_id, spec);
-  out.calibration = &CalibrateCached(model, out.sea, c.design, c.protocol, c.target, c.options);
+  out.calibration = &CalibrationOfMode(model, setup.model_id, out.sea, c);
   out.sea.spec.scales = out.calibration->scales;
   out.optimum = &OptimiseDesignOnce(ProcessOptimisationCache(), model, out.sea, initial, setup);
   return out;

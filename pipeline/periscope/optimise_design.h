@@ -33,6 +33,7 @@
 // numbers as one after another. OptimiseDesignOnce shares one process-wide cache keyed by a
 // string of every input, so report jobs running in one process compute each optimisation
 // once (calibrations likewise through CalibrateCached, calibration.h).
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -47,12 +48,41 @@ namespace smc::periscope {
 enum class ObjectiveKind { kRmsAboutMean, kRmsAboutCommand };
 const char* ToString(ObjectiveKind kind);  // rms_about_mean | rms_about_command
 
+// Protocol of the search (issue 11, item 1): which realisation of the sea each evaluation meets.
+//   kFixed   every evaluation in the case's one realisation (the search is deterministic);
+//   kRedraw  evaluation k (0-based, in the order the optimiser asks) in the realisation with
+//            seed EvaluationSeed(s, k), s the seed of the case as given, the same N, band and
+//            calibrated scales: evaluation 0, the initial design, meets the case's own
+//            realisation, every later one a fresh draw. The objective is then noisy, and the
+//            reported optimum is the best evaluation seen (selection on a noisy objective).
+// The replicates of item 4 give each search its own stream: they hand in the case with its own
+// seed s (ReplicateSeed), so both protocols depend only on (s, k).
+enum class SeaPerEvaluation { kFixed, kRedraw };
+const char* ToString(SeaPerEvaluation p);  // fixed | redraw
+
+// Seed of evaluation k of a search whose stream seed is s: s itself for k = 0, otherwise a
+// splitmix64 mix of (s, k) (independent of the s + j * stride seeds of the realisation spread).
+std::uint64_t EvaluationSeed(std::uint64_t stream_seed, int evaluation);
+
+// One evaluation of a search (item 2 of issue 11), in the order the optimiser asked for it.
+struct TraceEntry {
+  int index = 0;
+  std::uint64_t seed = 0;          // realisation it ran in
+  std::vector<double> x;           // the design variables (VariableNames order)
+  bool ok = false;                 // the simulation succeeded
+  bool feasible = false;           // ok and the constraint met
+  double rms_error_ft = 0.0;       // the objective (NaN when !ok)
+  double mean_depth_ft = 0.0;      // NaN when !ok
+  std::string status;              // "ok" or why it failed
+};
+
 struct OptimisationSetup {
   ObjectiveKind objective = ObjectiveKind::kRmsAboutMean;
   double max_real_eigenvalue = -0.01;  // E of the constraint (< E)
   Protocol search;                     // each evaluation inside the loop
   Protocol reporting;                  // the initial and the best design, reported
-  opt::Options options;
+  opt::Options options;                // options.algorithm: COBYLA or SLSQP (optimiser.h)
+  SeaPerEvaluation sea_per_evaluation = SeaPerEvaluation::kFixed;
   std::string model_id;  // identifies the model in the cache key (e.g. its file path)
   // Progress label ("table15 ss3_head smc_basic"); empty: no progress line. Not in the key.
   std::string label;
@@ -79,6 +109,9 @@ struct OptimisedDesign {
   // (or no evaluated point was feasible) `flag` says so in a sentence.
   bool constraint_met = false;
   std::string flag;
+  SeaPerEvaluation sea_per_evaluation = SeaPerEvaluation::kFixed;
+  std::vector<TraceEntry> trace;  // every evaluation of the search
+  int best_seen = -1;             // index of the feasible evaluation of lowest RMS, -1 if none
 };
 
 // The optimiser's variables for `initial` (scales and bounds as above).
@@ -108,19 +141,27 @@ opt::OnceCache<OptimisedDesign>& ProcessOptimisationCache();
 SeaCase SharedSeaCase(const SuboffModel& model, const std::string& model_id, const Case& spec);
 
 // What a report needs for one case: the calibrated sea and the optimum (both cached).
+// A case calibrated together with the others (CalibrationMode::kShared).
+struct CalibrationPeer {
+  Case spec;
+  Design design;
+  CalibrationTarget target;
+};
 struct CaseCalibration {
   Design design;  // Table 15 initial design of the case
   CalibrationTarget target;
   Protocol protocol;
   CalibrationOptions options;
+  CalibrationMode mode = CalibrationMode::kPerCase;  // calibration.h
+  std::vector<CalibrationPeer> peers;  // kShared: every case of the fit, this one included
 };
 struct CaseOptimum {
   const CalibrationResult* calibration = nullptr;  // process lifetime
   SeaCase sea;                                     // scales = calibration->scales
   const OptimisedDesign* optimum = nullptr;        // process lifetime
 };
-// SharedSeaCase, CalibrateCached, then OptimiseDesignOnce(ProcessOptimisationCache()) in the
-// calibrated sea.
+// SharedSeaCase, the calibration of calibration.mode (CalibrateCached, CalibrateSharedCached or
+// UncalibratedCached), then OptimiseDesignOnce(ProcessOptimisationCache()) in the calibrated sea.
 CaseOptimum CalibrateAndOptimise(const SuboffModel& model, const Case& spec,
                                  const CaseCalibration& calibration, const Design& initial,
                                  const OptimisationSetup& setup);

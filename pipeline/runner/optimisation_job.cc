@@ -16,6 +16,8 @@
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/runner/matrix_json.h"
+#include "pipeline/runner/replicate_report.h"
+#include "pipeline/runner/search_report.h"
 #include "pipeline/runner/spread_report.h"
 #include "pipeline/scenario/optimisation_spec.h"
 #include "pipeline/scenario/periscope_spec.h"
@@ -196,6 +198,7 @@ struct CaseRun {
   bool has_spread = false;
   std::vector<std::uint64_t> spread_seeds;
   periscope::DesignSpread spread_initial, spread_optimised, spread_printed;
+  const periscope::ReplicateStudy* replicates = nullptr;  // scenario `replicates` (issue 11)
 };
 
 // The realisation-spread paragraph of one case (realisation_spread.h) and its JSON.
@@ -290,9 +293,7 @@ std::vector<CaseRun> RunCases(const scenario::Scenario& s, const scenario::Optim
   for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
   return ParallelMap(idx, o.threads, [&](std::size_t i) {
     const periscope::Case& c = o.sea.cases[i];
-    const scenario::CalibrationCase& cc = o.sea.calibration.at(c.name);
-    const periscope::CaseCalibration cal{cc.design, cc.target, o.sea.calibration_protocol,
-                                         o.sea.calibration_options};
+    const periscope::CaseCalibration cal = scenario::CaseCalibrationOf(o.sea, c.name);
     periscope::OptimisationSetup setup = o.setup;
     setup.label = "table" + std::to_string(o.table ? o.table : o.figure - 22) + " " + c.name +
                   " " + periscope::ToString(o.scheme);
@@ -318,6 +319,8 @@ std::vector<CaseRun> RunCases(const scenario::Scenario& s, const scenario::Optim
       if (r.has_printed) r.spread_printed = spread(r.printed_optimised);
       r.has_spread = true;
     }
+    if (evaluate_printed && o.replicates.replicates > 0)
+      r.replicates = &periscope::ReplicateStudyCached(s.model, r.opt.sea, o.initial[i], o.setup, o.replicates);
     return r;
   });
 }
@@ -352,6 +355,8 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
   nlohmann::json cases = nlohmann::json::array();
   std::string summary;
   bool all_better = true;
+  std::string trace_csv = TraceCsvHeader(periscope::VariableNames(o.scheme));
+  std::string replicates_csv = ReplicatesCsvHeader();
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const CaseRun& r = runs[i];
     const periscope::OptimisedDesign& od = *r.opt.optimum;
@@ -419,7 +424,8 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
                                   : (od.constraint_met ? "met" : "NOT MET"))
        << (od.flag.empty() ? "" : " — " + od.flag) << "\n";
     md << "- Sea: N = " << o.sea.cases[i].realisation.components << ", seed "
-       << o.sea.cases[i].realisation.seed << "; calibrated scales a = "
+       << o.sea.cases[i].realisation.seed << "; calibration mode "
+       << periscope::ToString(o.sea.calibration_mode) << ", scales a = "
        << FormatNumber(cal.scales.first_order, 4) << ", b = " << FormatNumber(cal.scales.suction, 4)
        << " (" << (cal.converged ? "converged" : "NOT converged") << "; " << cal.message << ")\n";
     const bool initial_ok = od.initial_report.ok();
@@ -446,6 +452,11 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
     }
     nlohmann::json spread_json = nullptr;
     if (r.has_spread) md << SpreadMarkdown(r, pi, po, &spread_json);
+    nlohmann::json replicate_json = nullptr;
+    if (r.replicates) {
+      md << ReplicateMarkdown(*r.replicates, po.Value("rms_error_ft") / pi.Value("rms_error_ft"), &replicate_json);
+      replicates_csv += ReplicatesCsvRows(o.table, *r.replicates);
+    }
     md << "\n";
 
     nlohmann::json cj = {
@@ -455,17 +466,21 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
                  {"sea_state", o.sea.cases[i].sea_state},
                  {"heading_deg", o.sea.cases[i].heading_deg}}},
         {"calibration", CalibrationJson(cal, o.sea.calibration_protocol)},
+        {"calibration_mode", periscope::ToString(o.sea.calibration_mode)},
         {"initial", EvaluatedJson(od.initial, od.initial_report, m0)},
         {"optimised", EvaluatedJson(od.optimised, od.optimised_report, m1)},
         {"optimiser", OptimiserJson(od, o.setup.max_real_eigenvalue)},
+        {"search_protocol", SearchProtocolJson(od, o.setup)},
         {"printed_optimised_in_rebuilt_sea",
          r.has_printed ? EvaluatedJson(r.printed_optimised, r.printed_eval, r.printed_metrics)
                        : nlohmann::json(nullptr)},
         {"printed_optimised_beats_initial", printed_better},
         {"realisation_spread", spread_json},
+        {"replicates", replicate_json},
         {"labels", {{"initial_mean_and_rms", o.table == 15 ? "calibrated" : "prediction"},
                     {"everything_else", "prediction"}}}};
     cases.push_back(cj);
+    trace_csv += TraceCsvRows(c, 0, od, opt::ToString(o.setup.options.algorithm));
     summary += (summary.empty() ? "" : "; ") + c + " RMS " + FormatNumber(m0.rms_error_ft, 2) + " -> " +
                FormatNumber(m1.rms_error_ft, 3) + " ft (published " + pi.Num("rms_error_ft") + " -> " +
                po.Num("rms_error_ft") + ")";
@@ -474,12 +489,14 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
   std::ostringstream head;
   head << "Scheme `" << periscope::ToString(o.scheme) << "`; objective: " << ObjectiveWords(o.setup.objective)
        << "; constraint max Re(eig(A22 - A21 S2^T)) < E = " << o.setup.max_real_eigenvalue
-       << "; NLopt COBYLA (in place of MATLAB CONSTR), at most " << o.setup.options.max_evaluations
+       << "; " << OptimiserWords(o.setup) << ", at most " << o.setup.options.max_evaluations
        << " evaluations, initial trust radius " << o.setup.options.initial_step_scaled
        << " in scaled variables, xtol " << o.setup.options.xtol_rel_scaled
        << ". Scaled variables (optimise_design.h): S theta row 0.25 max(|x0|, 0.05), z row 0.25 max(|x0|, 0.01), "
           "zI row 0.25 max(|x0|, 0.001), eta 0.01, H and F 1 klb, w_co 0.05 rad/s.\n\n"
        << "- Search protocol: " << ProtocolWords(o.setup.search) << ".\n"
+       << "- Every evaluation of each search (index, seed of its realisation, design, RMS, mean depth, "
+          "feasibility, status; the best feasible one seen marked) is in `evaluations.csv`.\n"
        << "- Reporting protocol (all numbers below): " << ProtocolWords(o.setup.reporting) << ".\n"
        << "- Initial designs: the printed initial values of Table " << o.table
        << ", declared in the scenario file. Published columns from the reference file.\n"
@@ -510,6 +527,8 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
               (o.table == 15 ? "basic sliding mode" : o.table == 16 ? "sliding mode with disturbance feedforward"
                                                                    : "sliding mode with integral control");
   out.markdown = head.str() + md.str();
+  out.files.Add("evaluations.csv", trace_csv);
+  if (o.replicates.replicates > 0) out.files.Add("replicates.csv", replicates_csv);
   out.result["optimisation"] = {{"table", o.table},
                                 {"scheme", periscope::ToString(o.scheme)},
                                 {"objective", periscope::ToString(o.setup.objective)},

@@ -14,6 +14,7 @@
 #include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/job.h"
+#include "pipeline/runner/replicate_report.h"
 #include "pipeline/runner/spread_report.h"
 #include "pipeline/scenario/optimisation_spec.h"
 
@@ -42,6 +43,43 @@ struct Cell {
 std::string MeanSd(const periscope::Spread& s, int d) {
   if (s.n == 0) return "failed";
   return FormatNumber(s.mean, d) + (std::isfinite(s.sd) ? " +- " + FormatNumber(s.sd, d) : "");
+}
+
+// Issue 11, item 6: what the mode means for the claims that compare cases.
+std::string CalibrationModeWords(periscope::CalibrationMode m) {
+  if (m == periscope::CalibrationMode::kShared)
+    return ": one pair of wave-force scales for every case, so a claim across cases compares the seas";
+  if (m == periscope::CalibrationMode::kNone)
+    return ": unit scales, the rebuilt wave physics alone, so a claim across cases compares the seas";
+  return ": each case its own scales, so a claim across cases (e.g. sea state 4 harder than 3) compares "
+         "calibrations as much as seas; scenarios/variants/calibration_shared/ and calibration_none/ check them "
+         "under one shared pair and under none";
+}
+
+// Issue 11, item 7: the printed ratios of Tables 15-17 placed in their replicate studies (the
+// tables' own, through the process-wide cache of replicates.h). "" when no table runs replicates.
+std::string ProtocolVerdicts(const scenario::Scenario& s, const scenario::SummaryScenario& sc,
+                             const compare::Reference& ref, const std::vector<Row>& rows,
+                             const std::vector<Cell>& cells, nlohmann::json* json) {
+  const std::size_t nc = sc.sea.cases.size();
+  std::vector<PlacedRatio> placed;
+  for (int k = 0; k < 3; ++k) {
+    const scenario::OptimisationScenario& t = sc.sources[k];
+    if (t.replicates.replicates == 0) continue;
+    const std::size_t r = 2 * static_cast<std::size_t>(k) + 1;  // the sliding mode row of table 15 + k
+    for (std::size_t c = 0; c < nc; ++c) {
+      const std::string name = sc.sea.cases[c].name, table = "table" + std::to_string(15 + k);
+      const std::string ki = table + ".initial.rms_error_ft." + name, ko = table + ".optimized.rms_error_ft." + name;
+      const double printed = ref.Has(ki) && ref.Has(ko) && ref.Number(ki).present && ref.Number(ko).present
+                                 ? ref.Number(ko).value / ref.Number(ki).value
+                                 : NAN;
+      placed.push_back({15 + k, name, printed,
+                        &periscope::ReplicateStudyCached(s.model, cells[r * nc + c].opt.sea, rows[r].initial[c],
+                                                         t.setup, t.replicates)});
+    }
+  }
+  if (placed.empty()) return "";
+  return ProtocolVerdictSection(placed, json);
 }
 
 }  // namespace
@@ -77,12 +115,10 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
   const std::vector<Cell> cells = ParallelMap(jobs, sc.threads, [&](const std::pair<std::size_t, std::size_t>& j) {
     const Row& row = rows[j.first];
     const periscope::Case& c = cases[j.second];
-    const scenario::CalibrationCase& cc = sc.sea.calibration.at(c.name);
     periscope::OptimisationSetup setup = row.setup;
     setup.label = "table18 " + c.name + " " + periscope::ToString(row.scheme);
     Cell cell{periscope::CalibrateAndOptimise(
-        s.model, c, {cc.design, cc.target, sc.sea.calibration_protocol, sc.sea.calibration_options},
-        row.initial[j.second], setup)};
+        s.model, c, scenario::CaseCalibrationOf(sc.sea, c.name), row.initial[j.second], setup)};
     if (sc.spread.realisations > 0) {
       const auto members = periscope::SpreadMembers(s.model, setup.model_id, cell.opt.sea, sc.spread);
       // The initial design's spread serves the claim "optimisation lowers the RMS error", a claim
@@ -344,6 +380,8 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
           "published. One 300-s realisation is a sample; these means are the reproduction's expectation.\n\n"
        << st.Markdown() << "\n";
   md << "## The chapter's claims, case by case\n\n"
+     << "Calibration mode of the sea (calibration.h): `" << periscope::ToString(sc.sea.calibration_mode)
+     << "`" << CalibrationModeWords(sc.sea.calibration_mode) << ".\n\n"
      << "A claim holds in the thesis when the published numbers satisfy it, in the reproduction when the "
         "reproduced ones do. \"Mean depth error removed\" is |mean - command| <= "
      << mean_tol_ft << " ft for the sliding mode feedforward and integral rows (Tables 16-17).\n\n"
@@ -354,9 +392,13 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s) {
     md << "\nOver the " << m << " realisations (the means of the RMS and of the mean depth; \"optimisation "
           "lowers\" from the mean of the paired ratio optimised / initial): "
        << ens_count.agree << " of " << ens_count.total << " checks agree; " << ens_count.not_checked << " not checked.\n";
+  nlohmann::json verdict_json;
+  md << "\n" << ProtocolVerdicts(s, sc, ref, rows, cells, &verdict_json);
+  if (!verdict_json.is_null()) out.result["protocol_verdict"] = verdict_json;
   out.title = s.name + ": Table 18, optimised RMS depth error, sliding mode vs full-state feedback";
   out.markdown = md.str();
-  out.result["comparison"] = {{"rows", jrows}, {"claims_agree", one.agree}, {"claims_checked", one.total}};
+  out.result["comparison"] = {{"rows", jrows}, {"claims_agree", one.agree}, {"claims_checked", one.total},
+                              {"calibration_mode", periscope::ToString(sc.sea.calibration_mode)}};
   if (spread)
     out.result["comparison"]["over_realisations"] = {{"realisations", m},
                                                      {"seed_stride", sc.spread.seed_stride},

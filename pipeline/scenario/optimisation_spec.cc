@@ -90,6 +90,12 @@ SeaSpec ParseSea(YamlMap& root, const std::string& file) {
   if (!(sea.calibration_options.rms_tolerance_ft > 0))
     c.Fail("rms_tolerance_ft", "a positive tolerance in ft");
   sea.calibration_options.max_iterations = c.Integer("max_iterations");
+  if (c.Has("mode")) {
+    const std::string mode = c.Choice("mode", {"per_case", "shared", "none"});
+    sea.calibration_mode = mode == "shared" ? periscope::CalibrationMode::kShared
+                           : mode == "none" ? periscope::CalibrationMode::kNone
+                                            : periscope::CalibrationMode::kPerCase;
+  }
   if (sea.calibration_options.max_iterations < 1) c.Fail("max_iterations", "an integer >= 1");
   YamlMap designs = c.Map("designs");
   for (const auto& sc : sea.cases) {
@@ -113,8 +119,23 @@ periscope::ObjectiveKind ParseObjective(YamlMap& m, const std::string& key) {
              : periscope::ObjectiveKind::kRmsAboutCommand;
 }
 
+// Issue 11: optional `optimiser: cobyla | sqp` (with `fd_step_scaled` for sqp) and
+// `sea_per_evaluation: fixed | redraw` (optimise_design.h); defaults cobyla and fixed.
+void ParseSearchChoices(YamlMap& o, periscope::OptimisationSetup* s) {
+  if (o.Has("optimiser"))
+    s->options.algorithm = o.Choice("optimiser", {"cobyla", "sqp"}) == "sqp" ? opt::Algorithm::kSlsqp
+                                                                             : opt::Algorithm::kCobyla;
+  s->options.fd_step_scaled = o.NumberOr("fd_step_scaled", s->options.fd_step_scaled);
+  if (!(s->options.fd_step_scaled > 0)) o.Fail("fd_step_scaled", "a positive step in scaled variables");
+  if (o.Has("sea_per_evaluation"))
+    s->sea_per_evaluation = o.Choice("sea_per_evaluation", {"fixed", "redraw"}) == "redraw"
+                                ? periscope::SeaPerEvaluation::kRedraw
+                                : periscope::SeaPerEvaluation::kFixed;
+}
+
 // optimisation: {[objective], max_real_eigenvalue, search_protocol, reporting_protocol,
-//                max_evaluations, xtol_rel_scaled, initial_step_scaled, threads}
+//                max_evaluations, xtol_rel_scaled, initial_step_scaled, threads,
+//                [optimiser, fd_step_scaled, sea_per_evaluation]}
 periscope::OptimisationSetup ParseSetup(YamlMap& o, bool with_objective, int* threads) {
   periscope::OptimisationSetup s;
   if (with_objective) s.objective = ParseObjective(o, "objective");
@@ -127,6 +148,7 @@ periscope::OptimisationSetup ParseSetup(YamlMap& o, bool with_objective, int* th
   s.options.xtol_rel_scaled = o.Number("xtol_rel_scaled");
   s.options.initial_step_scaled = o.Number("initial_step_scaled");
   s.options.ftol_rel = o.NumberOr("ftol_rel", s.options.ftol_rel);
+  ParseSearchChoices(o, &s);
   const std::string why = s.options.IsValid();
   if (!why.empty()) o.Fail("max_evaluations", why);
   *threads = o.Integer("threads");
@@ -140,6 +162,38 @@ Scheme TableScheme(int table) {
 }
 
 }  // namespace
+
+namespace {
+
+periscope::ReplicateOptions ParseReplicates(YamlMap& root, int threads) {
+  periscope::ReplicateOptions r{0, {}, threads};
+  if (!root.Has("replicates")) return r;
+  YamlMap m = root.Map("replicates");
+  r.replicates = m.Integer("count");
+  if (r.replicates < 1 || r.replicates > 4096) m.Fail("count", "an integer in [1, 4096]");
+  for (const std::string& p : m.Strings("protocols")) {
+    if (p != "fixed" && p != "redraw") m.Fail("protocols", "a list of fixed and/or redraw");
+    r.protocols.push_back(p == "redraw" ? periscope::SeaPerEvaluation::kRedraw
+                                        : periscope::SeaPerEvaluation::kFixed);
+  }
+  if (r.protocols.empty()) m.Fail("protocols", "a list of fixed and/or redraw");
+  m.Finish();
+  return r;
+}
+
+}  // namespace
+
+periscope::CaseCalibration CaseCalibrationOf(const SeaSpec& sea, const std::string& case_name) {
+  const CalibrationCase& cc = sea.calibration.at(case_name);
+  periscope::CaseCalibration c{cc.design, cc.target, sea.calibration_protocol,
+                               sea.calibration_options, sea.calibration_mode, {}};
+  if (sea.calibration_mode == periscope::CalibrationMode::kShared)
+    for (const periscope::Case& k : sea.cases) {
+      const CalibrationCase& kc = sea.calibration.at(k.name);
+      c.peers.push_back({k, kc.design, kc.target});
+    }
+  return c;
+}
 
 OptimisationScenario ParseOptimisationScenario(const Scenario& s) {
   YamlMap root(s.extra, s.file, "");
@@ -219,6 +273,7 @@ OptimisationScenario ParseOptimisationScenario(const Scenario& s) {
     po.Finish();
   }
   o.spread = ParseSpread(root);
+  o.replicates = ParseReplicates(root, o.threads);
   root.Finish();
   return o;
 }

@@ -22,6 +22,7 @@
 #include "pipeline/periscope/evaluate.h"
 #include "pipeline/periscope/optimise_design.h"
 #include "pipeline/periscope/realisation_spread.h"
+#include "pipeline/periscope/replicates.h"
 #include "pipeline/scenario/scenario.h"
 
 namespace smc::scenario {
@@ -38,7 +39,12 @@ struct SeaSpec {
   periscope::Protocol calibration_protocol;
   periscope::CalibrationOptions calibration_options;
   std::map<std::string, CalibrationCase> calibration;  // by case name
+  // Optional `calibration.mode: per_case | shared | none` (calibration.h; issue 11, item 6).
+  periscope::CalibrationMode calibration_mode = periscope::CalibrationMode::kPerCase;
 };
+
+// The calibration inputs of one case of `sea` (its peers too when the mode is shared).
+periscope::CaseCalibration CaseCalibrationOf(const SeaSpec& sea, const std::string& case_name);
 
 struct OptimisationScenario {
   int table = 0;   // 15, 16 or 17 (0 for a figure)
@@ -55,6 +61,9 @@ struct OptimisationScenario {
   // optimised and the printed optimised designs evaluated over that ensemble of each case's sea
   // (realisation_spread.h); realisations = 0 when the section is absent.
   periscope::SpreadOptions spread{0, 1000};
+  // Optional `replicates: {count, protocols: [fixed, redraw]}` (a table; issue 11, items 3-4):
+  // R replicate searches per case and protocol (replicates.h); count = 0 when absent.
+  periscope::ReplicateOptions replicates{0, {}, 2};
   std::string source_file;                 // a figure: the table scenario it shows
   std::string figure_case;                 // a figure: the case shown
 };

@@ -247,7 +247,8 @@ Scenario LoadScenario(const std::string& path) {
                                   "calibration", "sources", "designs_compared", "crosscheck",
                                   "table", "scheme", "sea_from", "initial_designs", "full_state",
                                   "case", "chapter_claims", "claims",
-                                  "printed_optimised_designs", "realisation_spread", "ensemble"})
+                                  "printed_optimised_designs", "realisation_spread", "ensemble",
+                                  "replicates"})
       if (root.Has(key)) root.Raw(key);
   }
   root.Finish();

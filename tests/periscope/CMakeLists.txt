@@ -2,3 +2,6 @@ smc_add_test(periscope_test periscope_test.cc LIBS smc_periscope smc_scenario sm
 smc_add_test(calibration_test calibration_test.cc LIBS smc_periscope smc_scenario smc_models)
 smc_add_test(optimise_design_test optimise_design_test.cc LIBS smc_periscope smc_models)
 smc_add_test(realisation_spread_test realisation_spread_test.cc LIBS smc_periscope smc_models)
+smc_add_test(search_protocol_test search_protocol_test.cc LIBS smc_periscope smc_models)
+smc_add_test(calibration_modes_test calibration_modes_test.cc LIBS smc_periscope smc_models)
+smc_add_test(replicates_test replicates_test.cc LIBS smc_periscope smc_models)

@@ -1,0 +1,106 @@
+#pragma once
+// Replicate searches (issue 11, items 3, 4 and 7): which protocol of the search could have
+// produced a printed ratio "optimised RMS / initial RMS" of Tables 15-17.
+//
+// One replicate r of a case is one whole optimisation of the table's initial design, in the
+// case's calibrated sea, with its own stream of realisations: stream seed s_r = ReplicateSeed(s, r)
+// (s the case's seed; s_0 = s, so replicate 0 under `fixed` IS the table's own optimisation and is
+// shared with it through the process cache). Under each protocol (optimise_design.h):
+//   fixed   every evaluation in realisation s_r: selection in one fixed sea per replicate (the
+//           control);
+//   redraw  evaluation k in realisation EvaluationSeed(s_r, k): evaluation 0 (the initial design)
+//           in s_r, every later one a fresh draw, as if the thesis drew a new sea per simulation.
+// The thesis-style result of one search: the initial design's first draw (evaluation 0), the
+// best RMS seen over the feasible evaluations and its design, the scaled distance of that design
+// from the initial one (sqrt(sum ((x_i - x0_i) / scale_i)^2), the optimiser's own scales), the
+// evaluations used, and ratio = best seen / first draw.
+//
+// The distribution over the R replicates of a protocol: Summarise of the ratios and of the
+// evaluations, and the percentile of the printed ratio, 100 (#{ratio < p} + #{ratio == p} / 2) / n
+// over the n replicates whose search ran (mid-rank; 0 or 100 when it lies outside them all). A
+// percentile from n replicates resolves steps of 100 / n: a printed ratio in a far tail rests on
+// the few replicates beside it.
+//
+// Deterministic: every replicate is a pure function of (case, s_r, protocol, setup); they run in
+// parallel (ParallelMap) and give the same numbers on any thread count.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "models/suboff_model.h"
+#include "pipeline/periscope/optimise_design.h"
+#include "pipeline/periscope/realisation_spread.h"
+
+namespace smc::periscope {
+
+struct ReplicateOptions {
+  int replicates = 0;  // R per case and protocol; 0: no study
+  std::vector<SeaPerEvaluation> protocols = {SeaPerEvaluation::kFixed, SeaPerEvaluation::kRedraw};
+  int threads = 2;     // searches in parallel (results do not depend on it)
+  // "" when valid, otherwise a sentence naming the field, its value and the rule.
+  std::string IsValid() const;
+};
+
+// s for r = 0, otherwise a splitmix64 mix of (s, r) distinct from every EvaluationSeed(s, k).
+std::uint64_t ReplicateSeed(std::uint64_t case_seed, int replicate);
+
+struct ReplicateSearch {
+  SeaPerEvaluation protocol = SeaPerEvaluation::kFixed;
+  int replicate = 0;
+  std::uint64_t stream_seed = 0;
+  bool ok = false;               // the first draw ran and a feasible evaluation was seen
+  double first_draw_rms_ft = 0.0;
+  double best_seen_rms_ft = 0.0;
+  double ratio = 0.0;            // best seen / first draw (NaN unless ok)
+  double scaled_distance = 0.0;  // of the best-seen design from the initial one
+  int evaluations = 0;
+  int best_seen_index = -1;
+  std::uint64_t best_seen_seed = 0;
+  std::vector<double> best_seen_x;
+  std::string status;            // the optimiser's status
+};
+
+struct ProtocolDistribution {
+  SeaPerEvaluation protocol = SeaPerEvaluation::kFixed;
+  std::vector<ReplicateSearch> searches;  // r = 0 .. R-1
+  Spread ratio, evaluations, scaled_distance;
+};
+
+struct ReplicateStudy {
+  std::string case_name;
+  std::string optimiser;                      // cobyla | sqp
+  std::vector<ProtocolDistribution> protocols;  // in ReplicateOptions::protocols order
+};
+
+// Percentile (0-100, mid-rank as above) of `value` among the finite `samples`; NaN when there are
+// none or value is not finite.
+double PercentileOf(double value, const std::vector<double>& samples);
+
+// The ratios of a distribution, replicate order.
+std::vector<double> Ratios(const ProtocolDistribution& d);
+
+// One replicate search (see above). `sea` is the case's calibrated sea (field set).
+ReplicateSearch RunReplicate(const SuboffModel& model, const SeaCase& sea, const Design& initial,
+                             const OptimisationSetup& setup, SeaPerEvaluation protocol, int replicate);
+
+// Every replicate of every protocol of one case, computed once per process per key (case, setup,
+// options); the reference lives as long as the process. Tables 15-17 and Table 18 share it.
+const ReplicateStudy& ReplicateStudyCached(const SuboffModel& model, const SeaCase& sea,
+                                           const Design& initial, const OptimisationSetup& setup,
+                                           const ReplicateOptions& options);
+
+// Where a printed ratio lies against a distribution, in words: "at the 37th percentile (inside
+// the middle 90 % of the R replicates)", "below every one of the R replicates", and so on.
+std::string PlaceInWords(double printed_ratio, const ProtocolDistribution& d);
+
+// The protocol that places the printed ratio nearest the middle of its distribution (the
+// percentile closest to 50), or "none" when the ratio lies outside every replicate of every
+// protocol. `middle` says whether that protocol has it inside its middle 90 %.
+struct Verdict {
+  std::string protocol = "none";
+  double percentile = 0.0;
+  bool middle = false;
+};
+Verdict BestPlacing(double printed_ratio, const ReplicateStudy& study);
+
+}  // namespace smc::periscope

@@ -1,0 +1,95 @@
+// Tables 15-17 reports of issue 11 on a reduced scenario: the evaluation trace (evaluations.csv),
+// the search protocol in result.json, and the replicate searches with their verdict.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <sstream>
+
+#include "pipeline/runner/job.h"
+#include "tests/runner/reduced_scenarios.h"
+
+namespace smc::runner {
+namespace {
+
+using testing::kReducedProtocol;
+
+std::string TableText(const std::string& name, const std::string& extra_opt, const std::string& tail) {
+  const std::string root = SMC_SOURCE_ROOT;
+  const std::string p = kReducedProtocol;
+  return "name: " + name + "\nkind: optimisation\ndescription: reduced Table 15\n"
+         "model: " + root + "/models/suboff_6kt.yaml\nreference: " + root +
+         "/reference/thesis_tables.yaml\ntable: 15\nscheme: smc_basic\n"
+         "waves:\n  components: 12\n  seed_base: 1\n  cases: [ss3_head]\n"
+         "calibration:\n  protocol:" + p +
+         "  mean_tolerance_ft: 0.01\n  rms_tolerance_ft: 0.01\n  max_iterations: 2\n"
+         "  designs:\n    ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1],"
+         " H_F_klb: [20, 0], mean_depth_ft: 53.46, rms_error_ft: 1.48}\n"
+         "optimisation:\n  objective: rms_about_mean\n  max_real_eigenvalue: -0.01\n"
+         "  search_protocol:" + p + "  reporting_protocol:" + p +
+         "  max_evaluations: 5\n  xtol_rel_scaled: 1.0e-3\n  initial_step_scaled: 1.0\n  threads: 2\n" +
+         extra_opt + tail +
+         "initial_designs:\n  ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1],"
+         " H_F_klb: [20, 0]}\n";
+}
+
+JobOutput RunReduced(const std::string& name, const std::string& extra_opt, const std::string& tail = "") {
+  const auto path = testing::WriteScenario("smc_protocol_report_test", name + ".yaml",
+                                           TableText(name, extra_opt, tail));
+  return RunJob(scenario::LoadScenario(path.string()));
+}
+
+std::string File(const JobOutput& o, const std::string& name) {
+  for (const auto& [n, content] : o.files.files())
+    if (n == name) return content;
+  return "";
+}
+
+TEST(ProtocolReport, EvaluationTraceHasOneLinePerEvaluationAndMarksTheBestSeen) {
+  const JobOutput o = RunReduced("t15_trace", "  sea_per_evaluation: redraw\n");
+  const std::string csv = File(o, "evaluations.csv");
+  ASSERT_FALSE(csv.empty());
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("case,replicate,sea_per_evaluation,optimiser,index,seed,S_theta_1", 0), 0u) << line;
+  EXPECT_NE(line.find("rms_error_ft,mean_depth_ft,feasible,status,best_seen"), std::string::npos);
+  int rows = 0, best = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    EXPECT_NE(line.find(",redraw,cobyla,"), std::string::npos) << line;
+    best += line.back() == '1';
+  }
+  const auto& c = o.result.at("optimisation").at("cases")[0];
+  EXPECT_EQ(rows, c.at("optimiser").at("evaluations").get<int>());
+  EXPECT_EQ(best, 1);
+  const auto& sp = c.at("search_protocol");
+  EXPECT_EQ(sp.at("sea_per_evaluation"), "redraw");
+  EXPECT_EQ(sp.at("first_evaluation_seed"), 1);  // the case's own realisation
+  EXPECT_NE(o.markdown.find("fresh realisation of the case's sea"), std::string::npos);
+}
+
+TEST(ProtocolReport, ReplicatesGiveDistributionsPercentilesAndAVerdict) {
+  const JobOutput o = RunReduced("t15_replicates", "", "replicates:\n  count: 2\n  protocols: [fixed, redraw]\n");
+  const auto& rep = o.result.at("optimisation").at("cases")[0].at("replicates");
+  ASSERT_TRUE(rep.is_object()) << rep.dump();
+  EXPECT_EQ(rep.at("replicates"), 2);
+  for (const char* p : {"fixed", "redraw"}) {
+    const auto& d = rep.at("protocols").at(p);
+    ASSERT_EQ(d.at("searches").size(), 2u);
+    EXPECT_EQ(d.at("searches")[0].at("stream_seed"), 1);  // replicate 0: the case's own stream
+    EXPECT_NE(d.at("searches")[1].at("stream_seed"), 1);
+    EXPECT_TRUE(d.contains("printed_ratio_percentile"));
+  }
+  // Replicate 0 under fixed is the table's own search.
+  const auto& c = o.result.at("optimisation").at("cases")[0];
+  EXPECT_EQ(rep.at("protocols").at("fixed").at("searches")[0].at("evaluations"),
+            c.at("optimiser").at("evaluations"));
+  EXPECT_NEAR(rep.at("printed_ratio").get<double>(), 0.27 / 1.48, 1e-12);
+  EXPECT_TRUE(rep.at("verdict").contains("protocol"));
+  EXPECT_NE(o.markdown.find("Verdict:"), std::string::npos);
+  const std::string csv = File(o, "replicates.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // header + 2 protocols x 2 replicates
+}
+
+}  // namespace
+}  // namespace smc::runner
