@@ -42,3 +42,7 @@ claims:
 realisation_spread:
   realisations: 16
   seed_stride: 1000
+# Which protocol of the search produced the printed ratios (issue 11): the printed ratio
+# optimised / initial RMS of every case of Tables 15-17 placed in that table's replicate searches
+# (their `replicates` sections).
+protocol_verdict: true

@@ -12,9 +12,11 @@
 #include "pipeline/bench/whole_process.h"
 #include "pipeline/design/law_builder.h"
 #include "pipeline/ensemble/ensemble.h"
-#include "pipeline/scenario/ensemble_spec.h"
+#include "pipeline/periscope/replicates.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/runner/simulation_job.h"
+#include "pipeline/scenario/ensemble_spec.h"
+#include "pipeline/scenario/optimisation_spec.h"
 #include "pipeline/steady_state/steady_state.h"
 
 using namespace smc;
@@ -97,7 +99,10 @@ int main() {
   // cache); the detail lists the NLopt status and evaluations of every optimisation.
   for (const char* t : {"table15", "table16", "table17", "table18"}) {
     items.push_back({std::string(t) + " optimisations + report (first run)", 15000, 1, [t] {
-                       const runner::JobOutput o = runner::RunJob(Load(t));
+                       scenario::Scenario sc = Load(t);
+                       sc.extra.remove("replicates");  // the replicate study is timed per search below
+                       sc.extra.remove("protocol_verdict");
+                       const runner::JobOutput o = runner::RunJob(sc);
                        std::string d;
                        auto add = [&d](const nlohmann::json& c, const std::string& name) {
                          d += " " + name + ":" + c.at("optimiser_status").get<std::string>().substr(6) +
@@ -132,6 +137,20 @@ int main() {
                      return "wall " + std::to_string(wall) + " s (target 2 s), " +
                             std::to_string(m.size()) + " members";
                    }});
+  // Issue 11: the cost of one replicate search of the study (replicates.h), Table 15 ss3_head in
+  // its calibrated sea (calibration and the table's search are cached by the item above).
+  for (const auto protocol : {periscope::SeaPerEvaluation::kFixed, periscope::SeaPerEvaluation::kRedraw})
+    items.push_back({std::string("one ") + periscope::ToString(protocol) + " replicate search (t15 ss3_head)",
+                     protocol == periscope::SeaPerEvaluation::kFixed ? 2000.0 : 5000.0, 1, [protocol] {
+                       const scenario::Scenario sc = Load("table15");
+                       const scenario::OptimisationScenario o = scenario::ParseOptimisationScenario(sc);
+                       const periscope::CaseOptimum opt = periscope::CalibrateAndOptimise(
+                           sc.model, o.sea.cases[0], scenario::CaseCalibrationOf(o.sea, o.sea.cases[0].name),
+                           o.initial[0], o.setup);
+                       const periscope::ReplicateSearch r =
+                           periscope::RunReplicate(sc.model, opt.sea, o.initial[0], o.setup, protocol, 1);
+                       return std::to_string(r.evaluations) + " evaluations, ratio " + std::to_string(r.ratio);
+                     }});
   std::printf("%-44s %12s %10s  %s\n", "item", "ms/run", "target", "detail");
   int missed = 0;
   for (const Item& item : items) {

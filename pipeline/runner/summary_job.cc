@@ -63,6 +63,7 @@ std::string ProtocolVerdicts(const scenario::Scenario& s, const scenario::Summar
                              const std::vector<Cell>& cells, nlohmann::json* json) {
   const std::size_t nc = sc.sea.cases.size();
   std::vector<PlacedRatio> placed;
+  if (!sc.protocol_verdict) return "";
   for (int k = 0; k < 3; ++k) {
     const scenario::OptimisationScenario& t = sc.sources[k];
     if (t.replicates.replicates == 0) continue;

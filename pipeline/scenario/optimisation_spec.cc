@@ -322,6 +322,7 @@ SummaryScenario ParseSummaryScenario(const Scenario& s) {
   if (!(o.mean_depth_tolerance_ft >= 0)) cl.Fail("mean_depth_tolerance_ft", "a non-negative depth in ft");
   cl.Finish();
   o.spread = ParseSpread(root);
+  o.protocol_verdict = root.BoolOr("protocol_verdict", false);
   root.Finish();
   return o;
 }

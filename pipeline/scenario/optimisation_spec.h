@@ -85,6 +85,9 @@ struct SummaryScenario {
   // Optional `realisation_spread`: every optimised (and initial) design of the table also over
   // that ensemble of each case's sea, and the claims checked on its means; 0 when absent.
   periscope::SpreadOptions spread{0, 1000};
+  // Optional `protocol_verdict: true` (issue 11, item 7): the printed ratios of the sources placed
+  // in their replicate studies (the sources' `replicates`).
+  bool protocol_verdict = false;
 };
 SummaryScenario ParseSummaryScenario(const Scenario& s);
 

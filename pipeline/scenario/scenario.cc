@@ -248,7 +248,7 @@ Scenario LoadScenario(const std::string& path) {
                                   "table", "scheme", "sea_from", "initial_designs", "full_state",
                                   "case", "chapter_claims", "claims",
                                   "printed_optimised_designs", "realisation_spread", "ensemble",
-                                  "replicates"})
+                                  "replicates", "protocol_verdict"})
       if (root.Has(key)) root.Raw(key);
   }
   root.Finish();

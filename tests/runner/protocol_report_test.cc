@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "pipeline/runner/job.h"
+#include "pipeline/runner/replicate_report.h"
 #include "tests/runner/reduced_scenarios.h"
 
 namespace smc::runner {
@@ -89,6 +90,35 @@ TEST(ProtocolReport, ReplicatesGiveDistributionsPercentilesAndAVerdict) {
   EXPECT_NE(o.markdown.find("Verdict:"), std::string::npos);
   const std::string csv = File(o, "replicates.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // header + 2 protocols x 2 replicates
+}
+
+periscope::ProtocolDistribution Distribution(periscope::SeaPerEvaluation p, const std::vector<double>& ratios) {
+  periscope::ProtocolDistribution d;
+  d.protocol = p;
+  for (double r : ratios) {
+    periscope::ReplicateSearch s;
+    s.ratio = r;
+    d.searches.push_back(s);
+  }
+  d.ratio = periscope::Summarise(ratios);
+  return d;
+}
+
+TEST(ProtocolReport, Table18SectionCountsTheProtocolThatPlacesEachPrintedRatio) {
+  using periscope::SeaPerEvaluation;
+  periscope::ReplicateStudy a, b;
+  a.case_name = "ss3_head";
+  b.case_name = "ss3_beam";
+  a.optimiser = b.optimiser = "cobyla";
+  a.protocols = {Distribution(SeaPerEvaluation::kFixed, {0.9, 1.0}), Distribution(SeaPerEvaluation::kRedraw, {0.1, 0.3})};
+  b.protocols = a.protocols;
+  nlohmann::json j;
+  const std::string md = ProtocolVerdictSection({{15, "ss3_head", 0.2, &a}, {15, "ss3_beam", 0.05, &b}}, &j);
+  EXPECT_EQ(j.at("placed_by_redraw"), 1);
+  EXPECT_EQ(j.at("unexplained"), 1);
+  EXPECT_EQ(j.at("rows")[0].at("verdict"), "redraw");
+  EXPECT_EQ(j.at("rows")[1].at("verdict"), "none");
+  EXPECT_NE(md.find("explained by no protocol here: 1 (Table 15 ss3_beam)"), std::string::npos) << md;
 }
 
 }  // namespace

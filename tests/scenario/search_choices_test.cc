@@ -55,7 +55,9 @@ TEST(SearchChoices, StudyFoldersLoad) {
     EXPECT_STREQ(periscope::ToString(t18.sea.calibration_mode), mode);
     for (const auto& src : t18.sources) EXPECT_STREQ(periscope::ToString(src.sea.calibration_mode), mode);
   }
-  EXPECT_NO_THROW(ParseSummaryScenario(LoadScenario(v + "replicates/table18.yaml")));
+  EXPECT_TRUE(ParseSummaryScenario(LoadScenario(v + "replicates/table18.yaml")).protocol_verdict);
+  EXPECT_TRUE(ParseSummaryScenario(LoadScenario(kRoot + "/scenarios/table18.yaml")).protocol_verdict);
+  EXPECT_FALSE(ParseSummaryScenario(LoadScenario(v + "calibration_shared/table18.yaml")).protocol_verdict);
 }
 
 // table15 with `from` replaced by `to`, in a temporary folder with absolute model/reference paths.
