@@ -63,7 +63,7 @@ initial_designs:
   ss4_head: {S_lower: [[-0.1388, 1.377], [0.0191, -0.0694]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0]}
   ss4_beam: {S_lower: [[-0.0932, 1.7281], [0.0170, -0.0903]], eta: [0.0445, 0.0445], phi: [1, 1], H_F_klb: [20, 0]}
 # The printed OPTIMISED designs of Table 15, copied from the thesis table: they are evaluated
-# in the rebuilt sea beside the pipeline's own optimum (DECODED.md section 9).
+# in the rebuilt sea beside the pipeline's own optimum (docs/rebuilt.md).
 printed_optimised_designs:
   ss3_head: {S_lower: [[-0.0816, 1.7244], [0.0205, -0.1203]], eta: [0.0488, 0.0510], phi: [1, 1], H_F_klb: [19.9, 0]}
   ss3_beam: {S_lower: [[-0.0196, 1.884], [0.0037, -0.0208]], eta: [0.0457, 0.0457], phi: [1, 1], H_F_klb: [19.6, 0.0]}

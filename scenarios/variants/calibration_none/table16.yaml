@@ -47,7 +47,7 @@ initial_designs:
   ss4_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0], w_co_rad_s: 0.25}
   ss4_beam: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0], w_co_rad_s: 0.25}
 # The printed OPTIMISED designs of Table 16, copied from the thesis table: they are evaluated
-# in the rebuilt sea beside the pipeline's own optimum (DECODED.md section 9).
+# in the rebuilt sea beside the pipeline's own optimum (docs/rebuilt.md).
 printed_optimised_designs:
   ss3_head: {S_lower: [[-0.0981, 1.7281], [0.0166, -0.096]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0], w_co_rad_s: 0.25}
   ss3_beam: {S_lower: [[-0.1255, 2.1291], [0.0400, -0.0473]], eta: [0.0542, 0.0578], phi: [1, 1], H_F_klb: [20.2, 0.1], w_co_rad_s: 0.350}

@@ -47,7 +47,7 @@ initial_designs:
   ss4_head: {S_lower: [[-0.1038, 1.7582], [0.0179, -0.1038], [0.0005, -0.0031]], eta: [0.025, 0.025], phi: [1, 1], H_F_klb: [20, 0]}
   ss4_beam: {S_lower: [[-0.1038, 1.7582], [0.0179, -0.1038], [0.0005, -0.0031]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0]}
 # The printed OPTIMISED designs of Table 17, copied from the thesis table: they are evaluated
-# in the rebuilt sea beside the pipeline's own optimum (DECODED.md section 9).
+# in the rebuilt sea beside the pipeline's own optimum (docs/rebuilt.md).
 printed_optimised_designs:
   ss3_head: {S_lower: [[-0.0106, 0.2485], [0.0195, -0.0202], [0.0002, -0.0010]], eta: [0.0468, 0.0464], phi: [1, 1], H_F_klb: [19.6, -0.1]}
   ss3_beam: {S_lower: [[-0.0233, 0.5120], [0.0197, -0.0152], [0.0001, -0.0007]], eta: [0.0461, 0.0453], phi: [1, 1], H_F_klb: [19.6, 0.0]}
