@@ -9,7 +9,7 @@ RUNNER    = $(BUILD)/pipeline/smc_repro
 SCENARIO ?=
 OUT      ?=
 
-.PHONY: all setup configure build test reproduce check run bench build-time clean
+.PHONY: all setup configure build test reproduce check run bench build-time clean fuzz sanitize
 
 all: build
 
@@ -67,6 +67,32 @@ bench: build
 
 build-time:
 	@bash scripts/build_time.sh
+
+# Fuzz the scenario and model loaders for FUZZ_SECONDS each (clang, libFuzzer, ASan, UBSan)
+# in $(FUZZ_BUILD); new inputs go to $(FUZZ_BUILD)/corpus-*, crashes to $(FUZZ_BUILD)/crash-*.
+# Copy a crash into fuzz/corpus/<target>/ when it is fixed: `make test` replays that corpus.
+FUZZ_SECONDS ?= 60
+FUZZ_BUILD   ?= build-fuzz
+FUZZ_FLAGS    = -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+fuzz: setup
+	@CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSMC_FUZZ=ON -DSMC_WERROR=OFF \
+	  -DCMAKE_C_FLAGS="$(FUZZ_FLAGS)" -DCMAKE_CXX_FLAGS="$(FUZZ_FLAGS)" >/dev/null
+	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target scenario_fuzzer model_fuzzer
+	@for t in scenario model; do mkdir -p $(FUZZ_BUILD)/corpus-$$t; \
+	  ASAN_OPTIONS=detect_leaks=0 $(FUZZ_BUILD)/fuzz/$${t}_fuzzer -max_total_time=$(FUZZ_SECONDS) \
+	    -timeout=20 -rss_limit_mb=4096 -artifact_prefix=$(FUZZ_BUILD)/crash-$$t- \
+	    $(FUZZ_BUILD)/corpus-$$t fuzz/corpus/$$t || exit 1; done
+
+# The test suite under AddressSanitizer and UndefinedBehaviorSanitizer, in its own build folder.
+SANITIZE_BUILD ?= build-sanitize
+SANITIZE_FLAGS  = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+sanitize: setup
+	@cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_C_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
+	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" >/dev/null
+	@cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+	@cd $(SANITIZE_BUILD) && UBSAN_OPTIONS=print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
+	  ctest --output-on-failure -j $(JOBS) $(if $(SANITIZE_TESTS),-R '$(SANITIZE_TESTS)',)
 
 clean:
 	rm -rf $(BUILD)

@@ -1,2 +1,2 @@
-add_library(smc_common input_error.cc strict_yaml.cc)
+add_library(smc_common input_error.cc strict_yaml.cc yaml_limits.cc resource_bounds.cc progress.cc)
 target_link_libraries(smc_common PUBLIC yaml-cpp Eigen3::Eigen)

@@ -1,8 +1,10 @@
 #include "pipeline/common/strict_yaml.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
+
+#include <yaml-cpp/depthguard.h>
+
+#include "pipeline/common/yaml_limits.h"
 
 namespace smc {
 namespace {
@@ -22,32 +24,39 @@ std::string Describe(const YAML::Node& node) {
 }  // namespace
 
 YAML::Node LoadYamlFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", 0, "the file cannot be opened");
+  return ParseYamlText(ReadInputFile(path), path);
+}
+
+YAML::Node ParseYamlText(const std::string& text, const std::string& path) {
+  YAML::Node doc;
   try {
-    return YAML::Load(in);
+    doc = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw InputError(path, "", e.mark.line >= 0 ? e.mark.line + 1 : 0,
+                     "nesting at most " + std::to_string(kMaxYamlDepth) +
+                         " levels deep (the parser's own depth limit was exceeded)");
   } catch (const YAML::Exception& e) {
     throw InputError(path, "", e.mark.line >= 0 ? e.mark.line + 1 : 0,
                      "valid YAML (" + e.msg + ")");
   }
+  CheckYamlTree(doc, path);
+  return doc;
 }
 
 double ScalarNumber(const YAML::Node& node, const std::string& file, const std::string& key) {
   if (!node.IsScalar())
     throw InputError(file, key, NodeLine(node), "a number, got " + Describe(node));
   const std::string& text = node.Scalar();
+  // "?": a plain scalar of the file; "": a value the program wrote back (a default).
+  const std::string& tag = node.Tag();
+  if (tag != "?" && tag != "" && tag != "tag:yaml.org,2002:float" && tag != "tag:yaml.org,2002:int")
+    throw InputError(file, key, NodeLine(node),
+                     "a plain decimal number, got " +
+                         std::string(node.Tag() == "!" ? "the quoted text '" + text + "'"
+                                                       : "'" + text + "' tagged " + node.Tag()));
   double value = 0.0;
-  try {
-    size_t used = 0;
-    value = std::stod(text, &used);
-    if (used != text.size()) throw std::invalid_argument(text);
-  } catch (const std::exception&) {
-    if (text == ".inf" || text == ".nan" || text == "-.inf")
-      throw InputError(file, key, NodeLine(node), "a finite number, got '" + text + "'");
-    throw InputError(file, key, NodeLine(node), "a number, got '" + text + "'");
-  }
-  if (!std::isfinite(value))
-    throw InputError(file, key, NodeLine(node), "a finite number, got '" + text + "'");
+  const std::string why = ParseDecimal(text, &value);
+  if (!why.empty()) throw InputError(file, key, NodeLine(node), why);
   return value;
 }
 
@@ -126,6 +135,17 @@ std::string YamlMap::String(const std::string& key) {
   YAML::Node child = Require(key);
   if (!child.IsScalar() || child.Scalar().empty()) Fail(key, "a text value, got " + Describe(child));
   return child.Scalar();
+}
+
+std::string YamlMap::PathComponent(const std::string& key) {
+  const std::string value = String(key);
+  const bool safe_chars = value.find_first_not_of(
+                              "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") ==
+                          std::string::npos;
+  if (!safe_chars || value.size() > 64 || value.front() == '.')
+    Fail(key, "one safe file name: letters, digits, '_', '-', '.', at most 64 characters, not "
+              "starting with '.', got '" + value + "'");
+  return value;
 }
 
 std::string YamlMap::StringOr(const std::string& key, const std::string& fallback) {

@@ -14,8 +14,12 @@
 
 namespace smc {
 
-// Loads a YAML file; a missing file or a syntax error is an InputError.
+// Loads a YAML file; a missing file, a folder, a syntax error, a duplicate key, nesting
+// deeper than kMaxYamlDepth or more than kMaxYamlNodes nodes is an InputError
+// (yaml_limits.h).
 YAML::Node LoadYamlFile(const std::string& path);
+// The same for text already in memory (`path` names it in messages; the fuzz harness).
+YAML::Node ParseYamlText(const std::string& text, const std::string& path);
 
 class YamlMap {
  public:
@@ -28,6 +32,9 @@ class YamlMap {
   double NumberOr(const std::string& key, double fallback);
   int Integer(const std::string& key);
   std::string String(const std::string& key);
+  // A text usable as one path component (a report folder name): letters, digits, '_',
+  // '-', '.', at most 64 characters, not starting with '.' (so not '.' or '..').
+  std::string PathComponent(const std::string& key);
   std::string StringOr(const std::string& key, const std::string& fallback);
   // One of `allowed`, else an error listing them.
   std::string Choice(const std::string& key, const std::vector<std::string>& allowed);
@@ -62,6 +69,8 @@ class YamlMap {
   std::set<std::string> read_;
 };
 
+// A number is a plain (unquoted, untagged) YAML 1.2 decimal: [-+]?(.d+|d+(.d*)?)([eE][-+]?d+)?,
+// finite and within the range of a double; anything else is refused with what was found.
 // Helpers for a sequence node (file and key for error messages).
 double ScalarNumber(const YAML::Node& node, const std::string& file, const std::string& key);
 std::vector<double> NumberList(const YAML::Node& node, const std::string& file,

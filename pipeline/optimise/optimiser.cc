@@ -1,7 +1,5 @@
 #include "pipeline/optimise/optimiser.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -10,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <utility>
+
+#include "pipeline/common/progress.h"
 
 namespace smc::opt {
 namespace {
@@ -436,17 +436,17 @@ std::string Result::BriefReport() const {
 }
 
 std::function<void(const Progress&)> TerminalProgress(std::string label, std::FILE* stream) {
-  const bool terminal = stream != nullptr && isatty(fileno(stream)) == 1;
-  return [label = std::move(label), stream, terminal](const Progress& p) {
-    if (stream == nullptr || (!terminal && !p.finished)) return;
+  if (stream == nullptr) return [](const Progress&) {};
+  ProgressBoard& board = ProgressBoard::For(stream);
+  return [label = std::move(label), &board](const Progress& p) {
+    if (!board.terminal() && !p.finished) return;
     char best[32] = "-", last[32] = "failed";
     if (p.best_feasible_value) std::snprintf(best, sizeof best, "%.4g", *p.best_feasible_value);
     if (p.last_ok) std::snprintf(last, sizeof last, "%.4g", p.last_value);
-    const std::string line = std::string(terminal ? "\r" : "") + "  [" + label + "] eval " +
-                             std::to_string(p.evaluations) + "  best " + best + "  last " + last +
-                             (p.finished ? "\n" : "   ");
-    std::fputs(line.c_str(), stream);
-    std::fflush(stream);
+    const std::string line = "  [" + label + "] eval " + std::to_string(p.evaluations) + "  best " +
+                             best + "  last " + last;
+    if (p.finished) board.Finish(label, line);
+    else board.Update(label, line);
   };
 }
 

@@ -167,11 +167,12 @@ Result Minimise(const std::vector<Variable>& variables, const Objective& objecti
 // "NLOPT_XTOL_REACHED" and so on for an nlopt::result value.
 std::string ResultCodeName(int nlopt_code);
 
-// A ready-made progress callback: one line on `stream`, rewritten in place with '\r',
+// A ready-made progress callback on the stream's ProgressBoard (pipeline/common/progress.h):
+// on a terminal each optimisation in progress has its own live line
 //   "  [ss3_head basic] eval 57  best 0.3412  last 0.3551"
-// and a newline when the optimisation finishes. When `stream` is not a terminal only
-// the final line is written, so logs get one line per optimisation. Each line is
-// written with one call, so lines of parallel optimisations do not mix mid-line.
+// (parallel ones are shown one under the other), replaced by a permanent line when it
+// finishes. When `stream` is not a terminal only that final line is
+// written, so logs get one line per optimisation.
 std::function<void(const Progress&)> TerminalProgress(std::string label,
                                                       std::FILE* stream = stderr);
 

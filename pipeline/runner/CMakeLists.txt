@@ -1,6 +1,6 @@
 # One job file per scenario kind (*_job.cc) plus the dispatch in job.cc.
 file(GLOB job_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_job.cc)
-add_library(smc_runner job.cc ${job_sources})
+add_library(smc_runner job.cc cli_outcome.cc ${job_sources})
 target_link_libraries(smc_runner PUBLIC smc_scenario smc_steady_state smc_design smc_compare
                       smc_report smc_simulate smc_render smc_waves smc_periscope NLopt::nlopt Threads::Threads)
 

@@ -11,6 +11,7 @@
 #include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/render/figure.h"
 #include "pipeline/report/markdown.h"
+#include "pipeline/runner/cli_outcome.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/runner/spread_report.h"
 #include "pipeline/scenario/periscope_spec.h"
@@ -121,7 +122,7 @@ JobOutput RunApproach(const scenario::Scenario& s) {
       periscope::Calibrate(s.model, sea, spec.calibration.design, spec.calibration.protocol,
                            spec.calibration.target, spec.calibration.options);
   out.result["calibration"] = CalibrationJson(cal);
-  if (!cal.converged) out.solver_failures = true;
+  NoteCalibration(out, cal);
   sea.spec.scales = cal.scales;
 
   const periscope::ApproachSpec& a = spec.approach;

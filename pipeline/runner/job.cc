@@ -41,6 +41,7 @@ JobOutput RunJob(const scenario::Scenario& s) {
   result["summary"] = {{"cells_compared", out.cells_compared},
                        {"cells_outside_tolerance", out.cells_exceeding},
                        {"solver_failures", out.solver_failures},
+                       {"not_converged", out.not_converged},
                        {"text", out.summary}};
   out.files.Add("table.md", ReportHeader(s, out.title, prov) + out.markdown);
   out.files.Add("result.json", result.dump(2) + "\n");

@@ -22,6 +22,9 @@ struct JobOutput {
   int cells_compared = 0;
   int cells_exceeding = 0;
   bool solver_failures = false;
+  // Documented outcomes that are not failures (a calibration that did not converge: case,
+  // solver, why); cli_outcome.h prints them and --strict makes them exit status 1.
+  std::vector<std::string> not_converged;
 };
 
 JobOutput RunSteadyState(const scenario::Scenario& s);   // steady_state_job.cc

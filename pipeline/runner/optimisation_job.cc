@@ -14,6 +14,7 @@
 #include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/render/figure.h"
 #include "pipeline/report/markdown.h"
+#include "pipeline/runner/cli_outcome.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/runner/matrix_json.h"
 #include "pipeline/runner/replicate_report.h"
@@ -365,7 +366,8 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
     const Published pi{&ref, table + ".initial.", c}, po{&ref, table + ".optimized.", c};
     const periscope::ErrorMetrics& m0 = od.initial_metrics;
     const periscope::ErrorMetrics& m1 = od.optimised_metrics;
-    if (!cal.converged || !od.optimised_report.ok()) out.solver_failures = true;
+    NoteCalibration(out, cal);
+    if (!od.optimised_report.ok()) out.solver_failures = true;
 
     report::Table t({"quantity", "published initial", "reproduced initial", "published optimised",
                      "reproduced optimised", "printed optimised in rebuilt sea", "label"});

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "pipeline/common/resource_bounds.h"
+
 namespace smc::scenario {
 namespace {
 
@@ -63,6 +65,7 @@ periscope::Protocol ParsePeriscopeProtocol(YamlMap& m) {
   p.envelope_pitch_deg = m.NumberOr("envelope_pitch_deg", p.envelope_pitch_deg);
   std::string why;
   if (!p.IsValid(&why)) m.Fail("t_end_s", why);
+  CheckRunSize(m, "sample_dt_s", "max_step_s", p.t_end_s, p.sample_dt_s, p.max_step_s);
   m.Finish();
   return p;
 }
@@ -150,6 +153,7 @@ periscope::ApproachSpec ParseApproach(YamlMap& m) {
   a.max_step_s = m.Number("max_step_s");
   std::string why;
   if (!a.IsValid(&why)) m.Fail("mean_from_s", why);
+  CheckRunSize(m, "sample_dt_s", "max_step_s", a.t_end_s, a.sample_dt_s, a.max_step_s);
   m.Finish();
   return a;
 }

@@ -206,7 +206,7 @@ Scenario LoadScenario(const std::string& path) {
   YamlMap root(doc, path, "");
   Scenario s;
   s.file = path;
-  s.name = root.String("name");
+  s.name = root.PathComponent("name");
   s.kind = root.Choice("kind", kKinds);
   s.description = root.String("description");
   s.model_file = Relative(path, root.String("model"));

@@ -1,5 +1,7 @@
 #include "pipeline/scenario/simulation_spec.h"
 
+#include "pipeline/common/resource_bounds.h"
+
 #include <algorithm>
 
 #include <cmath>
@@ -33,6 +35,7 @@ sim::IntegratorOptions ParseIntegrator(YamlMap& sim, std::string* reason) {
   o.max_step_s = sim.OptionalNumber("max_step_s").value_or(0.0);
   if (o.max_step_s < 0) sim.Fail("max_step_s", "a non-negative step bound in s (0: none)");
   if (const std::string why = o.Validate(); !why.empty()) sim.Fail("simulation", why);
+  CheckRunSize(sim, "sample_dt_s", "max_step_s", o.t_end_s, o.sample_dt_s, o.max_step_s);
   return o;
 }
 

@@ -1,0 +1,11 @@
+name: figure39
+kind: optimisation
+description: >-
+  Figure 39: response of the optimised sliding mode with integral control (the Table 17 optimum,
+  computed once per process and shared with that table) in sea state 3 head seas: depth with
+  the command, and the bow and stern planes. Rebuilt waves, calibrated as in Table 15.
+model: ../models/suboff_6kt.yaml
+reference: ../reference/thesis_tables.yaml
+figure: 39
+sources: [table17.yaml]
+case: ss3_head

@@ -1,0 +1,21 @@
+#pragma once
+// The two fuzz targets (scenario and model loaders) as plain functions, shared by the
+// libFuzzer harnesses (fuzz/*_fuzzer.cc, `make fuzz`) and the corpus replay test of the
+// normal build (tests/fuzz/, run by `make test`).
+//
+// Each writes the input bytes to a scratch file and loads it. A loader may accept the
+// input or refuse it with an InputError; anything else (another exception, a crash, a
+// sanitizer report) is a bug: the function lets the exception escape.
+//
+// The scratch folder mirrors the repository layout (scratch/scenarios/input.yaml with
+// scratch/models, scratch/reference and every shipped scenario linked beside it), so an
+// input's `model: ../models/suboff_6kt.yaml` or `sources: [table15.yaml]` resolves.
+#include <cstddef>
+#include <cstdint>
+
+namespace smc::fuzz {
+
+void LoadScenarioBytes(const std::uint8_t* data, std::size_t size);
+void LoadModelBytes(const std::uint8_t* data, std::size_t size);
+
+}  // namespace smc::fuzz

@@ -1,0 +1,59 @@
+#include "pipeline/common/progress.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <map>
+#include <memory>
+
+namespace smc {
+
+ProgressBoard& ProgressBoard::For(std::FILE* stream) {
+  static std::mutex m;
+  static std::map<std::FILE*, std::unique_ptr<ProgressBoard>> boards;
+  const std::lock_guard<std::mutex> lock(m);
+  auto& b = boards[stream];
+  if (!b) b = std::make_unique<ProgressBoard>(stream);
+  return *b;
+}
+
+ProgressBoard::ProgressBoard(std::FILE* stream)
+    : stream_(stream), terminal_(stream != nullptr && isatty(fileno(stream)) == 1) {}
+
+void ProgressBoard::Redraw(const std::string& permanent) {
+  std::string out;
+  if (terminal_ && drawn_ > 0) out += "\x1b[" + std::to_string(drawn_) + "A\r\x1b[J";
+  out += permanent;
+  if (terminal_) {
+    for (const auto& [label, text] : live_) out += text + "\n";
+    drawn_ = live_.size();
+  }
+  std::fputs(out.c_str(), stream_);
+  std::fflush(stream_);
+  last_draw_ = std::chrono::steady_clock::now();
+}
+
+void ProgressBoard::Update(const std::string& label, const std::string& text) {
+  if (!terminal_) return;
+  const std::lock_guard<std::mutex> lock(mutex_);
+  auto it = std::find_if(live_.begin(), live_.end(), [&](const auto& l) { return l.first == label; });
+  const bool fresh = it == live_.end();
+  if (fresh) live_.emplace_back(label, text);
+  else it->second = text;
+  if (fresh || std::chrono::steady_clock::now() - last_draw_ > std::chrono::milliseconds(100))
+    Redraw("");
+}
+
+void ProgressBoard::Finish(const std::string& label, const std::string& text) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  live_.erase(std::remove_if(live_.begin(), live_.end(), [&](const auto& l) { return l.first == label; }),
+              live_.end());
+  Redraw(text + "\n");
+}
+
+void ProgressBoard::Print(const std::string& text) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  Redraw(text + "\n");
+}
+
+}  // namespace smc

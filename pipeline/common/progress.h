@@ -1,0 +1,40 @@
+#pragma once
+// Progress of parallel work on one stream (stderr). On a terminal every task in progress
+// has its own line, redrawn in place below the permanent lines (four optimisations at once
+// show four lines, not one line overwritten by four); on anything else (a log, a pipe)
+// only permanent lines are written: one per milestone (a task finished, a run started).
+// Every write is one call under a mutex, so lines of parallel tasks never mix.
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace smc {
+
+class ProgressBoard {
+ public:
+  // The board of a stream (one per stream for the process).
+  static ProgressBoard& For(std::FILE* stream);
+
+  explicit ProgressBoard(std::FILE* stream);
+  bool terminal() const { return terminal_; }
+  // The live line of task `label` (terminal only; at most 10 redraws a second).
+  void Update(const std::string& label, const std::string& text);
+  // Ends task `label`: its live line is replaced by the permanent `text` (every stream).
+  void Finish(const std::string& label, const std::string& text);
+  // A permanent line (a milestone, a note, an error).
+  void Print(const std::string& text);
+
+ private:
+  void Redraw(const std::string& permanent);  // mutex held
+
+  std::FILE* stream_;
+  bool terminal_;
+  std::mutex mutex_;
+  std::vector<std::pair<std::string, std::string>> live_;  // label, text
+  std::size_t drawn_ = 0;                                  // live lines on screen
+  std::chrono::steady_clock::time_point last_draw_{};
+};
+
+}  // namespace smc

@@ -1,0 +1,163 @@
+#include "pipeline/report/atomic_fs.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+
+#include "pipeline/report/report_dir.h"
+
+namespace smc::report::fs_ops {
+namespace {
+
+[[noreturn]] void Fail(const std::string& what, const fs::path& path, int err) {
+  throw OutputIoError("cannot " + what + " " + path.string() + ": " + std::strerror(err));
+}
+
+bool ProcessGone(long pid) {
+  if (pid <= 0) return false;
+  return kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+}
+
+// The PID of a temporary name `prefix` + digits (+ `suffix`), or 0.
+long PidOf(const std::string& name, const std::string& prefix, const std::string& suffix) {
+  if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return 0;
+  const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+  if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos)
+    return 0;
+  return std::stol(digits);
+}
+
+}  // namespace
+
+void WriteFileSynced(const fs::path& path, const std::string& content) {
+  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) Fail("create", path, errno);
+  size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = write(fd, content.data() + done, content.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int err = errno;
+      close(fd);
+      Fail("write", path, err);
+    }
+    done += static_cast<size_t>(n);
+  }
+  if (fsync(fd) != 0) {
+    const int err = errno;
+    close(fd);
+    Fail("write", path, err);
+  }
+  if (close(fd) != 0) Fail("write", path, errno);
+}
+
+void SyncFolder(const fs::path& dir) {
+  const int fd = open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) Fail("open folder", dir, errno);
+  const int rc = fsync(fd);
+  const int err = errno;
+  close(fd);
+  if (rc != 0 && err != EINVAL) Fail("sync folder", dir, err);
+}
+
+void CreateFolders(const fs::path& dir) {
+  for (fs::path p = dir; !p.empty() && p != p.root_path(); p = p.parent_path()) {
+    std::error_code ec;
+    const auto st = fs::status(p, ec);
+    if (fs::exists(st) && !fs::is_directory(st))
+      throw OutputRefused("output path " + dir.string() + ": " + p.string() +
+                          " exists and is not a folder");
+    if (fs::is_directory(st)) break;
+  }
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw OutputIoError("cannot create folder " + dir.string() + ": " + ec.message());
+}
+
+FolderLock::FolderLock(const fs::path& dir) {
+  fd_ = open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd_ < 0) Fail("open folder", dir, errno);
+  if (flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
+  if (errno != EWOULDBLOCK) Fail("lock folder", dir, errno);
+  std::cerr << "waiting for another smc_repro writing into " << dir.string() << "\n";
+  while (flock(fd_, LOCK_EX) != 0)
+    if (errno != EINTR) Fail("lock folder", dir, errno);
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0) close(fd_);  // releases the lock
+}
+
+fs::path TemporaryFor(const fs::path& target) {
+  return target.parent_path() /
+         ("." + target.filename().string() + ".smc-tmp-" + std::to_string(getpid()));
+}
+
+void RemoveStaleTemporaries(const fs::path& target) {
+  const std::string name = target.filename().string();
+  const std::string hidden = "." + name + ".smc-tmp-";
+  const std::string saved = "." + name + ".smc-old-";
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(target.parent_path(), ec)) {
+    const std::string n = e.path().filename().string();
+    const long pid_saved = PidOf(n, saved, "");
+    if (pid_saved && ProcessGone(pid_saved)) {
+      // A killed fallback replacement (no RENAME_EXCHANGE): the old report is put back
+      // when the new one never arrived, else it is removed.
+      std::error_code ignore;
+      if (!fs::exists(target, ignore)) fs::rename(e.path(), target, ignore);
+      else fs::remove_all(e.path(), ignore);
+      continue;
+    }
+    const long pid = std::max({PidOf(n, hidden, ""), PidOf(n, name + ".tmp-", ""),
+                               PidOf(n, name + ".old.tmp-", "")});
+    if (pid && pid != getpid() && ProcessGone(pid)) {
+      std::error_code ignore;
+      fs::remove_all(e.path(), ignore);
+    }
+  }
+}
+
+void Exchange(const fs::path& from, const fs::path& to) {
+  if (renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_EXCHANGE) == 0) return;
+  if (errno != EINVAL && errno != ENOSYS) Fail("replace", to, errno);
+  // The file system has no atomic exchange: move the old one aside under a name the next
+  // run restores from if this one is killed before the second rename.
+  const fs::path saved = to.parent_path() /
+                         ("." + to.filename().string() + ".smc-old-" + std::to_string(getpid()));
+  if (rename(to.c_str(), saved.c_str()) != 0) Fail("replace", to, errno);
+  if (rename(from.c_str(), to.c_str()) != 0) {
+    const int err = errno;
+    rename(saved.c_str(), to.c_str());
+    Fail("replace", to, err);
+  }
+  if (rename(saved.c_str(), from.c_str()) != 0) Fail("replace", to, errno);
+}
+
+void RenameNoReplace(const fs::path& from, const fs::path& to) {
+  if (renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_NOREPLACE) == 0) return;
+  if (errno != EINVAL && errno != ENOSYS) Fail("create", to, errno);
+  std::error_code ec;
+  if (fs::exists(to, ec)) Fail("create", to, EEXIST);
+  if (rename(from.c_str(), to.c_str()) != 0) Fail("create", to, errno);
+}
+
+void StopPoint(const char* step) {
+  const char* want = std::getenv("SMC_TEST_STOP_AT");
+  if (want == nullptr || std::strcmp(want, step) != 0) return;
+  std::fprintf(stderr, "smc test hook: stopped at %s\n", step);
+  std::fflush(stderr);
+  raise(SIGSTOP);
+}
+
+}  // namespace smc::report::fs_ops

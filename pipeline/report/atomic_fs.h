@@ -1,0 +1,51 @@
+#pragma once
+// The low-level steps of an atomic report commit (report_dir.h explains the protocol):
+// durable writes, a lock on a folder, the atomic exchange, the removal of what killed
+// runs left behind, and the test hook that stops the process between the steps.
+// Every failure the system reports is an OutputIoError naming the path and the reason.
+#include <filesystem>
+#include <string>
+
+namespace smc::report::fs_ops {
+namespace fs = std::filesystem;
+
+// Creates `path` (O_EXCL), writes all of `content`, fsyncs and closes it.
+void WriteFileSynced(const fs::path& path, const std::string& content);
+
+// fsync of a folder (makes renames and new entries in it durable).
+void SyncFolder(const fs::path& dir);
+
+// Creates the folder and its parents; a component that exists and is not a folder is an
+// OutputRefused (bad output path), any other failure an OutputIoError.
+void CreateFolders(const fs::path& dir);
+
+// An exclusive flock() on a folder for the lifetime of the object (blocks; says on
+// stderr that it waits when another process holds it).
+class FolderLock {
+ public:
+  explicit FolderLock(const fs::path& dir);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+// The temporary sibling of `target` owned by this process: `.NAME.smc-tmp-PID`.
+fs::path TemporaryFor(const fs::path& target);
+
+// Removes the temporaries of `target` (this tool's names, current and older ones:
+// `.NAME.smc-tmp-PID`, `NAME.tmp-PID`, `NAME.old.tmp-PID`) whose process no longer
+// runs. Call with the parent's lock held.
+void RemoveStaleTemporaries(const fs::path& target);
+
+// Atomically swaps `from` and `to` (both exist): renameat2(RENAME_EXCHANGE).
+void Exchange(const fs::path& from, const fs::path& to);
+// rename() that refuses to replace an existing `to` (renameat2 RENAME_NOREPLACE).
+void RenameNoReplace(const fs::path& from, const fs::path& to);
+
+// Test hook: stops the process (SIGSTOP) when SMC_TEST_STOP_AT equals `step`.
+void StopPoint(const char* step);
+
+}  // namespace smc::report::fs_ops

@@ -1,0 +1,95 @@
+#include "pipeline/runner/cli_outcome.h"
+
+#include <glog/logging.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <new>
+
+#include "pipeline/common/input_error.h"
+#include "pipeline/common/one_line.h"
+#include "pipeline/common/progress.h"
+#include "pipeline/periscope/calibration.h"
+#include "pipeline/report/provenance.h"
+#include "pipeline/report/report_dir.h"
+
+namespace smc::runner {
+namespace {
+
+int Error(int code, const std::string& text) {
+  Milestone("error: " + text);
+  return code;
+}
+
+}  // namespace
+
+void Milestone(const std::string& line) { ProgressBoard::For(stderr).Print(line); }
+
+void NoteCalibration(JobOutput& out, const periscope::CalibrationResult& cal) {
+  if (cal.converged) return;
+  out.not_converged.push_back(
+      "case " + cal.case_name +
+      ": the calibration of the wave-force scales (grid search, then NLopt COBYLA) did not "
+      "converge: " + OneLine(cal.message));
+}
+
+Outcome Announce(const std::string& name, const JobOutput& o, const std::string& report_dir) {
+  Outcome r;
+  for (const auto& note : o.not_converged) Milestone("note: " + name + ": " + note);
+  r.not_converged = static_cast<int>(o.not_converged.size());
+  if (o.solver_failures) {
+    Milestone("error: " + name + ": a solver failed: " + OneLine(o.summary) + " (see " +
+              report_dir + "/table.md)");
+    r.failures = 1;
+  }
+  return r;
+}
+
+int Guarded(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    return Error(kExitBadInput, e.what());
+  } catch (const report::OutputRefused& e) {
+    return Error(kExitBadInput, e.what());
+  } catch (const report::OutputIoError& e) {
+    return Error(kExitIo, e.what());
+  } catch (const std::filesystem::filesystem_error& e) {
+    return Error(kExitIo, e.what());
+  } catch (const std::bad_alloc&) {
+    return Error(kExitIo, "out of memory");
+  } catch (const std::exception& e) {
+    return Error(kExitFailure, std::string("internal failure: ") + e.what());
+  } catch (...) {
+    return Error(kExitFailure, "internal failure (an unknown exception)");
+  }
+}
+
+void QuietLibraries(const char* argv0) {
+  FLAGS_logtostderr = true;
+  FLAGS_minloglevel = google::GLOG_ERROR;
+  google::InitGoogleLogging(argv0);
+}
+
+std::string VersionText() {
+  return "smc_repro 1.0 (revision " + report::CollectProvenance().git_revision + ")";
+}
+
+std::string HelpFooter() {
+  return "Defaults: run --out reports/<scenario name>; reproduce --scenarios scenarios --out "
+         "reports --jobs 2.\n"
+         "An output folder is replaced only when it is a report of this tool (it holds the\n"
+         ".smc-report marker), empty, or absent; anything else is refused (exit 2).\n\n"
+         "Exit status:\n"
+         "  0  done (a calibration that did not converge is noted on stderr)\n"
+         "  1  a numerical failure recorded in the report; with --strict also a calibration\n"
+         "     that did not converge\n"
+         "  2  bad input: scenario, model, flag or output path (nothing written)\n"
+         "  3  an I/O or resource failure: cannot write, disk full, out of memory\n\n"
+         "Examples:\n"
+         "  smc_repro run --scenario scenarios/table13.yaml --out /tmp/table13\n"
+         "  smc_repro reproduce --scenarios scenarios --out reports --jobs 2 --strict\n";
+}
+
+}  // namespace smc::runner

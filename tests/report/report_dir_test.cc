@@ -1,0 +1,287 @@
+// Ownership of output and atomic replacement (report_dir.h): a report replaces only a
+// report; a kill -9 at each step of the replacement leaves the old report or the new
+// one, complete; the next run removes what a killed one left; writers are serialised.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <thread>
+
+#include "pipeline/report/atomic_fs.h"
+#include "pipeline/report/report_dir.h"
+
+namespace smc::report {
+namespace {
+namespace fs = std::filesystem;
+using Tree = std::map<std::string, std::string>;
+
+std::string Read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Every entry under `dir` (relative path -> content, "<dir>" for folders).
+Tree Snapshot(const fs::path& dir) {
+  Tree t;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    t[fs::relative(e.path(), dir).string()] = e.is_directory() ? "<dir>" : Read(e.path());
+  return t;
+}
+
+class ReportDirTest : public testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("smc_report_dir_test_" + std::to_string(getpid()) + "_" +
+             testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  static ReportDir Report(const std::string& tag, int files) {
+    ReportDir r;
+    for (int i = 0; i < files; ++i)
+      r.Add("file" + std::to_string(i) + ".txt", tag + " content " + std::to_string(i));
+    return r;
+  }
+  static Tree Expected(const std::string& tag, int files) {
+    Tree t;
+    for (int i = 0; i < files; ++i)
+      t["file" + std::to_string(i) + ".txt"] = tag + " content " + std::to_string(i);
+    t[kReportMarker] = Read(Marked());
+    return t;
+  }
+  // The marker's content, from a report written once.
+  static fs::path Marked() {
+    static const fs::path p = [] {
+      const fs::path d = fs::temp_directory_path() / ("smc_marker_" + std::to_string(getpid()));
+      fs::remove_all(d);
+      Report("m", 1).Commit(d.string());
+      fs::copy_file(d / kReportMarker, d.string() + ".marker", fs::copy_options::overwrite_existing);
+      fs::remove_all(d);
+      return fs::path(d.string() + ".marker");
+    }();
+    return p;
+  }
+  // Only `target` (no temporaries) in root_.
+  void ExpectOnly(const std::string& name) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(root_)) names.push_back(e.path().filename().string());
+    EXPECT_EQ(names, std::vector<std::string>{name});
+  }
+  fs::path root_;
+};
+
+TEST_F(ReportDirTest, NewReportCarriesTheMarker) {
+  Report("new", 2).Commit((root_ / "r").string());
+  EXPECT_EQ(Snapshot(root_ / "r"), Expected("new", 2));
+  EXPECT_TRUE(IsReportFolder((root_ / "r").string()));
+  ExpectOnly("r");
+}
+
+TEST_F(ReportDirTest, ReplacesAPreviousReport) {
+  Report("old", 3).Commit((root_ / "r").string());
+  Report("new", 2).Commit((root_ / "r").string());
+  EXPECT_EQ(Snapshot(root_ / "r"), Expected("new", 2));
+  ExpectOnly("r");
+}
+
+TEST_F(ReportDirTest, PlainFileIsRefusedAndUntouched) {
+  const fs::path f = root_ / "notes.txt";
+  std::ofstream(f) << "my own notes\n";
+  try {
+    Report("new", 1).Commit(f.string());
+    FAIL() << "a plain file was replaced";
+  } catch (const OutputRefused& e) {
+    EXPECT_NE(std::string(e.what()).find(f.string()), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(Read(f), "my own notes\n");
+  ExpectOnly("notes.txt");
+}
+
+TEST_F(ReportDirTest, FolderOfOtherFilesIsRefusedAndUntouchedByteForByte) {
+  const fs::path d = root_ / "home";
+  fs::create_directories(d / "sub");
+  std::ofstream(d / "a.txt") << "alpha";
+  std::ofstream(d / "sub" / "b.bin") << std::string("\0\1\2", 3);
+  std::ofstream(d / "result.json") << "{\"mine\": true}";  // a result.json, not ours
+  const Tree before = Snapshot(d);
+  EXPECT_THROW(Report("new", 1).Commit(d.string()), OutputRefused);
+  EXPECT_THROW(CheckReportTarget(d.string()), OutputRefused);
+  EXPECT_EQ(Snapshot(d), before);
+  ExpectOnly("home");
+}
+
+TEST_F(ReportDirTest, EmptyFolderAndAbsentFolderAreAccepted) {
+  fs::create_directories(root_ / "empty");
+  Report("new", 1).Commit((root_ / "empty").string());
+  EXPECT_EQ(Snapshot(root_ / "empty"), Expected("new", 1));
+  Report("new", 1).Commit((root_ / "deeper" / "absent").string());
+  EXPECT_EQ(Snapshot(root_ / "deeper" / "absent"), Expected("new", 1));
+}
+
+TEST_F(ReportDirTest, SymlinkDotAndRootAreRefused) {
+  Report("old", 1).Commit((root_ / "r").string());
+  fs::create_directory_symlink(root_ / "r", root_ / "link");
+  EXPECT_THROW(Report("new", 1).Commit((root_ / "link").string()), OutputRefused);
+  EXPECT_THROW(Report("new", 1).Commit("/"), OutputRefused);
+  EXPECT_THROW(Report("new", 1).Commit((root_ / "r" / "..").string()), OutputRefused);
+  EXPECT_EQ(Snapshot(root_ / "r"), Expected("old", 1));
+}
+
+TEST_F(ReportDirTest, FolderWrittenBeforeTheMarkerIsAReport) {
+  // A committed report of reports/ (no marker yet): its result.json carries provenance.
+  const fs::path shipped = fs::path(SMC_SOURCE_ROOT) / "reports" / "table13";
+  ASSERT_TRUE(fs::exists(shipped / "result.json"));
+  fs::copy(shipped, root_ / "table13");
+  fs::remove(root_ / "table13" / kReportMarker);
+  EXPECT_TRUE(IsReportFolder((root_ / "table13").string()));
+  Report("new", 1).Commit((root_ / "table13").string());
+  EXPECT_EQ(Snapshot(root_ / "table13"), Expected("new", 1));
+  // ... but not when it also holds a sub-folder (someone's own files).
+  fs::copy(shipped, root_ / "other");
+  fs::remove(root_ / "other" / kReportMarker);
+  fs::create_directory(root_ / "other" / "mine");
+  EXPECT_FALSE(IsReportFolder((root_ / "other").string()));
+}
+
+TEST_F(ReportDirTest, ForeignIndexIsRefusedOwnIsAccepted) {
+  std::ofstream(root_ / "index.md") << "# my index\n";
+  EXPECT_THROW(CheckFileTarget((root_ / "index.md").string(), "# Ours\n"), OutputRefused);
+  std::ofstream(root_ / "index.md") << "# Ours\nmore\n";
+  EXPECT_NO_THROW(CheckFileTarget((root_ / "index.md").string(), "# Ours\n"));
+  EXPECT_NO_THROW(CheckFileTarget((root_ / "absent.md").string(), "# Ours\n"));
+  WriteFileAtomically((root_ / "index.md").string(), "# Ours\nnew\n");
+  EXPECT_EQ(Read(root_ / "index.md"), "# Ours\nnew\n");
+  ExpectOnly("index.md");
+}
+
+// A process that has exited (its pid is free).
+pid_t DeadPid() {
+  const pid_t pid = fork();
+  if (pid == 0) _exit(0);
+  waitpid(pid, nullptr, 0);
+  return pid;
+}
+
+TEST_F(ReportDirTest, StaleTemporariesOfDeadRunsAreRemovedLiveOnesKept) {
+  Report("old", 1).Commit((root_ / "r").string());
+  const std::string dead = std::to_string(DeadPid());
+  for (const std::string& n : {".r.smc-tmp-" + dead, "r.tmp-" + dead, "r.old.tmp-" + dead}) {
+    fs::create_directories(root_ / n);
+    std::ofstream(root_ / n / "x") << "stale";
+  }
+  const fs::path live = root_ / (".r.smc-tmp-" + std::to_string(getppid()));
+  fs::create_directories(live);
+  Report("new", 1).Commit((root_ / "r").string());
+  EXPECT_FALSE(fs::exists(root_ / (".r.smc-tmp-" + dead)));
+  EXPECT_FALSE(fs::exists(root_ / ("r.tmp-" + dead)));
+  EXPECT_FALSE(fs::exists(root_ / ("r.old.tmp-" + dead)));
+  EXPECT_TRUE(fs::exists(live));  // another running process may be writing it
+}
+
+// Runs `commit` in a child stopped by the test hook at `step`, then kills it with SIGKILL.
+// Returns false when the child never reached the step (it finished instead).
+bool KillAt(const std::string& step, const std::function<void()>& commit) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setenv("SMC_TEST_STOP_AT", step.c_str(), 1);
+    commit();
+    _exit(0);
+  }
+  int status = 0;
+  waitpid(pid, &status, WUNTRACED);
+  const bool stopped = WIFSTOPPED(status);
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  return stopped;
+}
+
+TEST_F(ReportDirTest, KillAtEachStepLeavesOldOrNewComplete) {
+  for (const std::string& step : std::vector<std::string>{"temp_partial", "temp_written", "temp_marked", "exchanged", "removed"}) {
+    SCOPED_TRACE(step);
+    const fs::path r = root_ / "r";
+    fs::remove_all(r);
+    Report("old", 3).Commit(r.string());
+    ASSERT_TRUE(KillAt(step, [&] { Report("new", 2).Commit(r.string()); }));
+    const Tree after = Snapshot(r);
+    const bool is_new = step == "exchanged" || step == "removed";
+    EXPECT_EQ(after, is_new ? Expected("new", 2) : Expected("old", 3));
+    // The next run cleans up what the killed one left and replaces the report.
+    Report("next", 1).Commit(r.string());
+    EXPECT_EQ(Snapshot(r), Expected("next", 1));
+    ExpectOnly("r");
+  }
+}
+
+TEST_F(ReportDirTest, KillDuringFirstWriteLeavesNothingOrTheNewReport) {
+  for (const std::string& step : std::vector<std::string>{"temp_partial", "temp_marked"}) {
+    SCOPED_TRACE(step);
+    const fs::path r = root_ / "r";
+    fs::remove_all(r);
+    ASSERT_TRUE(KillAt(step, [&] { Report("new", 2).Commit(r.string()); }));
+    EXPECT_FALSE(fs::exists(r));
+    Report("next", 1).Commit(r.string());
+    ExpectOnly("r");
+  }
+}
+
+TEST_F(ReportDirTest, KillDuringFileReplacementKeepsTheOldFile) {
+  const fs::path f = root_ / "index.md";
+  WriteFileAtomically(f.string(), "old index\n");
+  ASSERT_TRUE(KillAt("file_written", [&] { WriteFileAtomically(f.string(), "new index\n"); }));
+  EXPECT_EQ(Read(f), "old index\n");
+  WriteFileAtomically(f.string(), "next index\n");
+  EXPECT_EQ(Read(f), "next index\n");
+  ExpectOnly("index.md");
+}
+
+TEST_F(ReportDirTest, ConcurrentWritersAreSerialisedByTheLock) {
+  // Another process holds the folder's lock for 0.5 s; a commit waits for it.
+  const fs::path flag = root_ / "locked";
+  const pid_t holder = fork();
+  if (holder == 0) {
+    fs_ops::FolderLock held(root_);
+    std::ofstream(flag) << "1";
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    _exit(0);
+  }
+  while (!fs::exists(flag)) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  Report("mine", 2).Commit((root_ / "r").string());
+  int status = 0;
+  EXPECT_EQ(waitpid(holder, &status, WNOHANG), holder) << "the commit did not wait for the lock";
+  EXPECT_EQ(Snapshot(root_ / "r"), Expected("mine", 2));
+}
+
+TEST_F(ReportDirTest, ManyConcurrentWritersEndWithOneCompleteReport) {
+  const fs::path r = root_ / "r";
+  std::vector<pid_t> kids;
+  for (int k = 0; k < 4; ++k) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      for (int i = 0; i < 10; ++i) Report("writer" + std::to_string(k), 2 + k).Commit(r.string());
+      _exit(0);
+    }
+    kids.push_back(pid);
+  }
+  for (pid_t pid : kids) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  }
+  const Tree after = Snapshot(r);
+  bool one_of_them = false;
+  for (int k = 0; k < 4; ++k) one_of_them |= after == Expected("writer" + std::to_string(k), 2 + k);
+  EXPECT_TRUE(one_of_them);
+  ExpectOnly("r");
+}
+
+}  // namespace
+}  // namespace smc::report
