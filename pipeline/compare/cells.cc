@@ -34,14 +34,17 @@ std::string FormatNumber(double value, int decimals) {
   if (std::isnan(value)) return "failed";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+  // Fixed point up to 1e15; beyond, "%.6g" (never hundreds of digits in a cell).
+  if (std::abs(value) >= 1e15) std::snprintf(buf, sizeof buf, "%.6g", value);
+  else std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
   return buf;
 }
 
 std::string FormatPercent(double percent) {
   if (std::isinf(percent)) return "inf";
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", percent);
+  if (std::abs(percent) >= 1e15) std::snprintf(buf, sizeof buf, "%.6g", percent);
+  else std::snprintf(buf, sizeof buf, "%.2f", percent);
   return buf;
 }
 

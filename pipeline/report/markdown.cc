@@ -1,5 +1,7 @@
 #include "pipeline/report/markdown.h"
 
+#include "pipeline/common/one_line.h"
+
 namespace smc::report {
 namespace {
 std::string CsvCell(const std::string& s) {
@@ -11,6 +13,12 @@ std::string CsvCell(const std::string& s) {
   }
   return out + "\"";
 }
+// A cell is one line without addresses (solver messages can span lines); the full text
+// belongs in result.json.
+std::string CellLine(const std::string& s) {
+  if (s.find_first_of("\n\r") == std::string::npos && s.find("0x") == std::string::npos) return s;
+  return OneLine(s);
+}
 }  // namespace
 
 std::string Table::Markdown() const {
@@ -21,7 +29,7 @@ std::string Table::Markdown() const {
   out += "\n";
   for (const auto& r : rows_) {
     out += "|";
-    for (const auto& c : r) out += " " + c + " |";
+    for (const auto& c : r) out += " " + CellLine(c) + " |";
     out += "\n";
   }
   return out;
