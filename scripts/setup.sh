@@ -10,6 +10,7 @@ PACKAGES=(
   libosmesa6-dev libfreetype-dev fonts-dejavu-core libpng-dev libgtest-dev
   openmpi-bin libopenmpi-dev
   ninja-build nettle-dev
+  libgraphviz-dev
 )
 
 # One dpkg-query for all packages; a package it does not know is missing too.

@@ -18,14 +18,8 @@ bool ApproachSpec::IsValid(std::string* why) const {
   return true;
 }
 
-ApproachResult RunApproach(const SuboffModel& model, const SeaCase& sea, const Design& design,
-                           const ApproachSpec& spec) {
-  ApproachResult res;
-  std::string why;
-  if (!spec.IsValid(&why)) {
-    res.message = why;
-    return res;
-  }
+BuiltScheme BuildApproach(const SuboffModel& model, const SeaCase& sea, const Design& design,
+                          const ApproachSpec& spec) {
   Design d = design;
   d.trim = spec.trim;
   Protocol pr;
@@ -39,12 +33,25 @@ ApproachResult RunApproach(const SuboffModel& model, const SeaCase& sea, const D
   pr.max_step_s = spec.max_step_s;
   pr.max_steps = 1'000'000;
   BuiltScheme b = BuildScheme(model, sea, d, pr);
+  if (b.ok)
+    b.problem.depth_commands = {{0.0, spec.start_depth_ft}, {spec.step_time_s, spec.target_depth_ft}};
+  return b;
+}
+
+ApproachResult RunApproach(const SuboffModel& model, const SeaCase& sea, const Design& design,
+                           const ApproachSpec& spec) {
+  ApproachResult res;
+  std::string why;
+  if (!spec.IsValid(&why)) {
+    res.message = why;
+    return res;
+  }
+  const BuiltScheme b = BuildApproach(model, sea, design, spec);
   if (!b.ok) {
     res.message = std::string(ToString(b.status)) + ": " + b.message;
     return res;
   }
   res.eigenvalues = b.eigenvalues;
-  b.problem.depth_commands = {{0.0, spec.start_depth_ft}, {spec.step_time_s, spec.target_depth_ft}};
   sim::IntegratorOptions o;
   o.t_end_s = spec.t_end_s;
   o.sample_dt_s = spec.sample_dt_s;

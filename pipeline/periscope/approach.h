@@ -46,6 +46,11 @@ struct ApproachResult {
   double time_to_band_s = 0.0;  // first time after the step that |z - mean| <= wave_band_ft
 };
 
+// The closed loop of the approach as RunApproach integrates it: the design with spec.trim,
+// started trimmed at the start depth, and the commanded-depth step (no simulation).
+BuiltScheme BuildApproach(const SuboffModel& model, const SeaCase& sea, const Design& design,
+                          const ApproachSpec& spec);
+
 ApproachResult RunApproach(const SuboffModel& model, const SeaCase& sea, const Design& design,
                            const ApproachSpec& spec);
 

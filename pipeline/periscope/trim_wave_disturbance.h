@@ -51,6 +51,10 @@ class TrimWaveDisturbance final : public sim::DisturbanceSource {
   // The steady part at (depth, theta): trim and suction, without the first-order waves.
   Eigen::Vector2d SteadyAccelerations(double depth_ft, double theta_rad) const;
   double envelope_pitch_rad() const { return envelope_pitch_rad_; }
+  // What the source is composed of (the block diagram draws it, pipeline/diagram/).
+  const waves::WaveField* waves() const { return waves_.get(); }  // null: trim only
+  const WaveScales& scales() const { return scales_; }
+  const Eigen::Vector2d& trim_force_moment() const { return trim_; }  // [lb down, lb ft bow up]
 
  private:
   Eigen::Matrix2d inverse_inertia_;

@@ -2,7 +2,7 @@
 file(GLOB job_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_job.cc)
 add_library(smc_runner job.cc cli_outcome.cc ${job_sources})
 target_link_libraries(smc_runner PUBLIC smc_scenario smc_steady_state smc_design smc_compare
-                      smc_report smc_simulate smc_render smc_waves smc_periscope NLopt::nlopt Threads::Threads)
+                      smc_report smc_simulate smc_render smc_waves smc_periscope smc_diagram NLopt::nlopt Threads::Threads)
 
 add_executable(smc_repro main.cc)
 target_link_libraries(smc_repro PRIVATE smc_runner smc_diff CLI11::CLI11)

@@ -12,6 +12,7 @@
 #include "pipeline/render/figure.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/cli_outcome.h"
+#include "pipeline/runner/diagram_job.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/runner/spread_report.h"
 #include "pipeline/scenario/periscope_spec.h"
@@ -119,8 +120,8 @@ JobOutput RunApproach(const scenario::Scenario& s) {
 
   periscope::SeaCase sea = periscope::MakeSeaCase(s.model, spec.sea_case);
   const periscope::CalibrationResult cal =
-      periscope::Calibrate(s.model, sea, spec.calibration.design, spec.calibration.protocol,
-                           spec.calibration.target, spec.calibration.options);
+      periscope::CalibrateCached(s.model, sea, spec.calibration.design, spec.calibration.protocol,
+                                 spec.calibration.target, spec.calibration.options);
   out.result["calibration"] = CalibrationJson(cal);
   NoteCalibration(out, cal);
   sea.spec.scales = cal.scales;
@@ -291,6 +292,7 @@ JobOutput RunApproach(const scenario::Scenario& s) {
      << "excursion about the mean inside the window).\n"
      << "- Second-order hydrodynamic terms g1, c1, g2, c2 are 0 (Chapter I not in the seed).\n";
   out.markdown = md.str();
+  AddLoopDiagram(out, periscope::BuildApproach(s.model, sea, spec.design, a).problem, s.name);
   out.summary = fig + ": mean depth at PD " + FormatNumber(r.mean_depth_ft, 2) +
                 " ft (printed " + FormatNumber(claim.mean_depth_ft, 2) + "), max trim " + FormatNumber(r.max_theta_deg, 1) +
                 " deg (about " + FormatNumber(claim.max_trim_deg, 0) + "), overshoot " + (r.no_overshoot ? "none" : "yes") + "; " +

@@ -28,6 +28,7 @@ JobOutput RunJob(const scenario::Scenario& s) {
   else if (s.kind == "optimisation") out = RunOptimisation(s);
   else if (s.kind == "comparison_summary") out = RunComparisonSummary(s);
   else if (s.kind == "ensemble") out = RunEnsemble(s);
+  else if (s.kind == "block_diagram") out = RunBlockDiagram(s);
   else {
     out.title = s.name + ": kind '" + s.kind + "' is not implemented in this build";
     out.markdown = "Nothing was computed.\n";

@@ -35,6 +35,7 @@ JobOutput RunApproach(const scenario::Scenario& s);      // approach_job.cc (Fig
 JobOutput RunOptimisation(const scenario::Scenario& s);  // optimisation_job.cc (Tables 15-17, Figures 37-39)
 JobOutput RunComparisonSummary(const scenario::Scenario& s);  // summary_job.cc (Table 18)
 JobOutput RunEnsemble(const scenario::Scenario& s);      // ensemble_job.cc (issue 10)
+JobOutput RunBlockDiagram(const scenario::Scenario& s);  // diagram_job.cc (Figures 27, 34)
 
 // Dispatch on s.kind; adds result.json with the resolved scenario and provenance.
 JobOutput RunJob(const scenario::Scenario& s);

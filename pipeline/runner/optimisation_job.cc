@@ -15,6 +15,7 @@
 #include "pipeline/render/figure.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/cli_outcome.h"
+#include "pipeline/runner/diagram_job.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/runner/matrix_json.h"
 #include "pipeline/runner/replicate_report.h"
@@ -614,6 +615,7 @@ JobOutput FigureJob(const scenario::Scenario& s, const scenario::OptimisationSce
      << " evaluations. Data in " << fig << ".csv (theta in deg, q rad/s, planes rad). Waves: the rebuilt "
         "model (Chapter III not in the seed), calibrated on the Table 15 initial design.\n";
   out.markdown = md.str();
+  AddLoopDiagram(out, periscope::BuildScheme(s.model, runs[0].opt.sea, od.optimised, o.setup.reporting).problem, s.name);
   out.summary = fig + ": " + o.figure_case + " RMS " + FormatNumber(m.rms_error_ft, 3) + " ft, mean " +
                 FormatNumber(m.mean_depth_ft, 2) + " ft (" + od.optimiser.status + ")";
   return out;

@@ -11,6 +11,7 @@
 #include "pipeline/compare/cells.h"
 #include "pipeline/compare/reference.h"
 #include "pipeline/report/markdown.h"
+#include "pipeline/runner/diagram_job.h"
 
 namespace smc::runner {
 namespace {
@@ -629,7 +630,9 @@ JobOutput AssembleFigureReport(const scenario::Scenario& s, const PreparedFigure
 
 JobOutput RunSimulation(const scenario::Scenario& s) {
   const PreparedFigure figure = PrepareFigure(s);
-  return AssembleFigureReport(s, figure, SimulateFigure(figure));
+  JobOutput out = AssembleFigureReport(s, figure, SimulateFigure(figure));
+  AddLoopDiagrams(out, figure, s.name);  // diagram.svg of the loops as run (diagram_job.h)
+  return out;
 }
 
 }  // namespace smc::runner

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "models/model_loader.h"
+#include "pipeline/scenario/diagram_spec.h"
 #include "pipeline/scenario/ensemble_spec.h"
 #include "pipeline/scenario/optimisation_spec.h"
 #include "pipeline/scenario/periscope_spec.h"
@@ -16,7 +17,8 @@ namespace {
 
 const std::vector<std::string> kKinds = {"steady_state", "control_laws", "gain_audit",
                                          "simulation", "approach", "optimisation",
-                                         "comparison_summary", "ensemble"};
+                                         "comparison_summary", "ensemble",
+                                         "block_diagram"};
 
 std::string Relative(const std::string& scenario_file, const std::string& path) {
   const fs::path p(path);
@@ -248,7 +250,7 @@ Scenario LoadScenario(const std::string& path) {
                                   "table", "scheme", "sea_from", "initial_designs", "full_state",
                                   "case", "chapter_claims", "claims",
                                   "printed_optimised_designs", "realisation_spread", "ensemble",
-                                  "replicates", "protocol_verdict"})
+                                  "replicates", "protocol_verdict", "diagram"})
       if (root.Has(key)) root.Raw(key);
   }
   root.Finish();
@@ -259,6 +261,7 @@ Scenario LoadScenario(const std::string& path) {
   if (s.kind == "optimisation") ParseOptimisationScenario(s);
   if (s.kind == "comparison_summary") ParseSummaryScenario(s);
   if (s.kind == "ensemble") ParseEnsembleSpec(s);
+  if (s.kind == "block_diagram") ParseDiagramSpec(s);
   s.resolved = YamlToJson(doc);
   s.resolved["model"] = s.model_file;
   if (!s.reference_file.empty()) s.resolved["reference"] = s.reference_file;

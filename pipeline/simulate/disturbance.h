@@ -20,6 +20,7 @@ class ConstantDisturbance final : public DisturbanceSource {
  public:
   ConstantDisturbance(double F_d_ft_s2, double M_d_rad_s2) : d_(F_d_ft_s2, M_d_rad_s2) {}
   Eigen::Vector2d Accelerations(double, const double*) const override { return d_; }
+  const Eigen::Vector2d& value() const { return d_; }  // [F_d, M_d]
 
  private:
   Eigen::Vector2d d_;

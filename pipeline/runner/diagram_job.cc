@@ -1,0 +1,171 @@
+// Figures 27 and 34 (kind block_diagram) and the diagram.svg of every simulation-kind report.
+#include "pipeline/runner/diagram_job.h"
+
+#include <map>
+
+#include "pipeline/diagram/dot.h"
+#include "pipeline/diagram/graphviz.h"
+#include "pipeline/diagram/loop_diagram.h"
+#include "pipeline/periscope/approach.h"
+#include "pipeline/periscope/calibration.h"
+#include "pipeline/report/markdown.h"
+#include "pipeline/scenario/diagram_spec.h"
+#include "pipeline/scenario/periscope_spec.h"
+
+namespace smc::runner {
+namespace {
+
+struct DrawnLoop {
+  bool ok = false;
+  std::string message;     // why not, when !ok
+  sim::Problem problem;
+  std::string drawn_from;  // one sentence: which scenario, which run, how it was built
+};
+
+DrawnLoop FromSimulation(const scenario::DiagramSpec& d) {
+  DrawnLoop out;
+  const PreparedFigure f = PrepareFigure(*d.of);
+  if (!f.ok) {
+    out.message = f.message;
+    return out;
+  }
+  const PreparedRun& r = f.runs[d.run];
+  out.problem = r.problem;
+  out.ok = true;
+  out.drawn_from = "the sim::Problem of run " + std::to_string(d.run) + " (`" + r.spec.label +
+                   "`, variant " + r.spec.variant + ") of `" + d.of_file +
+                   "`, as PrepareFigure builds it for the simulator";
+  return out;
+}
+
+DrawnLoop FromApproach(const scenario::DiagramSpec& d) {
+  DrawnLoop out;
+  const scenario::Scenario& of = *d.of;
+  const scenario::ApproachScenario a = scenario::ParseApproachScenario(of);
+  periscope::SeaCase sea = periscope::MakeSeaCase(of.model, a.sea_case);
+  const periscope::CalibrationResult& cal =
+      periscope::CalibrateCached(of.model, sea, a.calibration.design, a.calibration.protocol,
+                                 a.calibration.target, a.calibration.options);
+  sea.spec.scales = cal.scales;
+  const periscope::BuiltScheme b = periscope::BuildApproach(of.model, sea, a.design, a.approach);
+  if (!b.ok) {
+    out.message = std::string(periscope::ToString(b.status)) + ": " + b.message;
+    return out;
+  }
+  out.problem = b.problem;
+  out.ok = true;
+  out.drawn_from = "the sim::Problem of `" + d.of_file +
+                   "` as periscope::BuildApproach builds it for the simulator (sea case " +
+                   sea.spec.name + ", wave-force scales calibrated as in that report)";
+  return out;
+}
+
+nlohmann::json DiagramJson(const diagram::LoopDiagram& d) {
+  nlohmann::json blocks = nlohmann::json::array(), signals = nlohmann::json::array();
+  for (const auto& b : d.blocks)
+    blocks.push_back({{"id", b.id}, {"title", b.title}, {"math", b.math},
+                      {"equations", b.equations}, {"simulink", b.simulink}});
+  for (const auto& s : d.signals)
+    signals.push_back({{"from", s.from}, {"to", s.to}, {"label", s.label}, {"feedback", s.feedback}});
+  return {{"name", d.name}, {"blocks", blocks}, {"signals", signals}};
+}
+
+// A table cell: one line, no column separator.
+std::string Cell(const std::string& s) {
+  std::string out;
+  for (char c : s) out += c == '\n' ? std::string("; ") : c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+std::string CaptionTable(const diagram::LoopDiagram& d) {
+  report::Table t({"block", "computes", "chapter", "SIMULINK block it stands for"});
+  for (const auto& b : d.blocks)
+    if (b.shape != diagram::BlockShape::kBranch)
+      t.Row({b.title, Cell(b.math), b.equations.empty() ? "-" : b.equations,
+           b.simulink.empty() ? "- (not in the figure)" : b.simulink});
+  return t.Markdown();
+}
+
+}  // namespace
+
+void AddLoopDiagram(JobOutput& out, const sim::Problem& problem, const std::string& report_name,
+                    const std::string& stem) {
+  const std::string invalid = sim::ValidateProblem(problem);
+  if (!invalid.empty()) {
+    out.markdown += "\nNo block diagram: the loop was not built (" + invalid + ").\n";
+    return;
+  }
+  const diagram::LoopDiagram d = diagram::DescribeLoop(problem);
+  const std::string dot = diagram::ToDot(d, "Closed loop as run in " + report_name);
+  const diagram::RenderedImage svg = diagram::RenderDot(dot, diagram::ImageFormat::kSvg);
+  if (!svg.ok) {
+    out.markdown += "\nBlock diagram not rendered: " + svg.message + ".\n";
+    return;
+  }
+  out.files.Add(stem + ".dot", dot);
+  out.files.Add(stem + ".svg", svg.bytes);
+  out.markdown += "\nBlock diagram of the loop as run (" + d.name + "): [" + stem + ".svg](" + stem +
+                  ".svg), DOT source " + stem + ".dot; drawn from the simulator's own problem.\n";
+}
+
+void AddLoopDiagrams(JobOutput& out, const PreparedFigure& figure, const std::string& report_name) {
+  std::map<std::string, std::string> stem_of_dot;  // loops already drawn
+  for (const PreparedRun& r : figure.runs) {
+    const std::string dot = diagram::ToDot(diagram::DescribeLoop(r.problem), "");
+    if (stem_of_dot.count(dot)) continue;
+    const std::string stem = stem_of_dot.empty() ? "diagram" : "diagram_" + r.spec.variant;
+    stem_of_dot[dot] = stem;
+    AddLoopDiagram(out, r.problem, report_name + " (" + r.spec.variant + ")", stem);
+  }
+}
+
+JobOutput RunBlockDiagram(const scenario::Scenario& s) {
+  const scenario::DiagramSpec spec = scenario::ParseDiagramSpec(s);
+  JobOutput out;
+  const std::string fig = "figure" + std::to_string(spec.figure);
+  out.title = s.name + ": " + spec.title;
+  const DrawnLoop loop = spec.of->kind == "simulation" ? FromSimulation(spec) : FromApproach(spec);
+  if (!loop.ok) {
+    out.solver_failures = true;
+    out.summary = fig + ": the loop of " + spec.of_file + " was not built: " + loop.message;
+    out.markdown = out.summary + "\n";
+    return out;
+  }
+  const diagram::LoopDiagram d = diagram::DescribeLoop(loop.problem);
+  const std::string dot = diagram::ToDot(d, spec.title);
+  out.files.Add(fig + ".dot", dot);
+  out.result["diagram"] = DiagramJson(d);
+  out.result["diagram"]["drawn_from"] = {{"scenario", spec.of_file}, {"run", spec.run}};
+  std::string md;
+  for (const auto format : {diagram::ImageFormat::kPng, diagram::ImageFormat::kSvg}) {
+    const diagram::RenderedImage img = diagram::RenderDot(dot, format);
+    const std::string name = fig + (format == diagram::ImageFormat::kPng ? ".png" : ".svg");
+    if (!img.ok) {
+      out.solver_failures = true;
+      md += "**" + name + " not rendered**: " + img.message + "\n\n";
+      continue;
+    }
+    out.files.Add(name, img.bytes);
+    if (format == diagram::ImageFormat::kPng) {
+      out.figures.push_back(name);
+      md += "![](" + name + ")\n\n";
+    }
+  }
+  md += "*" + spec.title + ".* Redrawn from what runs: " + loop.drawn_from +
+        ". Every block is there because the problem makes it run (pipeline/diagram/loop_diagram.h); "
+        "signals carry their symbols and units, blocks the chapter's equation numbers. The same "
+        "drawing as " + fig + ".svg; its Graphviz source is " + fig + ".dot.\n\n" +
+        "## Blocks and the chapter's SIMULINK blocks\n\n" + CaptionTable(d) +
+        "\nThe SIMULINK block names are those legible in the OCR of Figure 34 (Wave Forces, Sum, "
+        "Integrator, sub dynamics, delta, trim control, To Workspace, Sliding mode Control Law, "
+        "Commanded State); the inside of the Sliding mode Control Law is Figure 27, whose block "
+        "names the OCR does not keep, so those blocks are mapped by the equation they implement "
+        "(Eq. 149). To Workspace (the logging of the states) has no block here: the samples go to "
+        "the report of `" + spec.of_file + "`.\n";
+  out.markdown = md;
+  out.summary = fig + ": " + d.name + ", " + std::to_string(d.blocks.size()) + " blocks, " +
+                std::to_string(d.signals.size()) + " signals, drawn from " + spec.of_file;
+  return out;
+}
+
+}  // namespace smc::runner
