@@ -4,7 +4,7 @@ description: >-
   Figure 34: the SIMULINK model of the submarine with wave forces and trim, redrawn from the
   problem that the approach to periscope depth of Figure 35 integrates: the bow-and-stern-plane
   sliding mode law (Eq. 209-214), the nonlinear plant (Eq. 204-208), the rebuilt wave forces
-  (first order and suction, DECODED.md section 9, with the calibrated scales of that report)
+  (first order and suction, docs/rebuilt.md, with the calibrated scales of that report)
   and the rebuilt trim (25 klb heavy, no moment correction), and the commanded-depth step.
 model: ../models/suboff_6kt.yaml
 diagram:

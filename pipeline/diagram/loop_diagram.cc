@@ -115,12 +115,12 @@ std::string AddDisturbance(const sim::Problem& p, Builder& b) {
         "H = " + Num(trim(0) / 1000.0) + " klb heavy, F = " +
             (lever_ft != 0.0 ? Num(trim(1) / (1000.0 * lever_ft)) : std::string("0")) +
             " klb aft",
-        "DECODED.md s. 8", "trim control");
+        "docs/rebuilt.md", "trim control");
   b.Wire("trim", "loads", "Z_t (lb), M_t (lb·ft)");
   const bool waves = tw->waves() != nullptr;
   if (waves && tw->scales().first_order != 0.0) {
     b.Add("waves", BlockShape::kBox, "First-order wave forces (Chapter III, rebuilt)",
-          "a · [Z_w, M_w](t, z, θ), a = " + Num(tw->scales().first_order), "DECODED.md s. 9",
+          "a · [Z_w, M_w](t, z, θ), a = " + Num(tw->scales().first_order), "docs/rebuilt.md",
           "Wave Forces");
     b.Wire("state", "waves", "z (ft), θ (rad)", true);
     b.Wire("waves", "loads", "Z_w (lb), M_w (lb·ft)");
@@ -129,13 +129,13 @@ std::string AddDisturbance(const sim::Problem& p, Builder& b) {
     const bool slow = tw->waves()->options().slowly_varying_suction;
     b.Add("suction", BlockShape::kBox,
           std::string("Second-order suction force") + (slow ? ", mean and slowly varying" : ", mean"),
-          "b · [Z_s, M_s](t, z, θ), b = " + Num(tw->scales().suction), "DECODED.md s. 9",
+          "b · [Z_s, M_s](t, z, θ), b = " + Num(tw->scales().suction), "docs/rebuilt.md",
           "Wave Forces");
     b.Wire("state", "suction", "z (ft), θ (rad)", true);
     b.Wire("suction", "loads", "Z_s (lb), M_s (lb·ft)");
   }
   b.Add("loads", BlockShape::kBox, "Loads to accelerations",
-        "[F_d, M_d] = M⁻¹ Σ [Z, M]", "DECODED.md s. 8", "Sum");
+        "[F_d, M_d] = M⁻¹ Σ [Z, M]", "docs/rebuilt.md", "Sum");
   return "loads";
 }
 

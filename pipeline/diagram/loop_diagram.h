@@ -20,7 +20,7 @@
 //   disturbance      sim::ConstantDisturbance: [F_d, M_d]         Eq. 169-170
 //   trim, waves, suction, loads
 //                    periscope::TrimWaveDisturbance: trim H, F; first-order waves (scale a > 0);
-//                    suction (scale b > 0); loads -> [F_d, M_d]   DECODED.md sections 8-9
+//                    suction (scale b > 0); loads -> [F_d, M_d]   docs/rebuilt.md (trim, waves)
 //   disturbance      any other source: d(t, x)
 //
 // Equation numbers are those of the stern-plane (SIMO, one control) or bow-and-stern (MIMO,
