@@ -1,0 +1,55 @@
+name: figure30
+kind: simulation
+description: >-
+  Figure 30: the moment disturbance of Figure 28 (M_d = 0.001 rad/s^2) under the sliding
+  mode law with a feedforward term inside the surface (Eq. 189-190), S_f from the nonlinear
+  (consistent) steady state so that depth settles at 0 for eta >= eta_crit; two runs use the
+  linear form S_f = G_M M_d + G_F F_d (Eq. 191-193) and settle near, not at, 0.
+model: ../models/suboff_6kt.yaml
+reference: ../reference/thesis_tables.yaml
+controller:
+  family: sliding_mode
+  variant: feedforward_nonlinear
+  planes: [stern]
+  law:
+    source: printed            # Eq. 186-187
+    S_T: [[1.0, -67.5592, -15.4082, 0.0830]]
+    K: [[-0.2803, 84.8578, 7.06, 0.0]]
+  phi: [1.0]                   # docs/control_laws.md
+  delta_max_rad: 0.4           # Eq. 188
+disturbance: {F_d: 0.0, M_d: 0.001}    # constant, on from t = 0
+simulation:
+  duration_s: 600
+  duration_reason: >-
+    the slowest sliding-surface eigenvalue of the law is -0.0504 1/s; after the reaching
+    phase (under 150 s) 450 s more shrink the transient by exp(-22), far below the 1e-3
+    cross-check tolerance, and the drifting runs have settled before the last 20 % (120 s)
+    over which their drift rate is fitted. The path plot shows only the first 3000 ft
+    (about 300 s), as the thesis does.
+  sample_dt_s: 0.5
+  rtol: 1.0e-6
+  atol: 1.0e-8
+  initial_state: {w: 0.0, q: 0.0, theta_deg: 0.0, z: 0.0, x_e: 0.0}
+runs:
+  eta_crit_mode: consistent    # the runs integrate the full nonlinear equations
+  published_eta_crit: table13.eta_crit
+  checked_eta_crit_mode: as_printed
+  eta_crit_tolerance_percent: 3
+  cases:
+    - {eta_over_eta_crit: 0.5}
+    - {eta_over_eta_crit: 0.9}
+    - {eta_over_eta_crit: 1.1}
+    - {eta_over_eta_crit: 2}
+    - {eta_over_eta_crit: 4}
+    - {eta_over_eta_crit: 1.1, variant: feedforward_linear}
+    - {eta_over_eta_crit: 4, variant: feedforward_linear}
+crosscheck:
+  relative: 1.0e-3
+  absolute: 1.0e-4
+  drift_window_fraction: 0.2
+figure:
+  number: 30
+  title: "Figure 30. Nonlinear simulation of vertical plane response to a pure moment disturbance with a feedforward term based on nonlinear steady state"
+  x_max_ft: 3000
+  depth_min_ft: -60
+  depth_max_ft: 25
