@@ -71,14 +71,7 @@ PreparedDesign Prepare(const EnsemblePlan& plan, const PlantCase& c, const Desig
 Record RunOne(const EnsemblePlan& plan, const PreparedDesign& d, const MemberPlant& plant) {
   Record r;
   r.eta_crit = kNaN;
-  sim::Problem problem;
-  problem.model = plant.model;
-  problem.law = d.law;
-  problem.depth_commands = plan.depth_commands;
-  problem.initial_plant = plan.initial_plant;
-  problem.feedforward = d.feedforward;
-  problem.disturbance =
-      std::make_shared<sim::ConstantDisturbance>(plant.F_d_ft_s2, plant.M_d_rad_s2);
+  const sim::Problem problem = MemberProblem(plan, d, plant);
   const sim::SimulationResult run = sim::Simulate(problem, plan.integrator);
   r.rhs_evaluations = run.rhs_evaluations;
   r.metrics = ComputeMemberMetrics(run, problem, plan.metrics);
@@ -91,6 +84,27 @@ Record RunOne(const EnsemblePlan& plan, const PreparedDesign& d, const MemberPla
 }
 
 }  // namespace
+
+sim::Problem MemberProblem(const EnsemblePlan& plan, const PreparedDesign& d,
+                           const MemberPlant& plant) {
+  sim::Problem problem;
+  problem.model = plant.model;
+  problem.law = d.law;
+  problem.depth_commands = plan.depth_commands;
+  problem.initial_plant = plan.initial_plant;
+  problem.feedforward = d.feedforward;
+  problem.disturbance =
+      std::make_shared<sim::ConstantDisturbance>(plant.F_d_ft_s2, plant.M_d_rad_s2);
+  return problem;
+}
+
+MemberPlant NominalPlant(const EnsemblePlan& plan, const PlantCase& c) {
+  MemberPlant p;
+  p.model = plan.nominal;
+  p.F_d_ft_s2 = c.F_d_ft_s2;
+  p.M_d_rad_s2 = c.M_d_rad_s2;
+  return p;
+}
 
 const char* ToString(Variant v) {
   switch (v) {

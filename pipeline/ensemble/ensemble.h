@@ -71,6 +71,14 @@ struct PreparedEnsemble {
 
 PreparedEnsemble PrepareEnsemble(const EnsemblePlan& plan);
 
+// The closed loop that design `d` runs on `plant` (what RunMember integrates); the ensemble
+// report draws its block diagrams from it (issue 13).
+sim::Problem MemberProblem(const EnsemblePlan& plan, const PreparedDesign& d,
+                           const MemberPlant& plant);
+
+// Case `c`'s nominal plant (no coefficient drawn): the plant each design is drawn on.
+MemberPlant NominalPlant(const EnsemblePlan& plan, const PlantCase& c);
+
 // One member's run of one design in one case.
 struct Record {
   MemberMetrics metrics;

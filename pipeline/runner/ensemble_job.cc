@@ -2,6 +2,7 @@
 #include "pipeline/runner/ensemble_job.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <stdexcept>
 #include <thread>
@@ -10,6 +11,7 @@
 #include "pipeline/ensemble/aggregate.h"
 #include "pipeline/ensemble/member_json.h"
 #include "pipeline/report/markdown.h"
+#include "pipeline/runner/diagram_job.h"
 #include "pipeline/runner/ensemble_figures.h"
 #include "pipeline/runner/spread_report.h"
 
@@ -223,6 +225,21 @@ json EtaJson(const ControlLaw& law) {
   return a;
 }
 
+// diagram_<label>.svg (and .dot) of each design's loop on the first case's nominal plant, drawn
+// from the same sim::Problem the members run (ensemble::MemberProblem; issue 13).
+void AddDesignDiagrams(JobOutput& out, const ensemble::PreparedEnsemble& e,
+                       const std::string& report_name) {
+  if (e.plan.cases.empty()) return;
+  const ensemble::MemberPlant nominal = ensemble::NominalPlant(e.plan, e.plan.cases[0]);
+  for (std::size_t d = 0; d < e.plan.designs.size(); ++d) {
+    if (!e.designs[0][d].ok) continue;
+    std::string stem = "diagram_" + e.plan.designs[d].label;
+    for (char& ch : stem)
+      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-') ch = '_';
+    AddLoopDiagram(out, ensemble::MemberProblem(e.plan, e.designs[0][d], nominal), report_name, stem);
+  }
+}
+
 }  // namespace
 
 int DefaultEnsembleThreads() {
@@ -317,6 +334,7 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
                             {"full_size_members", spec.full_size_members},
                             {"rhs_evaluations", rhs}, {"cases", cases}, {"claims", claims.result}};
   out.markdown = md;
+  AddDesignDiagrams(out, e, s.name);
   out.files.Add("table.csv", csv.Csv());
   out.files.Add("members.jsonl", lines);
   out.summary = std::to_string(plan.members) + " members x " + std::to_string(plan.cases.size()) +

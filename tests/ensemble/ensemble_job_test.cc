@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "pipeline/common/input_error.h"
@@ -86,6 +87,25 @@ TEST(EnsembleJob, ReportFromMembers) {
   EXPECT_NE(out.markdown.find("Paired comparison"), std::string::npos);
   ms.pop_back();
   EXPECT_THROW(runner::AssembleEnsembleReport(s, spec, e, ms), std::invalid_argument);
+}
+
+// Block diagrams (issue 13): one per design, drawn from the loop the members run; the sliding
+// mode design has its surface and switching term, the state-feedback baseline has neither.
+TEST(EnsembleJob, ReportCarriesOneDiagramPerDesignFromTheMembersLoop) {
+  const scenario::Scenario s = Load("diagrams", ReducedEnsembleYaml(2));
+  const scenario::EnsembleSpec spec = scenario::ParseEnsembleSpec(s);
+  const PreparedEnsemble e = PrepareEnsemble(spec.plan);
+  const runner::JobOutput out = runner::AssembleEnsembleReport(s, spec, e, RunMembers(e, 0, 2, 1));
+  std::map<std::string, std::string> files;
+  for (const auto& [name, content] : out.files.files()) files[name] = content;
+  ASSERT_TRUE(files.count("diagram_basic.svg") && files.count("diagram_basic.dot"));
+  ASSERT_TRUE(files.count("diagram_LQR.svg") && files.count("diagram_LQR.dot"));
+  EXPECT_NE(files["diagram_basic.dot"].find("Sliding surface"), std::string::npos);
+  EXPECT_EQ(files["diagram_LQR.dot"].find("Sliding surface"), std::string::npos);
+  EXPECT_NE(files["diagram_LQR.dot"].find("Constant disturbance"), std::string::npos);
+  EXPECT_NE(out.markdown.find("[diagram_basic.svg](diagram_basic.svg)"), std::string::npos);
+  const sim::Problem p = MemberProblem(e.plan, e.designs[0][0], NominalPlant(e.plan, e.plan.cases[0]));
+  EXPECT_EQ(p.model.A, spec.plan.nominal.A);
 }
 
 // Claims: a verdict from where the Wilson interval lies against the threshold. On the
