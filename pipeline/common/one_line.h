@@ -2,7 +2,9 @@
 // Solver and library messages made fit for a table cell and for a deterministic report:
 // one line (runs of whitespace and line breaks become one space), pointer addresses
 // (0x followed by 8 or more hex digits) replaced by "0x...", at most `max_chars`
-// characters (cut with "..."). The full text belongs in result.json.
+// characters (cut with "..."). The full text belongs in result.json, without addresses.
+// Addresses come from libraries: Ceres prints parameter blocks with %p in its messages
+// ("ParameterBlock: 0x55d4... with size 3 has at least one invalid value", Solver::Summary).
 #include <cctype>
 #include <string>
 
@@ -38,6 +40,25 @@ inline std::string OneLine(const std::string& text, size_t max_chars = 0) {
   }
   if (max_chars > 3 && out.size() > max_chars) out = out.substr(0, max_chars - 3) + "...";
   return out;
+}
+
+// `text` itself when it is one line without addresses, else OneLine(text).
+inline std::string AsOneLine(const std::string& text) {
+  if (text.find_first_of("\n\r") == std::string::npos && text.find("0x") == std::string::npos)
+    return text;
+  return OneLine(text);
+}
+
+// Every string inside a JSON tree (nlohmann::json) without addresses, line breaks kept
+// (result.json holds the full text of a message).
+template <class Json>
+void RemoveAddresses(Json& j) {
+  if (j.is_string()) {
+    const std::string& text = j.template get_ref<const std::string&>();
+    if (text.find("0x") != std::string::npos) j = WithoutAddresses(text);
+  } else if (j.is_structured()) {
+    for (auto& element : j) RemoveAddresses(element);
+  }
 }
 
 }  // namespace smc

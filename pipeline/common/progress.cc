@@ -56,4 +56,44 @@ void ProgressBoard::Print(const std::string& text) {
   Redraw(text + "\n");
 }
 
+TaskProgress::TaskProgress(ProgressBoard& board, std::string label, std::size_t total,
+                           std::string unit, double quiet_s)
+    : board_(board),
+      label_(std::move(label)),
+      unit_(std::move(unit)),
+      total_(total),
+      quiet_s_(quiet_s),
+      start_(std::chrono::steady_clock::now()) {}
+
+std::string TaskProgress::Text(std::size_t done) const {
+  const int percent = total_ > 0 ? static_cast<int>(100.0 * double(done) / double(total_)) : 100;
+  return label_ + ": " + std::to_string(done) + "/" + std::to_string(total_) + " " + unit_ + " (" +
+         std::to_string(percent) + " %)";
+}
+
+void TaskProgress::Step(std::size_t done) {
+  if (!shown_) {
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start_;
+    if (elapsed.count() < quiet_s_) return;
+    shown_ = true;
+  }
+  if (board_.terminal()) {
+    board_.Update(label_, Text(done));
+    return;
+  }
+  const int quarters = total_ > 0 ? static_cast<int>(4 * done / total_) : 4;
+  if (quarters > quarters_printed_ && quarters < 4) {
+    quarters_printed_ = quarters;
+    board_.Print(Text(done));
+  }
+}
+
+void TaskProgress::Finish(const std::string& summary) {
+  if (!shown_) {
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start_;
+    shown_ = elapsed.count() >= quiet_s_;
+  }
+  if (shown_) board_.Finish(label_, label_ + ": " + summary);
+}
+
 }  // namespace smc

@@ -37,4 +37,29 @@ class ProgressBoard {
   std::chrono::steady_clock::time_point last_draw_{};
 };
 
+// Progress of one long computation of `total` steps (a wave-field table build) on a board.
+// Nothing is shown until it has run for `quiet_s` seconds (short computations stay silent).
+// Then, on a terminal, a live line "label: done/total unit (p %)"; on anything else one
+// permanent line per milestone: each quarter of the steps (25, 50, 75 %) and the end.
+// Step() may be called as often as wanted (it is cheap; redraws are throttled by the board).
+class TaskProgress {
+ public:
+  TaskProgress(ProgressBoard& board, std::string label, std::size_t total, std::string unit,
+               double quiet_s = 1.0);
+  void Step(std::size_t done);
+  // The end: when anything was shown, one permanent line "label: `summary`".
+  void Finish(const std::string& summary);
+
+ private:
+  std::string Text(std::size_t done) const;
+
+  ProgressBoard& board_;
+  std::string label_, unit_;
+  std::size_t total_;
+  double quiet_s_;
+  std::chrono::steady_clock::time_point start_;
+  bool shown_ = false;
+  int quarters_printed_ = 0;  // non-terminal milestones written
+};
+
 }  // namespace smc

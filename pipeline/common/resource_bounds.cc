@@ -3,11 +3,25 @@
 #include <cstdio>
 
 namespace smc {
+namespace {
+
+std::string GiB(double bytes) { return Num6(bytes / (1024.0 * 1024 * 1024)) + " GiB"; }
+
+}  // namespace
 
 std::string Num6(double value) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", value);
   return buf;
+}
+
+RunLimits ReadRunLimits(YamlMap& section) {
+  RunLimits l;
+  l.samples = section.OptionalNumber("limit_samples").value_or(kDefaultLimitSamples);
+  l.steps = section.OptionalNumber("limit_steps").value_or(kDefaultLimitSteps);
+  if (!(l.samples > 0)) section.Fail("limit_samples", "a positive number of samples");
+  if (!(l.steps > 0)) section.Fail("limit_steps", "a positive number of steps");
+  return l;
 }
 
 RunEstimate EstimateRun(double duration_s, double sample_dt_s, double max_step_s, int runs) {
@@ -18,25 +32,44 @@ RunEstimate EstimateRun(double duration_s, double sample_dt_s, double max_step_s
   return e;
 }
 
-void CheckRunSize(YamlMap& section, const std::string& dt_key, const std::string& step_key,
-                  double duration_s, double sample_dt_s, double max_step_s, int runs) {
-  const double limit_samples = section.OptionalNumber("limit_samples").value_or(kDefaultLimitSamples);
-  const double limit_steps = section.OptionalNumber("limit_steps").value_or(kDefaultLimitSteps);
-  if (!(limit_samples > 0)) section.Fail("limit_samples", "a positive number of samples");
-  if (!(limit_steps > 0)) section.Fail("limit_steps", "a positive number of steps");
+RunLimits CheckRunSize(YamlMap& section, const std::string& dt_key, const std::string& step_key,
+                       double duration_s, double sample_dt_s, double max_step_s, int runs) {
+  const RunLimits limits = ReadRunLimits(section);
   const RunEstimate e = EstimateRun(duration_s, sample_dt_s, max_step_s, runs);
-  const double limit_bytes = kLimitBytes * (limit_samples / kDefaultLimitSamples);
-  if (e.samples_per_run > limit_samples || e.bytes > limit_bytes)
-    section.Fail(dt_key, "a run of at most " + Num6(limit_samples) +
+  if (e.samples_per_run > limits.samples || e.bytes > limits.bytes())
+    section.Fail(dt_key, "a run of at most " + Num6(limits.samples) +
                              " output samples (limit_samples); this one needs " +
                              Num6(e.samples_per_run) + " samples per run (duration " +
                              Num6(duration_s) + " s / spacing " + Num6(sample_dt_s) + " s), about " +
-                             Num6(e.bytes / (1024.0 * 1024 * 1024)) + " GiB");
-  if (e.min_steps_per_run > limit_steps)
-    section.Fail(step_key, "a run of at most " + Num6(limit_steps) +
+                             GiB(e.bytes));
+  if (e.min_steps_per_run > limits.steps)
+    section.Fail(step_key, "a run of at most " + Num6(limits.steps) +
                                " integrator steps (limit_steps); this one needs at least " +
                                Num6(e.min_steps_per_run) + " (duration " + Num6(duration_s) +
                                " s / max step " + Num6(max_step_s) + " s)");
+  return limits;
+}
+
+EnsembleEstimate EstimateEnsemble(double duration_s, double sample_dt_s, std::uint64_t members,
+                                  std::uint64_t runs_per_member) {
+  EnsembleEstimate e;
+  e.samples_per_run = duration_s / sample_dt_s + 1.0;
+  e.runs = static_cast<double>(members) * static_cast<double>(runs_per_member);
+  e.total_samples = e.runs * e.samples_per_run;
+  e.bytes = kEnsembleThreads * e.samples_per_run * kBytesPerSample + e.runs * kBytesPerEnsembleRun;
+  return e;
+}
+
+std::string EnsembleSizeProblem(const RunLimits& limits, double duration_s, double sample_dt_s,
+                                std::uint64_t members, std::uint64_t runs_per_member) {
+  const EnsembleEstimate e = EstimateEnsemble(duration_s, sample_dt_s, members, runs_per_member);
+  if (e.total_samples <= limits.ensemble_samples() && e.bytes <= limits.bytes()) return "";
+  return "an ensemble of at most " + Num6(limits.ensemble_samples()) +
+         " output samples in all and " + GiB(limits.bytes()) +
+         " (both follow the simulation's limit_samples); this one needs " +
+         Num6(e.total_samples) + " samples (" + std::to_string(members) + " members x " +
+         std::to_string(runs_per_member) + " runs x " + Num6(e.samples_per_run) +
+         " samples per run), about " + GiB(e.bytes);
 }
 
 }  // namespace smc

@@ -1,6 +1,9 @@
 #include "pipeline/periscope/periscope_case.h"
 
+#include <cstdio>
 #include <stdexcept>
+
+#include "pipeline/common/progress.h"
 
 namespace smc::periscope {
 
@@ -46,7 +49,16 @@ std::shared_ptr<const waves::WaveField> BuildWaveField(const SuboffModel& model,
   o.heading_deg = c.heading_deg;
   o.realisation = c.realisation;
   o.slowly_varying_suction = c.slowly_varying_suction;
-  return std::make_shared<const waves::WaveField>(model, waves::SeaStateByNumber(c.sea_state), o);
+  // A build of many components is long: its progress goes to stderr (progress.h: silent for
+  // the first second, then a live line on a terminal, one line per quarter elsewhere).
+  TaskProgress progress(ProgressBoard::For(stderr),
+                        "wave field " + c.name + " (seed " + std::to_string(c.realisation.seed) + ")",
+                        static_cast<std::size_t>(c.realisation.components), "components");
+  auto field = std::make_shared<const waves::WaveField>(
+      model, waves::SeaStateByNumber(c.sea_state), o,
+      [&](std::size_t done, std::size_t) { progress.Step(done); });
+  progress.Finish("built");
+  return field;
 }
 
 }  // namespace smc::periscope

@@ -4,7 +4,11 @@
 
 namespace smc::report {
 namespace {
-std::string CsvCell(const std::string& s) {
+// A cell is one line without addresses (solver messages can span lines); the full text
+// belongs in result.json.
+std::string CellLine(const std::string& s) { return AsOneLine(s); }
+std::string CsvCell(const std::string& cell) {
+  const std::string s = CellLine(cell);
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string out = "\"";
   for (char c : s) {
@@ -12,12 +16,6 @@ std::string CsvCell(const std::string& s) {
     out += c;
   }
   return out + "\"";
-}
-// A cell is one line without addresses (solver messages can span lines); the full text
-// belongs in result.json.
-std::string CellLine(const std::string& s) {
-  if (s.find_first_of("\n\r") == std::string::npos && s.find("0x") == std::string::npos) return s;
-  return OneLine(s);
 }
 }  // namespace
 

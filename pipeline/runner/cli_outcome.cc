@@ -18,7 +18,7 @@ namespace smc::runner {
 namespace {
 
 int Error(int code, const std::string& text) {
-  Milestone("error: " + text);
+  Milestone("error: " + WithoutAddresses(text));
   return code;
 }
 
@@ -68,7 +68,9 @@ int Guarded(const std::function<int()>& body) {
 
 void QuietLibraries(const char* argv0) {
   FLAGS_logtostderr = true;
-  FLAGS_minloglevel = google::GLOG_ERROR;
+  // Solver messages reach the report and stderr through our own lines; glog's (Ceres's
+  // warnings and errors, with addresses) would only be noise. FATAL still aborts loudly.
+  FLAGS_minloglevel = google::GLOG_FATAL;
   google::InitGoogleLogging(argv0);
 }
 

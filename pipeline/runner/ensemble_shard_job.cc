@@ -36,6 +36,9 @@ Loaded Load(const std::string& file, long long members_override) {
   if (members_override > 0) {
     l.spec.plan.members = static_cast<std::uint64_t>(members_override);
     l.spec.full_size_members = std::max(l.spec.full_size_members, l.spec.plan.members);
+    if (const std::string why = scenario::EnsembleSizeProblem(l.spec, l.spec.plan.members);
+        !why.empty())
+      throw InputError(file, "--members", 0, why);
   }
   // An integer in every path (YAML numbers are read as doubles): the fingerprint of the
   // resolved scenario must not depend on whether the count was overridden.

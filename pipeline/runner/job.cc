@@ -3,6 +3,8 @@
 #include <chrono>
 #include <ctime>
 
+#include "pipeline/common/one_line.h"
+
 namespace smc::runner {
 
 std::string ReportHeader(const scenario::Scenario& s, const std::string& title,
@@ -36,6 +38,12 @@ JobOutput RunJob(const scenario::Scenario& s) {
   }
   prov.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   prov.process_time_s = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  // No addresses anywhere (one_line.h): two runs of the same failing scenario give the same
+  // report apart from provenance; the index gets one line.
+  RemoveAddresses(out.result);
+  out.markdown = WithoutAddresses(out.markdown);
+  out.title = AsOneLine(out.title);
+  out.summary = AsOneLine(out.summary);
   nlohmann::json result = out.result;
   result["scenario"] = s.resolved;
   result["provenance"] = report::ToJson(prov);

@@ -1,5 +1,7 @@
 #include "pipeline/scenario/ensemble_spec.h"
 
+#include "pipeline/scenario/integrator_spec.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -12,26 +14,6 @@ using ensemble::SpreadSpec;
 using ensemble::Variant;
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
-
-sim::IntegratorOptions ParseIntegrator(YamlMap sim) {
-  sim::IntegratorOptions o;
-  o.t_end_s = sim.Number("duration_s");
-  if (!(o.t_end_s > 0)) sim.Fail("duration_s", "a positive run length in s");
-  o.sample_dt_s = sim.Number("sample_dt_s");
-  if (!(o.sample_dt_s > 0) || o.sample_dt_s > o.t_end_s)
-    sim.Fail("sample_dt_s", "a positive output spacing in s, at most duration_s");
-  o.rtol = sim.Number("rtol");
-  if (!(o.rtol > 0 && o.rtol < 1)) sim.Fail("rtol", "a relative tolerance with 0 < rtol < 1");
-  o.atol = sim.Number("atol");
-  if (!(o.atol > 0)) sim.Fail("atol", "a positive absolute tolerance");
-  if (sim.Has("max_steps")) {  // bounds the cost of a pathological member (a failure, re-run on request)
-    o.max_steps = sim.Integer("max_steps");
-    if (o.max_steps < 1) sim.Fail("max_steps", "a positive step count");
-  }
-  if (const std::string why = o.Validate(); !why.empty()) sim.Fail("duration_s", why);
-  sim.Finish();
-  return o;
-}
 
 std::array<double, kPlantStates> ParseInitial(YamlMap m) {
   std::array<double, kPlantStates> x{};
@@ -228,7 +210,11 @@ EnsembleSpec ParseEnsembleSpec(const Scenario& s) {
   const int full = root.Integer("full_size_members");
   if (full < members) root.Fail("full_size_members", "at least `members`");
   spec.full_size_members = static_cast<std::uint64_t>(full);
-  p.integrator = ParseIntegrator(root.Map("simulation"));
+  {
+    YamlMap sim = root.Map("simulation");
+    p.integrator = ParseIntegrator(sim, &spec.limits);
+    sim.Finish();
+  }
   p.initial_plant = ParseInitial(root.Map("initial_state"));
   if (root.Has("depth_commands")) p.depth_commands = ParseCommands(root, p.integrator.t_end_s);
   else p.depth_commands = {sim::DepthCommand{0.0, 0.0}};
@@ -237,8 +223,16 @@ EnsembleSpec ParseEnsembleSpec(const Scenario& s) {
   p.cases = ParseCases(root);
   p.designs = ParseDesigns(root, s.model);
   spec.claims = ParseClaims(root, p.designs);
+  if (const std::string why = EnsembleSizeProblem(spec, p.members); !why.empty())
+    root.Fail("members", why);
   root.Finish();
   return spec;
+}
+
+std::string EnsembleSizeProblem(const EnsembleSpec& spec, std::uint64_t members) {
+  const ensemble::EnsemblePlan& p = spec.plan;
+  return smc::EnsembleSizeProblem(spec.limits, p.integrator.t_end_s, p.integrator.sample_dt_s,
+                                  members, p.cases.size() * p.designs.size());
 }
 
 }  // namespace smc::scenario

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "pipeline/common/resource_bounds.h"
 #include "pipeline/ensemble/ensemble.h"
 #include "pipeline/scenario/scenario.h"
 
@@ -25,10 +26,17 @@ struct EnsembleSpec {
   double within_required_fraction = 0.95;  // "within +-1 ft" means at least this fraction of time
   std::uint64_t full_size_members = 0;     // the study's intended size (documented command)
   std::vector<ClaimSpec> claims;
+  RunLimits limits;  // of ensemble.simulation (limit_samples, limit_steps)
 };
 
 // Throws InputError (file, key, line, expectation) on any defect, including a spread that
 // is negative or too wide (member_plant.h ValidateSpread).
+// An ensemble past its resource bounds (resource_bounds.h: members x cases x designs runs
+// of duration / sample step samples, and their memory) is refused at `members`.
 EnsembleSpec ParseEnsembleSpec(const Scenario& s);
+
+// Empty when `members` members of `spec` are within its bounds; otherwise the expectation
+// with the estimate (a member count given on the command line is checked with it too).
+std::string EnsembleSizeProblem(const EnsembleSpec& spec, std::uint64_t members);
 
 }  // namespace smc::scenario

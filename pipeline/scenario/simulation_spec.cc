@@ -1,6 +1,6 @@
 #include "pipeline/scenario/simulation_spec.h"
 
-#include "pipeline/common/resource_bounds.h"
+#include "pipeline/scenario/integrator_spec.h"
 
 #include <algorithm>
 
@@ -18,25 +18,6 @@ YamlMap Section(const Scenario& s, const std::string& key) {
   if (!node.IsDefined())
     throw InputError(s.file, key, 0, "a '" + key + "' section (kind simulation)");
   return YamlMap(node, s.file, key);
-}
-
-sim::IntegratorOptions ParseIntegrator(YamlMap& sim, std::string* reason) {
-  sim::IntegratorOptions o;
-  o.t_end_s = sim.Number("duration_s");
-  if (!(o.t_end_s > 0)) sim.Fail("duration_s", "a positive run length in s");
-  *reason = sim.String("duration_reason");
-  o.sample_dt_s = sim.Number("sample_dt_s");
-  if (!(o.sample_dt_s > 0) || o.sample_dt_s > o.t_end_s)
-    sim.Fail("sample_dt_s", "a positive output spacing in s, at most duration_s");
-  o.rtol = sim.Number("rtol");
-  if (!(o.rtol > 0 && o.rtol < 1)) sim.Fail("rtol", "a relative tolerance with 0 < rtol < 1");
-  o.atol = sim.Number("atol");
-  if (!(o.atol > 0)) sim.Fail("atol", "a positive absolute tolerance");
-  o.max_step_s = sim.OptionalNumber("max_step_s").value_or(0.0);
-  if (o.max_step_s < 0) sim.Fail("max_step_s", "a non-negative step bound in s (0: none)");
-  if (const std::string why = o.Validate(); !why.empty()) sim.Fail("simulation", why);
-  CheckRunSize(sim, "sample_dt_s", "max_step_s", o.t_end_s, o.sample_dt_s, o.max_step_s);
-  return o;
 }
 
 InitialState ParseInitial(YamlMap map, bool integral) {
@@ -139,7 +120,8 @@ SimulationSpec ParseSimulationSpec(const Scenario& s) {
   }
   {
     YamlMap sim = Section(s, "simulation");
-    spec.integrator = ParseIntegrator(sim, &spec.duration_reason);
+    spec.integrator = ParseIntegrator(sim);
+    spec.duration_reason = sim.String("duration_reason");
     spec.initial = ParseInitial(sim.Map("initial_state"), spec.controller.law.integral);
     sim.Finish();
   }

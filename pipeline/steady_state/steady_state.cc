@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "pipeline/common/one_line.h"
+
 namespace smc::steady {
 namespace {
 
@@ -171,7 +173,8 @@ SolveReport SolveWithCeres(const Functor& functor, double* params) {
   s << "Ceres " << ceres::TerminationTypeToString(summary.termination_type) << " after "
     << out.iterations << " iterations, max residual " << worst;
   out.ok = summary.termination_type != ceres::FAILURE && worst < 1e-11 && std::isfinite(worst);
-  if (!out.ok) s << " (" << summary.message << ")";
+  // Ceres names parameter blocks by address (%p): without it the status is deterministic.
+  if (!out.ok) s << " (" << WithoutAddresses(summary.message) << ")";
   out.status = s.str();
   return out;
 }

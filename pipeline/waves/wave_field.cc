@@ -50,7 +50,8 @@ bool WaveFieldOptions::IsValid(std::string* why) const {
   return false;
 }
 
-WaveField::WaveField(const SuboffModel& model, const SeaState& sea, const WaveFieldOptions& options)
+WaveField::WaveField(const SuboffModel& model, const SeaState& sea, const WaveFieldOptions& options,
+                     const BuildProgress& progress)
     : hull_(HullProfile::SuboffForHeaveInertia(model.hull, model.disturbance_inertia(0, 0))),
       options_(options),
       rho_(model.hull.water_density_slug_ft3),
@@ -58,12 +59,12 @@ WaveField::WaveField(const SuboffModel& model, const SeaState& sea, const WaveFi
       speed_ft_s_(options.speed_ft_s.value_or(model.speed_ft_s)) {
   ThrowIfInvalid(options_);
   components_ = RealiseSea(sea, options_.realisation, gravity_ft_s2_);
-  Build();
+  Build(progress);
 }
 
 WaveField::WaveField(HullProfile hull, std::vector<WaveComponent> components,
                      const WaveFieldOptions& options, double water_density_slug_ft3,
-                     double gravity_ft_s2)
+                     double gravity_ft_s2, const BuildProgress& progress)
     : hull_(std::move(hull)),
       components_(std::move(components)),
       options_(options),
@@ -77,10 +78,10 @@ WaveField::WaveField(HullProfile hull, std::vector<WaveComponent> components,
     throw std::invalid_argument("water density and gravity must both be > 0");
   }
   speed_ft_s_ = *options_.speed_ft_s;
-  Build();
+  Build(progress);
 }
 
-void WaveField::Build() {
+void WaveField::Build(const BuildProgress& progress) {
   const double cos_mu = CosHeading(options_.heading_deg);
   constants_.clear();
   for (const WaveComponent& c : components_) {
@@ -157,6 +158,7 @@ void WaveField::Build() {
       }
       table_[static_cast<std::size_t>(m) * n + i] = e;
     }
+    if (progress) progress(i + 1, n);
   }
 }
 

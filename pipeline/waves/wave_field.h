@@ -64,6 +64,8 @@
 // Scale factors: docs/rebuilt.md allows one calibration per case, a factor on the
 // first-order loads and one on the suction loads (default 1).
 #include <Eigen/Dense>
+#include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -113,16 +115,23 @@ struct WaveFieldOptions {
   bool IsValid(std::string* why) const;
 };
 
+// Progress of a wave field's table build: components_done of components_total tabulated
+// (called on the building thread after each component; the build's cost is proportional).
+using BuildProgress = std::function<void(std::size_t components_done, std::size_t components_total)>;
+
 class WaveField {
  public:
   // The case of the pipeline: the SUBOFF hull sized to model.disturbance_inertia(0, 0),
   // rho and g from model.hull, the sea realised from (sea, options.realisation).
-  // Throws std::invalid_argument on invalid options or sea.
-  WaveField(const SuboffModel& model, const SeaState& sea, const WaveFieldOptions& options);
+  // Throws std::invalid_argument on invalid options or sea. `progress`, when set, follows the
+  // table build (the long part of a construction with many components).
+  WaveField(const SuboffModel& model, const SeaState& sea, const WaveFieldOptions& options,
+            const BuildProgress& progress = {});
   // Any hull and any set of components (e.g. one regular wave); options.speed_ft_s must be set
   // and options.realisation is ignored.
   WaveField(HullProfile hull, std::vector<WaveComponent> components,
-            const WaveFieldOptions& options, double water_density_slug_ft3, double gravity_ft_s2);
+            const WaveFieldOptions& options, double water_density_slug_ft3, double gravity_ft_s2,
+            const BuildProgress& progress = {});
 
   // All four loads at time t_s for the origin at depth_ft and pitch theta_rad. Thread-safe.
   WaveLoads Loads(double t_s, double depth_ft, double theta_rad) const;
@@ -155,7 +164,7 @@ class WaveField {
     double i0_re, i0_im, i1_re, i1_im, i2_re, i2_im, j0, j1, j2;
   };
 
-  void Build();
+  void Build(const BuildProgress& progress);
 
   HullProfile hull_;
   std::vector<WaveComponent> components_;

@@ -373,3 +373,27 @@ TEST(WavesLoads, InvalidOptionsNameTheField) {
 
 }  // namespace
 }  // namespace smc::waves
+
+namespace smc::waves {
+namespace {
+
+// A long build reports its progress (issue 8, item 5): once per component, in order, and the
+// field is the same as without a listener.
+TEST(WaveFieldBuild, ReportsEveryComponentInOrder) {
+  const SuboffModel model = Model();
+  WaveFieldOptions o;
+  o.realisation.components = 24;
+  std::vector<std::pair<std::size_t, std::size_t>> calls;
+  const WaveField a(model, SeaStateByNumber(4), o,
+                    [&](std::size_t done, std::size_t total) { calls.emplace_back(done, total); });
+  ASSERT_EQ(calls.size(), 24u);
+  for (std::size_t i = 0; i < calls.size(); ++i) {
+    EXPECT_EQ(calls[i].first, i + 1);
+    EXPECT_EQ(calls[i].second, 24u);
+  }
+  const WaveField b(model, SeaStateByNumber(4), o);
+  EXPECT_EQ(a.Loads(30.0, 50.0, 0.01).force_down_lb, b.Loads(30.0, 50.0, 0.01).force_down_lb);
+}
+
+}  // namespace
+}  // namespace smc::waves
