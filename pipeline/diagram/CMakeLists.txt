@@ -2,4 +2,8 @@
 # laid out and rendered in-process by Graphviz's C library.
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
 add_library(smc_diagram dot.cc graphviz.cc loop_diagram.cc)
-target_link_libraries(smc_diagram PUBLIC smc_simulate smc_periscope PRIVATE PkgConfig::GVC)
+# Graphviz is not linked: graphviz.cc loads libgvc with dlopen when a diagram is drawn.
+list(GET GVC_LINK_LIBRARIES 0 gvc_library)
+target_include_directories(smc_diagram PRIVATE ${GVC_INCLUDE_DIRS})
+target_compile_definitions(smc_diagram PRIVATE SMC_GVC_LIBRARY="${gvc_library}")
+target_link_libraries(smc_diagram PUBLIC smc_simulate smc_periscope PRIVATE ${CMAKE_DL_LIBS})

@@ -1,5 +1,6 @@
 #pragma once
-// Graphviz's C library (libgvc, Debian libgraphviz-dev) in-process: DOT source -> layout by the
+// Graphviz's C library (libgvc, Debian libgraphviz-dev; loaded with dlopen by the first call, so
+// that processes drawing no diagram do not load it) in-process: DOT source -> layout by the
 // dot engine -> PNG (cairo) or SVG bytes, with no display and no child process.
 //
 // libgvc and libcgraph keep global state and are not thread-safe: every call here holds one
