@@ -21,9 +21,11 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace smc::render {
@@ -70,9 +72,32 @@ struct FigureSpec {
   std::vector<Panel> panels;  // row-major, exactly rows * cols
 };
 
+// Allocates like std::allocator, but resize() leaves new bytes uninitialised: a figure's
+// pixels are all written by the renderer (or the PNG decoder), so zero-filling its
+// 6.4 MB first would only cost time.
+template <typename T>
+struct UninitialisedAllocator : std::allocator<T> {
+  template <typename U>
+  struct rebind {
+    using other = UninitialisedAllocator<U>;
+  };
+  UninitialisedAllocator() = default;
+  template <typename U>
+  UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+  template <typename U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;  // default-initialised: no value written
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+using PixelBytes = std::vector<uint8_t, UninitialisedAllocator<uint8_t>>;
+
 struct Image {
   int width = 0, height = 0;
-  std::vector<uint8_t> rgba;  // width * height * 4 bytes, top row first
+  PixelBytes rgba;  // width * height * 4 bytes, top row first
 };
 
 // Where text comes from. An empty font_path means: the SMC_FONT environment

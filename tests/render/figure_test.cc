@@ -249,7 +249,7 @@ TEST(RenderTest, WritePngWritesAFileThatLibpngReadsBack) {
 }
 
 TEST(RenderTest, WritePngNamesThePathItCannotWrite) {
-  const Image image{4, 4, std::vector<uint8_t>(64, 255)};
+  const Image image{4, 4, PixelBytes(64, 255)};
   try {
     WritePng(image, "/nonexistent-dir/out.png");
     FAIL() << "no RenderError";

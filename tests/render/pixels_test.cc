@@ -14,7 +14,7 @@
 namespace smc::render {
 namespace {
 
-uint64_t Fnv1a(const std::vector<uint8_t>& bytes) {
+uint64_t Fnv1a(const PixelBytes& bytes) {
   uint64_t h = 1469598103934665603ull;
   for (uint8_t b : bytes) h = (h ^ b) * 1099511628211ull;
   return h;
