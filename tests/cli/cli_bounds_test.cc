@@ -6,6 +6,14 @@
 
 #include "tests/cli/cli_helpers.h"
 
+#if defined(__SANITIZE_ADDRESS__)
+#define SMC_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SMC_ASAN 1
+#endif
+#endif
+
 namespace smc::cli_test {
 namespace {
 
@@ -59,6 +67,21 @@ TEST_F(CliBounds, RaisedLimitAcceptsTheSameRun) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("key 'simulation.limit_samples': a positive number of samples"),
             std::string::npos) << r.err;
+}
+
+// Within a raised bound but past the memory the process may have: exit 3, not an abort.
+TEST_F(CliBounds, OutOfMemoryIsAResourceFailure) {
+#ifdef SMC_ASAN
+  GTEST_SKIP() << "AddressSanitizer reserves its shadow memory: no ulimit -v under it";
+#endif
+  const std::string s = Variant(dir_, "oom", "figure28", "  sample_dt_s: 0.5",
+                                "  sample_dt_s: 1.0e-5\n  limit_samples: 1.0e9");
+  ASSERT_FALSE(s.empty());
+  const Result r = Repro("run --scenario " + s + " --out " + (dir_ / "out").string(), dir_,
+                         "ulimit -v 1000000; ");
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("error: out of memory"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
 TEST_F(CliBounds, PeriscopeProtocolPastTheBoundIsBadInput) {
