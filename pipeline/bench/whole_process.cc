@@ -91,6 +91,19 @@ struct Command {
   const Command* subtract = nullptr;  // report the time added to this command's
 };
 
+// "load 1.23 0.98 0.75 (1, 5, 15 min), 2 cores": wall times on a shared machine grow with it.
+std::string MachineLoad() {
+  double l1 = -1, l5 = -1, l15 = -1;
+  if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+    if (std::fscanf(f, "%lf %lf %lf", &l1, &l5, &l15) != 3) l1 = l5 = l15 = -1;
+    std::fclose(f);
+  }
+  char line[128];
+  std::snprintf(line, sizeof line, "load %.2f %.2f %.2f (1, 5, 15 min), %ld cores", l1, l5, l15,
+                sysconf(_SC_NPROCESSORS_ONLN));
+  return line;
+}
+
 }  // namespace
 
 int RunWholeProcessBench() {
@@ -110,6 +123,7 @@ int RunWholeProcessBench() {
         "run", "SCENARIO=scenarios/figure28.yaml", "OUT=" + out + "/make_figure28"},
        300, 3700 - 520, 5, &figure28},
   };
+  std::printf("machine before the whole-process timings: %s\n", MachineLoad().c_str());
   std::printf("%-46s %10s %10s %10s %10s %10s\n", "whole process (wall; cpu)", "median ms",
               "fastest", "cpu", "target", "before");
   int missed = 0;
@@ -131,6 +145,7 @@ int RunWholeProcessBench() {
                 1e3 * t.median_s, 1e3 * t.fastest_s, 1e3 * t.cpu_s, c.target_ms, c.before_ms,
                 ok ? "ok" : "SLOW");
   }
+  std::printf("machine after: %s\n", MachineLoad().c_str());
   std::filesystem::remove_all(out);
   return missed;
 }
