@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
   runner::QuietLibraries(argv[0]);
   CLI::App app{"Reproduce the sliding mode depth-control chapter from scenario files"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", runner::VersionText());
+  app.set_version_flag("--version", std::function<std::string()>(runner::VersionText));  // only when asked: provenance reads the git index
   app.footer(runner::HelpFooter());
   std::string scenario_file, out_dir, scenarios_dir = "scenarios";
   int jobs = 2;
