@@ -26,7 +26,7 @@ constexpr double kEtaOverEtaCrit = 2.0;
 smc::design::BuiltLaw SternLaw(const smc::SuboffModel& model) {
   smc::design::LawRequest request;
   request.planes = {smc::kStern};
-  request.spec.source = "utkin_lqr";
+  request.spec.source = smc::design::LawSource::kUtkinLqr;
   request.spec.Q_diag = {100, 100, 100, 1};  // the weights behind Eq. 186-187
   request.phi = {1.0};
   request.eta = {1.0};

@@ -41,12 +41,12 @@ scenario::Scenario Load(const std::string& name) {
 }
 
 std::string SteadyStateOnly(const scenario::Scenario& s) {
-  design::LawRequest lr = s.steady_state->controller.law;
+  const scenario::SteadyStateSpec& ss = s.Spec<scenario::SteadyStateSpec>();
+  design::LawRequest lr = ss.controller.law;
   lr.eta.assign(1, 1.0);
   const design::BuiltLaw b = design::BuildLaw(s.model, lr);
-  const steady::Request rq{s.model, b.law, s.steady_state->disturbance.F_d_ft_s2,
-                           s.steady_state->disturbance.M_d_rad_s2,
-                           s.steady_state->eta_over_eta_crit, s.steady_state->as_printed_sign_sigma};
+  const steady::Request rq{s.model, b.law, ss.disturbance.F_d_ft_s2, ss.disturbance.M_d_rad_s2,
+                           ss.eta_over_eta_crit, ss.as_printed_sign_sigma};
   const steady::Result r = steady::SolveAll(rq);
   return std::to_string(r.rows.size()) + " rows (as printed, consistent, linear)";
 }
@@ -100,8 +100,9 @@ int main() {
   for (const char* t : {"table15", "table16", "table17", "table18"}) {
     items.push_back({std::string(t) + " optimisations + report (first run)", 15000, 1, [t] {
                        scenario::Scenario sc = Load(t);
-                       sc.extra.remove("replicates");  // the replicate study is timed per search below
-                       sc.extra.remove("protocol_verdict");
+                       // The replicate study is timed per search below.
+                       if (auto* o = std::get_if<scenario::OptimisationScenario>(&sc.spec)) o->replicates.replicates = 0;
+                       if (auto* m = std::get_if<scenario::SummaryScenario>(&sc.spec)) m->protocol_verdict = false;
                        const runner::JobOutput o = runner::RunJob(sc);
                        std::string d;
                        auto add = [&d](const nlohmann::json& c, const std::string& name) {
@@ -125,7 +126,7 @@ int main() {
   // each) on 2 threads; the target is 2 s wall on 2 cores, i.e. 4 s of process time.
   const scenario::Scenario stern = Load("robustness_stern");
   items.push_back({"1e4 stern-plane ensemble members, 2 threads", 4000, 1, [&stern] {
-                     scenario::EnsembleSpec spec = scenario::ParseEnsembleSpec(stern);
+                     scenario::EnsembleSpec spec = stern.Spec<scenario::EnsembleSpec>();
                      spec.plan.cases.resize(1);
                      spec.plan.designs.resize(1);
                      spec.plan.members = 10000;
@@ -143,7 +144,7 @@ int main() {
     items.push_back({std::string("one ") + periscope::ToString(protocol) + " replicate search (t15 ss3_head)",
                      protocol == periscope::SeaPerEvaluation::kFixed ? 2000.0 : 5000.0, 1, [protocol] {
                        const scenario::Scenario sc = Load("table15");
-                       const scenario::OptimisationScenario o = scenario::ParseOptimisationScenario(sc);
+                       const scenario::OptimisationScenario& o = sc.Spec<scenario::OptimisationScenario>();
                        const periscope::CaseOptimum opt = periscope::CalibrateAndOptimise(
                            sc.model, o.sea.cases[0], scenario::CaseCalibrationOf(o.sea, o.sea.cases[0].name),
                            o.initial[0], o.setup);

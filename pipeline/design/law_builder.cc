@@ -38,6 +38,16 @@ SurfaceDesign Lqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eige
 
 }  // namespace
 
+std::string ToString(LawSource source) {
+  switch (source) {
+    case LawSource::kPrinted: return "printed";
+    case LawSource::kUtkinLqr: return "utkin_lqr";
+    case LawSource::kUtkinPlacement: return "utkin_placement";
+    case LawSource::kLqr: return "lqr";
+  }
+  return "?";
+}
+
 BuiltLaw BuildLaw(const SuboffModel& model, const LawRequest& rq) {
   BuiltLaw out;
   const Eigen::MatrixXd A = DesignA(model, rq.integral);
@@ -45,20 +55,20 @@ BuiltLaw BuildLaw(const SuboffModel& model, const LawRequest& rq) {
   const int n = static_cast<int>(A.rows());
   const int m = static_cast<int>(B.cols());
   const LawSpec& s = rq.spec;
-  if (s.source == "printed") {
+  if (s.source == LawSource::kPrinted) {
     out.design = GainsFromSurface(A, B, s.S_T.transpose());
     if (out.design.ok && s.K.size() > 0) out.design.K = s.K;  // keep the printed K (Ks from S)
-  } else if (s.source == "utkin_lqr") {
+  } else if (s.source == LawSource::kUtkinLqr) {
     Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(s.Q_diag.data(), n);
     out.design = DesignUtkinLqr(A, B, q.asDiagonal());
-  } else if (s.source == "utkin_placement") {
+  } else if (s.source == LawSource::kUtkinPlacement) {
     out.design = DesignUtkinPlacement(A, B, s.poles);
-  } else if (s.source == "lqr") {
+  } else if (s.source == LawSource::kLqr) {
     Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(s.Q_diag.data(), n);
     Eigen::VectorXd r = Eigen::Map<const Eigen::VectorXd>(s.R_diag.data(), m);
     out.design = Lqr(A, B, q.asDiagonal(), r.asDiagonal());
   } else {
-    out.message = "unknown law source '" + s.source + "'";
+    out.message = "unknown law source '" + ToString(s.source) + "'";
     return out;
   }
   if (!out.design.ok) {

@@ -12,8 +12,13 @@
 
 namespace smc::design {
 
+// Where a law comes from: printed S^T (and K), Utkin's method with an LQR surface
+// (Eq. 139-146) or with placed poles (Eq. 137-138), or LQR state feedback.
+enum class LawSource { kPrinted, kUtkinLqr, kUtkinPlacement, kLqr };
+std::string ToString(LawSource source);  // printed | utkin_lqr | utkin_placement | lqr
+
 struct LawSpec {
-  std::string source;          // "printed", "utkin_lqr", "utkin_placement", "lqr"
+  LawSource source = LawSource::kPrinted;
   Eigen::MatrixXd S_T;         // printed: m x n (one row per surface)
   Eigen::MatrixXd K;           // printed, optional (0 x 0 when absent): m x n
   std::vector<double> Q_diag;  // utkin_lqr / lqr: n weights

@@ -255,7 +255,7 @@ BuiltScheme BuildScheme(const SuboffModel& model, const SeaCase& sea, const Desi
     rq.integral = integral;
     rq.family = LawFamily::kStateFeedback;
     rq.delta_max_rad = model.delta_max_rad;
-    rq.spec.source = "lqr";
+    rq.spec.source = design::LawSource::kLqr;
     for (double l : design.log10_Q) {
       if (!std::isfinite(l) || std::abs(l) > 12.0)
         return Fail(EvalStatus::kInvalidInput, "Design.log10_Q entries must lie in [-12, 12].");

@@ -113,8 +113,7 @@ std::string Csv(const sim::Samples& s) {
 
 }  // namespace
 
-JobOutput RunApproach(const scenario::Scenario& s) {
-  const scenario::ApproachScenario spec = scenario::ParseApproachScenario(s);
+JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScenario& spec) {
   JobOutput out;
   const std::string fig = "figure" + std::to_string(spec.figure);
 

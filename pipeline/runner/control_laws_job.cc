@@ -79,14 +79,14 @@ std::string Scientific(double v) {
 
 }  // namespace
 
-JobOutput RunControlLaws(const scenario::Scenario& s) {
+JobOutput RunControlLaws(const scenario::Scenario& s, const scenario::ControlLawsSpec& spec) {
   JobOutput out;
   const compare::Reference ref(s.reference_file);
   nlohmann::json designs = nlohmann::json::array();
   std::string md;
   report::Table summary({"design", "equations", "Q", "max deviation % (of cells not settled by rounding)",
                          "tolerance %", "flag"});
-  for (const scenario::DesignCase& d : s.designs) {
+  for (const scenario::DesignCase& d : spec.designs) {
     const design::BuiltLaw built = design::BuildLaw(s.model, d.law);
     const int m = static_cast<int>(d.law.planes.size());
     nlohmann::json j = {{"name", d.name}, {"equations", d.equations}, {"printed_key", d.printed}};
@@ -181,7 +181,7 @@ JobOutput RunControlLaws(const scenario::Scenario& s) {
                  "(some zI coefficients are printed with one significant figure). Utkin's reduced "
                  "Riccati equation is solved with SLICOT SB02MD.\n\n" + md;
   out.files.Add("table.csv", summary.Csv());
-  out.summary = std::to_string(s.designs.size()) + " laws, " + std::to_string(out.cells_compared) +
+  out.summary = std::to_string(spec.designs.size()) + " laws, " + std::to_string(out.cells_compared) +
                 " printed coefficients, " + std::to_string(out.cells_exceeding) +
                 " outside tolerance";
   return out;

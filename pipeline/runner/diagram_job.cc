@@ -24,7 +24,7 @@ struct DrawnLoop {
 
 DrawnLoop FromSimulation(const scenario::DiagramSpec& d) {
   DrawnLoop out;
-  const PreparedFigure f = PrepareFigure(*d.of);
+  const PreparedFigure f = PrepareFigure(*d.of, d.of->Spec<scenario::SimulationSpec>());
   if (!f.ok) {
     out.message = f.message;
     return out;
@@ -33,7 +33,7 @@ DrawnLoop FromSimulation(const scenario::DiagramSpec& d) {
   out.problem = r.problem;
   out.ok = true;
   out.drawn_from = "the sim::Problem of run " + std::to_string(d.run) + " (`" + r.spec.label +
-                   "`, variant " + r.spec.variant + ") of `" + d.of_file +
+                   "`, variant " + scenario::ToString(r.spec.variant) + ") of `" + d.of_file +
                    "`, as PrepareFigure builds it for the simulator";
   return out;
 }
@@ -41,7 +41,7 @@ DrawnLoop FromSimulation(const scenario::DiagramSpec& d) {
 DrawnLoop FromApproach(const scenario::DiagramSpec& d) {
   DrawnLoop out;
   const scenario::Scenario& of = *d.of;
-  const scenario::ApproachScenario a = scenario::ParseApproachScenario(of);
+  const scenario::ApproachScenario& a = of.Spec<scenario::ApproachScenario>();
   periscope::SeaCase sea = periscope::MakeSeaCase(of.model, a.sea_case);
   const periscope::CalibrationResult& cal =
       periscope::CalibrateCached(of.model, sea, a.calibration.design, a.calibration.protocol,
@@ -113,18 +113,17 @@ void AddLoopDiagrams(JobOutput& out, const PreparedFigure& figure, const std::st
   for (const PreparedRun& r : figure.runs) {
     const std::string dot = diagram::ToDot(diagram::DescribeLoop(r.problem), "");
     if (stem_of_dot.count(dot)) continue;
-    const std::string stem = stem_of_dot.empty() ? "diagram" : "diagram_" + r.spec.variant;
+    const std::string stem = stem_of_dot.empty() ? "diagram" : "diagram_" + scenario::ToString(r.spec.variant);
     stem_of_dot[dot] = stem;
-    AddLoopDiagram(out, r.problem, report_name + " (" + r.spec.variant + ")", stem);
+    AddLoopDiagram(out, r.problem, report_name + " (" + scenario::ToString(r.spec.variant) + ")", stem);
   }
 }
 
-JobOutput RunBlockDiagram(const scenario::Scenario& s) {
-  const scenario::DiagramSpec spec = scenario::ParseDiagramSpec(s);
+JobOutput RunBlockDiagram(const scenario::Scenario& s, const scenario::DiagramSpec& spec) {
   JobOutput out;
   const std::string fig = "figure" + std::to_string(spec.figure);
   out.title = s.name + ": " + spec.title;
-  const DrawnLoop loop = spec.of->kind == "simulation" ? FromSimulation(spec) : FromApproach(spec);
+  const DrawnLoop loop = spec.of->kind() == scenario::Kind::kSimulation ? FromSimulation(spec) : FromApproach(spec);
   if (!loop.ok) {
     out.solver_failures = true;
     out.summary = fig + ": the loop of " + spec.of_file + " was not built: " + loop.message;

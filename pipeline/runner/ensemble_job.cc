@@ -346,8 +346,7 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
   return out;
 }
 
-JobOutput RunEnsemble(const scenario::Scenario& s) {
-  const scenario::EnsembleSpec spec = scenario::ParseEnsembleSpec(s);
+JobOutput RunEnsemble(const scenario::Scenario& s, const scenario::EnsembleSpec& spec) {
   const ensemble::PreparedEnsemble e = ensemble::PrepareEnsemble(spec.plan);
   if (!e.ok()) {
     JobOutput out;

@@ -29,9 +29,9 @@ struct Loaded {
 
 Loaded Load(const std::string& file, long long members_override) {
   Loaded l{scenario::LoadScenario(file), {}};
-  if (l.s.kind != "ensemble")
+  if (l.s.kind() != scenario::Kind::kEnsemble)
     throw InputError(file, "kind", 0, "kind ensemble for `smc_repro ensemble` / `merge`");
-  l.spec = scenario::ParseEnsembleSpec(l.s);
+  l.spec = l.s.Spec<scenario::EnsembleSpec>();
   if (members_override < 0) throw InputError(file, "--members", 0, "a positive member count");
   if (members_override > 0) {
     l.spec.plan.members = static_cast<std::uint64_t>(members_override);
@@ -42,12 +42,14 @@ Loaded Load(const std::string& file, long long members_override) {
   }
   // An integer in every path (YAML numbers are read as doubles): the fingerprint of the
   // resolved scenario must not depend on whether the count was overridden.
-  l.s.resolved["ensemble"]["members"] = l.spec.plan.members;
+  nlohmann::json resolved = l.s.resolved();
+  resolved["ensemble"]["members"] = l.spec.plan.members;
+  l.s.resolved_json = std::make_shared<const nlohmann::json>(std::move(resolved));
   return l;
 }
 
 ensemble::MembersFileHeader Header(const Loaded& l, std::uint64_t shard, std::uint64_t shards) {
-  return {l.s.name, ensemble::Fingerprint(l.s.resolved.dump()), l.spec.plan.seed,
+  return {l.s.name, ensemble::Fingerprint(l.s.resolved().dump()), l.spec.plan.seed,
           l.spec.plan.members, shard, shards};
 }
 
@@ -113,7 +115,7 @@ void Finish(const scenario::Scenario& s, JobOutput& out, report::Provenance prov
   prov.wall_time_s = wall_s;
   prov.process_time_s = cpu_s;
   nlohmann::json result = out.result;
-  result["scenario"] = s.resolved;
+  result["scenario"] = s.resolved();
   result["provenance"] = report::ToJson(prov);
   result["execution"] = {{"members_computed_here", members_run},
                          {"workers", workers},
@@ -212,7 +214,7 @@ int MergeEnsembleCommand(const std::string& scenario_file, const std::vector<std
   }
   if (shards.empty()) throw InputError(scenario_file, "--shards", 0, "at least one shard file");
   Loaded l = Load(scenario_file, static_cast<long long>(shards[0].header.members));
-  const std::string fp = ensemble::Fingerprint(l.s.resolved.dump());
+  const std::string fp = ensemble::Fingerprint(l.s.resolved().dump());
   if (shards[0].header.fingerprint != fp)
     throw InputError(files[0], "--shards", 0,
                      "shards of this scenario as it is now (fingerprint " + fp + ", the shard has " +

@@ -88,10 +88,9 @@ std::string FormatComplex(const std::complex<double>& z, int decimals) {
   return s + (z.imag() < 0 ? "-" : "+") + FormatNumber(std::abs(z.imag()), decimals) + "i";
 }
 
-JobOutput RunGainAudit(const scenario::Scenario& s) {
+JobOutput RunGainAudit(const scenario::Scenario& s, const scenario::AuditSpec& spec) {
   JobOutput out;
   const compare::Reference ref(s.reference_file);
-  const scenario::AuditSpec& spec = *s.audit;
   const std::vector<int> planes = {kBow, kStern};
   Eigen::MatrixXd Ks_printed(2, 2);
   {

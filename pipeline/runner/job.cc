@@ -2,15 +2,43 @@
 
 #include <chrono>
 #include <ctime>
+#include <nlohmann/json.hpp>
 
 #include "pipeline/common/one_line.h"
 
 namespace smc::runner {
+namespace {
+
+template <class... Fs>
+struct Overloaded : Fs... {
+  using Fs::operator()...;
+};
+template <class... Fs>
+Overloaded(Fs...) -> Overloaded<Fs...>;
+
+JobOutput RunKind(const scenario::Scenario& s) {
+  using namespace scenario;
+  return std::visit(
+      Overloaded{
+          [&](const SteadyStateSpec& spec) { return RunSteadyState(s, spec); },
+          [&](const ControlLawsSpec& spec) { return RunControlLaws(s, spec); },
+          [&](const AuditSpec& spec) { return RunGainAudit(s, spec); },
+          [&](const SimulationSpec& spec) { return RunSimulation(s, spec); },
+          [&](const ApproachScenario& spec) { return RunApproach(s, spec); },
+          [&](const OptimisationScenario& spec) { return RunOptimisation(s, spec); },
+          [&](const SummaryScenario& spec) { return RunComparisonSummary(s, spec); },
+          [&](const EnsembleSpec& spec) { return RunEnsemble(s, spec); },
+          [&](const DiagramSpec& spec) { return RunBlockDiagram(s, spec); },
+      },
+      s.spec);
+}
+
+}  // namespace
 
 std::string ReportHeader(const scenario::Scenario& s, const std::string& title,
                          const report::Provenance& p) {
   std::string md = "# " + title + "\n\n" + s.description + "\n\n";
-  md += "Scenario `" + s.file + "` (kind `" + s.kind + "`), model `" + s.model_file + "`";
+  md += "Scenario `" + s.file + "` (kind `" + scenario::ToString(s.kind()) + "`), model `" + s.model_file + "`";
   if (!s.reference_file.empty()) md += ", published numbers from `" + s.reference_file + "`";
   md += ". Revision " + p.git_revision + ", " + p.started_utc + ", host " + p.host +
         "; the resolved scenario and library versions are in result.json.\n\n";
@@ -21,21 +49,7 @@ JobOutput RunJob(const scenario::Scenario& s) {
   report::Provenance prov = report::CollectProvenance();
   const auto wall0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
-  JobOutput out;
-  if (s.kind == "steady_state") out = RunSteadyState(s);
-  else if (s.kind == "control_laws") out = RunControlLaws(s);
-  else if (s.kind == "gain_audit") out = RunGainAudit(s);
-  else if (s.kind == "simulation") out = RunSimulation(s);
-  else if (s.kind == "approach") out = RunApproach(s);
-  else if (s.kind == "optimisation") out = RunOptimisation(s);
-  else if (s.kind == "comparison_summary") out = RunComparisonSummary(s);
-  else if (s.kind == "ensemble") out = RunEnsemble(s);
-  else if (s.kind == "block_diagram") out = RunBlockDiagram(s);
-  else {
-    out.title = s.name + ": kind '" + s.kind + "' is not implemented in this build";
-    out.markdown = "Nothing was computed.\n";
-    out.solver_failures = true;
-  }
+  JobOutput out = RunKind(s);
   prov.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   prov.process_time_s = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
   // No addresses anywhere (one_line.h): two runs of the same failing scenario give the same
@@ -45,7 +59,7 @@ JobOutput RunJob(const scenario::Scenario& s) {
   out.title = AsOneLine(out.title);
   out.summary = AsOneLine(out.summary);
   nlohmann::json result = out.result;
-  result["scenario"] = s.resolved;
+  result["scenario"] = s.resolved();
   result["provenance"] = report::ToJson(prov);
   result["summary"] = {{"cells_compared", out.cells_compared},
                        {"cells_outside_tolerance", out.cells_exceeding},

@@ -27,17 +27,19 @@ struct JobOutput {
   std::vector<std::string> not_converged;
 };
 
-JobOutput RunSteadyState(const scenario::Scenario& s);   // steady_state_job.cc
-JobOutput RunControlLaws(const scenario::Scenario& s);   // control_laws_job.cc
-JobOutput RunGainAudit(const scenario::Scenario& s);     // gain_audit_job.cc
-JobOutput RunSimulation(const scenario::Scenario& s);    // simulation_job.cc (Figures 28-33)
-JobOutput RunApproach(const scenario::Scenario& s);      // approach_job.cc (Figures 35-36)
-JobOutput RunOptimisation(const scenario::Scenario& s);  // optimisation_job.cc (Tables 15-17, Figures 37-39)
-JobOutput RunComparisonSummary(const scenario::Scenario& s);  // summary_job.cc (Table 18)
-JobOutput RunEnsemble(const scenario::Scenario& s);      // ensemble_job.cc (issue 10)
-JobOutput RunBlockDiagram(const scenario::Scenario& s);  // diagram_job.cc (Figures 27, 34)
+// One job per kind, each given its typed spec (scenario.h KindSpec); RunJob dispatches by
+// type (std::visit in job.cc), so a kind without a job does not compile.
+JobOutput RunSteadyState(const scenario::Scenario& s, const scenario::SteadyStateSpec& spec);  // steady_state_job.cc
+JobOutput RunControlLaws(const scenario::Scenario& s, const scenario::ControlLawsSpec& spec);  // control_laws_job.cc
+JobOutput RunGainAudit(const scenario::Scenario& s, const scenario::AuditSpec& spec);  // gain_audit_job.cc
+JobOutput RunSimulation(const scenario::Scenario& s, const scenario::SimulationSpec& spec);  // simulation_job.cc (Figures 28-33)
+JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScenario& spec);  // approach_job.cc (Figures 35-36)
+JobOutput RunOptimisation(const scenario::Scenario& s, const scenario::OptimisationScenario& spec);  // optimisation_job.cc (Tables 15-17, Figures 37-39)
+JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::SummaryScenario& spec);  // summary_job.cc (Table 18)
+JobOutput RunEnsemble(const scenario::Scenario& s, const scenario::EnsembleSpec& spec);  // ensemble_job.cc (issue 10)
+JobOutput RunBlockDiagram(const scenario::Scenario& s, const scenario::DiagramSpec& spec);  // diagram_job.cc (Figures 27, 34)
 
-// Dispatch on s.kind; adds result.json with the resolved scenario and provenance.
+// The kind's job; adds result.json with the resolved scenario and provenance.
 JobOutput RunJob(const scenario::Scenario& s);
 
 // Markdown header common to every table.md: title, description, provenance, inputs.

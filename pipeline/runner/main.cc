@@ -45,7 +45,7 @@ std::string IndexMarkdown(const std::vector<scenario::Scenario>& scenarios,
       "the resolved scenario and the provenance.\n\n| report | kind | title | summary |\n|---|---|---|---|\n";
   for (size_t i = 0; i < scenarios.size(); ++i)
     md += "| [" + scenarios[i].name + "](" + scenarios[i].name + "/table.md) | " +
-          scenarios[i].kind + " | " + outputs[i].title + " | " + outputs[i].summary + " |\n";
+          scenario::ToString(scenarios[i].kind()) + " | " + outputs[i].title + " | " + outputs[i].summary + " |\n";
   bool any_figure = false;
   for (size_t i = 0; i < scenarios.size(); ++i)
     for (const auto& f : outputs[i].figures) {
@@ -70,7 +70,7 @@ int Reproduce(const std::string& dir, const std::string& out, int jobs, bool str
   report::CheckFileTarget((fs::path(out) / "index.md").string(), kIndexHeading);
   runner::Milestone("reproduce: " + std::to_string(scenarios.size()) + " scenarios into " + out);
   const auto outputs = ParallelMap(scenarios, jobs, [](const scenario::Scenario& s) {
-    runner::Milestone("running " + s.name + " (" + s.kind + ")");
+    runner::Milestone("running " + s.name + " (" + scenario::ToString(s.kind()) + ")");
     return runner::RunJob(s);
   });
   runner::Outcome all;
@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
     if (*merge) return runner::MergeEnsembleCommand(scenario_file, shard_files, out_dir);
     if (*check) {
       const scenario::Scenario s = scenario::LoadScenario(scenario_file);
-      std::cout << s.resolved.dump(2) << "\n";
+      std::cout << s.resolved().dump(2) << "\n";
     }
     return runner::kExitDone;
   });

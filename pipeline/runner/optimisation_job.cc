@@ -623,8 +623,7 @@ JobOutput FigureJob(const scenario::Scenario& s, const scenario::OptimisationSce
 
 }  // namespace
 
-JobOutput RunOptimisation(const scenario::Scenario& s) {
-  const scenario::OptimisationScenario o = scenario::ParseOptimisationScenario(s);
+JobOutput RunOptimisation(const scenario::Scenario& s, const scenario::OptimisationScenario& o) {
   return o.figure ? FigureJob(s, o) : TableJob(s, o);
 }
 

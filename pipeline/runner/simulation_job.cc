@@ -18,6 +18,7 @@ namespace {
 
 using compare::FormatNumber;
 using scenario::SimulationRun;
+using scenario::Variant;
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -78,25 +79,28 @@ nlohmann::json JsonNumber(double v) {
   return v;
 }
 
-std::string VariantText(const std::string& v) {
-  if (v == "basic") return "basic";
-  if (v == "linear") return "linear law alone (eta = 0)";
-  if (v == "feedforward_nonlinear") return "feedforward, nonlinear S_f";
-  if (v == "feedforward_linear") return "feedforward, linear S_f";
-  return "integral";
+std::string VariantText(Variant v) {
+  switch (v) {
+    case Variant::kBasic: return "basic";
+    case Variant::kLinear: return "linear law alone (eta = 0)";
+    case Variant::kFeedforwardNonlinear: return "feedforward, nonlinear S_f";
+    case Variant::kFeedforwardLinear: return "feedforward, linear S_f";
+    case Variant::kIntegral: return "integral";
+  }
+  return "?";
 }
 
-std::string LegendLabel(const PreparedRun& r, const std::string& controller_variant) {
+std::string LegendLabel(const PreparedRun& r, Variant controller_variant) {
   std::string l = "η/η_crit = " + compare::FormatNumber(r.spec.eta_over_eta_crit, 1);
   if (r.eta == 0.0) l = "η = 0 (linear part of the law alone)";
-  if (r.spec.variant != controller_variant && r.spec.variant != "linear")
-    l += r.spec.variant == "feedforward_linear"      ? " (linear S_f)"
-         : r.spec.variant == "feedforward_nonlinear" ? " (nonlinear S_f)"
-                                                     : " (" + r.spec.variant + ")";
+  if (r.spec.variant != controller_variant && r.spec.variant != Variant::kLinear)
+    l += r.spec.variant == Variant::kFeedforwardLinear      ? " (linear S_f)"
+         : r.spec.variant == Variant::kFeedforwardNonlinear ? " (nonlinear S_f)"
+                                                            : " (" + ToString(r.spec.variant) + ")";
   return l;
 }
 
-RunTarget MakeTarget(const steady::Request& rq, double eta, const std::string& variant,
+RunTarget MakeTarget(const steady::Request& rq, double eta, Variant variant,
                      double eta_crit, std::optional<double> z_settled_override) {
   RunTarget t;
   t.row = steady::SolveSteadyState(rq, steady::Mode::kConsistent, eta);
@@ -108,7 +112,7 @@ RunTarget MakeTarget(const steady::Request& rq, double eta, const std::string& v
   t.state.theta_rad = t.row.theta_rad;
   t.state.delta_stern_rad = t.row.delta_rad;
   const bool settled = eta >= eta_crit && eta > 0.0;
-  if (variant == "integral") {
+  if (variant == Variant::kIntegral) {
     t.kind = settled ? RunTarget::Kind::kSettled : RunTarget::Kind::kWindup;
     t.state.z_ft = t.row.z_ft;  // 0 (= z_cmd) when settled; Eq. 199 otherwise
     if (!settled) t.zIdot_ft_s = t.row.z_ft;
@@ -153,8 +157,12 @@ const char* ToString(CrossCheckStatus status) {
 }
 
 PreparedFigure PrepareFigure(const scenario::Scenario& s) {
+  return PrepareFigure(s, s.Spec<scenario::SimulationSpec>());
+}
+
+PreparedFigure PrepareFigure(const scenario::Scenario& s, const scenario::SimulationSpec& simulation) {
   PreparedFigure f;
-  f.spec = scenario::ParseSimulationSpec(s);
+  f.spec = simulation;
   const scenario::SimulationSpec& spec = f.spec;
   const double F_d = spec.disturbance.F_d_ft_s2, M_d = spec.disturbance.M_d_rad_s2;
   if (!spec.published_eta_crit.empty()) {
@@ -178,9 +186,9 @@ PreparedFigure PrepareFigure(const scenario::Scenario& s) {
   f.eta_crit_as_printed = steady::CriticalGain(rq, steady::Mode::kAsPrinted);
   f.eta_crit_linear = steady::CriticalGain(rq, steady::Mode::kLinear);
   const steady::EtaCrit& used =
-      spec.eta_crit_mode == "consistent" ? f.eta_crit_consistent : f.eta_crit_as_printed;
+      spec.eta_crit_mode == steady::Mode::kConsistent ? f.eta_crit_consistent : f.eta_crit_as_printed;
   if (!used.ok) {
-    f.message = "critical gain (" + spec.eta_crit_mode + ") not solved: " + used.status;
+    f.message = "critical gain (" + steady::ToString(spec.eta_crit_mode) + ") not solved: " + used.status;
     return f;
   }
   f.eta_crit = used.value;
@@ -199,7 +207,7 @@ PreparedFigure PrepareFigure(const scenario::Scenario& s) {
   for (const SimulationRun& run : spec.runs) {
     PreparedRun r;
     r.spec = run;
-    r.eta = run.variant == "linear" ? 0.0 : run.eta_over_eta_crit * f.eta_crit;
+    r.eta = run.variant == Variant::kLinear ? 0.0 : run.eta_over_eta_crit * f.eta_crit;
     sim::Problem& p = r.problem;
     p.model = s.model;
     p.law = law;
@@ -209,7 +217,7 @@ PreparedFigure PrepareFigure(const scenario::Scenario& s) {
     p.initial_integral_ft_s = spec.initial.zI_ft_s;
     p.disturbance = source;
     std::optional<double> z_settled;
-    if (run.variant == "feedforward_nonlinear") {
+    if (run.variant == Variant::kFeedforwardNonlinear) {
       if (!settled.ok) {
         r.target.status = "settled branch for S_f not solved: " + settled.status;
       } else {
@@ -219,7 +227,7 @@ PreparedFigure PrepareFigure(const scenario::Scenario& s) {
         p.feedforward.sigma_offset = Eigen::VectorXd::Constant(1, *r.feedforward_S_f);
         z_settled = 0.0;
       }
-    } else if (run.variant == "feedforward_linear") {
+    } else if (run.variant == Variant::kFeedforwardLinear) {
       auto g = [&](const steady::Row& u) {  // Eq. 192-193: S_f per unit disturbance
         return OffsetFromSettled(law, r.eta, u.w_ft_s, u.theta_rad, u.delta_rad);
       };
@@ -230,7 +238,7 @@ PreparedFigure PrepareFigure(const scenario::Scenario& s) {
         z_settled = SettledDepthWithOffset(law, r.eta, settled, r.feedforward_G->dot(
                                                                     Eigen::Vector2d(F_d, M_d)));
     }
-    const bool ff_failed = run.variant == "feedforward_nonlinear" && !r.feedforward_S_f;
+    const bool ff_failed = run.variant == Variant::kFeedforwardNonlinear && !r.feedforward_S_f;
     if (!ff_failed) r.target = MakeTarget(rq, r.eta, run.variant, f.eta_crit_consistent.value,
                                           z_settled);
     f.runs.push_back(std::move(r));
@@ -356,8 +364,8 @@ render::FigureSpec PathFigure(const PreparedFigure& f, const std::vector<RunOutc
                                ? "F_d = " + FormatNumber(d.F_d_ft_s2, 3) + " ft/s²"
                                : "F_d = " + FormatNumber(d.F_d_ft_s2, 3) + " ft/s², M_d = " +
                                      FormatNumber(d.M_d_rad_s2, 4) + " rad/s²";
-  panel.title = (spec.controller.variant == "integral" ? "Integral sliding mode law (Eq. 201-202)"
-                 : spec.controller.variant.rfind("feedforward", 0) == 0
+  panel.title = (spec.controller.variant == Variant::kIntegral ? "Integral sliding mode law (Eq. 201-202)"
+                 : scenario::IsFeedforward(spec.controller.variant)
                      ? "Sliding mode law with feedforward (Eq. 186-190)"
                      : "Sliding mode law (Eq. 186-188)") +
                 std::string(", ") + dist + ", η_crit = " + FormatNumber(f.eta_crit, 4) +
@@ -374,7 +382,7 @@ render::FigureSpec PathFigure(const PreparedFigure& f, const std::vector<RunOutc
     render::Series series;
     series.label = LegendLabel(f.runs[i], spec.controller.variant);
     if (!runs[i].result.ok()) series.label += " [" + std::string(sim::ToString(runs[i].result.status)) + "]";
-    series.dashed = f.runs[i].spec.variant == "feedforward_linear";
+    series.dashed = f.runs[i].spec.variant == Variant::kFeedforwardLinear;
     for (std::size_t k = 0; k < s.size(); ++k) {
       series.x.push_back(s.x_e_ft[k]);
       series.y.push_back(s.z_ft[k]);
@@ -414,7 +422,7 @@ JobOutput AssembleFigureReport(const scenario::Scenario& s, const PreparedFigure
     if (c.ok && f.published_eta_crit) {
       const double pct = 100.0 * (c.value - *f.published_eta_crit) / *f.published_eta_crit;
       dev = compare::FormatPercent(pct);
-      if (mode == spec.checked_eta_crit_mode) {
+      if (mode == steady::ToString(spec.checked_eta_crit_mode)) {
         const bool within = std::abs(pct) <= spec.eta_crit_tolerance_percent;
         ++out.cells_compared;
         out.cells_exceeding += !within;
@@ -423,7 +431,7 @@ JobOutput AssembleFigureReport(const scenario::Scenario& s, const PreparedFigure
       }
     }
     if (!c.ok) note = "not solved: " + c.status;
-    if (mode == spec.eta_crit_mode) note += std::string(note.empty() ? "" : "; ") + "the runs use this one";
+    if (mode == steady::ToString(spec.eta_crit_mode)) note += std::string(note.empty() ? "" : "; ") + "the runs use this one";
     crit.Row({mode, c.ok ? FormatNumber(c.value, 5) : "-",
               f.published_eta_crit ? f.published_eta_crit_text : "", dev, note});
   };
@@ -443,7 +451,7 @@ JobOutput AssembleFigureReport(const scenario::Scenario& s, const PreparedFigure
     const RunOutcome& ro = runs[i];
     const sim::Samples& smp = ro.result.samples;
     nlohmann::json rj = {{"label", pr.spec.label},
-                         {"variant", pr.spec.variant},
+                         {"variant", ToString(pr.spec.variant)},
                          {"eta", pr.eta},
                          {"eta_over_eta_crit", pr.spec.eta_over_eta_crit},
                          {"status", sim::ToString(ro.result.status)},
@@ -551,7 +559,7 @@ JobOutput AssembleFigureReport(const scenario::Scenario& s, const PreparedFigure
       {"law", {{"S", law.S.col(0).transpose().eval()}, {"K", law.K.row(0).eval()},
                {"Ks", law.Ks(0, 0)}, {"phi", law.phi(0)}, {"delta_max_rad", law.delta_max_rad}}},
       {"disturbance", {{"F_d", spec.disturbance.F_d_ft_s2}, {"M_d", spec.disturbance.M_d_rad_s2}}},
-      {"eta_crit", {{"used", f.eta_crit}, {"mode", spec.eta_crit_mode},
+      {"eta_crit", {{"used", f.eta_crit}, {"mode", steady::ToString(spec.eta_crit_mode)},
                     {"consistent", f.eta_crit_consistent.ok ? nlohmann::json(f.eta_crit_consistent.value) : nlohmann::json(f.eta_crit_consistent.status)},
                     {"as_printed", f.eta_crit_as_printed.ok ? nlohmann::json(f.eta_crit_as_printed.value) : nlohmann::json(f.eta_crit_as_printed.status)},
                     {"linear", f.eta_crit_linear.value},
@@ -604,7 +612,7 @@ JobOutput AssembleFigureReport(const scenario::Scenario& s, const PreparedFigure
   for (int i = 0; i < law.K.cols(); ++i) md += (i ? ", " : "") + FormatNumber(law.K(0, i), 4);
   md += "], Ks = -(S^T B)^-1 = " + FormatNumber(law.Ks(0, 0), 4) + ", phi = " +
         FormatNumber(law.phi(0), 2) + ", |delta| <= " + FormatNumber(law.delta_max_rad, 2) +
-        " rad; eta = (eta/eta_crit) x eta_crit (" + spec.eta_crit_mode + ").\n\n";
+        " rad; eta = (eta/eta_crit) x eta_crit (" + steady::ToString(spec.eta_crit_mode) + ").\n\n";
   md += "## Critical switching gain (Eq. 179)\n\n" + crit.Markdown() + "\n";
   md += "## Runs and their steady-state cross-check\n\n";
   md += "Final state at the end of each run. A run with eta >= eta_crit must settle on the "
@@ -628,8 +636,8 @@ JobOutput AssembleFigureReport(const scenario::Scenario& s, const PreparedFigure
   return out;
 }
 
-JobOutput RunSimulation(const scenario::Scenario& s) {
-  const PreparedFigure figure = PrepareFigure(s);
+JobOutput RunSimulation(const scenario::Scenario& s, const scenario::SimulationSpec& spec) {
+  const PreparedFigure figure = PrepareFigure(s, spec);
   JobOutput out = AssembleFigureReport(s, figure, SimulateFigure(figure));
   AddLoopDiagrams(out, figure, s.name);  // diagram.svg of the loops as run (diagram_job.h)
   return out;

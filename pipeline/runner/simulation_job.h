@@ -90,8 +90,9 @@ struct RunOutcome {
   CrossCheck check;
 };
 
-// Throws InputError for a bad scenario; stage failures are reported in ok / message.
+// Stage failures are reported in ok / message. The first form takes the scenario's own spec.
 PreparedFigure PrepareFigure(const scenario::Scenario& s);
+PreparedFigure PrepareFigure(const scenario::Scenario& s, const scenario::SimulationSpec& spec);
 
 // Every run, in order, with its cross-check (a failed run does not stop the others).
 std::vector<RunOutcome> SimulateFigure(const PreparedFigure& figure);

@@ -158,8 +158,7 @@ std::string RoundingVerdict(bool inside) {
 
 }  // namespace
 
-JobOutput RunSteadyState(const scenario::Scenario& s) {
-  const scenario::SteadyStateSpec& spec = *s.steady_state;
+JobOutput RunSteadyState(const scenario::Scenario& s, const scenario::SteadyStateSpec& spec) {
   JobOutput out;
   design::LawRequest lr = spec.controller.law;
   lr.eta.assign(lr.planes.size(), 1.0);

@@ -85,8 +85,7 @@ std::string ProtocolVerdicts(const scenario::Scenario& s, const scenario::Summar
 
 }  // namespace
 
-JobOutput RunComparisonSummary(const scenario::Scenario& s) {
-  const scenario::SummaryScenario sc = scenario::ParseSummaryScenario(s);
+JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::SummaryScenario& sc) {
   JobOutput out;
   const compare::Reference ref(s.reference_file);
   const std::vector<periscope::Case>& cases = sc.sea.cases;

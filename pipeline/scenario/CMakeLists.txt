@@ -1,4 +1,5 @@
-add_library(smc_scenario scenario.cc simulation_spec.cc integrator_spec.cc periscope_spec.cc optimisation_spec.cc ensemble_spec.cc
-            diagram_spec.cc)
+# The loader (scenario.cc) and one *_spec.cc per kind's sections (plus common_spec.cc).
+file(GLOB spec_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_spec.cc)
+add_library(smc_scenario scenario.cc yaml_defaults.cc ${spec_sources})
 target_link_libraries(smc_scenario PUBLIC smc_design smc_models smc_common smc_simulate smc_periscope smc_ensemble
                       nlohmann_json::nlohmann_json)

@@ -2,14 +2,13 @@
 
 #include <filesystem>
 
-#include "pipeline/scenario/simulation_spec.h"
+#include "pipeline/common/strict_yaml.h"
+#include "pipeline/scenario/scenario.h"
 
 namespace smc::scenario {
 
-DiagramSpec ParseDiagramSpec(const Scenario& s) {
-  YamlMap root(s.extra, s.file, "");
-  for (const char* key : {"name", "kind", "description", "model", "reference"})
-    if (root.Has(key)) root.Raw(key);  // read by LoadScenario
+template <>
+DiagramSpec ParseSpec<DiagramSpec>(const Scenario& s, YamlMap& root) {
   YamlMap m = root.Map("diagram");
   DiagramSpec d;
   d.figure = m.Integer("figure");
@@ -20,17 +19,18 @@ DiagramSpec ParseDiagramSpec(const Scenario& s) {
   if (!std::filesystem::exists(d.of_file))
     m.Fail("of", "an existing scenario file, '" + d.of_file + "' is missing");
   auto drawn = std::make_shared<Scenario>(LoadScenario(d.of_file));
-  if (drawn->kind != "simulation" && drawn->kind != "approach")
-    m.Fail("of", "a scenario of kind simulation or approach, '" + of + "' is of kind " + drawn->kind);
+  if (drawn->kind() != Kind::kSimulation && drawn->kind() != Kind::kApproach)
+    m.Fail("of", "a scenario of kind simulation or approach, '" + of + "' is of kind " +
+                     ToString(drawn->kind()));
   if (m.Has("run")) {
     d.run = m.Integer("run");
-    const int runs = drawn->kind == "simulation" ? int(ParseSimulationSpec(*drawn).runs.size()) : 1;
+    const int runs = drawn->kind() == Kind::kSimulation
+                         ? int(drawn->Spec<SimulationSpec>().runs.size()) : 1;
     if (d.run < 0 || d.run >= runs)
       m.Fail("run", "a run index from 0 to " + std::to_string(runs - 1) + " of '" + of + "'");
   }
   d.of = std::move(drawn);
   m.Finish();
-  root.Finish();
   return d;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // The section of a `kind: block_diagram` scenario (Figures 27 and 34; format in
-// scenarios/README.md), parsed strictly from Scenario::extra:
+// scenarios/README.md), parsed strictly at load time:
 //
 //   diagram:
 //     figure: 27                 # file stem figure27 (a positive integer)
@@ -14,11 +14,12 @@
 #include <memory>
 #include <string>
 
-#include "pipeline/scenario/scenario.h"
+#include "pipeline/scenario/kind.h"
 
 namespace smc::scenario {
 
 struct DiagramSpec {
+  static constexpr Kind kKind = Kind::kBlockDiagram;
   int figure = 0;
   std::string title;
   std::string of_file;             // resolved path
@@ -28,6 +29,7 @@ struct DiagramSpec {
 
 // Throws InputError (file, key, line, expectation) on any defect, including one of the drawn
 // scenario (its own file and key) and a run index outside its cases.
-DiagramSpec ParseDiagramSpec(const Scenario& s);
+template <>
+DiagramSpec ParseSpec<DiagramSpec>(const Scenario& header, YamlMap& root);
 
 }  // namespace smc::scenario

@@ -6,6 +6,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "pipeline/common/strict_yaml.h"
+#include "pipeline/scenario/scenario.h"
+
 namespace smc::scenario {
 namespace {
 
@@ -97,11 +100,12 @@ std::vector<ensemble::PlantCase> ParseCases(YamlMap& root) {
 }
 
 Variant ToVariant(YamlMap& ctrl_owner, const ControllerSpec& c) {
-  if (c.family_name == "state_feedback") return Variant::kStateFeedback;
-  if (c.variant == "basic") return Variant::kBasic;
-  if (c.variant == "integral") return Variant::kIntegral;
-  if (c.variant == "linear") return Variant::kLinear;
-  if (c.variant == "feedforward_nonlinear") return Variant::kFeedforwardNonlinear;
+  using scenario::Variant;
+  if (c.law.family == LawFamily::kStateFeedback) return ensemble::Variant::kStateFeedback;
+  if (c.variant == Variant::kBasic) return ensemble::Variant::kBasic;
+  if (c.variant == Variant::kIntegral) return ensemble::Variant::kIntegral;
+  if (c.variant == Variant::kLinear) return ensemble::Variant::kLinear;
+  if (c.variant == Variant::kFeedforwardNonlinear) return ensemble::Variant::kFeedforwardNonlinear;
   ctrl_owner.Fail("controller", "variant basic, feedforward_nonlinear, integral or linear "
                                 "(feedforward_linear is not available in ensembles)");
 }
@@ -124,7 +128,7 @@ std::vector<ensemble::DesignSpec> ParseDesigns(YamlMap& root, const SuboffModel&
     if (d.Has("eta_over_eta_crit")) {
       ds.eta_over_eta_crit = d.Number("eta_over_eta_crit");
       if (ds.eta_over_eta_crit < 0) d.Fail("eta_over_eta_crit", "a non-negative ratio");
-      if (c.family_name != "sliding_mode" || c.law.planes != std::vector<int>{kStern})
+      if (c.law.family != LawFamily::kSlidingMode || c.law.planes != std::vector<int>{kStern})
         d.Fail("eta_over_eta_crit", "a stern-plane sliding mode controller (Eq. 179)");
     }
     if (ds.variant == Variant::kFeedforwardNonlinear && !(ds.eta_over_eta_crit > 0))
@@ -186,18 +190,9 @@ std::vector<ClaimSpec> ParseClaims(YamlMap& root, const std::vector<ensemble::De
 
 }  // namespace
 
-EnsembleSpec ParseEnsembleSpec(const Scenario& s) {
-  static const std::vector<std::string> kSections = {"name", "kind", "description", "model",
-                                                     "reference", "ensemble"};
-  for (const auto& kv : s.extra) {
-    const std::string key = kv.first.Scalar();
-    if (std::find(kSections.begin(), kSections.end(), key) == kSections.end())
-      throw InputError(s.file, key, kv.second.Mark().line + 1,
-                       "only the section 'ensemble' with kind ensemble");
-  }
-  const YAML::Node node = s.extra["ensemble"];
-  if (!node.IsDefined()) throw InputError(s.file, "ensemble", 0, "an 'ensemble' section");
-  YamlMap root(node, s.file, "ensemble");
+template <>
+EnsembleSpec ParseSpec<EnsembleSpec>(const Scenario& s, YamlMap& scenario_root) {
+  YamlMap root = scenario_root.Map("ensemble");
   EnsembleSpec spec;
   ensemble::EnsemblePlan& p = spec.plan;
   p.nominal = s.model;

@@ -7,7 +7,8 @@
 
 #include "pipeline/common/resource_bounds.h"
 #include "pipeline/ensemble/ensemble.h"
-#include "pipeline/scenario/scenario.h"
+#include "pipeline/scenario/common_spec.h"
+#include "pipeline/scenario/kind.h"
 
 namespace smc::scenario {
 
@@ -22,6 +23,7 @@ struct ClaimSpec {
 };
 
 struct EnsembleSpec {
+  static constexpr Kind kKind = Kind::kEnsemble;
   ensemble::EnsemblePlan plan;
   double within_required_fraction = 0.95;  // "within +-1 ft" means at least this fraction of time
   std::uint64_t full_size_members = 0;     // the study's intended size (documented command)
@@ -33,7 +35,9 @@ struct EnsembleSpec {
 // is negative or too wide (member_plant.h ValidateSpread).
 // An ensemble past its resource bounds (resource_bounds.h: members x cases x designs runs
 // of duration / sample step samples, and their memory) is refused at `members`.
-EnsembleSpec ParseEnsembleSpec(const Scenario& s);
+// Reads the root's `ensemble` section.
+template <>
+EnsembleSpec ParseSpec<EnsembleSpec>(const Scenario& header, YamlMap& root);
 
 // Empty when `members` members of `spec` are within its bounds; otherwise the expectation
 // with the estimate (a member count given on the command line is checked with it too).

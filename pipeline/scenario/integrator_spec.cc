@@ -13,7 +13,7 @@ sim::IntegratorOptions ParseIntegrator(YamlMap& sim, RunLimits* limits) {
   if (!(o.rtol > 0 && o.rtol < 1)) sim.Fail("rtol", "a relative tolerance with 0 < rtol < 1");
   o.atol = sim.Number("atol");
   if (!(o.atol > 0)) sim.Fail("atol", "a positive absolute tolerance");
-  o.max_step_s = sim.OptionalNumber("max_step_s").value_or(0.0);
+  o.max_step_s = sim.NumberOr("max_step_s", 0.0);  // written back: resolved shows it
   if (o.max_step_s < 0) sim.Fail("max_step_s", "a non-negative step bound in s (0: none)");
   if (sim.Has("max_steps")) {  // bounds the cost of a pathological run (then a failure)
     o.max_steps = sim.Integer("max_steps");

@@ -2,7 +2,10 @@
 
 #include <filesystem>
 
+#include "pipeline/common/strict_yaml.h"
 #include "pipeline/scenario/periscope_spec.h"
+#include "pipeline/scenario/scenario.h"
+#include "pipeline/scenario/yaml_defaults.h"
 
 namespace smc::scenario {
 namespace {
@@ -15,11 +18,6 @@ std::string Relative(const std::string& scenario_file, const std::string& path) 
   const fs::path p(path);
   if (p.is_absolute()) return p.lexically_normal().string();
   return (fs::path(scenario_file).parent_path() / p).lexically_normal().string();
-}
-
-void SkipCommon(YamlMap& root) {
-  for (const char* key : {"name", "kind", "description", "model", "reference"})
-    if (root.Has(key)) root.Raw(key);  // read by LoadScenario
 }
 
 std::vector<periscope::Case> ParseCases(YamlMap& w) {
@@ -195,9 +193,8 @@ periscope::CaseCalibration CaseCalibrationOf(const SeaSpec& sea, const std::stri
   return c;
 }
 
-OptimisationScenario ParseOptimisationScenario(const Scenario& s) {
-  YamlMap root(s.extra, s.file, "");
-  SkipCommon(root);
+template <>
+OptimisationScenario ParseSpec<OptimisationScenario>(const Scenario& s, YamlMap& root) {
   OptimisationScenario o;
   if (root.Has("figure")) {
     o.figure = root.Integer("figure");
@@ -205,7 +202,8 @@ OptimisationScenario ParseOptimisationScenario(const Scenario& s) {
     const auto sources = root.Strings("sources");
     if (sources.size() != 1) root.Fail("sources", "one table scenario file, e.g. [table15.yaml]");
     const std::string src = Relative(s.file, sources[0]);
-    OptimisationScenario t = ParseOptimisationScenario(LoadScenario(src));
+    const OptimisationScenario t =
+        LoadNamedScenario(src, Kind::kOptimisation, root, "sources").Spec<OptimisationScenario>();
     if (t.table == 0) root.Fail("sources", "a table scenario (with 'table:'), not a figure");
     o.figure_case = root.Choice("case", kCaseNames);
     bool found = false;
@@ -221,7 +219,6 @@ OptimisationScenario ParseOptimisationScenario(const Scenario& s) {
     o.setup = t.setup;
     o.threads = t.threads;
     o.source_file = src;
-    root.Finish();
     return o;
   }
   o.table = root.Integer("table");
@@ -233,9 +230,10 @@ OptimisationScenario ParseOptimisationScenario(const Scenario& s) {
                             std::to_string(o.table));
   if (root.Has("sea_from")) {
     const std::string src = Relative(s.file, root.String("sea_from"));
-    const Scenario other = LoadScenario(src);
-    YamlMap oroot(other.extra, other.file, "");
-    o.sea = ParseSea(oroot, other.file);
+    const OptimisationScenario other =
+        LoadNamedScenario(src, Kind::kOptimisation, root, "sea_from").Spec<OptimisationScenario>();
+    if (other.table == 0) root.Fail("sea_from", "a table scenario (with 'table:'), not a figure");
+    o.sea = other.sea;
   } else {
     o.sea = ParseSea(root, s.file);
   }
@@ -274,19 +272,19 @@ OptimisationScenario ParseOptimisationScenario(const Scenario& s) {
   }
   o.spread = ParseSpread(root);
   o.replicates = ParseReplicates(root, o.threads);
-  root.Finish();
   return o;
 }
 
-SummaryScenario ParseSummaryScenario(const Scenario& s) {
-  YamlMap root(s.extra, s.file, "");
-  SkipCommon(root);
+template <>
+SummaryScenario ParseSpec<SummaryScenario>(const Scenario& s, YamlMap& root) {
   SummaryScenario o;
   const auto sources = root.Strings("sources");
   if (sources.size() != 3)
     root.Fail("sources", "the three table scenarios [table15.yaml, table16.yaml, table17.yaml]");
   for (std::size_t i = 0; i < sources.size(); ++i) {
-    o.sources.push_back(ParseOptimisationScenario(LoadScenario(Relative(s.file, sources[i]))));
+    o.sources.push_back(LoadNamedScenario(Relative(s.file, sources[i]), Kind::kOptimisation, root,
+                                          "sources")
+                            .Spec<OptimisationScenario>());
     if (o.sources.back().table != int(15 + i))
       root.Fail("sources", "Tables 15, 16, 17 in that order");
   }
@@ -323,7 +321,6 @@ SummaryScenario ParseSummaryScenario(const Scenario& s) {
   cl.Finish();
   o.spread = ParseSpread(root);
   o.protocol_verdict = root.BoolOr("protocol_verdict", false);
-  root.Finish();
   return o;
 }
 

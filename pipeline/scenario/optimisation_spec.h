@@ -1,7 +1,7 @@
 #pragma once
 // Scenario sections of the optimisation kinds (Tables 15-18, Figures 37-39; format in
-// scenarios/README_periscope.md, section "Optimisation scenarios"), parsed strictly from
-// Scenario::extra: an unknown, missing or out-of-range key is an InputError naming the file,
+// scenarios/README_periscope.md, section "Optimisation scenarios"), parsed strictly at load
+// time: an unknown, missing or out-of-range key is an InputError naming the file,
 // the key, the line and what was expected.
 //
 //   kind optimisation, `table: 15|16|17`: one scheme optimised in every case of `waves.cases`
@@ -23,7 +23,7 @@
 #include "pipeline/periscope/optimise_design.h"
 #include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/periscope/replicates.h"
-#include "pipeline/scenario/scenario.h"
+#include "pipeline/scenario/kind.h"
 
 namespace smc::scenario {
 
@@ -47,6 +47,7 @@ struct SeaSpec {
 periscope::CaseCalibration CaseCalibrationOf(const SeaSpec& sea, const std::string& case_name);
 
 struct OptimisationScenario {
+  static constexpr Kind kKind = Kind::kOptimisation;
   int table = 0;   // 15, 16 or 17 (0 for a figure)
   int figure = 0;  // 37, 38 or 39 (0 for a table)
   periscope::Scheme scheme = periscope::Scheme::kSmcBasic;
@@ -67,7 +68,8 @@ struct OptimisationScenario {
   std::string source_file;                 // a figure: the table scenario it shows
   std::string figure_case;                 // a figure: the case shown
 };
-OptimisationScenario ParseOptimisationScenario(const Scenario& s);
+template <>
+OptimisationScenario ParseSpec<OptimisationScenario>(const Scenario& header, YamlMap& root);
 
 struct FullStateRow {
   periscope::Scheme scheme = periscope::Scheme::kFullState;
@@ -76,6 +78,7 @@ struct FullStateRow {
 };
 
 struct SummaryScenario {
+  static constexpr Kind kKind = Kind::kComparisonSummary;
   std::vector<OptimisationScenario> sources;  // Tables 15, 16, 17 in that order
   SeaSpec sea;                                // that of sources[0]
   periscope::OptimisationSetup setup;         // for the full-state rows (objective per row)
@@ -89,6 +92,7 @@ struct SummaryScenario {
   // in their replicate studies (the sources' `replicates`).
   bool protocol_verdict = false;
 };
-SummaryScenario ParseSummaryScenario(const Scenario& s);
+template <>
+SummaryScenario ParseSpec<SummaryScenario>(const Scenario& header, YamlMap& root);
 
 }  // namespace smc::scenario

@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "pipeline/common/resource_bounds.h"
+#include "pipeline/common/strict_yaml.h"
+#include "pipeline/scenario/yaml_defaults.h"
 
 namespace smc::scenario {
 namespace {
@@ -14,8 +16,7 @@ void Positive(YamlMap& m, const std::string& key, double v) {
 }  // namespace
 
 bool ParseSecondOrder(YamlMap& m) {
-  if (!m.Has("second_order")) return false;
-  return m.Choice("second_order", {"mean", "slowly_varying"}) == "slowly_varying";
+  return ChoiceOr(m, "second_order", {"mean", "slowly_varying"}, "mean") == "slowly_varying";
 }
 
 periscope::SpreadOptions ParseSpread(YamlMap& root) {
@@ -61,7 +62,7 @@ periscope::Protocol ParsePeriscopeProtocol(YamlMap& m) {
   p.rtol = m.Number("rtol");
   p.atol = m.NumberOr("atol", p.atol);
   p.max_step_s = m.Number("max_step_s");
-  p.max_steps = m.Has("max_steps") ? m.Integer("max_steps") : p.max_steps;
+  p.max_steps = IntegerOr(m, "max_steps", static_cast<int>(p.max_steps));
   p.envelope_pitch_deg = m.NumberOr("envelope_pitch_deg", p.envelope_pitch_deg);
   std::string why;
   if (!p.IsValid(&why)) m.Fail("t_end_s", why);
@@ -79,12 +80,10 @@ CaseCalibrationSpec ParseCaseCalibration(YamlMap& m) {
   for (double e : eta)
     if (!(e >= 0)) d.Fail("eta", "non-negative switching gains [eta_1, eta_2]");
   c.design.eta = {eta[0], eta[1]};
-  if (d.Has("phi")) {
-    const auto phi = d.Vector("phi", 2);
-    for (double p : phi)
-      if (!(p > 0)) d.Fail("phi", "positive boundary-layer thicknesses [phi_1, phi_2]");
-    c.design.phi = {phi[0], phi[1]};
-  }
+  const auto phi = VectorOr(d, "phi", {c.design.phi(0), c.design.phi(1)});
+  for (double p : phi)
+    if (!(p > 0)) d.Fail("phi", "positive boundary-layer thicknesses [phi_1, phi_2]");
+  c.design.phi = {phi[0], phi[1]};
   c.design.trim.heavy_klb = d.Number("H_klb");
   c.design.trim.shift_aft_klb = d.Number("F_klb");
   d.Finish();
@@ -103,21 +102,21 @@ periscope::CalibrationOptions ParseCalibrationOptions(YamlMap& m) {
   Positive(m, "mean_tolerance_ft", o.mean_tolerance_ft);
   o.rms_tolerance_ft = m.Number("rms_tolerance_ft");
   Positive(m, "rms_tolerance_ft", o.rms_tolerance_ft);
-  if (m.Has("search")) {
-    YamlMap s = m.Map("search");
+  {
+    YamlMap s = MapOr(m, "search");
     o.a_min = s.NumberOr("a_min", o.a_min);
     Positive(s, "a_min", o.a_min);
     o.a_max = s.NumberOr("a_max", o.a_max);
     if (!(o.a_max > o.a_min)) s.Fail("a_max", "a number > a_min (" + std::to_string(o.a_min) + ")");
-    o.a_points = s.Has("a_points") ? s.Integer("a_points") : o.a_points;
+    o.a_points = IntegerOr(s, "a_points", o.a_points);
     if (o.a_points < 2) s.Fail("a_points", "an integer >= 2");
     o.b_max = s.NumberOr("b_max", o.b_max);
     Positive(s, "b_max", o.b_max);
-    o.b_points = s.Has("b_points") ? s.Integer("b_points") : o.b_points;
+    o.b_points = IntegerOr(s, "b_points", o.b_points);
     if (o.b_points < 2) s.Fail("b_points", "an integer >= 2");
-    o.refine_starts = s.Has("refine_starts") ? s.Integer("refine_starts") : o.refine_starts;
+    o.refine_starts = IntegerOr(s, "refine_starts", o.refine_starts);
     if (o.refine_starts < 0) s.Fail("refine_starts", "an integer >= 0");
-    o.max_iterations = s.Has("max_iterations") ? s.Integer("max_iterations") : o.max_iterations;
+    o.max_iterations = IntegerOr(s, "max_iterations", o.max_iterations);
     if (o.max_iterations < 1) s.Fail("max_iterations", "an integer >= 1");
     s.Finish();
   }
@@ -174,10 +173,8 @@ periscope::Design ParseSmcController(YamlMap& m) {
   return d;
 }
 
-ApproachScenario ParseApproachScenario(const Scenario& s) {
-  YamlMap root(s.extra, s.file, "");
-  for (const char* key : {"name", "kind", "description", "model", "reference"})
-    if (root.Has(key)) root.Raw(key);  // read by LoadScenario
+template <>
+ApproachScenario ParseSpec<ApproachScenario>(const Scenario&, YamlMap& root) {
   ApproachScenario a;
   a.figure = root.Integer("figure");
   if (a.figure != 35 && a.figure != 36) root.Fail("figure", "35 (path) or 36 (state parameters)");
@@ -200,7 +197,6 @@ ApproachScenario ParseApproachScenario(const Scenario& s) {
   if (!(a.claims.mean_depth_tolerance_ft >= 0))
     cl.Fail("mean_depth_tolerance_ft", "a non-negative tolerance in ft");
   cl.Finish();
-  root.Finish();
   return a;
 }
 

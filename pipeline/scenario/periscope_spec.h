@@ -1,6 +1,6 @@
 #pragma once
 // Scenario sections of the periscope-depth kinds (format: scenarios/README_periscope.md),
-// parsed strictly from Scenario::extra: an unknown, missing or out-of-range key is an
+// parsed strictly at load time: an unknown, missing or out-of-range key is an
 // InputError naming the file, the key, the line and what was expected.
 //   waves:        the sea case (case name, components, seed, band)
 //   calibration:  the initial design and targets to calibrate against (scenario inputs:
@@ -14,7 +14,7 @@
 #include "pipeline/periscope/calibration.h"
 #include "pipeline/periscope/evaluate.h"
 #include "pipeline/periscope/realisation_spread.h"
-#include "pipeline/scenario/scenario.h"
+#include "pipeline/scenario/kind.h"
 
 namespace smc::scenario {
 
@@ -82,6 +82,7 @@ struct ApproachClaims {
 };
 
 struct ApproachScenario {
+  static constexpr Kind kKind = Kind::kApproach;
   ApproachClaims claims;
   int figure = 35;
   periscope::Case sea_case;
@@ -90,6 +91,8 @@ struct ApproachScenario {
   periscope::Design design;
   periscope::SpreadOptions spread{0, 1000};  // the approach also in those realisations
 };
-ApproachScenario ParseApproachScenario(const Scenario& s);
+// figure, waves, calibration, approach, controller, realisation_spread (opt.), chapter_claims.
+template <>
+ApproachScenario ParseSpec<ApproachScenario>(const Scenario& header, YamlMap& root);
 
 }  // namespace smc::scenario

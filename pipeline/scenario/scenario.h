@@ -1,80 +1,70 @@
 #pragma once
-// Scenario files (scenarios/*.yaml, format in scenarios/README.md): what to compute,
-// loaded strictly into an immutable, fully resolved Scenario. Paths inside a
-// scenario are relative to the scenario file. Every defaulted key is written back
-// into `resolved`, which the reports store beside their numbers.
-#include <map>
-#include <nlohmann/json.hpp>
+// Scenario files (scenarios/*.yaml, format in scenarios/README.md): what to compute, loaded
+// strictly, once, into an immutable Scenario. The keys every kind has are fields here; the
+// kind's own sections are parsed at load time into one typed spec, an alternative of
+// KindSpec, which the kind's job receives (pipeline/runner/job.h dispatches by type).
+// Paths inside a scenario are relative to the scenario file. Every defaulted key is
+// written back into `resolved()`, which the reports store beside their numbers.
+//
+// Adding a kind (scenarios/README.md, "Adding a kind"): an enum value in kind.h (and its
+// spelling in scenario.cc), a spec struct with `static constexpr Kind kKind` and its parser
+// `ParseSpec<NewSpec>` (kind.h) in pipeline/scenario/NAME_spec.{h,cc},
+// the struct appended to KindSpec below, and a job (runner/job.h).
+#include <memory>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
-#include <vector>
+#include <variant>
 
 #include "models/suboff_model.h"
-#include "pipeline/common/strict_yaml.h"
-#include "pipeline/design/law_builder.h"
+#include "pipeline/scenario/common_spec.h"
+#include "pipeline/scenario/control_laws_spec.h"
+#include "pipeline/scenario/diagram_spec.h"
+#include "pipeline/scenario/ensemble_spec.h"
+#include "pipeline/scenario/gain_audit_spec.h"
+#include "pipeline/scenario/kind.h"
+#include "pipeline/scenario/optimisation_spec.h"
+#include "pipeline/scenario/periscope_spec.h"
+#include "pipeline/scenario/simulation_spec.h"
+#include "pipeline/scenario/steady_state_spec.h"
 
 namespace smc::scenario {
 
-struct ControllerSpec {
-  design::LawRequest law;       // planes, integral, law spec, phi, eta, delta_max, family
-  std::string variant;          // basic | feedforward_nonlinear | feedforward_linear | integral | linear
-  std::string family_name;      // sliding_mode | state_feedback
-};
-
-struct Disturbance {
-  double F_d_ft_s2 = 0.0;
-  double M_d_rad_s2 = 0.0;
-};
-
-struct Comparison {
-  std::string table;                          // key in the reference file, e.g. table13
-  std::map<std::string, double> tolerance;    // per column: percent (or absolute, see README)
-};
-
-struct SteadyStateSpec {
-  ControllerSpec controller;
-  Disturbance disturbance;
-  std::vector<double> eta_over_eta_crit;
-  int as_printed_sign_sigma = -1;
-};
-
-struct DesignCase {
-  std::string name;
-  std::string equations;         // e.g. "Eq. 186-187"
-  design::LawRequest law;
-  std::string printed;           // reference key: control_laws.NAME or tableNN.STAGE.CASE
-  double tolerance_percent = 2.0;
-};
-
-struct AuditSpec {
-  std::vector<std::string> tables;    // table15, table16, table17
-  double K_tolerance_percent = 0.5;
-  double eigenvalue_tolerance = 0.001;
-};
+// In the order of Kind (checked at compile time in scenario.cc).
+using KindSpec = std::variant<SteadyStateSpec, ControlLawsSpec, AuditSpec, SimulationSpec,
+                              ApproachScenario, OptimisationScenario, SummaryScenario,
+                              EnsembleSpec, DiagramSpec>;
 
 struct Scenario {
   std::string name;
-  std::string kind;               // steady_state | control_laws | gain_audit | ...
   std::string description;
   std::string file;
   std::string model_file;
-  std::string reference_file;
+  std::string reference_file;  // "" when the scenario has none
   SuboffModel model;
-  nlohmann::json resolved;        // the scenario as run, defaults filled in
   std::optional<Comparison> compare;
-  std::optional<SteadyStateSpec> steady_state;
-  std::vector<DesignCase> designs;
-  std::optional<AuditSpec> audit;
-  YAML::Node extra;               // kind-specific sections parsed by their own stage
+  KindSpec spec;  // the kind's sections, parsed
+
+  Kind kind() const { return static_cast<Kind>(spec.index()); }
+  // The scenario as run: the file's keys with every default filled in, paths resolved.
+  const nlohmann::json& resolved() const;
+  // The spec of kind T; std::logic_error when the scenario is of another kind.
+  template <class T>
+  const T& Spec() const {
+    if (const T* p = std::get_if<T>(&spec)) return *p;
+    throw std::logic_error("scenario " + file + " is of kind " + ToString(kind()) + ", not " +
+                           ToString(T::kKind));
+  }
+
+  std::shared_ptr<const nlohmann::json> resolved_json;  // set by LoadScenario
 };
 
 // Throws InputError (file, key, line, expectation) on any defect.
 Scenario LoadScenario(const std::string& path);
 
-// Parses a `controller:` mapping (shared by every kind that has one).
-ControllerSpec ParseController(YamlMap& map, const SuboffModel& model);
-
-// YAML -> JSON (numbers stay numbers, .inf stays a string).
-nlohmann::json YamlToJson(const YAML::Node& node);
+// LoadScenario(path) for a scenario named by another one's `key` (sources, sea_from): an
+// InputError at that key when it is not of kind `kind`.
+Scenario LoadNamedScenario(const std::string& path, Kind kind, YamlMap& from, const std::string& key);
 
 }  // namespace smc::scenario

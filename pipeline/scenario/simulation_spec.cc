@@ -2,23 +2,18 @@
 
 #include "pipeline/scenario/integrator_spec.h"
 
-#include <algorithm>
-
 #include <cmath>
 #include <numbers>
 #include <sstream>
+
+#include "pipeline/common/strict_yaml.h"
+#include "pipeline/scenario/scenario.h"
+#include "pipeline/scenario/yaml_defaults.h"
 
 namespace smc::scenario {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
-
-YamlMap Section(const Scenario& s, const std::string& key) {
-  const YAML::Node node = s.extra[key];
-  if (!node.IsDefined())
-    throw InputError(s.file, key, 0, "a '" + key + "' section (kind simulation)");
-  return YamlMap(node, s.file, key);
-}
 
 InitialState ParseInitial(YamlMap map, bool integral) {
   InitialState x;
@@ -45,26 +40,27 @@ std::vector<SimulationRun> ParseRuns(YamlMap& runs, const ControllerSpec& ctrl) 
   const YAML::Node list = runs.Raw("cases");
   if (!list.IsSequence() || list.size() == 0)
     runs.Fail("cases", "a list of runs, each {eta_over_eta_crit: R[, variant: V][, label: L]}");
-  const bool integral = ctrl.variant == "integral";
-  const std::vector<std::string> allowed =
-      integral ? std::vector<std::string>{"integral"}
-               : std::vector<std::string>{"basic", "feedforward_nonlinear", "feedforward_linear",
-                                          "linear"};
+  const bool integral = ctrl.variant == Variant::kIntegral;
+  const std::vector<Variant> allowed =
+      integral ? std::vector<Variant>{Variant::kIntegral}
+               : std::vector<Variant>{Variant::kBasic, Variant::kFeedforwardNonlinear,
+                                      Variant::kFeedforwardLinear, Variant::kLinear};
   std::vector<SimulationRun> out;
   for (size_t i = 0; i < list.size(); ++i) {
     YamlMap c(list[i], runs.file(), runs.KeyPath("cases") + "[" + std::to_string(i) + "]");
     SimulationRun r;
     r.eta_over_eta_crit = c.Number("eta_over_eta_crit");
     if (r.eta_over_eta_crit < 0) c.Fail("eta_over_eta_crit", "a non-negative ratio");
-    r.variant = c.Has("variant") ? c.Choice("variant", allowed) : ctrl.variant;
-    if (r.variant == "linear" && r.eta_over_eta_crit != 0)
+    c.StringOr("variant", ToString(ctrl.variant));  // the default, written back
+    r.variant = ParseVariant(c, "variant", allowed);
+    if (r.variant == Variant::kLinear && r.eta_over_eta_crit != 0)
       c.Fail("eta_over_eta_crit", "0 for the variant 'linear' (state feedback alone, eta = 0)");
-    if (r.variant.rfind("feedforward", 0) == 0 && r.eta_over_eta_crit == 0)
+    if (IsFeedforward(r.variant) && r.eta_over_eta_crit == 0)
       c.Fail("eta_over_eta_crit",
              "a positive ratio with feedforward: S_f (Eq. 190) divides by eta");
     std::string fallback = "eta/eta_crit=" + Ratio(r.eta_over_eta_crit);
-    if (r.variant != ctrl.variant) fallback += " " + r.variant;
-    r.label = c.Has("label") ? c.String("label") : fallback;
+    if (r.variant != ctrl.variant) fallback += " " + ToString(r.variant);
+    r.label = c.StringOr("label", fallback);
     for (char ch : r.label)
       if (ch == ',' || ch == '"' || ch == '\n' || static_cast<unsigned char>(ch) >= 0x80)
         c.Fail("label", "an ASCII label without commas or quotes (it is a CSV field)");
@@ -74,6 +70,11 @@ std::vector<SimulationRun> ParseRuns(YamlMap& runs, const ControllerSpec& ctrl) 
     out.push_back(r);
   }
   return out;
+}
+
+steady::Mode ParseEtaCritMode(YamlMap& map, const std::string& key) {
+  return map.Choice(key, {"consistent", "as_printed"}) == "consistent" ? steady::Mode::kConsistent
+                                                                       : steady::Mode::kAsPrinted;
 }
 
 bool ReferenceHas(const std::string& file, const std::string& dotted) {
@@ -89,45 +90,28 @@ bool ReferenceHas(const std::string& file, const std::string& dotted) {
 
 }  // namespace
 
-SimulationSpec ParseSimulationSpec(const Scenario& s) {
+template <>
+SimulationSpec ParseSpec<SimulationSpec>(const Scenario& s, YamlMap& root) {
   SimulationSpec spec;
-  // A section that belongs to another kind is an error, not silently ignored.
-  static const std::vector<std::string> kSections = {
-      "name",       "kind",       "description", "model",  "reference", "compare",
-      "controller", "crosscheck", "disturbance", "figure", "runs",      "simulation"};
-  for (const auto& kv : s.extra) {
-    const std::string key = kv.first.Scalar();
-    if (std::find(kSections.begin(), kSections.end(), key) == kSections.end()) {
-      const YAML::Mark mark = kv.second.Mark();
-      throw InputError(s.file, key, mark.line >= 0 ? mark.line + 1 : 0,
-                       "a section of kind simulation (controller, crosscheck, disturbance, "
-                       "figure, runs, simulation)");
-    }
-  }
   {
-    YamlMap ctrl = Section(s, "controller");
+    YamlMap ctrl = root.Map("controller");
     spec.controller = ParseController(ctrl, s.model);
     if (spec.controller.law.planes != std::vector<int>{kStern})
       ctrl.Fail("planes", "[stern]: Figures 28-33 use the stern planes alone (Eq. 186-203)");
-    if (spec.controller.family_name != "sliding_mode")
+    if (spec.controller.law.family != LawFamily::kSlidingMode)
       ctrl.Fail("family", "sliding_mode (Figures 28-33)");
   }
+  spec.disturbance = ParseDisturbance(root.Map("disturbance"));
   {
-    YamlMap d = Section(s, "disturbance");
-    spec.disturbance.F_d_ft_s2 = d.Number("F_d");
-    spec.disturbance.M_d_rad_s2 = d.Number("M_d");
-    d.Finish();
-  }
-  {
-    YamlMap sim = Section(s, "simulation");
+    YamlMap sim = root.Map("simulation");
     spec.integrator = ParseIntegrator(sim);
     spec.duration_reason = sim.String("duration_reason");
     spec.initial = ParseInitial(sim.Map("initial_state"), spec.controller.law.integral);
     sim.Finish();
   }
   {
-    YamlMap runs = Section(s, "runs");
-    spec.eta_crit_mode = runs.Choice("eta_crit_mode", {"consistent", "as_printed"});
+    YamlMap runs = root.Map("runs");
+    spec.eta_crit_mode = ParseEtaCritMode(runs, "eta_crit_mode");
     if (runs.Has("published_eta_crit")) {
       spec.published_eta_crit = runs.String("published_eta_crit");
       if (s.reference_file.empty())
@@ -135,7 +119,7 @@ SimulationSpec ParseSimulationSpec(const Scenario& s) {
       if (!ReferenceHas(s.reference_file, spec.published_eta_crit))
         runs.Fail("published_eta_crit",
                   "a dotted key of a number in '" + s.reference_file + "', e.g. table13.eta_crit");
-      spec.checked_eta_crit_mode = runs.Choice("checked_eta_crit_mode", {"consistent", "as_printed"});
+      spec.checked_eta_crit_mode = ParseEtaCritMode(runs, "checked_eta_crit_mode");
       spec.eta_crit_tolerance_percent = runs.Number("eta_crit_tolerance_percent");
       if (!(spec.eta_crit_tolerance_percent >= 0))
         runs.Fail("eta_crit_tolerance_percent", "a non-negative tolerance in percent");
@@ -144,7 +128,7 @@ SimulationSpec ParseSimulationSpec(const Scenario& s) {
     runs.Finish();
   }
   {
-    YamlMap cc = Section(s, "crosscheck");
+    YamlMap cc = root.Map("crosscheck");
     spec.crosscheck.relative = cc.Number("relative");
     if (!(spec.crosscheck.relative > 0 && spec.crosscheck.relative < 1))
       cc.Fail("relative", "a relative tolerance with 0 < relative < 1");
@@ -156,7 +140,7 @@ SimulationSpec ParseSimulationSpec(const Scenario& s) {
     cc.Finish();
   }
   {
-    YamlMap f = Section(s, "figure");
+    YamlMap f = root.Map("figure");
     spec.figure.number = f.Integer("number");
     spec.figure.title = f.String("title");
     spec.figure.x_max_ft = f.Number("x_max_ft");

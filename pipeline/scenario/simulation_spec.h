@@ -1,6 +1,6 @@
 #pragma once
 // The sections of a `kind: simulation` scenario (Figures 28-33; format in
-// scenarios/README_simulation.md), parsed strictly from Scenario::extra:
+// scenarios/README.md), parsed strictly at load time:
 //
 //   controller:   the stern-plane law (scenario.h ParseController), one plane
 //   disturbance:  {F_d ft/s^2, M_d rad/s^2}, constant, on from t = 0
@@ -17,8 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/scenario/scenario.h"
+#include "pipeline/scenario/common_spec.h"
+#include "pipeline/scenario/kind.h"
 #include "pipeline/simulate/integrator.h"
+#include "pipeline/steady_state/steady_state.h"
 
 namespace smc::scenario {
 
@@ -29,7 +31,7 @@ struct InitialState {   // t = 0; depth positive down
 
 struct SimulationRun {
   double eta_over_eta_crit = 0.0;
-  std::string variant;  // resolved: the controller's unless overridden
+  Variant variant = Variant::kBasic;  // the controller's unless overridden
   std::string label;    // ASCII, for CSV and JSON (generated when absent)
 };
 
@@ -47,14 +49,16 @@ struct FigureSpecYaml {
 };
 
 struct SimulationSpec {
+  static constexpr Kind kKind = Kind::kSimulation;
   ControllerSpec controller;
   Disturbance disturbance;
   sim::IntegratorOptions integrator;  // t_end_s, sample_dt_s, rtol, atol, max_step_s
   std::string duration_reason;
   InitialState initial;
-  std::string eta_crit_mode;          // consistent | as_printed: multiplies the ratios
+  steady::Mode eta_crit_mode = steady::Mode::kConsistent;  // consistent | as_printed: x ratios
   std::string published_eta_crit;     // dotted key in the reference file ("" when none)
-  std::string checked_eta_crit_mode;  // which reproduced eta_crit is held to the published one
+  // Which reproduced eta_crit is held to the published one (consistent | as_printed).
+  steady::Mode checked_eta_crit_mode = steady::Mode::kAsPrinted;
   double eta_crit_tolerance_percent = 3.0;
   std::vector<SimulationRun> runs;
   CrossCheckSpec crosscheck;
@@ -62,6 +66,7 @@ struct SimulationSpec {
 };
 
 // Throws InputError (file, key, line, expectation) on any defect of the sections above.
-SimulationSpec ParseSimulationSpec(const Scenario& s);
+template <>
+SimulationSpec ParseSpec<SimulationSpec>(const Scenario& header, YamlMap& root);
 
 }  // namespace smc::scenario

@@ -32,7 +32,7 @@ std::string Dump(const std::vector<MemberResult>& ms) {
 
 TEST(EnsembleJob, SameNumbersOnOneAndTwoThreadsAndAlone) {
   const scenario::Scenario s = Load("threads", ReducedEnsembleYaml(6));
-  const scenario::EnsembleSpec spec = scenario::ParseEnsembleSpec(s);
+  const scenario::EnsembleSpec spec = s.Spec<scenario::EnsembleSpec>();
   const PreparedEnsemble e = PrepareEnsemble(spec.plan);
   ASSERT_TRUE(e.ok()) << e.Failures();
   const auto one = RunMembers(e, 0, 6, 1);
@@ -47,7 +47,7 @@ TEST(EnsembleJob, SameNumbersOnOneAndTwoThreadsAndAlone) {
 
 TEST(EnsembleJob, NominalCaseMembersAreIdenticalAndSpreadMembersDiffer) {
   const scenario::Scenario s = Load("nominal", ReducedEnsembleYaml(3));
-  const PreparedEnsemble e = PrepareEnsemble(scenario::ParseEnsembleSpec(s).plan);
+  const PreparedEnsemble e = PrepareEnsemble(s.Spec<scenario::EnsembleSpec>().plan);
   const auto ms = RunMembers(e, 0, 3, 2);
   for (std::size_t d = 0; d < 2; ++d) {
     EXPECT_EQ(ms[0].records[1][d].metrics.rms_about_command_ft,
@@ -65,7 +65,7 @@ TEST(EnsembleJob, NominalCaseMembersAreIdenticalAndSpreadMembersDiffer) {
 
 TEST(EnsembleJob, MemberJsonRoundTripIsExact) {
   const scenario::Scenario s = Load("json", ReducedEnsembleYaml(2));
-  const PreparedEnsemble e = PrepareEnsemble(scenario::ParseEnsembleSpec(s).plan);
+  const PreparedEnsemble e = PrepareEnsemble(s.Spec<scenario::EnsembleSpec>().plan);
   const MemberResult m = RunMember(e, 1);
   const MemberResult back = MemberFromJson(nlohmann::json::parse(ToJson(m).dump()));
   EXPECT_EQ(ToJson(back).dump(), ToJson(m).dump());
@@ -77,7 +77,7 @@ TEST(EnsembleJob, MemberJsonRoundTripIsExact) {
 
 TEST(EnsembleJob, ReportFromMembers) {
   const scenario::Scenario s = Load("report", ReducedEnsembleYaml(4));
-  const scenario::EnsembleSpec spec = scenario::ParseEnsembleSpec(s);
+  const scenario::EnsembleSpec spec = s.Spec<scenario::EnsembleSpec>();
   const PreparedEnsemble e = PrepareEnsemble(spec.plan);
   auto ms = RunMembers(e, 0, 4, 2);
   const runner::JobOutput out = runner::AssembleEnsembleReport(s, spec, e, ms);
@@ -93,7 +93,7 @@ TEST(EnsembleJob, ReportFromMembers) {
 // mode design has its surface and switching term, the state-feedback baseline has neither.
 TEST(EnsembleJob, ReportCarriesOneDiagramPerDesignFromTheMembersLoop) {
   const scenario::Scenario s = Load("diagrams", ReducedEnsembleYaml(2));
-  const scenario::EnsembleSpec spec = scenario::ParseEnsembleSpec(s);
+  const scenario::EnsembleSpec& spec = s.Spec<scenario::EnsembleSpec>();
   const PreparedEnsemble e = PrepareEnsemble(spec.plan);
   const runner::JobOutput out = runner::AssembleEnsembleReport(s, spec, e, RunMembers(e, 0, 2, 1));
   std::map<std::string, std::string> files;
@@ -116,7 +116,7 @@ TEST(EnsembleJob, ClaimVerdictsFollowTheWilsonInterval) {
     - {text: "u", quantity: not_diverged, at_least: 0.9, designs: [basic]}
 )";
   const scenario::Scenario s = Load("claims", ReducedEnsembleYaml(4) + claims);
-  const scenario::EnsembleSpec spec = scenario::ParseEnsembleSpec(s);
+  const scenario::EnsembleSpec spec = s.Spec<scenario::EnsembleSpec>();
   const PreparedEnsemble e = PrepareEnsemble(spec.plan);
   const runner::JobOutput out = runner::AssembleEnsembleReport(s, spec, e, RunMembers(e, 0, 4, 2));
   const auto& c = out.result["ensemble"]["claims"];

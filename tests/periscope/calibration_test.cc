@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "models/model_loader.h"
+#include "pipeline/common/strict_yaml.h"
 #include "pipeline/scenario/periscope_spec.h"
 
 namespace smc::periscope {

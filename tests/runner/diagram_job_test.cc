@@ -60,7 +60,7 @@ TEST(DiagramJob, TheChaptersSimulationsHaveTheBlocksOfTheirComposition) {
 
 TEST(DiagramJob, TheApproachHasWavesTrimAndTheDepthStep) {
   const scenario::Scenario s = scenario::LoadScenario(Scenario("figure35.yaml"));
-  const scenario::ApproachScenario a = scenario::ParseApproachScenario(s);
+  const scenario::ApproachScenario& a = s.Spec<scenario::ApproachScenario>();
   // Unit wave-force scales (the report uses the calibrated ones): the blocks do not depend on it.
   const periscope::SeaCase sea = periscope::MakeSeaCase(s.model, a.sea_case);
   const periscope::BuiltScheme b = periscope::BuildApproach(s.model, sea, a.design, a.approach);

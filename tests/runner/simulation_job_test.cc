@@ -138,7 +138,7 @@ TEST(SimulationJob, FeedforwardZeroesTheDepthErrorAndItsLinearFormNearly) {
       const PreparedRun& pr = sim.figure.runs[i];
       if (pr.eta < sim.figure.eta_crit_consistent.value) continue;
       const double z = sim.runs[i].result.samples.z_ft.back();
-      if (pr.spec.variant == "feedforward_nonlinear") {
+      if (pr.spec.variant == scenario::Variant::kFeedforwardNonlinear) {
         ++nonlinear;
         EXPECT_LE(std::abs(z), 1e-4) << pr.spec.label;
       } else {

@@ -8,6 +8,7 @@
 #include "pipeline/common/input_error.h"
 #include "pipeline/scenario/optimisation_spec.h"
 #include "pipeline/scenario/scenario.h"
+#include "tests/scenario/scenario_copies.h"
 
 namespace smc::scenario {
 namespace {
@@ -20,9 +21,8 @@ std::string Variant(const std::string& base, const std::string& name, const std:
   const auto pos = text.find(from);
   EXPECT_NE(pos, std::string::npos) << from;
   if (pos != std::string::npos) text.replace(pos, from.size(), to);
-  // One folder below the repository root, like scenarios/, so relative paths resolve.
-  const fs::path dir = fs::path(SMC_SOURCE_ROOT) / "build-test-scenarios";
-  fs::create_directories(dir);
+  // A temporary copy of the layout (scenario_copies.h), so relative paths resolve.
+  const fs::path dir = copies::ScenarioCopyDir("periscope_scenario_errors");
   const std::string path = (dir / (name + ".yaml")).string();
   std::ofstream(path) << text;
   // sea_from / sources name sibling scenarios: copy them beside the variant
@@ -117,12 +117,13 @@ TEST(PeriscopeScenario, SecondOrderMustBeMeanOrSlowlyVarying) {
 }
 
 TEST(PeriscopeScenario, TheSlowlyVaryingVariantSetsEveryCaseAndTheTablesDoNot) {
-  const OptimisationScenario variant = ParseOptimisationScenario(
-      LoadScenario(std::string(SMC_SOURCE_ROOT) + "/scenarios/variants/table15_slowly_varying.yaml"));
+  const OptimisationScenario variant =
+      LoadScenario(std::string(SMC_SOURCE_ROOT) + "/scenarios/variants/table15_slowly_varying.yaml")
+          .Spec<OptimisationScenario>();
   ASSERT_EQ(variant.sea.cases.size(), 4u);
   for (const auto& c : variant.sea.cases) EXPECT_TRUE(c.slowly_varying_suction) << c.name;
   const OptimisationScenario table =
-      ParseOptimisationScenario(LoadScenario(std::string(SMC_SOURCE_ROOT) + "/scenarios/table15.yaml"));
+      LoadScenario(std::string(SMC_SOURCE_ROOT) + "/scenarios/table15.yaml").Spec<OptimisationScenario>();
   for (const auto& c : table.sea.cases) EXPECT_FALSE(c.slowly_varying_suction) << c.name;
   EXPECT_EQ(table.spread.realisations, 16);
   EXPECT_EQ(table.spread.seed_stride, 1000u);

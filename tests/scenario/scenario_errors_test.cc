@@ -6,7 +6,10 @@
 #include <fstream>
 
 #include "pipeline/common/input_error.h"
+#include <nlohmann/json.hpp>
+
 #include "pipeline/scenario/scenario.h"
+#include "tests/scenario/scenario_copies.h"
 
 namespace smc::scenario {
 namespace {
@@ -17,15 +20,14 @@ std::string ReadFile(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-// Writes a variant of scenarios/table13.yaml next to the real scenarios (so that its
-// relative model and reference paths resolve) and returns its path.
+// Writes a variant of scenarios/table13.yaml into a temporary copy of the layout
+// (scenario_copies.h, so that its relative model and reference paths resolve); its path.
 std::string Variant(const std::string& name, const std::string& from, const std::string& to) {
   std::string text = ReadFile(std::string(SMC_SOURCE_ROOT) + "/scenarios/table13.yaml");
   const auto pos = text.find(from);
   EXPECT_NE(pos, std::string::npos) << from;
   if (pos != std::string::npos) text.replace(pos, from.size(), to);
-  const fs::path dir = fs::path(SMC_SOURCE_ROOT) / "build-test-scenarios";
-  fs::create_directories(dir);
+  const fs::path dir = copies::ScenarioCopyDir("scenario_errors");
   const std::string path = (dir / (name + ".yaml")).string();
   std::ofstream(path) << text;
   return path;
@@ -75,7 +77,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(ScenarioRunner, BadScenarioExitsWithStatus2AndWritesNothing) {
   const std::string path = Variant("runner_bad", "  delta_max_rad: 0.4", "  delta_max_rads: 0.4");
-  const fs::path out = fs::path(SMC_SOURCE_ROOT) / "build-test-scenarios" / "out_should_not_exist";
+  const fs::path out = copies::ScenarioCopyDir("scenario_errors") / "out_should_not_exist";
   fs::remove_all(out);
   const std::string cmd = std::string(SMC_REPRO_BIN) + " run --scenario " + path + " --out " +
                           out.string() + " 2> " + out.string() + ".stderr";
@@ -106,8 +108,8 @@ TEST(ScenarioRunner, MissingScenarioFileIsAnInputError) {
 TEST(Scenario, ResolvedScenarioCarriesDefaults) {
   const std::string path = Variant("defaults", "  delta_max_rad: 0.4           # Eq. 188\n", "");
   const Scenario s = LoadScenario(path);
-  EXPECT_EQ(s.resolved["controller"]["delta_max_rad"].get<double>(), 0.4);
-  EXPECT_EQ(s.resolved["name"], "table13");
+  EXPECT_EQ(s.resolved()["controller"]["delta_max_rad"].get<double>(), 0.4);
+  EXPECT_EQ(s.resolved()["name"], "table13");
 }
 
 }  // namespace

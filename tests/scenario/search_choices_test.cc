@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 const std::string kRoot = SMC_SOURCE_ROOT;
 
 OptimisationScenario Parse(const std::string& path) {
-  return ParseOptimisationScenario(LoadScenario(path));
+  return LoadScenario(path).Spec<OptimisationScenario>();
 }
 
 TEST(SearchChoices, DefaultsAreTodaysProtocol) {
@@ -51,13 +51,13 @@ TEST(SearchChoices, StudyFoldersLoad) {
     EXPECT_EQ(Parse(v + "replicates/" + t + ".yaml").replicates.replicates, 64) << t;
   for (const char* mode : {"shared", "none"}) {
     const std::string d = v + "calibration_" + mode + "/";
-    const SummaryScenario t18 = ParseSummaryScenario(LoadScenario(d + "table18.yaml"));
+    const SummaryScenario t18 = LoadScenario(d + "table18.yaml").Spec<SummaryScenario>();
     EXPECT_STREQ(periscope::ToString(t18.sea.calibration_mode), mode);
     for (const auto& src : t18.sources) EXPECT_STREQ(periscope::ToString(src.sea.calibration_mode), mode);
   }
-  EXPECT_TRUE(ParseSummaryScenario(LoadScenario(v + "replicates/table18.yaml")).protocol_verdict);
-  EXPECT_TRUE(ParseSummaryScenario(LoadScenario(kRoot + "/scenarios/table18.yaml")).protocol_verdict);
-  EXPECT_FALSE(ParseSummaryScenario(LoadScenario(v + "calibration_shared/table18.yaml")).protocol_verdict);
+  EXPECT_TRUE(LoadScenario(v + "replicates/table18.yaml").Spec<SummaryScenario>().protocol_verdict);
+  EXPECT_TRUE(LoadScenario(kRoot + "/scenarios/table18.yaml").Spec<SummaryScenario>().protocol_verdict);
+  EXPECT_FALSE(LoadScenario(v + "calibration_shared/table18.yaml").Spec<SummaryScenario>().protocol_verdict);
 }
 
 // table15 with `from` replaced by `to`, in a temporary folder with absolute model/reference paths.

@@ -11,6 +11,7 @@
 
 #include "pipeline/common/input_error.h"
 #include "pipeline/scenario/scenario.h"
+#include "tests/scenario/scenario_copies.h"
 #include "pipeline/scenario/simulation_spec.h"
 
 namespace smc::scenario {
@@ -27,8 +28,8 @@ struct Variant {
   int line = 0;  // 1-based line of the replaced text
 };
 
-// A copy of scenarios/<from_file> with one replacement, in a folder beside scenarios/ so
-// that its relative model and reference paths resolve.
+// A copy of scenarios/<from_file> with one replacement, in a temporary copy of the layout
+// (scenario_copies.h) so that its relative model and reference paths resolve.
 Variant MakeVariant(const std::string& name, const std::string& from_file, const std::string& from,
                     const std::string& to) {
   std::string text = ReadFile(std::string(SMC_SOURCE_ROOT) + "/scenarios/" + from_file);
@@ -39,8 +40,7 @@ Variant MakeVariant(const std::string& name, const std::string& from_file, const
     text.replace(pos, from.size(), to);
     v.line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
   }
-  const fs::path dir = fs::path(SMC_SOURCE_ROOT) / "build-test-simulation-scenarios";
-  fs::create_directories(dir);
+  const fs::path dir = copies::ScenarioCopyDir("simulation_spec");
   v.path = (dir / (name + ".yaml")).string();
   std::ofstream(v.path) << text;
   return v;
@@ -116,7 +116,7 @@ TEST(SimulationScenario, EveryFigureScenarioLoads) {
     const std::string path =
         std::string(SMC_SOURCE_ROOT) + "/scenarios/figure" + std::to_string(n) + ".yaml";
     const Scenario s = LoadScenario(path);
-    const SimulationSpec spec = ParseSimulationSpec(s);
+    const SimulationSpec& spec = s.Spec<SimulationSpec>();
     EXPECT_EQ(spec.figure.number, n);
     EXPECT_GE(spec.runs.size(), 5u) << path;
     EXPECT_FALSE(spec.duration_reason.empty()) << path;
@@ -126,7 +126,7 @@ TEST(SimulationScenario, EveryFigureScenarioLoads) {
 
 TEST(SimulationScenario, BadScenarioExitsTwoAndWritesNothing) {
   const Variant v = MakeVariant("cli_zero_rtol", "figure28.yaml", "  rtol: 1.0e-6", "  rtol: 0");
-  const fs::path out = fs::path(SMC_SOURCE_ROOT) / "build-test-simulation-scenarios" / "cli_out";
+  const fs::path out = copies::ScenarioCopyDir("simulation_spec") / "cli_out";
   fs::remove_all(out);
   const std::string cmd = std::string(SMC_REPRO_BIN) + " run --scenario " + v.path + " --out " +
                           out.string() + " > /dev/null 2>&1";

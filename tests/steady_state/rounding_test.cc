@@ -17,7 +17,7 @@ Request Table14Request() {
   const SuboffModel m = LoadModel(kRoot + "/models/suboff_6kt.yaml");
   design::LawRequest rq;
   rq.planes = {kStern};
-  rq.spec.source = "printed";
+  rq.spec.source = design::LawSource::kPrinted;
   rq.spec.S_T = Eigen::RowVectorXd::Map(std::vector<double>{1.0, -67.5592, -15.4082, 0.0830}.data(), 4);
   rq.spec.K = Eigen::RowVectorXd::Map(std::vector<double>{-0.2803, 84.8578, 7.06, 0.0}.data(), 4);
   rq.phi = {1.0};

@@ -14,7 +14,7 @@ ControlLaw PrintedLaw(const SuboffModel& m, bool integral) {  // Eq. 186-187 / 2
   design::LawRequest rq;
   rq.planes = {kStern};
   rq.integral = integral;
-  rq.spec.source = "printed";
+  rq.spec.source = design::LawSource::kPrinted;
   if (integral) {
     rq.spec.S_T = Eigen::RowVectorXd::Map(std::vector<double>{1.0, -49.8158, -12.772, 0.1058, 0.0035}.data(), 5);
     rq.spec.K = Eigen::RowVectorXd::Map(std::vector<double>{-1.6009, 161.0589, 24.8185, -0.0984, 0.0}.data(), 5);

@@ -1,0 +1,32 @@
+#pragma once
+// Test data for the scenario tests: copies of scenarios/*.yaml, edited, written under the
+// system's temporary folder (never into the source tree). The folder mirrors the
+// repository's layout one level down (<temp>/smc_<folder>_<pid>/scenarios/ beside links to
+// models/ and reference/), so the copies' relative model and reference paths resolve.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace smc::scenario::copies {
+
+// <temp>/smc_<folder>_<pid>/scenarios, created with the links beside it.
+inline std::filesystem::path ScenarioCopyDir(const std::string& folder) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::temp_directory_path() / ("smc_" + folder + "_" + std::to_string(getpid()));
+  fs::create_directories(root / "scenarios");
+  for (const char* linked : {"models", "reference"}) {
+    const fs::path link = root / linked;
+    if (!fs::exists(fs::symlink_status(link)))
+      fs::create_directory_symlink(fs::path(SMC_SOURCE_ROOT) / linked, link);
+  }
+  return root / "scenarios";
+}
+
+inline std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+}  // namespace smc::scenario::copies
