@@ -68,30 +68,35 @@ bench: build
 build-time:
 	@bash scripts/build_time.sh
 
-# Fuzz the scenario and model loaders for FUZZ_SECONDS each (clang, libFuzzer, ASan, UBSan)
-# in $(FUZZ_BUILD); new inputs go to $(FUZZ_BUILD)/corpus-*, crashes to $(FUZZ_BUILD)/crash-*.
-# Copy a crash into fuzz/corpus/<target>/ when it is fixed: `make test` replays that corpus.
+# make fuzz and make sanitize share one build folder, $(FUZZ_BUILD): clang, -O1 -g1,
+# AddressSanitizer and UndefinedBehaviorSanitizer everywhere, and libFuzzer's coverage
+# instrumentation (fuzzer-no-link; the fuzzers need it in the loaders they link, the tests
+# only run a little slower). One sanitizer build instead of two on a shared machine.
 FUZZ_SECONDS ?= 60
 FUZZ_BUILD   ?= build-fuzz
 FUZZ_FLAGS    = -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+FUZZ_CONFIGURE = CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DSMC_FUZZ=ON -DSMC_WERROR=OFF -DCMAKE_C_FLAGS="$(FUZZ_FLAGS)" -DCMAKE_CXX_FLAGS="$(FUZZ_FLAGS)" \
+  -DCMAKE_EXE_LINKER_FLAGS="$(FUZZ_FLAGS)" >/dev/null
+
+# Fuzz the scenario and model loaders for FUZZ_SECONDS each; new inputs go to
+# $(FUZZ_BUILD)/corpus-*, crashes to $(FUZZ_BUILD)/crash-*. Copy a crash into
+# fuzz/corpus/<target>/ when it is fixed: `make test` replays that corpus.
 fuzz: setup
-	@CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSMC_FUZZ=ON -DSMC_WERROR=OFF \
-	  -DCMAKE_C_FLAGS="$(FUZZ_FLAGS)" -DCMAKE_CXX_FLAGS="$(FUZZ_FLAGS)" >/dev/null
+	@$(FUZZ_CONFIGURE)
 	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target scenario_fuzzer model_fuzzer
 	@for t in scenario model; do mkdir -p $(FUZZ_BUILD)/corpus-$$t; \
 	  ASAN_OPTIONS=detect_leaks=0 $(FUZZ_BUILD)/fuzz/$${t}_fuzzer -max_total_time=$(FUZZ_SECONDS) \
 	    -timeout=20 -rss_limit_mb=4096 -artifact_prefix=$(FUZZ_BUILD)/crash-$$t- \
 	    $(FUZZ_BUILD)/corpus-$$t fuzz/corpus/$$t || exit 1; done
 
-# The test suite under AddressSanitizer and UndefinedBehaviorSanitizer, in its own build folder.
-SANITIZE_BUILD ?= build-sanitize
-SANITIZE_FLAGS  = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+# The test suite under AddressSanitizer (leaks included) and UndefinedBehaviorSanitizer, in
+# the same build (SANITIZE_TESTS=regex runs a part of it).
 sanitize: setup
-	@cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSMC_WERROR=OFF \
-	  -DCMAKE_C_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" \
-	  -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" >/dev/null
-	@cmake --build $(SANITIZE_BUILD) -j $(JOBS)
-	@cd $(SANITIZE_BUILD) && UBSAN_OPTIONS=print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
+	@$(FUZZ_CONFIGURE)
+	@cmake --build $(FUZZ_BUILD) -j $(JOBS)
+	@cd $(FUZZ_BUILD) && UBSAN_OPTIONS=print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
 	  ctest --output-on-failure -j $(JOBS) $(if $(SANITIZE_TESTS),-R '$(SANITIZE_TESTS)',)
 
 clean:

@@ -67,6 +67,13 @@ def main():
         if len(lit) >= 4:
             v = variant(lit[0] + ".yaml", lit[2], lit[3])
             if v: save("scenario", "periscope_" + lit[1], v)
+    # tests/cli/*_test.cc: Variant(dir, file, base, from, to) (literal arguments only).
+    for path in sorted(glob.glob(os.path.join(ROOT, "tests", "cli", "*_test.cc"))):
+        for m in re.finditer(r'Variant\(\s*\w+((?:\s*,\s*"(?:[^"\\]|\\.)*")+)\s*\)', read(path)):
+            lit = literals(m.group(1))
+            if len(lit) == 4:
+                v = variant(lit[1] + ".yaml", lit[2], lit[3])
+                if v: save("scenario", "cli_" + lit[0], v)
     # The strict-YAML and command-line cases (tests/common, tests/cli).
     t13 = read("scenarios/table13.yaml")
     hostile = {
@@ -93,6 +100,9 @@ def main():
     f28 = read("scenarios/figure28.yaml")
     hostile["tiny_sample_step"] = re.sub(r"sample_dt_s: .*", "sample_dt_s: 1e-9", f28, count=1)
     hostile["huge_duration"] = re.sub(r"duration_s: .*", "duration_s: 1e7", f28, count=1)
+    rs = read("scenarios/robustness_stern.yaml")
+    hostile["ensemble_members"] = rs.replace("full_size_members: 10000", "full_size_members: 10000000").replace(
+        "  members: 200 ", "  members: 10000000 ")
     for name, text in hostile.items():
         save("scenario", "hostile_" + name, text)
     for name, (frm, to) in {
