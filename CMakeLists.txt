@@ -13,7 +13,7 @@ endif()
 # would (the Makefile and .ci/run pass it explicitly); a packager may turn it off.
 option(SMC_WERROR "Treat compiler warnings as errors" ON)
 # SMC_PCH: precompile the heavy third-party headers once for all targets (cmake/SmcTargets.cmake).
-# ON in the Makefile (a clean build); OFF by default because ccache does not cache a
+# OFF by default, and in the Makefile, because ccache does not cache a
 # translation unit that uses a precompiled header (without sloppiness=pch_defines,time_macros).
 option(SMC_PCH "Precompile the heavy third-party headers" OFF)
 

@@ -21,7 +21,8 @@ target_compile_options(smc_warnings INTERFACE -Wall -Wextra -Wno-restrict
 if(SMC_PCH)
   # Through a precompiled header GCC 12 no longer sees std::string's inlined memcpy as
   # system-header code and reports its false positive (the GCC bug 105651 family).
-  target_compile_options(smc_warnings INTERFACE -Wno-stringop-overflow)
+  # Likewise -Warray-bounds on std::string's memcpy (optimise_design.cc, realisation_spread.cc).
+  target_compile_options(smc_warnings INTERFACE -Wno-stringop-overflow -Wno-array-bounds)
   # Headers that most translation units parse (Eigen through every stage header, JSON and
   # YAML through the scenario, report and runner headers): parsed once per build.
   set(smc_pch_headers <algorithm> <array> <cmath> <complex> <functional> <map> <memory>
