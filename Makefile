@@ -92,11 +92,14 @@ fuzz: setup
 	    $(FUZZ_BUILD)/corpus-$$t fuzz/corpus/$$t || exit 1; done
 
 # The test suite under AddressSanitizer (leaks included) and UndefinedBehaviorSanitizer, in
-# the same build (SANITIZE_TESTS=regex runs a part of it).
+# the same build (SANITIZE_TESTS=regex runs a part of it). Leaks that third-party libraries
+# keep for the process (font caches, Graphviz labels, OSMesa) are suppressed by
+# tests/lsan_suppressions.txt, each with its reason.
 sanitize: setup
 	@$(FUZZ_CONFIGURE)
 	@cmake --build $(FUZZ_BUILD) -j $(JOBS)
 	@cd $(FUZZ_BUILD) && UBSAN_OPTIONS=print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan_suppressions.txt \
 	  ctest --output-on-failure -j $(JOBS) $(if $(SANITIZE_TESTS),-R '$(SANITIZE_TESTS)',)
 
 clean:
