@@ -44,6 +44,13 @@ measure() {  # label, command...: prints wall and CPU time of the command, and t
 rm -rf "$dir" && mkdir -p "$dir"
 echo "build_time: $(nproc) cores, $(git rev-parse --short HEAD 2>/dev/null || echo '?'), BUILD=$dir"
 measure "clean build (make build)" make --no-print-directory build BUILD="$dir"
+# Where the clean build's time went, from Ninja's log (a step's wall time, so under load it
+# grows with what else runs): the sum of all steps, and the ten slowest.
+if [ -f "$dir/.ninja_log" ]; then
+  awk 'NR > 1 { t = ($2 - $1) / 1000; sum += t; n++ } END {
+    printf "%-40s %7.1f s over %d steps (sum of the steps'"'"' wall times)\n", "clean build steps:", sum, n }' "$dir/.ninja_log"
+  awk 'NR > 1 { printf "%8.1f s  %s\n", ($2 - $1) / 1000, $4 }' "$dir/.ninja_log" | sort -rn | head -10
+fi
 touch "$touched"
 measure "rebuild after touching $(basename "$touched")" make --no-print-directory build BUILD="$dir"
 [ "$keep" = 1 ] || rm -rf "$dir"
