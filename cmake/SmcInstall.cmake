@@ -50,5 +50,7 @@ add_test(NAME example_install
                  -DEXAMPLE_DIR=${PROJECT_SOURCE_DIR}/examples/settle_depth
                  -DWORK_DIR=${PROJECT_BINARY_DIR}/example_install
                  -DGENERATOR=${CMAKE_GENERATOR} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER} "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                 "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
                  -P ${PROJECT_SOURCE_DIR}/cmake/ExampleInstallTest.cmake)
 set_tests_properties(example_install PROPERTIES TIMEOUT 600)
