@@ -71,6 +71,8 @@ int main() {
   const sim::Problem* p1000 = nullptr;
   for (const auto& r : f28.runs)
     if (r.spec.eta_over_eta_crit == 2.0) p1000 = &r.problem;
+  // One session for the whole bench, as for one `smc_repro reproduce` (periscope/session.h).
+  periscope::Session session;
   std::vector<Item> items = {
       {"table13 steady states (stage)", 20, 50, [&] { return SteadyStateOnly(t13); }},
       {"table14 steady states (stage)", 20, 50, [&] { return SteadyStateOnly(t14); }},
@@ -95,15 +97,15 @@ int main() {
     items.push_back({fig.name + " runs + rendering + report", 300, 3,
                      [&fig] { return runner::RunJob(fig).summary; }});
   }
-  // Tables 15-18: one repetition each (a second would hit the process-wide optimisation
-  // cache); the detail lists the NLopt status and evaluations of every optimisation.
+  // Tables 15-18: one repetition each (a second would hit the session's
+  // optimisations); the detail lists the NLopt status and evaluations of every optimisation.
   for (const char* t : {"table15", "table16", "table17", "table18"}) {
-    items.push_back({std::string(t) + " optimisations + report (first run)", 15000, 1, [t] {
+    items.push_back({std::string(t) + " optimisations + report (first run)", 15000, 1, [t, &session] {
                        scenario::Scenario sc = Load(t);
                        // The replicate study is timed per search below.
                        if (auto* o = std::get_if<scenario::OptimisationScenario>(&sc.spec)) o->replicates.replicates = 0;
                        if (auto* m = std::get_if<scenario::SummaryScenario>(&sc.spec)) m->protocol_verdict = false;
-                       const runner::JobOutput o = runner::RunJob(sc);
+                       const runner::JobOutput o = runner::RunJob(sc, session);
                        std::string d;
                        auto add = [&d](const nlohmann::json& c, const std::string& name) {
                          d += " " + name + ":" + c.at("optimiser_status").get<std::string>().substr(6) +
@@ -142,14 +144,14 @@ int main() {
   // its calibrated sea (calibration and the table's search are cached by the item above).
   for (const auto protocol : {periscope::SeaPerEvaluation::kFixed, periscope::SeaPerEvaluation::kRedraw})
     items.push_back({std::string("one ") + periscope::ToString(protocol) + " replicate search (t15 ss3_head)",
-                     protocol == periscope::SeaPerEvaluation::kFixed ? 2000.0 : 5000.0, 1, [protocol] {
+                     protocol == periscope::SeaPerEvaluation::kFixed ? 2000.0 : 5000.0, 1, [protocol, &session] {
                        const scenario::Scenario sc = Load("table15");
                        const scenario::OptimisationScenario& o = sc.Spec<scenario::OptimisationScenario>();
-                       const periscope::CaseOptimum opt = periscope::CalibrateAndOptimise(
+                       const periscope::CaseOptimum opt = session.CalibrateAndOptimise(
                            sc.model, o.sea.cases[0], scenario::CaseCalibrationOf(o.sea, o.sea.cases[0].name),
                            o.initial[0], o.setup);
                        const periscope::ReplicateSearch r =
-                           periscope::RunReplicate(sc.model, opt.sea, o.initial[0], o.setup, protocol, 1);
+                           periscope::RunReplicate(sc.model, opt.sea, o.initial[0], o.setup, protocol, 1, session);
                        return std::to_string(r.evaluations) + " evaluations, ratio " + std::to_string(r.ratio);
                      }});
   std::printf("%-44s %12s %10s  %s\n", "item", "ms/run", "target", "detail");

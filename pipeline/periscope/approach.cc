@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "pipeline/common/units.h"
+
 namespace smc::periscope {
 
 bool ApproachSpec::IsValid(std::string* why) const {
@@ -69,7 +71,7 @@ ApproachResult RunApproach(const SuboffModel& model, const SeaCase& sea, const D
   res.mean_depth_ft = m.mean_depth_ft;
   res.rms_about_mean_ft = m.rms_about_mean_ft;
   res.wave_band_ft = m.max_abs_about_mean_ft;
-  constexpr double kDeg = 180.0 / std::numbers::pi;
+  constexpr double kDeg = units::kRadToDeg;
   res.min_depth_before_window_ft = INFINITY;
   res.time_to_band_s = NAN;
   for (std::size_t i = 0; i < s.size(); ++i) {

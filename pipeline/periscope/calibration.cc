@@ -9,7 +9,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "pipeline/optimise/once_cache.h"
 #include "pipeline/optimise/optimiser.h"
 
 namespace smc::periscope {
@@ -274,13 +273,30 @@ CalibrationResult Calibrate(const SuboffModel& model, const SeaCase& sea, const 
   return res;
 }
 
+std::string ModelKey(const SuboffModel& m) {
+  std::ostringstream k;
+  k.precision(17);
+  k << "u " << m.speed_ft_s << " A";
+  for (Eigen::Index i = 0; i < m.A.size(); ++i) k << " " << m.A(i);
+  k << " B";
+  for (Eigen::Index i = 0; i < m.B.size(); ++i) k << " " << m.B(i);
+  k << " delta_max " << m.delta_max_rad << " second_order " << m.second_order.g1_ft_per_rad2 << " "
+    << m.second_order.c1_per_rad << " " << m.second_order.g2_per_rad << " " << m.second_order.c2_per_ft
+    << " inertia";
+  for (Eigen::Index i = 0; i < m.disturbance_inertia.size(); ++i) k << " " << m.disturbance_inertia(i);
+  k << " lever " << m.trim_shift_lever_ft << " hull " << m.hull.length_over_diameter << " "
+    << m.hull.bow_end_fraction << " " << m.hull.parallel_end_fraction << " "
+    << m.hull.water_density_slug_ft3 << " " << m.hull.gravity_ft_s2;
+  return k.str();
+}
+
 std::string CalibrationKey(const SuboffModel& model, const SeaCase& sea, const Design& d,
                            const Protocol& p, const CalibrationTarget& t,
                            const CalibrationOptions& o) {
   std::ostringstream k;
   k.precision(17);
   const auto& r = sea.spec.realisation;
-  k << "model " << model.source_file << " " << model.name << "; case " << sea.spec.name << " "
+  k << "model " << ModelKey(model) << "; case " << sea.spec.name << " "
     << sea.spec.sea_state << " " << sea.spec.heading_deg << " N " << r.components << " seed "
     << r.seed << " band " << r.band_low_over_peak << " " << r.band_high_over_peak << " "
     << r.jitter_fraction << " second_order "
@@ -300,18 +316,6 @@ std::string CalibrationKey(const SuboffModel& model, const SeaCase& sea, const D
     << " " << o.a_points << " " << o.b_max << " " << o.b_points << " " << o.refine_starts << " "
     << o.max_iterations;
   return k.str();
-}
-
-const CalibrationResult& CalibrateCached(const SuboffModel& model, const SeaCase& sea,
-                                         const Design& initial, const Protocol& protocol,
-                                         const CalibrationTarget& target,
-                                         const CalibrationOptions& options) {
-  // The one process-wide memo the brief of this stage asks for: a calibration is a pure
-  // function of its key, so sharing it cannot change what any caller sees.
-  static opt::OnceCache<CalibrationResult> cache;
-  return cache.Get(CalibrationKey(model, sea, initial, protocol, target, options), [&] {
-    return Calibrate(model, sea, initial, protocol, target, options);
-  });
 }
 
 const char* ToString(CalibrationMode mode) {
@@ -482,15 +486,10 @@ CalibrationIterate SimulateAt(const SuboffModel& model, const SeaCase& sea, cons
 
 }  // namespace
 
-const SharedCalibrationResult& CalibrateSharedCached(const SuboffModel& model,
-                                                     const std::vector<SharedCalibrationMember>& members,
-                                                     const Protocol& protocol,
-                                                     const CalibrationOptions& options) {
-  static opt::OnceCache<SharedCalibrationResult> cache;
-  std::string key = "shared";
-  for (const auto& m : members)
-    key += " | " + CalibrationKey(model, m.sea, m.design, protocol, m.target, options);
-  return cache.Get(key, [&] {
+SharedCalibrationResult CalibrateShared(const SuboffModel& model,
+                                        const std::vector<SharedCalibrationMember>& members,
+                                        const Protocol& protocol, const CalibrationOptions& options) {
+  {
     std::vector<CalibrationEvaluator> evals;
     std::vector<CalibrationTarget> targets;
     std::vector<std::string> names;
@@ -504,15 +503,13 @@ const SharedCalibrationResult& CalibrateSharedCached(const SuboffModel& model,
     SharedCalibrationResult r = CalibrateSharedWith(evals, targets, names, options);
     for (std::size_t c = 0; c < r.cases.size(); ++c) r.cases[c].design = members[c].design;
     return r;
-  });
+  }
 }
 
-const CalibrationResult& UncalibratedCached(const SuboffModel& model, const SeaCase& sea,
-                                            const Design& initial, const Protocol& protocol,
-                                            const CalibrationTarget& target,
-                                            const CalibrationOptions& options) {
-  static opt::OnceCache<CalibrationResult> cache;
-  return cache.Get("none " + CalibrationKey(model, sea, initial, protocol, target, options), [&] {
+CalibrationResult Uncalibrated(const SuboffModel& model, const SeaCase& sea, const Design& initial,
+                               const Protocol& protocol, const CalibrationTarget& target,
+                               const CalibrationOptions& options) {
+  {
     const CalibrationIterate p = SimulateAt(model, sea, initial, protocol, WaveScales{1.0, 1.0});
     CalibrationResult r;
     r.case_name = sea.spec.name;
@@ -532,7 +529,7 @@ const CalibrationResult& UncalibratedCached(const SuboffModel& model, const SeaC
                 Num(p.rms_about_mean_ft, 4) + " ft (printed " + Num(target.rms_about_mean_ft, 4) +
                 ")" + (p.status == "ok" ? "." : "; the run failed: " + p.status + ".");
     return r;
-  });
+  }
 }
 
 }  // namespace smc::periscope

@@ -36,7 +36,8 @@
 //
 // Cost: (a_points * b_points + 1 + refine_starts * max_iterations) simulations at most; with the
 // defaults (10 x 4 + 1 + 2 x 15 = 71) some 0.4-0.9 s of CPU per case at N = 32, 400 s. The
-// calibration is a pure function of its inputs: CalibrateCached computes it once per process.
+// calibration is a pure function of its inputs: periscope::Session (session.h) computes it once
+// per session.
 #include <functional>
 #include <string>
 #include <vector>
@@ -117,8 +118,12 @@ CalibrationResult Calibrate(const SuboffModel& model, const SeaCase& sea, const 
                             const Protocol& protocol, const CalibrationTarget& target,
                             const CalibrationOptions& options = {});
 
-// The inputs that determine a calibration, as text (model source and name, case, realisation,
-// design, protocol, target, options; numbers to 17 digits): the key of CalibrateCached.
+// The model's numbers as text (17 digits; its name and file path left out): the content key of
+// every entry of a Session (session.h) that depends on the model.
+std::string ModelKey(const SuboffModel& model);
+
+// The inputs that determine a calibration, as text (ModelKey, case, realisation, design,
+// protocol, target, options; numbers to 17 digits): the key of Session::Calibration.
 std::string CalibrationKey(const SuboffModel& model, const SeaCase& sea, const Design& initial,
                            const Protocol& protocol, const CalibrationTarget& target,
                            const CalibrationOptions& options);
@@ -146,26 +151,15 @@ struct SharedCalibrationMember {
   Design design;
   CalibrationTarget target;
 };
-// CalibrateSharedWith on the simulations of the members, once per process per key (every
-// member's CalibrationKey); the reference lives as long as the process.
-const SharedCalibrationResult& CalibrateSharedCached(const SuboffModel& model,
-                                                     const std::vector<SharedCalibrationMember>& members,
-                                                     const Protocol& protocol,
-                                                     const CalibrationOptions& options = {});
+// CalibrateSharedWith on the simulations of the members (Session::SharedCalibration keeps it).
+SharedCalibrationResult CalibrateShared(const SuboffModel& model,
+                                        const std::vector<SharedCalibrationMember>& members,
+                                        const Protocol& protocol, const CalibrationOptions& options = {});
 
 // kNone: the case at a = b = 1, its initial design evaluated once to say what the rebuilt physics
-// gives against the targets (converged = both met, which is not asked). Cached per process.
-const CalibrationResult& UncalibratedCached(const SuboffModel& model, const SeaCase& sea,
-                                            const Design& initial, const Protocol& protocol,
-                                            const CalibrationTarget& target,
-                                            const CalibrationOptions& options = {});
-
-// Calibrate, computed once per process per CalibrationKey (an opt::OnceCache shared by all
-// callers, thread-safe; concurrent callers of one key wait for the first). The returned
-// reference lives as long as the process. cpu_s is that of the one computation.
-const CalibrationResult& CalibrateCached(const SuboffModel& model, const SeaCase& sea,
-                                         const Design& initial, const Protocol& protocol,
-                                         const CalibrationTarget& target,
-                                         const CalibrationOptions& options = {});
+// gives against the targets (converged = both met, which is not asked); Session::Uncalibrated.
+CalibrationResult Uncalibrated(const SuboffModel& model, const SeaCase& sea, const Design& initial,
+                               const Protocol& protocol, const CalibrationTarget& target,
+                               const CalibrationOptions& options = {});
 
 }  // namespace smc::periscope

@@ -5,13 +5,14 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "pipeline/common/units.h"
 #include "pipeline/design/law_builder.h"
 #include "pipeline/design/utkin.h"
 
 namespace smc::periscope {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+using units::kRadToDeg;
 
 const std::vector<std::pair<Scheme, const char*>>& SchemeNames() {
   static const std::vector<std::pair<Scheme, const char*>> names = {

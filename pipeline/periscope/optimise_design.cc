@@ -255,61 +255,10 @@ OptimisedDesign OptimiseDesign(const SuboffModel& model, const SeaCase& sea, con
 
 std::string OptimisationKey(const SeaCase& sea, const Design& initial,
                             const OptimisationSetup& setup) {
-  return "optimise model " + setup.model_id + " " + CaseKey(sea) + " " + DesignKey(initial) +
+  return "optimise " + CaseKey(sea) + " " + DesignKey(initial) +
          " objective " + ToString(setup.objective) + " E " + Num(setup.max_real_eigenvalue) +
          " search " + ProtocolKey(setup.search) + " reporting " + ProtocolKey(setup.reporting) +
          " options " + OptionsKey(setup.options) + " sea " + ToString(setup.sea_per_evaluation);
-}
-
-const OptimisedDesign& OptimiseDesignOnce(opt::OnceCache<OptimisedDesign>& cache,
-                                          const SuboffModel& model, const SeaCase& sea,
-                                          const Design& initial, const OptimisationSetup& setup) {
-  return cache.Get(OptimisationKey(sea, initial, setup),
-                   [&] { return OptimiseDesign(model, sea, initial, setup); });
-}
-
-opt::OnceCache<OptimisedDesign>& ProcessOptimisationCache() {
-  static opt::OnceCache<OptimisedDesign> cache;
-  return cache;
-}
-
-SeaCase SharedSeaCase(const SuboffModel& model, const std::string& model_id, const Case& spec) {
-  static opt::OnceCache<std::shared_ptr<const waves::WaveField>> fields;
-  Case unit = spec;
-  unit.scales = WaveScales{};
-  const std::string key = "field model " + model_id + " " + CaseKey(SeaCase{unit, nullptr});
-  return SeaCase{spec, fields.Get(key, [&] { return BuildWaveField(model, unit); })};
-}
-
-namespace {
-
-const CalibrationResult& CalibrationOfMode(const SuboffModel& model, const std::string& model_id,
-                                           const SeaCase& sea, const CaseCalibration& c) {
-  if (c.mode == CalibrationMode::kNone)
-    return UncalibratedCached(model, sea, c.design, c.protocol, c.target, c.options);
-  if (c.mode == CalibrationMode::kPerCase)
-    return CalibrateCached(model, sea, c.design, c.protocol, c.target, c.options);
-  std::vector<SharedCalibrationMember> members;
-  for (const CalibrationPeer& p : c.peers)
-    members.push_back({SharedSeaCase(model, model_id, p.spec), p.design, p.target});
-  const SharedCalibrationResult& shared = CalibrateSharedCached(model, members, c.protocol, c.options);
-  for (const CalibrationResult& r : shared.cases)
-    if (r.case_name == sea.spec.name) return r;
-  throw std::invalid_argument("CalibrateAndOptimise: case " + sea.spec.name +
-                              " is not among the peers of its shared calibration.");
-}
-
-}  // namespace
-
-CaseOptimum CalibrateAndOptimise(const SuboffModel& model, const Case& spec,
-                                 const CaseCalibration& c, const Design& initial,
-                                 const OptimisationSetup& setup) {
-  CaseOptimum out;
-  out.sea = SharedSeaCase(model, setup.model_id, spec);
-  out.calibration = &CalibrationOfMode(model, setup.model_id, out.sea, c);
-  out.sea.spec.scales = out.calibration->scales;
-  out.optimum = &OptimiseDesignOnce(ProcessOptimisationCache(), model, out.sea, initial, setup);
-  return out;
 }
 
 }  // namespace smc::periscope

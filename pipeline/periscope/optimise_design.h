@@ -30,15 +30,14 @@
 //
 // Thread safety: OptimiseDesign is a pure function of its inputs (the wave field is shared
 // and immutable), so optimisations of different cases may run in parallel and give the same
-// numbers as one after another. OptimiseDesignOnce shares one process-wide cache keyed by a
-// string of every input, so report jobs running in one process compute each optimisation
-// once (calibrations likewise through CalibrateCached, calibration.h).
+// numbers as one after another. periscope::Session (session.h) keeps each optimisation keyed by
+// a string of every input (ModelKey, OptimisationKey), so the report jobs of one command
+// compute each optimisation once (calibrations likewise).
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "models/suboff_model.h"
-#include "pipeline/optimise/once_cache.h"
 #include "pipeline/optimise/optimiser.h"
 #include "pipeline/periscope/calibration.h"
 #include "pipeline/periscope/evaluate.h"
@@ -83,7 +82,6 @@ struct OptimisationSetup {
   Protocol reporting;                  // the initial and the best design, reported
   opt::Options options;                // options.algorithm: COBYLA or SLSQP (optimiser.h)
   SeaPerEvaluation sea_per_evaluation = SeaPerEvaluation::kFixed;
-  std::string model_id;  // identifies the model in the cache key (e.g. its file path)
   // Progress label ("table15 ss3_head smc_basic"); empty: no progress line. Not in the key.
   std::string label;
 };
@@ -127,20 +125,10 @@ std::string ProtocolKey(const Protocol& protocol);
 std::string CaseKey(const SeaCase& sea);
 std::string DesignKey(const Design& design);
 
-// Every input that determines the result, as text (numbers to 17 digits).
+// Every input but the model that determines the result, as text (numbers to 17 digits;
+// setup.label is left out). Session::Optimisation prefixes ModelKey.
 std::string OptimisationKey(const SeaCase& sea, const Design& initial, const OptimisationSetup& setup);
-// OptimiseDesign through `cache` (first caller computes, others wait).
-const OptimisedDesign& OptimiseDesignOnce(opt::OnceCache<OptimisedDesign>& cache,
-                                          const SuboffModel& model, const SeaCase& sea,
-                                          const Design& initial, const OptimisationSetup& setup);
-// The process-wide cache used by the report jobs (calibrations: CalibrateCached).
-opt::OnceCache<OptimisedDesign>& ProcessOptimisationCache();
-
-// The case's sea with unit scales, its wave field built once per process per realisation
-// (model_id, case name, N, seed, band) and shared.
-SeaCase SharedSeaCase(const SuboffModel& model, const std::string& model_id, const Case& spec);
-
-// What a report needs for one case: the calibrated sea and the optimum (both cached).
+// How a report calibrates one case (Session::CalibrationOf, session.h).
 // A case calibrated together with the others (CalibrationMode::kShared).
 struct CalibrationPeer {
   Case spec;
@@ -155,15 +143,4 @@ struct CaseCalibration {
   CalibrationMode mode = CalibrationMode::kPerCase;  // calibration.h
   std::vector<CalibrationPeer> peers;  // kShared: every case of the fit, this one included
 };
-struct CaseOptimum {
-  const CalibrationResult* calibration = nullptr;  // process lifetime
-  SeaCase sea;                                     // scales = calibration->scales
-  const OptimisedDesign* optimum = nullptr;        // process lifetime
-};
-// SharedSeaCase, the calibration of calibration.mode (CalibrateCached, CalibrateSharedCached or
-// UncalibratedCached), then OptimiseDesignOnce(ProcessOptimisationCache()) in the calibrated sea.
-CaseOptimum CalibrateAndOptimise(const SuboffModel& model, const Case& spec,
-                                 const CaseCalibration& calibration, const Design& initial,
-                                 const OptimisationSetup& setup);
-
 }  // namespace smc::periscope

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "pipeline/optimise/once_cache.h"
 
 namespace smc::periscope {
 
@@ -77,24 +76,6 @@ DesignSpread EvaluateSpread(const SuboffModel& model, const std::vector<SeaCase>
   out.rms_error_ft = Summarise(rms);
   out.max_error_ft = Summarise(max);
   return out;
-}
-
-std::vector<SeaCase> SpreadMembers(const SuboffModel& model, const std::string& model_id,
-                                   const SeaCase& sea, const SpreadOptions& options) {
-  std::vector<SeaCase> out;
-  for (const Case& m : EnsembleMembers(sea.spec, options))
-    out.push_back(SharedSeaCase(model, model_id, m));
-  return out;
-}
-
-const DesignSpread& EvaluateSpreadCached(const SuboffModel& model, const std::string& model_id,
-                                         const std::vector<SeaCase>& members, const Design& design,
-                                         const Protocol& protocol, ObjectiveKind objective) {
-  static opt::OnceCache<DesignSpread> cache;
-  std::string key = "spread model " + model_id + " " + DesignKey(design) + " " + ProtocolKey(protocol) +
-                    " " + ToString(objective);
-  for (const SeaCase& m : members) key += " " + CaseKey(m);
-  return cache.Get(key, [&] { return EvaluateSpread(model, members, design, protocol, objective); });
 }
 
 std::vector<double> PairedRmsRatios(const DesignSpread& a, const DesignSpread& b) {

@@ -53,16 +53,7 @@ struct DesignSpread {
 DesignSpread EvaluateSpread(const SuboffModel& model, const std::vector<SeaCase>& members,
                             const Design& design, const Protocol& protocol, ObjectiveKind objective);
 
-// The members of `sea` (EnsembleMembers of sea.spec, its scales kept) with their wave fields
-// shared process-wide (SharedSeaCase).
-std::vector<SeaCase> SpreadMembers(const SuboffModel& model, const std::string& model_id,
-                                   const SeaCase& sea, const SpreadOptions& options);
-
-// EvaluateSpread computed once per process per (model_id, members, design, protocol,
-// objective): the tables and Table 18 share it. The reference lives as long as the process.
-const DesignSpread& EvaluateSpreadCached(const SuboffModel& model, const std::string& model_id,
-                                         const std::vector<SeaCase>& members, const Design& design,
-                                         const Protocol& protocol, ObjectiveKind objective);
+// The members with their wave fields, and EvaluateSpread once per key: Session (session.h).
 
 // rms(b) / rms(a) member by member (a and b from the same members, in the same order), NaN
 // where either run failed; throws std::invalid_argument when their sizes differ.

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "pipeline/common/parallel_map.h"
+#include "pipeline/periscope/session.h"
 
 namespace smc::periscope {
 namespace {
@@ -52,12 +53,6 @@ ReplicateSearch FromOptimum(const OptimisedDesign& od, SeaPerEvaluation protocol
   return r;
 }
 
-std::string OptionsKey(const ReplicateOptions& o) {
-  std::string k = "R " + std::to_string(o.replicates);
-  for (SeaPerEvaluation p : o.protocols) k += std::string(" ") + ToString(p);
-  return k;
-}
-
 }  // namespace
 
 std::string ReplicateOptions::IsValid() const {
@@ -95,15 +90,22 @@ std::vector<double> Ratios(const ProtocolDistribution& d) {
   return v;
 }
 
+std::string ReplicateOptionsKey(const ReplicateOptions& o) {
+  std::string k = "R " + std::to_string(o.replicates);
+  for (SeaPerEvaluation p : o.protocols) k += std::string(" ") + ToString(p);
+  return k;
+}
+
 ReplicateSearch RunReplicate(const SuboffModel& model, const SeaCase& sea, const Design& initial,
-                             const OptimisationSetup& setup, SeaPerEvaluation protocol, int replicate) {
+                             const OptimisationSetup& setup, SeaPerEvaluation protocol, int replicate,
+                             Session& session) {
   OptimisationSetup s = setup;
   s.sea_per_evaluation = protocol;
   s.label.clear();
   SeaCase stream = sea;
   stream.spec.realisation.seed = ReplicateSeed(sea.spec.realisation.seed, replicate);
-  if (replicate == 0) {  // the table's own search (fixed) or its redraw twin: shared, cached
-    const OptimisedDesign& od = OptimiseDesignOnce(ProcessOptimisationCache(), model, stream, initial, s);
+  if (replicate == 0) {  // the table's own search (fixed) or its redraw twin: the session's
+    const OptimisedDesign& od = session.Optimisation(model, stream, initial, s);
     return FromOptimum(od, protocol, replicate, stream.spec.realisation.seed);
   }
   stream.field = BuildWaveField(model, stream.spec);
@@ -111,21 +113,17 @@ ReplicateSearch RunReplicate(const SuboffModel& model, const SeaCase& sea, const
   return FromOptimum(od, protocol, replicate, stream.spec.realisation.seed);
 }
 
-const ReplicateStudy& ReplicateStudyCached(const SuboffModel& model, const SeaCase& sea,
-                                           const Design& initial, const OptimisationSetup& setup,
-                                           const ReplicateOptions& options) {
-  static opt::OnceCache<ReplicateStudy> cache;
-  OptimisationSetup keyed = setup;
-  keyed.sea_per_evaluation = SeaPerEvaluation::kFixed;  // the protocols are in the options
-  const std::string key = "replicates " + OptimisationKey(sea, initial, keyed) + " " + OptionsKey(options);
-  return cache.Get(key, [&] {
+ReplicateStudy RunReplicateStudy(const SuboffModel& model, const SeaCase& sea, const Design& initial,
+                                 const OptimisationSetup& setup, const ReplicateOptions& options,
+                                 Session& session) {
+  {
     if (const std::string why = options.IsValid(); !why.empty()) throw std::invalid_argument(why);
     std::vector<std::pair<SeaPerEvaluation, int>> jobs;
     for (SeaPerEvaluation p : options.protocols)
       for (int r = 0; r < options.replicates; ++r) jobs.push_back({p, r});
     const std::vector<ReplicateSearch> all =
         ParallelMap(jobs, options.threads, [&](const std::pair<SeaPerEvaluation, int>& j) {
-          return RunReplicate(model, sea, initial, setup, j.first, j.second);
+          return RunReplicate(model, sea, initial, setup, j.first, j.second, session);
         });
     ReplicateStudy study;
     study.case_name = sea.spec.name;
@@ -146,7 +144,7 @@ const ReplicateStudy& ReplicateStudyCached(const SuboffModel& model, const SeaCa
       study.protocols.push_back(std::move(d));
     }
     return study;
-  });
+  }
 }
 
 std::string PlaceInWords(double printed, const ProtocolDistribution& d) {

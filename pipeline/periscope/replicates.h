@@ -5,7 +5,7 @@
 // One replicate r of a case is one whole optimisation of the table's initial design, in the
 // case's calibrated sea, with its own stream of realisations: stream seed s_r = ReplicateSeed(s, r)
 // (s the case's seed; s_0 = s, so replicate 0 under `fixed` IS the table's own optimisation and is
-// shared with it through the process cache). Under each protocol (optimise_design.h):
+// shared with it through the Session, session.h). Under each protocol (optimise_design.h):
 //   fixed   every evaluation in realisation s_r: selection in one fixed sea per replicate (the
 //           control);
 //   redraw  evaluation k in realisation EvaluationSeed(s_r, k): evaluation 0 (the initial design)
@@ -32,6 +32,8 @@
 #include "pipeline/periscope/realisation_spread.h"
 
 namespace smc::periscope {
+
+class Session;  // session.h
 
 struct ReplicateOptions {
   int replicates = 0;  // R per case and protocol; 0: no study
@@ -79,15 +81,19 @@ double PercentileOf(double value, const std::vector<double>& samples);
 // The ratios of a distribution, replicate order.
 std::vector<double> Ratios(const ProtocolDistribution& d);
 
-// One replicate search (see above). `sea` is the case's calibrated sea (field set).
+// One replicate search (see above). `sea` is the case's calibrated sea (field set); replicate 0
+// is the session's optimisation (Session::Optimisation), shared with the table.
 ReplicateSearch RunReplicate(const SuboffModel& model, const SeaCase& sea, const Design& initial,
-                             const OptimisationSetup& setup, SeaPerEvaluation protocol, int replicate);
+                             const OptimisationSetup& setup, SeaPerEvaluation protocol, int replicate,
+                             Session& session);
 
-// Every replicate of every protocol of one case, computed once per process per key (case, setup,
-// options); the reference lives as long as the process. Tables 15-17 and Table 18 share it.
-const ReplicateStudy& ReplicateStudyCached(const SuboffModel& model, const SeaCase& sea,
-                                           const Design& initial, const OptimisationSetup& setup,
-                                           const ReplicateOptions& options);
+// Every replicate of every protocol of one case (options.threads in parallel); throws
+// std::invalid_argument when the options are invalid. Session::Replicates keeps it per key
+// (ModelKey, case, setup, ReplicateOptionsKey), so Tables 15-17 and Table 18 share it.
+ReplicateStudy RunReplicateStudy(const SuboffModel& model, const SeaCase& sea, const Design& initial,
+                                 const OptimisationSetup& setup, const ReplicateOptions& options,
+                                 Session& session);
+std::string ReplicateOptionsKey(const ReplicateOptions& options);
 
 // Where a printed ratio lies against a distribution, in words: "at the 37th percentile (inside
 // the middle 90 % of the R replicates)", "below every one of the R replicates", and so on.

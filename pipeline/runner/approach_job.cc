@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "pipeline/common/units.h"
 #include "pipeline/compare/cells.h"
 #include "pipeline/periscope/approach.h"
 #include "pipeline/periscope/calibration.h"
@@ -21,7 +22,7 @@ namespace smc::runner {
 namespace {
 
 using compare::FormatNumber;
-constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kDeg = units::kRadToDeg;
 
 std::vector<double> Scaled(const std::vector<double>& v, double k) {
   std::vector<double> out(v);
@@ -113,14 +114,15 @@ std::string Csv(const sim::Samples& s) {
 
 }  // namespace
 
-JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScenario& spec) {
+JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScenario& spec,
+                      periscope::Session& session) {
   JobOutput out;
   const std::string fig = "figure" + std::to_string(spec.figure);
 
   periscope::SeaCase sea = periscope::MakeSeaCase(s.model, spec.sea_case);
   const periscope::CalibrationResult cal =
-      periscope::CalibrateCached(s.model, sea, spec.calibration.design, spec.calibration.protocol,
-                                 spec.calibration.target, spec.calibration.options);
+      session.Calibration(s.model, sea, spec.calibration.design, spec.calibration.protocol,
+                          spec.calibration.target, spec.calibration.options);
   out.result["calibration"] = CalibrationJson(cal);
   NoteCalibration(out, cal);
   sea.spec.scales = cal.scales;
@@ -215,7 +217,7 @@ JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScena
   std::string spread_md;
   if (spec.spread.realisations > 0) {
     const std::vector<periscope::SeaCase> members =
-        periscope::SpreadMembers(s.model, s.model_file, sea, spec.spread);
+        session.SpreadMembers(s.model, sea, spec.spread);
     std::vector<double> means, trims;
     int ran = 0, no_overshoot = 0, deeper = 0;
     nlohmann::json jm = nlohmann::json::array();

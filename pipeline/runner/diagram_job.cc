@@ -38,14 +38,14 @@ DrawnLoop FromSimulation(const scenario::DiagramSpec& d) {
   return out;
 }
 
-DrawnLoop FromApproach(const scenario::DiagramSpec& d) {
+DrawnLoop FromApproach(const scenario::DiagramSpec& d, periscope::Session& session) {
   DrawnLoop out;
   const scenario::Scenario& of = *d.of;
   const scenario::ApproachScenario& a = of.Spec<scenario::ApproachScenario>();
   periscope::SeaCase sea = periscope::MakeSeaCase(of.model, a.sea_case);
   const periscope::CalibrationResult& cal =
-      periscope::CalibrateCached(of.model, sea, a.calibration.design, a.calibration.protocol,
-                                 a.calibration.target, a.calibration.options);
+      session.Calibration(of.model, sea, a.calibration.design, a.calibration.protocol,
+                          a.calibration.target, a.calibration.options);
   sea.spec.scales = cal.scales;
   const periscope::BuiltScheme b = periscope::BuildApproach(of.model, sea, a.design, a.approach);
   if (!b.ok) {
@@ -119,11 +119,12 @@ void AddLoopDiagrams(JobOutput& out, const PreparedFigure& figure, const std::st
   }
 }
 
-JobOutput RunBlockDiagram(const scenario::Scenario& s, const scenario::DiagramSpec& spec) {
+JobOutput RunBlockDiagram(const scenario::Scenario& s, const scenario::DiagramSpec& spec,
+                          periscope::Session& session) {
   JobOutput out;
   const std::string fig = "figure" + std::to_string(spec.figure);
   out.title = s.name + ": " + spec.title;
-  const DrawnLoop loop = spec.of->kind() == scenario::Kind::kSimulation ? FromSimulation(spec) : FromApproach(spec);
+  const DrawnLoop loop = spec.of->kind() == scenario::Kind::kSimulation ? FromSimulation(spec) : FromApproach(spec, session);
   if (!loop.ok) {
     out.solver_failures = true;
     out.summary = fig + ": the loop of " + spec.of_file + " was not built: " + loop.message;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "pipeline/common/units.h"
 #include "pipeline/compare/cells.h"
 #include "pipeline/ensemble/aggregate.h"
 #include "pipeline/ensemble/member_json.h"
@@ -140,7 +141,7 @@ std::string CaseMarkdown(const ensemble::PreparedEnsemble& e, std::size_t c, con
       row.push_back(MeanText(Metric(x, "overshoot_ft"), 2));
       row.push_back(MeanText(Metric(x, "time_to_reach_s"), 1));
       MetricAggregate pitch = Metric(x, "max_abs_pitch_rad");
-      const double k = 180.0 / 3.141592653589793;
+      const double k = units::kRadToDeg;
       pitch.summary.mean *= k, pitch.summary.mean_ci.low *= k, pitch.summary.mean_ci.high *= k;
       row.push_back(MeanText(pitch, 2));
     }

@@ -16,7 +16,7 @@ struct Overloaded : Fs... {
 template <class... Fs>
 Overloaded(Fs...) -> Overloaded<Fs...>;
 
-JobOutput RunKind(const scenario::Scenario& s) {
+JobOutput RunKind(const scenario::Scenario& s, periscope::Session& session) {
   using namespace scenario;
   return std::visit(
       Overloaded{
@@ -24,11 +24,11 @@ JobOutput RunKind(const scenario::Scenario& s) {
           [&](const ControlLawsSpec& spec) { return RunControlLaws(s, spec); },
           [&](const AuditSpec& spec) { return RunGainAudit(s, spec); },
           [&](const SimulationSpec& spec) { return RunSimulation(s, spec); },
-          [&](const ApproachScenario& spec) { return RunApproach(s, spec); },
-          [&](const OptimisationScenario& spec) { return RunOptimisation(s, spec); },
-          [&](const SummaryScenario& spec) { return RunComparisonSummary(s, spec); },
+          [&](const ApproachScenario& spec) { return RunApproach(s, spec, session); },
+          [&](const OptimisationScenario& spec) { return RunOptimisation(s, spec, session); },
+          [&](const SummaryScenario& spec) { return RunComparisonSummary(s, spec, session); },
           [&](const EnsembleSpec& spec) { return RunEnsemble(s, spec); },
-          [&](const DiagramSpec& spec) { return RunBlockDiagram(s, spec); },
+          [&](const DiagramSpec& spec) { return RunBlockDiagram(s, spec, session); },
       },
       s.spec);
 }
@@ -46,10 +46,15 @@ std::string ReportHeader(const scenario::Scenario& s, const std::string& title,
 }
 
 JobOutput RunJob(const scenario::Scenario& s) {
+  periscope::Session session;
+  return RunJob(s, session);
+}
+
+JobOutput RunJob(const scenario::Scenario& s, periscope::Session& session) {
   report::Provenance prov = report::CollectProvenance();
   const auto wall0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
-  JobOutput out = RunKind(s);
+  JobOutput out = RunKind(s, session);
   prov.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   prov.process_time_s = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
   // No addresses anywhere (one_line.h): two runs of the same failing scenario give the same

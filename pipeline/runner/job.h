@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/periscope/session.h"
 #include "pipeline/report/provenance.h"
 #include "pipeline/report/report_dir.h"
 #include "pipeline/scenario/scenario.h"
@@ -33,13 +34,21 @@ JobOutput RunSteadyState(const scenario::Scenario& s, const scenario::SteadyStat
 JobOutput RunControlLaws(const scenario::Scenario& s, const scenario::ControlLawsSpec& spec);  // control_laws_job.cc
 JobOutput RunGainAudit(const scenario::Scenario& s, const scenario::AuditSpec& spec);  // gain_audit_job.cc
 JobOutput RunSimulation(const scenario::Scenario& s, const scenario::SimulationSpec& spec);  // simulation_job.cc (Figures 28-33)
-JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScenario& spec);  // approach_job.cc (Figures 35-36)
-JobOutput RunOptimisation(const scenario::Scenario& s, const scenario::OptimisationScenario& spec);  // optimisation_job.cc (Tables 15-17, Figures 37-39)
-JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::SummaryScenario& spec);  // summary_job.cc (Table 18)
+JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScenario& spec,
+                      periscope::Session& session);  // approach_job.cc (Figures 35-36)
+JobOutput RunOptimisation(const scenario::Scenario& s, const scenario::OptimisationScenario& spec,
+                          periscope::Session& session);  // optimisation_job.cc (Tables 15-17, Figures 37-39)
+JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::SummaryScenario& spec,
+                               periscope::Session& session);  // summary_job.cc (Table 18)
 JobOutput RunEnsemble(const scenario::Scenario& s, const scenario::EnsembleSpec& spec);  // ensemble_job.cc (issue 10)
-JobOutput RunBlockDiagram(const scenario::Scenario& s, const scenario::DiagramSpec& spec);  // diagram_job.cc (Figures 27, 34)
+JobOutput RunBlockDiagram(const scenario::Scenario& s, const scenario::DiagramSpec& spec,
+                          periscope::Session& session);  // diagram_job.cc (Figures 27, 34)
 
 // The kind's job; adds result.json with the resolved scenario and provenance.
+// `session` (owned by the command: one per `smc_repro reproduce` or `run`) holds what jobs
+// share: wave fields, calibrations, optimisations, spreads, replicate studies (session.h).
+JobOutput RunJob(const scenario::Scenario& s, periscope::Session& session);
+// RunJob with a session of its own (nothing shared with other calls).
 JobOutput RunJob(const scenario::Scenario& s);
 
 // Markdown header common to every table.md: title, description, provenance, inputs.

@@ -69,9 +69,10 @@ int Reproduce(const std::string& dir, const std::string& out, int jobs, bool str
   for (const auto& s : scenarios) report::CheckReportTarget((fs::path(out) / s.name).string());
   report::CheckFileTarget((fs::path(out) / "index.md").string(), kIndexHeading);
   runner::Milestone("reproduce: " + std::to_string(scenarios.size()) + " scenarios into " + out);
-  const auto outputs = ParallelMap(scenarios, jobs, [](const scenario::Scenario& s) {
+  periscope::Session session;  // shared by every job of this command
+  const auto outputs = ParallelMap(scenarios, jobs, [&session](const scenario::Scenario& s) {
     runner::Milestone("running " + s.name + " (" + scenario::ToString(s.kind()) + ")");
-    return runner::RunJob(s);
+    return runner::RunJob(s, session);
   });
   runner::Outcome all;
   for (size_t i = 0; i < scenarios.size(); ++i) {
@@ -88,7 +89,8 @@ int Run(const std::string& scenario_file, std::string out_dir, bool strict) {
   const scenario::Scenario s = scenario::LoadScenario(scenario_file);
   if (out_dir.empty()) out_dir = (fs::path("reports") / s.name).string();
   report::CheckReportTarget(out_dir);
-  const runner::JobOutput o = runner::RunJob(s);
+  periscope::Session session;
+  const runner::JobOutput o = runner::RunJob(s, session);
   o.files.Commit(out_dir);
   std::cout << s.name << ": " << o.summary << "\nreport: " << out_dir << "/table.md\n";
   return runner::Announce(s.name, o, out_dir).ExitCode(strict);

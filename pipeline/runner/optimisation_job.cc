@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "pipeline/common/parallel_map.h"
+#include "pipeline/common/units.h"
 #include "pipeline/compare/cells.h"
 #include "pipeline/compare/reference.h"
 #include "pipeline/periscope/optimise_design.h"
@@ -29,7 +30,7 @@ namespace {
 
 using compare::FormatNumber;
 using periscope::Scheme;
-constexpr double kDeg = 180.0 / std::numbers::pi;
+constexpr double kDeg = units::kRadToDeg;
 
 nlohmann::json DesignJson(const periscope::Design& d) {
   nlohmann::json j = {{"scheme", periscope::ToString(d.scheme)},
@@ -290,7 +291,7 @@ std::string SpreadMarkdown(const CaseRun& r, const Published& pi, const Publishe
 }
 
 std::vector<CaseRun> RunCases(const scenario::Scenario& s, const scenario::OptimisationScenario& o,
-                              bool evaluate_printed) {
+                              bool evaluate_printed, periscope::Session& session) {
   std::vector<std::size_t> idx(o.sea.cases.size());
   for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
   return ParallelMap(idx, o.threads, [&](std::size_t i) {
@@ -300,7 +301,7 @@ std::vector<CaseRun> RunCases(const scenario::Scenario& s, const scenario::Optim
     setup.label = "table" + std::to_string(o.table ? o.table : o.figure - 22) + " " + c.name +
                   " " + periscope::ToString(o.scheme);
     CaseRun r;
-    r.opt = periscope::CalibrateAndOptimise(s.model, c, cal, o.initial[i], setup);
+    r.opt = session.CalibrateAndOptimise(s.model, c, cal, o.initial[i], setup);
     if (evaluate_printed && !o.printed_optimised.empty()) {
       r.printed_optimised = o.printed_optimised[i];
       r.printed_eval = periscope::Evaluate(s.model, r.opt.sea, r.printed_optimised, o.setup.reporting);
@@ -309,12 +310,11 @@ std::vector<CaseRun> RunCases(const scenario::Scenario& s, const scenario::Optim
     }
     if (evaluate_printed && o.spread.realisations > 0) {
       const std::vector<periscope::SeaCase> members =
-          periscope::SpreadMembers(s.model, o.setup.model_id, r.opt.sea, o.spread);
+          session.SpreadMembers(s.model, r.opt.sea, o.spread);
       for (const auto& m : members) r.spread_seeds.push_back(m.spec.realisation.seed);
       const periscope::OptimisedDesign& od = *r.opt.optimum;
       auto spread = [&](const periscope::Design& d) {
-        return periscope::EvaluateSpreadCached(s.model, o.setup.model_id, members, d, o.setup.reporting,
-                                               o.setup.objective);
+        return session.Spread(s.model, members, d, o.setup.reporting, o.setup.objective);
       };
       r.spread_initial = spread(od.initial);
       r.spread_optimised = spread(od.optimised);
@@ -322,7 +322,7 @@ std::vector<CaseRun> RunCases(const scenario::Scenario& s, const scenario::Optim
       r.has_spread = true;
     }
     if (evaluate_printed && o.replicates.replicates > 0)
-      r.replicates = &periscope::ReplicateStudyCached(s.model, r.opt.sea, o.initial[i], o.setup, o.replicates);
+      r.replicates = &session.Replicates(s.model, r.opt.sea, o.initial[i], o.setup, o.replicates);
     return r;
   });
 }
@@ -344,11 +344,12 @@ std::string ProtocolWords(const periscope::Protocol& p) {
   return o.str();
 }
 
-JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScenario& o) {
+JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScenario& o,
+                   periscope::Session& session) {
   JobOutput out;
   const std::string table = "table" + std::to_string(o.table);
   const compare::Reference ref(s.reference_file);
-  const std::vector<CaseRun> runs = RunCases(s, o, true);
+  const std::vector<CaseRun> runs = RunCases(s, o, true, session);
   const bool integral = periscope::HasIntegral(o.scheme);
   const bool ff = periscope::HasFeedforward(o.scheme);
   const char* state_names[] = {"w", "q", "theta", "z", "zI"};
@@ -558,10 +559,11 @@ std::vector<double> Scaled(const std::vector<double>& v, double k) {
   return out;
 }
 
-JobOutput FigureJob(const scenario::Scenario& s, const scenario::OptimisationScenario& o) {
+JobOutput FigureJob(const scenario::Scenario& s, const scenario::OptimisationScenario& o,
+                    periscope::Session& session) {
   JobOutput out;
   const std::string fig = "figure" + std::to_string(o.figure);
-  const std::vector<CaseRun> runs = RunCases(s, o, false);
+  const std::vector<CaseRun> runs = RunCases(s, o, false, session);
   const periscope::OptimisedDesign& od = *runs[0].opt.optimum;
   const periscope::Evaluation e =
       periscope::Evaluate(s.model, runs[0].opt.sea, od.optimised, o.setup.reporting, true);
@@ -623,8 +625,9 @@ JobOutput FigureJob(const scenario::Scenario& s, const scenario::OptimisationSce
 
 }  // namespace
 
-JobOutput RunOptimisation(const scenario::Scenario& s, const scenario::OptimisationScenario& o) {
-  return o.figure ? FigureJob(s, o) : TableJob(s, o);
+JobOutput RunOptimisation(const scenario::Scenario& s, const scenario::OptimisationScenario& o,
+                          periscope::Session& session) {
+  return o.figure ? FigureJob(s, o, session) : TableJob(s, o, session);
 }
 
 }  // namespace smc::runner

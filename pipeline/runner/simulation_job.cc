@@ -8,8 +8,10 @@
 #include <memory>
 #include <numbers>
 
+#include "pipeline/common/units.h"
 #include "pipeline/compare/cells.h"
 #include "pipeline/compare/reference.h"
+#include "pipeline/report/json_number.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/diagram_job.h"
 
@@ -20,7 +22,7 @@ using compare::FormatNumber;
 using scenario::SimulationRun;
 using scenario::Variant;
 
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+using units::kRadToDeg;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 steady::Request SteadyRequest(const scenario::Scenario& s, const ControlLaw& law, double F_d,
@@ -73,11 +75,6 @@ std::string Num(double v, int decimals) {
   return FormatNumber(v, decimals);
 }
 
-nlohmann::json JsonNumber(double v) {
-  if (std::isnan(v)) return nullptr;
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return v;
-}
 
 std::string VariantText(Variant v) {
   switch (v) {
@@ -502,10 +499,10 @@ JobOutput AssembleFigureReport(const scenario::Scenario& s, const PreparedFigure
     rj["steady_state"] = tj;
     const CrossCheck& cc = ro.check;
     rj["crosscheck"] = {{"status", ToString(cc.status)},
-                        {"max_relative_deviation", JsonNumber(cc.max_relative_deviation)},
+                        {"max_relative_deviation", report::JsonNumber(cc.max_relative_deviation)},
                         {"worst_quantity", cc.worst_quantity},
-                        {"settled_from_s", JsonNumber(cc.settled_from_s)},
-                        {"measured_rate", JsonNumber(cc.measured_rate)},
+                        {"settled_from_s", report::JsonNumber(cc.settled_from_s)},
+                        {"measured_rate", report::JsonNumber(cc.measured_rate)},
                         {"detail", cc.detail}};
     if (pr.feedforward_S_f) {
       rj["feedforward"] = {{"form", "nonlinear"}, {"S_f", *pr.feedforward_S_f}};

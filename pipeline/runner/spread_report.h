@@ -1,18 +1,17 @@
 #pragma once
 // Report forms shared by the jobs that show a realisation spread (realisation_spread.h):
-// numbers as JSON (null when not finite), a spread as "mean +- sd [min, max]" and as JSON.
+// a spread as "mean +- sd [min, max]" and as JSON (numbers through report::JsonNumber).
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "pipeline/compare/cells.h"
 #include "pipeline/periscope/realisation_spread.h"
+#include "pipeline/report/json_number.h"
 
 namespace smc::runner {
 
-inline nlohmann::json JsonNumber(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
+using report::JsonNumber;  // the one encoding of a number in result.json
 
 // "mean +- sd [min, max]" to `decimals`; `none` when no value was summarised.
 inline std::string SpreadText(const periscope::Spread& s, int decimals,

@@ -2,9 +2,11 @@
 #include <cmath>
 #include <map>
 
+#include "pipeline/common/units.h"
 #include "pipeline/compare/cells.h"
 #include "pipeline/compare/reference.h"
 #include "pipeline/report/markdown.h"
+#include "pipeline/report/json_number.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/steady_state/rounding.h"
 #include "pipeline/steady_state/steady_state.h"
@@ -17,7 +19,7 @@ using compare::FormatPercent;
 using steady::Mode;
 using steady::Row;
 
-constexpr double kRadToDeg = 180.0 / M_PI;
+using units::kRadToDeg;
 
 struct Column {
   std::string key;    // reference column name
@@ -37,11 +39,6 @@ const std::vector<Column>& Columns() {
   return cols;
 }
 
-nlohmann::json NumberOrInf(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return v;
-}
-
 nlohmann::json RowJson(const Row& r) {
   nlohmann::json j = {{"mode", steady::ToString(r.mode)},
                       {"eta_over_eta_crit", r.eta_over_eta_crit},
@@ -52,13 +49,13 @@ nlohmann::json RowJson(const Row& r) {
   j["w_ss"] = r.w_ft_s;
   j["q_ss"] = r.q_rad_s;
   j["theta_ss_deg"] = r.theta_rad * kRadToDeg;
-  j["z_ss"] = NumberOrInf(r.z_ft);
+  j["z_ss"] = report::JsonNumber(r.z_ft);
   j["delta_ss"] = r.delta_rad;
   j["zdot_ss"] = r.zdot_ft_s;
-  j["sigma"] = NumberOrInf(r.sigma);
+  j["sigma"] = report::JsonNumber(r.sigma);
   j["sign_sigma"] = r.sign_sigma;
   if (r.mode == Mode::kConsistent) j["max_equation_residual"] = r.max_equation_residual;
-  if (std::isinf(r.zI_ft_s) || r.zI_ft_s != 0.0) j["zI_ss"] = NumberOrInf(r.zI_ft_s);
+  if (std::isinf(r.zI_ft_s) || r.zI_ft_s != 0.0) j["zI_ss"] = report::JsonNumber(r.zI_ft_s);
   return j;
 }
 
@@ -109,7 +106,7 @@ std::string IntervalText(const steady::Interval& i, int decimals) {
 }
 
 nlohmann::json IntervalJson(const steady::Interval& i) {
-  return {{"low", NumberOrInf(i.low)}, {"high", NumberOrInf(i.high)}, {"dominant", i.dominant}};
+  return {{"low", report::JsonNumber(i.low)}, {"high", report::JsonNumber(i.high)}, {"dominant", i.dominant}};
 }
 
 struct RoundingCount {
@@ -293,8 +290,8 @@ JobOutput RunSteadyState(const scenario::Scenario& s, const scenario::SteadyStat
                        rounding.ok && p.ok && published.present ? RoundingVerdict(inside) : ""});
       nlohmann::json cell = {{"eta_over_eta_crit", spec.eta_over_eta_crit[i]},
                              {"quantity", col.key},
-                             {"as_printed", NumberOrInf(vp)},
-                             {"consistent", NumberOrInf(vc)},
+                             {"as_printed", report::JsonNumber(vp)},
+                             {"consistent", report::JsonNumber(vc)},
                              {"within", cp.within},
                              {"flag", flag}};
       rounding_count.Add(rounding.ok && p.ok && published.present, inside, span.dominant);
@@ -303,8 +300,8 @@ JobOutput RunSteadyState(const scenario::Scenario& s, const scenario::SteadyStat
         if (published.present) cell["inside_rounding"] = inside;
       }
       if (published.present) {
-        cell["published"] = NumberOrInf(published.value);
-        cell["deviation_percent"] = NumberOrInf(cp.deviation_percent);
+        cell["published"] = report::JsonNumber(published.value);
+        cell["deviation_percent"] = report::JsonNumber(cp.deviation_percent);
       }
       cells.push_back(cell);
     }

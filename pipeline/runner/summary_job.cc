@@ -60,7 +60,8 @@ std::string CalibrationModeWords(periscope::CalibrationMode m) {
 // tables' own, through the process-wide cache of replicates.h). "" when no table runs replicates.
 std::string ProtocolVerdicts(const scenario::Scenario& s, const scenario::SummaryScenario& sc,
                              const compare::Reference& ref, const std::vector<Row>& rows,
-                             const std::vector<Cell>& cells, nlohmann::json* json) {
+                             const std::vector<Cell>& cells, periscope::Session& session,
+                             nlohmann::json* json) {
   const std::size_t nc = sc.sea.cases.size();
   std::vector<PlacedRatio> placed;
   if (!sc.protocol_verdict) return "";
@@ -75,8 +76,8 @@ std::string ProtocolVerdicts(const scenario::Scenario& s, const scenario::Summar
                                  ? ref.Number(ko).value / ref.Number(ki).value
                                  : NAN;
       placed.push_back({15 + k, name, printed,
-                        &periscope::ReplicateStudyCached(s.model, cells[r * nc + c].opt.sea, rows[r].initial[c],
-                                                         t.setup, t.replicates)});
+                        &session.Replicates(s.model, cells[r * nc + c].opt.sea, rows[r].initial[c],
+                                            t.setup, t.replicates)});
     }
   }
   if (placed.empty()) return "";
@@ -85,7 +86,8 @@ std::string ProtocolVerdicts(const scenario::Scenario& s, const scenario::Summar
 
 }  // namespace
 
-JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::SummaryScenario& sc) {
+JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::SummaryScenario& sc,
+                               periscope::Session& session) {
   JobOutput out;
   const compare::Reference ref(s.reference_file);
   const std::vector<periscope::Case>& cases = sc.sea.cases;
@@ -117,20 +119,18 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
     const periscope::Case& c = cases[j.second];
     periscope::OptimisationSetup setup = row.setup;
     setup.label = "table18 " + c.name + " " + periscope::ToString(row.scheme);
-    Cell cell{periscope::CalibrateAndOptimise(
+    Cell cell{session.CalibrateAndOptimise(
         s.model, c, scenario::CaseCalibrationOf(sc.sea, c.name), row.initial[j.second], setup)};
     if (sc.spread.realisations > 0) {
-      const auto members = periscope::SpreadMembers(s.model, setup.model_id, cell.opt.sea, sc.spread);
+      const auto members = session.SpreadMembers(s.model, cell.opt.sea, sc.spread);
       // The initial design's spread serves the claim "optimisation lowers the RMS error", a claim
       // of the sliding mode tables (and computed there already); the full-state rows print no
       // initial RMS, so their self-check stays on the one realisation.
       if (periscope::IsSlidingMode(row.scheme))
-        cell.initial_spread = &periscope::EvaluateSpreadCached(s.model, setup.model_id, members,
-                                                               cell.opt.optimum->initial,
-                                                               setup.reporting, setup.objective);
-      cell.optimised_spread = &periscope::EvaluateSpreadCached(s.model, setup.model_id, members,
-                                                               cell.opt.optimum->optimised,
-                                                               setup.reporting, setup.objective);
+        cell.initial_spread = &session.Spread(s.model, members, cell.opt.optimum->initial,
+                                              setup.reporting, setup.objective);
+      cell.optimised_spread = &session.Spread(s.model, members, cell.opt.optimum->optimised,
+                                              setup.reporting, setup.objective);
     }
     return cell;
   });
@@ -393,7 +393,7 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
           "lowers\" from the mean of the paired ratio optimised / initial): "
        << ens_count.agree << " of " << ens_count.total << " checks agree; " << ens_count.not_checked << " not checked.\n";
   nlohmann::json verdict_json;
-  md << "\n" << ProtocolVerdicts(s, sc, ref, rows, cells, &verdict_json);
+  md << "\n" << ProtocolVerdicts(s, sc, ref, rows, cells, session, &verdict_json);
   if (!verdict_json.is_null()) out.result["protocol_verdict"] = verdict_json;
   out.title = s.name + ": Table 18, optimised RMS depth error, sliding mode vs full-state feedback";
   out.markdown = md.str();

@@ -1,5 +1,6 @@
 #include "pipeline/scenario/ensemble_spec.h"
 
+#include "pipeline/common/units.h"
 #include "pipeline/scenario/integrator_spec.h"
 
 #include <algorithm>
@@ -16,7 +17,7 @@ using ensemble::SpreadDistribution;
 using ensemble::SpreadSpec;
 using ensemble::Variant;
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+using units::kDegToRad;
 
 std::array<double, kPlantStates> ParseInitial(YamlMap m) {
   std::array<double, kPlantStates> x{};

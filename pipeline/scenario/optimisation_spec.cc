@@ -239,7 +239,6 @@ OptimisationScenario ParseSpec<OptimisationScenario>(const Scenario& s, YamlMap&
   }
   YamlMap opt = root.Map("optimisation");
   o.setup = ParseSetup(opt, true, &o.threads);
-  o.setup.model_id = s.model_file;
   YamlMap init = root.Map("initial_designs");
   for (const auto& c : o.sea.cases) {
     YamlMap d = init.Map(c.name);
@@ -292,7 +291,6 @@ SummaryScenario ParseSpec<SummaryScenario>(const Scenario& s, YamlMap& root) {
   YamlMap fs_ = root.Map("full_state");
   YamlMap opt = fs_.Map("optimisation");
   o.setup = ParseSetup(opt, false, &o.threads);
-  o.setup.model_id = s.model_file;
   const auto hf = fs_.Vector("H_F_klb", 2);
   YamlMap rows = fs_.Map("schemes");
   for (const Scheme sc : {Scheme::kFullState, Scheme::kFullStateFeedforward, Scheme::kFullStateIntegral}) {

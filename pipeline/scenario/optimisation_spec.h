@@ -52,7 +52,7 @@ struct OptimisationScenario {
   int figure = 0;  // 37, 38 or 39 (0 for a table)
   periscope::Scheme scheme = periscope::Scheme::kSmcBasic;
   SeaSpec sea;
-  periscope::OptimisationSetup setup;     // model_id = the model file
+  periscope::OptimisationSetup setup;
   int threads = 2;                        // cases in parallel (results do not depend on it)
   std::vector<periscope::Design> initial;  // per case, in sea.cases order
   // The thesis's printed optimised designs (optional `printed_optimised_designs`, declared in

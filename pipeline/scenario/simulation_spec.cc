@@ -1,5 +1,6 @@
 #include "pipeline/scenario/simulation_spec.h"
 
+#include "pipeline/common/units.h"
 #include "pipeline/scenario/integrator_spec.h"
 
 #include <cmath>
@@ -13,7 +14,7 @@
 namespace smc::scenario {
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+using units::kDegToRad;
 
 InitialState ParseInitial(YamlMap map, bool integral) {
   InitialState x;

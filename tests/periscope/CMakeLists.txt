@@ -5,3 +5,4 @@ smc_add_test(realisation_spread_test realisation_spread_test.cc LIBS smc_perisco
 smc_add_test(search_protocol_test search_protocol_test.cc LIBS smc_periscope smc_models)
 smc_add_test(calibration_modes_test calibration_modes_test.cc LIBS smc_periscope smc_models)
 smc_add_test(replicates_test replicates_test.cc LIBS smc_periscope smc_models)
+smc_add_test(session_test session_test.cc LIBS smc_periscope smc_models)

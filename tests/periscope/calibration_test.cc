@@ -1,5 +1,6 @@
 #include "tests/periscope/printed_designs.h"
 #include "pipeline/periscope/calibration.h"
+#include "pipeline/periscope/session.h"
 
 #include <gtest/gtest.h>
 
@@ -114,8 +115,9 @@ TEST(Calibration, SimulatedCaseIsDeterministicAndCachedOnce) {
   }
   EXPECT_EQ(r1.message, r2.message);
   EXPECT_EQ(r1.case_name, "ss3_head");
-  const CalibrationResult& c1 = CalibrateCached(Model(), sea, d, p, t, o);
-  const CalibrationResult& c2 = CalibrateCached(Model(), sea, d, p, t, o);
+  Session session;
+  const CalibrationResult& c1 = session.Calibration(Model(), sea, d, p, t, o);
+  const CalibrationResult& c2 = session.Calibration(Model(), sea, d, p, t, o);
   EXPECT_EQ(&c1, &c2);
   EXPECT_EQ(c1.scales.first_order, r1.scales.first_order);
   EXPECT_EQ(c1.scales.suction, r1.scales.suction);

@@ -1,5 +1,6 @@
 #include "tests/periscope/printed_designs.h"
 #include "pipeline/periscope/optimise_design.h"
+#include "pipeline/periscope/session.h"
 
 #include <gtest/gtest.h>
 
@@ -31,7 +32,6 @@ OptimisationSetup Cheap() {
   s.reporting.rtol = 1e-5;
   s.options.max_evaluations = 14;
   s.max_real_eigenvalue = -0.01;
-  s.model_id = "suboff_6kt";
   return s;
 }
 
@@ -85,15 +85,15 @@ TEST(OptimiseDesign, DeterministicSerialAndParallel) {
   EXPECT_NE(serial[0].optimiser.x, serial[1].optimiser.x);  // different seas, different optima
 }
 
-TEST(OptimiseDesign, CacheComputesOnce) {
-  opt::OnceCache<OptimisedDesign> cache;
+TEST(OptimiseDesign, SessionComputesOnce) {
+  Session session;
   OptimisationSetup s = Cheap();
   s.options.max_evaluations = 4;
   const SeaCase sea = Sea(0);
   const Design d = PrintedInitialDesign(Scheme::kSmcBasic);
   const std::vector<int> callers = {0, 1, 2, 3};
-  const auto ptrs = ParallelMap(callers, 2, [&](int) { return &OptimiseDesignOnce(cache, Model(), sea, d, s); });
-  EXPECT_EQ(cache.Size(), 1u);
+  const auto ptrs = ParallelMap(callers, 2, [&](int) { return &session.Optimisation(Model(), sea, d, s); });
+  EXPECT_EQ(session.optimisations(), 1u);
   for (const auto* p : ptrs) EXPECT_EQ(p, ptrs[0]);
   // Any input changes the key.
   OptimisationSetup s2 = s;

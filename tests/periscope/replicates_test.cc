@@ -1,5 +1,6 @@
 // Replicate searches (replicates.h; issue 11, items 3-4).
 #include "pipeline/periscope/replicates.h"
+#include "pipeline/periscope/session.h"
 
 #include <gtest/gtest.h>
 
@@ -33,7 +34,6 @@ OptimisationSetup Cheap() {
   s.reporting = s.search;
   s.options.max_evaluations = 6;
   s.max_real_eigenvalue = -0.01;
-  s.model_id = "suboff_6kt";
   return s;
 }
 
@@ -87,17 +87,18 @@ TEST(Replicates, ReplicateZeroFixedIsTheSearchItselfOthersHaveTheirOwnSea) {
   const SeaCase sea = Sea();
   const Design d0 = PrintedInitialDesign(Scheme::kSmcBasic);
   const OptimisedDesign direct = OptimiseDesign(Model(), sea, d0, Cheap());
-  const ReplicateSearch r0 = RunReplicate(Model(), sea, d0, Cheap(), SeaPerEvaluation::kFixed, 0);
+  Session session;
+  const ReplicateSearch r0 = RunReplicate(Model(), sea, d0, Cheap(), SeaPerEvaluation::kFixed, 0, session);
   ASSERT_TRUE(r0.ok) << r0.status;
   EXPECT_EQ(r0.stream_seed, sea.spec.realisation.seed);
   EXPECT_DOUBLE_EQ(r0.first_draw_rms_ft, direct.trace.front().rms_error_ft);
   EXPECT_DOUBLE_EQ(r0.best_seen_rms_ft, direct.trace[direct.best_seen].rms_error_ft);
   EXPECT_DOUBLE_EQ(r0.ratio, r0.best_seen_rms_ft / r0.first_draw_rms_ft);
   EXPECT_LE(r0.ratio, 1.0);  // fixed: the first draw is one of the evaluations seen
-  const ReplicateSearch r1 = RunReplicate(Model(), sea, d0, Cheap(), SeaPerEvaluation::kFixed, 1);
+  const ReplicateSearch r1 = RunReplicate(Model(), sea, d0, Cheap(), SeaPerEvaluation::kFixed, 1, session);
   EXPECT_EQ(r1.stream_seed, ReplicateSeed(sea.spec.realisation.seed, 1));
   EXPECT_NE(r1.first_draw_rms_ft, r0.first_draw_rms_ft);  // another realisation
-  const ReplicateSearch w1 = RunReplicate(Model(), sea, d0, Cheap(), SeaPerEvaluation::kRedraw, 1);
+  const ReplicateSearch w1 = RunReplicate(Model(), sea, d0, Cheap(), SeaPerEvaluation::kRedraw, 1, session);
   EXPECT_DOUBLE_EQ(w1.first_draw_rms_ft, r1.first_draw_rms_ft);  // the same first draw
   EXPECT_GE(w1.scaled_distance, 0.0);
 }
@@ -109,18 +110,20 @@ TEST(Replicates, StudyOnTwoThreadsEqualsTheSearchesRunSerially) {
   OptimisationSetup s = Cheap();
   s.options.max_evaluations = 4;
   const ReplicateOptions two{2, {SeaPerEvaluation::kFixed, SeaPerEvaluation::kRedraw}, 2};
-  const ReplicateStudy& st = ReplicateStudyCached(Model(), sea, d0, s, two);
+  Session session;
+  const ReplicateStudy& st = session.Replicates(Model(), sea, d0, s, two);
   ASSERT_EQ(st.protocols.size(), 2u);
   for (const ProtocolDistribution& d : st.protocols) {
     ASSERT_EQ(d.searches.size(), 2u);
     for (int r = 0; r < 2; ++r) {
-      const ReplicateSearch serial = RunReplicate(Model(), sea, d0, s, d.protocol, r);
+      const ReplicateSearch serial = RunReplicate(Model(), sea, d0, s, d.protocol, r, session);
       EXPECT_EQ(d.searches[r].ratio, serial.ratio);
       EXPECT_EQ(d.searches[r].best_seen_x, serial.best_seen_x);
       EXPECT_EQ(d.searches[r].stream_seed, serial.stream_seed);
     }
   }
-  EXPECT_EQ(&st, &ReplicateStudyCached(Model(), sea, d0, s, two));  // computed once
+  EXPECT_EQ(&st, &session.Replicates(Model(), sea, d0, s, two));  // computed once
+  EXPECT_EQ(session.replicate_studies(), 1u);
 }
 
 }  // namespace

@@ -32,7 +32,6 @@ OptimisationSetup Cheap(SeaPerEvaluation p) {
   s.reporting = s.search;
   s.options.max_evaluations = 8;
   s.max_real_eigenvalue = -0.01;
-  s.model_id = "suboff_6kt";
   s.sea_per_evaluation = p;
   return s;
 }

@@ -1,0 +1,12 @@
+#pragma once
+// Unit conversions shared by every stage (one definition; docs/model.md gives the units of
+// each state). Angles are radians inside the code; degrees appear only in scenario keys and
+// reports (names ending _deg).
+#include <numbers>
+
+namespace smc::units {
+
+inline constexpr double kRadToDeg = 180.0 / std::numbers::pi;  // degrees per radian
+inline constexpr double kDegToRad = std::numbers::pi / 180.0;  // radians per degree
+
+}  // namespace smc::units

@@ -1,0 +1,100 @@
+#pragma once
+// The state shared by the report jobs of one `smc_repro reproduce` or `run` (issue 9, item 3):
+// wave fields, calibrations, optimisations, realisation spreads and replicate studies, each
+// computed once per session and shared by every job that needs it (Tables 15-18, Figures 34-39
+// meet the same calibrated seas and optima). The command owns one Session and passes it down
+// (runner/job.h RunJob); there is no process-wide cache.
+//
+// Every entry is keyed on the content it depends on: the model's numbers (ModelKey, never its
+// file path), the case and its realisation, the design, the protocol, the target and the
+// options (numbers to 17 digits). Two scenarios naming the same model under different paths
+// share; a changed model is a different key. Each value is a pure function of its key, so what
+// a job sees depends neither on the number of threads nor on which job asked first.
+// Thread-safe: concurrent callers of one key wait for the first (opt::OnceCache). A returned
+// reference lives as long as the Session.
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pipeline/optimise/once_cache.h"
+#include "pipeline/periscope/calibration.h"
+#include "pipeline/periscope/optimise_design.h"
+#include "pipeline/periscope/realisation_spread.h"
+#include "pipeline/periscope/replicates.h"
+
+namespace smc::periscope {
+
+// What a report needs for one case: the calibrated sea and the optimum.
+struct CaseOptimum {
+  const CalibrationResult* calibration = nullptr;  // lives as long as the Session
+  SeaCase sea;                                     // scales = calibration->scales
+  const OptimisedDesign* optimum = nullptr;        // lives as long as the Session
+};
+
+class Session {
+ public:
+  // The case's sea (scales as in `spec`) with its wave field, built with unit scales once per
+  // (model, realisation) and shared.
+  SeaCase Sea(const SuboffModel& model, const Case& spec);
+
+  // Calibrate (calibration.h) once per CalibrationKey.
+  const CalibrationResult& Calibration(const SuboffModel& model, const SeaCase& sea,
+                                       const Design& initial, const Protocol& protocol,
+                                       const CalibrationTarget& target,
+                                       const CalibrationOptions& options);
+  // CalibrateShared once per key (every member's CalibrationKey).
+  const SharedCalibrationResult& SharedCalibration(const SuboffModel& model,
+                                                   const std::vector<SharedCalibrationMember>& members,
+                                                   const Protocol& protocol,
+                                                   const CalibrationOptions& options);
+  // Uncalibrated (mode none) once per CalibrationKey.
+  const CalibrationResult& Uncalibrated(const SuboffModel& model, const SeaCase& sea,
+                                        const Design& initial, const Protocol& protocol,
+                                        const CalibrationTarget& target,
+                                        const CalibrationOptions& options);
+  // The calibration of `c.mode` of the case of `sea` (for kShared, the peers' seas via Sea).
+  const CalibrationResult& CalibrationOf(const SuboffModel& model, const SeaCase& sea,
+                                         const CaseCalibration& c);
+
+  // OptimiseDesign once per (ModelKey, OptimisationKey); setup.label is not in the key.
+  const OptimisedDesign& Optimisation(const SuboffModel& model, const SeaCase& sea,
+                                      const Design& initial, const OptimisationSetup& setup);
+
+  // Sea, CalibrationOf, then Optimisation in the calibrated sea.
+  CaseOptimum CalibrateAndOptimise(const SuboffModel& model, const Case& spec,
+                                   const CaseCalibration& calibration, const Design& initial,
+                                   const OptimisationSetup& setup);
+
+  // The members of `sea` (EnsembleMembers of sea.spec, its scales kept), fields through Sea.
+  std::vector<SeaCase> SpreadMembers(const SuboffModel& model, const SeaCase& sea,
+                                     const SpreadOptions& options);
+  // EvaluateSpread once per (model, members, design, protocol, objective).
+  const DesignSpread& Spread(const SuboffModel& model, const std::vector<SeaCase>& members,
+                             const Design& design, const Protocol& protocol, ObjectiveKind objective);
+
+  // RunReplicateStudy (replicates.h) once per (model, case, setup, options).
+  const ReplicateStudy& Replicates(const SuboffModel& model, const SeaCase& sea,
+                                   const Design& initial, const OptimisationSetup& setup,
+                                   const ReplicateOptions& options);
+
+  // Entries computed (or being computed) so far, per kind (for tests).
+  std::size_t wave_fields() const { return fields_.Size(); }
+  std::size_t calibrations() const {
+    return calibrations_.Size() + shared_calibrations_.Size() + uncalibrated_.Size();
+  }
+  std::size_t optimisations() const { return optimisations_.Size(); }
+  std::size_t spreads() const { return spreads_.Size(); }
+  std::size_t replicate_studies() const { return replicates_.Size(); }
+
+ private:
+  opt::OnceCache<std::shared_ptr<const waves::WaveField>> fields_;
+  opt::OnceCache<CalibrationResult> calibrations_;
+  opt::OnceCache<SharedCalibrationResult> shared_calibrations_;
+  opt::OnceCache<CalibrationResult> uncalibrated_;
+  opt::OnceCache<OptimisedDesign> optimisations_;
+  opt::OnceCache<DesignSpread> spreads_;
+  opt::OnceCache<ReplicateStudy> replicates_;
+};
+
+}  // namespace smc::periscope
