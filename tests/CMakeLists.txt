@@ -13,7 +13,7 @@ function(smc_add_runner_tests)
   set_property(GLOBAL APPEND PROPERTY SMC_RUNNER_TEST_SOURCES ${test_sources})
 endfunction()
 
-file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
+file(GLOB test_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT test_dirs)
 foreach(dir ${test_dirs})
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)

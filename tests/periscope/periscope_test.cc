@@ -170,7 +170,7 @@ TEST(Evaluate, PlaneSaturationFractionSeparatesLinearFromBangBang) {
   EXPECT_EQ(g.plane_saturation_fraction, 0.0);
   EXPECT_LT(g.max_abs_plane_rad, Model().delta_max_rad);
   EXPECT_GT(r.plane_saturation_fraction, 0.5);
-  EXPECT_LE(r.plane_saturation_fraction, 1.0);
+  EXPECT_EQ(r.max_abs_plane_rad, Model().delta_max_rad);  // bang-bang: the planes reach their limit
   SeaCase broken = Sea();
   broken.spec.scales = {400.0, 0.0};
   EXPECT_TRUE(std::isnan(Evaluate(Model(), broken, d, Short()).plane_saturation_fraction));

@@ -5,6 +5,10 @@
 // numbers are predictions.
 #include <gtest/gtest.h>
 
+#include <sstream>
+#include <string>
+#include <vector>
+
 #include <filesystem>
 #include <fstream>
 
@@ -14,6 +18,29 @@
 
 namespace smc::runner {
 namespace {
+
+// The verdicts in column `column` (1-based between the bars) of the claims table of table.md.
+struct ClaimVerdicts {
+  int agrees = 0, differs = 0;
+};
+ClaimVerdicts CountVerdicts(const std::string& markdown, int column) {
+  ClaimVerdicts v;
+  const std::size_t from = markdown.find("## The chapter's claims, case by case");
+  if (from == std::string::npos) return v;
+  const std::size_t to = markdown.find("\n## ", from + 1);
+  std::istringstream in(markdown.substr(from, to == std::string::npos ? std::string::npos : to - from));
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("| ", 0) != 0) continue;
+    std::vector<std::string> cells;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, '|');) cells.push_back(cell);
+    if (static_cast<int>(cells.size()) <= column) continue;
+    const std::string c = cells[column];
+    if (c == " agrees ") ++v.agrees;
+    if (c == " DIFFERS ") ++v.differs;
+  }
+  return v;
+}
 namespace fs = std::filesystem;
 
 using testing::kReducedProtocol;
@@ -88,10 +115,14 @@ TEST(SummaryJob, RowsFactorsSpreadAndClaimsOnReducedScenarios) {
   const int checked = cmp.at("claims_checked").get<int>();
   EXPECT_GE(checked, 1);
   EXPECT_LE(checked, 8);
-  EXPECT_LE(cmp.at("claims_agree").get<int>(), checked);
+  // The counts are those of the verdict columns of the claims table (one row per claim).
+  const ClaimVerdicts one = CountVerdicts(o.markdown, 5), over = CountVerdicts(o.markdown, 7);
+  EXPECT_EQ(cmp.at("claims_agree").get<int>(), one.agrees);
+  EXPECT_EQ(checked, one.agrees + one.differs);
   const auto& ens = cmp.at("over_realisations");
   EXPECT_EQ(ens.at("realisations"), 3);
-  EXPECT_LE(ens.at("claims_checked").get<int>(), 8);
+  EXPECT_EQ(ens.at("claims_checked").get<int>(), over.agrees + over.differs);
+  EXPECT_EQ(ens.at("claims_agree").get<int>(), over.agrees);
   EXPECT_NE(o.markdown.find("verdict (realisations)"), std::string::npos);
   EXPECT_NE(o.markdown.find("## Over 3 realisations"), std::string::npos);
   EXPECT_NE(o.markdown.find("PREDICTION"), std::string::npos);
