@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/bench/wave_ensemble.h"
 #include "pipeline/bench/whole_process.h"
 #include "pipeline/design/law_builder.h"
 #include "pipeline/ensemble/ensemble.h"
@@ -53,8 +54,10 @@ std::string SteadyStateOnly(const scenario::Scenario& s) {
 
 }  // namespace
 
-int main() {
-  const int whole_process_missed = bench::RunWholeProcessBench();
+int main(int argc, char** argv) {
+  // smc_bench [FILTER]: only the items whose name contains FILTER (no whole-process timings).
+  const std::string filter = argc > 1 ? argv[1] : "";
+  const int whole_process_missed = filter.empty() ? bench::RunWholeProcessBench() : 0;
   report::CollectProvenance();  // read once, outside the timings
   const scenario::Scenario t13 = Load("table13"), t14 = Load("table14"), audit = Load("gain_audit"),
                            laws = Load("control_laws");
@@ -140,6 +143,31 @@ int main() {
                      return "wall " + std::to_string(wall) + " s (target 2 s), " +
                             std::to_string(m.size()) + " members";
                    }});
+  // Issue 10: periscope-depth members in waves, each in its own sea realisation (its wave field
+  // built per member), Table 15's optimised ss3_head design over the 400-s reporting protocol,
+  // on 2 threads, with the vectorised wave loads (and, for comparison, the libm ones). 500
+  // members are run and 10^4 projected: the target is 60 s wall for 10^4 on 2 cores, i.e. 6 s
+  // of process time for these 500.
+  for (const bool vectorised : {true, false})
+    items.push_back({std::string("5e2 periscope wave members, ") + (vectorised ? "vectorised" : "libm") +
+                         " loads, 2 threads",
+                     6000, 1, [vectorised] {
+                       const scenario::Scenario sc = Load("table15");
+                       const scenario::OptimisationScenario o = scenario::ParseOptimisationScenario(sc);
+                       const periscope::CaseOptimum opt = periscope::CalibrateAndOptimise(
+                           sc.model, o.sea.cases[0], scenario::CaseCalibrationOf(o.sea, o.sea.cases[0].name),
+                           o.initial[0], o.setup);
+                       const bench::WaveEnsembleTiming t =
+                           bench::TimeWaveMembers(sc.model, opt.sea, opt.optimum->optimised,
+                                                  o.setup.reporting, 500, 2, 20261215, vectorised);
+                       char d[256];
+                       std::snprintf(d, sizeof d,
+                                     "wall %.2f s, 1e4 projected %.1f s (target 60 s); %.1f members/s/core; "
+                                     "%.0f rhs calls per member; max |theta| %.1f deg; %d not ok",
+                                     t.wall_s, t.ProjectedWallS(10000), t.members / t.process_s,
+                                     t.rhs_per_member, t.max_pitch_deg, t.failed);
+                       return std::string(d);
+                     }});
   // Issue 11: the cost of one replicate search of the study (replicates.h), Table 15 ss3_head in
   // its calibrated sea (calibration and the table's search are cached by the item above).
   for (const auto protocol : {periscope::SeaPerEvaluation::kFixed, periscope::SeaPerEvaluation::kRedraw})
@@ -157,6 +185,7 @@ int main() {
   std::printf("%-44s %12s %10s  %s\n", "item", "ms/run", "target", "detail");
   int missed = 0;
   for (const Item& item : items) {
+    if (item.name.find(filter) == std::string::npos) continue;
     std::string detail;
     const double t0 = ProcessSeconds();
     for (int i = 0; i < item.repetitions; ++i) detail = item.run();

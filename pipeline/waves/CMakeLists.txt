@@ -1,4 +1,4 @@
-add_library(smc_waves sea_spectrum.cc hull_profile.cc wave_field.cc)
+add_library(smc_waves sea_spectrum.cc hull_profile.cc fast_math.cc wave_field.cc)
 target_link_libraries(smc_waves PUBLIC smc_models Eigen3::Eigen)
 
 # Timing and summary numbers (not a test; build on demand: --target waves_bench).

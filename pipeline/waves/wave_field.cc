@@ -1,9 +1,12 @@
 #include "pipeline/waves/wave_field.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
+
+#include "pipeline/waves/fast_math.h"
 
 namespace smc::waves {
 namespace {
@@ -118,79 +121,221 @@ void WaveField::Build(const BuildProgress& progress) {
     }
   }
 
+  k_.clear();
+  encounter_.clear();
+  phase_.clear();
+  first_order_.clear();
+  suction_.clear();
+  for (const Component& c : constants_) {
+    k_.push_back(c.k);
+    encounter_.push_back(c.encounter_rad_s);
+    phase_.push_back(c.phase_rad);
+    first_order_.push_back(c.first_order);
+    suction_.push_back(c.suction);
+  }
+
   const double s_max = std::sin(options_.table_max_pitch_deg * kDegToRad);
   s_points_ = options_.table_points;
   s_min_ = -s_max;
   s_step_ = 2.0 * s_max / (s_points_ - 1);
 
+  // exp(i kx_i x_j) at the nodes, [node][component]; the rows are built on first use.
   const std::vector<double>& x = hull_.nodes_ft();
-  const std::vector<double>& wa = hull_.area_weights_ft3();
-  const std::size_t nodes = x.size();
   const std::size_t n = constants_.size();
-  table_.assign(static_cast<std::size_t>(s_points_) * n, TableEntry{});
-  // exp(k s_m x_j) by recurrence in m (one multiply), recomputed exactly every 16 rows.
-  constexpr int kReseedRows = 16;
-  std::vector<double> cos_kx(nodes), sin_kx(nodes), grow(nodes), ratio(nodes);
+  std::vector<double> phase(x.size()), sn(x.size()), cs(x.size());
+  node_cos_.assign(x.size() * n, 0.0);
+  node_sin_.assign(x.size() * n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
-    const Component& c = constants_[i];
-    for (std::size_t j = 0; j < nodes; ++j) {
-      cos_kx[j] = std::cos(c.kx * x[j]);
-      sin_kx[j] = std::sin(c.kx * x[j]);
-      ratio[j] = std::exp(c.k * s_step_ * x[j]);
-    }
-    for (int m = 0; m < s_points_; ++m) {
-      const double s = s_min_ + m * s_step_;
-      const bool reseed = (m % kReseedRows) == 0;
-      TableEntry e{};
-      for (std::size_t j = 0; j < nodes; ++j) {
-        grow[j] = reseed ? std::exp(c.k * s * x[j]) : grow[j] * ratio[j];
-        const double g = grow[j];
-        const double w0 = wa[j] * g, w1 = w0 * x[j], w2 = w1 * x[j];
-        e.i0_re += w0 * cos_kx[j];
-        e.i0_im += w0 * sin_kx[j];
-        e.i1_re += w1 * cos_kx[j];
-        e.i1_im += w1 * sin_kx[j];
-        e.i2_re += w2 * cos_kx[j];
-        e.i2_im += w2 * sin_kx[j];
-        e.j0 += w0 * g;
-        e.j1 += w1 * g;
-        e.j2 += w2 * g;
+    for (std::size_t j = 0; j < x.size(); ++j) phase[j] = constants_[i].kx * x[j];
+    if (options_.vectorised_loads) {
+      SinCosArray(phase.data(), sn.data(), cs.data(), x.size());
+    } else {
+      for (std::size_t j = 0; j < x.size(); ++j) {
+        cs[j] = std::cos(phase[j]);
+        sn[j] = std::sin(phase[j]);
       }
-      table_[static_cast<std::size_t>(m) * n + i] = e;
+    }
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      node_cos_[j * n + i] = cs[j];
+      node_sin_[j * n + i] = sn[j];
     }
     if (progress) progress(i + 1, n);
   }
+  const std::size_t blocks = (static_cast<std::size_t>(s_points_) + kRowsPerBlock - 1) / kRowsPerBlock;
+  table_.reset(new double[static_cast<std::size_t>(s_points_) * kTableFields * n]);
+  block_built_.reset(new std::once_flag[blocks]);
 }
 
-WaveLoads WaveField::Loads(double t_s, double depth_ft, double theta_rad) const {
-  const double s = std::sin(theta_rad);
+// exp of each element of arg into out: libm, or the array kernel (fast_math.h).
+void WaveField::Exp(const double* arg, double* out, std::size_t n) const {
+  if (options_.vectorised_loads) {
+    ExpArray(arg, out, n);
+  } else {
+    for (std::size_t i = 0; i < n; ++i) out[i] = std::exp(arg[i]);
+  }
+}
+
+// Rows [16 b, 16 b + 16): I_0, I_1, I_2 and J_0, J_1, J_2 of every component by the hull
+// quadrature, node by node, each component's sum in node order (the loop over components
+// vectorises). exp(k s_m x_j) by recurrence in m (one multiply), exact at the block's first row.
+void WaveField::BuildBlock(std::size_t b) const {
+  const std::vector<double>& x = hull_.nodes_ft();
+  const std::vector<double>& wa = hull_.area_weights_ft3();
+  const std::size_t n = constants_.size();
+  const int first = static_cast<int>(b * kRowsPerBlock);
+  const int end = std::min(s_points_, first + static_cast<int>(kRowsPerBlock));
+  double* block = &table_[static_cast<std::size_t>(first) * kTableFields * n];
+  std::fill(block, block + static_cast<std::size_t>(end - first) * kTableFields * n, 0.0);
+  std::vector<double> grow(n), ratio(n), arg(n);
+  const double s_first = s_min_ + first * s_step_;
+  // Node by node (its exp, cos and sin stay in cache), every row of the block.
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    for (std::size_t i = 0; i < n; ++i) arg[i] = k_[i] * s_step_ * x[j];
+    Exp(arg.data(), ratio.data(), n);
+    for (std::size_t i = 0; i < n; ++i) arg[i] = k_[i] * s_first * x[j];
+    Exp(arg.data(), grow.data(), n);
+    const double* cs = &node_cos_[j * n];
+    const double* sn = &node_sin_[j * n];
+    const double xj = x[j], wj = wa[j];
+    for (int m = first; m < end; ++m) {
+      if (m > first) {
+        for (std::size_t i = 0; i < n; ++i) grow[i] *= ratio[i];
+      }
+      double* row = &table_[static_cast<std::size_t>(m) * kTableFields * n];
+      double* i0_re = row + kI0Re * n;
+      double* i0_im = row + kI0Im * n;
+      double* i1_re = row + kI1Re * n;
+      double* i1_im = row + kI1Im * n;
+      double* i2_re = row + kI2Re * n;
+      double* i2_im = row + kI2Im * n;
+      double* j0 = row + kJ0 * n;
+      double* j1 = row + kJ1 * n;
+      double* j2 = row + kJ2 * n;
+      const double* g = grow.data();
+      for (std::size_t i = 0; i < n; ++i) {
+        const double w0 = wj * g[i], w1 = w0 * xj, w2 = w1 * xj;
+        i0_re[i] += w0 * cs[i];
+        i0_im[i] += w0 * sn[i];
+        i1_re[i] += w1 * cs[i];
+        i1_im[i] += w1 * sn[i];
+        i2_re[i] += w2 * cs[i];
+        i2_im[i] += w2 * sn[i];
+        j0[i] += w0 * g[i];
+        j1[i] += w1 * g[i];
+        j2[i] += w2 * g[i];
+      }
+    }
+  }
+}
+
+const double* WaveField::Row(int m) const {
+  const std::size_t b = static_cast<std::size_t>(m) / kRowsPerBlock;
+  std::call_once(block_built_[b], [this, b] { BuildBlock(b); });
+  return &table_[static_cast<std::size_t>(m) * kTableFields * constants_.size()];
+}
+
+bool WaveField::Interpolate(double s, Interpolation* at) const {
   const double u = (s - s_min_) / s_step_;
-  if (!(u >= 0.0 && u <= s_points_ - 1)) return LoadsByQuadrature(t_s, depth_ft, theta_rad);
+  if (!(u >= 0.0 && u <= s_points_ - 1)) return false;
   int m = static_cast<int>(u);
   if (m >= s_points_ - 1) m = s_points_ - 2;
   const double r = u - m;
   // Cubic Hermite basis on [s_m, s_m+1]; slopes enter multiplied by the step h.
   const double r2 = r * r, r3 = r2 * r;
-  const double h00 = 2.0 * r3 - 3.0 * r2 + 1.0;
-  const double h01 = -2.0 * r3 + 3.0 * r2;
-  const double h10 = (r3 - 2.0 * r2 + r) * s_step_;
-  const double h11 = (r3 - r2) * s_step_;
+  at->h00 = 2.0 * r3 - 3.0 * r2 + 1.0;
+  at->h01 = -2.0 * r3 + 3.0 * r2;
+  at->h10 = (r3 - 2.0 * r2 + r) * s_step_;
+  at->h11 = (r3 - r2) * s_step_;
+  at->a = Row(m);
+  at->b = Row(m + 1);
+  return true;
+}
 
+WaveLoads WaveField::Loads(double t_s, double depth_ft, double theta_rad) const {
+  return options_.vectorised_loads ? LoadsVectorised(t_s, depth_ft, theta_rad)
+                                   : LoadsReferenceSum(t_s, depth_ft, theta_rad);
+}
+
+WaveLoads WaveField::LoadsVectorised(double t_s, double depth_ft, double theta_rad) const {
+  const double s = std::sin(theta_rad);
+  Interpolation at;
+  if (!Interpolate(s, &at)) return LoadsByQuadrature(t_s, depth_ft, theta_rad);
   const std::size_t n = constants_.size();
-  const TableEntry* a = &table_[static_cast<std::size_t>(m) * n];
-  const TableEntry* b = a + n;
+  // Components in chunks of kChunk: per-component terms as arrays (vectorised), then summed in
+  // component order.
+  constexpr std::size_t kChunk = 32;
+  double d0[kChunk], d1[kChunk], arg[kChunk], decay[kChunk], chi[kChunk], sn[kChunk], cs[kChunk];
+  double f_term[kChunk], m_term[kChunk], s_term[kChunk], sm_term[kChunk];
+  double force = 0.0, moment = 0.0, suction = 0.0, suction_moment = 0.0;
+  for (std::size_t base = 0; base < n; base += kChunk) {
+    const std::size_t len = std::min(kChunk, n - base);
+    const double* k = &k_[base];
+    for (std::size_t i = 0; i < len; ++i) {
+      arg[i] = -k[i] * depth_ft;
+      chi[i] = encounter_[base + i] * t_s + phase_[base + i];
+    }
+    ExpArray(arg, decay, len);
+    SinCosArray(chi, sn, cs, len);
+    const double* a = at.a + base;
+    const double* b = at.b + base;
+    for (std::size_t i = 0; i < len; ++i) {
+      d0[i] = k[i] * at.h10;  // slope weights for I (2k for J)
+      d1[i] = k[i] * at.h11;
+    }
+    for (std::size_t i = 0; i < len; ++i) {
+      const double i0_re = at.h00 * a[kI0Re * n + i] + at.h01 * b[kI0Re * n + i] +
+                           d0[i] * a[kI1Re * n + i] + d1[i] * b[kI1Re * n + i];
+      const double i0_im = at.h00 * a[kI0Im * n + i] + at.h01 * b[kI0Im * n + i] +
+                           d0[i] * a[kI1Im * n + i] + d1[i] * b[kI1Im * n + i];
+      const double i1_re = at.h00 * a[kI1Re * n + i] + at.h01 * b[kI1Re * n + i] +
+                           d0[i] * a[kI2Re * n + i] + d1[i] * b[kI2Re * n + i];
+      const double i1_im = at.h00 * a[kI1Im * n + i] + at.h01 * b[kI1Im * n + i] +
+                           d0[i] * a[kI2Im * n + i] + d1[i] * b[kI2Im * n + i];
+      const double j0 = at.h00 * a[kJ0 * n + i] + at.h01 * b[kJ0 * n + i] +
+                        2.0 * (d0[i] * a[kJ1 * n + i] + d1[i] * b[kJ1 * n + i]);
+      const double j1 = at.h00 * a[kJ1 * n + i] + at.h01 * b[kJ1 * n + i] +
+                        2.0 * (d0[i] * a[kJ2 * n + i] + d1[i] * b[kJ2 * n + i]);
+      const double amp = first_order_[base + i] * decay[i];
+      f_term[i] = amp * (cs[i] * i0_re - sn[i] * i0_im);
+      m_term[i] = amp * (cs[i] * i1_re - sn[i] * i1_im);
+      const double amp2 = suction_[base + i] * decay[i] * decay[i];
+      s_term[i] = amp2 * j0;
+      sm_term[i] = amp2 * j1;
+    }
+    for (std::size_t i = 0; i < len; ++i) {
+      force += f_term[i];
+      moment -= m_term[i];
+      suction += s_term[i];
+      suction_moment += sm_term[i];
+    }
+  }
+  WaveLoads out{force, moment, suction, suction_moment};
+  if (options_.slowly_varying_suction) AddFluctuation(t_s, depth_ft, s, &out);
+  return out;
+}
+
+WaveLoads WaveField::LoadsReferenceSum(double t_s, double depth_ft, double theta_rad) const {
+  const double s = std::sin(theta_rad);
+  Interpolation at;
+  if (!Interpolate(s, &at)) return LoadsByQuadrature(t_s, depth_ft, theta_rad);
+  const std::size_t n = constants_.size();
+  const double *a = at.a, *b = at.b;
   double force = 0.0, moment = 0.0, suction = 0.0, suction_moment = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const Component& c = constants_[i];
-    const TableEntry& ea = a[i];
-    const TableEntry& eb = b[i];
-    const double d0 = c.k * h10, d1 = c.k * h11;  // slope weights for I (2k for J)
-    const double i0_re = h00 * ea.i0_re + h01 * eb.i0_re + d0 * ea.i1_re + d1 * eb.i1_re;
-    const double i0_im = h00 * ea.i0_im + h01 * eb.i0_im + d0 * ea.i1_im + d1 * eb.i1_im;
-    const double i1_re = h00 * ea.i1_re + h01 * eb.i1_re + d0 * ea.i2_re + d1 * eb.i2_re;
-    const double i1_im = h00 * ea.i1_im + h01 * eb.i1_im + d0 * ea.i2_im + d1 * eb.i2_im;
-    const double j0 = h00 * ea.j0 + h01 * eb.j0 + 2.0 * (d0 * ea.j1 + d1 * eb.j1);
-    const double j1 = h00 * ea.j1 + h01 * eb.j1 + 2.0 * (d0 * ea.j2 + d1 * eb.j2);
+    const double d0 = c.k * at.h10, d1 = c.k * at.h11;  // slope weights for I (2k for J)
+    const double i0_re = at.h00 * a[kI0Re * n + i] + at.h01 * b[kI0Re * n + i] +
+                         d0 * a[kI1Re * n + i] + d1 * b[kI1Re * n + i];
+    const double i0_im = at.h00 * a[kI0Im * n + i] + at.h01 * b[kI0Im * n + i] +
+                         d0 * a[kI1Im * n + i] + d1 * b[kI1Im * n + i];
+    const double i1_re = at.h00 * a[kI1Re * n + i] + at.h01 * b[kI1Re * n + i] +
+                         d0 * a[kI2Re * n + i] + d1 * b[kI2Re * n + i];
+    const double i1_im = at.h00 * a[kI1Im * n + i] + at.h01 * b[kI1Im * n + i] +
+                         d0 * a[kI2Im * n + i] + d1 * b[kI2Im * n + i];
+    const double j0 = at.h00 * a[kJ0 * n + i] + at.h01 * b[kJ0 * n + i] +
+                      2.0 * (d0 * a[kJ1 * n + i] + d1 * b[kJ1 * n + i]);
+    const double j1 = at.h00 * a[kJ1 * n + i] + at.h01 * b[kJ1 * n + i] +
+                      2.0 * (d0 * a[kJ2 * n + i] + d1 * b[kJ2 * n + i]);
     const double decay = std::exp(-c.k * depth_ft);
     const double chi = c.encounter_rad_s * t_s + c.phase_rad;
     const double cs = std::cos(chi), sn = std::sin(chi);

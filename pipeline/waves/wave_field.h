@@ -53,19 +53,28 @@
 // moment +integral x f2 dx. The suction scale multiplies it as it does the mean.
 //
 // Evaluation. I_n and J_n depend on the pitch only through s; they are tabulated per
-// component at construction on a uniform grid of s over |theta| <= table_max_pitch_deg and
-// interpolated by cubic Hermite polynomials whose end slopes are exact,
+// component on a uniform grid of s over |theta| <= table_max_pitch_deg and interpolated by
+// cubic Hermite polynomials whose end slopes are exact,
 //   dI_0/ds = k I_1,  dI_1/ds = k I_2,  dJ_0/ds = 2k J_1,  dJ_1/ds = 2k J_2,
-// so the loads are continuously differentiable in theta with O(h^4) error. A call is then one
-// exp and one sin/cos per component. Beyond the table range the loads come from direct
-// quadrature over the hull (exact, some 500 times slower). The model assumes the whole axis
-// stays submerged (d(x) > 0): it does not clip a broaching bow.
+// so the loads are continuously differentiable in theta with O(h^4) error. The table is built
+// in blocks of 16 rows (one s each, every component; exp(k s x) by recurrence within a block),
+// each the first time a call needs it (thread-safe, once): a run that keeps its pitch within a
+// few degrees builds a few of the 26 blocks, so a field per ensemble member is cheap. A block
+// is the same whichever call builds it first: the loads do not depend on the order of calls.
+// LoadsReferenceSum sums the components one by one with std::exp, std::cos and std::sin;
+// with WaveFieldOptions::vectorised_loads the call (Loads) instead evaluates all components
+// at once (the Hermite sums, exp(-k_i z) and the sin/cos of chi_i over arrays by fast_math.h,
+// within 2 ulp of libm) and sums them in the same order. Beyond the table range the loads
+// come from direct quadrature over the hull (exact, some 500 times slower). The model assumes
+// the whole axis stays submerged (d(x) > 0): it does not clip a broaching bow.
 //
 // Scale factors: docs/rebuilt.md allows one calibration per case, a factor on the
 // first-order loads and one on the suction loads (default 1).
 #include <Eigen/Dense>
 #include <cstddef>
 #include <functional>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -111,12 +120,19 @@ struct WaveFieldOptions {
   int second_order_stations = 49;     // odd: Simpson's rule on a uniform grid over the hull
   double table_max_pitch_deg = 35.0;  // tabulated range |theta| <= this
   int table_points = 401;             // grid points in s = sin(theta) over that range
+  // Loads: false, every component's exp, cos and sin by libm (LoadsReferenceSum; the committed
+  // reports' numbers); true, by the vectorised array kernels of fast_math.h (2 ulp), some
+  // 2-3 times cheaper per call and per table row (ensemble members). The two agree to 1e-13 of
+  // each load's scale, but a periscope-depth run is chaotic enough that such a difference
+  // moves its samples, and an optimisation's path, far beyond rounding (docs/rebuilt.md).
+  bool vectorised_loads = false;
 
   bool IsValid(std::string* why) const;
 };
 
-// Progress of a wave field's table build: components_done of components_total tabulated
-// (called on the building thread after each component; the build's cost is proportional).
+// Progress of a wave field's construction: components_done of components_total set up
+// (called on the building thread after each component; the cost is proportional). The table
+// itself is built later, block by block, by the calls that need it (see "Evaluation").
 using BuildProgress = std::function<void(std::size_t components_done, std::size_t components_total)>;
 
 class WaveField {
@@ -135,6 +151,9 @@ class WaveField {
 
   // All four loads at time t_s for the origin at depth_ft and pitch theta_rad. Thread-safe.
   WaveLoads Loads(double t_s, double depth_ft, double theta_rad) const;
+  // The same table and interpolation, summed component by component with libm: what Loads
+  // returns unless options().vectorised_loads, and the reference of the vectorised call.
+  WaveLoads LoadsReferenceSum(double t_s, double depth_ft, double theta_rad) const;
   // The same by direct quadrature over the hull (reference; also used beyond the table).
   WaveLoads LoadsByQuadrature(double t_s, double depth_ft, double theta_rad) const;
   // [F_d (ft/s^2), M_d (rad/s^2)] of the net loads through model.DisturbanceFromLoads.
@@ -160,11 +179,22 @@ class WaveField {
   struct Station {  // uniform second-order station: x, Simpson weight times A(x)
     double x_ft, weight_ft3;
   };
-  struct TableEntry {  // I_0, I_1, I_2 (complex), J_0, J_1, J_2 at one grid point
-    double i0_re, i0_im, i1_re, i1_im, i2_re, i2_im, j0, j1, j2;
+  // Table fields, stored [row][field][component] (structure of arrays per row).
+  enum TableField { kI0Re, kI0Im, kI1Re, kI1Im, kI2Re, kI2Im, kJ0, kJ1, kJ2, kTableFields };
+  struct Interpolation {  // where s falls: rows m, m + 1 and the Hermite weights
+    const double* a;      // row m
+    const double* b;      // row m + 1
+    double h00, h01, h10, h11;
   };
 
   void Build(const BuildProgress& progress);
+  // false when s lies beyond the table (the caller uses the quadrature).
+  bool Interpolate(double s, Interpolation* at) const;
+  static constexpr std::size_t kRowsPerBlock = 16;  // rows built together (one exact exp)
+  const double* Row(int m) const;  // its block built on first use
+  void BuildBlock(std::size_t b) const;
+  void Exp(const double* arg, double* out, std::size_t n) const;
+  WaveLoads LoadsVectorised(double t_s, double depth_ft, double theta_rad) const;
 
   HullProfile hull_;
   std::vector<WaveComponent> components_;
@@ -173,10 +203,15 @@ class WaveField {
   double gravity_ft_s2_ = 0.0;
   double speed_ft_s_ = 0.0;
   std::vector<Component> constants_;
+  // The same constants as arrays over components (the vectorised call).
+  std::vector<double> k_, encounter_, phase_, first_order_, suction_;
   double s_min_ = 0.0;
   double s_step_ = 0.0;
   int s_points_ = 0;
-  std::vector<TableEntry> table_;  // [grid point][component]
+  std::unique_ptr<double[]> table_;              // [row][field][component], rows filled lazily
+  std::unique_ptr<std::once_flag[]> block_built_;  // one per block of kRowsPerBlock rows
+  // exp(i kx_i x_j) at the hull's quadrature nodes, [node][component].
+  std::vector<double> node_cos_, node_sin_;
   // Slowly varying second order: stations, and exp(i kx_i x_m) as [component][station].
   std::vector<Station> stations_;
   std::vector<double> station_cos_, station_sin_;

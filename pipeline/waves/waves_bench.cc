@@ -1,11 +1,13 @@
 // Benchmark and summary of the rebuilt wave model (not a test): hull size, the RMS of the
 // disturbance accelerations at 55 ft for the four cases, the mean suction, and the time per
-// Loads() call. Usage: waves_bench [components] [seed]
+// Loads() call against the reference sum. Usage: waves_bench [components] [seed]
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <ctime>
 
 #include "models/model_loader.h"
 #include "pipeline/waves/wave_field.h"
@@ -63,26 +65,57 @@ int main(int argc, char** argv) {
     }
   }
 
-  // Timing: varying t, depth and pitch so nothing is hoisted out of the loop.
+  // Timing: varying t, depth and pitch so nothing is hoisted out of the loop. A first pass
+  // builds the table rows the calls need (rows are built on first use); the timed passes then
+  // compare the vectorised Loads() with the per-component libm sum LoadsReferenceSum().
   const WaveField field(model, smc::waves::SeaStateByNumber(4), base);
+  WaveFieldOptions vectorised_options = base;
+  vectorised_options.vectorised_loads = true;
+  const WaveField vectorised(model, smc::waves::SeaStateByNumber(4), vectorised_options);
   const int calls = 2000000;
   double sink = 0.0;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < calls; ++i) {
-    const double t = 1e-3 * i;
-    const smc::waves::WaveLoads l = field.Loads(t, 50.0 + 1e-6 * i, 0.1 * std::sin(1e-4 * i));
-    sink += l.force_down_lb + l.moment_bow_up_lb_ft + l.suction_up_lb;
-  }
-  const double us =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  // Process (CPU) time, not wall time: the machine is shared.
+  auto cpu_us = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return 1e6 * ts.tv_sec + 1e-3 * ts.tv_nsec;
+  };
+  auto time_calls = [&](const WaveField& f) {
+    const double t0 = cpu_us();
+    for (int i = 0; i < calls; ++i) {
+      const double t = 1e-3 * i;
+      const smc::waves::WaveLoads l = f.Loads(t, 50.0 + 1e-6 * i, 0.1 * std::sin(1e-4 * i));
+      sink += l.force_down_lb + l.moment_bow_up_lb_ft + l.suction_up_lb;
+    }
+    return (cpu_us() - t0) / calls;
+  };
+  auto time_build = [&](const WaveFieldOptions& o) {  // the whole table (every block)
+    const double t0 = cpu_us();
+    const WaveField f(model, smc::waves::SeaStateByNumber(4), o);
+    for (int m = 0; m < o.table_points; ++m) {
+      const double s = -std::sin(o.table_max_pitch_deg * smc::waves::kPi / 180.0) +
+                       m * 2.0 * std::sin(o.table_max_pitch_deg * smc::waves::kPi / 180.0) /
+                           (o.table_points - 1);
+      sink += f.Loads(0.0, 50.0, std::asin(std::min(1.0, std::max(-1.0, s)))).suction_up_lb;
+    }
+    return (cpu_us() - t0) / 1e3;
+  };
+  const double first_us = time_calls(field);  // builds the table blocks of |theta| <= 5.7 deg
+  const double us = time_calls(field);
+  time_calls(vectorised);
+  const double vec_us = time_calls(vectorised);
+  const double build_ms = time_build(base), vec_build_ms = time_build(vectorised_options);
   const int qcalls = 20000;
-  const auto q0 = std::chrono::steady_clock::now();
+  const double q0 = cpu_us();
   for (int i = 0; i < qcalls; ++i) {
     sink += field.LoadsByQuadrature(1e-3 * i, 50.0, 0.05).force_down_lb;
   }
-  const double qus =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - q0).count();
-  std::printf("Loads(): %.3f us per call (N = %d); LoadsByQuadrature(): %.1f us (checksum %g)\n",
-              us / calls, base.realisation.components, qus / qcalls, sink);
+  const double qus = cpu_us() - q0;
+  std::printf(
+      "CPU time per Loads() call (N = %d): libm %.3f us (first pass, building the table blocks "
+      "of |theta| <= 5.7 deg: %.3f us), vectorised %.3f us; LoadsByQuadrature(): %.1f us\n"
+      "CPU time of the whole table (%d rows): libm %.1f ms, vectorised %.1f ms (checksum %g)\n",
+      base.realisation.components, us, first_us, vec_us, qus / qcalls, base.table_points,
+      build_ms, vec_build_ms, sink);
   return 0;
 }

@@ -184,6 +184,89 @@ TEST(WavesLoads, TableAgreesWithDirectQuadrature) {
   RecordProperty("worst_relative_error", std::to_string(worst));
 }
 
+// The vectorised call (WaveFieldOptions::vectorised_loads: array exp and sincos, fast_math.h)
+// equals the straightforward sum of the same interpolated integrals, component by component
+// with std::exp, std::cos, std::sin, to 1e-13 of the largest value of each load over the
+// record: both sums add the same terms in the same order, and each term differs by a few ulp.
+// So does it to the loads of the default (libm) field, whose table was built with libm.
+// 64 components, SS3 and SS4, head, beam and oblique seas, depths 0 to 300 ft, pitch up to the
+// table's edge, times to 1000 s, with and without the slowly varying second-order force.
+TEST(WavesLoads, FastLoadsEqualTheReferenceSum) {
+  const SuboffModel model = Model();
+  for (int ss : {3, 4}) {
+    for (double heading : {kHeadSeasDeg, kBeamSeasDeg, 135.0}) {
+      for (bool slowly_varying : {false, true}) {
+        WaveFieldOptions o;
+        o.heading_deg = heading;
+        o.slowly_varying_suction = slowly_varying;
+        const WaveField libm(model, SeaStateByNumber(ss), o);
+        o.vectorised_loads = true;
+        const WaveField field(model, SeaStateByNumber(ss), o);
+        std::vector<WaveLoads> fast, ref, plain;
+        WaveLoads scale;
+        for (int i = 0; i < 400; ++i) {
+          const double t = 2.5 * i + 0.0137 * (i % 7);
+          const double z = 0.75 * (i % 401);
+          const double theta = 34.5 * kDeg * std::sin(0.37 * i);
+          fast.push_back(field.Loads(t, z, theta));
+          ref.push_back(field.LoadsReferenceSum(t, z, theta));
+          plain.push_back(libm.Loads(t, z, theta));
+          const WaveLoads& r = ref.back();
+          scale.force_down_lb = std::max(scale.force_down_lb, std::abs(r.force_down_lb));
+          scale.moment_bow_up_lb_ft =
+              std::max(scale.moment_bow_up_lb_ft, std::abs(r.moment_bow_up_lb_ft));
+          scale.suction_up_lb = std::max(scale.suction_up_lb, std::abs(r.suction_up_lb));
+          scale.suction_moment_bow_up_lb_ft = std::max(scale.suction_moment_bow_up_lb_ft,
+                                                       std::abs(r.suction_moment_bow_up_lb_ft));
+        }
+        for (std::size_t i = 0; i < fast.size(); ++i) {
+          const std::string at = "SS" + std::to_string(ss) + " mu " + std::to_string(heading) +
+                                 " call " + std::to_string(i);
+          EXPECT_LE(std::abs(fast[i].force_down_lb - ref[i].force_down_lb),
+                    1e-13 * scale.force_down_lb) << at;
+          EXPECT_LE(std::abs(fast[i].moment_bow_up_lb_ft - ref[i].moment_bow_up_lb_ft),
+                    1e-13 * scale.moment_bow_up_lb_ft) << at;
+          EXPECT_LE(std::abs(fast[i].suction_up_lb - ref[i].suction_up_lb),
+                    1e-13 * scale.suction_up_lb) << at;
+          EXPECT_LE(std::abs(fast[i].suction_moment_bow_up_lb_ft -
+                             ref[i].suction_moment_bow_up_lb_ft),
+                    1e-13 * scale.suction_moment_bow_up_lb_ft) << at;
+          EXPECT_EQ(fast[i].suction_fluctuation_up_lb, ref[i].suction_fluctuation_up_lb) << at;
+          EXPECT_LE(std::abs(fast[i].force_down_lb - plain[i].force_down_lb),
+                    1e-13 * scale.force_down_lb) << at;
+          EXPECT_LE(std::abs(fast[i].moment_bow_up_lb_ft - plain[i].moment_bow_up_lb_ft),
+                    1e-13 * scale.moment_bow_up_lb_ft) << at;
+          EXPECT_LE(std::abs(fast[i].suction_up_lb - plain[i].suction_up_lb),
+                    1e-13 * scale.suction_up_lb) << at;
+        }
+      }
+    }
+  }
+}
+
+// Table blocks are built on first use: the loads do not depend on which calls came first.
+TEST(WavesLoads, LoadsDoNotDependOnTheOrderOfCalls) {
+  const SuboffModel model = Model();
+  for (bool vectorised : {false, true}) {
+    WaveFieldOptions o;
+    o.vectorised_loads = vectorised;
+    const WaveField forward(model, SeaStateByNumber(4), o);
+    const WaveField backward(model, SeaStateByNumber(4), o);
+    std::vector<double> theta_deg;
+    for (int i = 0; i < 60; ++i) theta_deg.push_back(-30.0 + 1.01 * i);
+    std::vector<WaveLoads> a, b(theta_deg.size());
+    for (double th : theta_deg) a.push_back(forward.Loads(7.0, 40.0, th * kDeg));
+    for (std::size_t i = theta_deg.size(); i-- > 0;)
+      b[i] = backward.Loads(7.0, 40.0, theta_deg[i] * kDeg);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].force_down_lb, b[i].force_down_lb) << theta_deg[i];
+      EXPECT_EQ(a[i].moment_bow_up_lb_ft, b[i].moment_bow_up_lb_ft) << theta_deg[i];
+      EXPECT_EQ(a[i].suction_up_lb, b[i].suction_up_lb) << theta_deg[i];
+      EXPECT_EQ(a[i].suction_moment_bow_up_lb_ft, b[i].suction_moment_bow_up_lb_ft) << theta_deg[i];
+    }
+  }
+}
+
 TEST(WavesLoads, BeyondTheTableTheLoadsAreTheQuadrature) {
   const WaveField field(Model(), SeaStateByNumber(3), WaveFieldOptions{});
   for (double theta_deg : {36.0, -40.0}) {
