@@ -37,7 +37,7 @@ double MetricValue(const Record& r, const std::string& name) {
 namespace {
 
 DesignAggregate AggregateDesign(const std::vector<MemberResult>& members, std::size_t c,
-                                std::size_t d, double required) {
+                                std::size_t d, double required, const BootstrapWeights& weights) {
   DesignAggregate a;
   a.members = members.size();
   std::size_t diverged = 0, broached = 0, settled = 0, within = 0;
@@ -61,6 +61,7 @@ DesignAggregate AggregateDesign(const std::vector<MemberResult>& members, std::s
     ma.name = name;
     ma.summary = Summarise(v);
     for (double p : {0.05, 0.5, 0.95}) ma.quantiles.push_back(Quantile(v, p));
+    ma.bootstrap = Bootstrap(v, weights);
     if (name == "rms_about_command_ft") {
       a.running_rms = RunningMean(v);
       a.rms_values = v;
@@ -89,10 +90,12 @@ std::vector<CaseAggregate> Aggregate(const PreparedEnsemble& e,
                                      const std::vector<MemberResult>& members,
                                      double required) {
   std::vector<CaseAggregate> out;
+  const BootstrapWeights weights = PoissonBootstrapWeights(e.plan.seed, members.size());
   for (std::size_t c = 0; c < e.plan.cases.size(); ++c) {
     CaseAggregate ca;
     const std::size_t nd = e.plan.designs.size();
-    for (std::size_t d = 0; d < nd; ++d) ca.designs.push_back(AggregateDesign(members, c, d, required));
+    for (std::size_t d = 0; d < nd; ++d)
+      ca.designs.push_back(AggregateDesign(members, c, d, required, weights));
     for (std::size_t a = 0; a < nd; ++a)
       for (std::size_t b = a + 1; b < nd; ++b) ca.pairs.push_back({a, b, Beats(members, c, a, b)});
     out.push_back(std::move(ca));

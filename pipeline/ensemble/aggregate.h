@@ -3,12 +3,17 @@
 // comparisons between designs on the same member plants. Members enter in member
 // order, so the numbers do not depend on how the members were split or scheduled.
 //
+// The mean and sd of every metric also carry Poisson-bootstrap 95 % intervals (bootstrap.h):
+// member i's weights are keyed on (the ensemble's seed, i), the same for every case, design
+// and metric.
+//
 // A diverged member (member_metrics.h) is counted in p_diverged and excluded from every
 // summary of a number (it has none); in a paired comparison it loses to a design that
 // did not diverge on the same plant, and a pair where both diverged is left out.
 #include <string>
 #include <vector>
 
+#include "pipeline/ensemble/bootstrap.h"
 #include "pipeline/ensemble/ensemble.h"
 #include "pipeline/ensemble/statistics.h"
 
@@ -18,6 +23,7 @@ struct MetricAggregate {
   std::string name;  // member_metrics.h field name
   Summary summary;
   std::vector<QuantileEstimate> quantiles;  // p = 0.05, 0.5, 0.95
+  BootstrapIntervals bootstrap;             // of the mean and the sd (bootstrap.h)
 };
 
 struct DesignAggregate {

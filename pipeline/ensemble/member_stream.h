@@ -7,13 +7,14 @@
 //   U(0,1) = (engine() >> 11) * 2^-53 + 2^-54     (53 bits, never 0 or 1)
 //   N(0,1) = Box-Muller on two such uniforms (written out here: std::normal_distribution's
 //            algorithm is not fixed by the standard, so libraries differ)
-// Streams separate the plant draws from the sea realisation of the same member.
+// Streams separate the plant draws from the sea realisation of the same member (and from its
+// bootstrap weights, bootstrap.h).
 #include <cstdint>
 #include <random>
 
 namespace smc::ensemble {
 
-enum class Stream : std::uint64_t { kPlant = 1, kSea = 2, kCommand = 3 };
+enum class Stream : std::uint64_t { kPlant = 1, kSea = 2, kCommand = 3, kBootstrap = 4 };
 
 // Steele, Lea, Flood (2014) SplitMix64 finaliser: a bijection with full avalanche.
 constexpr std::uint64_t SplitMix64(std::uint64_t x) {

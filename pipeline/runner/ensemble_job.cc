@@ -11,6 +11,7 @@
 #include "pipeline/compare/cells.h"
 #include "pipeline/ensemble/aggregate.h"
 #include "pipeline/ensemble/member_json.h"
+#include "pipeline/ensemble/worker_cpu.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/diagram_job.h"
 #include "pipeline/runner/ensemble_figures.h"
@@ -66,6 +67,13 @@ std::string MedianText(const MetricAggregate& m, int decimals) {
   return t;
 }
 
+// "value [low, high]": a statistic and its bootstrap 95 % interval (n/a without one).
+std::string BootstrapText(double value, const ensemble::Interval& ci, std::size_t resamples,
+                          int decimals) {
+  if (resamples == 0 || !std::isfinite(value)) return "n/a";
+  return Num(value, decimals) + " [" + Num(ci.low, decimals) + ", " + Num(ci.high, decimals) + "]";
+}
+
 json MetricJson(const MetricAggregate& m) {
   json q = json::array();
   for (const auto& e : m.quantiles)
@@ -74,7 +82,10 @@ json MetricJson(const MetricAggregate& m) {
                  {"coverage", e.coverage}});
   return {{"n", m.summary.n}, {"mean", JsonNumber(m.summary.mean)}, {"sd", JsonNumber(m.summary.sd)},
           {"mean95", {JsonNumber(m.summary.mean_ci.low), JsonNumber(m.summary.mean_ci.high)}},
-          {"min", JsonNumber(m.summary.min)}, {"max", JsonNumber(m.summary.max)}, {"quantiles", q}};
+          {"min", JsonNumber(m.summary.min)}, {"max", JsonNumber(m.summary.max)}, {"quantiles", q},
+          {"bootstrap95", {{"resamples", m.bootstrap.resamples},
+                           {"mean", {JsonNumber(m.bootstrap.mean.low), JsonNumber(m.bootstrap.mean.high)}},
+                           {"sd", {JsonNumber(m.bootstrap.sd.low), JsonNumber(m.bootstrap.sd.high)}}}}};
 }
 
 std::string SpreadText(const ensemble::SpreadSpec& s) {
@@ -120,7 +131,8 @@ std::string CaseMarkdown(const ensemble::PreparedEnsemble& e, std::size_t c, con
   std::vector<std::string> head = {
       "design", "nominal eta_crit", "P(diverged)", "P(settled)",
       "P(within ±" + FormatNumber(band_ft, 1) + " ft for >= " + FormatNumber(100 * required, 0) + " % of time)",
-      "RMS about command, ft: mean [95 %]", "median [exact 95 %]", "95th percentile",
+      "RMS about command, ft: mean [95 %]", "median [exact 95 %]", "mean [bootstrap 95 %]",
+      "sd [bootstrap 95 %]", "95th percentile",
       "steady error, ft: mean [95 %]", "saturation fraction", "RMS plane rate, rad/s",
       "member eta_crit: mean [95 %]"};
   if (broach) head.push_back("P(broach)");
@@ -133,6 +145,12 @@ std::string CaseMarkdown(const ensemble::PreparedEnsemble& e, std::size_t c, con
         plan.designs[d].label, Num(e.designs[c][d].nominal_eta_crit, 5), ProbText(x.diverged),
         ProbText(x.settled), ProbText(x.within), MeanText(Metric(x, "rms_about_command_ft"), 3),
         MedianText(Metric(x, "rms_about_command_ft"), 3),
+        BootstrapText(Metric(x, "rms_about_command_ft").summary.mean,
+                      Metric(x, "rms_about_command_ft").bootstrap.mean,
+                      Metric(x, "rms_about_command_ft").bootstrap.resamples, 3),
+        BootstrapText(Metric(x, "rms_about_command_ft").summary.sd,
+                      Metric(x, "rms_about_command_ft").bootstrap.sd,
+                      Metric(x, "rms_about_command_ft").bootstrap.resamples, 3),
         Num(Metric(x, "rms_about_command_ft").quantiles[2].value, 3),
         MeanText(Metric(x, "steady_error_ft"), 3), MeanText(Metric(x, "saturation_fraction"), 3),
         MeanText(Metric(x, "rms_plane_rate_rad_s"), 4), MeanText(Metric(x, "eta_crit"), 5)};
@@ -266,7 +284,9 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
       FormatNumber(plan.metrics.window_from_s, 0) + " s; settled: |z - z_end| <= " +
       FormatNumber(plan.metrics.settle_band_ft, 2) + " ft over the last " +
       FormatNumber(plan.metrics.settle_window_s, 0) + " s. Intervals: the mean's normal 95 %, "
-      "exact order-statistic 95 % for the median, Wilson 95 % for probabilities. Every member's "
+      "exact order-statistic 95 % for the median, Poisson bootstrap 95 % (1000 resamples, member i's "
+      "weights keyed on (seed, i); pipeline/ensemble/bootstrap.h) for the mean and the sd, Wilson "
+      "95 % for probabilities. Every member's "
       "draws and numbers are in members.jsonl. The full size runs with `scripts/mpi_ensemble.sh " +
       s.file + " " + std::to_string(spec.full_size_members) + " RANKS` (or `smc_repro ensemble --scenario " +
       s.file + " --members " + std::to_string(spec.full_size_members) +
@@ -274,7 +294,8 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
   const ClaimsOut claims = Claims(spec, agg);
   md += claims.markdown;
   report::Table csv({"case", "design", "quantity", "n", "mean", "sd", "mean_low95", "mean_high95",
-                     "q05", "q50", "q50_low95", "q50_high95", "q95", "k", "p", "p_low95", "p_high95"});
+                     "q05", "q50", "q50_low95", "q50_high95", "q95", "k", "p", "p_low95", "p_high95",
+                     "mean_boot_low95", "mean_boot_high95", "sd_boot_low95", "sd_boot_high95"});
   json cases = json::array();
   for (std::size_t c = 0; c < plan.cases.size(); ++c) {
     md += CaseMarkdown(e, c, agg[c], spec.within_required_fraction, plan.metrics.within_band_ft);
@@ -288,7 +309,9 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
                  Num(m.summary.mean, 6), Num(m.summary.sd, 6), Num(m.summary.mean_ci.low, 6),
                  Num(m.summary.mean_ci.high, 6), Num(m.quantiles[0].value, 6),
                  Num(m.quantiles[1].value, 6), Num(m.quantiles[1].ci.low, 6),
-                 Num(m.quantiles[1].ci.high, 6), Num(m.quantiles[2].value, 6), "", "", "", ""});
+                 Num(m.quantiles[1].ci.high, 6), Num(m.quantiles[2].value, 6), "", "", "", "",
+                 Num(m.bootstrap.mean.low, 6), Num(m.bootstrap.mean.high, 6),
+                 Num(m.bootstrap.sd.low, 6), Num(m.bootstrap.sd.high, 6)});
       }
       json probs = json::object();
       for (const auto& [name, p] : {std::pair{"diverged", x.diverged}, {"settled", x.settled},
@@ -296,7 +319,7 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
         probs[name] = ProbJson(p);
         csv.Row({plan.cases[c].label, plan.designs[d].label, std::string("P(") + name + ")", "",
                  "", "", "", "", "", "", "", "", "", std::to_string(p.k), Num(p.estimate, 6),
-                 Num(p.ci.low, 6), Num(p.ci.high, 6)});
+                 Num(p.ci.low, 6), Num(p.ci.high, 6), "", "", "", ""});
       }
       json running = json::array();
       for (const auto& r : x.running_rms)
@@ -347,6 +370,30 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
   return out;
 }
 
+std::uint64_t RunsPerMember(const ensemble::PreparedEnsemble& e) {
+  return static_cast<std::uint64_t>(e.plan.cases.size() * e.plan.designs.size());
+}
+
+void AddEnsembleSpeed(JobOutput& out, std::uint64_t members_run, std::uint64_t runs_per_member,
+                      double cpu_s, int threads) {
+  if (members_run == 0 || !(cpu_s > 0.0)) {
+    out.provenance["members_per_second_per_core"] = nullptr;
+    out.provenance["member_runs_per_second_per_core"] = nullptr;
+    return;
+  }
+  const double rate = static_cast<double>(members_run) / cpu_s;
+  const double runs = rate * static_cast<double>(runs_per_member);
+  out.provenance["members_per_second_per_core"] = rate;
+  out.provenance["member_runs_per_second_per_core"] = runs;
+  const std::string sentence =
+      "Speed (a timing, not a result): " + FormatNumber(rate, 1) + " members per second per core, " +
+      FormatNumber(runs, 1) + " simulations per second per core (" + std::to_string(members_run) +
+      " members x " + std::to_string(runs_per_member) + " runs in " + FormatNumber(cpu_s, 3) +
+      " s of CPU time on " + std::to_string(threads) + " threads).";
+  out.provenance["ensemble_speed"] = sentence;
+  out.markdown += "\n" + sentence + "\n";
+}
+
 JobOutput RunEnsemble(const scenario::Scenario& s, const scenario::EnsembleSpec& spec) {
   const ensemble::PreparedEnsemble e = ensemble::PrepareEnsemble(spec.plan);
   if (!e.ok()) {
@@ -357,8 +404,12 @@ JobOutput RunEnsemble(const scenario::Scenario& s, const scenario::EnsembleSpec&
     out.solver_failures = true;
     return out;
   }
-  const auto members = ensemble::RunMembers(e, 0, spec.plan.members, DefaultEnsembleThreads());
-  return AssembleEnsembleReport(s, spec, e, members);
+  ensemble::WorkerCpu cpu;  // the members' own CPU time (reproduce runs two reports at once)
+  const auto members = ensemble::RunMembers(e, 0, spec.plan.members, DefaultEnsembleThreads(),
+                                            [&cpu](const ensemble::MemberResult&) { cpu.Mark(); });
+  JobOutput out = AssembleEnsembleReport(s, spec, e, members);
+  AddEnsembleSpeed(out, spec.plan.members, RunsPerMember(e), cpu.TotalSeconds(), cpu.Threads());
+  return out;
 }
 
 }  // namespace smc::runner

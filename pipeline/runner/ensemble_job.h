@@ -22,6 +22,16 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
                                  const ensemble::PreparedEnsemble& e,
                                  const std::vector<ensemble::MemberResult>& members);
 
+// The ensemble's speed, a timing: members per second per core = members run / CPU seconds of
+// the threads that ran them (each member runs every design in every case, runs_per_member
+// simulations). Adds `members_per_second_per_core`, `member_runs_per_second_per_core` and the
+// sentence `ensemble_speed` to out.provenance (result.json's provenance, which smc_repro diff
+// never compares) and that sentence to table.md, where the diff masks it as a provenance
+// string. No members run or no CPU time: the numbers are null and no sentence is added.
+void AddEnsembleSpeed(JobOutput& out, std::uint64_t members_run, std::uint64_t runs_per_member,
+                      double cpu_s, int threads);
+std::uint64_t RunsPerMember(const ensemble::PreparedEnsemble& e);  // cases x designs
+
 // `smc_repro ensemble`: the scenario's members (or `members` when > 0) on `threads` local
 // threads (0: DefaultEnsembleThreads), one shard of them ("i/n": members
 // [floor(i N / n), floor((i + 1) N / n)) into <out>/shard-i-of-n.jsonl), or under MPI (`mpi`,

@@ -111,16 +111,16 @@ std::vector<MemberResult> RunRange(const ensemble::PreparedEnsemble& e, ensemble
 
 // Adds table.md's header and result.json (scenario, provenance, execution) as RunJob does.
 void Finish(const scenario::Scenario& s, JobOutput& out, report::Provenance prov,
-            double wall_s, double cpu_s, std::uint64_t members_run, int workers) {
+            double wall_s, double cpu_s, std::uint64_t members_run, int workers,
+            std::uint64_t runs_per_member) {
   prov.wall_time_s = wall_s;
   prov.process_time_s = cpu_s;
   nlohmann::json result = out.result;
   result["scenario"] = s.resolved();
+  AddEnsembleSpeed(out, members_run, runs_per_member, cpu_s, workers);
   result["provenance"] = report::ToJson(prov);
-  result["execution"] = {{"members_computed_here", members_run},
-                         {"workers", workers},
-                         {"members_per_second_per_core",
-                          cpu_s > 0 ? nlohmann::json(double(members_run) / cpu_s) : nlohmann::json(nullptr)}};
+  result["provenance"].update(out.provenance);
+  result["execution"] = {{"members_computed_here", members_run}, {"workers", workers}};
   result["summary"] = {{"cells_compared", 0}, {"cells_outside_tolerance", 0},
                        {"solver_failures", out.solver_failures}, {"text", out.summary}};
   out.files.Add("table.md", ReportHeader(s, out.title, prov) + out.markdown);
@@ -186,7 +186,7 @@ int RunEnsembleCommand(const EnsembleCommand& c) {
       JobOutput out = AssembleEnsembleReport(l.s, l.spec, e, all);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
       Finish(l.s, out, prov, wall, double(std::clock() - cpu0) / CLOCKS_PER_SEC,
-             range.last - range.first, threads * int(shards));
+             range.last - range.first, threads * int(shards), RunsPerMember(e));
       out.files.Commit(out_dir);
       std::cout << l.s.name << ": " << out.summary << "\nreport: " << out_dir << "/table.md\n";
     }
@@ -230,7 +230,7 @@ int MergeEnsembleCommand(const std::string& scenario_file, const std::vector<std
   const std::string out_dir = out_dir_in.empty() ? (fs::path("reports") / l.s.name).string() : out_dir_in;
   JobOutput out = AssembleEnsembleReport(l.s, l.spec, e, all);
   Finish(l.s, out, prov, std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(),
-         double(std::clock() - cpu0) / CLOCKS_PER_SEC, 0, 1);
+         double(std::clock() - cpu0) / CLOCKS_PER_SEC, 0, 1, RunsPerMember(e));
   out.files.Commit(out_dir);
   std::cout << l.s.name << ": merged " << files.size() << " shards, " << out.summary
             << "\nreport: " << out_dir << "/table.md\n";

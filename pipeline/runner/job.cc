@@ -66,6 +66,7 @@ JobOutput RunJob(const scenario::Scenario& s, periscope::Session& session) {
   nlohmann::json result = out.result;
   result["scenario"] = s.resolved();
   result["provenance"] = report::ToJson(prov);
+  result["provenance"].update(out.provenance);
   result["summary"] = {{"cells_compared", out.cells_compared},
                        {"cells_outside_tolerance", out.cells_exceeding},
                        {"solver_failures", out.solver_failures},

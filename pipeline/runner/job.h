@@ -26,6 +26,9 @@ struct JobOutput {
   // Documented outcomes that are not failures (a calibration that did not converge: case,
   // solver, why); cli_outcome.h prints them and --strict makes them exit status 1.
   std::vector<std::string> not_converged;
+  // Timings of the kind (an ensemble's members per second per core), merged into result.json's
+  // provenance, which smc_repro diff never compares.
+  nlohmann::json provenance = nlohmann::json::object();
 };
 
 // One job per kind, each given its typed spec (scenario.h KindSpec); RunJob dispatches by
