@@ -2,14 +2,21 @@
 // counts and single-member recomputation, the exact JSON round trip, the assembled report.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <algorithm>
+#include <cstdlib>
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "pipeline/common/input_error.h"
 #include "pipeline/ensemble/aggregate.h"
+#include "pipeline/ensemble/bootstrap.h"
 #include "pipeline/ensemble/member_json.h"
 #include "pipeline/runner/ensemble_job.h"
+#include "pipeline/runner/job.h"
 #include "pipeline/scenario/ensemble_spec.h"
 #include "tests/ensemble/reduced_ensemble.h"
 
@@ -87,6 +94,50 @@ TEST(EnsembleJob, ReportFromMembers) {
   EXPECT_NE(out.markdown.find("Paired comparison"), std::string::npos);
   ms.pop_back();
   EXPECT_THROW(runner::AssembleEnsembleReport(s, spec, e, ms), std::invalid_argument);
+}
+
+// Bootstrap intervals (issue 10, item 3) beside the exact quantile intervals: in result.json,
+// table.csv and table.md; the RMS's bootstrap interval of the mean brackets its mean.
+TEST(EnsembleJob, ReportCarriesBootstrapIntervals) {
+  const scenario::Scenario s = Load("bootstrap", ReducedEnsembleYaml(8));
+  const scenario::EnsembleSpec spec = scenario::ParseEnsembleSpec(s);
+  const PreparedEnsemble e = PrepareEnsemble(spec.plan);
+  const runner::JobOutput out = runner::AssembleEnsembleReport(s, spec, e, RunMembers(e, 0, 8, 2));
+  const auto& rms = out.result["ensemble"]["cases"][0]["designs"][0]["metrics"]["rms_about_command_ft"];
+  ASSERT_TRUE(rms.contains("bootstrap95")) << rms.dump();
+  EXPECT_EQ(rms["bootstrap95"]["resamples"], kBootstrapResamples);
+  EXPECT_LE(rms["bootstrap95"]["mean"][0].get<double>(), rms["mean"].get<double>());
+  EXPECT_GE(rms["bootstrap95"]["mean"][1].get<double>(), rms["mean"].get<double>());
+  EXPECT_NE(out.markdown.find("sd [bootstrap 95 %]"), std::string::npos);
+}
+
+std::string ReadText(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Speed (issue 10, item 7): members per second per core in result.json's provenance and as
+// table.md's last line; two runs of one ensemble differ in it, and smc_repro diff, which
+// never compares a timing, finds the two reports equal.
+TEST(EnsembleJob, SpeedIsInTheProvenanceAndNeverCompared) {
+  const scenario::Scenario s = Load("speed", ReducedEnsembleYaml(3));
+  const std::filesystem::path root = TempDir("speed-trees");
+  for (const char* tree : {"a", "b"}) runner::RunJob(s).files.Commit((root / tree / "r").string());
+  const nlohmann::json a = nlohmann::json::parse(ReadText(root / "a" / "r" / "result.json"));
+  const nlohmann::json& prov = a["provenance"];
+  ASSERT_TRUE(prov.contains("members_per_second_per_core")) << prov.dump();
+  EXPECT_GT(prov["members_per_second_per_core"].get<double>(), 0.0);
+  EXPECT_NEAR(prov["member_runs_per_second_per_core"].get<double>(),
+              prov["members_per_second_per_core"].get<double>() * 4.0,  // 2 cases x 2 designs
+              1e-9 * prov["member_runs_per_second_per_core"].get<double>());
+  const std::string sentence = prov["ensemble_speed"].get<std::string>();
+  EXPECT_NE(ReadText(root / "a" / "r" / "table.md").find(sentence), std::string::npos);
+  EXPECT_FALSE(a.contains("execution"));
+  const std::string cmd = std::string(SMC_REPRO_BIN) + " diff " + (root / "a").string() + " " +
+                          (root / "b").string() + " > " + (root / "diff.log").string() + " 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << ReadText(root / "diff.log");
 }
 
 // Block diagrams (issue 13): one per design, drawn from the loop the members run; the sliding
