@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
                          " loads, 2 threads",
                      6000, 1, [vectorised] {
                        const scenario::Scenario sc = Load("table15");
-                       const scenario::OptimisationScenario o = scenario::ParseOptimisationScenario(sc);
+                       const scenario::OptimisationScenario& o = sc.Spec<scenario::OptimisationScenario>();
                        const periscope::CaseOptimum opt = periscope::CalibrateAndOptimise(
                            sc.model, o.sea.cases[0], scenario::CaseCalibrationOf(o.sea, o.sea.cases[0].name),
                            o.initial[0], o.setup);

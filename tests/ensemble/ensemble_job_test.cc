@@ -100,7 +100,7 @@ TEST(EnsembleJob, ReportFromMembers) {
 // table.csv and table.md; the RMS's bootstrap interval of the mean brackets its mean.
 TEST(EnsembleJob, ReportCarriesBootstrapIntervals) {
   const scenario::Scenario s = Load("bootstrap", ReducedEnsembleYaml(8));
-  const scenario::EnsembleSpec spec = scenario::ParseEnsembleSpec(s);
+  const scenario::EnsembleSpec spec = s.Spec<scenario::EnsembleSpec>();
   const PreparedEnsemble e = PrepareEnsemble(spec.plan);
   const runner::JobOutput out = runner::AssembleEnsembleReport(s, spec, e, RunMembers(e, 0, 8, 2));
   const auto& rms = out.result["ensemble"]["cases"][0]["designs"][0]["metrics"]["rms_about_command_ft"];
