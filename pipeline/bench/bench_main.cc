@@ -151,10 +151,10 @@ int main(int argc, char** argv) {
   for (const bool vectorised : {true, false})
     items.push_back({std::string("5e2 periscope wave members, ") + (vectorised ? "vectorised" : "libm") +
                          " loads, 2 threads",
-                     6000, 1, [vectorised] {
+                     6000, 1, [vectorised, &session] {
                        const scenario::Scenario sc = Load("table15");
                        const scenario::OptimisationScenario& o = sc.Spec<scenario::OptimisationScenario>();
-                       const periscope::CaseOptimum opt = periscope::CalibrateAndOptimise(
+                       const periscope::CaseOptimum opt = session.CalibrateAndOptimise(
                            sc.model, o.sea.cases[0], scenario::CaseCalibrationOf(o.sea, o.sea.cases[0].name),
                            o.initial[0], o.setup);
                        const bench::WaveEnsembleTiming t =
