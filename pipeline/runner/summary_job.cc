@@ -33,6 +33,13 @@ struct Row {
   int threads;
 };
 
+// The rows of Table 18 in printed order: for each law variant k (0 basic, 1 feedforward,
+// 2 integral; its sliding mode optimum is that of Table 15 + k) the full-state row, then the
+// sliding mode row. Rows are named through these two, never by position.
+constexpr int kVariants = 3;
+std::size_t FullStateRow(int k) { return 2 * static_cast<std::size_t>(k); }
+std::size_t SlidingModeRow(int k) { return 2 * static_cast<std::size_t>(k) + 1; }
+
 struct Cell {
   periscope::CaseOptimum opt;
   // Over the realisation spread (scenario `realisation_spread`), at the reporting protocol.
@@ -65,10 +72,10 @@ std::string ProtocolVerdicts(const scenario::Scenario& s, const scenario::Summar
   const std::size_t nc = sc.sea.cases.size();
   std::vector<PlacedRatio> placed;
   if (!sc.protocol_verdict) return "";
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < kVariants; ++k) {
     const scenario::OptimisationScenario& t = sc.sources[k];
     if (t.replicates.replicates == 0) continue;
-    const std::size_t r = 2 * static_cast<std::size_t>(k) + 1;  // the sliding mode row of table 15 + k
+    const std::size_t r = SlidingModeRow(k);
     for (std::size_t c = 0; c < nc; ++c) {
       const std::string name = sc.sea.cases[c].name, table = "table" + std::to_string(15 + k);
       const std::string ki = table + ".initial.rms_error_ft." + name, ko = table + ".optimized.rms_error_ft." + name;
@@ -96,8 +103,8 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
   const char* smc_keys[] = {"basic_sliding_mode", "sliding_mode_disturbance_feedforward",
                             "sliding_mode_integral"};
   const char* fs_keys[] = {"full_state", "full_state_feedforward", "full_state_integral"};
-  std::vector<Row> rows;  // order of the printed table
-  for (int k = 0; k < 3; ++k) {
+  std::vector<Row> rows;  // order of the printed table: rows[FullStateRow(k)], rows[SlidingModeRow(k)]
+  for (int k = 0; k < kVariants; ++k) {
     Row f{fs_keys[k], fs_keys[k], sc.full_state[k].scheme, sc.setup, {}, sc.threads};
     f.setup.objective = sc.full_state[k].objective;
     f.initial.assign(nc, sc.full_state[k].initial);
@@ -108,8 +115,8 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
         if (t.sea.cases[j].name == c.name) m.initial.push_back(t.initial[j]);
     if (m.initial.size() != nc)
       throw InputError(s.file, "sources", 0, "table scenarios that optimise every case of " + sc.sea.file);
-    rows.push_back(f);
-    rows.push_back(m);
+    rows.push_back(f);  // FullStateRow(k)
+    rows.push_back(m);  // SlidingModeRow(k)
   }
   std::vector<std::pair<std::size_t, std::size_t>> jobs;  // (row, case)
   for (std::size_t r = 0; r < rows.size(); ++r)
@@ -284,10 +291,11 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
   };
   const char* pair_names[] = {"basic", "feedforward", "integral"};
   for (std::size_t c = 0; c < nc; ++c)
-    for (int k = 0; k < 3; ++k)
+    for (int k = 0; k < kVariants; ++k)
       claim(std::string("full state below sliding mode (") + pair_names[k] + ")", cases[c].name,
-            less(pub(2 * k, c), pub(2 * k + 1, c)), less(rep(2 * k, c), rep(2 * k + 1, c)),
-            less(ens(2 * k, c), ens(2 * k + 1, c)));
+            less(pub(FullStateRow(k), c), pub(SlidingModeRow(k), c)),
+            less(rep(FullStateRow(k), c), rep(SlidingModeRow(k), c)),
+            less(ens(FullStateRow(k), c), ens(SlidingModeRow(k), c)));
   auto index_of = [&](const std::string& name) -> int {
     for (std::size_t c = 0; c < nc; ++c)
       if (cases[c].name == name) return int(c);
@@ -321,38 +329,38 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
     return q.mean < 1.0;
   };
   const char* tables[] = {"table15", "table16", "table17"};
-  for (int k = 0; k < 3; ++k)
+  for (int k = 0; k < kVariants; ++k)
     for (std::size_t c = 0; c < nc; ++c) {
       const std::string base = std::string(tables[k]) + ".";
       const compare::Printed p0 = ref.Number(base + "initial.rms_error_ft." + cases[c].name);
       const compare::Printed p1 = ref.Number(base + "optimized.rms_error_ft." + cases[c].name);
-      claim(std::string("optimisation lowers the RMS error (") + rows[2 * k + 1].label + ")",
+      claim(std::string("optimisation lowers the RMS error (") + rows[SlidingModeRow(k)].label + ")",
             cases[c].name,
             p0.present && p1.present ? std::optional<bool>(p1.value < p0.value) : std::nullopt,
-            lowers(at(2 * k + 1, c)), lowers_ens(2 * k + 1, c));
+            lowers(at(SlidingModeRow(k), c)), lowers_ens(SlidingModeRow(k), c));
     }
   // The full-state rows print no initial RMS: whether their optimisation helped is only a check
   // of the pipeline itself.
-  for (std::size_t r = 0; r < rows.size(); r += 2)
+  for (int k = 0; k < kVariants; ++k)
     for (std::size_t c = 0; c < nc; ++c)
-      self_check("optimisation lowers the RMS error (" + rows[r].label + ", rebuilt)", cases[c].name,
-                 lowers(at(r, c)));
+      self_check("optimisation lowers the RMS error (" + rows[FullStateRow(k)].label + ", rebuilt)",
+                 cases[c].name, lowers(at(FullStateRow(k), c)));
   const double mean_tol_ft = sc.mean_depth_tolerance_ft;
-  for (int k = 1; k < 3; ++k)
+  for (int k = 1; k < kVariants; ++k)
     for (std::size_t c = 0; c < nc; ++c) {
       const std::string key = std::string(tables[k]) + ".optimized.mean_depth_ft." + cases[c].name;
       const compare::Printed p = ref.Has(key) ? ref.Number(key) : compare::Printed{};
-      const periscope::OptimisedDesign& od = at(2 * k + 1, c);
+      const periscope::OptimisedDesign& od = at(SlidingModeRow(k), c);
       const double z_cmd = sc.sources[k].setup.reporting.z_cmd_ft;
       std::optional<bool> repro;
       if (od.optimised_report.ok())
         repro = std::abs(od.optimised_metrics.mean_depth_ft - z_cmd) <= mean_tol_ft;
       std::optional<bool> repro_ens;
-      if (spread && cells[(2 * k + 1) * nc + c].optimised_spread->mean_depth_ft.n)
-        repro_ens = std::abs(cells[(2 * k + 1) * nc + c].optimised_spread->mean_depth_ft.mean - z_cmd) <=
+      if (spread && cells[SlidingModeRow(k) * nc + c].optimised_spread->mean_depth_ft.n)
+        repro_ens = std::abs(cells[SlidingModeRow(k) * nc + c].optimised_spread->mean_depth_ft.mean - z_cmd) <=
                     mean_tol_ft;
       claim("mean depth error removed, abs(mean - command) <= " + FormatNumber(mean_tol_ft, 2) +
-                " ft (" + rows[2 * k + 1].label + ")",
+                " ft (" + rows[SlidingModeRow(k)].label + ")",
             cases[c].name,
             p.present ? std::optional<bool>(std::abs(p.value - z_cmd) <= mean_tol_ft) : std::nullopt,
             repro, repro_ens);
