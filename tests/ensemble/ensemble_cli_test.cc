@@ -52,7 +52,10 @@ TEST(EnsembleCli, IdenticalOnThreadsShardsAndMpiRanks) {
                     (dir / "shards/shard-0-of-3.jsonl").string() + " " +
                     (dir / "shards/shard-1-of-3.jsonl").string(), dir / "m.log"), 0)
       << Read(dir / "m.log");
+  // detect_leaks=0: under make sanitize, OpenMPI's plugins leave allocations at MPI_Finalize
+  // that LeakSanitizer reports from unloaded modules (no suppression can name them).
   const std::string mpi =
+      "ASAN_OPTIONS=detect_leaks=0 "
       "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
       "mpirun -np 2 --oversubscribe " + std::string(SMC_REPRO_BIN) + " ensemble --quiet --threads 1 --scenario " +
       s + " --out " + (dir / "mpi").string() + " > " + (dir / "mpi.log").string() + " 2>&1";
