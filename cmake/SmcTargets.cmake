@@ -58,8 +58,13 @@ function(smc_apply_target_defaults dir)
     get_target_property(source_dir ${t} SOURCE_DIR)
     # A plugin (MODULE, position-independent) cannot reuse the non-PIC precompiled header.
     if(SMC_PCH AND NOT type STREQUAL "MODULE_LIBRARY" AND source_dir MATCHES "^${PROJECT_SOURCE_DIR}/(models|pipeline|tests)(/|$)")
+      get_target_property(links ${t} LINK_LIBRARIES)
       if(source_dir MATCHES "^${PROJECT_SOURCE_DIR}/tests(/|$)")
-        target_precompile_headers(${t} REUSE_FROM smc_test_pch)
+        # Only GoogleTest programs: the test header is invalid without GoogleTest's definitions
+        # (render_demo and diagram_demo, benchmarks under tests/, parse their headers).
+        if("GTest::gtest_main" IN_LIST links)
+          target_precompile_headers(${t} REUSE_FROM smc_test_pch)
+        endif()
       else()
         target_precompile_headers(${t} REUSE_FROM smc_pch)
       endif()
