@@ -25,9 +25,35 @@ double OffsetFromSettled(const ControlLaw& law, double eta, const steady::Row& r
          law.S(0, 0) * row.w_ft_s - law.S(2, 0) * row.theta_rad;
 }
 
-PreparedDesign Prepare(const EnsemblePlan& plan, const PlantCase& c, const DesignSpec& d) {
+// A two-plane design, built on the nominal model without waves: its law (for the report)
+// and its loop (for the diagram); every member builds it again in its own sea.
+PreparedDesign PrepareMimo(const EnsemblePlan& plan, const PlantCase& c, const DesignSpec& d) {
   PreparedDesign p;
   p.nominal_eta_crit = kNaN;
+  if (d.variant != Variant::kMimo) {
+    p.message = d.label + ": a periscope ensemble runs two-plane (mimo) designs only";
+    return p;
+  }
+  const periscope::SeaCase calm{plan.periscope->sea, nullptr};
+  const periscope::BuiltScheme b = BuildPeriscopeLoop(plan.nominal, calm, d.mimo, *plan.periscope);
+  if (!b.ok) {
+    p.message = d.label + " (" + c.label + "): " + ToString(b.status) + ": " + b.message;
+    return p;
+  }
+  p.law = b.problem.law;
+  p.mimo_problem = b.problem;
+  p.ok = true;
+  return p;
+}
+
+PreparedDesign Prepare(const EnsemblePlan& plan, const PlantCase& c, const DesignSpec& d) {
+  if (plan.periscope) return PrepareMimo(plan, c, d);
+  PreparedDesign p;
+  p.nominal_eta_crit = kNaN;
+  if (d.variant == Variant::kMimo) {
+    p.message = d.label + ": a two-plane (mimo) design needs a periscope ensemble";
+    return p;
+  }
   design::LawRequest request = d.law;
   if (d.eta_over_eta_crit >= 0) request.eta.assign(request.planes.size(), 1.0);
   const design::BuiltLaw built = design::BuildLaw(plan.nominal, request);
@@ -83,10 +109,72 @@ Record RunOne(const EnsemblePlan& plan, const PreparedDesign& d, const MemberPla
   return r;
 }
 
+// Largest |theta| of the run against the envelope of the periscope protocol.
+bool LeftEnvelope(const sim::Samples& s, double pitch_limit_deg) {
+  for (double th : s.theta_rad)
+    if (std::abs(th) * 180.0 / 3.141592653589793 >= pitch_limit_deg) return true;
+  return false;
+}
+
+// One two-plane design on the member's plant in the member's sea (periscope_members.h).
+Record RunMimo(const EnsemblePlan& plan, const DesignSpec& d, const periscope::SeaCase& sea,
+               const MemberPlant& plant) {
+  Record r;
+  r.eta_crit = kNaN;
+  const PeriscopeSetup& setup = *plan.periscope;
+  periscope::BuiltScheme b = BuildPeriscopeLoop(plan.nominal, sea, d.mimo, setup);
+  if (!b.ok) {  // built on the nominal model once already (PrepareMimo): not expected
+    r.metrics.status = std::string("design_failed: ") + b.message;
+    r.metrics.diverged = true;
+    return r;
+  }
+  b.problem.model = plant.model;
+  const sim::SimulationResult run = sim::Simulate(b.problem, plan.integrator);
+  r.rhs_evaluations = run.rhs_evaluations;
+  const bool left = run.ok() && LeftEnvelope(run.samples, setup.protocol.envelope_pitch_deg);
+  r.metrics = ComputeMemberMetrics(run, b.problem, plan.metrics);
+  if (left) {  // no samples: every number NaN, diverged
+    r.metrics = ComputeMemberMetrics(sim::SimulationResult{}, b.problem, plan.metrics);
+    r.metrics.status = "left_envelope";
+    return r;
+  }
+  if (setup.approach && !r.metrics.diverged) {
+    const periscope::ApproachScore a = periscope::ScoreApproach(run.samples, setup.approach_spec);
+    r.metrics.overshoot_ft = a.overshoot_ft;
+    r.metrics.time_to_reach_s = a.time_to_band_s;
+    r.metrics.max_abs_pitch_rad = a.max_theta_deg * 3.141592653589793 / 180.0;
+    r.metrics.settled = a.no_overshoot;
+    r.metrics.steady_error_ft = a.mean_depth_ft - setup.approach_spec.target_depth_ft;
+  }
+  return r;
+}
+
+MemberResult RunPeriscopeMember(const PreparedEnsemble& e, std::uint64_t member) {
+  const EnsemblePlan& plan = e.plan;
+  MemberResult out;
+  out.member = member;
+  const periscope::SeaCase sea = MemberSea(plan.nominal, *plan.periscope, plan.seed, member);
+  out.sea_seed = sea.spec.realisation.seed;
+  for (std::size_t c = 0; c < plan.cases.size(); ++c) {
+    const MemberPlant plant =
+        DrawMemberPlant(plan.nominal, 0.0, 0.0, plan.cases[c].spread, plan.seed, member);
+    out.factors.push_back(plant.factors);
+    std::vector<Record> row;
+    for (const DesignSpec& d : plan.designs) row.push_back(RunMimo(plan, d, sea, plant));
+    out.records.push_back(std::move(row));
+  }
+  return out;
+}
+
 }  // namespace
 
 sim::Problem MemberProblem(const EnsemblePlan& plan, const PreparedDesign& d,
                            const MemberPlant& plant) {
+  if (plan.periscope) {
+    sim::Problem problem = d.mimo_problem;
+    problem.model = plant.model;
+    return problem;
+  }
   sim::Problem problem;
   problem.model = plant.model;
   problem.law = d.law;
@@ -113,6 +201,7 @@ const char* ToString(Variant v) {
     case Variant::kIntegral: return "integral";
     case Variant::kLinear: return "linear";
     case Variant::kStateFeedback: return "state_feedback";
+    case Variant::kMimo: return "mimo";
   }
   return "?";
 }
@@ -139,6 +228,7 @@ PreparedEnsemble PrepareEnsemble(const EnsemblePlan& plan) {
 }
 
 MemberResult RunMember(const PreparedEnsemble& e, std::uint64_t member) {
+  if (e.plan.periscope) return RunPeriscopeMember(e, member);
   MemberResult out;
   out.member = member;
   for (std::size_t c = 0; c < e.plan.cases.size(); ++c) {

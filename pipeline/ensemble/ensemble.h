@@ -10,15 +10,19 @@
 //                    run and its numbers (member_metrics.h), optionally the member's own
 //                    critical gain; a pure function of (plan, i);
 //   RunMembers       a range of members on local threads (ParallelMap), in member order.
+// A plan with `periscope` set runs the two-plane designs of Tables 15-18 / Figures 35-36
+// (DesignSpec::mimo) in waves, each member in its own sea (periscope_members.h).
 // Aggregation is in aggregate.h. Nothing here reads files or writes reports.
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "pipeline/design/law_builder.h"
 #include "pipeline/ensemble/member_metrics.h"
 #include "pipeline/ensemble/member_plant.h"
+#include "pipeline/ensemble/periscope_members.h"
 #include "pipeline/simulate/simulate.h"
 
 namespace smc::ensemble {
@@ -29,7 +33,7 @@ struct PlantCase {
   SpreadSpec spread;
 };
 
-enum class Variant { kBasic, kFeedforwardNonlinear, kIntegral, kLinear, kStateFeedback };
+enum class Variant { kBasic, kFeedforwardNonlinear, kIntegral, kLinear, kStateFeedback, kMimo };
 const char* ToString(Variant v);
 
 struct DesignSpec {
@@ -39,6 +43,10 @@ struct DesignSpec {
   // eta = eta_over_eta_crit * nominal consistent eta_crit (sliding mode, one plane); when
   // absent (< 0) the law's own eta is used.
   double eta_over_eta_crit = -1.0;
+  // Variant::kMimo (periscope plans only): the two-plane design and where it comes from
+  // (e.g. "Table 15, printed optimised, ss3_head").
+  periscope::Design mimo;
+  std::string source;
 };
 
 struct EnsemblePlan {
@@ -52,6 +60,9 @@ struct EnsemblePlan {
   sim::IntegratorOptions integrator;
   MetricOptions metrics;
   bool member_critical_gain = false;  // solve each member's eta_crit (stern sliding mode)
+  // Set: a periscope-depth ensemble (every design kMimo; cases give spreads only, their
+  // F_d, M_d are unused: the loads are the design's trim and the member's sea).
+  std::shared_ptr<const PeriscopeSetup> periscope;
 };
 
 struct PreparedDesign {
@@ -60,6 +71,7 @@ struct PreparedDesign {
   ControlLaw law;             // with eta set
   sim::Feedforward feedforward;
   double nominal_eta_crit = 0.0;  // NaN when not applicable
+  sim::Problem mimo_problem;      // kMimo: the loop on the nominal model without waves
 };
 
 struct PreparedEnsemble {
@@ -88,6 +100,7 @@ struct Record {
 
 struct MemberResult {
   std::uint64_t member = 0;
+  std::uint64_t sea_seed = 0;               // periscope plans: the member's realisation (0: none)
   std::vector<MemberFactors> factors;       // [case]
   std::vector<std::vector<Record>> records;  // [case][design]
 };

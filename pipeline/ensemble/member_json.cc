@@ -87,13 +87,16 @@ json ToJson(const MemberResult& m) {
     for (const Record& r : m.records[c]) designs.push_back(RecordJson(r));
     cases.push_back({{"factors", FactorsJson(m.factors[c])}, {"designs", designs}});
   }
-  return {{"member", m.member}, {"cases", cases}};
+  json j = {{"member", m.member}, {"cases", cases}};
+  if (m.sea_seed != 0) j["sea_seed"] = m.sea_seed;  // periscope members: the member's sea
+  return j;
 }
 
 MemberResult MemberFromJson(const json& j) {
   try {
     MemberResult m;
     m.member = j.at("member").get<std::uint64_t>();
+    if (j.contains("sea_seed")) m.sea_seed = j.at("sea_seed").get<std::uint64_t>();
     for (const json& c : j.at("cases")) {
       m.factors.push_back(FactorsFromJson(c.at("factors")));
       std::vector<Record> row;

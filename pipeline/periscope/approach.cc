@@ -40,20 +40,7 @@ BuiltScheme BuildApproach(const SuboffModel& model, const SeaCase& sea, const De
   return b;
 }
 
-ApproachResult RunApproach(const SuboffModel& model, const SeaCase& sea, const Design& design,
-                           const ApproachSpec& spec) {
-  ApproachResult res;
-  std::string why;
-  if (!spec.IsValid(&why)) {
-    res.message = why;
-    return res;
-  }
-  const BuiltScheme b = BuildApproach(model, sea, design, spec);
-  if (!b.ok) {
-    res.message = std::string(ToString(b.status)) + ": " + b.message;
-    return res;
-  }
-  res.eigenvalues = b.eigenvalues;
+sim::IntegratorOptions ApproachIntegrator(const ApproachSpec& spec) {
   sim::IntegratorOptions o;
   o.t_end_s = spec.t_end_s;
   o.sample_dt_s = spec.sample_dt_s;
@@ -61,12 +48,11 @@ ApproachResult RunApproach(const SuboffModel& model, const SeaCase& sea, const D
   o.atol = spec.atol;
   o.max_step_s = spec.max_step_s;
   o.initial_step_s = 0.05;
-  res.run = sim::Simulate(b.problem, o);
-  if (!res.run.ok()) {
-    res.message = res.run.message;
-    return res;
-  }
-  const sim::Samples& s = res.run.samples;
+  return o;
+}
+
+ApproachScore ScoreApproach(const sim::Samples& s, const ApproachSpec& spec) {
+  ApproachScore res;
   const sim::DepthMetrics m = sim::ComputeDepthMetrics(s, spec.mean_from_s, spec.t_end_s);
   res.mean_depth_ft = m.mean_depth_ft;
   res.rms_about_mean_ft = m.rms_about_mean_ft;
@@ -99,6 +85,40 @@ ApproachResult RunApproach(const SuboffModel& model, const SeaCase& sea, const D
   }
   res.overshoot_ft = std::max(0.0, res.mean_depth_ft - res.min_depth_before_window_ft);
   res.no_overshoot = res.overshoot_ft <= res.wave_band_ft;
+  return res;
+}
+
+ApproachResult RunApproach(const SuboffModel& model, const SeaCase& sea, const Design& design,
+                           const ApproachSpec& spec) {
+  ApproachResult res;
+  std::string why;
+  if (!spec.IsValid(&why)) {
+    res.message = why;
+    return res;
+  }
+  const BuiltScheme b = BuildApproach(model, sea, design, spec);
+  if (!b.ok) {
+    res.message = std::string(ToString(b.status)) + ": " + b.message;
+    return res;
+  }
+  res.eigenvalues = b.eigenvalues;
+  res.run = sim::Simulate(b.problem, ApproachIntegrator(spec));
+  if (!res.run.ok()) {
+    res.message = res.run.message;
+    return res;
+  }
+  const ApproachScore a = ScoreApproach(res.run.samples, spec);
+  res.mean_depth_ft = a.mean_depth_ft;
+  res.rms_about_mean_ft = a.rms_about_mean_ft;
+  res.wave_band_ft = a.wave_band_ft;
+  res.min_depth_before_window_ft = a.min_depth_before_window_ft;
+  res.overshoot_ft = a.overshoot_ft;
+  res.no_overshoot = a.no_overshoot;
+  res.max_theta_deg = a.max_theta_deg;
+  res.max_theta_whole_run_deg = a.max_theta_whole_run_deg;
+  res.t_max_theta_s = a.t_max_theta_s;
+  res.max_abs_plane_deg = a.max_abs_plane_deg;
+  res.time_to_band_s = a.time_to_band_s;
   res.ok = true;
   res.message = res.run.message;
   return res;

@@ -46,6 +46,21 @@ struct ApproachResult {
   double time_to_band_s = 0.0;  // first time after the step that |z - mean| <= wave_band_ft
 };
 
+// The chapter's numbers of one approach run (the fields of ApproachResult after `run`), from
+// its samples: what RunApproach reports, and what an ensemble member of the approach scores
+// (pipeline/ensemble/periscope_members.h).
+struct ApproachScore {
+  double mean_depth_ft = 0.0, rms_about_mean_ft = 0.0, wave_band_ft = 0.0;
+  double min_depth_before_window_ft = 0.0, overshoot_ft = 0.0;
+  bool no_overshoot = false;
+  double max_theta_deg = 0.0, max_theta_whole_run_deg = 0.0, t_max_theta_s = 0.0;
+  double max_abs_plane_deg = 0.0, time_to_band_s = 0.0;
+};
+ApproachScore ScoreApproach(const sim::Samples& samples, const ApproachSpec& spec);
+
+// The integrator options RunApproach uses for `spec`.
+sim::IntegratorOptions ApproachIntegrator(const ApproachSpec& spec);
+
 // The closed loop of the approach as RunApproach integrates it: the design with spec.trim,
 // started trimmed at the start depth, and the commanded-depth step (no simulation).
 BuiltScheme BuildApproach(const SuboffModel& model, const SeaCase& sea, const Design& design,

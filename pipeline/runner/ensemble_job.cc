@@ -15,6 +15,7 @@
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/diagram_job.h"
 #include "pipeline/runner/ensemble_figures.h"
+#include "pipeline/runner/periscope_ensemble_job.h"
 #include "pipeline/runner/spread_report.h"
 
 namespace smc::runner {
@@ -177,9 +178,168 @@ std::string CaseMarkdown(const ensemble::PreparedEnsemble& e, std::size_t c, con
   return md;
 }
 
+// "q05 / q50 / q95" of a metric (times `scale`).
+std::string QuantileText(const MetricAggregate& m, int decimals, double scale = 1.0) {
+  if (m.summary.n == 0) return "n/a";
+  return Num(scale * m.quantiles[0].value, decimals) + " / " + Num(scale * m.quantiles[1].value, decimals) +
+         " / " + Num(scale * m.quantiles[2].value, decimals);
+}
+
+MetricAggregate Scaled(MetricAggregate m, double k) {
+  m.summary.mean *= k, m.summary.mean_ci.low *= k, m.summary.mean_ci.high *= k;
+  return m;
+}
+
+// The case table of a periscope ensemble (periscope_members.h): depth keeping in waves, or the
+// approach with the chapter's overshoot and trim.
+std::string PeriscopeCaseMarkdown(const ensemble::PreparedEnsemble& e, std::size_t c,
+                                  const CaseAggregate& a, double required, double band_ft) {
+  const auto& plan = e.plan;
+  const bool approach = plan.periscope->approach;
+  std::string md = "## " + plan.cases[c].label + "\n\nSpread: " + SpreadText(plan.cases[c].spread) + ".\n\n";
+  std::vector<std::string> head = {"design", "P(diverged or left the model's range)"};
+  if (approach) {
+    head.insert(head.end(), {"P(no overshoot)", "overshoot, ft: mean [95 %]", "overshoot q05 / q50 / q95",
+                             "max trim, deg: mean [95 %]", "max trim q05 / q50 / q95",
+                             "time to the wave band, s: mean [95 %]", "mean depth - target, ft: mean [95 %]",
+                             "RMS about mean at periscope depth, ft: mean [95 %]"});
+  } else {
+    head.insert(head.end(), {"P(within ±" + FormatNumber(band_ft, 1) + " ft for >= " + FormatNumber(100 * required, 0) + " % of time)",
+                             "time within ±" + FormatNumber(band_ft, 1) + " ft: mean [95 %]",
+                             "RMS about command, ft: mean [95 %]", "median [exact 95 %]",
+                             "RMS about mean, ft: mean [95 %]", "max error, ft: mean [95 %]"});
+  }
+  head.insert(head.end(), {"P(broach)", "saturation fraction", "RMS plane rate, rad/s: mean [95 %]"});
+  report::Table t(head);
+  constexpr double kDeg = 180.0 / 3.141592653589793;
+  for (std::size_t d = 0; d < plan.designs.size(); ++d) {
+    const DesignAggregate& x = a.designs[d];
+    std::vector<std::string> row = {plan.designs[d].label, ProbText(x.diverged)};
+    if (approach) {
+      row.insert(row.end(), {ProbText(x.settled), MeanText(Metric(x, "overshoot_ft"), 2),
+                             QuantileText(Metric(x, "overshoot_ft"), 2),
+                             MeanText(Scaled(Metric(x, "max_abs_pitch_rad"), kDeg), 2),
+                             QuantileText(Metric(x, "max_abs_pitch_rad"), 2, kDeg),
+                             MeanText(Metric(x, "time_to_reach_s"), 1), MeanText(Metric(x, "steady_error_ft"), 2),
+                             MeanText(Metric(x, "rms_about_mean_ft"), 3)});
+    } else {
+      row.insert(row.end(), {ProbText(x.within), MeanText(Metric(x, "within_fraction"), 3),
+                             MeanText(Metric(x, "rms_about_command_ft"), 3),
+                             MedianText(Metric(x, "rms_about_command_ft"), 3),
+                             MeanText(Metric(x, "rms_about_mean_ft"), 3),
+                             MeanText(Metric(x, "max_abs_error_ft"), 2)});
+    }
+    row.insert(row.end(), {ProbText(x.broached), MeanText(Metric(x, "saturation_fraction"), 3),
+                           MeanText(Metric(x, "rms_plane_rate_rad_s"), 4)});
+    t.Row(row);
+  }
+  md += t.Markdown() + "\n";
+  return md;
+}
+
+// The designs of a periscope ensemble and where each comes from.
+std::string PeriscopeDesignsMarkdown(const ensemble::EnsemblePlan& plan) {
+  const ensemble::PeriscopeSetup& p = *plan.periscope;
+  const periscope::Case& sea = p.sea;
+  std::string md = "Periscope-depth members (pipeline/ensemble/periscope_members.h): sea state " +
+                   std::to_string(sea.sea_state) + ", heading " + FormatNumber(sea.heading_deg, 0) +
+                   " deg (" + sea.name + "), " + std::to_string(sea.realisation.components) +
+                   " components, wave scales a = " + FormatNumber(sea.scales.first_order, 4) +
+                   ", b = " + FormatNumber(sea.scales.suction, 4) +
+                   " (the calibration of Tables 15-18); " +
+                   (p.sea_per_member ? "each member in its own realisation of the sea (seed from (seed, member), "
+                                       "`sea_seed` in members.jsonl), the same for every design and case"
+                                     : "every member in the case's own realisation (seed " +
+                                           std::to_string(sea.realisation.seed) + ")") + ". ";
+  if (p.approach) {
+    const periscope::ApproachSpec& a = p.approach_spec;
+    md += "Approach (Figures 35-36): commanded depth " + FormatNumber(a.start_depth_ft, 0) + " ft to " +
+          FormatNumber(a.target_depth_ft, 0) + " ft at t = " + FormatNumber(a.step_time_s, 0) +
+          " s, trimmed " + FormatNumber(a.trim.heavy_klb, 0) + " klb heavy and " +
+          FormatNumber(a.trim.shift_aft_klb, 0) + " klb aft at the start depth, runs of " +
+          FormatNumber(a.t_end_s, 0) + " s; mean periscope depth and wave band over " +
+          FormatNumber(a.mean_from_s, 0) + "-" + FormatNumber(a.t_end_s, 0) +
+          " s. Overshoot: the rise above that mean before the window (no overshoot: within the "
+          "wave band); max trim: the largest bow-up pitch from the step until the depth enters the "
+          "band (periscope/approach.h).\n\n";
+  } else {
+    md += "Depth keeping at z_cmd = " + FormatNumber(p.protocol.z_cmd_ft, 0) + " ft from the trimmed start, " +
+          "numbers over " + FormatNumber(p.protocol.settle_s, 0) + "-" + FormatNumber(p.protocol.t_end_s, 0) +
+          " s.\n\n";
+  }
+  md += "Each design is designed on the nominal model and integrated on the member's plant; "
+        "a run whose pitch reaches " + FormatNumber(p.protocol.envelope_pitch_deg, 0) +
+        " deg left the model's range and counts as diverged.\n\n";
+  report::Table t({"design", "scheme", "source"});
+  for (const auto& d : plan.designs) t.Row({d.label, periscope::ToString(d.mimo.scheme), d.source});
+  return md + t.Markdown() + "\n";
+}
+
+struct ComparisonsOut {
+  std::string markdown;
+  json result = json::array();
+  int holds = 0, fails = 0, undecided = 0;
+};
+
+std::size_t DesignIndex(const ensemble::EnsemblePlan& plan, const std::string& label) {
+  for (std::size_t d = 0; d < plan.designs.size(); ++d)
+    if (plan.designs[d].label == label) return d;
+  throw std::logic_error("no design " + label);
+}
+
+// P(A's quantity < B's on the same member) over the members, a diverged run losing.
+Proportion PairedLower(const std::vector<ensemble::MemberResult>& members, std::size_t c,
+                       std::size_t a, std::size_t b, const std::string& quantity) {
+  std::size_t k = 0, n = 0;
+  for (const auto& m : members) {
+    const double va = ensemble::MetricValue(m.records[c][a], quantity);
+    const double vb = ensemble::MetricValue(m.records[c][b], quantity);
+    if (std::isnan(va) && std::isnan(vb)) continue;
+    ++n;
+    if (!std::isnan(va) && (std::isnan(vb) || va < vb)) ++k;
+  }
+  return ensemble::Wilson(k, n);
+}
+
+ComparisonsOut Comparisons(const scenario::EnsembleSpec& spec,
+                           const std::vector<ensemble::MemberResult>& members) {
+  ComparisonsOut out;
+  const auto& plan = spec.plan;
+  if (spec.comparisons.empty()) return out;
+  out.markdown = "## The chapter's comparisons (paired: the same plant and sea for both designs)\n\n";
+  for (const scenario::ComparisonSpec& cmp : spec.comparisons) {
+    out.markdown += "> " + cmp.text + "\n\nChecked as P(" + cmp.design + " has the lower " + cmp.quantity +
+                    " on the same member) > " + FormatNumber(cmp.at_least, 2) +
+                    " in every case (a diverged run loses).\n\n";
+    report::Table t({"case", "against", "P(lower) [Wilson 95 %]", "members compared", "verdict"});
+    json rows = json::array();
+    const std::size_t a = DesignIndex(plan, cmp.design);
+    for (std::size_t c = 0; c < plan.cases.size(); ++c)
+      for (const std::string& against : cmp.against) {
+        const Proportion p = PairedLower(members, c, a, DesignIndex(plan, against), cmp.quantity);
+        const std::string v = p.n == 0 ? "undecided" : p.ci.low > cmp.at_least ? "holds"
+                              : p.ci.high < cmp.at_least ? "fails" : "undecided";
+        (v == "holds" ? out.holds : v == "fails" ? out.fails : out.undecided) += 1;
+        const std::string ci = "[" + FormatNumber(p.ci.low, 3) + ", " + FormatNumber(p.ci.high, 3) + "]";
+        const std::string words =
+            v == "holds" ? "holds: the 95 % interval " + ci + " lies above " + FormatNumber(cmp.at_least, 2)
+            : v == "fails" ? "fails: the 95 % interval " + ci + " lies below " + FormatNumber(cmp.at_least, 2)
+                           : "undecided at " + std::to_string(plan.members) + " members: the 95 % interval " +
+                                 ci + " contains " + FormatNumber(cmp.at_least, 2) + " (run the full size)";
+        t.Row({plan.cases[c].label, against, ProbText(p), std::to_string(p.n), words});
+        rows.push_back({{"case", plan.cases[c].label}, {"against", against},
+                        {"probability", ProbJson(p)}, {"verdict", v}});
+      }
+    out.markdown += t.Markdown() + "\n";
+    out.result.push_back({{"text", cmp.text}, {"quantity", cmp.quantity}, {"design", cmp.design},
+                          {"at_least", cmp.at_least}, {"rows", rows}});
+  }
+  return out;
+}
+
 // P(quantity) of a claim (claims are worded positively: not diverged, not broached).
 Proportion ClaimProbability(const DesignAggregate& a, const std::string& quantity) {
-  if (quantity == "settled") return a.settled;
+  if (quantity == "settled" || quantity == "no_overshoot") return a.settled;
   if (quantity == "within") return a.within;
   const Proportion& bad = quantity == "not_diverged" ? a.diverged : a.broached;
   return {bad.n - bad.k, bad.n, 1.0 - bad.estimate, {1.0 - bad.ci.high, 1.0 - bad.ci.low}};
@@ -291,14 +451,19 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
       s.file + " " + std::to_string(spec.full_size_members) + " RANKS` (or `smc_repro ensemble --scenario " +
       s.file + " --members " + std::to_string(spec.full_size_members) +
       "`, or a Slurm array of shards, scenarios/README_ensemble.md).\n\n";
+  if (plan.periscope) md += PeriscopeDesignsMarkdown(plan);
   const ClaimsOut claims = Claims(spec, agg);
   md += claims.markdown;
+  const ComparisonsOut comparisons = Comparisons(spec, members);
+  md += comparisons.markdown;
   report::Table csv({"case", "design", "quantity", "n", "mean", "sd", "mean_low95", "mean_high95",
                      "q05", "q50", "q50_low95", "q50_high95", "q95", "k", "p", "p_low95", "p_high95",
                      "mean_boot_low95", "mean_boot_high95", "sd_boot_low95", "sd_boot_high95"});
   json cases = json::array();
   for (std::size_t c = 0; c < plan.cases.size(); ++c) {
-    md += CaseMarkdown(e, c, agg[c], spec.within_required_fraction, plan.metrics.within_band_ft);
+    md += plan.periscope
+              ? PeriscopeCaseMarkdown(e, c, agg[c], spec.within_required_fraction, plan.metrics.within_band_ft)
+              : CaseMarkdown(e, c, agg[c], spec.within_required_fraction, plan.metrics.within_band_ft);
     json designs = json::array();
     for (std::size_t d = 0; d < plan.designs.size(); ++d) {
       const DesignAggregate& x = agg[c].designs[d];
@@ -331,6 +496,10 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
                          {"eta", EtaJson(e.designs[c][d].law)},
                          {"probabilities", probs}, {"metrics", metrics},
                          {"running_rms_about_command_ft", running}});
+      if (plan.periscope)
+        designs.back().update({{"scheme", periscope::ToString(plan.designs[d].mimo.scheme)},
+                               {"source", plan.designs[d].source},
+                               {"design_variables", periscope::ToVector(plan.designs[d].mimo)}});
     }
     json pairs = json::array();
     for (const auto& pc : agg[c].pairs)
@@ -357,6 +526,7 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
   out.result["ensemble"] = {{"members", plan.members}, {"seed", plan.seed},
                             {"full_size_members", spec.full_size_members},
                             {"rhs_evaluations", rhs}, {"cases", cases}, {"claims", claims.result}};
+  if (!spec.comparisons.empty()) out.result["ensemble"]["comparisons"] = comparisons.result;
   out.markdown = md;
   AddDesignDiagrams(out, e, s.name);
   out.files.Add("table.csv", csv.Csv());
@@ -367,6 +537,10 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
     out.summary += "; claims: " + std::to_string(claims.holds) + " hold, " +
                    std::to_string(claims.fails) + " fail, " + std::to_string(claims.undecided) +
                    " undecided";
+  if (!spec.comparisons.empty())
+    out.summary += "; comparisons: " + std::to_string(comparisons.holds) + " hold, " +
+                   std::to_string(comparisons.fails) + " fail, " +
+                   std::to_string(comparisons.undecided) + " undecided";
   return out;
 }
 
@@ -394,7 +568,9 @@ void AddEnsembleSpeed(JobOutput& out, std::uint64_t members_run, std::uint64_t r
   out.markdown += "\n" + sentence + "\n";
 }
 
-JobOutput RunEnsemble(const scenario::Scenario& s, const scenario::EnsembleSpec& spec) {
+JobOutput RunEnsemble(const scenario::Scenario& s, const scenario::EnsembleSpec& parsed) {
+  scenario::EnsembleSpec spec = parsed;
+  ResolvePeriscopeEnsemble(s, spec);
   const ensemble::PreparedEnsemble e = ensemble::PrepareEnsemble(spec.plan);
   if (!e.ok()) {
     JobOutput out;

@@ -15,6 +15,7 @@
 #include "pipeline/ensemble/mpi_members.h"
 #include "pipeline/ensemble/shards.h"
 #include "pipeline/runner/ensemble_job.h"
+#include "pipeline/runner/periscope_ensemble_job.h"
 
 namespace smc::runner {
 namespace {
@@ -32,6 +33,7 @@ Loaded Load(const std::string& file, long long members_override) {
   if (l.s.kind() != scenario::Kind::kEnsemble)
     throw InputError(file, "kind", 0, "kind ensemble for `smc_repro ensemble` / `merge`");
   l.spec = l.s.Spec<scenario::EnsembleSpec>();
+  ResolvePeriscopeEnsemble(l.s, l.spec);
   if (members_override < 0) throw InputError(file, "--members", 0, "a positive member count");
   if (members_override > 0) {
     l.spec.plan.members = static_cast<std::uint64_t>(members_override);

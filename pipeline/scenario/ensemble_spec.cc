@@ -5,10 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "pipeline/common/strict_yaml.h"
 #include "pipeline/scenario/scenario.h"
+#include "pipeline/ensemble/aggregate.h"
+#include "pipeline/scenario/periscope_spec.h"
 
 namespace smc::scenario {
 namespace {
@@ -80,7 +83,7 @@ SpreadSpec ParseSpread(YamlMap m) {
   return s;
 }
 
-std::vector<ensemble::PlantCase> ParseCases(YamlMap& root) {
+std::vector<ensemble::PlantCase> ParseCases(YamlMap& root, bool periscope) {
   const YAML::Node list = root.Raw("cases");
   if (!list.IsSequence() || list.size() == 0)
     root.Fail("cases", "a list of plant cases {label, disturbance, spread}");
@@ -89,11 +92,15 @@ std::vector<ensemble::PlantCase> ParseCases(YamlMap& root) {
     YamlMap c(list[i], root.file(), root.KeyPath("cases") + "[" + std::to_string(i) + "]");
     ensemble::PlantCase pc;
     pc.label = c.String("label");
-    YamlMap d = c.Map("disturbance");
-    pc.F_d_ft_s2 = d.Number("F_d");
-    pc.M_d_rad_s2 = d.Number("M_d");
-    d.Finish();
+    if (!periscope) {  // periscope members: the loads are the design's trim and the sea
+      YamlMap d = c.Map("disturbance");
+      pc.F_d_ft_s2 = d.Number("F_d");
+      pc.M_d_rad_s2 = d.Number("M_d");
+      d.Finish();
+    }
     pc.spread = ParseSpread(c.Map("spread"));
+    if (periscope && pc.spread.trim != 0)
+      c.Fail("spread", "no trim spread in a periscope ensemble (the trim is a design variable)");
     c.Finish();
     out.push_back(pc);
   }
@@ -109,6 +116,81 @@ Variant ToVariant(YamlMap& ctrl_owner, const ControllerSpec& c) {
   if (c.variant == Variant::kFeedforwardNonlinear) return ensemble::Variant::kFeedforwardNonlinear;
   ctrl_owner.Fail("controller", "variant basic, feedforward_nonlinear, integral or linear "
                                 "(feedforward_linear is not available in ensembles)");
+}
+
+MimoDesignRef ParseMimoRef(YamlMap m) {
+  MimoDesignRef r;
+  if (m.Has("declared")) {
+    YamlMap d = m.Map("declared");
+    r.declared = ParseSmcController(d);
+    const auto hf = m.Vector("H_F_klb", 2);
+    r.declared.trim = {hf[0], hf[1]};
+    r.design = "declared";
+    m.Finish();
+    return r;
+  }
+  r.table = m.Integer("table");
+  if (r.table < 15 || r.table > 18) m.Fail("table", "15, 16, 17 (sliding mode) or 18 (full state)");
+  if (r.table == 18) {
+    const std::string sc = m.Choice("scheme", {"full_state", "full_state_feedforward", "full_state_integral"});
+    r.scheme = *periscope::SchemeFromString(sc);
+    r.design = m.Choice("design", {"initial", "optimised"});
+  } else {
+    r.scheme = r.table == 15 ? periscope::Scheme::kSmcBasic
+               : r.table == 16 ? periscope::Scheme::kSmcFeedforward
+                               : periscope::Scheme::kSmcIntegral;
+    r.design = m.Choice("design", {"initial", "printed_optimised", "optimised"});
+  }
+  m.Finish();
+  return r;
+}
+
+std::vector<ensemble::DesignSpec> ParseMimoDesigns(YamlMap& root, std::vector<MimoDesignRef>* refs) {
+  const YAML::Node list = root.Raw("designs");
+  if (!list.IsSequence() || list.size() == 0)
+    root.Fail("designs", "a list of designs {label, mimo: {...}}");
+  std::vector<ensemble::DesignSpec> out;
+  for (size_t i = 0; i < list.size(); ++i) {
+    YamlMap d(list[i], root.file(), root.KeyPath("designs") + "[" + std::to_string(i) + "]");
+    ensemble::DesignSpec ds;
+    ds.label = d.String("label");
+    for (const auto& prev : out)
+      if (prev.label == ds.label) d.Fail("label", "a label no other design has");
+    ds.variant = Variant::kMimo;
+    refs->push_back(ParseMimoRef(d.Map("mimo")));
+    d.Finish();
+    out.push_back(ds);
+  }
+  return out;
+}
+
+ensemble::PeriscopeSetup ParsePeriscopeSetup(YamlMap& m, const Scenario& s, PeriscopeEnsembleSpec* spec) {
+  namespace fs = std::filesystem;
+  const std::string from = m.String("summary_from");
+  const fs::path p(from);
+  const std::string path = p.is_absolute() ? from
+                           : (fs::path(s.file).parent_path() / p).lexically_normal().string();
+  spec->summary = LoadNamedScenario(path, Kind::kComparisonSummary, m, "summary_from").Spec<SummaryScenario>();
+  spec->case_name = m.Choice("case", {"ss3_head", "ss3_beam", "ss4_head", "ss4_beam"});
+  ensemble::PeriscopeSetup setup;
+  bool found = false;
+  for (const periscope::Case& c : spec->summary.sea.cases)
+    if (c.name == spec->case_name) setup.sea = c, found = true;
+  if (!found) m.Fail("case", "a case of " + spec->summary.sea.file);
+  setup.sea_per_member = m.BoolOr("sea_per_member", true);
+  if (m.Has("protocol")) {
+    YamlMap pr = m.Map("protocol");
+    setup.protocol = ParsePeriscopeProtocol(pr);
+  } else {
+    setup.protocol = spec->summary.sources[0].setup.reporting;  // Table 15's reporting protocol
+  }
+  if (m.Has("approach")) {
+    YamlMap a = m.Map("approach");
+    setup.approach_spec = ParseApproach(a);
+    setup.approach = true;
+  }
+  m.Finish();
+  return setup;
 }
 
 std::vector<ensemble::DesignSpec> ParseDesigns(YamlMap& root, const SuboffModel& model) {
@@ -164,7 +246,42 @@ ensemble::MetricOptions ParseMetrics(YamlMap m, double* required, double t_end_s
   return o;
 }
 
-std::vector<ClaimSpec> ParseClaims(YamlMap& root, const std::vector<ensemble::DesignSpec>& designs) {
+void CheckLabel(YamlMap& c, const std::string& key, const std::string& label,
+                const std::vector<ensemble::DesignSpec>& designs) {
+  for (const auto& ds : designs)
+    if (ds.label == label) return;
+  c.Fail(key, "labels of the ensemble's designs, got '" + label + "'");
+}
+
+std::vector<ComparisonSpec> ParseComparisons(YamlMap& root,
+                                             const std::vector<ensemble::DesignSpec>& designs) {
+  std::vector<ComparisonSpec> out;
+  if (!root.Has("comparisons")) return out;
+  const YAML::Node list = root.Raw("comparisons");
+  if (!list.IsSequence())
+    root.Fail("comparisons", "a list of {text, quantity, design, against, at_least}");
+  for (size_t i = 0; i < list.size(); ++i) {
+    YamlMap c(list[i], root.file(), root.KeyPath("comparisons") + "[" + std::to_string(i) + "]");
+    ComparisonSpec cmp;
+    cmp.text = c.String("text");
+    cmp.quantity = c.Choice("quantity", ensemble::AggregatedMetricNames());
+    cmp.design = c.String("design");
+    CheckLabel(c, "design", cmp.design, designs);
+    cmp.against = c.Strings("against");
+    for (const std::string& b : cmp.against) {
+      CheckLabel(c, "against", b, designs);
+      if (b == cmp.design) c.Fail("against", "designs other than `design`");
+    }
+    cmp.at_least = c.Number("at_least");
+    if (!(cmp.at_least > 0 && cmp.at_least < 1)) c.Fail("at_least", "a probability with 0 < p < 1");
+    c.Finish();
+    out.push_back(cmp);
+  }
+  return out;
+}
+
+std::vector<ClaimSpec> ParseClaims(YamlMap& root, const std::vector<ensemble::DesignSpec>& designs,
+                                   bool approach) {
   std::vector<ClaimSpec> out;
   if (!root.Has("claims")) return out;
   const YAML::Node list = root.Raw("claims");
@@ -173,7 +290,11 @@ std::vector<ClaimSpec> ParseClaims(YamlMap& root, const std::vector<ensemble::De
     YamlMap c(list[i], root.file(), root.KeyPath("claims") + "[" + std::to_string(i) + "]");
     ClaimSpec claim;
     claim.text = c.String("text");
-    claim.quantity = c.Choice("quantity", {"settled", "within", "not_diverged", "not_broached"});
+    claim.quantity = c.Choice("quantity", {"settled", "within", "not_diverged", "not_broached", "no_overshoot"});
+    if (claim.quantity == "no_overshoot" && !approach)
+      c.Fail("quantity", "settled, within, not_diverged or not_broached (no_overshoot needs periscope.approach)");
+    if (claim.quantity == "settled" && approach)
+      c.Fail("quantity", "no_overshoot, within, not_diverged or not_broached for an approach (a boat in waves never settles)");
     claim.at_least = c.Number("at_least");
     if (!(claim.at_least > 0 && claim.at_least <= 1))
       c.Fail("at_least", "a probability with 0 < p <= 1");
@@ -206,19 +327,33 @@ EnsembleSpec ParseSpec<EnsembleSpec>(const Scenario& s, YamlMap& scenario_root) 
   const int full = root.Integer("full_size_members");
   if (full < members) root.Fail("full_size_members", "at least `members`");
   spec.full_size_members = static_cast<std::uint64_t>(full);
-  {
-    YamlMap sim = root.Map("simulation");
-    p.integrator = ParseIntegrator(sim, &spec.limits);
-    sim.Finish();
+  const bool periscope = root.Has("periscope");
+  if (periscope) {  // the run length, start and commands are the periscope protocol's
+    YamlMap pm = root.Map("periscope");
+    auto setup = std::make_shared<ensemble::PeriscopeSetup>(ParsePeriscopeSetup(pm, s, &spec.periscope));
+    spec.periscope.enabled = true;
+    spec.periscope.setup = *setup;
+    p.periscope = setup;
+    p.integrator = ensemble::PeriscopeIntegrator(*setup);
+  } else {
+    {
+      YamlMap sim = root.Map("simulation");
+      p.integrator = ParseIntegrator(sim, &spec.limits);
+      sim.Finish();
+    }
+    p.initial_plant = ParseInitial(root.Map("initial_state"));
+    if (root.Has("depth_commands")) p.depth_commands = ParseCommands(root, p.integrator.t_end_s);
+    else p.depth_commands = {sim::DepthCommand{0.0, 0.0}};
   }
-  p.initial_plant = ParseInitial(root.Map("initial_state"));
-  if (root.Has("depth_commands")) p.depth_commands = ParseCommands(root, p.integrator.t_end_s);
-  else p.depth_commands = {sim::DepthCommand{0.0, 0.0}};
   p.metrics = ParseMetrics(root.Map("metrics"), &spec.within_required_fraction, p.integrator.t_end_s);
   p.member_critical_gain = root.BoolOr("member_critical_gain", false);
-  p.cases = ParseCases(root);
-  p.designs = ParseDesigns(root, s.model);
-  spec.claims = ParseClaims(root, p.designs);
+  if (periscope && p.member_critical_gain)
+    root.Fail("member_critical_gain", "false in a periscope ensemble (Eq. 179 is a stern-plane gain)");
+  p.cases = ParseCases(root, periscope);
+  p.designs = periscope ? ParseMimoDesigns(root, &spec.periscope.designs) : ParseDesigns(root, s.model);
+  const bool approach = periscope && spec.periscope.setup.approach;
+  spec.claims = ParseClaims(root, p.designs, approach);
+  spec.comparisons = ParseComparisons(root, p.designs);
   if (const std::string why = EnsembleSizeProblem(spec, p.members); !why.empty())
     root.Fail("members", why);
   root.Finish();

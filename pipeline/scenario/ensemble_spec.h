@@ -9,6 +9,7 @@
 #include "pipeline/ensemble/ensemble.h"
 #include "pipeline/scenario/common_spec.h"
 #include "pipeline/scenario/kind.h"
+#include "pipeline/scenario/optimisation_spec.h"
 
 namespace smc::scenario {
 
@@ -17,9 +18,48 @@ namespace smc::scenario {
 // when it lies below, and is undecided at this member count otherwise.
 struct ClaimSpec {
   std::string text;                  // the chapter's words
-  std::string quantity;              // settled | within | not_diverged | not_broached
+  std::string quantity;              // settled | within | not_diverged | not_broached |
+                                     // no_overshoot (approach ensembles: `settled` of their members)
   double at_least = 0.9;
   std::vector<std::string> designs;  // design labels the claim is about
+};
+
+// Where a two-plane design of a periscope ensemble comes from (`mimo:` of a design):
+//   {table: 15|16|17, design: initial | printed_optimised | optimised}
+//   {table: 18, scheme: full_state | full_state_feedforward | full_state_integral,
+//    design: initial | optimised}
+//   {declared: {scheme: smc_basic, S_lower, eta, phi}, H_F_klb: [H, F]}
+// `optimised` is the pipeline's own optimum of that table in the ensemble's case (computed,
+// or shared with the table's own job in the same process); the rest are scenario inputs.
+struct MimoDesignRef {
+  int table = 0;  // 0: declared
+  std::string design;  // initial | printed_optimised | optimised | declared
+  periscope::Scheme scheme = periscope::Scheme::kSmcBasic;
+  periscope::Design declared;
+};
+
+// `periscope:` of an ensemble (scenarios/README_ensemble.md): the sea and its calibration and
+// the table scenarios the designs come from (`summary_from: table18.yaml`: Tables 15-17 as
+// its sources, the full-state rows, the sea of table15.yaml), the case, and the protocol.
+struct PeriscopeEnsembleSpec {
+  bool enabled = false;
+  SummaryScenario summary;
+  std::string case_name;
+  ensemble::PeriscopeSetup setup;     // sea without calibrated scales until resolved
+  std::vector<MimoDesignRef> designs;  // parallel to plan.designs
+};
+
+// A paired comparison of the chapter (`comparisons:`): on the same member (plant and sea),
+// design A's `quantity` (an aggregated metric of member_metrics.h, lower is better) is below
+// that of each design in `against`; a diverged run loses, members where both diverged are
+// left out. It holds when the Wilson 95 % interval of P(A lower) lies above `at_least`,
+// fails when it lies below, and is undecided otherwise.
+struct ComparisonSpec {
+  std::string text;
+  std::string quantity;
+  std::string design;
+  std::vector<std::string> against;
+  double at_least = 0.5;
 };
 
 struct EnsembleSpec {
@@ -29,13 +69,17 @@ struct EnsembleSpec {
   std::uint64_t full_size_members = 0;     // the study's intended size (documented command)
   std::vector<ClaimSpec> claims;
   RunLimits limits;  // of ensemble.simulation (limit_samples, limit_steps)
+  std::vector<ComparisonSpec> comparisons;
+  PeriscopeEnsembleSpec periscope;
 };
 
 // Throws InputError (file, key, line, expectation) on any defect, including a spread that
 // is negative or too wide (member_plant.h ValidateSpread).
 // An ensemble past its resource bounds (resource_bounds.h: members x cases x designs runs
 // of duration / sample step samples, and their memory) is refused at `members`.
-// Reads the root's `ensemble` section.
+// Reads the root's `ensemble` section. A periscope ensemble's plan is complete only after
+// ResolvePeriscopeEnsemble (pipeline/runner/periscope_ensemble_job.h) has calibrated the sea
+// and fetched the designs.
 template <>
 EnsembleSpec ParseSpec<EnsembleSpec>(const Scenario& header, YamlMap& root);
 

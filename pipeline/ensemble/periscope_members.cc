@@ -1,0 +1,41 @@
+#include "pipeline/ensemble/periscope_members.h"
+
+#include "pipeline/ensemble/member_stream.h"
+
+namespace smc::ensemble {
+
+std::uint64_t MemberSeaSeed(std::uint64_t seed, std::uint64_t member) {
+  MemberStream stream(seed, member, Stream::kSea);
+  const std::uint64_t s = stream.Bits();
+  return s == 0 ? 1 : s;
+}
+
+periscope::SeaCase MemberSea(const SuboffModel& nominal, const PeriscopeSetup& setup,
+                             std::uint64_t seed, std::uint64_t member) {
+  periscope::Case spec = setup.sea;
+  if (setup.sea_per_member) spec.realisation.seed = MemberSeaSeed(seed, member);
+  return periscope::MakeSeaCase(nominal, spec);
+}
+
+periscope::BuiltScheme BuildPeriscopeLoop(const SuboffModel& nominal, const periscope::SeaCase& sea,
+                                          const periscope::Design& design,
+                                          const PeriscopeSetup& setup) {
+  if (setup.approach) return periscope::BuildApproach(nominal, sea, design, setup.approach_spec);
+  return periscope::BuildScheme(nominal, sea, design, setup.protocol);
+}
+
+sim::IntegratorOptions PeriscopeIntegrator(const PeriscopeSetup& setup) {
+  if (setup.approach) return periscope::ApproachIntegrator(setup.approach_spec);
+  const periscope::Protocol& p = setup.protocol;
+  sim::IntegratorOptions o;
+  o.t_end_s = p.t_end_s;
+  o.sample_dt_s = p.sample_dt_s;
+  o.rtol = p.rtol;
+  o.atol = p.atol;
+  o.max_step_s = p.max_step_s;
+  o.max_steps = p.max_steps;
+  o.initial_step_s = 0.05;
+  return o;
+}
+
+}  // namespace smc::ensemble

@@ -1,0 +1,18 @@
+#pragma once
+// Completes the plan of a periscope ensemble (scenario `ensemble.periscope`, issue 10 items 1
+// and 4): the ensemble's sea case with the wave scales calibrated as for Tables 15-18
+// (CalibrateAndOptimise on the Table 15 initial design of the case: the same calibration, cached
+// per process, as the table jobs) and every design's two-plane values from the table scenarios
+// it names: the printed initial and optimised designs (scenario inputs), the pipeline's own
+// optima of Tables 15-17 and of the full-state rows of Table 18 (computed once per process and
+// shared with those tables' jobs), or a declared design. Designs are on the nominal model.
+// Does nothing for a stern-plane ensemble.
+#include "pipeline/scenario/ensemble_spec.h"
+
+namespace smc::runner {
+
+// Throws InputError naming the scenario when a named design does not exist (e.g. a table
+// without printed optimised designs).
+void ResolvePeriscopeEnsemble(const scenario::Scenario& s, scenario::EnsembleSpec& spec);
+
+}  // namespace smc::runner

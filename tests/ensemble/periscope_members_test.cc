@@ -1,0 +1,163 @@
+// Periscope-depth ensemble members (issue 10, items 1 and 4): two-plane designs of Tables
+// 15-18 on member plants in per-member seas (pipeline/ensemble/periscope_members.h).
+#include "pipeline/ensemble/periscope_members.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "models/model_loader.h"
+#include "pipeline/ensemble/ensemble.h"
+#include "pipeline/ensemble/member_json.h"
+
+namespace smc::ensemble {
+namespace {
+
+SuboffModel Nominal() { return LoadModel(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml"); }
+
+// A short station-keeping protocol in a light sea of few components (test speed).
+PeriscopeSetup ShortSetup(bool sea_per_member) {
+  PeriscopeSetup s;
+  s.sea = periscope::CaseByName("ss3_head");
+  s.sea.realisation.components = 8;
+  s.sea.realisation.seed = 5;
+  s.sea.scales = {2.0, 0.5};
+  s.sea_per_member = sea_per_member;
+  s.protocol.settle_s = 40.0;
+  s.protocol.t_end_s = 120.0;
+  s.protocol.rtol = 1e-5;
+  return s;
+}
+
+// The printed Table 15 initial design of ss3_head (a test input).
+periscope::Design Table15Initial() {
+  periscope::Design d = periscope::EmptyDesign(periscope::Scheme::kSmcBasic);
+  d.S_lower.resize(2, 2);
+  d.S_lower << -0.0985, 1.7281, 0.0170, -0.0985;
+  d.eta = {0.05, 0.05};
+  d.trim = {20.0, 0.0};
+  return d;
+}
+
+periscope::Design FullState() {
+  periscope::Design d = periscope::EmptyDesign(periscope::Scheme::kFullState);
+  d.log10_Q = {2, 2, 2, 0};
+  d.trim = {20.0, 0.0};
+  return d;
+}
+
+EnsemblePlan Plan(bool sea_per_member, double spread, std::uint64_t members = 3) {
+  EnsemblePlan p;
+  p.nominal = Nominal();
+  p.seed = 77;
+  p.members = members;
+  auto setup = std::make_shared<PeriscopeSetup>(ShortSetup(sea_per_member));
+  p.periscope = setup;
+  p.integrator = PeriscopeIntegrator(*setup);
+  p.metrics.window_from_s = setup->protocol.settle_s;
+  PlantCase c;
+  c.label = "case";
+  c.spread = SpreadSpec::Blanket(SpreadDistribution::kNormal, spread);
+  p.cases = {c};
+  DesignSpec smc{"smc", Variant::kMimo, {}, -1.0, Table15Initial(), "test"};
+  DesignSpec fs{"fs", Variant::kMimo, {}, -1.0, FullState(), "test"};
+  p.designs = {smc, fs};
+  return p;
+}
+
+TEST(PeriscopeMembers, NominalPlantInTheCaseSeaIsTheTableEvaluation) {
+  // Zero spread and the case's own realisation: each member's run is periscope::Evaluate of the
+  // design in that sea (what Tables 15-18 report), to rounding of the two RMS formulas.
+  const PreparedEnsemble e = PrepareEnsemble(Plan(false, 0.0, 1));
+  ASSERT_TRUE(e.ok()) << e.Failures();
+  const MemberResult m = RunMember(e, 0);
+  const SuboffModel model = Nominal();
+  const periscope::SeaCase sea = periscope::MakeSeaCase(model, e.plan.periscope->sea);
+  for (std::size_t d = 0; d < 2; ++d) {
+    const periscope::Evaluation ev =
+        periscope::Evaluate(model, sea, e.plan.designs[d].mimo, e.plan.periscope->protocol);
+    ASSERT_TRUE(ev.ok()) << ev.message;
+    const MemberMetrics& r = m.records[0][d].metrics;
+    ASSERT_FALSE(r.diverged) << r.status;
+    EXPECT_NEAR(r.rms_about_mean_ft, ev.metrics.rms_about_mean_ft, 1e-9 * ev.metrics.rms_about_mean_ft);
+    EXPECT_NEAR(r.rms_about_command_ft, ev.metrics.rms_about_command_ft,
+                1e-9 * ev.metrics.rms_about_command_ft);
+    EXPECT_NEAR(r.saturation_fraction, ev.plane_saturation_fraction, 1e-12);
+    EXPECT_EQ(m.records[0][d].rhs_evaluations, ev.rhs_evaluations);
+  }
+}
+
+TEST(PeriscopeMembers, EachMemberHasItsOwnSeaKeyedOnSeedAndMember) {
+  EXPECT_EQ(MemberSeaSeed(77, 4), MemberSeaSeed(77, 4));
+  EXPECT_NE(MemberSeaSeed(77, 4), MemberSeaSeed(77, 5));
+  EXPECT_NE(MemberSeaSeed(77, 4), MemberSeaSeed(78, 4));
+  const PreparedEnsemble e = PrepareEnsemble(Plan(true, 0.0, 2));
+  ASSERT_TRUE(e.ok()) << e.Failures();
+  const MemberResult a = RunMember(e, 0), b = RunMember(e, 1);
+  EXPECT_EQ(a.sea_seed, MemberSeaSeed(77, 0));
+  // Same (nominal) plant, different seas: different runs.
+  EXPECT_NE(a.records[0][0].metrics.rms_about_mean_ft, b.records[0][0].metrics.rms_about_mean_ft);
+}
+
+TEST(PeriscopeMembers, SameNumbersOnAnyThreadCountAndThroughJson) {
+  const PreparedEnsemble e = PrepareEnsemble(Plan(true, 0.2, 3));
+  ASSERT_TRUE(e.ok()) << e.Failures();
+  const auto one = RunMembers(e, 0, 3, 1), two = RunMembers(e, 0, 3, 2);
+  ASSERT_EQ(one.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(ToJson(one[i]).dump(), ToJson(two[i]).dump());
+    EXPECT_EQ(ToJson(one[i]).dump(), ToJson(RunMember(e, i)).dump());  // member alone
+    EXPECT_EQ(ToJson(MemberFromJson(ToJson(one[i]))).dump(), ToJson(one[i]).dump());
+    EXPECT_EQ(MemberFromJson(ToJson(one[i])).sea_seed, MemberSeaSeed(77, i));
+  }
+}
+
+TEST(PeriscopeMembers, DesignedOnTheNominalModelRunOnTheMembersPlant) {
+  const PreparedEnsemble e = PrepareEnsemble(Plan(true, 0.2, 2));
+  ASSERT_TRUE(e.ok()) << e.Failures();
+  const MemberPlant plant = DrawMemberPlant(e.plan.nominal, 0, 0, e.plan.cases[0].spread, 77, 1);
+  const sim::Problem p = MemberProblem(e.plan, e.designs[0][0], plant);
+  // The law is the nominal design's (K from S and the nominal A, B) ...
+  EXPECT_EQ((p.law.K - e.designs[0][0].law.K).norm(), 0.0);
+  // ... the plant the member's.
+  EXPECT_EQ((p.model.A - plant.model.A).norm(), 0.0);
+  EXPECT_GT((p.model.A - e.plan.nominal.A).norm(), 0.0);
+  // And the spread changes the run of a member in the same sea.
+  const MemberResult spread = RunMember(e, 1);
+  const MemberResult nominal = RunMember(PrepareEnsemble(Plan(true, 0.0, 2)), 1);
+  EXPECT_EQ(spread.sea_seed, nominal.sea_seed);
+  EXPECT_NE(spread.records[0][0].metrics.rms_about_mean_ft, nominal.records[0][0].metrics.rms_about_mean_ft);
+}
+
+TEST(PeriscopeMembers, ApproachMembersScoreTheChaptersOvershootAndTrim) {
+  EnsemblePlan p = Plan(false, 0.0, 1);
+  PeriscopeSetup s = ShortSetup(false);
+  s.approach = true;
+  s.approach_spec.t_end_s = 500.0;
+  s.approach_spec.mean_from_s = 300.0;
+  p.periscope = std::make_shared<PeriscopeSetup>(s);
+  p.integrator = PeriscopeIntegrator(s);
+  p.metrics.window_from_s = 300.0;
+  const PreparedEnsemble e = PrepareEnsemble(p);
+  ASSERT_TRUE(e.ok()) << e.Failures();
+  const MemberResult m = RunMember(e, 0);
+  const SuboffModel model = Nominal();
+  const periscope::ApproachResult a = periscope::RunApproach(
+      model, periscope::MakeSeaCase(model, s.sea), p.designs[0].mimo, s.approach_spec);
+  ASSERT_TRUE(a.ok) << a.message;
+  const MemberMetrics& r = m.records[0][0].metrics;
+  EXPECT_EQ(r.overshoot_ft, a.overshoot_ft);
+  EXPECT_EQ(r.settled, a.no_overshoot);
+  EXPECT_NEAR(r.max_abs_pitch_rad * 180.0 / 3.141592653589793, a.max_theta_deg, 1e-12);
+  EXPECT_EQ(r.time_to_reach_s, a.time_to_band_s);
+}
+
+TEST(PeriscopeMembers, SternDesignsAreRefusedInAPeriscopeEnsemble) {
+  EnsemblePlan p = Plan(true, 0.0, 1);
+  p.designs[1].variant = Variant::kBasic;
+  EXPECT_FALSE(PrepareEnsemble(p).ok());
+}
+
+}  // namespace
+}  // namespace smc::ensemble
