@@ -29,18 +29,35 @@ void Pad(render::FigureSpec& f) {
   }
 }
 
+// A figure of one panel per case on a grid (the ECDF and convergence figures): its stem,
+// title, grid and CSV header.
+EnsembleFigure CaseGridFigure(const std::string& stem, const std::string& title,
+                              const std::string& csv_header, std::size_t cases) {
+  EnsembleFigure f;
+  f.stem = stem;
+  f.spec.title = title;
+  Grid(cases, &f.spec.rows, &f.spec.cols);
+  f.csv = csv_header;
+  return f;
+}
+
+// The panel of one case, titled by its label.
+render::Panel CasePanel(const std::string& case_label, const std::string& x_title,
+                        const std::string& y_title) {
+  render::Panel p;
+  p.title = case_label;
+  p.x.title = x_title;
+  p.y.title = y_title;
+  return p;
+}
+
 EnsembleFigure Ecdf(const std::string& name, const ensemble::EnsemblePlan& plan,
                     const std::vector<ensemble::CaseAggregate>& agg) {
-  EnsembleFigure f;
-  f.stem = name + "_ecdf";
-  f.spec.title = name + ": empirical CDF of the RMS depth error about the command";
-  Grid(plan.cases.size(), &f.spec.rows, &f.spec.cols);
-  f.csv = "case,design,rms_about_command_ft,ecdf\n";
+  EnsembleFigure f = CaseGridFigure(name + "_ecdf",
+                                    name + ": empirical CDF of the RMS depth error about the command",
+                                    "case,design,rms_about_command_ft,ecdf\n", plan.cases.size());
   for (std::size_t c = 0; c < plan.cases.size(); ++c) {
-    render::Panel p;
-    p.title = plan.cases[c].label;
-    p.x.title = "RMS about command (ft)";
-    p.y.title = "fraction of members";
+    render::Panel p = CasePanel(plan.cases[c].label, "RMS about command (ft)", "fraction of members");
     p.y.min = 0.0, p.y.max = 1.0;
     for (std::size_t d = 0; d < plan.designs.size(); ++d) {
       std::vector<double> v;
@@ -107,16 +124,12 @@ EnsembleFigure Probabilities(const std::string& name, const ensemble::EnsemblePl
 
 EnsembleFigure Convergence(const std::string& name, const ensemble::EnsemblePlan& plan,
                            const std::vector<ensemble::CaseAggregate>& agg) {
-  EnsembleFigure f;
-  f.stem = name + "_convergence";
-  f.spec.title = name + ": running mean RMS about the command against the member count (95 % interval)";
-  Grid(plan.cases.size(), &f.spec.rows, &f.spec.cols);
-  f.csv = "case,design,members,mean,low95,high95\n";
+  EnsembleFigure f = CaseGridFigure(
+      name + "_convergence",
+      name + ": running mean RMS about the command against the member count (95 % interval)",
+      "case,design,members,mean,low95,high95\n", plan.cases.size());
   for (std::size_t c = 0; c < plan.cases.size(); ++c) {
-    render::Panel p;
-    p.title = plan.cases[c].label;
-    p.x.title = "members";
-    p.y.title = "mean RMS (ft)";
+    render::Panel p = CasePanel(plan.cases[c].label, "members", "mean RMS (ft)");
     p.x.min = 0.0;
     for (std::size_t d = 0; d < plan.designs.size(); ++d) {
       render::Series s;
