@@ -175,4 +175,28 @@ Verdict BestPlacing(double printed, const ReplicateStudy& study) {
   return v;
 }
 
+std::optional<Design> BestSeenDesign(const ReplicateSearch& search, const Design& initial) {
+  if (!search.ok || search.best_seen_x.size() != VariableNames(initial.scheme).size()) return std::nullopt;
+  return FromVector(initial, search.best_seen_x);
+}
+
+OutOfSample BestSeenOutOfSample(const ReplicateSearch& search, const DesignSpread& initial,
+                                const DesignSpread& best_seen) {
+  OutOfSample o;
+  o.replicate = search.replicate;
+  o.stream_seed = search.stream_seed;
+  o.in_search_ratio = search.ok ? search.ratio : NAN;
+  o.ratios = PairedRmsRatios(initial, best_seen);
+  for (double r : o.ratios) {
+    if (!std::isfinite(r)) continue;
+    ++o.paired;
+    o.lower += r < 1.0;
+  }
+  o.ratio = Summarise(o.ratios);
+  const double gain = 1.0 - o.in_search_ratio;
+  o.surviving_gain = std::isfinite(gain) && gain > 0 && o.ratio.n > 0 ? (1.0 - o.ratio.mean) / gain : NAN;
+  o.ok = search.ok && o.paired > 0;
+  return o;
+}
+
 }  // namespace smc::periscope

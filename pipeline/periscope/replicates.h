@@ -24,6 +24,7 @@
 // Deterministic: every replicate is a pure function of (case, s_r, protocol, setup); they run in
 // parallel (ParallelMap) and give the same numbers on any thread count.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -108,5 +109,34 @@ struct Verdict {
   bool middle = false;
 };
 Verdict BestPlacing(double printed_ratio, const ReplicateStudy& study);
+
+// Out of sample (issue 11, item 3): the best-seen design of a `redraw` search re-evaluated in the
+// M realisations of a realisation spread (realisation_spread.h), paired with the initial design in
+// the same realisations at the reporting protocol:
+//   ratios[j]        RMS(best seen, realisation j) / RMS(initial, realisation j)  (NaN: a run failed)
+//   ratio            Summarise(ratios)
+//   lower            realisations where the best-seen design has the lower RMS, of `paired` where
+//                    both ran
+//   in_search_ratio  the search's thesis-style ratio best seen / first draw
+//   surviving_gain   (1 - ratio.mean) / (1 - in_search_ratio): the share of the in-search gain that
+//                    survives out of sample (1: all of it; 0 or below: none; NaN without a gain)
+struct OutOfSample {
+  bool ok = false;  // the search found a best-seen design and some realisation paired
+  int replicate = 0;
+  std::uint64_t stream_seed = 0;
+  double in_search_ratio = 0.0;
+  std::vector<double> ratios;
+  Spread ratio;
+  int lower = 0, paired = 0;
+  double surviving_gain = 0.0;
+};
+
+// The best-seen design of `search` (its best_seen_x on `initial`'s scheme), or nullopt when the
+// search saw no feasible evaluation.
+std::optional<Design> BestSeenDesign(const ReplicateSearch& search, const Design& initial);
+
+// The numbers above from the two designs' spreads over the same realisations.
+OutOfSample BestSeenOutOfSample(const ReplicateSearch& search, const DesignSpread& initial,
+                                const DesignSpread& best_seen);
 
 }  // namespace smc::periscope

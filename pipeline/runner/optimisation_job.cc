@@ -5,6 +5,7 @@
 // process (optimise_design.h), so the tables, Table 18 and the figures share them.
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "pipeline/common/parallel_map.h"
@@ -202,6 +203,8 @@ struct CaseRun {
   std::vector<std::uint64_t> spread_seeds;
   periscope::DesignSpread spread_initial, spread_optimised, spread_printed;
   const periscope::ReplicateStudy* replicates = nullptr;  // scenario `replicates` (issue 11)
+  // Issue 11 item 3: redraw replicate 0's best-seen design over the realisation spread.
+  std::optional<periscope::OutOfSample> out_of_sample;
 };
 
 // The realisation-spread paragraph of one case (realisation_spread.h) and its JSON.
@@ -290,6 +293,24 @@ std::string SpreadMarkdown(const CaseRun& r, const Published& pi, const Publishe
   return md.str();
 }
 
+// Redraw replicate 0's best-seen design over the case's realisation spread, paired with the
+// initial design there (nullopt without a redraw search that saw a feasible design).
+std::optional<periscope::OutOfSample> BestSeenOutOfSample(const scenario::Scenario& s,
+                                                          const scenario::OptimisationScenario& o,
+                                                          const CaseRun& r, const periscope::Design& initial,
+                                                          periscope::Session& session) {
+  for (const auto& d : r.replicates->protocols) {
+    if (d.protocol != periscope::SeaPerEvaluation::kRedraw || d.searches.empty()) continue;
+    const auto best = periscope::BestSeenDesign(d.searches[0], initial);
+    if (!best) return std::nullopt;
+    const std::vector<periscope::SeaCase> members = session.SpreadMembers(s.model, r.opt.sea, o.spread);
+    const periscope::DesignSpread& spread =
+        session.Spread(s.model, members, *best, o.setup.reporting, o.setup.objective);
+    return periscope::BestSeenOutOfSample(d.searches[0], r.spread_initial, spread);
+  }
+  return std::nullopt;
+}
+
 std::vector<CaseRun> RunCases(const scenario::Scenario& s, const scenario::OptimisationScenario& o,
                               bool evaluate_printed, periscope::Session& session) {
   std::vector<std::size_t> idx(o.sea.cases.size());
@@ -323,6 +344,8 @@ std::vector<CaseRun> RunCases(const scenario::Scenario& s, const scenario::Optim
     }
     if (evaluate_printed && o.replicates.replicates > 0)
       r.replicates = &session.Replicates(s.model, r.opt.sea, o.initial[i], o.setup, o.replicates);
+    if (r.replicates && r.has_spread)
+      r.out_of_sample = BestSeenOutOfSample(s, o, r, o.initial[i], session);
     return r;
   });
 }
@@ -459,6 +482,9 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
     nlohmann::json replicate_json = nullptr;
     if (r.replicates) {
       md << ReplicateMarkdown(*r.replicates, po.Value("rms_error_ft") / pi.Value("rms_error_ft"), &replicate_json);
+      if (r.out_of_sample)
+        md << OutOfSampleMarkdown(*r.out_of_sample, po.Value("rms_error_ft") / pi.Value("rms_error_ft"),
+                                  &replicate_json["out_of_sample_best_seen"]);
       replicates_csv += ReplicatesCsvRows(o.table, *r.replicates);
     }
     md << "\n";

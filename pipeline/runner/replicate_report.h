@@ -103,6 +103,34 @@ inline std::string ReplicateMarkdown(const periscope::ReplicateStudy& st, double
   return md.str();
 }
 
+// Issue 11 item 3: how much of a redraw search's in-search gain survives out of sample.
+inline std::string OutOfSampleMarkdown(const periscope::OutOfSample& o, double printed_ratio,
+                                       nlohmann::json* json) {
+  using compare::FormatNumber;
+  std::ostringstream md;
+  const std::size_t m = o.ratios.size();
+  md << "- Out of sample (item 3): the best-seen design of `redraw` replicate " << o.replicate
+     << " (in-search ratio best seen / first draw " << FormatNumber(o.in_search_ratio, 3)
+     << ") re-evaluated in the " << m << " realisations of the realisation spread above, paired with "
+        "the printed initial design there (reporting protocol): RMS ratio "
+     << SpreadText(o.ratio, 3) << ", lower in " << o.lower << " of " << o.paired << " realisations where both ran";
+  if (std::isfinite(o.surviving_gain)) {
+    const double pct = std::abs(100.0 * o.surviving_gain) < 0.5 ? 0.0 : 100.0 * o.surviving_gain;  // no "-0 %"
+    md << "; share of the in-search gain that survives: " << FormatNumber(pct, 0) << " %";
+  }
+  md << ". The thesis printed " << FormatNumber(printed_ratio, 3) << ": a gain seen only in the search's "
+     << "own draws is selection on a noisy objective, one that survives is the design's.\n";
+  *json = {{"replicate", o.replicate}, {"stream_seed", o.stream_seed},
+           {"in_search_ratio", JsonNumber(o.in_search_ratio)}, {"ratios", [&] {
+              nlohmann::json a = nlohmann::json::array();
+              for (double r : o.ratios) a.push_back(JsonNumber(r));
+              return a;
+            }()},
+           {"ratio", SpreadJson(o.ratio)}, {"lower", o.lower}, {"paired", o.paired},
+           {"surviving_gain", JsonNumber(o.surviving_gain)}};
+  return md.str();
+}
+
 // One printed ratio of Tables 15-17 and its replicate study, for Table 18's verdict section.
 struct PlacedRatio {
   int table = 0;

@@ -10,6 +10,7 @@
 #include "models/model_loader.h"
 #include "pipeline/ensemble/ensemble.h"
 #include "pipeline/ensemble/member_json.h"
+#include "pipeline/periscope/replicates.h"
 
 namespace smc::ensemble {
 namespace {
@@ -157,6 +158,36 @@ TEST(PeriscopeMembers, SternDesignsAreRefusedInAPeriscopeEnsemble) {
   EnsemblePlan p = Plan(true, 0.0, 1);
   p.designs[1].variant = Variant::kBasic;
   EXPECT_FALSE(PrepareEnsemble(p).ok());
+}
+
+// Issue 11 item 3: a redraw search's best-seen design out of sample, paired with the initial.
+TEST(BestSeenOutOfSample, PairsTheTwoSpreadsAndStatesTheSurvivingGain) {
+  periscope::DesignSpread initial, best;
+  for (double x : {2.0, 1.0, 4.0, 1.0}) initial.members.push_back({0.0, x, 0.0});
+  for (double y : {1.5, 1.5, 2.0, NAN}) best.members.push_back({0.0, y, 0.0});
+  periscope::ReplicateSearch search;
+  search.ok = true;
+  search.ratio = 0.5;  // in the search: half the first draw
+  search.replicate = 0;
+  const periscope::OutOfSample o = periscope::BestSeenOutOfSample(search, initial, best);
+  ASSERT_TRUE(o.ok);
+  ASSERT_EQ(o.ratios.size(), 4u);
+  EXPECT_DOUBLE_EQ(o.ratios[0], 0.75);
+  EXPECT_DOUBLE_EQ(o.ratios[1], 1.5);
+  EXPECT_DOUBLE_EQ(o.ratios[2], 0.5);
+  EXPECT_TRUE(std::isnan(o.ratios[3]));  // a failed run is not paired
+  EXPECT_EQ(o.paired, 3);
+  EXPECT_EQ(o.lower, 2);
+  EXPECT_NEAR(o.ratio.mean, 2.75 / 3.0, 1e-15);
+  EXPECT_NEAR(o.surviving_gain, (1.0 - 2.75 / 3.0) / 0.5, 1e-15);
+  // The best-seen design is rebuilt from the search's variables on the initial design's scheme.
+  search.best_seen_x = {0.1, 1.2, 0.02, -0.1, 0.05, 0.04, 19.0, 0.5};
+  periscope::Design d0 = periscope::EmptyDesign(periscope::Scheme::kSmcBasic);
+  const auto d = periscope::BestSeenDesign(search, d0);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(periscope::ToVector(*d), search.best_seen_x);
+  search.ok = false;
+  EXPECT_FALSE(periscope::BestSeenDesign(search, d0).has_value());
 }
 
 }  // namespace

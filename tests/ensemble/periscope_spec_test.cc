@@ -1,0 +1,83 @@
+// The `periscope:` section of an ensemble scenario (issue 10, items 1 and 4): what it accepts
+// and the errors it gives (file, key, what was expected).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "pipeline/common/input_error.h"
+#include "pipeline/scenario/ensemble_spec.h"
+#include "tests/ensemble/reduced_ensemble.h"
+
+namespace smc::ensemble {
+namespace {
+
+using testing::TempDir;
+using testing::WriteFile;
+
+std::string PeriscopeYaml(const std::string& spread, const std::string& claim_quantity,
+                          const std::string& design, bool approach = false) {
+  const std::string root = SMC_SOURCE_ROOT;
+  std::string y = "name: p\nkind: ensemble\nmodel: " + root + "/models/suboff_6kt.yaml\n"
+                  "ensemble:\n  members: 2\n  full_size_members: 2\n  seed: 1\n"
+                  "  periscope:\n    summary_from: " + root + "/scenarios/table18.yaml\n    case: ss3_head\n";
+  if (approach)
+    y += "    approach: {start_depth_ft: 140, target_depth_ft: 50, step_time_s: 20, t_end_s: 700,\n"
+         "               mean_from_s: 400, heavy_klb: 25, shift_aft_klb: 0, sample_dt_s: 0.25,\n"
+         "               rtol: 1.0e-6, max_step_s: 0.5}\n";
+  y += "  metrics: {window_from_s: 100, within_band_ft: 1.0, within_required_fraction: 0.95,\n"
+       "            settle_window_s: 100, settle_band_ft: 0.05, divergence_ft: 1000}\n"
+       "  cases:\n    - {label: a, spread: {distribution: normal, " + spread + "}}\n"
+       "  claims:\n    - {text: t, quantity: " + claim_quantity + ", at_least: 0.9, designs: [d]}\n"
+       "  designs:\n    - {label: d, mimo: " + design + "}\n";
+  return y;
+}
+
+scenario::EnsembleSpec Parse(const std::string& name, const std::string& yaml) {
+  return scenario::ParseEnsembleSpec(scenario::LoadScenario(WriteFile(TempDir(name) / "s.yaml", yaml)));
+}
+
+std::string ErrorOf(const std::string& name, const std::string& yaml) {
+  try {
+    Parse(name, yaml);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PeriscopeSpec, ParsesTheCaseDesignsAndProtocol) {
+  const scenario::EnsembleSpec s =
+      Parse("ok", PeriscopeYaml("blanket: 0.1", "within", "{table: 16, design: printed_optimised}"));
+  ASSERT_TRUE(s.periscope.enabled);
+  ASSERT_TRUE(s.plan.periscope);
+  EXPECT_EQ(s.plan.periscope->sea.name, "ss3_head");
+  EXPECT_TRUE(s.plan.periscope->sea_per_member);
+  EXPECT_FALSE(s.plan.periscope->approach);
+  ASSERT_EQ(s.periscope.designs.size(), 1u);
+  EXPECT_EQ(s.periscope.designs[0].table, 16);
+  EXPECT_EQ(s.periscope.designs[0].scheme, periscope::Scheme::kSmcFeedforward);
+  EXPECT_EQ(s.plan.designs[0].variant, Variant::kMimo);
+  // Table 15's reporting protocol by default.
+  EXPECT_EQ(s.plan.integrator.t_end_s, s.periscope.summary.sources[0].setup.reporting.t_end_s);
+}
+
+TEST(PeriscopeSpec, RefusesATrimSpreadAnUnknownTableAndNoOvershootWithoutAnApproach) {
+  const std::string ok = "{table: 15, design: initial}";
+  EXPECT_NE(ErrorOf("trim", PeriscopeYaml("blanket: 0.1, trim: 0.1", "within", ok)).find("trim"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("table", PeriscopeYaml("blanket: 0.1", "within", "{table: 14, design: initial}"))
+                .find("table"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("fs", PeriscopeYaml("blanket: 0.1", "within",
+                                        "{table: 18, scheme: full_state, design: printed_optimised}"))
+                .find("design"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("no_overshoot", PeriscopeYaml("blanket: 0.1", "no_overshoot", ok)).find("approach"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("settled", PeriscopeYaml("blanket: 0.1", "settled", ok, true)).find("no_overshoot"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("approach", PeriscopeYaml("blanket: 0.1", "no_overshoot", ok, true)), "");
+}
+
+}  // namespace
+}  // namespace smc::ensemble
