@@ -2,8 +2,10 @@
 
 #include <memory>
 
+#include "pipeline/common/input_error.h"
 #include "pipeline/periscope/optimise_design.h"
 #include "pipeline/periscope/session.h"
+#include "pipeline/scenario/scenario.h"
 
 namespace smc::runner {
 namespace {

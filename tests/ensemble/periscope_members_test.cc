@@ -164,7 +164,7 @@ TEST(PeriscopeMembers, SternDesignsAreRefusedInAPeriscopeEnsemble) {
 TEST(BestSeenOutOfSample, PairsTheTwoSpreadsAndStatesTheSurvivingGain) {
   periscope::DesignSpread initial, best;
   for (double x : {2.0, 1.0, 4.0, 1.0}) initial.members.push_back({0.0, x, 0.0});
-  for (double y : {1.5, 1.5, 2.0, NAN}) best.members.push_back({0.0, y, 0.0});
+  for (double y : {1.5, 1.5, 2.0, double(NAN)}) best.members.push_back({0.0, y, 0.0});
   periscope::ReplicateSearch search;
   search.ok = true;
   search.ratio = 0.5;  // in the search: half the first draw

@@ -6,6 +6,7 @@
 
 #include "pipeline/common/input_error.h"
 #include "pipeline/scenario/ensemble_spec.h"
+#include "pipeline/scenario/scenario.h"
 #include "tests/ensemble/reduced_ensemble.h"
 
 namespace smc::ensemble {
@@ -17,7 +18,7 @@ using testing::WriteFile;
 std::string PeriscopeYaml(const std::string& spread, const std::string& claim_quantity,
                           const std::string& design, bool approach = false) {
   const std::string root = SMC_SOURCE_ROOT;
-  std::string y = "name: p\nkind: ensemble\nmodel: " + root + "/models/suboff_6kt.yaml\n"
+  std::string y = "name: p\nkind: ensemble\ndescription: d\nmodel: " + root + "/models/suboff_6kt.yaml\n"
                   "ensemble:\n  members: 2\n  full_size_members: 2\n  seed: 1\n"
                   "  periscope:\n    summary_from: " + root + "/scenarios/table18.yaml\n    case: ss3_head\n";
   if (approach)
@@ -33,12 +34,15 @@ std::string PeriscopeYaml(const std::string& spread, const std::string& claim_qu
 }
 
 scenario::EnsembleSpec Parse(const std::string& name, const std::string& yaml) {
-  return scenario::ParseEnsembleSpec(scenario::LoadScenario(WriteFile(TempDir(name) / "s.yaml", yaml)));
+  return scenario::LoadScenario(WriteFile(TempDir(name) / "s.yaml", yaml)).Spec<scenario::EnsembleSpec>();
 }
 
+// The error of a scenario written to a neutral folder (the path must not spell the key).
 std::string ErrorOf(const std::string& name, const std::string& yaml) {
+  static int n = 0;
+  (void)name;
   try {
-    Parse(name, yaml);
+    Parse("periscope_spec_" + std::to_string(++n), yaml);
   } catch (const InputError& e) {
     return e.what();
   }
