@@ -63,6 +63,9 @@ void SettleMetrics(const sim::Samples& s, const MetricOptions& o, MemberMetrics&
   m.steady_error_ft = m.settled && n ? sum / double(n) : kNaN;
 }
 
+// Broach is scored only when the scenario states a broach depth (MetricOptions default: off).
+bool BroachIsScored(const MetricOptions& o) { return o.broach_depth_ft > -1e299; }
+
 }  // namespace
 
 MemberMetrics ComputeMemberMetrics(const sim::SimulationResult& run, const sim::Problem& problem,
@@ -73,6 +76,7 @@ MemberMetrics ComputeMemberMetrics(const sim::SimulationResult& run, const sim::
     m.status = run.ok() ? "too_few_samples" : sim::ToString(run.status);
     m.diverged = true;
     SetAllNaN(m);
+    m.broached = BroachIsScored(o);  // left the model's range: no claim that it stayed below
     return m;
   }
   m.min_depth_ft = *std::min_element(s.z_ft.begin(), s.z_ft.end());
@@ -104,6 +108,7 @@ MemberMetrics ComputeMemberMetrics(const sim::SimulationResult& run, const sim::
     m.status = m.diverged ? "diverged" : "empty_window";
     m.diverged = true;
     SetAllNaN(m);
+    m.broached = m.broached || BroachIsScored(o);
     return m;
   }
   const double nn = double(n), mz = sz / nn;

@@ -13,7 +13,9 @@
 //   Steps (the last command change at t_step > 0, from z0 = z_cmd before it to z1 after):
 //     time_to_reach_s      first t - t_step with |z - z1| <= reach_band_ft (NaN: never)
 //     overshoot_ft         max over t >= t_step of (z - z1) sign(z1 - z0), floored at 0
-//   broached               min z over the whole run < broach_depth_ft (shallower)
+//   broached               min z over the whole run < broach_depth_ft (shallower); a diverged
+//                          run counts as broached when a broach depth is set (the boat left
+//                          the model's range, so no claim that it stayed below is made)
 //   settled                |z - z_final| <= settle_band_ft over the last settle_window_s
 //   steady_error_ft        mean e over the last settle_window_s (when settled, else NaN)
 //   diverged               the run stopped (non-finite state, pitch past 90 deg, step

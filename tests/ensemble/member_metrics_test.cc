@@ -103,5 +103,20 @@ TEST(MemberMetrics, DivergenceIsCountedNotAveraged) {
   EXPECT_EQ(s.status, std::string(sim::ToString(sim::RunStatus::kPitchPast90Deg)));
 }
 
+// A diverged member never shallower than the broach depth still counts as broached when a
+// broach depth is set (it left the model's range), and as not broached when none is set.
+TEST(MemberMetrics, DivergedCountsAsBroachedOnlyWhenBroachIsScored) {
+  auto run = Synthetic(100, 1, [](double t) { return t * t * t; }, [](double) { return 0.0; });
+  EXPECT_FALSE(ComputeMemberMetrics(run, SternProblem(), MetricOptions{}).broached);
+  MetricOptions o;
+  o.broach_depth_ft = -100.0;  // the run only goes deeper: never shallower than this
+  const MemberMetrics deep = ComputeMemberMetrics(run, SternProblem(), o);
+  EXPECT_TRUE(deep.diverged);
+  EXPECT_TRUE(deep.broached);
+  run.status = sim::RunStatus::kPitchPast90Deg;
+  EXPECT_TRUE(ComputeMemberMetrics(run, SternProblem(), o).broached);
+  EXPECT_FALSE(ComputeMemberMetrics(run, SternProblem(), MetricOptions{}).broached);
+}
+
 }  // namespace
 }  // namespace smc::ensemble
