@@ -95,7 +95,8 @@ EnsembleFigure Probabilities(const std::string& name, const ensemble::EnsemblePl
     p.title = std::string("P(") + q + ")";
     p.x.title = "case";
     p.y.title = "probability";
-    p.x.min = 0.5, p.x.max = double(plan.cases.size()) + 0.5;
+    p.x.min = 0.0, p.x.max = double(plan.cases.size()) + 1.0;  // the cases clear of the frame
+    p.legend = std::string(q) == "settled";  // one legend for the three panels (same designs)
     p.y.min = 0.0, p.y.max = 1.0;
     for (std::size_t d = 0; d < nd; ++d) {
       render::Series s;

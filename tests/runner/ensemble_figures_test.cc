@@ -1,0 +1,69 @@
+// The probability figure of an ensemble report (pipeline/runner/ensemble_figures.h): one
+// legend for its three panels, and every case's bars clear of the panel frame.
+#include "pipeline/runner/ensemble_figures.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace smc::runner {
+namespace {
+
+ensemble::EnsemblePlan PlanOf(std::size_t cases, std::size_t designs) {
+  ensemble::EnsemblePlan plan;
+  for (std::size_t c = 0; c < cases; ++c) {
+    ensemble::PlantCase pc;
+    pc.label = "case " + std::to_string(c + 1);
+    plan.cases.push_back(pc);
+  }
+  for (std::size_t d = 0; d < designs; ++d) {
+    ensemble::DesignSpec ds;
+    ds.label = "design " + std::to_string(d + 1);
+    plan.designs.push_back(ds);
+  }
+  return plan;
+}
+
+std::vector<ensemble::CaseAggregate> AggregatesOf(std::size_t cases, std::size_t designs) {
+  std::vector<ensemble::CaseAggregate> agg(cases);
+  for (auto& c : agg)
+    for (std::size_t d = 0; d < designs; ++d) {
+      ensemble::DesignAggregate a;
+      a.members = 10;
+      a.settled = ensemble::Wilson(10, 10);  // estimates at 1: where a legend would sit
+      a.within = ensemble::Wilson(9, 10);
+      a.diverged = ensemble::Wilson(0, 10);
+      c.designs.push_back(a);
+    }
+  return agg;
+}
+
+const EnsembleFigure& Named(const std::vector<EnsembleFigure>& figures, const std::string& stem) {
+  for (const EnsembleFigure& f : figures)
+    if (f.stem == stem) return f;
+  ADD_FAILURE() << "no figure " << stem;
+  return figures.front();
+}
+
+TEST(EnsembleFigures, ProbabilitiesHaveOneLegendAndBarsInsideTheFrame) {
+  const std::size_t cases = 3, designs = 9;
+  const auto figures = EnsembleFigures("x", PlanOf(cases, designs), AggregatesOf(cases, designs));
+  const EnsembleFigure& f = Named(figures, "x_probabilities");
+  ASSERT_EQ(f.spec.panels.size(), 3u);
+  EXPECT_TRUE(f.spec.panels[0].legend);
+  EXPECT_FALSE(f.spec.panels[1].legend);
+  EXPECT_FALSE(f.spec.panels[2].legend);
+  for (const render::Panel& p : f.spec.panels) {
+    ASSERT_TRUE(p.x.min && p.x.max);
+    ASSERT_EQ(p.series.size(), designs);
+    for (const render::Series& s : p.series)
+      for (double x : s.x) {
+        if (!std::isfinite(x)) continue;
+        EXPECT_GT(x, *p.x.min + 0.25) << p.title << " " << s.label;
+        EXPECT_LT(x, *p.x.max - 0.25) << p.title << " " << s.label;
+      }
+  }
+}
+
+}  // namespace
+}  // namespace smc::runner
