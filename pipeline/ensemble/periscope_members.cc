@@ -26,16 +26,7 @@ periscope::BuiltScheme BuildPeriscopeLoop(const SuboffModel& nominal, const peri
 
 sim::IntegratorOptions PeriscopeIntegrator(const PeriscopeSetup& setup) {
   if (setup.approach) return periscope::ApproachIntegrator(setup.approach_spec);
-  const periscope::Protocol& p = setup.protocol;
-  sim::IntegratorOptions o;
-  o.t_end_s = p.t_end_s;
-  o.sample_dt_s = p.sample_dt_s;
-  o.rtol = p.rtol;
-  o.atol = p.atol;
-  o.max_step_s = p.max_step_s;
-  o.max_steps = p.max_steps;
-  o.initial_step_s = 0.05;
-  return o;
+  return periscope::ProtocolIntegrator(setup.protocol);
 }
 
 }  // namespace smc::ensemble

@@ -102,6 +102,21 @@ std::string WhyNotMet(const std::vector<CalibrationIterate>& path, const Calibra
   return s.str();
 }
 
+// Visits the coarse grid of the calibration search: a_points first-order scales, log-spaced
+// over [a_min, a_max] (the last exactly a_max), times b_points suction scales b_max * f^2.
+template <class Visit>
+void ForCoarseGrid(const CalibrationOptions& o, Visit&& visit) {
+  const double log_a_min = std::log(o.a_min), log_a_max = std::log(o.a_max);
+  const double log_a_step = (log_a_max - log_a_min) / (o.a_points - 1);
+  for (int i = 0; i < o.a_points; ++i) {
+    const double a = i == o.a_points - 1 ? o.a_max : std::exp(log_a_min + i * log_a_step);
+    for (int j = 0; j < o.b_points; ++j) {
+      const double f = static_cast<double>(j) / (o.b_points - 1);
+      visit(a, o.b_max * f * f);
+    }
+  }
+}
+
 }  // namespace
 
 std::string CalibrationOptions::IsValid() const {
@@ -162,14 +177,8 @@ CalibrationResult CalibrateWith(const CalibrationEvaluator& evaluate,
 
   // 1. Coarse grid and the start point.
   const double log_a_min = std::log(o.a_min), log_a_max = std::log(o.a_max);
-  const double log_a_step = (log_a_max - log_a_min) / (o.a_points - 1);
-  for (int i = 0; i < o.a_points; ++i) {
-    const double a = i == o.a_points - 1 ? o.a_max : std::exp(log_a_min + i * log_a_step);
-    for (int j = 0; j < o.b_points; ++j) {
-      const double f = static_cast<double>(j) / (o.b_points - 1);
-      eval(a, o.b_max * f * f, "grid");
-    }
-  }
+  const double log_a_step = (log_a_max - log_a_min) / (o.a_points - 1);  // the grid's step, also the search's
+  ForCoarseGrid(o, [&](double a, double b) { eval(a, b, "grid"); });
   eval(o.start.first_order, o.start.suction, "start");
 
   auto best_index = [&]() {
@@ -377,14 +386,8 @@ SharedCalibrationResult CalibrateSharedWith(const std::vector<CalibrationEvaluat
     return path.back();
   };
   const double log_a_min = std::log(o.a_min), log_a_max = std::log(o.a_max);
-  const double log_a_step = (log_a_max - log_a_min) / (o.a_points - 1);
-  for (int i = 0; i < o.a_points; ++i) {
-    const double a = i == o.a_points - 1 ? o.a_max : std::exp(log_a_min + i * log_a_step);
-    for (int j = 0; j < o.b_points; ++j) {
-      const double f = static_cast<double>(j) / (o.b_points - 1);
-      eval(a, o.b_max * f * f);
-    }
-  }
+  const double log_a_step = (log_a_max - log_a_min) / (o.a_points - 1);  // the grid's step, also the search's
+  ForCoarseGrid(o, [&](double a, double b) { eval(a, b); });
   eval(o.start.first_order, o.start.suction);
   std::vector<std::size_t> order(path.size());
   std::iota(order.begin(), order.end(), std::size_t{0});

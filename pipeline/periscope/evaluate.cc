@@ -310,6 +310,18 @@ BuiltScheme BuildScheme(const SuboffModel& model, const SeaCase& sea, const Desi
   return b;
 }
 
+sim::IntegratorOptions ProtocolIntegrator(const Protocol& protocol) {
+  sim::IntegratorOptions o;
+  o.t_end_s = protocol.t_end_s;
+  o.sample_dt_s = protocol.sample_dt_s;
+  o.rtol = protocol.rtol;
+  o.atol = protocol.atol;
+  o.max_step_s = protocol.max_step_s;
+  o.max_steps = protocol.max_steps;
+  o.initial_step_s = 0.05;
+  return o;
+}
+
 Evaluation Evaluate(const SuboffModel& model, const SeaCase& sea, const Design& design,
                     const Protocol& protocol, bool keep_samples) {
   Evaluation ev;
@@ -329,14 +341,7 @@ Evaluation Evaluate(const SuboffModel& model, const SeaCase& sea, const Design& 
   ev.Ks = b.Ks;
   ev.feedforward_gain = b.feedforward_gain;
 
-  sim::IntegratorOptions o;
-  o.t_end_s = protocol.t_end_s;
-  o.sample_dt_s = protocol.sample_dt_s;
-  o.rtol = protocol.rtol;
-  o.atol = protocol.atol;
-  o.max_step_s = protocol.max_step_s;
-  o.max_steps = protocol.max_steps;
-  o.initial_step_s = 0.05;
+  const sim::IntegratorOptions o = ProtocolIntegrator(protocol);
   sim::SimulationResult r;
   try {
     r = sim::Simulate(b.problem, o);

@@ -146,6 +146,9 @@ struct BuiltScheme {
   Eigen::MatrixXd A_cl, E_cl;
 };
 
+// The integrator settings of a protocol's run (horizon, sampling, tolerances, step bounds).
+sim::IntegratorOptions ProtocolIntegrator(const Protocol& protocol);
+
 // Builds the problem (plant start included) for the design in the case.
 BuiltScheme BuildScheme(const SuboffModel& model, const SeaCase& sea, const Design& design,
                         const Protocol& protocol);
