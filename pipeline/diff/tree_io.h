@@ -8,7 +8,13 @@
 
 namespace smc::diff {
 
-// Every regular file under `dir`, relative to it with '/' separators, sorted.
+// The top-level folder of a report tree that holds committed studies (reports/studies/: the
+// full-size replicate study of issue 11 and the like). `reproduce` never writes it, so the
+// diff skips it on both sides (docs/report_diff.md "Studies").
+inline constexpr const char* kStudiesFolder = "studies";
+
+// Every regular file under `dir`, relative to it with '/' separators, sorted; the top-level
+// `studies/` folder is left out (a `studies` folder deeper down is not).
 std::vector<std::string> ListFiles(const std::string& dir);
 
 std::string ReadFile(const std::filesystem::path& path);

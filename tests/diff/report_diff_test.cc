@@ -143,6 +143,23 @@ TEST_F(Trees, AFileOnOneSideOnlyIsAChange) {
   EXPECT_TRUE(Has(text, "0 changed cells, 1 added files, 1 removed files")) << text;
 }
 
+TEST_F(Trees, TheCommittedStudiesFolderIsSkippedOnBothSides) {
+  // reports/studies/ holds committed studies that `reproduce` never regenerates (make check).
+  Both("t/result.json", Result("simulation", "1.0"));
+  Write("old", "studies/replicates_r64/table15/result.json", Result("optimisation", "0.5"));
+  Write("old", "studies/replicates_r64/README.md", "R = 64\n");
+  TreeDiff d = DiffTrees(Old(), New());
+  EXPECT_TRUE(d.Equal()) << FormatDiff(d);
+  EXPECT_EQ(d.files_compared, 1);
+  Write("new", "studies/other/table.md", "x\n");
+  EXPECT_TRUE(DiffTrees(Old(), New()).Equal());
+  // Only the top-level folder: a report's own `studies` subfolder, or a file so named, is compared.
+  Write("old", "t/studies/table.md", "a 1\n");
+  d = DiffTrees(Old(), New());
+  ASSERT_EQ(d.changes.size(), 1u) << FormatDiff(d);
+  EXPECT_TRUE(Has(FormatDiff(d), "removed file: t/studies/table.md")) << FormatDiff(d);
+}
+
 TEST_F(Trees, ImagesAreComparedByPresenceOnly) {
   Write("old", "t/figure28.png", std::string("\x89PNG\0old", 8));
   Write("new", "t/figure28.png", std::string("\x89PNG\0new", 8));
