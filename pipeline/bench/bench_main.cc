@@ -14,6 +14,7 @@
 #include "pipeline/design/law_builder.h"
 #include "pipeline/ensemble/ensemble.h"
 #include "pipeline/periscope/replicates.h"
+#include "pipeline/render/figure.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/runner/simulation_job.h"
 #include "pipeline/scenario/ensemble_spec.h"
@@ -89,6 +90,16 @@ int main(int argc, char** argv) {
                 " rhs evaluations, " + std::to_string(r.steps) + " steps";
        }},
   };
+  // Issue 12 item 2: the per-figure cost of drawing (OSMesa context warm: the first figure
+  // of a process also pays for loading OSMesa) and of PNG encoding, at most about 10 ms together.
+  const render::FigureSpec f28_figure = runner::PathFigure(f28, runner::SimulateFigure(f28));
+  const render::Image f28_image = render::RenderFigure(f28_figure);  // loads OSMesa, outside the timings
+  items.push_back({"figure28 drawing (1600 x 1000, context warm)", 10, 20, [&f28_figure] {
+                     return std::to_string(render::RenderFigure(f28_figure).rgba.size()) + " bytes of RGBA";
+                   }});
+  items.push_back({"figure28 PNG encoding", 10, 20, [&f28_image] {
+                     return std::to_string(render::EncodePng(f28_image).size()) + " bytes of PNG";
+                   }});
   for (const auto& fig : figures) {
     items.push_back({fig.name + " runs (no rendering)", 300, 10, [&fig] {
                        const runner::PreparedFigure p = runner::PrepareFigure(fig);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <future>
 #include <limits>
 #include <mutex>
 
@@ -381,6 +382,29 @@ FigureLayout Layout(const FigureSpec& spec, const Sizes& z, Font& font) {
 
 // ---- OpenGL ---------------------------------------------------------------------------
 
+// PrepareRenderer's background thread. The object is destroyed at exit, and the destructor of
+// the last future of a std::async blocks: the process waits for the thread instead of
+// unloading libraries under it.
+struct WarmUp {
+  std::mutex mutex;
+  std::shared_future<void> done;  // invalid until PrepareRenderer starts the thread
+};
+WarmUp& TheWarmUp() {
+  static WarmUp warm_up;
+  return warm_up;
+}
+thread_local bool t_in_warm_up = false;  // true on the warm-up thread
+
+void WaitForWarmUp() {
+  WarmUp& w = TheWarmUp();
+  std::shared_future<void> done;
+  {
+    std::lock_guard<std::mutex> lock(w.mutex);
+    done = w.done;
+  }
+  if (done.valid()) done.wait();
+}
+
 // OSMesa contexts are kept for the process and handed to one rendering at a time:
 // creating one costs more than drawing a figure (llvmpipe compiles its shaders with
 // LLVM per context). A lease returns its context to the pool; the contexts of the pool
@@ -409,6 +433,9 @@ class ContextPool {
 
  private:
   OSMesaContext Take() {
+    // PrepareRenderer's thread leaves a warm context in the pool: wait for it rather than
+    // create a second one (the thread itself takes a context too, and must not wait).
+    if (!t_in_warm_up) WaitForWarmUp();
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (!idle_.empty()) {
@@ -719,6 +746,19 @@ void DrawPanelText(const Panel& panel, const PanelLayout& pl, const Sizes& z, Fo
   }
 }
 
+// The smallest figure that draws what a report figure draws (a solid and a dashed series,
+// gridlines, frame, legend, text): its shader variants are those of every figure.
+FigureSpec WarmUpFigure() {
+  FigureSpec spec;
+  spec.width = spec.height = 200;
+  Panel panel;
+  panel.x.title = "x";
+  panel.y.title = "y";
+  panel.series = {{"a", {0, 1, 2}, {0, 1, 0}, false}, {"b", {0, 1, 2}, {1, 0, 1}, true}};
+  spec.panels = {panel};
+  return spec;
+}
+
 }  // namespace
 
 Rgb PaletteColour(std::size_t series_index) {
@@ -758,6 +798,20 @@ Image RenderFigure(const FigureSpec& spec, const RenderOptions& options) {
                        VAlign::kCentre, false, kText, image);
   }
   return image;
+}
+
+void PrepareRenderer() {
+  WarmUp& w = TheWarmUp();
+  std::lock_guard<std::mutex> lock(w.mutex);
+  if (w.done.valid()) return;
+  w.done = std::async(std::launch::async, [] {
+             t_in_warm_up = true;
+             try {
+               RenderFigure(WarmUpFigure());
+             } catch (const std::exception&) {
+               // RenderFigure meets the failure again, and reports it, when a figure is drawn.
+             }
+           }).share();
 }
 
 }  // namespace smc::render

@@ -167,6 +167,15 @@ std::array<double, 2> DataToPixel(const PanelLayout& panel, double x, double y);
 // OSMesa context failure.
 Image RenderFigure(const FigureSpec& spec, const RenderOptions& options = {});
 
+// Starts, on a background thread, what the first figure of a process would otherwise pay
+// for before drawing: loading OSMesa (and LLVM behind it), creating an off-screen context
+// and compiling llvmpipe's shaders (by drawing a small figure, then discarded). A job that
+// will draw calls it before its computation, so that the two overlap; RenderFigure then
+// waits for it to finish instead of doing the same work. Later calls do nothing. Failures
+// are not reported here: RenderFigure meets them and reports them as it does without it.
+// The process waits for the thread at exit.
+void PrepareRenderer();
+
 // Writes image as an 8-bit RGBA PNG with libpng. Throws RenderError naming path
 // when the file cannot be opened or written, or when the image is malformed.
 void WritePng(const Image& image, const std::string& path);

@@ -81,7 +81,7 @@ std::string Scientific(double v) {
 
 JobOutput RunControlLaws(const scenario::Scenario& s, const scenario::ControlLawsSpec& spec) {
   JobOutput out;
-  const compare::Reference ref(s.reference_file);
+  const compare::Reference& ref = s.reference();  // parsed once, at load
   nlohmann::json designs = nlohmann::json::array();
   std::string md;
   report::Table summary({"design", "equations", "Q", "max deviation % (of cells not settled by rounding)",

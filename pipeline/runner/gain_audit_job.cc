@@ -90,7 +90,7 @@ std::string FormatComplex(const std::complex<double>& z, int decimals) {
 
 JobOutput RunGainAudit(const scenario::Scenario& s, const scenario::AuditSpec& spec) {
   JobOutput out;
-  const compare::Reference ref(s.reference_file);
+  const compare::Reference& ref = s.reference();  // parsed once, at load
   const std::vector<int> planes = {kBow, kStern};
   Eigen::MatrixXd Ks_printed(2, 2);
   {

@@ -371,7 +371,7 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
                    periscope::Session& session) {
   JobOutput out;
   const std::string table = "table" + std::to_string(o.table);
-  const compare::Reference ref(s.reference_file);
+  const compare::Reference& ref = s.reference();  // parsed once, at load
   const std::vector<CaseRun> runs = RunCases(s, o, true, session);
   const bool integral = periscope::HasIntegral(o.scheme);
   const bool ff = periscope::HasFeedforward(o.scheme);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -163,7 +164,7 @@ PreparedFigure PrepareFigure(const scenario::Scenario& s, const scenario::Simula
   const scenario::SimulationSpec& spec = f.spec;
   const double F_d = spec.disturbance.F_d_ft_s2, M_d = spec.disturbance.M_d_rad_s2;
   if (!spec.published_eta_crit.empty()) {
-    const compare::Reference ref(s.reference_file);
+    const compare::Reference& ref = s.reference();
     const compare::Printed p = ref.Number(spec.published_eta_crit);
     if (p.present) {
       f.published_eta_crit = p.value;
@@ -634,9 +635,17 @@ JobOutput AssembleFigureReport(const scenario::Scenario& s, const PreparedFigure
 }
 
 JobOutput RunSimulation(const scenario::Scenario& s, const scenario::SimulationSpec& spec) {
+  render::PrepareRenderer();  // OSMesa loads on another core while the runs compute
   const PreparedFigure figure = PrepareFigure(s, spec);
+  // diagram.svg of the loops as run (diagram_job.h), laid out by Graphviz on another thread
+  // while the runs compute and the figure is drawn; appended after the figure's report.
+  JobOutput diagrams;
+  std::future<void> laid_out =
+      std::async(std::launch::async, [&] { AddLoopDiagrams(diagrams, figure, s.name); });
   JobOutput out = AssembleFigureReport(s, figure, SimulateFigure(figure));
-  AddLoopDiagrams(out, figure, s.name);  // diagram.svg of the loops as run (diagram_job.h)
+  laid_out.get();
+  for (const auto& [name, content] : diagrams.files.files()) out.files.Add(name, content);
+  out.markdown += diagrams.markdown;
   return out;
 }
 

@@ -161,8 +161,7 @@ JobOutput RunSteadyState(const scenario::Scenario& s, const scenario::SteadyStat
   lr.eta.assign(lr.planes.size(), 1.0);
   const design::BuiltLaw built = design::BuildLaw(s.model, lr);
   const std::string table = s.compare ? s.compare->table : "";
-  std::unique_ptr<compare::Reference> ref;
-  if (s.compare) ref = std::make_unique<compare::Reference>(s.reference_file);
+  const compare::Reference* ref = s.compare ? &s.reference() : nullptr;  // parsed once, at load
   auto tol = [&](const std::string& key) {
     if (!s.compare) return 0.0;
     auto it = s.compare->tolerance.find(key);

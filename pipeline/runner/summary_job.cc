@@ -96,7 +96,7 @@ std::string ProtocolVerdicts(const scenario::Scenario& s, const scenario::Summar
 JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::SummaryScenario& sc,
                                periscope::Session& session) {
   JobOutput out;
-  const compare::Reference ref(s.reference_file);
+  const compare::Reference& ref = s.reference();  // parsed once, at load
   const std::vector<periscope::Case>& cases = sc.sea.cases;
   const std::size_t nc = cases.size();
 

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "models/model_loader.h"
+#include "pipeline/common/input_error.h"
+#include "pipeline/compare/reference.h"
 #include "pipeline/common/strict_yaml.h"
 
 namespace smc::scenario {
@@ -84,6 +86,7 @@ Kind ParseCommon(YamlMap& root, const std::string& path, Scenario& s) {
     s.reference_file = Relative(path, root.String("reference"));
     if (!fs::exists(s.reference_file))
       root.Fail("reference", "an existing reference file, '" + s.reference_file + "' is missing");
+    s.reference_tables = std::make_shared<const compare::Reference>(s.reference_file);
   } else {
     root.StringOr("reference", "");  // resolved shows that there is none
   }
@@ -122,6 +125,11 @@ std::string ToString(Kind kind) { return KindNames().at(static_cast<std::size_t>
 const nlohmann::json& Scenario::resolved() const {
   static const nlohmann::json empty = nlohmann::json::object();
   return resolved_json ? *resolved_json : empty;
+}
+
+const compare::Reference& Scenario::reference() const {
+  if (!reference_tables) throw InputError(file, "reference", 0, "a reference file with the published tables");
+  return *reference_tables;
 }
 
 Scenario LoadScenario(const std::string& path) {

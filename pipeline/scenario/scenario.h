@@ -29,6 +29,10 @@
 #include "pipeline/scenario/simulation_spec.h"
 #include "pipeline/scenario/steady_state_spec.h"
 
+namespace smc::compare {
+class Reference;  // pipeline/compare/reference.h
+}
+
 namespace smc::scenario {
 
 // In the order of Kind (checked at compile time in scenario.cc).
@@ -42,6 +46,9 @@ struct Scenario {
   std::string file;
   std::string model_file;
   std::string reference_file;  // "" when the scenario has none
+  // reference_file parsed, once, at load (null when there is none): the jobs read the
+  // published numbers from here instead of parsing the file again.
+  std::shared_ptr<const compare::Reference> reference_tables;
   SuboffModel model;
   std::optional<Comparison> compare;
   KindSpec spec;  // the kind's sections, parsed
@@ -49,6 +56,9 @@ struct Scenario {
   Kind kind() const { return static_cast<Kind>(spec.index()); }
   // The scenario as run: the file's keys with every default filled in, paths resolved.
   const nlohmann::json& resolved() const;
+  // The published tables of reference_file; InputError (naming the scenario file and the key
+  // `reference`) when the scenario has none.
+  const compare::Reference& reference() const;
   // The spec of kind T; std::logic_error when the scenario is of another kind.
   template <class T>
   const T& Spec() const {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "pipeline/common/strict_yaml.h"
+#include "pipeline/compare/reference.h"
 #include "pipeline/scenario/scenario.h"
 #include "pipeline/scenario/yaml_defaults.h"
 
@@ -78,15 +79,8 @@ steady::Mode ParseEtaCritMode(YamlMap& map, const std::string& key) {
                                                                        : steady::Mode::kAsPrinted;
 }
 
-bool ReferenceHas(const std::string& file, const std::string& dotted) {
-  YAML::Node node = LoadYamlFile(file);
-  std::stringstream parts(dotted);
-  std::string part;
-  while (std::getline(parts, part, '.')) {
-    if (!node.IsMap() || !node[part]) return false;
-    node = node[part];
-  }
-  return node.IsScalar();
+bool ReferenceHasNumber(const compare::Reference& ref, const std::string& dotted) {
+  return ref.Has(dotted) && ref.At(dotted).IsScalar();
 }
 
 }  // namespace
@@ -117,7 +111,7 @@ SimulationSpec ParseSpec<SimulationSpec>(const Scenario& s, YamlMap& root) {
       spec.published_eta_crit = runs.String("published_eta_crit");
       if (s.reference_file.empty())
         runs.Fail("published_eta_crit", "a top-level 'reference' file that holds it");
-      if (!ReferenceHas(s.reference_file, spec.published_eta_crit))
+      if (!ReferenceHasNumber(s.reference(), spec.published_eta_crit))
         runs.Fail("published_eta_crit",
                   "a dotted key of a number in '" + s.reference_file + "', e.g. table13.eta_crit");
       spec.checked_eta_crit_mode = ParseEtaCritMode(runs, "checked_eta_crit_mode");

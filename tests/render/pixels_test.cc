@@ -55,6 +55,15 @@ TEST(RenderPixelsTest, EveryDrawingPathRendersTheReferencePixels) {
   EXPECT_EQ(Fnv1a(image.rgba), 0x45fbbeb9cfcf98d6ull) << std::hex << Fnv1a(image.rgba);
 }
 
+// PrepareRenderer's thread draws a small figure first, in the context the figure then reuses
+// (each test runs in a process of its own, so here the warm-up is the process's first drawing).
+TEST(RenderPixelsTest, AfterPrepareRendererAFigureHasTheReferencePixels) {
+  PrepareRenderer();
+  PrepareRenderer();  // a second call does nothing
+  const Image image = RenderFigure(EveryDrawingPath());
+  EXPECT_EQ(Fnv1a(image.rgba), 0x45fbbeb9cfcf98d6ull) << std::hex << Fnv1a(image.rgba);
+}
+
 TEST(RenderPixelsTest, ASecondRenderingInTheSameProcessGivesTheSamePixels) {
   const FigureSpec spec = EveryDrawingPath();
   const Image first = RenderFigure(spec);
