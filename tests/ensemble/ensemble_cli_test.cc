@@ -1,5 +1,6 @@
 // `smc_repro ensemble` / `merge` as processes: the same numbers for 1 thread, 2 threads,
-// 3 merged shards and mpirun -np 2; a killed shard resumes without redoing its members.
+// 3 merged shards and mpirun -np 2; a killed shard resumes without redoing its members. Both
+// for stern-plane members and for periscope-depth members in waves.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -15,6 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::ReducedEnsembleYaml;
+using testing::ReducedPeriscopeYaml;
 using testing::TempDir;
 using testing::WriteFile;
 
@@ -37,9 +39,11 @@ std::string Numbers(const fs::path& report) {
   return Read(report / "members.jsonl") + j.at("ensemble").dump() + Read(report / "table.csv");
 }
 
-TEST(EnsembleCli, IdenticalOnThreadsShardsAndMpiRanks) {
-  const fs::path dir = TempDir("cli_split");
-  const std::string s = WriteFile(dir / "s.yaml", ReducedEnsembleYaml(7));
+// Runs `yaml` on 1 thread, 2 threads, 3 shards merged (in any order) and mpirun -np 2, and
+// expects the same numbers from each (issue 10, item 5).
+void ExpectIdenticalOnThreadsShardsAndMpiRanks(const std::string& name, const std::string& yaml) {
+  const fs::path dir = TempDir(name);
+  const std::string s = WriteFile(dir / "s.yaml", yaml);
   ASSERT_EQ(Repro("ensemble --quiet --threads 1 --scenario " + s + " --out " + (dir / "t1").string(), dir / "t1.log"), 0)
       << Read(dir / "t1.log");
   ASSERT_EQ(Repro("ensemble --quiet --threads 2 --scenario " + s + " --out " + (dir / "t2").string(), dir / "t2.log"), 0);
@@ -68,9 +72,13 @@ TEST(EnsembleCli, IdenticalOnThreadsShardsAndMpiRanks) {
   EXPECT_EQ(j["execution"]["workers"], 2);
 }
 
-TEST(EnsembleCli, KilledShardResumesWithoutRedoingMembers) {
-  const fs::path dir = TempDir("cli_resume");
-  const std::string s = WriteFile(dir / "s.yaml", ReducedEnsembleYaml(5));
+// Runs one shard of `members` members of `yaml`, truncates its members file as a kill would
+// (two members finished, the third torn), resumes it, and expects the merged report to equal
+// a fresh run on 2 threads.
+void ExpectKilledShardResumesWithoutRedoingMembers(const std::string& name, const std::string& yaml,
+                                                   int members) {
+  const fs::path dir = TempDir(name);
+  const std::string s = WriteFile(dir / "s.yaml", yaml);
   const std::string args = "ensemble --shard 0/1 --threads 1 --scenario " + s + " --out " + (dir / "a").string();
   ASSERT_EQ(Repro(args, dir / "full.log"), 0) << Read(dir / "full.log");
   const fs::path file = dir / "a/shard-0-of-1.jsonl";
@@ -81,16 +89,35 @@ TEST(EnsembleCli, KilledShardResumesWithoutRedoingMembers) {
   std::getline(lines, header), std::getline(lines, m0), std::getline(lines, m1), std::getline(lines, m2);
   std::ofstream(file, std::ios::trunc) << header << "\n" << m0 << "\n" << m1 << "\n" << m2.substr(0, m2.size() / 2);
   ASSERT_EQ(Repro(args, dir / "resume.log"), 0) << Read(dir / "resume.log");
-  EXPECT_NE(Read(dir / "resume.log").find("resuming: 2 members already done, 3 to run (0 failed"), std::string::npos)
+  EXPECT_NE(Read(dir / "resume.log").find("resuming: 2 members already done, " + std::to_string(members - 2) +
+                                          " to run (0 failed"), std::string::npos)
       << Read(dir / "resume.log");
   ASSERT_EQ(Repro("merge --scenario " + s + " --out " + (dir / "r").string() + " " + file.string(), dir / "m.log"), 0)
       << Read(dir / "m.log");
   ASSERT_EQ(Repro("ensemble --quiet --threads 2 --scenario " + s + " --out " + (dir / "b").string(), dir / "b.log"), 0);
   EXPECT_EQ(Numbers(dir / "r"), Numbers(dir / "b"));
+}
+
+TEST(EnsembleCli, IdenticalOnThreadsShardsAndMpiRanks) {
+  ExpectIdenticalOnThreadsShardsAndMpiRanks("cli_split", ReducedEnsembleYaml(7));
+}
+
+// The same for periscope-depth members in waves (two-plane designs, a sea per member).
+TEST(EnsembleCli, PeriscopeMembersIdenticalOnThreadsShardsAndMpiRanks) {
+  ExpectIdenticalOnThreadsShardsAndMpiRanks("cli_split_periscope", ReducedPeriscopeYaml(4));
+}
+
+TEST(EnsembleCli, KilledShardResumesWithoutRedoingMembers) {
+  ExpectKilledShardResumesWithoutRedoingMembers("cli_resume", ReducedEnsembleYaml(5), 5);
   // A members file of another run is refused, not mixed in.
+  const fs::path dir = std::filesystem::temp_directory_path() / "smc_ensemble_cli_resume";
   const std::string other = WriteFile(dir / "o.yaml", ReducedEnsembleYaml(5, "blanket: 0.1"));
   EXPECT_EQ(Repro("ensemble --shard 0/1 --scenario " + other + " --out " + (dir / "a").string(), dir / "o.log"), 2);
   EXPECT_NE(Read(dir / "o.log").find("another run"), std::string::npos) << Read(dir / "o.log");
+}
+
+TEST(EnsembleCli, KilledPeriscopeShardResumesWithoutRedoingMembers) {
+  ExpectKilledShardResumesWithoutRedoingMembers("cli_resume_periscope", ReducedPeriscopeYaml(4), 4);
 }
 
 // Members whose integration failed (here: too many steps) are kept with their status and

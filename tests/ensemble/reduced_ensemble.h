@@ -45,6 +45,28 @@ ensemble:
 )";
 }
 
+// A small periscope-depth ensemble (pipeline/ensemble/periscope_members.h): ss3_head with the
+// calibrated scales of Tables 15-18, each member in its own sea, 60-s runs, a nominal and a
+// 20 % case, two designs that need no optimisation (Table 15's printed optimum, Table 18's
+// initial full-state LQR): a member costs milliseconds, the calibration about a second.
+inline std::string ReducedPeriscopeYaml(int members) {
+  const std::string root = SMC_SOURCE_ROOT;
+  return "name: ens_periscope_test\nkind: ensemble\ndescription: test\nmodel: " + root +
+         "/models/suboff_6kt.yaml\n"
+         "ensemble:\n  members: " + std::to_string(members) + "\n  full_size_members: 1000\n  seed: 11\n"
+         "  periscope:\n    summary_from: " + root + "/scenarios/table18.yaml\n    case: ss3_head\n"
+         "    protocol: {z_cmd_ft: 55.0, start: trimmed, settle_s: 20, t_end_s: 60, sample_dt_s: 0.5,\n"
+         "               rtol: 1.0e-6, max_step_s: 0.5}\n"
+         "  metrics: {window_from_s: 20, within_band_ft: 1.0, within_required_fraction: 0.95,\n"
+         "            broach_depth_ft: 45, settle_window_s: 20, settle_band_ft: 0.05, divergence_ft: 1000}\n"
+         "  cases:\n"
+         "    - {label: nominal, spread: {distribution: normal, blanket: 0.0}}\n"
+         "    - {label: spread, spread: {distribution: normal, blanket: 0.2}}\n"
+         "  designs:\n"
+         "    - {label: T15 printed, mimo: {table: 15, design: printed_optimised}}\n"
+         "    - {label: full_state, mimo: {table: 18, scheme: full_state, design: initial}}\n";
+}
+
 inline std::filesystem::path TempDir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("smc_ensemble_" + name);
   std::filesystem::remove_all(dir);
