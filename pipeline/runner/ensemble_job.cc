@@ -568,9 +568,10 @@ void AddEnsembleSpeed(JobOutput& out, std::uint64_t members_run, std::uint64_t r
   out.markdown += "\n" + sentence + "\n";
 }
 
-JobOutput RunEnsemble(const scenario::Scenario& s, const scenario::EnsembleSpec& parsed) {
+JobOutput RunEnsemble(const scenario::Scenario& s, const scenario::EnsembleSpec& parsed,
+                      periscope::Session& session) {
   scenario::EnsembleSpec spec = parsed;
-  ResolvePeriscopeEnsemble(s, spec);
+  ResolvePeriscopeEnsemble(s, spec, session);
   const ensemble::PreparedEnsemble e = ensemble::PrepareEnsemble(spec.plan);
   if (!e.ok()) {
     JobOutput out;

@@ -33,7 +33,8 @@ Loaded Load(const std::string& file, long long members_override) {
   if (l.s.kind() != scenario::Kind::kEnsemble)
     throw InputError(file, "kind", 0, "kind ensemble for `smc_repro ensemble` / `merge`");
   l.spec = l.s.Spec<scenario::EnsembleSpec>();
-  ResolvePeriscopeEnsemble(l.s, l.spec);
+  periscope::Session session;  // this command's (one scenario)
+  ResolvePeriscopeEnsemble(l.s, l.spec, session);
   if (members_override < 0) throw InputError(file, "--members", 0, "a positive member count");
   if (members_override > 0) {
     l.spec.plan.members = static_cast<std::uint64_t>(members_override);

@@ -27,7 +27,7 @@ JobOutput RunKind(const scenario::Scenario& s, periscope::Session& session) {
           [&](const ApproachScenario& spec) { return RunApproach(s, spec, session); },
           [&](const OptimisationScenario& spec) { return RunOptimisation(s, spec, session); },
           [&](const SummaryScenario& spec) { return RunComparisonSummary(s, spec, session); },
-          [&](const EnsembleSpec& spec) { return RunEnsemble(s, spec); },
+          [&](const EnsembleSpec& spec) { return RunEnsemble(s, spec, session); },
           [&](const DiagramSpec& spec) { return RunBlockDiagram(s, spec, session); },
       },
       s.spec);

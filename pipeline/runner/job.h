@@ -43,7 +43,8 @@ JobOutput RunOptimisation(const scenario::Scenario& s, const scenario::Optimisat
                           periscope::Session& session);  // optimisation_job.cc (Tables 15-17, Figures 37-39)
 JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::SummaryScenario& spec,
                                periscope::Session& session);  // summary_job.cc (Table 18)
-JobOutput RunEnsemble(const scenario::Scenario& s, const scenario::EnsembleSpec& spec);  // ensemble_job.cc (issue 10)
+JobOutput RunEnsemble(const scenario::Scenario& s, const scenario::EnsembleSpec& spec,
+                      periscope::Session& session);  // ensemble_job.cc (issue 10)
 JobOutput RunBlockDiagram(const scenario::Scenario& s, const scenario::DiagramSpec& spec,
                           periscope::Session& session);  // diagram_job.cc (Figures 27, 34)
 

@@ -65,17 +65,17 @@ Resolved FromFullState(const scenario::Scenario& s, const scenario::PeriscopeEns
 
 }  // namespace
 
-void ResolvePeriscopeEnsemble(const scenario::Scenario& s, scenario::EnsembleSpec& spec) {
+void ResolvePeriscopeEnsemble(const scenario::Scenario& s, scenario::EnsembleSpec& spec,
+                              periscope::Session& session) {
   scenario::PeriscopeEnsembleSpec& p = spec.periscope;
   if (!p.enabled) return;
   // The calibrated sea: that of the Table 15 initial design of the case (as every table).
   const scenario::OptimisationScenario& t15 = p.summary.sources[0];
   const std::size_t j = CaseIndex(t15.sea, p.case_name, s.file);
-  // A session of its own (the ensemble jobs are not given the command's): the calibration and
-  // optima are computed here, deterministically, as the table jobs compute them.
-  periscope::Session session;
-  const periscope::CaseOptimum sea = Optimum(s, t15.sea, p.case_name, t15.initial[j], t15.setup, session);
-  p.setup.sea.scales = sea.sea.spec.scales;
+  // The calibration alone (no optimisation: the scales are those of CalibrateAndOptimise).
+  const periscope::SeaCase sea = session.Sea(s.model, t15.sea.cases[j]);
+  p.setup.sea.scales =
+      session.CalibrationOf(s.model, sea, scenario::CaseCalibrationOf(t15.sea, p.case_name)).scales;
   auto setup = std::make_shared<ensemble::PeriscopeSetup>(p.setup);
   spec.plan.periscope = setup;
   for (std::size_t d = 0; d < spec.plan.designs.size(); ++d) {

@@ -4,15 +4,19 @@
 // (CalibrateAndOptimise on the Table 15 initial design of the case: the same calibration, cached
 // per process, as the table jobs) and every design's two-plane values from the table scenarios
 // it names: the printed initial and optimised designs (scenario inputs), the pipeline's own
-// optima of Tables 15-17 and of the full-state rows of Table 18 (computed once per process and
+// optima of Tables 15-17 and of the full-state rows of Table 18 (computed once per session and
 // shared with those tables' jobs), or a declared design. Designs are on the nominal model.
-// Does nothing for a stern-plane ensemble.
+// Only the calibration is computed for the sea (no optimisation unless a design is
+// `optimised`). Does nothing for a stern-plane ensemble.
+#include "pipeline/periscope/session.h"
 #include "pipeline/scenario/ensemble_spec.h"
 
 namespace smc::runner {
 
 // Throws InputError naming the scenario when a named design does not exist (e.g. a table
-// without printed optimised designs).
-void ResolvePeriscopeEnsemble(const scenario::Scenario& s, scenario::EnsembleSpec& spec);
+// without printed optimised designs). `session`: the command's (runner/job.h), so that
+// `reproduce` calibrates and optimises once for the tables and the ensembles.
+void ResolvePeriscopeEnsemble(const scenario::Scenario& s, scenario::EnsembleSpec& spec,
+                              periscope::Session& session);
 
 }  // namespace smc::runner
