@@ -1,3 +1,3 @@
 # smc_repro diff: report trees compared cell by cell (docs/report_diff.md).
 add_library(smc_diff cells.cc diff_command.cc published_summary.cc report_diff.cc tolerance.cc tree_io.cc)
-target_link_libraries(smc_diff PUBLIC smc_common nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11)
+target_link_libraries(smc_diff PUBLIC smc_common nlohmann_json::nlohmann_json)

@@ -1,6 +1,5 @@
 #include "pipeline/diff/diff_command.h"
 
-#include <CLI/CLI.hpp>
 #include <ostream>
 
 #include "pipeline/common/input_error.h"
@@ -23,13 +22,5 @@ int RunDiff(const std::vector<std::string>& trees, bool published, std::ostream&
   out << FormatDiff(d);
   return d.Equal() ? 0 : 1;
 }
-
-DiffCommand::DiffCommand(CLI::App& app) {
-  command_ = app.add_subcommand("diff", "compare two report trees cell by cell (exit 1 on a change)");
-  command_->add_option("trees", trees_, "OLD NEW report folders (one or two with --published)")->expected(1, 2);
-  command_->add_flag("--published", published_, "per report, the cells outside tolerance against the thesis");
-}
-
-bool DiffCommand::Chosen() const { return command_->parsed(); }
 
 }  // namespace smc::diff

@@ -1,5 +1,6 @@
 #pragma once
-// The `diff` subcommand of smc_repro (the runner adds it with one line):
+// The `diff` subcommand of smc_repro (its command line: diff_cli.h, which the runner adds with
+// one line):
 //   smc_repro diff OLD NEW               every changed cell; exit 0 equal, 1 changed
 //   smc_repro diff --published TREE [NEW]  per report, the cells outside tolerance against
 //                                          the thesis (exit 0)
@@ -9,25 +10,9 @@
 #include <string>
 #include <vector>
 
-namespace CLI {
-class App;
-}
-
 namespace smc::diff {
 
 // The whole command without the command line: what `Run` does with its parsed arguments.
 int RunDiff(const std::vector<std::string>& trees, bool published, std::ostream& out);
-
-class DiffCommand {
- public:
-  explicit DiffCommand(CLI::App& app);  // adds the subcommand to `app`
-  bool Chosen() const;
-  int Run(std::ostream& out) const { return RunDiff(trees_, published_, out); }
-
- private:
-  CLI::App* command_ = nullptr;
-  std::vector<std::string> trees_;
-  bool published_ = false;
-};
 
 }  // namespace smc::diff

@@ -3,4 +3,6 @@ add_library(smc_render figure.cc osmesa_api.cc png_io.cc text.cc)
 list(GET OSMESA_LINK_LIBRARIES 0 osmesa_library)
 target_include_directories(smc_render PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_compile_definitions(smc_render PRIVATE SMC_OSMESA_LIBRARY="${osmesa_library}")
-target_link_libraries(smc_render PRIVATE Freetype::Freetype PNG::PNG ${CMAKE_DL_LIBS})
+# PNG: written with zlib (png_io.cc), read with libpng.
+find_package(ZLIB REQUIRED)
+target_link_libraries(smc_render PRIVATE Freetype::Freetype PNG::PNG ZLIB::ZLIB ${CMAKE_DL_LIBS})

@@ -14,7 +14,7 @@
 
 #include "pipeline/common/input_error.h"
 #include "pipeline/common/parallel_map.h"
-#include "pipeline/diff/diff_command.h"
+#include "pipeline/diff/diff_cli.h"
 #include "pipeline/report/report_dir.h"
 #include "pipeline/runner/cli_outcome.h"
 #include "pipeline/runner/ensemble_job.h"

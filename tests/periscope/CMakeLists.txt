@@ -1,8 +1,4 @@
-smc_add_test(periscope_test periscope_test.cc LIBS smc_periscope smc_scenario smc_models)
-smc_add_test(calibration_test calibration_test.cc LIBS smc_periscope smc_scenario smc_models)
-smc_add_test(optimise_design_test optimise_design_test.cc LIBS smc_periscope smc_models)
-smc_add_test(realisation_spread_test realisation_spread_test.cc LIBS smc_periscope smc_models)
-smc_add_test(search_protocol_test search_protocol_test.cc LIBS smc_periscope smc_models)
-smc_add_test(calibration_modes_test calibration_modes_test.cc LIBS smc_periscope smc_models)
-smc_add_test(replicates_test replicates_test.cc LIBS smc_periscope smc_models)
-smc_add_test(session_test session_test.cc LIBS smc_periscope smc_models)
+# One test program for the periscope stage (one link instead of eight; issue 9, item 6).
+smc_add_test(periscope_test periscope_test.cc calibration_test.cc optimise_design_test.cc
+             realisation_spread_test.cc search_protocol_test.cc calibration_modes_test.cc
+             replicates_test.cc session_test.cc LIBS smc_periscope smc_scenario smc_models)

@@ -248,6 +248,25 @@ TEST(RenderTest, WritePngWritesAFileThatLibpngReadsBack) {
   std::remove(path.c_str());
 }
 
+// A figure is opaque and is written as RGB; an image with transparent pixels keeps its alpha
+// (RGBA), every byte of it, rows of odd width included.
+TEST(RenderTest, EncodePngKeepsTheAlphaOfAnImageThatIsNotOpaque) {
+  Image image{7, 5, PixelBytes(7 * 5 * 4)};
+  for (std::size_t i = 0; i < image.rgba.size(); ++i) image.rgba[i] = static_cast<uint8_t>(37 * i + 11);
+  const std::string path = testing::TempDir() + "/render_test_alpha.png";
+  WritePng(image, path);
+  const Image back = ReadPng(path);
+  std::remove(path.c_str());
+  EXPECT_EQ(back.width, 7);
+  EXPECT_EQ(back.height, 5);
+  EXPECT_TRUE(back.rgba == image.rgba);
+  Image opaque = image;
+  for (std::size_t i = 3; i < opaque.rgba.size(); i += 4) opaque.rgba[i] = 255;
+  const std::string rgb = EncodePng(opaque), rgba = EncodePng(image);
+  EXPECT_EQ(static_cast<int>(rgb[25]), 2) << "colour type RGB";
+  EXPECT_EQ(static_cast<int>(rgba[25]), 6) << "colour type RGBA";
+}
+
 TEST(RenderTest, WritePngNamesThePathItCannotWrite) {
   const Image image{4, 4, PixelBytes(64, 255)};
   try {
