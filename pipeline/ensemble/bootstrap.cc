@@ -61,22 +61,31 @@ BootstrapIntervals Bootstrap(const std::vector<double>& values, const BootstrapW
   std::vector<std::size_t> have;  // members with a number
   for (std::size_t i = 0; i < values.size(); ++i)
     if (!std::isnan(values[i])) have.push_back(i);
-  std::vector<double> means, sds;
-  means.reserve(weights.resamples);
-  sds.reserve(weights.resamples);
-  for (std::size_t b = 0; b < weights.resamples; ++b) {
-    double w_sum = 0.0, wx = 0.0;
-    for (std::size_t i : have) {
-      const double w = weights.at(i, b);
-      w_sum += w;
-      wx += w * values[i];
+  // Member by member over the resamples (the weights are stored [member][resample], so the
+  // walk is sequential); each resample's sums still run over the members in order.
+  const std::size_t nb = weights.resamples;
+  std::vector<double> w_sum(nb, 0.0), wx(nb, 0.0), ss(nb, 0.0), mean(nb);
+  for (std::size_t i : have) {
+    const std::uint8_t* w = &weights.w[i * nb];
+    const double x = values[i];
+    for (std::size_t b = 0; b < nb; ++b) {
+      w_sum[b] += w[b];
+      wx[b] += w[b] * x;
     }
-    if (w_sum < 2.0) continue;
-    const double mean = wx / w_sum;
-    double ss = 0.0;
-    for (std::size_t i : have) ss += weights.at(i, b) * (values[i] - mean) * (values[i] - mean);
-    means.push_back(mean);
-    sds.push_back(std::sqrt(ss / (w_sum - 1.0)));
+  }
+  for (std::size_t b = 0; b < nb; ++b) mean[b] = wx[b] / w_sum[b];
+  for (std::size_t i : have) {
+    const std::uint8_t* w = &weights.w[i * nb];
+    const double x = values[i];
+    for (std::size_t b = 0; b < nb; ++b) ss[b] += w[b] * (x - mean[b]) * (x - mean[b]);
+  }
+  std::vector<double> means, sds;
+  means.reserve(nb);
+  sds.reserve(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (w_sum[b] < 2.0) continue;  // resamples with W_b < 2 are left out
+    means.push_back(mean[b]);
+    sds.push_back(std::sqrt(ss[b] / (w_sum[b] - 1.0)));
   }
   BootstrapIntervals out;
   out.resamples = means.size();
