@@ -3,7 +3,9 @@
 // process time (CPU of all threads, getrusage) per repetition is printed.
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <functional>
 #include <string>
@@ -15,6 +17,7 @@
 #include "pipeline/ensemble/ensemble.h"
 #include "pipeline/periscope/replicates.h"
 #include "pipeline/render/figure.h"
+#include "pipeline/runner/ensemble_job.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/runner/simulation_job.h"
 #include "pipeline/scenario/ensemble_spec.h"
@@ -139,44 +142,77 @@ int main(int argc, char** argv) {
                      }});
   }
   // Issue 10: 10^4 stern-plane members of robustness_stern's first case and design (1000 s
-  // each) on 2 threads; the target is 2 s wall on 2 cores, i.e. 4 s of process time.
+  // each) on 2 threads; the target is 2 s wall on 2 cores, i.e. 4 s of process time. Five
+  // runs: the median and the least wall time, the CPU per run and the load average (the
+  // machine is shared: wall time above CPU / 2 is other processes' load).
   const scenario::Scenario stern = Load("robustness_stern");
-  items.push_back({"1e4 stern-plane ensemble members, 2 threads", 4000, 1, [&stern] {
-                     scenario::EnsembleSpec spec = stern.Spec<scenario::EnsembleSpec>();
-                     spec.plan.cases.resize(1);
-                     spec.plan.designs.resize(1);
-                     spec.plan.members = 10000;
-                     spec.plan.member_critical_gain = false;
-                     const auto e = ensemble::PrepareEnsemble(spec.plan);
+  scenario::EnsembleSpec stern_spec = stern.Spec<scenario::EnsembleSpec>();
+  stern_spec.plan.cases.resize(1);
+  stern_spec.plan.designs.resize(1);
+  stern_spec.plan.members = 10000;
+  stern_spec.plan.member_critical_gain = false;
+  const ensemble::PreparedEnsemble stern_e = ensemble::PrepareEnsemble(stern_spec.plan);
+  std::vector<ensemble::MemberResult> stern_members;
+  items.push_back({"1e4 stern-plane ensemble members, 2 threads", 4000, 5, [&] {
+                     static std::vector<double> walls;
+                     const double c0 = ProcessSeconds();
                      const auto w0 = std::chrono::steady_clock::now();
-                     const auto m = ensemble::RunMembers(e, 0, spec.plan.members, 2);
-                     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-                     return "wall " + std::to_string(wall) + " s (target 2 s), " +
-                            std::to_string(m.size()) + " members";
+                     stern_members = ensemble::RunMembers(stern_e, 0, stern_spec.plan.members, 2);
+                     walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
+                     const double cpu = ProcessSeconds() - c0;
+                     std::vector<double> w = walls;
+                     std::sort(w.begin(), w.end());
+                     double load[1] = {0.0};
+                     getloadavg(load, 1);
+                     char d[256];
+                     std::snprintf(d, sizeof d,
+                                   "wall median %.3f s, least %.3f s of %zu runs (target 2 s); CPU %.3f s "
+                                   "(%.0f members/s/core); load average %.1f; %zu members",
+                                   w[w.size() / 2], w.front(), w.size(), cpu, 1e4 / cpu, load[0],
+                                   stern_members.size());
+                     return std::string(d);
                    }});
-  // Issue 10: periscope-depth members in waves, each in its own sea realisation (its wave field
-  // built per member), Table 15's optimised ss3_head design over the 400-s reporting protocol,
-  // on 2 threads, with the vectorised wave loads (and, for comparison, the libm ones). 500
-  // members are run and 10^4 projected: the target is 60 s wall for 10^4 on 2 cores, i.e. 6 s
-  // of process time for these 500.
-  for (const bool vectorised : {true, false})
-    items.push_back({std::string("5e2 periscope wave members, ") + (vectorised ? "vectorised" : "libm") +
-                         " loads, 2 threads",
-                     6000, 1, [vectorised, &session] {
+  // The harness of those 10^4 members: aggregates (bootstrap, quantiles, running means),
+  // figures, table.md, members.jsonl and result.json in memory (what `smc_repro ensemble`
+  // adds to the members' own time before writing).
+  items.push_back({"1e4 stern-plane members: report assembly", 1000, 1, [&] {
+                     if (stern_members.empty())
+                       stern_members = ensemble::RunMembers(stern_e, 0, stern_spec.plan.members, 2);
+                     const runner::JobOutput o =
+                         runner::AssembleEnsembleReport(stern, stern_spec, stern_e, stern_members);
+                     return o.summary;
+                   }});
+  // Issue 10: periscope-depth members in waves, each in its own sea, Table 15's optimised
+  // ss3_head design over the 400-s reporting protocol, on 2 threads: the libm loads of the
+  // committed reports, then the declared speed choices of ensemble::PeriscopeSetup
+  // (wave_loads: vectorised; sea_redraw: phases, one shared table). 200 members are run and
+  // 10^4 projected: the target is 60 s wall for 10^4 on 2 cores, i.e. 2.4 s of process time
+  // for these 200.
+  struct WaveChoice {
+    const char* name;
+    bool vectorised, phases_only;
+  };
+  for (const WaveChoice c : {WaveChoice{"libm loads", false, false}, WaveChoice{"vectorised loads", true, false},
+                             WaveChoice{"vectorised, phases only", true, true}})
+    items.push_back({std::string("2e2 periscope wave members, ") + c.name + ", 2 threads", 2400, 1, [c, &session] {
                        const scenario::Scenario sc = Load("table15");
                        const scenario::OptimisationScenario& o = sc.Spec<scenario::OptimisationScenario>();
                        const periscope::CaseOptimum opt = session.CalibrateAndOptimise(
                            sc.model, o.sea.cases[0], scenario::CaseCalibrationOf(o.sea, o.sea.cases[0].name),
                            o.initial[0], o.setup);
                        const bench::WaveEnsembleTiming t =
-                           bench::TimeWaveMembers(sc.model, opt.sea, opt.optimum->optimised,
-                                                  o.setup.reporting, 500, 2, 20261215, vectorised);
-                       char d[256];
+                           bench::TimeWaveMembers(sc.model, opt.sea, opt.optimum->optimised, o.setup.reporting,
+                                                  200, 2, 20261215, c.vectorised, c.phases_only);
+                       double load[1] = {0.0};
+                       getloadavg(load, 1);
+                       char d[320];
                        std::snprintf(d, sizeof d,
-                                     "wall %.2f s, 1e4 projected %.1f s (target 60 s); %.1f members/s/core; "
-                                     "%.0f rhs calls per member; max |theta| %.1f deg; %d not ok",
-                                     t.wall_s, t.ProjectedWallS(10000), t.members / t.process_s,
-                                     t.rhs_per_member, t.max_pitch_deg, t.failed);
+                                     "wall %.2f s, CPU %.2f s; 1e4 projected %.1f s wall on 2 free cores "
+                                     "(CPU / 2; target 60 s), %.1f s at this wall; %.1f members/s/core; "
+                                     "%.0f rhs calls per member; max |theta| %.1f deg; %d not ok; load %.1f",
+                                     t.wall_s, t.process_s, t.process_s * 1e4 / t.members / 2.0,
+                                     t.ProjectedWallS(10000), t.members / t.process_s, t.rhs_per_member,
+                                     t.max_pitch_deg, t.failed, load[0]);
                        return std::string(d);
                      }});
   // Issue 11: the cost of one replicate search of the study (replicates.h), Table 15 ss3_head in

@@ -9,7 +9,7 @@
 #include <thread>
 #include <vector>
 
-#include "pipeline/ensemble/member_stream.h"
+#include "pipeline/ensemble/periscope_members.h"
 
 namespace smc::bench {
 namespace {
@@ -25,23 +25,20 @@ double ProcessSeconds() {
 WaveEnsembleTiming TimeWaveMembers(const SuboffModel& model, const periscope::SeaCase& sea,
                                    const periscope::Design& design,
                                    const periscope::Protocol& protocol, int members, int threads,
-                                   unsigned long long seed, bool vectorised_loads) {
+                                   unsigned long long seed, bool vectorised_loads, bool phases_only) {
+  ensemble::PeriscopeSetup setup;
+  setup.sea = sea.spec;
+  setup.protocol = protocol;
+  setup.vectorised_loads = vectorised_loads;
+  setup.phases_only = phases_only;
   std::atomic<long> rhs{0};
   std::atomic<int> failed{0};
   std::vector<double> max_pitch(static_cast<std::size_t>(threads), 0.0);
+  std::shared_ptr<const waves::WaveField> base;
   auto run = [&](int first) {
     for (int i = first; i < members; i += threads) {
-      periscope::Case spec = sea.spec;
-      spec.realisation.seed =
-          ensemble::MemberStream(seed, static_cast<std::uint64_t>(i), ensemble::Stream::kSea).Bits();
-      waves::WaveFieldOptions o;  // as periscope::BuildWaveField, with the vectorised loads
-      o.heading_deg = spec.heading_deg;
-      o.realisation = spec.realisation;
-      o.slowly_varying_suction = spec.slowly_varying_suction;
-      o.vectorised_loads = vectorised_loads;
-      const periscope::SeaCase member{
-          spec, std::make_shared<const waves::WaveField>(
-                    model, waves::SeaStateByNumber(spec.sea_state), o)};
+      const periscope::SeaCase member =
+          ensemble::MemberSea(model, setup, seed, static_cast<std::uint64_t>(i), base);
       const periscope::Evaluation e = periscope::Evaluate(model, member, design, protocol);
       rhs += e.rhs_evaluations;
       if (!e.ok()) ++failed;
@@ -51,6 +48,7 @@ WaveEnsembleTiming TimeWaveMembers(const SuboffModel& model, const periscope::Se
   };
   const double p0 = ProcessSeconds();
   const auto w0 = std::chrono::steady_clock::now();
+  base = ensemble::PhaseBaseField(model, setup);  // timed: its table is built by the members
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t) pool.emplace_back(run, t);
   for (std::thread& t : pool) t.join();

@@ -3,8 +3,8 @@
 // Each member is Table 15's ss3_head case (its calibrated wave scales) in its own sea
 // realisation, the seed drawn from the member's sea stream (ensemble::Stream::kSea, keyed on
 // (seed, member)), run with the optimised Table 15 design over the reporting protocol
-// (400 s). Building the member's wave field (the table blocks its pitch needs) is part of the
-// member's cost.
+// (400 s). Building the member's wave field (the table blocks its pitch needs, or with
+// phases_only the shared table's) is part of the member's cost.
 #include <string>
 
 #include "models/suboff_model.h"
@@ -24,10 +24,11 @@ struct WaveEnsembleTiming {
 };
 
 // Runs `members` members (0 .. members-1) of seed `seed` on `threads` threads, each member's
-// wave field with waves::WaveFieldOptions::vectorised_loads as given.
+// sea as an ensemble member's (ensemble::MemberSea) with the declared speed choices
+// vectorised_loads and phases_only of ensemble::PeriscopeSetup.
 WaveEnsembleTiming TimeWaveMembers(const SuboffModel& model, const periscope::SeaCase& sea,
                                    const periscope::Design& design,
                                    const periscope::Protocol& protocol, int members, int threads,
-                                   unsigned long long seed, bool vectorised_loads);
+                                   unsigned long long seed, bool vectorised_loads, bool phases_only);
 
 }  // namespace smc::bench

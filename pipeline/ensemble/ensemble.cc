@@ -153,7 +153,7 @@ MemberResult RunPeriscopeMember(const PreparedEnsemble& e, std::uint64_t member)
   const EnsemblePlan& plan = e.plan;
   MemberResult out;
   out.member = member;
-  const periscope::SeaCase sea = MemberSea(plan.nominal, *plan.periscope, plan.seed, member);
+  const periscope::SeaCase sea = MemberSea(plan.nominal, *plan.periscope, plan.seed, member, e.phase_base);
   out.sea_seed = sea.spec.realisation.seed;
   for (std::size_t c = 0; c < plan.cases.size(); ++c) {
     const MemberPlant plant =
@@ -224,6 +224,7 @@ PreparedEnsemble PrepareEnsemble(const EnsemblePlan& plan) {
     for (const DesignSpec& d : plan.designs) row.push_back(Prepare(plan, c, d));
     e.designs.push_back(std::move(row));
   }
+  if (plan.periscope) e.phase_base = PhaseBaseField(plan.nominal, *plan.periscope);
   return e;
 }
 

@@ -77,6 +77,9 @@ struct PreparedDesign {
 struct PreparedEnsemble {
   EnsemblePlan plan;
   std::vector<std::vector<PreparedDesign>> designs;  // [case][design]
+  // A periscope ensemble whose members draw only phases: the field whose table they share
+  // (periscope_members.h PhaseBaseField); null otherwise.
+  std::shared_ptr<const waves::WaveField> phase_base;
   bool ok() const;
   std::string Failures() const;  // one sentence per failed design
 };

@@ -27,6 +27,7 @@
 //                    wave band) for approach members.
 // A run that leaves the model's range (|theta| >= envelope_pitch_deg) counts as diverged.
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "pipeline/periscope/approach.h"
@@ -37,6 +38,19 @@ namespace smc::ensemble {
 struct PeriscopeSetup {
   periscope::Case sea;           // calibrated scales; realisation.seed replaced per member
   bool sea_per_member = true;
+  // Declared speed choices (issue 10, item 7; scenario keys wave_loads and sea_redraw). Both
+  // false for the committed reports.
+  //   vectorised_loads  the members' wave loads by the array kernels (waves::WaveFieldOptions::
+  //                     vectorised_loads: within 1e-13 of each load's scale of the libm sum,
+  //                     but a member's run is chaotic to such last-bit changes, so its samples
+  //                     move; the ensemble's statistics are a different sample of the same law);
+  //   phases_only       with sea_per_member: member i keeps the case's frequencies and draws
+  //                     only its phases (those of realisation MemberSeaSeed(seed, i)), so every
+  //                     member shares the case's table of station integrals (WaveField::
+  //                     WithPhases) instead of building its own; a random-phase sea on fixed
+  //                     (jittered once) frequencies instead of frequencies redrawn per member.
+  bool vectorised_loads = false;
+  bool phases_only = false;
   periscope::Protocol protocol;  // station keeping (and the envelope of both protocols)
   bool approach = false;         // the depth step of approach_spec instead
   periscope::ApproachSpec approach_spec;
@@ -45,10 +59,17 @@ struct PeriscopeSetup {
 // The member's realisation seed (never 0): from Stream::kSea of (seed, member).
 std::uint64_t MemberSeaSeed(std::uint64_t seed, std::uint64_t member);
 
-// The member's sea (its wave field built here: 40-100 ms), or the case's own realisation
-// when !setup.sea_per_member.
+// The wave field every member of a phases_only setup shares the table of: the case's own
+// realisation (null unless setup.sea_per_member && setup.phases_only).
+std::shared_ptr<const waves::WaveField> PhaseBaseField(const SuboffModel& nominal,
+                                                       const PeriscopeSetup& setup);
+
+// The member's sea (its wave field built here: 40-100 ms; with phases_only, `phase_base`'s
+// field with the member's phases, sharing its table), or the case's own realisation when
+// !setup.sea_per_member.
 periscope::SeaCase MemberSea(const SuboffModel& nominal, const PeriscopeSetup& setup,
-                             std::uint64_t seed, std::uint64_t member);
+                             std::uint64_t seed, std::uint64_t member,
+                             const std::shared_ptr<const waves::WaveField>& phase_base = nullptr);
 
 // The closed loop of `design` designed on `nominal` in `sea` under the setup's protocol (no
 // simulation); !ok with the sentence when the design cannot be built.

@@ -44,11 +44,16 @@ std::vector<Case> ChapterCases(const waves::RealisationOptions& realisation,
   return out;
 }
 
-std::shared_ptr<const waves::WaveField> BuildWaveField(const SuboffModel& model, const Case& c) {
+waves::WaveFieldOptions WaveFieldOptionsOf(const Case& c) {
   waves::WaveFieldOptions o;
   o.heading_deg = c.heading_deg;
   o.realisation = c.realisation;
   o.slowly_varying_suction = c.slowly_varying_suction;
+  return o;
+}
+
+std::shared_ptr<const waves::WaveField> BuildWaveField(const SuboffModel& model, const Case& c) {
+  const waves::WaveFieldOptions o = WaveFieldOptionsOf(c);
   // A build of many components is long: its progress goes to stderr (progress.h: silent for
   // the first second, then a live line on a terminal, one line per quarter elsewhere).
   TaskProgress progress(ProgressBoard::For(stderr),

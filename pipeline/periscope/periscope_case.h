@@ -39,5 +39,7 @@ Case CaseByName(const std::string& name);
 // The case's wave field with unit scales (the scales are applied by TrimWaveDisturbance).
 // Construction costs some 40-100 ms: build it once per case and share it (immutable).
 std::shared_ptr<const waves::WaveField> BuildWaveField(const SuboffModel& model, const Case& c);
+// The wave-field options BuildWaveField uses for the case (heading, realisation, second order).
+waves::WaveFieldOptions WaveFieldOptionsOf(const Case& c);
 
 }  // namespace smc::periscope

@@ -251,6 +251,14 @@ std::string PeriscopeDesignsMarkdown(const ensemble::EnsemblePlan& plan) {
                                        "`sea_seed` in members.jsonl), the same for every design and case"
                                      : "every member in the case's own realisation (seed " +
                                            std::to_string(sea.realisation.seed) + ")") + ". ";
+  // The declared speed choices (periscope_members.h), stated only when taken.
+  if (p.sea_per_member && p.phases_only)
+    md += "Members redraw only the phases: every member keeps the frequencies of the case's "
+          "realisation (seed " + std::to_string(sea.realisation.seed) + ") and takes the phases of "
+          "its own (`sea_redraw: phases`; one table of station integrals for all). ";
+  if (p.vectorised_loads)
+    md += "Wave loads by the vectorised kernels (`wave_loads: vectorised`; within 1e-13 of each "
+          "load's scale of the libm sum, a different sample of the same runs, docs/rebuilt.md). ";
   if (p.approach) {
     const periscope::ApproachSpec& a = p.approach_spec;
     md += "Approach (Figures 35-36): commanded depth " + FormatNumber(a.start_depth_ft, 0) + " ft to " +
@@ -528,6 +536,11 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
                             {"rhs_evaluations", rhs}, {"cases", cases}, {"claims", claims.result}};
   if (!spec.comparisons.empty()) out.result["ensemble"]["comparisons"] = comparisons.result;
   out.markdown = md;
+  if (plan.periscope) {  // the declared speed choices, also in the resolved scenario
+    out.provenance["wave_loads"] = plan.periscope->vectorised_loads ? "vectorised" : "libm";
+    out.provenance["sea_redraw"] =
+        plan.periscope->sea_per_member && plan.periscope->phases_only ? "phases" : "realisation";
+  }
   AddDesignDiagrams(out, e, s.name);
   out.files.Add("table.csv", csv.Csv());
   out.files.Add("members.jsonl", lines);

@@ -12,6 +12,7 @@
 #include "pipeline/scenario/scenario.h"
 #include "pipeline/ensemble/aggregate.h"
 #include "pipeline/scenario/periscope_spec.h"
+#include "pipeline/scenario/yaml_defaults.h"
 
 namespace smc::scenario {
 namespace {
@@ -178,6 +179,10 @@ ensemble::PeriscopeSetup ParsePeriscopeSetup(YamlMap& m, const Scenario& s, Peri
     if (c.name == spec->case_name) setup.sea = c, found = true;
   if (!found) m.Fail("case", "a case of " + spec->summary.sea.file);
   setup.sea_per_member = m.BoolOr("sea_per_member", true);
+  setup.vectorised_loads = ChoiceOr(m, "wave_loads", {"libm", "vectorised"}, "libm") == "vectorised";
+  setup.phases_only = ChoiceOr(m, "sea_redraw", {"realisation", "phases"}, "realisation") == "phases";
+  if (setup.phases_only && !setup.sea_per_member)
+    m.Fail("sea_redraw", "realisation when sea_per_member is false (phases are redrawn per member)");
   if (m.Has("protocol")) {
     YamlMap pr = m.Map("protocol");
     setup.protocol = ParsePeriscopeProtocol(pr);

@@ -162,8 +162,9 @@ void WaveField::Build(const BuildProgress& progress) {
     if (progress) progress(i + 1, n);
   }
   const std::size_t blocks = (static_cast<std::size_t>(s_points_) + kRowsPerBlock - 1) / kRowsPerBlock;
-  table_.reset(new double[static_cast<std::size_t>(s_points_) * kTableFields * n]);
-  block_built_.reset(new std::once_flag[blocks]);
+  table_ = std::make_shared<Table>();
+  table_->values.reset(new double[static_cast<std::size_t>(s_points_) * kTableFields * n]);
+  table_->built.reset(new std::once_flag[blocks]);
 }
 
 // exp of each element of arg into out: libm, or the array kernel (fast_math.h).
@@ -184,7 +185,7 @@ void WaveField::BuildBlock(std::size_t b) const {
   const std::size_t n = constants_.size();
   const int first = static_cast<int>(b * kRowsPerBlock);
   const int end = std::min(s_points_, first + static_cast<int>(kRowsPerBlock));
-  double* block = &table_[static_cast<std::size_t>(first) * kTableFields * n];
+  double* block = &table_->values[static_cast<std::size_t>(first) * kTableFields * n];
   std::fill(block, block + static_cast<std::size_t>(end - first) * kTableFields * n, 0.0);
   std::vector<double> grow(n), ratio(n), arg(n);
   const double s_first = s_min_ + first * s_step_;
@@ -201,7 +202,7 @@ void WaveField::BuildBlock(std::size_t b) const {
       if (m > first) {
         for (std::size_t i = 0; i < n; ++i) grow[i] *= ratio[i];
       }
-      double* row = &table_[static_cast<std::size_t>(m) * kTableFields * n];
+      double* row = &table_->values[static_cast<std::size_t>(m) * kTableFields * n];
       double* i0_re = row + kI0Re * n;
       double* i0_im = row + kI0Im * n;
       double* i1_re = row + kI1Re * n;
@@ -230,8 +231,21 @@ void WaveField::BuildBlock(std::size_t b) const {
 
 const double* WaveField::Row(int m) const {
   const std::size_t b = static_cast<std::size_t>(m) / kRowsPerBlock;
-  std::call_once(block_built_[b], [this, b] { BuildBlock(b); });
-  return &table_[static_cast<std::size_t>(m) * kTableFields * constants_.size()];
+  std::call_once(table_->built[b], [this, b] { BuildBlock(b); });
+  return &table_->values[static_cast<std::size_t>(m) * kTableFields * constants_.size()];
+}
+
+std::shared_ptr<const WaveField> WaveField::WithPhases(const std::vector<double>& phases_rad) const {
+  if (phases_rad.size() != components_.size())
+    throw std::invalid_argument("WaveField::WithPhases: " + std::to_string(phases_rad.size()) +
+                                " phases for " + std::to_string(components_.size()) + " components");
+  auto out = std::make_shared<WaveField>(*this);  // shares table_
+  for (std::size_t i = 0; i < phases_rad.size(); ++i) {
+    out->components_[i].phase_rad = phases_rad[i];
+    out->constants_[i].phase_rad = phases_rad[i];
+    out->phase_[i] = phases_rad[i];
+  }
+  return out;
 }
 
 bool WaveField::Interpolate(double s, Interpolation* at) const {

@@ -149,6 +149,15 @@ class WaveField {
             const WaveFieldOptions& options, double water_density_slug_ft3, double gravity_ft_s2,
             const BuildProgress& progress = {});
 
+  // The same hull, options and components with the phases phi_i replaced by `phases_rad` (one
+  // per component, in order; issue 10 item 7, ensemble members that redraw only the phases).
+  // The station integrals I_n, J_n depend on the wavenumbers, not the phases, so the new field
+  // shares this field's table (its blocks built once, by whichever field needs them first;
+  // the values are the same either way): it costs the per-component constants only, and its
+  // loads equal, bit for bit, those of a field built from those components.
+  // Throws std::invalid_argument when the count differs from components().size().
+  std::shared_ptr<const WaveField> WithPhases(const std::vector<double>& phases_rad) const;
+
   // All four loads at time t_s for the origin at depth_ft and pitch theta_rad. Thread-safe.
   WaveLoads Loads(double t_s, double depth_ft, double theta_rad) const;
   // The same table and interpolation, summed component by component with libm: what Loads
@@ -208,8 +217,11 @@ class WaveField {
   double s_min_ = 0.0;
   double s_step_ = 0.0;
   int s_points_ = 0;
-  std::unique_ptr<double[]> table_;              // [row][field][component], rows filled lazily
-  std::unique_ptr<std::once_flag[]> block_built_;  // one per block of kRowsPerBlock rows
+  struct Table {                          // shared by the fields of WithPhases
+    std::unique_ptr<double[]> values;      // [row][field][component], rows filled lazily
+    std::unique_ptr<std::once_flag[]> built;  // one per block of kRowsPerBlock rows
+  };
+  std::shared_ptr<Table> table_;
   // exp(i kx_i x_j) at the hull's quadrature nodes, [node][component].
   std::vector<double> node_cos_, node_sin_;
   // Slowly varying second order: stations, and exp(i kx_i x_m) as [component][station].

@@ -114,6 +114,44 @@ TEST(PeriscopeMembers, SameNumbersOnAnyThreadCountAndThroughJson) {
   }
 }
 
+// The declared speed choices (issue 10, item 7): with phases_only a member's sea has the case's
+// frequencies and amplitudes and the phases of its own realisation, its table shared with the
+// case's field; the numbers are the same on any thread count and member by member; vectorised
+// loads give another sample of the same runs (never the libm numbers bit for bit).
+TEST(PeriscopeMembers, PhasesOnlyMembersKeepTheCaseFrequenciesAndShareItsTable) {
+  EnsemblePlan plan = Plan(true, 0.2, 3);
+  PeriscopeSetup setup = ShortSetup(true);
+  setup.phases_only = true;
+  setup.vectorised_loads = true;
+  plan.periscope = std::make_shared<PeriscopeSetup>(setup);
+  const PreparedEnsemble e = PrepareEnsemble(plan);
+  ASSERT_TRUE(e.ok()) << e.Failures();
+  ASSERT_TRUE(e.phase_base);
+  const periscope::SeaCase sea = MemberSea(plan.nominal, setup, 77, 2, e.phase_base);
+  periscope::Case own = setup.sea;
+  own.realisation.seed = MemberSeaSeed(77, 2);
+  EXPECT_EQ(sea.spec.realisation.seed, own.realisation.seed);
+  const auto drawn = waves::RealiseSea(waves::SeaStateByNumber(own.sea_state), own.realisation,
+                                       plan.nominal.hull.gravity_ft_s2);
+  const auto& base = e.phase_base->components();
+  ASSERT_EQ(sea.field->components().size(), base.size());
+  for (std::size_t i = 0; i < base.size(); ++i) {
+    EXPECT_EQ(sea.field->components()[i].omega_rad_s, base[i].omega_rad_s);
+    EXPECT_EQ(sea.field->components()[i].amplitude_ft, base[i].amplitude_ft);
+    EXPECT_EQ(sea.field->components()[i].phase_rad, drawn[i].phase_rad);
+    EXPECT_NE(drawn[i].omega_rad_s, base[i].omega_rad_s);  // a full redraw would move them
+  }
+  EXPECT_TRUE(sea.field->options().vectorised_loads);
+  const auto one = RunMembers(e, 0, 3, 1), two = RunMembers(e, 0, 3, 2);
+  const PreparedEnsemble libm = PrepareEnsemble(Plan(true, 0.2, 3));
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(ToJson(one[i]).dump(), ToJson(two[i]).dump());
+    EXPECT_EQ(ToJson(one[i]).dump(), ToJson(RunMember(PrepareEnsemble(plan), i)).dump());
+    EXPECT_NE(one[i].records[0][0].metrics.rms_about_mean_ft,
+              RunMember(libm, i).records[0][0].metrics.rms_about_mean_ft);
+  }
+}
+
 TEST(PeriscopeMembers, DesignedOnTheNominalModelRunOnTheMembersPlant) {
   const PreparedEnsemble e = PrepareEnsemble(Plan(true, 0.2, 2));
   ASSERT_TRUE(e.ok()) << e.Failures();

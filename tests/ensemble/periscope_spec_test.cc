@@ -83,5 +83,26 @@ TEST(PeriscopeSpec, RefusesATrimSpreadAnUnknownTableAndNoOvershootWithoutAnAppro
   EXPECT_EQ(ErrorOf("approach", PeriscopeYaml("blanket: 0.1", "no_overshoot", ok, true)), "");
 }
 
+// The declared speed choices of the members (issue 10, item 7): libm and full redraws by
+// default (the committed reports), the others only as named, phases only with a sea per member.
+TEST(PeriscopeSpec, WaveLoadsAndSeaRedrawAreDeclaredChoices) {
+  const std::string ok = "{table: 15, design: initial}";
+  const auto with = [&](const std::string& keys) {
+    std::string y = PeriscopeYaml("blanket: 0.1", "within", ok);
+    const std::string at = "    case: ss3_head\n";
+    return y.replace(y.find(at), at.size(), at + keys);
+  };
+  const scenario::EnsembleSpec plain = Parse("plain", PeriscopeYaml("blanket: 0.1", "within", ok));
+  EXPECT_FALSE(plain.periscope.setup.vectorised_loads);
+  EXPECT_FALSE(plain.periscope.setup.phases_only);
+  const scenario::EnsembleSpec fast =
+      Parse("fast", with("    wave_loads: vectorised\n    sea_redraw: phases\n"));
+  EXPECT_TRUE(fast.plan.periscope->vectorised_loads);
+  EXPECT_TRUE(fast.plan.periscope->phases_only);
+  EXPECT_NE(ErrorOf("loads", with("    wave_loads: fast\n")).find("wave_loads"), std::string::npos);
+  EXPECT_NE(ErrorOf("redraw", with("    sea_per_member: false\n    sea_redraw: phases\n")).find("sea_redraw"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace smc::ensemble

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -323,6 +324,51 @@ TEST(WavesLoads, SameSeedSameLoadsOtherSeedOtherLoads) {
     EXPECT_NE(la.force_down_lb, lc.force_down_lb);
     EXPECT_NE(la.moment_bow_up_lb_ft, lc.moment_bow_up_lb_ft);
   }
+}
+
+// Ensemble members that redraw only the phases share the case's table (issue 10, item 7): the
+// loads of WithPhases equal, bit for bit, those of a field built from the same components with
+// the new phases, and the base field's own loads are unchanged by the sharing.
+TEST(WavesLoads, WithPhasesEqualsAFieldBuiltWithThosePhases) {
+  const SuboffModel model = Model();
+  for (bool vectorised : {false, true}) {
+    for (bool slowly_varying : {false, true}) {
+      WaveFieldOptions o;
+      o.realisation.seed = 11;
+      o.vectorised_loads = vectorised;
+      o.slowly_varying_suction = slowly_varying;
+      const WaveField base(model, SeaStateByNumber(3), o);
+      const WaveLoads before = base.Loads(12.0, 50.0, 3.0 * kDeg);
+      WaveFieldOptions other = o;
+      other.realisation.seed = 12;
+      std::vector<double> phases;
+      std::vector<WaveComponent> components = base.components();
+      const std::vector<WaveComponent> drawn = RealiseSea(SeaStateByNumber(3), other.realisation, model.hull.gravity_ft_s2);
+      for (std::size_t i = 0; i < components.size(); ++i) {
+        phases.push_back(drawn[i].phase_rad);
+        components[i].phase_rad = drawn[i].phase_rad;
+      }
+      const std::shared_ptr<const WaveField> shared = base.WithPhases(phases);
+      WaveFieldOptions own = o;
+      own.speed_ft_s = base.speed_ft_s();
+      const WaveField built(base.hull(), components, own, model.hull.water_density_slug_ft3,
+                            model.hull.gravity_ft_s2);
+      for (double t : {0.0, 10.0, 250.0})
+        for (double th : {-20.0, -2.5, 0.0, 1.7, 14.0}) {
+          const WaveLoads a = shared->Loads(t, 55.0, th * kDeg), b = built.Loads(t, 55.0, th * kDeg);
+          EXPECT_EQ(a.force_down_lb, b.force_down_lb) << t << " " << th;
+          EXPECT_EQ(a.moment_bow_up_lb_ft, b.moment_bow_up_lb_ft) << t << " " << th;
+          EXPECT_EQ(a.suction_up_lb, b.suction_up_lb) << t << " " << th;
+          EXPECT_EQ(a.suction_fluctuation_up_lb, b.suction_fluctuation_up_lb) << t << " " << th;
+        }
+      EXPECT_NE(shared->Loads(10.0, 55.0, 0.0).force_down_lb, base.Loads(10.0, 55.0, 0.0).force_down_lb);
+      const WaveLoads after = base.Loads(12.0, 50.0, 3.0 * kDeg);
+      EXPECT_EQ(after.force_down_lb, before.force_down_lb);
+      EXPECT_EQ(after.moment_bow_up_lb_ft, before.moment_bow_up_lb_ft);
+    }
+  }
+  const WaveField base(model, SeaStateByNumber(3), WaveFieldOptions{});
+  EXPECT_THROW(base.WithPhases({0.0, 1.0}), std::invalid_argument);
 }
 
 TEST(WavesLoads, ScaleFactorsScaleTheirOwnLoadsOnly) {
