@@ -536,10 +536,15 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
                             {"rhs_evaluations", rhs}, {"cases", cases}, {"claims", claims.result}};
   if (!spec.comparisons.empty()) out.result["ensemble"]["comparisons"] = comparisons.result;
   out.markdown = md;
-  if (plan.periscope) {  // the declared speed choices, also in the resolved scenario
-    out.provenance["wave_loads"] = plan.periscope->vectorised_loads ? "vectorised" : "libm";
-    out.provenance["sea_redraw"] =
-        plan.periscope->sea_per_member && plan.periscope->phases_only ? "phases" : "realisation";
+  // The declared speed choices (also in the resolved scenario), as phrases that table.md never
+  // contains: smc_repro diff masks provenance strings where they occur in table.md.
+  if (plan.periscope) {
+    out.provenance["wave_loads"] = plan.periscope->vectorised_loads
+                                       ? "members' wave loads by the vectorised kernels"
+                                       : "members' wave loads by libm";
+    out.provenance["sea_redraw"] = plan.periscope->sea_per_member && plan.periscope->phases_only
+                                       ? "members' seas: phases redrawn, the case's frequencies"
+                                       : "members' seas: every draw of the realisation";
   }
   AddDesignDiagrams(out, e, s.name);
   out.files.Add("table.csv", csv.Csv());
