@@ -9,7 +9,7 @@ RUNNER    = $(BUILD)/pipeline/smc_repro
 SCENARIO ?=
 OUT      ?=
 
-.PHONY: all setup configure build test reproduce check run bench build-time clean fuzz sanitize
+.PHONY: all setup configure build test reproduce check run bench bench-process build-time clean fuzz sanitize
 
 all: build
 
@@ -64,6 +64,10 @@ run: configure
 
 bench: build
 	@$(BUILD)/pipeline/smc_bench
+
+# Only issue 12's whole-process timings (seconds instead of minutes).
+bench-process: build
+	@$(BUILD)/pipeline/smc_bench whole-process
 
 build-time:
 	@bash scripts/build_time.sh

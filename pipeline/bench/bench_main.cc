@@ -59,8 +59,10 @@ std::string SteadyStateOnly(const scenario::Scenario& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // smc_bench [FILTER]: only the items whose name contains FILTER (no whole-process timings).
+  // smc_bench [FILTER]: only the items whose name contains FILTER (no whole-process timings);
+  // smc_bench whole-process: only the whole-process timings (make bench-process).
   const std::string filter = argc > 1 ? argv[1] : "";
+  if (filter == "whole-process") return bench::RunWholeProcessBench() == 0 ? 0 : 1;
   const int whole_process_missed = filter.empty() ? bench::RunWholeProcessBench() : 0;
   report::CollectProvenance();  // read once, outside the timings
   const scenario::Scenario t13 = Load("table13"), t14 = Load("table14"), audit = Load("gain_audit"),

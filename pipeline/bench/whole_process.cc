@@ -114,10 +114,10 @@ int RunWholeProcessBench() {
     return std::vector<std::string>{repro, "run", "--scenario", root + "/scenarios/" + name + ".yaml",
                                     "--out", out + "/" + name};
   };
-  const Command figure28{"smc_repro run figure28 (render, report)", run("figure28"), 100, 520, 10};
+  const Command figure28{"smc_repro run figure28 (render, report)", run("figure28"), 100, 520, 21};
   const std::vector<Command> commands = {
       {"smc_repro --help", {repro, "--help"}, 20, 80, 20},
-      {"smc_repro run table13", run("table13"), 30, 310, 10},
+      {"smc_repro run table13", run("table13"), 30, 310, 21},
       figure28,
       {"make run figure28 (nothing to build), added", {"make", "-s", "-C", root, "BUILD=" + build,
         "run", "SCENARIO=scenarios/figure28.yaml", "OUT=" + out + "/make_figure28"},
