@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <future>
+#include <system_error>
 #include <limits>
 #include <mutex>
 
@@ -382,9 +383,7 @@ FigureLayout Layout(const FigureSpec& spec, const Sizes& z, Font& font) {
 
 // ---- OpenGL ---------------------------------------------------------------------------
 
-// PrepareRenderer's background thread. The object is destroyed at exit, and the destructor of
-// the last future of a std::async blocks: the process waits for the thread instead of
-// unloading libraries under it.
+// PrepareRenderer's background thread (waited for by the RendererWarmUp handles).
 struct WarmUp {
   std::mutex mutex;
   std::shared_future<void> done;  // invalid until PrepareRenderer starts the thread
@@ -800,18 +799,25 @@ Image RenderFigure(const FigureSpec& spec, const RenderOptions& options) {
   return image;
 }
 
-void PrepareRenderer() {
+RendererWarmUp::~RendererWarmUp() { WaitForWarmUp(); }
+
+RendererWarmUp PrepareRenderer() {
   WarmUp& w = TheWarmUp();
   std::lock_guard<std::mutex> lock(w.mutex);
-  if (w.done.valid()) return;
-  w.done = std::async(std::launch::async, [] {
-             t_in_warm_up = true;
-             try {
-               RenderFigure(WarmUpFigure());
-             } catch (const std::exception&) {
-               // RenderFigure meets the failure again, and reports it, when a figure is drawn.
-             }
-           }).share();
+  if (w.done.valid()) return {};
+  try {
+    w.done = std::async(std::launch::async, [] {
+               t_in_warm_up = true;
+               try {
+                 RenderFigure(WarmUpFigure());
+               } catch (const std::exception&) {
+                 // RenderFigure meets the failure again, and reports it, when a figure is drawn.
+               }
+             }).share();
+  } catch (const std::system_error&) {
+    // No thread (a resource limit): the first figure does the work itself, as without it.
+  }
+  return {};
 }
 
 }  // namespace smc::render

@@ -171,10 +171,19 @@ Image RenderFigure(const FigureSpec& spec, const RenderOptions& options = {});
 // for before drawing: loading OSMesa (and LLVM behind it), creating an off-screen context
 // and compiling llvmpipe's shaders (by drawing a small figure, then discarded). A job that
 // will draw calls it before its computation, so that the two overlap; RenderFigure then
-// waits for it to finish instead of doing the same work. Later calls do nothing. Failures
+// waits for it to finish instead of doing the same work. Later calls start nothing. Failures
 // are not reported here: RenderFigure meets them and reports them as it does without it.
-// The process waits for the thread at exit.
-void PrepareRenderer();
+// The returned handle waits for the thread when destroyed: a job keeps it until it ends, so
+// that the thread never outlives the job (a job that fails, e.g. out of memory, and the
+// process exiting after it would otherwise unload libraries under the thread).
+class RendererWarmUp {
+ public:
+  RendererWarmUp() = default;
+  RendererWarmUp(const RendererWarmUp&) = delete;
+  RendererWarmUp& operator=(const RendererWarmUp&) = delete;
+  ~RendererWarmUp();
+};
+[[nodiscard]] RendererWarmUp PrepareRenderer();
 
 // Writes image as an 8-bit RGBA PNG with libpng. Throws RenderError naming path
 // when the file cannot be opened or written, or when the image is malformed.

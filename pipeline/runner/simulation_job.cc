@@ -635,14 +635,17 @@ JobOutput AssembleFigureReport(const scenario::Scenario& s, const PreparedFigure
 }
 
 JobOutput RunSimulation(const scenario::Scenario& s, const scenario::SimulationSpec& spec) {
-  render::PrepareRenderer();  // OSMesa loads on another core while the runs compute
   const PreparedFigure figure = PrepareFigure(s, spec);
-  // diagram.svg of the loops as run (diagram_job.h), laid out by Graphviz on another thread
-  // while the runs compute and the figure is drawn; appended after the figure's report.
+  const std::vector<RunOutcome> runs = SimulateFigure(figure);
+  // Once the runs are computed (a run that fails, e.g. out of memory, starts no thread):
+  // OSMesa loads on another core while the report's tables are assembled, and diagram.svg of
+  // the loops as run (diagram_job.h) is laid out by Graphviz while the figure is drawn; its
+  // files and markdown are appended after the figure's, as before.
+  const render::RendererWarmUp warm_up = render::PrepareRenderer();
   JobOutput diagrams;
   std::future<void> laid_out =
       std::async(std::launch::async, [&] { AddLoopDiagrams(diagrams, figure, s.name); });
-  JobOutput out = AssembleFigureReport(s, figure, SimulateFigure(figure));
+  JobOutput out = AssembleFigureReport(s, figure, runs);
   laid_out.get();
   for (const auto& [name, content] : diagrams.files.files()) out.files.Add(name, content);
   out.markdown += diagrams.markdown;

@@ -58,8 +58,8 @@ TEST(RenderPixelsTest, EveryDrawingPathRendersTheReferencePixels) {
 // PrepareRenderer's thread draws a small figure first, in the context the figure then reuses
 // (each test runs in a process of its own, so here the warm-up is the process's first drawing).
 TEST(RenderPixelsTest, AfterPrepareRendererAFigureHasTheReferencePixels) {
-  PrepareRenderer();
-  PrepareRenderer();  // a second call does nothing
+  const RendererWarmUp first = PrepareRenderer();
+  const RendererWarmUp second = PrepareRenderer();  // starts nothing
   const Image image = RenderFigure(EveryDrawingPath());
   EXPECT_EQ(Fnv1a(image.rgba), 0x45fbbeb9cfcf98d6ull) << std::hex << Fnv1a(image.rgba);
 }
