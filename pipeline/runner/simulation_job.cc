@@ -15,6 +15,7 @@
 #include "pipeline/report/json_number.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/diagram_job.h"
+#include "pipeline/simulate/feedforward_offsets.h"
 
 namespace smc::runner {
 namespace {
@@ -24,45 +25,10 @@ using scenario::SimulationRun;
 using scenario::Variant;
 
 using units::kRadToDeg;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 steady::Request SteadyRequest(const scenario::Scenario& s, const ControlLaw& law, double F_d,
                               double M_d) {
   return steady::Request{s.model, law, F_d, M_d, {}, -1};
-}
-
-// Tolerance-normalised deviation of every checked quantity at sample i; the worst is
-// returned (ratio = |v - v*| / max(relative |v*|, absolute)), its name in *name.
-double WorstRatioAt(const sim::Samples& s, const sim::SteadyTarget& t,
-                    const scenario::CrossCheckSpec& tol, std::size_t i, std::string* name) {
-  double worst = 0.0;
-  auto check = [&](const char* n, const std::vector<double>& v, const std::optional<double>& x) {
-    if (!x) return;
-    const double r = std::abs(v[i] - *x) / std::max(tol.relative * std::abs(*x), tol.absolute);
-    if (!(r <= worst)) {
-      worst = r;
-      if (name) *name = n;
-    }
-  };
-  check("w", s.w_ft_s, t.w_ft_s);
-  check("q", s.q_rad_s, t.q_rad_s);
-  check("theta", s.theta_rad, t.theta_rad);
-  check("delta", s.delta_stern_rad, t.delta_stern_rad);
-  check("z", s.z_ft, t.z_ft);
-  return worst;
-}
-
-// Least-squares slope of v over samples with t >= t_from.
-double Slope(const std::vector<double>& t, const std::vector<double>& v, double t_from) {
-  double st = 0, sv = 0, n = 0;
-  for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] >= t_from) st += t[i], sv += v[i], n += 1;
-  if (n < 2) return kNaN;
-  const double tm = st / n, vm = sv / n;
-  double stt = 0, stv = 0;
-  for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] >= t_from) stt += (t[i] - tm) * (t[i] - tm), stv += (t[i] - tm) * (v[i] - vm);
-  return stv / stt;
 }
 
 std::string Sci(double v) {
@@ -98,60 +64,140 @@ std::string LegendLabel(const PreparedRun& r, Variant controller_variant) {
   return l;
 }
 
+// "settled from t = ..." or "settled, but ... off its steady value", with the rate checked.
+std::string SettledDetail(const CrossCheck& c) {
+  const bool pass = c.status == CrossCheckStatus::kPass;
+  const bool rate = !c.rate_name.empty();
+  const char* rate_unit = c.rate_name == "dzI/dt" ? " ft" : " ft/s";  // zI' = z - z_cmd is in ft
+  return std::string(pass ? "settled" : "settled, but ") +
+         (pass ? " from t = " + Num(c.settled_from_s, 1) + " s"
+               : (rate ? c.rate_name : std::string("state")) + " off its steady value") +
+         (rate ? ", " + c.rate_name + " = " + Num(c.measured_rate, 5) + rate_unit + " (steady " +
+                     Num(c.expected_rate, 5) + ")"
+               : std::string());
+}
+
+// Still converging (too_short) or not settling (fail), with the two windows compared.
+std::string NotSettledDetail(const CrossCheck& c) {
+  const std::string windows = " (largest " + Num(c.last_window_worst_ratio, 1) +
+                              "x its tolerance over t >= " + Num(c.window_from_s, 0) + " s, " +
+                              Num(c.previous_window_worst_ratio, 1) + "x over the " +
+                              FormatNumber(c.window_length_s, 0) + " s before)";
+  if (c.status == CrossCheckStatus::kTooShort)
+    return "run too short to settle: " + c.worst_quantity + " still converging" + windows;
+  return "does not settle on the steady state: " + c.worst_quantity + " off" + windows +
+         (c.samples_at_limit ? "; sustained oscillation, the planes at their limit in " +
+                                   std::to_string(c.samples_at_limit) +
+                                   " samples of the last window"
+                             : std::string());
+}
+
+sim::SteadyStateValues Values(const steady::Row& row) {
+  return {row.w_ft_s, row.theta_rad, row.delta_rad, row.z_ft, row.zdot_ft_s};
+}
+
 RunTarget MakeTarget(const steady::Request& rq, double eta, Variant variant,
                      double eta_crit, std::optional<double> z_settled_override) {
   RunTarget t;
   t.row = steady::SolveSteadyState(rq, steady::Mode::kConsistent, eta);
+  if (t.row.ok)
+    static_cast<sim::CrossCheckTarget&>(t) = sim::ClassifyTarget(
+        Values(t.row), eta, eta_crit, variant == Variant::kIntegral, z_settled_override);
   t.ok = t.row.ok;
   t.status = t.row.status;
-  if (!t.ok) return t;
-  t.state.w_ft_s = t.row.w_ft_s;
-  t.state.q_rad_s = 0.0;
-  t.state.theta_rad = t.row.theta_rad;
-  t.state.delta_stern_rad = t.row.delta_rad;
-  const bool settled = eta >= eta_crit && eta > 0.0;
-  if (variant == Variant::kIntegral) {
-    t.kind = settled ? RunTarget::Kind::kSettled : RunTarget::Kind::kWindup;
-    t.state.z_ft = t.row.z_ft;  // 0 (= z_cmd) when settled; Eq. 199 otherwise
-    if (!settled) t.zIdot_ft_s = t.row.z_ft;
-  } else if (settled) {
-    t.kind = RunTarget::Kind::kSettled;
-    t.state.z_ft = z_settled_override ? *z_settled_override : t.row.z_ft;
-  } else {
-    t.kind = RunTarget::Kind::kDrifting;
-    t.zdot_ft_s = t.row.zdot_ft_s;
-  }
   return t;
 }
 
-// z at which the settled loop sits with a sigma offset S_f (Eq. 178 with the offset):
-// delta = K_w w + K_th theta + K_z z + Ks eta (S_w w + S_th theta + S_z z + S_f) / phi.
-double SettledDepthWithOffset(const ControlLaw& law, double eta, const steady::Row& row,
-                              double S_f) {
-  const double Kw = law.K(0, 0), Kth = law.K(0, 2), Kz = law.K(0, 3);
-  const double Sw = law.S(0, 0), Sth = law.S(2, 0), Sz = law.S(3, 0);
-  const double g = law.Ks(0, 0) * eta / law.phi(0);
-  return (row.delta_rad - Kw * row.w_ft_s - Kth * row.theta_rad -
-          g * (Sw * row.w_ft_s + Sth * row.theta_rad + S_f)) /
-         (Kz + g * Sz);
+// Steady states the feedforward offsets start from: the law-independent settled branch
+// (Eq. 174-177, consistent) and the linear closed form per unit disturbance (Eq. 158-160).
+struct OffsetInputs {
+  steady::Row settled, unit_F, unit_M;
+};
+
+OffsetInputs SolveOffsetInputs(const scenario::Scenario& s, const ControlLaw& law,
+                               const steady::Request& rq, double eta_crit_consistent) {
+  const double big = std::numeric_limits<double>::max();
+  return {steady::SolveSteadyState(rq, steady::Mode::kConsistent, 2.0 * eta_crit_consistent),
+          steady::SolveSteadyState(SteadyRequest(s, law, 1.0, 0.0), steady::Mode::kLinear, big),
+          steady::SolveSteadyState(SteadyRequest(s, law, 0.0, 1.0), steady::Mode::kLinear, big)};
 }
 
-// S_f of Eq. 190 from settled w, theta, delta.
-double OffsetFromSettled(const ControlLaw& law, double eta, double w, double theta, double delta) {
-  return law.phi(0) * (delta - law.K(0, 0) * w - law.K(0, 2) * theta) / (law.Ks(0, 0) * eta) -
-         law.S(0, 0) * w - law.S(2, 0) * theta;
+sim::Problem RunProblem(const scenario::Scenario& s, const scenario::SimulationSpec& spec,
+                        const ControlLaw& law, double eta,
+                        std::shared_ptr<const sim::DisturbanceSource> source) {
+  sim::Problem p;
+  p.model = s.model;
+  p.law = law;
+  p.law.eta = Eigen::VectorXd::Constant(1, eta);
+  p.initial_plant = {spec.initial.w_ft_s, spec.initial.q_rad_s, spec.initial.theta_rad,
+                     spec.initial.z_ft, spec.initial.x_e_ft};
+  p.initial_integral_ft_s = spec.initial.zI_ft_s;
+  p.disturbance = std::move(source);
+  return p;
+}
+
+// The run's sim::Problem, feedforward offset (Eq. 190 or 191-193) and target.
+PreparedRun PrepareRun(const scenario::Scenario& s, const PreparedFigure& f,
+                       const steady::Request& rq, const OffsetInputs& in,
+                       const SimulationRun& run,
+                       std::shared_ptr<const sim::DisturbanceSource> source) {
+  const scenario::SimulationSpec& spec = f.spec;
+  const ControlLaw& law = f.law.law;
+  PreparedRun r;
+  r.spec = run;
+  r.eta = run.variant == Variant::kLinear ? 0.0 : run.eta_over_eta_crit * f.eta_crit;
+  r.problem = RunProblem(s, spec, law, r.eta, std::move(source));
+  std::optional<sim::FeedforwardOffset> ff;
+  if (run.variant == Variant::kFeedforwardNonlinear) {
+    if (!in.settled.ok) {
+      r.target.status = "settled branch for S_f not solved: " + in.settled.status;
+      return r;
+    }
+    ff = sim::NonlinearFeedforward(law, r.eta, Values(in.settled));
+    r.feedforward_S_f = ff->S_f;
+  } else if (run.variant == Variant::kFeedforwardLinear) {
+    std::optional<sim::SteadyStateValues> settled;
+    if (in.settled.ok) settled = Values(in.settled);
+    ff = sim::LinearFeedforward(law, r.eta, Values(in.unit_F), Values(in.unit_M),
+                                spec.disturbance.F_d_ft_s2, spec.disturbance.M_d_rad_s2, settled);
+    r.feedforward_G = ff->G;
+  }
+  if (ff) r.problem.feedforward = ff->ToFeedforward();
+  r.target = MakeTarget(rq, r.eta, run.variant, f.eta_crit_consistent.value,
+                        ff ? ff->z_settled_ft : std::nullopt);
+  return r;
+}
+
+// The published critical gain the table compares with, when the scenario names one.
+void ReadPublishedEtaCrit(const scenario::Scenario& s, PreparedFigure& f) {
+  if (f.spec.published_eta_crit.empty()) return;
+  const compare::Printed p = s.reference().Number(f.spec.published_eta_crit);
+  if (p.present) {
+    f.published_eta_crit = p.value;
+    f.published_eta_crit_text = p.text;
+  }
 }
 
 }  // namespace
 
-const char* ToString(CrossCheckStatus status) {
-  switch (status) {
-    case CrossCheckStatus::kPass: return "pass";
-    case CrossCheckStatus::kFail: return "fail";
-    case CrossCheckStatus::kTooShort: return "too_short";
-    case CrossCheckStatus::kNotChecked: return "not_checked";
+std::string CrossCheckDetail(const CrossCheck& c, const sim::SimulationResult& result,
+                             const RunTarget& target) {
+  using sim::CrossCheckFinding;
+  switch (c.finding) {
+    case CrossCheckFinding::kRunStopped:
+      return "run stopped (" + std::string(sim::ToString(result.status)) + " at t = " +
+             Num(result.t_stopped_s, 2) + " s): not checked";
+    case CrossCheckFinding::kTargetNotSolved:
+      return "steady state not solved (" + target.status + "): not checked";
+    case CrossCheckFinding::kTooFewSamples: return "fewer than three samples: not checked";
+    case CrossCheckFinding::kSettled: return SettledDetail(c);
+    case CrossCheckFinding::kNotSettled: return NotSettledDetail(c);
   }
   return "?";
+}
+
+sim::CrossCheckTolerance Tolerance(const scenario::CrossCheckSpec& spec) {
+  return {spec.relative, spec.absolute, spec.drift_window_fraction};
 }
 
 PreparedFigure PrepareFigure(const scenario::Scenario& s) {
@@ -163,14 +209,7 @@ PreparedFigure PrepareFigure(const scenario::Scenario& s, const scenario::Simula
   f.spec = simulation;
   const scenario::SimulationSpec& spec = f.spec;
   const double F_d = spec.disturbance.F_d_ft_s2, M_d = spec.disturbance.M_d_rad_s2;
-  if (!spec.published_eta_crit.empty()) {
-    const compare::Reference& ref = s.reference();
-    const compare::Printed p = ref.Number(spec.published_eta_crit);
-    if (p.present) {
-      f.published_eta_crit = p.value;
-      f.published_eta_crit_text = p.text;
-    }
-  }
+  ReadPublishedEtaCrit(s, f);
   design::LawRequest lr = spec.controller.law;
   lr.eta.assign(lr.planes.size(), 1.0);
   f.law = design::BuildLaw(s.model, lr);
@@ -190,150 +229,11 @@ PreparedFigure PrepareFigure(const scenario::Scenario& s, const scenario::Simula
     return f;
   }
   f.eta_crit = used.value;
-
-  // Law-independent settled branch (Eq. 174-177, consistent) and the linear closed form
-  // per unit disturbance (Eq. 158-160) for the feedforward offsets.
-  const steady::Row settled =
-      steady::SolveSteadyState(rq, steady::Mode::kConsistent, 2.0 * f.eta_crit_consistent.value);
-  const double big = std::numeric_limits<double>::max();
-  const steady::Row unit_F =
-      steady::SolveSteadyState(SteadyRequest(s, law, 1.0, 0.0), steady::Mode::kLinear, big);
-  const steady::Row unit_M =
-      steady::SolveSteadyState(SteadyRequest(s, law, 0.0, 1.0), steady::Mode::kLinear, big);
-
+  const OffsetInputs in = SolveOffsetInputs(s, law, rq, f.eta_crit_consistent.value);
   const auto source = std::make_shared<sim::ConstantDisturbance>(F_d, M_d);
-  for (const SimulationRun& run : spec.runs) {
-    PreparedRun r;
-    r.spec = run;
-    r.eta = run.variant == Variant::kLinear ? 0.0 : run.eta_over_eta_crit * f.eta_crit;
-    sim::Problem& p = r.problem;
-    p.model = s.model;
-    p.law = law;
-    p.law.eta = Eigen::VectorXd::Constant(1, r.eta);
-    p.initial_plant = {spec.initial.w_ft_s, spec.initial.q_rad_s, spec.initial.theta_rad,
-                       spec.initial.z_ft, spec.initial.x_e_ft};
-    p.initial_integral_ft_s = spec.initial.zI_ft_s;
-    p.disturbance = source;
-    std::optional<double> z_settled;
-    if (run.variant == Variant::kFeedforwardNonlinear) {
-      if (!settled.ok) {
-        r.target.status = "settled branch for S_f not solved: " + settled.status;
-      } else {
-        r.feedforward_S_f = OffsetFromSettled(law, r.eta, settled.w_ft_s, settled.theta_rad,
-                                              settled.delta_rad);
-        p.feedforward.kind = sim::FeedforwardKind::kConstantOffset;
-        p.feedforward.sigma_offset = Eigen::VectorXd::Constant(1, *r.feedforward_S_f);
-        z_settled = 0.0;
-      }
-    } else if (run.variant == Variant::kFeedforwardLinear) {
-      auto g = [&](const steady::Row& u) {  // Eq. 192-193: S_f per unit disturbance
-        return OffsetFromSettled(law, r.eta, u.w_ft_s, u.theta_rad, u.delta_rad);
-      };
-      r.feedforward_G = Eigen::Vector2d(g(unit_F), g(unit_M));
-      p.feedforward.kind = sim::FeedforwardKind::kDisturbanceGain;
-      p.feedforward.gain = r.feedforward_G->transpose();
-      if (settled.ok)
-        z_settled = SettledDepthWithOffset(law, r.eta, settled, r.feedforward_G->dot(
-                                                                    Eigen::Vector2d(F_d, M_d)));
-    }
-    const bool ff_failed = run.variant == Variant::kFeedforwardNonlinear && !r.feedforward_S_f;
-    if (!ff_failed) r.target = MakeTarget(rq, r.eta, run.variant, f.eta_crit_consistent.value,
-                                          z_settled);
-    f.runs.push_back(std::move(r));
-  }
+  for (const SimulationRun& run : spec.runs) f.runs.push_back(PrepareRun(s, f, rq, in, run, source));
   f.ok = true;
   return f;
-}
-
-CrossCheck CrossCheckRun(const sim::SimulationResult& result, const RunTarget& target,
-                         const scenario::CrossCheckSpec& tol, double delta_max_rad) {
-  CrossCheck c;
-  c.settled_from_s = kNaN;
-  c.measured_rate = kNaN;
-  const sim::Samples& s = result.samples;
-  if (!result.ok()) {
-    c.detail = "run stopped (" + std::string(sim::ToString(result.status)) + " at t = " +
-               Num(result.t_stopped_s, 2) + " s): not checked";
-    return c;
-  }
-  if (!target.ok) {
-    c.detail = "steady state not solved (" + target.status + "): not checked";
-    return c;
-  }
-  if (s.size() < 3) {
-    c.detail = "fewer than three samples: not checked";
-    return c;
-  }
-  const double t_end = s.t_s.back();
-  const double t_window = t_end - tol.drift_window_fraction * t_end;
-  std::size_t i_window = 0;
-  while (i_window + 1 < s.size() && s.t_s[i_window] < t_window) ++i_window;
-  const sim::SettleResult settle = sim::FindSettling(s, target.state, {tol.relative, tol.absolute});
-  const std::size_t last = s.size() - 1;
-  c.max_relative_deviation = WorstRatioAt(s, target.state, tol, last, &c.worst_quantity) *
-                             tol.relative;
-  c.settled_from_s = settle.settled_from_s;
-  double expected_rate = 0.0;
-  const char* rate_name = nullptr;
-  const char* rate_unit = " ft/s";  // dz/dt; zI' = z - z_cmd is in ft
-  if (target.kind == RunTarget::Kind::kDrifting) {
-    c.measured_rate = sim::EstimateDepthDrift(s, tol.drift_window_fraction).dz_dt_ft_s;
-    expected_rate = target.zdot_ft_s;
-    rate_name = "dz/dt";
-  } else if (target.kind == RunTarget::Kind::kWindup) {
-    c.measured_rate = Slope(s.t_s, s.z_integral_ft_s, t_window);
-    expected_rate = target.zIdot_ft_s;
-    rate_name = "dzI/dt";
-    rate_unit = " ft";
-  }
-  if (rate_name) {
-    const double dev = std::abs(c.measured_rate - expected_rate) /
-                       std::max(std::abs(expected_rate), tol.absolute / tol.relative);
-    if (!(dev <= c.max_relative_deviation)) {
-      c.max_relative_deviation = dev;
-      c.worst_quantity = rate_name;
-    }
-  }
-  const bool settled_in_time = settle.settled && settle.settled_from_s <= s.t_s[i_window];
-  const bool need_window = rate_name != nullptr;
-  if (settle.settled && (!need_window || settled_in_time)) {
-    c.status = c.max_relative_deviation <= tol.relative ? CrossCheckStatus::kPass
-                                                        : CrossCheckStatus::kFail;
-    c.detail = std::string(c.status == CrossCheckStatus::kPass ? "settled" : "settled, but ") +
-               (c.status == CrossCheckStatus::kPass
-                    ? " from t = " + Num(settle.settled_from_s, 1) + " s"
-                    : std::string(rate_name ? rate_name : "state") + " off its steady value") +
-               (rate_name ? std::string(", ") + rate_name + " = " + Num(c.measured_rate, 5) +
-                                rate_unit + " (steady " + Num(expected_rate, 5) + ")"
-                          : std::string());
-    return c;
-  }
-  // Not settled by the end: still converging (too short) or not settling (fail). Compare
-  // the largest deviation over the last window with that over the window before it.
-  const double t_prev = t_window - tol.drift_window_fraction * t_end;
-  double last_max = 0.0, prev_max = 0.0;
-  int at_limit = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.t_s[i] < t_prev) continue;
-    const double r = WorstRatioAt(s, target.state, tol, i, nullptr);
-    double& window_max = s.t_s[i] >= t_window ? last_max : prev_max;
-    window_max = std::max(window_max, r);
-    if (s.t_s[i] >= t_window && std::abs(s.delta_stern_rad[i]) >= delta_max_rad - 1e-9) ++at_limit;
-  }
-  const std::string windows = " (largest " + Num(last_max, 1) + "x its tolerance over t >= " +
-                              Num(t_window, 0) + " s, " + Num(prev_max, 1) + "x over the " +
-                              FormatNumber(t_window - t_prev, 0) + " s before)";
-  if (last_max < 0.5 * prev_max) {
-    c.status = CrossCheckStatus::kTooShort;
-    c.detail = "run too short to settle: " + c.worst_quantity + " still converging" + windows;
-  } else {
-    c.status = CrossCheckStatus::kFail;
-    c.detail = "does not settle on the steady state: " + c.worst_quantity + " off" + windows +
-               (at_limit ? "; sustained oscillation, the planes at their limit in " +
-                               std::to_string(at_limit) + " samples of the last window"
-                         : std::string());
-  }
-  return c;
 }
 
 std::vector<RunOutcome> SimulateFigure(const PreparedFigure& figure) {
@@ -343,8 +243,9 @@ std::vector<RunOutcome> SimulateFigure(const PreparedFigure& figure) {
   for (const PreparedRun& r : figure.runs) {
     RunOutcome o;
     o.result = sim::Simulate(r.problem, figure.spec.integrator);
-    o.check = CrossCheckRun(o.result, r.target, figure.spec.crosscheck,
-                            r.problem.law.delta_max_rad);
+    o.check = sim::CrossCheckRun(o.result, r.target, Tolerance(figure.spec.crosscheck),
+                                 r.problem.law.delta_max_rad);
+    o.check_detail = CrossCheckDetail(o.check, o.result, r.target);
     out.push_back(std::move(o));
   }
   return out;
@@ -504,7 +405,7 @@ JobOutput AssembleFigureReport(const scenario::Scenario& s, const PreparedFigure
                         {"worst_quantity", cc.worst_quantity},
                         {"settled_from_s", report::JsonNumber(cc.settled_from_s)},
                         {"measured_rate", report::JsonNumber(cc.measured_rate)},
-                        {"detail", cc.detail}};
+                        {"detail", ro.check_detail}};
     if (pr.feedforward_S_f) {
       rj["feedforward"] = {{"form", "nonlinear"}, {"S_f", *pr.feedforward_S_f}};
       ff_notes += "- " + pr.spec.label + ": S_f = " + FormatNumber(*pr.feedforward_S_f, 5) +
@@ -524,7 +425,7 @@ JobOutput AssembleFigureReport(const scenario::Scenario& s, const PreparedFigure
                   ".\n";
     }
     cells.push_back(target_text);
-    cells.push_back(ToString(cc.status) + std::string(cc.detail.empty() ? "" : ": " + cc.detail));
+    cells.push_back(ToString(cc.status) + std::string(ro.check_detail.empty() ? "" : ": " + ro.check_detail));
     char dev[32];
     std::snprintf(dev, sizeof dev, "%.2e", cc.max_relative_deviation);
     cells.push_back(cc.status == CrossCheckStatus::kNotChecked ? "-" : dev);

@@ -10,19 +10,9 @@
 //   AssembleFigureReport  the markdown, result.json numbers, CSV and the PNG.
 // RunSimulation (job.h) is the three in a row.
 //
-// Cross-check (issue 3, item 4), with tolerance max(relative |v*|, absolute) per quantity:
-//  - eta >= eta_crit (settled): the samples from some time to the end stay within tolerance
-//    of the consistent steady state w, q = 0, theta, delta, z (Eq. 174-178); z* is the
-//    basic law's z_ss, 0 with the nonlinear feedforward (Eq. 190) and with integral control
-//    (Eq. 194), and the residual z_ss of the linear feedforward (Eq. 191-193);
-//  - eta < eta_crit, basic or feedforward (drifting, Eq. 180-184): w, q, theta, delta settle
-//    before the last drift_window_fraction of the run, over which the least-squares slope
-//    of z matches z'_ss within the relative tolerance;
-//  - eta < eta_crit, integral (windup, Eq. 198-199): w, q, theta, delta and z settle (z at
-//    Eq. 199) and zI winds up at zI' = z_ss.
-//  A run that has not settled by its end is "too_short" when its deviation is still
-//  shrinking (its largest value over the last drift window is under half of that over the
-//  window before), otherwise "fail" (it settles elsewhere or keeps oscillating).
+// The cross-check of each run against its steady state is the simulate stage's
+// (pipeline/simulate/crosscheck.h), and so are the feedforward offsets
+// (pipeline/simulate/feedforward_offsets.h, Eq. 189-193).
 #include <Eigen/Dense>
 #include <optional>
 #include <string>
@@ -32,25 +22,19 @@
 #include "pipeline/render/figure.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/scenario/simulation_spec.h"
+#include "pipeline/simulate/crosscheck.h"
 #include "pipeline/simulate/metrics.h"
 #include "pipeline/simulate/simulate.h"
 #include "pipeline/steady_state/steady_state.h"
 
 namespace smc::runner {
 
-enum class CrossCheckStatus { kPass, kFail, kTooShort, kNotChecked };
-const char* ToString(CrossCheckStatus status);  // pass | fail | too_short | not_checked
+using sim::CrossCheck;
+using sim::CrossCheckStatus;
 
-// What a run must end on.
-struct RunTarget {
-  enum class Kind { kSettled, kDrifting, kWindup };
-  Kind kind = Kind::kSettled;
-  bool ok = false;           // false: the steady-state stage failed (status says why)
-  std::string status;
-  steady::Row row;           // consistent steady state of the law at this eta
-  sim::SteadyTarget state;   // w, q, theta, delta_stern (and z unless drifting)
-  double zdot_ft_s = 0.0;    // kDrifting: z'_ss
-  double zIdot_ft_s = 0.0;   // kWindup: zI' = z_ss - z_cmd
+// What a run must end on, with the consistent steady state it was taken from.
+struct RunTarget : sim::CrossCheckTarget {
+  steady::Row row;  // consistent steady state of the law at this eta
 };
 
 struct PreparedRun {
@@ -74,20 +58,10 @@ struct PreparedFigure {
   std::vector<PreparedRun> runs;
 };
 
-struct CrossCheck {
-  CrossCheckStatus status = CrossCheckStatus::kNotChecked;
-  // Largest |v - v*| / max(|v*|, absolute / relative) at the end of the run (over the state
-  // quantities and the drift or windup rate): <= relative when it passes.
-  double max_relative_deviation = 0.0;
-  std::string worst_quantity;
-  double settled_from_s = 0.0;     // NaN when not settled
-  double measured_rate = 0.0;      // dz/dt (drifting) or dzI/dt (windup) over the window
-  std::string detail;              // one sentence
-};
-
 struct RunOutcome {
   sim::SimulationResult result;
   CrossCheck check;
+  std::string check_detail;  // one sentence: the cross-check's finding (CrossCheckDetail)
 };
 
 // Stage failures are reported in ok / message. The first form takes the scenario's own spec.
@@ -97,10 +71,12 @@ PreparedFigure PrepareFigure(const scenario::Scenario& s, const scenario::Simula
 // Every run, in order, with its cross-check (a failed run does not stop the others).
 std::vector<RunOutcome> SimulateFigure(const PreparedFigure& figure);
 
-// One run's cross-check against its target (delta_max_rad: to say when a run that does
-// not settle has its planes at the limit).
-CrossCheck CrossCheckRun(const sim::SimulationResult& result, const RunTarget& target,
-                         const scenario::CrossCheckSpec& tolerance, double delta_max_rad);
+// The cross-check's finding in one sentence, as the report prints it.
+std::string CrossCheckDetail(const CrossCheck& check, const sim::SimulationResult& result,
+                             const RunTarget& target);
+
+// The simulate stage's tolerances from the scenario's crosscheck section.
+sim::CrossCheckTolerance Tolerance(const scenario::CrossCheckSpec& spec);
 
 // The figure (1600 x 1000, path in the x_e-depth plane) as drawn in the report.
 render::FigureSpec PathFigure(const PreparedFigure& figure, const std::vector<RunOutcome>& runs);

@@ -56,12 +56,12 @@ TEST_P(FigureRuns, EveryRunEndsOnItsSteadyStateOrDriftsAtItsRate) {
     ASSERT_TRUE(ro.result.ok()) << ro.result.BriefReport();
     ASSERT_TRUE(pr.target.ok) << pr.target.status;
     if (KnownNotSettling(n, pr.spec.eta_over_eta_crit)) {
-      EXPECT_EQ(ro.check.status, CrossCheckStatus::kFail) << ro.check.detail;
-      EXPECT_NE(ro.check.detail.find("sustained oscillation"), std::string::npos)
-          << ro.check.detail;
+      EXPECT_EQ(ro.check.status, CrossCheckStatus::kFail) << ro.check_detail;
+      EXPECT_NE(ro.check_detail.find("sustained oscillation"), std::string::npos)
+          << ro.check_detail;
       continue;
     }
-    EXPECT_EQ(ro.check.status, CrossCheckStatus::kPass) << ro.check.detail;
+    EXPECT_EQ(ro.check.status, CrossCheckStatus::kPass) << ro.check_detail;
     EXPECT_LE(ro.check.max_relative_deviation, rel) << ro.check.worst_quantity;
     const sim::Samples& s = ro.result.samples;
     const std::size_t k = s.size() - 1;
