@@ -1,2 +1,2 @@
-add_library(smc_design slicot.cc utkin.cc law_builder.cc)
+add_library(smc_design law_builder.cc slicot.cc surface_audit.cc utkin.cc)
 target_link_libraries(smc_design PUBLIC smc_control Eigen3::Eigen PRIVATE slicot)

@@ -3,11 +3,14 @@
 // A cell agrees within the relative tolerance, or within what the rounding of the
 // printed S (half a unit of each printed digit, propagated to first order) and of
 // the printed cell allows; a cell that agrees neither way is flagged as a misprint.
+// The gains, eigenvalues, bounds and cell verdicts are the design stage's
+// (pipeline/design/surface_audit.h); this file reads the printed numbers and reports.
 #include <cmath>
 
 #include "pipeline/compare/cells.h"
 #include "pipeline/compare/reference.h"
 #include "pipeline/design/law_builder.h"
+#include "pipeline/design/surface_audit.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/runner/matrix_json.h"
@@ -18,66 +21,178 @@ namespace {
 using compare::FormatNumber;
 using compare::FormatPercent;
 using compare::Printed;
+using PrintedMatrix = std::vector<std::vector<Printed>>;
 
-struct AuditCase {
-  Eigen::MatrixXd K_T;                      // n x 2, from the decoded B
-  Eigen::MatrixXd K_T_printed_Ks;           // n x 2, Ks of Eq. 217 times S^T A
-  std::vector<std::complex<double>> eig;
-  Eigen::MatrixXd K_T_bound;                // first-order rounding bound per cell
-  std::vector<double> eig_bound;
-  bool ok = false;
-  std::string message;
-};
+const std::vector<std::string>& StateNames(bool integral) {
+  static const std::vector<std::string> four = {"w", "q", "theta", "z"};
+  static const std::vector<std::string> five = {"w", "q", "theta", "z", "zI"};
+  return integral ? five : four;
+}
 
-AuditCase Evaluate(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                   const Eigen::MatrixXd& Ks_printed,
-                   const std::vector<std::vector<Printed>>& lower) {
+Eigen::MatrixXd PrintedKs(const compare::Reference& ref) {
+  Eigen::MatrixXd Ks_printed(2, 2);
+  const auto ks = ref.Matrix("control_laws.mimo_basic.Ks");
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 2; ++c) Ks_printed(r, c) = ks[r][c].value;
+  return Ks_printed;
+}
+
+// The printed lower rows S2 of a surface and half a unit of each printed entry.
+design::SurfaceAudit AuditSurface(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                                  const Eigen::MatrixXd& Ks_printed, const PrintedMatrix& lower) {
   const int m = 2, n = static_cast<int>(A.rows());
-  auto surface = [&](const Eigen::MatrixXd& low) {
-    Eigen::MatrixXd S(n, m);
-    S.topRows(m) = Eigen::MatrixXd::Identity(m, m);
-    S.bottomRows(n - m) = low;
-    return S;
-  };
   Eigen::MatrixXd low(n - m, m), half(n - m, m);
   for (int i = 0; i < n - m; ++i)
     for (int j = 0; j < m; ++j) {
       low(i, j) = lower[i][j].value;
       half(i, j) = lower[i][j].HalfUnit();
     }
-  AuditCase out;
-  const design::SurfaceDesign d = design::GainsFromSurface(A, B, surface(low));
-  if (!d.ok) {
-    out.message = d.message;
-    return out;
-  }
-  out.K_T = d.K.transpose();
-  // With S = [I; S2] and B = [B1; 0], S^T B = B1 for every surface: the printed
-  // Ks = -B1^-1 of Eq. 217 (five digits) is a second, independent route to K.
-  out.K_T_printed_Ks = (Ks_printed * surface(low).transpose() * A).transpose();
-  out.eig = d.eigenvalues;
-  out.K_T_bound = Eigen::MatrixXd::Zero(n, m);
-  out.eig_bound.assign(out.eig.size(), 0.0);
-  constexpr double kStep = 1e-7;
-  for (int i = 0; i < n - m; ++i)
-    for (int j = 0; j < m; ++j) {
-      Eigen::MatrixXd up = low, dn = low;
-      up(i, j) += kStep;
-      dn(i, j) -= kStep;
-      const auto du = design::GainsFromSurface(A, B, surface(up));
-      const auto dd = design::GainsFromSurface(A, B, surface(dn));
-      out.K_T_bound += ((du.K - dd.K).transpose() / (2 * kStep)).cwiseAbs() * half(i, j);
-      for (size_t k = 0; k < out.eig.size() && k < du.eigenvalues.size(); ++k)
-        out.eig_bound[k] += std::abs(du.eigenvalues[k] - dd.eigenvalues[k]) / (2 * kStep) * half(i, j);
-    }
-  out.ok = true;
-  return out;
+  return design::AuditPrintedSurface(A, B, Ks_printed, low, half);
 }
 
-const std::vector<std::string>& StateNames(bool integral) {
-  static const std::vector<std::string> four = {"w", "q", "theta", "z"};
-  static const std::vector<std::string> five = {"w", "q", "theta", "z", "zI"};
-  return integral ? five : four;
+// One table/stage/case: what was printed and what the audit found, cell by cell.
+struct CaseFindings {
+  std::vector<std::string> problems, notes;  // misprints; cells explained by the printed Ks
+  double worst_K_percent = 0.0, worst_eigenvalue_error = 0.0;
+  nlohmann::json K_published = nlohmann::json::array();
+  std::string Flag() const {
+    return !problems.empty() ? "MISPRINT" : (notes.empty() ? "ok" : "ok with the printed Ks");
+  }
+};
+
+void CheckKCells(const design::SurfaceAudit& a, const PrintedMatrix& K_pub, bool integral,
+                 double tolerance_percent, JobOutput& out, CaseFindings& f) {
+  for (size_t r = 0; r < K_pub.size(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (size_t c = 0; c < K_pub[r].size(); ++c) {
+      const Printed& p = K_pub[r][c];
+      row.push_back(p.value);
+      const int ri = static_cast<int>(r), ci = static_cast<int>(c);
+      const double v = a.K_T(ri, ci), alt = a.K_T_printed_Ks(ri, ci);
+      const design::GainCellCheck k = design::CheckGainCell(
+          v, alt, p.value, p.HalfUnit(), a.K_T_rounding_bound(ri, ci), tolerance_percent);
+      if (p.value != 0.0) f.worst_K_percent = std::max(f.worst_K_percent, k.deviation_percent);
+      ++out.cells_compared;
+      const std::string cell = "K_T[" + StateNames(integral)[r] + "][" + (c ? "stern" : "bow") +
+                               "] printed " + p.text;
+      if (k.verdict == design::GainCellVerdict::kAgreesThroughPrintedKs)
+        f.notes.push_back(cell + ": " + FormatNumber(v, 4) + " (" +
+                          FormatPercent(k.deviation_percent) + " %) from the decoded B, " +
+                          FormatNumber(alt, 4) + " with the printed Ks of Eq. 217");
+      if (k.verdict == design::GainCellVerdict::kMisprint) {
+        ++out.cells_exceeding;
+        f.problems.push_back(cell + ", the printed S gives " + FormatNumber(v, 4) + " (" +
+                             FormatPercent(k.deviation_percent) + " %; rounding allows +-" +
+                             FormatNumber(k.rounding_allowance, 4) + ")");
+      }
+    }
+    f.K_published.push_back(row);
+  }
+}
+
+void CheckEigenvalues(const design::SurfaceAudit& a, const std::vector<std::complex<double>>& eig_pub,
+                      double tolerance, JobOutput& out, CaseFindings& f) {
+  for (size_t k = 0; k < eig_pub.size() && k < a.eigenvalues.size(); ++k) {
+    const double err = std::abs(a.eigenvalues[k] - eig_pub[k]);
+    f.worst_eigenvalue_error = std::max(f.worst_eigenvalue_error, err);
+    ++out.cells_compared;
+    if (design::EigenvalueMisprinted(err, tolerance, a.eigenvalue_rounding_bound[k])) {
+      ++out.cells_exceeding;
+      f.problems.push_back("eigenvalue " + FormatComplex(eig_pub[k]) +
+                           " printed, the printed S gives " + FormatComplex(a.eigenvalues[k]) +
+                           " (error " + FormatNumber(err, 4) + ")");
+    }
+  }
+  for (const auto& e : eig_pub)
+    if (e.real() > 0)
+      f.problems.push_back("the printed optimum has an unstable sliding-surface eigenvalue " +
+                           FormatComplex(e) + ": it breaks its own constraint real(eig) < E");
+}
+
+nlohmann::json CaseJson(nlohmann::json j, const design::SurfaceAudit& a, const CaseFindings& f,
+                        const std::vector<std::complex<double>>& eig_pub) {
+  j["K_T"] = Rows(a.K_T);
+  j["K_T_published"] = f.K_published;
+  j["K_T_rounding_bound"] = Rows(a.K_T_rounding_bound);
+  j["max_deviation_percent"] = f.worst_K_percent;
+  j["eigenvalues"] = Eigen(a.eigenvalues);
+  nlohmann::json ep = nlohmann::json::array();
+  for (const auto& e : eig_pub) ep.push_back({e.real(), e.imag()});
+  j["eigenvalues_published"] = ep;
+  j["max_eigenvalue_error"] = f.worst_eigenvalue_error;
+  j["flag"] = f.Flag();
+  j["problems"] = f.problems;
+  j["explained_by_rounding_of_B"] = f.notes;
+  j["K_T_with_printed_Ks"] = Rows(a.K_T_printed_Ks);
+  return j;
+}
+
+// "- **table stage case**: item; item\n"
+std::string Bullet(const std::string& heading, const std::vector<std::string>& items) {
+  std::string s = "- **" + heading + "**: ";
+  for (size_t i = 0; i < items.size(); ++i) s += (i ? "; " : "") + items[i];
+  return s + "\n";
+}
+
+// What the report is built from, case by case in table, stage, case order.
+struct AuditTables {
+  nlohmann::json audit = nlohmann::json::array();
+  report::Table summary{{"table", "stage", "case", "max K deviation %", "max eigenvalue error",
+                         "flag"}};
+  std::string details, b_details;
+  int flagged = 0, explained_by_B = 0;
+};
+
+struct TableModel {
+  std::string table;
+  bool integral = false;
+  Eigen::MatrixXd A, B, Ks_printed;
+};
+
+void AuditOneCase(const compare::Reference& ref, const scenario::AuditSpec& spec,
+                  const TableModel& t, const std::string& stage, const std::string& kase,
+                  JobOutput& out, AuditTables& tables) {
+  const std::string base = t.table + "." + stage;
+  const auto lower = ref.Matrix(base + ".S_lower." + kase);
+  const auto K_pub = ref.Matrix(base + ".K_T." + kase);
+  const auto eig_pub = ref.Eigenvalues(base + ".eigenvalues." + kase);
+  const design::SurfaceAudit a = AuditSurface(t.A, t.B, t.Ks_printed, lower);
+  nlohmann::json j = {{"table", t.table}, {"stage", stage}, {"case", kase}};
+  if (!a.ok) {
+    j["flag"] = "not evaluated: " + a.message;
+    out.solver_failures = true;
+    tables.audit.push_back(j);
+    return;
+  }
+  CaseFindings f;
+  CheckKCells(a, K_pub, t.integral, spec.K_tolerance_percent, out, f);
+  CheckEigenvalues(a, eig_pub, spec.eigenvalue_tolerance, out, f);
+  const std::string heading = t.table + " " + stage + " " + kase;
+  tables.explained_by_B += static_cast<int>(f.notes.size());
+  if (!f.notes.empty()) tables.b_details += Bullet(heading, f.notes);
+  if (!f.problems.empty()) {
+    ++tables.flagged;
+    tables.details += Bullet(heading, f.problems);
+  }
+  tables.audit.push_back(CaseJson(j, a, f, eig_pub));
+  tables.summary.Row({t.table, stage, kase, FormatPercent(f.worst_K_percent),
+                      FormatNumber(f.worst_eigenvalue_error, 4), f.Flag()});
+}
+
+std::string AuditMarkdown(const scenario::AuditSpec& spec, const AuditTables& t) {
+  return "Each printed surface S (rows w, q are the identity) gives K = -(S^T B)^-1 S^T A and the "
+         "eigenvalues of A22 - A21 S2^T with the decoded A and B (Table 17 with zI appended). A cell "
+         "agrees within " + FormatNumber(spec.K_tolerance_percent, 1) + " % (eigenvalues +-" +
+         FormatNumber(spec.eigenvalue_tolerance, 3) +
+         "), or within the first-order effect of half a unit in every printed digit of S plus half a "
+         "unit of the printed cell. Anything else is flagged.\n\n" + t.summary.Markdown() +
+         "\n## Flagged cases (misprints)\n\n" + (t.details.empty() ? std::string("None.\n") : t.details) +
+         "\n## Cells that agree only through the printed Ks\n\n"
+         "Where a surface makes K the small difference of large terms, the rounding of the printed B "
+         "(0.00077 has two significant figures) shows. K is then recomputed a second way, as "
+         "Ks S^T A with the five-digit Ks of Eq. 217 (S^T B = B1 for every printed surface); a cell "
+         "that agrees that way is not a misprint.\n\n" +
+         (t.b_details.empty() ? std::string("None.\n") : t.b_details);
 }
 
 }  // namespace
@@ -92,145 +207,25 @@ JobOutput RunGainAudit(const scenario::Scenario& s, const scenario::AuditSpec& s
   JobOutput out;
   const compare::Reference& ref = s.reference();  // parsed once, at load
   const std::vector<int> planes = {kBow, kStern};
-  Eigen::MatrixXd Ks_printed(2, 2);
-  {
-    const auto ks = ref.Matrix("control_laws.mimo_basic.Ks");
-    for (int r = 0; r < 2; ++r)
-      for (int c = 0; c < 2; ++c) Ks_printed(r, c) = ks[r][c].value;
-  }
-  int explained_by_B = 0;
+  const Eigen::MatrixXd Ks_printed = PrintedKs(ref);
   std::vector<std::string> cases;
   for (const auto& c : ref.At("cases")) cases.push_back(c.Scalar());
-
-  nlohmann::json audit = nlohmann::json::array();
-  report::Table summary({"table", "stage", "case", "max K deviation %", "max eigenvalue error",
-                         "flag"});
-  std::string details, b_details;
-  int flagged = 0;
+  AuditTables tables;
   for (const std::string& table : spec.tables) {
     const bool integral = table == "table17";
-    const Eigen::MatrixXd A = design::DesignA(s.model, integral);
-    const Eigen::MatrixXd B = design::DesignB(s.model, planes, integral);
-    for (const std::string stage : {"initial", "optimized"}) {
-      for (const std::string& kase : cases) {
-        const std::string base = table + "." + stage;
-        const auto lower = ref.Matrix(base + ".S_lower." + kase);
-        const auto K_pub = ref.Matrix(base + ".K_T." + kase);
-        const auto eig_pub = ref.Eigenvalues(base + ".eigenvalues." + kase);
-        const AuditCase a = Evaluate(A, B, Ks_printed, lower);
-        nlohmann::json j = {{"table", table}, {"stage", stage}, {"case", kase}};
-        if (!a.ok) {
-          j["flag"] = "not evaluated: " + a.message;
-          out.solver_failures = true;
-          audit.push_back(j);
-          continue;
-        }
-        std::vector<std::string> problems, notes;
-        double worst = 0.0;
-        nlohmann::json kpub = nlohmann::json::array();
-        for (size_t r = 0; r < K_pub.size(); ++r) {
-          nlohmann::json row = nlohmann::json::array();
-          for (size_t c = 0; c < K_pub[r].size(); ++c) {
-            const Printed& p = K_pub[r][c];
-            row.push_back(p.value);
-            const double v = a.K_T(static_cast<int>(r), static_cast<int>(c));
-            const double diff = std::abs(v - p.value);
-            const double pct = p.value != 0.0 ? 100.0 * diff / std::abs(p.value) : 0.0;
-            if (p.value != 0.0) worst = std::max(worst, pct);
-            const bool by_pct = p.value != 0.0 && pct <= spec.K_tolerance_percent;
-            const double allowed =
-                a.K_T_bound(static_cast<int>(r), static_cast<int>(c)) + p.HalfUnit() + 1e-12;
-            const bool by_rounding = diff <= allowed;
-            const double alt = a.K_T_printed_Ks(static_cast<int>(r), static_cast<int>(c));
-            const double alt_diff = std::abs(alt - p.value);
-            const bool by_printed_Ks =
-                (p.value != 0.0 && 100.0 * alt_diff / std::abs(p.value) <= spec.K_tolerance_percent) ||
-                alt_diff <= allowed;
-            ++out.cells_compared;
-            if (!by_pct && !by_rounding && by_printed_Ks) {
-              ++explained_by_B;
-              notes.push_back("K_T[" + StateNames(integral)[r] + "][" + (c ? "stern" : "bow") +
-                              "] printed " + p.text + ": " + FormatNumber(v, 4) + " (" +
-                              FormatPercent(pct) + " %) from the decoded B, " +
-                              FormatNumber(alt, 4) + " with the printed Ks of Eq. 217");
-            }
-            if (!by_pct && !by_rounding && !by_printed_Ks) {
-              ++out.cells_exceeding;
-              problems.push_back("K_T[" + StateNames(integral)[r] + "][" + (c ? "stern" : "bow") +
-                                 "] printed " + p.text + ", the printed S gives " +
-                                 FormatNumber(v, 4) + " (" + FormatPercent(pct) +
-                                 " %; rounding allows +-" +
-                                 FormatNumber(a.K_T_bound(static_cast<int>(r), static_cast<int>(c)) + p.HalfUnit(), 4) + ")");
-            }
-          }
-          kpub.push_back(row);
-        }
-        double worst_eig = 0.0;
-        for (size_t k = 0; k < eig_pub.size() && k < a.eig.size(); ++k) {
-          const double err = std::abs(a.eig[k] - eig_pub[k]);
-          worst_eig = std::max(worst_eig, err);
-          ++out.cells_compared;
-          if (err > spec.eigenvalue_tolerance && err > a.eig_bound[k] + 1e-4) {
-            ++out.cells_exceeding;
-            problems.push_back("eigenvalue " + FormatComplex(eig_pub[k]) + " printed, the printed S gives " +
-                               FormatComplex(a.eig[k]) + " (error " + FormatNumber(err, 4) + ")");
-          }
-        }
-        for (const auto& e : eig_pub)
-          if (e.real() > 0)
-            problems.push_back("the printed optimum has an unstable sliding-surface eigenvalue " +
-                               FormatComplex(e) + ": it breaks its own constraint real(eig) < E");
-        std::string flag = !problems.empty() ? "MISPRINT" : (notes.empty() ? "ok" : "ok with the printed Ks");
-        if (!notes.empty()) {
-          b_details += "- **" + table + " " + stage + " " + kase + "**: ";
-          for (size_t i = 0; i < notes.size(); ++i) b_details += (i ? "; " : "") + notes[i];
-          b_details += "\n";
-        }
-        if (!problems.empty()) {
-          ++flagged;
-          details += "- **" + table + " " + stage + " " + kase + "**: ";
-          for (size_t i = 0; i < problems.size(); ++i) details += (i ? "; " : "") + problems[i];
-          details += "\n";
-        }
-        j["K_T"] = Rows(a.K_T);
-        j["K_T_published"] = kpub;
-        j["K_T_rounding_bound"] = Rows(a.K_T_bound);
-        j["max_deviation_percent"] = worst;
-        j["eigenvalues"] = Eigen(a.eig);
-        nlohmann::json ep = nlohmann::json::array();
-        for (const auto& e : eig_pub) ep.push_back({e.real(), e.imag()});
-        j["eigenvalues_published"] = ep;
-        j["max_eigenvalue_error"] = worst_eig;
-        j["flag"] = flag;
-        j["problems"] = problems;
-        j["explained_by_rounding_of_B"] = notes;
-        j["K_T_with_printed_Ks"] = Rows(a.K_T_printed_Ks);
-        audit.push_back(j);
-        summary.Row({table, stage, kase, FormatPercent(worst), FormatNumber(worst_eig, 4), flag});
-      }
-    }
+    const TableModel t{table, integral, design::DesignA(s.model, integral),
+                       design::DesignB(s.model, planes, integral), Ks_printed};
+    for (const std::string stage : {"initial", "optimized"})
+      for (const std::string& kase : cases) AuditOneCase(ref, spec, t, stage, kase, out, tables);
   }
-  out.result["audit"] = audit;
+  out.result["audit"] = tables.audit;
   out.title = s.name + ": K^T and sliding-surface eigenvalues of Tables 15-17 recomputed from the printed surfaces";
-  out.markdown =
-      "Each printed surface S (rows w, q are the identity) gives K = -(S^T B)^-1 S^T A and the "
-      "eigenvalues of A22 - A21 S2^T with the decoded A and B (Table 17 with zI appended). A cell "
-      "agrees within " + FormatNumber(spec.K_tolerance_percent, 1) + " % (eigenvalues +-" +
-      FormatNumber(spec.eigenvalue_tolerance, 3) +
-      "), or within the first-order effect of half a unit in every printed digit of S plus half a "
-      "unit of the printed cell. Anything else is flagged.\n\n" + summary.Markdown() +
-      "\n## Flagged cases (misprints)\n\n" + (details.empty() ? std::string("None.\n") : details) +
-      "\n## Cells that agree only through the printed Ks\n\n"
-      "Where a surface makes K the small difference of large terms, the rounding of the printed B "
-      "(0.00077 has two significant figures) shows. K is then recomputed a second way, as "
-      "Ks S^T A with the five-digit Ks of Eq. 217 (S^T B = B1 for every printed surface); a cell "
-      "that agrees that way is not a misprint.\n\n" +
-      (b_details.empty() ? std::string("None.\n") : b_details);
-  out.files.Add("table.csv", summary.Csv());
+  out.markdown = AuditMarkdown(spec, tables);
+  out.files.Add("table.csv", tables.summary.Csv());
   out.summary = std::to_string(out.cells_compared) + " printed cells audited, " +
-                std::to_string(flagged) + " cases flagged as misprints (" +
-                std::to_string(out.cells_exceeding) + " cells), " + std::to_string(explained_by_B) +
-                " cells agree only through the printed Ks";
+                std::to_string(tables.flagged) + " cases flagged as misprints (" +
+                std::to_string(out.cells_exceeding) + " cells), " +
+                std::to_string(tables.explained_by_B) + " cells agree only through the printed Ks";
   return out;
 }
 
