@@ -96,14 +96,39 @@ std::string ReplicateOptionsKey(const ReplicateOptions& o) {
   return k;
 }
 
-ReplicateSearch RunReplicate(const SuboffModel& model, const SeaCase& sea, const Design& initial,
-                             const OptimisationSetup& setup, SeaPerEvaluation protocol, int replicate,
-                             Session& session) {
+namespace {
+
+// The replicate's own setup and stream (the sea with its stream seed; the field is rebuilt).
+OptimisationSetup ReplicateSetup(const OptimisationSetup& setup, SeaPerEvaluation protocol) {
   OptimisationSetup s = setup;
   s.sea_per_evaluation = protocol;
   s.label.clear();
+  return s;
+}
+
+SeaCase ReplicateStream(const SeaCase& sea, int replicate) {
   SeaCase stream = sea;
   stream.spec.realisation.seed = ReplicateSeed(sea.spec.realisation.seed, replicate);
+  return stream;
+}
+
+}  // namespace
+
+std::string ReplicateKey(const SuboffModel& model, const SeaCase& sea, const Design& initial,
+                         const OptimisationSetup& setup, SeaPerEvaluation protocol, int replicate) {
+  return "replicate " + std::to_string(replicate) + " " + ModelKey(model) + "; " +
+         OptimisationKey(ReplicateStream(sea, replicate), initial, ReplicateSetup(setup, protocol));
+}
+
+ReplicateSearch RunReplicate(const SuboffModel& model, const SeaCase& sea, const Design& initial,
+                             const OptimisationSetup& setup, SeaPerEvaluation protocol, int replicate,
+                             Session& session) {
+  const OptimisationSetup s = ReplicateSetup(setup, protocol);
+  SeaCase stream = ReplicateStream(sea, replicate);
+  if (replicate > 0) {
+    if (auto saved = session.PreloadedReplicate(ReplicateKey(model, sea, initial, setup, protocol, replicate)))
+      return *saved;
+  }
   if (replicate == 0) {  // the table's own search (fixed) or its redraw twin: the session's
     const OptimisedDesign& od = session.Optimisation(model, stream, initial, s);
     return FromOptimum(od, protocol, replicate, stream.spec.realisation.seed);

@@ -83,10 +83,18 @@ double PercentileOf(double value, const std::vector<double>& samples);
 std::vector<double> Ratios(const ProtocolDistribution& d);
 
 // One replicate search (see above). `sea` is the case's calibrated sea (field set); replicate 0
-// is the session's optimisation (Session::Optimisation), shared with the table.
+// is the session's optimisation (Session::Optimisation), shared with the table; a replicate
+// r >= 1 the session holds already (Session::PreloadReplicates: saved by `smc_repro replicates
+// --shard`) is taken as saved, not searched again.
 ReplicateSearch RunReplicate(const SuboffModel& model, const SeaCase& sea, const Design& initial,
                              const OptimisationSetup& setup, SeaPerEvaluation protocol, int replicate,
                              Session& session);
+
+// The text of every input of replicate `replicate` >= 1 under `protocol`: ModelKey and the
+// OptimisationKey of its stream (the case's sea with seed ReplicateSeed(s, r), the protocol in the
+// setup). A saved replicate (shard files, Session::PreloadReplicates) is found by it.
+std::string ReplicateKey(const SuboffModel& model, const SeaCase& sea, const Design& initial,
+                         const OptimisationSetup& setup, SeaPerEvaluation protocol, int replicate);
 
 // Every replicate of every protocol of one case (options.threads in parallel); throws
 // std::invalid_argument when the options are invalid. Session::Replicates keeps it per key

@@ -96,4 +96,29 @@ const ReplicateStudy& Session::Replicates(const SuboffModel& model, const SeaCas
   return replicates_.Get(key, [&] { return RunReplicateStudy(model, sea, initial, setup, options, *this); });
 }
 
+void Session::PreloadReplicates(std::map<std::string, ReplicateSearch> saved, bool required) {
+  const std::lock_guard<std::mutex> lock(preloaded_mutex_);
+  preloaded_ = std::move(saved);
+  preloaded_required_ = required;
+  preloaded_used_.clear();
+}
+
+std::optional<ReplicateSearch> Session::PreloadedReplicate(const std::string& key) const {
+  const std::lock_guard<std::mutex> lock(preloaded_mutex_);
+  const auto it = preloaded_.find(key);
+  if (it == preloaded_.end()) {
+    if (preloaded_required_)
+      throw std::out_of_range("no saved replicate search for " + key.substr(0, key.find(';')) +
+                              " of this case and protocol (the shard files do not cover it): " + key);
+    return std::nullopt;
+  }
+  preloaded_used_.insert(key);
+  return it->second;
+}
+
+std::size_t Session::preloaded_replicates_used() const {
+  const std::lock_guard<std::mutex> lock(preloaded_mutex_);
+  return preloaded_used_.size();
+}
+
 }  // namespace smc::periscope

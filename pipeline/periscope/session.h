@@ -13,7 +13,11 @@
 // Thread-safe: concurrent callers of one key wait for the first (opt::OnceCache). A returned
 // reference lives as long as the Session.
 #include <cstddef>
+#include <map>
 #include <memory>
+#include <mutex>
+#include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -78,6 +82,16 @@ class Session {
                                    const Design& initial, const OptimisationSetup& setup,
                                    const ReplicateOptions& options);
 
+  // Saved replicate searches r >= 1 (keyed by ReplicateKey, replicates.h; read from the files of
+  // `smc_repro replicates --shard`), which RunReplicate takes instead of searching again. With
+  // `required`, a replicate r >= 1 that is not among them is an error (std::out_of_range naming
+  // it): `smc_repro merge` recomputes no replicate search. Call before any job runs.
+  void PreloadReplicates(std::map<std::string, ReplicateSearch> saved, bool required);
+  // The saved search of `key`; nullopt when none was preloaded (and not `required`).
+  std::optional<ReplicateSearch> PreloadedReplicate(const std::string& key) const;
+  // How many preloaded searches RunReplicate has taken so far (for the merge's coverage check).
+  std::size_t preloaded_replicates_used() const;
+
   // Entries computed (or being computed) so far, per kind (for tests).
   std::size_t wave_fields() const { return fields_.Size(); }
   std::size_t calibrations() const {
@@ -95,6 +109,10 @@ class Session {
   opt::OnceCache<OptimisedDesign> optimisations_;
   opt::OnceCache<DesignSpread> spreads_;
   opt::OnceCache<ReplicateStudy> replicates_;
+  std::map<std::string, ReplicateSearch> preloaded_;
+  bool preloaded_required_ = false;
+  mutable std::mutex preloaded_mutex_;
+  mutable std::set<std::string> preloaded_used_;
 };
 
 }  // namespace smc::periscope

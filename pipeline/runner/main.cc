@@ -5,6 +5,8 @@
 //   smc_repro diff OLD NEW                 (report trees cell by cell; pipeline/diff/)
 //   smc_repro ensemble --scenario F [--threads N] [--shard i/n] [--members N]   (or under mpirun)
 //   smc_repro merge --scenario F --out DIR shard-*.jsonl
+//   smc_repro replicates --scenarios DIR --shard i/n --out SHARDS   (or under mpirun)
+//   smc_repro merge --scenarios DIR --out REPORTS SHARDS/replicates-shard-*.jsonl
 // Exit status (cli_outcome.h): 0 done, 1 a numerical failure recorded in the report,
 // 2 bad input (nothing written), 3 an I/O or resource failure.
 #include <CLI/CLI.hpp>
@@ -19,6 +21,7 @@
 #include "pipeline/runner/cli_outcome.h"
 #include "pipeline/runner/ensemble_job.h"
 #include "pipeline/runner/job.h"
+#include "pipeline/runner/replicate_shard_job.h"
 
 namespace fs = std::filesystem;
 using namespace smc;
@@ -56,7 +59,8 @@ std::string IndexMarkdown(const std::vector<scenario::Scenario>& scenarios,
   return md;
 }
 
-int Reproduce(const std::string& dir, const std::string& out, int jobs, bool strict) {
+int Reproduce(const std::string& dir, const std::string& out, int jobs, bool strict,
+              periscope::Session& session) {
   std::vector<scenario::Scenario> scenarios;
   for (const auto& f : ScenarioFiles(dir)) scenarios.push_back(scenario::LoadScenario(f));
   for (size_t i = 0; i < scenarios.size(); ++i)
@@ -69,7 +73,6 @@ int Reproduce(const std::string& dir, const std::string& out, int jobs, bool str
   for (const auto& s : scenarios) report::CheckReportTarget((fs::path(out) / s.name).string());
   report::CheckFileTarget((fs::path(out) / "index.md").string(), kIndexHeading);
   runner::Milestone("reproduce: " + std::to_string(scenarios.size()) + " scenarios into " + out);
-  periscope::Session session;  // shared by every job of this command
   const auto outputs = ParallelMap(scenarios, jobs, [&session](const scenario::Scenario& s) {
     runner::Milestone("running " + s.name + " (" + scenario::ToString(s.kind()) + ")");
     return runner::RunJob(s, session);
@@ -83,6 +86,21 @@ int Reproduce(const std::string& dir, const std::string& out, int jobs, bool str
   }
   report::WriteFileAtomically((fs::path(out) / "index.md").string(), IndexMarkdown(scenarios, outputs));
   return all.ExitCode(strict);
+}
+
+// smc_repro merge --scenarios DIR: `reproduce` of DIR with every replicate search r >= 1 taken
+// from the shard files (replicate_shard_job.h), none searched again.
+int MergeReplicates(const std::string& dir, const std::vector<std::string>& files, const std::string& out,
+                    bool strict) {
+  std::vector<scenario::Scenario> scenarios;
+  for (const auto& f : ScenarioFiles(dir)) scenarios.push_back(scenario::LoadScenario(f));
+  periscope::Session session;
+  session.PreloadReplicates(runner::ReadReplicateShards(files, runner::ReplicateTasks(scenarios)), true);
+  try {
+    return Reproduce(dir, out.empty() ? "reports" : out, 2, strict, session);
+  } catch (const std::out_of_range& e) {  // a saved search of other inputs (Session::PreloadedReplicate)
+    throw InputError(files.front(), "key", 0, std::string("searches of these scenarios' inputs: ") + e.what());
+  }
 }
 
 int Run(const std::string& scenario_file, std::string out_dir, bool strict) {
@@ -132,9 +150,17 @@ int main(int argc, char** argv) {
   ensemble->add_flag("--quiet", ens.quiet, "no progress lines");
   std::vector<std::string> shard_files;
   auto* merge = app.add_subcommand("merge", "join ensemble shard files into the report");
-  merge->add_option("--scenario", scenario_file, "the ensemble scenario of the shards")->required();
+  std::string merge_scenarios;
+  merge->add_option("--scenario", scenario_file, "the ensemble scenario of the shards");
+  merge->add_option("--scenarios", merge_scenarios, "or: the folder of the replicate shards' scenarios");
   merge->add_option("--out", out_dir, "report folder (default reports/<name>)");
-  merge->add_option("shards", shard_files, "shard files (shard-i-of-n.jsonl)")->required();
+  merge->add_option("shards", shard_files, "shard files (shard-i-of-n.jsonl, replicates-shard-i-of-n.jsonl)")->required();
+  runner::ReplicateShardCommand rep;  // replicate searches of Tables 15-17 (replicate_shard_job.h)
+  auto* replicates = app.add_subcommand("replicates", "run the replicate searches of a scenario folder (--shard i/n, mpirun)");
+  replicates->add_option("--scenarios", rep.scenarios_dir, "folder of scenario files")->capture_default_str();
+  replicates->add_option("--out", rep.out_dir, "folder of the shard file (default .)");
+  replicates->add_option("--shard", rep.shard, "i/n: run shard i of n into <out>/replicates-shard-i-of-n.jsonl");
+  replicates->add_option("--threads", rep.threads, "local threads (default 2)")->check(CLI::Range(1, 256));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -143,7 +169,14 @@ int main(int argc, char** argv) {
   }
   return runner::Guarded([&]() -> int {
     if (*run) return Run(scenario_file, out_dir, strict);
-    if (*reproduce) return Reproduce(scenarios_dir, out_dir.empty() ? "reports" : out_dir, jobs, strict);
+    if (*reproduce) {
+      periscope::Session session;  // shared by every job of this command
+      return Reproduce(scenarios_dir, out_dir.empty() ? "reports" : out_dir, jobs, strict, session);
+    }
+    if (*replicates) return runner::RunReplicateShardCommand(rep);
+    if (*merge && !merge_scenarios.empty()) return MergeReplicates(merge_scenarios, shard_files, out_dir, strict);
+    if (*merge && scenario_file.empty())
+      throw InputError("command line", "--scenario", 0, "--scenario FILE (ensemble shards) or --scenarios DIR (replicate shards)");
     if (diff_command.Chosen()) return diff_command.Run(std::cout);
     if (*ensemble) return runner::RunEnsembleCommand(ens);
     if (*merge) return runner::MergeEnsembleCommand(scenario_file, shard_files, out_dir);

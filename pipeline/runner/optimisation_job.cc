@@ -18,6 +18,7 @@
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/cli_outcome.h"
 #include "pipeline/runner/diagram_job.h"
+#include "pipeline/runner/full_study.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/runner/matrix_json.h"
 #include "pipeline/runner/replicate_report.h"
@@ -372,6 +373,9 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
   JobOutput out;
   const std::string table = "table" + std::to_string(o.table);
   const compare::Reference& ref = s.reference();  // parsed once, at load
+  // The committed full-size replicate study, when the scenario names one (full_study.h).
+  const std::optional<FullStudy> full_study =
+      o.full_study.empty() ? std::nullopt : std::optional<FullStudy>(ReadFullStudy(o.full_study, s.name));
   const std::vector<CaseRun> runs = RunCases(s, o, true, session);
   const bool integral = periscope::HasIntegral(o.scheme);
   const bool ff = periscope::HasFeedforward(o.scheme);
@@ -487,6 +491,8 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
                                   &replicate_json["out_of_sample_best_seen"]);
       replicates_csv += ReplicatesCsvRows(o.table, *r.replicates);
     }
+    if (const FullStudyCase* fc = full_study ? full_study->Find(c) : nullptr)  // issue 11, item 7
+      md << FullStudyCaseMarkdown(*full_study, *fc, &replicate_json["full_study"]);
     md << "\n";
 
     nlohmann::json cj = {

@@ -12,6 +12,7 @@
 #include "pipeline/compare/cells.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/periscope/replicates.h"
+#include "pipeline/runner/full_study.h"
 #include "pipeline/runner/spread_report.h"
 
 namespace smc::runner {
@@ -137,7 +138,67 @@ struct PlacedRatio {
   std::string case_name;
   double printed_ratio = 0.0;
   const periscope::ReplicateStudy* study = nullptr;
+  std::string full_study;  // the table's `replicates.full_study` folder ("" when none; full_study.h)
 };
+
+// Table 18 (issue 11, item 7): the same verdict from the committed full-size study, per table and
+// case, read from the study's own result.json files (full_study.h). "" when no table names one.
+inline std::string FullStudyVerdictSection(const std::vector<PlacedRatio>& placed, nlohmann::json* json) {
+  using compare::FormatNumber;
+  std::map<int, FullStudy> studies;
+  for (const PlacedRatio& p : placed)
+    if (!p.full_study.empty() && !studies.count(p.table))
+      studies.emplace(p.table, ReadFullStudy(p.full_study, "table" + std::to_string(p.table)));
+  if (studies.empty()) return "";
+  const FullStudy& any = studies.begin()->second;
+  std::ostringstream md;
+  md << "### The verdict " << FullStudyLabel(any) << "\n\n"
+     << "The printed ratios placed among the full-size study's searches (its committed result.json files; not "
+        "recomputed here). Percentile = mid-rank among the R searches of that protocol; the verdict is the "
+        "protocol that places the ratio nearest its middle, `none` when it lies outside every search of both.\n\n";
+  report::Table t({"table", "case", "optimiser", "R", "printed ratio", "fixed: ratio mean [min, max]",
+                   "percentile under fixed", "redraw: ratio mean [min, max]", "percentile under redraw", "verdict"});
+  nlohmann::json rows = nlohmann::json::array();
+  std::map<std::string, int> count;
+  std::vector<std::string> unexplained;
+  for (const PlacedRatio& p : placed) {
+    const auto it = studies.find(p.table);
+    const FullStudyCase* c = it == studies.end() ? nullptr : it->second.Find(p.case_name);
+    if (!c) continue;
+    auto cell = [&](const std::string& name, bool pct) -> std::string {
+      const auto pi = c->protocols.find(name);
+      if (pi == c->protocols.end()) return "not run";
+      const FullStudyProtocol& q = pi->second;
+      if (pct) return std::isfinite(q.printed_percentile) ? FormatNumber(q.printed_percentile, 0) : "n/a";
+      return FormatNumber(q.mean, 3) + " [" + FormatNumber(q.min, 3) + ", " + FormatNumber(q.max, 3) + "]";
+    };
+    ++count[c->verdict_protocol];
+    if (c->verdict_protocol == "none") unexplained.push_back("Table " + std::to_string(p.table) + " " + p.case_name);
+    t.Row({std::to_string(p.table), p.case_name, c->optimiser, std::to_string(c->replicates),
+           FormatNumber(c->printed_ratio, 3), cell("fixed", false), cell("fixed", true), cell("redraw", false),
+           cell("redraw", true), c->verdict_words});
+    nlohmann::json jr = {{"table", p.table}, {"case", p.case_name}, {"optimiser", c->optimiser},
+                         {"replicates", c->replicates}, {"verdict", c->verdict_protocol}};
+    for (const auto& [name, q] : c->protocols)
+      jr["percentile_" + name] = std::isfinite(q.printed_percentile) ? nlohmann::json(q.printed_percentile)
+                                                                     : nlohmann::json(nullptr);
+    rows.push_back(jr);
+  }
+  md << t.Markdown() << "\n- In the full-size study: placed best by `fixed` " << count["fixed"] << ", by `redraw` "
+     << count["redraw"] << ", by no protocol here " << count["none"];
+  if (!unexplained.empty()) {
+    md << " (";
+    for (std::size_t i = 0; i < unexplained.size(); ++i) md << (i ? ", " : "") << unexplained[i];
+    md << ")";
+  }
+  md << ". Optimiser: COBYLA only (the study's; `optimiser: sqp` and the calibration modes shared / none are "
+        "variants, scenarios/variants/). Limits as above: rebuilt sea, calibration meeting its targets in one case "
+        "of four, and with R = "
+     << any.replicates << " a tail percentile rests on the few searches beside it.\n\n";
+  *json = {{"source", any.folder}, {"commit", any.commit}, {"replicates", any.replicates}, {"rows", rows},
+           {"placed_by_fixed", count["fixed"]}, {"placed_by_redraw", count["redraw"]}, {"unexplained", count["none"]}};
+  return md.str();
+}
 
 // Table 18: per table and case, the percentile of the printed ratio under each protocol and the
 // verdict; then the count of cases each protocol places, and those no protocol explains.
@@ -193,6 +254,9 @@ inline std::string ProtocolVerdictSection(const std::vector<PlacedRatio>& placed
         "documented in scenarios/README_periscope.md.\n\n";
   *json = {{"rows", rows}, {"placed_by_fixed", count["fixed"]}, {"placed_by_redraw", count["redraw"]},
            {"unexplained", count["none"]}};
+  nlohmann::json full = nullptr;
+  md << FullStudyVerdictSection(placed, &full);
+  if (!full.is_null()) (*json)["full_study"] = full;
   return md.str();
 }
 

@@ -84,7 +84,8 @@ std::string ProtocolVerdicts(const scenario::Scenario& s, const scenario::Summar
                                  : NAN;
       placed.push_back({15 + k, name, printed,
                         &session.Replicates(s.model, cells[r * nc + c].opt.sea, rows[r].initial[c],
-                                            t.setup, t.replicates)});
+                                            t.setup, t.replicates),
+                        t.full_study});  // the committed full-size study, when named (full_study.h)
     }
   }
   if (placed.empty()) return "";

@@ -163,7 +163,7 @@ Scheme TableScheme(int table) {
 
 namespace {
 
-periscope::ReplicateOptions ParseReplicates(YamlMap& root, int threads) {
+periscope::ReplicateOptions ParseReplicates(YamlMap& root, int threads, std::string* full_study) {
   periscope::ReplicateOptions r{0, {}, threads};
   if (!root.Has("replicates")) return r;
   YamlMap m = root.Map("replicates");
@@ -175,6 +175,11 @@ periscope::ReplicateOptions ParseReplicates(YamlMap& root, int threads) {
                                         : periscope::SeaPerEvaluation::kFixed);
   }
   if (r.protocols.empty()) m.Fail("protocols", "a list of fixed and/or redraw");
+  if (m.Has("full_study")) {
+    *full_study = Relative(root.file(), m.String("full_study"));
+    if (!fs::is_directory(*full_study) || !fs::is_regular_file(fs::path(*full_study) / "study.json"))
+      m.Fail("full_study", "the folder of a committed full-size study holding study.json (" + *full_study + ")");
+  }
   m.Finish();
   return r;
 }
@@ -270,7 +275,7 @@ OptimisationScenario ParseSpec<OptimisationScenario>(const Scenario& s, YamlMap&
     po.Finish();
   }
   o.spread = ParseSpread(root);
-  o.replicates = ParseReplicates(root, o.threads);
+  o.replicates = ParseReplicates(root, o.threads, &o.full_study);
   return o;
 }
 

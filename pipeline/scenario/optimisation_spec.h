@@ -65,6 +65,10 @@ struct OptimisationScenario {
   // Optional `replicates: {count, protocols: [fixed, redraw]}` (a table; issue 11, items 3-4):
   // R replicate searches per case and protocol (replicates.h); count = 0 when absent.
   periscope::ReplicateOptions replicates{0, {}, 2};
+  // Optional `replicates.full_study: <folder>` (issue 11, item 7): the committed full-size study
+  // (runner/full_study.h) whose numbers this table's report cites beside its reduced R; the path
+  // resolved against the scenario file, "" when absent. Not an input of any computation.
+  std::string full_study;
   std::string source_file;                 // a figure: the table scenario it shows
   std::string figure_case;                 // a figure: the case shown
 };

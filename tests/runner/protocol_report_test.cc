@@ -2,9 +2,14 @@
 // the search protocol in result.json, and the replicate searches with their verdict.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
+#include "pipeline/common/input_error.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/runner/replicate_report.h"
 #include "tests/runner/reduced_scenarios.h"
@@ -113,12 +118,54 @@ TEST(ProtocolReport, Table18SectionCountsTheProtocolThatPlacesEachPrintedRatio) 
   a.protocols = {Distribution(SeaPerEvaluation::kFixed, {0.9, 1.0}), Distribution(SeaPerEvaluation::kRedraw, {0.1, 0.3})};
   b.protocols = a.protocols;
   nlohmann::json j;
-  const std::string md = ProtocolVerdictSection({{15, "ss3_head", 0.2, &a}, {15, "ss3_beam", 0.05, &b}}, &j);
+  const std::string md = ProtocolVerdictSection({{15, "ss3_head", 0.2, &a, ""}, {15, "ss3_beam", 0.05, &b, ""}}, &j);
   EXPECT_EQ(j.at("placed_by_redraw"), 1);
   EXPECT_EQ(j.at("unexplained"), 1);
   EXPECT_EQ(j.at("rows")[0].at("verdict"), "redraw");
   EXPECT_EQ(j.at("rows")[1].at("verdict"), "none");
   EXPECT_NE(md.find("explained by no protocol here: 1 (Table 15 ss3_beam)"), std::string::npos) << md;
+}
+
+
+// Issue 11, item 7: a committed full-size study (full_study.h) read back from the result.json its
+// own run wrote (here: written by the same ReplicateMarkdown), cited per case and in Table 18.
+TEST(ProtocolReport, TheFullSizeStudyIsReadBackFromItsResultJsonAndCited) {
+  using periscope::SeaPerEvaluation;
+  periscope::ReplicateStudy a;
+  a.case_name = "ss3_head";
+  a.optimiser = "cobyla";
+  a.protocols = {Distribution(SeaPerEvaluation::kFixed, {0.9, 1.0, 0.95, 0.97}),
+                 Distribution(SeaPerEvaluation::kRedraw, {0.1, 0.3, 0.15, 0.25})};
+  nlohmann::json rep;
+  ReplicateMarkdown(a, 0.2, &rep);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("smc_full_study_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "table15");
+  std::ofstream(dir / "study.json") << R"({"commit": "abcdef1234567890", "replicates": 4})";
+  std::ofstream(dir / "table15/result.json")
+      << nlohmann::json{{"optimisation", {{"cases", {{{"case", "ss3_head"}, {"calibration_mode", "per_case"},
+                                                      {"replicates", rep}}}}}}}.dump();
+  const FullStudy st = ReadFullStudy(dir.string(), "table15");
+  ASSERT_EQ(st.cases.size(), 1u);
+  const FullStudyCase& c = st.cases[0];
+  EXPECT_EQ(c.replicates, 4);
+  EXPECT_DOUBLE_EQ(c.protocols.at("redraw").printed_percentile, 50.0);
+  EXPECT_DOUBLE_EQ(c.protocols.at("fixed").printed_percentile, 0.0);
+  EXPECT_EQ(c.verdict_protocol, "redraw");
+  nlohmann::json j;
+  const std::string md = FullStudyCaseMarkdown(st, c, &j);
+  EXPECT_NE(md.find("from the full-size study at commit abcdef123456 (R = 4"), std::string::npos) << md;
+  EXPECT_NE(md.find("at percentile 50 of the 4 replicates"), std::string::npos) << md;
+  EXPECT_NE(md.find("below every one of the 4 replicates"), std::string::npos) << md;
+  EXPECT_EQ(j.at("percentile_redraw"), 50.0);
+  // Table 18: the same from the study, beside the reduced run's section.
+  nlohmann::json t18;
+  const std::string sec = ProtocolVerdictSection({{15, "ss3_head", 0.2, &a, dir.string()}}, &t18);
+  EXPECT_NE(sec.find("### The verdict from the full-size study at commit abcdef123456"), std::string::npos) << sec;
+  EXPECT_EQ(t18.at("full_study").at("placed_by_redraw"), 1);
+  EXPECT_EQ(t18.at("full_study").at("rows")[0].at("percentile_fixed"), 0.0);
+  // A study folder without its table is bad input naming the file.
+  EXPECT_THROW(ReadFullStudy(dir.string(), "table16"), InputError);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -1,0 +1,230 @@
+#include "pipeline/runner/replicate_shard_job.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "pipeline/common/input_error.h"
+#include "pipeline/common/parallel_map.h"
+#include "pipeline/report/report_dir.h"
+#include "pipeline/runner/cli_outcome.h"
+#include "pipeline/scenario/optimisation_spec.h"
+
+namespace fs = std::filesystem;
+
+namespace smc::runner {
+namespace {
+
+constexpr const char* kFileTag = "{\"replicate_searches_file\":1";
+
+// The table scenarios that run replicates (the tables do; figures and other kinds do not).
+const scenario::OptimisationScenario* TableWithReplicates(const scenario::Scenario& s) {
+  if (s.kind() != scenario::Kind::kOptimisation) return nullptr;
+  const auto& o = s.Spec<scenario::OptimisationScenario>();
+  return o.table != 0 && o.replicates.replicates > 0 ? &o : nullptr;
+}
+
+nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+double Number(const nlohmann::json& j) {
+  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
+}
+
+nlohmann::json SearchJson(const periscope::ReplicateSearch& r) {
+  return {{"protocol", periscope::ToString(r.protocol)}, {"replicate", r.replicate},
+          {"stream_seed", r.stream_seed}, {"ok", r.ok},
+          {"first_draw_rms_ft", Number(r.first_draw_rms_ft)}, {"best_seen_rms_ft", Number(r.best_seen_rms_ft)},
+          {"ratio", Number(r.ratio)}, {"scaled_distance", Number(r.scaled_distance)},
+          {"evaluations", r.evaluations}, {"best_seen_index", r.best_seen_index},
+          {"best_seen_seed", r.best_seen_seed}, {"best_seen_x", r.best_seen_x}, {"status", r.status}};
+}
+
+periscope::ReplicateSearch SearchFromJson(const nlohmann::json& j) {
+  periscope::ReplicateSearch r;
+  const std::string p = j.at("protocol").get<std::string>();
+  if (p != periscope::ToString(periscope::SeaPerEvaluation::kFixed) &&
+      p != periscope::ToString(periscope::SeaPerEvaluation::kRedraw))
+    throw std::invalid_argument("protocol '" + p + "' is neither fixed nor redraw");
+  r.protocol = p == "redraw" ? periscope::SeaPerEvaluation::kRedraw : periscope::SeaPerEvaluation::kFixed;
+  r.replicate = j.at("replicate").get<int>();
+  r.stream_seed = j.at("stream_seed").get<std::uint64_t>();
+  r.ok = j.at("ok").get<bool>();
+  r.first_draw_rms_ft = Number(j.at("first_draw_rms_ft"));
+  r.best_seen_rms_ft = Number(j.at("best_seen_rms_ft"));
+  r.ratio = Number(j.at("ratio"));
+  r.scaled_distance = Number(j.at("scaled_distance"));
+  r.evaluations = j.at("evaluations").get<int>();
+  r.best_seen_index = j.at("best_seen_index").get<int>();
+  r.best_seen_seed = j.at("best_seen_seed").get<std::uint64_t>();
+  r.best_seen_x = j.at("best_seen_x").get<std::vector<double>>();
+  r.status = j.at("status").get<std::string>();
+  return r;
+}
+
+// The calibrated sea of a case, as Session::CalibrateAndOptimise gives it to the tables.
+periscope::SeaCase CalibratedSea(const scenario::Scenario& s, const scenario::OptimisationScenario& o,
+                                 std::size_t case_index, periscope::Session& session) {
+  const periscope::Case& c = o.sea.cases[case_index];
+  periscope::SeaCase sea = session.Sea(s.model, c);
+  sea.spec.scales = session.CalibrationOf(s.model, sea, scenario::CaseCalibrationOf(o.sea, c.name)).scales;
+  return sea;
+}
+
+int EnvInt(const char* name) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::atoi(v) : -1;
+}
+
+// The shard of this process: --shard, else the MPI rank under mpirun / srun, else 0 of 1.
+void ChooseShard(const std::string& text, int* shard, int* shards) {
+  if (!text.empty()) return ParseShardText(text, shard, shards);
+  for (const auto& [rank, size] : {std::pair{"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE"},
+                                   std::pair{"PMI_RANK", "PMI_SIZE"}, std::pair{"SLURM_PROCID", "SLURM_NTASKS"}}) {
+    if (EnvInt(rank) >= 0 && EnvInt(size) >= 1) {
+      *shard = EnvInt(rank), *shards = EnvInt(size);
+      return;
+    }
+  }
+  *shard = 0, *shards = 1;
+}
+
+}  // namespace
+
+std::string ReplicateTask::Name() const {
+  return std::to_string(table) + " " + case_name + " " + periscope::ToString(protocol) + " " +
+         std::to_string(replicate);
+}
+
+std::vector<ReplicateTask> ReplicateTasks(const std::vector<scenario::Scenario>& scenarios) {
+  std::vector<ReplicateTask> tasks;
+  for (std::size_t k = 0; k < scenarios.size(); ++k) {
+    const scenario::OptimisationScenario* o = TableWithReplicates(scenarios[k]);
+    if (!o) continue;
+    for (std::size_t i = 0; i < o->sea.cases.size(); ++i)
+      for (periscope::SeaPerEvaluation p : o->replicates.protocols)
+        for (int r = 1; r < o->replicates.replicates; ++r)
+          tasks.push_back({o->table, o->sea.cases[i].name, p, r, k, i});
+  }
+  return tasks;
+}
+
+void ParseShardText(const std::string& text, int* shard, int* shards) {
+  const auto slash = text.find('/');
+  char* end = nullptr;
+  bool ok = slash != std::string::npos && slash > 0 && slash + 1 < text.size();
+  long i = 0, n = 0;
+  if (ok) {
+    i = std::strtol(text.c_str(), &end, 10);
+    ok = end == text.c_str() + slash;
+  }
+  if (ok) {
+    n = std::strtol(text.c_str() + slash + 1, &end, 10);
+    ok = *end == '\0' && n >= 1 && n <= 4096 && i >= 0 && i < n;
+  }
+  if (!ok) throw InputError("command line", "--shard", 0, "i/n with 0 <= i < n <= 4096 (got '" + text + "')");
+  *shard = static_cast<int>(i), *shards = static_cast<int>(n);
+}
+
+int RunReplicateShardCommand(const ReplicateShardCommand& c) {
+  int shard = 0, shards = 1;
+  ChooseShard(c.shard, &shard, &shards);
+  if (c.threads < 1 || c.threads > 256) throw InputError("command line", "--threads", 0, "an integer in [1, 256]");
+  std::vector<std::string> files;
+  if (!fs::is_directory(c.scenarios_dir)) throw InputError(c.scenarios_dir, "--scenarios", 0, "a folder of scenario files");
+  for (const auto& e : fs::directory_iterator(c.scenarios_dir))
+    if (e.path().extension() == ".yaml") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  std::vector<scenario::Scenario> scenarios;
+  for (const auto& f : files) scenarios.push_back(scenario::LoadScenario(f));
+  const std::vector<ReplicateTask> all = ReplicateTasks(scenarios);
+  if (all.empty())
+    throw InputError(c.scenarios_dir, "replicates", 0, "a table scenario with replicates.count >= 2 (no replicate search r >= 1 to run)");
+  std::vector<ReplicateTask> mine;
+  for (std::size_t t = 0; t < all.size(); ++t)
+    if (static_cast<int>(t % shards) == shard) mine.push_back(all[t]);
+  const std::string name = "replicates-shard-" + std::to_string(shard) + "-of-" + std::to_string(shards) + ".jsonl";
+  const std::string path = (fs::path(c.out_dir.empty() ? "." : c.out_dir) / name).string();
+  report::CheckFileTarget(path, kFileTag);
+  Milestone("replicates: shard " + std::to_string(shard) + " of " + std::to_string(shards) + ", " +
+            std::to_string(mine.size()) + " of " + std::to_string(all.size()) + " searches into " + path);
+
+  periscope::Session session;
+  const std::vector<std::string> lines = ParallelMap(mine, c.threads, [&](const ReplicateTask& t) {
+    const scenario::Scenario& s = scenarios[t.scenario];
+    const auto& o = s.Spec<scenario::OptimisationScenario>();
+    const periscope::SeaCase sea = CalibratedSea(s, o, t.case_index, session);
+    const periscope::Design& initial = o.initial[t.case_index];
+    const periscope::ReplicateSearch r =
+        periscope::RunReplicate(s.model, sea, initial, o.setup, t.protocol, t.replicate, session);
+    const nlohmann::json line = {{"table", t.table}, {"case", t.case_name},
+                                 {"protocol", periscope::ToString(t.protocol)}, {"replicate", t.replicate},
+                                 {"key", periscope::ReplicateKey(s.model, sea, initial, o.setup, t.protocol, t.replicate)},
+                                 {"search", SearchJson(r)}};
+    return line.dump();
+  });
+  std::string text = nlohmann::json{{"replicate_searches_file", 1}, {"shard", shard}, {"shards", shards},
+                                    {"tasks", all.size()}}.dump() + "\n";
+  for (const auto& l : lines) text += l + "\n";
+  if (!c.out_dir.empty()) fs::create_directories(c.out_dir);
+  report::WriteFileAtomically(path, text);
+  std::cout << "replicates: wrote " << mine.size() << " searches to " << path << "\n";
+  return kExitDone;
+}
+
+std::map<std::string, periscope::ReplicateSearch> ReadReplicateShards(const std::vector<std::string>& files,
+                                                                      const std::vector<ReplicateTask>& tasks) {
+  std::map<std::string, std::string> expected;  // task name -> "" (seen: the file)
+  for (const auto& t : tasks) expected[t.Name()] = "";
+  std::map<std::string, periscope::ReplicateSearch> saved;
+  for (const std::string& f : files) {
+    std::ifstream in(f);
+    if (!in) throw InputError(f, "file", 0, "a readable shard file of `smc_repro replicates`");
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+      ++n;
+      if (line.empty()) continue;
+      nlohmann::json j;
+      try {
+        j = nlohmann::json::parse(line);
+      } catch (const nlohmann::json::parse_error& e) {
+        throw InputError(f, "json", n, std::string("one JSON object per line (") + e.what() + ")");
+      }
+      if (n == 1) {
+        if (!j.contains("replicate_searches_file"))
+          throw InputError(f, "replicate_searches_file", 1, "the header line of a shard file of `smc_repro replicates`");
+        continue;
+      }
+      try {
+        const ReplicateTask t{j.at("table").get<int>(), j.at("case").get<std::string>(),
+                              j.at("protocol").get<std::string>() == "redraw" ? periscope::SeaPerEvaluation::kRedraw
+                                                                             : periscope::SeaPerEvaluation::kFixed,
+                              j.at("replicate").get<int>()};
+        const auto it = expected.find(t.Name());
+        if (it == expected.end())
+          throw InputError(f, "replicate", n, "a search the scenarios ask for (table case protocol replicate '" +
+                                                  t.Name() + "' is not one of them)");
+        if (!it->second.empty())
+          throw InputError(f, "replicate", n, "each search once ('" + t.Name() + "' is also in " + it->second + ")");
+        it->second = f;
+        saved[j.at("key").get<std::string>()] = SearchFromJson(j.at("search"));
+      } catch (const nlohmann::json::exception& e) {
+        throw InputError(f, "search", n, std::string("a replicate record (") + e.what() + ")");
+      } catch (const std::invalid_argument& e) {
+        throw InputError(f, "search", n, std::string("a replicate record (") + e.what() + ")");
+      }
+    }
+  }
+  for (const auto& [name, file] : expected)
+    if (file.empty())
+      throw InputError(files.empty() ? "shard files" : files.front(), "replicate", 0,
+                       "shard files that cover every search of the scenarios (missing: table case protocol replicate '" +
+                           name + "')");
+  return saved;
+}
+
+}  // namespace smc::runner

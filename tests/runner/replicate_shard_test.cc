@@ -1,0 +1,148 @@
+// `smc_repro replicates --shard i/n` + `smc_repro merge --scenarios` (replicate_shard_job.h;
+// issue 11, item 9) as processes, on a reduced Table 15 (one case, R = 3, 5 evaluations, short
+// protocol): the merged report equals the threaded `reproduce` bit for bit (every replicate
+// number, the table, result.json but its provenance), for 2 shards in any order and for
+// mpirun -np 2; shard files that miss or double a search are bad input (exit 2, nothing written).
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "pipeline/runner/replicate_shard_job.h"
+#include "tests/runner/reduced_scenarios.h"
+
+namespace smc::runner {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::kReducedProtocol;
+
+std::string Read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int Repro(const std::string& args, const fs::path& log) {
+  const std::string cmd = std::string(SMC_REPRO_BIN) + " " + args + " > " + log.string() + " 2>&1";
+  return WEXITSTATUS(std::system(cmd.c_str()));
+}
+
+// A reduced Table 15 with replicate searches, alone in folder `dir`.
+fs::path ScenarioFolder(const std::string& name) {
+  const std::string root = SMC_SOURCE_ROOT, p = kReducedProtocol;
+  const std::string text =
+      "name: t15\nkind: optimisation\ndescription: reduced Table 15 with replicates\n"
+      "model: " + root + "/models/suboff_6kt.yaml\nreference: " + root + "/reference/thesis_tables.yaml\n"
+      "table: 15\nscheme: smc_basic\nwaves:\n  components: 12\n  seed_base: 1\n  cases: [ss3_head]\n"
+      "calibration:\n  protocol:" + p +
+      "  mean_tolerance_ft: 0.01\n  rms_tolerance_ft: 0.01\n  max_iterations: 2\n"
+      "  designs:\n    ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1],"
+      " H_F_klb: [20, 0], mean_depth_ft: 53.46, rms_error_ft: 1.48}\n"
+      "optimisation:\n  objective: rms_about_mean\n  max_real_eigenvalue: -0.01\n"
+      "  search_protocol:" + p + "  reporting_protocol:" + p +
+      "  max_evaluations: 5\n  xtol_rel_scaled: 1.0e-3\n  initial_step_scaled: 1.0\n  threads: 2\n"
+      "replicates:\n  count: 3\n  protocols: [fixed, redraw]\n"
+      "initial_designs:\n  ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1],"
+      " H_F_klb: [20, 0]}\n"
+      "printed_optimised_designs:\n  ss3_head: {S_lower: [[-0.0816, 1.7244], [0.0205, -0.1203]], eta: [0.0488, 0.0510],"
+      " phi: [1, 1], H_F_klb: [19.9, 0]}\n";
+  const fs::path dir = fs::temp_directory_path() / ("smc_replicate_shard_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "scenarios");
+  std::ofstream(dir / "scenarios/t15.yaml") << text;
+  return dir;
+}
+
+// Every number and word of a report but its provenance.
+std::string Numbers(const fs::path& report) {
+  nlohmann::json j = nlohmann::json::parse(Read(report / "result.json"));
+  j.erase("provenance");
+  std::istringstream md(Read(report / "table.md"));
+  std::string text, line;
+  while (std::getline(md, line))
+    if (line.find("Revision ") == std::string::npos) text += line + "\n";  // the header's revision, time, host
+  return j.dump() + Read(report / "replicates.csv") + Read(report / "table.csv") + text;
+}
+
+TEST(ReplicateShards, MergedShardsAndMpiRanksEqualTheThreadedRunBitForBit) {
+  const fs::path dir = ScenarioFolder("identity");
+  const std::string sc = (dir / "scenarios").string();
+  ASSERT_EQ(Repro("reproduce --jobs 1 --scenarios " + sc + " --out " + (dir / "threaded").string(), dir / "t.log"), 0)
+      << Read(dir / "t.log");
+  for (int i = 0; i < 2; ++i)
+    ASSERT_EQ(Repro("replicates --threads 1 --shard " + std::to_string(i) + "/2 --scenarios " + sc + " --out " +
+                        (dir / "shards").string(), dir / "s.log"), 0)
+        << Read(dir / "s.log");
+  // 2 protocols x replicates 1, 2: four searches, two per shard (round robin), plus the header.
+  const std::string s0 = Read(dir / "shards/replicates-shard-0-of-2.jsonl");
+  EXPECT_EQ(std::count(s0.begin(), s0.end(), '\n'), 3) << s0;
+  ASSERT_EQ(Repro("merge --scenarios " + sc + " --out " + (dir / "merged").string() + " " +
+                      (dir / "shards/replicates-shard-1-of-2.jsonl").string() + " " +
+                      (dir / "shards/replicates-shard-0-of-2.jsonl").string(), dir / "m.log"), 0)
+      << Read(dir / "m.log");
+  const std::string mpi =
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
+      "mpirun -np 2 --oversubscribe " + std::string(SMC_REPRO_BIN) + " replicates --threads 1 --scenarios " + sc +
+      " --out " + (dir / "mpi").string() + " > " + (dir / "mpi.log").string() + " 2>&1";
+  ASSERT_EQ(WEXITSTATUS(std::system(mpi.c_str())), 0) << Read(dir / "mpi.log");
+  ASSERT_EQ(Repro("merge --scenarios " + sc + " --out " + (dir / "mpi-merged").string() + " " +
+                      (dir / "mpi/replicates-shard-0-of-2.jsonl").string() + " " +
+                      (dir / "mpi/replicates-shard-1-of-2.jsonl").string(), dir / "mm.log"), 0)
+      << Read(dir / "mm.log");
+  const std::string reference = Numbers(dir / "threaded/t15");
+  EXPECT_NE(reference.find("\"replicates\":3"), std::string::npos);
+  EXPECT_EQ(Numbers(dir / "merged/t15"), reference);
+  EXPECT_EQ(Numbers(dir / "mpi-merged/t15"), reference);
+  EXPECT_EQ(Read(dir / "mpi/replicates-shard-0-of-2.jsonl"), s0);
+  // The merge takes the saved searches as they are (it does not search again): a saved ratio
+  // changed by hand is the one the merged report prints.
+  std::string edited = s0;
+  const auto at = edited.find("\"ratio\":");
+  ASSERT_NE(at, std::string::npos);
+  edited.replace(at, edited.find(',', at) - at, "\"ratio\":0.123456789");
+  std::ofstream(dir / "edited.jsonl") << edited;
+  ASSERT_EQ(Repro("merge --scenarios " + sc + " --out " + (dir / "edited").string() + " " + (dir / "edited.jsonl").string() +
+                      " " + (dir / "shards/replicates-shard-1-of-2.jsonl").string(), dir / "e.log"), 0)
+      << Read(dir / "e.log");
+  EXPECT_NE(Read(dir / "edited/t15/replicates.csv").find(",0.123456789,"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+TEST(ReplicateShards, ShardFilesThatMissOrDoubleASearchAreBadInput) {
+  const fs::path dir = ScenarioFolder("coverage");
+  const std::string sc = (dir / "scenarios").string();
+  ASSERT_EQ(Repro("replicates --threads 1 --shard 0/2 --scenarios " + sc + " --out " + (dir / "shards").string(),
+                  dir / "s.log"), 0)
+      << Read(dir / "s.log");
+  const std::string s0 = (dir / "shards/replicates-shard-0-of-2.jsonl").string();
+  EXPECT_EQ(Repro("merge --scenarios " + sc + " --out " + (dir / "m1").string() + " " + s0, dir / "m1.log"), 2);
+  EXPECT_NE(Read(dir / "m1.log").find("missing: table case protocol replicate '15 ss3_head"), std::string::npos)
+      << Read(dir / "m1.log");
+  EXPECT_EQ(Repro("merge --scenarios " + sc + " --out " + (dir / "m2").string() + " " + s0 + " " + s0, dir / "m2.log"), 2);
+  EXPECT_NE(Read(dir / "m2.log").find("each search once"), std::string::npos) << Read(dir / "m2.log");
+  EXPECT_FALSE(fs::exists(dir / "m1"));
+  EXPECT_FALSE(fs::exists(dir / "m2"));
+  EXPECT_EQ(Repro("replicates --shard 2/2 --scenarios " + sc, dir / "bad.log"), 2);
+  EXPECT_NE(Read(dir / "bad.log").find("--shard"), std::string::npos) << Read(dir / "bad.log");
+  fs::remove_all(dir);
+}
+
+TEST(ReplicateShards, AShardIsIOfNWithIBelowN) {
+  int i = -1, n = -1;
+  ParseShardText("3/8", &i, &n);
+  EXPECT_EQ(i, 3);
+  EXPECT_EQ(n, 8);
+  for (const char* bad : {"8/8", "-1/2", "1/0", "a/b", "1/", "/2", "1/2x"})
+    EXPECT_ANY_THROW(ParseShardText(bad, &i, &n)) << bad;
+}
+
+}  // namespace
+}  // namespace smc::runner
