@@ -92,6 +92,11 @@ void ExpectKilledShardResumesWithoutRedoingMembers(const std::string& name, cons
   EXPECT_NE(Read(dir / "resume.log").find("resuming: 2 members already done, " + std::to_string(members - 2) +
                                           " to run (0 failed"), std::string::npos)
       << Read(dir / "resume.log");
+  // Progress on stderr with the time left (at least once: at the end).
+  const std::string todo = std::to_string(members - 2);
+  EXPECT_NE(Read(dir / "resume.log").find("members " + todo + "/" + todo + " (100 %), "), std::string::npos)
+      << Read(dir / "resume.log");
+  EXPECT_NE(Read(dir / "resume.log").find(" s left"), std::string::npos) << Read(dir / "resume.log");
   ASSERT_EQ(Repro("merge --scenario " + s + " --out " + (dir / "r").string() + " " + file.string(), dir / "m.log"), 0)
       << Read(dir / "m.log");
   ASSERT_EQ(Repro("ensemble --quiet --threads 2 --scenario " + s + " --out " + (dir / "b").string(), dir / "b.log"), 0);
