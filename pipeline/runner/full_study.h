@@ -122,6 +122,11 @@ inline FullStudy ReadFullStudy(const std::string& folder, const std::string& tab
   return s;
 }
 
+// True when `folder` holds a study (its study.json).
+inline bool FullStudyPresent(const std::string& folder) {
+  return std::filesystem::is_regular_file(std::filesystem::path(folder) / "study.json");
+}
+
 // "from the full-size study at commit 7300a84 (R = 64, reports/studies/replicates_r64)"
 inline std::string FullStudyLabel(const FullStudy& s) {
   return "from the full-size study at commit " + s.commit.substr(0, 12) + " (R = " + std::to_string(s.replicates) +

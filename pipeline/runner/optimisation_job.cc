@@ -374,8 +374,9 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
   const std::string table = "table" + std::to_string(o.table);
   const compare::Reference& ref = s.reference();  // parsed once, at load
   // The committed full-size replicate study, when the scenario names one (full_study.h).
-  const std::optional<FullStudy> full_study =
-      o.full_study.empty() ? std::nullopt : std::optional<FullStudy>(ReadFullStudy(o.full_study, s.name));
+  const std::optional<FullStudy> full_study = o.full_study.empty() || !FullStudyPresent(o.full_study)
+                                                  ? std::nullopt
+                                                  : std::optional<FullStudy>(ReadFullStudy(o.full_study, s.name));
   const std::vector<CaseRun> runs = RunCases(s, o, true, session);
   const bool integral = periscope::HasIntegral(o.scheme);
   const bool ff = periscope::HasFeedforward(o.scheme);
@@ -493,6 +494,9 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
     }
     if (const FullStudyCase* fc = full_study ? full_study->Find(c) : nullptr)  // issue 11, item 7
       md << FullStudyCaseMarkdown(*full_study, *fc, &replicate_json["full_study"]);
+    else if (!o.full_study.empty() && !full_study)
+      md << "\n- The full-size study named by `replicates.full_study` (`" << o.full_study
+         << "`) is not in this checkout: no verdict from it here.\n";
     md << "\n";
 
     nlohmann::json cj = {

@@ -147,7 +147,7 @@ inline std::string FullStudyVerdictSection(const std::vector<PlacedRatio>& place
   using compare::FormatNumber;
   std::map<int, FullStudy> studies;
   for (const PlacedRatio& p : placed)
-    if (!p.full_study.empty() && !studies.count(p.table))
+    if (!p.full_study.empty() && FullStudyPresent(p.full_study) && !studies.count(p.table))
       studies.emplace(p.table, ReadFullStudy(p.full_study, "table" + std::to_string(p.table)));
   if (studies.empty()) return "";
   const FullStudy& any = studies.begin()->second;

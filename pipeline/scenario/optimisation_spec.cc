@@ -176,9 +176,8 @@ periscope::ReplicateOptions ParseReplicates(YamlMap& root, int threads, std::str
   }
   if (r.protocols.empty()) m.Fail("protocols", "a list of fixed and/or redraw");
   if (m.Has("full_study")) {
+    // Not checked here: a copy of the scenarios elsewhere may lack the study (full_study.h).
     *full_study = Relative(root.file(), m.String("full_study"));
-    if (!fs::is_directory(*full_study) || !fs::is_regular_file(fs::path(*full_study) / "study.json"))
-      m.Fail("full_study", "the folder of a committed full-size study holding study.json (" + *full_study + ")");
   }
   m.Finish();
   return r;

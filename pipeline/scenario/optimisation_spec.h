@@ -67,7 +67,8 @@ struct OptimisationScenario {
   periscope::ReplicateOptions replicates{0, {}, 2};
   // Optional `replicates.full_study: <folder>` (issue 11, item 7): the committed full-size study
   // (runner/full_study.h) whose numbers this table's report cites beside its reduced R; the path
-  // resolved against the scenario file, "" when absent. Not an input of any computation.
+  // resolved against the scenario file, "" when absent. Not an input of any computation; a folder
+  // without study.json is named in the report as absent.
   std::string full_study;
   std::string source_file;                 // a figure: the table scenario it shows
   std::string figure_case;                 // a figure: the case shown
