@@ -112,159 +112,151 @@ std::string Csv(const sim::Samples& s) {
   return o.str();
 }
 
-}  // namespace
+// The chapter's four observations of the approach, thesis beside reproduced.
+struct ApproachChecks {
+  report::Table table{{"claim", "thesis", "reproduced", "verdict"}};
+  bool theta_ok = false, mean_ok = false, side_ok = false;
+  int agree = 0;
+};
 
-JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScenario& spec,
-                      periscope::Session& session) {
-  JobOutput out;
-  const std::string fig = "figure" + std::to_string(spec.figure);
-
-  periscope::SeaCase sea = periscope::MakeSeaCase(s.model, spec.sea_case);
-  const periscope::CalibrationResult cal =
-      session.Calibration(s.model, sea, spec.calibration.design, spec.calibration.protocol,
-                          spec.calibration.target, spec.calibration.options);
-  out.result["calibration"] = CalibrationJson(cal);
-  NoteCalibration(out, cal);
-  sea.spec.scales = cal.scales;
-
-  const periscope::ApproachSpec& a = spec.approach;
-  const periscope::ApproachResult r = periscope::RunApproach(s.model, sea, spec.design, a);
-  out.title = s.name + ": " +
-              (spec.figure == 35 ? "Figure 35, path of the approach to periscope depth"
-                                 : "Figure 36, state parameters of the approach to periscope depth");
-  if (!r.ok) {
-    out.solver_failures = true;
-    out.result["approach"] = {{"ok", false}, {"message", r.message}};
-    out.summary = "approach run failed: " + r.message;
-    out.markdown = "The approach run failed: " + r.message + "\n";
-    return out;
-  }
-  const sim::Samples& smp = r.run.samples;
-
-  // ---- checks against the chapter's observations
-  const scenario::ApproachClaims& claim = spec.claims;
-  report::Table checks({"claim", "thesis", "reproduced", "verdict"});
+ApproachChecks CheckApproach(const periscope::ApproachResult& r, const periscope::ApproachSpec& a,
+                             const scenario::ApproachClaims& claim) {
+  ApproachChecks c;
   auto verdict = [](bool ok) { return std::string(ok ? "agrees" : "DIFFERS"); };
-  checks.Row({"no overshoot on reaching periscope depth", "no overshoot",
-              "shallowest " + FormatNumber(r.min_depth_before_window_ft, 2) +
-                  " ft before the window, " + FormatNumber(r.overshoot_ft, 2) +
-                  " ft above the mean (wave band +-" + FormatNumber(r.wave_band_ft, 2) + " ft)",
-              verdict(r.no_overshoot)});
-  const bool theta_ok = std::abs(r.max_theta_deg - claim.max_trim_deg) <= claim.max_trim_tolerance_deg;
-  checks.Row({"maximum trim angle during the depth change",
-              "about " + FormatNumber(claim.max_trim_deg, 0) + " deg",
-              FormatNumber(r.max_theta_deg, 1) + " deg at t = " + FormatNumber(r.t_max_theta_s, 0) +
-                  " s, between the step and the arrival in the periscope-depth band (" +
-                  FormatNumber(r.max_theta_whole_run_deg, 1) + " deg over the whole run)",
-              verdict(theta_ok) + " (tolerance +-" + FormatNumber(claim.max_trim_tolerance_deg, 1) +
-                  " deg)"});
-  const bool mean_ok =
-      std::abs(r.mean_depth_ft - claim.mean_depth_ft) <= claim.mean_depth_tolerance_ft;
-  checks.Row({"mean depth at periscope depth (command " + FormatNumber(a.target_depth_ft, 0) + " ft)",
-              FormatNumber(claim.mean_depth_ft, 2) + " ft",
-              FormatNumber(r.mean_depth_ft, 2) + " ft over t = " + FormatNumber(a.mean_from_s, 0) +
-                  "-" + FormatNumber(a.t_end_s, 0) + " s (RMS " +
-                  FormatNumber(r.rms_about_mean_ft, 2) + " ft)",
-              std::string(mean_ok ? "agrees" : "DIFFERS") + " (tolerance +-" +
-                  FormatNumber(claim.mean_depth_tolerance_ft, 2) + " ft); a prediction"});
+  c.table.Row({"no overshoot on reaching periscope depth", "no overshoot",
+               "shallowest " + FormatNumber(r.min_depth_before_window_ft, 2) +
+                   " ft before the window, " + FormatNumber(r.overshoot_ft, 2) +
+                   " ft above the mean (wave band +-" + FormatNumber(r.wave_band_ft, 2) + " ft)",
+               verdict(r.no_overshoot)});
+  c.theta_ok = std::abs(r.max_theta_deg - claim.max_trim_deg) <= claim.max_trim_tolerance_deg;
+  c.table.Row({"maximum trim angle during the depth change",
+               "about " + FormatNumber(claim.max_trim_deg, 0) + " deg",
+               FormatNumber(r.max_theta_deg, 1) + " deg at t = " + FormatNumber(r.t_max_theta_s, 0) +
+                   " s, between the step and the arrival in the periscope-depth band (" +
+                   FormatNumber(r.max_theta_whole_run_deg, 1) + " deg over the whole run)",
+               verdict(c.theta_ok) + " (tolerance +-" + FormatNumber(claim.max_trim_tolerance_deg, 1) +
+                   " deg)"});
+  c.mean_ok = std::abs(r.mean_depth_ft - claim.mean_depth_ft) <= claim.mean_depth_tolerance_ft;
+  c.table.Row({"mean depth at periscope depth (command " + FormatNumber(a.target_depth_ft, 0) + " ft)",
+               FormatNumber(claim.mean_depth_ft, 2) + " ft",
+               FormatNumber(r.mean_depth_ft, 2) + " ft over t = " + FormatNumber(a.mean_from_s, 0) +
+                   "-" + FormatNumber(a.t_end_s, 0) + " s (RMS " +
+                   FormatNumber(r.rms_about_mean_ft, 2) + " ft)",
+               std::string(c.mean_ok ? "agrees" : "DIFFERS") + " (tolerance +-" +
+                   FormatNumber(claim.mean_depth_tolerance_ft, 2) + " ft); a prediction"});
   const double printed_offset = claim.mean_depth_ft - a.target_depth_ft;
-  checks.Row({"commanded depth not achieved (waves + trim)",
-              "mean " + FormatNumber(std::abs(printed_offset), 2) + " ft " +
-                  (printed_offset > 0 ? "deeper" : "shallower") + " than the command",
-              FormatNumber(r.mean_depth_ft - a.target_depth_ft, 2) + " ft",
-              verdict((r.mean_depth_ft - a.target_depth_ft) * printed_offset > 0.0) + " (sign)"});
-  const bool side_ok = (r.mean_depth_ft - a.target_depth_ft) * printed_offset > 0.0;
-  const int agree = int(r.no_overshoot) + int(theta_ok) + int(mean_ok) + int(side_ok);
-  out.cells_compared = 4;
-  out.cells_exceeding = 4 - agree;
+  c.side_ok = (r.mean_depth_ft - a.target_depth_ft) * printed_offset > 0.0;
+  c.table.Row({"commanded depth not achieved (waves + trim)",
+               "mean " + FormatNumber(std::abs(printed_offset), 2) + " ft " +
+                   (printed_offset > 0 ? "deeper" : "shallower") + " than the command",
+               FormatNumber(r.mean_depth_ft - a.target_depth_ft, 2) + " ft",
+               verdict(c.side_ok) + " (sign)"});
+  c.agree = int(r.no_overshoot) + int(c.theta_ok) + int(c.mean_ok) + int(c.side_ok);
+  return c;
+}
 
+nlohmann::json ApproachJson(const scenario::Scenario& s, const periscope::SeaCase& sea,
+                            const periscope::ApproachSpec& a, const periscope::ApproachResult& r,
+                            const ApproachChecks& c) {
   nlohmann::json ev = nlohmann::json::array();
   for (const auto& e : r.eigenvalues) ev.push_back({e.real(), e.imag()});
-  out.result["approach"] = {
-      {"ok", true},
-      {"case", sea.spec.name},
-      {"start_depth_ft", a.start_depth_ft},
-      {"target_depth_ft", a.target_depth_ft},
-      {"step_time_s", a.step_time_s},
-      {"t_end_s", a.t_end_s},
-      {"mean_window_s", {a.mean_from_s, a.t_end_s}},
-      {"H_F_klb", {a.trim.heavy_klb, a.trim.shift_aft_klb}},
-      {"trim_shift_lever_ft", s.model.trim_shift_lever_ft},
-      {"sliding_eigenvalues", ev},
-      {"mean_depth_ft", r.mean_depth_ft},
-      {"rms_about_mean_ft", r.rms_about_mean_ft},
-      {"wave_band_ft", r.wave_band_ft},
-      {"min_depth_before_window_ft", r.min_depth_before_window_ft},
-      {"overshoot_ft", r.overshoot_ft},
-      {"no_overshoot", r.no_overshoot},
-      {"max_theta_deg", r.max_theta_deg},
-      {"max_theta_whole_run_deg", r.max_theta_whole_run_deg},
-      {"t_max_theta_s", r.t_max_theta_s},
-      {"max_abs_plane_deg", r.max_abs_plane_deg},
-      {"time_to_band_s", r.time_to_band_s},
-      {"steps", r.run.steps},
-      {"rhs_evaluations", r.run.rhs_evaluations},
-      {"checks", {{"no_overshoot", r.no_overshoot}, {"max_trim_as_printed", theta_ok},
-                  {"mean_depth_as_printed", mean_ok}}}};
+  return {{"ok", true},
+          {"case", sea.spec.name},
+          {"start_depth_ft", a.start_depth_ft},
+          {"target_depth_ft", a.target_depth_ft},
+          {"step_time_s", a.step_time_s},
+          {"t_end_s", a.t_end_s},
+          {"mean_window_s", {a.mean_from_s, a.t_end_s}},
+          {"H_F_klb", {a.trim.heavy_klb, a.trim.shift_aft_klb}},
+          {"trim_shift_lever_ft", s.model.trim_shift_lever_ft},
+          {"sliding_eigenvalues", ev},
+          {"mean_depth_ft", r.mean_depth_ft},
+          {"rms_about_mean_ft", r.rms_about_mean_ft},
+          {"wave_band_ft", r.wave_band_ft},
+          {"min_depth_before_window_ft", r.min_depth_before_window_ft},
+          {"overshoot_ft", r.overshoot_ft},
+          {"no_overshoot", r.no_overshoot},
+          {"max_theta_deg", r.max_theta_deg},
+          {"max_theta_whole_run_deg", r.max_theta_whole_run_deg},
+          {"t_max_theta_s", r.t_max_theta_s},
+          {"max_abs_plane_deg", r.max_abs_plane_deg},
+          {"time_to_band_s", r.time_to_band_s},
+          {"steps", r.run.steps},
+          {"rhs_evaluations", r.run.rhs_evaluations},
+          {"checks", {{"no_overshoot", r.no_overshoot}, {"max_trim_as_printed", c.theta_ok},
+                      {"mean_depth_as_printed", c.mean_ok}}}};
+}
 
-  // ---- figure and data
-  const render::FigureSpec f = spec.figure == 35 ? PathFigure(smp, a) : StateFigure(smp);
-  out.files.Add(fig + ".png", render::EncodePng(render::RenderFigure(f)));
-  out.files.Add(fig + ".csv", Csv(smp));
-  out.figures = {fig + ".png"};
+// The same approach over the realisations of the sea: what each member found.
+struct ApproachSpread {
+  std::vector<double> means, trims;
+  int ran = 0, no_overshoot = 0, deeper = 0;
+  nlohmann::json members = nlohmann::json::array();
+};
 
-  // ---- the same approach in other realisations of the sea (realisation_spread.h)
-  std::string spread_md;
-  if (spec.spread.realisations > 0) {
-    const std::vector<periscope::SeaCase> members =
-        session.SpreadMembers(s.model, sea, spec.spread);
-    std::vector<double> means, trims;
-    int ran = 0, no_overshoot = 0, deeper = 0;
-    nlohmann::json jm = nlohmann::json::array();
-    for (std::size_t j = 0; j < members.size(); ++j) {
-      const periscope::SeaCase& m = members[j];
-      // Member 0 is the sea of the run above (same seed, scales and field): reuse that run.
-      const periscope::ApproachResult x = j == 0 ? r : periscope::RunApproach(s.model, m, spec.design, a);
-      jm.push_back({{"seed", m.spec.realisation.seed}, {"ok", x.ok},
-                    {"mean_depth_ft", x.ok ? JsonNumber(x.mean_depth_ft) : nullptr},
-                    {"max_theta_deg", x.ok ? JsonNumber(x.max_theta_deg) : nullptr},
-                    {"no_overshoot", x.ok && x.no_overshoot}});
-      if (!x.ok) continue;
-      ++ran;
-      means.push_back(x.mean_depth_ft);
-      trims.push_back(x.max_theta_deg);
-      no_overshoot += x.no_overshoot;
-      deeper += (x.mean_depth_ft - a.target_depth_ft) * printed_offset > 0.0;
-    }
-    const periscope::Spread ms = periscope::Summarise(means), ts = periscope::Summarise(trims);
-    auto text = [](const periscope::Spread& x, int d) { return SpreadText(x, d, "n/a (no run succeeded)"); };
-    report::Table st({"observation", "thesis", "over the realisations", "the thesis value lies"});
-    st.Row({"no overshoot", "no overshoot", std::to_string(no_overshoot) + " of " + std::to_string(ran) + " runs",
-            "-"});
-    st.Row({"maximum trim angle during the depth change (deg)", "about " + FormatNumber(claim.max_trim_deg, 0),
-            text(ts, 1), periscope::Locate(claim.max_trim_deg, ts)});
-    st.Row({"mean depth at periscope depth (ft)", FormatNumber(claim.mean_depth_ft, 2), text(ms, 2),
-            periscope::Locate(claim.mean_depth_ft, ms)});
-    st.Row({"on the printed side of the command", printed_offset > 0 ? "deeper" : "shallower",
-            std::to_string(deeper) + " of " + std::to_string(ran) + " runs", "-"});
-    std::ostringstream o;
-    o << "## Over " << members.size() << " realisations of the sea\n\n"
-      << "The same approach in " << members.size() << " realisations of the case's sea (seeds "
-      << members.front().spec.realisation.seed << ", " << members[1].spec.realisation.seed << ", ..., "
-      << members.back().spec.realisation.seed << "; the same calibrated scales; member 0 is the run above), "
-      << ran << " of which ran to the end: mean +- sd [min, max].\n\n"
-      << st.Markdown() << "\n";
-    spread_md = o.str();
-    out.result["approach"]["realisation_spread"] = {
-        {"realisations", members.size()}, {"ran", ran}, {"no_overshoot", no_overshoot},
-        {"on_printed_side", deeper}, {"members", jm},
-        {"mean_depth_ft", {{"mean", JsonNumber(ms.mean)}, {"min", JsonNumber(ms.min)}, {"max", JsonNumber(ms.max)}}},
-        {"max_theta_deg", {{"mean", JsonNumber(ts.mean)}, {"min", JsonNumber(ts.min)}, {"max", JsonNumber(ts.max)}}}};
+ApproachSpread RunSpread(const scenario::Scenario& s, const scenario::ApproachScenario& spec,
+                         const std::vector<periscope::SeaCase>& members,
+                         const periscope::ApproachResult& r) {
+  const periscope::ApproachSpec& a = spec.approach;
+  const double printed_offset = spec.claims.mean_depth_ft - a.target_depth_ft;
+  ApproachSpread sp;
+  for (std::size_t j = 0; j < members.size(); ++j) {
+    const periscope::SeaCase& m = members[j];
+    // Member 0 is the sea of the run above (same seed, scales and field): reuse that run.
+    const periscope::ApproachResult x = j == 0 ? r : periscope::RunApproach(s.model, m, spec.design, a);
+    sp.members.push_back({{"seed", m.spec.realisation.seed}, {"ok", x.ok},
+                          {"mean_depth_ft", x.ok ? JsonNumber(x.mean_depth_ft) : nullptr},
+                          {"max_theta_deg", x.ok ? JsonNumber(x.max_theta_deg) : nullptr},
+                          {"no_overshoot", x.ok && x.no_overshoot}});
+    if (!x.ok) continue;
+    ++sp.ran;
+    sp.means.push_back(x.mean_depth_ft);
+    sp.trims.push_back(x.max_theta_deg);
+    sp.no_overshoot += x.no_overshoot;
+    sp.deeper += (x.mean_depth_ft - a.target_depth_ft) * printed_offset > 0.0;
   }
+  return sp;
+}
 
+// "## Over N realisations of the sea" and result.json's realisation_spread.
+std::string SpreadSection(const scenario::Scenario& s, const scenario::ApproachScenario& spec,
+                          const periscope::SeaCase& sea, const periscope::ApproachResult& r,
+                          periscope::Session& session, JobOutput& out) {
+  const std::vector<periscope::SeaCase> members = session.SpreadMembers(s.model, sea, spec.spread);
+  const ApproachSpread sp = RunSpread(s, spec, members, r);
+  const scenario::ApproachClaims& claim = spec.claims;
+  const double printed_offset = claim.mean_depth_ft - spec.approach.target_depth_ft;
+  const periscope::Spread ms = periscope::Summarise(sp.means), ts = periscope::Summarise(sp.trims);
+  auto text = [](const periscope::Spread& x, int d) { return SpreadText(x, d, "n/a (no run succeeded)"); };
+  const std::string ran = std::to_string(sp.ran);
+  report::Table st({"observation", "thesis", "over the realisations", "the thesis value lies"});
+  st.Row({"no overshoot", "no overshoot", std::to_string(sp.no_overshoot) + " of " + ran + " runs", "-"});
+  st.Row({"maximum trim angle during the depth change (deg)", "about " + FormatNumber(claim.max_trim_deg, 0),
+          text(ts, 1), periscope::Locate(claim.max_trim_deg, ts)});
+  st.Row({"mean depth at periscope depth (ft)", FormatNumber(claim.mean_depth_ft, 2), text(ms, 2),
+          periscope::Locate(claim.mean_depth_ft, ms)});
+  st.Row({"on the printed side of the command", printed_offset > 0 ? "deeper" : "shallower",
+          std::to_string(sp.deeper) + " of " + ran + " runs", "-"});
+  std::ostringstream o;
+  o << "## Over " << members.size() << " realisations of the sea\n\n"
+    << "The same approach in " << members.size() << " realisations of the case's sea (seeds "
+    << members.front().spec.realisation.seed << ", " << members[1].spec.realisation.seed << ", ..., "
+    << members.back().spec.realisation.seed << "; the same calibrated scales; member 0 is the run above), "
+    << sp.ran << " of which ran to the end: mean +- sd [min, max].\n\n"
+    << st.Markdown() << "\n";
+  out.result["approach"]["realisation_spread"] = {
+      {"realisations", members.size()}, {"ran", sp.ran}, {"no_overshoot", sp.no_overshoot},
+      {"on_printed_side", sp.deeper}, {"members", sp.members},
+      {"mean_depth_ft", {{"mean", JsonNumber(ms.mean)}, {"min", JsonNumber(ms.min)}, {"max", JsonNumber(ms.max)}}},
+      {"max_theta_deg", {{"mean", JsonNumber(ts.mean)}, {"min", JsonNumber(ts.min)}, {"max", JsonNumber(ts.max)}}}};
+  return o.str();
+}
+
+std::string SetupProse(const scenario::Scenario& s, const scenario::ApproachScenario& spec,
+                       const periscope::SeaCase& sea, const periscope::CalibrationResult& cal,
+                       const periscope::ApproachResult& r, const std::string& fig) {
+  const periscope::ApproachSpec& a = spec.approach;
   std::ostringstream md;
-  md << "![](" << fig << ".png)\n\n";
-  md << "## Checks against the chapter\n\n" << checks.Markdown() << "\n" << spread_md;
   md << "## Set-up\n\n"
      << "- Law: basic MIMO sliding mode (Eq. 209-219), S_lower = [[" << spec.design.S_lower(0, 0)
      << ", " << spec.design.S_lower(0, 1) << "], [" << spec.design.S_lower(1, 0) << ", "
@@ -292,12 +284,53 @@ JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScena
      << "mean window; it counts as none when it stays inside the wave band (the largest "
      << "excursion about the mean inside the window).\n"
      << "- Second-order hydrodynamic terms g1, c1, g2, c2 are 0 (Chapter I not in the seed).\n";
-  out.markdown = md.str();
+  return md.str();
+}
+
+}  // namespace
+
+JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScenario& spec,
+                      periscope::Session& session) {
+  JobOutput out;
+  const std::string fig = "figure" + std::to_string(spec.figure);
+  periscope::SeaCase sea = periscope::MakeSeaCase(s.model, spec.sea_case);
+  const periscope::CalibrationResult cal =
+      session.Calibration(s.model, sea, spec.calibration.design, spec.calibration.protocol,
+                          spec.calibration.target, spec.calibration.options);
+  out.result["calibration"] = CalibrationJson(cal);
+  NoteCalibration(out, cal);
+  sea.spec.scales = cal.scales;
+  const periscope::ApproachSpec& a = spec.approach;
+  const periscope::ApproachResult r = periscope::RunApproach(s.model, sea, spec.design, a);
+  out.title = s.name + ": " +
+              (spec.figure == 35 ? "Figure 35, path of the approach to periscope depth"
+                                 : "Figure 36, state parameters of the approach to periscope depth");
+  if (!r.ok) {
+    out.solver_failures = true;
+    out.result["approach"] = {{"ok", false}, {"message", r.message}};
+    out.summary = "approach run failed: " + r.message;
+    out.markdown = "The approach run failed: " + r.message + "\n";
+    return out;
+  }
+  const sim::Samples& smp = r.run.samples;
+  const scenario::ApproachClaims& claim = spec.claims;
+  const ApproachChecks checks = CheckApproach(r, a, claim);
+  out.cells_compared = 4;
+  out.cells_exceeding = 4 - checks.agree;
+  out.result["approach"] = ApproachJson(s, sea, a, r, checks);
+  const render::FigureSpec f = spec.figure == 35 ? PathFigure(smp, a) : StateFigure(smp);
+  out.files.Add(fig + ".png", render::EncodePng(render::RenderFigure(f)));
+  out.files.Add(fig + ".csv", Csv(smp));
+  out.figures = {fig + ".png"};
+  const std::string spread_md =
+      spec.spread.realisations > 0 ? SpreadSection(s, spec, sea, r, session, out) : std::string();
+  out.markdown = "![](" + fig + ".png)\n\n" + "## Checks against the chapter\n\n" +
+                 checks.table.Markdown() + "\n" + spread_md + SetupProse(s, spec, sea, cal, r, fig);
   AddLoopDiagram(out, periscope::BuildApproach(s.model, sea, spec.design, a).problem, s.name);
   out.summary = fig + ": mean depth at PD " + FormatNumber(r.mean_depth_ft, 2) +
                 " ft (printed " + FormatNumber(claim.mean_depth_ft, 2) + "), max trim " + FormatNumber(r.max_theta_deg, 1) +
                 " deg (about " + FormatNumber(claim.max_trim_deg, 0) + "), overshoot " + (r.no_overshoot ? "none" : "yes") + "; " +
-                std::to_string(agree) + "/4 observations agree";
+                std::to_string(checks.agree) + "/4 observations agree";
   return out;
 }
 

@@ -1,5 +1,6 @@
 // Tables 13-14: steady states and the critical gain, as printed / consistent / linear.
 #include <cmath>
+#include <cstdlib>
 #include <map>
 
 #include "pipeline/common/units.h"
@@ -153,37 +154,53 @@ std::string RoundingVerdict(bool inside) {
                 : "outside the rounding interval: a real difference";
 }
 
-}  // namespace
+// The rows of one eta/eta_crit ratio, found by their mode (SolveAll solves every mode per ratio).
+const Row& RowOf(const steady::Result& res, std::size_t ratio, Mode mode) {
+  for (std::size_t j = 3 * ratio; j < 3 * ratio + 3 && j < res.rows.size(); ++j)
+    if (res.rows[j].mode == mode) return res.rows[j];
+  std::abort();  // SolveAll returns the three modes of every ratio
+}
 
-JobOutput RunSteadyState(const scenario::Scenario& s, const scenario::SteadyStateSpec& spec) {
-  JobOutput out;
-  design::LawRequest lr = spec.controller.law;
-  lr.eta.assign(lr.planes.size(), 1.0);
-  const design::BuiltLaw built = design::BuildLaw(s.model, lr);
-  const std::string table = s.compare ? s.compare->table : "";
-  const compare::Reference* ref = s.compare ? &s.reference() : nullptr;  // parsed once, at load
-  auto tol = [&](const std::string& key) {
+// What every compared cell reads: the reproduction, the rounding study and the reference.
+struct Comparison {
+  const scenario::Scenario& s;
+  const steady::Request& rq;
+  const steady::Result& res;
+  const steady::RoundingResult& rounding;
+  const compare::Reference* ref;  // null without a compare section
+  std::string table;
+  double Tolerance(const std::string& key) const {
     if (!s.compare) return 0.0;
     auto it = s.compare->tolerance.find(key);
     return it == s.compare->tolerance.end() ? 0.0 : it->second;
-  };
-
-  std::string md;
-  if (!built.ok) {
-    out.solver_failures = true;
-    out.result["steady_state"] = {{"status", "law not built: " + built.message}};
-    out.summary = "law not built: " + built.message;
-    out.title = s.name + ": control law not built";
-    out.markdown = "The control law could not be built: " + built.message + "\n";
-    return out;
   }
-  steady::Request rq{s.model, built.law, spec.disturbance.F_d_ft_s2, spec.disturbance.M_d_rad_s2,
-                     spec.eta_over_eta_crit, spec.as_printed_sign_sigma};
-  const steady::Result res = steady::SolveAll(rq);
-  const steady::RoundingResult rounding = AsPrintedRounding(s, rq);
-  RoundingCount rounding_count;
+};
 
-  // ---- result.json
+// The two comparison tables as they fill, their cells in result.json, the rounding count.
+struct ComparisonTables {
+  report::Table crit{{"quantity", "Published", "Reproduced as printed", "deviation %",
+                      "Consistent", "deviation %", "Linear (Eq. 163)", "flag",
+                      "rounding interval", "rounding"}};
+  report::Table cells{{"eta/eta_crit", "quantity", "Published", "Reproduced as printed",
+                       "deviation %", "Consistent", "Linear", "flag", "rounding interval",
+                       "rounding"}};
+  nlohmann::json json = nlohmann::json::array();
+  RoundingCount rounding_count;
+};
+
+JobOutput LawNotBuilt(const scenario::Scenario& s, const design::BuiltLaw& built) {
+  JobOutput out;
+  out.solver_failures = true;
+  out.result["steady_state"] = {{"status", "law not built: " + built.message}};
+  out.summary = "law not built: " + built.message;
+  out.title = s.name + ": control law not built";
+  out.markdown = "The control law could not be built: " + built.message + "\n";
+  return out;
+}
+
+// result.json "steady_state": critical gains, law, disturbance and every solved row.
+nlohmann::json SteadyJson(const ControlLaw& law, const steady::Request& rq,
+                          const steady::Result& res, JobOutput& out) {
   nlohmann::json ss;
   auto crit_json = [](const steady::EtaCrit& c) -> nlohmann::json {
     if (!c.ok) return {{"status", c.status}};
@@ -192,160 +209,216 @@ JobOutput RunSteadyState(const scenario::Scenario& s, const scenario::SteadyStat
   ss["eta_crit"] = {{"as_printed", crit_json(res.eta_crit_as_printed)},
                     {"consistent", crit_json(res.eta_crit_consistent)},
                     {"linear", crit_json(res.eta_crit_linear)}};
-  ss["law"] = {{"S", built.law.S.col(0).transpose().eval()},
-               {"K", built.law.K.row(0).eval()},
-               {"Ks", built.law.Ks(0, 0)},
-               {"phi", built.law.phi(0)}};
+  ss["law"] = {{"S", law.S.col(0).transpose().eval()}, {"K", law.K.row(0).eval()},
+               {"Ks", law.Ks(0, 0)}, {"phi", law.phi(0)}};
   ss["disturbance"] = {{"F_d", rq.F_d}, {"M_d", rq.M_d}};
   for (const Row& r : res.rows) {
     ss["rows"].push_back(RowJson(r));
     if (!r.ok) out.solver_failures = true;
   }
+  return ss;
+}
 
-  // ---- comparison tables
-  report::Table crit({"quantity", "Published", "Reproduced as printed", "deviation %",
-                      "Consistent", "deviation %", "Linear (Eq. 163)", "flag",
-                      "rounding interval", "rounding"});
-  nlohmann::json cells = nlohmann::json::array();
-  {
-    const compare::Printed pub = ref ? ref->Number(table + ".eta_crit") : compare::Printed{};
-    const auto cp = compare::CompareCell(pub, res.eta_crit_as_printed.value, tol("eta_crit"));
-    const auto cc = compare::CompareCell(pub, res.eta_crit_consistent.value, tol("eta_crit"));
-    out.cells_compared += cp.has_published;
-    out.cells_exceeding += cp.has_published && !cp.within;
-    std::string flag = cp.Verdict();
-    if (cp.has_published && std::abs(cp.deviation_percent - cc.deviation_percent) > tol("eta_crit"))
-      flag += "; PARTS: eta_crit follows delta_ss, which Eq. 177 computes without cos(theta) on F_d";
-    else if (cc.has_published && !cc.within)
-      flag += "; the consistent eta_crit is " + FormatPercent(cc.deviation_percent) +
-              " % off: it follows delta_ss of Eq. 169 (with cos(theta) on F_d), smaller than "
-              "Eq. 177's";
-    const steady::Interval span = rounding.eta_crit;
-    const bool inside = rounding.ok && pub.present &&
-                        steady::InsideRounding(pub.value, pub.HalfUnit(), span);
-    crit.Row({"eta_crit", pub.present ? pub.text : "", FormatNumber(res.eta_crit_as_printed.value, 5),
+// The critical gain row (Eq. 163, 179): published beside as printed, consistent and linear.
+void EtaCritRow(const Comparison& cmp, ComparisonTables& t, JobOutput& out) {
+  const steady::Result& res = cmp.res;
+  const double tol = cmp.Tolerance("eta_crit");
+  const compare::Printed pub = cmp.ref ? cmp.ref->Number(cmp.table + ".eta_crit") : compare::Printed{};
+  const auto cp = compare::CompareCell(pub, res.eta_crit_as_printed.value, tol);
+  const auto cc = compare::CompareCell(pub, res.eta_crit_consistent.value, tol);
+  out.cells_compared += cp.has_published;
+  out.cells_exceeding += cp.has_published && !cp.within;
+  std::string flag = cp.Verdict();
+  if (cp.has_published && std::abs(cp.deviation_percent - cc.deviation_percent) > tol)
+    flag += "; PARTS: eta_crit follows delta_ss, which Eq. 177 computes without cos(theta) on F_d";
+  else if (cc.has_published && !cc.within)
+    flag += "; the consistent eta_crit is " + FormatPercent(cc.deviation_percent) +
+            " % off: it follows delta_ss of Eq. 169 (with cos(theta) on F_d), smaller than "
+            "Eq. 177's";
+  const steady::RoundingResult& rounding = cmp.rounding;
+  const steady::Interval span = rounding.eta_crit;
+  const bool inside = rounding.ok && pub.present &&
+                      steady::InsideRounding(pub.value, pub.HalfUnit(), span);
+  t.crit.Row({"eta_crit", pub.present ? pub.text : "", FormatNumber(res.eta_crit_as_printed.value, 5),
               FormatPercent(cp.deviation_percent), FormatNumber(res.eta_crit_consistent.value, 5),
               FormatPercent(cc.deviation_percent), FormatNumber(res.eta_crit_linear.value, 5), flag,
               rounding.ok ? IntervalText(span, 5) : "",
               rounding.ok && pub.present ? RoundingVerdict(inside) : ""});
-    nlohmann::json cell = {{"row", "eta_crit"}, {"quantity", "eta_crit"}, {"published", pub.value},
-                           {"as_printed", res.eta_crit_as_printed.value},
-                           {"consistent", res.eta_crit_consistent.value},
-                           {"deviation_percent", cp.deviation_percent}, {"within", cp.within}};
-    rounding_count.Add(rounding.ok && pub.present, inside, span.dominant);
-    if (rounding.ok) {
-      cell["rounding_interval"] = IntervalJson(span);
-      cell["inside_rounding"] = inside;
-    }
-    cells.push_back(cell);
+  nlohmann::json cell = {{"row", "eta_crit"}, {"quantity", "eta_crit"}, {"published", pub.value},
+                         {"as_printed", res.eta_crit_as_printed.value},
+                         {"consistent", res.eta_crit_consistent.value},
+                         {"deviation_percent", cp.deviation_percent}, {"within", cp.within}};
+  t.rounding_count.Add(rounding.ok && pub.present, inside, span.dominant);
+  if (rounding.ok) {
+    cell["rounding_interval"] = IntervalJson(span);
+    cell["inside_rounding"] = inside;
   }
+  t.json.push_back(cell);
+}
 
-  report::Table cells_table({"eta/eta_crit", "quantity", "Published", "Reproduced as printed",
-                             "deviation %", "Consistent", "Linear", "flag", "rounding interval",
-                             "rounding"});
+// One steady-state cell in the three modes, published beside reproduced.
+struct SteadyCell {
+  const Column& col;
+  double ratio;                  // eta / eta_crit
+  const Row &p, &c, &l;          // as printed, consistent, linear
+  compare::Printed published;
+  double vp, vc, vl;             // the column's value in each mode (NaN: failed)
+  compare::CellComparison cp;    // the as-printed value against the published one
+  steady::Interval span;         // the as-printed cell's rounding interval
+  bool inside = false;           // the published value inside it
+};
+
+// The flag of a cell: its verdict, what explains a difference, and where the modes part.
+std::string CellFlag(const Comparison& cmp, const SteadyCell& x) {
+  std::string flag = x.p.ok ? x.cp.Verdict() : "SOLVER FAILED: " + x.p.status;
+  if (x.p.ok && x.cp.has_published && !x.cp.within)
+    flag += x.inside ? ": the thesis's own formulas with the printed coefficients give this "
+                       "value; the gap is the rounding of the printed A, B and K (3-4 digits, "
+                       "docs/steady_states.md): the published value is inside the rounding interval"
+                     : ": the thesis's own formulas with the printed coefficients give this "
+                       "value, and the published one lies outside its rounding interval";
+  if (!x.c.ok) flag += "; consistent solve failed: " + x.c.status;
+  // Where as printed and consistent part by more than the tolerance, say why.
+  if (x.p.ok && x.c.ok && x.published.present) {
+    const compare::Printed& pub = x.published;
+    const double scale = pub.infinite ? 1.0 : std::max(std::abs(pub.value), 1e-12);
+    const bool both_inf = std::isinf(x.vp) && std::isinf(x.vc) && (x.vp > 0) == (x.vc > 0);
+    const double gap = both_inf ? 0.0 : 100.0 * std::abs(x.vp - x.vc) / scale;
+    const bool parts = pub.value == 0.0 ? std::abs(x.vp - x.vc) > pub.HalfUnit()
+                                        : gap > cmp.Tolerance(x.col.key);
+    if (parts) flag += "; PARTS from consistent: " + Why(x.col.key, x.p, x.c, cmp.rq.F_d);
+  }
+  return flag;
+}
+
+nlohmann::json CellJson(const steady::RoundingResult& rounding, const SteadyCell& x,
+                        const std::string& flag) {
+  nlohmann::json cell = {{"eta_over_eta_crit", x.ratio},
+                         {"quantity", x.col.key},
+                         {"as_printed", report::JsonNumber(x.vp)},
+                         {"consistent", report::JsonNumber(x.vc)},
+                         {"within", x.cp.within},
+                         {"flag", flag}};
+  if (rounding.ok && x.p.ok) {
+    cell["rounding_interval"] = IntervalJson(x.span);
+    if (x.published.present) cell["inside_rounding"] = x.inside;
+  }
+  if (x.published.present) {
+    cell["published"] = report::JsonNumber(x.published.value);
+    cell["deviation_percent"] = report::JsonNumber(x.cp.deviation_percent);
+  }
+  return cell;
+}
+
+void CellRow(const Comparison& cmp, const SteadyCell& x, ComparisonTables& t, JobOutput& out) {
+  const steady::RoundingResult& rounding = cmp.rounding;
+  out.cells_compared += x.cp.has_published;
+  out.cells_exceeding += x.cp.has_published && !x.cp.within;
+  const std::string flag = CellFlag(cmp, x);
+  const int d = x.col.decimals;
+  t.cells.Row({FormatNumber(x.ratio, 1), x.col.key, x.published.present ? x.published.text : "",
+               FormatNumber(x.vp, d), x.cp.has_published ? FormatPercent(x.cp.deviation_percent) : "",
+               FormatNumber(x.vc, d), FormatNumber(x.vl, d), flag,
+               rounding.ok && x.p.ok ? IntervalText(x.span, d) : "",
+               rounding.ok && x.p.ok && x.published.present ? RoundingVerdict(x.inside) : ""});
+  t.rounding_count.Add(rounding.ok && x.p.ok && x.published.present, x.inside, x.span.dominant);
+  t.json.push_back(CellJson(rounding, x, flag));
+}
+
+// Every column of every eta/eta_crit ratio (Eq. 174-184), matched to the printed row.
+void CellRows(const Comparison& cmp, const std::vector<double>& ratios, ComparisonTables& t,
+              JobOutput& out) {
   std::vector<std::vector<compare::Printed>> pub_rows;
-  if (ref) pub_rows = ref->Matrix(table + ".rows");
-  for (size_t i = 0; i < spec.eta_over_eta_crit.size(); ++i) {
-    const Row& p = res.rows[3 * i];
-    const Row& c = res.rows[3 * i + 1];
-    const Row& l = res.rows[3 * i + 2];
+  if (cmp.ref) pub_rows = cmp.ref->Matrix(cmp.table + ".rows");
+  for (size_t i = 0; i < ratios.size(); ++i) {
+    const Row& p = RowOf(cmp.res, i, Mode::kAsPrinted);
+    const Row& c = RowOf(cmp.res, i, Mode::kConsistent);
+    const Row& l = RowOf(cmp.res, i, Mode::kLinear);
     const std::vector<compare::Printed>* pub = nullptr;
     for (const auto& pr : pub_rows)
-      if (!pr.empty() && std::abs(pr[0].value - spec.eta_over_eta_crit[i]) < 1e-9) pub = &pr;
+      if (!pr.empty() && std::abs(pr[0].value - ratios[i]) < 1e-9) pub = &pr;
     for (size_t k = 0; k < Columns().size(); ++k) {
       const Column& col = Columns()[k];
-      const compare::Printed published = pub ? (*pub)[k + 1] : compare::Printed{};
-      const double vp = p.ok ? col.get(p) : NAN, vc = c.ok ? col.get(c) : NAN,
-                   vl = l.ok ? col.get(l) : NAN;
-      const auto cp = compare::CompareCell(published, vp, tol(col.key));
-      const steady::Interval span = rounding.ok ? IntervalOf(rounding.rows[i], col.key)
-                                                : steady::Interval{vp, vp, ""};
-      const bool inside = rounding.ok && p.ok && published.present &&
-                          steady::InsideRounding(published.value, published.HalfUnit(), span);
-      out.cells_compared += cp.has_published;
-      out.cells_exceeding += cp.has_published && !cp.within;
-      std::string flag = p.ok ? cp.Verdict() : "SOLVER FAILED: " + p.status;
-      if (p.ok && cp.has_published && !cp.within)
-        flag += inside ? ": the thesis's own formulas with the printed coefficients give this "
-                         "value; the gap is the rounding of the printed A, B and K (3-4 digits, "
-                         "docs/steady_states.md): the published value is inside the rounding interval"
-                       : ": the thesis's own formulas with the printed coefficients give this "
-                         "value, and the published one lies outside its rounding interval";
-      if (!c.ok) flag += "; consistent solve failed: " + c.status;
-      // Where as printed and consistent part by more than the tolerance, say why.
-      if (p.ok && c.ok && published.present) {
-        const double scale = published.infinite ? 1.0 : std::max(std::abs(published.value), 1e-12);
-        const bool both_inf = std::isinf(vp) && std::isinf(vc) && (vp > 0) == (vc > 0);
-        const double gap = both_inf ? 0.0 : 100.0 * std::abs(vp - vc) / scale;
-        const bool parts = published.value == 0.0 ? std::abs(vp - vc) > published.HalfUnit()
-                                                  : gap > tol(col.key);
-        if (parts) flag += "; PARTS from consistent: " + Why(col.key, p, c, rq.F_d);
-      }
-      cells_table.Row({FormatNumber(spec.eta_over_eta_crit[i], 1), col.key,
-                       published.present ? published.text : "", FormatNumber(vp, col.decimals),
-                       cp.has_published ? FormatPercent(cp.deviation_percent) : "",
-                       FormatNumber(vc, col.decimals), FormatNumber(vl, col.decimals), flag,
-                       rounding.ok && p.ok ? IntervalText(span, col.decimals) : "",
-                       rounding.ok && p.ok && published.present ? RoundingVerdict(inside) : ""});
-      nlohmann::json cell = {{"eta_over_eta_crit", spec.eta_over_eta_crit[i]},
-                             {"quantity", col.key},
-                             {"as_printed", report::JsonNumber(vp)},
-                             {"consistent", report::JsonNumber(vc)},
-                             {"within", cp.within},
-                             {"flag", flag}};
-      rounding_count.Add(rounding.ok && p.ok && published.present, inside, span.dominant);
-      if (rounding.ok && p.ok) {
-        cell["rounding_interval"] = IntervalJson(span);
-        if (published.present) cell["inside_rounding"] = inside;
-      }
-      if (published.present) {
-        cell["published"] = report::JsonNumber(published.value);
-        cell["deviation_percent"] = report::JsonNumber(cp.deviation_percent);
-      }
-      cells.push_back(cell);
+      SteadyCell x{col, ratios[i], p, c, l, pub ? (*pub)[k + 1] : compare::Printed{},
+                   p.ok ? col.get(p) : NAN, c.ok ? col.get(c) : NAN, l.ok ? col.get(l) : NAN,
+                   {}, {}, false};
+      x.cp = compare::CompareCell(x.published, x.vp, cmp.Tolerance(col.key));
+      x.span = cmp.rounding.ok ? IntervalOf(cmp.rounding.rows[i], col.key)
+                               : steady::Interval{x.vp, x.vp, ""};
+      x.inside = cmp.rounding.ok && p.ok && x.published.present &&
+                 steady::InsideRounding(x.published.value, x.published.HalfUnit(), x.span);
+      CellRow(cmp, x, t, out);
     }
   }
-  ss["comparison"] = cells;
+}
+
+std::string ModesProse(const scenario::SteadyStateSpec& spec, const ControlLaw& law) {
+  std::string md =
+      "## Modes\n\n"
+      "- **As printed**: the thesis's own formulas. theta from Eq. 174, w = u tan(theta) "
+      "(Eq. 175), delta from Eq. 177 as printed (without the cos(theta) on F_d), z from the "
+      "law (Eq. 178); below eta_crit Eq. 181-184 with sign(sigma) = " +
+      std::to_string(spec.as_printed_sign_sigma) +
+      " (the thesis's choice).\n"
+      "- **Consistent**: the full nonlinear equilibrium of Eq. 169-173 under the law, solved "
+      "with Ceres (autodiff); below eta_crit with the sign of sigma that the drift produces.\n"
+      "- **Linear**: the linear analysis of Eq. 153-168 (closed form); it also seeds the "
+      "nonlinear roots.\n\n"
+      "The law is the printed one: S = ";
+  for (int i = 0; i < law.S.rows(); ++i) md += (i ? ", " : "[") + FormatNumber(law.S(i, 0), 4);
+  md += "], K = ";
+  for (int i = 0; i < law.K.cols(); ++i) md += (i ? ", " : "[") + FormatNumber(law.K(0, i), 4);
+  md += "], Ks = -(S^T B)^-1 = " + FormatNumber(law.Ks(0, 0), 4) +
+        " (not printed; from the decoded B), phi = " + FormatNumber(law.phi(0), 2) + ".\n\n";
+  return md;
+}
+
+std::string SteadyMarkdown(const Comparison& cmp, const scenario::SteadyStateSpec& spec,
+                           const ControlLaw& law, const ComparisonTables& t) {
+  std::string md = "## Critical switching gain (Eq. 163, 179)\n\n" + t.crit.Markdown() + "\n";
+  md += "## Steady states (Eq. 174-184), published beside reproduced\n\n";
+  md += "Tolerance: " + FormatNumber(cmp.Tolerance("w_ss"), 1) +
+        " % on the as-printed cells. Angles in degrees, w and z' in ft/s, z in ft, delta in rad. "
+        "`inf`: depth drifts (\"Infinity\" in the thesis).\n\n";
+  md += t.cells.Markdown() + "\n";
+  md += RoundingNote(cmp.rounding, t.rounding_count);
+  md += ModesProse(spec, law);
+  md += "Solver status per row is in result.json (`rows[].status`).\n";
+  return md;
+}
+
+}  // namespace
+
+JobOutput RunSteadyState(const scenario::Scenario& s, const scenario::SteadyStateSpec& spec) {
+  design::LawRequest lr = spec.controller.law;
+  lr.eta.assign(lr.planes.size(), 1.0);
+  const design::BuiltLaw built = design::BuildLaw(s.model, lr);
+  if (!built.ok) return LawNotBuilt(s, built);
+  JobOutput out;
+  const steady::Request rq{s.model, built.law, spec.disturbance.F_d_ft_s2,
+                           spec.disturbance.M_d_rad_s2, spec.eta_over_eta_crit,
+                           spec.as_printed_sign_sigma};
+  const steady::Result res = steady::SolveAll(rq);
+  const steady::RoundingResult rounding = AsPrintedRounding(s, rq);
+  const Comparison cmp{s, rq, res, rounding, s.compare ? &s.reference() : nullptr,  // parsed once, at load
+                       s.compare ? s.compare->table : ""};
+  nlohmann::json ss = SteadyJson(built.law, rq, res, out);
+  ComparisonTables t;
+  EtaCritRow(cmp, t, out);
+  CellRows(cmp, spec.eta_over_eta_crit, t, out);
+  ss["comparison"] = t.json;
   ss["rounding"] = {{"mode", "as_printed"}, {"ok", rounding.ok}, {"status", rounding.status},
                     {"coefficients_moved", rounding.coefficients}};
   out.result["steady_state"] = ss;
-
-  // ---- table.md
   const auto& d = spec.disturbance;
   out.title = s.name + ": steady states under F_d = " + FormatNumber(d.F_d_ft_s2, 3) +
               " ft/s^2, M_d = " + FormatNumber(d.M_d_rad_s2, 4) + " rad/s^2";
-  md += "## Critical switching gain (Eq. 163, 179)\n\n" + crit.Markdown() + "\n";
-  md += "## Steady states (Eq. 174-184), published beside reproduced\n\n";
-  md += "Tolerance: " + FormatNumber(tol("w_ss"), 1) +
-        " % on the as-printed cells. Angles in degrees, w and z' in ft/s, z in ft, delta in rad. "
-        "`inf`: depth drifts (\"Infinity\" in the thesis).\n\n";
-  md += cells_table.Markdown() + "\n";
-  md += RoundingNote(rounding, rounding_count);
-  md += "## Modes\n\n"
-        "- **As printed**: the thesis's own formulas. theta from Eq. 174, w = u tan(theta) "
-        "(Eq. 175), delta from Eq. 177 as printed (without the cos(theta) on F_d), z from the "
-        "law (Eq. 178); below eta_crit Eq. 181-184 with sign(sigma) = " +
-        std::to_string(spec.as_printed_sign_sigma) +
-        " (the thesis's choice).\n"
-        "- **Consistent**: the full nonlinear equilibrium of Eq. 169-173 under the law, solved "
-        "with Ceres (autodiff); below eta_crit with the sign of sigma that the drift produces.\n"
-        "- **Linear**: the linear analysis of Eq. 153-168 (closed form); it also seeds the "
-        "nonlinear roots.\n\n"
-        "The law is the printed one: S = " ;
-  for (int i = 0; i < built.law.S.rows(); ++i)
-    md += (i ? ", " : "[") + FormatNumber(built.law.S(i, 0), 4);
-  md += "], K = ";
-  for (int i = 0; i < built.law.K.cols(); ++i)
-    md += (i ? ", " : "[") + FormatNumber(built.law.K(0, i), 4);
-  md += "], Ks = -(S^T B)^-1 = " + FormatNumber(built.law.Ks(0, 0), 4) +
-        " (not printed; from the decoded B), phi = " + FormatNumber(built.law.phi(0), 2) + ".\n\n";
-  md += "Solver status per row is in result.json (`rows[].status`).\n";
-  out.markdown = md;
-  out.files.Add("table.csv", cells_table.Csv());
+  out.markdown = SteadyMarkdown(cmp, spec, built.law, t);
+  out.files.Add("table.csv", t.cells.Csv());
   out.summary = std::to_string(out.cells_compared) + " published cells, " +
                 std::to_string(out.cells_exceeding) + " outside tolerance; eta_crit as printed " +
                 FormatNumber(res.eta_crit_as_printed.value, 4) + " (published " +
-                (ref ? ref->Number(table + ".eta_crit").text : std::string("-")) + ")";
+                (cmp.ref ? cmp.ref->Number(cmp.table + ".eta_crit").text : std::string("-")) + ")";
   return out;
 }
 

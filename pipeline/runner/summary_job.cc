@@ -10,6 +10,7 @@
 #include "pipeline/common/parallel_map.h"
 #include "pipeline/compare/cells.h"
 #include "pipeline/compare/reference.h"
+#include "pipeline/compare/table18_claims.h"
 #include "pipeline/periscope/optimise_design.h"
 #include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/report/markdown.h"
@@ -92,37 +93,38 @@ std::string ProtocolVerdicts(const scenario::Scenario& s, const scenario::Summar
   return ProtocolVerdictSection(placed, json);
 }
 
-}  // namespace
-
-JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::SummaryScenario& sc,
-                               periscope::Session& session) {
-  JobOutput out;
-  const compare::Reference& ref = s.reference();  // parsed once, at load
+// The rows of Table 18 in printed order (FullStateRow(k), SlidingModeRow(k) per variant k).
+std::vector<Row> TableRows(const scenario::Scenario& s, const scenario::SummaryScenario& sc) {
   const std::vector<periscope::Case>& cases = sc.sea.cases;
-  const std::size_t nc = cases.size();
-
   const char* smc_keys[] = {"basic_sliding_mode", "sliding_mode_disturbance_feedforward",
                             "sliding_mode_integral"};
   const char* fs_keys[] = {"full_state", "full_state_feedforward", "full_state_integral"};
-  std::vector<Row> rows;  // order of the printed table: rows[FullStateRow(k)], rows[SlidingModeRow(k)]
+  std::vector<Row> rows;
   for (int k = 0; k < kVariants; ++k) {
     Row f{fs_keys[k], fs_keys[k], sc.full_state[k].scheme, sc.setup, {}, sc.threads};
     f.setup.objective = sc.full_state[k].objective;
-    f.initial.assign(nc, sc.full_state[k].initial);
+    f.initial.assign(cases.size(), sc.full_state[k].initial);
     const scenario::OptimisationScenario& t = sc.sources[k];
     Row m{smc_keys[k], smc_keys[k], t.scheme, t.setup, {}, t.threads};
     for (const auto& c : cases)
       for (std::size_t j = 0; j < t.sea.cases.size(); ++j)
         if (t.sea.cases[j].name == c.name) m.initial.push_back(t.initial[j]);
-    if (m.initial.size() != nc)
+    if (m.initial.size() != cases.size())
       throw InputError(s.file, "sources", 0, "table scenarios that optimise every case of " + sc.sea.file);
     rows.push_back(f);  // FullStateRow(k)
     rows.push_back(m);  // SlidingModeRow(k)
   }
+  return rows;
+}
+
+// Every (row, case) optimised (the tables' own optima, through the session), and its spread.
+std::vector<Cell> OptimiseCells(const scenario::Scenario& s, const scenario::SummaryScenario& sc,
+                                const std::vector<Row>& rows, periscope::Session& session) {
+  const std::vector<periscope::Case>& cases = sc.sea.cases;
   std::vector<std::pair<std::size_t, std::size_t>> jobs;  // (row, case)
   for (std::size_t r = 0; r < rows.size(); ++r)
-    for (std::size_t c = 0; c < nc; ++c) jobs.push_back({r, c});
-  const std::vector<Cell> cells = ParallelMap(jobs, sc.threads, [&](const std::pair<std::size_t, std::size_t>& j) {
+    for (std::size_t c = 0; c < cases.size(); ++c) jobs.push_back({r, c});
+  return ParallelMap(jobs, sc.threads, [&](const std::pair<std::size_t, std::size_t>& j) {
     const Row& row = rows[j.first];
     const periscope::Case& c = cases[j.second];
     periscope::OptimisationSetup setup = row.setup;
@@ -142,231 +144,204 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
     }
     return cell;
   });
-  const bool spread = sc.spread.realisations > 0;
-  const int m = sc.spread.realisations;
-  auto at = [&](std::size_t r, std::size_t c) -> const periscope::OptimisedDesign& {
-    return *cells[r * nc + c].opt.optimum;
-  };
-  auto published = [&](std::size_t r, std::size_t c) {
-    const std::string k = "table18.rows." + rows[r].key + "." + cases[c].name;
+}
+
+// The optimised rows and cells with their published values, read by name.
+struct Table18 {
+  const scenario::SummaryScenario& sc;
+  const compare::Reference& ref;
+  std::vector<Row> rows;
+  std::vector<Cell> cells;  // rows x cases, row-major
+  const std::vector<periscope::Case>& cases() const { return sc.sea.cases; }
+  bool spread() const { return sc.spread.realisations > 0; }
+  const Cell& cell(std::size_t r, std::size_t c) const { return cells[r * cases().size() + c]; }
+  const periscope::OptimisedDesign& at(std::size_t r, std::size_t c) const { return *cell(r, c).opt.optimum; }
+  compare::Printed published(std::size_t r, std::size_t c) const {
+    const std::string k = "table18.rows." + rows[r].key + "." + cases()[c].name;
     return ref.Has(k) ? ref.Number(k) : compare::Printed{};
-  };
+  }
+  // The reproduced RMS of the optimised design, NaN when its run failed.
+  double reproduced(std::size_t r, std::size_t c) const {
+    const periscope::OptimisedDesign& od = at(r, c);
+    return od.optimised_report.ok() ? od.optimised_metrics.rms_error_ft : NAN;
+  }
+};
 
-  // Columns: scheme, objective, then per case published / `what` / factor.
-  auto header = [&](const std::string& what) {
-    std::vector<std::string> h = {"scheme", "objective"};
-    for (const auto& c : cases)
-      for (const std::string& col : {std::string("published"), what, std::string("factor")})
-        h.push_back(c.name + " " + col);
-    return h;
-  };
+// Columns: scheme, objective, then per case published / `what` / factor.
+std::vector<std::string> Header(const std::vector<periscope::Case>& cases, const std::string& what) {
+  std::vector<std::string> h = {"scheme", "objective"};
+  for (const auto& c : cases)
+    for (const std::string& col : {std::string("published"), what, std::string("factor")})
+      h.push_back(c.name + " " + col);
+  return h;
+}
 
-  // ---- the table
-  report::Table t(header("reproduced"));
-  nlohmann::json jrows = nlohmann::json::array();
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    std::vector<std::string> cellsx = {rows[r].label, periscope::ToString(rows[r].setup.objective)};
-    nlohmann::json jr = {{"row", rows[r].key}, {"scheme", periscope::ToString(rows[r].scheme)},
-                         {"objective", periscope::ToString(rows[r].setup.objective)}};
-    for (std::size_t c = 0; c < nc; ++c) {
-      const periscope::OptimisedDesign& od = at(r, c);
-      const compare::Printed p = published(r, c);
-      const double v = od.optimised_metrics.rms_error_ft;
-      const double factor = p.present && p.value != 0 ? v / p.value : NAN;
-      cellsx.push_back(p.present ? p.text : "n/a");
-      cellsx.push_back(FormatNumber(v, 3) + (od.constraint_met ? "" : " (constraint NOT met)"));
-      cellsx.push_back(std::isfinite(factor) ? FormatNumber(factor, 2) : "n/a");
-      jr["cases"][cases[c].name] = {
-          {"published_rms_error_ft", p.present ? nlohmann::json(p.value) : nlohmann::json(nullptr)},
-          {"initial", {{"mean_depth_ft", od.initial_metrics.mean_depth_ft},
-                       {"rms_error_ft", od.initial_metrics.rms_error_ft},
-                       {"max_error_ft", od.initial_metrics.max_error_ft}}},
-          {"optimised", {{"mean_depth_ft", od.optimised_metrics.mean_depth_ft},
-                         {"rms_error_ft", od.optimised_metrics.rms_error_ft},
-                         {"max_error_ft", od.optimised_metrics.max_error_ft}}},
+nlohmann::json Metrics(const periscope::ErrorMetrics& m) {
+  return {{"mean_depth_ft", m.mean_depth_ft}, {"rms_error_ft", m.rms_error_ft},
+          {"max_error_ft", m.max_error_ft}};
+}
+
+nlohmann::json CellJson(const Cell& cell, const compare::Printed& p, double factor) {
+  const periscope::OptimisedDesign& od = *cell.opt.optimum;
+  return {{"published_rms_error_ft", p.present ? nlohmann::json(p.value) : nlohmann::json(nullptr)},
+          {"initial", Metrics(od.initial_metrics)},
+          {"optimised", Metrics(od.optimised_metrics)},
           {"factor_reproduced_over_published", JsonNumber(factor)},
           {"optimiser_status", od.optimiser.status},
           {"evaluations", od.optimiser.evaluations},
           {"constraint_met", od.constraint_met},
           {"flag", od.flag},
-          {"calibration_converged", cells[r * nc + c].opt.calibration->converged}};
+          {"calibration_converged", cell.opt.calibration->converged}};
+}
+
+// The table of optimised RMS, published beside reproduced; its rows in result.json.
+report::Table ReproducedTable(const Table18& t, nlohmann::json& jrows, JobOutput& out) {
+  report::Table table(Header(t.cases(), "reproduced"));
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const Row& row = t.rows[r];
+    std::vector<std::string> cells = {row.label, periscope::ToString(row.setup.objective)};
+    nlohmann::json jr = {{"row", row.key}, {"scheme", periscope::ToString(row.scheme)},
+                         {"objective", periscope::ToString(row.setup.objective)}};
+    for (std::size_t c = 0; c < t.cases().size(); ++c) {
+      const periscope::OptimisedDesign& od = t.at(r, c);
+      const compare::Printed p = t.published(r, c);
+      const double v = od.optimised_metrics.rms_error_ft;
+      const double factor = p.present && p.value != 0 ? v / p.value : NAN;
+      cells.push_back(p.present ? p.text : "n/a");
+      cells.push_back(FormatNumber(v, 3) + (od.constraint_met ? "" : " (constraint NOT met)"));
+      cells.push_back(std::isfinite(factor) ? FormatNumber(factor, 2) : "n/a");
+      jr["cases"][t.cases()[c].name] = CellJson(t.cell(r, c), p, factor);
       if (!od.optimised_report.ok()) out.solver_failures = true;
     }
-    t.Row(cellsx);
+    table.Row(cells);
     jrows.push_back(jr);
   }
+  return table;
+}
 
-  // ---- the same over the realisation spread
-  report::Table st(header("mean +- sd"));
-  if (spread) {
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-      std::vector<std::string> cellsx = {rows[r].label, periscope::ToString(rows[r].setup.objective)};
-      for (std::size_t c = 0; c < nc; ++c) {
-        const periscope::DesignSpread& d = *cells[r * nc + c].optimised_spread;
-        const compare::Printed p = published(r, c);
-        const double factor = p.present && p.value != 0 && d.rms_error_ft.n ? d.rms_error_ft.mean / p.value : NAN;
-        cellsx.push_back(p.present ? p.text : "n/a");
-        cellsx.push_back(MeanSd(d.rms_error_ft, 3) +
-                         (d.failed ? " (" + std::to_string(d.failed) + " of " + std::to_string(m) + " failed)" : ""));
-        cellsx.push_back(std::isfinite(factor) ? FormatNumber(factor, 2) : "n/a");
-        jrows[r]["cases"][cases[c].name]["realisation_spread"] = {
-            {"realisations", m},
-            {"failed", d.failed},
-            {"rms_error_ft_mean", JsonNumber(d.rms_error_ft.mean)},
-            {"rms_error_ft_sd", JsonNumber(d.rms_error_ft.sd)},
-            {"rms_error_ft_min", JsonNumber(d.rms_error_ft.min)},
-            {"rms_error_ft_max", JsonNumber(d.rms_error_ft.max)},
-            {"mean_depth_ft_mean", JsonNumber(d.mean_depth_ft.mean)},
-            {"factor_mean_over_published", JsonNumber(factor)}};
-      }
-      st.Row(cellsx);
-    }
-  }
+nlohmann::json SpreadJson(const periscope::DesignSpread& d, int m, double factor) {
+  return {{"realisations", m},
+          {"failed", d.failed},
+          {"rms_error_ft_mean", JsonNumber(d.rms_error_ft.mean)},
+          {"rms_error_ft_sd", JsonNumber(d.rms_error_ft.sd)},
+          {"rms_error_ft_min", JsonNumber(d.rms_error_ft.min)},
+          {"rms_error_ft_max", JsonNumber(d.rms_error_ft.max)},
+          {"mean_depth_ft_mean", JsonNumber(d.mean_depth_ft.mean)},
+          {"factor_mean_over_published", JsonNumber(factor)}};
+}
 
-  // ---- the claims, case by case
-  std::vector<std::string> claim_header = {"claim", "case", "thesis", "reproduced", "verdict"};
-  if (spread) {
-    claim_header.push_back("reproduced, mean of " + std::to_string(m) + " realisations");
-    claim_header.push_back("verdict (realisations)");
+// The same optimised designs over the realisation spread (empty table without one).
+report::Table SpreadTable(const Table18& t, nlohmann::json& jrows) {
+  report::Table table(Header(t.cases(), "mean +- sd"));
+  if (!t.spread()) return table;
+  const int m = t.sc.spread.realisations;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    std::vector<std::string> cells = {t.rows[r].label, periscope::ToString(t.rows[r].setup.objective)};
+    for (std::size_t c = 0; c < t.cases().size(); ++c) {
+      const periscope::DesignSpread& d = *t.cell(r, c).optimised_spread;
+      const compare::Printed p = t.published(r, c);
+      const double factor = p.present && p.value != 0 && d.rms_error_ft.n ? d.rms_error_ft.mean / p.value : NAN;
+      cells.push_back(p.present ? p.text : "n/a");
+      cells.push_back(MeanSd(d.rms_error_ft, 3) +
+                      (d.failed ? " (" + std::to_string(d.failed) + " of " + std::to_string(m) + " failed)" : ""));
+      cells.push_back(std::isfinite(factor) ? FormatNumber(factor, 2) : "n/a");
+      jrows[r]["cases"][t.cases()[c].name]["realisation_spread"] = SpreadJson(d, m, factor);
+    }
+    table.Row(cells);
   }
-  report::Table claims(claim_header);
-  int self_checks = 0;
-  // A claim is checked only where both sides exist: a published cell that the OCR lost, or a
-  // reproduced value from a failed solve, makes the row "not checked" and keeps it out of the count.
-  auto text = [](std::optional<bool> v, const char* none) {
-    return v ? std::string(*v ? "yes" : "no") : std::string(none);
-  };
-  struct Count {
-    int agree = 0, total = 0, not_checked = 0;
-  };
-  Count one, ens_count;
-  // The verdict of one reproduced side against the thesis, counted in `n`.
-  auto verdict = [](std::optional<bool> thesis, std::optional<bool> repro, Count& n) {
-    if (!thesis || !repro) {
-      ++n.not_checked;
-      return std::string("not checked");
-    }
-    ++n.total;
-    n.agree += *thesis == *repro;
-    return std::string(*thesis == *repro ? "agrees" : "DIFFERS");
-  };
-  auto claim = [&](const std::string& what, const std::string& c, std::optional<bool> thesis,
-                   std::optional<bool> repro, std::optional<bool> repro_ens = std::nullopt) {
-    std::vector<std::string> row = {what, c, text(thesis, "not printed"), text(repro, "failed"),
-                                    verdict(thesis, repro, one)};
-    if (spread) {
-      row.push_back(text(repro_ens, "failed"));
-      row.push_back(verdict(thesis, repro_ens, ens_count));
-    }
-    claims.Row(row);
-  };
-  auto self_check = [&](const std::string& what, const std::string& c, std::optional<bool> repro,
-                        std::optional<bool> repro_ens = std::nullopt) {
-    std::vector<std::string> row = {what, c, "(not a claim of the chapter)", text(repro, "failed"),
-                                    "self-check, not counted"};
-    if (spread) {
-      row.push_back(text(repro_ens, "not computed"));
-      row.push_back("self-check, not counted");
-    }
-    claims.Row(row);
-    ++self_checks;
-  };
-  auto known = [](double v) { return std::isfinite(v); };
-  auto less = [&](double a, double b) -> std::optional<bool> {
-    if (!known(a) || !known(b)) return std::nullopt;
-    return a < b;
-  };
-  auto pub = [&](std::size_t r, std::size_t c) {
-    const compare::Printed p = published(r, c);
-    return p.present ? p.value : NAN;
-  };
-  auto rep = [&](std::size_t r, std::size_t c) {
-    const periscope::OptimisedDesign& od = at(r, c);
-    return od.optimised_report.ok() ? od.optimised_metrics.rms_error_ft : NAN;
-  };
-  // Over the realisations: the mean RMS of the optimised design (NaN when no realisation ran).
-  auto ens = [&](std::size_t r, std::size_t c) {
-    if (!spread) return double(NAN);
-    const periscope::Spread& x = cells[r * nc + c].optimised_spread->rms_error_ft;
-    return x.n ? x.mean : double(NAN);
-  };
+  return table;
+}
+
+std::optional<double> PrintedValue(const compare::Printed& p) {
+  return p.present ? std::optional<double>(p.value) : std::nullopt;
+}
+
+// One row in one case as the claims read it (compare/table18_claims.h).
+compare::SchemeResult SchemeInCase(const Table18& t, std::size_t r, std::size_t c) {
+  const periscope::OptimisedDesign& od = t.at(r, c);
+  const Cell& cell = t.cell(r, c);
+  compare::SchemeResult s;
+  const compare::Printed p = t.published(r, c);
+  s.published_rms_ft = p.present ? p.value : NAN;
+  s.rms_ft = t.reproduced(r, c);
+  s.initial_rms_ft = od.initial_report.ok() ? od.initial_metrics.rms_error_ft : NAN;
+  if (od.optimised_report.ok()) s.mean_depth_ft = od.optimised_metrics.mean_depth_ft;
+  if (!t.spread()) return s;
+  const periscope::DesignSpread& d = *cell.optimised_spread;
+  if (d.rms_error_ft.n) s.realisations_rms_ft = d.rms_error_ft.mean;
+  if (d.mean_depth_ft.n) s.realisations_mean_depth_ft = d.mean_depth_ft.mean;
+  if (cell.initial_spread) {  // paired: the mean of RMS(optimised) / RMS(initial)
+    const periscope::Spread q = periscope::PairedRmsRatio(*cell.initial_spread, d);
+    if (q.n) s.realisations_paired_ratio = q.mean;
+  }
+  return s;
+}
+
+// What the claims are checked on: every row in every case, and Tables 15-17's printed cells.
+compare::Table18Results ClaimInputs(const Table18& t) {
   const char* pair_names[] = {"basic", "feedforward", "integral"};
-  for (std::size_t c = 0; c < nc; ++c)
-    for (int k = 0; k < kVariants; ++k)
-      claim(std::string("full state below sliding mode (") + pair_names[k] + ")", cases[c].name,
-            less(pub(FullStateRow(k), c), pub(SlidingModeRow(k), c)),
-            less(rep(FullStateRow(k), c), rep(SlidingModeRow(k), c)),
-            less(ens(FullStateRow(k), c), ens(SlidingModeRow(k), c)));
-  auto index_of = [&](const std::string& name) -> int {
-    for (std::size_t c = 0; c < nc; ++c)
-      if (cases[c].name == name) return int(c);
-    return -1;
-  };
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    for (const char* ss : {"ss3", "ss4"}) {
-      const int h = index_of(std::string(ss) + "_head"), b = index_of(std::string(ss) + "_beam");
-      if (h >= 0 && b >= 0)
-        claim("beam seas harder than head (" + rows[r].label + ")", std::string(ss),
-              less(pub(r, h), pub(r, b)), less(rep(r, h), rep(r, b)), less(ens(r, h), ens(r, b)));
+  compare::Table18Results in;
+  for (const auto& c : t.cases()) in.cases.push_back(c.name);
+  in.mean_depth_tolerance_ft = t.sc.mean_depth_tolerance_ft;
+  for (int k = 0; k < kVariants; ++k) {
+    const std::size_t f = FullStateRow(k), m = SlidingModeRow(k);
+    compare::VariantRows v;
+    v.name = pair_names[k];
+    v.full_state_label = t.rows[f].label;
+    v.sliding_mode_label = t.rows[m].label;
+    v.claims_mean_depth = k > 0;  // Tables 16-17: feedforward and integral remove the mean error
+    v.z_cmd_ft = t.sc.sources[k].setup.reporting.z_cmd_ft;
+    const std::string table = "table" + std::to_string(15 + k) + ".";
+    for (std::size_t c = 0; c < t.cases().size(); ++c) {
+      const std::string& name = t.cases()[c].name;
+      v.full_state.push_back(SchemeInCase(t, f, c));
+      compare::SchemeResult s = SchemeInCase(t, m, c);
+      s.published_initial_rms_ft = PrintedValue(t.ref.Number(table + "initial.rms_error_ft." + name));
+      s.published_optimised_rms_ft = PrintedValue(t.ref.Number(table + "optimized.rms_error_ft." + name));
+      const std::string mean_key = table + "optimized.mean_depth_ft." + name;
+      if (v.claims_mean_depth && t.ref.Has(mean_key))
+        s.published_mean_depth_ft = PrintedValue(t.ref.Number(mean_key));
+      v.sliding_mode.push_back(s);
     }
-    for (const char* hd : {"head", "beam"}) {
-      const int a = index_of(std::string("ss3_") + hd), b = index_of(std::string("ss4_") + hd);
-      if (a >= 0 && b >= 0)
-        claim("sea state 4 harder than 3 (" + rows[r].label + ")", hd, less(pub(r, a), pub(r, b)),
-              less(rep(r, a), rep(r, b)), less(ens(r, a), ens(r, b)));
-    }
+    in.variants.push_back(v);
   }
-  // Optimisation lowers the RMS: the thesis's Tables 15-17 print initial and optimised RMS.
-  auto lowers = [&](const periscope::OptimisedDesign& od) -> std::optional<bool> {
-    if (!od.optimised_report.ok() || !od.initial_report.ok()) return std::nullopt;
-    return less(od.optimised_metrics.rms_error_ft, od.initial_metrics.rms_error_ft);
-  };
-  // Over the realisations, paired: the mean of RMS(optimised) / RMS(initial) below 1.
-  auto lowers_ens = [&](std::size_t r, std::size_t c) -> std::optional<bool> {
-    if (!spread || !cells[r * nc + c].initial_spread) return std::nullopt;
-    const periscope::Spread q = periscope::PairedRmsRatio(*cells[r * nc + c].initial_spread,
-                                                          *cells[r * nc + c].optimised_spread);
-    if (q.n == 0) return std::nullopt;
-    return q.mean < 1.0;
-  };
-  const char* tables[] = {"table15", "table16", "table17"};
-  for (int k = 0; k < kVariants; ++k)
-    for (std::size_t c = 0; c < nc; ++c) {
-      const std::string base = std::string(tables[k]) + ".";
-      const compare::Printed p0 = ref.Number(base + "initial.rms_error_ft." + cases[c].name);
-      const compare::Printed p1 = ref.Number(base + "optimized.rms_error_ft." + cases[c].name);
-      claim(std::string("optimisation lowers the RMS error (") + rows[SlidingModeRow(k)].label + ")",
-            cases[c].name,
-            p0.present && p1.present ? std::optional<bool>(p1.value < p0.value) : std::nullopt,
-            lowers(at(SlidingModeRow(k), c)), lowers_ens(SlidingModeRow(k), c));
-    }
-  // The full-state rows print no initial RMS: whether their optimisation helped is only a check
-  // of the pipeline itself.
-  for (int k = 0; k < kVariants; ++k)
-    for (std::size_t c = 0; c < nc; ++c)
-      self_check("optimisation lowers the RMS error (" + rows[FullStateRow(k)].label + ", rebuilt)",
-                 cases[c].name, lowers(at(FullStateRow(k), c)));
-  const double mean_tol_ft = sc.mean_depth_tolerance_ft;
-  for (int k = 1; k < kVariants; ++k)
-    for (std::size_t c = 0; c < nc; ++c) {
-      const std::string key = std::string(tables[k]) + ".optimized.mean_depth_ft." + cases[c].name;
-      const compare::Printed p = ref.Has(key) ? ref.Number(key) : compare::Printed{};
-      const periscope::OptimisedDesign& od = at(SlidingModeRow(k), c);
-      const double z_cmd = sc.sources[k].setup.reporting.z_cmd_ft;
-      std::optional<bool> repro;
-      if (od.optimised_report.ok())
-        repro = std::abs(od.optimised_metrics.mean_depth_ft - z_cmd) <= mean_tol_ft;
-      std::optional<bool> repro_ens;
-      if (spread && cells[SlidingModeRow(k) * nc + c].optimised_spread->mean_depth_ft.n)
-        repro_ens = std::abs(cells[SlidingModeRow(k) * nc + c].optimised_spread->mean_depth_ft.mean - z_cmd) <=
-                    mean_tol_ft;
-      claim("mean depth error removed, abs(mean - command) <= " + FormatNumber(mean_tol_ft, 2) +
-                " ft (" + rows[SlidingModeRow(k)].label + ")",
-            cases[c].name,
-            p.present ? std::optional<bool>(std::abs(p.value - z_cmd) <= mean_tol_ft) : std::nullopt,
-            repro, repro_ens);
-    }
+  return in;
+}
 
+std::string YesNo(std::optional<bool> v, const char* none) {
+  return v ? std::string(*v ? "yes" : "no") : std::string(none);
+}
+
+// The claims table: thesis, reproduced, verdict (and the same over the realisations).
+report::Table ClaimsTable(const std::vector<compare::Claim>& claims, bool spread, int m) {
+  std::vector<std::string> header = {"claim", "case", "thesis", "reproduced", "verdict"};
+  if (spread) {
+    header.push_back("reproduced, mean of " + std::to_string(m) + " realisations");
+    header.push_back("verdict (realisations)");
+  }
+  report::Table table(header);
+  for (const compare::Claim& c : claims) {
+    const char* self = "self-check, not counted";
+    std::vector<std::string> row = {
+        c.what, c.where, c.counted ? YesNo(c.thesis, "not printed") : "(not a claim of the chapter)",
+        YesNo(c.reproduced, "failed"),
+        c.counted ? compare::ToString(compare::JudgeClaim(c.thesis, c.reproduced)) : self};
+    if (spread) {
+      row.push_back(YesNo(c.over_realisations, c.counted ? "failed" : "not computed"));
+      row.push_back(c.counted ? compare::ToString(compare::JudgeClaim(c.thesis, c.over_realisations)) : self);
+    }
+    table.Row(row);
+  }
+  return table;
+}
+
+int SelfChecks(const std::vector<compare::Claim>& claims) {
+  int n = 0;
+  for (const compare::Claim& c : claims) n += !c.counted;
+  return n;
+}
+
+std::string TableProse(const scenario::SummaryScenario& sc, const report::Table& table) {
   std::ostringstream md;
   md << "Optimised RMS depth error (ft); factor = reproduced / published. Each row is optimised with its "
         "own objective: basic schemes the RMS about their own mean (Table 15), feedforward and integral "
@@ -380,48 +355,91 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
      << "Every reproduced number is a PREDICTION of the rebuilt model (waves: Chapter III rebuilt, "
         "calibrated on the Table 15 initial design only; trim lever arm of F an assumption; full-state "
         "controllers rebuilt).\n\n"
-     << t.Markdown() << "\n";
-  if (spread)
-    md << "## Over " << m << " realisations of each case's sea\n\n"
-       << "The same optimised designs again in " << m << " realisations of their case's sea (seeds s + "
-       << sc.spread.seed_stride << " j, member 0 the realisation they were optimised in; realisation_spread.h), "
-          "reporting protocol: mean +- sd of the RMS error over the realisations that ran; factor = mean / "
-          "published. One 300-s realisation is a sample; these means are the reproduction's expectation.\n\n"
-       << st.Markdown() << "\n";
+     << table.Markdown() << "\n";
+  return md.str();
+}
+
+std::string SpreadProse(const scenario::SummaryScenario& sc, const report::Table& table) {
+  const int m = sc.spread.realisations;
+  std::ostringstream md;
+  md << "## Over " << m << " realisations of each case's sea\n\n"
+     << "The same optimised designs again in " << m << " realisations of their case's sea (seeds s + "
+     << sc.spread.seed_stride << " j, member 0 the realisation they were optimised in; realisation_spread.h), "
+        "reporting protocol: mean +- sd of the RMS error over the realisations that ran; factor = mean / "
+        "published. One 300-s realisation is a sample; these means are the reproduction's expectation.\n\n"
+     << table.Markdown() << "\n";
+  return md.str();
+}
+
+std::string ClaimsProse(const scenario::SummaryScenario& sc, const report::Table& table,
+                        const compare::ClaimCount& one, int self_checks,
+                        const std::optional<compare::ClaimCount>& over_realisations) {
+  std::ostringstream md;
   md << "## The chapter's claims, case by case\n\n"
      << "Calibration mode of the sea (calibration.h): `" << periscope::ToString(sc.sea.calibration_mode)
      << "`" << CalibrationModeWords(sc.sea.calibration_mode) << ".\n\n"
      << "A claim holds in the thesis when the published numbers satisfy it, in the reproduction when the "
         "reproduced ones do. \"Mean depth error removed\" is |mean - command| <= "
-     << mean_tol_ft << " ft for the sliding mode feedforward and integral rows (Tables 16-17).\n\n"
-     << claims.Markdown() << "\n" << one.agree << " of " << one.total << " checks agree; " << one.not_checked
+     << sc.mean_depth_tolerance_ft << " ft for the sliding mode feedforward and integral rows (Tables 16-17).\n\n"
+     << table.Markdown() << "\n" << one.agree << " of " << one.total << " checks agree; " << one.not_checked
      << " not checked (a published cell unreadable in the OCR, or a failed solve); " << self_checks
      << " self-checks of the rebuilt full-state rows are listed but not counted.\n";
-  if (spread)
-    md << "\nOver the " << m << " realisations (the means of the RMS and of the mean depth; \"optimisation "
-          "lowers\" from the mean of the paired ratio optimised / initial): "
-       << ens_count.agree << " of " << ens_count.total << " checks agree; " << ens_count.not_checked << " not checked.\n";
+  if (over_realisations)
+    md << "\nOver the " << sc.spread.realisations << " realisations (the means of the RMS and of the mean "
+          "depth; \"optimisation lowers\" from the mean of the paired ratio optimised / initial): "
+       << over_realisations->agree << " of " << over_realisations->total << " checks agree; "
+       << over_realisations->not_checked << " not checked.\n";
+  return md.str();
+}
+
+// One line: the claim counts and the first case's basic pair, the case named from the data.
+std::string SummaryLine(const Table18& t, const compare::ClaimCount& one,
+                        const std::optional<compare::ClaimCount>& ens) {
+  const std::size_t c = 0, m = SlidingModeRow(0), f = FullStateRow(0);
+  return std::to_string(one.agree) + "/" + std::to_string(one.total) + " claim checks agree" +
+         (ens ? " (" + std::to_string(ens->agree) + "/" + std::to_string(ens->total) + " over " +
+                    std::to_string(t.sc.spread.realisations) + " realisations)"
+              : std::string()) +
+         "; " + t.cases()[c].name + " RMS " + "basic SMC " + FormatNumber(t.reproduced(m, c), 3) +
+         " (published " + t.published(m, c).text + "), full state " +
+         FormatNumber(t.reproduced(f, c), 3) + " (" + t.published(f, c).text + ")";
+}
+
+}  // namespace
+
+JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::SummaryScenario& sc,
+                               periscope::Session& session) {
+  JobOutput out;
+  const compare::Reference& ref = s.reference();  // parsed once, at load
+  Table18 t{sc, ref, TableRows(s, sc), {}};
+  t.cells = OptimiseCells(s, sc, t.rows, session);
+  nlohmann::json jrows = nlohmann::json::array();
+  const report::Table reproduced = ReproducedTable(t, jrows, out);
+  const report::Table spread = SpreadTable(t, jrows);
+  const std::vector<compare::Claim> claims = compare::Table18Claims(ClaimInputs(t));
+  const compare::ClaimCount one = compare::CountClaims(claims, false);
+  std::optional<compare::ClaimCount> ens;
+  if (t.spread()) ens = compare::CountClaims(claims, true);
+  const report::Table claims_table = ClaimsTable(claims, t.spread(), sc.spread.realisations);
+
+  std::string md = TableProse(sc, reproduced);
+  if (t.spread()) md += SpreadProse(sc, spread);
+  md += ClaimsProse(sc, claims_table, one, SelfChecks(claims), ens);
   nlohmann::json verdict_json;
-  md << "\n" << ProtocolVerdicts(s, sc, ref, rows, cells, session, &verdict_json);
+  md += "\n" + ProtocolVerdicts(s, sc, ref, t.rows, t.cells, session, &verdict_json);
   if (!verdict_json.is_null()) out.result["protocol_verdict"] = verdict_json;
   out.title = s.name + ": Table 18, optimised RMS depth error, sliding mode vs full-state feedback";
-  out.markdown = md.str();
+  out.markdown = md;
   out.result["comparison"] = {{"rows", jrows}, {"claims_agree", one.agree}, {"claims_checked", one.total},
                               {"calibration_mode", periscope::ToString(sc.sea.calibration_mode)}};
-  if (spread)
-    out.result["comparison"]["over_realisations"] = {{"realisations", m},
+  if (ens)
+    out.result["comparison"]["over_realisations"] = {{"realisations", sc.spread.realisations},
                                                      {"seed_stride", sc.spread.seed_stride},
-                                                     {"claims_agree", ens_count.agree},
-                                                     {"claims_checked", ens_count.total}};
+                                                     {"claims_agree", ens->agree},
+                                                     {"claims_checked", ens->total}};
   out.cells_compared = one.total;
   out.cells_exceeding = one.total - one.agree;
-  out.summary = std::to_string(one.agree) + "/" + std::to_string(one.total) + " claim checks agree" +
-                (spread ? " (" + std::to_string(ens_count.agree) + "/" + std::to_string(ens_count.total) + " over " +
-                              std::to_string(m) + " realisations)"
-                        : std::string()) +
-                "; ss3_head RMS " +
-                "basic SMC " + FormatNumber(rep(1, 0), 3) + " (published " + published(1, 0).text +
-                "), full state " + FormatNumber(rep(0, 0), 3) + " (" + published(0, 0).text + ")";
+  out.summary = SummaryLine(t, one, ens);
   return out;
 }
 
