@@ -3,18 +3,14 @@
 #include <sstream>
 
 #include "pipeline/periscope/trim_wave_disturbance.h"
+#include "pipeline/report/number_text.h"
 
 namespace smc::diagram {
 namespace {
 
 using sim::FeedforwardKind;
 
-std::string Num(double v) {
-  std::ostringstream o;
-  o.precision(4);
-  o << v;
-  return o.str();
-}
+using report::Num;
 
 // Which part of the chapter the law belongs to, for the equation numbers.
 struct Variant {
@@ -66,9 +62,10 @@ std::string PlanesLabel(const ControlLaw& law) {
 }
 
 std::string CommandMath(const std::vector<sim::DepthCommand>& commands) {
-  std::string s = "x_cmd = [0, 0, 0, z_cmd]\nz_cmd = " + Num(commands.front().z_cmd_ft) + " ft";
+  std::string s = "x_cmd = [0, 0, 0, z_cmd]\nz_cmd = " + Num(commands.front().z_cmd_ft, 4) + " ft";
   for (std::size_t i = 1; i < commands.size(); ++i)
-    s += ", " + Num(commands[i].z_cmd_ft) + " ft from t = " + Num(commands[i].t_start_s) + " s";
+    s += ", " + Num(commands[i].z_cmd_ft, 4) + " ft from t = " + Num(commands[i].t_start_s, 4) +
+         " s";
   return s;
 }
 
@@ -100,7 +97,7 @@ std::string AddDisturbance(const sim::Problem& p, Builder& b) {
   const sim::DisturbanceSource* src = p.disturbance.get();
   if (const auto* c = dynamic_cast<const sim::ConstantDisturbance*>(src)) {
     b.Add("disturbance", BlockShape::kSource, "Constant disturbance",
-          "F_d = " + Num(c->value()(0)) + " ft/s², M_d = " + Num(c->value()(1)) + " rad/s²",
+          "F_d = " + Num(c->value()(0), 4) + " ft/s², M_d = " + Num(c->value()(1), 4) + " rad/s²",
           "Eq. 169-170", "");
     return "disturbance";
   }
@@ -112,25 +109,26 @@ std::string AddDisturbance(const sim::Problem& p, Builder& b) {
   const Eigen::Vector2d trim = tw->trim_force_moment();
   const double lever_ft = p.model.trim_shift_lever_ft;
   b.Add("trim", BlockShape::kSource, "Trim (Chapter IV, rebuilt)",
-        "H = " + Num(trim(0) / 1000.0) + " klb heavy, F = " +
-            (lever_ft != 0.0 ? Num(trim(1) / (1000.0 * lever_ft)) : std::string("0")) +
+        "H = " + Num(trim(0) / 1000.0, 4) + " klb heavy, F = " +
+            (lever_ft != 0.0 ? Num(trim(1) / (1000.0 * lever_ft), 4) : std::string("0")) +
             " klb aft",
         "docs/rebuilt.md", "trim control");
   b.Wire("trim", "loads", "Z_t (lb), M_t (lb·ft)");
   const bool waves = tw->waves() != nullptr;
   if (waves && tw->scales().first_order != 0.0) {
     b.Add("waves", BlockShape::kBox, "First-order wave forces (Chapter III, rebuilt)",
-          "a · [Z_w, M_w](t, z, θ), a = " + Num(tw->scales().first_order), "docs/rebuilt.md",
+          "a · [Z_w, M_w](t, z, θ), a = " + Num(tw->scales().first_order, 4), "docs/rebuilt.md",
           "Wave Forces");
     b.Wire("state", "waves", "z (ft), θ (rad)", true);
     b.Wire("waves", "loads", "Z_w (lb), M_w (lb·ft)");
   }
   if (waves && tw->scales().suction != 0.0) {
     const bool slow = tw->waves()->options().slowly_varying_suction;
-    b.Add("suction", BlockShape::kBox,
-          std::string("Second-order suction force") + (slow ? ", mean and slowly varying" : ", mean"),
-          "b · [Z_s, M_s](t, z, θ), b = " + Num(tw->scales().suction), "docs/rebuilt.md",
-          "Wave Forces");
+    b.Add(
+        "suction", BlockShape::kBox,
+        std::string("Second-order suction force") + (slow ? ", mean and slowly varying" : ", mean"),
+        "b · [Z_s, M_s](t, z, θ), b = " + Num(tw->scales().suction, 4), "docs/rebuilt.md",
+        "Wave Forces");
     b.Wire("state", "suction", "z (ft), θ (rad)", true);
     b.Wire("suction", "loads", "Z_s (lb), M_s (lb·ft)");
   }
@@ -159,7 +157,7 @@ void AddFeedforward(const sim::Problem& p, const Equations& eq, const std::strin
       return;
     case FeedforwardKind::kFilteredDisturbanceGain:
       b.Add("filter", BlockShape::kBox, "Low-pass filter",
-            "d_f' = ω_co (d - d_f), ω_co = " + Num(ff.cutoff_rad_s) + " rad/s", eq.filter, "");
+            "d_f' = ω_co (d - d_f), ω_co = " + Num(ff.cutoff_rad_s, 4) + " rad/s", eq.filter, "");
       b.Wire(d_source, "filter", kDisturbanceLabel, true);
       b.Add("feedforward", BlockShape::kBox, "Feedforward gain", "G d_f", eq.feedforward, "");
       b.Wire("filter", "feedforward", "F_d,f (ft/s²), M_d,f (rad/s²)", true);
@@ -183,7 +181,7 @@ void AddController(const sim::Problem& p, const Equations& eq, Builder& b) {
   }
   const std::string e_from = p.has_integral() ? "integral" : "error";
   std::string phi;
-  for (int j = 0; j < law.controls(); ++j) phi += (j ? ", " : "") + Num(law.phi(j));
+  for (int j = 0; j < law.controls(); ++j) phi += (j ? ", " : "") + Num(law.phi(j), 4);
   if (sliding) {
     b.Add("surface", BlockShape::kBox, law.controls() == 2 ? "Sliding surfaces" : "Sliding surface",
           p.feedforward.kind == FeedforwardKind::kNone ? "σ = Sᵀ e" : "σ = Sᵀ e + offset",
@@ -202,7 +200,7 @@ void AddController(const sim::Problem& p, const Equations& eq, Builder& b) {
         eq.law, simulink);
   b.Main("linear", "control_sum", "K e (rad)");
   if (sliding) b.Wire("switching", "control_sum", "Ks η satsign (rad)");
-  b.Add("limit", BlockShape::kLimit, "Plane limit", "|δ| ≤ " + Num(law.delta_max_rad) + " rad",
+  b.Add("limit", BlockShape::kLimit, "Plane limit", "|δ| ≤ " + Num(law.delta_max_rad, 4) + " rad",
         eq.limit, "delta");
   b.Main("control_sum", "limit", "u (rad)");
 }

@@ -10,37 +10,33 @@
 #include <utility>
 
 #include "pipeline/common/progress.h"
+#include "pipeline/report/number_text.h"
 
 namespace smc::opt {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string Num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+using report::Num;
 
 void ValidateVariables(const std::vector<Variable>& variables) {
   if (variables.empty()) throw std::invalid_argument("Minimise: no variables were given.");
   for (const Variable& v : variables) {
     const std::string who = "Variable '" + v.name + "'";
     if (!std::isfinite(v.initial))
-      throw std::invalid_argument(who + ": initial is " + Num(v.initial) + "; it must be finite.");
+      throw std::invalid_argument(who + ": initial is " + Num(v.initial, 6) + "; it must be finite.");
     if (!(v.scale > 0.0) || !std::isfinite(v.scale))
-      throw std::invalid_argument(who + ": scale is " + Num(v.scale) +
+      throw std::invalid_argument(who + ": scale is " + Num(v.scale, 6) +
                                   "; it must be positive and finite.");
     if (v.lower && std::isnan(*v.lower)) throw std::invalid_argument(who + ": lower is NaN.");
     if (v.upper && std::isnan(*v.upper)) throw std::invalid_argument(who + ": upper is NaN.");
     if (v.lower && v.upper && !(*v.lower < *v.upper))
-      throw std::invalid_argument(who + ": lower " + Num(*v.lower) + " is not below upper " +
-                                  Num(*v.upper) + ".");
+      throw std::invalid_argument(who + ": lower " + Num(*v.lower, 6) + " is not below upper " +
+                                  Num(*v.upper, 6) + ".");
     if ((v.lower && v.initial < *v.lower) || (v.upper && v.initial > *v.upper))
       throw std::invalid_argument(
-          who + ": initial " + Num(v.initial) + " lies outside its bounds [" +
-          (v.lower ? Num(*v.lower) : "-inf") + ", " + (v.upper ? Num(*v.upper) : "inf") + "].");
+          who + ": initial " + Num(v.initial, 6) + " lies outside its bounds [" +
+          (v.lower ? Num(*v.lower, 6) : "-inf") + ", " + (v.upper ? Num(*v.upper, 6) : "inf") + "].");
   }
 }
 
@@ -85,7 +81,7 @@ struct Run {
     r.status = std::move(e.status);
     r.ok = e.ok && std::isfinite(e.value);
     if (e.ok && !r.ok)
-      r.status = "objective returned a non-finite value (" + Num(e.value) + ")" +
+      r.status = "objective returned a non-finite value (" + Num(e.value, 6) + ")" +
                  (r.status.empty() ? "" : ": " + r.status);
     const double severity =
         std::isfinite(e.failure_severity) ? std::clamp(e.failure_severity, 0.0, 1.0) : 1.0;
@@ -210,10 +206,10 @@ std::string StopSentence(nlopt::result code, const Options& o) {
   const bool sqp = o.algorithm == Algorithm::kSlsqp;
   switch (code) {
     case nlopt::XTOL_REACHED:
-      return sqp ? "SLSQP's step fell to xtol_rel_scaled = " + Num(o.xtol_rel_scaled) + "."
-                 : "COBYLA's trust radius fell to xtol_rel_scaled = " + Num(o.xtol_rel_scaled) + ".";
+      return sqp ? "SLSQP's step fell to xtol_rel_scaled = " + Num(o.xtol_rel_scaled, 6) + "."
+                 : "COBYLA's trust radius fell to xtol_rel_scaled = " + Num(o.xtol_rel_scaled, 6) + ".";
     case nlopt::FTOL_REACHED:
-      return "The best objective changed by less than ftol_rel = " + Num(o.ftol_rel) +
+      return "The best objective changed by less than ftol_rel = " + Num(o.ftol_rel, 6) +
              " (relative) between trust radii.";
     case nlopt::MAXEVAL_REACHED:
       return "Stopped after max_evaluations = " + std::to_string(o.max_evaluations) +
@@ -233,22 +229,22 @@ const char* ToString(Algorithm a) { return a == Algorithm::kSlsqp ? "sqp" : "cob
 
 std::string Options::IsValid() const {
   if (!(fd_step_scaled > 0.0) || !std::isfinite(fd_step_scaled))
-    return "Options.fd_step_scaled is " + Num(fd_step_scaled) + "; it must be finite and > 0.";
+    return "Options.fd_step_scaled is " + Num(fd_step_scaled, 6) + "; it must be finite and > 0.";
   if (max_evaluations < 1)
     return "Options.max_evaluations is " + std::to_string(max_evaluations) +
            "; it must be at least 1.";
   if (!(xtol_rel_scaled >= 0.0) || !std::isfinite(xtol_rel_scaled))
-    return "Options.xtol_rel_scaled is " + Num(xtol_rel_scaled) + "; it must be finite and >= 0.";
+    return "Options.xtol_rel_scaled is " + Num(xtol_rel_scaled, 6) + "; it must be finite and >= 0.";
   if (!(ftol_rel >= 0.0) || !std::isfinite(ftol_rel))
-    return "Options.ftol_rel is " + Num(ftol_rel) + "; it must be finite and >= 0.";
+    return "Options.ftol_rel is " + Num(ftol_rel, 6) + "; it must be finite and >= 0.";
   if (!(initial_step_scaled > 0.0) || !std::isfinite(initial_step_scaled))
-    return "Options.initial_step_scaled is " + Num(initial_step_scaled) +
+    return "Options.initial_step_scaled is " + Num(initial_step_scaled, 6) +
            "; it must be finite and > 0.";
   if (!(constraint_tolerance >= 0.0) || !std::isfinite(constraint_tolerance))
-    return "Options.constraint_tolerance is " + Num(constraint_tolerance) +
+    return "Options.constraint_tolerance is " + Num(constraint_tolerance, 6) +
            "; it must be finite and >= 0.";
   if (!std::isfinite(failure_penalty))
-    return "Options.failure_penalty is " + Num(failure_penalty) + "; it must be finite.";
+    return "Options.failure_penalty is " + Num(failure_penalty, 6) + "; it must be finite.";
   return "";
 }
 
@@ -398,8 +394,8 @@ Result Minimise(const std::vector<Variable>& variables, const Objective& objecti
   r.message = failure_text.empty() ? StopSentence(code, options) : failure_text;
   if (!r.nlopt_point.feasible && r.best_feasible)
     r.message += " NLopt's final point is not feasible (" +
-                 (r.nlopt_point.ok ? "max constraint " + Num(r.nlopt_point.max_constraint) +
-                                         " > tolerance " + Num(options.constraint_tolerance)
+                 (r.nlopt_point.ok ? "max constraint " + Num(r.nlopt_point.max_constraint, 6) +
+                                         " > tolerance " + Num(options.constraint_tolerance, 6)
                                    : std::string("its evaluation failed")) +
                  "); the best feasible evaluated point is reported instead.";
   else if (r.chosen == "best_feasible")
@@ -429,7 +425,7 @@ std::string Result::BriefReport() const {
   std::ostringstream s;
   s << status << (converged ? " (converged)" : " (not converged)") << ", " << evaluations
     << " evaluations, " << failed_evaluations << " failed\n";
-  s << "objective " << (initial_ok ? Num(initial_value) : "failed") << " -> " << Num(value)
+  s << "objective " << (initial_ok ? Num(initial_value, 6) : "failed") << " -> " << Num(value, 6)
     << (feasible ? ", feasible" : ", INFEASIBLE") << " (" << chosen << " point)\n";
   s << message;
   return s.str();

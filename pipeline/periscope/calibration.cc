@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "pipeline/optimise/optimiser.h"
+#include "pipeline/report/number_text.h"
 
 namespace smc::periscope {
 namespace {
@@ -22,12 +23,7 @@ double ThreadCpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-std::string Num(double v, int digits = 4) {
-  std::ostringstream o;
-  o.precision(digits);
-  o << v;
-  return o.str();
-}
+using report::Num;
 
 // Thrown by the refinement objective at the first point meeting both tolerances: it ends the
 // COBYLA run (Minimise rethrows an objective's exception unchanged) without more simulations.
@@ -44,14 +40,14 @@ std::string WhyNotMet(const std::vector<CalibrationIterate>& path, const Calibra
     r_lo = std::min(r_lo, p.rms_about_mean_ft);
     r_hi = std::max(r_hi, p.rms_about_mean_ft);
   }
-  const std::string range = "a in [" + Num(o.a_min) + ", " + Num(o.a_max) + "], b in [0, " +
-                            Num(o.b_max) + "]";
+  const std::string range = "a in [" + Num(o.a_min, 4) + ", " + Num(o.a_max, 4) + "], b in [0, " +
+                            Num(o.b_max, 4) + "]";
   std::ostringstream s;
-  s << "Not converged: at the best point a = " << Num(best.scales.first_order)
-    << ", b = " << Num(best.scales.suction) << " the mean depth is "
+  s << "Not converged: at the best point a = " << Num(best.scales.first_order, 4)
+    << ", b = " << Num(best.scales.suction, 4) << " the mean depth is "
     << Num(best.mean_depth_ft, 5) << " ft (target " << Num(t.mean_depth_ft, 5) << " +- "
-    << Num(o.mean_tolerance_ft) << ") and the RMS " << Num(best.rms_about_mean_ft, 4)
-    << " ft (target " << Num(t.rms_about_mean_ft, 4) << " +- " << Num(o.rms_tolerance_ft)
+    << Num(o.mean_tolerance_ft, 4) << ") and the RMS " << Num(best.rms_about_mean_ft, 4)
+    << " ft (target " << Num(t.rms_about_mean_ft, 4) << " +- " << Num(o.rms_tolerance_ft, 4)
     << "). ";
   const bool mean_out = t.mean_depth_ft < m_lo - o.mean_tolerance_ft ||
                         t.mean_depth_ft > m_hi + o.mean_tolerance_ft;
@@ -254,8 +250,8 @@ CalibrationResult CalibrateWith(const CalibrationEvaluator& evaluate,
   } else {
     m << WhyNotMet(res.path, best, target, o);
   }
-  m << " Grid " << o.a_points << " x " << o.b_points << " (a log-spaced in [" << Num(o.a_min)
-    << ", " << Num(o.a_max) << "], b in [0, " << Num(o.b_max) << "]), " << res.iterations
+  m << " Grid " << o.a_points << " x " << o.b_points << " (a log-spaced in [" << Num(o.a_min, 4)
+    << ", " << Num(o.a_max, 4) << "], b in [0, " << Num(o.b_max, 4) << "]), " << res.iterations
     << " COBYLA refinements; " << res.evaluations << " simulations (" << res.failed_evaluations
     << " failed).";
   res.message = m.str();

@@ -8,54 +8,52 @@
 #include <memory>
 #include <stdexcept>
 
+#include "pipeline/report/number_text.h"
+
 namespace smc::periscope {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string Num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+using report::Num;
 
 }  // namespace
 
 std::string ProtocolKey(const Protocol& p) {
-  return "{z_cmd " + Num(p.z_cmd_ft) + " start " +
+  return "{z_cmd " + Num(p.z_cmd_ft, 17) + " start " +
          (p.start == StartCondition::kTrimmed ? "trimmed" : "rest") + " settle " +
-         Num(p.settle_s) + " t_end " + Num(p.t_end_s) + " dt " + Num(p.sample_dt_s) + " rtol " +
-         Num(p.rtol) + " atol " + Num(p.atol) + " max_step " + Num(p.max_step_s) +
-         " max_steps " + std::to_string(p.max_steps) + " env " + Num(p.envelope_pitch_deg) + " " +
-         Num(p.envelope_min_depth_ft) + "}";
+         Num(p.settle_s, 17) + " t_end " + Num(p.t_end_s, 17) + " dt " + Num(p.sample_dt_s, 17) + " rtol " +
+         Num(p.rtol, 17) + " atol " + Num(p.atol, 17) + " max_step " + Num(p.max_step_s, 17) +
+         " max_steps " + std::to_string(p.max_steps) + " env " + Num(p.envelope_pitch_deg, 17) + " " +
+         Num(p.envelope_min_depth_ft, 17) + "}";
 }
 
 std::string CaseKey(const SeaCase& sea) {
   const Case& c = sea.spec;
   const auto& r = c.realisation;
   return "{case " + c.name + " ss " + std::to_string(c.sea_state) + " heading " +
-         Num(c.heading_deg) + " N " + std::to_string(r.components) + " seed " +
-         std::to_string(r.seed) + " band " + Num(r.band_low_over_peak) + " " +
-         Num(r.band_high_over_peak) + " jitter " + Num(r.jitter_fraction) + " scales " +
-         Num(c.scales.first_order) + " " + Num(c.scales.suction) + " second_order " +
+         Num(c.heading_deg, 17) + " N " + std::to_string(r.components) + " seed " +
+         std::to_string(r.seed) + " band " + Num(r.band_low_over_peak, 17) + " " +
+         Num(r.band_high_over_peak, 17) + " jitter " + Num(r.jitter_fraction, 17) + " scales " +
+         Num(c.scales.first_order, 17) + " " + Num(c.scales.suction, 17) + " second_order " +
          (c.slowly_varying_suction ? "slowly_varying" : "mean") + " waves " +
          (sea.field ? "yes" : "none") + "}";
 }
 
 std::string DesignKey(const Design& d) {
   std::string k = std::string("{") + ToString(d.scheme) + " x";
-  for (double v : ToVector(d)) k += " " + Num(v);
-  k += " phi " + Num(d.phi(0)) + " " + Num(d.phi(1)) + " R " + Num(d.R_diag(0)) + " " +
-       Num(d.R_diag(1)) + "}";
+  for (double v : ToVector(d)) k += " " + Num(v, 17);
+  k += " phi " + Num(d.phi(0), 17) + " " + Num(d.phi(1), 17) + " R " + Num(d.R_diag(0), 17) + " " +
+       Num(d.R_diag(1), 17) + "}";
   return k;
 }
 
 namespace {
 
 std::string OptionsKey(const opt::Options& o) {
-  return std::string("{") + opt::ToString(o.algorithm) + " fd " + Num(o.fd_step_scaled) + " maxeval " + std::to_string(o.max_evaluations) + " xtol " + Num(o.xtol_rel_scaled) +
-         " ftol " + Num(o.ftol_rel) + " step " + Num(o.initial_step_scaled) + " ctol " +
-         Num(o.constraint_tolerance) + " penalty " + Num(o.failure_penalty) + "}";
+  return std::string("{") + opt::ToString(o.algorithm) + " fd " + Num(o.fd_step_scaled, 17) + " maxeval " + std::to_string(o.max_evaluations) + " xtol " + Num(o.xtol_rel_scaled, 17) +
+         " ftol " + Num(o.ftol_rel, 17) + " step " + Num(o.initial_step_scaled, 17) + " ctol " +
+         Num(o.constraint_tolerance, 17) + " penalty " + Num(o.failure_penalty, 17) + "}";
 }
 
 // Scale and bounds of one design variable (optimise_design.h).
@@ -241,11 +239,11 @@ OptimisedDesign OptimiseDesign(const SuboffModel& model, const SeaCase& sea, con
                    ? "every evaluated design failed in simulation (a failed point counts as "
                      "infeasible); the result is COBYLA's last point."
                    : "no evaluated design met the constraint max Re(eig) < " +
-                         Num(setup.max_real_eigenvalue) + "; the result is COBYLA's last point.";
+                         Num(setup.max_real_eigenvalue, 17) + "; the result is COBYLA's last point.";
   else if (!out.constraint_met)
     out.flag = "the optimised design breaks the constraint max Re(eig) < " +
-               Num(setup.max_real_eigenvalue) + " (" +
-               (b.ok ? "max Re = " + Num(b.max_real_eigenvalue) : b.message) + ").";
+               Num(setup.max_real_eigenvalue, 17) + " (" +
+               (b.ok ? "max Re = " + Num(b.max_real_eigenvalue, 17) : b.message) + ").";
   if (!out.optimised_report.ok())
     out.flag += std::string(out.flag.empty() ? "" : " ") +
                 "The optimised design fails at the reporting protocol: " +
@@ -256,7 +254,7 @@ OptimisedDesign OptimiseDesign(const SuboffModel& model, const SeaCase& sea, con
 std::string OptimisationKey(const SeaCase& sea, const Design& initial,
                             const OptimisationSetup& setup) {
   return "optimise " + CaseKey(sea) + " " + DesignKey(initial) +
-         " objective " + ToString(setup.objective) + " E " + Num(setup.max_real_eigenvalue) +
+         " objective " + ToString(setup.objective) + " E " + Num(setup.max_real_eigenvalue, 17) +
          " search " + ProtocolKey(setup.search) + " reporting " + ProtocolKey(setup.reporting) +
          " options " + OptionsKey(setup.options) + " sea " + ToString(setup.sea_per_evaluation);
 }

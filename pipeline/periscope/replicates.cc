@@ -7,17 +7,12 @@
 
 #include "pipeline/common/parallel_map.h"
 #include "pipeline/periscope/session.h"
+#include "pipeline/report/number_text.h"
 
 namespace smc::periscope {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string Num(double v, int decimals) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
 double ScaledDistance(const std::vector<opt::Variable>& vars, const std::vector<double>& x) {
   double d = 0.0;
@@ -181,7 +176,7 @@ std::string PlaceInWords(double printed, const ProtocolDistribution& d) {
   if (printed < d.ratio.min) return "below every one" + of + " (percentile 0)";
   if (printed > d.ratio.max) return "above every one" + of + " (percentile 100)";
   const bool middle = pct >= 5.0 && pct <= 95.0;
-  return "at percentile " + Num(pct, 0) + of + (middle ? " (inside their middle 90 %)" : " (in a tail)");
+  return "at percentile " + report::Fixed(pct, 0) + of + (middle ? " (inside their middle 90 %)" : " (in a tail)");
 }
 
 Verdict BestPlacing(double printed, const ReplicateStudy& study) {

@@ -23,6 +23,39 @@ using ensemble::Variant;
 
 using units::kDegToRad;
 
+// Calls item(entry, i) for each entry i of the list `key` of root, which must be a list (and
+// not empty when `non_empty`), else root.Fail(key, expected). Each entry is a map named by its
+// key path ("designs[2]") and is Finish()ed after the call, so an unknown key in an entry is
+// an error naming that entry.
+template <typename F>
+void ForEachItem(YamlMap& root, const std::string& key, bool non_empty, const std::string& expected,
+                 F item) {
+  const YAML::Node list = root.Raw(key);
+  if (!list.IsSequence() || (non_empty && list.size() == 0)) root.Fail(key, expected);
+  for (size_t i = 0; i < list.size(); ++i) {
+    YamlMap entry(list[i], root.file(), root.KeyPath(key) + "[" + std::to_string(i) + "]");
+    item(entry, i);
+    entry.Finish();
+  }
+}
+
+// The designs of an ensemble (a non-empty list, else `expected`): each entry's label, unique
+// among the designs, then fill(entry, design) for the rest of the design.
+template <typename F>
+std::vector<ensemble::DesignSpec> ForEachDesign(YamlMap& root, const std::string& expected,
+                                                F fill) {
+  std::vector<ensemble::DesignSpec> out;
+  ForEachItem(root, "designs", true, expected, [&](YamlMap& d, size_t) {
+    ensemble::DesignSpec ds;
+    ds.label = d.String("label");
+    for (const auto& prev : out)
+      if (prev.label == ds.label) d.Fail("label", "a label no other design has");
+    fill(d, ds);
+    out.push_back(ds);
+  });
+  return out;
+}
+
 std::array<double, kPlantStates> ParseInitial(YamlMap m) {
   std::array<double, kPlantStates> x{};
   x[kW] = m.Number("w");
@@ -37,19 +70,15 @@ std::array<double, kPlantStates> ParseInitial(YamlMap m) {
 }
 
 std::vector<sim::DepthCommand> ParseCommands(YamlMap& root, double t_end_s) {
-  const YAML::Node list = root.Raw("depth_commands");
-  if (!list.IsSequence() || list.size() == 0)
-    root.Fail("depth_commands", "a list of {t_s, z_ft}, the first at t_s = 0");
   std::vector<sim::DepthCommand> out;
-  for (size_t i = 0; i < list.size(); ++i) {
-    YamlMap c(list[i], root.file(), root.KeyPath("depth_commands") + "[" + std::to_string(i) + "]");
-    sim::DepthCommand d{c.Number("t_s"), c.Number("z_ft")};
-    if (i == 0 && d.t_start_s != 0) c.Fail("t_s", "0 for the first command");
-    if (i > 0 && !(d.t_start_s > out.back().t_start_s && d.t_start_s < t_end_s))
-      c.Fail("t_s", "increasing command times inside the run");
-    c.Finish();
-    out.push_back(d);
-  }
+  ForEachItem(root, "depth_commands", true, "a list of {t_s, z_ft}, the first at t_s = 0",
+              [&](YamlMap& c, size_t i) {
+                sim::DepthCommand d{c.Number("t_s"), c.Number("z_ft")};
+                if (i == 0 && d.t_start_s != 0) c.Fail("t_s", "0 for the first command");
+                if (i > 0 && !(d.t_start_s > out.back().t_start_s && d.t_start_s < t_end_s))
+                  c.Fail("t_s", "increasing command times inside the run");
+                out.push_back(d);
+              });
   return out;
 }
 
@@ -85,26 +114,23 @@ SpreadSpec ParseSpread(YamlMap m) {
 }
 
 std::vector<ensemble::PlantCase> ParseCases(YamlMap& root, bool periscope) {
-  const YAML::Node list = root.Raw("cases");
-  if (!list.IsSequence() || list.size() == 0)
-    root.Fail("cases", "a list of plant cases {label, disturbance, spread}");
   std::vector<ensemble::PlantCase> out;
-  for (size_t i = 0; i < list.size(); ++i) {
-    YamlMap c(list[i], root.file(), root.KeyPath("cases") + "[" + std::to_string(i) + "]");
-    ensemble::PlantCase pc;
-    pc.label = c.String("label");
-    if (!periscope) {  // periscope members: the loads are the design's trim and the sea
-      YamlMap d = c.Map("disturbance");
-      pc.F_d_ft_s2 = d.Number("F_d");
-      pc.M_d_rad_s2 = d.Number("M_d");
-      d.Finish();
-    }
-    pc.spread = ParseSpread(c.Map("spread"));
-    if (periscope && pc.spread.trim != 0)
-      c.Fail("spread", "no trim spread in a periscope ensemble (the trim is a design variable)");
-    c.Finish();
-    out.push_back(pc);
-  }
+  ForEachItem(root, "cases", true, "a list of plant cases {label, disturbance, spread}",
+              [&](YamlMap& c, size_t) {
+                ensemble::PlantCase pc;
+                pc.label = c.String("label");
+                if (!periscope) {  // periscope members: the loads are the design's trim and the sea
+                  YamlMap d = c.Map("disturbance");
+                  pc.F_d_ft_s2 = d.Number("F_d");
+                  pc.M_d_rad_s2 = d.Number("M_d");
+                  d.Finish();
+                }
+                pc.spread = ParseSpread(c.Map("spread"));
+                if (periscope && pc.spread.trim != 0)
+                  c.Fail("spread",
+                         "no trim spread in a periscope ensemble (the trim is a design variable)");
+                out.push_back(pc);
+              });
   return out;
 }
 
@@ -147,22 +173,11 @@ MimoDesignRef ParseMimoRef(YamlMap m) {
 }
 
 std::vector<ensemble::DesignSpec> ParseMimoDesigns(YamlMap& root, std::vector<MimoDesignRef>* refs) {
-  const YAML::Node list = root.Raw("designs");
-  if (!list.IsSequence() || list.size() == 0)
-    root.Fail("designs", "a list of designs {label, mimo: {...}}");
-  std::vector<ensemble::DesignSpec> out;
-  for (size_t i = 0; i < list.size(); ++i) {
-    YamlMap d(list[i], root.file(), root.KeyPath("designs") + "[" + std::to_string(i) + "]");
-    ensemble::DesignSpec ds;
-    ds.label = d.String("label");
-    for (const auto& prev : out)
-      if (prev.label == ds.label) d.Fail("label", "a label no other design has");
-    ds.variant = Variant::kMimo;
-    refs->push_back(ParseMimoRef(d.Map("mimo")));
-    d.Finish();
-    out.push_back(ds);
-  }
-  return out;
+  return ForEachDesign(root, "a list of designs {label, mimo: {...}}",
+                       [&](YamlMap& d, ensemble::DesignSpec& ds) {
+                         ds.variant = Variant::kMimo;
+                         refs->push_back(ParseMimoRef(d.Map("mimo")));
+                       });
 }
 
 ensemble::PeriscopeSetup ParsePeriscopeSetup(YamlMap& m, const Scenario& s, PeriscopeEnsembleSpec* spec) {
@@ -199,32 +214,23 @@ ensemble::PeriscopeSetup ParsePeriscopeSetup(YamlMap& m, const Scenario& s, Peri
 }
 
 std::vector<ensemble::DesignSpec> ParseDesigns(YamlMap& root, const SuboffModel& model) {
-  const YAML::Node list = root.Raw("designs");
-  if (!list.IsSequence() || list.size() == 0)
-    root.Fail("designs", "a list of designs {label, controller[, eta_over_eta_crit]}");
-  std::vector<ensemble::DesignSpec> out;
-  for (size_t i = 0; i < list.size(); ++i) {
-    YamlMap d(list[i], root.file(), root.KeyPath("designs") + "[" + std::to_string(i) + "]");
-    ensemble::DesignSpec ds;
-    ds.label = d.String("label");
-    for (const auto& prev : out)
-      if (prev.label == ds.label) d.Fail("label", "a label no other design has");
-    YamlMap ctrl = d.Map("controller");
-    const ControllerSpec c = ParseController(ctrl, model);
-    ds.law = c.law;
-    ds.variant = ToVariant(d, c);
-    if (d.Has("eta_over_eta_crit")) {
-      ds.eta_over_eta_crit = d.Number("eta_over_eta_crit");
-      if (ds.eta_over_eta_crit < 0) d.Fail("eta_over_eta_crit", "a non-negative ratio");
-      if (c.law.family != LawFamily::kSlidingMode || c.law.planes != std::vector<int>{kStern})
-        d.Fail("eta_over_eta_crit", "a stern-plane sliding mode controller (Eq. 179)");
-    }
-    if (ds.variant == Variant::kFeedforwardNonlinear && !(ds.eta_over_eta_crit > 0))
-      d.Fail("eta_over_eta_crit", "a positive ratio with feedforward: S_f (Eq. 190) divides by eta");
-    d.Finish();
-    out.push_back(ds);
-  }
-  return out;
+  return ForEachDesign(
+      root, "a list of designs {label, controller[, eta_over_eta_crit]}",
+      [&](YamlMap& d, ensemble::DesignSpec& ds) {
+        YamlMap ctrl = d.Map("controller");
+        const ControllerSpec c = ParseController(ctrl, model);
+        ds.law = c.law;
+        ds.variant = ToVariant(d, c);
+        if (d.Has("eta_over_eta_crit")) {
+          ds.eta_over_eta_crit = d.Number("eta_over_eta_crit");
+          if (ds.eta_over_eta_crit < 0) d.Fail("eta_over_eta_crit", "a non-negative ratio");
+          if (c.law.family != LawFamily::kSlidingMode || c.law.planes != std::vector<int>{kStern})
+            d.Fail("eta_over_eta_crit", "a stern-plane sliding mode controller (Eq. 179)");
+        }
+        if (ds.variant == Variant::kFeedforwardNonlinear && !(ds.eta_over_eta_crit > 0))
+          d.Fail("eta_over_eta_crit",
+                 "a positive ratio with feedforward: S_f (Eq. 190) divides by eta");
+      });
 }
 
 ensemble::MetricOptions ParseMetrics(YamlMap m, double* required, double t_end_s) {
@@ -262,26 +268,23 @@ std::vector<ComparisonSpec> ParseComparisons(YamlMap& root,
                                              const std::vector<ensemble::DesignSpec>& designs) {
   std::vector<ComparisonSpec> out;
   if (!root.Has("comparisons")) return out;
-  const YAML::Node list = root.Raw("comparisons");
-  if (!list.IsSequence())
-    root.Fail("comparisons", "a list of {text, quantity, design, against, at_least}");
-  for (size_t i = 0; i < list.size(); ++i) {
-    YamlMap c(list[i], root.file(), root.KeyPath("comparisons") + "[" + std::to_string(i) + "]");
-    ComparisonSpec cmp;
-    cmp.text = c.String("text");
-    cmp.quantity = c.Choice("quantity", ensemble::AggregatedMetricNames());
-    cmp.design = c.String("design");
-    CheckLabel(c, "design", cmp.design, designs);
-    cmp.against = c.Strings("against");
-    for (const std::string& b : cmp.against) {
-      CheckLabel(c, "against", b, designs);
-      if (b == cmp.design) c.Fail("against", "designs other than `design`");
-    }
-    cmp.at_least = c.Number("at_least");
-    if (!(cmp.at_least > 0 && cmp.at_least < 1)) c.Fail("at_least", "a probability with 0 < p < 1");
-    c.Finish();
-    out.push_back(cmp);
-  }
+  ForEachItem(root, "comparisons", false, "a list of {text, quantity, design, against, at_least}",
+              [&](YamlMap& c, size_t) {
+                ComparisonSpec cmp;
+                cmp.text = c.String("text");
+                cmp.quantity = c.Choice("quantity", ensemble::AggregatedMetricNames());
+                cmp.design = c.String("design");
+                CheckLabel(c, "design", cmp.design, designs);
+                cmp.against = c.Strings("against");
+                for (const std::string& b : cmp.against) {
+                  CheckLabel(c, "against", b, designs);
+                  if (b == cmp.design) c.Fail("against", "designs other than `design`");
+                }
+                cmp.at_least = c.Number("at_least");
+                if (!(cmp.at_least > 0 && cmp.at_least < 1))
+                  c.Fail("at_least", "a probability with 0 < p < 1");
+                out.push_back(cmp);
+              });
   return out;
 }
 
@@ -289,29 +292,32 @@ std::vector<ClaimSpec> ParseClaims(YamlMap& root, const std::vector<ensemble::De
                                    bool approach) {
   std::vector<ClaimSpec> out;
   if (!root.Has("claims")) return out;
-  const YAML::Node list = root.Raw("claims");
-  if (!list.IsSequence()) root.Fail("claims", "a list of {text, quantity, at_least, designs}");
-  for (size_t i = 0; i < list.size(); ++i) {
-    YamlMap c(list[i], root.file(), root.KeyPath("claims") + "[" + std::to_string(i) + "]");
-    ClaimSpec claim;
-    claim.text = c.String("text");
-    claim.quantity = c.Choice("quantity", {"settled", "within", "not_diverged", "not_broached", "no_overshoot"});
-    if (claim.quantity == "no_overshoot" && !approach)
-      c.Fail("quantity", "settled, within, not_diverged or not_broached (no_overshoot needs periscope.approach)");
-    if (claim.quantity == "settled" && approach)
-      c.Fail("quantity", "no_overshoot, within, not_diverged or not_broached for an approach (a boat in waves never settles)");
-    claim.at_least = c.Number("at_least");
-    if (!(claim.at_least > 0 && claim.at_least <= 1))
-      c.Fail("at_least", "a probability with 0 < p <= 1");
-    claim.designs = c.Strings("designs");
-    for (const std::string& d : claim.designs) {
-      bool known = false;
-      for (const auto& ds : designs) known = known || ds.label == d;
-      if (!known) c.Fail("designs", "labels of the ensemble's designs, got '" + d + "'");
-    }
-    c.Finish();
-    out.push_back(claim);
-  }
+  ForEachItem(root, "claims", false, "a list of {text, quantity, at_least, designs}",
+              [&](YamlMap& c, size_t) {
+                ClaimSpec claim;
+                claim.text = c.String("text");
+                claim.quantity = c.Choice("quantity", {"settled", "within", "not_diverged",
+                                                       "not_broached", "no_overshoot"});
+                if (claim.quantity == "no_overshoot" && !approach)
+                  c.Fail("quantity",
+                         "settled, within, not_diverged or not_broached (no_overshoot needs "
+                         "periscope.approach)");
+                if (claim.quantity == "settled" && approach)
+                  c.Fail("quantity",
+                         "no_overshoot, within, not_diverged or not_broached for an approach (a "
+                         "boat in waves never settles)");
+                claim.at_least = c.Number("at_least");
+                if (!(claim.at_least > 0 && claim.at_least <= 1))
+                  c.Fail("at_least", "a probability with 0 < p <= 1");
+                claim.designs = c.Strings("designs");
+                for (const std::string& d : claim.designs) {
+                  bool known = false;
+                  for (const auto& ds : designs) known = known || ds.label == d;
+                  if (!known)
+                    c.Fail("designs", "labels of the ensemble's designs, got '" + d + "'");
+                }
+                out.push_back(claim);
+              });
   return out;
 }
 

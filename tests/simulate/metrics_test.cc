@@ -53,7 +53,8 @@ TEST(SimulateMetrics, SettlingFindsTheFinalRunWithinTolerance) {
   // w: exp(-t) <= 1e-4 from t = 9.21; theta: 0.137 exp(-t) <= 1.37e-4 from t = 6.91.
   EXPECT_NEAR(r.settled_from_s, 9.3, 1e-9);
   EXPECT_EQ(r.worst_quantity, "w_ft_s");
-  EXPECT_LE(r.worst_ratio, 1.0);
+  // At the last sample (t = 20) w is furthest inside its tolerance: |w| / 1e-4.
+  EXPECT_DOUBLE_EQ(r.worst_ratio, std::exp(-s.t_s.back()) / 1e-4);
   target.theta_rad = -0.2;
   const SettleResult off = FindSettling(s, target);
   EXPECT_FALSE(off.settled);
