@@ -12,6 +12,7 @@
 #include <algorithm>
 
 #include "tests/cli/cli_helpers.h"
+#include "tests/support/kill_at_step.h"
 
 namespace smc::cli_test {
 namespace {
@@ -56,22 +57,14 @@ TEST(CliInput, DuplicateKeyInTheModelNamesBothLines) {
 // Starts `smc_repro run` stopped by the hook at `step`, then kills it with SIGKILL. False
 // when it never reached the step.
 bool RunKilledAt(const std::string& step, const std::string& scenario, const fs::path& out) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    setenv("SMC_TEST_STOP_AT", step.c_str(), 1);
+  return test_support::KillAtStep(step, [&] {
     const int devnull = open("/dev/null", O_WRONLY);
     dup2(devnull, 1);
     dup2(devnull, 2);
     execl(SMC_REPRO_BIN, SMC_REPRO_BIN, "run", "--scenario", scenario.c_str(), "--out",
           out.c_str(), static_cast<char*>(nullptr));
     _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, WUNTRACED);
-  const bool stopped = WIFSTOPPED(status);
-  kill(pid, SIGKILL);
-  waitpid(pid, &status, 0);
-  return stopped;
+  });
 }
 
 TEST(CliReplace, KillNineAtEachStepLeavesTheOldOrTheNewReportComplete) {

@@ -161,30 +161,30 @@ TEST(TerminalProgress, NotATerminalGetsOneLinePerFinishedOptimisation) {
             "  [ss4_beam basic] eval 50  best 0.25  last 0.5\n");  // f stays open (see Pty)
 }
 
-TEST(TaskProgress, NotATerminalGetsOneLinePerQuarterAndTheEnd) {
+// What a TaskProgress of 8 components on a file (not a terminal) prints when every step is
+// reported and then "built", with `quiet_s` seconds of silence allowed before the first line.
+std::string EightStepsOnAFile(const std::string& name, double quiet_s) {
   std::FILE* f = std::tmpfile();
-  ASSERT_NE(f, nullptr);
+  if (f == nullptr) return "<no temporary file>";
   ProgressBoard board(f);
-  TaskProgress p(board, "wave field ss4_head (seed 3)", 8, "components", 0.0);
+  TaskProgress p(board, name, 8, "components", quiet_s);
   for (size_t i = 1; i <= 8; ++i) p.Step(i);
   p.Finish("built");
-  EXPECT_EQ(ReadBack(f),
+  const std::string out = ReadBack(f);
+  std::fclose(f);
+  return out;
+}
+
+TEST(TaskProgress, NotATerminalGetsOneLinePerQuarterAndTheEnd) {
+  EXPECT_EQ(EightStepsOnAFile("wave field ss4_head (seed 3)", 0.0),
             "wave field ss4_head (seed 3): 2/8 components (25 %)\n"
             "wave field ss4_head (seed 3): 4/8 components (50 %)\n"
             "wave field ss4_head (seed 3): 6/8 components (75 %)\n"
             "wave field ss4_head (seed 3): built\n");
-  std::fclose(f);
 }
 
 TEST(TaskProgress, ShortWorkIsSilent) {
-  std::FILE* f = std::tmpfile();
-  ASSERT_NE(f, nullptr);
-  ProgressBoard board(f);
-  TaskProgress p(board, "wave field", 8, "components", 3600.0);
-  for (size_t i = 1; i <= 8; ++i) p.Step(i);
-  p.Finish("built");
-  EXPECT_EQ(ReadBack(f), "");
-  std::fclose(f);
+  EXPECT_EQ(EightStepsOnAFile("wave field", 3600.0), "");
 }
 
 TEST(TaskProgress, TerminalShowsALiveLineReplacedByTheEnd) {

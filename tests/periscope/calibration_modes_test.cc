@@ -4,18 +4,13 @@
 #include <cmath>
 
 #include "pipeline/periscope/calibration.h"
+#include "tests/support/calibration_landscape.h"
 
 namespace smc::periscope {
 namespace {
 
-// Closed-form landscapes standing in for two cases' simulations (calibration_test.cc's form).
-CalibrationIterate CaseA(const WaveScales& s) {
-  CalibrationIterate p;
-  p.status = "ok";
-  p.mean_depth_ft = 56.0 - 0.4 * s.first_order - 0.05 * s.suction - 0.01 * s.first_order * s.suction;
-  p.rms_about_mean_ft = 0.3 * s.first_order + 0.004 * s.suction;
-  return p;
-}
+// Closed-form landscapes standing in for two cases' simulations (calibration_landscape.h).
+CalibrationIterate CaseA(const WaveScales& s) { return test_support::SmoothLandscape(s); }
 CalibrationIterate CaseB(const WaveScales& s) {  // a rougher sea: twice the RMS per unit a
   CalibrationIterate p = CaseA(s);
   p.mean_depth_ft -= 0.5;

@@ -9,19 +9,13 @@
 #include "models/model_loader.h"
 #include "pipeline/common/strict_yaml.h"
 #include "pipeline/scenario/periscope_spec.h"
+#include "tests/support/calibration_landscape.h"
 
 namespace smc::periscope {
 namespace {
 
-// A smooth closed-form landscape standing in for the simulation: mean depth falls with a (the
-// rectified first-order force) and with b (suction), the RMS grows with a.
-CalibrationIterate Smooth(const WaveScales& s) {
-  CalibrationIterate p;
-  p.status = "ok";
-  p.mean_depth_ft = 56.0 - 0.4 * s.first_order - 0.05 * s.suction - 0.01 * s.first_order * s.suction;
-  p.rms_about_mean_ft = 0.3 * s.first_order + 0.004 * s.suction;
-  return p;
-}
+// A smooth closed-form landscape standing in for the simulation (calibration_landscape.h).
+constexpr auto Smooth = &test_support::SmoothLandscape;
 
 TEST(Calibration, MeetsReachableTargetsOnASmoothLandscape) {
   const CalibrationTarget t{Smooth({3.3, 7.5}).mean_depth_ft, Smooth({3.3, 7.5}).rms_about_mean_ft};

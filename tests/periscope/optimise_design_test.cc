@@ -6,34 +6,14 @@
 
 #include "models/model_loader.h"
 #include "pipeline/common/parallel_map.h"
+#include "tests/support/periscope_fixtures.h"
 
 namespace smc::periscope {
 namespace {
 
-const SuboffModel& Model() {
-  static const SuboffModel m = LoadModel(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml");
-  return m;
-}
-
-SeaCase Sea(int index) {  // a cheap sea: 16 components, scales of the order calibrated
-  waves::RealisationOptions ro;
-  ro.components = 16;
-  SeaCase s = MakeSeaCase(Model(), ChapterCases(ro, 1)[index]);
-  s.spec.scales = {5.0, 0.5};
-  return s;
-}
-
-OptimisationSetup Cheap() {
-  OptimisationSetup s;
-  s.search.settle_s = 50.0;
-  s.search.t_end_s = 150.0;
-  s.search.rtol = 1e-4;
-  s.reporting = s.search;
-  s.reporting.rtol = 1e-5;
-  s.options.max_evaluations = 14;
-  s.max_real_eigenvalue = -0.01;
-  return s;
-}
+constexpr auto Model = &test_support::Model6kt;
+constexpr auto Sea = &test_support::CheapSea;  // 16 components, scales of the order calibrated
+OptimisationSetup Cheap() { return test_support::CheapSetup(14, 1e-5); }
 
 TEST(OptimiseDesign, FeasibleAndNoWorseThanTheInitialDesign) {
   const OptimisedDesign r = OptimiseDesign(Model(), Sea(0), PrintedInitialDesign(Scheme::kSmcBasic), Cheap());

@@ -9,33 +9,14 @@
 
 #include "models/model_loader.h"
 #include "tests/periscope/printed_designs.h"
+#include "tests/support/periscope_fixtures.h"
 
 namespace smc::periscope {
 namespace {
 
-const SuboffModel& Model() {
-  static const SuboffModel m = LoadModel(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml");
-  return m;
-}
-
-SeaCase Sea() {
-  waves::RealisationOptions ro;
-  ro.components = 16;
-  SeaCase s = MakeSeaCase(Model(), ChapterCases(ro, 1)[0]);
-  s.spec.scales = {5.0, 0.5};
-  return s;
-}
-
-OptimisationSetup Cheap() {
-  OptimisationSetup s;
-  s.search.settle_s = 50.0;
-  s.search.t_end_s = 150.0;
-  s.search.rtol = 1e-4;
-  s.reporting = s.search;
-  s.options.max_evaluations = 6;
-  s.max_real_eigenvalue = -0.01;
-  return s;
-}
+constexpr auto Model = &test_support::Model6kt;
+SeaCase Sea() { return test_support::CheapSea(0); }
+OptimisationSetup Cheap() { return test_support::CheapSetup(6, 1e-4); }
 
 TEST(Replicates, PercentileIsMidRankAndPlacesTheTails) {
   const std::vector<double> v = {0.1, 0.2, 0.3, 0.4, NAN};
@@ -100,7 +81,8 @@ TEST(Replicates, ReplicateZeroFixedIsTheSearchItselfOthersHaveTheirOwnSea) {
   EXPECT_NE(r1.first_draw_rms_ft, r0.first_draw_rms_ft);  // another realisation
   const ReplicateSearch w1 = RunReplicate(Model(), sea, d0, Cheap(), SeaPerEvaluation::kRedraw, 1, session);
   EXPECT_DOUBLE_EQ(w1.first_draw_rms_ft, r1.first_draw_rms_ft);  // the same first draw
-  EXPECT_GE(w1.scaled_distance, 0.0);
+  // The distance is 0 exactly when the best seen is the first evaluation (the initial design).
+  EXPECT_EQ(w1.scaled_distance == 0.0, w1.best_seen_index == 0) << w1.scaled_distance;
 }
 
 // Two threads give the replicates one after another would: each is a pure function of its seeds.

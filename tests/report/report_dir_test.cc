@@ -15,6 +15,7 @@
 
 #include "pipeline/report/atomic_fs.h"
 #include "pipeline/report/report_dir.h"
+#include "tests/support/kill_at_step.h"
 
 namespace smc::report {
 namespace {
@@ -189,20 +190,7 @@ TEST_F(ReportDirTest, StaleTemporariesOfDeadRunsAreRemovedLiveOnesKept) {
 
 // Runs `commit` in a child stopped by the test hook at `step`, then kills it with SIGKILL.
 // Returns false when the child never reached the step (it finished instead).
-bool KillAt(const std::string& step, const std::function<void()>& commit) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    setenv("SMC_TEST_STOP_AT", step.c_str(), 1);
-    commit();
-    _exit(0);
-  }
-  int status = 0;
-  waitpid(pid, &status, WUNTRACED);
-  const bool stopped = WIFSTOPPED(status);
-  kill(pid, SIGKILL);
-  waitpid(pid, &status, 0);
-  return stopped;
-}
+constexpr auto KillAt = &test_support::KillAtStep;
 
 TEST_F(ReportDirTest, KillAtEachStepLeavesOldOrNewComplete) {
   for (const std::string& step : std::vector<std::string>{"temp_partial", "temp_written", "temp_marked", "exchanged", "removed"}) {
