@@ -227,7 +227,7 @@ std::string StopSentence(nlopt::result code, const Options& o) {
 
 const char* ToString(Algorithm a) { return a == Algorithm::kSlsqp ? "sqp" : "cobyla"; }
 
-std::string Options::IsValid() const {
+std::string Options::Validate() const {
   if (!(fd_step_scaled > 0.0) || !std::isfinite(fd_step_scaled))
     return "Options.fd_step_scaled is " + Num(fd_step_scaled, 6) + "; it must be finite and > 0.";
   if (max_evaluations < 1)
@@ -281,7 +281,7 @@ Result Minimise(const std::vector<Variable>& variables, const Objective& objecti
                 const std::vector<Constraint>& constraints, const Options& options,
                 const std::function<void(const Progress&)>& progress) {
   ValidateVariables(variables);
-  if (const std::string why = options.IsValid(); !why.empty()) throw std::invalid_argument(why);
+  if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);
   if (!objective) throw std::invalid_argument("Minimise: the objective is empty.");
   for (size_t j = 0; j < constraints.size(); ++j)
     if (!constraints[j])

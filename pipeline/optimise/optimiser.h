@@ -86,7 +86,7 @@ struct Options {
   double constraint_tolerance = 0.0;  // c_j(x) <= tolerance counts as feasible, >= 0
   double failure_penalty = 1e6;       // f assigned to a failed evaluation, finite
   // "" when valid, otherwise one sentence naming the field, its value and the rule.
-  std::string IsValid() const;
+  std::string Validate() const;
 };
 
 // What one evaluation of the objective returns.
@@ -159,7 +159,7 @@ struct Result {
 };
 
 // Throws std::invalid_argument with a sentence naming the variable or the option
-// when variables are empty or inconsistent or options.IsValid() is not "".
+// when variables are empty or inconsistent or options.Validate() is not "".
 Result Minimise(const std::vector<Variable>& variables, const Objective& objective,
                 const std::vector<Constraint>& constraints, const Options& options,
                 const std::function<void(const Progress&)>& progress = {});

@@ -8,16 +8,12 @@
 
 namespace smc::periscope {
 
-bool ApproachSpec::IsValid(std::string* why) const {
-  if (!(step_time_s >= 0.0 && mean_from_s > step_time_s && t_end_s > mean_from_s)) {
-    *why = "approach: need 0 <= step_time_s < mean_from_s < t_end_s.";
-    return false;
-  }
-  if (!(sample_dt_s > 0.0 && rtol > 0.0 && rtol < 1.0 && atol > 0.0 && max_step_s >= 0.0)) {
-    *why = "approach: need sample_dt_s > 0, 0 < rtol < 1, atol > 0, max_step_s >= 0.";
-    return false;
-  }
-  return true;
+std::string ApproachSpec::Validate() const {
+  if (!(step_time_s >= 0.0 && mean_from_s > step_time_s && t_end_s > mean_from_s))
+    return "approach: need 0 <= step_time_s < mean_from_s < t_end_s.";
+  if (!(sample_dt_s > 0.0 && rtol > 0.0 && rtol < 1.0 && atol > 0.0 && max_step_s >= 0.0))
+    return "approach: need sample_dt_s > 0, 0 < rtol < 1, atol > 0, max_step_s >= 0.";
+  return "";
 }
 
 BuiltScheme BuildApproach(const SuboffModel& model, const SeaCase& sea, const Design& design,
@@ -91,9 +87,8 @@ ApproachScore ScoreApproach(const sim::Samples& s, const ApproachSpec& spec) {
 ApproachResult RunApproach(const SuboffModel& model, const SeaCase& sea, const Design& design,
                            const ApproachSpec& spec) {
   ApproachResult res;
-  std::string why;
-  if (!spec.IsValid(&why)) {
-    res.message = why;
+  if (std::string why = spec.Validate(); !why.empty()) {
+    res.message = std::move(why);
     return res;
   }
   const BuiltScheme b = BuildApproach(model, sea, design, spec);

@@ -24,7 +24,8 @@ struct ApproachSpec {
   double sample_dt_s = 0.25;
   double rtol = 1e-6, atol = 1e-8, max_step_s = 0.5;
 
-  bool IsValid(std::string* why) const;
+  // "" when valid, otherwise a sentence naming the fields and the rule they break.
+  std::string Validate() const;
 };
 
 struct ApproachResult {

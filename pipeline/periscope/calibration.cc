@@ -115,7 +115,7 @@ void ForCoarseGrid(const CalibrationOptions& o, Visit&& visit) {
 
 }  // namespace
 
-std::string CalibrationOptions::IsValid() const {
+std::string CalibrationOptions::Validate() const {
   auto bad = [](const std::string& field, double v, const std::string& rule) {
     return "CalibrationOptions." + field + " = " + Num(v, 6) + ": " + rule + ".";
   };
@@ -138,7 +138,7 @@ std::string CalibrationOptions::IsValid() const {
 CalibrationResult CalibrateWith(const CalibrationEvaluator& evaluate,
                                 const CalibrationTarget& target,
                                 const CalibrationOptions& options) {
-  if (const std::string why = options.IsValid(); !why.empty()) throw std::invalid_argument(why);
+  if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);
   const double cpu0 = ThreadCpuSeconds();
   const CalibrationOptions& o = options;
   CalibrationResult res;
@@ -358,7 +358,7 @@ SharedCalibrationResult CalibrateSharedWith(const std::vector<CalibrationEvaluat
                                             const std::vector<CalibrationTarget>& targets,
                                             const std::vector<std::string>& names,
                                             const CalibrationOptions& o) {
-  if (const std::string why = o.IsValid(); !why.empty()) throw std::invalid_argument(why);
+  if (const std::string why = o.Validate(); !why.empty()) throw std::invalid_argument(why);
   if (evaluators.empty() || evaluators.size() != targets.size() || names.size() != targets.size())
     throw std::invalid_argument("CalibrateSharedWith: one evaluator, target and name per case.");
   SharedCalibrationResult res;

@@ -66,7 +66,7 @@ struct CalibrationOptions {
   int max_iterations = 15;  // COBYLA evaluations per refinement, >= 1
 
   // "" when valid, otherwise a sentence naming the field, its value and the rule.
-  std::string IsValid() const;
+  std::string Validate() const;
 };
 
 struct CalibrationIterate {

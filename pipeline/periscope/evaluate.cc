@@ -146,11 +146,8 @@ Design FromVector(const Design& base, const std::vector<double>& v) {
   return d;
 }
 
-bool Protocol::IsValid(std::string* why) const {
-  auto bad = [why](const std::string& s) {
-    *why = "Protocol." + s;
-    return false;
-  };
+std::string Protocol::Validate() const {
+  auto bad = [](const std::string& s) { return "Protocol." + s; };
   if (!std::isfinite(z_cmd_ft)) return bad("z_cmd_ft must be finite.");
   if (!(settle_s >= 0.0 && t_end_s > settle_s && std::isfinite(t_end_s)))
     return bad("settle_s and t_end_s must satisfy 0 <= settle_s < t_end_s < inf.");
@@ -162,7 +159,7 @@ bool Protocol::IsValid(std::string* why) const {
   if (max_steps < 1) return bad("max_steps must be >= 1.");
   if (!(envelope_pitch_deg > 0.0 && envelope_pitch_deg < 35.0))
     return bad("envelope_pitch_deg must satisfy 0 < value < 35 (the wave table's range).");
-  return true;
+  return "";
 }
 
 SeaCase MakeSeaCase(const SuboffModel& model, const Case& spec) {
@@ -183,9 +180,10 @@ std::optional<Eigen::VectorXd> LinearSteadyError(const BuiltScheme& b, const Eig
 
 BuiltScheme BuildScheme(const SuboffModel& model, const SeaCase& sea, const Design& design,
                         const Protocol& protocol) {
-  std::string why;
-  if (!protocol.IsValid(&why)) return Fail(EvalStatus::kInvalidInput, why);
-  if (!sea.spec.IsValid(&why)) return Fail(EvalStatus::kInvalidInput, why);
+  if (const std::string why = protocol.Validate(); !why.empty())
+    return Fail(EvalStatus::kInvalidInput, why);
+  if (const std::string why = sea.spec.Validate(); !why.empty())
+    return Fail(EvalStatus::kInvalidInput, why);
   const Scheme sc = design.scheme;
   const bool integral = HasIntegral(sc);
   const bool ff = HasFeedforward(sc);

@@ -111,7 +111,8 @@ struct Protocol {
   double envelope_pitch_deg = 30.0;  // |theta| beyond: left the model's range
   double envelope_min_depth_ft = 0.0;  // z at or above: broached
 
-  bool IsValid(std::string* why) const;
+  // "" when valid, otherwise a sentence naming the field and the rule it breaks.
+  std::string Validate() const;
 };
 
 // One case ready to evaluate: its definition (with scales) and the shared wave field.

@@ -175,9 +175,9 @@ std::vector<opt::Variable> DesignVariables(const Design& initial) {
 
 OptimisedDesign OptimiseDesign(const SuboffModel& model, const SeaCase& sea, const Design& initial,
                                const OptimisationSetup& setup) {
-  std::string why;
-  if (!setup.search.IsValid(&why)) throw std::invalid_argument("OptimisationSetup.search: " + why);
-  if (!setup.reporting.IsValid(&why))
+  if (const std::string why = setup.search.Validate(); !why.empty())
+    throw std::invalid_argument("OptimisationSetup.search: " + why);
+  if (const std::string why = setup.reporting.Validate(); !why.empty())
     throw std::invalid_argument("OptimisationSetup.reporting: " + why);
   if (!std::isfinite(setup.max_real_eigenvalue))
     throw std::invalid_argument("OptimisationSetup.max_real_eigenvalue must be finite.");

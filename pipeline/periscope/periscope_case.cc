@@ -7,16 +7,12 @@
 
 namespace smc::periscope {
 
-bool Case::IsValid(std::string* why) const {
-  if (sea_state != 3 && sea_state != 4) {
-    *why = "Case " + name + ": sea_state = " + std::to_string(sea_state) + " must be 3 or 4.";
-    return false;
-  }
-  if (!(scales.first_order >= 0.0) || !(scales.suction >= 0.0)) {
-    *why = "Case " + name + ": wave scales must be finite and non-negative.";
-    return false;
-  }
-  return realisation.IsValid(why);
+std::string Case::Validate() const {
+  if (sea_state != 3 && sea_state != 4)
+    return "Case " + name + ": sea_state = " + std::to_string(sea_state) + " must be 3 or 4.";
+  if (!(scales.first_order >= 0.0) || !(scales.suction >= 0.0))
+    return "Case " + name + ": wave scales must be finite and non-negative.";
+  return realisation.Validate();
 }
 
 Case CaseByName(const std::string& name) {

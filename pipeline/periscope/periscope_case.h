@@ -24,8 +24,8 @@ struct Case {
   // (true; waves::WaveFieldOptions::slowly_varying_suction).
   bool slowly_varying_suction = false;
 
-  // False (with a sentence naming the field) when a field is out of range.
-  bool IsValid(std::string* why) const;
+  // "" when valid, otherwise a sentence naming the field that is out of range.
+  std::string Validate() const;
 };
 
 // The four cases of the chapter, with the given realisation options and seed_base + index as

@@ -7,7 +7,7 @@
 
 namespace smc::periscope {
 
-std::string SpreadOptions::IsValid() const {
+std::string SpreadOptions::Validate() const {
   if (realisations < 2)
     return "SpreadOptions.realisations = " + std::to_string(realisations) +
            ": must be >= 2 (member 0 is the case's own realisation).";
@@ -17,7 +17,7 @@ std::string SpreadOptions::IsValid() const {
 }
 
 std::vector<Case> EnsembleMembers(const Case& spec, const SpreadOptions& options) {
-  if (const std::string why = options.IsValid(); !why.empty()) throw std::invalid_argument(why);
+  if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);
   std::vector<Case> out;
   for (int j = 0; j < options.realisations; ++j) {
     Case c = spec;

@@ -28,7 +28,7 @@ struct SpreadOptions {
   int realisations = 16;            // M >= 2 (member 0 = the case's realisation)
   std::uint64_t seed_stride = 1000;  // >= 1
   // "" when valid, otherwise a sentence naming the field, its value and the rule.
-  std::string IsValid() const;
+  std::string Validate() const;
 };
 
 // The M member cases of `spec` (see above).

@@ -50,7 +50,7 @@ ReplicateSearch FromOptimum(const OptimisedDesign& od, SeaPerEvaluation protocol
 
 }  // namespace
 
-std::string ReplicateOptions::IsValid() const {
+std::string ReplicateOptions::Validate() const {
   if (replicates < 0 || replicates > 4096)
     return "ReplicateOptions.replicates = " + std::to_string(replicates) + ": must lie in [0, 4096].";
   if (protocols.empty()) return "ReplicateOptions.protocols is empty: name fixed, redraw or both.";
@@ -137,7 +137,7 @@ ReplicateStudy RunReplicateStudy(const SuboffModel& model, const SeaCase& sea, c
                                  const OptimisationSetup& setup, const ReplicateOptions& options,
                                  Session& session) {
   {
-    if (const std::string why = options.IsValid(); !why.empty()) throw std::invalid_argument(why);
+    if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);
     std::vector<std::pair<SeaPerEvaluation, int>> jobs;
     for (SeaPerEvaluation p : options.protocols)
       for (int r = 0; r < options.replicates; ++r) jobs.push_back({p, r});

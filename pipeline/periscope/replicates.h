@@ -41,7 +41,7 @@ struct ReplicateOptions {
   std::vector<SeaPerEvaluation> protocols = {SeaPerEvaluation::kFixed, SeaPerEvaluation::kRedraw};
   int threads = 2;     // searches in parallel (results do not depend on it)
   // "" when valid, otherwise a sentence naming the field, its value and the rule.
-  std::string IsValid() const;
+  std::string Validate() const;
 };
 
 // s for r = 0, otherwise a splitmix64 mix of (s, r) distinct from every EvaluationSeed(s, k).

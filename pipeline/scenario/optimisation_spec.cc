@@ -30,8 +30,7 @@ std::vector<periscope::Case> ParseCases(YamlMap& w) {
   ro.band_low_over_peak = w.NumberOr("band_low_over_peak", 0.5);
   ro.band_high_over_peak = w.NumberOr("band_high_over_peak", 4.0);
   ro.jitter_fraction = w.NumberOr("jitter_fraction", 0.8);
-  std::string why;
-  if (!ro.IsValid(&why)) w.Fail("band_low_over_peak", why);
+  if (const std::string why = ro.Validate(); !why.empty()) w.Fail("band_low_over_peak", why);
   const bool slowly_varying = ParseSecondOrder(w);
   std::vector<periscope::Case> all = periscope::ChapterCases(ro, std::uint64_t(seed_base));
   for (auto& c : all) c.slowly_varying_suction = slowly_varying;
@@ -147,7 +146,7 @@ periscope::OptimisationSetup ParseSetup(YamlMap& o, bool with_objective, int* th
   s.options.initial_step_scaled = o.Number("initial_step_scaled");
   s.options.ftol_rel = o.NumberOr("ftol_rel", s.options.ftol_rel);
   ParseSearchChoices(o, &s);
-  const std::string why = s.options.IsValid();
+  const std::string why = s.options.Validate();
   if (!why.empty()) o.Fail("max_evaluations", why);
   *threads = o.Integer("threads");
   if (*threads < 1 || *threads > 64) o.Fail("threads", "an integer in [1, 64]");

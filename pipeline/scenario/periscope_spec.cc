@@ -44,8 +44,8 @@ periscope::Case ParsePeriscopeCase(YamlMap& m) {
   c.realisation.band_low_over_peak = m.NumberOr("band_low_over_peak", 0.5);
   c.realisation.band_high_over_peak = m.NumberOr("band_high_over_peak", 4.0);
   c.realisation.jitter_fraction = m.NumberOr("jitter_fraction", 0.8);
-  std::string why;
-  if (!c.realisation.IsValid(&why)) m.Fail("band_low_over_peak", why);
+  if (const std::string why = c.realisation.Validate(); !why.empty())
+    m.Fail("band_low_over_peak", why);
   c.slowly_varying_suction = ParseSecondOrder(m);
   m.Finish();
   return c;
@@ -64,8 +64,7 @@ periscope::Protocol ParsePeriscopeProtocol(YamlMap& m) {
   p.max_step_s = m.Number("max_step_s");
   p.max_steps = IntegerOr(m, "max_steps", static_cast<int>(p.max_steps));
   p.envelope_pitch_deg = m.NumberOr("envelope_pitch_deg", p.envelope_pitch_deg);
-  std::string why;
-  if (!p.IsValid(&why)) m.Fail("t_end_s", why);
+  if (const std::string why = p.Validate(); !why.empty()) m.Fail("t_end_s", why);
   CheckRunSize(m, "sample_dt_s", "max_step_s", p.t_end_s, p.sample_dt_s, p.max_step_s);
   m.Finish();
   return p;
@@ -150,8 +149,7 @@ periscope::ApproachSpec ParseApproach(YamlMap& m) {
   a.rtol = m.Number("rtol");
   a.atol = m.NumberOr("atol", a.atol);
   a.max_step_s = m.Number("max_step_s");
-  std::string why;
-  if (!a.IsValid(&why)) m.Fail("mean_from_s", why);
+  if (const std::string why = a.Validate(); !why.empty()) m.Fail("mean_from_s", why);
   CheckRunSize(m, "sample_dt_s", "max_step_s", a.t_end_s, a.sample_dt_s, a.max_step_s);
   m.Finish();
   return a;

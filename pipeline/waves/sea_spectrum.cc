@@ -24,7 +24,7 @@ double Uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11)
 
 }  // namespace
 
-bool SeaState::IsValid(std::string* why) const {
+std::string SeaState::Validate() const {
   std::ostringstream msg;
   if (!(std::isfinite(hs_m) && hs_m > 0.0)) {
     msg << "sea state hs_m = " << hs_m << ": the significant height must be finite and > 0";
@@ -32,10 +32,9 @@ bool SeaState::IsValid(std::string* why) const {
     msg << "sea state modal_period_s = " << modal_period_s
         << ": the modal period must be finite and > 0";
   } else {
-    return true;
+    return "";
   }
-  if (why) *why = msg.str();
-  return false;
+  return msg.str();
 }
 
 SeaState SeaStateByNumber(int number) {
@@ -64,7 +63,7 @@ double SpectrumCumulativeFraction(const SeaState& sea, double omega_rad_s) {
 
 double SpectrumVarianceM2(const SeaState& sea) { return sea.hs_m * sea.hs_m / 16.0; }
 
-bool RealisationOptions::IsValid(std::string* why) const {
+std::string RealisationOptions::Validate() const {
   std::ostringstream msg;
   if (components < 1) {
     msg << "realisation components = " << components << ": need at least 1";
@@ -75,16 +74,15 @@ bool RealisationOptions::IsValid(std::string* why) const {
   } else if (!(jitter_fraction >= 0.0 && jitter_fraction <= 1.0)) {
     msg << "realisation jitter_fraction = " << jitter_fraction << ": need 0 <= it <= 1";
   } else {
-    return true;
+    return "";
   }
-  if (why) *why = msg.str();
-  return false;
+  return msg.str();
 }
 
 std::vector<WaveComponent> RealiseSea(const SeaState& sea, const RealisationOptions& options,
                                       double gravity_ft_s2) {
-  std::string why;
-  if (!sea.IsValid(&why) || !options.IsValid(&why)) throw std::invalid_argument(why);
+  if (const std::string why = sea.Validate(); !why.empty()) throw std::invalid_argument(why);
+  if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);
   if (!(gravity_ft_s2 > 0.0)) throw std::invalid_argument("gravity_ft_s2 must be > 0");
 
   const int n = options.components;

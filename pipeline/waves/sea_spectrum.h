@@ -49,7 +49,8 @@ struct SeaState {
   double modal_period_s = 0.0;  // modal (peak) period T0 (s)
 
   double PeakFrequencyRadS() const { return 2.0 * kPi / modal_period_s; }  // omega_p
-  bool IsValid(std::string* why) const;
+  // "" when valid, otherwise a sentence naming the field, its value and the rule.
+  std::string Validate() const;
 };
 
 // Bales (1983) most probable North Atlantic sea states 3 and 4. Any other number throws
@@ -76,8 +77,8 @@ struct RealisationOptions {
   double band_low_over_peak = 0.5;   // omega_lo / omega_p
   double band_high_over_peak = 4.0;  // omega_hi / omega_p
   double jitter_fraction = 0.8;      // frequency uniform in this central part of its bin
-  // False (with a sentence naming the field, its value and the rule) when out of range.
-  bool IsValid(std::string* why) const;
+  // "" when valid, otherwise a sentence naming the field, its value and the rule.
+  std::string Validate() const;
 };
 
 // The N components (ordered by frequency). g in ft/s^2. Throws std::invalid_argument on an

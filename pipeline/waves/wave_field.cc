@@ -14,8 +14,7 @@ namespace {
 constexpr double kDegToRad = kPi / 180.0;
 
 void ThrowIfInvalid(const WaveFieldOptions& options) {
-  std::string why;
-  if (!options.IsValid(&why)) throw std::invalid_argument(why);
+  if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);
 }
 
 // cos(mu), with the exact zero and unit values at multiples of 90 deg, so beam seas have the
@@ -30,7 +29,7 @@ double CosHeading(double heading_deg) {
 
 }  // namespace
 
-bool WaveFieldOptions::IsValid(std::string* why) const {
+std::string WaveFieldOptions::Validate() const {
   std::ostringstream msg;
   if (!std::isfinite(heading_deg)) {
     msg << "wave heading_deg = " << heading_deg << ": must be finite";
@@ -47,10 +46,9 @@ bool WaveFieldOptions::IsValid(std::string* why) const {
   } else if (second_order_stations < 3 || second_order_stations % 2 == 0) {
     msg << "wave second_order_stations = " << second_order_stations << ": need an odd number >= 3";
   } else {
-    return realisation.IsValid(why);
+    return realisation.Validate();
   }
-  if (why) *why = msg.str();
-  return false;
+  return msg.str();
 }
 
 WaveField::WaveField(const SuboffModel& model, const SeaState& sea, const WaveFieldOptions& options,

@@ -127,7 +127,9 @@ struct WaveFieldOptions {
   // moves its samples, and an optimisation's path, far beyond rounding (docs/rebuilt.md).
   bool vectorised_loads = false;
 
-  bool IsValid(std::string* why) const;
+  // "" when valid, otherwise a sentence naming the field, its value and the rule (the
+  // realisation's sentence when only that is out of range).
+  std::string Validate() const;
 };
 
 // Progress of a wave field's construction: components_done of components_total set up

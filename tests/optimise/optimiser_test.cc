@@ -292,12 +292,12 @@ TEST(Minimise, ExceptionsFromTheObjectivePropagate) {
   }
 }
 
-TEST(Options, IsValidNamesTheField) {
-  EXPECT_EQ(Options{}.IsValid(), "");
+TEST(Options, ValidateNamesTheField) {
+  EXPECT_EQ(Options{}.Validate(), "");
   auto message = [](auto edit) {
     Options o;
     edit(o);
-    return o.IsValid();
+    return o.Validate();
   };
   EXPECT_EQ(message([](Options& o) { o.max_evaluations = 0; }),
             "Options.max_evaluations is 0; it must be at least 1.");

@@ -80,7 +80,7 @@ TEST(Sqp, DeterministicAndNamed) {
   EXPECT_STREQ(ToString(Algorithm::kCobyla), "cobyla");
   Options bad = Sqp();
   bad.fd_step_scaled = 0.0;
-  EXPECT_NE(bad.IsValid().find("fd_step_scaled"), std::string::npos);
+  EXPECT_NE(bad.Validate().find("fd_step_scaled"), std::string::npos);
 }
 
 }  // namespace

@@ -174,7 +174,7 @@ TEST(CalibrationBlock, ParsesDesignTargetAndSearch) {
   EXPECT_EQ(c.options.a_points, 6);
   EXPECT_EQ(c.options.b_max, 20.0);
   EXPECT_EQ(c.options.b_points, periscope::CalibrationOptions{}.b_points);
-  EXPECT_EQ(c.options.IsValid(), "");
+  EXPECT_EQ(c.options.Validate(), "");
 }
 
 TEST(CalibrationBlock, ErrorsNameFileKeyAndLine) {

@@ -1,0 +1,110 @@
+// The option structs of periscope/ follow the one validation convention (docs/conventions.md):
+// `std::string Validate() const` is "" when valid, otherwise the sentence that names the field
+// and the rule, and the stage that takes the options reports that sentence unchanged.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "pipeline/periscope/approach.h"
+#include "pipeline/periscope/calibration.h"
+#include "pipeline/periscope/evaluate.h"
+#include "pipeline/periscope/periscope_case.h"
+#include "pipeline/periscope/realisation_spread.h"
+#include "pipeline/periscope/replicates.h"
+
+namespace smc::periscope {
+namespace {
+
+// The message of the std::invalid_argument that `f` throws ("" when it throws none).
+template <typename F>
+std::string ThrownMessage(F f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SpreadOptions, ValidateNamesTheFieldAndMembersReportIt) {
+  EXPECT_EQ(SpreadOptions{}.Validate(), "");
+  SpreadOptions o;
+  o.realisations = 1;
+  const std::string why =
+      "SpreadOptions.realisations = 1: must be >= 2 (member 0 is the case's own realisation).";
+  EXPECT_EQ(o.Validate(), why);
+  EXPECT_EQ(ThrownMessage([&] { EnsembleMembers(Case{}, o); }), why);
+  o = SpreadOptions{};
+  o.seed_stride = 0;
+  EXPECT_EQ(o.Validate(), "SpreadOptions.seed_stride = 0: must be >= 1.");
+}
+
+TEST(ReplicateOptions, ValidateNamesTheField) {
+  EXPECT_EQ(ReplicateOptions{}.Validate(), "");
+  ReplicateOptions o;
+  o.replicates = 4097;
+  EXPECT_EQ(o.Validate(), "ReplicateOptions.replicates = 4097: must lie in [0, 4096].");
+  o = ReplicateOptions{};
+  o.protocols.clear();
+  EXPECT_EQ(o.Validate(), "ReplicateOptions.protocols is empty: name fixed, redraw or both.");
+  o = ReplicateOptions{};
+  o.threads = 0;
+  EXPECT_EQ(o.Validate(), "ReplicateOptions.threads = 0: must lie in [1, 64].");
+}
+
+TEST(CalibrationOptions, ValidateNamesTheFieldAndCalibrateWithReportsIt) {
+  EXPECT_EQ(CalibrationOptions{}.Validate(), "");
+  CalibrationOptions o;
+  o.a_max = o.a_min;
+  const std::string why = "CalibrationOptions.a_max = 0.25: must be finite and > a_min.";
+  EXPECT_EQ(o.Validate(), why);
+  int evaluations = 0;
+  const CalibrationEvaluator never = [&](const WaveScales&) {
+    ++evaluations;
+    return CalibrationIterate{};
+  };
+  EXPECT_EQ(ThrownMessage([&] { CalibrateWith(never, CalibrationTarget{}, o); }), why);
+  EXPECT_EQ(evaluations, 0);  // refused before the first simulation
+  o = CalibrationOptions{};
+  o.start.suction = -1.0;
+  EXPECT_EQ(o.Validate(), "CalibrationOptions.start.suction = -1: must lie in [0, b_max].");
+}
+
+TEST(ApproachSpec, ValidateNamesTheRule) {
+  EXPECT_EQ(ApproachSpec{}.Validate(), "");
+  ApproachSpec a;
+  a.mean_from_s = a.t_end_s;
+  EXPECT_EQ(a.Validate(), "approach: need 0 <= step_time_s < mean_from_s < t_end_s.");
+  a = ApproachSpec{};
+  a.rtol = 1.0;
+  EXPECT_EQ(a.Validate(), "approach: need sample_dt_s > 0, 0 < rtol < 1, atol > 0, max_step_s >= 0.");
+}
+
+TEST(Protocol, ValidateNamesTheField) {
+  EXPECT_EQ(Protocol{}.Validate(), "");
+  Protocol p;
+  p.max_steps = 0;
+  EXPECT_EQ(p.Validate(), "Protocol.max_steps must be >= 1.");
+  p = Protocol{};
+  p.envelope_pitch_deg = 35.0;
+  EXPECT_EQ(p.Validate(),
+            "Protocol.envelope_pitch_deg must satisfy 0 < value < 35 (the wave table's range).");
+}
+
+TEST(Case, ValidateNamesTheCaseAndPassesOnTheRealisationsSentence) {
+  Case c;
+  c.name = "ss3_head";
+  EXPECT_EQ(c.Validate(), "");
+  c.sea_state = 5;
+  EXPECT_EQ(c.Validate(), "Case ss3_head: sea_state = 5 must be 3 or 4.");
+  c.sea_state = 3;
+  c.scales.suction = -0.5;
+  EXPECT_EQ(c.Validate(), "Case ss3_head: wave scales must be finite and non-negative.");
+  c.scales.suction = 0.5;
+  c.realisation.components = 0;
+  EXPECT_EQ(c.Validate(), "realisation components = 0: need at least 1");
+}
+
+}  // namespace
+}  // namespace smc::periscope

@@ -1,0 +1,64 @@
+// The option structs of waves/ follow the one validation convention (docs/conventions.md):
+// `std::string Validate() const` is "" when valid, otherwise the sentence that names the field,
+// its value and the rule, and the function that takes the options throws that sentence.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "pipeline/waves/sea_spectrum.h"
+#include "pipeline/waves/wave_field.h"
+
+namespace smc::waves {
+namespace {
+
+template <typename F>
+std::string ThrownMessage(F f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SeaState, ValidateNamesTheFieldAndRealiseSeaReportsIt) {
+  EXPECT_EQ(SeaStateByNumber(3).Validate(), "");
+  const SeaState flat{0, 0.0, 7.5};
+  const std::string why = "sea state hs_m = 0: the significant height must be finite and > 0";
+  EXPECT_EQ(flat.Validate(), why);
+  EXPECT_EQ(ThrownMessage([&] { RealiseSea(flat, RealisationOptions{}, 32.174); }), why);
+  const SeaState no_period{0, 1.0, NAN};
+  EXPECT_EQ(no_period.Validate(),
+            "sea state modal_period_s = nan: the modal period must be finite and > 0");
+}
+
+TEST(RealisationOptions, ValidateNamesTheFieldAndRealiseSeaReportsIt) {
+  EXPECT_EQ(RealisationOptions{}.Validate(), "");
+  RealisationOptions o;
+  o.band_high_over_peak = o.band_low_over_peak;
+  const std::string why =
+      "realisation band [0.5, 0.5] omega_p: need 0 < band_low_over_peak < band_high_over_peak < inf";
+  EXPECT_EQ(o.Validate(), why);
+  EXPECT_EQ(ThrownMessage([&] { RealiseSea(SeaStateByNumber(3), o, 32.174); }), why);
+  o = RealisationOptions{};
+  o.jitter_fraction = 1.5;
+  EXPECT_EQ(o.Validate(), "realisation jitter_fraction = 1.5: need 0 <= it <= 1");
+}
+
+TEST(WaveFieldOptions, ValidateNamesTheFieldOrTheRealisations) {
+  EXPECT_EQ(WaveFieldOptions{}.Validate(), "");
+  WaveFieldOptions o;
+  o.second_order_stations = 48;
+  EXPECT_EQ(o.Validate(), "wave second_order_stations = 48: need an odd number >= 3");
+  o = WaveFieldOptions{};
+  o.suction_scale = -1.0;
+  EXPECT_EQ(o.Validate(), "wave suction_scale = -1: must be finite and >= 0");
+  o = WaveFieldOptions{};
+  o.realisation.components = 0;
+  EXPECT_EQ(o.Validate(), "realisation components = 0: need at least 1");
+}
+
+}  // namespace
+}  // namespace smc::waves
