@@ -1,22 +1,21 @@
 #include "pipeline/ensemble/member_json.h"
 
-#include <cmath>
-#include <limits>
 #include <stdexcept>
+
+#include "pipeline/report/json_number.h"
 
 namespace smc::ensemble {
 namespace {
 
 using nlohmann::json;
 
-json Num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+using report::JsonNumber;
 
 double Get(const json& j, const char* key) {
   if (!j.contains(key)) throw std::invalid_argument(std::string("member record: missing '") + key + "'");
-  const json& v = j.at(key);
-  if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
-  if (!v.is_number()) throw std::invalid_argument(std::string("member record: '") + key + "' is not a number");
-  return v.get<double>();
+  const std::optional<double> v = report::FromJsonNumber(j.at(key));
+  if (!v) throw std::invalid_argument(std::string("member record: '") + key + "' is not a number");
+  return *v;
 }
 
 // The double fields of MemberMetrics, by name (one table for both directions).
@@ -61,8 +60,8 @@ MemberFactors FactorsFromJson(const json& j) {
 json RecordJson(const Record& r) {
   json j = {{"status", r.metrics.status}, {"diverged", r.metrics.diverged},
             {"broached", r.metrics.broached}, {"settled", r.metrics.settled},
-            {"eta_crit", Num(r.eta_crit)}, {"rhs_evaluations", r.rhs_evaluations}};
-  ForEachNumber(r.metrics, [&](const char* k, double v) { j[k] = Num(v); });
+            {"eta_crit", JsonNumber(r.eta_crit)}, {"rhs_evaluations", r.rhs_evaluations}};
+  ForEachNumber(r.metrics, [&](const char* k, double v) { j[k] = JsonNumber(v); });
   return j;
 }
 

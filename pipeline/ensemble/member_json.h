@@ -1,8 +1,9 @@
 #pragma once
 // Exact JSON form of a member's results, for shards, checkpoints and result.json:
 // every double is written in nlohmann's shortest round-trip form and read back to the
-// same bits (non-finite numbers as null, read back as NaN), so a report merged from
-// shards has the same numbers as one computed in one process.
+// same bits, and a non-finite one in report::JsonNumber's encoding ("inf", "-inf"; NaN as
+// null, docs/report_diff.md), so a report merged from shards has the same numbers as one
+// computed in one process.
 #include <nlohmann/json.hpp>
 
 #include "pipeline/ensemble/ensemble.h"
