@@ -8,5 +8,6 @@ namespace smc::units {
 
 inline constexpr double kRadToDeg = 180.0 / std::numbers::pi;  // degrees per radian
 inline constexpr double kDegToRad = std::numbers::pi / 180.0;  // radians per degree
+inline constexpr double kFeetPerMetre = 1.0 / 0.3048;            // international foot
 
 }  // namespace smc::units

@@ -6,6 +6,7 @@
 #include <mutex>
 
 #include "pipeline/common/parallel_map.h"
+#include "pipeline/common/units.h"
 #include "pipeline/steady_state/steady_state.h"
 
 namespace smc::ensemble {
@@ -112,7 +113,7 @@ Record RunOne(const EnsemblePlan& plan, const PreparedDesign& d, const MemberPla
 // Largest |theta| of the run against the envelope of the periscope protocol.
 bool LeftEnvelope(const sim::Samples& s, double pitch_limit_deg) {
   for (double th : s.theta_rad)
-    if (std::abs(th) * 180.0 / 3.141592653589793 >= pitch_limit_deg) return true;
+    if (std::abs(th) * units::kRadToDeg >= pitch_limit_deg) return true;
   return false;
 }
 
@@ -142,7 +143,7 @@ Record RunMimo(const EnsemblePlan& plan, const DesignSpec& d, const periscope::S
     const periscope::ApproachScore a = periscope::ScoreApproach(run.samples, setup.approach_spec);
     r.metrics.overshoot_ft = a.overshoot_ft;
     r.metrics.time_to_reach_s = a.time_to_band_s;
-    r.metrics.max_abs_pitch_rad = a.max_theta_deg * 3.141592653589793 / 180.0;
+    r.metrics.max_abs_pitch_rad = a.max_theta_deg * units::kDegToRad;
     r.metrics.settled = a.no_overshoot;
     r.metrics.steady_error_ft = a.mean_depth_ft - setup.approach_spec.target_depth_ft;
   }

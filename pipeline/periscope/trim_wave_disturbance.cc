@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+
+#include "pipeline/common/units.h"
 
 namespace smc::periscope {
 
@@ -18,7 +19,7 @@ TrimWaveDisturbance::TrimWaveDisturbance(const SuboffModel& model,
       waves_(std::move(waves)),
       trim_(TrimForceMoment(model, trim)),
       scales_(scales),
-      envelope_pitch_rad_(envelope_pitch_deg * std::numbers::pi / 180.0) {}
+      envelope_pitch_rad_(envelope_pitch_deg * units::kDegToRad) {}
 
 Eigen::Vector2d TrimWaveDisturbance::ForceMoment(double t_s, double depth_ft,
                                                  double theta_rad) const {

@@ -211,7 +211,7 @@ std::string PeriscopeCaseMarkdown(const ensemble::PreparedEnsemble& e, std::size
   }
   head.insert(head.end(), {"P(broach)", "saturation fraction", "RMS plane rate, rad/s: mean [95 %]"});
   report::Table t(head);
-  constexpr double kDeg = 180.0 / 3.141592653589793;
+  constexpr double kDeg = units::kRadToDeg;
   for (std::size_t d = 0; d < plan.designs.size(); ++d) {
     const DesignAggregate& x = a.designs[d];
     std::vector<std::string> row = {plan.designs[d].label, ProbText(x.diverged)};

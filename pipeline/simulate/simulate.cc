@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pipeline/common/units.h"
 #include "pipeline/simulate/advance_dense.h"
 
 namespace smc::sim {
@@ -236,7 +237,7 @@ SimulationResult Simulate(const Problem& p, const IntegratorOptions& options) {
       msg << "the state became non-finite after t = " << r.t_stopped_s << " s.";
       break;
     case RunStatus::kPitchPast90Deg:
-      msg << "|theta| = " << std::abs(x[kTheta]) * 180.0 / std::numbers::pi
+      msg << "|theta| = " << std::abs(x[kTheta]) * units::kRadToDeg
           << " deg reached 90 deg at t = " << r.t_stopped_s << " s.";
       break;
     case RunStatus::kStepSizeCollapse:

@@ -35,13 +35,16 @@
 // phase.
 #include <cstdint>
 #include <span>
+#include <numbers>
 #include <string>
 #include <vector>
 
+#include "pipeline/common/units.h"
+
 namespace smc::waves {
 
-inline constexpr double kFeetPerMetre = 1.0 / 0.3048;
-inline constexpr double kPi = 3.14159265358979323846;
+using units::kFeetPerMetre;
+inline constexpr double kPi = std::numbers::pi;
 
 struct SeaState {
   int number = 0;               // sea state number, 0 for a custom sea

@@ -6,12 +6,13 @@
 #include <stdexcept>
 #include <utility>
 
+#include "pipeline/common/units.h"
 #include "pipeline/waves/fast_math.h"
 
 namespace smc::waves {
 namespace {
 
-constexpr double kDegToRad = kPi / 180.0;
+using units::kDegToRad;
 
 void ThrowIfInvalid(const WaveFieldOptions& options) {
   if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);

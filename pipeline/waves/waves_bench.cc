@@ -10,6 +10,7 @@
 #include <ctime>
 
 #include "models/model_loader.h"
+#include "pipeline/common/units.h"
 #include "pipeline/waves/wave_field.h"
 
 int main(int argc, char** argv) {
@@ -93,8 +94,8 @@ int main(int argc, char** argv) {
     const double t0 = cpu_us();
     const WaveField f(model, smc::waves::SeaStateByNumber(4), o);
     for (int m = 0; m < o.table_points; ++m) {
-      const double s = -std::sin(o.table_max_pitch_deg * smc::waves::kPi / 180.0) +
-                       m * 2.0 * std::sin(o.table_max_pitch_deg * smc::waves::kPi / 180.0) /
+      const double s = -std::sin(o.table_max_pitch_deg * smc::units::kDegToRad) +
+                       m * 2.0 * std::sin(o.table_max_pitch_deg * smc::units::kDegToRad) /
                            (o.table_points - 1);
       sink += f.Loads(0.0, 50.0, std::asin(std::min(1.0, std::max(-1.0, s)))).suction_up_lb;
     }
