@@ -4,6 +4,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <numbers>
 
 #include "pipeline/common/parallel_map.h"
 #include "pipeline/common/units.h"
@@ -143,7 +144,9 @@ Record RunMimo(const EnsemblePlan& plan, const DesignSpec& d, const periscope::S
     const periscope::ApproachScore a = periscope::ScoreApproach(run.samples, setup.approach_spec);
     r.metrics.overshoot_ft = a.overshoot_ft;
     r.metrics.time_to_reach_s = a.time_to_band_s;
-    r.metrics.max_abs_pitch_rad = a.max_theta_deg * units::kDegToRad;
+    // (deg * pi) / 180, as the committed reports round it; deg * units::kDegToRad differs in
+    // the last bit for most angles.
+    r.metrics.max_abs_pitch_rad = a.max_theta_deg * std::numbers::pi / 180.0;
     r.metrics.settled = a.no_overshoot;
     r.metrics.steady_error_ft = a.mean_depth_ft - setup.approach_spec.target_depth_ft;
   }
