@@ -10,6 +10,8 @@
 #include <thread>
 #include <vector>
 
+#include "tests/support/thrown_message.h"
+
 namespace smc::opt {
 namespace {
 
@@ -318,12 +320,7 @@ TEST(Options, ValidateNamesTheField) {
 
 template <class Fn>
 std::string InvalidArgumentText(Fn fn) {
-  try {
-    fn();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no std::invalid_argument)";
+  return test_support::InvalidArgumentText(fn, "(no std::invalid_argument)");
 }
 
 TEST(Minimise, BadInputThrowsNamingTheCulprit) {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "tests/support/thrown_message.h"
 #include "pipeline/periscope/approach.h"
 #include "pipeline/periscope/calibration.h"
 #include "pipeline/periscope/evaluate.h"
@@ -16,16 +17,9 @@
 namespace smc::periscope {
 namespace {
 
-// The message of the std::invalid_argument that `f` throws ("" when it throws none).
+// The message of the std::invalid_argument a call throws ("" when it throws none).
 template <typename F>
-std::string ThrownMessage(F f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string ThrownMessage(F f) { return test_support::InvalidArgumentText(f); }
 
 TEST(SpreadOptions, ValidateNamesTheFieldAndMembersReportIt) {
   EXPECT_EQ(SpreadOptions{}.Validate(), "");

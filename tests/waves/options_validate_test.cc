@@ -7,21 +7,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "tests/support/thrown_message.h"
 #include "pipeline/waves/sea_spectrum.h"
 #include "pipeline/waves/wave_field.h"
 
 namespace smc::waves {
 namespace {
 
+// The message of the std::invalid_argument a call throws ("" when it throws none).
 template <typename F>
-std::string ThrownMessage(F f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string ThrownMessage(F f) { return test_support::InvalidArgumentText(f); }
 
 TEST(SeaState, ValidateNamesTheFieldAndRealiseSeaReportsIt) {
   EXPECT_EQ(SeaStateByNumber(3).Validate(), "");
