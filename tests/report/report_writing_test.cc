@@ -1,5 +1,5 @@
-// Report writing: the Markdown and CSV tables (markdown.h), the one JSON number encoding
-// (json_number.h), and the number-text helpers of messages and prose
+// Report writing: the Markdown and CSV tables (markdown.h), the one JSON number encoding and
+// its inverse (json_number.h), and the number-text helpers of messages and prose
 // (number_text.h). Every expectation is the exact text a report would hold.
 #include <gtest/gtest.h>
 
@@ -59,6 +59,21 @@ TEST(JsonNumber, FiniteInfiniteAndNaN) {
   EXPECT_EQ(JsonNumber(kInf).dump(), "\"inf\"");
   EXPECT_EQ(JsonNumber(-kInf).dump(), "\"-inf\"");
   EXPECT_EQ(JsonNumber(kNaN).dump(), "null");
+}
+
+TEST(JsonNumber, FromJsonNumberInvertsIt) {
+  for (double v : {0.0, -3.5, 1.0 / 3.0, 1e300, kInf, -kInf}) {
+    const std::optional<double> back = FromJsonNumber(nlohmann::json::parse(JsonNumber(v).dump()));
+    ASSERT_TRUE(back.has_value()) << v;
+    EXPECT_EQ(*back, v);
+  }
+  const std::optional<double> nan = FromJsonNumber(JsonNumber(kNaN));
+  ASSERT_TRUE(nan.has_value());
+  EXPECT_TRUE(std::isnan(*nan));
+  EXPECT_FALSE(FromJsonNumber(nlohmann::json("nan")).has_value());
+  EXPECT_FALSE(FromJsonNumber(nlohmann::json("Infinity")).has_value());
+  EXPECT_FALSE(FromJsonNumber(nlohmann::json(true)).has_value());
+  EXPECT_FALSE(FromJsonNumber(nlohmann::json::object()).has_value());
 }
 
 // report::Num replaced local helpers that printed through a std::ostream at a precision:
