@@ -78,6 +78,8 @@ TEST(Units, ConstantsAreTheirDefinitions) {
   EXPECT_EQ(units::kRadToDeg, 180.0 / std::numbers::pi);
   EXPECT_NEAR(90.0 * units::kDegToRad, std::numbers::pi / 2, 1e-15);
   EXPECT_NEAR(units::kRadToDeg * units::kDegToRad, 1.0, 1e-15);
+  EXPECT_NEAR(0.3048 * units::kFeetPerMetre, 1.0, 1e-15);  // the international foot
+  EXPECT_NEAR(units::kFeetPerMetre, 3.28083989501, 1e-11);
 }
 
 TEST(InputError, MessageNamesFileLineKeyAndWhatWasExpected) {
