@@ -10,6 +10,7 @@
 
 #include "pipeline/ensemble/shards.h"
 #include "tests/ensemble/reduced_ensemble.h"
+#include "tests/support/run_repro.h"
 
 namespace smc::ensemble {
 namespace {
@@ -20,17 +21,8 @@ using testing::ReducedPeriscopeYaml;
 using testing::TempDir;
 using testing::WriteFile;
 
-std::string Read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int Repro(const std::string& args, const fs::path& log) {
-  const std::string cmd = std::string(SMC_REPRO_BIN) + " " + args + " > " + log.string() + " 2>&1";
-  return WEXITSTATUS(std::system(cmd.c_str()));
-}
+std::string Read(const fs::path& p) { return smc::testing::ReadWhole(p); }
+int Repro(const std::string& args, const fs::path& log) { return smc::testing::RunRepro(args, log); }
 
 // The numbers of a report: every member line and the aggregates (provenance, execution
 // and wall times are allowed to differ).

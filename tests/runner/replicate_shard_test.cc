@@ -16,6 +16,7 @@
 
 #include "pipeline/runner/replicate_shard_job.h"
 #include "tests/runner/reduced_scenarios.h"
+#include "tests/support/run_repro.h"
 
 namespace smc::runner {
 namespace {
@@ -23,17 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 using testing::kReducedProtocol;
 
-std::string Read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int Repro(const std::string& args, const fs::path& log) {
-  const std::string cmd = std::string(SMC_REPRO_BIN) + " " + args + " > " + log.string() + " 2>&1";
-  return WEXITSTATUS(std::system(cmd.c_str()));
-}
+std::string Read(const fs::path& p) { return smc::testing::ReadWhole(p); }
+int Repro(const std::string& args, const fs::path& log) { return smc::testing::RunRepro(args, log); }
 
 // A reduced Table 15 with replicate searches, alone in folder `dir`.
 fs::path ScenarioFolder(const std::string& name) {
