@@ -1,19 +1,16 @@
 #include "pipeline/common/resource_bounds.h"
 
-#include <cstdio>
+#include "pipeline/report/number_text.h"
 
 namespace smc {
 namespace {
 
-std::string GiB(double bytes) { return Num6(bytes / (1024.0 * 1024 * 1024)) + " GiB"; }
+// Numbers in these messages: six significant digits ("%.6g", report/number_text.h).
+using report::Num;
+
+std::string GiB(double bytes) { return Num(bytes / (1024.0 * 1024 * 1024), 6) + " GiB"; }
 
 }  // namespace
-
-std::string Num6(double value) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", value);
-  return buf;
-}
 
 RunLimits ReadRunLimits(YamlMap& section) {
   RunLimits l;
@@ -37,16 +34,16 @@ RunLimits CheckRunSize(YamlMap& section, const std::string& dt_key, const std::s
   const RunLimits limits = ReadRunLimits(section);
   const RunEstimate e = EstimateRun(duration_s, sample_dt_s, max_step_s, runs);
   if (e.samples_per_run > limits.samples || e.bytes > limits.bytes())
-    section.Fail(dt_key, "a run of at most " + Num6(limits.samples) +
+    section.Fail(dt_key, "a run of at most " + Num(limits.samples, 6) +
                              " output samples (limit_samples); this one needs " +
-                             Num6(e.samples_per_run) + " samples per run (duration " +
-                             Num6(duration_s) + " s / spacing " + Num6(sample_dt_s) + " s), about " +
+                             Num(e.samples_per_run, 6) + " samples per run (duration " +
+                             Num(duration_s, 6) + " s / spacing " + Num(sample_dt_s, 6) + " s), about " +
                              GiB(e.bytes));
   if (e.min_steps_per_run > limits.steps)
-    section.Fail(step_key, "a run of at most " + Num6(limits.steps) +
+    section.Fail(step_key, "a run of at most " + Num(limits.steps, 6) +
                                " integrator steps (limit_steps); this one needs at least " +
-                               Num6(e.min_steps_per_run) + " (duration " + Num6(duration_s) +
-                               " s / max step " + Num6(max_step_s) + " s)");
+                               Num(e.min_steps_per_run, 6) + " (duration " + Num(duration_s, 6) +
+                               " s / max step " + Num(max_step_s, 6) + " s)");
   return limits;
 }
 
@@ -64,11 +61,11 @@ std::string EnsembleSizeProblem(const RunLimits& limits, double duration_s, doub
                                 std::uint64_t members, std::uint64_t runs_per_member) {
   const EnsembleEstimate e = EstimateEnsemble(duration_s, sample_dt_s, members, runs_per_member);
   if (e.total_samples <= limits.ensemble_samples() && e.bytes <= limits.bytes()) return "";
-  return "an ensemble of at most " + Num6(limits.ensemble_samples()) +
+  return "an ensemble of at most " + Num(limits.ensemble_samples(), 6) +
          " output samples in all and " + GiB(limits.bytes()) +
          " (both follow the simulation's limit_samples); this one needs " +
-         Num6(e.total_samples) + " samples (" + std::to_string(members) + " members x " +
-         std::to_string(runs_per_member) + " runs x " + Num6(e.samples_per_run) +
+         Num(e.total_samples, 6) + " samples (" + std::to_string(members) + " members x " +
+         std::to_string(runs_per_member) + " runs x " + Num(e.samples_per_run, 6) +
          " samples per run), about " + GiB(e.bytes);
 }
 

@@ -73,7 +73,4 @@ EnsembleEstimate EstimateEnsemble(double duration_s, double sample_dt_s, std::ui
 std::string EnsembleSizeProblem(const RunLimits& limits, double duration_s, double sample_dt_s,
                                 std::uint64_t members, std::uint64_t runs_per_member);
 
-// "%.6g"-style text of a number (for messages and table cells).
-std::string Num6(double value);
-
 }  // namespace smc

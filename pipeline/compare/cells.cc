@@ -30,8 +30,8 @@ CellComparison CompareCell(const Printed& published, double reproduced, double t
   return c;
 }
 
-std::string FormatNumber(double value, int decimals) {
-  if (std::isnan(value)) return "failed";
+std::string FormatNumber(double value, int decimals, std::string_view nan_text) {
+  if (std::isnan(value)) return std::string(nan_text);
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
   char buf[64];
   // Fixed point up to 1e15; beyond, "%.6g" (never hundreds of digits in a cell).

@@ -2,6 +2,7 @@
 // Cell-by-cell comparison of a reproduced number with a published one.
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "pipeline/compare/reference.h"
 
@@ -17,8 +18,11 @@ struct CellComparison {
 // Infinite cells agree when both are infinite (the thesis prints an unsigned "Infinity").
 CellComparison CompareCell(const Printed& published, double reproduced, double tolerance_percent);
 
-// Formats a number for the tables: fixed with `decimals`, "inf"/"-inf", or "failed".
-std::string FormatNumber(double value, int decimals);
+// Formats a number for the tables (the one table-cell spelling, report/number_text.h): fixed
+// with `decimals` ("%.6g" from 1e15 on, never hundreds of digits), "inf"/"-inf", and NaN as
+// `nan_text`: "failed" by default (NaN marks a run or solve that failed); callers where NaN
+// marks a number that does not exist (a statistic of no members) pass "n/a".
+std::string FormatNumber(double value, int decimals, std::string_view nan_text = "failed");
 std::string FormatPercent(double percent);
 
 }  // namespace smc::compare

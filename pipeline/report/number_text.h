@@ -4,7 +4,8 @@
 //   Num(v, digits)      `digits` significant digits, shortest form ("%.*g", what a
 //                       std::ostream prints at precision(digits)): 0.1235, 1.5e+06, inf, nan
 //   Fixed(v, decimals)  `decimals` digits after the point ("%.*f"): 12.30, inf, nan
-// Table cells use compare::FormatNumber (fixed decimals, "inf", "-inf", "failed" for NaN);
+// Table cells use compare::FormatNumber (fixed decimals, "inf", "-inf", and for NaN "failed"
+// or the text its caller names, e.g. "n/a" for a statistic of no members);
 // result.json numbers use report::JsonNumber (json_number.h).
 #include <cstdio>
 #include <string>

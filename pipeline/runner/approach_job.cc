@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "pipeline/common/units.h"
+#include "pipeline/compare/approach_claims.h"
 #include "pipeline/compare/cells.h"
 #include "pipeline/periscope/approach.h"
 #include "pipeline/periscope/calibration.h"
@@ -112,52 +113,51 @@ std::string Csv(const sim::Samples& s) {
   return o.str();
 }
 
-// The chapter's four observations of the approach, thesis beside reproduced.
-struct ApproachChecks {
-  report::Table table{{"claim", "thesis", "reproduced", "verdict"}};
-  bool theta_ok = false, mean_ok = false, side_ok = false;
-  int agree = 0;
-};
+// The chapter's four observations of the approach, judged by compare/approach_claims.h.
+compare::ApproachVerdicts JudgeApproachRun(const periscope::ApproachResult& r,
+                                           const periscope::ApproachSpec& a,
+                                           const scenario::ApproachClaims& claim) {
+  const compare::ApproachPrinted printed{claim.max_trim_deg, claim.max_trim_tolerance_deg,
+                                         claim.mean_depth_ft, claim.mean_depth_tolerance_ft};
+  return compare::JudgeApproach(printed, a.target_depth_ft,
+                                {r.no_overshoot, r.max_theta_deg, r.mean_depth_ft});
+}
 
-ApproachChecks CheckApproach(const periscope::ApproachResult& r, const periscope::ApproachSpec& a,
-                             const scenario::ApproachClaims& claim) {
-  ApproachChecks c;
+// The four observations, thesis beside reproduced, with their verdicts.
+report::Table ChecksTable(const periscope::ApproachResult& r, const periscope::ApproachSpec& a,
+                          const scenario::ApproachClaims& claim, const compare::ApproachVerdicts& v) {
+  report::Table t({"claim", "thesis", "reproduced", "verdict"});
   auto verdict = [](bool ok) { return std::string(ok ? "agrees" : "DIFFERS"); };
-  c.table.Row({"no overshoot on reaching periscope depth", "no overshoot",
-               "shallowest " + FormatNumber(r.min_depth_before_window_ft, 2) +
-                   " ft before the window, " + FormatNumber(r.overshoot_ft, 2) +
-                   " ft above the mean (wave band +-" + FormatNumber(r.wave_band_ft, 2) + " ft)",
-               verdict(r.no_overshoot)});
-  c.theta_ok = std::abs(r.max_theta_deg - claim.max_trim_deg) <= claim.max_trim_tolerance_deg;
-  c.table.Row({"maximum trim angle during the depth change",
-               "about " + FormatNumber(claim.max_trim_deg, 0) + " deg",
-               FormatNumber(r.max_theta_deg, 1) + " deg at t = " + FormatNumber(r.t_max_theta_s, 0) +
-                   " s, between the step and the arrival in the periscope-depth band (" +
-                   FormatNumber(r.max_theta_whole_run_deg, 1) + " deg over the whole run)",
-               verdict(c.theta_ok) + " (tolerance +-" + FormatNumber(claim.max_trim_tolerance_deg, 1) +
-                   " deg)"});
-  c.mean_ok = std::abs(r.mean_depth_ft - claim.mean_depth_ft) <= claim.mean_depth_tolerance_ft;
-  c.table.Row({"mean depth at periscope depth (command " + FormatNumber(a.target_depth_ft, 0) + " ft)",
-               FormatNumber(claim.mean_depth_ft, 2) + " ft",
-               FormatNumber(r.mean_depth_ft, 2) + " ft over t = " + FormatNumber(a.mean_from_s, 0) +
-                   "-" + FormatNumber(a.t_end_s, 0) + " s (RMS " +
-                   FormatNumber(r.rms_about_mean_ft, 2) + " ft)",
-               std::string(c.mean_ok ? "agrees" : "DIFFERS") + " (tolerance +-" +
-                   FormatNumber(claim.mean_depth_tolerance_ft, 2) + " ft); a prediction"});
+  t.Row({"no overshoot on reaching periscope depth", "no overshoot",
+         "shallowest " + FormatNumber(r.min_depth_before_window_ft, 2) + " ft before the window, " +
+             FormatNumber(r.overshoot_ft, 2) + " ft above the mean (wave band +-" +
+             FormatNumber(r.wave_band_ft, 2) + " ft)",
+         verdict(v.no_overshoot)});
+  t.Row({"maximum trim angle during the depth change",
+         "about " + FormatNumber(claim.max_trim_deg, 0) + " deg",
+         FormatNumber(r.max_theta_deg, 1) + " deg at t = " + FormatNumber(r.t_max_theta_s, 0) +
+             " s, between the step and the arrival in the periscope-depth band (" +
+             FormatNumber(r.max_theta_whole_run_deg, 1) + " deg over the whole run)",
+         verdict(v.max_trim_as_printed) + " (tolerance +-" +
+             FormatNumber(claim.max_trim_tolerance_deg, 1) + " deg)"});
+  t.Row({"mean depth at periscope depth (command " + FormatNumber(a.target_depth_ft, 0) + " ft)",
+         FormatNumber(claim.mean_depth_ft, 2) + " ft",
+         FormatNumber(r.mean_depth_ft, 2) + " ft over t = " + FormatNumber(a.mean_from_s, 0) + "-" +
+             FormatNumber(a.t_end_s, 0) + " s (RMS " + FormatNumber(r.rms_about_mean_ft, 2) + " ft)",
+         verdict(v.mean_depth_as_printed) + " (tolerance +-" +
+             FormatNumber(claim.mean_depth_tolerance_ft, 2) + " ft); a prediction"});
   const double printed_offset = claim.mean_depth_ft - a.target_depth_ft;
-  c.side_ok = (r.mean_depth_ft - a.target_depth_ft) * printed_offset > 0.0;
-  c.table.Row({"commanded depth not achieved (waves + trim)",
-               "mean " + FormatNumber(std::abs(printed_offset), 2) + " ft " +
-                   (printed_offset > 0 ? "deeper" : "shallower") + " than the command",
-               FormatNumber(r.mean_depth_ft - a.target_depth_ft, 2) + " ft",
-               verdict(c.side_ok) + " (sign)"});
-  c.agree = int(r.no_overshoot) + int(c.theta_ok) + int(c.mean_ok) + int(c.side_ok);
-  return c;
+  t.Row({"commanded depth not achieved (waves + trim)",
+         "mean " + FormatNumber(std::abs(printed_offset), 2) + " ft " +
+             (printed_offset > 0 ? "deeper" : "shallower") + " than the command",
+         FormatNumber(r.mean_depth_ft - a.target_depth_ft, 2) + " ft",
+         verdict(v.on_printed_side) + " (sign)"});
+  return t;
 }
 
 nlohmann::json ApproachJson(const scenario::Scenario& s, const periscope::SeaCase& sea,
                             const periscope::ApproachSpec& a, const periscope::ApproachResult& r,
-                            const ApproachChecks& c) {
+                            const compare::ApproachVerdicts& v) {
   nlohmann::json ev = nlohmann::json::array();
   for (const auto& e : r.eigenvalues) ev.push_back({e.real(), e.imag()});
   return {{"ok", true},
@@ -183,8 +183,8 @@ nlohmann::json ApproachJson(const scenario::Scenario& s, const periscope::SeaCas
           {"time_to_band_s", r.time_to_band_s},
           {"steps", r.run.steps},
           {"rhs_evaluations", r.run.rhs_evaluations},
-          {"checks", {{"no_overshoot", r.no_overshoot}, {"max_trim_as_printed", c.theta_ok},
-                      {"mean_depth_as_printed", c.mean_ok}}}};
+          {"checks", {{"no_overshoot", v.no_overshoot}, {"max_trim_as_printed", v.max_trim_as_printed},
+                      {"mean_depth_as_printed", v.mean_depth_as_printed}}}};
 }
 
 // The same approach over the realisations of the sea: what each member found.
@@ -198,7 +198,6 @@ ApproachSpread RunSpread(const scenario::Scenario& s, const scenario::ApproachSc
                          const std::vector<periscope::SeaCase>& members,
                          const periscope::ApproachResult& r) {
   const periscope::ApproachSpec& a = spec.approach;
-  const double printed_offset = spec.claims.mean_depth_ft - a.target_depth_ft;
   ApproachSpread sp;
   for (std::size_t j = 0; j < members.size(); ++j) {
     const periscope::SeaCase& m = members[j];
@@ -213,7 +212,8 @@ ApproachSpread RunSpread(const scenario::Scenario& s, const scenario::ApproachSc
     sp.means.push_back(x.mean_depth_ft);
     sp.trims.push_back(x.max_theta_deg);
     sp.no_overshoot += x.no_overshoot;
-    sp.deeper += (x.mean_depth_ft - a.target_depth_ft) * printed_offset > 0.0;
+    sp.deeper += compare::OnPrintedSideOfCommand(x.mean_depth_ft, spec.claims.mean_depth_ft,
+                                                 a.target_depth_ft);
   }
   return sp;
 }
@@ -314,9 +314,9 @@ JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScena
   }
   const sim::Samples& smp = r.run.samples;
   const scenario::ApproachClaims& claim = spec.claims;
-  const ApproachChecks checks = CheckApproach(r, a, claim);
-  out.cells_compared = 4;
-  out.cells_exceeding = 4 - checks.agree;
+  const compare::ApproachVerdicts checks = JudgeApproachRun(r, a, claim);
+  out.cells_compared = compare::ApproachVerdicts::kObservations;
+  out.cells_exceeding = compare::ApproachVerdicts::kObservations - checks.agree;
   out.result["approach"] = ApproachJson(s, sea, a, r, checks);
   const render::FigureSpec f = spec.figure == 35 ? PathFigure(smp, a) : StateFigure(smp);
   out.files.Add(fig + ".png", render::EncodePng(render::RenderFigure(f)));
@@ -325,7 +325,7 @@ JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScena
   const std::string spread_md =
       spec.spread.realisations > 0 ? SpreadSection(s, spec, sea, r, session, out) : std::string();
   out.markdown = "![](" + fig + ".png)\n\n" + "## Checks against the chapter\n\n" +
-                 checks.table.Markdown() + "\n" + spread_md + SetupProse(s, spec, sea, cal, r, fig);
+                 ChecksTable(r, a, claim, checks).Markdown() + "\n" + spread_md + SetupProse(s, spec, sea, cal, r, fig);
   AddLoopDiagram(out, periscope::BuildApproach(s.model, sea, spec.design, a).problem, s.name);
   out.summary = fig + ": mean depth at PD " + FormatNumber(r.mean_depth_ft, 2) +
                 " ft (printed " + FormatNumber(claim.mean_depth_ft, 2) + "), max trim " + FormatNumber(r.max_theta_deg, 1) +

@@ -77,101 +77,149 @@ std::string Scientific(double v) {
   return buf;
 }
 
+// "diag(...)" text of the design's Q diagonal.
+std::string QText(const std::vector<double>& Q_diag) {
+  std::string text;
+  for (double q : Q_diag)
+    text += (text.empty() ? "" : ", ") + FormatNumber(q, q < 0.1 ? 3 : (q < 1 ? 2 : 0));
+  return "diag(" + text + ")";
+}
+
+// One design's coefficients against the printed law: the cell table, the printed values
+// (result.json) and the counts.
+struct LawComparison {
+  report::Table cells{{"matrix", "entry", "Published", "Reproduced", "deviation %", "flag"}};
+  nlohmann::json printed;        // matrix name -> rows of printed values (null: unreadable)
+  double worst_percent = 0.0;    // of the cells not settled by rounding
+  int compared = 0, exceeding = 0;
+};
+
+// The flag of one compared cell.
+std::string CellFlag(const compare::CellComparison& cc, bool structural, bool rounds_to_print,
+                     double tolerance_percent) {
+  if (!cc.within) return structural ? "structural zero differs" : "EXCEEDS";
+  return rounds_to_print && cc.deviation_percent > tolerance_percent
+             ? "ok (rounds to the printed digit)"
+             : "ok";
+}
+
+// Compares printed entry [r][c] of matrix `name` with the reproduced value v.
+void CompareEntry(LawComparison& lc, const std::string& name, const std::string& entry,
+                  const Printed& p, double v, double tolerance_percent) {
+  auto cc = compare::CompareCell(p, v, tolerance_percent);
+  // A coefficient printed with one or two significant figures carries no more than
+  // its last digit: reproducing that digit is agreement too.
+  const bool rounds_to_print = std::abs(v - p.value) <= p.HalfUnit();
+  if (rounds_to_print) cc.within = true;
+  // an exact identity/zero entry of the printed form is not a printed coefficient
+  const bool structural = p.value == 0.0 || (name == "S" && p.text == "1");
+  if (!structural && !rounds_to_print) lc.worst_percent = std::max(lc.worst_percent, cc.deviation_percent);
+  lc.compared += !structural;
+  lc.exceeding += !structural && !cc.within;
+  if (structural && std::abs(v - p.value) < 1e-9) return;
+  lc.cells.Row({name, entry, p.text, FormatNumber(v, 4),
+                structural ? "" : FormatPercent(cc.deviation_percent),
+                CellFlag(cc, structural, rounds_to_print, tolerance_percent)});
+}
+
+// Every printed entry of one matrix (S^T, K or Ks) against the reproduced one.
+void CompareMatrix(LawComparison& lc, const std::string& name,
+                   const std::vector<std::vector<Printed>>& pub, const Eigen::MatrixXd& rep,
+                   const std::vector<std::string>& cols, double tolerance_percent) {
+  nlohmann::json pm = nlohmann::json::array();
+  for (size_t r = 0; r < pub.size(); ++r) {
+    nlohmann::json prow = nlohmann::json::array();
+    for (size_t c = 0; c < pub[r].size(); ++c) {
+      const Printed& p = pub[r][c];
+      prow.push_back(p.present ? nlohmann::json(p.value) : nlohmann::json(nullptr));
+      if (!p.present) continue;
+      CompareEntry(lc, name, name + "[" + std::to_string(r) + "][" + cols[c] + "]", p,
+                   rep(static_cast<int>(r), static_cast<int>(c)), tolerance_percent);
+    }
+    pm.push_back(prow);
+  }
+  lc.printed[name] = pm;
+}
+
+// The law re-derived by Utkin's method (Eq. 129, 149) against the printed S, K and Ks.
+LawComparison CompareLaw(const design::SurfaceDesign& sd, const PrintedLaw& printed,
+                         const scenario::DesignCase& d) {
+  LawComparison lc;
+  const std::vector<std::string> state_names =
+      d.law.integral ? std::vector<std::string>{"w", "q", "theta", "z", "zI"}
+                     : std::vector<std::string>{"w", "q", "theta", "z"};
+  CompareMatrix(lc, "S", printed.S_T, sd.S.transpose(), state_names, d.tolerance_percent);
+  CompareMatrix(lc, "K", printed.K, sd.K, state_names, d.tolerance_percent);
+  if (!printed.Ks.empty())
+    CompareMatrix(lc, "Ks", printed.Ks, sd.Ks, {"sigma1", "sigma2"}, d.tolerance_percent);
+  return lc;
+}
+
+nlohmann::json DesignJson(const scenario::DesignCase& d, const design::SurfaceDesign& sd,
+                          const LawComparison& lc) {
+  nlohmann::json j = {{"name", d.name}, {"equations", d.equations}, {"printed_key", d.printed}};
+  j["S"] = Rows(sd.S.transpose());
+  j["K"] = Rows(sd.K);
+  j["Ks"] = Rows(sd.Ks);
+  j["eigenvalues"] = Eigen(sd.eigenvalues);
+  j["used_qr_transform"] = sd.used_qr_transform;
+  j["invariance_residual"] = sd.invariance_residual;
+  j["riccati_relative_residual"] = sd.riccati_relative_residual;
+  j["status"] = sd.message;
+  j["printed"] = lc.printed;
+  j["max_deviation_percent"] = lc.worst_percent;
+  return j;
+}
+
+// Method, sliding-surface eigenvalues and Ks of one design, before its cell table.
+std::string DesignProse(const design::SurfaceDesign& sd) {
+  std::string md = "Method: Utkin LQR" +
+                   std::string(sd.used_qr_transform ? " with the QR transform (B is not [B1; 0])" : "") +
+                   "; " + sd.message + "; invariance residual max|S^T (A + B K)| = " +
+                   Scientific(sd.invariance_residual) + ".\n\n";
+  md += "Sliding-surface eigenvalues:";
+  for (const auto& e : sd.eigenvalues) md += " " + FormatComplex(e);
+  md += "\n\nKs = -(S^T B)^-1:";
+  for (int r = 0; r < sd.Ks.rows(); ++r) {
+    md += " [";
+    for (int c = 0; c < sd.Ks.cols(); ++c) md += (c ? ", " : "") + FormatNumber(sd.Ks(r, c), 4);
+    md += "]";
+  }
+  return md;
+}
+
+// One design's section of the report: its JSON, its markdown and its summary row.
+void AddDesign(JobOutput& out, const scenario::Scenario& s, const scenario::DesignCase& d,
+               nlohmann::json& designs, std::string& md, report::Table& summary) {
+  const design::BuiltLaw built = design::BuildLaw(s.model, d.law);
+  md += "## " + d.name + " (" + d.equations + ")\n\n";
+  if (!built.ok) {
+    out.solver_failures = true;
+    designs.push_back({{"name", d.name}, {"equations", d.equations}, {"printed_key", d.printed},
+                       {"status", built.message}});
+    md += "Design failed: " + built.message + "\n\n";
+    summary.Row({d.name, d.equations, QText(d.law.spec.Q_diag), "", "", "DESIGN FAILED: " + built.message});
+    return;
+  }
+  const int m = static_cast<int>(d.law.planes.size());
+  const LawComparison lc = CompareLaw(built.design, LoadPrinted(s.reference(), d.printed, m), d);
+  out.cells_compared += lc.compared;
+  out.cells_exceeding += lc.exceeding;
+  designs.push_back(DesignJson(d, built.design, lc));
+  summary.Row({d.name, d.equations, QText(d.law.spec.Q_diag), FormatPercent(lc.worst_percent),
+               FormatNumber(d.tolerance_percent, 1), lc.worst_percent <= d.tolerance_percent ? "ok" : "EXCEEDS"});
+  md += DesignProse(built.design) + "\n\n" + lc.cells.Markdown() + "\n";
+}
+
 }  // namespace
 
 JobOutput RunControlLaws(const scenario::Scenario& s, const scenario::ControlLawsSpec& spec) {
   JobOutput out;
-  const compare::Reference& ref = s.reference();  // parsed once, at load
   nlohmann::json designs = nlohmann::json::array();
   std::string md;
   report::Table summary({"design", "equations", "Q", "max deviation % (of cells not settled by rounding)",
                          "tolerance %", "flag"});
-  for (const scenario::DesignCase& d : spec.designs) {
-    const design::BuiltLaw built = design::BuildLaw(s.model, d.law);
-    const int m = static_cast<int>(d.law.planes.size());
-    nlohmann::json j = {{"name", d.name}, {"equations", d.equations}, {"printed_key", d.printed}};
-    std::string qtext;
-    for (double q : d.law.spec.Q_diag) qtext += (qtext.empty() ? "" : ", ") + FormatNumber(q, q < 0.1 ? 3 : (q < 1 ? 2 : 0));
-    md += "## " + d.name + " (" + d.equations + ")\n\n";
-    if (!built.ok) {
-      out.solver_failures = true;
-      j["status"] = built.message;
-      designs.push_back(j);
-      md += "Design failed: " + built.message + "\n\n";
-      summary.Row({d.name, d.equations, "diag(" + qtext + ")", "", "", "DESIGN FAILED: " + built.message});
-      continue;
-    }
-    const design::SurfaceDesign& sd = built.design;
-    const Eigen::MatrixXd ST = sd.S.transpose();
-    j["S"] = Rows(ST);
-    j["K"] = Rows(sd.K);
-    j["Ks"] = Rows(sd.Ks);
-    j["eigenvalues"] = Eigen(sd.eigenvalues);
-    j["used_qr_transform"] = sd.used_qr_transform;
-    j["invariance_residual"] = sd.invariance_residual;
-    j["riccati_relative_residual"] = sd.riccati_relative_residual;
-    j["status"] = sd.message;
-    const PrintedLaw printed = LoadPrinted(ref, d.printed, m);
-    nlohmann::json pj;
-    double worst = 0.0;
-    report::Table t({"matrix", "entry", "Published", "Reproduced", "deviation %", "flag"});
-    auto compare_matrix = [&](const std::string& name, const std::vector<std::vector<Printed>>& pub,
-                              const Eigen::MatrixXd& rep, const std::vector<std::string>& cols) {
-      nlohmann::json pm = nlohmann::json::array();
-      for (size_t r = 0; r < pub.size(); ++r) {
-        nlohmann::json prow = nlohmann::json::array();
-        for (size_t c = 0; c < pub[r].size(); ++c) {
-          const Printed& p = pub[r][c];
-          prow.push_back(p.present ? nlohmann::json(p.value) : nlohmann::json(nullptr));
-          if (!p.present) continue;
-          const double v = rep(static_cast<int>(r), static_cast<int>(c));
-          auto cc = compare::CompareCell(p, v, d.tolerance_percent);
-          // A coefficient printed with one or two significant figures carries no more than
-          // its last digit: reproducing that digit is agreement too.
-          const bool rounds_to_print = std::abs(v - p.value) <= p.HalfUnit();
-          if (rounds_to_print) cc.within = true;
-          // an exact identity/zero entry of the printed form is not a printed coefficient
-          const bool structural = p.value == 0.0 || (name == "S" && p.text == "1");
-          if (!structural && !rounds_to_print) worst = std::max(worst, cc.deviation_percent);
-          out.cells_compared += !structural;
-          out.cells_exceeding += !structural && !cc.within;
-          if (structural && std::abs(v - p.value) < 1e-9) continue;
-          t.Row({name, name + "[" + std::to_string(r) + "][" + cols[c] + "]", p.text,
-                 FormatNumber(v, 4), structural ? "" : FormatPercent(cc.deviation_percent),
-                 cc.within ? (rounds_to_print && cc.deviation_percent > d.tolerance_percent
-                                  ? "ok (rounds to the printed digit)"
-                                  : "ok")
-                           : (structural ? "structural zero differs" : "EXCEEDS")});
-        }
-        pm.push_back(prow);
-      }
-      pj[name] = pm;
-    };
-    const std::vector<std::string> state_names =
-        d.law.integral ? std::vector<std::string>{"w", "q", "theta", "z", "zI"}
-                       : std::vector<std::string>{"w", "q", "theta", "z"};
-    compare_matrix("S", printed.S_T, ST, state_names);
-    compare_matrix("K", printed.K, sd.K, state_names);
-    if (!printed.Ks.empty()) compare_matrix("Ks", printed.Ks, sd.Ks, {"sigma1", "sigma2"});
-    j["printed"] = pj;
-    j["max_deviation_percent"] = worst;
-    designs.push_back(j);
-    const bool ok = worst <= d.tolerance_percent;
-    summary.Row({d.name, d.equations, "diag(" + qtext + ")", FormatPercent(worst),
-                 FormatNumber(d.tolerance_percent, 1), ok ? "ok" : "EXCEEDS"});
-    md += "Method: Utkin LQR" + std::string(sd.used_qr_transform ? " with the QR transform (B is not [B1; 0])" : "") +
-          "; " + sd.message + "; invariance residual max|S^T (A + B K)| = " +
-          Scientific(sd.invariance_residual) + ".\n\n";
-    md += "Sliding-surface eigenvalues:";
-    for (const auto& e : sd.eigenvalues) md += " " + FormatComplex(e);
-    md += "\n\nKs = -(S^T B)^-1:";
-    for (int r = 0; r < sd.Ks.rows(); ++r) {
-      md += " [";
-      for (int c = 0; c < sd.Ks.cols(); ++c) md += (c ? ", " : "") + FormatNumber(sd.Ks(r, c), 4);
-      md += "]";
-    }
-    md += "\n\n" + t.Markdown() + "\n";
-  }
+  for (const scenario::DesignCase& d : spec.designs) AddDesign(out, s, d, designs, md, summary);
   out.result["designs"] = designs;
   out.title = s.name + ": the printed control laws re-derived from A, B and Q";
   out.markdown = "## Summary\n\n" + summary.Markdown() +

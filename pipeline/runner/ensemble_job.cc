@@ -28,10 +28,8 @@ using ensemble::MetricAggregate;
 using ensemble::Proportion;
 using nlohmann::json;
 
-std::string Num(double v, int decimals) {
-  if (std::isnan(v)) return "n/a";
-  return FormatNumber(v, decimals);
-}
+// A table cell of an ensemble statistic: NaN (no member ran, no interval) is "n/a".
+std::string StatText(double v, int decimals) { return FormatNumber(v, decimals, "n/a"); }
 
 std::string ProbText(const Proportion& p) {
   if (p.n == 0) return "n/a";
@@ -53,9 +51,9 @@ const MetricAggregate& Metric(const DesignAggregate& d, const std::string& name)
 // "mean [low, high]" of the mean's 95 % interval.
 std::string MeanText(const MetricAggregate& m, int decimals) {
   if (m.summary.n == 0) return "n/a";
-  std::string t = Num(m.summary.mean, decimals);
+  std::string t = StatText(m.summary.mean, decimals);
   if (m.summary.n >= 2)
-    t += " [" + Num(m.summary.mean_ci.low, decimals) + ", " + Num(m.summary.mean_ci.high, decimals) + "]";
+    t += " [" + StatText(m.summary.mean_ci.low, decimals) + ", " + StatText(m.summary.mean_ci.high, decimals) + "]";
   return t;
 }
 
@@ -63,8 +61,8 @@ std::string MeanText(const MetricAggregate& m, int decimals) {
 std::string MedianText(const MetricAggregate& m, int decimals) {
   const ensemble::QuantileEstimate& q = m.quantiles[1];
   if (m.summary.n == 0) return "n/a";
-  std::string t = Num(q.value, decimals);
-  if (std::isfinite(q.ci.low)) t += " [" + Num(q.ci.low, decimals) + ", " + Num(q.ci.high, decimals) + "]";
+  std::string t = StatText(q.value, decimals);
+  if (std::isfinite(q.ci.low)) t += " [" + StatText(q.ci.low, decimals) + ", " + StatText(q.ci.high, decimals) + "]";
   return t;
 }
 
@@ -72,7 +70,7 @@ std::string MedianText(const MetricAggregate& m, int decimals) {
 std::string BootstrapText(double value, const ensemble::Interval& ci, std::size_t resamples,
                           int decimals) {
   if (resamples == 0 || !std::isfinite(value)) return "n/a";
-  return Num(value, decimals) + " [" + Num(ci.low, decimals) + ", " + Num(ci.high, decimals) + "]";
+  return StatText(value, decimals) + " [" + StatText(ci.low, decimals) + ", " + StatText(ci.high, decimals) + "]";
 }
 
 json MetricJson(const MetricAggregate& m) {
@@ -143,7 +141,7 @@ std::string CaseMarkdown(const ensemble::PreparedEnsemble& e, std::size_t c, con
   for (std::size_t d = 0; d < plan.designs.size(); ++d) {
     const DesignAggregate& x = a.designs[d];
     std::vector<std::string> row = {
-        plan.designs[d].label, Num(e.designs[c][d].nominal_eta_crit, 5), ProbText(x.diverged),
+        plan.designs[d].label, StatText(e.designs[c][d].nominal_eta_crit, 5), ProbText(x.diverged),
         ProbText(x.settled), ProbText(x.within), MeanText(Metric(x, "rms_about_command_ft"), 3),
         MedianText(Metric(x, "rms_about_command_ft"), 3),
         BootstrapText(Metric(x, "rms_about_command_ft").summary.mean,
@@ -152,7 +150,7 @@ std::string CaseMarkdown(const ensemble::PreparedEnsemble& e, std::size_t c, con
         BootstrapText(Metric(x, "rms_about_command_ft").summary.sd,
                       Metric(x, "rms_about_command_ft").bootstrap.sd,
                       Metric(x, "rms_about_command_ft").bootstrap.resamples, 3),
-        Num(Metric(x, "rms_about_command_ft").quantiles[2].value, 3),
+        StatText(Metric(x, "rms_about_command_ft").quantiles[2].value, 3),
         MeanText(Metric(x, "steady_error_ft"), 3), MeanText(Metric(x, "saturation_fraction"), 3),
         MeanText(Metric(x, "rms_plane_rate_rad_s"), 4), MeanText(Metric(x, "eta_crit"), 5)};
     if (broach) row.push_back(ProbText(x.broached));
@@ -181,8 +179,8 @@ std::string CaseMarkdown(const ensemble::PreparedEnsemble& e, std::size_t c, con
 // "q05 / q50 / q95" of a metric (times `scale`).
 std::string QuantileText(const MetricAggregate& m, int decimals, double scale = 1.0) {
   if (m.summary.n == 0) return "n/a";
-  return Num(scale * m.quantiles[0].value, decimals) + " / " + Num(scale * m.quantiles[1].value, decimals) +
-         " / " + Num(scale * m.quantiles[2].value, decimals);
+  return StatText(scale * m.quantiles[0].value, decimals) + " / " + StatText(scale * m.quantiles[1].value, decimals) +
+         " / " + StatText(scale * m.quantiles[2].value, decimals);
 }
 
 MetricAggregate Scaled(MetricAggregate m, double k) {
@@ -479,20 +477,20 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
       for (const MetricAggregate& m : x.metrics) {
         metrics[m.name] = MetricJson(m);
         csv.Row({plan.cases[c].label, plan.designs[d].label, m.name, std::to_string(m.summary.n),
-                 Num(m.summary.mean, 6), Num(m.summary.sd, 6), Num(m.summary.mean_ci.low, 6),
-                 Num(m.summary.mean_ci.high, 6), Num(m.quantiles[0].value, 6),
-                 Num(m.quantiles[1].value, 6), Num(m.quantiles[1].ci.low, 6),
-                 Num(m.quantiles[1].ci.high, 6), Num(m.quantiles[2].value, 6), "", "", "", "",
-                 Num(m.bootstrap.mean.low, 6), Num(m.bootstrap.mean.high, 6),
-                 Num(m.bootstrap.sd.low, 6), Num(m.bootstrap.sd.high, 6)});
+                 StatText(m.summary.mean, 6), StatText(m.summary.sd, 6), StatText(m.summary.mean_ci.low, 6),
+                 StatText(m.summary.mean_ci.high, 6), StatText(m.quantiles[0].value, 6),
+                 StatText(m.quantiles[1].value, 6), StatText(m.quantiles[1].ci.low, 6),
+                 StatText(m.quantiles[1].ci.high, 6), StatText(m.quantiles[2].value, 6), "", "", "", "",
+                 StatText(m.bootstrap.mean.low, 6), StatText(m.bootstrap.mean.high, 6),
+                 StatText(m.bootstrap.sd.low, 6), StatText(m.bootstrap.sd.high, 6)});
       }
       json probs = json::object();
       for (const auto& [name, p] : {std::pair{"diverged", x.diverged}, {"settled", x.settled},
                                     {"within", x.within}, {"broached", x.broached}}) {
         probs[name] = ProbJson(p);
         csv.Row({plan.cases[c].label, plan.designs[d].label, std::string("P(") + name + ")", "",
-                 "", "", "", "", "", "", "", "", "", std::to_string(p.k), Num(p.estimate, 6),
-                 Num(p.ci.low, 6), Num(p.ci.high, 6), "", "", "", ""});
+                 "", "", "", "", "", "", "", "", "", std::to_string(p.k), StatText(p.estimate, 6),
+                 StatText(p.ci.low, 6), StatText(p.ci.high, 6), "", "", "", ""});
       }
       json running = json::array();
       for (const auto& r : x.running_rms)

@@ -37,11 +37,6 @@ std::string Sci(double v) {
   return buf;
 }
 
-std::string Num(double v, int decimals) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  return FormatNumber(v, decimals);
-}
-
 
 std::string VariantText(Variant v) {
   switch (v) {
@@ -70,18 +65,18 @@ std::string SettledDetail(const CrossCheck& c) {
   const bool rate = !c.rate_name.empty();
   const char* rate_unit = c.rate_name == "dzI/dt" ? " ft" : " ft/s";  // zI' = z - z_cmd is in ft
   return std::string(pass ? "settled" : "settled, but ") +
-         (pass ? " from t = " + Num(c.settled_from_s, 1) + " s"
+         (pass ? " from t = " + FormatNumber(c.settled_from_s, 1) + " s"
                : (rate ? c.rate_name : std::string("state")) + " off its steady value") +
-         (rate ? ", " + c.rate_name + " = " + Num(c.measured_rate, 5) + rate_unit + " (steady " +
-                     Num(c.expected_rate, 5) + ")"
+         (rate ? ", " + c.rate_name + " = " + FormatNumber(c.measured_rate, 5) + rate_unit + " (steady " +
+                     FormatNumber(c.expected_rate, 5) + ")"
                : std::string());
 }
 
 // Still converging (too_short) or not settling (fail), with the two windows compared.
 std::string NotSettledDetail(const CrossCheck& c) {
-  const std::string windows = " (largest " + Num(c.last_window_worst_ratio, 1) +
-                              "x its tolerance over t >= " + Num(c.window_from_s, 0) + " s, " +
-                              Num(c.previous_window_worst_ratio, 1) + "x over the " +
+  const std::string windows = " (largest " + FormatNumber(c.last_window_worst_ratio, 1) +
+                              "x its tolerance over t >= " + FormatNumber(c.window_from_s, 0) + " s, " +
+                              FormatNumber(c.previous_window_worst_ratio, 1) + "x over the " +
                               FormatNumber(c.window_length_s, 0) + " s before)";
   if (c.status == CrossCheckStatus::kTooShort)
     return "run too short to settle: " + c.worst_quantity + " still converging" + windows;
@@ -186,7 +181,7 @@ std::string CrossCheckDetail(const CrossCheck& c, const sim::SimulationResult& r
   switch (c.finding) {
     case CrossCheckFinding::kRunStopped:
       return "run stopped (" + std::string(sim::ToString(result.status)) + " at t = " +
-             Num(result.t_stopped_s, 2) + " s): not checked";
+             FormatNumber(result.t_stopped_s, 2) + " s): not checked";
     case CrossCheckFinding::kTargetNotSolved:
       return "steady state not solved (" + target.status + "): not checked";
     case CrossCheckFinding::kTooFewSamples: return "fewer than three samples: not checked";
@@ -558,8 +553,8 @@ std::string FigureSummary(const PreparedFigure& f, const RunsReport& rr, std::si
   return std::to_string(runs) + " runs, " + std::to_string(rr.passed) + "/" +
          std::to_string(rr.checked) + " cross-checks pass" +
          (rr.failed_runs ? ", " + std::to_string(rr.failed_runs) + " runs failed" : "") +
-         "; eta_crit consistent " + Num(f.eta_crit_consistent.value, 4) + ", as printed " +
-         Num(f.eta_crit_as_printed.value, 4) +
+         "; eta_crit consistent " + FormatNumber(f.eta_crit_consistent.value, 4) + ", as printed " +
+         FormatNumber(f.eta_crit_as_printed.value, 4) +
          (f.published_eta_crit ? " (published " + f.published_eta_crit_text + ")" : "");
 }
 

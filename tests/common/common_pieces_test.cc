@@ -80,6 +80,8 @@ TEST(Units, ConstantsAreTheirDefinitions) {
   EXPECT_NEAR(units::kRadToDeg * units::kDegToRad, 1.0, 1e-15);
   EXPECT_NEAR(0.3048 * units::kFeetPerMetre, 1.0, 1e-15);  // the international foot
   EXPECT_NEAR(units::kFeetPerMetre, 3.28083989501, 1e-11);
+  // g0 = 9.80665 m/s^2 in feet, to the models file's three decimals (not another g).
+  EXPECT_NEAR(units::kStandardGravityFtS2, 9.80665 * units::kFeetPerMetre, 5e-4);
 }
 
 TEST(InputError, MessageNamesFileLineKeyAndWhatWasExpected) {

@@ -83,6 +83,13 @@ TEST(FormatNumber, FixedDecimalsInfinitiesAndFailures) {
   EXPECT_EQ(FormatNumber(NAN, 2), "failed");
   EXPECT_EQ(FormatNumber(1e20, 2), "1e+20");  // %.6g beyond 1e15, never 20 digits
   EXPECT_EQ(FormatPercent(2.345), "2.35");
+}
+
+TEST(FormatNumber, NaNTakesTheCallersTextAndNothingElseDoes) {
+  EXPECT_EQ(FormatNumber(NAN, 3, "n/a"), "n/a");  // an ensemble statistic of no members
+  EXPECT_EQ(FormatNumber(0.01749, 4, "n/a"), "0.0175");
+  EXPECT_EQ(FormatNumber(-INFINITY, 1, "n/a"), "-inf");
+  EXPECT_EQ(FormatNumber(1e20, 2, "n/a"), "1e+20");
   EXPECT_EQ(FormatPercent(INFINITY), "inf");
 }
 

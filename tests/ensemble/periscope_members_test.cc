@@ -8,6 +8,7 @@
 #include <string>
 
 #include "models/model_loader.h"
+#include "pipeline/common/units.h"
 #include "pipeline/ensemble/ensemble.h"
 #include "pipeline/ensemble/member_json.h"
 #include "pipeline/periscope/replicates.h"
@@ -188,7 +189,7 @@ TEST(PeriscopeMembers, ApproachMembersScoreTheChaptersOvershootAndTrim) {
   const MemberMetrics& r = m.records[0][0].metrics;
   EXPECT_EQ(r.overshoot_ft, a.overshoot_ft);
   EXPECT_EQ(r.settled, a.no_overshoot);
-  EXPECT_NEAR(r.max_abs_pitch_rad * 180.0 / 3.141592653589793, a.max_theta_deg, 1e-12);
+  EXPECT_NEAR(r.max_abs_pitch_rad * units::kRadToDeg, a.max_theta_deg, 1e-12);
   EXPECT_EQ(r.time_to_reach_s, a.time_to_band_s);
 }
 

@@ -10,12 +10,11 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "models/model_loader.h"
+#include "pipeline/common/units.h"
 #include "pipeline/simulate/metrics.h"
 
 namespace smc::sim {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 SuboffModel Suboff() { return LoadModel(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml"); }
 
@@ -215,7 +214,7 @@ TEST(SimulateRun, HugeDisturbanceReportsPitchPast90Deg) {
   const SimulationResult r = Simulate(p, opt);
   EXPECT_EQ(r.status, RunStatus::kPitchPast90Deg) << r.BriefReport();
   EXPECT_LT(r.t_stopped_s, 5.0);
-  EXPECT_GE(std::abs(r.final_state[kTheta]), 90.0 * kDeg);
+  EXPECT_GE(std::abs(r.final_state[kTheta]), 90.0 * units::kDegToRad);
   ASSERT_GT(r.samples.size(), 0u);
   EXPECT_LE(r.samples.t_s.back(), r.t_stopped_s);
   EXPECT_NE(r.message.find("deg"), std::string::npos);
@@ -352,7 +351,7 @@ TEST(SimulateTable13, AboveCriticalGainSettlesOnTheNonlinearEquilibrium) {
   // Printed row: w -1.3965, theta -7.8518 deg, z -14.6467, delta 0.2208. The printed
   // coefficients are rounded; docs/steady_states.md puts the gap at up to about 3 %.
   EXPECT_NEAR(r.final_state[kW], -1.3965, 0.03 * 1.3965);
-  EXPECT_NEAR(r.final_state[kTheta] / kDeg, -7.8518, 0.03 * 7.8518);
+  EXPECT_NEAR(r.final_state[kTheta] / units::kDegToRad, -7.8518, 0.03 * 7.8518);
   EXPECT_NEAR(r.final_state[kZ], -14.6467, 0.03 * 14.6467);
   EXPECT_NEAR(r.samples.delta_stern_rad.back(), 0.2208, 0.03 * 0.2208);
 }

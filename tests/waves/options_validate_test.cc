@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "pipeline/common/units.h"
 #include "tests/support/thrown_message.h"
 #include "pipeline/waves/sea_spectrum.h"
 #include "pipeline/waves/wave_field.h"
@@ -23,7 +24,7 @@ TEST(SeaState, ValidateNamesTheFieldAndRealiseSeaReportsIt) {
   const SeaState flat{0, 0.0, 7.5};
   const std::string why = "sea state hs_m = 0: the significant height must be finite and > 0";
   EXPECT_EQ(flat.Validate(), why);
-  EXPECT_EQ(ThrownMessage([&] { RealiseSea(flat, RealisationOptions{}, 32.174); }), why);
+  EXPECT_EQ(ThrownMessage([&] { RealiseSea(flat, RealisationOptions{}, units::kStandardGravityFtS2); }), why);
   const SeaState no_period{0, 1.0, NAN};
   EXPECT_EQ(no_period.Validate(),
             "sea state modal_period_s = nan: the modal period must be finite and > 0");
@@ -36,7 +37,7 @@ TEST(RealisationOptions, ValidateNamesTheFieldAndRealiseSeaReportsIt) {
   const std::string why =
       "realisation band [0.5, 0.5] omega_p: need 0 < band_low_over_peak < band_high_over_peak < inf";
   EXPECT_EQ(o.Validate(), why);
-  EXPECT_EQ(ThrownMessage([&] { RealiseSea(SeaStateByNumber(3), o, 32.174); }), why);
+  EXPECT_EQ(ThrownMessage([&] { RealiseSea(SeaStateByNumber(3), o, units::kStandardGravityFtS2); }), why);
   o = RealisationOptions{};
   o.jitter_fraction = 1.5;
   EXPECT_EQ(o.Validate(), "realisation jitter_fraction = 1.5: need 0 <= it <= 1");

@@ -7,10 +7,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "pipeline/common/units.h"
+
 namespace smc::waves {
 namespace {
-
-constexpr double kG = 32.174;
 
 // Integral of S over (0, inf) by the composite Simpson rule in omega on [0.05, 40] rad/s.
 double IntegrateSpectrum(const SeaState& sea) {
@@ -80,12 +80,12 @@ TEST(WavesSpectrum, CumulativeFractionIsTheIntegral) {
 TEST(WavesRealisation, ComponentVarianceIsExactlyHsSquaredOver16) {
   for (int n : {3, 4}) {
     const SeaState sea = SeaStateByNumber(n);
-    const auto comps = RealiseSea(sea, RealisationOptions{}, kG);
+    const auto comps = RealiseSea(sea, RealisationOptions{}, units::kStandardGravityFtS2);
     ASSERT_EQ(comps.size(), 64u);
     const double m0_ft2 = SpectrumVarianceM2(sea) * kFeetPerMetre * kFeetPerMetre;
     EXPECT_NEAR(RealisedVarianceFt2(comps) / m0_ft2, 1.0, 1e-12);
     for (const WaveComponent& c : comps) {
-      EXPECT_DOUBLE_EQ(c.wavenumber_per_ft, c.omega_rad_s * c.omega_rad_s / kG);
+      EXPECT_DOUBLE_EQ(c.wavenumber_per_ft, c.omega_rad_s * c.omega_rad_s / units::kStandardGravityFtS2);
       EXPECT_GE(c.phase_rad, 0.0);
       EXPECT_LT(c.phase_rad, 2.0 * kPi);
     }
@@ -96,7 +96,7 @@ TEST(WavesRealisation, ComponentVarianceIsExactlyHsSquaredOver16) {
 TEST(WavesRealisation, FrequenciesStayInTheCentreOfTheirBins) {
   const SeaState sea = SeaStateByNumber(3);
   const RealisationOptions o;
-  const auto comps = RealiseSea(sea, o, kG);
+  const auto comps = RealiseSea(sea, o, units::kStandardGravityFtS2);
   const double wp = sea.PeakFrequencyRadS();
   const double dw = (o.band_high_over_peak - o.band_low_over_peak) * wp / o.components;
   for (std::size_t i = 0; i < comps.size(); ++i) {
@@ -116,7 +116,7 @@ TEST(WavesRealisation, FrequenciesStayInTheCentreOfTheirBins) {
 TEST(WavesRealisation, SampledElevationVarianceIsHsSquaredOver16) {
   for (int n : {3, 4}) {
     const SeaState sea = SeaStateByNumber(n);
-    const auto comps = RealiseSea(sea, RealisationOptions{}, kG);
+    const auto comps = RealiseSea(sea, RealisationOptions{}, units::kStandardGravityFtS2);
     const double dt = 0.25;
     const int samples = 80000;
     double sum = 0.0, sum2 = 0.0;
@@ -136,10 +136,10 @@ TEST(WavesRealisation, SameSeedSameSeaOtherSeedOtherSea) {
   const SeaState sea = SeaStateByNumber(4);
   RealisationOptions o;
   o.seed = 7;
-  const auto a = RealiseSea(sea, o, kG);
-  const auto b = RealiseSea(sea, o, kG);
+  const auto a = RealiseSea(sea, o, units::kStandardGravityFtS2);
+  const auto b = RealiseSea(sea, o, units::kStandardGravityFtS2);
   o.seed = 8;
-  const auto c = RealiseSea(sea, o, kG);
+  const auto c = RealiseSea(sea, o, units::kStandardGravityFtS2);
   int differing_phases = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].omega_rad_s, b[i].omega_rad_s);
@@ -155,7 +155,7 @@ TEST(WavesRealisation, SameSeedSameSeaOtherSeedOtherSea) {
 TEST(WavesRealisation, PortableUniformMapping) {
   std::mt19937_64 rng(1);
   const double u0 = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-  const auto comps = RealiseSea(SeaStateByNumber(3), RealisationOptions{}, kG);
+  const auto comps = RealiseSea(SeaStateByNumber(3), RealisationOptions{}, units::kStandardGravityFtS2);
   const double wp = SeaStateByNumber(3).PeakFrequencyRadS();
   const double dw = 3.5 * wp / 64;
   EXPECT_DOUBLE_EQ(comps[0].omega_rad_s, 0.5 * wp + (0.5 + 0.8 * (u0 - 0.5)) * dw);
@@ -165,13 +165,13 @@ TEST(WavesRealisation, InvalidOptionsNameTheField) {
   RealisationOptions o;
   o.components = 0;
   try {
-    RealiseSea(SeaStateByNumber(3), o, kG);
+    RealiseSea(SeaStateByNumber(3), o, units::kStandardGravityFtS2);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("components = 0"), std::string::npos) << e.what();
   }
   try {
-    RealiseSea(SeaState{0, -1.0, 8.0}, RealisationOptions{}, kG);
+    RealiseSea(SeaState{0, -1.0, 8.0}, RealisationOptions{}, units::kStandardGravityFtS2);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("hs_m = -1"), std::string::npos) << e.what();

@@ -11,19 +11,18 @@
 #include <vector>
 
 #include "models/model_loader.h"
+#include "pipeline/common/units.h"
 
 namespace smc::waves {
 namespace {
 
 constexpr double kRho = 1.9905;
-constexpr double kG = 32.174;
 constexpr double kU = 10.1269;
-constexpr double kDeg = kPi / 180.0;
 
 SuboffModel Model() { return LoadModel(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml"); }
 
 WaveComponent RegularWave(double omega, double amplitude_ft, double phase) {
-  return WaveComponent{omega, omega * omega / kG, amplitude_ft, phase};
+  return WaveComponent{omega, omega * omega / units::kStandardGravityFtS2, amplitude_ft, phase};
 }
 
 WaveFieldOptions Options(double heading_deg) {
@@ -41,11 +40,11 @@ WaveFieldOptions Options(double heading_deg) {
 TEST(WavesLoads, RegularHeadWaveOnCylinderMatchesClosedForm) {
   const double L = 300.0, R = 17.0, A = kPi * R * R, h = 0.5 * L, z = 55.0;
   const WaveComponent w = RegularWave(0.7, 3.0, 0.4);
-  const WaveField field(HullProfile::Cylinder(L, R), {w}, Options(kHeadSeasDeg), kRho, kG);
+  const WaveField field(HullProfile::Cylinder(L, R), {w}, Options(kHeadSeasDeg), kRho, units::kStandardGravityFtS2);
   const double k = w.wavenumber_per_ft;
   const double C =
       2.0 * kRho * w.omega_rad_s * w.omega_rad_s * w.amplitude_ft * std::exp(-k * z) * A;
-  const double D = 2.0 * kRho * kG * k * k * w.amplitude_ft * w.amplitude_ft;
+  const double D = 2.0 * kRho * units::kStandardGravityFtS2 * k * k * w.amplitude_ft * w.amplitude_ft;
   const double f_env = C * 2.0 / k * std::abs(std::sin(k * h));
   const double m_env = C * 2.0 * std::abs(std::sin(k * h) / (k * k) - h * std::cos(k * h) / k);
   for (double t : {0.0, 1.3, 7.9, 42.0, 555.5}) {
@@ -69,10 +68,10 @@ TEST(WavesLoads, RegularWaveOnPitchedCylinderMatchesClosedForm) {
   const WaveComponent w = RegularWave(0.9, 2.0, 1.1);
   const double k = w.wavenumber_per_ft;
   for (double heading : {kHeadSeasDeg, kBeamSeasDeg, 135.0}) {
-    const WaveField field(HullProfile::Cylinder(L, R), {w}, Options(heading), kRho, kG);
-    const double kx = -k * std::cos(heading * kDeg);
+    const WaveField field(HullProfile::Cylinder(L, R), {w}, Options(heading), kRho, units::kStandardGravityFtS2);
+    const double kx = -k * std::cos(heading * units::kDegToRad);
     for (double theta_deg : {5.0, -12.0}) {
-      const double s = std::sin(theta_deg * kDeg);
+      const double s = std::sin(theta_deg * units::kDegToRad);
       const Cx beta(k * s, kx);
       const Cx i0 = 2.0 * std::sinh(beta * h) / beta;
       const Cx i1 =
@@ -80,15 +79,15 @@ TEST(WavesLoads, RegularWaveOnPitchedCylinderMatchesClosedForm) {
       const double C =
           2.0 * kRho * w.omega_rad_s * w.omega_rad_s * w.amplitude_ft * std::exp(-k * z) * A;
       const double D =
-          2.0 * kRho * kG * k * k * w.amplitude_ft * w.amplitude_ft * std::exp(-2.0 * k * z) * A;
+          2.0 * kRho * units::kStandardGravityFtS2 * k * k * w.amplitude_ft * w.amplitude_ft * std::exp(-2.0 * k * z) * A;
       const double b2 = 2.0 * k * s;
       const double j0 = 2.0 * std::sinh(b2 * h) / b2;
       const double j1 = 2.0 * h * std::cosh(b2 * h) / b2 - 2.0 * std::sinh(b2 * h) / (b2 * b2);
       for (double t : {0.0, 3.7, 101.0}) {
         const Cx rot = std::polar(1.0, (w.omega_rad_s + kx * kU) * t + w.phase_rad);
         const double f = C * (rot * i0).real(), m = -C * (rot * i1).real();
-        for (const WaveLoads& l : {field.Loads(t, z, theta_deg * kDeg),
-                                   field.LoadsByQuadrature(t, z, theta_deg * kDeg)}) {
+        for (const WaveLoads& l : {field.Loads(t, z, theta_deg * units::kDegToRad),
+                                   field.LoadsByQuadrature(t, z, theta_deg * units::kDegToRad)}) {
           EXPECT_NEAR(l.force_down_lb, f, 1e-6 * C * std::abs(i0)) << heading << " " << theta_deg;
           EXPECT_NEAR(l.moment_bow_up_lb_ft, m, 1e-6 * C * std::abs(i1))
               << heading << " " << theta_deg;
@@ -106,7 +105,7 @@ TEST(WavesLoads, RegularWaveOnPitchedCylinderMatchesClosedForm) {
 TEST(WavesLoads, UpwardLoadForwardPitchesBowUp) {
   const HullProfile fwd =
       HullProfile::FromRadius([](double) { return 5.0; }, 0.0, 100.0, {}, "fwd");
-  const WaveField field(fwd, {RegularWave(0.8, 2.0, kPi)}, Options(kBeamSeasDeg), kRho, kG);
+  const WaveField field(fwd, {RegularWave(0.8, 2.0, kPi)}, Options(kBeamSeasDeg), kRho, units::kStandardGravityFtS2);
   const WaveLoads l = field.Loads(0.0, 50.0, 0.0);
   EXPECT_LT(l.force_down_lb, 0.0);
   EXPECT_GT(l.moment_bow_up_lb_ft, 0.0);
@@ -117,10 +116,10 @@ TEST(WavesLoads, UpwardLoadForwardPitchesBowUp) {
 // Beam seas have one phase along the hull, so about the centre of buoyancy the level moment
 // vanishes for a fore-aft symmetric hull (and for any hull, since the origin is the centroid).
 TEST(WavesLoads, BeamSeasGiveNoMomentOnASymmetricHull) {
-  const std::vector<WaveComponent> sea = RealiseSea(SeaStateByNumber(4), RealisationOptions{}, kG);
+  const std::vector<WaveComponent> sea = RealiseSea(SeaStateByNumber(4), RealisationOptions{}, units::kStandardGravityFtS2);
   const HullProfile cyl = HullProfile::Cylinder(295.0, 17.0);
-  const WaveField beam(cyl, sea, Options(kBeamSeasDeg), kRho, kG);
-  const WaveField head(cyl, sea, Options(kHeadSeasDeg), kRho, kG);
+  const WaveField beam(cyl, sea, Options(kBeamSeasDeg), kRho, units::kStandardGravityFtS2);
+  const WaveField head(cyl, sea, Options(kHeadSeasDeg), kRho, units::kStandardGravityFtS2);
   double f_max = 0.0, m_head_max = 0.0, m_beam_max = 0.0;
   for (int i = 0; i < 600; ++i) {
     const WaveLoads b = beam.Loads(0.5 * i, 55.0, 0.0);
@@ -158,8 +157,8 @@ TEST(WavesLoads, TableAgreesWithDirectQuadrature) {
           std::vector<WaveLoads> tab, quad;
           double f_scale = 0.0, m_scale = 0.0;
           for (double t : {0.0, 2.1, 5.3, 17.7, 33.0, 61.2, 123.4, 299.9}) {
-            tab.push_back(field.Loads(t, z, theta_deg * kDeg));
-            quad.push_back(field.LoadsByQuadrature(t, z, theta_deg * kDeg));
+            tab.push_back(field.Loads(t, z, theta_deg * units::kDegToRad));
+            quad.push_back(field.LoadsByQuadrature(t, z, theta_deg * units::kDegToRad));
             f_scale = std::max(f_scale, std::abs(quad.back().force_down_lb));
             m_scale = std::max(m_scale, std::abs(quad.back().moment_bow_up_lb_ft));
           }
@@ -208,7 +207,7 @@ TEST(WavesLoads, FastLoadsEqualTheReferenceSum) {
         for (int i = 0; i < 400; ++i) {
           const double t = 2.5 * i + 0.0137 * (i % 7);
           const double z = 0.75 * (i % 401);
-          const double theta = 34.5 * kDeg * std::sin(0.37 * i);
+          const double theta = 34.5 * units::kDegToRad * std::sin(0.37 * i);
           fast.push_back(field.Loads(t, z, theta));
           ref.push_back(field.LoadsReferenceSum(t, z, theta));
           plain.push_back(libm.Loads(t, z, theta));
@@ -256,9 +255,9 @@ TEST(WavesLoads, LoadsDoNotDependOnTheOrderOfCalls) {
     std::vector<double> theta_deg;
     for (int i = 0; i < 60; ++i) theta_deg.push_back(-30.0 + 1.01 * i);
     std::vector<WaveLoads> a, b(theta_deg.size());
-    for (double th : theta_deg) a.push_back(forward.Loads(7.0, 40.0, th * kDeg));
+    for (double th : theta_deg) a.push_back(forward.Loads(7.0, 40.0, th * units::kDegToRad));
     for (std::size_t i = theta_deg.size(); i-- > 0;)
-      b[i] = backward.Loads(7.0, 40.0, theta_deg[i] * kDeg);
+      b[i] = backward.Loads(7.0, 40.0, theta_deg[i] * units::kDegToRad);
     for (std::size_t i = 0; i < a.size(); ++i) {
       EXPECT_EQ(a[i].force_down_lb, b[i].force_down_lb) << theta_deg[i];
       EXPECT_EQ(a[i].moment_bow_up_lb_ft, b[i].moment_bow_up_lb_ft) << theta_deg[i];
@@ -271,8 +270,8 @@ TEST(WavesLoads, LoadsDoNotDependOnTheOrderOfCalls) {
 TEST(WavesLoads, BeyondTheTableTheLoadsAreTheQuadrature) {
   const WaveField field(Model(), SeaStateByNumber(3), WaveFieldOptions{});
   for (double theta_deg : {36.0, -40.0}) {
-    const WaveLoads a = field.Loads(3.0, 70.0, theta_deg * kDeg);
-    const WaveLoads b = field.LoadsByQuadrature(3.0, 70.0, theta_deg * kDeg);
+    const WaveLoads a = field.Loads(3.0, 70.0, theta_deg * units::kDegToRad);
+    const WaveLoads b = field.LoadsByQuadrature(3.0, 70.0, theta_deg * units::kDegToRad);
     EXPECT_EQ(a.force_down_lb, b.force_down_lb);
     EXPECT_EQ(a.moment_bow_up_lb_ft, b.moment_bow_up_lb_ft);
     EXPECT_EQ(a.suction_up_lb, b.suction_up_lb);
@@ -338,7 +337,7 @@ TEST(WavesLoads, WithPhasesEqualsAFieldBuiltWithThosePhases) {
       o.vectorised_loads = vectorised;
       o.slowly_varying_suction = slowly_varying;
       const WaveField base(model, SeaStateByNumber(3), o);
-      const WaveLoads before = base.Loads(12.0, 50.0, 3.0 * kDeg);
+      const WaveLoads before = base.Loads(12.0, 50.0, 3.0 * units::kDegToRad);
       WaveFieldOptions other = o;
       other.realisation.seed = 12;
       std::vector<double> phases;
@@ -355,14 +354,14 @@ TEST(WavesLoads, WithPhasesEqualsAFieldBuiltWithThosePhases) {
                             model.hull.gravity_ft_s2);
       for (double t : {0.0, 10.0, 250.0})
         for (double th : {-20.0, -2.5, 0.0, 1.7, 14.0}) {
-          const WaveLoads a = shared->Loads(t, 55.0, th * kDeg), b = built.Loads(t, 55.0, th * kDeg);
+          const WaveLoads a = shared->Loads(t, 55.0, th * units::kDegToRad), b = built.Loads(t, 55.0, th * units::kDegToRad);
           EXPECT_EQ(a.force_down_lb, b.force_down_lb) << t << " " << th;
           EXPECT_EQ(a.moment_bow_up_lb_ft, b.moment_bow_up_lb_ft) << t << " " << th;
           EXPECT_EQ(a.suction_up_lb, b.suction_up_lb) << t << " " << th;
           EXPECT_EQ(a.suction_fluctuation_up_lb, b.suction_fluctuation_up_lb) << t << " " << th;
         }
       EXPECT_NE(shared->Loads(10.0, 55.0, 0.0).force_down_lb, base.Loads(10.0, 55.0, 0.0).force_down_lb);
-      const WaveLoads after = base.Loads(12.0, 50.0, 3.0 * kDeg);
+      const WaveLoads after = base.Loads(12.0, 50.0, 3.0 * units::kDegToRad);
       EXPECT_EQ(after.force_down_lb, before.force_down_lb);
       EXPECT_EQ(after.moment_bow_up_lb_ft, before.moment_bow_up_lb_ft);
     }
@@ -420,8 +419,8 @@ TEST(WavesSecondOrder, OneRegularWaveHasNoFluctuation) {
   WaveFieldOptions o = Options(kHeadSeasDeg);
   o.slowly_varying_suction = true;
   const WaveComponent w = RegularWave(0.7, 3.0, 0.4);
-  const WaveField sv(HullProfile::Cylinder(300.0, 17.0), {w}, o, kRho, kG);
-  const WaveField mean(HullProfile::Cylinder(300.0, 17.0), {w}, Options(kHeadSeasDeg), kRho, kG);
+  const WaveField sv(HullProfile::Cylinder(300.0, 17.0), {w}, o, kRho, units::kStandardGravityFtS2);
+  const WaveField mean(HullProfile::Cylinder(300.0, 17.0), {w}, Options(kHeadSeasDeg), kRho, units::kStandardGravityFtS2);
   for (double t : {0.0, 3.3, 70.0}) {
     const WaveLoads a = sv.Loads(t, 55.0, 0.05), b = mean.Loads(t, 55.0, 0.05);
     EXPECT_NEAR(a.suction_fluctuation_up_lb, 0.0, 1e-9 * b.suction_up_lb);
@@ -441,7 +440,7 @@ TEST(WavesSecondOrder, TwoBeamWavesOnACylinderMatchTheClosedForm) {
   o.slowly_varying_suction = true;
   const double L = 300.0, R = 17.0, A = kPi * R * R, z = 55.0;
   const WaveComponent w1 = RegularWave(0.70, 2.0, 0.3), w2 = RegularWave(0.78, 1.5, 2.1);
-  const WaveField field(HullProfile::Cylinder(L, R), {w1, w2}, o, kRho, kG);
+  const WaveField field(HullProfile::Cylinder(L, R), {w1, w2}, o, kRho, units::kStandardGravityFtS2);
   const double k1 = w1.wavenumber_per_ft, k2 = w2.wavenumber_per_ft;
   const double amp = 2.0 * kRho * A * L * (k1 + k2) * w1.omega_rad_s * w2.omega_rad_s *
                      w1.amplitude_ft * w2.amplitude_ft * std::exp(-(k1 + k2) * z);
@@ -493,7 +492,7 @@ TEST(WavesLoads, InvalidOptionsNameTheField) {
   }
   try {
     WaveField(HullProfile::Cylinder(10.0, 1.0), {RegularWave(1.0, 1.0, 0.0)}, WaveFieldOptions{},
-              kRho, kG);
+              kRho, units::kStandardGravityFtS2);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("speed_ft_s must be set"), std::string::npos) << e.what();
