@@ -162,7 +162,7 @@ void WaveField::Build(const BuildProgress& progress) {
   }
   const std::size_t blocks = (static_cast<std::size_t>(s_points_) + kRowsPerBlock - 1) / kRowsPerBlock;
   table_ = std::make_shared<Table>();
-  table_->values.reset(new double[static_cast<std::size_t>(s_points_) * kTableFields * n]);
+  table_->values.reset(new double[static_cast<std::size_t>(s_points_) * table::kFields * n]);
   table_->built.reset(new std::once_flag[blocks]);
 }
 
@@ -176,62 +176,47 @@ void WaveField::Exp(const double* arg, double* out, std::size_t n) const {
 }
 
 // Rows [16 b, 16 b + 16): I_0, I_1, I_2 and J_0, J_1, J_2 of every component by the hull
-// quadrature, node by node, each component's sum in node order (the loop over components
-// vectorises). exp(k s_m x_j) by recurrence in m (one multiply), exact at the block's first row.
+// quadrature, node by node, each component's sum in node order (table::AccumulateNode, the
+// loop over components vectorised). exp(k s_m x_j) by recurrence in m (one multiply by the
+// ratio exp(k h_s x_j), the same for every block: Ratios), exact at the block's first row.
 void WaveField::BuildBlock(std::size_t b) const {
   const std::vector<double>& x = hull_.nodes_ft();
   const std::vector<double>& wa = hull_.area_weights_ft3();
   const std::size_t n = constants_.size();
   const int first = static_cast<int>(b * kRowsPerBlock);
   const int end = std::min(s_points_, first + static_cast<int>(kRowsPerBlock));
-  double* block = &table_->values[static_cast<std::size_t>(first) * kTableFields * n];
-  std::fill(block, block + static_cast<std::size_t>(end - first) * kTableFields * n, 0.0);
-  std::vector<double> grow(n), ratio(n), arg(n);
+  double* block = &table_->values[static_cast<std::size_t>(first) * table::kFields * n];
+  std::fill(block, block + static_cast<std::size_t>(end - first) * table::kFields * n, 0.0);
+  const double* ratio = Ratios();
+  std::vector<double> grow(n), arg(n);
   const double s_first = s_min_ + first * s_step_;
   // Node by node (its exp, cos and sin stay in cache), every row of the block.
   for (std::size_t j = 0; j < x.size(); ++j) {
-    for (std::size_t i = 0; i < n; ++i) arg[i] = k_[i] * s_step_ * x[j];
-    Exp(arg.data(), ratio.data(), n);
     for (std::size_t i = 0; i < n; ++i) arg[i] = k_[i] * s_first * x[j];
     Exp(arg.data(), grow.data(), n);
-    const double* cs = &node_cos_[j * n];
-    const double* sn = &node_sin_[j * n];
-    const double xj = x[j], wj = wa[j];
-    for (int m = first; m < end; ++m) {
-      if (m > first) {
-        for (std::size_t i = 0; i < n; ++i) grow[i] *= ratio[i];
-      }
-      double* row = &table_->values[static_cast<std::size_t>(m) * kTableFields * n];
-      double* i0_re = row + kI0Re * n;
-      double* i0_im = row + kI0Im * n;
-      double* i1_re = row + kI1Re * n;
-      double* i1_im = row + kI1Im * n;
-      double* i2_re = row + kI2Re * n;
-      double* i2_im = row + kI2Im * n;
-      double* j0 = row + kJ0 * n;
-      double* j1 = row + kJ1 * n;
-      double* j2 = row + kJ2 * n;
-      const double* g = grow.data();
-      for (std::size_t i = 0; i < n; ++i) {
-        const double w0 = wj * g[i], w1 = w0 * xj, w2 = w1 * xj;
-        i0_re[i] += w0 * cs[i];
-        i0_im[i] += w0 * sn[i];
-        i1_re[i] += w1 * cs[i];
-        i1_im[i] += w1 * sn[i];
-        i2_re[i] += w2 * cs[i];
-        i2_im[i] += w2 * sn[i];
-        j0[i] += w0 * g[i];
-        j1[i] += w1 * g[i];
-        j2[i] += w2 * g[i];
-      }
-    }
+    const table::NodeTerms node{&node_cos_[j * n], &node_sin_[j * n], &ratio[j * n], x[j], wa[j]};
+    table::AccumulateNode(node, grow.data(), block, end - first, n);
   }
+}
+
+const double* WaveField::Ratios() const {
+  std::call_once(table_->ratio_built, [this] {
+    const std::vector<double>& x = hull_.nodes_ft();
+    const std::size_t n = constants_.size();
+    std::vector<double> arg(n);
+    table_->ratio.reset(new double[x.size() * n]);
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      for (std::size_t i = 0; i < n; ++i) arg[i] = k_[i] * s_step_ * x[j];
+      Exp(arg.data(), &table_->ratio[j * n], n);
+    }
+  });
+  return table_->ratio.get();
 }
 
 const double* WaveField::Row(int m) const {
   const std::size_t b = static_cast<std::size_t>(m) / kRowsPerBlock;
   std::call_once(table_->built[b], [this, b] { BuildBlock(b); });
-  return &table_->values[static_cast<std::size_t>(m) * kTableFields * constants_.size()];
+  return &table_->values[static_cast<std::size_t>(m) * table::kFields * constants_.size()];
 }
 
 std::shared_ptr<const WaveField> WaveField::WithPhases(const std::vector<double>& phases_rad) const {
@@ -261,6 +246,7 @@ bool WaveField::Interpolate(double s, Interpolation* at) const {
   at->h11 = (r3 - r2) * s_step_;
   at->a = Row(m);
   at->b = Row(m + 1);
+  at->n = constants_.size();
   return true;
 }
 
@@ -273,56 +259,11 @@ WaveLoads WaveField::LoadsVectorised(double t_s, double depth_ft, double theta_r
   const double s = std::sin(theta_rad);
   Interpolation at;
   if (!Interpolate(s, &at)) return LoadsByQuadrature(t_s, depth_ft, theta_rad);
-  const std::size_t n = constants_.size();
-  // Components in chunks of kChunk: per-component terms as arrays (vectorised), then summed in
-  // component order.
-  constexpr std::size_t kChunk = 32;
-  double d0[kChunk], d1[kChunk], arg[kChunk], decay[kChunk], chi[kChunk], sn[kChunk], cs[kChunk];
-  double f_term[kChunk], m_term[kChunk], s_term[kChunk], sm_term[kChunk];
-  double force = 0.0, moment = 0.0, suction = 0.0, suction_moment = 0.0;
-  for (std::size_t base = 0; base < n; base += kChunk) {
-    const std::size_t len = std::min(kChunk, n - base);
-    const double* k = &k_[base];
-    for (std::size_t i = 0; i < len; ++i) {
-      arg[i] = -k[i] * depth_ft;
-      chi[i] = encounter_[base + i] * t_s + phase_[base + i];
-    }
-    ExpArray(arg, decay, len);
-    SinCosArray(chi, sn, cs, len);
-    const double* a = at.a + base;
-    const double* b = at.b + base;
-    for (std::size_t i = 0; i < len; ++i) {
-      d0[i] = k[i] * at.h10;  // slope weights for I (2k for J)
-      d1[i] = k[i] * at.h11;
-    }
-    for (std::size_t i = 0; i < len; ++i) {
-      const double i0_re = at.h00 * a[kI0Re * n + i] + at.h01 * b[kI0Re * n + i] +
-                           d0[i] * a[kI1Re * n + i] + d1[i] * b[kI1Re * n + i];
-      const double i0_im = at.h00 * a[kI0Im * n + i] + at.h01 * b[kI0Im * n + i] +
-                           d0[i] * a[kI1Im * n + i] + d1[i] * b[kI1Im * n + i];
-      const double i1_re = at.h00 * a[kI1Re * n + i] + at.h01 * b[kI1Re * n + i] +
-                           d0[i] * a[kI2Re * n + i] + d1[i] * b[kI2Re * n + i];
-      const double i1_im = at.h00 * a[kI1Im * n + i] + at.h01 * b[kI1Im * n + i] +
-                           d0[i] * a[kI2Im * n + i] + d1[i] * b[kI2Im * n + i];
-      const double j0 = at.h00 * a[kJ0 * n + i] + at.h01 * b[kJ0 * n + i] +
-                        2.0 * (d0[i] * a[kJ1 * n + i] + d1[i] * b[kJ1 * n + i]);
-      const double j1 = at.h00 * a[kJ1 * n + i] + at.h01 * b[kJ1 * n + i] +
-                        2.0 * (d0[i] * a[kJ2 * n + i] + d1[i] * b[kJ2 * n + i]);
-      const double amp = first_order_[base + i] * decay[i];
-      f_term[i] = amp * (cs[i] * i0_re - sn[i] * i0_im);
-      m_term[i] = amp * (cs[i] * i1_re - sn[i] * i1_im);
-      const double amp2 = suction_[base + i] * decay[i] * decay[i];
-      s_term[i] = amp2 * j0;
-      sm_term[i] = amp2 * j1;
-    }
-    for (std::size_t i = 0; i < len; ++i) {
-      force += f_term[i];
-      moment -= m_term[i];
-      suction += s_term[i];
-      suction_moment += sm_term[i];
-    }
-  }
-  WaveLoads out{force, moment, suction, suction_moment};
+  const table::LoadSums sum = table::VectorisedLoadSums(
+      at, {k_.data(), encounter_.data(), phase_.data(), first_order_.data(), suction_.data()}, t_s,
+      depth_ft);
+  WaveLoads out{sum.force_down_lb, sum.moment_bow_up_lb_ft, sum.suction_up_lb,
+                sum.suction_moment_bow_up_lb_ft};
   if (options_.slowly_varying_suction) AddFluctuation(t_s, depth_ft, s, &out);
   return out;
 }
@@ -332,32 +273,27 @@ WaveLoads WaveField::LoadsReferenceSum(double t_s, double depth_ft, double theta
   Interpolation at;
   if (!Interpolate(s, &at)) return LoadsByQuadrature(t_s, depth_ft, theta_rad);
   const std::size_t n = constants_.size();
-  const double *a = at.a, *b = at.b;
+  // The interpolated integrals of a chunk of components as arrays (vectorised: the same
+  // arithmetic as one component at a time), then each component's libm exp, cos and sin and
+  // its terms, summed in component order.
+  constexpr std::size_t kChunk = 32;
+  double i0_re[kChunk], i0_im[kChunk], i1_re[kChunk], i1_im[kChunk], j0[kChunk], j1[kChunk];
   double force = 0.0, moment = 0.0, suction = 0.0, suction_moment = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Component& c = constants_[i];
-    const double d0 = c.k * at.h10, d1 = c.k * at.h11;  // slope weights for I (2k for J)
-    const double i0_re = at.h00 * a[kI0Re * n + i] + at.h01 * b[kI0Re * n + i] +
-                         d0 * a[kI1Re * n + i] + d1 * b[kI1Re * n + i];
-    const double i0_im = at.h00 * a[kI0Im * n + i] + at.h01 * b[kI0Im * n + i] +
-                         d0 * a[kI1Im * n + i] + d1 * b[kI1Im * n + i];
-    const double i1_re = at.h00 * a[kI1Re * n + i] + at.h01 * b[kI1Re * n + i] +
-                         d0 * a[kI2Re * n + i] + d1 * b[kI2Re * n + i];
-    const double i1_im = at.h00 * a[kI1Im * n + i] + at.h01 * b[kI1Im * n + i] +
-                         d0 * a[kI2Im * n + i] + d1 * b[kI2Im * n + i];
-    const double j0 = at.h00 * a[kJ0 * n + i] + at.h01 * b[kJ0 * n + i] +
-                      2.0 * (d0 * a[kJ1 * n + i] + d1 * b[kJ1 * n + i]);
-    const double j1 = at.h00 * a[kJ1 * n + i] + at.h01 * b[kJ1 * n + i] +
-                      2.0 * (d0 * a[kJ2 * n + i] + d1 * b[kJ2 * n + i]);
-    const double decay = std::exp(-c.k * depth_ft);
-    const double chi = c.encounter_rad_s * t_s + c.phase_rad;
-    const double cs = std::cos(chi), sn = std::sin(chi);
-    const double amp = c.first_order * decay;
-    force += amp * (cs * i0_re - sn * i0_im);
-    moment -= amp * (cs * i1_re - sn * i1_im);
-    const double amp2 = c.suction * decay * decay;
-    suction += amp2 * j0;
-    suction_moment += amp2 * j1;
+  for (std::size_t base = 0; base < n; base += kChunk) {
+    const std::size_t len = std::min(kChunk, n - base);
+    table::Interpolate(at, k_.data(), base, len, {i0_re, i0_im, i1_re, i1_im, j0, j1});
+    for (std::size_t l = 0; l < len; ++l) {
+      const Component& c = constants_[base + l];
+      const double decay = std::exp(-c.k * depth_ft);
+      const double chi = c.encounter_rad_s * t_s + c.phase_rad;
+      const double cs = std::cos(chi), sn = std::sin(chi);
+      const double amp = c.first_order * decay;
+      force += amp * (cs * i0_re[l] - sn * i0_im[l]);
+      moment -= amp * (cs * i1_re[l] - sn * i1_im[l]);
+      const double amp2 = c.suction * decay * decay;
+      suction += amp2 * j0[l];
+      suction_moment += amp2 * j1[l];
+    }
   }
   WaveLoads out{force, moment, suction, suction_moment};
   if (options_.slowly_varying_suction) AddFluctuation(t_s, depth_ft, s, &out);

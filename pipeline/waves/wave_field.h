@@ -82,6 +82,7 @@
 #include "models/suboff_model.h"
 #include "pipeline/waves/hull_profile.h"
 #include "pipeline/waves/sea_spectrum.h"
+#include "pipeline/waves/table_kernels.h"
 
 namespace smc::waves {
 
@@ -190,13 +191,8 @@ class WaveField {
   struct Station {  // uniform second-order station: x, Simpson weight times A(x)
     double x_ft, weight_ft3;
   };
-  // Table fields, stored [row][field][component] (structure of arrays per row).
-  enum TableField { kI0Re, kI0Im, kI1Re, kI1Im, kI2Re, kI2Im, kJ0, kJ1, kJ2, kTableFields };
-  struct Interpolation {  // where s falls: rows m, m + 1 and the Hermite weights
-    const double* a;      // row m
-    const double* b;      // row m + 1
-    double h00, h01, h10, h11;
-  };
+  // Table rows are stored [row][field][component] (table_kernels.h table::Field).
+  using Interpolation = table::Hermite;  // where s falls: rows m, m + 1 and the weights
 
   void Build(const BuildProgress& progress);
   // false when s lies beyond the table (the caller uses the quadrature).
@@ -204,6 +200,7 @@ class WaveField {
   static constexpr std::size_t kRowsPerBlock = 16;  // rows built together (one exact exp)
   const double* Row(int m) const;  // its block built on first use
   void BuildBlock(std::size_t b) const;
+  const double* Ratios() const;  // table_->ratio, made on first use
   void Exp(const double* arg, double* out, std::size_t n) const;
   WaveLoads LoadsVectorised(double t_s, double depth_ft, double theta_rad) const;
 
@@ -222,6 +219,9 @@ class WaveField {
   struct Table {                          // shared by the fields of WithPhases
     std::unique_ptr<double[]> values;      // [row][field][component], rows filled lazily
     std::unique_ptr<std::once_flag[]> built;  // one per block of kRowsPerBlock rows
+    // exp(k_i h_s x_j), [node][component]: the recurrence ratio of every block, made once.
+    std::unique_ptr<double[]> ratio;
+    std::once_flag ratio_built;
   };
   std::shared_ptr<Table> table_;
   // exp(i kx_i x_j) at the hull's quadrature nodes, [node][component].
