@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 
@@ -57,18 +58,25 @@ void ProgressBoard::Print(const std::string& text) {
 }
 
 TaskProgress::TaskProgress(ProgressBoard& board, std::string label, std::size_t total,
-                           std::string unit, double quiet_s)
+                           std::string unit, double quiet_s, bool time_left)
     : board_(board),
       label_(std::move(label)),
       unit_(std::move(unit)),
       total_(total),
       quiet_s_(quiet_s),
+      time_left_(time_left),
       start_(std::chrono::steady_clock::now()) {}
 
 std::string TaskProgress::Text(std::size_t done) const {
   const int percent = total_ > 0 ? static_cast<int>(100.0 * double(done) / double(total_)) : 100;
-  return label_ + ": " + std::to_string(done) + "/" + std::to_string(total_) + " " + unit_ + " (" +
-         std::to_string(percent) + " %)";
+  std::string text = label_ + ": " + std::to_string(done) + "/" + std::to_string(total_) + " " +
+                     unit_ + " (" + std::to_string(percent) + " %)";
+  if (time_left_ && done > 0 && done <= total_) {
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start_;
+    const double left_s = elapsed.count() / double(done) * double(total_ - done);
+    text += ", about " + std::to_string(static_cast<long long>(std::lround(left_s))) + " s left";
+  }
+  return text;
 }
 
 void TaskProgress::Step(std::size_t done) {

@@ -42,10 +42,11 @@ class ProgressBoard {
 // Then, on a terminal, a live line "label: done/total unit (p %)"; on anything else one
 // permanent line per milestone: each quarter of the steps (25, 50, 75 %) and the end.
 // Step() may be called as often as wanted (it is cheap; redraws are throttled by the board).
+// With time_left, each text ends with the estimate ", about N s left" (elapsed / done x left).
 class TaskProgress {
  public:
   TaskProgress(ProgressBoard& board, std::string label, std::size_t total, std::string unit,
-               double quiet_s = 1.0);
+               double quiet_s = 1.0, bool time_left = false);
   void Step(std::size_t done);
   // The end: when anything was shown, one permanent line "label: `summary`".
   void Finish(const std::string& summary);
@@ -57,6 +58,7 @@ class TaskProgress {
   std::string label_, unit_;
   std::size_t total_;
   double quiet_s_;
+  bool time_left_;
   std::chrono::steady_clock::time_point start_;
   bool shown_ = false;
   int quarters_printed_ = 0;  // non-terminal milestones written

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "pipeline/common/progress.h"
 #include "pipeline/common/units.h"
 #include "pipeline/compare/cells.h"
 #include "pipeline/ensemble/aggregate.h"
@@ -598,8 +599,15 @@ JobOutput RunEnsemble(const scenario::Scenario& s, const scenario::EnsembleSpec&
     return out;
   }
   ensemble::WorkerCpu cpu;  // the members' own CPU time (reproduce runs two reports at once)
+  // Members done and the time left on stderr (a live line on a terminal, else the quarters).
+  TaskProgress progress(ProgressBoard::For(stderr), s.name, spec.plan.members, "members", 1.0, true);
+  std::size_t done = 0;
   const auto members = ensemble::RunMembers(e, 0, spec.plan.members, DefaultEnsembleThreads(),
-                                            [&cpu](const ensemble::MemberResult&) { cpu.Mark(); });
+                                            [&](const ensemble::MemberResult&) {
+                                              cpu.Mark();
+                                              progress.Step(++done);
+                                            });
+  progress.Finish(std::to_string(done) + " members run");
   JobOutput out = AssembleEnsembleReport(s, spec, e, members);
   AddEnsembleSpeed(out, spec.plan.members, RunsPerMember(e), cpu.TotalSeconds(), cpu.Threads());
   return out;

@@ -40,8 +40,18 @@ std::uint64_t RunsPerMember(const ensemble::PreparedEnsemble& e);  // cases x de
 // (per rank: FILE.rank-r-of-K). Resuming skips the members already there; rerun_failed
 // re-runs those with a numerical failure. Progress and the time left go to stderr.
 // Returns the exit status; bad input is an InputError (exit 2 in main).
+// The declared speed choices of a periscope ensemble (scenario keys ensemble.periscope.
+// wave_loads and sea_redraw) from the command line (--wave-loads libm|vectorised, --sea-redraw
+// realisation|phases), overriding the scenario's; "" keeps it. The resolved scenario (and so
+// the shard fingerprint) holds the values used, the provenance `command_line_overrides` says
+// which came from the command line. A bad value, or either flag on a stern-plane ensemble, is
+// an InputError naming the flag.
+struct SpeedOverrides {
+  std::string wave_loads, sea_redraw;
+};
 struct EnsembleCommand {
   std::string scenario_file, out_dir, shard, checkpoint;
+  SpeedOverrides speed;
   int threads = 0;
   long long members = 0;
   bool mpi = false, rerun_failed = false, quiet = false;
@@ -49,7 +59,8 @@ struct EnsembleCommand {
 int RunEnsembleCommand(const EnsembleCommand& command);
 
 // `smc_repro merge`: the report from shard files (any order, every member exactly once).
+// `speed`: the overrides the shards were run with (their fingerprint includes them).
 int MergeEnsembleCommand(const std::string& scenario_file, const std::vector<std::string>& shard_files,
-                         const std::string& out_dir);
+                         const std::string& out_dir, const SpeedOverrides& speed = {});
 
 }  // namespace smc::runner

@@ -26,13 +26,49 @@ using ensemble::MemberResult;
 struct Loaded {
   scenario::Scenario s;
   scenario::EnsembleSpec spec;
+  nlohmann::json overrides = nlohmann::json::object();  // flag -> value (SpeedOverrides)
 };
 
-Loaded Load(const std::string& file, long long members_override) {
+// One override: its value checked against `allowed` (the first meaning false), written into
+// the resolved scenario, the flag recorded in `overrides`. Returns the choice (index 1 true).
+bool Override(const std::string& file, const char* flag, const char* key, const std::string& value,
+              const char* expected, const std::vector<std::string>& allowed, bool current,
+              nlohmann::json& periscope_json, nlohmann::json& overrides) {
+  if (value.empty()) return current;
+  if (std::find(allowed.begin(), allowed.end(), value) == allowed.end())
+    throw InputError("command line", flag, 0, "expected " + std::string(expected) + " (got '" + value + "')");
+  if (periscope_json.is_null())
+    throw InputError(file, flag, 0,
+                     "expected a periscope ensemble (ensemble.periscope): stern-plane members have no wave loads");
+  periscope_json[key] = value;
+  overrides[flag] = value;
+  return value == allowed[1];
+}
+
+// --wave-loads / --sea-redraw into the setup and the resolved scenario (ensemble_job.h).
+void ApplySpeedOverrides(Loaded& l, const SpeedOverrides& o, nlohmann::json& resolved,
+                         nlohmann::json& overrides) {
+  nlohmann::json& pj = resolved["ensemble"]["periscope"];
+  ensemble::PeriscopeSetup& setup = l.spec.periscope.setup;
+  setup.vectorised_loads = Override(l.s.file, "--wave-loads", "wave_loads", o.wave_loads,
+                                    "libm or vectorised", {"libm", "vectorised"},
+                                    setup.vectorised_loads, pj, overrides);
+  setup.phases_only = Override(l.s.file, "--sea-redraw", "sea_redraw", o.sea_redraw,
+                               "realisation or phases", {"realisation", "phases"},
+                               setup.phases_only, pj, overrides);
+  if (pj.is_null()) resolved["ensemble"].erase("periscope");
+  if (setup.phases_only && !setup.sea_per_member)
+    throw InputError(l.s.file, "--sea-redraw", 0,
+                     "expected realisation when sea_per_member is false (phases are redrawn per member)");
+}
+
+Loaded Load(const std::string& file, long long members_override, const SpeedOverrides& speed = {}) {
   Loaded l{scenario::LoadScenario(file), {}};
   if (l.s.kind() != scenario::Kind::kEnsemble)
     throw InputError(file, "kind", 0, "kind ensemble for `smc_repro ensemble` / `merge`");
   l.spec = l.s.Spec<scenario::EnsembleSpec>();
+  nlohmann::json resolved = l.s.resolved();
+  ApplySpeedOverrides(l, speed, resolved, l.overrides);
   periscope::Session session;  // this command's (one scenario)
   ResolvePeriscopeEnsemble(l.s, l.spec, session);
   if (members_override < 0) throw InputError(file, "--members", 0, "a positive member count");
@@ -45,7 +81,6 @@ Loaded Load(const std::string& file, long long members_override) {
   }
   // An integer in every path (YAML numbers are read as doubles): the fingerprint of the
   // resolved scenario must not depend on whether the count was overridden.
-  nlohmann::json resolved = l.s.resolved();
   resolved["ensemble"]["members"] = l.spec.plan.members;
   l.s.resolved_json = std::make_shared<const nlohmann::json>(std::move(resolved));
   return l;
@@ -113,11 +148,13 @@ std::vector<MemberResult> RunRange(const ensemble::PreparedEnsemble& e, ensemble
 }
 
 // Adds table.md's header and result.json (scenario, provenance, execution) as RunJob does.
-void Finish(const scenario::Scenario& s, JobOutput& out, report::Provenance prov,
+void Finish(const Loaded& l, JobOutput& out, report::Provenance prov,
             double wall_s, double cpu_s, std::uint64_t members_run, int workers,
             std::uint64_t runs_per_member) {
+  const scenario::Scenario& s = l.s;
   prov.wall_time_s = wall_s;
   prov.process_time_s = cpu_s;
+  if (!l.overrides.empty()) out.provenance["command_line_overrides"] = l.overrides;
   nlohmann::json result = out.result;
   result["scenario"] = s.resolved();
   AddEnsembleSpeed(out, members_run, runs_per_member, cpu_s, workers);
@@ -136,7 +173,7 @@ int RunEnsembleCommand(const EnsembleCommand& c) {
   const report::Provenance prov = report::CollectProvenance();
   const auto wall0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
-  Loaded l = Load(c.scenario_file, c.members);
+  Loaded l = Load(c.scenario_file, c.members, c.speed);
   const int threads = c.threads > 0 ? c.threads : DefaultEnsembleThreads();
   std::uint64_t shard = 0, shards = 1;
   if (!c.shard.empty()) {
@@ -188,7 +225,7 @@ int RunEnsembleCommand(const EnsembleCommand& c) {
     if (ctx.rank == 0) {
       JobOutput out = AssembleEnsembleReport(l.s, l.spec, e, all);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-      Finish(l.s, out, prov, wall, double(std::clock() - cpu0) / CLOCKS_PER_SEC,
+      Finish(l, out, prov, wall, double(std::clock() - cpu0) / CLOCKS_PER_SEC,
              range.last - range.first, threads * int(shards), RunsPerMember(e));
       out.files.Commit(out_dir);
       std::cout << l.s.name << ": " << out.summary << "\nreport: " << out_dir << "/table.md\n";
@@ -203,7 +240,7 @@ int RunEnsembleCommand(const EnsembleCommand& c) {
 }
 
 int MergeEnsembleCommand(const std::string& scenario_file, const std::vector<std::string>& files,
-                         const std::string& out_dir_in) {
+                         const std::string& out_dir_in, const SpeedOverrides& speed) {
   const report::Provenance prov = report::CollectProvenance();
   const auto wall0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
@@ -216,12 +253,13 @@ int MergeEnsembleCommand(const std::string& scenario_file, const std::vector<std
     }
   }
   if (shards.empty()) throw InputError(scenario_file, "--shards", 0, "at least one shard file");
-  Loaded l = Load(scenario_file, static_cast<long long>(shards[0].header.members));
+  Loaded l = Load(scenario_file, static_cast<long long>(shards[0].header.members), speed);
   const std::string fp = ensemble::Fingerprint(l.s.resolved().dump());
   if (shards[0].header.fingerprint != fp)
     throw InputError(files[0], "--shards", 0,
                      "shards of this scenario as it is now (fingerprint " + fp + ", the shard has " +
-                         shards[0].header.fingerprint + ": the scenario changed since)");
+                         shards[0].header.fingerprint +
+                         ": the scenario, or the --wave-loads / --sea-redraw given, changed since)");
   std::vector<MemberResult> all;
   try {
     all = ensemble::MergeMembers(shards);
@@ -232,7 +270,7 @@ int MergeEnsembleCommand(const std::string& scenario_file, const std::vector<std
   if (!e.ok()) throw InputError(scenario_file, "ensemble", 0, "designs that prepare: " + e.Failures());
   const std::string out_dir = out_dir_in.empty() ? (fs::path("reports") / l.s.name).string() : out_dir_in;
   JobOutput out = AssembleEnsembleReport(l.s, l.spec, e, all);
-  Finish(l.s, out, prov, std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(),
+  Finish(l, out, prov, std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(),
          double(std::clock() - cpu0) / CLOCKS_PER_SEC, 0, 1, RunsPerMember(e));
   out.files.Commit(out_dir);
   std::cout << l.s.name << ": merged " << files.size() << " shards, " << out.summary

@@ -4,6 +4,7 @@
 //   smc_repro check --scenario FILE        (parse only)
 //   smc_repro diff OLD NEW                 (report trees cell by cell; pipeline/diff/)
 //   smc_repro ensemble --scenario F [--threads N] [--shard i/n] [--members N]   (or under mpirun)
+//                      [--wave-loads libm|vectorised] [--sea-redraw realisation|phases]
 //   smc_repro merge --scenario F --out DIR shard-*.jsonl
 //   smc_repro replicates --scenarios DIR --shard i/n --out SHARDS   (or under mpirun)
 //   smc_repro merge --scenarios DIR --out REPORTS SHARDS/replicates-shard-*.jsonl
@@ -148,12 +149,17 @@ int main(int argc, char** argv) {
   ensemble->add_flag("--mpi", ens.mpi, "split members over MPI ranks (implied under mpirun / srun)");
   ensemble->add_flag("--rerun-failed", ens.rerun_failed, "re-run checkpointed members that failed");
   ensemble->add_flag("--quiet", ens.quiet, "no progress lines");
+  ensemble->add_option("--wave-loads", ens.speed.wave_loads, "libm | vectorised: overrides the scenario's wave_loads");
+  ensemble->add_option("--sea-redraw", ens.speed.sea_redraw, "realisation | phases: overrides the scenario's sea_redraw");
   std::vector<std::string> shard_files;
   auto* merge = app.add_subcommand("merge", "join ensemble shard files into the report");
   std::string merge_scenarios;
   merge->add_option("--scenario", scenario_file, "the ensemble scenario of the shards");
   merge->add_option("--scenarios", merge_scenarios, "or: the folder of the replicate shards' scenarios");
   merge->add_option("--out", out_dir, "report folder (default reports/<name>)");
+  runner::SpeedOverrides merge_speed;
+  merge->add_option("--wave-loads", merge_speed.wave_loads, "the --wave-loads the shards ran with");
+  merge->add_option("--sea-redraw", merge_speed.sea_redraw, "the --sea-redraw the shards ran with");
   merge->add_option("shards", shard_files, "shard files (shard-i-of-n.jsonl, replicates-shard-i-of-n.jsonl)")->required();
   runner::ReplicateShardCommand rep;  // replicate searches of Tables 15-17 (replicate_shard_job.h)
   auto* replicates = app.add_subcommand("replicates", "run the replicate searches of a scenario folder (--shard i/n, mpirun)");
@@ -179,7 +185,7 @@ int main(int argc, char** argv) {
       throw InputError("command line", "--scenario", 0, "--scenario FILE (ensemble shards) or --scenarios DIR (replicate shards)");
     if (diff_command.Chosen()) return diff_command.Run(std::cout);
     if (*ensemble) return runner::RunEnsembleCommand(ens);
-    if (*merge) return runner::MergeEnsembleCommand(scenario_file, shard_files, out_dir);
+    if (*merge) return runner::MergeEnsembleCommand(scenario_file, shard_files, out_dir, merge_speed);
     if (*check) {
       const scenario::Scenario s = scenario::LoadScenario(scenario_file);
       std::cout << s.resolved().dump(2) << "\n";

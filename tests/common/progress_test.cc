@@ -183,6 +183,23 @@ TEST(TaskProgress, NotATerminalGetsOneLinePerQuarterAndTheEnd) {
             "wave field ss4_head (seed 3): built\n");
 }
 
+// With time_left (ensemble members in `run` / `reproduce`): each line ends with the estimate.
+TEST(TaskProgress, TimeLeftEndsEachLine) {
+  std::FILE* f = std::tmpfile();
+  ASSERT_NE(f, nullptr);
+  ProgressBoard board(f);
+  TaskProgress p(board, "robustness_periscope", 8, "members", 0.0, true);
+  for (size_t i = 1; i <= 8; ++i) p.Step(i);
+  p.Finish("8 members run");
+  const std::string out = ReadBack(f);
+  std::fclose(f);
+  EXPECT_EQ(out,
+            "robustness_periscope: 2/8 members (25 %), about 0 s left\n"
+            "robustness_periscope: 4/8 members (50 %), about 0 s left\n"
+            "robustness_periscope: 6/8 members (75 %), about 0 s left\n"
+            "robustness_periscope: 8 members run\n");
+}
+
 TEST(TaskProgress, ShortWorkIsSilent) {
   EXPECT_EQ(EightStepsOnAFile("wave field", 3600.0), "");
 }
