@@ -377,6 +377,7 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
   const std::optional<FullStudy> full_study = o.full_study.empty() || !FullStudyPresent(o.full_study)
                                                   ? std::nullopt
                                                   : std::optional<FullStudy>(ReadFullStudy(o.full_study, s.name));
+  const std::optional<FullStudy> full_study_sqp = OptionalFullStudy(o.full_study_sqp, s.name);  // items 5, 7
   const std::vector<CaseRun> runs = RunCases(s, o, true, session);
   const bool integral = periscope::HasIntegral(o.scheme);
   const bool ff = periscope::HasFeedforward(o.scheme);
@@ -497,6 +498,7 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
     else if (!o.full_study.empty() && !full_study)
       md << "\n- The full-size study named by `replicates.full_study` (`" << o.full_study
          << "`) is not in this checkout: no verdict from it here.\n";
+    md << SqpStudyCaseMarkdown(full_study, full_study_sqp, o.full_study_sqp, c, &replicate_json);
     md << "\n";
 
     nlohmann::json cj = {

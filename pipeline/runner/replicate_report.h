@@ -2,6 +2,7 @@
 // Report forms of the replicate searches (replicates.h; issue 11, items 3, 4 and 7): per case the
 // distributions over replicates under each protocol, where the printed ratio falls, the verdict in
 // words, and replicates.csv.
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <vector>
@@ -139,16 +140,41 @@ struct PlacedRatio {
   double printed_ratio = 0.0;
   const periscope::ReplicateStudy* study = nullptr;
   std::string full_study;  // the table's `replicates.full_study` folder ("" when none; full_study.h)
+  std::string calibration_mode;  // of the table's sea (per_case | shared | none; "" when not known)
+  std::string full_study_sqp;    // the table's `replicates.full_study_sqp` folder ("" when none)
 };
+
+// "- Calibration mode of every verdict above: `per_case` ...": which wave-force scales the searches
+// ran in (issue 11, item 6). "" when no mode is known.
+inline std::string CalibrationModeLine(const std::vector<std::string>& modes, const std::string& whose) {
+  std::vector<std::string> distinct;
+  for (const std::string& m : modes)
+    if (!m.empty() && std::find(distinct.begin(), distinct.end(), m) == distinct.end()) distinct.push_back(m);
+  if (distinct.empty()) return "";
+  std::string out = "- Calibration mode of every verdict " + whose + ": ";
+  for (std::size_t i = 0; i < distinct.size(); ++i) out += (i ? ", `" : "`") + distinct[i] + "`";
+  if (distinct.size() == 1 && distinct[0] == "per_case")
+    out += " (each case its own two wave-force scales, fitted to the printed Table 15 initial design; the "
+           "searches of each case ran in that case's calibrated sea)";
+  return out + ".\n";
+}
 
 // Table 18 (issue 11, item 7): the same verdict from the committed full-size study, per table and
 // case, read from the study's own result.json files (full_study.h). "" when no table names one.
-inline std::string FullStudyVerdictSection(const std::vector<PlacedRatio>& placed, nlohmann::json* json) {
-  using compare::FormatNumber;
+// The committed studies named by `folder` of each table (full_study or full_study_sqp), by table.
+inline std::map<int, FullStudy> ReadPlacedStudies(const std::vector<PlacedRatio>& placed,
+                                                  std::string PlacedRatio::*folder) {
   std::map<int, FullStudy> studies;
   for (const PlacedRatio& p : placed)
-    if (!p.full_study.empty() && FullStudyPresent(p.full_study) && !studies.count(p.table))
-      studies.emplace(p.table, ReadFullStudy(p.full_study, "table" + std::to_string(p.table)));
+    if (!(p.*folder).empty() && FullStudyPresent(p.*folder) && !studies.count(p.table))
+      studies.emplace(p.table, ReadFullStudy(p.*folder, "table" + std::to_string(p.table)));
+  return studies;
+}
+
+inline std::string FullStudyVerdictSection(const std::vector<PlacedRatio>& placed, nlohmann::json* json,
+                                           std::string PlacedRatio::*folder = &PlacedRatio::full_study) {
+  using compare::FormatNumber;
+  const std::map<int, FullStudy> studies = ReadPlacedStudies(placed, folder);
   if (studies.empty()) return "";
   const FullStudy& any = studies.begin()->second;
   std::ostringstream md;
@@ -191,12 +217,88 @@ inline std::string FullStudyVerdictSection(const std::vector<PlacedRatio>& place
     for (std::size_t i = 0; i < unexplained.size(); ++i) md << (i ? ", " : "") << unexplained[i];
     md << ")";
   }
-  md << ". Optimiser: COBYLA only (the study's; `optimiser: sqp` and the calibration modes shared / none are "
-        "variants, scenarios/variants/). Limits as above: rebuilt sea, calibration meeting its targets in one case "
+  if (any.cases.empty() || any.cases[0].optimiser == "cobyla")
+    md << ". Optimiser: COBYLA only (the study's; `optimiser: sqp` and the calibration modes shared / none are "
+          "variants, scenarios/variants/).";
+  else
+    md << ". Optimiser: " << OptimiserName(any.cases[0].optimiser) << " only (the study's; COBYLA is the study named by "
+          "`replicates.full_study`; the calibration modes shared / none are variants, scenarios/variants/).";
+  md << " Limits as above: rebuilt sea, calibration meeting its targets in one case "
         "of four, and with R = "
-     << any.replicates << " a tail percentile rests on the few searches beside it.\n\n";
+     << any.replicates << " a tail percentile rests on the few searches beside it.\n";
+  {
+    std::vector<std::string> modes;
+    for (const auto& [table, st] : studies) modes.push_back(st.calibration_mode);
+    md << CalibrationModeLine(modes, "of the study (its result.json)");
+  }
+  md << "\n";
   *json = {{"source", any.folder}, {"commit", any.commit}, {"replicates", any.replicates}, {"rows", rows},
            {"placed_by_fixed", count["fixed"]}, {"placed_by_redraw", count["redraw"]}, {"unexplained", count["none"]}};
+  return md.str();
+}
+
+// Table 18 (issue 11, items 5 and 7): per table and case, the percentile of the printed ratio under
+// fixed and redraw in each optimiser's full-size study (full_study: COBYLA, full_study_sqp: SQP),
+// whether the verdict depends on the optimiser, and the cases no protocol explains under any.
+// "" unless both studies are present for some table.
+inline std::string OptimiserVerdictSection(const std::vector<PlacedRatio>& placed, nlohmann::json* json) {
+  using compare::FormatNumber;
+  const std::map<int, FullStudy> a = ReadPlacedStudies(placed, &PlacedRatio::full_study);
+  const std::map<int, FullStudy> b = ReadPlacedStudies(placed, &PlacedRatio::full_study_sqp);
+  std::vector<std::string> depends, unexplained, one_only;
+  report::Table t({"table", "case", "printed ratio", "optimiser A", "A: percentile under fixed", "A: under redraw",
+                   "A: placed best by", "optimiser B", "B: percentile under fixed", "B: under redraw",
+                   "B: placed best by", "verdict depends on the optimiser"});
+  nlohmann::json rows = nlohmann::json::array();
+  std::string label_a, label_b;
+  for (const PlacedRatio& p : placed) {
+    const auto ia = a.find(p.table), ib = b.find(p.table);
+    if (ia == a.end() || ib == b.end()) continue;
+    const std::vector<StudyCase> per = {{&ia->second, ia->second.Find(p.case_name)},
+                                        {&ib->second, ib->second.Find(p.case_name)}};
+    if (!per[0].c || !per[1].c) continue;
+    if (label_a.empty()) label_a = OptimiserName(per[0].c->optimiser) + " " + FullStudyLabel(ia->second);
+    if (label_b.empty()) label_b = OptimiserName(per[1].c->optimiser) + " " + FullStudyLabel(ib->second);
+    const std::string where = "Table " + std::to_string(p.table) + " " + p.case_name;
+    const bool dep = VerdictDependsOnOptimiser(per);
+    if (dep) depends.push_back(where);
+    if (NoProtocolExplains(per)) unexplained.push_back(where);
+    else if (per[0].c->verdict_protocol == "none" || per[1].c->verdict_protocol == "none") one_only.push_back(where);
+    t.Row({std::to_string(p.table), p.case_name, FormatNumber(per[0].c->printed_ratio, 3),
+           OptimiserName(per[0].c->optimiser), PercentileText(*per[0].c, "fixed"), PercentileText(*per[0].c, "redraw"),
+           per[0].c->verdict_protocol, OptimiserName(per[1].c->optimiser), PercentileText(*per[1].c, "fixed"),
+           PercentileText(*per[1].c, "redraw"), per[1].c->verdict_protocol, dep ? "yes" : "no"});
+    nlohmann::json jr = {{"table", p.table}, {"case", p.case_name}, {"depends_on_optimiser", dep}};
+    for (const StudyCase& s : per) {
+      nlohmann::json o = {{"verdict", s.c->verdict_protocol}};
+      for (const auto& [name, q] : s.c->protocols)
+        o["percentile_" + name] = std::isfinite(q.printed_percentile) ? nlohmann::json(q.printed_percentile)
+                                                                      : nlohmann::json(nullptr);
+      jr[s.c->optimiser] = o;
+    }
+    rows.push_back(jr);
+  }
+  if (rows.empty()) return "";
+  auto list = [](const std::vector<std::string>& v) {
+    std::string out;
+    for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + v[i];
+    return v.empty() ? std::string("none") : out;
+  };
+  std::ostringstream md;
+  md << "### The verdict per optimiser (issue 11, items 5 and 7)\n\n"
+     << "Optimiser A: " << label_a << ". Optimiser B: " << label_b
+     << ". Both are read from the studies' committed result.json files, not recomputed here; percentile = mid-rank "
+        "of the printed ratio among that protocol's searches.\n\n"
+     << t.Markdown() << "\n- The verdict depends on the optimiser in " << depends.size() << " of " << rows.size()
+     << " cases (" << list(depends) << ").\n- No protocol explains the printed ratio under either optimiser in "
+     << unexplained.size() << " (" << list(unexplained) << "); under one optimiser only in " << one_only.size() << " ("
+     << list(one_only) << ").\n- What it says about the published numbers: a printed ratio whose best-placing "
+        "protocol changes with the optimiser is not evidence for one simulation protocol; only a verdict shared by "
+        "both optimisers speaks for how the thesis ran its searches. Limits: the sea is rebuilt (Chapter III is not "
+        "in the seed), the calibration meets its targets in one case of four, and a percentile far in a tail rests "
+        "on the few searches beside it (fewer where the printed initial design diverges in most realisations).\n\n";
+  *json = {{"rows", rows}, {"depends_on_optimiser", depends.size()}, {"unexplained_under_both", unexplained.size()},
+           {"unexplained_under_one", one_only.size()}};
   return md.str();
 }
 
@@ -238,6 +340,12 @@ inline std::string ProtocolVerdictSection(const std::vector<PlacedRatio>& placed
     rows.push_back(jr);
   }
   md << t.Markdown() << "\n";
+  {
+    std::vector<std::string> modes;
+    for (const PlacedRatio& p : placed)
+      if (p.study) modes.push_back(p.calibration_mode);
+    md << CalibrationModeLine(modes, "above");
+  }
   md << "- Cases placed best by `fixed`: " << count["fixed"] << "; by `redraw`: " << count["redraw"]
      << "; explained by no protocol here: " << count["none"];
   if (!unexplained.empty()) {
@@ -254,9 +362,13 @@ inline std::string ProtocolVerdictSection(const std::vector<PlacedRatio>& placed
         "documented in scenarios/README_periscope.md.\n\n";
   *json = {{"rows", rows}, {"placed_by_fixed", count["fixed"]}, {"placed_by_redraw", count["redraw"]},
            {"unexplained", count["none"]}};
-  nlohmann::json full = nullptr;
+  nlohmann::json full = nullptr, sqp = nullptr, per_optimiser = nullptr;
   md << FullStudyVerdictSection(placed, &full);
   if (!full.is_null()) (*json)["full_study"] = full;
+  md << FullStudyVerdictSection(placed, &sqp, &PlacedRatio::full_study_sqp);
+  if (!sqp.is_null()) (*json)["full_study_sqp"] = sqp;
+  md << OptimiserVerdictSection(placed, &per_optimiser);
+  if (!per_optimiser.is_null()) (*json)["per_optimiser"] = per_optimiser;
   return md.str();
 }
 

@@ -14,6 +14,7 @@
 #include "pipeline/periscope/optimise_design.h"
 #include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/report/markdown.h"
+#include "pipeline/runner/calibration_study.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/runner/replicate_report.h"
 #include "pipeline/runner/spread_report.h"
@@ -86,7 +87,8 @@ std::string ProtocolVerdicts(const scenario::Scenario& s, const scenario::Summar
       placed.push_back({15 + k, name, printed,
                         &session.Replicates(s.model, cells[r * nc + c].opt.sea, rows[r].initial[c],
                                             t.setup, t.replicates),
-                        t.full_study});  // the committed full-size study, when named (full_study.h)
+                        t.full_study,  // the committed full-size study, when named (full_study.h)
+                        periscope::ToString(t.sea.calibration_mode), t.full_study_sqp});
     }
   }
   if (placed.empty()) return "";
@@ -425,6 +427,11 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
   std::string md = TableProse(sc, reproduced);
   if (t.spread()) md += SpreadProse(sc, spread);
   md += ClaimsProse(sc, claims_table, one, SelfChecks(claims), ens);
+  std::vector<CalibrationStudy> calibration_studies;  // issue 11, items 6-7 (calibration_study.h)
+  for (const std::string& f : sc.calibration_studies) calibration_studies.push_back(ReadCalibrationStudy(f));
+  nlohmann::json calibration_json;
+  md += CalibrationStudiesSection(claims, periscope::ToString(sc.sea.calibration_mode), calibration_studies,
+                                  &calibration_json);
   nlohmann::json verdict_json;
   md += "\n" + ProtocolVerdicts(s, sc, ref, t.rows, t.cells, session, &verdict_json);
   if (!verdict_json.is_null()) out.result["protocol_verdict"] = verdict_json;
@@ -432,6 +439,7 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
   out.markdown = md;
   out.result["comparison"] = {{"rows", jrows}, {"claims_agree", one.agree}, {"claims_checked", one.total},
                               {"calibration_mode", periscope::ToString(sc.sea.calibration_mode)}};
+  if (!calibration_json.is_null()) out.result["comparison"]["calibration_studies"] = calibration_json;
   if (ens)
     out.result["comparison"]["over_realisations"] = {{"realisations", sc.spread.realisations},
                                                      {"seed_stride", sc.spread.seed_stride},

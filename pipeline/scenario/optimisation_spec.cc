@@ -162,7 +162,8 @@ Scheme TableScheme(int table) {
 
 namespace {
 
-periscope::ReplicateOptions ParseReplicates(YamlMap& root, int threads, std::string* full_study) {
+periscope::ReplicateOptions ParseReplicates(YamlMap& root, int threads, std::string* full_study,
+                                            std::string* full_study_sqp) {
   periscope::ReplicateOptions r{0, {}, threads};
   if (!root.Has("replicates")) return r;
   YamlMap m = root.Map("replicates");
@@ -178,6 +179,7 @@ periscope::ReplicateOptions ParseReplicates(YamlMap& root, int threads, std::str
     // Not checked here: a copy of the scenarios elsewhere may lack the study (full_study.h).
     *full_study = Relative(root.file(), m.String("full_study"));
   }
+  if (m.Has("full_study_sqp")) *full_study_sqp = Relative(root.file(), m.String("full_study_sqp"));
   m.Finish();
   return r;
 }
@@ -273,7 +275,7 @@ OptimisationScenario ParseSpec<OptimisationScenario>(const Scenario& s, YamlMap&
     po.Finish();
   }
   o.spread = ParseSpread(root);
-  o.replicates = ParseReplicates(root, o.threads, &o.full_study);
+  o.replicates = ParseReplicates(root, o.threads, &o.full_study, &o.full_study_sqp);
   return o;
 }
 
@@ -322,6 +324,8 @@ SummaryScenario ParseSpec<SummaryScenario>(const Scenario& s, YamlMap& root) {
   cl.Finish();
   o.spread = ParseSpread(root);
   o.protocol_verdict = root.BoolOr("protocol_verdict", false);
+  if (root.Has("calibration_studies"))
+    for (const std::string& f : root.Strings("calibration_studies")) o.calibration_studies.push_back(Relative(s.file, f));
   return o;
 }
 

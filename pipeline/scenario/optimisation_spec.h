@@ -70,6 +70,10 @@ struct OptimisationScenario {
   // resolved against the scenario file, "" when absent. Not an input of any computation; a folder
   // without study.json is named in the report as absent.
   std::string full_study;
+  // Optional `replicates.full_study_sqp: <folder>` (issue 11, items 5 and 7): the same study under
+  // `optimiser: sqp` (reports/studies/replicates_sqp_r64/), cited beside full_study with the verdict
+  // per optimiser (runner/full_study.h); resolved and treated as full_study.
+  std::string full_study_sqp;
   std::string source_file;                 // a figure: the table scenario it shows
   std::string figure_case;                 // a figure: the case shown
 };
@@ -96,6 +100,11 @@ struct SummaryScenario {
   // Optional `protocol_verdict: true` (issue 11, item 7): the printed ratios of the sources placed
   // in their replicate studies (the sources' `replicates`).
   bool protocol_verdict = false;
+  // Optional `calibration_studies: [<folder>, ...]` (issue 11, items 6 and 7): committed studies of
+  // Tables 15-18 under other calibration modes (reports/studies/calibration_shared/, _none/) whose
+  // verdicts on the claims that compare cases the report cites (runner/calibration_study.h).
+  // Resolved against the scenario's folder; not checked here (a copy elsewhere may lack them).
+  std::vector<std::string> calibration_studies;
 };
 template <>
 SummaryScenario ParseSpec<SummaryScenario>(const Scenario& header, YamlMap& root);

@@ -118,7 +118,7 @@ TEST(ProtocolReport, Table18SectionCountsTheProtocolThatPlacesEachPrintedRatio) 
   a.protocols = {Distribution(SeaPerEvaluation::kFixed, {0.9, 1.0}), Distribution(SeaPerEvaluation::kRedraw, {0.1, 0.3})};
   b.protocols = a.protocols;
   nlohmann::json j;
-  const std::string md = ProtocolVerdictSection({{15, "ss3_head", 0.2, &a, ""}, {15, "ss3_beam", 0.05, &b, ""}}, &j);
+  const std::string md = ProtocolVerdictSection({{15, "ss3_head", 0.2, &a, "", "per_case", ""}, {15, "ss3_beam", 0.05, &b, "", "per_case", ""}}, &j);
   EXPECT_EQ(j.at("placed_by_redraw"), 1);
   EXPECT_EQ(j.at("unexplained"), 1);
   EXPECT_EQ(j.at("rows")[0].at("verdict"), "redraw");
@@ -159,7 +159,7 @@ TEST(ProtocolReport, TheFullSizeStudyIsReadBackFromItsResultJsonAndCited) {
   EXPECT_EQ(j.at("percentile_redraw"), 50.0);
   // Table 18: the same from the study, beside the reduced run's section.
   nlohmann::json t18;
-  const std::string sec = ProtocolVerdictSection({{15, "ss3_head", 0.2, &a, dir.string()}}, &t18);
+  const std::string sec = ProtocolVerdictSection({{15, "ss3_head", 0.2, &a, dir.string(), "per_case", ""}}, &t18);
   EXPECT_NE(sec.find("### The verdict from the full-size study at commit abcdef123456"), std::string::npos) << sec;
   EXPECT_EQ(t18.at("full_study").at("placed_by_redraw"), 1);
   EXPECT_EQ(t18.at("full_study").at("rows")[0].at("percentile_fixed"), 0.0);
