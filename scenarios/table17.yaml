@@ -49,6 +49,9 @@ replicates:
   # The committed full-size study (R = 64, commit 7300a84): cited per case in the report, read
   # from its result.json, never recomputed here (runner/full_study.h; its README.md).
   full_study: ../reports/studies/replicates_r64
+  # The same study under optimiser: sqp (R = 64; items 5 and 7): cited beside it, with the verdict per
+  # optimiser (runner/full_study.h; its README.md).
+  full_study_sqp: ../reports/studies/replicates_sqp_r64
 # The printed initial values of Table 17, copied from the thesis table (K follows from S).
 initial_designs:
   ss3_head: {S_lower: [[-0.1038, 1.7582], [0.0179, -0.1038], [0.0005, -0.0031]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0]}
