@@ -39,10 +39,19 @@ include(cmake/SmcTargets.cmake)
 enable_testing()
 include(GoogleTest)
 
+# SMC_TEST_OPTIMISATION: the optimisation flag of the test programs' own sources in Release
+# builds. They assert on what the stages compute; the stages they link keep -O3. -O1 takes
+# a quarter to a third less compile time than -O3 on these GoogleTest sources (issue 9, item 6).
+# Empty: compiled like the stages.
+set(SMC_TEST_OPTIMISATION -O1 CACHE STRING "Optimisation flag of the test programs' sources (Release)")
+
 # One line per test executable: smc_add_test(name source... LIBS lib...)
 function(smc_add_test name)
   cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+  if(SMC_TEST_OPTIMISATION)
+    target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:${SMC_TEST_OPTIMISATION}>)
+  endif()
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SMC_SOURCE_ROOT="${SMC_SOURCE_ROOT}")
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60

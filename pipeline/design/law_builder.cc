@@ -1,5 +1,6 @@
 #include "pipeline/design/law_builder.h"
 
+#include "pipeline/common/dense_decompositions.h"
 #include "pipeline/design/slicot.h"
 
 namespace smc::design {
@@ -30,8 +31,8 @@ SurfaceDesign Lqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eige
   if (!care.ok) return d;
   d.K = -Rinv * B.transpose() * care.X;
   d.riccati_relative_residual = care.relative_residual;
-  Eigen::EigenSolver<Eigen::MatrixXd> es(A + B * d.K);
-  for (int i = 0; i < es.eigenvalues().size(); ++i) d.eigenvalues.push_back(es.eigenvalues()(i));
+  const Eigen::VectorXcd eigenvalues = linalg::Eigenvalues(A + B * d.K);
+  for (int i = 0; i < eigenvalues.size(); ++i) d.eigenvalues.push_back(eigenvalues(i));
   d.ok = true;
   return d;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "pipeline/common/dense_decompositions.h"
 #include "pipeline/design/slicot.h"
 
 namespace smc::design {
@@ -90,11 +91,10 @@ std::vector<Complex> SlidingEigenvalues(const Eigen::MatrixXd& A, const Eigen::M
   const int n = static_cast<int>(A.rows());
   const int m = static_cast<int>(S.cols());
   // Orthonormal basis N of null(S^T): the last n - m right singular vectors of S^T.
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(S.transpose(), Eigen::ComputeFullV);
-  const Eigen::MatrixXd N = svd.matrixV().rightCols(n - m);
+  const Eigen::MatrixXd N = linalg::FullRightSingularVectors(S.transpose()).rightCols(n - m);
   const Eigen::MatrixXd reduced = N.transpose() * (A + B * K) * N;
-  Eigen::EigenSolver<Eigen::MatrixXd> es(reduced);
-  std::vector<Complex> ev(es.eigenvalues().data(), es.eigenvalues().data() + (n - m));
+  const Eigen::VectorXcd eigenvalues = linalg::Eigenvalues(reduced);
+  std::vector<Complex> ev(eigenvalues.data(), eigenvalues.data() + (n - m));
   SortEigenvalues(ev);
   return ev;
 }

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "pipeline/common/dense_decompositions.h"
 #include "pipeline/common/units.h"
 #include "pipeline/design/law_builder.h"
 #include "pipeline/design/utkin.h"

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "pipeline/common/dense_decompositions.h"
 #include "pipeline/common/input_error.h"
 
 namespace smc::steady {

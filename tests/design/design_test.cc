@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "models/model_loader.h"
+#include "pipeline/common/dense_decompositions.h"
 #include "pipeline/design/slicot.h"
 #include "pipeline/design/utkin.h"
 
@@ -38,10 +39,10 @@ TEST(Slicot, PolePlacementAssignsRequestedPoles) {
   B << 0, 1;
   const PlacementSolution p = PlacePoles(A, B, {{-1.0, 0.5}, {-1.0, -0.5}});
   ASSERT_TRUE(p.ok) << p.message;
-  Eigen::EigenSolver<Eigen::MatrixXd> es(A + B * p.F);
+  const Eigen::VectorXcd ev = linalg::Eigenvalues(A + B * p.F);
   for (int i = 0; i < 2; ++i) {
-    EXPECT_NEAR(es.eigenvalues()(i).real(), -1.0, 1e-9);
-    EXPECT_NEAR(std::abs(es.eigenvalues()(i).imag()), 0.5, 1e-9);
+    EXPECT_NEAR(ev(i).real(), -1.0, 1e-9);
+    EXPECT_NEAR(std::abs(ev(i).imag()), 0.5, 1e-9);
   }
 }
 
@@ -59,9 +60,9 @@ TEST(Utkin, GainsSatisfyInvarianceAndZeroEigenvalues) {
   const SurfaceDesign d = DesignUtkinLqr(m.A, m.B, Eigen::Vector4d(100, 100, 100, 1).asDiagonal());
   ASSERT_TRUE(d.ok) << d.message;
   EXPECT_LT(d.invariance_residual, 1e-10);
-  Eigen::EigenSolver<Eigen::MatrixXd> es(m.A + m.B * d.K);
+  const Eigen::VectorXcd ev = linalg::Eigenvalues(m.A + m.B * d.K);
   int zeros = 0;
-  for (int i = 0; i < 4; ++i) zeros += std::abs(es.eigenvalues()(i)) < 1e-8;
+  for (int i = 0; i < 4; ++i) zeros += std::abs(ev(i)) < 1e-8;
   EXPECT_EQ(zeros, 2);
 }
 

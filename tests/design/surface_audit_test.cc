@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "pipeline/common/dense_decompositions.h"
+
 namespace smc::design {
 namespace {
 
