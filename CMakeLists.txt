@@ -45,6 +45,12 @@ include(GoogleTest)
 # Empty: compiled like the stages.
 set(SMC_TEST_OPTIMISATION -O1 CACHE STRING "Optimisation flag of the test programs' sources (Release)")
 
+# SMC_REPORT_OPTIMISATION: the optimisation flag, in Release builds, of the code that reads
+# scenarios and writes reports (smc_scenario, smc_runner, smc_repro's main.cc): it runs once
+# per report, in milliseconds, and -O1 compiles it in a third less time than -O3 (issue 9,
+# item 6). The stages that compute keep -O3. Empty: compiled like the stages.
+set(SMC_REPORT_OPTIMISATION -O1 CACHE STRING "Optimisation flag of the scenario and report code (Release)")
+
 # One line per test executable: smc_add_test(name source... LIBS lib...)
 function(smc_add_test name)
   cmake_parse_arguments(T "" "" "LIBS" ${ARGN})

@@ -7,3 +7,6 @@ target_link_libraries(smc_runner PUBLIC smc_scenario smc_steady_state smc_design
 add_executable(smc_repro main.cc)
 target_link_libraries(smc_repro PRIVATE smc_runner smc_diff CLI11::CLI11)
 set_target_properties(smc_repro PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/pipeline)
+# Read once per run, not timed: SMC_REPORT_OPTIMISATION (top-level CMakeLists.txt).
+target_compile_options(smc_runner PRIVATE $<$<CONFIG:Release>:${SMC_REPORT_OPTIMISATION}>)
+target_compile_options(smc_repro PRIVATE $<$<CONFIG:Release>:${SMC_REPORT_OPTIMISATION}>)
