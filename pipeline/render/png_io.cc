@@ -1,18 +1,32 @@
 // PNG files. Writing, tuned for speed over size (issue 12, item 2): the rows unfiltered
 // (filter type None: on these figures, mostly flat colour, it compresses better than Up and
 // costs nothing), 8-bit RGB when every pixel is opaque (a reader gets alpha 255 back) and
-// RGBA otherwise, compressed in one zlib call at level 1, framed by the few lines below
-// (IHDR, one IDAT, IEND, each with its CRC-32): without libpng's row-by-row copies, 15 %
-// less time than libpng at the same level. (libdeflate's level 1 executes half the
-// instructions of zlib's but took 15 % longer here.) Reading uses libpng's simplified API
-// (png_image), which converts any 8-bit PNG to RGBA.
+// RGBA otherwise, compressed by zlib at level 1, framed by the few lines below (IHDR, one
+// IDAT, IEND, each with its CRC-32): without libpng's row-by-row copies, 15 % less time than
+// libpng at the same level. (libdeflate's level 1 executes half the instructions of zlib's
+// but took 15 % longer here.)
+//
+// The compression runs in parallel, as pigz does: the rows are cut into kBands horizontal
+// bands, each band is deflated on its own (raw deflate; every band but the last ends with a
+// sync flush, so the band streams concatenate into one valid deflate stream), and the zlib
+// stream is the 2-byte header, the bands in order and the Adler-32 of all the scanlines
+// (adler32_combine of the bands'). The bands are fixed, so the file's bytes do not depend on
+// how many threads encode them; the threads (up to kBands, no more than the cores) only take
+// bands in turn. A band cannot refer back to the rows before it, which costs < 0.1 % in size.
+// Reading uses libpng's simplified API (png_image), which converts any 8-bit PNG to RGBA.
 #include <png.h>
 #include <zlib.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <new>
+#include <string>
+#include <system_error>
+#include <thread>
 #include <vector>
 
 #include "pipeline/render/figure.h"
@@ -43,15 +57,16 @@ bool Opaque(const Image& image) {
   return bytes[3] == 255;  // byte order of the pixel in memory: R, G, B, A
 }
 
-// The scanlines as PNG stores them: per row the filter type byte (0, None), then the pixels,
-// RGB (alpha dropped) when `opaque`, else RGBA. `raw` is reused between figures of a thread:
-// its pages are mapped once, and never zero-filled (every byte is written here).
-void Scanlines(const Image& image, bool opaque, PixelBytes& raw) {
+// Rows [row_begin, row_end) as PNG stores them: per row the filter type byte (0, None), then
+// the pixels, RGB (alpha dropped) when `opaque`, else RGBA. `raw` is reused between figures
+// of a thread: its pages are mapped once, and never zero-filled (every byte is written here).
+void Scanlines(const Image& image, bool opaque, std::size_t row_begin, std::size_t row_end,
+               PixelBytes& raw) {
   const std::size_t w = static_cast<std::size_t>(image.width), channels = opaque ? 3 : 4;
   const std::size_t stride = 1 + w * channels;
-  raw.resize(stride * static_cast<std::size_t>(image.height));
-  for (std::size_t r = 0; r < static_cast<std::size_t>(image.height); ++r) {
-    uint8_t* out = raw.data() + r * stride;
+  raw.resize(stride * (row_end - row_begin));
+  for (std::size_t r = row_begin; r < row_end; ++r) {
+    uint8_t* out = raw.data() + (r - row_begin) * stride;
     const uint8_t* in = image.rgba.data() + r * w * 4;
     *out++ = 0;
     if (!opaque) {
@@ -81,36 +96,101 @@ void PutChunk(std::string& out, const char type[4], const uint8_t* data, std::si
   PutU32(out, crc);
 }
 
-// Per thread, reused: the buffers of the last figure.
-struct EncoderBuffers {
+inline constexpr std::size_t kBands = 4;
+
+// One band's work: its scanlines, their raw deflate stream and Adler-32. The bands of a
+// calling thread, with their buffers, are reused from its last figure.
+struct Band {
+  std::size_t row_begin = 0, row_end = 0;
   PixelBytes raw, compressed;
+  std::size_t compressed_bytes = 0;  // 0: zlib failed
+  uLong adler = 0;
+  std::size_t raw_bytes = 0;
+  const char* failure = nullptr;  // why the band has no stream, nullptr when it has one
 };
 
-// zlib stream of `in` at level 1 (the fastest that compresses) into `out`; its size, 0 on failure.
-std::size_t Deflate(const PixelBytes& in, PixelBytes& out) {
+// Raw deflate (no zlib header or trailer) of `in` at level 1 into band.compressed; the last
+// band finishes the stream, the others end on a byte boundary with a sync flush.
+void DeflateBand(const PixelBytes& in, bool last, Band& band) {
+  band.compressed_bytes = 0;
   z_stream z{};
-  if (deflateInit(&z, Z_BEST_SPEED) != Z_OK) return 0;
-  out.resize(deflateBound(&z, static_cast<uLong>(in.size())));
+  if (deflateInit2(&z, Z_BEST_SPEED, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) return;
+  band.compressed.resize(deflateBound(&z, static_cast<uLong>(in.size())) + 16);
   z.next_in = const_cast<Bytef*>(in.data());
   z.avail_in = static_cast<uInt>(in.size());
-  z.next_out = out.data();
-  z.avail_out = static_cast<uInt>(out.size());
-  const int status = deflate(&z, Z_FINISH);
-  const std::size_t n = z.total_out;
+  z.next_out = band.compressed.data();
+  z.avail_out = static_cast<uInt>(band.compressed.size());
+  const int status = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
+  const bool done = last ? status == Z_STREAM_END : status == Z_OK && z.avail_in == 0;
+  if (done) band.compressed_bytes = z.total_out;
   deflateEnd(&z);
-  return status == Z_STREAM_END ? n : 0;
+}
+
+// Never throws (it may run on a helper thread): a failure is left in band.failure.
+void EncodeBand(const Image& image, bool opaque, bool last, Band& band) noexcept {
+  band.failure = nullptr;
+  band.compressed_bytes = 0;
+  try {
+    Scanlines(image, opaque, band.row_begin, band.row_end, band.raw);
+    band.raw_bytes = band.raw.size();
+    band.adler = adler32(adler32(0, nullptr, 0), band.raw.data(), static_cast<uInt>(band.raw_bytes));
+    DeflateBand(band.raw, last, band);
+    if (band.compressed_bytes == 0) band.failure = "zlib could not compress the image";
+  } catch (const std::bad_alloc&) {
+    band.failure = "out of memory while compressing the image";
+  }
+}
+
+// Every band encoded, on up to bands.size() threads (the calling one among them); without a
+// thread (a resource limit) the calling thread encodes them all.
+void EncodeBands(const Image& image, bool opaque, std::vector<Band>& bands) {
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < bands.size();)
+      EncodeBand(image, opaque, i + 1 == bands.size(), bands[i]);
+  };
+  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> helpers;
+  try {
+    for (std::size_t t = 1; t < std::min(cores, bands.size()); ++t) helpers.emplace_back(work);
+  } catch (const std::system_error&) {
+    // Fewer threads: the bands are shared among those there are.
+  }
+  work();
+  for (auto& t : helpers) t.join();
+}
+
+// The zlib stream of the image's scanlines (RFC 1950: header 0x78 0x01, level 1; the bands'
+// deflate data; the Adler-32 of the whole, big-endian); "" with `why` set when it fails.
+std::string CompressedScanlines(const Image& image, bool opaque, std::string& why) {
+  thread_local std::vector<Band> bands;
+  const std::size_t rows = static_cast<std::size_t>(image.height);
+  bands.resize(std::min(kBands, rows));
+  for (std::size_t i = 0; i < bands.size(); ++i) {
+    bands[i].row_begin = rows * i / bands.size();
+    bands[i].row_end = rows * (i + 1) / bands.size();
+  }
+  EncodeBands(image, opaque, bands);
+  std::string z("\x78\x01", 2);
+  uLong adler = adler32(0, nullptr, 0);
+  for (const Band& band : bands) {
+    if (band.failure != nullptr) {
+      why = band.failure;
+      return {};
+    }
+    z.append(reinterpret_cast<const char*>(band.compressed.data()), band.compressed_bytes);
+    adler = adler32_combine(adler, band.adler, static_cast<z_off_t>(band.raw_bytes));
+  }
+  PutU32(z, static_cast<uint32_t>(adler));
+  return z;
 }
 
 // The PNG file's bytes; "" with `why` set when the image cannot be encoded.
 std::string Encode(const Image& image, std::string& why) {
-  thread_local EncoderBuffers buffers;
   const bool opaque = Opaque(image);
-  Scanlines(image, opaque, buffers.raw);
-  const std::size_t n = Deflate(buffers.raw, buffers.compressed);
-  if (n == 0) {
-    why = "zlib could not compress the image";
-    return {};
-  }
+  const std::string idat = CompressedScanlines(image, opaque, why);
+  if (idat.empty()) return {};
+  const std::size_t n = idat.size();
   std::string png("\x89PNG\r\n\x1a\n", 8);
   png.reserve(8 + 25 + 12 + n + 12);
   uint8_t ihdr[13] = {};
@@ -122,7 +202,7 @@ std::string Encode(const Image& image, std::string& why) {
   ihdr[8] = 8;                // bit depth
   ihdr[9] = opaque ? 2 : 6;   // colour type: RGB or RGBA; compression, filter, interlace 0
   PutChunk(png, "IHDR", ihdr, sizeof ihdr);
-  PutChunk(png, "IDAT", buffers.compressed.data(), n);
+  PutChunk(png, "IDAT", reinterpret_cast<const uint8_t*>(idat.data()), n);
   PutChunk(png, "IEND", nullptr, 0);
   return png;
 }

@@ -267,6 +267,26 @@ TEST(RenderTest, EncodePngKeepsTheAlphaOfAnImageThatIsNotOpaque) {
   EXPECT_EQ(static_cast<int>(rgba[25]), 6) << "colour type RGBA";
 }
 
+// The rows are compressed in fixed bands (png_io.cc): images with fewer rows than bands, as
+// many, and a few more, opaque and not, all decode to every byte they were made of, by
+// libpng, which checks the Adler-32 of the whole stream.
+TEST(RenderTest, EncodePngRoundTripsImagesOfAnyHeightThroughItsBands) {
+  for (int height : {1, 2, 3, 4, 5, 7, 9, 250}) {
+    for (bool opaque : {true, false}) {
+      Image image{13, height, PixelBytes(13 * static_cast<std::size_t>(height) * 4)};
+      for (std::size_t i = 0; i < image.rgba.size(); ++i)
+        image.rgba[i] = static_cast<uint8_t>((i % 4 == 3 && opaque) ? 255 : (i * i + 7 * i) % 251);
+      const std::string path = testing::TempDir() + "/render_test_bands.png";
+      WritePng(image, path);
+      const Image back = ReadPng(path);
+      std::remove(path.c_str());
+      EXPECT_EQ(back.height, height);
+      EXPECT_TRUE(back.rgba == image.rgba) << height << " rows, opaque " << opaque;
+      EXPECT_EQ(EncodePng(image), EncodePng(image)) << "the same bytes every time";
+    }
+  }
+}
+
 TEST(RenderTest, WritePngNamesThePathItCannotWrite) {
   const Image image{4, 4, PixelBytes(64, 255)};
   try {
