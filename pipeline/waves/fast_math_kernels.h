@@ -70,6 +70,14 @@ SMC_WAVES_INLINE double ExpReduced(double r) {
 }
 
 
+// Whether |x[i]| <= limit for every i (false for a NaN): one vectorised pass, so the
+// element-wise libm fallbacks below are looked for only when some element needs one.
+SMC_WAVES_INLINE bool AllWithin(const double* x, std::size_t n, double limit) {
+  std::uint64_t outside = 0;
+  for (std::size_t i = 0; i < n; ++i) outside |= !(std::fabs(x[i]) <= limit);
+  return outside == 0;
+}
+
 SMC_WAVES_INLINE void ExpArrayBody(const double* x, double* out, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {  // vectorised: no branches, no calls
     const double xc = x[i];  // |x| > kExpRange and NaN: replaced below
@@ -80,8 +88,10 @@ SMC_WAVES_INLINE void ExpArrayBody(const double* x, double* out, std::size_t n) 
     const double scale = std::bit_cast<double>((bits + 1023u) << 52);  // 2^k, |k| <= 1010
     out[i] = ExpReduced(r) * scale;
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!(std::fabs(x[i]) <= kExpRange)) out[i] = std::exp(x[i]);
+  if (!AllWithin(x, n, kExpRange)) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(std::fabs(x[i]) <= kExpRange)) out[i] = std::exp(x[i]);
+    }
   }
 }
 
@@ -99,10 +109,12 @@ SMC_WAVES_INLINE void SinCosArrayBody(const double* x, double* s, double* c, std
     s[i] = std::bit_cast<double>(((sb & ~swap) | (cb & swap)) ^ sin_sign);
     c[i] = std::bit_cast<double>(((cb & ~swap) | (sb & swap)) ^ cos_sign);
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!(std::fabs(x[i]) <= kSinCosMaxArgument)) {
-      s[i] = std::sin(x[i]);
-      c[i] = std::cos(x[i]);
+  if (!AllWithin(x, n, kSinCosMaxArgument)) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(std::fabs(x[i]) <= kSinCosMaxArgument)) {
+        s[i] = std::sin(x[i]);
+        c[i] = std::cos(x[i]);
+      }
     }
   }
 }

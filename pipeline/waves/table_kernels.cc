@@ -8,42 +8,74 @@
 namespace smc::waves::table {
 namespace {
 
-// The bodies, inlined into one clone per instruction set (bottom of the file). __restrict:
-// the fields of a row are disjoint arrays, so the loops vectorise without alias checks.
-SMC_WAVES_INLINE void AccumulateRowBody(const double* __restrict g, const double* __restrict cs,
-                                        const double* __restrict sn, double xj, double wj,
-                                        double* __restrict i0_re, double* __restrict i0_im,
-                                        double* __restrict i1_re, double* __restrict i1_im,
-                                        double* __restrict i2_re, double* __restrict i2_im,
-                                        double* __restrict j0, double* __restrict j1,
-                                        double* __restrict j2, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) {
-    const double w0 = wj * g[i], w1 = w0 * xj, w2 = w1 * xj;
-    i0_re[i] += w0 * cs[i];
-    i0_im[i] += w0 * sn[i];
-    i1_re[i] += w1 * cs[i];
-    i1_im[i] += w1 * sn[i];
-    i2_re[i] += w2 * cs[i];
-    i2_im[i] += w2 * sn[i];
-    j0[i] += w0 * g[i];
-    j1[i] += w1 * g[i];
-    j2[i] += w2 * g[i];
-  }
+// The bodies, inlined into one clone per instruction set (bottom of the file).
+
+// Vectors of W doubles (GCC vector extensions: element-wise IEEE arithmetic, one register of
+// the clone's width), loaded and stored unaligned.
+typedef double Lanes2 __attribute__((vector_size(16)));  // SSE2
+typedef double Lanes4 __attribute__((vector_size(32)));  // AVX2
+typedef double Lanes8 __attribute__((vector_size(64)));  // AVX-512
+template <class V>  // by reference: no vector crosses a call boundary (-Wpsabi)
+SMC_WAVES_INLINE void Load(V& v, const double* p) {
+  __builtin_memcpy(&v, p, sizeof v);
+}
+template <class V>
+SMC_WAVES_INLINE void Store(double* p, const V& v) {
+  __builtin_memcpy(p, &v, sizeof v);
 }
 
-SMC_WAVES_INLINE void GrowBody(double* __restrict grow, const double* __restrict ratio, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) grow[i] *= ratio[i];
-}
-
-SMC_WAVES_INLINE void AccumulateNodeBody(const NodeTerms& node, double* grow, double* block, int rows,
-                                         std::size_t n) {
+// The rows of components [base, base + lanes of V): nine sums per row in registers.
+template <class V>
+SMC_WAVES_INLINE void ChunkRows(const BlockTerms& t, double* grow, double* block, int rows,
+                                std::size_t n, std::size_t base) {
   for (int r = 0; r < rows; ++r) {
-    if (r > 0) GrowBody(grow, node.ratio, n);
-    double* row = block + static_cast<std::size_t>(r) * kFields * n;
-    AccumulateRowBody(grow, node.cos_kx, node.sin_kx, node.x_ft, node.weight_ft3, row + kI0Re * n,
-                      row + kI0Im * n, row + kI1Re * n, row + kI1Im * n, row + kI2Re * n,
-                      row + kI2Im * n, row + kJ0 * n, row + kJ1 * n, row + kJ2 * n, n);
+    V i0_re{}, i0_im{}, i1_re{}, i1_im{}, i2_re{}, i2_im{}, j0{}, j1{}, j2{};
+    for (std::size_t j = 0; j < t.nodes; ++j) {
+      const std::size_t at = j * n + base;
+      V g, cs, sn;
+      Load(g, grow + at);
+      if (r > 0) {
+        V ratio;
+        Load(ratio, t.ratio + at);
+        g = g * ratio;
+        Store(grow + at, g);
+      }
+      Load(cs, t.cos_kx + at);
+      Load(sn, t.sin_kx + at);
+      const double xj = t.x_ft[j], wj = t.weight_ft3[j];
+      const V w0 = wj * g, w1 = w0 * xj, w2 = w1 * xj;
+      i0_re += w0 * cs;
+      i0_im += w0 * sn;
+      i1_re += w1 * cs;
+      i1_im += w1 * sn;
+      i2_re += w2 * cs;
+      i2_im += w2 * sn;
+      j0 += w0 * g;
+      j1 += w1 * g;
+      j2 += w2 * g;
+    }
+    double* row = block + static_cast<std::size_t>(r) * kFields * n + base;
+    Store(row + kI0Re * n, i0_re);
+    Store(row + kI0Im * n, i0_im);
+    Store(row + kI1Re * n, i1_re);
+    Store(row + kI1Im * n, i1_im);
+    Store(row + kI2Re * n, i2_re);
+    Store(row + kI2Im * n, i2_im);
+    Store(row + kJ0 * n, j0);
+    Store(row + kJ1 * n, j1);
+    Store(row + kJ2 * n, j2);
   }
+}
+
+// A vector V of components at a time (the clone's width), the rest one by one.
+template <class V>
+SMC_WAVES_INLINE void AccumulateBlockBody(const BlockTerms& t, double* grow, double* block, int rows,
+                                          std::size_t n) {
+  constexpr std::size_t kLanes = sizeof(V) / sizeof(double);
+  static_assert(kLanes > 1, "a vector type");
+  std::size_t base = 0;
+  for (; base + kLanes <= n; base += kLanes) ChunkRows<V>(t, grow, block, rows, n, base);
+  for (; base < n; ++base) ChunkRows<double>(t, grow, block, rows, n, base);
 }
 
 SMC_WAVES_INLINE void InterpolateBody(const Hermite& at, const double* __restrict k, std::size_t base,
@@ -114,9 +146,17 @@ SMC_WAVES_INLINE LoadSums LoadSumsBody(const Hermite& at, const Components& c, d
   __attribute__((target("avx2"))) Ret Name##Avx2 Params { return Name##Body Args; } \
   __attribute__((target("avx512f"))) Ret Name##Avx512 Params { return Name##Body Args; }
 
-SMC_WAVES_CLONES(AccumulateNode, void,
-                 (const NodeTerms& node, double* grow, double* block, int rows, std::size_t n),
-                 (node, grow, block, rows, n))
+void AccumulateBlockSse2(const BlockTerms& t, double* grow, double* block, int rows, std::size_t n) {
+  AccumulateBlockBody<Lanes2>(t, grow, block, rows, n);
+}
+__attribute__((target("avx2"))) void AccumulateBlockAvx2(const BlockTerms& t, double* grow,
+                                                         double* block, int rows, std::size_t n) {
+  AccumulateBlockBody<Lanes4>(t, grow, block, rows, n);
+}
+__attribute__((target("avx512f"))) void AccumulateBlockAvx512(const BlockTerms& t, double* grow,
+                                                              double* block, int rows, std::size_t n) {
+  AccumulateBlockBody<Lanes8>(t, grow, block, rows, n);
+}
 SMC_WAVES_CLONES(Interpolate, void,
                  (const Hermite& at, const double* k, std::size_t base, std::size_t len,
                   const Integrals& o),
@@ -128,13 +168,13 @@ SMC_WAVES_CLONES(LoadSums, LoadSums,
 
 }  // namespace
 
-void AccumulateNode(const NodeTerms& node, double* grow, double* block, int rows, std::size_t n) {
+void AccumulateBlock(const BlockTerms& t, double* grow, double* block, int rows, std::size_t n) {
   switch (ActiveSimdLevel()) {
-    case SimdLevel::kAvx512: return AccumulateNodeAvx512(node, grow, block, rows, n);
-    case SimdLevel::kAvx2: return AccumulateNodeAvx2(node, grow, block, rows, n);
+    case SimdLevel::kAvx512: return AccumulateBlockAvx512(t, grow, block, rows, n);
+    case SimdLevel::kAvx2: return AccumulateBlockAvx2(t, grow, block, rows, n);
     case SimdLevel::kSse2: break;
   }
-  AccumulateNodeSse2(node, grow, block, rows, n);
+  AccumulateBlockSse2(t, grow, block, rows, n);
 }
 
 void Interpolate(const Hermite& at, const double* k, std::size_t base, std::size_t len,

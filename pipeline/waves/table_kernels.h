@@ -9,19 +9,22 @@ namespace smc::waves::table {
 // Fields of one table row, stored [field][component] (n components per field).
 enum Field { kI0Re, kI0Im, kI1Re, kI1Im, kI2Re, kI2Im, kJ0, kJ1, kJ2, kFields };
 
-// One quadrature node's terms, added to `rows` consecutive rows of a block (row r at
-// block + r kFields n): for row r, g = grow (r = 0) or g *= ratio (r > 0, the recurrence of
-// exp(k s_m x_j)), then with w0 = weight g, w1 = w0 x, w2 = w1 x:
-//   I_0,1,2 += w0,1,2 (cos, sin) and J_0,1,2 += w0,1,2 g   (component by component).
-// `grow` holds the last row's g on return.
-struct NodeTerms {
-  const double* cos_kx;  // cos(kx_i x_j), n values
-  const double* sin_kx;  // sin(kx_i x_j)
-  const double* ratio;   // exp(k_i h_s x_j)
-  double x_ft;
-  double weight_ft3;     // Gauss weight times A(x_j)
+// Rows [0, rows) of a table block (row r at block + r kFields n; every value written), each
+// the hull quadrature summed over the nodes j in node order: for row r and component i,
+//   g = exp(k_i s_0 x_j) ratio_ji^r   (grow holds exp(k_i s_0 x_j) on entry, overwritten;
+//                                      g *= ratio once per row, the recurrence in s),
+//   w0 = weight_j g, w1 = w0 x_j, w2 = w1 x_j,
+//   I_0,1,2 = sum_j w0,1,2 (cos, sin)(kx_i x_j),   J_0,1,2 = sum_j w0,1,2 g.
+// The sums of a chunk of components stay in vector registers over the nodes.
+struct BlockTerms {
+  const double* cos_kx;      // cos(kx_i x_j), [node][component]
+  const double* sin_kx;      // sin(kx_i x_j)
+  const double* ratio;       // exp(k_i h_s x_j)
+  const double* x_ft;        // the nodes x_j
+  const double* weight_ft3;  // Gauss weight times A(x_j)
+  std::size_t nodes;
 };
-void AccumulateNode(const NodeTerms& node, double* grow, double* block, int rows, std::size_t n);
+void AccumulateBlock(const BlockTerms& t, double* grow, double* block, int rows, std::size_t n);
 
 // Where the pitch falls in the table: rows a (s_m) and b (s_m+1), each [field][component] with
 // n components per field, and the cubic Hermite weights (slope weights times the step).

@@ -176,9 +176,10 @@ void WaveField::Exp(const double* arg, double* out, std::size_t n) const {
 }
 
 // Rows [16 b, 16 b + 16): I_0, I_1, I_2 and J_0, J_1, J_2 of every component by the hull
-// quadrature, node by node, each component's sum in node order (table::AccumulateNode, the
-// loop over components vectorised). exp(k s_m x_j) by recurrence in m (one multiply by the
-// ratio exp(k h_s x_j), the same for every block: Ratios), exact at the block's first row.
+// quadrature, each sum in node order (table::AccumulateBlock: a chunk of components at a
+// time, its sums in registers over the nodes). exp(k s_m x_j) by recurrence in m (one
+// multiply by the ratio exp(k h_s x_j), the same for every block: Ratios), exact at the
+// block's first row.
 void WaveField::BuildBlock(std::size_t b) const {
   const std::vector<double>& x = hull_.nodes_ft();
   const std::vector<double>& wa = hull_.area_weights_ft3();
@@ -186,17 +187,14 @@ void WaveField::BuildBlock(std::size_t b) const {
   const int first = static_cast<int>(b * kRowsPerBlock);
   const int end = std::min(s_points_, first + static_cast<int>(kRowsPerBlock));
   double* block = &table_->values[static_cast<std::size_t>(first) * table::kFields * n];
-  std::fill(block, block + static_cast<std::size_t>(end - first) * table::kFields * n, 0.0);
   const double* ratio = Ratios();
-  std::vector<double> grow(n), arg(n);
   const double s_first = s_min_ + first * s_step_;
-  // Node by node (its exp, cos and sin stay in cache), every row of the block.
-  for (std::size_t j = 0; j < x.size(); ++j) {
-    for (std::size_t i = 0; i < n; ++i) arg[i] = k_[i] * s_first * x[j];
-    Exp(arg.data(), grow.data(), n);
-    const table::NodeTerms node{&node_cos_[j * n], &node_sin_[j * n], &ratio[j * n], x[j], wa[j]};
-    table::AccumulateNode(node, grow.data(), block, end - first, n);
-  }
+  std::vector<double> arg(x.size() * n), grow(x.size() * n);  // [node][component]
+  for (std::size_t j = 0; j < x.size(); ++j)
+    for (std::size_t i = 0; i < n; ++i) arg[j * n + i] = k_[i] * s_first * x[j];
+  Exp(arg.data(), grow.data(), arg.size());
+  table::AccumulateBlock({node_cos_.data(), node_sin_.data(), ratio, x.data(), wa.data(), x.size()},
+                         grow.data(), block, end - first, n);
 }
 
 const double* WaveField::Ratios() const {

@@ -139,6 +139,28 @@ TEST(EnsembleCli, FailedMembersAreKeptAndRerunOnlyOnRequest) {
             std::string::npos) << Read(dir / "c.log");
 }
 
+// The same for periscope-depth members (item 6): a member whose runs hit max_steps is kept
+// with that status, counted done on a restart, and re-run only with --rerun-failed.
+TEST(EnsembleCli, FailedPeriscopeMembersAreKeptAndRerunOnlyOnRequest) {
+  const fs::path dir = TempDir("cli_failed_periscope");
+  std::string yaml = ReducedPeriscopeYaml(2);
+  const std::string protocol = "max_step_s: 0.5}";
+  yaml.replace(yaml.find(protocol), protocol.size(), "max_step_s: 0.5, max_steps: 20}");
+  const std::string s = WriteFile(dir / "s.yaml", yaml);
+  const std::string args = "ensemble --shard 0/1 --threads 1 --scenario " + s + " --out " + dir.string();
+  ASSERT_EQ(Repro(args, dir / "a.log"), 0) << Read(dir / "a.log");
+  const MembersFile f = ReadMembersFile((dir / "shard-0-of-1.jsonl").string());
+  ASSERT_EQ(f.members.size(), 2u);
+  EXPECT_TRUE(MemberFailed(f.members[0]));
+  EXPECT_EQ(f.members[0].records[0][0].metrics.status, "max steps exceeded");
+  ASSERT_EQ(Repro(args, dir / "b.log"), 0);
+  EXPECT_NE(Read(dir / "b.log").find("2 members already done, 0 to run (0 failed"), std::string::npos)
+      << Read(dir / "b.log");
+  ASSERT_EQ(Repro(args + " --rerun-failed", dir / "c.log"), 0);
+  EXPECT_NE(Read(dir / "c.log").find("0 members already done, 2 to run (2 failed ones re-run)"),
+            std::string::npos) << Read(dir / "c.log");
+}
+
 TEST(EnsembleCli, MergeRefusesMissingMembersAndBadShards) {
   const fs::path dir = TempDir("cli_merge_errors");
   const std::string s = WriteFile(dir / "s.yaml", ReducedEnsembleYaml(4));
