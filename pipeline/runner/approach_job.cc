@@ -16,6 +16,7 @@
 #include "pipeline/runner/cli_outcome.h"
 #include "pipeline/runner/diagram_job.h"
 #include "pipeline/runner/job.h"
+#include "pipeline/runner/samples_csv.h"
 #include "pipeline/runner/spread_report.h"
 #include "pipeline/scenario/periscope_spec.h"
 
@@ -24,12 +25,6 @@ namespace {
 
 using compare::FormatNumber;
 constexpr double kDeg = units::kRadToDeg;
-
-std::vector<double> Scaled(const std::vector<double>& v, double k) {
-  std::vector<double> out(v);
-  for (double& x : out) x *= k;
-  return out;
-}
 
 nlohmann::json CalibrationJson(const periscope::CalibrationResult& c) {
   nlohmann::json path = nlohmann::json::array();
@@ -100,17 +95,6 @@ render::FigureSpec StateFigure(const sim::Samples& s) {
               panel("Bow planes", "delta_bow (deg)", Scaled(s.delta_bow_rad, kDeg)),
               panel("Stern planes", "delta_stern (deg)", Scaled(s.delta_stern_rad, kDeg))};
   return f;
-}
-
-std::string Csv(const sim::Samples& s) {
-  std::ostringstream o;
-  o.precision(10);
-  o << "t,x_e,w,q,theta_deg,z,delta_bow,delta_stern,F_d,M_d\n";
-  for (std::size_t i = 0; i < s.size(); ++i)
-    o << s.t_s[i] << ',' << s.x_e_ft[i] << ',' << s.w_ft_s[i] << ',' << s.q_rad_s[i] << ','
-      << s.theta_rad[i] * kDeg << ',' << s.z_ft[i] << ',' << s.delta_bow_rad[i] << ','
-      << s.delta_stern_rad[i] << ',' << s.F_d_ft_s2[i] << ',' << s.M_d_rad_s2[i] << '\n';
-  return o.str();
 }
 
 // The chapter's four observations of the approach, judged by compare/approach_claims.h.
@@ -320,7 +304,7 @@ JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScena
   out.result["approach"] = ApproachJson(s, sea, a, r, checks);
   const render::FigureSpec f = spec.figure == 35 ? PathFigure(smp, a) : StateFigure(smp);
   out.files.Add(fig + ".png", render::EncodePng(render::RenderFigure(f)));
-  out.files.Add(fig + ".csv", Csv(smp));
+  out.files.Add(fig + ".csv", PeriscopeSamplesCsv(smp, true));
   out.figures = {fig + ".png"};
   const std::string spread_md =
       spec.spread.realisations > 0 ? SpreadSection(s, spec, sea, r, session, out) : std::string();

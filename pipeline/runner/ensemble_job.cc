@@ -11,6 +11,7 @@
 #include "pipeline/common/units.h"
 #include "pipeline/compare/cells.h"
 #include "pipeline/ensemble/aggregate.h"
+#include "pipeline/ensemble/claims.h"
 #include "pipeline/ensemble/member_json.h"
 #include "pipeline/ensemble/worker_cpu.h"
 #include "pipeline/report/markdown.h"
@@ -49,6 +50,13 @@ const MetricAggregate& Metric(const DesignAggregate& d, const std::string& name)
   throw std::logic_error("no metric " + name);
 }
 
+// The quantile estimate at probability p (aggregate.h: p = 0.05, 0.5, 0.95).
+const ensemble::QuantileEstimate& QuantileAt(const MetricAggregate& m, double p) {
+  for (const ensemble::QuantileEstimate& q : m.quantiles)
+    if (q.p == p) return q;
+  throw std::logic_error("no quantile " + std::to_string(p) + " of " + m.name);
+}
+
 // "mean [low, high]" of the mean's 95 % interval.
 std::string MeanText(const MetricAggregate& m, int decimals) {
   if (m.summary.n == 0) return "n/a";
@@ -60,7 +68,7 @@ std::string MeanText(const MetricAggregate& m, int decimals) {
 
 // "median [low, high]" with the exact order-statistic interval.
 std::string MedianText(const MetricAggregate& m, int decimals) {
-  const ensemble::QuantileEstimate& q = m.quantiles[1];
+  const ensemble::QuantileEstimate& q = QuantileAt(m, 0.5);
   if (m.summary.n == 0) return "n/a";
   std::string t = StatText(q.value, decimals);
   if (std::isfinite(q.ci.low)) t += " [" + StatText(q.ci.low, decimals) + ", " + StatText(q.ci.high, decimals) + "]";
@@ -119,6 +127,44 @@ void CheckMembers(const std::vector<ensemble::MemberResult>& members, std::uint6
                                   std::to_string(members[i].member) + " in its place)");
 }
 
+// The mean of a metric (and its interval) times k, e.g. radians to degrees.
+MetricAggregate Scaled(MetricAggregate m, double k) {
+  m.summary.mean *= k, m.summary.mean_ci.low *= k, m.summary.mean_ci.high *= k;
+  return m;
+}
+
+// One design's row of a (non-periscope) case table; `broach` and `step` add their columns.
+std::vector<std::string> CaseRow(const ensemble::PreparedEnsemble& e, std::size_t c, std::size_t d,
+                                 const DesignAggregate& x, bool broach, bool step) {
+  const MetricAggregate& rms = Metric(x, "rms_about_command_ft");
+  std::vector<std::string> row = {
+      e.plan.designs[d].label, StatText(e.designs[c][d].nominal_eta_crit, 5), ProbText(x.diverged),
+      ProbText(x.settled), ProbText(x.within), MeanText(rms, 3), MedianText(rms, 3),
+      BootstrapText(rms.summary.mean, rms.bootstrap.mean, rms.bootstrap.resamples, 3),
+      BootstrapText(rms.summary.sd, rms.bootstrap.sd, rms.bootstrap.resamples, 3),
+      StatText(QuantileAt(rms, 0.95).value, 3), MeanText(Metric(x, "steady_error_ft"), 3),
+      MeanText(Metric(x, "saturation_fraction"), 3), MeanText(Metric(x, "rms_plane_rate_rad_s"), 4),
+      MeanText(Metric(x, "eta_crit"), 5)};
+  if (broach) row.push_back(ProbText(x.broached));
+  if (step) {
+    row.push_back(MeanText(Metric(x, "overshoot_ft"), 2));
+    row.push_back(MeanText(Metric(x, "time_to_reach_s"), 1));
+    row.push_back(MeanText(Scaled(Metric(x, "max_abs_pitch_rad"), units::kRadToDeg), 2));
+  }
+  return row;
+}
+
+// The paired comparisons of a case's designs (empty without pairs).
+std::string PairsMarkdown(const ensemble::EnsemblePlan& plan, const CaseAggregate& a) {
+  if (a.pairs.empty()) return "";
+  report::Table p({"A", "B", "P(A has the lower RMS on the same plant) [Wilson 95 %]", "members compared"});
+  for (const auto& pc : a.pairs)
+    p.Row({plan.designs[pc.design_a].label, plan.designs[pc.design_b].label, ProbText(pc.a_beats_b),
+           std::to_string(pc.a_beats_b.n)});
+  return "Paired comparison (the same member plants for both designs; a diverged run loses):\n\n" +
+         p.Markdown() + "\n";
+}
+
 std::string CaseMarkdown(const ensemble::PreparedEnsemble& e, std::size_t c, const CaseAggregate& a,
                          double required, double band_ft) {
   const auto& plan = e.plan;
@@ -126,7 +172,10 @@ std::string CaseMarkdown(const ensemble::PreparedEnsemble& e, std::size_t c, con
                    FormatNumber(plan.cases[c].F_d_ft_s2, 4) + " ft/s^2, M_d = " +
                    FormatNumber(plan.cases[c].M_d_rad_s2, 5) + " rad/s^2; spread: " +
                    SpreadText(plan.cases[c].spread) + ".\n\n";
-  const bool step = Metric(a.designs[0], "overshoot_ft").summary.n > 0;
+  // A depth step: some design has overshoot numbers (member_metrics.h: NaN without a step).
+  const bool step = std::any_of(a.designs.begin(), a.designs.end(), [](const DesignAggregate& x) {
+    return Metric(x, "overshoot_ft").summary.n > 0;
+  });
   const bool broach = plan.metrics.broach_depth_ft > -1e299;
   std::vector<std::string> head = {
       "design", "nominal eta_crit", "P(diverged)", "P(settled)",
@@ -139,54 +188,16 @@ std::string CaseMarkdown(const ensemble::PreparedEnsemble& e, std::size_t c, con
   if (step) head.insert(head.end(), {"overshoot, ft: mean [95 %]", "time to reach, s: mean [95 %]",
                                      "max pitch, deg: mean [95 %]"});
   report::Table t(head);
-  for (std::size_t d = 0; d < plan.designs.size(); ++d) {
-    const DesignAggregate& x = a.designs[d];
-    std::vector<std::string> row = {
-        plan.designs[d].label, StatText(e.designs[c][d].nominal_eta_crit, 5), ProbText(x.diverged),
-        ProbText(x.settled), ProbText(x.within), MeanText(Metric(x, "rms_about_command_ft"), 3),
-        MedianText(Metric(x, "rms_about_command_ft"), 3),
-        BootstrapText(Metric(x, "rms_about_command_ft").summary.mean,
-                      Metric(x, "rms_about_command_ft").bootstrap.mean,
-                      Metric(x, "rms_about_command_ft").bootstrap.resamples, 3),
-        BootstrapText(Metric(x, "rms_about_command_ft").summary.sd,
-                      Metric(x, "rms_about_command_ft").bootstrap.sd,
-                      Metric(x, "rms_about_command_ft").bootstrap.resamples, 3),
-        StatText(Metric(x, "rms_about_command_ft").quantiles[2].value, 3),
-        MeanText(Metric(x, "steady_error_ft"), 3), MeanText(Metric(x, "saturation_fraction"), 3),
-        MeanText(Metric(x, "rms_plane_rate_rad_s"), 4), MeanText(Metric(x, "eta_crit"), 5)};
-    if (broach) row.push_back(ProbText(x.broached));
-    if (step) {
-      row.push_back(MeanText(Metric(x, "overshoot_ft"), 2));
-      row.push_back(MeanText(Metric(x, "time_to_reach_s"), 1));
-      MetricAggregate pitch = Metric(x, "max_abs_pitch_rad");
-      const double k = units::kRadToDeg;
-      pitch.summary.mean *= k, pitch.summary.mean_ci.low *= k, pitch.summary.mean_ci.high *= k;
-      row.push_back(MeanText(pitch, 2));
-    }
-    t.Row(row);
-  }
-  md += t.Markdown() + "\n";
-  if (!a.pairs.empty()) {
-    report::Table p({"A", "B", "P(A has the lower RMS on the same plant) [Wilson 95 %]", "members compared"});
-    for (const auto& pc : a.pairs)
-      p.Row({plan.designs[pc.design_a].label, plan.designs[pc.design_b].label,
-             ProbText(pc.a_beats_b), std::to_string(pc.a_beats_b.n)});
-    md += "Paired comparison (the same member plants for both designs; a diverged run loses):\n\n" +
-          p.Markdown() + "\n";
-  }
-  return md;
+  for (std::size_t d = 0; d < plan.designs.size(); ++d) t.Row(CaseRow(e, c, d, a.designs[d], broach, step));
+  return md + t.Markdown() + "\n" + PairsMarkdown(plan, a);
 }
 
 // "q05 / q50 / q95" of a metric (times `scale`).
 std::string QuantileText(const MetricAggregate& m, int decimals, double scale = 1.0) {
   if (m.summary.n == 0) return "n/a";
-  return StatText(scale * m.quantiles[0].value, decimals) + " / " + StatText(scale * m.quantiles[1].value, decimals) +
-         " / " + StatText(scale * m.quantiles[2].value, decimals);
-}
-
-MetricAggregate Scaled(MetricAggregate m, double k) {
-  m.summary.mean *= k, m.summary.mean_ci.low *= k, m.summary.mean_ci.high *= k;
-  return m;
+  return StatText(scale * QuantileAt(m, 0.05).value, decimals) + " / " +
+         StatText(scale * QuantileAt(m, 0.5).value, decimals) + " / " +
+         StatText(scale * QuantileAt(m, 0.95).value, decimals);
 }
 
 // The case table of a periscope ensemble (periscope_members.h): depth keeping in waves, or the
@@ -282,125 +293,117 @@ std::string PeriscopeDesignsMarkdown(const ensemble::EnsemblePlan& plan) {
   return md + t.Markdown() + "\n";
 }
 
-struct ComparisonsOut {
-  std::string markdown;
-  json result = json::array();
-  int holds = 0, fails = 0, undecided = 0;
-};
-
-std::size_t DesignIndex(const ensemble::EnsemblePlan& plan, const std::string& label) {
-  for (std::size_t d = 0; d < plan.designs.size(); ++d)
-    if (plan.designs[d].label == label) return d;
-  throw std::logic_error("no design " + label);
+// "[low, high]" of a Wilson interval, for the verdict words.
+std::string IntervalText(const Proportion& p) {
+  return "[" + FormatNumber(p.ci.low, 3) + ", " + FormatNumber(p.ci.high, 3) + "]";
 }
 
-// P(A's quantity < B's on the same member) over the members, a diverged run losing.
-Proportion PairedLower(const std::vector<ensemble::MemberResult>& members, std::size_t c,
-                       std::size_t a, std::size_t b, const std::string& quantity) {
-  std::size_t k = 0, n = 0;
-  for (const auto& m : members) {
-    const double va = ensemble::MetricValue(m.records[c][a], quantity);
-    const double vb = ensemble::MetricValue(m.records[c][b], quantity);
-    if (std::isnan(va) && std::isnan(vb)) continue;
-    ++n;
-    if (!std::isnan(va) && (std::isnan(vb) || va < vb)) ++k;
-  }
-  return ensemble::Wilson(k, n);
-}
-
-ComparisonsOut Comparisons(const scenario::EnsembleSpec& spec,
-                           const std::vector<ensemble::MemberResult>& members) {
-  ComparisonsOut out;
-  const auto& plan = spec.plan;
-  if (spec.comparisons.empty()) return out;
-  out.markdown = "## The chapter's comparisons (paired: the same plant and sea for both designs)\n\n";
-  for (const scenario::ComparisonSpec& cmp : spec.comparisons) {
-    out.markdown += "> " + cmp.text + "\n\nChecked as P(" + cmp.design + " has the lower " + cmp.quantity +
-                    " on the same member) > " + FormatNumber(cmp.at_least, 2) +
-                    " in every case (a diverged run loses).\n\n";
-    report::Table t({"case", "against", "P(lower) [Wilson 95 %]", "members compared", "verdict"});
-    json rows = json::array();
-    const std::size_t a = DesignIndex(plan, cmp.design);
-    for (std::size_t c = 0; c < plan.cases.size(); ++c)
-      for (const std::string& against : cmp.against) {
-        const Proportion p = PairedLower(members, c, a, DesignIndex(plan, against), cmp.quantity);
-        const std::string v = p.n == 0 ? "undecided" : p.ci.low > cmp.at_least ? "holds"
-                              : p.ci.high < cmp.at_least ? "fails" : "undecided";
-        (v == "holds" ? out.holds : v == "fails" ? out.fails : out.undecided) += 1;
-        const std::string ci = "[" + FormatNumber(p.ci.low, 3) + ", " + FormatNumber(p.ci.high, 3) + "]";
-        const std::string words =
-            v == "holds" ? "holds: the 95 % interval " + ci + " lies above " + FormatNumber(cmp.at_least, 2)
-            : v == "fails" ? "fails: the 95 % interval " + ci + " lies below " + FormatNumber(cmp.at_least, 2)
-                           : "undecided at " + std::to_string(plan.members) + " members: the 95 % interval " +
-                                 ci + " contains " + FormatNumber(cmp.at_least, 2) + " (run the full size)";
-        t.Row({plan.cases[c].label, against, ProbText(p), std::to_string(p.n), words});
-        rows.push_back({{"case", plan.cases[c].label}, {"against", against},
-                        {"probability", ProbJson(p)}, {"verdict", v}});
-      }
-    out.markdown += t.Markdown() + "\n";
-    out.result.push_back({{"text", cmp.text}, {"quantity", cmp.quantity}, {"design", cmp.design},
-                          {"at_least", cmp.at_least}, {"rows", rows}});
-  }
-  return out;
-}
-
-// P(quantity) of a claim (claims are worded positively: not diverged, not broached).
-Proportion ClaimProbability(const DesignAggregate& a, const std::string& quantity) {
-  if (quantity == "settled" || quantity == "no_overshoot") return a.settled;
-  if (quantity == "within") return a.within;
-  const Proportion& bad = quantity == "not_diverged" ? a.diverged : a.broached;
-  return {bad.n - bad.k, bad.n, 1.0 - bad.estimate, {1.0 - bad.ci.high, 1.0 - bad.ci.low}};
-}
-
-// holds | fails | undecided, from where the Wilson interval lies against the threshold.
-std::string Verdict(const Proportion& p, double at_least) {
-  if (p.n == 0) return "undecided";
-  if (p.ci.low >= at_least) return "holds";
-  if (p.ci.high < at_least) return "fails";
-  return "undecided";
-}
-
-std::string VerdictWords(const std::string& verdict, const Proportion& p, double at_least,
-                         std::uint64_t members) {
-  const std::string ci = "[" + FormatNumber(p.ci.low, 3) + ", " + FormatNumber(p.ci.high, 3) + "]";
-  if (verdict == "holds") return "holds: the 95 % interval " + ci + " lies at or above " + FormatNumber(at_least, 2);
-  if (verdict == "fails") return "fails: the 95 % interval " + ci + " lies below " + FormatNumber(at_least, 2);
+// The verdict of a claim row in words (claims.h: holds when the interval lies at or above).
+std::string ClaimWords(ensemble::Verdict v, const Proportion& p, double at_least,
+                       std::uint64_t members) {
+  const std::string ci = IntervalText(p);
+  if (v == ensemble::Verdict::kHolds)
+    return "holds: the 95 % interval " + ci + " lies at or above " + FormatNumber(at_least, 2);
+  if (v == ensemble::Verdict::kFails)
+    return "fails: the 95 % interval " + ci + " lies below " + FormatNumber(at_least, 2);
   return "undecided at " + std::to_string(members) + " members: the 95 % interval " + ci +
          " contains " + FormatNumber(at_least, 2) + " (run the full size)";
 }
 
-struct ClaimsOut {
-  std::string markdown;
-  json result = json::array();
-  int holds = 0, fails = 0, undecided = 0;
+// The verdict of a comparison row in words (claims.h: holds when the interval lies above).
+std::string ComparisonWords(ensemble::Verdict v, const Proportion& p, double at_least,
+                            std::uint64_t members) {
+  const std::string ci = IntervalText(p);
+  if (v == ensemble::Verdict::kHolds)
+    return "holds: the 95 % interval " + ci + " lies above " + FormatNumber(at_least, 2);
+  if (v == ensemble::Verdict::kFails)
+    return "fails: the 95 % interval " + ci + " lies below " + FormatNumber(at_least, 2);
+  return "undecided at " + std::to_string(members) + " members: the 95 % interval " + ci +
+         " contains " + FormatNumber(at_least, 2) + " (run the full size)";
+}
+
+// The stage's verdicts (ensemble/claims.h) on every claim and comparison of the scenario.
+struct Verdicts {
+  std::vector<std::vector<ensemble::ClaimRow>> claims;            // one per spec.claims
+  std::vector<std::vector<ensemble::ComparisonRow>> comparisons;  // one per spec.comparisons
+  ensemble::VerdictCount claim_count, comparison_count;
 };
 
-ClaimsOut Claims(const scenario::EnsembleSpec& spec, const std::vector<CaseAggregate>& agg) {
-  ClaimsOut out;
-  const auto& plan = spec.plan;
-  if (spec.claims.empty()) return out;
-  out.markdown = "## The chapter's claims\n\n";
-  for (const scenario::ClaimSpec& claim : spec.claims) {
-    out.markdown += "> " + claim.text + "\n\nChecked as P(" + claim.quantity + ") >= " +
-                    FormatNumber(claim.at_least, 2) + " in every case, for each design named.\n\n";
+Verdicts JudgeAll(const scenario::EnsembleSpec& spec, const std::vector<CaseAggregate>& agg,
+                  const std::vector<ensemble::MemberResult>& members) {
+  Verdicts v;
+  for (const scenario::ClaimSpec& c : spec.claims) {
+    v.claims.push_back(ensemble::JudgeClaim(spec.plan, c.quantity, c.at_least, c.designs, agg));
+    for (const auto& row : v.claims.back()) v.claim_count.Add(row.verdict);
+  }
+  for (const scenario::ComparisonSpec& c : spec.comparisons) {
+    v.comparisons.push_back(
+        ensemble::JudgeComparison(spec.plan, c.quantity, c.design, c.against, c.at_least, members));
+    for (const auto& row : v.comparisons.back()) v.comparison_count.Add(row.verdict);
+  }
+  return v;
+}
+
+// "## The chapter's claims": one table per claim (empty without claims).
+std::string ClaimsMarkdown(const scenario::EnsembleSpec& spec, const Verdicts& r) {
+  if (spec.claims.empty()) return "";
+  std::string md = "## The chapter's claims\n\n";
+  for (std::size_t i = 0; i < spec.claims.size(); ++i) {
+    const scenario::ClaimSpec& claim = spec.claims[i];
+    md += "> " + claim.text + "\n\nChecked as P(" + claim.quantity + ") >= " +
+          FormatNumber(claim.at_least, 2) + " in every case, for each design named.\n\n";
     report::Table t({"case", "design", "P(" + claim.quantity + ") [Wilson 95 %]", "verdict"});
+    for (const ensemble::ClaimRow& row : r.claims[i])
+      t.Row({row.case_label, row.design_label, ProbText(row.probability),
+             ClaimWords(row.verdict, row.probability, claim.at_least, spec.plan.members)});
+    md += t.Markdown() + "\n";
+  }
+  return md;
+}
+
+json ClaimsJson(const scenario::EnsembleSpec& spec, const Verdicts& r) {
+  json out = json::array();
+  for (std::size_t i = 0; i < spec.claims.size(); ++i) {
+    const scenario::ClaimSpec& claim = spec.claims[i];
     json rows = json::array();
-    for (std::size_t c = 0; c < plan.cases.size(); ++c)
-      for (std::size_t d = 0; d < plan.designs.size(); ++d) {
-        if (std::find(claim.designs.begin(), claim.designs.end(), plan.designs[d].label) ==
-            claim.designs.end())
-          continue;
-        const Proportion p = ClaimProbability(agg[c].designs[d], claim.quantity);
-        const std::string v = Verdict(p, claim.at_least);
-        (v == "holds" ? out.holds : v == "fails" ? out.fails : out.undecided) += 1;
-        t.Row({plan.cases[c].label, plan.designs[d].label, ProbText(p),
-               VerdictWords(v, p, claim.at_least, plan.members)});
-        rows.push_back({{"case", plan.cases[c].label}, {"design", plan.designs[d].label},
-                        {"probability", ProbJson(p)}, {"verdict", v}});
-      }
-    out.markdown += t.Markdown() + "\n";
-    out.result.push_back({{"text", claim.text}, {"quantity", claim.quantity},
-                          {"at_least", claim.at_least}, {"rows", rows}});
+    for (const ensemble::ClaimRow& row : r.claims[i])
+      rows.push_back({{"case", row.case_label}, {"design", row.design_label},
+                      {"probability", ProbJson(row.probability)}, {"verdict", ToString(row.verdict)}});
+    out.push_back({{"text", claim.text}, {"quantity", claim.quantity},
+                   {"at_least", claim.at_least}, {"rows", rows}});
+  }
+  return out;
+}
+
+// "## The chapter's comparisons": one table per comparison (empty without comparisons).
+std::string ComparisonsMarkdown(const scenario::EnsembleSpec& spec,
+                                const Verdicts& r) {
+  if (spec.comparisons.empty()) return "";
+  std::string md = "## The chapter's comparisons (paired: the same plant and sea for both designs)\n\n";
+  for (std::size_t i = 0; i < spec.comparisons.size(); ++i) {
+    const scenario::ComparisonSpec& cmp = spec.comparisons[i];
+    md += "> " + cmp.text + "\n\nChecked as P(" + cmp.design + " has the lower " + cmp.quantity +
+          " on the same member) > " + FormatNumber(cmp.at_least, 2) +
+          " in every case (a diverged run loses).\n\n";
+    report::Table t({"case", "against", "P(lower) [Wilson 95 %]", "members compared", "verdict"});
+    for (const ensemble::ComparisonRow& row : r.comparisons[i])
+      t.Row({row.case_label, row.against, ProbText(row.probability), std::to_string(row.probability.n),
+             ComparisonWords(row.verdict, row.probability, cmp.at_least, spec.plan.members)});
+    md += t.Markdown() + "\n";
+  }
+  return md;
+}
+
+json ComparisonsJson(const scenario::EnsembleSpec& spec, const Verdicts& r) {
+  json out = json::array();
+  for (std::size_t i = 0; i < spec.comparisons.size(); ++i) {
+    const scenario::ComparisonSpec& cmp = spec.comparisons[i];
+    json rows = json::array();
+    for (const ensemble::ComparisonRow& row : r.comparisons[i])
+      rows.push_back({{"case", row.case_label}, {"against", row.against},
+                      {"probability", ProbJson(row.probability)}, {"verdict", ToString(row.verdict)}});
+    out.push_back({{"text", cmp.text}, {"quantity", cmp.quantity}, {"design", cmp.design},
+                   {"at_least", cmp.at_least}, {"rows", rows}});
   }
   return out;
 }
@@ -426,6 +429,131 @@ void AddDesignDiagrams(JobOutput& out, const ensemble::PreparedEnsemble& e,
   }
 }
 
+// The report's opening paragraph: size, seed, windows, intervals, how to run the full size.
+std::string IntroMarkdown(const scenario::Scenario& s, const scenario::EnsembleSpec& spec) {
+  const ensemble::EnsemblePlan& plan = spec.plan;
+  return std::to_string(plan.members) + " members (the study's full size: " +
+         std::to_string(spec.full_size_members) + "), seed " + std::to_string(plan.seed) +
+         ". Member i's plant depends only on (seed, i) (pipeline/ensemble/member_stream.h); every "
+         "design is designed on the nominal model and runs on the same member plants. Runs of " +
+         FormatNumber(plan.integrator.t_end_s, 0) + " s, numbers over t >= " +
+         FormatNumber(plan.metrics.window_from_s, 0) + " s; settled: |z - z_end| <= " +
+         FormatNumber(plan.metrics.settle_band_ft, 2) + " ft over the last " +
+         FormatNumber(plan.metrics.settle_window_s, 0) + " s. Intervals: the mean's normal 95 %, "
+         "exact order-statistic 95 % for the median, Poisson bootstrap 95 % (1000 resamples, member i's "
+         "weights keyed on (seed, i); pipeline/ensemble/bootstrap.h) for the mean and the sd, Wilson "
+         "95 % for probabilities. Every member's "
+         "draws and numbers are in members.jsonl. The full size runs with `scripts/mpi_ensemble.sh " +
+         s.file + " " + std::to_string(spec.full_size_members) + " RANKS` (or `smc_repro ensemble --scenario " +
+         s.file + " --members " + std::to_string(spec.full_size_members) +
+         "`, or a Slurm array of shards, scenarios/README_ensemble.md).\n\n";
+}
+
+// The four probabilities of a design, by name, in table.csv's order.
+std::vector<std::pair<const char*, Proportion>> Probabilities(const DesignAggregate& x) {
+  return {{"diverged", x.diverged}, {"settled", x.settled}, {"within", x.within}, {"broached", x.broached}};
+}
+
+// table.csv rows of one design in one case: every metric, then the probabilities.
+void AddCsvRows(report::Table& csv, const std::string& kase, const std::string& design,
+                const DesignAggregate& x) {
+  for (const MetricAggregate& m : x.metrics) {
+    const ensemble::QuantileEstimate &q05 = QuantileAt(m, 0.05), &q50 = QuantileAt(m, 0.5),
+                                     &q95 = QuantileAt(m, 0.95);
+    csv.Row({kase, design, m.name, std::to_string(m.summary.n), StatText(m.summary.mean, 6),
+             StatText(m.summary.sd, 6), StatText(m.summary.mean_ci.low, 6),
+             StatText(m.summary.mean_ci.high, 6), StatText(q05.value, 6), StatText(q50.value, 6),
+             StatText(q50.ci.low, 6), StatText(q50.ci.high, 6), StatText(q95.value, 6), "", "", "", "",
+             StatText(m.bootstrap.mean.low, 6), StatText(m.bootstrap.mean.high, 6),
+             StatText(m.bootstrap.sd.low, 6), StatText(m.bootstrap.sd.high, 6)});
+  }
+  for (const auto& [name, p] : Probabilities(x))
+    csv.Row({kase, design, std::string("P(") + name + ")", "", "", "", "", "", "", "", "", "", "",
+             std::to_string(p.k), StatText(p.estimate, 6), StatText(p.ci.low, 6),
+             StatText(p.ci.high, 6), "", "", "", ""});
+}
+
+// result.json's entry of design d in case c.
+json DesignJson(const ensemble::PreparedEnsemble& e, std::size_t c, std::size_t d,
+                const DesignAggregate& x) {
+  const ensemble::DesignSpec& spec = e.plan.designs[d];
+  json metrics = json::object(), probs = json::object(), running = json::array();
+  for (const MetricAggregate& m : x.metrics) metrics[m.name] = MetricJson(m);
+  for (const auto& [name, p] : Probabilities(x)) probs[name] = ProbJson(p);
+  for (const auto& r : x.running_rms)
+    running.push_back({{"members", r.members}, {"mean", JsonNumber(r.mean)},
+                       {"mean95", {JsonNumber(r.ci.low), JsonNumber(r.ci.high)}}});
+  json j = {{"label", spec.label}, {"variant", ToString(spec.variant)},
+            {"nominal_eta_crit", JsonNumber(e.designs[c][d].nominal_eta_crit)},
+            {"eta", EtaJson(e.designs[c][d].law)}, {"probabilities", probs}, {"metrics", metrics},
+            {"running_rms_about_command_ft", running}};
+  if (e.plan.periscope)
+    j.update({{"scheme", periscope::ToString(spec.mimo.scheme)}, {"source", spec.source},
+              {"design_variables", periscope::ToVector(spec.mimo)}});
+  return j;
+}
+
+// result.json's entry of case c (and its table.csv rows).
+json CaseJson(const ensemble::PreparedEnsemble& e, std::size_t c, const CaseAggregate& a,
+              report::Table& csv) {
+  const ensemble::EnsemblePlan& plan = e.plan;
+  json designs = json::array(), pairs = json::array();
+  for (std::size_t d = 0; d < plan.designs.size(); ++d) {
+    AddCsvRows(csv, plan.cases[c].label, plan.designs[d].label, a.designs[d]);
+    designs.push_back(DesignJson(e, c, d, a.designs[d]));
+  }
+  for (const auto& pc : a.pairs)
+    pairs.push_back({{"a", plan.designs[pc.design_a].label}, {"b", plan.designs[pc.design_b].label},
+                     {"a_lower_rms", ProbJson(pc.a_beats_b)}});
+  return {{"label", plan.cases[c].label}, {"F_d_ft_s2", plan.cases[c].F_d_ft_s2},
+          {"M_d_rad_s2", plan.cases[c].M_d_rad_s2}, {"spread", SpreadJson(plan.cases[c].spread)},
+          {"designs", designs}, {"pairs", pairs}};
+}
+
+// The ensemble figures (ensemble_figures.h) as files, and their markdown.
+std::string AddFigures(JobOutput& out, const scenario::Scenario& s, const ensemble::EnsemblePlan& plan,
+                       const std::vector<CaseAggregate>& agg) {
+  std::string md;
+  for (const EnsembleFigure& f : EnsembleFigures(s.name, plan, agg)) {
+    out.files.Add(f.stem + ".png", render::EncodePng(render::RenderFigure(f.spec)));
+    out.files.Add(f.stem + ".csv", f.csv);
+    out.figures.push_back(f.stem + ".png");
+    md += "![" + f.stem + "](" + f.stem + ".png)\n\n";
+  }
+  return md;
+}
+
+// The declared speed choices (also in the resolved scenario), as phrases that table.md never
+// contains: smc_repro diff masks provenance strings where they occur in table.md.
+void AddSpeedChoices(JobOutput& out, const ensemble::EnsemblePlan& plan) {
+  if (!plan.periscope) return;
+  out.provenance["wave_loads"] = plan.periscope->vectorised_loads
+                                     ? "members' wave loads by the vectorised kernels"
+                                     : "members' wave loads by libm";
+  out.provenance["sea_redraw"] = plan.periscope->sea_per_member && plan.periscope->phases_only
+                                     ? "members' seas: phases redrawn, the case's frequencies"
+                                     : "members' seas: every draw of the realisation";
+}
+
+long RhsEvaluations(const std::vector<ensemble::MemberResult>& members) {
+  long rhs = 0;
+  for (const auto& m : members)
+    for (const auto& row : m.records)
+      for (const auto& r : row) rhs += r.rhs_evaluations;
+  return rhs;
+}
+
+std::string MembersJsonl(const std::vector<ensemble::MemberResult>& members) {
+  std::string lines;
+  for (const auto& m : members) lines += ensemble::ToJson(m).dump() + "\n";
+  return lines;
+}
+
+std::string CountText(const char* what, const ensemble::VerdictCount& n) {
+  return std::string("; ") + what + ": " + std::to_string(n.holds) + " hold, " +
+         std::to_string(n.fails) + " fail, " + std::to_string(n.undecided) + " undecided";
+}
+
 }  // namespace
 
 int DefaultEnsembleThreads() {
@@ -440,29 +568,11 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
   CheckMembers(members, plan.members);
   JobOutput out;
   out.title = s.name + ": ensemble of " + std::to_string(plan.members) + " members";
-  const std::vector<CaseAggregate> agg =
-      ensemble::Aggregate(e, members, spec.within_required_fraction);
-  std::string md =
-      std::to_string(plan.members) + " members (the study's full size: " +
-      std::to_string(spec.full_size_members) + "), seed " + std::to_string(plan.seed) +
-      ". Member i's plant depends only on (seed, i) (pipeline/ensemble/member_stream.h); every "
-      "design is designed on the nominal model and runs on the same member plants. Runs of " +
-      FormatNumber(plan.integrator.t_end_s, 0) + " s, numbers over t >= " +
-      FormatNumber(plan.metrics.window_from_s, 0) + " s; settled: |z - z_end| <= " +
-      FormatNumber(plan.metrics.settle_band_ft, 2) + " ft over the last " +
-      FormatNumber(plan.metrics.settle_window_s, 0) + " s. Intervals: the mean's normal 95 %, "
-      "exact order-statistic 95 % for the median, Poisson bootstrap 95 % (1000 resamples, member i's "
-      "weights keyed on (seed, i); pipeline/ensemble/bootstrap.h) for the mean and the sd, Wilson "
-      "95 % for probabilities. Every member's "
-      "draws and numbers are in members.jsonl. The full size runs with `scripts/mpi_ensemble.sh " +
-      s.file + " " + std::to_string(spec.full_size_members) + " RANKS` (or `smc_repro ensemble --scenario " +
-      s.file + " --members " + std::to_string(spec.full_size_members) +
-      "`, or a Slurm array of shards, scenarios/README_ensemble.md).\n\n";
+  const std::vector<CaseAggregate> agg = ensemble::Aggregate(e, members, spec.within_required_fraction);
+  const Verdicts verdicts = JudgeAll(spec, agg, members);
+  std::string md = IntroMarkdown(s, spec);
   if (plan.periscope) md += PeriscopeDesignsMarkdown(plan);
-  const ClaimsOut claims = Claims(spec, agg);
-  md += claims.markdown;
-  const ComparisonsOut comparisons = Comparisons(spec, members);
-  md += comparisons.markdown;
+  md += ClaimsMarkdown(spec, verdicts) + ComparisonsMarkdown(spec, verdicts);
   report::Table csv({"case", "design", "quantity", "n", "mean", "sd", "mean_low95", "mean_high95",
                      "q05", "q50", "q50_low95", "q50_high95", "q95", "k", "p", "p_low95", "p_high95",
                      "mean_boot_low95", "mean_boot_high95", "sd_boot_low95", "sd_boot_high95"});
@@ -471,93 +581,23 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
     md += plan.periscope
               ? PeriscopeCaseMarkdown(e, c, agg[c], spec.within_required_fraction, plan.metrics.within_band_ft)
               : CaseMarkdown(e, c, agg[c], spec.within_required_fraction, plan.metrics.within_band_ft);
-    json designs = json::array();
-    for (std::size_t d = 0; d < plan.designs.size(); ++d) {
-      const DesignAggregate& x = agg[c].designs[d];
-      json metrics = json::object();
-      for (const MetricAggregate& m : x.metrics) {
-        metrics[m.name] = MetricJson(m);
-        csv.Row({plan.cases[c].label, plan.designs[d].label, m.name, std::to_string(m.summary.n),
-                 StatText(m.summary.mean, 6), StatText(m.summary.sd, 6), StatText(m.summary.mean_ci.low, 6),
-                 StatText(m.summary.mean_ci.high, 6), StatText(m.quantiles[0].value, 6),
-                 StatText(m.quantiles[1].value, 6), StatText(m.quantiles[1].ci.low, 6),
-                 StatText(m.quantiles[1].ci.high, 6), StatText(m.quantiles[2].value, 6), "", "", "", "",
-                 StatText(m.bootstrap.mean.low, 6), StatText(m.bootstrap.mean.high, 6),
-                 StatText(m.bootstrap.sd.low, 6), StatText(m.bootstrap.sd.high, 6)});
-      }
-      json probs = json::object();
-      for (const auto& [name, p] : {std::pair{"diverged", x.diverged}, {"settled", x.settled},
-                                    {"within", x.within}, {"broached", x.broached}}) {
-        probs[name] = ProbJson(p);
-        csv.Row({plan.cases[c].label, plan.designs[d].label, std::string("P(") + name + ")", "",
-                 "", "", "", "", "", "", "", "", "", std::to_string(p.k), StatText(p.estimate, 6),
-                 StatText(p.ci.low, 6), StatText(p.ci.high, 6), "", "", "", ""});
-      }
-      json running = json::array();
-      for (const auto& r : x.running_rms)
-        running.push_back({{"members", r.members}, {"mean", JsonNumber(r.mean)},
-                           {"mean95", {JsonNumber(r.ci.low), JsonNumber(r.ci.high)}}});
-      designs.push_back({{"label", plan.designs[d].label},
-                         {"variant", ToString(plan.designs[d].variant)},
-                         {"nominal_eta_crit", JsonNumber(e.designs[c][d].nominal_eta_crit)},
-                         {"eta", EtaJson(e.designs[c][d].law)},
-                         {"probabilities", probs}, {"metrics", metrics},
-                         {"running_rms_about_command_ft", running}});
-      if (plan.periscope)
-        designs.back().update({{"scheme", periscope::ToString(plan.designs[d].mimo.scheme)},
-                               {"source", plan.designs[d].source},
-                               {"design_variables", periscope::ToVector(plan.designs[d].mimo)}});
-    }
-    json pairs = json::array();
-    for (const auto& pc : agg[c].pairs)
-      pairs.push_back({{"a", plan.designs[pc.design_a].label}, {"b", plan.designs[pc.design_b].label},
-                       {"a_lower_rms", ProbJson(pc.a_beats_b)}});
-    cases.push_back({{"label", plan.cases[c].label}, {"F_d_ft_s2", plan.cases[c].F_d_ft_s2},
-                     {"M_d_rad_s2", plan.cases[c].M_d_rad_s2},
-                     {"spread", SpreadJson(plan.cases[c].spread)}, {"designs", designs},
-                     {"pairs", pairs}});
+    cases.push_back(CaseJson(e, c, agg[c], csv));
   }
-  for (const EnsembleFigure& f : EnsembleFigures(s.name, plan, agg)) {
-    out.files.Add(f.stem + ".png", render::EncodePng(render::RenderFigure(f.spec)));
-    out.files.Add(f.stem + ".csv", f.csv);
-    out.figures.push_back(f.stem + ".png");
-    md += "![" + f.stem + "](" + f.stem + ".png)\n\n";
-  }
-  std::string lines;
-  long rhs = 0;
-  for (const auto& m : members) {
-    lines += ensemble::ToJson(m).dump() + "\n";
-    for (const auto& row : m.records)
-      for (const auto& r : row) rhs += r.rhs_evaluations;
-  }
+  md += AddFigures(out, s, plan, agg);
   out.result["ensemble"] = {{"members", plan.members}, {"seed", plan.seed},
                             {"full_size_members", spec.full_size_members},
-                            {"rhs_evaluations", rhs}, {"cases", cases}, {"claims", claims.result}};
-  if (!spec.comparisons.empty()) out.result["ensemble"]["comparisons"] = comparisons.result;
+                            {"rhs_evaluations", RhsEvaluations(members)}, {"cases", cases},
+                            {"claims", ClaimsJson(spec, verdicts)}};
+  if (!spec.comparisons.empty()) out.result["ensemble"]["comparisons"] = ComparisonsJson(spec, verdicts);
   out.markdown = md;
-  // The declared speed choices (also in the resolved scenario), as phrases that table.md never
-  // contains: smc_repro diff masks provenance strings where they occur in table.md.
-  if (plan.periscope) {
-    out.provenance["wave_loads"] = plan.periscope->vectorised_loads
-                                       ? "members' wave loads by the vectorised kernels"
-                                       : "members' wave loads by libm";
-    out.provenance["sea_redraw"] = plan.periscope->sea_per_member && plan.periscope->phases_only
-                                       ? "members' seas: phases redrawn, the case's frequencies"
-                                       : "members' seas: every draw of the realisation";
-  }
+  AddSpeedChoices(out, plan);
   AddDesignDiagrams(out, e, s.name);
   out.files.Add("table.csv", csv.Csv());
-  out.files.Add("members.jsonl", lines);
+  out.files.Add("members.jsonl", MembersJsonl(members));
   out.summary = std::to_string(plan.members) + " members x " + std::to_string(plan.cases.size()) +
                 " cases x " + std::to_string(plan.designs.size()) + " designs";
-  if (!spec.claims.empty())
-    out.summary += "; claims: " + std::to_string(claims.holds) + " hold, " +
-                   std::to_string(claims.fails) + " fail, " + std::to_string(claims.undecided) +
-                   " undecided";
-  if (!spec.comparisons.empty())
-    out.summary += "; comparisons: " + std::to_string(comparisons.holds) + " hold, " +
-                   std::to_string(comparisons.fails) + " fail, " +
-                   std::to_string(comparisons.undecided) + " undecided";
+  if (!spec.claims.empty()) out.summary += CountText("claims", verdicts.claim_count);
+  if (!spec.comparisons.empty()) out.summary += CountText("comparisons", verdicts.comparison_count);
   return out;
 }
 

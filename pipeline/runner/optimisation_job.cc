@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "pipeline/common/parallel_map.h"
 #include "pipeline/common/units.h"
@@ -20,6 +21,7 @@
 #include "pipeline/runner/diagram_job.h"
 #include "pipeline/runner/full_study.h"
 #include "pipeline/runner/job.h"
+#include "pipeline/runner/samples_csv.h"
 #include "pipeline/runner/matrix_json.h"
 #include "pipeline/runner/replicate_report.h"
 #include "pipeline/runner/search_report.h"
@@ -194,6 +196,7 @@ nlohmann::json DesignSpreadJson(const periscope::DesignSpread& d) {
 }
 
 struct CaseRun {
+  std::string case_name;  // the sea case (periscope::Case name), e.g. ss3_head
   periscope::CaseOptimum opt;
   periscope::Design printed_optimised;
   periscope::Evaluation printed_eval;
@@ -208,9 +211,22 @@ struct CaseRun {
   std::optional<periscope::OutOfSample> out_of_sample;
 };
 
-// The realisation-spread paragraph of one case (realisation_spread.h) and its JSON.
-std::string SpreadMarkdown(const CaseRun& r, const Published& pi, const Published& po,
-                           nlohmann::json* json) {
+// "lies <where>" of a published number in a spread (realisation_spread.h Locate).
+std::string Lies(double v, const periscope::Spread& s) {
+  const std::string w = periscope::Locate(v, s);
+  return w == "not comparable" ? std::string("cannot be placed (no realisation of that design ran)")
+                               : "lies " + w;
+}
+
+// " (10th-90th percentiles a to b)" of a spread, empty when nothing ran.
+std::string Band(const periscope::Spread& s, int decimals) {
+  return s.n ? " (10th-90th percentiles " + FormatNumber(s.p10, decimals) + " to " +
+                   FormatNumber(s.p90, decimals) + ")"
+             : std::string();
+}
+
+// The spread's opening sentence and its table (mean +- sd [min, max] per design).
+std::string SpreadTableMarkdown(const CaseRun& r) {
   const std::size_t m = r.spread_seeds.size();
   std::ostringstream md;
   md << "\n**Realisation spread.** The designs again in " << m
@@ -228,70 +244,83 @@ std::string SpreadMarkdown(const CaseRun& r, const Published& pi, const Publishe
   row("pipeline optimised", r.spread_optimised);
   if (r.has_printed) row("printed optimised", r.spread_printed);
   md << t.Markdown() << "\n";
+  return md.str();
+}
 
-  const double pub_rms0 = pi.Value("rms_error_ft"), pub_rms1 = po.Value("rms_error_ft");
-  const double pub_mean0 = pi.Value("mean_depth_ft");
-  auto lies = [](double v, const periscope::Spread& s) {
-    const std::string w = periscope::Locate(v, s);
-    return w == "not comparable" ? std::string("cannot be placed (no realisation of that design ran)")
-                                 : "lies " + w;
-  };
-  auto band = [](const periscope::Spread& s, int d) {
-    return s.n ? " (10th-90th percentiles " + FormatNumber(s.p10, d) + " to " + FormatNumber(s.p90, d) + ")"
-               : std::string();
-  };
+// Where the published initial mean depth and RMS lie over the realisations.
+std::string PublishedInitialLine(const CaseRun& r, const Published& pi, nlohmann::json& j) {
+  const double pub_rms0 = pi.Value("rms_error_ft"), pub_mean0 = pi.Value("mean_depth_ft");
+  const periscope::DesignSpread& d = r.spread_initial;
+  std::ostringstream md;
   md << "- Against the printed initial design over the realisations: the published mean depth "
-     << FormatNumber(pub_mean0, 2) << " ft " << lies(pub_mean0, r.spread_initial.mean_depth_ft)
-     << band(r.spread_initial.mean_depth_ft, 2) << "; the published RMS error " << FormatNumber(pub_rms0, 3)
-     << " ft " << lies(pub_rms0, r.spread_initial.rms_error_ft) << band(r.spread_initial.rms_error_ft, 3)
-     << ".\n";
-  nlohmann::json j = {{"realisations", m}, {"seeds", r.spread_seeds},
-                      {"printed_initial", DesignSpreadJson(r.spread_initial)},
-                      {"pipeline_optimised", DesignSpreadJson(r.spread_optimised)},
-                      {"published_initial_rms_lies", periscope::Locate(pub_rms0, r.spread_initial.rms_error_ft)},
-                      {"published_initial_mean_depth_lies",
-                       periscope::Locate(pub_mean0, r.spread_initial.mean_depth_ft)}};
-  if (r.has_printed) {
-    const periscope::Spread ratio = periscope::PairedRmsRatio(r.spread_initial, r.spread_printed);
-    const double pub_ratio = pub_rms1 / pub_rms0;
-    const std::string where = periscope::Locate(pub_ratio, ratio);
-    md << "- Against the printed optimised design over the realisations: the published RMS error "
-       << FormatNumber(pub_rms1, 3) << " ft " << lies(pub_rms1, r.spread_printed.rms_error_ft)
-       << band(r.spread_printed.rms_error_ft, 3) << ".\n";
-    md << "- Paired, realisation by realisation: RMS of the printed optimised design / RMS of the printed "
-          "initial design = "
-       << SpreadText(ratio, 3) << " (n = " << ratio.n << "); the thesis printed "
-       << FormatNumber(pub_ratio, 3) << ", which " << lies(pub_ratio, ratio) << ".";
-    if (ratio.n > 0 && pub_ratio < ratio.min)
-      md << " The published reduction is larger than the printed design change gives in any of the "
-         << ratio.n
-         << " realisations of the rebuilt sea: here it cannot come from the change of design alone.";
-    md << "\n";
-    j["printed_optimised"] = DesignSpreadJson(r.spread_printed);
-    j["paired_rms_ratio_printed_optimised_over_initial"] = SpreadJson(ratio);
-    j["published_rms_ratio"] = JsonNumber(pub_ratio);
-    j["published_ratio_lies"] = where;
-  }
-  // The pipeline's optimum: in sample (member 0) and out of sample (members 1 ..).
+     << FormatNumber(pub_mean0, 2) << " ft " << Lies(pub_mean0, d.mean_depth_ft) << Band(d.mean_depth_ft, 2)
+     << "; the published RMS error " << FormatNumber(pub_rms0, 3) << " ft "
+     << Lies(pub_rms0, d.rms_error_ft) << Band(d.rms_error_ft, 3) << ".\n";
+  j["published_initial_rms_lies"] = periscope::Locate(pub_rms0, d.rms_error_ft);
+  j["published_initial_mean_depth_lies"] = periscope::Locate(pub_mean0, d.mean_depth_ft);
+  return md.str();
+}
+
+// The printed optimised design over the realisations, and the paired ratio against the
+// printed initial design beside the published one.
+std::string PrintedOptimisedLines(const CaseRun& r, const Published& pi, const Published& po,
+                                  nlohmann::json& j) {
+  const double pub_rms0 = pi.Value("rms_error_ft"), pub_rms1 = po.Value("rms_error_ft");
+  const periscope::Spread ratio = periscope::PairedRmsRatio(r.spread_initial, r.spread_printed);
+  const double pub_ratio = pub_rms1 / pub_rms0;
+  std::ostringstream md;
+  md << "- Against the printed optimised design over the realisations: the published RMS error "
+     << FormatNumber(pub_rms1, 3) << " ft " << Lies(pub_rms1, r.spread_printed.rms_error_ft)
+     << Band(r.spread_printed.rms_error_ft, 3) << ".\n";
+  md << "- Paired, realisation by realisation: RMS of the printed optimised design / RMS of the printed "
+        "initial design = "
+     << SpreadText(ratio, 3) << " (n = " << ratio.n << "); the thesis printed "
+     << FormatNumber(pub_ratio, 3) << ", which " << Lies(pub_ratio, ratio) << ".";
+  if (ratio.n > 0 && pub_ratio < ratio.min)
+    md << " The published reduction is larger than the printed design change gives in any of the "
+       << ratio.n << " realisations of the rebuilt sea: here it cannot come from the change of design alone.";
+  md << "\n";
+  j["printed_optimised"] = DesignSpreadJson(r.spread_printed);
+  j["paired_rms_ratio_printed_optimised_over_initial"] = SpreadJson(ratio);
+  j["published_rms_ratio"] = JsonNumber(pub_ratio);
+  j["published_ratio_lies"] = periscope::Locate(pub_ratio, ratio);
+  return md.str();
+}
+
+// The pipeline's optimum paired with the initial design: in sample (member 0) and out of
+// sample (members 1 ..).
+std::string PipelineOptimumLine(const CaseRun& r, nlohmann::json& j) {
   const std::vector<double> ratios = periscope::PairedRmsRatios(r.spread_initial, r.spread_optimised);
   const double in_sample = ratios.front();
   const std::vector<double> out_of_sample(ratios.begin() + 1, ratios.end());
   const periscope::Spread oos = periscope::Summarise(out_of_sample);
   int better = 0;
   for (double x : out_of_sample) better += x < 1.0;  // NaN (a run failed) counts as not lower
-  if (!std::isfinite(in_sample) && oos.n == 0)
-    md << "- The pipeline's optimum cannot be paired with the printed initial design: the two never ran in the "
-          "same realisation.\n";
-  else
-    md << "- The pipeline's optimum, paired: RMS optimised / initial = "
-       << (std::isfinite(in_sample) ? FormatNumber(in_sample, 3) : std::string("n/a (a run failed)"))
-       << " in the realisation it was optimised in, " << SpreadText(oos, 3) << " in the " << oos.n
-       << " others where both ran (lower in " << better << " of them).\n";
   j["pipeline_optimum_rms_ratio_in_sample"] = JsonNumber(in_sample);
   j["pipeline_optimum_rms_ratio_out_of_sample"] = SpreadJson(oos);
   j["pipeline_optimum_better_out_of_sample"] = better;
-  *json = j;
+  if (!std::isfinite(in_sample) && oos.n == 0)
+    return "- The pipeline's optimum cannot be paired with the printed initial design: the two never ran in "
+           "the same realisation.\n";
+  std::ostringstream md;
+  md << "- The pipeline's optimum, paired: RMS optimised / initial = "
+     << (std::isfinite(in_sample) ? FormatNumber(in_sample, 3) : std::string("n/a (a run failed)"))
+     << " in the realisation it was optimised in, " << SpreadText(oos, 3) << " in the " << oos.n
+     << " others where both ran (lower in " << better << " of them).\n";
   return md.str();
+}
+
+// The realisation-spread paragraph of one case (realisation_spread.h) and its JSON.
+std::string SpreadMarkdown(const CaseRun& r, const Published& pi, const Published& po,
+                           nlohmann::json* json) {
+  nlohmann::json j = {{"realisations", r.spread_seeds.size()}, {"seeds", r.spread_seeds},
+                      {"printed_initial", DesignSpreadJson(r.spread_initial)},
+                      {"pipeline_optimised", DesignSpreadJson(r.spread_optimised)}};
+  std::string md = SpreadTableMarkdown(r) + PublishedInitialLine(r, pi, j);
+  if (r.has_printed) md += PrintedOptimisedLines(r, pi, po, j);
+  md += PipelineOptimumLine(r, j);
+  *json = j;
+  return md;
 }
 
 // Redraw replicate 0's best-seen design over the case's realisation spread, paired with the
@@ -323,6 +352,7 @@ std::vector<CaseRun> RunCases(const scenario::Scenario& s, const scenario::Optim
     setup.label = "table" + std::to_string(o.table ? o.table : o.figure - 22) + " " + c.name +
                   " " + periscope::ToString(o.scheme);
     CaseRun r;
+    r.case_name = c.name;
     r.opt = session.CalibrateAndOptimise(s.model, c, cal, o.initial[i], setup);
     if (evaluate_printed && !o.printed_optimised.empty()) {
       r.printed_optimised = o.printed_optimised[i];
@@ -368,166 +398,178 @@ std::string ProtocolWords(const periscope::Protocol& p) {
   return o.str();
 }
 
-JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScenario& o,
-                   periscope::Session& session) {
-  JobOutput out;
-  const std::string table = "table" + std::to_string(o.table);
-  const compare::Reference& ref = s.reference();  // parsed once, at load
-  // The committed full-size replicate study, when the scenario names one (full_study.h).
-  const std::optional<FullStudy> full_study = o.full_study.empty() || !FullStudyPresent(o.full_study)
-                                                  ? std::nullopt
-                                                  : std::optional<FullStudy>(ReadFullStudy(o.full_study, s.name));
-  const std::optional<FullStudy> full_study_sqp = OptionalFullStudy(o.full_study_sqp, s.name);  // items 5, 7
-  const std::vector<CaseRun> runs = RunCases(s, o, true, session);
+// The design rows of a case's table: S, K^T, eta, H / F and (feedforward) w_co, published
+// beside reproduced for the initial and optimised designs and the printed optimum.
+void AddDesignRows(report::Table& t, const scenario::OptimisationScenario& o, const CaseRun& r,
+                   const Published& pi, const Published& po) {
+  static const char* const kStateNames[] = {"w", "q", "theta", "z", "zI"};
+  const periscope::OptimisedDesign& od = *r.opt.optimum;
   const bool integral = periscope::HasIntegral(o.scheme);
-  const bool ff = periscope::HasFeedforward(o.scheme);
-  const char* state_names[] = {"w", "q", "theta", "z", "zI"};
+  const periscope::Design &d0 = od.initial, &d1 = od.optimised, &dp = r.printed_optimised;
+  static const char* const kSRows[] = {"S, theta row", "S, z row", "S, zI row"};
+  for (int k = 0; k < (integral ? 3 : 2); ++k)
+    t.Row({kSRows[k], pi.Row("S_lower", k), RowText(d0.S_lower, k, 4), po.Row("S_lower", k),
+           RowText(d1.S_lower, k, 4), RowText(dp.S_lower, k, 4), "input / design"});
+  const Eigen::MatrixXd K0 = od.initial_report.K.transpose(), K1 = od.optimised_report.K.transpose(),
+                        Kp = r.printed_eval.K.transpose();
+  for (int k = 0; k < (integral ? 5 : 4); ++k)
+    t.Row({std::string("K^T, ") + kStateNames[k] + " row", pi.Row("K_T", k), RowText(K0, k, 3),
+           po.Row("K_T", k), RowText(K1, k, 3), RowText(Kp, k, 3), "from S (Eq. 129)"});
+  auto pair = [](double a, double b, int d) { return FormatNumber(a, d) + " / " + FormatNumber(b, d); };
+  t.Row({"eta1 / eta2", pi.List("eta"), pair(d0.eta(0), d0.eta(1), 4), po.List("eta"),
+         pair(d1.eta(0), d1.eta(1), 4), pair(dp.eta(0), dp.eta(1), 4), "design"});
+  t.Row({"H / F (klb)", pi.List("H_F_klb"), pair(d0.trim.heavy_klb, d0.trim.shift_aft_klb, 1),
+         po.List("H_F_klb"), pair(d1.trim.heavy_klb, d1.trim.shift_aft_klb, 2),
+         pair(dp.trim.heavy_klb, dp.trim.shift_aft_klb, 1), "design"});
+  if (periscope::HasFeedforward(o.scheme))
+    t.Row({"w_co (rad/s)", pi.Num("w_co_rad_s"), FormatNumber(d0.w_co_rad_s, 3), po.Num("w_co_rad_s"),
+           FormatNumber(d1.w_co_rad_s, 3), FormatNumber(dp.w_co_rad_s, 3), "design"});
+}
 
+std::string SaturationText(const periscope::Evaluation& e) {
+  return std::isfinite(e.plane_saturation_fraction)
+             ? FormatNumber(100.0 * e.plane_saturation_fraction, 0) + " %"
+             : std::string("n/a");
+}
+
+// The performance rows of a case's table: mean depth, RMS and max error (with their share of
+// the initial), planes at their limit, and the sliding-surface eigenvalues.
+void AddPerformanceRows(report::Table& t, const scenario::OptimisationScenario& o, const CaseRun& r,
+                        const Published& pi, const Published& po) {
+  const periscope::OptimisedDesign& od = *r.opt.optimum;
+  const periscope::ErrorMetrics &m0 = od.initial_metrics, &m1 = od.optimised_metrics,
+                                &mp = r.printed_metrics;
+  const std::string calib_or_pred = o.table != 15 ? "prediction"
+                                    : r.opt.calibration->converged ? "calibrated"
+                                                                   : "calibration target (not met)";
+  t.Row({"mean depth (ft)", pi.Num("mean_depth_ft"), FormatNumber(m0.mean_depth_ft, 2),
+         po.Num("mean_depth_ft"), FormatNumber(m1.mean_depth_ft, 2), FormatNumber(mp.mean_depth_ft, 2),
+         calib_or_pred + " (initial), prediction (others)"});
+  t.Row({"RMS error (ft, % of initial)", pi.Num("rms_error_ft"), FormatNumber(m0.rms_error_ft, 3),
+         po.Num("rms_error_ft") + " (" + po.Num("rms_percent_of_initial") + " %)",
+         FormatNumber(m1.rms_error_ft, 3) + Percent(m1.rms_error_ft, m0.rms_error_ft),
+         FormatNumber(mp.rms_error_ft, 3) + Percent(mp.rms_error_ft, m0.rms_error_ft),
+         calib_or_pred + " (initial), prediction (others)"});
+  t.Row({"max error (ft, % of initial)", pi.Num("max_error_ft"), FormatNumber(m0.max_error_ft, 2),
+         po.Num("max_error_ft") + " (" + po.Num("max_percent_of_initial") + " %)",
+         FormatNumber(m1.max_error_ft, 2) + Percent(m1.max_error_ft, m0.max_error_ft),
+         FormatNumber(mp.max_error_ft, 2) + Percent(mp.max_error_ft, m0.max_error_ft), "prediction"});
+  t.Row({"planes at their limit (% of window)", "not printed", SaturationText(od.initial_report),
+         "not printed", SaturationText(od.optimised_report), SaturationText(r.printed_eval), "diagnostic"});
+  t.Row({"sliding-surface eigenvalues", pi.Eig(), EigText(od.initial_report.eigenvalues), po.Eig(),
+         EigText(od.optimised_report.eigenvalues), EigText(r.printed_eval.eigenvalues), "from S"});
+}
+
+// A case's table: published beside reproduced (tables first; prose follows).
+report::Table CaseTable(const scenario::OptimisationScenario& o, const CaseRun& r,
+                        const Published& pi, const Published& po) {
+  report::Table t({"quantity", "published initial", "reproduced initial", "published optimised",
+                   "reproduced optimised", "printed optimised in rebuilt sea", "label"});
+  AddDesignRows(t, o, r, pi, po);
+  AddPerformanceRows(t, o, r, pi, po);
+  return t;
+}
+
+// The optimiser's and the sea's lines under a case's table.
+std::string SearchLines(const scenario::OptimisationScenario& o, const periscope::Case& sea,
+                        const CaseRun& r) {
+  const periscope::OptimisedDesign& od = *r.opt.optimum;
+  const periscope::CalibrationResult& cal = *r.opt.calibration;
   std::ostringstream md;
-  nlohmann::json cases = nlohmann::json::array();
-  std::string summary;
-  bool all_better = true;
-  std::string trace_csv = TraceCsvHeader(periscope::VariableNames(o.scheme));
-  std::string replicates_csv = ReplicatesCsvHeader();
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const CaseRun& r = runs[i];
-    const periscope::OptimisedDesign& od = *r.opt.optimum;
-    const periscope::CalibrationResult& cal = *r.opt.calibration;
-    const std::string c = o.sea.cases[i].name;
-    const Published pi{&ref, table + ".initial.", c}, po{&ref, table + ".optimized.", c};
-    const periscope::ErrorMetrics& m0 = od.initial_metrics;
-    const periscope::ErrorMetrics& m1 = od.optimised_metrics;
-    NoteCalibration(out, cal);
-    if (!od.optimised_report.ok()) out.solver_failures = true;
+  md << "- Optimiser: " << od.optimiser.status << ", " << od.optimiser.evaluations << " evaluations ("
+     << od.optimiser.failed_evaluations << " failed, penalised), chosen " << od.optimiser.chosen
+     << "; constraint max Re(eig) < " << o.setup.max_real_eigenvalue << ": "
+     << (!od.optimiser.feasible ? "no feasible point was found"
+                                : (od.constraint_met ? "met" : "NOT MET"))
+     << (od.flag.empty() ? "" : " — " + od.flag) << "\n";
+  md << "- Sea: N = " << sea.realisation.components << ", seed " << sea.realisation.seed
+     << "; calibration mode " << periscope::ToString(o.sea.calibration_mode) << ", scales a = "
+     << FormatNumber(cal.scales.first_order, 4) << ", b = " << FormatNumber(cal.scales.suction, 4)
+     << " (" << (cal.converged ? "converged" : "NOT converged") << "; " << cal.message << ")\n";
+  return md.str();
+}
 
-    report::Table t({"quantity", "published initial", "reproduced initial", "published optimised",
-                     "reproduced optimised", "printed optimised in rebuilt sea", "label"});
-    const std::string calib_or_pred =
-        o.table != 15 ? "prediction" : cal.converged ? "calibrated" : "calibration target (not met)";
-    t.Row({"S, theta row", pi.Row("S_lower", 0), RowText(od.initial.S_lower, 0, 4), po.Row("S_lower", 0),
-           RowText(od.optimised.S_lower, 0, 4), RowText(r.printed_optimised.S_lower, 0, 4), "input / design"});
-    t.Row({"S, z row", pi.Row("S_lower", 1), RowText(od.initial.S_lower, 1, 4), po.Row("S_lower", 1),
-           RowText(od.optimised.S_lower, 1, 4), RowText(r.printed_optimised.S_lower, 1, 4), "input / design"});
-    if (integral)
-      t.Row({"S, zI row", pi.Row("S_lower", 2), RowText(od.initial.S_lower, 2, 4), po.Row("S_lower", 2),
-             RowText(od.optimised.S_lower, 2, 4), RowText(r.printed_optimised.S_lower, 2, 4), "input / design"});
-    const Eigen::MatrixXd K0 = od.initial_report.K.transpose(), K1 = od.optimised_report.K.transpose(),
-                          Kp = r.printed_eval.K.transpose();
-    for (int k = 0; k < (integral ? 5 : 4); ++k)
-      t.Row({std::string("K^T, ") + state_names[k] + " row", pi.Row("K_T", k), RowText(K0, k, 3),
-             po.Row("K_T", k), RowText(K1, k, 3), RowText(Kp, k, 3), "from S (Eq. 129)"});
-    auto pair = [](double a, double b, int d) { return FormatNumber(a, d) + " / " + FormatNumber(b, d); };
-    t.Row({"eta1 / eta2", pi.List("eta"), pair(od.initial.eta(0), od.initial.eta(1), 4), po.List("eta"),
-           pair(od.optimised.eta(0), od.optimised.eta(1), 4),
-           pair(r.printed_optimised.eta(0), r.printed_optimised.eta(1), 4), "design"});
-    t.Row({"H / F (klb)", pi.List("H_F_klb"), pair(od.initial.trim.heavy_klb, od.initial.trim.shift_aft_klb, 1),
-           po.List("H_F_klb"), pair(od.optimised.trim.heavy_klb, od.optimised.trim.shift_aft_klb, 2),
-           pair(r.printed_optimised.trim.heavy_klb, r.printed_optimised.trim.shift_aft_klb, 1), "design"});
-    if (ff)
-      t.Row({"w_co (rad/s)", pi.Num("w_co_rad_s"), FormatNumber(od.initial.w_co_rad_s, 3),
-             po.Num("w_co_rad_s"), FormatNumber(od.optimised.w_co_rad_s, 3),
-             FormatNumber(r.printed_optimised.w_co_rad_s, 3), "design"});
-    t.Row({"mean depth (ft)", pi.Num("mean_depth_ft"), FormatNumber(m0.mean_depth_ft, 2),
-           po.Num("mean_depth_ft"), FormatNumber(m1.mean_depth_ft, 2),
-           FormatNumber(r.printed_metrics.mean_depth_ft, 2),
-           calib_or_pred + " (initial), prediction (others)"});
-    t.Row({"RMS error (ft, % of initial)", pi.Num("rms_error_ft"), FormatNumber(m0.rms_error_ft, 3),
-           po.Num("rms_error_ft") + " (" + po.Num("rms_percent_of_initial") + " %)",
-           FormatNumber(m1.rms_error_ft, 3) + Percent(m1.rms_error_ft, m0.rms_error_ft),
-           FormatNumber(r.printed_metrics.rms_error_ft, 3) + Percent(r.printed_metrics.rms_error_ft, m0.rms_error_ft),
-           calib_or_pred + " (initial), prediction (others)"});
-    t.Row({"max error (ft, % of initial)", pi.Num("max_error_ft"), FormatNumber(m0.max_error_ft, 2),
-           po.Num("max_error_ft") + " (" + po.Num("max_percent_of_initial") + " %)",
-           FormatNumber(m1.max_error_ft, 2) + Percent(m1.max_error_ft, m0.max_error_ft),
-           FormatNumber(r.printed_metrics.max_error_ft, 2) + Percent(r.printed_metrics.max_error_ft, m0.max_error_ft),
-           "prediction"});
-    auto sat = [](const periscope::Evaluation& e) {
-      return std::isfinite(e.plane_saturation_fraction) ? FormatNumber(100.0 * e.plane_saturation_fraction, 0) + " %"
-                                                        : std::string("n/a");
-    };
-    t.Row({"planes at their limit (% of window)", "not printed", sat(od.initial_report), "not printed",
-           sat(od.optimised_report), sat(r.printed_eval), "diagnostic"});
-    t.Row({"sliding-surface eigenvalues", pi.Eig(), EigText(od.initial_report.eigenvalues), po.Eig(),
-           EigText(od.optimised_report.eigenvalues), EigText(r.printed_eval.eigenvalues), "from S"});
-    md << "## " << c << "\n\n" << t.Markdown() << "\n";
-    md << "- Optimiser: " << od.optimiser.status << ", " << od.optimiser.evaluations << " evaluations ("
-       << od.optimiser.failed_evaluations << " failed, penalised), chosen " << od.optimiser.chosen
-       << "; constraint max Re(eig) < " << o.setup.max_real_eigenvalue << ": "
-       << (!od.optimiser.feasible ? "no feasible point was found"
-                                  : (od.constraint_met ? "met" : "NOT MET"))
-       << (od.flag.empty() ? "" : " — " + od.flag) << "\n";
-    md << "- Sea: N = " << o.sea.cases[i].realisation.components << ", seed "
-       << o.sea.cases[i].realisation.seed << "; calibration mode "
-       << periscope::ToString(o.sea.calibration_mode) << ", scales a = "
-       << FormatNumber(cal.scales.first_order, 4) << ", b = " << FormatNumber(cal.scales.suction, 4)
-       << " (" << (cal.converged ? "converged" : "NOT converged") << "; " << cal.message << ")\n";
-    const bool initial_ok = od.initial_report.ok();
-    const bool printed_better = r.has_printed && r.printed_eval.ok() && initial_ok &&
-                                r.printed_metrics.rms_error_ft < m0.rms_error_ft;
-    if (r.has_printed && !printed_better) {
-      all_better = false;
-      if (!r.printed_eval.ok()) {
-        md << "- The printed optimised design FAILS in the rebuilt sea ("
-           << periscope::ToString(r.printed_eval.status) << ": " << r.printed_eval.message
-           << "): the rebuilt sea differs from the thesis's in a way that matters for the optimum.\n";
-      } else if (!initial_ok) {
-        md << "- The printed initial design fails in the rebuilt sea ("
-           << periscope::ToString(od.initial_report.status)
-           << "), so the printed optimum (RMS " << FormatNumber(r.printed_metrics.rms_error_ft, 3)
-           << " ft) cannot be compared with it.\n";
-      } else {
-        md << "- The printed optimised design does NOT beat the printed initial design in the "
-              "rebuilt sea (RMS "
-           << FormatNumber(r.printed_metrics.rms_error_ft, 3) << " ft vs "
-           << FormatNumber(m0.rms_error_ft, 3)
-           << " ft): the rebuilt sea differs from the thesis's in a way that matters for the optimum.\n";
-      }
-    }
-    nlohmann::json spread_json = nullptr;
-    if (r.has_spread) md << SpreadMarkdown(r, pi, po, &spread_json);
-    nlohmann::json replicate_json = nullptr;
-    if (r.replicates) {
-      md << ReplicateMarkdown(*r.replicates, po.Value("rms_error_ft") / pi.Value("rms_error_ft"), &replicate_json);
-      if (r.out_of_sample)
-        md << OutOfSampleMarkdown(*r.out_of_sample, po.Value("rms_error_ft") / pi.Value("rms_error_ft"),
-                                  &replicate_json["out_of_sample_best_seen"]);
-      replicates_csv += ReplicatesCsvRows(o.table, *r.replicates);
-    }
-    if (const FullStudyCase* fc = full_study ? full_study->Find(c) : nullptr)  // issue 11, item 7
-      md << FullStudyCaseMarkdown(*full_study, *fc, &replicate_json["full_study"]);
-    else if (!o.full_study.empty() && !full_study)
-      md << "\n- The full-size study named by `replicates.full_study` (`" << o.full_study
-         << "`) is not in this checkout: no verdict from it here.\n";
-    md << SqpStudyCaseMarkdown(full_study, full_study_sqp, o.full_study_sqp, c, &replicate_json);
-    md << "\n";
+// Whether the printed optimised design beats the printed initial one in the rebuilt sea.
+bool PrintedBeatsInitial(const CaseRun& r) {
+  const periscope::OptimisedDesign& od = *r.opt.optimum;
+  return r.has_printed && r.printed_eval.ok() && od.initial_report.ok() &&
+         r.printed_metrics.rms_error_ft < od.initial_metrics.rms_error_ft;
+}
 
-    nlohmann::json cj = {
-        {"case", c},
-        {"sea", {{"components", o.sea.cases[i].realisation.components},
-                 {"seed", o.sea.cases[i].realisation.seed},
-                 {"sea_state", o.sea.cases[i].sea_state},
-                 {"heading_deg", o.sea.cases[i].heading_deg}}},
-        {"calibration", CalibrationJson(cal, o.sea.calibration_protocol)},
-        {"calibration_mode", periscope::ToString(o.sea.calibration_mode)},
-        {"initial", EvaluatedJson(od.initial, od.initial_report, m0)},
-        {"optimised", EvaluatedJson(od.optimised, od.optimised_report, m1)},
-        {"optimiser", OptimiserJson(od, o.setup.max_real_eigenvalue)},
-        {"search_protocol", SearchProtocolJson(od, o.setup)},
-        {"printed_optimised_in_rebuilt_sea",
-         r.has_printed ? EvaluatedJson(r.printed_optimised, r.printed_eval, r.printed_metrics)
-                       : nlohmann::json(nullptr)},
-        {"printed_optimised_beats_initial", printed_better},
-        {"realisation_spread", spread_json},
-        {"replicates", replicate_json},
-        {"labels", {{"initial_mean_and_rms", o.table == 15 ? "calibrated" : "prediction"},
-                    {"everything_else", "prediction"}}}};
-    cases.push_back(cj);
-    trace_csv += TraceCsvRows(c, 0, od, opt::ToString(o.setup.options.algorithm));
-    summary += (summary.empty() ? "" : "; ") + c + " RMS " + FormatNumber(m0.rms_error_ft, 2) + " -> " +
-               FormatNumber(m1.rms_error_ft, 3) + " ft (published " + pi.Num("rms_error_ft") + " -> " +
-               po.Num("rms_error_ft") + ")";
+// The line that says why the printed optimum does not beat the printed initial design
+// (empty when it does, or when no printed optimum is evaluated).
+std::string PrintedVerdictLine(const CaseRun& r) {
+  if (!r.has_printed || PrintedBeatsInitial(r)) return "";
+  const periscope::OptimisedDesign& od = *r.opt.optimum;
+  std::ostringstream md;
+  if (!r.printed_eval.ok()) {
+    md << "- The printed optimised design FAILS in the rebuilt sea ("
+       << periscope::ToString(r.printed_eval.status) << ": " << r.printed_eval.message
+       << "): the rebuilt sea differs from the thesis's in a way that matters for the optimum.\n";
+  } else if (!od.initial_report.ok()) {
+    md << "- The printed initial design fails in the rebuilt sea ("
+       << periscope::ToString(od.initial_report.status) << "), so the printed optimum (RMS "
+       << FormatNumber(r.printed_metrics.rms_error_ft, 3) << " ft) cannot be compared with it.\n";
+  } else {
+    md << "- The printed optimised design does NOT beat the printed initial design in the "
+          "rebuilt sea (RMS "
+       << FormatNumber(r.printed_metrics.rms_error_ft, 3) << " ft vs "
+       << FormatNumber(od.initial_metrics.rms_error_ft, 3)
+       << " ft): the rebuilt sea differs from the thesis's in a way that matters for the optimum.\n";
   }
+  return md.str();
+}
 
+// What the case's studies add: the realisation spread, the replicate searches and the
+// committed full-size studies (their JSON into `spread_json` and `replicate_json`).
+std::string StudyMarkdown(const scenario::OptimisationScenario& o, const CaseRun& r,
+                          const Published& pi, const Published& po,
+                          const std::optional<FullStudy>& full_study,
+                          const std::optional<FullStudy>& full_study_sqp, nlohmann::json& spread_json,
+                          nlohmann::json& replicate_json) {
+  std::ostringstream md;
+  if (r.has_spread) md << SpreadMarkdown(r, pi, po, &spread_json);
+  const double printed_ratio = po.Value("rms_error_ft") / pi.Value("rms_error_ft");
+  if (r.replicates) {
+    md << ReplicateMarkdown(*r.replicates, printed_ratio, &replicate_json);
+    if (r.out_of_sample)
+      md << OutOfSampleMarkdown(*r.out_of_sample, printed_ratio, &replicate_json["out_of_sample_best_seen"]);
+  }
+  if (const FullStudyCase* fc = full_study ? full_study->Find(r.case_name) : nullptr)  // issue 11, item 7
+    md << FullStudyCaseMarkdown(*full_study, *fc, &replicate_json["full_study"]);
+  else if (!o.full_study.empty() && !full_study)
+    md << "\n- The full-size study named by `replicates.full_study` (`" << o.full_study
+       << "`) is not in this checkout: no verdict from it here.\n";
+  md << SqpStudyCaseMarkdown(full_study, full_study_sqp, o.full_study_sqp, r.case_name, &replicate_json);
+  md << "\n";
+  return md.str();
+}
+
+nlohmann::json CaseJson(const scenario::OptimisationScenario& o, const periscope::Case& sea,
+                        const CaseRun& r, nlohmann::json spread_json, nlohmann::json replicate_json) {
+  const periscope::OptimisedDesign& od = *r.opt.optimum;
+  return {{"case", r.case_name},
+          {"sea", {{"components", sea.realisation.components}, {"seed", sea.realisation.seed},
+                   {"sea_state", sea.sea_state}, {"heading_deg", sea.heading_deg}}},
+          {"calibration", CalibrationJson(*r.opt.calibration, o.sea.calibration_protocol)},
+          {"calibration_mode", periscope::ToString(o.sea.calibration_mode)},
+          {"initial", EvaluatedJson(od.initial, od.initial_report, od.initial_metrics)},
+          {"optimised", EvaluatedJson(od.optimised, od.optimised_report, od.optimised_metrics)},
+          {"optimiser", OptimiserJson(od, o.setup.max_real_eigenvalue)},
+          {"search_protocol", SearchProtocolJson(od, o.setup)},
+          {"printed_optimised_in_rebuilt_sea",
+           r.has_printed ? EvaluatedJson(r.printed_optimised, r.printed_eval, r.printed_metrics)
+                         : nlohmann::json(nullptr)},
+          {"printed_optimised_beats_initial", PrintedBeatsInitial(r)},
+          {"realisation_spread", std::move(spread_json)},
+          {"replicates", std::move(replicate_json)},
+          {"labels", {{"initial_mean_and_rms", o.table == 15 ? "calibrated" : "prediction"},
+                      {"everything_else", "prediction"}}}};
+}
+
+// The table's opening prose: scheme, objective, protocols, labels, rebuilt parts.
+std::string HeadMarkdown(const scenario::Scenario& s, const scenario::OptimisationScenario& o,
+                         bool all_better) {
   std::ostringstream head;
   head << "Scheme `" << periscope::ToString(o.scheme) << "`; objective: " << ObjectiveWords(o.setup.objective)
        << "; constraint max Re(eig(A22 - A21 S2^T)) < E = " << o.setup.max_real_eigenvalue
@@ -565,14 +607,54 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
                       : "Where it does not beat the printed initial design (noted per case), the rebuilt "
                         "sea differs from the thesis's in a way that matters for the optimum.\n")
        << "\n";
-  out.title = s.name + ": Table " + std::to_string(o.table) + ", optimised " +
-              (o.table == 15 ? "basic sliding mode" : o.table == 16 ? "sliding mode with disturbance feedforward"
-                                                                   : "sliding mode with integral control");
-  out.markdown = head.str() + md.str();
+  return head.str();
+}
+
+// The words of a scheme in titles ("basic sliding mode", ...).
+std::string SchemeWords(Scheme scheme) {
+  return scheme == Scheme::kSmcBasic       ? "basic sliding mode"
+         : scheme == Scheme::kSmcFeedforward ? "sliding mode with disturbance feedforward"
+                                             : "sliding mode with integral control";
+}
+
+JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScenario& o,
+                   periscope::Session& session) {
+  JobOutput out;
+  const std::string table = "table" + std::to_string(o.table);
+  const compare::Reference& ref = s.reference();  // parsed once, at load
+  // The committed full-size replicate studies the scenario names (full_study.h; issue 11).
+  const std::optional<FullStudy> full_study = OptionalFullStudy(o.full_study, s.name);
+  const std::optional<FullStudy> full_study_sqp = OptionalFullStudy(o.full_study_sqp, s.name);  // items 5, 7
+  const std::vector<CaseRun> runs = RunCases(s, o, true, session);
+  std::ostringstream md;
+  nlohmann::json cases = nlohmann::json::array();
+  std::string summary, trace_csv = TraceCsvHeader(periscope::VariableNames(o.scheme));
+  std::string replicates_csv = ReplicatesCsvHeader();
+  bool all_better = true;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const CaseRun& r = runs[i];
+    const periscope::OptimisedDesign& od = *r.opt.optimum;
+    const std::string& c = r.case_name;
+    const Published pi{&ref, table + ".initial.", c}, po{&ref, table + ".optimized.", c};
+    NoteCalibration(out, *r.opt.calibration);
+    if (!od.optimised_report.ok()) out.solver_failures = true;
+    if (r.has_printed && !PrintedBeatsInitial(r)) all_better = false;
+    nlohmann::json spread_json = nullptr, replicate_json = nullptr;
+    md << "## " << c << "\n\n" << CaseTable(o, r, pi, po).Markdown() << "\n"
+       << SearchLines(o, o.sea.cases[i], r) << PrintedVerdictLine(r)
+       << StudyMarkdown(o, r, pi, po, full_study, full_study_sqp, spread_json, replicate_json);
+    if (r.replicates) replicates_csv += ReplicatesCsvRows(o.table, *r.replicates);
+    cases.push_back(CaseJson(o, o.sea.cases[i], r, spread_json, replicate_json));
+    trace_csv += TraceCsvRows(c, 0, od, opt::ToString(o.setup.options.algorithm));
+    summary += (summary.empty() ? "" : "; ") + c + " RMS " + FormatNumber(od.initial_metrics.rms_error_ft, 2) +
+               " -> " + FormatNumber(od.optimised_metrics.rms_error_ft, 3) + " ft (published " +
+               pi.Num("rms_error_ft") + " -> " + po.Num("rms_error_ft") + ")";
+  }
+  out.title = s.name + ": Table " + std::to_string(o.table) + ", optimised " + SchemeWords(o.scheme);
+  out.markdown = HeadMarkdown(s, o, all_better) + md.str();
   out.files.Add("evaluations.csv", trace_csv);
   if (o.replicates.replicates > 0) out.files.Add("replicates.csv", replicates_csv);
-  out.result["optimisation"] = {{"table", o.table},
-                                {"scheme", periscope::ToString(o.scheme)},
+  out.result["optimisation"] = {{"table", o.table}, {"scheme", periscope::ToString(o.scheme)},
                                 {"objective", periscope::ToString(o.setup.objective)},
                                 {"max_real_eigenvalue_below", o.setup.max_real_eigenvalue},
                                 {"cases", cases}};
@@ -580,47 +662,9 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
   return out;
 }
 
-std::string Csv(const sim::Samples& s) {
-  std::ostringstream o;
-  o.precision(10);
-  o << "t,x_e,w,q,theta_deg,z,delta_bow,delta_stern\n";
-  for (std::size_t i = 0; i < s.size(); ++i)
-    o << s.t_s[i] << ',' << s.x_e_ft[i] << ',' << s.w_ft_s[i] << ',' << s.q_rad_s[i] << ','
-      << s.theta_rad[i] * kDeg << ',' << s.z_ft[i] << ',' << s.delta_bow_rad[i] << ','
-      << s.delta_stern_rad[i] << '\n';
-  return o.str();
-}
-
-std::vector<double> Scaled(const std::vector<double>& v, double k) {
-  std::vector<double> out(v);
-  for (double& x : out) x *= k;
-  return out;
-}
-
-JobOutput FigureJob(const scenario::Scenario& s, const scenario::OptimisationScenario& o,
-                    periscope::Session& session) {
-  JobOutput out;
-  const std::string fig = "figure" + std::to_string(o.figure);
-  const std::vector<CaseRun> runs = RunCases(s, o, false, session);
-  const periscope::OptimisedDesign& od = *runs[0].opt.optimum;
-  const periscope::Evaluation e =
-      periscope::Evaluate(s.model, runs[0].opt.sea, od.optimised, o.setup.reporting, true);
-  const std::string what = o.scheme == Scheme::kSmcBasic       ? "basic sliding mode"
-                           : o.scheme == Scheme::kSmcFeedforward ? "sliding mode with disturbance feedforward"
-                                                                 : "sliding mode with integral control";
-  out.title = s.name + ": Figure " + std::to_string(o.figure) + ", optimised " + what + ", " + o.figure_case;
-  out.result["figure"] = {{"figure", o.figure}, {"case", o.figure_case},
-                          {"scheme", periscope::ToString(o.scheme)},
-                          {"optimised", EvaluatedJson(od.optimised, e, periscope::Score(e, o.setup.objective))},
-                          {"optimiser", OptimiserJson(od, o.setup.max_real_eigenvalue)},
-                          {"calibration", CalibrationJson(*runs[0].opt.calibration, o.sea.calibration_protocol)}};
-  if (!e.samples || !e.ok()) {
-    out.solver_failures = true;
-    out.summary = fig + ": the optimised design failed at the reporting protocol: " + e.message;
-    out.markdown = out.summary + "\n";
-    return out;
-  }
-  const sim::Samples& smp = *e.samples;
+// Figures 37-39: depth with its command, and the two planes (deg), against time.
+render::FigureSpec OptimisedResponseFigure(const scenario::OptimisationScenario& o,
+                                           const std::string& what, const sim::Samples& smp) {
   render::FigureSpec f;
   f.title = "Figure " + std::to_string(o.figure) + ". Optimised " + what +
             ", sea state 3 head seas (rebuilt waves)";
@@ -640,8 +684,42 @@ JobOutput FigureJob(const scenario::Scenario& s, const scenario::OptimisationSce
   planes.series.push_back({"bow", smp.t_s, Scaled(smp.delta_bow_rad, kDeg), false});
   planes.series.push_back({"stern", smp.t_s, Scaled(smp.delta_stern_rad, kDeg), true});
   f.panels = {depth, planes};
+  return f;
+}
+
+// The run of the named case (std::logic_error when the scenario did not run it).
+const CaseRun& RunOfCase(const std::vector<CaseRun>& runs, const std::string& case_name) {
+  for (const CaseRun& r : runs)
+    if (r.case_name == case_name) return r;
+  throw std::logic_error("optimisation: no run of case " + case_name);
+}
+
+JobOutput FigureJob(const scenario::Scenario& s, const scenario::OptimisationScenario& o,
+                    periscope::Session& session) {
+  JobOutput out;
+  const std::string fig = "figure" + std::to_string(o.figure);
+  const std::vector<CaseRun> runs = RunCases(s, o, false, session);
+  const CaseRun& run = RunOfCase(runs, o.figure_case);
+  const periscope::OptimisedDesign& od = *run.opt.optimum;
+  const periscope::Evaluation e =
+      periscope::Evaluate(s.model, run.opt.sea, od.optimised, o.setup.reporting, true);
+  const std::string what = SchemeWords(o.scheme);
+  out.title = s.name + ": Figure " + std::to_string(o.figure) + ", optimised " + what + ", " + o.figure_case;
+  out.result["figure"] = {{"figure", o.figure}, {"case", o.figure_case},
+                          {"scheme", periscope::ToString(o.scheme)},
+                          {"optimised", EvaluatedJson(od.optimised, e, periscope::Score(e, o.setup.objective))},
+                          {"optimiser", OptimiserJson(od, o.setup.max_real_eigenvalue)},
+                          {"calibration", CalibrationJson(*run.opt.calibration, o.sea.calibration_protocol)}};
+  if (!e.samples || !e.ok()) {
+    out.solver_failures = true;
+    out.summary = fig + ": the optimised design failed at the reporting protocol: " + e.message;
+    out.markdown = out.summary + "\n";
+    return out;
+  }
+  const sim::Samples& smp = *e.samples;
+  const render::FigureSpec f = OptimisedResponseFigure(o, what, smp);
   out.files.Add(fig + ".png", render::EncodePng(render::RenderFigure(f)));
-  out.files.Add(fig + ".csv", Csv(smp));
+  out.files.Add(fig + ".csv", PeriscopeSamplesCsv(smp, false));
   out.figures = {fig + ".png"};
   const periscope::ErrorMetrics m = periscope::Score(e, o.setup.objective);
   std::ostringstream md;
@@ -655,7 +733,7 @@ JobOutput FigureJob(const scenario::Scenario& s, const scenario::OptimisationSce
      << " evaluations. Data in " << fig << ".csv (theta in deg, q rad/s, planes rad). Waves: the rebuilt "
         "model (Chapter III not in the seed), calibrated on the Table 15 initial design.\n";
   out.markdown = md.str();
-  AddLoopDiagram(out, periscope::BuildScheme(s.model, runs[0].opt.sea, od.optimised, o.setup.reporting).problem, s.name);
+  AddLoopDiagram(out, periscope::BuildScheme(s.model, run.opt.sea, od.optimised, o.setup.reporting).problem, s.name);
   out.summary = fig + ": " + o.figure_case + " RMS " + FormatNumber(m.rms_error_ft, 3) + " ft, mean " +
                 FormatNumber(m.mean_depth_ft, 2) + " ft (" + od.optimiser.status + ")";
   return out;

@@ -1,0 +1,93 @@
+// The chapter's claims and comparisons judged on an ensemble (claims.h).
+#include "pipeline/ensemble/claims.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace smc::ensemble {
+
+const char* ToString(Verdict v) {
+  switch (v) {
+    case Verdict::kHolds: return "holds";
+    case Verdict::kFails: return "fails";
+    case Verdict::kUndecided: return "undecided";
+  }
+  return "?";
+}
+
+void VerdictCount::Add(Verdict v) {
+  (v == Verdict::kHolds ? holds : v == Verdict::kFails ? fails : undecided) += 1;
+}
+
+std::size_t DesignIndex(const EnsemblePlan& plan, const std::string& label) {
+  for (std::size_t d = 0; d < plan.designs.size(); ++d)
+    if (plan.designs[d].label == label) return d;
+  throw std::invalid_argument("ensemble: no design labelled '" + label + "'");
+}
+
+Proportion ClaimProbability(const DesignAggregate& a, const std::string& quantity) {
+  if (quantity == "settled" || quantity == "no_overshoot") return a.settled;
+  if (quantity == "within") return a.within;
+  if (quantity != "not_diverged" && quantity != "not_broached")
+    throw std::invalid_argument("ensemble: no claim quantity '" + quantity + "'");
+  const Proportion& bad = quantity == "not_diverged" ? a.diverged : a.broached;
+  return {bad.n - bad.k, bad.n, 1.0 - bad.estimate, {1.0 - bad.ci.high, 1.0 - bad.ci.low}};
+}
+
+Verdict ClaimVerdict(const Proportion& p, double at_least) {
+  if (p.n == 0) return Verdict::kUndecided;
+  if (p.ci.low >= at_least) return Verdict::kHolds;
+  if (p.ci.high < at_least) return Verdict::kFails;
+  return Verdict::kUndecided;
+}
+
+Verdict ComparisonVerdict(const Proportion& p, double at_least) {
+  if (p.n == 0) return Verdict::kUndecided;
+  if (p.ci.low > at_least) return Verdict::kHolds;
+  if (p.ci.high < at_least) return Verdict::kFails;
+  return Verdict::kUndecided;
+}
+
+Proportion PairedLower(const std::vector<MemberResult>& members, std::size_t c, std::size_t a,
+                       std::size_t b, const std::string& quantity) {
+  std::size_t k = 0, n = 0;
+  for (const auto& m : members) {
+    const double va = MetricValue(m.records[c][a], quantity);
+    const double vb = MetricValue(m.records[c][b], quantity);
+    if (std::isnan(va) && std::isnan(vb)) continue;
+    ++n;
+    if (!std::isnan(va) && (std::isnan(vb) || va < vb)) ++k;
+  }
+  return Wilson(k, n);
+}
+
+std::vector<ClaimRow> JudgeClaim(const EnsemblePlan& plan, const std::string& quantity,
+                                 double at_least, const std::vector<std::string>& designs,
+                                 const std::vector<CaseAggregate>& agg) {
+  std::vector<ClaimRow> rows;
+  for (std::size_t c = 0; c < plan.cases.size(); ++c)
+    for (std::size_t d = 0; d < plan.designs.size(); ++d) {
+      const std::string& label = plan.designs[d].label;
+      if (std::find(designs.begin(), designs.end(), label) == designs.end()) continue;
+      const Proportion p = ClaimProbability(agg.at(c).designs.at(d), quantity);
+      rows.push_back({plan.cases[c].label, label, p, ClaimVerdict(p, at_least)});
+    }
+  return rows;
+}
+
+std::vector<ComparisonRow> JudgeComparison(const EnsemblePlan& plan, const std::string& quantity,
+                                           const std::string& design,
+                                           const std::vector<std::string>& against, double at_least,
+                                           const std::vector<MemberResult>& members) {
+  std::vector<ComparisonRow> rows;
+  const std::size_t a = DesignIndex(plan, design);
+  for (std::size_t c = 0; c < plan.cases.size(); ++c)
+    for (const std::string& b : against) {
+      const Proportion p = PairedLower(members, c, a, DesignIndex(plan, b), quantity);
+      rows.push_back({plan.cases[c].label, b, p, ComparisonVerdict(p, at_least)});
+    }
+  return rows;
+}
+
+}  // namespace smc::ensemble

@@ -1,0 +1,69 @@
+#pragma once
+// The chapter's claims and paired comparisons judged on an ensemble (scenario keys `claims:`
+// and `comparisons:`, scenarios/README_ensemble.md). Each verdict comes from where a Wilson
+// 95 % interval (statistics.h) lies against the claim's threshold:
+//   claim       P(quantity) >= at_least, per case and per design named: holds when the
+//               interval's low end is >= at_least, fails when its high end is < at_least;
+//   comparison  P(design A's quantity < design B's on the same member) > at_least, per case
+//               and per design B in `against`: holds when low > at_least, fails when
+//               high < at_least. A diverged run (NaN) loses; members where both diverged
+//               are left out;
+// otherwise (or with no member) undecided at this member count. The report
+// (runner/ensemble_job.cc) only words these results and counts their verdicts.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "pipeline/ensemble/aggregate.h"
+
+namespace smc::ensemble {
+
+enum class Verdict { kHolds, kFails, kUndecided };
+const char* ToString(Verdict v);  // holds | fails | undecided
+
+struct VerdictCount {
+  int holds = 0, fails = 0, undecided = 0;
+  void Add(Verdict v);
+};
+
+struct ClaimRow {
+  std::string case_label, design_label;
+  Proportion probability;  // P(quantity) with its Wilson interval
+  Verdict verdict = Verdict::kUndecided;
+};
+
+struct ComparisonRow {
+  std::string case_label, against;
+  Proportion probability;  // P(design lower than `against`) with its Wilson interval
+  Verdict verdict = Verdict::kUndecided;
+};
+
+// The design of `plan` labelled `label` (std::invalid_argument when there is none).
+std::size_t DesignIndex(const EnsemblePlan& plan, const std::string& label);
+
+// P(quantity) of a claim; claims are worded positively, so not_diverged and not_broached
+// are the complements of P(diverged) and P(broached) (std::invalid_argument: unknown name).
+Proportion ClaimProbability(const DesignAggregate& a, const std::string& quantity);
+
+Verdict ClaimVerdict(const Proportion& p, double at_least);       // low >= at_least holds
+Verdict ComparisonVerdict(const Proportion& p, double at_least);  // low > at_least holds
+
+// P(design a's `quantity` < design b's on the same member) in case c, a diverged run losing.
+Proportion PairedLower(const std::vector<MemberResult>& members, std::size_t c, std::size_t a,
+                       std::size_t b, const std::string& quantity);
+
+// One claim (scenario ClaimSpec: P(quantity) >= at_least for each design labelled in
+// `designs`) over every case: rows case by case, the named designs in the plan's order.
+// `agg`: Aggregate(...) of the plan's members, one per case.
+std::vector<ClaimRow> JudgeClaim(const EnsemblePlan& plan, const std::string& quantity,
+                                 double at_least, const std::vector<std::string>& designs,
+                                 const std::vector<CaseAggregate>& agg);
+
+// One comparison (scenario ComparisonSpec: design `design` has the lower `quantity` than each
+// design in `against`) over every case: rows case by case, then in `against` order.
+std::vector<ComparisonRow> JudgeComparison(const EnsemblePlan& plan, const std::string& quantity,
+                                           const std::string& design,
+                                           const std::vector<std::string>& against, double at_least,
+                                           const std::vector<MemberResult>& members);
+
+}  // namespace smc::ensemble
