@@ -1,6 +1,9 @@
 // smc_bench (make bench): process time of each stage against the targets of the
 // issues. Timing lives here, never in tests. Each item is repeated and the mean
-// process time (CPU of all threads, getrusage) per repetition is printed.
+// process time (CPU of all threads, getrusage) and wall time per repetition are printed.
+// An item is judged on its CPU time (what the machine's load distorts least), except
+// those whose work is spread over threads for the user's wait (drawing, PNG encoding):
+// they are judged on their wall time.
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -39,6 +42,7 @@ struct Item {
   double target_ms;
   int repetitions;
   std::function<std::string()> run;  // returns a detail for the line
+  bool judged_on_wall = false;        // the target is a wall time (work spread over threads)
 };
 
 scenario::Scenario Load(const std::string& name) {
@@ -101,10 +105,10 @@ int main(int argc, char** argv) {
   const render::Image f28_image = render::RenderFigure(f28_figure);  // loads OSMesa, outside the timings
   items.push_back({"figure28 drawing (1600 x 1000, context warm)", 10, 20, [&f28_figure] {
                      return std::to_string(render::RenderFigure(f28_figure).rgba.size()) + " bytes of RGBA";
-                   }});
+                   }, true});
   items.push_back({"figure28 PNG encoding", 10, 20, [&f28_image] {
                      return std::to_string(render::EncodePng(f28_image).size()) + " bytes of PNG";
-                   }});
+                   }, true});
   for (const auto& fig : figures) {
     items.push_back({fig.name + " runs (no rendering)", 300, 10, [&fig] {
                        const runner::PreparedFigure p = runner::PrepareFigure(fig);
@@ -231,18 +235,23 @@ int main(int argc, char** argv) {
                            periscope::RunReplicate(sc.model, opt.sea, o.initial[0], o.setup, protocol, 1, session);
                        return std::to_string(r.evaluations) + " evaluations, ratio " + std::to_string(r.ratio);
                      }});
-  std::printf("%-44s %12s %10s  %s\n", "item", "ms/run", "target", "detail");
+  std::printf("%-44s %12s %12s %-18s %s\n", "item", "cpu ms/run", "wall ms/run", " target", "detail");
   int missed = 0;
   for (const Item& item : items) {
     if (item.name.find(filter) == std::string::npos) continue;
     std::string detail;
     const double t0 = ProcessSeconds();
+    const auto w0 = std::chrono::steady_clock::now();
     for (int i = 0; i < item.repetitions; ++i) detail = item.run();
-    const double ms = 1e3 * (ProcessSeconds() - t0) / item.repetitions;
-    const bool ok = ms <= item.target_ms;
+    const double wall_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count() /
+        item.repetitions;
+    const double cpu_ms = 1e3 * (ProcessSeconds() - t0) / item.repetitions;
+    const bool ok = (item.judged_on_wall ? wall_ms : cpu_ms) <= item.target_ms;
     missed += !ok;
-    std::printf("%-44s %12.3f %8.0f ms %s %s\n", item.name.c_str(), ms, item.target_ms,
-                ok ? "ok  " : "SLOW", detail.c_str());
+    std::printf("%-44s %12.3f %12.3f %5.0f ms %-4s %s %s\n", item.name.c_str(), cpu_ms, wall_ms,
+                item.target_ms, item.judged_on_wall ? "wall" : "cpu", ok ? "ok  " : "SLOW",
+                detail.c_str());
   }
   return missed + whole_process_missed == 0 ? 0 : 1;
 }
