@@ -11,7 +11,7 @@ description: >-
   should be very possible to maintain depth within one foot of ordered depth".
 model: ../models/suboff_6kt.yaml
 ensemble:
-  members: 6                  # fits make reproduce's 60-s budget (wave loads cost ~1.3 us per call today); full size below
+  members: 6                  # fits make reproduce's 60-s budget (one periscope member of one design costs ~16 ms of CPU with libm loads); full size below
   full_size_members: 10000
   seed: 20261215
   periscope:

@@ -221,20 +221,29 @@ int main(int argc, char** argv) {
                                      t.max_pitch_deg, t.failed, load[0]);
                        return std::string(d);
                      }});
-  // Issue 11: the cost of one replicate search of the study (replicates.h), Table 15 ss3_head in
-  // its calibrated sea (calibration and the table's search are cached by the item above).
-  for (const auto protocol : {periscope::SeaPerEvaluation::kFixed, periscope::SeaPerEvaluation::kRedraw})
-    items.push_back({std::string("one ") + periscope::ToString(protocol) + " replicate search (t15 ss3_head)",
-                     protocol == periscope::SeaPerEvaluation::kFixed ? 2000.0 : 5000.0, 1, [protocol, &session] {
-                       const scenario::Scenario sc = Load("table15");
-                       const scenario::OptimisationScenario& o = sc.Spec<scenario::OptimisationScenario>();
-                       const periscope::CaseOptimum opt = session.CalibrateAndOptimise(
-                           sc.model, o.sea.cases[0], scenario::CaseCalibrationOf(o.sea, o.sea.cases[0].name),
-                           o.initial[0], o.setup);
-                       const periscope::ReplicateSearch r =
-                           periscope::RunReplicate(sc.model, opt.sea, o.initial[0], o.setup, protocol, 1, session);
-                       return std::to_string(r.evaluations) + " evaluations, ratio " + std::to_string(r.ratio);
-                     }});
+  // Issue 11: the cost of one replicate search of the full-size studies (replicates.h), Table 15
+  // ss3_head in its calibrated sea, per protocol and per optimiser: COBYLA as
+  // scenarios/table15.yaml, SQP as the SQP study's scenario. The calibration is the session's,
+  // made by the items above in a full run (with a filter, the first item here pays for it).
+  struct SearchKind {
+    const char* optimiser;
+    const char* scenario;
+  };
+  for (const SearchKind k : {SearchKind{"cobyla", "table15"}, SearchKind{"sqp", "variants/replicates_sqp/table15"}})
+    for (const auto protocol : {periscope::SeaPerEvaluation::kFixed, periscope::SeaPerEvaluation::kRedraw})
+      items.push_back({std::string("one ") + k.optimiser + " " + periscope::ToString(protocol) +
+                           " replicate search (t15 ss3_head)",
+                       protocol == periscope::SeaPerEvaluation::kFixed ? 2000.0 : 5000.0, 1, [k, protocol, &session] {
+                         const scenario::Scenario sc = Load(k.scenario);
+                         const scenario::OptimisationScenario& o = sc.Spec<scenario::OptimisationScenario>();
+                         periscope::SeaCase sea = session.Sea(sc.model, o.sea.cases[0]);
+                         sea.spec.scales =
+                             session.CalibrationOf(sc.model, sea, scenario::CaseCalibrationOf(o.sea, o.sea.cases[0].name))
+                                 .scales;
+                         const periscope::ReplicateSearch r =
+                             periscope::RunReplicate(sc.model, sea, o.initial[0], o.setup, protocol, 1, session);
+                         return std::to_string(r.evaluations) + " evaluations, ratio " + std::to_string(r.ratio);
+                       }});
   std::printf("%-44s %12s %12s %-18s %s\n", "item", "cpu ms/run", "wall ms/run", " target", "detail");
   int missed = 0;
   for (const Item& item : items) {

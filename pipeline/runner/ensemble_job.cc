@@ -432,8 +432,14 @@ void AddDesignDiagrams(JobOutput& out, const ensemble::PreparedEnsemble& e,
 // The report's opening paragraph: size, seed, windows, intervals, how to run the full size.
 std::string IntroMarkdown(const scenario::Scenario& s, const scenario::EnsembleSpec& spec) {
   const ensemble::EnsemblePlan& plan = spec.plan;
-  return std::to_string(plan.members) + " members (the study's full size: " +
-         std::to_string(spec.full_size_members) + "), seed " + std::to_string(plan.seed) +
+  const std::string size =
+      plan.members < spec.full_size_members
+          ? std::to_string(plan.members) +
+                " members, a count reduced to keep `make reproduce` within its 60-s budget (the "
+                "study's full size: " + std::to_string(spec.full_size_members) + ")"
+          : std::to_string(plan.members) + " members (the study's full size: " +
+                std::to_string(spec.full_size_members) + ")";
+  return size + ", seed " + std::to_string(plan.seed) +
          ". Member i's plant depends only on (seed, i) (pipeline/ensemble/member_stream.h); every "
          "design is designed on the nominal model and runs on the same member plants. Runs of " +
          FormatNumber(plan.integrator.t_end_s, 0) + " s, numbers over t >= " +
