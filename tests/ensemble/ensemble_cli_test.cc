@@ -10,6 +10,7 @@
 
 #include "pipeline/ensemble/shards.h"
 #include "tests/ensemble/reduced_ensemble.h"
+#include "tests/support/ensemble_numbers.h"
 #include "tests/support/run_repro.h"
 
 namespace smc::ensemble {
@@ -24,12 +25,7 @@ using testing::WriteFile;
 std::string Read(const fs::path& p) { return smc::testing::ReadWhole(p); }
 int Repro(const std::string& args, const fs::path& log) { return smc::testing::RunRepro(args, log); }
 
-// The numbers of a report: every member line and the aggregates (provenance, execution
-// and wall times are allowed to differ).
-std::string Numbers(const fs::path& report) {
-  const auto j = nlohmann::json::parse(Read(report / "result.json"));
-  return Read(report / "members.jsonl") + j.at("ensemble").dump() + Read(report / "table.csv");
-}
+std::string Numbers(const fs::path& report) { return smc::testing::EnsembleReportNumbers(report); }
 
 // Runs `yaml` on 1 thread, 2 threads, 3 shards merged (in any order) and mpirun -np 2, and
 // expects the same numbers from each (issue 10, item 5).

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/ensemble/reduced_ensemble.h"
+#include "tests/support/ensemble_numbers.h"
 #include "tests/support/run_repro.h"
 
 namespace smc::ensemble {
@@ -23,10 +24,7 @@ using testing::WriteFile;
 std::string Read(const fs::path& p) { return smc::testing::ReadWhole(p); }
 int Repro(const std::string& args, const fs::path& log) { return smc::testing::RunRepro(args, log); }
 
-std::string Numbers(const fs::path& report) {
-  const auto j = nlohmann::json::parse(Read(report / "result.json"));
-  return Read(report / "members.jsonl") + j.at("ensemble").dump() + Read(report / "table.csv");
-}
+std::string Numbers(const fs::path& report) { return smc::testing::EnsembleReportNumbers(report); }
 
 // The reduced periscope scenario with the two keys written in it.
 std::string WithSpeedKeys(std::string yaml, const std::string& wave_loads, const std::string& sea_redraw) {

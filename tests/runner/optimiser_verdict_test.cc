@@ -11,6 +11,7 @@
 
 #include "pipeline/runner/full_study.h"
 #include "pipeline/runner/replicate_report.h"
+#include "tests/support/replicate_fixtures.h"
 
 namespace smc::runner {
 namespace {
@@ -18,15 +19,7 @@ namespace {
 using periscope::SeaPerEvaluation;
 
 periscope::ProtocolDistribution Distribution(SeaPerEvaluation p, const std::vector<double>& ratios) {
-  periscope::ProtocolDistribution d;
-  d.protocol = p;
-  for (double r : ratios) {
-    periscope::ReplicateSearch s;
-    s.ratio = r;
-    d.searches.push_back(s);
-  }
-  d.ratio = periscope::Summarise(ratios);
-  return d;
+  return smc::testing::DistributionOfRatios(p, ratios);
 }
 
 periscope::ReplicateStudy Study(const std::string& optimiser, const std::vector<double>& fixed,

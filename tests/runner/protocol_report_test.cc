@@ -13,6 +13,7 @@
 #include "pipeline/runner/job.h"
 #include "pipeline/runner/replicate_report.h"
 #include "tests/runner/reduced_scenarios.h"
+#include "tests/support/replicate_fixtures.h"
 
 namespace smc::runner {
 namespace {
@@ -98,15 +99,7 @@ TEST(ProtocolReport, ReplicatesGiveDistributionsPercentilesAndAVerdict) {
 }
 
 periscope::ProtocolDistribution Distribution(periscope::SeaPerEvaluation p, const std::vector<double>& ratios) {
-  periscope::ProtocolDistribution d;
-  d.protocol = p;
-  for (double r : ratios) {
-    periscope::ReplicateSearch s;
-    s.ratio = r;
-    d.searches.push_back(s);
-  }
-  d.ratio = periscope::Summarise(ratios);
-  return d;
+  return smc::testing::DistributionOfRatios(p, ratios);
 }
 
 TEST(ProtocolReport, Table18SectionCountsTheProtocolThatPlacesEachPrintedRatio) {
