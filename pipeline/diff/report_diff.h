@@ -8,9 +8,10 @@
 //   wall and process time) is ignored, wherever it sits.
 // - *.csv: rows aligned by their text (cells.h), numbers per column within tolerance plus
 //   one unit of the printed digit.
-// - other text files (table.md, index.md, *.svg, marker files): lines aligned the same way,
-//   numbers within tolerance, text exactly; the provenance values of the report's
-//   result.json are masked first (table.md prints the revision, time and host).
+// - other text files (table.md, index.md, *.svg): lines aligned the same way, numbers
+//   within tolerance, text exactly; the provenance values of the report's result.json are
+//   masked first (table.md prints the revision, time and host). The markers .smc-report
+//   (the list of a folder's files) are left out.
 // - binary files (*.png): compared by presence only; the plotted data is in the CSV beside.
 // - a file present on one side only is a change ("added file" / "removed file"), and so is
 //   a cell or row present on one side only; a changed row is shown old -> new where it differs.

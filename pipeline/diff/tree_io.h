@@ -14,7 +14,9 @@ namespace smc::diff {
 inline constexpr const char* kStudiesFolder = "studies";
 
 // Every regular file under `dir`, relative to it with '/' separators, sorted; the top-level
-// `studies/` folder is left out (a `studies` folder deeper down is not).
+// `studies/` folder is left out (a `studies` folder deeper down is not), and so are the
+// report markers `.smc-report` (bookkeeping: the list of the folder's files, which the
+// diff compares one by one; docs/report_diff.md).
 std::vector<std::string> ListFiles(const std::string& dir);
 
 std::string ReadFile(const std::filesystem::path& path);

@@ -1,24 +1,36 @@
 #pragma once
-// A report is assembled in memory and committed at once. Its output folder belongs to
-// this tool: a run replaces only a folder that is a previous report (or is empty, or
-// absent); an existing plain file or a folder of other files is refused (OutputRefused,
-// exit 2) and left untouched.
+// A report is assembled in memory and committed at once. The tool writes only what it
+// owns and never deletes what it did not write: a run replaces a folder only when it is
+// absent, empty, or a previous report holding nothing but the files that report wrote.
+// Anything else — a plain file, a folder of other files, or a report folder holding one
+// entry its report did not write (a user's reports/table13/my_notes.md, a sub-folder) —
+// is refused (OutputRefused, exit 2) naming the foreign entry and saying to move it out,
+// and nothing is written.
 //
-// A report folder is recognised by the marker file `.smc-report`, written last into every
-// report. Folders written before the marker existed (the committed reports/ until they
-// are regenerated) are recognised by their result.json: a JSON object carrying this
-// tool's provenance (`provenance.git_revision` and `provenance.libraries`) and the
-// resolved `scenario`, in a folder holding plain files only.
+// What a report wrote is listed in its marker file `.smc-report`, written last into every
+// report (report_marker.h). Two older kinds of report folder are still recognised, whose
+// files were not listed ("legacy"): a marker of one line (reports written before the list),
+// and a folder with no marker whose result.json is a JSON object carrying this tool's
+// provenance (`provenance.git_revision`, `provenance.libraries`) and the resolved
+// `scenario`. A legacy folder is treated as owning its marker, its result.json and the
+// files of the same names as those the new report writes; any other entry is foreign and
+// refuses it. Before the report is computed (CheckReportTarget) a legacy folder's plain
+// files are accepted provisionally; the names are checked when the report is known
+// (ReportDir::CheckTarget, and again under the lock by Commit).
 //
 // Commit, in order (each step is a point the test hook below can stop at):
 //   1. lock: flock() on the parent folder serialises concurrent writers of that folder;
-//      stale temporaries of killed runs (their process is gone) are removed;
+//      the target is checked again; stale temporaries of killed runs (their process is
+//      gone; only this tool writes them) are removed;
 //   2. write every file into the hidden sibling `.NAME.smc-tmp-PID`, each fsync'ed
 //      (step "temp_partial" after the first file, "temp_written" after the last);
-//   3. write the marker, fsync the folder ("temp_marked");
+//   3. write the marker listing them, fsync the folder ("temp_marked");
 //   4. swap it in with renameat2(RENAME_EXCHANGE) (or a plain rename when there was no
 //      folder), fsync the parent ("exchanged": the old report now has the temporary name);
-//   5. remove the old report ("removed"), unlock.
+//   5. remove from the old report the files it owned, one by one, then the empty folder
+//      ("removed"), unlock. Should anything else have appeared in the old folder after the
+//      check (the lock is advisory), that folder is kept as `NAME.smc-kept-PID`, said on
+//      stderr, and never removed.
 // A kill at any instant leaves the old report or the new one, complete; the next commit
 // removes what the killed one left behind.
 //
@@ -28,6 +40,8 @@
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "pipeline/report/report_marker.h"
 
 namespace smc::report {
 
@@ -44,12 +58,14 @@ class OutputIoError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-inline constexpr const char* kReportMarker = ".smc-report";
-
 class ReportDir {
  public:
+  // A plain file name (no '/', not the marker), once per report. Binary content (PNG):
+  // the same call, bytes in a string.
   void Add(std::string name, std::string content);
-  // Binary content (PNG): the same call, bytes in a string.
+  // Throws OutputRefused unless `out_dir` may receive this report (see above): `reproduce`
+  // checks every report so before it commits the first, so that a refusal writes nothing.
+  void CheckTarget(const std::string& out_dir) const;
   void Commit(const std::string& out_dir) const;
   const std::vector<std::pair<std::string, std::string>>& files() const { return files_; }
 
@@ -57,11 +73,13 @@ class ReportDir {
   std::vector<std::pair<std::string, std::string>> files_;
 };
 
-// True when `dir` is a folder this tool wrote (the marker, or a legacy result.json).
+// True when `dir` is a folder this tool wrote (its marker, or a legacy result.json),
+// whatever else it now holds.
 bool IsReportFolder(const std::string& dir);
 
-// Throws OutputRefused unless `dir` may receive a report: absent, an empty folder or a
-// report folder. Run before any computation, and again under the lock by Commit.
+// Throws OutputRefused unless `dir` may receive a report: absent, an empty folder, or a
+// report folder holding only what its marker lists (a legacy folder: only plain files).
+// Run before any computation; the message names the foreign entries.
 void CheckReportTarget(const std::string& dir);
 
 // Throws OutputRefused unless `path` is absent or a plain file whose text starts with

@@ -81,8 +81,9 @@ std::string VersionText() {
 std::string HelpFooter() {
   return "Defaults: run --out reports/<scenario name>; reproduce --scenarios scenarios --out "
          "reports --jobs 2.\n"
-         "An output folder is replaced only when it is a report of this tool (it holds the\n"
-         ".smc-report marker), empty, or absent; anything else is refused (exit 2).\n\n"
+         "An output folder is replaced only when it is absent, empty, or a report of this tool\n"
+         "holding only the files its .smc-report marker lists; anything else (a file of yours\n"
+         "in a report folder too) is refused (exit 2), naming it: move it out and run again.\n\n"
          "Exit status:\n"
          "  0  done (a calibration that did not converge is noted on stderr)\n"
          "  1  a numerical failure recorded in the report; with --strict also a calibration\n"

@@ -78,6 +78,10 @@ int Reproduce(const std::string& dir, const std::string& out, int jobs, bool str
     runner::Milestone("running " + s.name + " (" + scenario::ToString(s.kind()) + ")");
     return runner::RunJob(s, session);
   });
+  // ... and again with the files each report writes, before the first is committed.
+  for (size_t i = 0; i < scenarios.size(); ++i)
+    outputs[i].files.CheckTarget((fs::path(out) / scenarios[i].name).string());
+  report::CheckFileTarget((fs::path(out) / "index.md").string(), kIndexHeading);
   runner::Outcome all;
   for (size_t i = 0; i < scenarios.size(); ++i) {
     const std::string report = (fs::path(out) / scenarios[i].name).string();

@@ -75,6 +75,25 @@ TEST_F(CliOutput, ReproduceWritesReportsAndIndex) {
   EXPECT_EQ(r.status, 0) << r.err;
 }
 
+TEST_F(CliOutput, AUsersFileInAReportFolderIsKeptAndRefusesRunAndReproduce) {
+  fs::create_directories(dir_ / "scen");
+  Variant(dir_ / "scen", "table13", "table13");
+  const fs::path out = dir_ / "out";
+  const std::string reproduce = "reproduce --jobs 1 --scenarios " + (dir_ / "scen").string() + " --out " + out.string();
+  ASSERT_EQ(Repro(reproduce, dir_).status, 0);
+  std::ofstream(out / "table13" / "my_notes.md") << "my own notes\n";
+  const auto before = Snapshot(out);
+  for (const std::string& cmd : {reproduce, "run --scenario " + (dir_ / "scen" / "table13.yaml").string() +
+                                                " --out " + (out / "table13").string()}) {
+    SCOPED_TRACE(cmd);
+    const Result r = Repro(cmd, dir_);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("holds my_notes.md, which smc_repro did not write"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("move it out of"), std::string::npos) << r.err;
+    EXPECT_EQ(Snapshot(out), before);
+  }
+}
+
 struct NameCase {
   std::string label, name;
 };

@@ -160,6 +160,20 @@ TEST_F(Trees, TheCommittedStudiesFolderIsSkippedOnBothSides) {
   EXPECT_TRUE(Has(FormatDiff(d), "removed file: t/studies/table.md")) << FormatDiff(d);
 }
 
+TEST_F(Trees, ReportMarkersAreLeftOut) {
+  // .smc-report lists the folder's files, which are compared one by one: a marker written
+  // before the list (one line) against one with it, or on one side only, is no change.
+  Both("t/result.json", Result("simulation", "1.0"));
+  Write("old", "t/.smc-report", "smc_repro report folder: the next run writing here replaces it as a whole.\n");
+  Write("new", "t/.smc-report", "smc_repro report folder: ...\nresult.json\n");
+  Write("new", "u/.smc-report", "x\n");
+  const TreeDiff d = DiffTrees(Old(), New());
+  EXPECT_TRUE(d.Equal()) << FormatDiff(d);
+  EXPECT_EQ(d.files_compared, 1);
+  Write("new", "t/.smc-report.md", "a file so named otherwise\n");
+  EXPECT_FALSE(DiffTrees(Old(), New()).Equal());
+}
+
 TEST_F(Trees, ImagesAreComparedByPresenceOnly) {
   Write("old", "t/figure28.png", std::string("\x89PNG\0old", 8));
   Write("new", "t/figure28.png", std::string("\x89PNG\0new", 8));

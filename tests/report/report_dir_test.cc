@@ -11,10 +11,12 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <thread>
 
 #include "pipeline/report/atomic_fs.h"
 #include "pipeline/report/report_dir.h"
+#include "pipeline/report/report_marker.h"
 #include "tests/support/kill_at_step.h"
 
 namespace smc::report {
@@ -54,22 +56,24 @@ class ReportDirTest : public testing::Test {
   }
   static Tree Expected(const std::string& tag, int files) {
     Tree t;
-    for (int i = 0; i < files; ++i)
-      t["file" + std::to_string(i) + ".txt"] = tag + " content " + std::to_string(i);
-    t[kReportMarker] = Read(Marked());
+    std::vector<std::string> names;
+    for (int i = 0; i < files; ++i) {
+      names.push_back("file" + std::to_string(i) + ".txt");
+      t[names.back()] = tag + " content " + std::to_string(i);
+    }
+    t[kReportMarker] = MarkerText(names);
     return t;
   }
-  // The marker's content, from a report written once.
-  static fs::path Marked() {
-    static const fs::path p = [] {
-      const fs::path d = fs::temp_directory_path() / ("smc_marker_" + std::to_string(getpid()));
-      fs::remove_all(d);
-      Report("m", 1).Commit(d.string());
-      fs::copy_file(d / kReportMarker, d.string() + ".marker", fs::copy_options::overwrite_existing);
-      fs::remove_all(d);
-      return fs::path(d.string() + ".marker");
-    }();
-    return p;
+  // The message of the OutputRefused that `f` throws ("" and a failure when none).
+  template <typename F>
+  static std::string RefusalOf(F&& f) {
+    try {
+      f();
+    } catch (const OutputRefused& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "not refused";
+    return "";
   }
   // Only `target` (no temporaries) in root_.
   void ExpectOnly(const std::string& name) {
@@ -137,20 +141,109 @@ TEST_F(ReportDirTest, SymlinkDotAndRootAreRefused) {
   EXPECT_EQ(Snapshot(root_ / "r"), Expected("old", 1));
 }
 
+// A report of the files of the shipped reports/table13 (but the marker), new content.
+ReportDir LikeShippedTable13(const fs::path& shipped) {
+  ReportDir r;
+  for (const auto& e : fs::directory_iterator(shipped))
+    if (e.path().filename() != kReportMarker) r.Add(e.path().filename().string(), "new");
+  return r;
+}
+
 TEST_F(ReportDirTest, FolderWrittenBeforeTheMarkerIsAReport) {
-  // A committed report of reports/ (no marker yet): its result.json carries provenance.
+  // A committed report of reports/ without its marker: its result.json carries provenance.
   const fs::path shipped = fs::path(SMC_SOURCE_ROOT) / "reports" / "table13";
   ASSERT_TRUE(fs::exists(shipped / "result.json"));
   fs::copy(shipped, root_ / "table13");
   fs::remove(root_ / "table13" / kReportMarker);
   EXPECT_TRUE(IsReportFolder((root_ / "table13").string()));
-  Report("new", 1).Commit((root_ / "table13").string());
-  EXPECT_EQ(Snapshot(root_ / "table13"), Expected("new", 1));
-  // ... but not when it also holds a sub-folder (someone's own files).
+  LikeShippedTable13(shipped).Commit((root_ / "table13").string());
+  EXPECT_TRUE(fs::exists(root_ / "table13" / kReportMarker));
+  EXPECT_EQ(Read(root_ / "table13" / "table.md"), "new");
+  // ... but a sub-folder in it is someone's own: refused before and after the computation.
   fs::copy(shipped, root_ / "other");
   fs::remove(root_ / "other" / kReportMarker);
   fs::create_directory(root_ / "other" / "mine");
-  EXPECT_FALSE(IsReportFolder((root_ / "other").string()));
+  const Tree before = Snapshot(root_ / "other");
+  const std::string why = RefusalOf([&] { CheckReportTarget((root_ / "other").string()); });
+  EXPECT_NE(why.find("holds mine/, which smc_repro did not write"), std::string::npos) << why;
+  EXPECT_THROW(LikeShippedTable13(shipped).Commit((root_ / "other").string()), OutputRefused);
+  EXPECT_EQ(Snapshot(root_ / "other"), before);
+}
+
+TEST_F(ReportDirTest, TheMarkerListsTheFilesItsReportWrote) {
+  Report("new", 2).Commit((root_ / "r").string());
+  EXPECT_EQ(Read(root_ / "r" / kReportMarker),
+            "smc_repro report folder: the next run writing here replaces it as a whole.\n"
+            "It writes only the files listed below and refuses this folder while it holds anything else.\n"
+            "file0.txt\nfile1.txt\n");
+  const Marker m = ParseMarker(Read(root_ / "r" / kReportMarker));
+  EXPECT_EQ(m.kind, Marker::Kind::kListed);
+  EXPECT_EQ(m.files, (std::set<std::string>{"file0.txt", "file1.txt"}));
+}
+
+TEST_F(ReportDirTest, AForeignFileInAReportIsRefusedNamedAndSurvives) {
+  const fs::path r = root_ / "r";
+  Report("old", 2).Commit(r.string());
+  std::ofstream(r / "my_notes.md") << "my own notes\n";
+  const Tree before = Snapshot(r);
+  const std::string why = RefusalOf([&] { Report("new", 2).Commit(r.string()); });
+  EXPECT_NE(why.find(r.string() + " holds my_notes.md, which smc_repro did not write (its .smc-report "
+                     "does not list it); move it out of " + r.string()),
+            std::string::npos) << why;
+  EXPECT_NE(why.find("nothing was written"), std::string::npos) << why;
+  EXPECT_NE(RefusalOf([&] { CheckReportTarget(r.string()); }).find("my_notes.md"), std::string::npos);
+  EXPECT_EQ(Snapshot(r), before);
+  EXPECT_EQ(Read(r / "my_notes.md"), "my own notes\n");
+  ExpectOnly("r");
+  // A sub-folder and a second file are named too; once they are moved out, the run proceeds.
+  fs::create_directory(r / "plots");
+  EXPECT_NE(RefusalOf([&] { Report("new", 2).Commit(r.string()); }).find("holds my_notes.md and plots/"),
+            std::string::npos);
+  fs::remove(r / "my_notes.md");
+  fs::remove(r / "plots");
+  Report("new", 2).Commit(r.string());
+  EXPECT_EQ(Snapshot(r), Expected("new", 2));
+}
+
+TEST_F(ReportDirTest, AFileTheReportNoLongerWritesIsStillItsOwn) {
+  // Listed by the old report, not written by the new one: removed with the old report.
+  const fs::path r = root_ / "r";
+  Report("old", 3).Commit(r.string());
+  Report("new", 1).Commit(r.string());
+  EXPECT_EQ(Snapshot(r), Expected("new", 1));
+}
+
+TEST_F(ReportDirTest, AMarkerWithoutAListCoversOnlyTheFilesOfTheNewReport) {
+  // Written before the marker listed its files: its own are result.json and the names the
+  // new report writes; anything else is foreign.
+  const fs::path r = root_ / "r";
+  fs::create_directories(r);
+  std::ofstream(r / kReportMarker) << "smc_repro report folder: the next run writing here replaces it as a whole.\n";
+  std::ofstream(r / "result.json") << "{}";
+  std::ofstream(r / "file0.txt") << "old";
+  std::ofstream(r / "notes.txt") << "mine";
+  EXPECT_TRUE(IsReportFolder(r.string()));
+  EXPECT_NO_THROW(CheckReportTarget(r.string()));  // provisional: the report is not known yet
+  const Tree before = Snapshot(r);
+  const std::string why = RefusalOf([&] { Report("new", 1).CheckTarget(r.string()); });
+  EXPECT_NE(why.find("holds notes.txt, which smc_repro did not write (not a file of this report)"),
+            std::string::npos) << why;
+  EXPECT_THROW(Report("new", 1).Commit(r.string()), OutputRefused);
+  EXPECT_EQ(Snapshot(r), before);
+  fs::remove(r / "notes.txt");
+  Report("new", 1).Commit(r.string());
+  EXPECT_EQ(Snapshot(r), Expected("new", 1));
+}
+
+TEST_F(ReportDirTest, AMarkerThisToolDidNotWriteIsRefused) {
+  const fs::path r = root_ / "r";
+  fs::create_directories(r);
+  std::ofstream(r / kReportMarker) << "my own marker\n";
+  std::ofstream(r / "file0.txt") << "mine";
+  const Tree before = Snapshot(r);
+  EXPECT_FALSE(IsReportFolder(r.string()));
+  EXPECT_THROW(Report("new", 1).Commit(r.string()), OutputRefused);
+  EXPECT_EQ(Snapshot(r), before);
 }
 
 TEST_F(ReportDirTest, ForeignIndexIsRefusedOwnIsAccepted) {
@@ -229,6 +322,31 @@ TEST_F(ReportDirTest, KillDuringFileReplacementKeepsTheOldFile) {
   WriteFileAtomically(f.string(), "next index\n");
   EXPECT_EQ(Read(f), "next index\n");
   ExpectOnly("index.md");
+}
+
+TEST_F(ReportDirTest, AFileArrivingDuringTheReplacementIsKept) {
+  // The check holds only against writers that take the lock: a file saved into the old
+  // report between the check and the exchange is kept (NAME.smc-kept-PID), never removed.
+  const fs::path r = root_ / "r";
+  Report("old", 2).Commit(r.string());
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setenv("SMC_TEST_STOP_AT", "temp_marked", 1);
+    Report("new", 1).Commit(r.string());
+    _exit(0);
+  }
+  int status = 0;
+  waitpid(pid, &status, WUNTRACED);
+  ASSERT_TRUE(WIFSTOPPED(status));
+  std::ofstream(r / "late.md") << "late notes";
+  kill(pid, SIGCONT);
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_EQ(Snapshot(r), Expected("new", 1));
+  const fs::path kept = root_ / ("r.smc-kept-" + std::to_string(pid));
+  EXPECT_EQ(Snapshot(kept), (Tree{{"late.md", "late notes"}}));
+  Report("next", 1).Commit(r.string());  // not a temporary: the next run leaves it
+  EXPECT_EQ(Snapshot(kept), (Tree{{"late.md", "late notes"}}));
 }
 
 TEST_F(ReportDirTest, ConcurrentWritersAreSerialisedByTheLock) {
