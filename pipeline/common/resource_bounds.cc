@@ -1,12 +1,11 @@
 #include "pipeline/common/resource_bounds.h"
 
-#include "pipeline/report/number_text.h"
+#include "pipeline/common/number_text.h"
 
 namespace smc {
 namespace {
 
-// Numbers in these messages: six significant digits ("%.6g", report/number_text.h).
-using report::Num;
+// Numbers in these messages: six significant digits ("%.6g", common/number_text.h).
 
 std::string GiB(double bytes) { return Num(bytes / (1024.0 * 1024 * 1024), 6) + " GiB"; }
 

@@ -18,7 +18,7 @@ struct CellComparison {
 // Infinite cells agree when both are infinite (the thesis prints an unsigned "Infinity").
 CellComparison CompareCell(const Printed& published, double reproduced, double tolerance_percent);
 
-// Formats a number for the tables (the one table-cell spelling, report/number_text.h): fixed
+// Formats a number for the tables (the one table-cell spelling, common/number_text.h): fixed
 // with `decimals` ("%.6g" from 1e15 on, never hundreds of digits), "inf"/"-inf", and NaN as
 // `nan_text`: "failed" by default (NaN marks a run or solve that failed); callers where NaN
 // marks a number that does not exist (a statistic of no members) pass "n/a".

@@ -3,14 +3,13 @@
 #include <sstream>
 
 #include "pipeline/periscope/trim_wave_disturbance.h"
-#include "pipeline/report/number_text.h"
+#include "pipeline/common/number_text.h"
 
 namespace smc::diagram {
 namespace {
 
 using sim::FeedforwardKind;
 
-using report::Num;
 
 // Which part of the chapter the law belongs to, for the equation numbers.
 struct Variant {

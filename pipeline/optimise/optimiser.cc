@@ -10,14 +10,13 @@
 #include <utility>
 
 #include "pipeline/common/progress.h"
-#include "pipeline/report/number_text.h"
+#include "pipeline/common/number_text.h"
 
 namespace smc::opt {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-using report::Num;
 
 void ValidateVariables(const std::vector<Variable>& variables) {
   if (variables.empty()) throw std::invalid_argument("Minimise: no variables were given.");

@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "pipeline/optimise/optimiser.h"
-#include "pipeline/report/number_text.h"
+#include "pipeline/common/number_text.h"
 
 namespace smc::periscope {
 namespace {
@@ -23,7 +23,6 @@ double ThreadCpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-using report::Num;
 
 // Thrown by the refinement objective at the first point meeting both tolerances: it ends the
 // COBYLA run (Minimise rethrows an objective's exception unchanged) without more simulations.

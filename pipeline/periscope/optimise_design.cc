@@ -8,14 +8,13 @@
 #include <memory>
 #include <stdexcept>
 
-#include "pipeline/report/number_text.h"
+#include "pipeline/common/number_text.h"
 
 namespace smc::periscope {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-using report::Num;
 
 }  // namespace
 

@@ -7,7 +7,7 @@
 
 #include "pipeline/common/parallel_map.h"
 #include "pipeline/periscope/session.h"
-#include "pipeline/report/number_text.h"
+#include "pipeline/common/number_text.h"
 
 namespace smc::periscope {
 namespace {
@@ -176,7 +176,7 @@ std::string PlaceInWords(double printed, const ProtocolDistribution& d) {
   if (printed < d.ratio.min) return "below every one" + of + " (percentile 0)";
   if (printed > d.ratio.max) return "above every one" + of + " (percentile 100)";
   const bool middle = pct >= 5.0 && pct <= 95.0;
-  return "at percentile " + report::Fixed(pct, 0) + of + (middle ? " (inside their middle 90 %)" : " (in a tail)");
+  return "at percentile " + Fixed(pct, 0) + of + (middle ? " (inside their middle 90 %)" : " (in a tail)");
 }
 
 Verdict BestPlacing(double printed, const ReplicateStudy& study) {

@@ -5,7 +5,7 @@
 #include "pipeline/common/one_line.h"
 #include "pipeline/compare/cells.h"
 #include "pipeline/report/markdown.h"
-#include "pipeline/report/number_text.h"
+#include "pipeline/common/number_text.h"
 
 namespace smc {
 namespace {
@@ -30,7 +30,7 @@ TEST(FailureOutput, HugeNumbersArePrintedShort) {
   EXPECT_EQ(compare::FormatNumber(12.3456, 2), "12.35");
   EXPECT_EQ(compare::FormatPercent(1e200), "1e+200");
   EXPECT_EQ(compare::FormatPercent(3.14159), "3.14");
-  EXPECT_EQ(report::Num(1.0 / 3.0, 6), "0.333333");  // resource-bound messages
+  EXPECT_EQ(Num(1.0 / 3.0, 6), "0.333333");  // resource-bound messages
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 
 #include "pipeline/report/json_number.h"
 #include "pipeline/report/markdown.h"
-#include "pipeline/report/number_text.h"
+#include "pipeline/common/number_text.h"
 
 namespace smc::report {
 namespace {
@@ -76,7 +76,7 @@ TEST(JsonNumber, FromJsonNumberInvertsIt) {
   EXPECT_FALSE(FromJsonNumber(nlohmann::json::object()).has_value());
 }
 
-// report::Num replaced local helpers that printed through a std::ostream at a precision:
+// Num replaced local helpers that printed through a std::ostream at a precision:
 // the bytes must be the stream's.
 TEST(NumberText, NumIsWhatAStreamPrintsAtThatPrecision) {
   for (int digits : {4, 5, 6, 17}) {

@@ -1,16 +1,18 @@
 #pragma once
 // Numbers as text in messages, cache keys and report prose: the one helper (issue 9, item 4)
-// that stages and jobs use instead of a local copy. Two spellings, both printf's:
+// that stages and jobs use instead of a local copy. It lives in common/ because the lowest
+// layer (the resource-bound messages of common/, the optimiser's and calibrations' messages)
+// needs it as much as the reports do. Two spellings, both printf's:
 //   Num(v, digits)      `digits` significant digits, shortest form ("%.*g", what a
 //                       std::ostream prints at precision(digits)): 0.1235, 1.5e+06, inf, nan
 //   Fixed(v, decimals)  `decimals` digits after the point ("%.*f"): 12.30, inf, nan
 // Table cells use compare::FormatNumber (fixed decimals, "inf", "-inf", and for NaN "failed"
 // or the text its caller names, e.g. "n/a" for a statistic of no members);
-// result.json numbers use report::JsonNumber (json_number.h).
+// result.json numbers use report::JsonNumber (report/json_number.h).
 #include <cstdio>
 #include <string>
 
-namespace smc::report {
+namespace smc {
 
 inline std::string Num(double v, int digits) {
   char buf[64];
@@ -24,4 +26,4 @@ inline std::string Fixed(double v, int decimals) {
   return buf;
 }
 
-}  // namespace smc::report
+}  // namespace smc
