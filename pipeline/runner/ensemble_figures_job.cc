@@ -11,9 +11,10 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string CsvNum(double v, int decimals) {
-  return std::isfinite(v) ? compare::FormatNumber(v, decimals) : "";
-}
+// A number of the plotted data: the table-cell spelling of table.csv in the same report
+// (compare::FormatNumber); NaN is a number that does not exist (the interval of one member,
+// the probability of no member): "n/a".
+std::string CsvNum(double v, int decimals) { return compare::FormatNumber(v, decimals, "n/a"); }
 
 void Grid(std::size_t panels, int* rows, int* cols) {
   *cols = panels <= 3 ? static_cast<int>(panels) : 2;

@@ -15,6 +15,7 @@
 #include "pipeline/report/json_number.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/diagram_job.h"
+#include "pipeline/runner/samples_csv.h"
 #include "pipeline/simulate/feedforward_offsets.h"
 
 namespace smc::runner {
@@ -389,12 +390,11 @@ std::string FeedforwardNote(const PreparedRun& pr, const scenario::SimulationSpe
 std::string CsvLines(const PreparedRun& pr, const sim::Samples& smp, double x_max_ft) {
   std::string csv;
   for (std::size_t k = 0; k < smp.size(); ++k) {
-    char line[256];
-    std::snprintf(line, sizeof line, "%s,%.6g,%.7g,%.7g,%.7g,%.7g,%.7g,%.7g\n",
-                  pr.spec.label.c_str(), smp.t_s[k], smp.x_e_ft[k], smp.w_ft_s[k],
-                  smp.q_rad_s[k], smp.theta_rad[k] * kRadToDeg, smp.z_ft[k],
-                  smp.delta_stern_rad[k]);
-    csv += line;
+    csv += pr.spec.label + "," + CsvNumber(smp.t_s[k], 6);
+    for (double v : {smp.x_e_ft[k], smp.w_ft_s[k], smp.q_rad_s[k], smp.theta_rad[k] * kRadToDeg,
+                     smp.z_ft[k], smp.delta_stern_rad[k]})
+      csv += "," + CsvNumber(v, 7);
+    csv += "\n";
     if (smp.x_e_ft[k] > x_max_ft) break;
   }
   return csv;

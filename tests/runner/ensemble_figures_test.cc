@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace smc::runner {
 namespace {
@@ -63,6 +64,22 @@ TEST(EnsembleFigures, ProbabilitiesHaveOneLegendAndBarsInsideTheFrame) {
         EXPECT_LT(x, *p.x.max - 0.25) << p.title << " " << s.label;
       }
   }
+}
+
+TEST(EnsembleFigures, DataSpellsAMissingNumberAsTheTableCsvDoes) {
+  // The interval of one member and the probability of no member do not exist: "n/a", as in
+  // table.csv (compare::FormatNumber), never an empty cell.
+  auto agg = AggregatesOf(1, 1);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  agg[0].designs[0].running_rms = {{1, 12.5, {nan, nan}}, {2, 13.0, {-inf, inf}}};
+  agg[0].designs[0].settled = ensemble::Wilson(0, 0);
+  const auto figures = EnsembleFigures("x", PlanOf(1, 1), agg);
+  const std::string& convergence = Named(figures, "x_convergence").csv;
+  EXPECT_NE(convergence.find("\"case 1\",design 1,1,12.500000,n/a,n/a\n"), std::string::npos) << convergence;
+  EXPECT_NE(convergence.find("\"case 1\",design 1,2,13.000000,-inf,inf\n"), std::string::npos) << convergence;
+  const std::string& probabilities = Named(figures, "x_probabilities").csv;
+  EXPECT_NE(probabilities.find(",\"case 1\",design 1,0,0,n/a,0.000000,1.000000\n"), std::string::npos)
+      << probabilities;
 }
 
 }  // namespace
