@@ -582,11 +582,16 @@ void DrawSeries(const Series& s, const PanelLayout& pl, const Stroke& st, std::v
   constexpr double kMinStepPx = 0.75;
   auto flush = [&] {
     if (xy.size() == 2) {  // an isolated point: a dot of the line's width
+      // GL_POINT_SMOOTH only around the point: while it is on, llvmpipe draws every
+      // primitive with a fragment shader variant of its own (the same pixels for triangles),
+      // which costs a shader compilation per process (about 10 ms) in figures without dots.
       const Rgb c = st.colour;
+      GL().Enable(GL_POINT_SMOOTH);
       GL().Color4ub(c.r, c.g, c.b, 255);
       GL().Begin(GL_POINTS);
       GL().Vertex2d(xy[0], xy[1]);
       GL().End();
+      GL().Disable(GL_POINT_SMOOTH);
     }
     StrokePolyline(xy, st);
     xy.clear();
@@ -630,13 +635,11 @@ void DrawPanelGl(const Panel& panel, const PanelLayout& pl, const Sizes& z, int 
   const int sl = static_cast<int>(std::round(p.left)), st = static_cast<int>(std::round(p.top));
   const int sr = static_cast<int>(std::round(p.right)), sb = static_cast<int>(std::round(p.bottom));
   GL().Scissor(sl, image_h - sb, sr - sl, sb - st);  // GL's window origin is bottom-left
-  GL().Enable(GL_POINT_SMOOTH);
   GL().PointSize(static_cast<GLfloat>(1.6 * z.line_w));
   std::vector<double> xy;
   for (std::size_t i = 0; i < panel.series.size(); ++i) {
     DrawSeries(panel.series[i], pl, SeriesStroke(panel.series[i], i, z), xy);
   }
-  GL().Disable(GL_POINT_SMOOTH);
   GL().Disable(GL_SCISSOR_TEST);
 
   for (double t : pl.x.ticks) {
@@ -758,6 +761,19 @@ FigureSpec WarmUpFigure() {
   return spec;
 }
 
+// The warm-up's drawing: WarmUpFigure's lines and frames in a pooled context, which compiles
+// the shader variants every figure uses. Its text is not drawn: text is rasterised by
+// FreeType into the image, not by OSMesa, so drawing it would only delay the first figure.
+void DrawWarmUpFigure() {
+  const FigureSpec spec = WarmUpFigure();
+  Font font(FontPath(RenderOptions{}));
+  const Sizes z(spec);
+  const FigureLayout layout = Layout(spec, z, font);
+  Image image{spec.width, spec.height, {}};
+  image.rgba.resize(static_cast<std::size_t>(spec.width) * spec.height * 4);
+  DrawGl(spec, layout, z, image);
+}
+
 }  // namespace
 
 Rgb PaletteColour(std::size_t series_index) {
@@ -809,7 +825,7 @@ RendererWarmUp PrepareRenderer() {
     w.done = std::async(std::launch::async, [] {
                t_in_warm_up = true;
                try {
-                 RenderFigure(WarmUpFigure());
+                 DrawWarmUpFigure();
                } catch (const std::exception&) {
                  // RenderFigure meets the failure again, and reports it, when a figure is drawn.
                }

@@ -3,6 +3,7 @@
 #include <glog/logging.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <new>
@@ -64,6 +65,22 @@ int Guarded(const std::function<int()>& body) {
   } catch (...) {
     return Error(kExitFailure, "internal failure (an unknown exception)");
   }
+}
+
+void EndProcess(int exit_code) {
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(stdout);
+  std::fflush(stderr);
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  std::exit(exit_code);
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+    __has_feature(memory_sanitizer)
+  std::exit(exit_code);
+#endif
+#endif
+  std::_Exit(exit_code);
 }
 
 void QuietLibraries(const char* argv0) {

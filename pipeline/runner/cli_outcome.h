@@ -48,6 +48,15 @@ void Milestone(const std::string& line);
 // bad_alloc -> 3, any other exception -> 1; each with "error: ..." on stderr.
 int Guarded(const std::function<int()>& body);
 
+// Ends the process with `exit_code` once the command is done: flushes stdout and stderr,
+// then std::_Exit, skipping the static destructors of the libraries loaded on demand
+// (OSMesa's llvmpipe joins its rasteriser threads and LLVM tears down its globals: 10-60 ms
+// of a figure's whole-process time, issue 12). Nothing is lost by it: every report file is
+// committed (fsync'ed and renamed) before the command returns, MPI is finalised by the
+// command that started it, and no thread of a job outlives the job. Builds with a sanitizer
+// exit normally, so that LeakSanitizer's end-of-process check still runs.
+[[noreturn]] void EndProcess(int exit_code);
+
 // Quiets glog (used by Ceres): errors only, to stderr, no log files.
 void QuietLibraries(const char* argv0);
 

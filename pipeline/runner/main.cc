@@ -23,6 +23,7 @@
 #include "pipeline/runner/ensemble_job.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/runner/replicate_shard_job.h"
+#include "pipeline/runner/simulation_job.h"
 
 namespace fs = std::filesystem;
 using namespace smc;
@@ -112,6 +113,7 @@ int Run(const std::string& scenario_file, std::string out_dir, bool strict) {
   const scenario::Scenario s = scenario::LoadScenario(scenario_file);
   if (out_dir.empty()) out_dir = (fs::path("reports") / s.name).string();
   report::CheckReportTarget(out_dir);
+  const render::RendererWarmUp warm_up = runner::PrepareRendererFor(s);  // OSMesa loads meanwhile
   periscope::Session session;
   const runner::JobOutput o = runner::RunJob(s, session);
   o.files.Commit(out_dir);
@@ -177,7 +179,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? runner::kExitDone : runner::kExitBadInput;
   }
-  return runner::Guarded([&]() -> int {
+  runner::EndProcess(runner::Guarded([&]() -> int {
     if (*run) return Run(scenario_file, out_dir, strict);
     if (*reproduce) {
       periscope::Session session;  // shared by every job of this command
@@ -195,5 +197,5 @@ int main(int argc, char** argv) {
       std::cout << s.resolved().dump(2) << "\n";
     }
     return runner::kExitDone;
-  });
+  }));
 }

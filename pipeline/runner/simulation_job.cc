@@ -2,6 +2,9 @@
 // against the steady states (simulation_job.h).
 #include "pipeline/runner/simulation_job.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <future>
@@ -594,17 +597,51 @@ JobOutput AssembleFigureReport(const scenario::Scenario& s, const PreparedFigure
   return out;
 }
 
+namespace {
+
+// Runs whose samples take at most this much memory (resource_bounds.h's estimate) are
+// computed while OSMesa/LLVM and Graphviz load on the other core. Larger runs are computed
+// first: LLVM and glib abort, rather than throw, when an allocation fails, so a run that may
+// fill the memory (and end in "out of memory", exit 3) must not share it with them.
+constexpr double kOverlappedRunBytes = 256.0 * 1024 * 1024;
+
+// The Graphviz layout has slack (it is needed only when the report is assembled, after the
+// warm-up, the drawing and the PNG), so its thread yields the cores to them: on two cores
+// the main thread, the warm-up and this thread would otherwise share them evenly.
+void LowerThisThreadsPriority() {
+  setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);  // best effort: a failure changes nothing
+}
+
+bool RunsOverlapLoading(const scenario::SimulationSpec& spec) {
+  const sim::IntegratorOptions& o = spec.integrator;
+  const int runs = static_cast<int>(spec.runs.size());
+  return EstimateRun(o.t_end_s, o.sample_dt_s, o.max_step_s, runs).bytes <= kOverlappedRunBytes;
+}
+
+}  // namespace
+
+render::RendererWarmUp PrepareRendererFor(const scenario::Scenario& s) {
+  const auto* spec = std::get_if<scenario::SimulationSpec>(&s.spec);
+  if (spec != nullptr && RunsOverlapLoading(*spec)) return render::PrepareRenderer();
+  return {};
+}
+
 JobOutput RunSimulation(const scenario::Scenario& s, const scenario::SimulationSpec& spec) {
+  const bool overlap = RunsOverlapLoading(spec);
+  std::vector<RunOutcome> runs;
   const PreparedFigure figure = PrepareFigure(s, spec);
-  const std::vector<RunOutcome> runs = SimulateFigure(figure);
-  // Once the runs are computed (a run that fails, e.g. out of memory, starts no thread):
-  // OSMesa loads on another core while the report's tables are assembled, and diagram.svg of
-  // the loops as run (diagram_job.h) is laid out by Graphviz while the figure is drawn; its
-  // files and markdown are appended after the figure's, as before.
+  if (!overlap) runs = SimulateFigure(figure);  // a run that fails here starts no thread
+  // OSMesa loads on another core while the runs and the report's tables are computed, and
+  // diagram.svg of the loops as run (diagram_job.h) is laid out by Graphviz meanwhile; its
+  // files and markdown are appended after the figure's, as before. Both threads end before
+  // the job does, also when it throws (the handle's and the future's destructors wait).
   const render::RendererWarmUp warm_up = render::PrepareRenderer();
   JobOutput diagrams;
-  std::future<void> laid_out =
-      std::async(std::launch::async, [&] { AddLoopDiagrams(diagrams, figure, s.name); });
+  std::future<void> laid_out = std::async(std::launch::async, [&] {
+    LowerThisThreadsPriority();
+    AddLoopDiagrams(diagrams, figure, s.name);
+  });
+  if (overlap) runs = SimulateFigure(figure);
   JobOutput out = AssembleFigureReport(s, figure, runs);
   laid_out.get();
   for (const auto& [name, content] : diagrams.files.files()) out.files.Add(name, content);

@@ -87,4 +87,11 @@ JobOutput AssembleFigureReport(const scenario::Scenario& s, const PreparedFigure
                                const std::vector<RunOutcome>& runs,
                                const render::RenderOptions& render_options = {});
 
+// Starts the renderer warm-up (render::PrepareRenderer) as soon as a scenario is loaded,
+// when it is a simulation whose runs are small enough to share the memory with OSMesa and
+// LLVM (RunSimulation computes larger runs before it loads them); `smc_repro run` calls it
+// before collecting the provenance, so that OSMesa loads while the rest of the job starts.
+// The handle waits for the warm-up thread when the caller's scope ends.
+[[nodiscard]] render::RendererWarmUp PrepareRendererFor(const scenario::Scenario& s);
+
 }  // namespace smc::runner
