@@ -39,7 +39,10 @@ long PidOf(const std::string& name, const std::string& prefix, const std::string
 
 }  // namespace
 
-void WriteFileSynced(const fs::path& path, const std::string& content) {
+namespace {
+
+// Creates `path` and writes all of `content`; returns the open descriptor.
+int CreateAndWrite(const fs::path& path, const std::string& content) {
   const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) Fail("create", path, errno);
   size_t done = 0;
@@ -53,12 +56,45 @@ void WriteFileSynced(const fs::path& path, const std::string& content) {
     }
     done += static_cast<size_t>(n);
   }
+  return fd;
+}
+
+// fsync and close; a failure of either is the write's.
+void SyncAndClose(int fd, const fs::path& path) {
   if (fsync(fd) != 0) {
     const int err = errno;
     close(fd);
     Fail("write", path, err);
   }
   if (close(fd) != 0) Fail("write", path, errno);
+}
+
+}  // namespace
+
+void WriteFileSynced(const fs::path& path, const std::string& content) {
+  SyncAndClose(CreateAndWrite(path, content), path);
+}
+
+void WriteFilesSynced(const std::vector<FileToWrite>& files,
+                      const std::function<void()>& after_each_write) {
+  std::vector<int> open_fds;  // of files[0 .. open_fds.size())
+  try {
+    for (const FileToWrite& f : files) {
+      open_fds.push_back(CreateAndWrite(f.path, *f.content));
+      // Only a hint (write-back starts now); a file system without it still syncs below.
+      sync_file_range(open_fds.back(), 0, 0, SYNC_FILE_RANGE_WRITE);
+      after_each_write();
+    }
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      const int fd = open_fds[i];
+      open_fds[i] = -1;
+      SyncAndClose(fd, files[i].path);
+    }
+  } catch (...) {
+    for (const int fd : open_fds)
+      if (fd >= 0) close(fd);
+    throw;
+  }
 }
 
 void SyncFolder(const fs::path& dir) {

@@ -4,13 +4,28 @@
 // runs left behind, and the test hook that stops the process between the steps.
 // Every failure the system reports is an OutputIoError naming the path and the reason.
 #include <filesystem>
+#include <functional>
 #include <string>
+#include <vector>
 
 namespace smc::report::fs_ops {
 namespace fs = std::filesystem;
 
 // Creates `path` (O_EXCL), writes all of `content`, fsyncs and closes it.
 void WriteFileSynced(const fs::path& path, const std::string& content);
+
+// The files of a report, written durably together: each is created (O_EXCL) and written
+// in full, and its write-back is started at once (sync_file_range); once all are written,
+// each is fsync'ed and closed. Every file is fsync'ed before this returns, as with
+// WriteFileSynced, but the file system writes them in one go, instead of one journal commit
+// after another (figure28's report: 8 fsyncs, 4 ms in a row). `after_each_write` runs after
+// each file is written (the test hook's "temp_partial").
+struct FileToWrite {
+  fs::path path;
+  const std::string* content;
+};
+void WriteFilesSynced(const std::vector<FileToWrite>& files,
+                      const std::function<void()>& after_each_write);
 
 // fsync of a folder (makes renames and new entries in it durable).
 void SyncFolder(const fs::path& dir);

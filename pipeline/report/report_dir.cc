@@ -224,10 +224,9 @@ void ReportDir::Commit(const std::string& out_dir) const {
     throw OutputIoError("cannot create folder " + tmp.string() + ": " + ec.message());
   bool exchanged = false;
   try {
-    for (const auto& [name, content] : files_) {
-      fs_ops::WriteFileSynced(tmp / name, content);
-      fs_ops::StopPoint("temp_partial");
-    }
+    std::vector<fs_ops::FileToWrite> writes;
+    for (const auto& [name, content] : files_) writes.push_back({tmp / name, &content});
+    fs_ops::WriteFilesSynced(writes, [] { fs_ops::StopPoint("temp_partial"); });
     fs_ops::StopPoint("temp_written");
     fs_ops::WriteFileSynced(tmp / kReportMarker, MarkerText(names));
     fs_ops::SyncFolder(tmp);

@@ -389,5 +389,35 @@ TEST_F(ReportDirTest, ManyConcurrentWritersEndWithOneCompleteReport) {
   ExpectOnly("r");
 }
 
+// The batched durable write of a report's files (atomic_fs.h): every file with its
+// content, the hook once per file; a file that cannot be created ends in an OutputIoError
+// naming it, after the files before it were written, and no descriptor is left open.
+TEST_F(ReportDirTest, FilesWrittenTogetherAreAllWrittenWithTheHookOncePerFile) {
+  const std::string a = "first", b(100000, 'b'), c;
+  int hooks = 0;
+  fs_ops::WriteFilesSynced({{root_ / "a.txt", &a}, {root_ / "b.bin", &b}, {root_ / "c", &c}},
+                           [&hooks] { ++hooks; });
+  EXPECT_EQ(hooks, 3);
+  EXPECT_EQ(Snapshot(root_), (Tree{{"a.txt", a}, {"b.bin", b}, {"c", c}}));
+}
+
+TEST_F(ReportDirTest, AFileThatCannotBeCreatedEndsTheBatchWithItsName) {
+  const std::string text = "x";
+  std::ofstream(root_ / "exists.txt") << "mine";
+  const auto open_fds = [] {
+    return std::distance(fs::directory_iterator("/proc/self/fd"), fs::directory_iterator{});
+  };
+  const auto before = open_fds();
+  try {
+    fs_ops::WriteFilesSynced({{root_ / "new.txt", &text}, {root_ / "exists.txt", &text}}, [] {});
+    FAIL() << "no OutputIoError";
+  } catch (const OutputIoError& e) {
+    EXPECT_NE(std::string(e.what()).find("exists.txt"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(open_fds(), before);
+  EXPECT_EQ(Read(root_ / "exists.txt"), "mine");
+  EXPECT_EQ(Read(root_ / "new.txt"), "x");
+}
+
 }  // namespace
 }  // namespace smc::report
