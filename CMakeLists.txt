@@ -51,10 +51,29 @@ set(SMC_TEST_OPTIMISATION -O1 CACHE STRING "Optimisation flag of the test progra
 # item 6). The stages that compute keep -O3. Empty: compiled like the stages.
 set(SMC_REPORT_OPTIMISATION -O1 CACHE STRING "Optimisation flag of the scenario and report code (Release)")
 
+# SMC_UNITY: unity builds (CMake's UNITY_BUILD) of the test programs and of the scenario and
+# report code (smc_scenario, smc_runner): up to SMC_UNITY_BATCH sources are compiled as one
+# translation unit, so GoogleTest, Eigen, JSON and YAML are parsed, and their inline functions
+# compiled, once per batch instead of once per file (issue 9, item 6). The stages that compute
+# are compiled file by file as before. OFF: every source is its own translation unit.
+option(SMC_UNITY "Unity builds of the test programs and the scenario and report code" ON)
+set(SMC_UNITY_BATCH 8 CACHE STRING "Sources per unity translation unit (SMC_UNITY)")
+# smc_unity(target [batch]): a unity build of `target` when SMC_UNITY.
+function(smc_unity target)
+  if(SMC_UNITY)
+    set(batch ${SMC_UNITY_BATCH})
+    if(ARGC GREATER 1)
+      set(batch ${ARGV1})
+    endif()
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${batch})
+  endif()
+endfunction()
+
 # One line per test executable: smc_add_test(name source... LIBS lib...)
 function(smc_add_test name)
   cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+  smc_unity(${name})
   if(SMC_TEST_OPTIMISATION)
     target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:${SMC_TEST_OPTIMISATION}>)
   endif()

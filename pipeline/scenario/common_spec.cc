@@ -1,6 +1,7 @@
 #include "pipeline/scenario/common_spec.h"
 
 #include <array>
+#include <filesystem>
 
 #include "pipeline/common/strict_yaml.h"
 #include "pipeline/scenario/yaml_defaults.h"
@@ -127,6 +128,13 @@ Comparison ParseCompare(YamlMap map) {
   tol.Finish();
   map.Finish();
   return c;
+}
+
+std::string RelativeToScenario(const std::string& scenario_file, const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  if (p.is_absolute()) return p.lexically_normal().string();
+  return (fs::path(scenario_file).parent_path() / p).lexically_normal().string();
 }
 
 }  // namespace smc::scenario

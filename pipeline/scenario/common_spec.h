@@ -53,5 +53,8 @@ Comparison ParseCompare(YamlMap map);
 std::vector<int> ParsePlanes(YamlMap& map);
 // law: {source, ...} for n states and m planes (scenarios/README.md); finished.
 design::LawSpec ParseLaw(YamlMap& law, int n, int m, bool state_feedback);
+// `path` as written in the scenario file `scenario_file`: itself when absolute, else relative
+// to the scenario's folder (lexically normal).
+std::string RelativeToScenario(const std::string& scenario_file, const std::string& path);
 
 }  // namespace smc::scenario

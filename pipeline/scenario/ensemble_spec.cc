@@ -19,7 +19,6 @@ namespace {
 
 using ensemble::SpreadDistribution;
 using ensemble::SpreadSpec;
-using ensemble::Variant;
 
 using units::kDegToRad;
 
@@ -88,7 +87,7 @@ void ParseRows(YamlMap& m, const std::string& key, Eigen::Matrix<double, 2, Cols
   *out = m.Matrix(key, 2, Cols);
 }
 
-SpreadSpec ParseSpread(YamlMap m) {
+SpreadSpec ParseMemberSpread(YamlMap m) {
   SpreadSpec s;
   s.distribution = m.Choice("distribution", {"normal", "uniform"}) == "normal"
                        ? SpreadDistribution::kNormal
@@ -125,7 +124,7 @@ std::vector<ensemble::PlantCase> ParseCases(YamlMap& root, bool periscope) {
                   pc.M_d_rad_s2 = d.Number("M_d");
                   d.Finish();
                 }
-                pc.spread = ParseSpread(c.Map("spread"));
+                pc.spread = ParseMemberSpread(c.Map("spread"));
                 if (periscope && pc.spread.trim != 0)
                   c.Fail("spread",
                          "no trim spread in a periscope ensemble (the trim is a design variable)");
@@ -134,8 +133,7 @@ std::vector<ensemble::PlantCase> ParseCases(YamlMap& root, bool periscope) {
   return out;
 }
 
-Variant ToVariant(YamlMap& ctrl_owner, const ControllerSpec& c) {
-  using scenario::Variant;
+ensemble::Variant ToVariant(YamlMap& ctrl_owner, const ControllerSpec& c) {
   if (c.law.family == LawFamily::kStateFeedback) return ensemble::Variant::kStateFeedback;
   if (c.variant == Variant::kBasic) return ensemble::Variant::kBasic;
   if (c.variant == Variant::kIntegral) return ensemble::Variant::kIntegral;
@@ -175,7 +173,7 @@ MimoDesignRef ParseMimoRef(YamlMap m) {
 std::vector<ensemble::DesignSpec> ParseMimoDesigns(YamlMap& root, std::vector<MimoDesignRef>* refs) {
   return ForEachDesign(root, "a list of designs {label, mimo: {...}}",
                        [&](YamlMap& d, ensemble::DesignSpec& ds) {
-                         ds.variant = Variant::kMimo;
+                         ds.variant = ensemble::Variant::kMimo;
                          refs->push_back(ParseMimoRef(d.Map("mimo")));
                        });
 }
@@ -227,7 +225,7 @@ std::vector<ensemble::DesignSpec> ParseDesigns(YamlMap& root, const SuboffModel&
           if (c.law.family != LawFamily::kSlidingMode || c.law.planes != std::vector<int>{kStern})
             d.Fail("eta_over_eta_crit", "a stern-plane sliding mode controller (Eq. 179)");
         }
-        if (ds.variant == Variant::kFeedforwardNonlinear && !(ds.eta_over_eta_crit > 0))
+        if (ds.variant == ensemble::Variant::kFeedforwardNonlinear && !(ds.eta_over_eta_crit > 0))
           d.Fail("eta_over_eta_crit",
                  "a positive ratio with feedforward: S_f (Eq. 190) divides by eta");
       });

@@ -14,12 +14,6 @@ using periscope::Scheme;
 
 const std::vector<std::string> kCaseNames = {"ss3_head", "ss3_beam", "ss4_head", "ss4_beam"};
 
-std::string Relative(const std::string& scenario_file, const std::string& path) {
-  const fs::path p(path);
-  if (p.is_absolute()) return p.lexically_normal().string();
-  return (fs::path(scenario_file).parent_path() / p).lexically_normal().string();
-}
-
 std::vector<periscope::Case> ParseCases(YamlMap& w) {
   waves::RealisationOptions ro;
   const int n = w.Integer("components");
@@ -177,9 +171,10 @@ periscope::ReplicateOptions ParseReplicates(YamlMap& root, int threads, std::str
   if (r.protocols.empty()) m.Fail("protocols", "a list of fixed and/or redraw");
   if (m.Has("full_study")) {
     // Not checked here: a copy of the scenarios elsewhere may lack the study (full_study.h).
-    *full_study = Relative(root.file(), m.String("full_study"));
+    *full_study = RelativeToScenario(root.file(), m.String("full_study"));
   }
-  if (m.Has("full_study_sqp")) *full_study_sqp = Relative(root.file(), m.String("full_study_sqp"));
+  if (m.Has("full_study_sqp"))
+    *full_study_sqp = RelativeToScenario(root.file(), m.String("full_study_sqp"));
   m.Finish();
   return r;
 }
@@ -206,7 +201,7 @@ OptimisationScenario ParseSpec<OptimisationScenario>(const Scenario& s, YamlMap&
     if (o.figure < 37 || o.figure > 39) root.Fail("figure", "37, 38 or 39");
     const auto sources = root.Strings("sources");
     if (sources.size() != 1) root.Fail("sources", "one table scenario file, e.g. [table15.yaml]");
-    const std::string src = Relative(s.file, sources[0]);
+    const std::string src = RelativeToScenario(s.file, sources[0]);
     const OptimisationScenario t =
         LoadNamedScenario(src, Kind::kOptimisation, root, "sources").Spec<OptimisationScenario>();
     if (t.table == 0) root.Fail("sources", "a table scenario (with 'table:'), not a figure");
@@ -234,7 +229,7 @@ OptimisationScenario ParseSpec<OptimisationScenario>(const Scenario& s, YamlMap&
     root.Fail("scheme", std::string(periscope::ToString(o.scheme)) + " for Table " +
                             std::to_string(o.table));
   if (root.Has("sea_from")) {
-    const std::string src = Relative(s.file, root.String("sea_from"));
+    const std::string src = RelativeToScenario(s.file, root.String("sea_from"));
     const OptimisationScenario other =
         LoadNamedScenario(src, Kind::kOptimisation, root, "sea_from").Spec<OptimisationScenario>();
     if (other.table == 0) root.Fail("sea_from", "a table scenario (with 'table:'), not a figure");
@@ -286,8 +281,8 @@ SummaryScenario ParseSpec<SummaryScenario>(const Scenario& s, YamlMap& root) {
   if (sources.size() != 3)
     root.Fail("sources", "the three table scenarios [table15.yaml, table16.yaml, table17.yaml]");
   for (std::size_t i = 0; i < sources.size(); ++i) {
-    o.sources.push_back(LoadNamedScenario(Relative(s.file, sources[i]), Kind::kOptimisation, root,
-                                          "sources")
+    o.sources.push_back(LoadNamedScenario(RelativeToScenario(s.file, sources[i]),
+                                          Kind::kOptimisation, root, "sources")
                             .Spec<OptimisationScenario>());
     if (o.sources.back().table != int(15 + i))
       root.Fail("sources", "Tables 15, 16, 17 in that order");
@@ -325,7 +320,8 @@ SummaryScenario ParseSpec<SummaryScenario>(const Scenario& s, YamlMap& root) {
   o.spread = ParseSpread(root);
   o.protocol_verdict = root.BoolOr("protocol_verdict", false);
   if (root.Has("calibration_studies"))
-    for (const std::string& f : root.Strings("calibration_studies")) o.calibration_studies.push_back(Relative(s.file, f));
+    for (const std::string& f : root.Strings("calibration_studies"))
+      o.calibration_studies.push_back(RelativeToScenario(s.file, f));
   return o;
 }
 

@@ -17,12 +17,6 @@ namespace {
 static_assert(std::variant_size_v<KindSpec> == static_cast<std::size_t>(Kind::kBlockDiagram) + 1,
               "KindSpec has one alternative per Kind");
 
-std::string Relative(const std::string& scenario_file, const std::string& path) {
-  const fs::path p(path);
-  if (p.is_absolute()) return p.lexically_normal().string();
-  return (fs::path(scenario_file).parent_path() / p).lexically_normal().string();
-}
-
 // YAML -> JSON (numbers stay numbers, .inf stays a string).
 nlohmann::json YamlToJson(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return nullptr;
@@ -75,7 +69,7 @@ Kind ParseCommon(YamlMap& root, const std::string& path, Scenario& s) {
   s.name = root.PathComponent("name");
   const Kind kind = ParseKind(root);
   s.description = root.String("description");
-  s.model_file = Relative(path, root.String("model"));
+  s.model_file = RelativeToScenario(path, root.String("model"));
   try {
     s.model = LoadModel(s.model_file);
   } catch (const InputError& e) {
@@ -83,7 +77,7 @@ Kind ParseCommon(YamlMap& root, const std::string& path, Scenario& s) {
                      "a valid model file; " + std::string(e.what()));
   }
   if (root.Has("reference")) {
-    s.reference_file = Relative(path, root.String("reference"));
+    s.reference_file = RelativeToScenario(path, root.String("reference"));
     if (!fs::exists(s.reference_file))
       root.Fail("reference", "an existing reference file, '" + s.reference_file + "' is missing");
     s.reference_tables = std::make_shared<const compare::Reference>(s.reference_file);

@@ -14,12 +14,6 @@
 namespace smc::cli_test {
 namespace {
 
-std::string WithoutProvenance(std::string md) {
-  const auto pos = md.find(". Revision ");
-  if (pos != std::string::npos) md.erase(pos, md.find('\n', pos) - pos);
-  return md;
-}
-
 TEST(CliFailure, TwoFailingRunsGiveTheSameReportWithoutAddresses) {
   const fs::path dir = Scratch("failure");
   const std::string s = Variant(dir, "table13", "table13", "disturbance: {F_d: 0.0, M_d: 0.001}",

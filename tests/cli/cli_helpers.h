@@ -63,6 +63,13 @@ inline std::string Variant(const fs::path& dir, const std::string& file, const s
   return path.string();
 }
 
+// table.md without its provenance sentence (revision, time, host).
+inline std::string WithoutProvenance(std::string md) {
+  const auto pos = md.find(". Revision ");
+  if (pos != std::string::npos) md.erase(pos, md.find('\n', pos) - pos);
+  return md;
+}
+
 // Every entry under `dir`: relative path -> content ("<dir>" for folders).
 inline std::map<std::string, std::string> Snapshot(const fs::path& dir) {
   std::map<std::string, std::string> t;

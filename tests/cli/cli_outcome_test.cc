@@ -27,13 +27,6 @@ std::string ReducedUnreachable(const fs::path& dir) {
   return path;
 }
 
-// table.md without its provenance sentence (revision, time, host).
-std::string WithoutProvenance(std::string md) {
-  const auto pos = md.find(". Revision ");
-  if (pos != std::string::npos) md.erase(pos, md.find('\n', pos) - pos);
-  return md;
-}
-
 TEST(CliOutcome, CalibrationNotConvergedIsANoteAndStrictMakesItAFailure) {
   const fs::path dir = Scratch("outcome");
   const std::string s = ReducedUnreachable(dir);

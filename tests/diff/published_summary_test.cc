@@ -7,8 +7,6 @@
 namespace smc::diff {
 namespace {
 
-bool Has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
 TEST_F(Trees, PublishedSummaryListsTheFlaggedRowsOfEachTable) {
   Write("new", "table14/result.json", Result("steady_state", "1.0"));
   Write("new", "table14/table.csv", "eta,quantity,Published,Reproduced,flag\n0.0,z_ss,-5.0,-5.2,EXCEEDS\n0.5,w_ss,1,1,ok\n");

@@ -13,8 +13,6 @@ namespace {
 
 using Type = Change::Type;
 
-bool Has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
-
 TEST_F(Trees, IdenticalTreesAreEqual) {
   Both("t/result.json", Result("steady_state", "-0.9767773015321464"));
   Both("t/table.csv", "quantity,value,flag\nw_ss,-0.9768,ok\n");

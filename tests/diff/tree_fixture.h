@@ -9,6 +9,11 @@
 
 namespace smc::diff {
 
+// Whether `text` contains `part`.
+inline bool Has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
 class Trees : public testing::Test {
  protected:
   void SetUp() override {

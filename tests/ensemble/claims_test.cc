@@ -9,10 +9,12 @@
 #include <limits>
 #include <stdexcept>
 
+#include "tests/support/model_fixture.h"
+
 namespace smc::ensemble {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using test_support::kNaN;
 
 Proportion Exact(double low, double high) { return {5, 10, 0.5, {low, high}}; }
 

@@ -17,33 +17,44 @@ namespace smc::ensemble {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::ReducedEnsembleYaml;
-using testing::ReducedPeriscopeYaml;
-using testing::TempDir;
-using testing::WriteFile;
+using test_support::ReducedEnsembleYaml;
+using test_support::ReducedPeriscopeYaml;
+using test_support::TempDir;
+using test_support::WriteFile;
 
-std::string Read(const fs::path& p) { return smc::testing::ReadWhole(p); }
-int Repro(const std::string& args, const fs::path& log) { return smc::testing::RunRepro(args, log); }
+using test_support::ReadWhole;
+using test_support::RunRepro;
 
-std::string Numbers(const fs::path& report) { return smc::testing::EnsembleReportNumbers(report); }
+using test_support::EnsembleReportNumbers;
 
 // Runs `yaml` on 1 thread, 2 threads, 3 shards merged (in any order) and mpirun -np 2, and
 // expects the same numbers from each (issue 10, item 5).
 void ExpectIdenticalOnThreadsShardsAndMpiRanks(const std::string& name, const std::string& yaml) {
   const fs::path dir = TempDir(name);
   const std::string s = WriteFile(dir / "s.yaml", yaml);
-  ASSERT_EQ(Repro("ensemble --quiet --threads 1 --scenario " + s + " --out " + (dir / "t1").string(), dir / "t1.log"), 0)
-      << Read(dir / "t1.log");
-  ASSERT_EQ(Repro("ensemble --quiet --threads 2 --scenario " + s + " --out " + (dir / "t2").string(), dir / "t2.log"), 0);
+  ASSERT_EQ(
+      RunRepro("ensemble --quiet --threads 1 --scenario " + s + " --out " + (dir / "t1").string(),
+               dir / "t1.log"),
+      0)
+      << ReadWhole(dir / "t1.log");
+  ASSERT_EQ(
+      RunRepro("ensemble --quiet --threads 2 --scenario " + s + " --out " + (dir / "t2").string(),
+               dir / "t2.log"),
+      0);
   for (int i = 0; i < 3; ++i)
-    ASSERT_EQ(Repro("ensemble --quiet --shard " + std::to_string(i) + "/3 --scenario " + s + " --out " +
-                      (dir / "shards").string(), dir / "sh.log"), 0) << Read(dir / "sh.log");
+    ASSERT_EQ(RunRepro("ensemble --quiet --shard " + std::to_string(i) + "/3 --scenario " + s +
+                           " --out " + (dir / "shards").string(),
+                       dir / "sh.log"),
+              0)
+        << ReadWhole(dir / "sh.log");
   // Shards in any order.
-  ASSERT_EQ(Repro("merge --scenario " + s + " --out " + (dir / "merged").string() + " " +
-                    (dir / "shards/shard-2-of-3.jsonl").string() + " " +
-                    (dir / "shards/shard-0-of-3.jsonl").string() + " " +
-                    (dir / "shards/shard-1-of-3.jsonl").string(), dir / "m.log"), 0)
-      << Read(dir / "m.log");
+  ASSERT_EQ(RunRepro("merge --scenario " + s + " --out " + (dir / "merged").string() + " " +
+                         (dir / "shards/shard-2-of-3.jsonl").string() + " " +
+                         (dir / "shards/shard-0-of-3.jsonl").string() + " " +
+                         (dir / "shards/shard-1-of-3.jsonl").string(),
+                     dir / "m.log"),
+            0)
+      << ReadWhole(dir / "m.log");
   // detect_leaks=0: under make sanitize, OpenMPI's plugins leave allocations at MPI_Finalize
   // that LeakSanitizer reports from unloaded modules (no suppression can name them).
   const std::string mpi =
@@ -51,12 +62,12 @@ void ExpectIdenticalOnThreadsShardsAndMpiRanks(const std::string& name, const st
       "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
       "mpirun -np 2 --oversubscribe " + std::string(SMC_REPRO_BIN) + " ensemble --quiet --threads 1 --scenario " +
       s + " --out " + (dir / "mpi").string() + " > " + (dir / "mpi.log").string() + " 2>&1";
-  ASSERT_EQ(WEXITSTATUS(std::system(mpi.c_str())), 0) << Read(dir / "mpi.log");
-  const std::string reference = Numbers(dir / "t1");
-  EXPECT_EQ(Numbers(dir / "t2"), reference);
-  EXPECT_EQ(Numbers(dir / "merged"), reference);
-  EXPECT_EQ(Numbers(dir / "mpi"), reference);
-  const auto j = nlohmann::json::parse(Read(dir / "mpi/result.json"));
+  ASSERT_EQ(WEXITSTATUS(std::system(mpi.c_str())), 0) << ReadWhole(dir / "mpi.log");
+  const std::string reference = EnsembleReportNumbers(dir / "t1");
+  EXPECT_EQ(EnsembleReportNumbers(dir / "t2"), reference);
+  EXPECT_EQ(EnsembleReportNumbers(dir / "merged"), reference);
+  EXPECT_EQ(EnsembleReportNumbers(dir / "mpi"), reference);
+  const auto j = nlohmann::json::parse(ReadWhole(dir / "mpi/result.json"));
   EXPECT_EQ(j["execution"]["workers"], 2);
 }
 
@@ -68,27 +79,37 @@ void ExpectKilledShardResumesWithoutRedoingMembers(const std::string& name, cons
   const fs::path dir = TempDir(name);
   const std::string s = WriteFile(dir / "s.yaml", yaml);
   const std::string args = "ensemble --shard 0/1 --threads 1 --scenario " + s + " --out " + (dir / "a").string();
-  ASSERT_EQ(Repro(args, dir / "full.log"), 0) << Read(dir / "full.log");
+  ASSERT_EQ(RunRepro(args, dir / "full.log"), 0) << ReadWhole(dir / "full.log");
   const fs::path file = dir / "a/shard-0-of-1.jsonl";
-  const std::string complete = Read(file);
+  const std::string complete = ReadWhole(file);
   // What a kill leaves: the header, two finished members and a torn third line.
   std::istringstream lines(complete);
   std::string header, m0, m1, m2;
   std::getline(lines, header), std::getline(lines, m0), std::getline(lines, m1), std::getline(lines, m2);
   std::ofstream(file, std::ios::trunc) << header << "\n" << m0 << "\n" << m1 << "\n" << m2.substr(0, m2.size() / 2);
-  ASSERT_EQ(Repro(args, dir / "resume.log"), 0) << Read(dir / "resume.log");
-  EXPECT_NE(Read(dir / "resume.log").find("resuming: 2 members already done, " + std::to_string(members - 2) +
-                                          " to run (0 failed"), std::string::npos)
-      << Read(dir / "resume.log");
+  ASSERT_EQ(RunRepro(args, dir / "resume.log"), 0) << ReadWhole(dir / "resume.log");
+  EXPECT_NE(ReadWhole(dir / "resume.log")
+                .find("resuming: 2 members already done, " + std::to_string(members - 2) +
+                      " to run (0 failed"),
+            std::string::npos)
+      << ReadWhole(dir / "resume.log");
   // Progress on stderr with the time left (at least once: at the end).
   const std::string todo = std::to_string(members - 2);
-  EXPECT_NE(Read(dir / "resume.log").find("members " + todo + "/" + todo + " (100 %), "), std::string::npos)
-      << Read(dir / "resume.log");
-  EXPECT_NE(Read(dir / "resume.log").find(" s left"), std::string::npos) << Read(dir / "resume.log");
-  ASSERT_EQ(Repro("merge --scenario " + s + " --out " + (dir / "r").string() + " " + file.string(), dir / "m.log"), 0)
-      << Read(dir / "m.log");
-  ASSERT_EQ(Repro("ensemble --quiet --threads 2 --scenario " + s + " --out " + (dir / "b").string(), dir / "b.log"), 0);
-  EXPECT_EQ(Numbers(dir / "r"), Numbers(dir / "b"));
+  EXPECT_NE(ReadWhole(dir / "resume.log").find("members " + todo + "/" + todo + " (100 %), "),
+            std::string::npos)
+      << ReadWhole(dir / "resume.log");
+  EXPECT_NE(ReadWhole(dir / "resume.log").find(" s left"), std::string::npos)
+      << ReadWhole(dir / "resume.log");
+  ASSERT_EQ(
+      RunRepro("merge --scenario " + s + " --out " + (dir / "r").string() + " " + file.string(),
+               dir / "m.log"),
+      0)
+      << ReadWhole(dir / "m.log");
+  ASSERT_EQ(
+      RunRepro("ensemble --quiet --threads 2 --scenario " + s + " --out " + (dir / "b").string(),
+               dir / "b.log"),
+      0);
+  EXPECT_EQ(EnsembleReportNumbers(dir / "r"), EnsembleReportNumbers(dir / "b"));
 }
 
 TEST(EnsembleCli, IdenticalOnThreadsShardsAndMpiRanks) {
@@ -105,8 +126,11 @@ TEST(EnsembleCli, KilledShardResumesWithoutRedoingMembers) {
   // A members file of another run is refused, not mixed in.
   const fs::path dir = std::filesystem::temp_directory_path() / "smc_ensemble_cli_resume";
   const std::string other = WriteFile(dir / "o.yaml", ReducedEnsembleYaml(5, "blanket: 0.1"));
-  EXPECT_EQ(Repro("ensemble --shard 0/1 --scenario " + other + " --out " + (dir / "a").string(), dir / "o.log"), 2);
-  EXPECT_NE(Read(dir / "o.log").find("another run"), std::string::npos) << Read(dir / "o.log");
+  EXPECT_EQ(RunRepro("ensemble --shard 0/1 --scenario " + other + " --out " + (dir / "a").string(),
+                     dir / "o.log"),
+            2);
+  EXPECT_NE(ReadWhole(dir / "o.log").find("another run"), std::string::npos)
+      << ReadWhole(dir / "o.log");
 }
 
 TEST(EnsembleCli, KilledPeriscopeShardResumesWithoutRedoingMembers) {
@@ -122,17 +146,20 @@ TEST(EnsembleCli, FailedMembersAreKeptAndRerunOnlyOnRequest) {
   yaml.replace(yaml.find(sim), sim.size(), "atol: 1.0e-8, max_steps: 20}");
   const std::string s = WriteFile(dir / "s.yaml", yaml);
   const std::string args = "ensemble --shard 0/1 --threads 1 --scenario " + s + " --out " + dir.string();
-  ASSERT_EQ(Repro(args, dir / "a.log"), 0) << Read(dir / "a.log");
+  ASSERT_EQ(RunRepro(args, dir / "a.log"), 0) << ReadWhole(dir / "a.log");
   const MembersFile f = ReadMembersFile((dir / "shard-0-of-1.jsonl").string());
   ASSERT_EQ(f.members.size(), 3u);
   EXPECT_TRUE(MemberFailed(f.members[0]));
   EXPECT_EQ(f.members[0].records[0][0].metrics.status, "max steps exceeded");
-  ASSERT_EQ(Repro(args, dir / "b.log"), 0);
-  EXPECT_NE(Read(dir / "b.log").find("3 members already done, 0 to run (0 failed"), std::string::npos)
-      << Read(dir / "b.log");
-  ASSERT_EQ(Repro(args + " --rerun-failed", dir / "c.log"), 0);
-  EXPECT_NE(Read(dir / "c.log").find("0 members already done, 3 to run (3 failed ones re-run)"),
-            std::string::npos) << Read(dir / "c.log");
+  ASSERT_EQ(RunRepro(args, dir / "b.log"), 0);
+  EXPECT_NE(ReadWhole(dir / "b.log").find("3 members already done, 0 to run (0 failed"),
+            std::string::npos)
+      << ReadWhole(dir / "b.log");
+  ASSERT_EQ(RunRepro(args + " --rerun-failed", dir / "c.log"), 0);
+  EXPECT_NE(
+      ReadWhole(dir / "c.log").find("0 members already done, 3 to run (3 failed ones re-run)"),
+      std::string::npos)
+      << ReadWhole(dir / "c.log");
 }
 
 // The same for periscope-depth members (item 6): a member whose runs hit max_steps is kept
@@ -144,30 +171,39 @@ TEST(EnsembleCli, FailedPeriscopeMembersAreKeptAndRerunOnlyOnRequest) {
   yaml.replace(yaml.find(protocol), protocol.size(), "max_step_s: 0.5, max_steps: 20}");
   const std::string s = WriteFile(dir / "s.yaml", yaml);
   const std::string args = "ensemble --shard 0/1 --threads 1 --scenario " + s + " --out " + dir.string();
-  ASSERT_EQ(Repro(args, dir / "a.log"), 0) << Read(dir / "a.log");
+  ASSERT_EQ(RunRepro(args, dir / "a.log"), 0) << ReadWhole(dir / "a.log");
   const MembersFile f = ReadMembersFile((dir / "shard-0-of-1.jsonl").string());
   ASSERT_EQ(f.members.size(), 2u);
   EXPECT_TRUE(MemberFailed(f.members[0]));
   EXPECT_EQ(f.members[0].records[0][0].metrics.status, "max steps exceeded");
-  ASSERT_EQ(Repro(args, dir / "b.log"), 0);
-  EXPECT_NE(Read(dir / "b.log").find("2 members already done, 0 to run (0 failed"), std::string::npos)
-      << Read(dir / "b.log");
-  ASSERT_EQ(Repro(args + " --rerun-failed", dir / "c.log"), 0);
-  EXPECT_NE(Read(dir / "c.log").find("0 members already done, 2 to run (2 failed ones re-run)"),
-            std::string::npos) << Read(dir / "c.log");
+  ASSERT_EQ(RunRepro(args, dir / "b.log"), 0);
+  EXPECT_NE(ReadWhole(dir / "b.log").find("2 members already done, 0 to run (0 failed"),
+            std::string::npos)
+      << ReadWhole(dir / "b.log");
+  ASSERT_EQ(RunRepro(args + " --rerun-failed", dir / "c.log"), 0);
+  EXPECT_NE(
+      ReadWhole(dir / "c.log").find("0 members already done, 2 to run (2 failed ones re-run)"),
+      std::string::npos)
+      << ReadWhole(dir / "c.log");
 }
 
 TEST(EnsembleCli, MergeRefusesMissingMembersAndBadShards) {
   const fs::path dir = TempDir("cli_merge_errors");
   const std::string s = WriteFile(dir / "s.yaml", ReducedEnsembleYaml(4));
-  ASSERT_EQ(Repro("ensemble --quiet --shard 0/2 --scenario " + s + " --out " + dir.string(), dir / "a.log"), 0);
-  EXPECT_EQ(Repro("merge --scenario " + s + " --out " + (dir / "r").string() + " " +
-                    (dir / "shard-0-of-2.jsonl").string(), dir / "m.log"), 2);
-  EXPECT_NE(Read(dir / "m.log").find("member 2 of 4 is in none of the files"), std::string::npos)
-      << Read(dir / "m.log");
+  ASSERT_EQ(RunRepro("ensemble --quiet --shard 0/2 --scenario " + s + " --out " + dir.string(),
+                     dir / "a.log"),
+            0);
+  EXPECT_EQ(RunRepro("merge --scenario " + s + " --out " + (dir / "r").string() + " " +
+                         (dir / "shard-0-of-2.jsonl").string(),
+                     dir / "m.log"),
+            2);
+  EXPECT_NE(ReadWhole(dir / "m.log").find("member 2 of 4 is in none of the files"),
+            std::string::npos)
+      << ReadWhole(dir / "m.log");
   EXPECT_FALSE(fs::exists(dir / "r"));
-  EXPECT_EQ(Repro("ensemble --shard 3/3 --scenario " + s, dir / "b.log"), 2);
-  EXPECT_NE(Read(dir / "b.log").find("0 <= i < n"), std::string::npos) << Read(dir / "b.log");
+  EXPECT_EQ(RunRepro("ensemble --shard 3/3 --scenario " + s, dir / "b.log"), 2);
+  EXPECT_NE(ReadWhole(dir / "b.log").find("0 <= i < n"), std::string::npos)
+      << ReadWhole(dir / "b.log");
 }
 
 TEST(Shards, RangesPartitionTheMembers) {

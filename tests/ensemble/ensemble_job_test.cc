@@ -23,9 +23,9 @@
 namespace smc::ensemble {
 namespace {
 
-using testing::ReducedEnsembleYaml;
-using testing::TempDir;
-using testing::WriteFile;
+using test_support::ReducedEnsembleYaml;
+using test_support::TempDir;
+using test_support::WriteFile;
 
 scenario::Scenario Load(const std::string& name, const std::string& yaml) {
   return scenario::LoadScenario(WriteFile(TempDir(name) / "s.yaml", yaml));

@@ -16,15 +16,15 @@ namespace smc::ensemble {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::ReducedEnsembleYaml;
-using testing::ReducedPeriscopeYaml;
-using testing::TempDir;
-using testing::WriteFile;
+using test_support::ReducedEnsembleYaml;
+using test_support::ReducedPeriscopeYaml;
+using test_support::TempDir;
+using test_support::WriteFile;
 
-std::string Read(const fs::path& p) { return smc::testing::ReadWhole(p); }
-int Repro(const std::string& args, const fs::path& log) { return smc::testing::RunRepro(args, log); }
+using test_support::ReadWhole;
+using test_support::RunRepro;
 
-std::string Numbers(const fs::path& report) { return smc::testing::EnsembleReportNumbers(report); }
+using test_support::EnsembleReportNumbers;
 
 // The reduced periscope scenario with the two keys written in it.
 std::string WithSpeedKeys(std::string yaml, const std::string& wave_loads, const std::string& sea_redraw) {
@@ -39,42 +39,61 @@ TEST(EnsembleSpeedCli, FlagsGiveTheNumbersOfTheScenarioKeysAndAreRecorded) {
   const std::string plain = WriteFile(dir / "plain.yaml", ReducedPeriscopeYaml(2));
   const std::string keyed =
       WriteFile(dir / "keyed.yaml", WithSpeedKeys(ReducedPeriscopeYaml(2), "vectorised", "phases"));
-  ASSERT_EQ(Repro("ensemble --quiet --scenario " + plain + " --wave-loads vectorised --sea-redraw phases --out " +
-                      (dir / "flags").string(), dir / "f.log"), 0) << Read(dir / "f.log");
-  ASSERT_EQ(Repro("ensemble --quiet --scenario " + keyed + " --out " + (dir / "keys").string(), dir / "k.log"), 0)
-      << Read(dir / "k.log");
-  EXPECT_EQ(Numbers(dir / "flags"), Numbers(dir / "keys"));
-  const auto j = nlohmann::json::parse(Read(dir / "flags/result.json"));
+  ASSERT_EQ(
+      RunRepro("ensemble --quiet --scenario " + plain +
+                   " --wave-loads vectorised --sea-redraw phases --out " + (dir / "flags").string(),
+               dir / "f.log"),
+      0)
+      << ReadWhole(dir / "f.log");
+  ASSERT_EQ(RunRepro("ensemble --quiet --scenario " + keyed + " --out " + (dir / "keys").string(),
+                     dir / "k.log"),
+            0)
+      << ReadWhole(dir / "k.log");
+  EXPECT_EQ(EnsembleReportNumbers(dir / "flags"), EnsembleReportNumbers(dir / "keys"));
+  const auto j = nlohmann::json::parse(ReadWhole(dir / "flags/result.json"));
   EXPECT_EQ(j["scenario"]["ensemble"]["periscope"]["wave_loads"], "vectorised");
   EXPECT_EQ(j["scenario"]["ensemble"]["periscope"]["sea_redraw"], "phases");
   EXPECT_NE(j["provenance"]["wave_loads"].get<std::string>().find("vectorised"), std::string::npos);
   EXPECT_EQ(j["provenance"]["command_line_overrides"],
             (nlohmann::json{{"--wave-loads", "vectorised"}, {"--sea-redraw", "phases"}}));
-  const auto k = nlohmann::json::parse(Read(dir / "keys/result.json"));
+  const auto k = nlohmann::json::parse(ReadWhole(dir / "keys/result.json"));
   EXPECT_FALSE(k["provenance"].contains("command_line_overrides"));
   EXPECT_EQ(k["scenario"], j["scenario"]);  // the same resolved scenario (and fingerprint)
   // Flags back to the defaults override the scenario's keys: another sea model, other numbers.
-  ASSERT_EQ(Repro("ensemble --quiet --scenario " + keyed + " --wave-loads libm --sea-redraw realisation --out " +
-                      (dir / "back").string(), dir / "b.log"), 0) << Read(dir / "b.log");
-  const auto b = nlohmann::json::parse(Read(dir / "back/result.json"));
+  ASSERT_EQ(
+      RunRepro("ensemble --quiet --scenario " + keyed +
+                   " --wave-loads libm --sea-redraw realisation --out " + (dir / "back").string(),
+               dir / "b.log"),
+      0)
+      << ReadWhole(dir / "b.log");
+  const auto b = nlohmann::json::parse(ReadWhole(dir / "back/result.json"));
   EXPECT_EQ(b["scenario"]["ensemble"]["periscope"]["wave_loads"], "libm");
   EXPECT_EQ(b["scenario"]["ensemble"]["periscope"]["sea_redraw"], "realisation");
-  EXPECT_NE(Numbers(dir / "back"), Numbers(dir / "keys"));
+  EXPECT_NE(EnsembleReportNumbers(dir / "back"), EnsembleReportNumbers(dir / "keys"));
 }
 
 // A shard run with a flag has that flag in its fingerprint: merge needs the same flag.
 TEST(EnsembleSpeedCli, ShardsRunWithFlagsMergeWithTheSameFlags) {
   const fs::path dir = TempDir("cli_speed_merge");
   const std::string s = WriteFile(dir / "s.yaml", ReducedPeriscopeYaml(2));
-  ASSERT_EQ(Repro("ensemble --quiet --wave-loads vectorised --shard 0/1 --scenario " + s + " --out " +
-                      (dir / "shards").string(), dir / "s.log"), 0) << Read(dir / "s.log");
+  ASSERT_EQ(RunRepro("ensemble --quiet --wave-loads vectorised --shard 0/1 --scenario " + s +
+                         " --out " + (dir / "shards").string(),
+                     dir / "s.log"),
+            0)
+      << ReadWhole(dir / "s.log");
   const std::string shard = (dir / "shards/shard-0-of-1.jsonl").string();
-  EXPECT_EQ(Repro("merge --scenario " + s + " --out " + (dir / "plain").string() + " " + shard, dir / "p.log"), 2);
-  EXPECT_NE(Read(dir / "p.log").find("--wave-loads"), std::string::npos) << Read(dir / "p.log");
+  EXPECT_EQ(RunRepro("merge --scenario " + s + " --out " + (dir / "plain").string() + " " + shard,
+                     dir / "p.log"),
+            2);
+  EXPECT_NE(ReadWhole(dir / "p.log").find("--wave-loads"), std::string::npos)
+      << ReadWhole(dir / "p.log");
   EXPECT_FALSE(fs::exists(dir / "plain"));
-  ASSERT_EQ(Repro("merge --wave-loads vectorised --scenario " + s + " --out " + (dir / "merged").string() + " " + shard,
-                  dir / "m.log"), 0) << Read(dir / "m.log");
-  const auto j = nlohmann::json::parse(Read(dir / "merged/result.json"));
+  ASSERT_EQ(RunRepro("merge --wave-loads vectorised --scenario " + s + " --out " +
+                         (dir / "merged").string() + " " + shard,
+                     dir / "m.log"),
+            0)
+      << ReadWhole(dir / "m.log");
+  const auto j = nlohmann::json::parse(ReadWhole(dir / "merged/result.json"));
   EXPECT_EQ(j["scenario"]["ensemble"]["periscope"]["wave_loads"], "vectorised");
   EXPECT_EQ(j["provenance"]["command_line_overrides"], (nlohmann::json{{"--wave-loads", "vectorised"}}));
 }
@@ -91,9 +110,13 @@ TEST(EnsembleSpeedCli, BadValuesAreRefusedAndNothingIsWritten) {
                         Case{stern, "--wave-loads vectorised", "'--wave-loads': expected a periscope ensemble"},
                         Case{stern, "--sea-redraw phases", "'--sea-redraw': expected a periscope ensemble"}}) {
     const fs::path out = dir / "out";
-    EXPECT_EQ(Repro("ensemble --quiet " + c.flags + " --scenario " + c.scenario + " --out " + out.string(), dir / "e.log"), 2)
+    EXPECT_EQ(RunRepro("ensemble --quiet " + c.flags + " --scenario " + c.scenario + " --out " +
+                           out.string(),
+                       dir / "e.log"),
+              2)
         << c.flags;
-    EXPECT_NE(Read(dir / "e.log").find(c.expected), std::string::npos) << Read(dir / "e.log");
+    EXPECT_NE(ReadWhole(dir / "e.log").find(c.expected), std::string::npos)
+        << ReadWhole(dir / "e.log");
     EXPECT_FALSE(fs::exists(out)) << c.flags;
   }
   // phases need a sea per member.
@@ -101,9 +124,14 @@ TEST(EnsembleSpeedCli, BadValuesAreRefusedAndNothingIsWritten) {
   const std::string at = "    case: ss3_head\n";
   fixed.replace(fixed.find(at), at.size(), at + "    sea_per_member: false\n");
   const std::string f = WriteFile(dir / "f.yaml", fixed);
-  EXPECT_EQ(Repro("ensemble --quiet --sea-redraw phases --scenario " + f + " --out " + (dir / "out").string(), dir / "e.log"), 2);
-  EXPECT_NE(Read(dir / "e.log").find("'--sea-redraw': expected realisation when sea_per_member is false"),
-            std::string::npos) << Read(dir / "e.log");
+  EXPECT_EQ(RunRepro("ensemble --quiet --sea-redraw phases --scenario " + f + " --out " +
+                         (dir / "out").string(),
+                     dir / "e.log"),
+            2);
+  EXPECT_NE(ReadWhole(dir / "e.log")
+                .find("'--sea-redraw': expected realisation when sea_per_member is false"),
+            std::string::npos)
+      << ReadWhole(dir / "e.log");
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
@@ -111,14 +139,18 @@ TEST(EnsembleSpeedCli, BadValuesAreRefusedAndNothingIsWritten) {
 TEST(EnsembleSpeedCli, VectorisedMembersAreTheSameOnEverySimdLevel) {
   const fs::path dir = TempDir("cli_speed_simd");
   const std::string s = WriteFile(dir / "s.yaml", ReducedPeriscopeYaml(2));
-  ASSERT_EQ(Repro("ensemble --quiet --wave-loads vectorised --scenario " + s + " --out " + (dir / "wide").string(),
-                  dir / "w.log"), 0) << Read(dir / "w.log");
+  ASSERT_EQ(RunRepro("ensemble --quiet --wave-loads vectorised --scenario " + s + " --out " +
+                         (dir / "wide").string(),
+                     dir / "w.log"),
+            0)
+      << ReadWhole(dir / "w.log");
   setenv("SMC_SIMD", "sse2", 1);
-  const int rc = Repro("ensemble --quiet --wave-loads vectorised --scenario " + s + " --out " +
-                           (dir / "sse2").string(), dir / "n.log");
+  const int rc = RunRepro("ensemble --quiet --wave-loads vectorised --scenario " + s + " --out " +
+                              (dir / "sse2").string(),
+                          dir / "n.log");
   unsetenv("SMC_SIMD");
-  ASSERT_EQ(rc, 0) << Read(dir / "n.log");
-  EXPECT_EQ(Numbers(dir / "sse2"), Numbers(dir / "wide"));
+  ASSERT_EQ(rc, 0) << ReadWhole(dir / "n.log");
+  EXPECT_EQ(EnsembleReportNumbers(dir / "sse2"), EnsembleReportNumbers(dir / "wide"));
 }
 
 }  // namespace

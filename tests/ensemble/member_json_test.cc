@@ -12,12 +12,13 @@
 #include <string>
 
 #include "pipeline/ensemble/shards.h"
+#include "tests/support/model_fixture.h"
 
 namespace smc::ensemble {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using test_support::kNaN;
 
 MemberResult Member(std::uint64_t index) {
   Record r;

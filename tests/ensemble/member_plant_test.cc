@@ -7,14 +7,15 @@
 #include <stdexcept>
 
 #include "models/model_loader.h"
+#include "tests/support/model_fixture.h"
 
 namespace smc::ensemble {
 namespace {
 
-SuboffModel Nominal() { return LoadModel(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml"); }
+using test_support::Model6kt;
 
 TEST(MemberPlant, ZeroSpreadIsTheNominalPlant) {
-  const SuboffModel m = Nominal();
+  const SuboffModel m = Model6kt();
   const MemberPlant p = DrawMemberPlant(m, 0.05, 0.001, SpreadSpec{}, 5, 3);
   EXPECT_EQ(p.model.A, m.A);
   EXPECT_EQ(p.model.B, m.B);
@@ -23,7 +24,7 @@ TEST(MemberPlant, ZeroSpreadIsTheNominalPlant) {
 }
 
 TEST(MemberPlant, FactorsAreOnePlusSpreadTimesTheStandardDraw) {
-  const SuboffModel m = Nominal();
+  const SuboffModel m = Model6kt();
   SpreadSpec s = SpreadSpec::Blanket(SpreadDistribution::kNormal, 0.1);
   s.trim = 0.2;
   const MemberFactors x = StandardDraws(s.distribution, 11, 42);
@@ -40,7 +41,7 @@ TEST(MemberPlant, FactorsAreOnePlusSpreadTimesTheStandardDraw) {
 }
 
 TEST(MemberPlant, WiderSpreadScalesTheSameDeviation) {
-  const SuboffModel m = Nominal();
+  const SuboffModel m = Model6kt();
   const auto p10 = DrawMemberPlant(m, 0, 0, SpreadSpec::Blanket(SpreadDistribution::kUniform, 0.1), 1, 7);
   const auto p20 = DrawMemberPlant(m, 0, 0, SpreadSpec::Blanket(SpreadDistribution::kUniform, 0.2), 1, 7);
   EXPECT_NEAR(p20.factors.A(1, 1) - 1, 2 * (p10.factors.A(1, 1) - 1), 1e-15);
@@ -71,7 +72,7 @@ TEST(MemberPlant, BadSpreadsAreNamed) {
   EXPECT_EQ(ValidateSpread(s), "");
   s.trim = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NE(ValidateSpread(s).find("trim"), std::string::npos);
-  EXPECT_THROW(DrawMemberPlant(Nominal(), 0, 0, s, 1, 1), std::invalid_argument);
+  EXPECT_THROW(DrawMemberPlant(Model6kt(), 0, 0, s, 1, 1), std::invalid_argument);
 }
 
 }  // namespace

@@ -12,11 +12,12 @@
 #include "pipeline/ensemble/ensemble.h"
 #include "pipeline/ensemble/member_json.h"
 #include "pipeline/periscope/replicates.h"
+#include "tests/support/model_fixture.h"
 
 namespace smc::ensemble {
 namespace {
 
-SuboffModel Nominal() { return LoadModel(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml"); }
+using test_support::Model6kt;
 
 // A short station-keeping protocol in a light sea of few components (test speed).
 PeriscopeSetup ShortSetup(bool sea_per_member) {
@@ -51,7 +52,7 @@ periscope::Design FullState() {
 
 EnsemblePlan Plan(bool sea_per_member, double spread, std::uint64_t members = 3) {
   EnsemblePlan p;
-  p.nominal = Nominal();
+  p.nominal = Model6kt();
   p.seed = 77;
   p.members = members;
   auto setup = std::make_shared<PeriscopeSetup>(ShortSetup(sea_per_member));
@@ -74,7 +75,7 @@ TEST(PeriscopeMembers, NominalPlantInTheCaseSeaIsTheTableEvaluation) {
   const PreparedEnsemble e = PrepareEnsemble(Plan(false, 0.0, 1));
   ASSERT_TRUE(e.ok()) << e.Failures();
   const MemberResult m = RunMember(e, 0);
-  const SuboffModel model = Nominal();
+  const SuboffModel model = Model6kt();
   const periscope::SeaCase sea = periscope::MakeSeaCase(model, e.plan.periscope->sea);
   for (std::size_t d = 0; d < 2; ++d) {
     const periscope::Evaluation ev =
@@ -182,7 +183,7 @@ TEST(PeriscopeMembers, ApproachMembersScoreTheChaptersOvershootAndTrim) {
   const PreparedEnsemble e = PrepareEnsemble(p);
   ASSERT_TRUE(e.ok()) << e.Failures();
   const MemberResult m = RunMember(e, 0);
-  const SuboffModel model = Nominal();
+  const SuboffModel model = Model6kt();
   const periscope::ApproachResult a = periscope::RunApproach(
       model, periscope::MakeSeaCase(model, s.sea), p.designs[0].mimo, s.approach_spec);
   ASSERT_TRUE(a.ok) << a.message;

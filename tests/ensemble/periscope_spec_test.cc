@@ -12,8 +12,8 @@
 namespace smc::ensemble {
 namespace {
 
-using testing::TempDir;
-using testing::WriteFile;
+using test_support::TempDir;
+using test_support::WriteFile;
 
 std::string PeriscopeYaml(const std::string& spread, const std::string& claim_quantity,
                           const std::string& design, bool approach = false) {

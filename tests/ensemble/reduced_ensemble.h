@@ -5,7 +5,7 @@
 #include <fstream>
 #include <string>
 
-namespace smc::ensemble::testing {
+namespace smc::test_support {
 
 inline std::string ReducedEnsembleYaml(int members, const std::string& spread = "blanket: 0.2") {
   return std::string(R"(name: ens_test
@@ -79,4 +79,4 @@ inline std::string WriteFile(const std::filesystem::path& p, const std::string& 
   return p.string();
 }
 
-}  // namespace smc::ensemble::testing
+}  // namespace smc::test_support

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <limits>
 
+#include "tests/support/model_fixture.h"
+
 namespace smc::ensemble {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using test_support::kNaN;
 
 TEST(Statistics, SummaryClosedForm) {
   const Summary s = Summarise({1, 2, kNaN, 3, 4});

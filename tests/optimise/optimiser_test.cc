@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/optimise/free_variable.h"
 #include "tests/support/thrown_message.h"
 
 namespace smc::opt {
@@ -17,9 +18,7 @@ namespace {
 
 using Vec = std::vector<double>;
 
-Variable Free(const std::string& name, double initial, double scale = 1.0) {
-  return Variable{name, initial, scale, std::nullopt, std::nullopt};
-}
+using test_support::Free;
 
 Objective Smooth(double (*f)(const Vec&)) {
   return [f](const Vec& x) { return Evaluation{true, f(x), ""}; };

@@ -5,15 +5,14 @@
 #include <vector>
 
 #include "pipeline/optimise/optimiser.h"
+#include "tests/optimise/free_variable.h"
 
 namespace smc::opt {
 namespace {
 
 using Vec = std::vector<double>;
 
-Variable Free(const std::string& name, double initial, double scale = 1.0) {
-  return Variable{name, initial, scale, std::nullopt, std::nullopt};
-}
+using test_support::Free;
 
 Options Sqp() {
   Options o;

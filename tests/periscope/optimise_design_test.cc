@@ -11,12 +11,13 @@
 namespace smc::periscope {
 namespace {
 
-constexpr auto Model = &test_support::Model6kt;
-constexpr auto Sea = &test_support::CheapSea;  // 16 components, scales of the order calibrated
-OptimisationSetup Cheap() { return test_support::CheapSetup(14, 1e-5); }
+using test_support::CheapSea;  // 16 components, scales of the order calibrated
+using test_support::CheapSetup;
+using test_support::Model6kt;
 
 TEST(OptimiseDesign, FeasibleAndNoWorseThanTheInitialDesign) {
-  const OptimisedDesign r = OptimiseDesign(Model(), Sea(0), PrintedInitialDesign(Scheme::kSmcBasic), Cheap());
+  const OptimisedDesign r = OptimiseDesign(
+      Model6kt(), CheapSea(0), PrintedInitialDesign(Scheme::kSmcBasic), CheapSetup(14, 1e-5));
   ASSERT_TRUE(r.optimiser.initial_ok) << r.optimiser.BriefReport();
   EXPECT_TRUE(r.optimiser.feasible);
   EXPECT_TRUE(r.constraint_met) << r.flag;
@@ -30,10 +31,11 @@ TEST(OptimiseDesign, FeasibleAndNoWorseThanTheInitialDesign) {
 }
 
 TEST(OptimiseDesign, ABrokenConstraintIsFlagged) {
-  OptimisationSetup s = Cheap();
+  OptimisationSetup s = CheapSetup(14, 1e-5);
   s.max_real_eigenvalue = -5.0;  // no sliding surface near the printed one is this fast
   s.options.max_evaluations = 6;
-  const OptimisedDesign r = OptimiseDesign(Model(), Sea(0), PrintedInitialDesign(Scheme::kSmcBasic), s);
+  const OptimisedDesign r =
+      OptimiseDesign(Model6kt(), CheapSea(0), PrintedInitialDesign(Scheme::kSmcBasic), s);
   // Six evaluations from the printed surface (eigenvalues -0.87 +- 0.51i) cannot reach -5.
   ASSERT_FALSE(r.constraint_met);
   EXPECT_FALSE(r.flag.empty());
@@ -52,7 +54,8 @@ TEST(OptimiseDesign, FullStateVariablesAndScales) {
 TEST(OptimiseDesign, DeterministicSerialAndParallel) {
   const std::vector<int> idx = {0, 1};
   auto run = [&](int i) {
-    return OptimiseDesign(Model(), Sea(i), PrintedInitialDesign(Scheme::kSmcBasic), Cheap());
+    return OptimiseDesign(Model6kt(), CheapSea(i), PrintedInitialDesign(Scheme::kSmcBasic),
+                          CheapSetup(14, 1e-5));
   };
   const auto serial = ParallelMap(idx, 1, run);
   const auto parallel = ParallelMap(idx, 2, run);
@@ -67,12 +70,13 @@ TEST(OptimiseDesign, DeterministicSerialAndParallel) {
 
 TEST(OptimiseDesign, SessionComputesOnce) {
   Session session;
-  OptimisationSetup s = Cheap();
+  OptimisationSetup s = CheapSetup(14, 1e-5);
   s.options.max_evaluations = 4;
-  const SeaCase sea = Sea(0);
+  const SeaCase sea = CheapSea(0);
   const Design d = PrintedInitialDesign(Scheme::kSmcBasic);
   const std::vector<int> callers = {0, 1, 2, 3};
-  const auto ptrs = ParallelMap(callers, 2, [&](int) { return &session.Optimisation(Model(), sea, d, s); });
+  const auto ptrs =
+      ParallelMap(callers, 2, [&](int) { return &session.Optimisation(Model6kt(), sea, d, s); });
   EXPECT_EQ(session.optimisations(), 1u);
   for (const auto* p : ptrs) EXPECT_EQ(p, ptrs[0]);
   // Any input changes the key.

@@ -6,16 +6,14 @@
 
 #include "models/model_loader.h"
 #include "tests/periscope/printed_designs.h"
+#include "tests/support/periscope_fixtures.h"
 
 namespace smc::periscope {
 namespace {
 
-const SuboffModel& Model() {
-  static const SuboffModel m = LoadModel(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml");
-  return m;
-}
+using test_support::Model6kt;
 
-Protocol Short() {
+Protocol Settle50To150sRtol1e5() {
   Protocol p;
   p.settle_s = 50.0;
   p.t_end_s = 150.0;
@@ -29,7 +27,8 @@ std::vector<SeaCase> Members(int m) {  // a cheap sea: 16 components, scales of 
   Case spec = ChapterCases(ro, 1)[0];
   spec.scales = {4.0, 0.5};
   std::vector<SeaCase> out;
-  for (const Case& c : EnsembleMembers(spec, SpreadOptions{m, 1000})) out.push_back(MakeSeaCase(Model(), c));
+  for (const Case& c : EnsembleMembers(spec, SpreadOptions{m, 1000}))
+    out.push_back(MakeSeaCase(Model6kt(), c));
   return out;
 }
 
@@ -76,10 +75,12 @@ TEST(RealisationSpread, MembersShiftTheSeedAndKeepEverythingElse) {
 TEST(RealisationSpread, MemberZeroIsTheCaseAndOthersDiffer) {
   const auto members = Members(4);
   const Design d = PrintedInitialDesign(Scheme::kSmcBasic);
-  const DesignSpread s = EvaluateSpread(Model(), members, d, Short(), ObjectiveKind::kRmsAboutMean);
+  const DesignSpread s =
+      EvaluateSpread(Model6kt(), members, d, Settle50To150sRtol1e5(), ObjectiveKind::kRmsAboutMean);
   ASSERT_EQ(s.members.size(), 4u);
   ASSERT_EQ(s.failed, 0) << s.status[0];
-  const ErrorMetrics alone = Score(Evaluate(Model(), members[0], d, Short()), ObjectiveKind::kRmsAboutMean);
+  const ErrorMetrics alone = Score(Evaluate(Model6kt(), members[0], d, Settle50To150sRtol1e5()),
+                                   ObjectiveKind::kRmsAboutMean);
   EXPECT_EQ(s.members[0].rms_error_ft, alone.rms_error_ft);
   EXPECT_EQ(s.members[0].mean_depth_ft, alone.mean_depth_ft);
   // Another realisation of the same sea is another sample: the RMS differs.
@@ -89,14 +90,16 @@ TEST(RealisationSpread, MemberZeroIsTheCaseAndOthersDiffer) {
   EXPECT_EQ(s.rms_error_ft.n, 4);
   EXPECT_GE(s.rms_error_ft.max, s.rms_error_ft.min);
   // Deterministic: the same inputs give the same numbers.
-  const DesignSpread again = EvaluateSpread(Model(), members, d, Short(), ObjectiveKind::kRmsAboutMean);
+  const DesignSpread again =
+      EvaluateSpread(Model6kt(), members, d, Settle50To150sRtol1e5(), ObjectiveKind::kRmsAboutMean);
   for (int j = 0; j < 4; ++j) EXPECT_EQ(again.members[j].rms_error_ft, s.members[j].rms_error_ft);
 }
 
 TEST(RealisationSpread, PairedRatioOfADesignWithItselfIsOne) {
   const auto members = Members(3);
   const Design d = PrintedInitialDesign(Scheme::kSmcBasic);
-  const DesignSpread s = EvaluateSpread(Model(), members, d, Short(), ObjectiveKind::kRmsAboutCommand);
+  const DesignSpread s = EvaluateSpread(Model6kt(), members, d, Settle50To150sRtol1e5(),
+                                        ObjectiveKind::kRmsAboutCommand);
   const Spread r = PairedRmsRatio(s, s);
   EXPECT_EQ(r.n, 3);
   EXPECT_DOUBLE_EQ(r.min, 1.0);
@@ -109,20 +112,23 @@ TEST(RealisationSpread, PairedRatioOfADesignWithItselfIsOne) {
 TEST(RealisationSpread, AFailedMemberIsCountedNotAveraged) {
   auto members = Members(3);
   members[1].spec.scales = {400.0, 0.0};  // a sea no design survives
-  const DesignSpread s = EvaluateSpread(Model(), members, PrintedInitialDesign(Scheme::kSmcBasic), Short(),
-                                        ObjectiveKind::kRmsAboutMean);
+  const DesignSpread s =
+      EvaluateSpread(Model6kt(), members, PrintedInitialDesign(Scheme::kSmcBasic),
+                     Settle50To150sRtol1e5(), ObjectiveKind::kRmsAboutMean);
   EXPECT_EQ(s.failed, 1);
   EXPECT_NE(s.status[1], "ok");
   EXPECT_TRUE(std::isnan(s.members[1].rms_error_ft));
   EXPECT_EQ(s.rms_error_ft.n, 2);
   // The failing run says how long it lasted (the optimiser grades its penalty by it).
-  const Evaluation bad = Evaluate(Model(), members[1], PrintedInitialDesign(Scheme::kSmcBasic), Short());
+  const Evaluation bad = Evaluate(Model6kt(), members[1], PrintedInitialDesign(Scheme::kSmcBasic),
+                                  Settle50To150sRtol1e5());
   EXPECT_FALSE(bad.ok());
   EXPECT_GE(bad.survived_s, 0.0);
-  EXPECT_LT(bad.survived_s, Short().t_end_s);
-  const Evaluation good = Evaluate(Model(), members[0], PrintedInitialDesign(Scheme::kSmcBasic), Short());
+  EXPECT_LT(bad.survived_s, Settle50To150sRtol1e5().t_end_s);
+  const Evaluation good = Evaluate(Model6kt(), members[0], PrintedInitialDesign(Scheme::kSmcBasic),
+                                   Settle50To150sRtol1e5());
   ASSERT_TRUE(good.ok()) << good.message;
-  EXPECT_DOUBLE_EQ(good.survived_s, Short().t_end_s);
+  EXPECT_DOUBLE_EQ(good.survived_s, Settle50To150sRtol1e5().t_end_s);
 }
 
 }  // namespace

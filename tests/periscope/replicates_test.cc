@@ -14,9 +14,9 @@
 namespace smc::periscope {
 namespace {
 
-constexpr auto Model = &test_support::Model6kt;
-SeaCase Sea() { return test_support::CheapSea(0); }
-OptimisationSetup Cheap() { return test_support::CheapSetup(6, 1e-4); }
+using test_support::CheapSea;
+using test_support::CheapSetup;
+using test_support::Model6kt;
 
 TEST(Replicates, PercentileIsMidRankAndPlacesTheTails) {
   const std::vector<double> v = {0.1, 0.2, 0.3, 0.4, NAN};
@@ -65,21 +65,24 @@ TEST(Replicates, VerdictPicksTheProtocolThatPlacesTheRatioNearestItsMiddle) {
 }
 
 TEST(Replicates, ReplicateZeroFixedIsTheSearchItselfOthersHaveTheirOwnSea) {
-  const SeaCase sea = Sea();
+  const SeaCase sea = CheapSea(0);
   const Design d0 = PrintedInitialDesign(Scheme::kSmcBasic);
-  const OptimisedDesign direct = OptimiseDesign(Model(), sea, d0, Cheap());
+  const OptimisedDesign direct = OptimiseDesign(Model6kt(), sea, d0, CheapSetup(6, 1e-4));
   Session session;
-  const ReplicateSearch r0 = RunReplicate(Model(), sea, d0, Cheap(), SeaPerEvaluation::kFixed, 0, session);
+  const ReplicateSearch r0 =
+      RunReplicate(Model6kt(), sea, d0, CheapSetup(6, 1e-4), SeaPerEvaluation::kFixed, 0, session);
   ASSERT_TRUE(r0.ok) << r0.status;
   EXPECT_EQ(r0.stream_seed, sea.spec.realisation.seed);
   EXPECT_DOUBLE_EQ(r0.first_draw_rms_ft, direct.trace.front().rms_error_ft);
   EXPECT_DOUBLE_EQ(r0.best_seen_rms_ft, direct.trace[direct.best_seen].rms_error_ft);
   EXPECT_DOUBLE_EQ(r0.ratio, r0.best_seen_rms_ft / r0.first_draw_rms_ft);
   EXPECT_LE(r0.ratio, 1.0);  // fixed: the first draw is one of the evaluations seen
-  const ReplicateSearch r1 = RunReplicate(Model(), sea, d0, Cheap(), SeaPerEvaluation::kFixed, 1, session);
+  const ReplicateSearch r1 =
+      RunReplicate(Model6kt(), sea, d0, CheapSetup(6, 1e-4), SeaPerEvaluation::kFixed, 1, session);
   EXPECT_EQ(r1.stream_seed, ReplicateSeed(sea.spec.realisation.seed, 1));
   EXPECT_NE(r1.first_draw_rms_ft, r0.first_draw_rms_ft);  // another realisation
-  const ReplicateSearch w1 = RunReplicate(Model(), sea, d0, Cheap(), SeaPerEvaluation::kRedraw, 1, session);
+  const ReplicateSearch w1 =
+      RunReplicate(Model6kt(), sea, d0, CheapSetup(6, 1e-4), SeaPerEvaluation::kRedraw, 1, session);
   EXPECT_DOUBLE_EQ(w1.first_draw_rms_ft, r1.first_draw_rms_ft);  // the same first draw
   // The distance is 0 exactly when the best seen is the first evaluation (the initial design).
   EXPECT_EQ(w1.scaled_distance == 0.0, w1.best_seen_index == 0) << w1.scaled_distance;
@@ -87,24 +90,24 @@ TEST(Replicates, ReplicateZeroFixedIsTheSearchItselfOthersHaveTheirOwnSea) {
 
 // Two threads give the replicates one after another would: each is a pure function of its seeds.
 TEST(Replicates, StudyOnTwoThreadsEqualsTheSearchesRunSerially) {
-  const SeaCase sea = Sea();
+  const SeaCase sea = CheapSea(0);
   const Design d0 = PrintedInitialDesign(Scheme::kSmcBasic);
-  OptimisationSetup s = Cheap();
+  OptimisationSetup s = CheapSetup(6, 1e-4);
   s.options.max_evaluations = 4;
   const ReplicateOptions two{2, {SeaPerEvaluation::kFixed, SeaPerEvaluation::kRedraw}, 2};
   Session session;
-  const ReplicateStudy& st = session.Replicates(Model(), sea, d0, s, two);
+  const ReplicateStudy& st = session.Replicates(Model6kt(), sea, d0, s, two);
   ASSERT_EQ(st.protocols.size(), 2u);
   for (const ProtocolDistribution& d : st.protocols) {
     ASSERT_EQ(d.searches.size(), 2u);
     for (int r = 0; r < 2; ++r) {
-      const ReplicateSearch serial = RunReplicate(Model(), sea, d0, s, d.protocol, r, session);
+      const ReplicateSearch serial = RunReplicate(Model6kt(), sea, d0, s, d.protocol, r, session);
       EXPECT_EQ(d.searches[r].ratio, serial.ratio);
       EXPECT_EQ(d.searches[r].best_seen_x, serial.best_seen_x);
       EXPECT_EQ(d.searches[r].stream_seed, serial.stream_seed);
     }
   }
-  EXPECT_EQ(&st, &session.Replicates(Model(), sea, d0, s, two));  // computed once
+  EXPECT_EQ(&st, &session.Replicates(Model6kt(), sea, d0, s, two));  // computed once
   EXPECT_EQ(session.replicate_studies(), 1u);
 }
 

@@ -7,22 +7,14 @@
 #include "models/model_loader.h"
 #include "pipeline/periscope/optimise_design.h"
 #include "tests/periscope/printed_designs.h"
+#include "tests/support/periscope_fixtures.h"
 
 namespace smc::periscope {
 namespace {
 
-const SuboffModel& Model() {
-  static const SuboffModel m = LoadModel(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml");
-  return m;
-}
+using test_support::Model6kt;
 
-SeaCase Sea() {  // a cheap sea: 16 components, scales of the order calibrated
-  waves::RealisationOptions ro;
-  ro.components = 16;
-  SeaCase s = MakeSeaCase(Model(), ChapterCases(ro, 1)[0]);
-  s.spec.scales = {5.0, 0.5};
-  return s;
-}
+using test_support::CheapSea;  // 16 components, scales of the order calibrated
 
 OptimisationSetup Cheap(SeaPerEvaluation p) {
   OptimisationSetup s;
@@ -46,8 +38,8 @@ TEST(EvaluationSeed, FirstIsTheStreamSeedOthersDistinct) {
 }
 
 TEST(SearchProtocol, FixedTraceIsTheHistoryInOneSea) {
-  const SeaCase sea = Sea();
-  const OptimisedDesign r = OptimiseDesign(Model(), sea, PrintedInitialDesign(Scheme::kSmcBasic),
+  const SeaCase sea = CheapSea(0);
+  const OptimisedDesign r = OptimiseDesign(Model6kt(), sea, PrintedInitialDesign(Scheme::kSmcBasic),
                                            Cheap(SeaPerEvaluation::kFixed));
   ASSERT_EQ(r.trace.size(), r.optimiser.history.size());
   for (const TraceEntry& t : r.trace) {
@@ -63,16 +55,18 @@ TEST(SearchProtocol, FixedTraceIsTheHistoryInOneSea) {
       EXPECT_LE(r.trace[r.best_seen].rms_error_ft, t.rms_error_ft);
     }
   // Fixed: the first evaluation of the initial design is the same number as evaluating it again.
-  const Evaluation again = Evaluate(Model(), sea, PrintedInitialDesign(Scheme::kSmcBasic),
+  const Evaluation again = Evaluate(Model6kt(), sea, PrintedInitialDesign(Scheme::kSmcBasic),
                                     Cheap(SeaPerEvaluation::kFixed).search);
   EXPECT_DOUBLE_EQ(r.trace[0].rms_error_ft, again.metrics.rms_about_mean_ft);
 }
 
 TEST(SearchProtocol, RedrawGivesEveryEvaluationItsOwnRealisationFirstTheCasesOwn) {
-  const SeaCase sea = Sea();
+  const SeaCase sea = CheapSea(0);
   const Design d0 = PrintedInitialDesign(Scheme::kSmcBasic);
-  const OptimisedDesign fixed = OptimiseDesign(Model(), sea, d0, Cheap(SeaPerEvaluation::kFixed));
-  const OptimisedDesign redraw = OptimiseDesign(Model(), sea, d0, Cheap(SeaPerEvaluation::kRedraw));
+  const OptimisedDesign fixed =
+      OptimiseDesign(Model6kt(), sea, d0, Cheap(SeaPerEvaluation::kFixed));
+  const OptimisedDesign redraw =
+      OptimiseDesign(Model6kt(), sea, d0, Cheap(SeaPerEvaluation::kRedraw));
   ASSERT_GE(redraw.trace.size(), 3u);
   std::set<std::uint64_t> seeds;
   for (const TraceEntry& t : redraw.trace) {
@@ -86,15 +80,18 @@ TEST(SearchProtocol, RedrawGivesEveryEvaluationItsOwnRealisationFirstTheCasesOwn
   const TraceEntry& t = redraw.trace[2];
   SeaCase drawn = sea;
   drawn.spec.realisation.seed = t.seed;
-  drawn.field = BuildWaveField(Model(), drawn.spec);
-  const Evaluation e = Evaluate(Model(), drawn, FromVector(d0, t.x), Cheap(SeaPerEvaluation::kRedraw).search);
+  drawn.field = BuildWaveField(Model6kt(), drawn.spec);
+  const Evaluation e =
+      Evaluate(Model6kt(), drawn, FromVector(d0, t.x), Cheap(SeaPerEvaluation::kRedraw).search);
   ASSERT_TRUE(e.ok());
   EXPECT_DOUBLE_EQ(t.rms_error_ft, e.metrics.rms_about_mean_ft);
   // and differs from the same design in the case's own sea (another realisation).
-  const Evaluation own = Evaluate(Model(), sea, FromVector(d0, t.x), Cheap(SeaPerEvaluation::kRedraw).search);
+  const Evaluation own =
+      Evaluate(Model6kt(), sea, FromVector(d0, t.x), Cheap(SeaPerEvaluation::kRedraw).search);
   EXPECT_NE(t.rms_error_ft, own.metrics.rms_about_mean_ft);
   // Deterministic.
-  const OptimisedDesign again = OptimiseDesign(Model(), sea, d0, Cheap(SeaPerEvaluation::kRedraw));
+  const OptimisedDesign again =
+      OptimiseDesign(Model6kt(), sea, d0, Cheap(SeaPerEvaluation::kRedraw));
   EXPECT_EQ(again.optimiser.x, redraw.optimiser.x);
   EXPECT_EQ(again.best_seen, redraw.best_seen);
 }
@@ -104,7 +101,8 @@ TEST(SearchProtocol, SqpRunsTheSameProblemWithFiniteDifferences) {
   s.options.algorithm = opt::Algorithm::kSlsqp;
   s.options.fd_step_scaled = 0.05;
   s.options.max_evaluations = 2 * (1 + static_cast<int>(VariableNames(Scheme::kSmcBasic).size()));
-  const OptimisedDesign r = OptimiseDesign(Model(), Sea(), PrintedInitialDesign(Scheme::kSmcBasic), s);
+  const OptimisedDesign r =
+      OptimiseDesign(Model6kt(), CheapSea(0), PrintedInitialDesign(Scheme::kSmcBasic), s);
   EXPECT_LE(r.optimiser.evaluations, s.options.max_evaluations);
   EXPECT_GE(r.optimiser.evaluations, 1 + static_cast<int>(VariableNames(Scheme::kSmcBasic).size()));
   EXPECT_EQ(r.trace.size(), r.optimiser.history.size());

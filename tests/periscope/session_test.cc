@@ -6,14 +6,12 @@
 
 #include "models/model_loader.h"
 #include "tests/periscope/printed_designs.h"
+#include "tests/support/periscope_fixtures.h"
 
 namespace smc::periscope {
 namespace {
 
-const SuboffModel& Model() {
-  static const SuboffModel m = LoadModel(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml");
-  return m;
-}
+using test_support::Model6kt;
 
 Case CheapCase() {  // 16 components: a cheap wave field
   waves::RealisationOptions ro;
@@ -23,7 +21,7 @@ Case CheapCase() {  // 16 components: a cheap wave field
   return c;
 }
 
-Protocol Short() {
+Protocol Settle50To150sRtol1e4() {
   Protocol p;
   p.settle_s = 50.0;
   p.t_end_s = 150.0;
@@ -32,26 +30,26 @@ Protocol Short() {
 }
 
 TEST(Session, ModelKeyIsTheContentNotTheFile) {
-  SuboffModel renamed = Model();
+  SuboffModel renamed = Model6kt();
   renamed.source_file = "/elsewhere/copy_of_suboff.yaml";
   renamed.name = "a copy";
-  EXPECT_EQ(ModelKey(renamed), ModelKey(Model()));
-  SuboffModel changed = Model();
+  EXPECT_EQ(ModelKey(renamed), ModelKey(Model6kt()));
+  SuboffModel changed = Model6kt();
   changed.A(1, 1) *= 1.0 + 1e-12;  // one coefficient, in its 13th digit
-  EXPECT_NE(ModelKey(changed), ModelKey(Model()));
-  changed = Model();
+  EXPECT_NE(ModelKey(changed), ModelKey(Model6kt()));
+  changed = Model6kt();
   changed.second_order.c2_per_ft += 1e-9;
-  EXPECT_NE(ModelKey(changed), ModelKey(Model()));
-  changed = Model();
+  EXPECT_NE(ModelKey(changed), ModelKey(Model6kt()));
+  changed = Model6kt();
   changed.hull.gravity_ft_s2 = 32.2;
-  EXPECT_NE(ModelKey(changed), ModelKey(Model()));
+  EXPECT_NE(ModelKey(changed), ModelKey(Model6kt()));
 }
 
 TEST(Session, WaveFieldsAreSharedPerModelContentAndRealisation) {
   Session session;
   const Case c = CheapCase();
-  const SeaCase a = session.Sea(Model(), c);
-  SuboffModel renamed = Model();
+  const SeaCase a = session.Sea(Model6kt(), c);
+  SuboffModel renamed = Model6kt();
   renamed.source_file = "/elsewhere/copy.yaml";
   Case rescaled = c;
   rescaled.scales = {1.0, 1.0};  // the scales are not part of the field
@@ -61,33 +59,37 @@ TEST(Session, WaveFieldsAreSharedPerModelContentAndRealisation) {
   EXPECT_EQ(session.wave_fields(), 1u);
   Case reseeded = c;
   reseeded.realisation.seed += 1;
-  EXPECT_NE(session.Sea(Model(), reseeded).field.get(), a.field.get());
-  SuboffModel changed = Model();
+  EXPECT_NE(session.Sea(Model6kt(), reseeded).field.get(), a.field.get());
+  SuboffModel changed = Model6kt();
   changed.speed_ft_s *= 1.001;
   EXPECT_NE(session.Sea(changed, c).field.get(), a.field.get());
   EXPECT_EQ(session.wave_fields(), 3u);
   Session other;  // nothing is shared between sessions
-  EXPECT_NE(other.Sea(Model(), c).field.get(), a.field.get());
+  EXPECT_NE(other.Sea(Model6kt(), c).field.get(), a.field.get());
 }
 
 TEST(Session, SpreadIsComputedOnceAndEqualsTheDirectEvaluation) {
   Session session;
-  const SeaCase sea = session.Sea(Model(), CheapCase());
-  const std::vector<SeaCase> members = session.SpreadMembers(Model(), sea, SpreadOptions{2, 1000});
+  const SeaCase sea = session.Sea(Model6kt(), CheapCase());
+  const std::vector<SeaCase> members =
+      session.SpreadMembers(Model6kt(), sea, SpreadOptions{2, 1000});
   ASSERT_EQ(members.size(), 2u);
   EXPECT_NE(members[0].spec.realisation.seed, members[1].spec.realisation.seed);
   const Design d = PrintedInitialDesign(Scheme::kSmcBasic);
-  const DesignSpread& s1 = session.Spread(Model(), members, d, Short(), ObjectiveKind::kRmsAboutMean);
-  const DesignSpread& s2 = session.Spread(Model(), members, d, Short(), ObjectiveKind::kRmsAboutMean);
+  const DesignSpread& s1 =
+      session.Spread(Model6kt(), members, d, Settle50To150sRtol1e4(), ObjectiveKind::kRmsAboutMean);
+  const DesignSpread& s2 =
+      session.Spread(Model6kt(), members, d, Settle50To150sRtol1e4(), ObjectiveKind::kRmsAboutMean);
   EXPECT_EQ(&s1, &s2);
   EXPECT_EQ(session.spreads(), 1u);
-  const DesignSpread direct = EvaluateSpread(Model(), members, d, Short(), ObjectiveKind::kRmsAboutMean);
+  const DesignSpread direct =
+      EvaluateSpread(Model6kt(), members, d, Settle50To150sRtol1e4(), ObjectiveKind::kRmsAboutMean);
   ASSERT_EQ(direct.members.size(), s1.members.size());
   for (std::size_t j = 0; j < direct.members.size(); ++j)
     EXPECT_EQ(direct.members[j].rms_error_ft, s1.members[j].rms_error_ft);
-  Protocol tighter = Short();
+  Protocol tighter = Settle50To150sRtol1e4();
   tighter.rtol = 1e-5;
-  EXPECT_NE(&session.Spread(Model(), members, d, tighter, ObjectiveKind::kRmsAboutMean), &s1);
+  EXPECT_NE(&session.Spread(Model6kt(), members, d, tighter, ObjectiveKind::kRmsAboutMean), &s1);
   EXPECT_EQ(session.spreads(), 2u);
 }
 

@@ -34,7 +34,8 @@ std::string Reduced() {
 }
 
 TEST(ApproachJob, ObservationsTheirSpreadAndTheFigure) {
-  const auto path = testing::WriteScenario("smc_approach_job_test", "f35_reduced.yaml", Reduced());
+  const auto path =
+      test_support::WriteScenario("smc_approach_job_test", "f35_reduced.yaml", Reduced());
   const JobOutput o = RunJob(scenario::LoadScenario(path.string()));
   const auto& a = o.result.at("approach");
   ASSERT_TRUE(a.at("ok").get<bool>()) << o.markdown;

@@ -111,7 +111,7 @@ TEST(DiagramJob, OneDiagramPerDistinctLoopOfASimulationReport) {
 
 TEST(DiagramJob, DrawingAScenarioOfAnotherKindIsAnInputError) {
   const std::string root = SMC_SOURCE_ROOT;
-  const auto path = testing::WriteScenario(
+  const auto path = test_support::WriteScenario(
       "smc_diagram_job_test", "bad_diagram.yaml",
       "name: bad_diagram\nkind: block_diagram\ndescription: x\nmodel: " + root +
           "/models/suboff_6kt.yaml\ndiagram:\n  figure: 27\n  title: t\n  of: " + root +

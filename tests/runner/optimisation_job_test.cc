@@ -15,34 +15,40 @@ namespace smc::runner {
 namespace {
 namespace fs = std::filesystem;
 
-using testing::kReducedProtocol;
-const char* const kProtocol = kReducedProtocol;
+using test_support::kReducedProtocol;
 
 std::string TableText(const std::string& extra_opt = "") {
   const std::string root = SMC_SOURCE_ROOT;
   return "name: t15_reduced\nkind: optimisation\ndescription: reduced Table 15\n"
-         "model: " + root + "/models/suboff_6kt.yaml\nreference: " + root +
+         "model: " +
+         root + "/models/suboff_6kt.yaml\nreference: " + root +
          "/reference/thesis_tables.yaml\ntable: 15\nscheme: smc_basic\n"
          "waves:\n  components: 12\n  seed_base: 1\n  cases: [ss3_head]\n"
-         "calibration:\n  protocol:" + kProtocol +
+         "calibration:\n  protocol:" +
+         kReducedProtocol +
          "  mean_tolerance_ft: 0.01\n  rms_tolerance_ft: 0.01\n  max_iterations: 2\n"
-         "  designs:\n    ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1],"
+         "  designs:\n    ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, "
+         "0.05], phi: [1, 1],"
          " H_F_klb: [20, 0], mean_depth_ft: 53.46, rms_error_ft: 1.48}\n"
          "optimisation:\n  objective: rms_about_mean\n  max_real_eigenvalue: -0.01\n"
-         "  search_protocol:" + std::string(kProtocol) + "  reporting_protocol:" + kProtocol +
-         "  max_evaluations: 6\n  xtol_rel_scaled: 1.0e-3\n  initial_step_scaled: 1.0\n  threads: 2\n" +
+         "  search_protocol:" +
+         std::string(kReducedProtocol) + "  reporting_protocol:" + kReducedProtocol +
+         "  max_evaluations: 6\n  xtol_rel_scaled: 1.0e-3\n  initial_step_scaled: 1.0\n  threads: "
+         "2\n" +
          extra_opt +
          "realisation_spread:\n  realisations: 3\n  seed_stride: 1000\n"
-         "initial_designs:\n  ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1],"
+         "initial_designs:\n  ss3_head: {S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: "
+         "[0.05, 0.05], phi: [1, 1],"
          " H_F_klb: [20, 0]}\n";
 }
 
-fs::path Write(const std::string& name, const std::string& text) {
-  return testing::WriteScenario("smc_optimisation_job_test", name, text);
+fs::path WriteOptimisationScenario(const std::string& name, const std::string& text) {
+  return test_support::WriteScenario("smc_optimisation_job_test", name, text);
 }
 
 TEST(OptimisationJob, ResultJsonHoldsTheDesignsMetricsStatusAndCalibration) {
-  const auto s = scenario::LoadScenario(Write("t15_reduced.yaml", TableText()).string());
+  const auto s =
+      scenario::LoadScenario(WriteOptimisationScenario("t15_reduced.yaml", TableText()).string());
   const JobOutput o = RunJob(s);
   const auto& cases = o.result.at("optimisation").at("cases");
   ASSERT_EQ(cases.size(), 1u);
@@ -83,7 +89,8 @@ TEST(OptimisationJob, ResultJsonHoldsTheDesignsMetricsStatusAndCalibration) {
   const std::string fig = std::string("name: f37_reduced\nkind: optimisation\ndescription: reduced\n") +
                           "model: " + SMC_SOURCE_ROOT + "/models/suboff_6kt.yaml\nfigure: 37\n"
                           "sources: [t15_reduced.yaml]\ncase: ss3_head\n";
-  const JobOutput f = RunJob(scenario::LoadScenario(Write("f37_reduced.yaml", fig).string()));
+  const JobOutput f =
+      RunJob(scenario::LoadScenario(WriteOptimisationScenario("f37_reduced.yaml", fig).string()));
   EXPECT_EQ(f.figures, std::vector<std::string>{"figure37.png"});
   EXPECT_EQ(f.result.at("figure").at("optimiser").at("evaluations"),
             c.at("optimiser").at("evaluations"));
@@ -93,7 +100,8 @@ TEST(OptimisationJob, ResultJsonHoldsTheDesignsMetricsStatusAndCalibration) {
 TEST(OptimisationJob, UnknownOptimisationKeyIsNamed) {
   // Caught when the scenario is loaded, before any job runs or any report is written.
   try {
-    scenario::LoadScenario(Write("bad.yaml", TableText("  max_evalutions: 3\n")).string());
+    scenario::LoadScenario(
+        WriteOptimisationScenario("bad.yaml", TableText("  max_evalutions: 3\n")).string());
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("max_evalutions"), std::string::npos) << e.what();
@@ -124,7 +132,8 @@ TEST(OptimisationJob, OneThreadAndTwoGiveIdenticalOptima) {
   nlohmann::json results[2];
   const char* threads[] = {"1", "2"};
   for (int k = 0; k < 2; ++k) {
-    const fs::path scenario = Write(std::string("t15_threads") + threads[k] + ".yaml", variant(threads[k]));
+    const fs::path scenario = WriteOptimisationScenario(
+        std::string("t15_threads") + threads[k] + ".yaml", variant(threads[k]));
     const fs::path out = scenario.parent_path() / (std::string("out_threads") + threads[k]);
     fs::remove_all(out);
     const std::string cmd = std::string(SMC_REPRO_BIN) + " run --scenario " + scenario.string() +

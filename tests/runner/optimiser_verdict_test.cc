@@ -18,16 +18,15 @@ namespace {
 
 using periscope::SeaPerEvaluation;
 
-periscope::ProtocolDistribution Distribution(SeaPerEvaluation p, const std::vector<double>& ratios) {
-  return smc::testing::DistributionOfRatios(p, ratios);
-}
+using test_support::DistributionOfRatios;
 
 periscope::ReplicateStudy Study(const std::string& optimiser, const std::vector<double>& fixed,
                                 const std::vector<double>& redraw) {
   periscope::ReplicateStudy a;
   a.case_name = "ss3_head";
   a.optimiser = optimiser;
-  a.protocols = {Distribution(SeaPerEvaluation::kFixed, fixed), Distribution(SeaPerEvaluation::kRedraw, redraw)};
+  a.protocols = {DistributionOfRatios(SeaPerEvaluation::kFixed, fixed),
+                 DistributionOfRatios(SeaPerEvaluation::kRedraw, redraw)};
   return a;
 }
 

@@ -18,7 +18,7 @@
 namespace smc::runner {
 namespace {
 
-using testing::kReducedProtocol;
+using test_support::kReducedProtocol;
 
 std::string TableText(const std::string& name, const std::string& extra_opt, const std::string& tail) {
   const std::string root = SMC_SOURCE_ROOT;
@@ -40,8 +40,8 @@ std::string TableText(const std::string& name, const std::string& extra_opt, con
 }
 
 JobOutput RunReduced(const std::string& name, const std::string& extra_opt, const std::string& tail = "") {
-  const auto path = testing::WriteScenario("smc_protocol_report_test", name + ".yaml",
-                                           TableText(name, extra_opt, tail));
+  const auto path = test_support::WriteScenario("smc_protocol_report_test", name + ".yaml",
+                                                TableText(name, extra_opt, tail));
   return RunJob(scenario::LoadScenario(path.string()));
 }
 
@@ -98,9 +98,7 @@ TEST(ProtocolReport, ReplicatesGiveDistributionsPercentilesAndAVerdict) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // header + 2 protocols x 2 replicates
 }
 
-periscope::ProtocolDistribution Distribution(periscope::SeaPerEvaluation p, const std::vector<double>& ratios) {
-  return smc::testing::DistributionOfRatios(p, ratios);
-}
+using test_support::DistributionOfRatios;
 
 TEST(ProtocolReport, Table18SectionCountsTheProtocolThatPlacesEachPrintedRatio) {
   using periscope::SeaPerEvaluation;
@@ -108,7 +106,8 @@ TEST(ProtocolReport, Table18SectionCountsTheProtocolThatPlacesEachPrintedRatio) 
   a.case_name = "ss3_head";
   b.case_name = "ss3_beam";
   a.optimiser = b.optimiser = "cobyla";
-  a.protocols = {Distribution(SeaPerEvaluation::kFixed, {0.9, 1.0}), Distribution(SeaPerEvaluation::kRedraw, {0.1, 0.3})};
+  a.protocols = {DistributionOfRatios(SeaPerEvaluation::kFixed, {0.9, 1.0}),
+                 DistributionOfRatios(SeaPerEvaluation::kRedraw, {0.1, 0.3})};
   b.protocols = a.protocols;
   nlohmann::json j;
   const std::string md = ProtocolVerdictSection({{15, "ss3_head", 0.2, &a, "", "per_case", ""}, {15, "ss3_beam", 0.05, &b, "", "per_case", ""}}, &j);
@@ -127,8 +126,8 @@ TEST(ProtocolReport, TheFullSizeStudyIsReadBackFromItsResultJsonAndCited) {
   periscope::ReplicateStudy a;
   a.case_name = "ss3_head";
   a.optimiser = "cobyla";
-  a.protocols = {Distribution(SeaPerEvaluation::kFixed, {0.9, 1.0, 0.95, 0.97}),
-                 Distribution(SeaPerEvaluation::kRedraw, {0.1, 0.3, 0.15, 0.25})};
+  a.protocols = {DistributionOfRatios(SeaPerEvaluation::kFixed, {0.9, 1.0, 0.95, 0.97}),
+                 DistributionOfRatios(SeaPerEvaluation::kRedraw, {0.1, 0.3, 0.15, 0.25})};
   nlohmann::json rep;
   ReplicateMarkdown(a, 0.2, &rep);
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("smc_full_study_" + std::to_string(::getpid()));

@@ -5,13 +5,12 @@
 #include <set>
 
 #include "pipeline/runner/job.h"
+#include "tests/runner/shipped_scenarios.h"
 
 namespace smc::runner {
 namespace {
 
-JobOutput RunScenarioNamed(const std::string& name) {
-  return RunJob(scenario::LoadScenario(std::string(SMC_SOURCE_ROOT) + "/scenarios/" + name + ".yaml"));
-}
+using test_support::RunScenarioNamed;
 
 double Dev(const nlohmann::json& cell) {
   const auto& d = cell["deviation_percent"];

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <string>
 
-namespace smc::runner::testing {
+namespace smc::test_support {
 
 // settle 50 s, window to 150 s, rtol 1e-4: cheap enough for a test, long enough to settle.
 inline const char* kReducedProtocol = R"(
@@ -28,4 +28,4 @@ inline std::filesystem::path WriteScenario(const std::string& folder, const std:
   return p;
 }
 
-}  // namespace smc::runner::testing
+}  // namespace smc::test_support

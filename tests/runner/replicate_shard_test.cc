@@ -22,10 +22,10 @@ namespace smc::runner {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::kReducedProtocol;
+using test_support::kReducedProtocol;
 
-std::string Read(const fs::path& p) { return smc::testing::ReadWhole(p); }
-int Repro(const std::string& args, const fs::path& log) { return smc::testing::RunRepro(args, log); }
+using test_support::ReadWhole;
+using test_support::RunRepro;
 
 // A reduced Table 15 with replicate searches, alone in folder `dir`.
 fs::path ScenarioFolder(const std::string& name) {
@@ -54,46 +54,55 @@ fs::path ScenarioFolder(const std::string& name) {
 }
 
 // Every number and word of a report but its provenance.
-std::string Numbers(const fs::path& report) {
-  nlohmann::json j = nlohmann::json::parse(Read(report / "result.json"));
+std::string EnsembleReportNumbers(const fs::path& report) {
+  nlohmann::json j = nlohmann::json::parse(ReadWhole(report / "result.json"));
   j.erase("provenance");
-  std::istringstream md(Read(report / "table.md"));
+  std::istringstream md(ReadWhole(report / "table.md"));
   std::string text, line;
   while (std::getline(md, line))
     if (line.find("Revision ") == std::string::npos) text += line + "\n";  // the header's revision, time, host
-  return j.dump() + Read(report / "replicates.csv") + Read(report / "table.csv") + text;
+  return j.dump() + ReadWhole(report / "replicates.csv") + ReadWhole(report / "table.csv") + text;
 }
 
 TEST(ReplicateShards, MergedShardsAndMpiRanksEqualTheThreadedRunBitForBit) {
   const fs::path dir = ScenarioFolder("identity");
   const std::string sc = (dir / "scenarios").string();
-  ASSERT_EQ(Repro("reproduce --jobs 1 --scenarios " + sc + " --out " + (dir / "threaded").string(), dir / "t.log"), 0)
-      << Read(dir / "t.log");
+  ASSERT_EQ(
+      RunRepro("reproduce --jobs 1 --scenarios " + sc + " --out " + (dir / "threaded").string(),
+               dir / "t.log"),
+      0)
+      << ReadWhole(dir / "t.log");
   for (int i = 0; i < 2; ++i)
-    ASSERT_EQ(Repro("replicates --threads 1 --shard " + std::to_string(i) + "/2 --scenarios " + sc + " --out " +
-                        (dir / "shards").string(), dir / "s.log"), 0)
-        << Read(dir / "s.log");
+    ASSERT_EQ(RunRepro("replicates --threads 1 --shard " + std::to_string(i) + "/2 --scenarios " +
+                           sc + " --out " + (dir / "shards").string(),
+                       dir / "s.log"),
+              0)
+        << ReadWhole(dir / "s.log");
   // 2 protocols x replicates 1, 2: four searches, two per shard (round robin), plus the header.
-  const std::string s0 = Read(dir / "shards/replicates-shard-0-of-2.jsonl");
+  const std::string s0 = ReadWhole(dir / "shards/replicates-shard-0-of-2.jsonl");
   EXPECT_EQ(std::count(s0.begin(), s0.end(), '\n'), 3) << s0;
-  ASSERT_EQ(Repro("merge --scenarios " + sc + " --out " + (dir / "merged").string() + " " +
-                      (dir / "shards/replicates-shard-1-of-2.jsonl").string() + " " +
-                      (dir / "shards/replicates-shard-0-of-2.jsonl").string(), dir / "m.log"), 0)
-      << Read(dir / "m.log");
+  ASSERT_EQ(RunRepro("merge --scenarios " + sc + " --out " + (dir / "merged").string() + " " +
+                         (dir / "shards/replicates-shard-1-of-2.jsonl").string() + " " +
+                         (dir / "shards/replicates-shard-0-of-2.jsonl").string(),
+                     dir / "m.log"),
+            0)
+      << ReadWhole(dir / "m.log");
   const std::string mpi =
       "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
       "mpirun -np 2 --oversubscribe " + std::string(SMC_REPRO_BIN) + " replicates --threads 1 --scenarios " + sc +
       " --out " + (dir / "mpi").string() + " > " + (dir / "mpi.log").string() + " 2>&1";
-  ASSERT_EQ(WEXITSTATUS(std::system(mpi.c_str())), 0) << Read(dir / "mpi.log");
-  ASSERT_EQ(Repro("merge --scenarios " + sc + " --out " + (dir / "mpi-merged").string() + " " +
-                      (dir / "mpi/replicates-shard-0-of-2.jsonl").string() + " " +
-                      (dir / "mpi/replicates-shard-1-of-2.jsonl").string(), dir / "mm.log"), 0)
-      << Read(dir / "mm.log");
-  const std::string reference = Numbers(dir / "threaded/t15");
+  ASSERT_EQ(WEXITSTATUS(std::system(mpi.c_str())), 0) << ReadWhole(dir / "mpi.log");
+  ASSERT_EQ(RunRepro("merge --scenarios " + sc + " --out " + (dir / "mpi-merged").string() + " " +
+                         (dir / "mpi/replicates-shard-0-of-2.jsonl").string() + " " +
+                         (dir / "mpi/replicates-shard-1-of-2.jsonl").string(),
+                     dir / "mm.log"),
+            0)
+      << ReadWhole(dir / "mm.log");
+  const std::string reference = EnsembleReportNumbers(dir / "threaded/t15");
   EXPECT_NE(reference.find("\"replicates\":3"), std::string::npos);
-  EXPECT_EQ(Numbers(dir / "merged/t15"), reference);
-  EXPECT_EQ(Numbers(dir / "mpi-merged/t15"), reference);
-  EXPECT_EQ(Read(dir / "mpi/replicates-shard-0-of-2.jsonl"), s0);
+  EXPECT_EQ(EnsembleReportNumbers(dir / "merged/t15"), reference);
+  EXPECT_EQ(EnsembleReportNumbers(dir / "mpi-merged/t15"), reference);
+  EXPECT_EQ(ReadWhole(dir / "mpi/replicates-shard-0-of-2.jsonl"), s0);
   // The merge takes the saved searches as they are (it does not search again): a saved ratio
   // changed by hand is the one the merged report prints.
   std::string edited = s0;
@@ -101,29 +110,42 @@ TEST(ReplicateShards, MergedShardsAndMpiRanksEqualTheThreadedRunBitForBit) {
   ASSERT_NE(at, std::string::npos);
   edited.replace(at, edited.find(',', at) - at, "\"ratio\":0.123456789");
   std::ofstream(dir / "edited.jsonl") << edited;
-  ASSERT_EQ(Repro("merge --scenarios " + sc + " --out " + (dir / "edited").string() + " " + (dir / "edited.jsonl").string() +
-                      " " + (dir / "shards/replicates-shard-1-of-2.jsonl").string(), dir / "e.log"), 0)
-      << Read(dir / "e.log");
-  EXPECT_NE(Read(dir / "edited/t15/replicates.csv").find(",0.123456789,"), std::string::npos);
+  ASSERT_EQ(RunRepro("merge --scenarios " + sc + " --out " + (dir / "edited").string() + " " +
+                         (dir / "edited.jsonl").string() + " " +
+                         (dir / "shards/replicates-shard-1-of-2.jsonl").string(),
+                     dir / "e.log"),
+            0)
+      << ReadWhole(dir / "e.log");
+  EXPECT_NE(ReadWhole(dir / "edited/t15/replicates.csv").find(",0.123456789,"), std::string::npos);
   fs::remove_all(dir);
 }
 
 TEST(ReplicateShards, ShardFilesThatMissOrDoubleASearchAreBadInput) {
   const fs::path dir = ScenarioFolder("coverage");
   const std::string sc = (dir / "scenarios").string();
-  ASSERT_EQ(Repro("replicates --threads 1 --shard 0/2 --scenarios " + sc + " --out " + (dir / "shards").string(),
-                  dir / "s.log"), 0)
-      << Read(dir / "s.log");
+  ASSERT_EQ(RunRepro("replicates --threads 1 --shard 0/2 --scenarios " + sc + " --out " +
+                         (dir / "shards").string(),
+                     dir / "s.log"),
+            0)
+      << ReadWhole(dir / "s.log");
   const std::string s0 = (dir / "shards/replicates-shard-0-of-2.jsonl").string();
-  EXPECT_EQ(Repro("merge --scenarios " + sc + " --out " + (dir / "m1").string() + " " + s0, dir / "m1.log"), 2);
-  EXPECT_NE(Read(dir / "m1.log").find("missing: table case protocol replicate '15 ss3_head"), std::string::npos)
-      << Read(dir / "m1.log");
-  EXPECT_EQ(Repro("merge --scenarios " + sc + " --out " + (dir / "m2").string() + " " + s0 + " " + s0, dir / "m2.log"), 2);
-  EXPECT_NE(Read(dir / "m2.log").find("each search once"), std::string::npos) << Read(dir / "m2.log");
+  EXPECT_EQ(RunRepro("merge --scenarios " + sc + " --out " + (dir / "m1").string() + " " + s0,
+                     dir / "m1.log"),
+            2);
+  EXPECT_NE(ReadWhole(dir / "m1.log").find("missing: table case protocol replicate '15 ss3_head"),
+            std::string::npos)
+      << ReadWhole(dir / "m1.log");
+  EXPECT_EQ(
+      RunRepro("merge --scenarios " + sc + " --out " + (dir / "m2").string() + " " + s0 + " " + s0,
+               dir / "m2.log"),
+      2);
+  EXPECT_NE(ReadWhole(dir / "m2.log").find("each search once"), std::string::npos)
+      << ReadWhole(dir / "m2.log");
   EXPECT_FALSE(fs::exists(dir / "m1"));
   EXPECT_FALSE(fs::exists(dir / "m2"));
-  EXPECT_EQ(Repro("replicates --shard 2/2 --scenarios " + sc, dir / "bad.log"), 2);
-  EXPECT_NE(Read(dir / "bad.log").find("--shard"), std::string::npos) << Read(dir / "bad.log");
+  EXPECT_EQ(RunRepro("replicates --shard 2/2 --scenarios " + sc, dir / "bad.log"), 2);
+  EXPECT_NE(ReadWhole(dir / "bad.log").find("--shard"), std::string::npos)
+      << ReadWhole(dir / "bad.log");
   fs::remove_all(dir);
 }
 

@@ -2,13 +2,12 @@
 #include <gtest/gtest.h>
 
 #include "pipeline/runner/job.h"
+#include "tests/runner/shipped_scenarios.h"
 
 namespace smc::runner {
 namespace {
 
-JobOutput RunScenarioNamed(const std::string& name) {
-  return RunJob(scenario::LoadScenario(std::string(SMC_SOURCE_ROOT) + "/scenarios/" + name + ".yaml"));
-}
+using test_support::RunScenarioNamed;
 
 class RoundingIntervals : public testing::TestWithParam<std::string> {};
 

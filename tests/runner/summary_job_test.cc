@@ -43,8 +43,7 @@ ClaimVerdicts CountVerdicts(const std::string& markdown, int column) {
 }
 namespace fs = std::filesystem;
 
-using testing::kReducedProtocol;
-const char* const kProtocol = kReducedProtocol;
+using test_support::kReducedProtocol;
 
 std::string Head(const std::string& name, int table, const std::string& scheme) {
   const std::string root = SMC_SOURCE_ROOT;
@@ -54,32 +53,41 @@ std::string Head(const std::string& name, int table, const std::string& scheme) 
 }
 
 std::string Optimisation(const std::string& objective) {
-  return "optimisation:\n  objective: " + objective + "\n  max_real_eigenvalue: -0.01\n  search_protocol:" +
-         kProtocol + "  reporting_protocol:" + kProtocol +
-         "  max_evaluations: 3\n  xtol_rel_scaled: 1.0e-3\n  initial_step_scaled: 1.0\n  threads: 2\n"
+  return "optimisation:\n  objective: " + objective +
+         "\n  max_real_eigenvalue: -0.01\n  search_protocol:" + kReducedProtocol +
+         "  reporting_protocol:" + kReducedProtocol +
+         "  max_evaluations: 3\n  xtol_rel_scaled: 1.0e-3\n  initial_step_scaled: 1.0\n  threads: "
+         "2\n"
          "realisation_spread:\n  realisations: 3\n  seed_stride: 1000\n";
 }
 
-fs::path Write(const std::string& name, const std::string& text) {
-  return testing::WriteScenario("smc_summary_job_test", name, text);
+fs::path WriteSummaryScenario(const std::string& name, const std::string& text) {
+  return test_support::WriteScenario("smc_summary_job_test", name, text);
 }
 
 TEST(SummaryJob, RowsFactorsSpreadAndClaimsOnReducedScenarios) {
   const std::string design = "{S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0]";
-  Write("s15.yaml", Head("s15", 15, "smc_basic") +
-                        "waves:\n  components: 12\n  seed_base: 1\n  cases: [ss3_head]\n"
-                        "calibration:\n  protocol:" + kProtocol +
-                        "  mean_tolerance_ft: 0.01\n  rms_tolerance_ft: 0.01\n  max_iterations: 2\n"
-                        "  designs:\n    ss3_head: " + design + ", mean_depth_ft: 53.46, rms_error_ft: 1.48}\n" +
-                        Optimisation("rms_about_mean") + "initial_designs:\n  ss3_head: " + design + "}\n");
-  Write("s16.yaml", Head("s16", 16, "smc_feedforward") + "sea_from: s15.yaml\n" +
-                        Optimisation("rms_about_command") + "initial_designs:\n  ss3_head: " + design +
-                        ", w_co_rad_s: 0.25}\n");
-  Write("s17.yaml", Head("s17", 17, "smc_integral") + "sea_from: s15.yaml\n" + Optimisation("rms_about_command") +
-                        "initial_designs:\n  ss3_head: {S_lower: [[-0.1038, 1.7582], [0.0179, -0.1038], "
-                        "[0.0005, -0.0031]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0]}\n");
+  WriteSummaryScenario(
+      "s15.yaml", Head("s15", 15, "smc_basic") +
+                      "waves:\n  components: 12\n  seed_base: 1\n  cases: [ss3_head]\n"
+                      "calibration:\n  protocol:" +
+                      kReducedProtocol +
+                      "  mean_tolerance_ft: 0.01\n  rms_tolerance_ft: 0.01\n  max_iterations: 2\n"
+                      "  designs:\n    ss3_head: " +
+                      design + ", mean_depth_ft: 53.46, rms_error_ft: 1.48}\n" +
+                      Optimisation("rms_about_mean") + "initial_designs:\n  ss3_head: " + design +
+                      "}\n");
+  WriteSummaryScenario("s16.yaml", Head("s16", 16, "smc_feedforward") + "sea_from: s15.yaml\n" +
+                                       Optimisation("rms_about_command") +
+                                       "initial_designs:\n  ss3_head: " + design +
+                                       ", w_co_rad_s: 0.25}\n");
+  WriteSummaryScenario(
+      "s17.yaml",
+      Head("s17", 17, "smc_integral") + "sea_from: s15.yaml\n" + Optimisation("rms_about_command") +
+          "initial_designs:\n  ss3_head: {S_lower: [[-0.1038, 1.7582], [0.0179, -0.1038], "
+          "[0.0005, -0.0031]], eta: [0.05, 0.05], phi: [1, 1], H_F_klb: [20, 0]}\n");
   const std::string root = SMC_SOURCE_ROOT;
-  std::string nested = kProtocol;  // two more spaces: under full_state.optimisation
+  std::string nested = kReducedProtocol;  // two more spaces: under full_state.optimisation
   for (std::size_t pos = 0; (pos = nested.find("\n    ", pos)) != std::string::npos; pos += 7)
     nested.replace(pos, 5, "\n      ");
   const std::string t18 =
@@ -93,7 +101,8 @@ TEST(SummaryJob, RowsFactorsSpreadAndClaimsOnReducedScenarios) {
       "    reporting_protocol:" + nested +
       "    max_evaluations: 3\n    xtol_rel_scaled: 1.0e-3\n    initial_step_scaled: 1.0\n    threads: 2\n"
       "claims:\n  mean_depth_tolerance_ft: 0.5\nrealisation_spread:\n  realisations: 3\n  seed_stride: 1000\n";
-  const JobOutput o = RunJob(scenario::LoadScenario(Write("s18.yaml", t18).string()));
+  const JobOutput o =
+      RunJob(scenario::LoadScenario(WriteSummaryScenario("s18.yaml", t18).string()));
   const auto& cmp = o.result.at("comparison");
   const auto& rows = cmp.at("rows");
   ASSERT_EQ(rows.size(), 6u);

@@ -61,7 +61,8 @@ TEST(SearchChoices, StudyFoldersLoad) {
 }
 
 // table15 with `from` replaced by `to`, in a temporary folder with absolute model/reference paths.
-std::string Variant(const std::string& name, const std::string& from, const std::string& to) {
+std::string Table15Variant(const std::string& name, const std::string& from,
+                           const std::string& to) {
   std::ifstream in(kRoot + "/scenarios/table15.yaml");
   std::string text(std::istreambuf_iterator<char>(in), {});
   auto replace = [&](const std::string& a, const std::string& b) {
@@ -93,14 +94,17 @@ void ExpectKeyError(const std::string& path, const std::string& key, const std::
 }
 
 TEST(SearchChoices, UnknownChoicesNameTheKeyAndTheAllowedValues) {
-  ExpectKeyError(Variant("bad_sea", "  threads: 2", "  threads: 2\n  sea_per_evaluation: sometimes"),
-                 "optimisation.sea_per_evaluation", "redraw");
-  ExpectKeyError(Variant("bad_optimiser", "  threads: 2", "  threads: 2\n  optimiser: newton"),
-                 "optimisation.optimiser", "sqp");
-  ExpectKeyError(Variant("bad_step", "  threads: 2", "  threads: 2\n  fd_step_scaled: -1"),
+  ExpectKeyError(
+      Table15Variant("bad_sea", "  threads: 2", "  threads: 2\n  sea_per_evaluation: sometimes"),
+      "optimisation.sea_per_evaluation", "redraw");
+  ExpectKeyError(
+      Table15Variant("bad_optimiser", "  threads: 2", "  threads: 2\n  optimiser: newton"),
+      "optimisation.optimiser", "sqp");
+  ExpectKeyError(Table15Variant("bad_step", "  threads: 2", "  threads: 2\n  fd_step_scaled: -1"),
                  "optimisation.fd_step_scaled", "positive");
-  ExpectKeyError(Variant("bad_mode", "  max_iterations: 20", "  max_iterations: 20\n  mode: sometimes"),
-                 "calibration.mode", "shared");
+  ExpectKeyError(
+      Table15Variant("bad_mode", "  max_iterations: 20", "  max_iterations: 20\n  mode: sometimes"),
+      "calibration.mode", "shared");
 }
 
 }  // namespace

@@ -18,24 +18,19 @@ namespace smc::scenario {
 namespace {
 namespace fs = std::filesystem;
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-struct Variant {
+struct EditedScenario {
   std::string path;
   int line = 0;  // 1-based line of the replaced text
 };
 
 // A copy of scenarios/<from_file> with one replacement, in a temporary copy of the layout
 // (scenario_copies.h) so that its relative model and reference paths resolve.
-Variant MakeVariant(const std::string& name, const std::string& from_file, const std::string& from,
-                    const std::string& to) {
-  std::string text = ReadFile(std::string(SMC_SOURCE_ROOT) + "/scenarios/" + from_file);
+EditedScenario MakeVariant(const std::string& name, const std::string& from_file,
+                           const std::string& from, const std::string& to) {
+  std::string text = copies::ReadText(std::string(SMC_SOURCE_ROOT) + "/scenarios/" + from_file);
   const auto pos = text.find(from);
   EXPECT_NE(pos, std::string::npos) << from;
-  Variant v;
+  EditedScenario v;
   if (pos != std::string::npos) {
     text.replace(pos, from.size(), to);
     v.line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
@@ -46,15 +41,15 @@ Variant MakeVariant(const std::string& name, const std::string& from_file, const
   return v;
 }
 
-struct Case {
+struct BadSimulationCase {
   std::string name, file, from, to, key, expected;
 };
 
-class BadSimulationScenario : public testing::TestWithParam<Case> {};
+class BadSimulationScenario : public testing::TestWithParam<BadSimulationCase> {};
 
 TEST_P(BadSimulationScenario, NamesFileKeyLineAndExpectation) {
-  const Case& c = GetParam();
-  const Variant v = MakeVariant(c.name, c.file, c.from, c.to);
+  const BadSimulationCase& c = GetParam();
+  const EditedScenario v = MakeVariant(c.name, c.file, c.from, c.to);
   try {
     LoadScenario(v.path);
     FAIL() << "expected an InputError for " << c.name;
@@ -70,46 +65,51 @@ TEST_P(BadSimulationScenario, NamesFileKeyLineAndExpectation) {
 INSTANTIATE_TEST_SUITE_P(
     FigureVariants, BadSimulationScenario,
     testing::Values(
-        Case{"zero_rtol", "figure28.yaml", "  rtol: 1.0e-6", "  rtol: 0", "simulation.rtol",
-             "0 < rtol < 1"},
-        Case{"rtol_one", "figure28.yaml", "  rtol: 1.0e-6", "  rtol: 1", "simulation.rtol",
-             "0 < rtol < 1"},
-        Case{"negative_atol", "figure28.yaml", "  atol: 1.0e-8", "  atol: -1e-8",
-             "simulation.atol", "a positive absolute tolerance"},
-        Case{"zero_duration", "figure28.yaml", "  duration_s: 600", "  duration_s: 0",
-             "simulation.duration_s", "a positive run length in s"},
-        Case{"negative_duration", "figure32.yaml", "  duration_s: 1500", "  duration_s: -10",
-             "simulation.duration_s", "a positive run length in s"},
-        Case{"zero_sample_dt", "figure28.yaml", "  sample_dt_s: 0.5", "  sample_dt_s: 0",
-             "simulation.sample_dt_s", "a positive output spacing"},
-        Case{"nan_initial_theta", "figure28.yaml", "theta_deg: 0.0", "theta_deg: .nan",
-             "simulation.initial_state.theta_deg", "a finite number"},
-        Case{"inf_initial_depth", "figure29.yaml", "z: 0.0, x_e", "z: .inf, x_e",
-             "simulation.initial_state.z", "a finite number"},
-        Case{"vertical_start", "figure28.yaml", "theta_deg: 0.0", "theta_deg: 90",
-             "simulation.initial_state.theta_deg", "strictly between -90 and 90 deg"},
-        Case{"zI_without_integral", "figure28.yaml", "x_e: 0.0}", "x_e: 0.0, zI: 0.0}",
-             "simulation.initial_state.zI", "no zI"},
-        Case{"unknown_variant", "figure28.yaml", "  variant: basic", "  variant: bang_bang",
-             "controller.variant", "feedforward_nonlinear"},
-        Case{"run_variant_of_other_size", "figure28.yaml", "    - {eta_over_eta_crit: 0}",
-             "    - {eta_over_eta_crit: 0, variant: integral}", "runs.cases[0].variant",
-             "feedforward_linear"},
-        Case{"feedforward_at_zero_gain", "figure30.yaml", "    - {eta_over_eta_crit: 0.5}",
-             "    - {eta_over_eta_crit: 0}", "runs.cases[0].eta_over_eta_crit",
-             "S_f (Eq. 190) divides by eta"},
-        Case{"negative_ratio", "figure29.yaml", "    - {eta_over_eta_crit: 0.5}",
-             "    - {eta_over_eta_crit: -0.5}", "runs.cases[1].eta_over_eta_crit",
-             "a non-negative ratio"},
-        Case{"unknown_simulation_key", "figure28.yaml", "  sample_dt_s: 0.5",
-             "  max_stepsize_s: 1\n  sample_dt_s: 0.5", "simulation.max_stepsize_s", "unknown key"},
-        Case{"published_key_missing", "figure32.yaml", "integral_eta_crit.moment",
-             "integral_eta_crit.torque", "runs.published_eta_crit", "a dotted key of a number"},
-        Case{"bad_crosscheck_tolerance", "figure33.yaml", "  relative: 1.0e-3", "  relative: 0",
-             "crosscheck.relative", "0 < relative < 1"},
-        Case{"unknown_crosscheck_key", "figure33.yaml", "  absolute: 1.0e-4",
-             "  slack: 2\n  absolute: 1.0e-4", "crosscheck.slack", "unknown key"}),
-    [](const testing::TestParamInfo<Case>& info) { return info.param.name; });
+        BadSimulationCase{"zero_rtol", "figure28.yaml", "  rtol: 1.0e-6", "  rtol: 0",
+                          "simulation.rtol", "0 < rtol < 1"},
+        BadSimulationCase{"rtol_one", "figure28.yaml", "  rtol: 1.0e-6", "  rtol: 1",
+                          "simulation.rtol", "0 < rtol < 1"},
+        BadSimulationCase{"negative_atol", "figure28.yaml", "  atol: 1.0e-8", "  atol: -1e-8",
+                          "simulation.atol", "a positive absolute tolerance"},
+        BadSimulationCase{"zero_duration", "figure28.yaml", "  duration_s: 600", "  duration_s: 0",
+                          "simulation.duration_s", "a positive run length in s"},
+        BadSimulationCase{"negative_duration", "figure32.yaml", "  duration_s: 1500",
+                          "  duration_s: -10", "simulation.duration_s",
+                          "a positive run length in s"},
+        BadSimulationCase{"zero_sample_dt", "figure28.yaml", "  sample_dt_s: 0.5",
+                          "  sample_dt_s: 0", "simulation.sample_dt_s",
+                          "a positive output spacing"},
+        BadSimulationCase{"nan_initial_theta", "figure28.yaml", "theta_deg: 0.0", "theta_deg: .nan",
+                          "simulation.initial_state.theta_deg", "a finite number"},
+        BadSimulationCase{"inf_initial_depth", "figure29.yaml", "z: 0.0, x_e", "z: .inf, x_e",
+                          "simulation.initial_state.z", "a finite number"},
+        BadSimulationCase{"vertical_start", "figure28.yaml", "theta_deg: 0.0", "theta_deg: 90",
+                          "simulation.initial_state.theta_deg", "strictly between -90 and 90 deg"},
+        BadSimulationCase{"zI_without_integral", "figure28.yaml", "x_e: 0.0}", "x_e: 0.0, zI: 0.0}",
+                          "simulation.initial_state.zI", "no zI"},
+        BadSimulationCase{"unknown_variant", "figure28.yaml", "  variant: basic",
+                          "  variant: bang_bang", "controller.variant", "feedforward_nonlinear"},
+        BadSimulationCase{"run_variant_of_other_size", "figure28.yaml",
+                          "    - {eta_over_eta_crit: 0}",
+                          "    - {eta_over_eta_crit: 0, variant: integral}",
+                          "runs.cases[0].variant", "feedforward_linear"},
+        BadSimulationCase{"feedforward_at_zero_gain", "figure30.yaml",
+                          "    - {eta_over_eta_crit: 0.5}", "    - {eta_over_eta_crit: 0}",
+                          "runs.cases[0].eta_over_eta_crit", "S_f (Eq. 190) divides by eta"},
+        BadSimulationCase{"negative_ratio", "figure29.yaml", "    - {eta_over_eta_crit: 0.5}",
+                          "    - {eta_over_eta_crit: -0.5}", "runs.cases[1].eta_over_eta_crit",
+                          "a non-negative ratio"},
+        BadSimulationCase{"unknown_simulation_key", "figure28.yaml", "  sample_dt_s: 0.5",
+                          "  max_stepsize_s: 1\n  sample_dt_s: 0.5", "simulation.max_stepsize_s",
+                          "unknown key"},
+        BadSimulationCase{"published_key_missing", "figure32.yaml", "integral_eta_crit.moment",
+                          "integral_eta_crit.torque", "runs.published_eta_crit",
+                          "a dotted key of a number"},
+        BadSimulationCase{"bad_crosscheck_tolerance", "figure33.yaml", "  relative: 1.0e-3",
+                          "  relative: 0", "crosscheck.relative", "0 < relative < 1"},
+        BadSimulationCase{"unknown_crosscheck_key", "figure33.yaml", "  absolute: 1.0e-4",
+                          "  slack: 2\n  absolute: 1.0e-4", "crosscheck.slack", "unknown key"}),
+    [](const testing::TestParamInfo<BadSimulationCase>& info) { return info.param.name; });
 
 TEST(SimulationScenario, EveryFigureScenarioLoads) {
   for (int n = 28; n <= 33; ++n) {
@@ -125,7 +125,8 @@ TEST(SimulationScenario, EveryFigureScenarioLoads) {
 }
 
 TEST(SimulationScenario, BadScenarioExitsTwoAndWritesNothing) {
-  const Variant v = MakeVariant("cli_zero_rtol", "figure28.yaml", "  rtol: 1.0e-6", "  rtol: 0");
+  const EditedScenario v =
+      MakeVariant("cli_zero_rtol", "figure28.yaml", "  rtol: 1.0e-6", "  rtol: 0");
   const fs::path out = copies::ScenarioCopyDir("simulation_spec") / "cli_out";
   fs::remove_all(out);
   const std::string cmd = std::string(SMC_REPRO_BIN) + " run --scenario " + v.path + " --out " +

@@ -9,11 +9,11 @@
 
 #include "tests/support/run_repro.h"
 
-namespace smc::testing {
+namespace smc::test_support {
 
 inline std::string EnsembleReportNumbers(const std::filesystem::path& report) {
   const auto j = nlohmann::json::parse(ReadWhole(report / "result.json"));
   return ReadWhole(report / "members.jsonl") + j.at("ensemble").dump() + ReadWhole(report / "table.csv");
 }
 
-}  // namespace smc::testing
+}  // namespace smc::test_support

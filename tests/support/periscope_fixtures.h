@@ -4,16 +4,11 @@
 // scales of the calibrated order, and short search and reporting protocols.
 #include <string>
 
-#include "models/model_loader.h"
 #include "pipeline/periscope/optimise_design.h"
 #include "pipeline/periscope/periscope_case.h"
+#include "tests/support/model_fixture.h"
 
 namespace smc::test_support {
-
-inline const SuboffModel& Model6kt() {
-  static const SuboffModel m = LoadModel(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml");
-  return m;
-}
 
 // Chapter case `index` (0 ss3_head ... 3 ss4_beam) with 16 components, seed base 1 and
 // scales a = 5, b = 0.5.

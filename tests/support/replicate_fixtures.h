@@ -6,7 +6,7 @@
 
 #include "pipeline/periscope/replicates.h"
 
-namespace smc::testing {
+namespace smc::test_support {
 
 inline periscope::ProtocolDistribution DistributionOfRatios(periscope::SeaPerEvaluation protocol,
                                                             const std::vector<double>& ratios) {
@@ -21,4 +21,4 @@ inline periscope::ProtocolDistribution DistributionOfRatios(periscope::SeaPerEva
   return d;
 }
 
-}  // namespace smc::testing
+}  // namespace smc::test_support

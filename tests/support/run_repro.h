@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-namespace smc::testing {
+namespace smc::test_support {
 
 inline std::string ReadWhole(const std::filesystem::path& p) {
   std::ifstream in(p);
@@ -25,4 +25,4 @@ inline int RunRepro(const std::string& args, const std::filesystem::path& log) {
   return WEXITSTATUS(std::system(cmd.c_str()));
 }
 
-}  // namespace smc::testing
+}  // namespace smc::test_support

@@ -8,11 +8,12 @@
 
 #include "models/model_loader.h"
 #include "pipeline/waves/sea_spectrum.h"
+#include "tests/support/model_fixture.h"
 
 namespace smc::waves {
 namespace {
 
-SuboffModel Model() { return LoadModel(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml"); }
+using test_support::Model6kt;
 
 TEST(WavesHull, CylinderQuadratureIsExact) {
   const HullProfile h = HullProfile::Cylinder(100.0, 5.0);
@@ -42,7 +43,7 @@ TEST(WavesHull, SuboffOffsetsAreContinuous) {
 // 2 rho V = disturbance_inertia(0, 0) = 8.6e5 slug (docs/model.md, docs/rebuilt.md) gives a hull
 // of about 295 ft with L/D = 8.6 and its centre of buoyancy at the station origin.
 TEST(WavesHull, SuboffSizedToTheHeaveInertia) {
-  const SuboffModel m = Model();
+  const SuboffModel m = Model6kt();
   const HullProfile h = HullProfile::SuboffForHeaveInertia(m.hull, m.disturbance_inertia(0, 0));
   const double rho = m.hull.water_density_slug_ft3;
   EXPECT_NEAR(2.0 * rho * h.volume_ft3() / 8.6e5, 1.0, 1e-12);

@@ -12,6 +12,7 @@
 
 #include "models/model_loader.h"
 #include "pipeline/common/units.h"
+#include "tests/support/model_fixture.h"
 
 namespace smc::waves {
 namespace {
@@ -19,7 +20,7 @@ namespace {
 constexpr double kRho = 1.9905;
 constexpr double kU = 10.1269;
 
-SuboffModel Model() { return LoadModel(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml"); }
+using test_support::Model6kt;
 
 WaveComponent RegularWave(double omega, double amplitude_ft, double phase) {
   return WaveComponent{omega, omega * omega / units::kStandardGravityFtS2, amplitude_ft, phase};
@@ -131,7 +132,7 @@ TEST(WavesLoads, BeamSeasGiveNoMomentOnASymmetricHull) {
   EXPECT_LT(m_beam_max, 1e-10 * f_max * 295.0);
   EXPECT_GT(m_head_max, 1e6);
 
-  const WaveField suboff_beam(Model(), SeaStateByNumber(4), [] {
+  const WaveField suboff_beam(Model6kt(), SeaStateByNumber(4), [] {
     WaveFieldOptions o;
     o.heading_deg = kBeamSeasDeg;
     return o;
@@ -145,7 +146,7 @@ TEST(WavesLoads, BeamSeasGiveNoMomentOnASymmetricHull) {
 // not meaningful for them; the suction is positive and compared pointwise). Pitch up to the
 // edge of the table (34.9 deg) and depths from 25 to 90 ft.
 TEST(WavesLoads, TableAgreesWithDirectQuadrature) {
-  const SuboffModel model = Model();
+  const SuboffModel model = Model6kt();
   double worst = 0.0;
   for (int ss : {3, 4}) {
     for (double heading : {kHeadSeasDeg, kBeamSeasDeg, 150.0}) {
@@ -192,7 +193,7 @@ TEST(WavesLoads, TableAgreesWithDirectQuadrature) {
 // 64 components, SS3 and SS4, head, beam and oblique seas, depths 0 to 300 ft, pitch up to the
 // table's edge, times to 1000 s, with and without the slowly varying second-order force.
 TEST(WavesLoads, FastLoadsEqualTheReferenceSum) {
-  const SuboffModel model = Model();
+  const SuboffModel model = Model6kt();
   for (int ss : {3, 4}) {
     for (double heading : {kHeadSeasDeg, kBeamSeasDeg, 135.0}) {
       for (bool slowly_varying : {false, true}) {
@@ -246,7 +247,7 @@ TEST(WavesLoads, FastLoadsEqualTheReferenceSum) {
 
 // Table blocks are built on first use: the loads do not depend on which calls came first.
 TEST(WavesLoads, LoadsDoNotDependOnTheOrderOfCalls) {
-  const SuboffModel model = Model();
+  const SuboffModel model = Model6kt();
   for (bool vectorised : {false, true}) {
     WaveFieldOptions o;
     o.vectorised_loads = vectorised;
@@ -268,7 +269,7 @@ TEST(WavesLoads, LoadsDoNotDependOnTheOrderOfCalls) {
 }
 
 TEST(WavesLoads, BeyondTheTableTheLoadsAreTheQuadrature) {
-  const WaveField field(Model(), SeaStateByNumber(3), WaveFieldOptions{});
+  const WaveField field(Model6kt(), SeaStateByNumber(3), WaveFieldOptions{});
   for (double theta_deg : {36.0, -40.0}) {
     const WaveLoads a = field.Loads(3.0, 70.0, theta_deg * units::kDegToRad);
     const WaveLoads b = field.LoadsByQuadrature(3.0, 70.0, theta_deg * units::kDegToRad);
@@ -289,7 +290,7 @@ double RmsForce(const WaveField& field, double z) {
 }
 
 TEST(WavesLoads, LoadsGrowAsTheBoatRises) {
-  const SuboffModel model = Model();
+  const SuboffModel model = Model6kt();
   for (double heading : {kHeadSeasDeg, kBeamSeasDeg}) {
     WaveFieldOptions o;
     o.heading_deg = heading;
@@ -307,7 +308,7 @@ TEST(WavesLoads, LoadsGrowAsTheBoatRises) {
 }
 
 TEST(WavesLoads, SameSeedSameLoadsOtherSeedOtherLoads) {
-  const SuboffModel model = Model();
+  const SuboffModel model = Model6kt();
   WaveFieldOptions o;
   o.realisation.seed = 11;
   const WaveField a(model, SeaStateByNumber(3), o);
@@ -329,7 +330,7 @@ TEST(WavesLoads, SameSeedSameLoadsOtherSeedOtherLoads) {
 // loads of WithPhases equal, bit for bit, those of a field built from the same components with
 // the new phases, and the base field's own loads are unchanged by the sharing.
 TEST(WavesLoads, WithPhasesEqualsAFieldBuiltWithThosePhases) {
-  const SuboffModel model = Model();
+  const SuboffModel model = Model6kt();
   for (bool vectorised : {false, true}) {
     for (bool slowly_varying : {false, true}) {
       WaveFieldOptions o;
@@ -371,7 +372,7 @@ TEST(WavesLoads, WithPhasesEqualsAFieldBuiltWithThosePhases) {
 }
 
 TEST(WavesLoads, ScaleFactorsScaleTheirOwnLoadsOnly) {
-  const SuboffModel model = Model();
+  const SuboffModel model = Model6kt();
   const WaveField base(model, SeaStateByNumber(4), WaveFieldOptions{});
   WaveFieldOptions o;
   o.first_order_scale = 2.5;
@@ -385,7 +386,7 @@ TEST(WavesLoads, ScaleFactorsScaleTheirOwnLoadsOnly) {
 }
 
 TEST(WavesLoads, DisturbanceIsTheInverseInertiaOfTheNetLoads) {
-  const SuboffModel model = Model();
+  const SuboffModel model = Model6kt();
   const WaveField field(model, SeaStateByNumber(4), WaveFieldOptions{});
   const WaveLoads l = field.Loads(20.0, 55.0, 0.01);
   const Eigen::Vector2d d = WaveField::Disturbance(model, l);
@@ -399,7 +400,7 @@ TEST(WavesLoads, DisturbanceIsTheInverseInertiaOfTheNetLoads) {
 // The elevation the moving hull sees is the earth-frame sea at X = u t + x (head seas) and the
 // same at every station in beam seas.
 TEST(WavesLoads, EncounterFrameElevation) {
-  const SuboffModel model = Model();
+  const SuboffModel model = Model6kt();
   WaveFieldOptions o;
   const WaveField head(model, SeaStateByNumber(3), o);
   o.heading_deg = kBeamSeasDeg;
@@ -457,7 +458,7 @@ TEST(WavesSecondOrder, TwoBeamWavesOnACylinderMatchTheClosedForm) {
 // In an irregular sea the fluctuation averages to zero (difference-frequency cosines), has a
 // size of the order of the mean (wave groups), and enters the net force with the mean.
 TEST(WavesSecondOrder, IrregularSeaFluctuationHasZeroMeanAndTheSizeOfTheMean) {
-  const SuboffModel m = Model();
+  const SuboffModel m = Model6kt();
   WaveFieldOptions o;
   o.heading_deg = kBeamSeasDeg;
   o.realisation.components = 24;
@@ -485,7 +486,7 @@ TEST(WavesLoads, InvalidOptionsNameTheField) {
   WaveFieldOptions o;
   o.table_points = 1;
   try {
-    WaveField(Model(), SeaStateByNumber(3), o);
+    WaveField(Model6kt(), SeaStateByNumber(3), o);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("table_points = 1"), std::string::npos) << e.what();
@@ -508,7 +509,7 @@ namespace {
 // A long build reports its progress (issue 8, item 5): once per component, in order, and the
 // field is the same as without a listener.
 TEST(WaveFieldBuild, ReportsEveryComponentInOrder) {
-  const SuboffModel model = Model();
+  const SuboffModel model = Model6kt();
   WaveFieldOptions o;
   o.realisation.components = 24;
   std::vector<std::pair<std::size_t, std::size_t>> calls;
