@@ -20,6 +20,7 @@ namespace fs = std::filesystem;
 using test_support::ReducedEnsembleYaml;
 using test_support::ReducedPeriscopeYaml;
 using test_support::TempDir;
+using test_support::TempPath;
 using test_support::WriteFile;
 
 using test_support::ReadWhole;
@@ -124,7 +125,7 @@ TEST(EnsembleCli, PeriscopeMembersIdenticalOnThreadsShardsAndMpiRanks) {
 TEST(EnsembleCli, KilledShardResumesWithoutRedoingMembers) {
   ExpectKilledShardResumesWithoutRedoingMembers("cli_resume", ReducedEnsembleYaml(5), 5);
   // A members file of another run is refused, not mixed in.
-  const fs::path dir = std::filesystem::temp_directory_path() / "smc_ensemble_cli_resume";
+  const fs::path dir = TempPath("cli_resume");
   const std::string other = WriteFile(dir / "o.yaml", ReducedEnsembleYaml(5, "blanket: 0.1"));
   EXPECT_EQ(RunRepro("ensemble --shard 0/1 --scenario " + other + " --out " + (dir / "a").string(),
                      dir / "o.log"),

@@ -1,6 +1,8 @@
 #pragma once
 // A small ensemble scenario for the tests (two cases, two designs, 300-s runs), written
 // into a per-test temporary folder with an absolute model path.
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -67,8 +69,16 @@ inline std::string ReducedPeriscopeYaml(int members) {
          "    - {label: full_state, mimo: {table: 18, scheme: full_state, design: initial}}\n";
 }
 
+// <temp>/smc_ensemble_<pid>_<name>: one per test process, so that test runs of several
+// build folders on one machine never share (or remove) each other's files.
+inline std::filesystem::path TempPath(const std::string& name) {
+  return std::filesystem::temp_directory_path() /
+         ("smc_ensemble_" + std::to_string(getpid()) + "_" + name);
+}
+
+// TempPath(name), emptied.
 inline std::filesystem::path TempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("smc_ensemble_" + name);
+  const auto dir = TempPath(name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
