@@ -6,32 +6,87 @@
 
 namespace smc::ensemble {
 
+namespace {
+
+// The one name table of the metrics, in report order.
+struct MetricNameEntry {
+  Metric metric;
+  const char* name;
+};
+constexpr MetricNameEntry kMetricNames[] = {
+    {Metric::kRmsAboutCommandFt, "rms_about_command_ft"},
+    {Metric::kRmsAboutMeanFt, "rms_about_mean_ft"},
+    {Metric::kMeanErrorFt, "mean_error_ft"},
+    {Metric::kMaxAbsErrorFt, "max_abs_error_ft"},
+    {Metric::kWithinFraction, "within_fraction"},
+    {Metric::kSaturationFraction, "saturation_fraction"},
+    {Metric::kRmsPlaneRateRadS, "rms_plane_rate_rad_s"},
+    {Metric::kMaxAbsPitchRad, "max_abs_pitch_rad"},
+    {Metric::kTimeToReachS, "time_to_reach_s"},
+    {Metric::kOvershootFt, "overshoot_ft"},
+    {Metric::kSteadyErrorFt, "steady_error_ft"},
+    {Metric::kMinDepthFt, "min_depth_ft"},
+    {Metric::kEtaCrit, "eta_crit"},
+};
+
+}  // namespace
+
+const char* ToString(Metric m) {
+  for (const MetricNameEntry& n : kMetricNames)
+    if (n.metric == m) return n.name;
+  return "?";
+}
+
+std::optional<Metric> MetricNamed(std::string_view name) {
+  for (const MetricNameEntry& n : kMetricNames)
+    if (name == n.name) return n.metric;
+  return std::nullopt;
+}
+
+const std::vector<Metric>& AggregatedMetrics() {
+  static const std::vector<Metric> kAll = [] {
+    std::vector<Metric> v;
+    for (const MetricNameEntry& n : kMetricNames) v.push_back(n.metric);
+    return v;
+  }();
+  return kAll;
+}
+
 const std::vector<std::string>& AggregatedMetricNames() {
-  static const std::vector<std::string> kNames = {
-      "rms_about_command_ft", "rms_about_mean_ft",   "mean_error_ft",        "max_abs_error_ft",
-      "within_fraction",      "saturation_fraction", "rms_plane_rate_rad_s", "max_abs_pitch_rad",
-      "time_to_reach_s",      "overshoot_ft",        "steady_error_ft",      "min_depth_ft",
-      "eta_crit"};
+  static const std::vector<std::string> kNames = [] {
+    std::vector<std::string> v;
+    for (const MetricNameEntry& n : kMetricNames) v.push_back(n.name);
+    return v;
+  }();
   return kNames;
 }
 
-double MetricValue(const Record& r, const std::string& name) {
+double MetricValue(const Record& r, Metric metric) {
   const MemberMetrics& m = r.metrics;
-  if (name == "eta_crit") return r.eta_crit;
+  if (metric == Metric::kEtaCrit) return r.eta_crit;
   if (m.diverged) return std::numeric_limits<double>::quiet_NaN();
-  if (name == "rms_about_command_ft") return m.rms_about_command_ft;
-  if (name == "rms_about_mean_ft") return m.rms_about_mean_ft;
-  if (name == "mean_error_ft") return m.mean_error_ft;
-  if (name == "max_abs_error_ft") return m.max_abs_error_ft;
-  if (name == "within_fraction") return m.within_fraction;
-  if (name == "saturation_fraction") return m.saturation_fraction;
-  if (name == "rms_plane_rate_rad_s") return m.rms_plane_rate_rad_s;
-  if (name == "max_abs_pitch_rad") return m.max_abs_pitch_rad;
-  if (name == "time_to_reach_s") return m.time_to_reach_s;
-  if (name == "overshoot_ft") return m.overshoot_ft;
-  if (name == "steady_error_ft") return m.steady_error_ft;
-  if (name == "min_depth_ft") return m.min_depth_ft;
-  throw std::invalid_argument("unknown ensemble metric '" + name + "'");
+  switch (metric) {
+    case Metric::kRmsAboutCommandFt: return m.rms_about_command_ft;
+    case Metric::kRmsAboutMeanFt: return m.rms_about_mean_ft;
+    case Metric::kMeanErrorFt: return m.mean_error_ft;
+    case Metric::kMaxAbsErrorFt: return m.max_abs_error_ft;
+    case Metric::kWithinFraction: return m.within_fraction;
+    case Metric::kSaturationFraction: return m.saturation_fraction;
+    case Metric::kRmsPlaneRateRadS: return m.rms_plane_rate_rad_s;
+    case Metric::kMaxAbsPitchRad: return m.max_abs_pitch_rad;
+    case Metric::kTimeToReachS: return m.time_to_reach_s;
+    case Metric::kOvershootFt: return m.overshoot_ft;
+    case Metric::kSteadyErrorFt: return m.steady_error_ft;
+    case Metric::kMinDepthFt: return m.min_depth_ft;
+    case Metric::kEtaCrit: break;
+  }
+  return r.eta_crit;
+}
+
+const MetricAggregate& AggregateOf(const DesignAggregate& d, Metric metric) {
+  for (const MetricAggregate& m : d.metrics)
+    if (m.metric == metric) return m;
+  throw std::logic_error(std::string("no aggregate of ") + ToString(metric));
 }
 
 namespace {
@@ -53,16 +108,17 @@ DesignAggregate AggregateDesign(const std::vector<MemberResult>& members, std::s
   a.broached = Wilson(broached, n);
   a.settled = Wilson(settled, n);
   a.within = Wilson(within, n);
-  for (const std::string& name : AggregatedMetricNames()) {
+  for (const Metric metric : AggregatedMetrics()) {
     std::vector<double> v;
     v.reserve(n);
-    for (const MemberResult& m : members) v.push_back(MetricValue(m.records[c][d], name));
+    for (const MemberResult& m : members) v.push_back(MetricValue(m.records[c][d], metric));
     MetricAggregate ma;
-    ma.name = name;
+    ma.metric = metric;
+    ma.name = ToString(metric);
     ma.summary = Summarise(v);
     for (double p : {0.05, 0.5, 0.95}) ma.quantiles.push_back(Quantile(v, p));
     ma.bootstrap = Bootstrap(v, weights);
-    if (name == "rms_about_command_ft") {
+    if (metric == Metric::kRmsAboutCommandFt) {
       a.running_rms = RunningMean(v);
       a.rms_values = v;
     }

@@ -10,7 +10,9 @@
 // A diverged member (member_metrics.h) is counted in p_diverged and excluded from every
 // summary of a number (it has none); in a paired comparison it loses to a design that
 // did not diverge on the same plant, and a pair where both diverged is left out.
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "pipeline/ensemble/bootstrap.h"
@@ -19,8 +21,20 @@
 
 namespace smc::ensemble {
 
+// The numbers of a member's record that are summarised, in report order; each is named as
+// its member_metrics.h field (eta_crit: Record::eta_crit), the name the scenario's
+// `comparisons: quantity:` and the reports use (one table, aggregate.cc).
+enum class Metric {
+  kRmsAboutCommandFt, kRmsAboutMeanFt, kMeanErrorFt, kMaxAbsErrorFt, kWithinFraction,
+  kSaturationFraction, kRmsPlaneRateRadS, kMaxAbsPitchRad, kTimeToReachS, kOvershootFt,
+  kSteadyErrorFt, kMinDepthFt, kEtaCrit,
+};
+const char* ToString(Metric m);
+std::optional<Metric> MetricNamed(std::string_view name);  // nullopt: no such metric
+
 struct MetricAggregate {
-  std::string name;  // member_metrics.h field name
+  Metric metric = Metric::kRmsAboutCommandFt;
+  std::string name;  // ToString(metric)
   Summary summary;
   std::vector<QuantileEstimate> quantiles;  // p = 0.05, 0.5, 0.95
   BootstrapIntervals bootstrap;             // of the mean and the sd (bootstrap.h)
@@ -49,9 +63,13 @@ std::vector<CaseAggregate> Aggregate(const PreparedEnsemble& e,
                                      const std::vector<MemberResult>& members,
                                      double within_required_fraction);
 
-// The metric names summarised, in report order.
+// The metrics summarised, and their names, in report order.
+const std::vector<Metric>& AggregatedMetrics();
 const std::vector<std::string>& AggregatedMetricNames();
-// The named number of a record (NaN for a diverged member).
-double MetricValue(const Record& r, const std::string& name);
+// The metric's number of a record (NaN for a diverged member, but eta_crit).
+double MetricValue(const Record& r, Metric metric);
+
+// The aggregate of `metric` in `d` (every metric is aggregated).
+const MetricAggregate& AggregateOf(const DesignAggregate& d, Metric metric);
 
 }  // namespace smc::ensemble

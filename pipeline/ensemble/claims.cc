@@ -3,9 +3,52 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace smc::ensemble {
+
+namespace {
+
+// The one name table of the claim quantities.
+struct ClaimQuantityEntry {
+  ClaimQuantity quantity;
+  const char* name;
+};
+constexpr ClaimQuantityEntry kClaimQuantities[] = {
+    {ClaimQuantity::kSettled, "settled"},
+    {ClaimQuantity::kWithin, "within"},
+    {ClaimQuantity::kNotDiverged, "not_diverged"},
+    {ClaimQuantity::kNotBroached, "not_broached"},
+    {ClaimQuantity::kNoOvershoot, "no_overshoot"},
+};
+
+Proportion Complement(const Proportion& p) {
+  return {p.n - p.k, p.n, 1.0 - p.estimate, {1.0 - p.ci.high, 1.0 - p.ci.low}};
+}
+
+}  // namespace
+
+const char* ToString(ClaimQuantity q) {
+  for (const ClaimQuantityEntry& e : kClaimQuantities)
+    if (e.quantity == q) return e.name;
+  return "?";
+}
+
+std::optional<ClaimQuantity> ClaimQuantityNamed(std::string_view name) {
+  for (const ClaimQuantityEntry& e : kClaimQuantities)
+    if (name == e.name) return e.quantity;
+  return std::nullopt;
+}
+
+const std::vector<std::string>& ClaimQuantityNames() {
+  static const std::vector<std::string> kNames = [] {
+    std::vector<std::string> v;
+    for (const ClaimQuantityEntry& e : kClaimQuantities) v.push_back(e.name);
+    return v;
+  }();
+  return kNames;
+}
 
 const char* ToString(Verdict v) {
   switch (v) {
@@ -26,13 +69,21 @@ std::size_t DesignIndex(const EnsemblePlan& plan, const std::string& label) {
   throw std::invalid_argument("ensemble: no design labelled '" + label + "'");
 }
 
-Proportion ClaimProbability(const DesignAggregate& a, const std::string& quantity) {
-  if (quantity == "settled" || quantity == "no_overshoot") return a.settled;
-  if (quantity == "within") return a.within;
-  if (quantity != "not_diverged" && quantity != "not_broached")
-    throw std::invalid_argument("ensemble: no claim quantity '" + quantity + "'");
-  const Proportion& bad = quantity == "not_diverged" ? a.diverged : a.broached;
-  return {bad.n - bad.k, bad.n, 1.0 - bad.estimate, {1.0 - bad.ci.high, 1.0 - bad.ci.low}};
+std::size_t CaseIndex(const EnsemblePlan& plan, const std::string& label) {
+  for (std::size_t c = 0; c < plan.cases.size(); ++c)
+    if (plan.cases[c].label == label) return c;
+  throw std::invalid_argument("ensemble: no case labelled '" + label + "'");
+}
+
+Proportion ClaimProbability(const DesignAggregate& a, ClaimQuantity quantity) {
+  switch (quantity) {
+    case ClaimQuantity::kSettled:
+    case ClaimQuantity::kNoOvershoot: return a.settled;
+    case ClaimQuantity::kWithin: return a.within;
+    case ClaimQuantity::kNotDiverged: return Complement(a.diverged);
+    case ClaimQuantity::kNotBroached: return Complement(a.broached);
+  }
+  std::abort();  // every quantity is handled above
 }
 
 Verdict ClaimVerdict(const Proportion& p, double at_least) {
@@ -50,7 +101,7 @@ Verdict ComparisonVerdict(const Proportion& p, double at_least) {
 }
 
 Proportion PairedLower(const std::vector<MemberResult>& members, std::size_t c, std::size_t a,
-                       std::size_t b, const std::string& quantity) {
+                       std::size_t b, Metric quantity) {
   std::size_t k = 0, n = 0;
   for (const auto& m : members) {
     const double va = MetricValue(m.records[c][a], quantity);
@@ -62,7 +113,7 @@ Proportion PairedLower(const std::vector<MemberResult>& members, std::size_t c, 
   return Wilson(k, n);
 }
 
-std::vector<ClaimRow> JudgeClaim(const EnsemblePlan& plan, const std::string& quantity,
+std::vector<ClaimRow> JudgeClaim(const EnsemblePlan& plan, ClaimQuantity quantity,
                                  double at_least, const std::vector<std::string>& designs,
                                  const std::vector<CaseAggregate>& agg) {
   std::vector<ClaimRow> rows;
@@ -76,7 +127,7 @@ std::vector<ClaimRow> JudgeClaim(const EnsemblePlan& plan, const std::string& qu
   return rows;
 }
 
-std::vector<ComparisonRow> JudgeComparison(const EnsemblePlan& plan, const std::string& quantity,
+std::vector<ComparisonRow> JudgeComparison(const EnsemblePlan& plan, Metric quantity,
                                            const std::string& design,
                                            const std::vector<std::string>& against, double at_least,
                                            const std::vector<MemberResult>& members) {

@@ -11,12 +11,23 @@
 // otherwise (or with no member) undecided at this member count. The report
 // (runner/ensemble_job.cc) only words these results and counts their verdicts.
 #include <cstddef>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "pipeline/ensemble/aggregate.h"
 
 namespace smc::ensemble {
+
+// What a claim is the probability of (scenario `claims: quantity:`; one name table,
+// claims.cc): settled | within | not_diverged | not_broached | no_overshoot (approach
+// ensembles: their members' `settled`, which for an approach is reaching the band without
+// overshoot). Claims are worded positively: not_diverged and not_broached are complements.
+enum class ClaimQuantity { kSettled, kWithin, kNotDiverged, kNotBroached, kNoOvershoot };
+const char* ToString(ClaimQuantity q);
+std::optional<ClaimQuantity> ClaimQuantityNamed(std::string_view name);  // nullopt: none
+const std::vector<std::string>& ClaimQuantityNames();                   // table order
 
 enum class Verdict { kHolds, kFails, kUndecided };
 const char* ToString(Verdict v);  // holds | fails | undecided
@@ -38,30 +49,31 @@ struct ComparisonRow {
   Verdict verdict = Verdict::kUndecided;
 };
 
-// The design of `plan` labelled `label` (std::invalid_argument when there is none).
+// The design / case of `plan` labelled `label` (std::invalid_argument when there is none).
 std::size_t DesignIndex(const EnsemblePlan& plan, const std::string& label);
+std::size_t CaseIndex(const EnsemblePlan& plan, const std::string& label);
 
-// P(quantity) of a claim; claims are worded positively, so not_diverged and not_broached
-// are the complements of P(diverged) and P(broached) (std::invalid_argument: unknown name).
-Proportion ClaimProbability(const DesignAggregate& a, const std::string& quantity);
+// P(quantity) of a claim: not_diverged and not_broached are the complements of P(diverged)
+// and P(broached).
+Proportion ClaimProbability(const DesignAggregate& a, ClaimQuantity quantity);
 
 Verdict ClaimVerdict(const Proportion& p, double at_least);       // low >= at_least holds
 Verdict ComparisonVerdict(const Proportion& p, double at_least);  // low > at_least holds
 
 // P(design a's `quantity` < design b's on the same member) in case c, a diverged run losing.
 Proportion PairedLower(const std::vector<MemberResult>& members, std::size_t c, std::size_t a,
-                       std::size_t b, const std::string& quantity);
+                       std::size_t b, Metric quantity);
 
 // One claim (scenario ClaimSpec: P(quantity) >= at_least for each design labelled in
 // `designs`) over every case: rows case by case, the named designs in the plan's order.
 // `agg`: Aggregate(...) of the plan's members, one per case.
-std::vector<ClaimRow> JudgeClaim(const EnsemblePlan& plan, const std::string& quantity,
+std::vector<ClaimRow> JudgeClaim(const EnsemblePlan& plan, ClaimQuantity quantity,
                                  double at_least, const std::vector<std::string>& designs,
                                  const std::vector<CaseAggregate>& agg);
 
 // One comparison (scenario ComparisonSpec: design `design` has the lower `quantity` than each
 // design in `against`) over every case: rows case by case, then in `against` order.
-std::vector<ComparisonRow> JudgeComparison(const EnsemblePlan& plan, const std::string& quantity,
+std::vector<ComparisonRow> JudgeComparison(const EnsemblePlan& plan, Metric quantity,
                                            const std::string& design,
                                            const std::vector<std::string>& against, double at_least,
                                            const std::vector<MemberResult>& members);

@@ -44,10 +44,9 @@ json ProbJson(const Proportion& p) {
           {"wilson95", {p.ci.low, p.ci.high}}};
 }
 
-const MetricAggregate& Metric(const DesignAggregate& d, const std::string& name) {
-  for (const MetricAggregate& m : d.metrics)
-    if (m.name == name) return m;
-  throw std::logic_error("no metric " + name);
+// The aggregate of one metric of a design.
+const MetricAggregate& Metric(const DesignAggregate& d, ensemble::Metric metric) {
+  return ensemble::AggregateOf(d, metric);
 }
 
 // The quantile estimate at probability p (aggregate.h: p = 0.05, 0.5, 0.95).
@@ -136,20 +135,21 @@ MetricAggregate Scaled(MetricAggregate m, double k) {
 // One design's row of a (non-periscope) case table; `broach` and `step` add their columns.
 std::vector<std::string> CaseRow(const ensemble::PreparedEnsemble& e, std::size_t c, std::size_t d,
                                  const DesignAggregate& x, bool broach, bool step) {
-  const MetricAggregate& rms = Metric(x, "rms_about_command_ft");
+  using M = ensemble::Metric;
+  const MetricAggregate& rms = Metric(x, M::kRmsAboutCommandFt);
   std::vector<std::string> row = {
       e.plan.designs[d].label, StatText(e.designs[c][d].nominal_eta_crit, 5), ProbText(x.diverged),
       ProbText(x.settled), ProbText(x.within), MeanText(rms, 3), MedianText(rms, 3),
       BootstrapText(rms.summary.mean, rms.bootstrap.mean, rms.bootstrap.resamples, 3),
       BootstrapText(rms.summary.sd, rms.bootstrap.sd, rms.bootstrap.resamples, 3),
-      StatText(QuantileAt(rms, 0.95).value, 3), MeanText(Metric(x, "steady_error_ft"), 3),
-      MeanText(Metric(x, "saturation_fraction"), 3), MeanText(Metric(x, "rms_plane_rate_rad_s"), 4),
-      MeanText(Metric(x, "eta_crit"), 5)};
+      StatText(QuantileAt(rms, 0.95).value, 3), MeanText(Metric(x, M::kSteadyErrorFt), 3),
+      MeanText(Metric(x, M::kSaturationFraction), 3), MeanText(Metric(x, M::kRmsPlaneRateRadS), 4),
+      MeanText(Metric(x, M::kEtaCrit), 5)};
   if (broach) row.push_back(ProbText(x.broached));
   if (step) {
-    row.push_back(MeanText(Metric(x, "overshoot_ft"), 2));
-    row.push_back(MeanText(Metric(x, "time_to_reach_s"), 1));
-    row.push_back(MeanText(Scaled(Metric(x, "max_abs_pitch_rad"), units::kRadToDeg), 2));
+    row.push_back(MeanText(Metric(x, M::kOvershootFt), 2));
+    row.push_back(MeanText(Metric(x, M::kTimeToReachS), 1));
+    row.push_back(MeanText(Scaled(Metric(x, M::kMaxAbsPitchRad), units::kRadToDeg), 2));
   }
   return row;
 }
@@ -174,7 +174,7 @@ std::string CaseMarkdown(const ensemble::PreparedEnsemble& e, std::size_t c, con
                    SpreadText(plan.cases[c].spread) + ".\n\n";
   // A depth step: some design has overshoot numbers (member_metrics.h: NaN without a step).
   const bool step = std::any_of(a.designs.begin(), a.designs.end(), [](const DesignAggregate& x) {
-    return Metric(x, "overshoot_ft").summary.n > 0;
+    return Metric(x, ensemble::Metric::kOvershootFt).summary.n > 0;
   });
   const bool broach = plan.metrics.broach_depth_ft > -1e299;
   std::vector<std::string> head = {
@@ -200,13 +200,9 @@ std::string QuantileText(const MetricAggregate& m, int decimals, double scale = 
          StatText(scale * QuantileAt(m, 0.95).value, decimals);
 }
 
-// The case table of a periscope ensemble (periscope_members.h): depth keeping in waves, or the
-// approach with the chapter's overshoot and trim.
-std::string PeriscopeCaseMarkdown(const ensemble::PreparedEnsemble& e, std::size_t c,
-                                  const CaseAggregate& a, double required, double band_ft) {
-  const auto& plan = e.plan;
-  const bool approach = plan.periscope->approach;
-  std::string md = "## " + plan.cases[c].label + "\n\nSpread: " + SpreadText(plan.cases[c].spread) + ".\n\n";
+// The columns of a periscope ensemble's case table: the approach with the chapter's
+// overshoot and trim, or depth keeping in waves.
+std::vector<std::string> PeriscopeCaseHead(bool approach, double required, double band_ft) {
   std::vector<std::string> head = {"design", "P(diverged or left the model's range)"};
   if (approach) {
     head.insert(head.end(), {"P(no overshoot)", "overshoot, ft: mean [95 %]", "overshoot q05 / q50 / q95",
@@ -220,36 +216,48 @@ std::string PeriscopeCaseMarkdown(const ensemble::PreparedEnsemble& e, std::size
                              "RMS about mean, ft: mean [95 %]", "max error, ft: mean [95 %]"});
   }
   head.insert(head.end(), {"P(broach)", "saturation fraction", "RMS plane rate, rad/s: mean [95 %]"});
-  report::Table t(head);
-  constexpr double kDeg = units::kRadToDeg;
-  for (std::size_t d = 0; d < plan.designs.size(); ++d) {
-    const DesignAggregate& x = a.designs[d];
-    std::vector<std::string> row = {plan.designs[d].label, ProbText(x.diverged)};
-    if (approach) {
-      row.insert(row.end(), {ProbText(x.settled), MeanText(Metric(x, "overshoot_ft"), 2),
-                             QuantileText(Metric(x, "overshoot_ft"), 2),
-                             MeanText(Scaled(Metric(x, "max_abs_pitch_rad"), kDeg), 2),
-                             QuantileText(Metric(x, "max_abs_pitch_rad"), 2, kDeg),
-                             MeanText(Metric(x, "time_to_reach_s"), 1), MeanText(Metric(x, "steady_error_ft"), 2),
-                             MeanText(Metric(x, "rms_about_mean_ft"), 3)});
-    } else {
-      row.insert(row.end(), {ProbText(x.within), MeanText(Metric(x, "within_fraction"), 3),
-                             MeanText(Metric(x, "rms_about_command_ft"), 3),
-                             MedianText(Metric(x, "rms_about_command_ft"), 3),
-                             MeanText(Metric(x, "rms_about_mean_ft"), 3),
-                             MeanText(Metric(x, "max_abs_error_ft"), 2)});
-    }
-    row.insert(row.end(), {ProbText(x.broached), MeanText(Metric(x, "saturation_fraction"), 3),
-                           MeanText(Metric(x, "rms_plane_rate_rad_s"), 4)});
-    t.Row(row);
-  }
-  md += t.Markdown() + "\n";
-  return md;
+  return head;
 }
 
-// The designs of a periscope ensemble and where each comes from.
-std::string PeriscopeDesignsMarkdown(const ensemble::EnsemblePlan& plan) {
-  const ensemble::PeriscopeSetup& p = *plan.periscope;
+// One design's row of that table.
+std::vector<std::string> PeriscopeCaseRow(const std::string& label, const DesignAggregate& x, bool approach) {
+  using M = ensemble::Metric;
+  constexpr double kDeg = units::kRadToDeg;
+  std::vector<std::string> row = {label, ProbText(x.diverged)};
+  if (approach) {
+    row.insert(row.end(), {ProbText(x.settled), MeanText(Metric(x, M::kOvershootFt), 2),
+                           QuantileText(Metric(x, M::kOvershootFt), 2),
+                           MeanText(Scaled(Metric(x, M::kMaxAbsPitchRad), kDeg), 2),
+                           QuantileText(Metric(x, M::kMaxAbsPitchRad), 2, kDeg),
+                           MeanText(Metric(x, M::kTimeToReachS), 1), MeanText(Metric(x, M::kSteadyErrorFt), 2),
+                           MeanText(Metric(x, M::kRmsAboutMeanFt), 3)});
+  } else {
+    row.insert(row.end(), {ProbText(x.within), MeanText(Metric(x, M::kWithinFraction), 3),
+                           MeanText(Metric(x, M::kRmsAboutCommandFt), 3),
+                           MedianText(Metric(x, M::kRmsAboutCommandFt), 3),
+                           MeanText(Metric(x, M::kRmsAboutMeanFt), 3),
+                           MeanText(Metric(x, M::kMaxAbsErrorFt), 2)});
+  }
+  row.insert(row.end(), {ProbText(x.broached), MeanText(Metric(x, M::kSaturationFraction), 3),
+                         MeanText(Metric(x, M::kRmsPlaneRateRadS), 4)});
+  return row;
+}
+
+// The case table of a periscope ensemble (periscope_members.h).
+std::string PeriscopeCaseMarkdown(const ensemble::PreparedEnsemble& e, std::size_t c,
+                                  const CaseAggregate& a, double required, double band_ft) {
+  const auto& plan = e.plan;
+  const bool approach = plan.periscope->approach;
+  report::Table t(PeriscopeCaseHead(approach, required, band_ft));
+  for (std::size_t d = 0; d < plan.designs.size(); ++d)
+    t.Row(PeriscopeCaseRow(plan.designs[d].label, a.designs[d], approach));
+  return "## " + plan.cases[c].label + "\n\nSpread: " + SpreadText(plan.cases[c].spread) + ".\n\n" +
+         t.Markdown() + "\n";
+}
+
+// The sea of a periscope ensemble's members, and the speed choices declared (stated only
+// when taken; periscope_members.h).
+std::string PeriscopeSeaSentences(const ensemble::PeriscopeSetup& p) {
   const periscope::Case& sea = p.sea;
   std::string md = "Periscope-depth members (pipeline/ensemble/periscope_members.h): sea state " +
                    std::to_string(sea.sea_state) + ", heading " + FormatNumber(sea.heading_deg, 0) +
@@ -261,7 +269,6 @@ std::string PeriscopeDesignsMarkdown(const ensemble::EnsemblePlan& plan) {
                                        "`sea_seed` in members.jsonl), the same for every design and case"
                                      : "every member in the case's own realisation (seed " +
                                            std::to_string(sea.realisation.seed) + ")") + ". ";
-  // The declared speed choices (periscope_members.h), stated only when taken.
   if (p.sea_per_member && p.phases_only)
     md += "Members redraw only the phases: every member keeps the frequencies of the case's "
           "realisation (seed " + std::to_string(sea.realisation.seed) + ") and takes the phases of "
@@ -269,22 +276,31 @@ std::string PeriscopeDesignsMarkdown(const ensemble::EnsemblePlan& plan) {
   if (p.vectorised_loads)
     md += "Wave loads by the vectorised kernels (`wave_loads: vectorised`; within 1e-13 of each "
           "load's scale of the libm sum, a different sample of the same runs, docs/rebuilt.md). ";
-  if (p.approach) {
-    const periscope::ApproachSpec& a = p.approach_spec;
-    md += "Approach (Figures 35-36): commanded depth " + FormatNumber(a.start_depth_ft, 0) + " ft to " +
-          FormatNumber(a.target_depth_ft, 0) + " ft at t = " + FormatNumber(a.step_time_s, 0) +
-          " s, trimmed " + FormatNumber(a.trim.heavy_klb, 0) + " klb heavy and " +
-          FormatNumber(a.trim.shift_aft_klb, 0) + " klb aft at the start depth, runs of " +
-          FormatNumber(a.t_end_s, 0) + " s; mean periscope depth and wave band over " +
-          FormatNumber(a.mean_from_s, 0) + "-" + FormatNumber(a.t_end_s, 0) +
-          " s. Overshoot: the rise above that mean before the window (no overshoot: within the "
-          "wave band); max trim: the largest bow-up pitch from the step until the depth enters the "
-          "band (periscope/approach.h).\n\n";
-  } else {
-    md += "Depth keeping at z_cmd = " + FormatNumber(p.protocol.z_cmd_ft, 0) + " ft from the trimmed start, " +
-          "numbers over " + FormatNumber(p.protocol.settle_s, 0) + "-" + FormatNumber(p.protocol.t_end_s, 0) +
-          " s.\n\n";
-  }
+  return md;
+}
+
+// What the members run: the approach of Figures 35-36, or depth keeping.
+std::string PeriscopeProtocolSentences(const ensemble::PeriscopeSetup& p) {
+  if (!p.approach)
+    return "Depth keeping at z_cmd = " + FormatNumber(p.protocol.z_cmd_ft, 0) + " ft from the trimmed start, " +
+           "numbers over " + FormatNumber(p.protocol.settle_s, 0) + "-" + FormatNumber(p.protocol.t_end_s, 0) +
+           " s.\n\n";
+  const periscope::ApproachSpec& a = p.approach_spec;
+  return "Approach (Figures 35-36): commanded depth " + FormatNumber(a.start_depth_ft, 0) + " ft to " +
+         FormatNumber(a.target_depth_ft, 0) + " ft at t = " + FormatNumber(a.step_time_s, 0) +
+         " s, trimmed " + FormatNumber(a.trim.heavy_klb, 0) + " klb heavy and " +
+         FormatNumber(a.trim.shift_aft_klb, 0) + " klb aft at the start depth, runs of " +
+         FormatNumber(a.t_end_s, 0) + " s; mean periscope depth and wave band over " +
+         FormatNumber(a.mean_from_s, 0) + "-" + FormatNumber(a.t_end_s, 0) +
+         " s. Overshoot: the rise above that mean before the window (no overshoot: within the "
+         "wave band); max trim: the largest bow-up pitch from the step until the depth enters the "
+         "band (periscope/approach.h).\n\n";
+}
+
+// The designs of a periscope ensemble and where each comes from.
+std::string PeriscopeDesignsMarkdown(const ensemble::EnsemblePlan& plan) {
+  const ensemble::PeriscopeSetup& p = *plan.periscope;
+  std::string md = PeriscopeSeaSentences(p) + PeriscopeProtocolSentences(p);
   md += "Each design is designed on the nominal model and integrated on the member's plant; "
         "a run whose pitch reaches " + FormatNumber(p.protocol.envelope_pitch_deg, 0) +
         " deg left the model's range and counts as diverged.\n\n";
@@ -350,9 +366,9 @@ std::string ClaimsMarkdown(const scenario::EnsembleSpec& spec, const Verdicts& r
   std::string md = "## The chapter's claims\n\n";
   for (std::size_t i = 0; i < spec.claims.size(); ++i) {
     const scenario::ClaimSpec& claim = spec.claims[i];
-    md += "> " + claim.text + "\n\nChecked as P(" + claim.quantity + ") >= " +
+    md += "> " + claim.text + "\n\nChecked as P(" + ToString(claim.quantity) + ") >= " +
           FormatNumber(claim.at_least, 2) + " in every case, for each design named.\n\n";
-    report::Table t({"case", "design", "P(" + claim.quantity + ") [Wilson 95 %]", "verdict"});
+    report::Table t({"case", "design", "P(" + std::string(ToString(claim.quantity)) + ") [Wilson 95 %]", "verdict"});
     for (const ensemble::ClaimRow& row : r.claims[i])
       t.Row({row.case_label, row.design_label, ProbText(row.probability),
              ClaimWords(row.verdict, row.probability, claim.at_least, spec.plan.members)});
@@ -369,7 +385,7 @@ json ClaimsJson(const scenario::EnsembleSpec& spec, const Verdicts& r) {
     for (const ensemble::ClaimRow& row : r.claims[i])
       rows.push_back({{"case", row.case_label}, {"design", row.design_label},
                       {"probability", ProbJson(row.probability)}, {"verdict", ToString(row.verdict)}});
-    out.push_back({{"text", claim.text}, {"quantity", claim.quantity},
+    out.push_back({{"text", claim.text}, {"quantity", ToString(claim.quantity)},
                    {"at_least", claim.at_least}, {"rows", rows}});
   }
   return out;
@@ -382,7 +398,7 @@ std::string ComparisonsMarkdown(const scenario::EnsembleSpec& spec,
   std::string md = "## The chapter's comparisons (paired: the same plant and sea for both designs)\n\n";
   for (std::size_t i = 0; i < spec.comparisons.size(); ++i) {
     const scenario::ComparisonSpec& cmp = spec.comparisons[i];
-    md += "> " + cmp.text + "\n\nChecked as P(" + cmp.design + " has the lower " + cmp.quantity +
+    md += "> " + cmp.text + "\n\nChecked as P(" + cmp.design + " has the lower " + ToString(cmp.quantity) +
           " on the same member) > " + FormatNumber(cmp.at_least, 2) +
           " in every case (a diverged run loses).\n\n";
     report::Table t({"case", "against", "P(lower) [Wilson 95 %]", "members compared", "verdict"});
@@ -402,7 +418,7 @@ json ComparisonsJson(const scenario::EnsembleSpec& spec, const Verdicts& r) {
     for (const ensemble::ComparisonRow& row : r.comparisons[i])
       rows.push_back({{"case", row.case_label}, {"against", row.against},
                       {"probability", ProbJson(row.probability)}, {"verdict", ToString(row.verdict)}});
-    out.push_back({{"text", cmp.text}, {"quantity", cmp.quantity}, {"design", cmp.design},
+    out.push_back({{"text", cmp.text}, {"quantity", ToString(cmp.quantity)}, {"design", cmp.design},
                    {"at_least", cmp.at_least}, {"rows", rows}});
   }
   return out;
@@ -414,18 +430,19 @@ json EtaJson(const ControlLaw& law) {
   return a;
 }
 
-// diagram_<label>.svg (and .dot) of each design's loop on the first case's nominal plant, drawn
-// from the same sim::Problem the members run (ensemble::MemberProblem; issue 13).
-void AddDesignDiagrams(JobOutput& out, const ensemble::PreparedEnsemble& e,
+// diagram_<label>.svg (and .dot) of each design's loop on the nominal plant of the case
+// labelled `case_label` (the scenario's diagram_case), drawn from the same sim::Problem the
+// members run (ensemble::MemberProblem; issue 13).
+void AddDesignDiagrams(JobOutput& out, const ensemble::PreparedEnsemble& e, const std::string& case_label,
                        const std::string& report_name) {
-  if (e.plan.cases.empty()) return;
-  const ensemble::MemberPlant nominal = ensemble::NominalPlant(e.plan, e.plan.cases[0]);
+  const std::size_t c = ensemble::CaseIndex(e.plan, case_label);
+  const ensemble::MemberPlant nominal = ensemble::NominalPlant(e.plan, e.plan.cases[c]);
   for (std::size_t d = 0; d < e.plan.designs.size(); ++d) {
-    if (!e.designs[0][d].ok) continue;
+    if (!e.designs[c][d].ok) continue;
     std::string stem = "diagram_" + e.plan.designs[d].label;
     for (char& ch : stem)
       if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-') ch = '_';
-    AddLoopDiagram(out, ensemble::MemberProblem(e.plan, e.designs[0][d], nominal), report_name, stem);
+    AddLoopDiagram(out, ensemble::MemberProblem(e.plan, e.designs[c][d], nominal), report_name, stem);
   }
 }
 
@@ -597,7 +614,7 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
   if (!spec.comparisons.empty()) out.result["ensemble"]["comparisons"] = ComparisonsJson(spec, verdicts);
   out.markdown = md;
   AddSpeedChoices(out, plan);
-  AddDesignDiagrams(out, e, s.name);
+  AddDesignDiagrams(out, e, spec.diagram_case, s.name);
   out.files.Add("table.csv", csv.Csv());
   out.files.Add("members.jsonl", MembersJsonl(members));
   out.summary = std::to_string(plan.members) + " members x " + std::to_string(plan.cases.size()) +

@@ -270,7 +270,7 @@ std::vector<ComparisonSpec> ParseComparisons(YamlMap& root,
               [&](YamlMap& c, size_t) {
                 ComparisonSpec cmp;
                 cmp.text = c.String("text");
-                cmp.quantity = c.Choice("quantity", ensemble::AggregatedMetricNames());
+                cmp.quantity = *ensemble::MetricNamed(c.Choice("quantity", ensemble::AggregatedMetricNames()));
                 cmp.design = c.String("design");
                 CheckLabel(c, "design", cmp.design, designs);
                 cmp.against = c.Strings("against");
@@ -294,13 +294,14 @@ std::vector<ClaimSpec> ParseClaims(YamlMap& root, const std::vector<ensemble::De
               [&](YamlMap& c, size_t) {
                 ClaimSpec claim;
                 claim.text = c.String("text");
-                claim.quantity = c.Choice("quantity", {"settled", "within", "not_diverged",
-                                                       "not_broached", "no_overshoot"});
-                if (claim.quantity == "no_overshoot" && !approach)
+                using ensemble::ClaimQuantity;
+                claim.quantity =
+                    *ensemble::ClaimQuantityNamed(c.Choice("quantity", ensemble::ClaimQuantityNames()));
+                if (claim.quantity == ClaimQuantity::kNoOvershoot && !approach)
                   c.Fail("quantity",
                          "settled, within, not_diverged or not_broached (no_overshoot needs "
                          "periscope.approach)");
-                if (claim.quantity == "settled" && approach)
+                if (claim.quantity == ClaimQuantity::kSettled && approach)
                   c.Fail("quantity",
                          "no_overshoot, within, not_diverged or not_broached for an approach (a "
                          "boat in waves never settles)");
@@ -359,6 +360,9 @@ EnsembleSpec ParseSpec<EnsembleSpec>(const Scenario& s, YamlMap& scenario_root) 
   if (periscope && p.member_critical_gain)
     root.Fail("member_critical_gain", "false in a periscope ensemble (Eq. 179 is a stern-plane gain)");
   p.cases = ParseCases(root, periscope);
+  std::vector<std::string> case_labels;
+  for (const ensemble::PlantCase& c : p.cases) case_labels.push_back(c.label);
+  spec.diagram_case = ChoiceOr(root, "diagram_case", case_labels, case_labels.front());
   p.designs = periscope ? ParseMimoDesigns(root, &spec.periscope.designs) : ParseDesigns(root, s.model);
   const bool approach = periscope && spec.periscope.setup.approach;
   spec.claims = ParseClaims(root, p.designs, approach);

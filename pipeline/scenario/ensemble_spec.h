@@ -6,6 +6,8 @@
 #include <string>
 
 #include "pipeline/common/resource_bounds.h"
+#include "pipeline/ensemble/aggregate.h"
+#include "pipeline/ensemble/claims.h"
 #include "pipeline/ensemble/ensemble.h"
 #include "pipeline/scenario/common_spec.h"
 #include "pipeline/scenario/kind.h"
@@ -18,8 +20,7 @@ namespace smc::scenario {
 // when it lies below, and is undecided at this member count otherwise.
 struct ClaimSpec {
   std::string text;                  // the chapter's words
-  std::string quantity;              // settled | within | not_diverged | not_broached |
-                                     // no_overshoot (approach ensembles: `settled` of their members)
+  ensemble::ClaimQuantity quantity = ensemble::ClaimQuantity::kSettled;  // claims.h
   double at_least = 0.9;
   std::vector<std::string> designs;  // design labels the claim is about
 };
@@ -56,7 +57,7 @@ struct PeriscopeEnsembleSpec {
 // fails when it lies below, and is undecided otherwise.
 struct ComparisonSpec {
   std::string text;
-  std::string quantity;
+  ensemble::Metric quantity = ensemble::Metric::kRmsAboutCommandFt;  // aggregate.h
   std::string design;
   std::vector<std::string> against;
   double at_least = 0.5;
@@ -67,6 +68,9 @@ struct EnsembleSpec {
   ensemble::EnsemblePlan plan;
   double within_required_fraction = 0.95;  // "within +-1 ft" means at least this fraction of time
   std::uint64_t full_size_members = 0;     // the study's intended size (documented command)
+  // `diagram_case`: the case (a `cases` label) on whose nominal plant each design's block
+  // diagram is drawn; the first case when the key is absent (written back into `resolved`).
+  std::string diagram_case;
   std::vector<ClaimSpec> claims;
   RunLimits limits;  // of ensemble.simulation (limit_samples, limit_steps)
   std::vector<ComparisonSpec> comparisons;

@@ -8,6 +8,10 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "pipeline/ensemble/aggregate.h"
 
 #include "tests/support/model_fixture.h"
 
@@ -37,15 +41,45 @@ TEST(EnsembleClaims, NotDivergedIsTheComplementOfDiverged) {
   a.diverged = Wilson(3, 40);
   a.broached = Wilson(1, 40);
   a.settled = Wilson(30, 40);
-  const Proportion p = ClaimProbability(a, "not_diverged");
+  const Proportion p = ClaimProbability(a, ClaimQuantity::kNotDiverged);
   EXPECT_EQ(p.k, 37u);
   EXPECT_EQ(p.n, 40u);
   EXPECT_DOUBLE_EQ(p.estimate, 1.0 - 3.0 / 40.0);
   EXPECT_DOUBLE_EQ(p.ci.low, 1.0 - a.diverged.ci.high);
   EXPECT_DOUBLE_EQ(p.ci.high, 1.0 - a.diverged.ci.low);
-  EXPECT_EQ(ClaimProbability(a, "not_broached").k, 39u);
-  EXPECT_EQ(ClaimProbability(a, "no_overshoot").k, 30u);  // approach: settled of the members
-  EXPECT_THROW(ClaimProbability(a, "diverged"), std::invalid_argument);
+  EXPECT_EQ(ClaimProbability(a, ClaimQuantity::kNotBroached).k, 39u);
+  EXPECT_EQ(ClaimProbability(a, ClaimQuantity::kNoOvershoot).k, 30u);  // approach: settled of the members
+}
+
+TEST(EnsembleClaims, QuantitiesAndMetricsHaveOneNameEach) {
+  // The scenario's names, parsed once into the enums and printed back by the reports.
+  EXPECT_EQ(ClaimQuantityNames(),
+            (std::vector<std::string>{"settled", "within", "not_diverged", "not_broached", "no_overshoot"}));
+  for (const std::string& name : ClaimQuantityNames()) {
+    ASSERT_TRUE(ClaimQuantityNamed(name)) << name;
+    EXPECT_EQ(ToString(*ClaimQuantityNamed(name)), name);
+  }
+  EXPECT_FALSE(ClaimQuantityNamed("diverged"));
+  EXPECT_EQ(AggregatedMetricNames().size(), AggregatedMetrics().size());
+  for (std::size_t i = 0; i < AggregatedMetrics().size(); ++i) {
+    EXPECT_EQ(ToString(AggregatedMetrics()[i]), AggregatedMetricNames()[i]);
+    EXPECT_EQ(MetricNamed(AggregatedMetricNames()[i]), AggregatedMetrics()[i]);
+  }
+  EXPECT_EQ(AggregatedMetricNames().front(), "rms_about_command_ft");
+  EXPECT_EQ(AggregatedMetricNames().back(), "eta_crit");
+  EXPECT_FALSE(MetricNamed("rms"));
+}
+
+TEST(EnsembleClaims, MetricValueReadsTheNamedFieldNaNWhenDiverged) {
+  Record r;
+  r.metrics.overshoot_ft = 1.5;
+  r.metrics.max_abs_pitch_rad = 0.25;
+  r.eta_crit = 0.004;
+  EXPECT_EQ(MetricValue(r, Metric::kOvershootFt), 1.5);
+  EXPECT_EQ(MetricValue(r, Metric::kMaxAbsPitchRad), 0.25);
+  r.metrics.diverged = true;
+  EXPECT_TRUE(std::isnan(MetricValue(r, Metric::kOvershootFt)));
+  EXPECT_EQ(MetricValue(r, Metric::kEtaCrit), 0.004);  // the member's own, diverged or not
 }
 
 // Member results with one case and two designs whose RMS are the given values (NaN: diverged).
@@ -64,10 +98,10 @@ MemberResult Member(double rms_a, double rms_b) {
 TEST(EnsembleClaims, PairedLowerADivergedRunLosesBothDivergedLeftOut) {
   const std::vector<MemberResult> members = {Member(1.0, 2.0), Member(3.0, 2.0), Member(1.0, kNaN),
                                              Member(kNaN, 1.0), Member(kNaN, kNaN), Member(2.0, 2.0)};
-  const Proportion p = PairedLower(members, 0, 0, 1, "rms_about_command_ft");
+  const Proportion p = PairedLower(members, 0, 0, 1, Metric::kRmsAboutCommandFt);
   EXPECT_EQ(p.n, 5u);  // the member where both diverged is left out
   EXPECT_EQ(p.k, 2u);  // lower in member 0, and member 2 where b diverged; a tie is not lower
-  const Proportion q = PairedLower(members, 0, 1, 0, "rms_about_command_ft");
+  const Proportion q = PairedLower(members, 0, 1, 0, Metric::kRmsAboutCommandFt);
   EXPECT_EQ(q.k, 2u);  // members 1 and 3
 }
 
@@ -90,7 +124,7 @@ TEST(EnsembleClaims, ClaimRowsAreTheNamedDesignsInEveryCase) {
   for (auto& c : agg)
     for (auto& d : c.designs) d.settled = Wilson(0, 100);  // fails everywhere ...
   agg[1].designs[2].settled = Wilson(100, 100);            // ... but integral in "moment"
-  const std::vector<ClaimRow> rows = JudgeClaim(Plan(), "settled", 0.9, {"integral", "basic"}, agg);
+  const std::vector<ClaimRow> rows = JudgeClaim(Plan(), ClaimQuantity::kSettled, 0.9, {"integral", "basic"}, agg);
   ASSERT_EQ(rows.size(), 4u);  // 2 cases x the 2 named designs, in the plan's order
   EXPECT_EQ(rows[0].case_label, "force");
   EXPECT_EQ(rows[0].design_label, "basic");
@@ -121,7 +155,7 @@ TEST(EnsembleClaims, ComparisonsFindTheirDesignsByLabel) {
     }
     members.push_back(m);
   }
-  const std::string rms = "rms_about_command_ft";
+  const Metric rms = Metric::kRmsAboutCommandFt;
   const std::vector<ComparisonRow> rows = JudgeComparison(plan, rms, "integral", {"linear", "basic"}, 0.5, members);
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].against, "linear");

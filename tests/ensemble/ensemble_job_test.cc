@@ -96,6 +96,41 @@ TEST(EnsembleJob, ReportFromMembers) {
   EXPECT_THROW(runner::AssembleEnsembleReport(s, spec, e, ms), std::invalid_argument);
 }
 
+// The design diagrams are drawn on the nominal plant of the case named by diagram_case (the
+// first case by default, written into resolved), never picked by position.
+TEST(EnsembleJob, DiagramsShowTheNamedCase) {
+  std::string yaml = ReducedEnsembleYaml(2);
+  const std::string moment = "    - label: nominal\n      disturbance: {F_d: 0.0, M_d: 0.001}";
+  ASSERT_NE(yaml.find(moment), std::string::npos);
+  yaml.replace(yaml.find(moment), moment.size(), "    - label: nominal\n      disturbance: {F_d: 0.05, M_d: 0.0}");
+  auto dot_of = [](const scenario::Scenario& s) {
+    const scenario::EnsembleSpec spec = s.Spec<scenario::EnsembleSpec>();
+    const PreparedEnsemble e = PrepareEnsemble(spec.plan);
+    const runner::JobOutput out = runner::AssembleEnsembleReport(s, spec, e, RunMembers(e, 0, 2, 1));
+    for (const auto& [name, content] : out.files.files())
+      if (name == "diagram_basic.dot") return content;
+    ADD_FAILURE() << "no diagram_basic.dot";
+    return std::string();
+  };
+  const scenario::Scenario first = Load("diagram_first", yaml);
+  EXPECT_EQ(first.Spec<scenario::EnsembleSpec>().diagram_case, "spread");
+  EXPECT_EQ(first.resolved()["ensemble"]["diagram_case"], "spread");
+  EXPECT_NE(dot_of(first).find("M_d = 0.001 rad/s²"), std::string::npos);
+  const std::string designs = "  designs:\n";
+  std::string named = yaml;
+  named.insert(named.find(designs), "  diagram_case: nominal\n");
+  const std::string dot = dot_of(Load("diagram_named", named));
+  EXPECT_NE(dot.find("F_d = 0.05 ft/s², M_d = 0 rad/s²"), std::string::npos) << dot;
+  std::string unknown = yaml;
+  unknown.insert(unknown.find(designs), "  diagram_case: beam\n");
+  try {
+    Load("diagram_unknown", unknown);
+    ADD_FAILURE() << "an unknown diagram_case was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("diagram_case"), std::string::npos) << e.what();
+  }
+}
+
 // Bootstrap intervals (issue 10, item 3) beside the exact quantile intervals: in result.json,
 // table.csv and table.md; the RMS's bootstrap interval of the mean brackets its mean.
 TEST(EnsembleJob, ReportCarriesBootstrapIntervals) {
