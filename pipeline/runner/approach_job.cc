@@ -271,6 +271,20 @@ std::string SetupProse(const scenario::Scenario& s, const scenario::ApproachScen
   return md.str();
 }
 
+std::string ApproachTitle(int figure) {
+  return figure == 35 ? "Figure 35, path of the approach to periscope depth"
+                      : "Figure 36, state parameters of the approach to periscope depth";
+}
+
+// The report's one-line summary: the run's numbers beside the printed ones, the verdicts.
+std::string ApproachSummary(const std::string& fig, const periscope::ApproachResult& r,
+                            const scenario::ApproachClaims& claim, const compare::ApproachVerdicts& checks) {
+  return fig + ": mean depth at PD " + FormatNumber(r.mean_depth_ft, 2) + " ft (printed " +
+         FormatNumber(claim.mean_depth_ft, 2) + "), max trim " + FormatNumber(r.max_theta_deg, 1) +
+         " deg (about " + FormatNumber(claim.max_trim_deg, 0) + "), overshoot " +
+         (r.no_overshoot ? "none" : "yes") + "; " + std::to_string(checks.agree) + "/4 observations agree";
+}
+
 }  // namespace
 
 JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScenario& spec,
@@ -286,9 +300,7 @@ JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScena
   sea.spec.scales = cal.scales;
   const periscope::ApproachSpec& a = spec.approach;
   const periscope::ApproachResult r = periscope::RunApproach(s.model, sea, spec.design, a);
-  out.title = s.name + ": " +
-              (spec.figure == 35 ? "Figure 35, path of the approach to periscope depth"
-                                 : "Figure 36, state parameters of the approach to periscope depth");
+  out.title = s.name + ": " + ApproachTitle(spec.figure);
   if (!r.ok) {
     out.solver_failures = true;
     out.result["approach"] = {{"ok", false}, {"message", r.message}};
@@ -311,10 +323,7 @@ JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScena
   out.markdown = "![](" + fig + ".png)\n\n" + "## Checks against the chapter\n\n" +
                  ChecksTable(r, a, claim, checks).Markdown() + "\n" + spread_md + SetupProse(s, spec, sea, cal, r, fig);
   AddLoopDiagram(out, periscope::BuildApproach(s.model, sea, spec.design, a).problem, s.name);
-  out.summary = fig + ": mean depth at PD " + FormatNumber(r.mean_depth_ft, 2) +
-                " ft (printed " + FormatNumber(claim.mean_depth_ft, 2) + "), max trim " + FormatNumber(r.max_theta_deg, 1) +
-                " deg (about " + FormatNumber(claim.max_trim_deg, 0) + "), overshoot " + (r.no_overshoot ? "none" : "yes") + "; " +
-                std::to_string(checks.agree) + "/4 observations agree";
+  out.summary = ApproachSummary(fig, r, claim, checks);
   return out;
 }
 

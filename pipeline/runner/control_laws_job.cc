@@ -30,45 +30,49 @@ std::vector<std::vector<Printed>> Transpose(const std::vector<std::vector<Printe
   return t;
 }
 
-PrintedLaw LoadPrinted(const compare::Reference& ref, const std::string& key, int m) {
+using PrintedMatrix = std::vector<std::vector<Printed>>;
+
+// One printed row as a 1 x n matrix.
+PrintedMatrix RowMatrix(const YAML::Node& row) {
+  std::vector<Printed> r;
+  for (const auto& c : row) r.push_back(compare::Reference::Parse(c));
+  return {r};
+}
+
+// control_laws.NAME: S^T (or its one row S), K (a matrix or one row), and Ks when printed.
+PrintedLaw LoadPrintedLaw(const compare::Reference& ref, const std::string& key) {
   PrintedLaw p;
-  if (key.rfind("control_laws.", 0) == 0) {
-    if (ref.Has(key + ".S_T")) {
-      p.S_T = ref.Matrix(key + ".S_T");
-    } else {
-      std::vector<Printed> row;
-      for (const auto& c : ref.At(key + ".S")) row.push_back(compare::Reference::Parse(c));
-      p.S_T = {row};
-    }
-    const YAML::Node K = ref.At(key + ".K");
-    if (K[0].IsSequence()) {
-      p.K = ref.Matrix(key + ".K");
-    } else {
-      std::vector<Printed> row;
-      for (const auto& c : K) row.push_back(compare::Reference::Parse(c));
-      p.K = {row};
-    }
-    if (ref.Has(key + ".Ks") && ref.At(key + ".Ks").IsSequence()) p.Ks = ref.Matrix(key + ".Ks");
-    return p;
-  }
-  // tableNN.STAGE.CASE: S_lower rows (states below the first m) x surfaces, K_T states x controls.
+  p.S_T = ref.Has(key + ".S_T") ? ref.Matrix(key + ".S_T") : RowMatrix(ref.At(key + ".S"));
+  const YAML::Node K = ref.At(key + ".K");
+  p.K = K[0].IsSequence() ? ref.Matrix(key + ".K") : RowMatrix(K);
+  if (ref.Has(key + ".Ks") && ref.At(key + ".Ks").IsSequence()) p.Ks = ref.Matrix(key + ".Ks");
+  return p;
+}
+
+// tableNN.STAGE.CASE: S_lower rows (states below the first m) x surfaces, K_T states x
+// controls; S^T is [I_m, S_lower^T].
+PrintedLaw LoadPrintedTableLaw(const compare::Reference& ref, const std::string& key, int m) {
   const auto dot = key.rfind('.');
   const std::string stage = key.substr(0, dot), kase = key.substr(dot + 1);
   const auto lower = ref.Matrix(stage + ".S_lower." + kase);
-  std::vector<std::vector<Printed>> S_T(m);
+  PrintedLaw p;
+  p.S_T.resize(m);
   for (int j = 0; j < m; ++j) {
     for (int i = 0; i < m; ++i) {
       Printed e;
       e.present = true;
       e.value = i == j ? 1.0 : 0.0;
       e.text = i == j ? "1" : "0";
-      S_T[j].push_back(e);
+      p.S_T[j].push_back(e);
     }
-    for (const auto& row : lower) S_T[j].push_back(row[j]);
+    for (const auto& row : lower) p.S_T[j].push_back(row[j]);
   }
-  p.S_T = S_T;
   p.K = Transpose(ref.Matrix(stage + ".K_T." + kase));
   return p;
+}
+
+PrintedLaw LoadPrinted(const compare::Reference& ref, const std::string& key, int m) {
+  return key.rfind("control_laws.", 0) == 0 ? LoadPrintedLaw(ref, key) : LoadPrintedTableLaw(ref, key, m);
 }
 
 std::string Scientific(double v) {

@@ -567,17 +567,24 @@ nlohmann::json CaseJson(const scenario::OptimisationScenario& o, const periscope
                       {"everything_else", "prediction"}}}};
 }
 
-// The table's opening prose: scheme, objective, protocols, labels, rebuilt parts.
+// The search: scheme, objective, constraint, optimiser, scaled variables.
+std::string SearchParagraph(const scenario::OptimisationScenario& o) {
+  std::ostringstream p;
+  p << "Scheme `" << periscope::ToString(o.scheme) << "`; objective: " << ObjectiveWords(o.setup.objective)
+    << "; constraint max Re(eig(A22 - A21 S2^T)) < E = " << o.setup.max_real_eigenvalue
+    << "; " << OptimiserWords(o.setup) << ", at most " << o.setup.options.max_evaluations
+    << " evaluations, initial trust radius " << o.setup.options.initial_step_scaled
+    << " in scaled variables, xtol " << o.setup.options.xtol_rel_scaled
+    << ". Scaled variables (optimise_design.h): S theta row 0.25 max(|x0|, 0.05), z row 0.25 max(|x0|, 0.01), "
+       "zI row 0.25 max(|x0|, 0.001), eta 0.01, H and F 1 klb, w_co 0.05 rad/s.\n\n";
+  return p.str();
+}
+
+// The table's opening prose: the search, then protocols, labels, rebuilt parts.
 std::string HeadMarkdown(const scenario::Scenario& s, const scenario::OptimisationScenario& o,
                          bool all_better) {
   std::ostringstream head;
-  head << "Scheme `" << periscope::ToString(o.scheme) << "`; objective: " << ObjectiveWords(o.setup.objective)
-       << "; constraint max Re(eig(A22 - A21 S2^T)) < E = " << o.setup.max_real_eigenvalue
-       << "; " << OptimiserWords(o.setup) << ", at most " << o.setup.options.max_evaluations
-       << " evaluations, initial trust radius " << o.setup.options.initial_step_scaled
-       << " in scaled variables, xtol " << o.setup.options.xtol_rel_scaled
-       << ". Scaled variables (optimise_design.h): S theta row 0.25 max(|x0|, 0.05), z row 0.25 max(|x0|, 0.01), "
-          "zI row 0.25 max(|x0|, 0.001), eta 0.01, H and F 1 klb, w_co 0.05 rad/s.\n\n"
+  head << SearchParagraph(o)
        << "- Search protocol: " << ProtocolWords(o.setup.search) << ".\n"
        << "- Every evaluation of each search (index, seed of its realisation, design, RMS, mean depth, "
           "feasibility, status; the best feasible one seen marked) is in `evaluations.csv`.\n"
@@ -617,6 +624,21 @@ std::string SchemeWords(Scheme scheme) {
                                              : "sliding mode with integral control";
 }
 
+// One case's part of the summary line: RMS initial -> optimised, beside the published pair.
+std::string CaseSummary(const std::string& case_name, const periscope::OptimisedDesign& od,
+                        const Published& pi, const Published& po) {
+  return case_name + " RMS " + FormatNumber(od.initial_metrics.rms_error_ft, 2) + " -> " +
+         FormatNumber(od.optimised_metrics.rms_error_ft, 3) + " ft (published " +
+         pi.Num("rms_error_ft") + " -> " + po.Num("rms_error_ft") + ")";
+}
+
+nlohmann::json OptimisationJson(const scenario::OptimisationScenario& o, nlohmann::json cases) {
+  return {{"table", o.table}, {"scheme", periscope::ToString(o.scheme)},
+          {"objective", periscope::ToString(o.setup.objective)},
+          {"max_real_eigenvalue_below", o.setup.max_real_eigenvalue},
+          {"cases", std::move(cases)}};
+}
+
 JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScenario& o,
                    periscope::Session& session) {
   JobOutput out;
@@ -646,18 +668,13 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
     if (r.replicates) replicates_csv += ReplicatesCsvRows(o.table, *r.replicates);
     cases.push_back(CaseJson(o, o.sea.cases[i], r, spread_json, replicate_json));
     trace_csv += TraceCsvRows(c, 0, od, opt::ToString(o.setup.options.algorithm));
-    summary += (summary.empty() ? "" : "; ") + c + " RMS " + FormatNumber(od.initial_metrics.rms_error_ft, 2) +
-               " -> " + FormatNumber(od.optimised_metrics.rms_error_ft, 3) + " ft (published " +
-               pi.Num("rms_error_ft") + " -> " + po.Num("rms_error_ft") + ")";
+    summary += (summary.empty() ? "" : "; ") + CaseSummary(c, od, pi, po);
   }
   out.title = s.name + ": Table " + std::to_string(o.table) + ", optimised " + SchemeWords(o.scheme);
   out.markdown = HeadMarkdown(s, o, all_better) + md.str();
   out.files.Add("evaluations.csv", trace_csv);
   if (o.replicates.replicates > 0) out.files.Add("replicates.csv", replicates_csv);
-  out.result["optimisation"] = {{"table", o.table}, {"scheme", periscope::ToString(o.scheme)},
-                                {"objective", periscope::ToString(o.setup.objective)},
-                                {"max_real_eigenvalue_below", o.setup.max_real_eigenvalue},
-                                {"cases", cases}};
+  out.result["optimisation"] = OptimisationJson(o, std::move(cases));
   out.summary = summary;
   return out;
 }
@@ -694,6 +711,22 @@ const CaseRun& RunOfCase(const std::vector<CaseRun>& runs, const std::string& ca
   throw std::logic_error("optimisation: no run of case " + case_name);
 }
 
+// The figure's prose: which design, at which protocol, and its numbers over the window.
+std::string OptimisedFigureMarkdown(const scenario::OptimisationScenario& o, const std::string& fig,
+                                    const periscope::ErrorMetrics& m, const periscope::OptimisedDesign& od) {
+  std::ostringstream md;
+  md << "![](" << fig << ".png)\n\n"
+     << "The optimised design of `" << o.source_file << "` in case " << o.figure_case
+     << " (computed once per process and shared with that table), run at the reporting protocol: "
+     << ProtocolWords(o.setup.reporting) << ". Over the window: mean depth " << FormatNumber(m.mean_depth_ft, 2)
+     << " ft, RMS error " << FormatNumber(m.rms_error_ft, 3) << " ft, max error "
+     << FormatNumber(m.max_error_ft, 2) << " ft (" << ObjectiveWords(o.setup.objective)
+     << "; predictions). Optimiser " << od.optimiser.status << ", " << od.optimiser.evaluations
+     << " evaluations. Data in " << fig << ".csv (theta in deg, q rad/s, planes rad). Waves: the rebuilt "
+        "model (Chapter III not in the seed), calibrated on the Table 15 initial design.\n";
+  return md.str();
+}
+
 JobOutput FigureJob(const scenario::Scenario& s, const scenario::OptimisationScenario& o,
                     periscope::Session& session) {
   JobOutput out;
@@ -722,17 +755,7 @@ JobOutput FigureJob(const scenario::Scenario& s, const scenario::OptimisationSce
   out.files.Add(fig + ".csv", PeriscopeSamplesCsv(smp, false));
   out.figures = {fig + ".png"};
   const periscope::ErrorMetrics m = periscope::Score(e, o.setup.objective);
-  std::ostringstream md;
-  md << "![](" << fig << ".png)\n\n"
-     << "The optimised design of `" << o.source_file << "` in case " << o.figure_case
-     << " (computed once per process and shared with that table), run at the reporting protocol: "
-     << ProtocolWords(o.setup.reporting) << ". Over the window: mean depth " << FormatNumber(m.mean_depth_ft, 2)
-     << " ft, RMS error " << FormatNumber(m.rms_error_ft, 3) << " ft, max error "
-     << FormatNumber(m.max_error_ft, 2) << " ft (" << ObjectiveWords(o.setup.objective)
-     << "; predictions). Optimiser " << od.optimiser.status << ", " << od.optimiser.evaluations
-     << " evaluations. Data in " << fig << ".csv (theta in deg, q rad/s, planes rad). Waves: the rebuilt "
-        "model (Chapter III not in the seed), calibrated on the Table 15 initial design.\n";
-  out.markdown = md.str();
+  out.markdown = OptimisedFigureMarkdown(o, fig, m, od);
   AddLoopDiagram(out, periscope::BuildScheme(s.model, run.opt.sea, od.optimised, o.setup.reporting).problem, s.name);
   out.summary = fig + ": " + o.figure_case + " RMS " + FormatNumber(m.rms_error_ft, 3) + " ft, mean " +
                 FormatNumber(m.mean_depth_ft, 2) + " ft (" + od.optimiser.status + ")";
