@@ -51,12 +51,14 @@ set(SMC_TEST_OPTIMISATION -O1 CACHE STRING "Optimisation flag of the test progra
 # item 6). The stages that compute keep -O3. Empty: compiled like the stages.
 set(SMC_REPORT_OPTIMISATION -O1 CACHE STRING "Optimisation flag of the scenario and report code (Release)")
 
-# SMC_UNITY: unity builds (CMake's UNITY_BUILD) of the test programs and of the scenario and
-# report code (smc_scenario, smc_runner): up to SMC_UNITY_BATCH sources are compiled as one
-# translation unit, so GoogleTest, Eigen, JSON and YAML are parsed, and their inline functions
-# compiled, once per batch instead of once per file (issue 9, item 6). The stages that compute
-# are compiled file by file as before. OFF: every source is its own translation unit.
-option(SMC_UNITY "Unity builds of the test programs and the scenario and report code" ON)
+# SMC_UNITY: unity builds (CMake's UNITY_BUILD): up to SMC_UNITY_BATCH sources are compiled as
+# one translation unit, so GoogleTest, Eigen, JSON and YAML are parsed, and their inline
+# functions compiled, once per batch instead of once per file (issue 9, item 6). For the test
+# programs (smc_add_test), smc_scenario, smc_runner (in named groups), smc_common, smc_compare,
+# smc_diff, smc_ensemble and smc_periscope (batches of 5); the stages whose time is one heavy
+# source each (design, steady_state, simulate, waves) stay file by file, so that touching one
+# of their sources recompiles that source only. OFF: every source is its own translation unit.
+option(SMC_UNITY "Unity builds of the test programs, the scenario and report code and the light stages" ON)
 set(SMC_UNITY_BATCH 8 CACHE STRING "Sources per unity translation unit (SMC_UNITY)")
 # smc_unity(target [batch]): a unity build of `target` when SMC_UNITY.
 function(smc_unity target)

@@ -1,3 +1,7 @@
 add_library(smc_common input_error.cc strict_yaml.cc yaml_limits.cc resource_bounds.cc progress.cc
             dense_decompositions.cc)
 target_link_libraries(smc_common PUBLIC yaml-cpp Eigen3::Eigen)
+# The small sources as one unity translation unit (SMC_UNITY); the explicit instantiations of
+# the dense decompositions stay alone (their own 15 s, the longest compile of the stage).
+smc_unity(smc_common)
+set_source_files_properties(dense_decompositions.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -11,3 +11,5 @@ add_library(smc_mpi MODULE mpi_plugin.cc)
 target_link_libraries(smc_mpi PRIVATE MPI::MPI_C)
 target_compile_definitions(smc_ensemble PRIVATE SMC_MPI_PLUGIN="$<TARGET_FILE:smc_mpi>")
 add_dependencies(smc_ensemble smc_mpi)
+# Unity batches of 5 sources (SMC_UNITY): a touched source recompiles its batch only.
+smc_unity(smc_ensemble 5)

@@ -5,12 +5,11 @@
 #include <limits>
 #include <stdexcept>
 
+#include "pipeline/common/not_a_number.h"
 #include "pipeline/ensemble/member_stream.h"
 
 namespace smc::ensemble {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Type-7 quantile of sorted values (n >= 1).
 double SortedQuantile(const std::vector<double>& sorted, double p) {

@@ -6,14 +6,13 @@
 #include <mutex>
 #include <numbers>
 
+#include "pipeline/common/not_a_number.h"
 #include "pipeline/common/parallel_map.h"
 #include "pipeline/common/units.h"
 #include "pipeline/steady_state/steady_state.h"
 
 namespace smc::ensemble {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 bool OneSternSlidingMode(const ControlLaw& law) {
   return law.family == LawFamily::kSlidingMode && law.controls() == 1 &&

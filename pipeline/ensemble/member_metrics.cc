@@ -4,10 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include "pipeline/common/not_a_number.h"
+
 namespace smc::ensemble {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void SetAllNaN(MemberMetrics& m) {
   for (double* v : {&m.rms_about_command_ft, &m.rms_about_mean_ft, &m.mean_error_ft,

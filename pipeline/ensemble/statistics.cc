@@ -4,10 +4,11 @@
 #include <cmath>
 #include <limits>
 
+#include "pipeline/common/not_a_number.h"
+
 namespace smc::ensemble {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::vector<double> Finite(const std::vector<double>& values) {

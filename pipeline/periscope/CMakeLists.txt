@@ -4,3 +4,5 @@ add_library(smc_periscope trim_wave_disturbance.cc periscope_case.cc evaluate.cc
 target_link_libraries(smc_periscope PUBLIC smc_simulate smc_waves smc_design smc_models smc_optimise
                       Eigen3::Eigen)
 
+# Unity batches of 5 sources (SMC_UNITY): a touched source recompiles its batch only.
+smc_unity(smc_periscope 5)

@@ -8,12 +8,11 @@
 #include <memory>
 #include <stdexcept>
 
+#include "pipeline/common/not_a_number.h"
 #include "pipeline/common/number_text.h"
 
 namespace smc::periscope {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 
 }  // namespace

@@ -5,14 +5,13 @@
 #include <cstdio>
 #include <limits>
 
+#include "pipeline/common/not_a_number.h"
+#include "pipeline/common/number_text.h"
 #include "pipeline/common/parallel_map.h"
 #include "pipeline/periscope/session.h"
-#include "pipeline/common/number_text.h"
 
 namespace smc::periscope {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double ScaledDistance(const std::vector<opt::Variable>& vars, const std::vector<double>& x) {
   double d = 0.0;

@@ -10,3 +10,19 @@ set_target_properties(smc_repro PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINA
 # Read once per run, not timed: SMC_REPORT_OPTIMISATION (top-level CMakeLists.txt).
 target_compile_options(smc_runner PRIVATE $<$<CONFIG:Release>:${SMC_REPORT_OPTIMISATION}>)
 target_compile_options(smc_repro PRIVATE $<$<CONFIG:Release>:${SMC_REPORT_OPTIMISATION}>)
+# Unity build (SMC_UNITY) in named groups of job files whose file-local helpers do not clash
+# (several jobs have their own Row, Cell, DesignJson, CaseJson...): a source in no group is
+# compiled alone. A new job file may join a group whose files define none of its names.
+if(SMC_UNITY)
+  set_target_properties(smc_runner PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  foreach(group IN ITEMS
+      "summary_job.cc approach_job.cc control_laws_job.cc ensemble_figures_job.cc"
+      "steady_state_job.cc optimisation_job.cc ensemble_shard_job.cc diagram_job.cc"
+      "ensemble_job.cc simulation_job.cc replicate_shard_job.cc job.cc"
+      "gain_audit_job.cc periscope_ensemble_job.cc cli_outcome.cc")
+    string(REPLACE " " ";" files "${group}")
+    list(GET files 0 first)
+    string(REPLACE ".cc" "" name "${first}")
+    set_source_files_properties(${files} PROPERTIES UNITY_GROUP ${name})
+  endforeach()
+endif()
