@@ -8,9 +8,10 @@
 namespace smc::compare {
 namespace {
 
-int IndexOf(const std::vector<std::string>& cases, const std::string& name) {
+// The case in sea state `sea_state` and heading `heading`, -1 when none.
+int IndexOf(const std::vector<SeaCase>& cases, int sea_state, Heading heading) {
   for (std::size_t c = 0; c < cases.size(); ++c)
-    if (cases[c] == name) return static_cast<int>(c);
+    if (cases[c].sea_state == sea_state && cases[c].heading == heading) return static_cast<int>(c);
   return -1;
 }
 
@@ -26,21 +27,22 @@ void FullStateBelowSlidingMode(const Table18Results& r, std::vector<Claim>& out)
   for (std::size_t c = 0; c < r.cases.size(); ++c)
     for (const VariantRows& v : r.variants) {
       const SchemeResult &f = v.full_state[c], &m = v.sliding_mode[c];
-      out.push_back({"full state below sliding mode (" + v.name + ")", r.cases[c],
+      out.push_back({"full state below sliding mode (" + v.name + ")", r.cases[c].name,
                      Below(f.published_rms_ft, m.published_rms_ft), Below(f.rms_ft, m.rms_ft),
                      Below(f.realisations_rms_ft, m.realisations_rms_ft), true});
     }
 }
 
-void SeasHarder(const std::vector<std::string>& cases, const std::string& label,
+void SeasHarder(const std::vector<SeaCase>& cases, const std::string& label,
                 const std::vector<SchemeResult>& row, std::vector<Claim>& out) {
-  for (const std::string ss : {"ss3", "ss4"}) {
-    const int h = IndexOf(cases, ss + "_head"), b = IndexOf(cases, ss + "_beam");
-    if (h >= 0 && b >= 0) out.push_back(RowBelow("beam seas harder than head (" + label + ")", ss, row, h, b));
+  for (const int ss : {3, 4}) {
+    const int h = IndexOf(cases, ss, Heading::kHead), b = IndexOf(cases, ss, Heading::kBeam);
+    if (h >= 0 && b >= 0)
+      out.push_back(RowBelow("beam seas harder than head (" + label + ")", "ss" + std::to_string(ss), row, h, b));
   }
-  for (const std::string hd : {"head", "beam"}) {
-    const int a = IndexOf(cases, "ss3_" + hd), b = IndexOf(cases, "ss4_" + hd);
-    if (a >= 0 && b >= 0) out.push_back(RowBelow("sea state 4 harder than 3 (" + label + ")", hd, row, a, b));
+  for (const Heading hd : {Heading::kHead, Heading::kBeam}) {
+    const int a = IndexOf(cases, 3, hd), b = IndexOf(cases, 4, hd);
+    if (a >= 0 && b >= 0) out.push_back(RowBelow("sea state 4 harder than 3 (" + label + ")", ToString(hd), row, a, b));
   }
 }
 
@@ -64,12 +66,14 @@ void MeanDepthRemoved(const Table18Results& r, const VariantRows& v, std::vector
     const SchemeResult& s = v.sliding_mode[c];
     out.push_back({"mean depth error removed, abs(mean - command) <= " + FormatNumber(tol, 2) +
                        " ft (" + v.sliding_mode_label + ")",
-                   r.cases[c], removed(s.published_mean_depth_ft), removed(s.mean_depth_ft),
+                   r.cases[c].name, removed(s.published_mean_depth_ft), removed(s.mean_depth_ft),
                    removed(s.realisations_mean_depth_ft), true});
   }
 }
 
 }  // namespace
+
+const char* ToString(Heading heading) { return heading == Heading::kHead ? "head" : "beam"; }
 
 std::vector<Claim> Table18Claims(const Table18Results& r) {
   std::vector<Claim> out;
@@ -80,12 +84,12 @@ std::vector<Claim> Table18Claims(const Table18Results& r) {
   }
   for (const VariantRows& v : r.variants)
     for (std::size_t c = 0; c < r.cases.size(); ++c)
-      out.push_back(Lowers(v.sliding_mode_label, r.cases[c], v.sliding_mode[c]));
+      out.push_back(Lowers(v.sliding_mode_label, r.cases[c].name, v.sliding_mode[c]));
   // The full-state rows print no initial RMS: whether their optimisation helped is only a
   // check of the pipeline itself.
   for (const VariantRows& v : r.variants)
     for (std::size_t c = 0; c < r.cases.size(); ++c) {
-      Claim self = Lowers(v.full_state_label + ", rebuilt", r.cases[c], v.full_state[c]);
+      Claim self = Lowers(v.full_state_label + ", rebuilt", r.cases[c].name, v.full_state[c]);
       self.thesis.reset();
       self.over_realisations.reset();
       self.counted = false;

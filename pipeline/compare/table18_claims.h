@@ -6,7 +6,7 @@
 //   1. per case, per law variant: the full-state row's RMS is below the sliding mode row's;
 //   2. per row: beam seas harder than head (RMS(ssN_head) < RMS(ssN_beam), N = 3, 4) and
 //      sea state 4 harder than 3 (RMS(ss3_h) < RMS(ss4_h), h = head, beam), where those
-//      cases are present;
+//      cases are present (found by sea state and heading, SeaCase);
 //   3. per sliding mode row and case: optimisation lowers the RMS (Tables 15-17 print the
 //      initial and the optimised RMS); over realisations, the mean of the paired ratio
 //      RMS(optimised) / RMS(initial) is below 1;
@@ -48,8 +48,19 @@ struct VariantRows {
   std::vector<SchemeResult> full_state, sliding_mode;  // one per case, in case order
 };
 
+// A sea case as the claims read it: its name (the claims' `where` for a claim in one case),
+// and its sea state and heading, which the claims across cases dispatch on (never the name).
+enum class Heading { kHead, kBeam };
+const char* ToString(Heading heading);  // head | beam
+
+struct SeaCase {
+  std::string name;                // e.g. ss3_head
+  int sea_state = 3;
+  std::optional<Heading> heading;  // none: neither head nor beam seas (no claim across headings)
+};
+
 struct Table18Results {
-  std::vector<std::string> cases;     // case names, e.g. ss3_head
+  std::vector<SeaCase> cases;         // in case order
   std::vector<VariantRows> variants;  // in printed order
   double mean_depth_tolerance_ft = 0.0;
 };

@@ -16,14 +16,17 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "pipeline/common/input_error.h"
 #include "pipeline/compare/claims.h"
 #include "pipeline/compare/table18_claims.h"
+#include "pipeline/periscope/periscope_case.h"
 #include "pipeline/report/markdown.h"
 
 namespace smc::runner {
@@ -88,15 +91,26 @@ inline compare::SchemeResult SchemeOf(const nlohmann::json& cell) {
 }
 }  // namespace calibration_study_detail
 
+// A case as the Table 18 claims read it: its name, sea state and heading (head or beam seas).
+inline compare::SeaCase ClaimSeaCase(const periscope::Case& c) {
+  std::optional<compare::Heading> heading;
+  if (c.heading_deg == waves::kHeadSeasDeg) heading = compare::Heading::kHead;
+  if (c.heading_deg == waves::kBeamSeasDeg) heading = compare::Heading::kBeam;
+  return {c.name, c.sea_state, heading};
+}
+
 // The inputs of the claims from a Table 18 result.json (`comparison.rows`): the published and
-// reproduced RMS of every row in every case (throws nlohmann::json exceptions when not of that form).
+// reproduced RMS of every row in every case, the cases by their names (periscope::CaseByName).
+// Throws nlohmann::json exceptions when not of that form, std::invalid_argument for a case
+// that is not one of the chapter's.
 inline compare::Table18Results ClaimInputsFromResult(const nlohmann::json& result) {
   using calibration_study_detail::SchemeOf;
   const nlohmann::json& rows = result.at("comparison").at("rows");
   std::map<std::string, const nlohmann::json*> by_key;
   for (const auto& r : rows) by_key[r.at("row").get<std::string>()] = &r;
   compare::Table18Results in;
-  for (const auto& [name, cell] : rows.at(0).at("cases").items()) in.cases.push_back(name);
+  for (const auto& [name, cell] : rows.at(0).at("cases").items())
+    in.cases.push_back(ClaimSeaCase(periscope::CaseByName(name)));
   for (const Table18RowPair& p : Table18RowPairs()) {
     const auto f = by_key.find(p.full_state), m = by_key.find(p.sliding_mode);
     if (f == by_key.end() || m == by_key.end()) continue;
@@ -104,9 +118,9 @@ inline compare::Table18Results ClaimInputsFromResult(const nlohmann::json& resul
     v.name = p.name;
     v.full_state_label = p.full_state;
     v.sliding_mode_label = p.sliding_mode;
-    for (const std::string& c : in.cases) {
-      v.full_state.push_back(SchemeOf(f->second->at("cases").at(c)));
-      v.sliding_mode.push_back(SchemeOf(m->second->at("cases").at(c)));
+    for (const compare::SeaCase& c : in.cases) {
+      v.full_state.push_back(SchemeOf(f->second->at("cases").at(c.name)));
+      v.sliding_mode.push_back(SchemeOf(m->second->at("cases").at(c.name)));
     }
     in.variants.push_back(v);
   }
@@ -127,7 +141,7 @@ inline CalibrationStudy ReadCalibrationStudy(const std::string& folder) {
     s.commit = m.at("commit").get<std::string>();
     s.calibration_mode = r.at("comparison").at("calibration_mode").get<std::string>();
     s.cross_case = CrossCaseClaims(compare::Table18Claims(ClaimInputsFromResult(r)));
-  } catch (const nlohmann::json::exception& e) {
+  } catch (const std::exception& e) {  // nlohmann::json's, or a case not of the chapter
     throw InputError((m.contains("commit") ? result : meta).string(), "calibration_studies", 0,
                      std::string("a calibration study: study.json with its commit, table18/result.json with "
                                  "comparison.calibration_mode and rows (") + e.what() + ")");

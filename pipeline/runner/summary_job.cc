@@ -283,7 +283,7 @@ compare::SchemeResult SchemeInCase(const Table18& t, std::size_t r, std::size_t 
 compare::Table18Results ClaimInputs(const Table18& t) {
   const char* pair_names[] = {"basic", "feedforward", "integral"};
   compare::Table18Results in;
-  for (const auto& c : t.cases()) in.cases.push_back(c.name);
+  for (const periscope::Case& c : t.cases()) in.cases.push_back(ClaimSeaCase(c));
   in.mean_depth_tolerance_ft = t.sc.mean_depth_tolerance_ft;
   for (int k = 0; k < kVariants; ++k) {
     const std::size_t f = FullStateRow(k), m = SlidingModeRow(k);

@@ -9,7 +9,10 @@
 namespace smc::compare {
 namespace {
 
-const std::vector<std::string> kCases = {"ss3_head", "ss3_beam", "ss4_head", "ss4_beam"};
+const std::vector<SeaCase> kCases = {{"ss3_head", 3, Heading::kHead},
+                                     {"ss3_beam", 3, Heading::kBeam},
+                                     {"ss4_head", 4, Heading::kHead},
+                                     {"ss4_beam", 4, Heading::kBeam}};
 
 // Published and reproduced RMS per case; everything else missing.
 std::vector<SchemeResult> Row(std::vector<double> published, std::vector<double> reproduced) {
@@ -74,7 +77,7 @@ TEST(Table18Claims, SeaClaimsCompareTheNamedCasesOfOneRow) {
   EXPECT_EQ(Verdict(Find(claims, "sea state 4 harder than 3 (fs_integral)", "head")), ClaimVerdict::kAgrees);
   // Without the sea state 4 cases there is no sea state claim.
   Table18Results r = Results();
-  r.cases = {"ss3_head", "ss3_beam"};
+  r.cases = {kCases[0], kCases[1]};
   for (VariantRows& v : r.variants) {
     v.full_state.resize(2);
     v.sliding_mode.resize(2);
@@ -154,6 +157,32 @@ TEST(Table18Claims, EveryClaimOnceInPrintedOrder) {
   EXPECT_EQ(claims[12].what, "beam seas harder than head (fs_basic)");
   EXPECT_EQ(claims[16].what, "beam seas harder than head (smc_basic)");
   EXPECT_EQ(CountClaims(claims, false).total + CountClaims(claims, false).not_checked, 56);
+}
+
+TEST(Table18Claims, CasesAcrossSeasAreFoundBySeaStateAndHeadingNotByName) {
+  // The same cases under other names give the same claims across
+  // cases, worded by sea state and heading; a case in neither head nor beam seas takes no part.
+  Table18Results r = Results();
+  r.cases = {{"A", 3, Heading::kHead}, {"B", 3, Heading::kBeam}, {"C", 4, Heading::kHead},
+             {"D", 4, Heading::kBeam}};
+  const std::vector<Claim> renamed = Table18Claims(r), named = Table18Claims(Results());
+  for (const auto& [what, where] : std::vector<std::pair<std::string, std::string>>{
+           {"beam seas harder than head (smc_basic)", "ss3"},
+           {"beam seas harder than head (fs_integral)", "ss4"},
+           {"sea state 4 harder than 3 (smc_feedforward)", "head"},
+           {"sea state 4 harder than 3 (fs_basic)", "beam"}}) {
+    EXPECT_EQ(Find(renamed, what, where).reproduced, Find(named, what, where).reproduced) << what << " " << where;
+    EXPECT_EQ(Find(renamed, what, where).thesis, Find(named, what, where).thesis) << what << " " << where;
+  }
+  r.cases[3].heading.reset();  // D: quartering seas, say
+  int beam_ss4 = 0, ss4_beam = 0;
+  for (const Claim& c : Table18Claims(r)) {
+    beam_ss4 += c.what.rfind("beam seas harder", 0) == 0 && c.where == "ss4";
+    ss4_beam += c.what.rfind("sea state 4 harder", 0) == 0 && c.where == "beam";
+  }
+  EXPECT_EQ(beam_ss4, 0);
+  EXPECT_EQ(ss4_beam, 0);
+  EXPECT_STREQ(ToString(Heading::kBeam), "beam");
 }
 
 }  // namespace

@@ -96,6 +96,19 @@ TEST(CalibrationStudy, AMissingFolderIsASentenceAndAMalformedStudyIsBadInput) {
   rowless["comparison"].erase("rows");
   const auto no_rows = WriteStudy("no_rows", R"({"commit": "abc"})", rowless);
   EXPECT_THROW(ReadCalibrationStudy(no_rows.string()), InputError);
+  // A case that is not one of the chapter's four has no sea state and heading to compare by.
+  nlohmann::json renamed = ResultJson("shared", false);
+  for (auto& row : renamed["comparison"]["rows"]) {
+    row["cases"]["ss5_head"] = row["cases"]["ss3_head"];
+    row["cases"].erase("ss3_head");
+  }
+  const auto odd_case = WriteStudy("odd_case", R"({"commit": "abc"})", renamed);
+  try {
+    ReadCalibrationStudy(odd_case.string());
+    ADD_FAILURE() << "a study with case ss5_head was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("ss5_head"), std::string::npos) << e.what();
+  }
   std::filesystem::remove_all(no_commit.parent_path());
 }
 
