@@ -40,10 +40,11 @@ enable_testing()
 include(GoogleTest)
 
 # SMC_TEST_OPTIMISATION: the optimisation flag of the test programs' own sources in Release
-# builds. They assert on what the stages compute; the stages they link keep -O3. -O1 takes
-# a quarter to a third less compile time than -O3 on these GoogleTest sources (issue 9, item 6).
-# Empty: compiled like the stages.
-set(SMC_TEST_OPTIMISATION -O1 CACHE STRING "Optimisation flag of the test programs' sources (Release)")
+# builds. They assert on what the stages compute; the stages they link keep -O3. -O1 took a
+# quarter to a third less compile time than -O3 on these GoogleTest sources, and -O0 a fifth
+# less again than -O1 on runner_test's unity translation units, while ctest runs as fast
+# (the time is in the stages; issue 9, item 6). Empty: compiled like the stages.
+set(SMC_TEST_OPTIMISATION -O0 CACHE STRING "Optimisation flag of the test programs' sources (Release)")
 
 # SMC_REPORT_OPTIMISATION: the optimisation flag, in Release builds, of the code that reads
 # scenarios and writes reports (smc_scenario, smc_runner, smc_repro's main.cc): it runs once

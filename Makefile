@@ -62,11 +62,14 @@ run: configure
 	@$(QUIET_BUILD) smc_repro
 	@$(RUNNER) run --scenario $(SCENARIO) $(if $(OUT),--out $(OUT),)
 
+# smc_bench is not in the default build (a benchmark, not a test): built here.
 bench: build
+	@$(QUIET_BUILD) smc_bench
 	@$(BUILD)/pipeline/smc_bench
 
 # Only issue 12's whole-process timings (seconds instead of minutes).
 bench-process: build
+	@$(QUIET_BUILD) smc_bench
 	@$(BUILD)/pipeline/smc_bench whole-process
 
 build-time:

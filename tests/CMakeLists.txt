@@ -26,5 +26,7 @@ endforeach()
 get_property(runner_test_sources GLOBAL PROPERTY SMC_RUNNER_TEST_SOURCES)
 if(runner_test_sources)
   smc_add_test(runner_test ${runner_test_sources} LIBS smc_runner)
+  # Two unity translation units of about 14 sources instead of four of 8 (SMC_UNITY).
+  smc_unity(runner_test 14)
   target_compile_definitions(runner_test PRIVATE SMC_REPRO_BIN="$<TARGET_FILE:smc_repro>")
 endif()

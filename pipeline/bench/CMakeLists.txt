@@ -1,4 +1,5 @@
-add_executable(smc_bench bench_main.cc whole_process.cc wave_ensemble.cc)
+# A benchmark, not a test: built by `make bench` (and --target smc_bench), not by `make build`.
+add_executable(smc_bench EXCLUDE_FROM_ALL bench_main.cc whole_process.cc wave_ensemble.cc)
 target_link_libraries(smc_bench PRIVATE smc_runner)
 target_compile_definitions(smc_bench PRIVATE SMC_SOURCE_ROOT="${SMC_SOURCE_ROOT}"
                            SMC_BUILD_DIR="${CMAKE_BINARY_DIR}")

@@ -6,10 +6,10 @@
 #include <limits>
 #include <vector>
 
+#include "pipeline/common/not_a_number.h"
+
 namespace smc::sim {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Tolerance-normalised deviation of every checked quantity at sample i; the worst is
 // returned (ratio = |v - v*| / max(relative |v*|, absolute)), its name in *name.

@@ -5,12 +5,9 @@
 #include <limits>
 #include <vector>
 
+#include "pipeline/common/not_a_number.h"
+
 namespace smc::sim {
-namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-}  // namespace
 
 DepthMetrics ComputeDepthMetrics(const Samples& s, double t_from_s, double t_to_s) {
   DepthMetrics out;
