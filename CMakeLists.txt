@@ -14,7 +14,9 @@ endif()
 option(SMC_WERROR "Treat compiler warnings as errors" ON)
 # SMC_PCH: precompile the heavy third-party headers once for all targets (cmake/SmcTargets.cmake).
 # OFF by default, and in the Makefile, because ccache does not cache a
-# translation unit that uses a precompiled header (without sloppiness=pch_defines,time_macros).
+# translation unit that uses a precompiled header (without sloppiness=pch_defines,time_macros),
+# and because it saves nothing on top of the unity builds (SMC_UNITY) in a clean build without
+# ccache either (551 s CPU with it, 515 s without; issue 9, item 6).
 option(SMC_PCH "Precompile the heavy third-party headers" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -55,10 +57,11 @@ set(SMC_REPORT_OPTIMISATION -O1 CACHE STRING "Optimisation flag of the scenario 
 # SMC_UNITY: unity builds (CMake's UNITY_BUILD): up to SMC_UNITY_BATCH sources are compiled as
 # one translation unit, so GoogleTest, Eigen, JSON and YAML are parsed, and their inline
 # functions compiled, once per batch instead of once per file (issue 9, item 6). For the test
-# programs (smc_add_test), smc_scenario, smc_runner (in named groups), smc_common, smc_compare,
-# smc_diff, smc_ensemble and smc_periscope (batches of 5); the stages whose time is one heavy
-# source each (design, steady_state, simulate, waves) stay file by file, so that touching one
-# of their sources recompiles that source only. OFF: every source is its own translation unit.
+# programs (smc_add_test), smc_scenario, smc_runner (in named groups) and the stages (smc_ensemble
+# and smc_periscope in batches of 5); a source whose compile time is its own stays alone
+# (dense_decompositions.cc, utkin.cc, simulate.cc: touching it recompiles it only). The stages
+# that the lead or another issue owns (render, report) and smc_models are file by file.
+# OFF: every source is its own translation unit.
 option(SMC_UNITY "Unity builds of the test programs, the scenario and report code and the light stages" ON)
 set(SMC_UNITY_BATCH 8 CACHE STRING "Sources per unity translation unit (SMC_UNITY)")
 # smc_unity(target [batch]): a unity build of `target` when SMC_UNITY.

@@ -5,4 +5,5 @@ target_link_libraries(smc_scenario PUBLIC smc_design smc_models smc_common smc_s
                       smc_compare nlohmann_json::nlohmann_json)
 # Read once per run, not timed: SMC_REPORT_OPTIMISATION (top-level CMakeLists.txt).
 target_compile_options(smc_scenario PRIVATE $<$<CONFIG:Release>:${SMC_REPORT_OPTIMISATION}>)
-smc_unity(smc_scenario)
+# All twelve sources as one unity translation unit (SMC_UNITY).
+smc_unity(smc_scenario 12)
