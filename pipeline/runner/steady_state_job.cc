@@ -79,12 +79,17 @@ std::string Why(const std::string& key, const Row& printed, const Row& consisten
 }
 
 
+// The rounding intervals' moved solves (about 60 steady-state and critical-gain solves for
+// Table 13, most of the report's computation) run on both cores of the target machine.
+constexpr int kRoundingThreads = 2;
+
 // Item 8 of issue 11: the interval each as-printed cell spans under the rounding of the
 // printed coefficients (pipeline/steady_state/rounding.h).
 steady::RoundingResult AsPrintedRounding(const scenario::Scenario& s, const steady::Request& rq) {
   const steady::PrintedText text = steady::ReadPrintedText(s.model_file, s.file);
   return steady::RoundingIntervals(rq, Mode::kAsPrinted,
-                                   steady::RoundedCoefficients(text, rq.law.planes.at(0)));
+                                   steady::RoundedCoefficients(text, rq.law.planes.at(0)),
+                                   kRoundingThreads);
 }
 
 // The interval of a report column (theta in degrees, as the table prints it).

@@ -8,6 +8,7 @@
 
 #include "pipeline/common/dense_decompositions.h"
 #include "pipeline/common/input_error.h"
+#include "pipeline/common/parallel_map.h"
 
 namespace smc::steady {
 namespace {
@@ -161,8 +162,40 @@ double CellValue(const Row& r, Cell cell) {
   return 0.0;
 }
 
+namespace {
+
+// The moved solves of RoundingIntervals, each independent of the others: they run on
+// `threads` threads (ParallelMap: in order, one call per item, so any thread count gives the
+// same numbers).
+struct ShiftedPair {
+  ModeSolution up, down;  // coefficient c moved by +h_c and by -h_c
+};
+
+std::vector<ShiftedPair> SolveShifted(const Request& rq, Mode mode,
+                                      const std::vector<PrintedCoefficient>& coefficients,
+                                      int threads) {
+  std::vector<std::size_t> ids(coefficients.size());
+  for (std::size_t c = 0; c < ids.size(); ++c) ids[c] = c;
+  return ParallelMap(ids, threads, [&](std::size_t c) {
+    Request up = rq, dn = rq;
+    coefficients[c].shift(up, +coefficients[c].half_unit);
+    coefficients[c].shift(dn, -coefficients[c].half_unit);
+    return ShiftedPair{SolveMode(up, mode), SolveMode(dn, mode)};
+  });
+}
+
+// One corner of the box of an interval: every coefficient moved by half a unit along the
+// sign of its change of cell k of row r (k == kCells: eta_crit), times `sign`.
+struct Corner {
+  std::size_t r;
+  int k;
+  double sign;
+};
+
+}  // namespace
+
 RoundingResult RoundingIntervals(const Request& rq, Mode mode,
-                                 const std::vector<PrintedCoefficient>& coefficients) {
+                                 const std::vector<PrintedCoefficient>& coefficients, int threads) {
   RoundingResult out;
   const ModeSolution base = SolveMode(rq, mode);
   if (!base.ok) {
@@ -173,11 +206,10 @@ RoundingResult RoundingIntervals(const Request& rq, Mode mode,
   // Change of each cell (and of eta_crit, index kCells) between c + h_c and c - h_c.
   std::vector<std::vector<std::array<double, kCells + 1>>> change(n_rows,
       std::vector<std::array<double, kCells + 1>>(n_c));
+  const std::vector<ShiftedPair> shifted = SolveShifted(rq, mode, coefficients, threads);
   for (std::size_t c = 0; c < n_c; ++c) {
-    Request up = rq, dn = rq;
-    coefficients[c].shift(up, +coefficients[c].half_unit);
-    coefficients[c].shift(dn, -coefficients[c].half_unit);
-    const ModeSolution su = SolveMode(up, mode), sd = SolveMode(dn, mode);
+    const ModeSolution& su = shifted[c].up;
+    const ModeSolution& sd = shifted[c].down;
     if (!su.ok || !sd.ok) {
       out.status = coefficients[c].name + " moved by half a unit: " + (su.ok ? sd.status : su.status);
       return out;
@@ -188,13 +220,25 @@ RoundingResult RoundingIntervals(const Request& rq, Mode mode,
       change[r][c][kCells] = Change(su.eta_crit, sd.eta_crit);
     }
   }
-  // The corner of the box along the signs of `which` (cell k of row r), moved by `sign`.
-  auto corner = [&](std::size_t r, int k, double sign) {
-    Request q = rq;
-    for (std::size_t c = 0; c < n_c; ++c)
-      coefficients[c].shift(q, (change[r][c][k] >= 0 ? sign : -sign) * coefficients[c].half_unit);
-    return SolveMode(q, mode);
-  };
+  // The corners that the intervals of finite cells (and of eta_crit) are widened to.
+  std::vector<Corner> corners;
+  for (std::size_t r = 0; r < n_rows; ++r) {
+    for (int k = 0; k <= kCells; ++k) {
+      if (k == kCells && r != 0) continue;
+      const double value = k == kCells ? base.eta_crit : CellValue(base.rows[r], Cell(k));
+      if (std::isfinite(value))
+        for (double sign : {1.0, -1.0}) corners.push_back({r, k, sign});
+    }
+  }
+  const std::vector<ModeSolution> corner_solutions =
+      ParallelMap(corners, threads, [&](const Corner& x) {
+        Request q = rq;
+        for (std::size_t c = 0; c < n_c; ++c)
+          coefficients[c].shift(
+              q, (change[x.r][c][x.k] >= 0 ? x.sign : -x.sign) * coefficients[c].half_unit);
+        return SolveMode(q, mode);
+      });
+  std::size_t next_corner = 0;  // corners are consumed in the order they were listed
   auto interval = [&](std::size_t r, int k, double value, auto pick) {
     if (!std::isfinite(value)) return Interval{value, value, ""};
     double half = 0.0, largest = 0.0;
@@ -207,8 +251,8 @@ RoundingResult RoundingIntervals(const Request& rq, Mode mode,
       }
     }
     Interval i{value - half, value + half, dominant};
-    for (double sign : {1.0, -1.0}) {
-      const ModeSolution s = corner(r, k, sign);
+    for (int corner = 0; corner < 2; ++corner) {
+      const ModeSolution& s = corner_solutions[next_corner++];
       if (s.ok) i = Widen(i, pick(s));
     }
     return i;
@@ -218,11 +262,12 @@ RoundingResult RoundingIntervals(const Request& rq, Mode mode,
     for (int k = 0; k < kCells; ++k)
       row[k] = interval(r, k, CellValue(base.rows[r], Cell(k)),
                         [&](const ModeSolution& s) { return CellValue(s.rows[r], Cell(k)); });
+    if (r == 0)  // eta_crit's corners follow row 0's in `corners`
+      out.eta_crit = interval(0, kCells, base.eta_crit,
+                              [](const ModeSolution& s) { return s.eta_crit; });
     out.rows.push_back(row);
   }
-  out.eta_crit = n_rows ? interval(0, kCells, base.eta_crit,
-                                   [](const ModeSolution& s) { return s.eta_crit; })
-                        : Interval{base.eta_crit, base.eta_crit, ""};
+  if (n_rows == 0) out.eta_crit = Interval{base.eta_crit, base.eta_crit, ""};
   out.coefficients = static_cast<int>(n_c);
   out.ok = true;
   return out;

@@ -69,9 +69,12 @@ struct RoundingResult {
   int coefficients = 0;              // how many were moved
 };
 
-// Intervals of every cell of `mode` under the rounding of `coefficients`.
+// Intervals of every cell of `mode` under the rounding of `coefficients`. The moved solves
+// (two per coefficient, then two per finite cell) are independent and run on `threads`
+// threads; the result does not depend on the thread count.
 RoundingResult RoundingIntervals(const Request& request, Mode mode,
-                                 const std::vector<PrintedCoefficient>& coefficients);
+                                 const std::vector<PrintedCoefficient>& coefficients,
+                                 int threads = 1);
 
 // Whether a published value lies in the interval widened by its own printed half unit; an
 // infinite value agrees with an infinite interval of the same sign.

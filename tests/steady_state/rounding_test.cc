@@ -111,6 +111,28 @@ TEST(Rounding, EveryCornerOfTheRoundingBoxLiesInsideTheInterval) {
   EXPECT_GT(highest - lowest, 0.5 * width);
 }
 
+// The moved solves run on several threads; the intervals are the same bits as on one.
+TEST(Rounding, IntervalsDoNotDependOnTheThreadCount) {
+  const Request base = Table14Request();
+  const auto coeffs = Table14Coefficients();
+  const RoundingResult one = RoundingIntervals(base, Mode::kAsPrinted, coeffs, 1);
+  ASSERT_TRUE(one.ok) << one.status;
+  for (int threads : {2, 3, 8}) {
+    const RoundingResult many = RoundingIntervals(base, Mode::kAsPrinted, coeffs, threads);
+    ASSERT_TRUE(many.ok) << many.status;
+    EXPECT_EQ(many.eta_crit.low, one.eta_crit.low) << threads;
+    EXPECT_EQ(many.eta_crit.high, one.eta_crit.high) << threads;
+    EXPECT_EQ(many.eta_crit.dominant, one.eta_crit.dominant) << threads;
+    ASSERT_EQ(many.rows.size(), one.rows.size());
+    for (std::size_t r = 0; r < one.rows.size(); ++r)
+      for (int k = 0; k < kCells; ++k) {
+        EXPECT_EQ(many.rows[r][k].low, one.rows[r][k].low) << threads << " " << r << " " << k;
+        EXPECT_EQ(many.rows[r][k].high, one.rows[r][k].high) << threads << " " << r << " " << k;
+        EXPECT_EQ(many.rows[r][k].dominant, one.rows[r][k].dominant);
+      }
+  }
+}
+
 TEST(Rounding, InsideRoundingWidensByThePublishedHalfUnitAndMatchesInfinities) {
   EXPECT_TRUE(InsideRounding(1.0, 0.0, {0.9, 1.1, ""}));
   EXPECT_FALSE(InsideRounding(1.0, 0.0, {1.1, 1.3, ""}));
