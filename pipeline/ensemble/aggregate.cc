@@ -4,16 +4,14 @@
 #include <limits>
 #include <stdexcept>
 
+#include "pipeline/common/name_table.h"
+
 namespace smc::ensemble {
 
 namespace {
 
 // The one name table of the metrics, in report order.
-struct MetricNameEntry {
-  Metric metric;
-  const char* name;
-};
-constexpr MetricNameEntry kMetricNames[] = {
+constexpr NameEntry<Metric> kMetricNames[] = {
     {Metric::kRmsAboutCommandFt, "rms_about_command_ft"},
     {Metric::kRmsAboutMeanFt, "rms_about_mean_ft"},
     {Metric::kMeanErrorFt, "mean_error_ft"},
@@ -31,33 +29,17 @@ constexpr MetricNameEntry kMetricNames[] = {
 
 }  // namespace
 
-const char* ToString(Metric m) {
-  for (const MetricNameEntry& n : kMetricNames)
-    if (n.metric == m) return n.name;
-  return "?";
-}
+const char* ToString(Metric m) { return NameOf(kMetricNames, m); }
 
-std::optional<Metric> MetricNamed(std::string_view name) {
-  for (const MetricNameEntry& n : kMetricNames)
-    if (name == n.name) return n.metric;
-  return std::nullopt;
-}
+std::optional<Metric> MetricNamed(std::string_view name) { return ValueNamed(kMetricNames, name); }
 
 const std::vector<Metric>& AggregatedMetrics() {
-  static const std::vector<Metric> kAll = [] {
-    std::vector<Metric> v;
-    for (const MetricNameEntry& n : kMetricNames) v.push_back(n.metric);
-    return v;
-  }();
+  static const std::vector<Metric> kAll = ValuesOf(kMetricNames);
   return kAll;
 }
 
 const std::vector<std::string>& AggregatedMetricNames() {
-  static const std::vector<std::string> kNames = [] {
-    std::vector<std::string> v;
-    for (const MetricNameEntry& n : kMetricNames) v.push_back(n.name);
-    return v;
-  }();
+  static const std::vector<std::string> kNames = NamesOf(kMetricNames);
   return kNames;
 }
 

@@ -6,16 +6,14 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "pipeline/common/name_table.h"
+
 namespace smc::ensemble {
 
 namespace {
 
 // The one name table of the claim quantities.
-struct ClaimQuantityEntry {
-  ClaimQuantity quantity;
-  const char* name;
-};
-constexpr ClaimQuantityEntry kClaimQuantities[] = {
+constexpr NameEntry<ClaimQuantity> kClaimQuantities[] = {
     {ClaimQuantity::kSettled, "settled"},
     {ClaimQuantity::kWithin, "within"},
     {ClaimQuantity::kNotDiverged, "not_diverged"},
@@ -29,24 +27,14 @@ Proportion Complement(const Proportion& p) {
 
 }  // namespace
 
-const char* ToString(ClaimQuantity q) {
-  for (const ClaimQuantityEntry& e : kClaimQuantities)
-    if (e.quantity == q) return e.name;
-  return "?";
-}
+const char* ToString(ClaimQuantity q) { return NameOf(kClaimQuantities, q); }
 
 std::optional<ClaimQuantity> ClaimQuantityNamed(std::string_view name) {
-  for (const ClaimQuantityEntry& e : kClaimQuantities)
-    if (name == e.name) return e.quantity;
-  return std::nullopt;
+  return ValueNamed(kClaimQuantities, name);
 }
 
 const std::vector<std::string>& ClaimQuantityNames() {
-  static const std::vector<std::string> kNames = [] {
-    std::vector<std::string> v;
-    for (const ClaimQuantityEntry& e : kClaimQuantities) v.push_back(e.name);
-    return v;
-  }();
+  static const std::vector<std::string> kNames = NamesOf(kClaimQuantities);
   return kNames;
 }
 

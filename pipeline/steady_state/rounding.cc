@@ -220,14 +220,18 @@ RoundingResult RoundingIntervals(const Request& rq, Mode mode,
       change[r][c][kCells] = Change(su.eta_crit, sd.eta_crit);
     }
   }
-  // The corners that the intervals of finite cells (and of eta_crit) are widened to.
+  // The corners that the intervals of finite cells (and of eta_crit) are widened to: the
+  // pair of cell k of row r starts at first_corner[r][k] (kNone: the cell is not finite).
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
   std::vector<Corner> corners;
+  std::vector<std::array<std::size_t, kCells + 1>> first_corner(n_rows);
   for (std::size_t r = 0; r < n_rows; ++r) {
     for (int k = 0; k <= kCells; ++k) {
-      if (k == kCells && r != 0) continue;
       const double value = k == kCells ? base.eta_crit : CellValue(base.rows[r], Cell(k));
-      if (std::isfinite(value))
-        for (double sign : {1.0, -1.0}) corners.push_back({r, k, sign});
+      first_corner[r][k] = kNone;
+      if ((k == kCells && r != 0) || !std::isfinite(value)) continue;
+      first_corner[r][k] = corners.size();
+      for (double sign : {1.0, -1.0}) corners.push_back({r, k, sign});
     }
   }
   const std::vector<ModeSolution> corner_solutions =
@@ -238,7 +242,6 @@ RoundingResult RoundingIntervals(const Request& rq, Mode mode,
               q, (change[x.r][c][x.k] >= 0 ? x.sign : -x.sign) * coefficients[c].half_unit);
         return SolveMode(q, mode);
       });
-  std::size_t next_corner = 0;  // corners are consumed in the order they were listed
   auto interval = [&](std::size_t r, int k, double value, auto pick) {
     if (!std::isfinite(value)) return Interval{value, value, ""};
     double half = 0.0, largest = 0.0;
@@ -251,10 +254,8 @@ RoundingResult RoundingIntervals(const Request& rq, Mode mode,
       }
     }
     Interval i{value - half, value + half, dominant};
-    for (int corner = 0; corner < 2; ++corner) {
-      const ModeSolution& s = corner_solutions[next_corner++];
-      if (s.ok) i = Widen(i, pick(s));
-    }
+    for (std::size_t j = first_corner[r][k]; j < first_corner[r][k] + 2; ++j)
+      if (corner_solutions[j].ok) i = Widen(i, pick(corner_solutions[j]));
     return i;
   };
   for (std::size_t r = 0; r < n_rows; ++r) {
@@ -262,12 +263,11 @@ RoundingResult RoundingIntervals(const Request& rq, Mode mode,
     for (int k = 0; k < kCells; ++k)
       row[k] = interval(r, k, CellValue(base.rows[r], Cell(k)),
                         [&](const ModeSolution& s) { return CellValue(s.rows[r], Cell(k)); });
-    if (r == 0)  // eta_crit's corners follow row 0's in `corners`
-      out.eta_crit = interval(0, kCells, base.eta_crit,
-                              [](const ModeSolution& s) { return s.eta_crit; });
     out.rows.push_back(row);
   }
-  if (n_rows == 0) out.eta_crit = Interval{base.eta_crit, base.eta_crit, ""};
+  out.eta_crit = n_rows ? interval(0, kCells, base.eta_crit,
+                                   [](const ModeSolution& s) { return s.eta_crit; })
+                        : Interval{base.eta_crit, base.eta_crit, ""};
   out.coefficients = static_cast<int>(n_c);
   out.ok = true;
   return out;
