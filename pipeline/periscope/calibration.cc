@@ -235,12 +235,14 @@ CalibrationResult CalibrateWith(const CalibrationEvaluator& evaluate,
   res.achieved_mean_depth_ft = best.mean_depth_ft;
   res.achieved_rms_about_mean_ft = best.rms_about_mean_ft;
   res.mismatch = best.mismatch;
-  res.converged = met(best);
+  res.status = met(best)                      ? CalibrationStatus::kTargetsMet
+               : std::isfinite(best.mismatch) ? CalibrationStatus::kTargetsNotMet
+                                              : CalibrationStatus::kEverySimulationFailed;
   std::ostringstream m;
-  if (!std::isfinite(best.mismatch)) {
+  if (res.status == CalibrationStatus::kEverySimulationFailed) {
     m << "Not converged: every one of the " << res.evaluations
       << " simulations failed (first: " << res.path.front().status << ").";
-  } else if (res.converged) {
+  } else if (res.ok()) {
     m << "Converged: a = " << Num(best.scales.first_order, 6) << ", b = "
       << Num(best.scales.suction, 6) << " give mean depth " << Num(best.mean_depth_ft, 6)
       << " ft (target " << Num(target.mean_depth_ft, 6) << ") and RMS "
@@ -322,6 +324,19 @@ std::string CalibrationKey(const SuboffModel& model, const SeaCase& sea, const D
   return k.str();
 }
 
+const char* ToString(CalibrationStatus status) {
+  switch (status) {
+    case CalibrationStatus::kTargetsMet: return "targets_met";
+    case CalibrationStatus::kTargetsNotMet: return "targets_not_met";
+    case CalibrationStatus::kEverySimulationFailed: return "every_simulation_failed";
+  }
+  return "unknown";
+}
+
+std::string CalibrationResult::BriefReport() const {
+  return std::string(ok() ? "converged" : "NOT converged") + "; " + message;
+}
+
 const char* ToString(CalibrationMode mode) {
   return mode == CalibrationMode::kShared ? "shared" : mode == CalibrationMode::kNone ? "none" : "per_case";
 }
@@ -342,6 +357,13 @@ bool CaseMet(const CalibrationIterate& p, const CalibrationTarget& t, const Cali
   return std::isfinite(CaseMismatch(p, t, o)) &&
          std::abs(p.mean_depth_ft - t.mean_depth_ft) <= o.mean_tolerance_ft &&
          std::abs(p.rms_about_mean_ft - t.rms_about_mean_ft) <= o.rms_tolerance_ft;
+}
+
+// The status of one case at one point: met, missed, or its simulation failed.
+CalibrationStatus CaseStatus(const CalibrationIterate& p, const CalibrationTarget& t,
+                             const CalibrationOptions& o) {
+  if (!std::isfinite(CaseMismatch(p, t, o))) return CalibrationStatus::kEverySimulationFailed;
+  return CaseMet(p, t, o) ? CalibrationStatus::kTargetsMet : CalibrationStatus::kTargetsNotMet;
 }
 
 // One point (a, b) of the shared search: every case's iterate there.
@@ -436,7 +458,7 @@ SharedCalibrationResult CalibrateSharedWith(const std::vector<CalibrationEvaluat
   const SharedPoint& bp = path[best];
   res.scales = bp.scales;
   res.mismatch = bp.mismatch;
-  res.converged = std::isfinite(bp.mismatch);
+  bool every_case_met = std::isfinite(bp.mismatch);
   std::ostringstream m;
   m << "Shared calibration: one pair a = " << Num(bp.scales.first_order, 5) << ", b = "
     << Num(bp.scales.suction, 5) << " for the " << names.size() << " cases (lowest sum of the "
@@ -452,17 +474,20 @@ SharedCalibrationResult CalibrateSharedWith(const std::vector<CalibrationEvaluat
     cr.achieved_mean_depth_ft = it.mean_depth_ft;
     cr.achieved_rms_about_mean_ft = it.rms_about_mean_ft;
     cr.mismatch = it.mismatch;
-    cr.converged = CaseMet(it, targets[c], o);
-    res.converged = res.converged && cr.converged;
+    cr.status = CaseStatus(it, targets[c], o);
+    every_case_met = every_case_met && cr.ok();
     cr.evaluations = res.evaluations;
     std::ostringstream cm;
     cm << m.str() << " Here it gives mean depth " << Num(it.mean_depth_ft, 5) << " ft (target "
        << Num(targets[c].mean_depth_ft, 5) << ") and RMS " << Num(it.rms_about_mean_ft, 4)
        << " ft (target " << Num(targets[c].rms_about_mean_ft, 4) << "): "
-       << (cr.converged ? "both targets met." : "not both within tolerance.");
+       << (cr.ok() ? "both targets met." : "not both within tolerance.");
     cr.message = cm.str();
     res.cases.push_back(std::move(cr));
   }
+  res.status = every_case_met                ? CalibrationStatus::kTargetsMet
+               : std::isfinite(bp.mismatch) ? CalibrationStatus::kTargetsNotMet
+                                            : CalibrationStatus::kEverySimulationFailed;
   res.message = m.str();
   return res;
 }
@@ -518,7 +543,7 @@ CalibrationResult Uncalibrated(const SuboffModel& model, const SeaCase& sea, con
     r.achieved_mean_depth_ft = p.mean_depth_ft;
     r.achieved_rms_about_mean_ft = p.rms_about_mean_ft;
     r.mismatch = CaseMismatch(p, target, options);
-    r.converged = CaseMet(p, target, options);
+    r.status = CaseStatus(p, target, options);
     r.evaluations = 1;
     r.failed_evaluations = p.status == "ok" ? 0 : 1;
     r.message = "No calibration (mode none): unit scales a = b = 1, the rebuilt wave physics "

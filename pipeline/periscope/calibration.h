@@ -29,7 +29,7 @@
 //   3. The result is the evaluated point of lowest J (grid or refinement).
 // A failed simulation (e.g. the boat broaches at a large a) is a penalised point, never chosen.
 //
-// When the targets are not met (converged = false) the result still carries the best point and
+// When the targets are not met (status != kTargetsMet) the result still carries the best point and
 // its achieved values, and `message` says which target is out of reach and why, from what the
 // evaluated points show: the mean depth outside the range any evaluated (a, b >= 0) gives, the
 // RMS outside its range, or both reachable alone but not together (the RMS where the mean fits).
@@ -77,15 +77,26 @@ struct CalibrationIterate {
   double mismatch = 0.0;  // J (failure_penalty-like +inf when failed)
 };
 
+// How a calibration ended (the status shape of docs/conventions.md: a code, a message, ok()).
+enum class CalibrationStatus {
+  kTargetsMet,             // both targets met within tolerance at `scales` ("converged")
+  kTargetsNotMet,          // the best point misses a target; the message says which and why
+  kEverySimulationFailed,  // no evaluated point simulated (the message names the first failure)
+};
+const char* ToString(CalibrationStatus status);  // targets_met | targets_not_met | every_simulation_failed
+
 struct CalibrationResult {
-  bool converged = false;  // both targets met within tolerance at `scales`
-  std::string message;     // sentences: what was found; when !converged, which target is
-                           // out of reach and why
+  CalibrationStatus status = CalibrationStatus::kTargetsNotMet;
+  std::string message;  // sentences: what was found; when !ok(), which target is out of reach
+                        // and why
+  bool ok() const { return status == CalibrationStatus::kTargetsMet; }
+  // "converged; <message>" or "NOT converged; <message>" (the reports' sea lines).
+  std::string BriefReport() const;
   std::string case_name;
   Design design;  // the initial design calibrated against
   CalibrationTarget target;
   CalibrationOptions options;
-  WaveScales scales;  // the best point found (lowest J), also when not converged
+  WaveScales scales;  // the best point found (lowest J), also when !ok()
   double achieved_mean_depth_ft = 0.0, achieved_rms_about_mean_ft = 0.0;
   double mismatch = 0.0;  // J at scales
   int iterations = 0;     // local refinements run
@@ -130,10 +141,11 @@ std::string CalibrationKey(const SuboffModel& model, const SeaCase& sea, const D
 
 // kShared on any evaluators (one per case, with its target; names for the messages). The result
 // holds the shared scales and, per case, what they achieve: `cases[c]` is a CalibrationResult of
-// that case at the shared point (converged = that case meets both targets there; path empty).
+// that case at the shared point (ok() = that case meets both targets there; path empty).
 struct SharedCalibrationResult {
-  bool converged = false;  // every case meets its targets at `scales`
-  std::string message;
+  CalibrationStatus status = CalibrationStatus::kTargetsNotMet;  // kTargetsMet: every case meets
+  std::string message;                                            // its targets at `scales`
+  bool ok() const { return status == CalibrationStatus::kTargetsMet; }
   WaveScales scales;
   double mismatch = 0.0;  // J_shared at scales
   int evaluations = 0;    // points (a, b) evaluated, each a simulation of every case
@@ -157,7 +169,7 @@ SharedCalibrationResult CalibrateShared(const SuboffModel& model,
                                         const Protocol& protocol, const CalibrationOptions& options = {});
 
 // kNone: the case at a = b = 1, its initial design evaluated once to say what the rebuilt physics
-// gives against the targets (converged = both met, which is not asked); Session::Uncalibrated.
+// gives against the targets (ok() = both met, which is not asked); Session::Uncalibrated.
 CalibrationResult Uncalibrated(const SuboffModel& model, const SeaCase& sea, const Design& initial,
                                const Protocol& protocol, const CalibrationTarget& target,
                                const CalibrationOptions& options = {});

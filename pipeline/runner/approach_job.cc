@@ -34,7 +34,7 @@ nlohmann::json CalibrationJson(const periscope::CalibrationResult& c) {
                     {"mean_depth_ft", it.mean_depth_ft},
                     {"rms_about_mean_ft", it.rms_about_mean_ft},
                     {"status", it.status}});
-  return {{"converged", c.converged},
+  return {{"converged", c.ok()},
           {"message", c.message},
           {"case", c.case_name},
           {"design",

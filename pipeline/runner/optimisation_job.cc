@@ -80,7 +80,7 @@ nlohmann::json EvaluatedJson(const periscope::Design& d, const periscope::Evalua
 
 nlohmann::json CalibrationJson(const periscope::CalibrationResult& c,
                                const periscope::Protocol& p) {
-  return {{"converged", c.converged},
+  return {{"converged", c.ok()},
           {"message", c.message},
           {"case", c.case_name},
           {"inputs",
@@ -440,7 +440,7 @@ void AddPerformanceRows(report::Table& t, const scenario::OptimisationScenario& 
   const periscope::ErrorMetrics &m0 = od.initial_metrics, &m1 = od.optimised_metrics,
                                 &mp = r.printed_metrics;
   const std::string calib_or_pred = o.table != 15 ? "prediction"
-                                    : r.opt.calibration->converged ? "calibrated"
+                                    : r.opt.calibration->ok() ? "calibrated"
                                                                    : "calibration target (not met)";
   t.Row({"mean depth (ft)", pi.Num("mean_depth_ft"), FormatNumber(m0.mean_depth_ft, 2),
          po.Num("mean_depth_ft"), FormatNumber(m1.mean_depth_ft, 2), FormatNumber(mp.mean_depth_ft, 2),
@@ -485,7 +485,7 @@ std::string SearchLines(const scenario::OptimisationScenario& o, const periscope
   md << "- Sea: N = " << sea.realisation.components << ", seed " << sea.realisation.seed
      << "; calibration mode " << periscope::ToString(o.sea.calibration_mode) << ", scales a = "
      << FormatNumber(cal.scales.first_order, 4) << ", b = " << FormatNumber(cal.scales.suction, 4)
-     << " (" << (cal.converged ? "converged" : "NOT converged") << "; " << cal.message << ")\n";
+     << " (" << cal.BriefReport() << ")\n";
   return md.str();
 }
 

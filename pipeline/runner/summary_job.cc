@@ -193,7 +193,7 @@ nlohmann::json CellJson(const Cell& cell, const compare::Printed& p, double fact
           {"evaluations", od.optimiser.evaluations},
           {"constraint_met", od.constraint_met},
           {"flag", od.flag},
-          {"calibration_converged", cell.opt.calibration->converged}};
+          {"calibration_converged", cell.opt.calibration->ok()}};
 }
 
 // The table of optimised RMS, published beside reproduced; its rows in result.json.

@@ -45,12 +45,13 @@ TEST(SharedCalibration, CasesThatNeedDifferentScalesAreNotAllMet) {
   tb.mean_depth_ft -= 0.5;
   const CalibrationResult alone_a = CalibrateWith(CaseA, t);
   const CalibrationResult alone_b = CalibrateWith(CaseB, tb);
-  ASSERT_TRUE(alone_a.converged);
-  ASSERT_TRUE(alone_b.converged);
+  ASSERT_TRUE(alone_a.ok());
+  ASSERT_TRUE(alone_b.ok());
   EXPECT_GT(alone_a.scales.first_order / alone_b.scales.first_order, 1.5);
   const SharedCalibrationResult r = CalibrateSharedWith({CaseA, CaseB}, {t, tb}, {"a", "b"});
-  EXPECT_FALSE(r.converged);
-  EXPECT_FALSE(r.cases[0].converged && r.cases[1].converged);
+  EXPECT_EQ(r.status, CalibrationStatus::kTargetsNotMet);
+  EXPECT_FALSE(r.cases[0].ok() && r.cases[1].ok());
+  for (const CalibrationResult& c : r.cases) EXPECT_NE(c.status, CalibrationStatus::kEverySimulationFailed);
   // The shared pair lies between the two per-case pairs, and its summed mismatch is no worse than
   // either per-case pair's summed mismatch.
   EXPECT_GT(r.scales.first_order, alone_b.scales.first_order);

@@ -20,7 +20,9 @@ constexpr auto Smooth = &test_support::SmoothLandscape;
 TEST(Calibration, MeetsReachableTargetsOnASmoothLandscape) {
   const CalibrationTarget t{Smooth({3.3, 7.5}).mean_depth_ft, Smooth({3.3, 7.5}).rms_about_mean_ft};
   const CalibrationResult c = CalibrateWith(Smooth, t);
-  ASSERT_TRUE(c.converged) << c.message;
+  ASSERT_TRUE(c.ok()) << c.message;
+  EXPECT_EQ(c.status, CalibrationStatus::kTargetsMet);
+  EXPECT_EQ(c.BriefReport().rfind("converged; Converged: a = ", 0), 0u) << c.BriefReport();
   EXPECT_LE(std::abs(c.achieved_mean_depth_ft - t.mean_depth_ft), c.options.mean_tolerance_ft);
   EXPECT_LE(std::abs(c.achieved_rms_about_mean_ft - t.rms_about_mean_ft), c.options.rms_tolerance_ft);
   EXPECT_NEAR(c.scales.first_order, 3.3, 0.05);
@@ -40,7 +42,9 @@ TEST(Calibration, TargetsNeedingNegativeSuctionAreReportedNotHidden) {
     return p;
   };
   const CalibrationResult c = CalibrateWith(f, {53.0, 1.0});
-  EXPECT_FALSE(c.converged);
+  EXPECT_EQ(c.status, CalibrationStatus::kTargetsNotMet);
+  EXPECT_EQ(c.BriefReport().rfind("NOT converged; Not converged: at the best point", 0), 0u)
+      << c.BriefReport();
   EXPECT_GE(c.scales.suction, 0.0);
   EXPECT_NEAR(c.achieved_mean_depth_ft, f(c.scales).mean_depth_ft, 1e-12);
   EXPECT_NE(c.message.find("Not converged"), std::string::npos) << c.message;
@@ -57,11 +61,25 @@ TEST(Calibration, AMeanOutsideTheRangeNamesThatTarget) {
     return p;
   };
   const CalibrationResult c = CalibrateWith(f, {55.0, 1.0});
-  EXPECT_FALSE(c.converged);
+  EXPECT_EQ(c.status, CalibrationStatus::kTargetsNotMet);
   EXPECT_GT(c.failed_evaluations, 0);
   EXPECT_NE(c.message.find("mean depth target 55 ft is out of reach"), std::string::npos)
       << c.message;
   EXPECT_NE(c.message.find("negative suction scale"), std::string::npos) << c.message;
+}
+
+TEST(Calibration, EverySimulationFailingIsItsOwnStatus) {
+  auto f = [](const WaveScales&) {
+    CalibrationIterate p;
+    p.status = "left_envelope: broached";
+    return p;
+  };
+  const CalibrationResult c = CalibrateWith(f, {55.0, 1.0});
+  EXPECT_EQ(c.status, CalibrationStatus::kEverySimulationFailed);
+  EXPECT_FALSE(c.ok());
+  EXPECT_EQ(c.failed_evaluations, c.evaluations);
+  EXPECT_STREQ(ToString(c.status), "every_simulation_failed");
+  EXPECT_NE(c.message.find("(first: left_envelope: broached)"), std::string::npos) << c.message;
 }
 
 TEST(Calibration, InvalidOptionsThrowWithTheField) {
