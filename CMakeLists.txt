@@ -85,8 +85,10 @@ function(smc_add_test name)
   endif()
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE SMC_SOURCE_ROOT="${SMC_SOURCE_ROOT}")
+  # SMC_NO_STORE: no test reads or fills the build's result store (a test of the store names
+  # its own with --store).
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       TEST_PREFIX "${name}.")
+                       TEST_PREFIX "${name}." PROPERTIES ENVIRONMENT SMC_NO_STORE=1)
 endfunction()
 
 add_subdirectory(models)

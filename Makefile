@@ -54,7 +54,7 @@ reproduce: configure
 
 check: build
 	@tmp=$$(mktemp -d) && trap 'rm -rf "$$tmp"' EXIT && \
-	  $(RUNNER) reproduce --scenarios scenarios --out "$$tmp/reports" --jobs $(JOBS) >/dev/null && \
+	  $(RUNNER) reproduce --scenarios scenarios --out "$$tmp/reports" --jobs $(JOBS) --no-store >/dev/null && \
 	  $(RUNNER) diff reports "$$tmp/reports"
 
 run: configure

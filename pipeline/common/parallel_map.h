@@ -1,12 +1,15 @@
 #pragma once
 // One small parallel map for independent runs (scenarios, cases, eta values):
 // results come back in input order whatever the thread count, and each item is
-// computed by exactly one call, so one thread and many give the same numbers.
+// computed by exactly one call, so one thread and many give the same numbers. The workers read
+// into the caller's input log (input_log.h).
 #include <algorithm>
 #include <atomic>
 #include <exception>
 #include <thread>
 #include <vector>
+
+#include "pipeline/common/input_log.h"
 
 namespace smc {
 
@@ -23,8 +26,10 @@ auto ParallelMap(const std::vector<In>& items, int threads, Fn fn)
   std::atomic<size_t> next{0};
   std::vector<std::exception_ptr> errors(items.size());
   std::vector<std::thread> pool;
+  InputLog* const log = CurrentInputLog();
   for (int t = 0; t < n; ++t)
-    pool.emplace_back([&] {
+    pool.emplace_back([&, log] {
+      const ScopedInputLog attach(log);
       for (size_t i = next++; i < items.size(); i = next++) {
         try {
           out[i] = fn(items[i]);

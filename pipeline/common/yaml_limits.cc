@@ -10,6 +10,7 @@
 #include <regex>
 
 #include "pipeline/common/input_error.h"
+#include "pipeline/common/input_log.h"
 
 namespace smc {
 namespace fs = std::filesystem;
@@ -72,6 +73,7 @@ std::string ReadInputFile(const std::string& path) {
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad() || static_cast<std::size_t>(in.gcount()) != text.size())
     throw InputError(path, "", 0, "a readable file (reading it failed)");
+  NoteInputRead(path, text);
   return text;
 }
 

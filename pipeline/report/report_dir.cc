@@ -171,6 +171,15 @@ void ReportDir::Add(std::string name, std::string content) {
   files_.emplace_back(std::move(name), std::move(content));
 }
 
+bool ReportDir::Replace(const std::string& name, std::string content) {
+  for (auto& [file, text] : files_)
+    if (file == name) {
+      text = std::move(content);
+      return true;
+    }
+  return false;
+}
+
 bool IsReportFolder(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_directory(fs::symlink_status(dir, ec))) return false;

@@ -63,6 +63,8 @@ class ReportDir {
   // A plain file name (no '/', not the marker), once per report. Binary content (PNG):
   // the same call, bytes in a string.
   void Add(std::string name, std::string content);
+  // The content of the file `name` added before; false when there is none.
+  bool Replace(const std::string& name, std::string content);
   // Throws OutputRefused unless `out_dir` may receive this report (see above): `reproduce`
   // checks every report so before it commits the first, so that a refusal writes nothing.
   void CheckTarget(const std::string& out_dir) const;

@@ -1,11 +1,14 @@
 # One job file per scenario kind (*_job.cc) plus the dispatch in job.cc.
 file(GLOB job_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_job.cc)
-add_library(smc_runner job.cc cli_outcome.cc ${job_sources})
+add_library(smc_runner job.cc cli_outcome.cc report_store.cc ${job_sources})
 target_link_libraries(smc_runner PUBLIC smc_scenario smc_steady_state smc_design smc_compare
-                      smc_report smc_simulate smc_render smc_waves smc_periscope smc_diagram NLopt::nlopt Threads::Threads)
+                      smc_report smc_simulate smc_render smc_waves smc_periscope smc_diagram smc_store smc_diff NLopt::nlopt Threads::Threads)
+# The result store of `run` and `reproduce` (report_store.h): under build/ unless --store says.
+target_compile_definitions(smc_runner PRIVATE SMC_DEFAULT_STORE_DIR="${CMAKE_BINARY_DIR}/store")
 
 add_executable(smc_repro main.cc)
 target_link_libraries(smc_repro PRIVATE smc_runner smc_diff CLI11::CLI11)
+target_compile_definitions(smc_repro PRIVATE SMC_DEFAULT_STORE_DIR="${CMAKE_BINARY_DIR}/store")
 set_target_properties(smc_repro PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/pipeline)
 # Read once per run, not timed: SMC_REPORT_OPTIMISATION (top-level CMakeLists.txt).
 target_compile_options(smc_runner PRIVATE $<$<CONFIG:Release>:${SMC_REPORT_OPTIMISATION}>)
@@ -19,7 +22,7 @@ if(SMC_UNITY)
       "summary_job.cc approach_job.cc control_laws_job.cc ensemble_figures_job.cc"
       "steady_state_job.cc optimisation_job.cc ensemble_shard_job.cc diagram_job.cc"
       "ensemble_job.cc simulation_job.cc replicate_shard_job.cc job.cc"
-      "gain_audit_job.cc periscope_ensemble_job.cc cli_outcome.cc")
+      "gain_audit_job.cc periscope_ensemble_job.cc cli_outcome.cc report_store.cc")
     string(REPLACE " " ";" files "${group}")
     list(GET files 0 first)
     string(REPLACE ".cc" "" name "${first}")

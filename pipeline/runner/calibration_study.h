@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "pipeline/common/input_error.h"
+#include "pipeline/common/input_log.h"
 #include "pipeline/compare/claims.h"
 #include "pipeline/compare/table18_claims.h"
 #include "pipeline/periscope/periscope_case.h"
@@ -70,10 +71,12 @@ struct CalibrationStudy {
 
 namespace calibration_study_detail {
 inline nlohmann::json ReadJson(const std::filesystem::path& p) {
-  std::ifstream in(p);
+  std::ifstream in(p, std::ios::binary);
   if (!in) throw InputError(p.string(), "calibration_studies", 0, "a file of a committed calibration study");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  NoteInputRead(p.string(), text);  // a dependency of the report (result store)
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(p.string(), "calibration_studies", 0, std::string("valid JSON (") + e.what() + ")");
   }

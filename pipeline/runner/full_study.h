@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "pipeline/common/input_error.h"
+#include "pipeline/common/input_log.h"
 #include "pipeline/compare/cells.h"
 #include "pipeline/report/markdown.h"
 
@@ -62,10 +63,12 @@ struct FullStudy {
 
 namespace full_study_detail {
 inline nlohmann::json ReadJson(const std::filesystem::path& p, const std::string& key) {
-  std::ifstream in(p);
+  std::ifstream in(p, std::ios::binary);
   if (!in) throw InputError(p.string(), key, 0, "a file of the committed full-size study (study.json, <table>/result.json)");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  NoteInputRead(p.string(), text);  // a dependency of the report (result store)
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(p.string(), key, 0, std::string("valid JSON (") + e.what() + ")");
   }

@@ -23,6 +23,7 @@
 #include "pipeline/runner/ensemble_job.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/runner/replicate_shard_job.h"
+#include "pipeline/runner/report_store.h"
 #include "pipeline/runner/simulation_job.h"
 
 namespace fs = std::filesystem;
@@ -62,9 +63,11 @@ std::string IndexMarkdown(const std::vector<scenario::Scenario>& scenarios,
 }
 
 int Reproduce(const std::string& dir, const std::string& out, int jobs, bool strict,
-              periscope::Session& session) {
+              periscope::Session& session, const runner::ReportStore& store) {
+  std::vector<runner::LoadedScenario> loaded;
+  for (const auto& f : ScenarioFiles(dir)) loaded.push_back(runner::LoadScenarioRecorded(f));
   std::vector<scenario::Scenario> scenarios;
-  for (const auto& f : ScenarioFiles(dir)) scenarios.push_back(scenario::LoadScenario(f));
+  for (const auto& l : loaded) scenarios.push_back(l.scenario);
   for (size_t i = 0; i < scenarios.size(); ++i)
     for (size_t j = 0; j < i; ++j)
       if (scenarios[i].name == scenarios[j].name)
@@ -74,11 +77,19 @@ int Reproduce(const std::string& dir, const std::string& out, int jobs, bool str
   // Every output is checked before anything is computed.
   for (const auto& s : scenarios) report::CheckReportTarget((fs::path(out) / s.name).string());
   report::CheckFileTarget((fs::path(out) / "index.md").string(), kIndexHeading);
-  runner::Milestone("reproduce: " + std::to_string(scenarios.size()) + " scenarios into " + out);
-  const auto outputs = ParallelMap(scenarios, jobs, [&session](const scenario::Scenario& s) {
-    runner::Milestone("running " + s.name + " (" + scenario::ToString(s.kind()) + ")");
-    return runner::RunJob(s, session);
+  runner::Milestone("reproduce: " + std::to_string(scenarios.size()) + " scenarios into " + out +
+                    (store.enabled() ? ", result store " + store.dir() : ", no result store"));
+  const auto runs = ParallelMap(loaded, jobs, [&](const runner::LoadedScenario& l) {
+    runner::StoredRun run = store.Run(l, session);
+    runner::Milestone(l.scenario.name + " (" + scenario::ToString(l.scenario.kind()) + "): " + run.why);
+    return run;
   });
+  std::vector<runner::JobOutput> outputs;
+  int reused = 0;
+  for (const auto& r : runs) {
+    outputs.push_back(r.output);
+    reused += r.reused ? 1 : 0;
+  }
   // ... and again with the files each report writes, before the first is committed.
   for (size_t i = 0; i < scenarios.size(); ++i)
     outputs[i].files.CheckTarget((fs::path(out) / scenarios[i].name).string());
@@ -91,6 +102,9 @@ int Reproduce(const std::string& dir, const std::string& out, int jobs, bool str
     std::cout << scenarios[i].name << ": " << outputs[i].summary << "\n";
   }
   report::WriteFileAtomically((fs::path(out) / "index.md").string(), IndexMarkdown(scenarios, outputs));
+  if (store.enabled())
+    runner::Milestone("reproduce: " + std::to_string(scenarios.size() - reused) + " reports computed, " +
+                      std::to_string(reused) + " reused from the store");
   return all.ExitCode(strict);
 }
 
@@ -103,22 +117,47 @@ int MergeReplicates(const std::string& dir, const std::vector<std::string>& file
   periscope::Session session;
   session.PreloadReplicates(runner::ReadReplicateShards(files, runner::ReplicateTasks(scenarios)), true);
   try {
-    return Reproduce(dir, out.empty() ? "reports" : out, 2, strict, session);
+    // No result store: the reports rest on the shard files, which the store does not follow.
+    return Reproduce(dir, out.empty() ? "reports" : out, 2, strict, session,
+                     runner::ReportStore(runner::StoreChoice{false, ""}));
   } catch (const std::out_of_range& e) {  // a saved search of other inputs (Session::PreloadedReplicate)
     throw InputError(files.front(), "key", 0, std::string("searches of these scenarios' inputs: ") + e.what());
   }
 }
 
-int Run(const std::string& scenario_file, std::string out_dir, bool strict) {
-  const scenario::Scenario s = scenario::LoadScenario(scenario_file);
+int Run(const std::string& scenario_file, std::string out_dir, bool strict,
+        const runner::StoreChoice& store_choice) {
+  const runner::LoadedScenario l = runner::LoadScenarioRecorded(scenario_file);
+  const scenario::Scenario& s = l.scenario;
   if (out_dir.empty()) out_dir = (fs::path("reports") / s.name).string();
   report::CheckReportTarget(out_dir);
-  const render::RendererWarmUp warm_up = runner::PrepareRendererFor(s);  // OSMesa loads meanwhile
-  periscope::Session session;
-  const runner::JobOutput o = runner::RunJob(s, session);
+  const runner::ReportStore store(store_choice);
+  std::optional<runner::StoredRun> run = store.Lookup(l);
+  if (!run) {
+    const render::RendererWarmUp warm_up = runner::PrepareRendererFor(s);  // OSMesa loads meanwhile
+    periscope::Session session;
+    run = store.Compute(l, session);
+  }
+  if (store.enabled()) runner::Milestone(s.name + ": " + run->why);
+  const runner::JobOutput& o = run->output;
   o.files.Commit(out_dir);
   std::cout << s.name << ": " << o.summary << "\nreport: " << out_dir << "/table.md\n";
   return runner::Announce(s.name, o, out_dir).ExitCode(strict);
+}
+
+// smc_repro store prune: entries not used for --keep-days, then the least recently used over
+// --max-mib.
+int PruneStore(const runner::StoreChoice& choice, double keep_days, double max_mib) {
+  if (keep_days < 0 && max_mib <= 0)
+    throw InputError("command line", "--keep-days", 0, "--keep-days N and/or --max-mib M (what to prune)");
+  const store::Store st = store::Store::Open(choice.dir.empty() ? SMC_DEFAULT_STORE_DIR : choice.dir);
+  const store::PruneResult r = st.Prune({keep_days, static_cast<std::uint64_t>(std::max(0.0, max_mib) * 1048576.0)});
+  std::cout << "store " << st.dir() << ": removed " << r.entries_removed << " entries (" << r.bytes_removed
+            << " bytes) and " << r.temporaries_removed << " temporaries of finished runs; kept "
+            << r.entries_kept << " entries (" << r.bytes_kept << " bytes)";
+  if (r.foreign_left > 0) std::cout << "; left alone " << r.foreign_left << " files that are not its entries";
+  std::cout << "\n";
+  return runner::kExitDone;
 }
 
 }  // namespace
@@ -132,15 +171,30 @@ int main(int argc, char** argv) {
   std::string scenario_file, out_dir, scenarios_dir = "scenarios";
   int jobs = 2;
   bool strict = false;
+  std::string store_dir;
+  bool no_store = false;
+  const auto add_store_options = [&](CLI::App* command) {
+    command->add_option("--store", store_dir, "result store folder (default: the build's, under build/)");
+    command->add_flag("--no-store", no_store, "compute everything, keep nothing (also SMC_NO_STORE=1)");
+  };
   auto* run = app.add_subcommand("run", "run one scenario");
   run->add_option("--scenario", scenario_file, "scenario YAML file")->required();
   run->add_option("--out", out_dir, "report folder (default reports/<scenario name>)");
   run->add_flag("--strict", strict, "exit 1 also when a calibration did not converge");
+  add_store_options(run);
   auto* reproduce = app.add_subcommand("reproduce", "run every scenario and write reports/index.md");
   reproduce->add_option("--scenarios", scenarios_dir, "folder of scenario files")->capture_default_str();
   reproduce->add_option("--out", out_dir, "reports folder (default reports)");
   reproduce->add_option("--jobs", jobs, "parallel runs")->check(CLI::Range(1, 64))->capture_default_str();
   reproduce->add_flag("--strict", strict, "exit 1 also when a calibration did not converge");
+  add_store_options(reproduce);
+  auto* store_command = app.add_subcommand("store", "manage the result store");
+  store_command->require_subcommand(1);
+  auto* prune = store_command->add_subcommand("prune", "remove entries by age and size");
+  double keep_days = -1.0, max_mib = 0.0;
+  prune->add_option("--store", store_dir, "result store folder (default: the build's)");
+  prune->add_option("--keep-days", keep_days, "remove entries not used for more than N days")->check(CLI::NonNegativeNumber);
+  prune->add_option("--max-mib", max_mib, "then the least recently used until the store fits M MiB")->check(CLI::PositiveNumber);
   auto* check = app.add_subcommand("check", "parse a scenario and print the resolved form");
   check->add_option("--scenario", scenario_file, "scenario YAML file")->required();
   diff::DiffCommand diff_command(app);  // smc_repro diff OLD NEW (pipeline/diff/)
@@ -180,11 +234,14 @@ int main(int argc, char** argv) {
     return code == 0 ? runner::kExitDone : runner::kExitBadInput;
   }
   runner::EndProcess(runner::Guarded([&]() -> int {
-    if (*run) return Run(scenario_file, out_dir, strict);
+    const runner::StoreChoice store_choice = runner::StoreChoiceFrom(store_dir, no_store);
+    if (*run) return Run(scenario_file, out_dir, strict, store_choice);
     if (*reproduce) {
       periscope::Session session;  // shared by every job of this command
-      return Reproduce(scenarios_dir, out_dir.empty() ? "reports" : out_dir, jobs, strict, session);
+      return Reproduce(scenarios_dir, out_dir.empty() ? "reports" : out_dir, jobs, strict, session,
+                       runner::ReportStore(store_choice));
     }
+    if (*prune) return PruneStore(runner::StoreChoiceFrom(store_dir, false), keep_days, max_mib);
     if (*replicates) return runner::RunReplicateShardCommand(rep);
     if (*merge && !merge_scenarios.empty()) return MergeReplicates(merge_scenarios, shard_files, out_dir, strict);
     if (*merge && scenario_file.empty())

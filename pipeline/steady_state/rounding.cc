@@ -9,6 +9,7 @@
 #include "pipeline/common/dense_decompositions.h"
 #include "pipeline/common/input_error.h"
 #include "pipeline/common/parallel_map.h"
+#include "pipeline/common/yaml_limits.h"
 
 namespace smc::steady {
 namespace {
@@ -46,7 +47,7 @@ std::vector<std::vector<std::string>> MatrixText(const YAML::Node& m) {
 
 YAML::Node LoadFile(const std::string& path) {
   try {
-    return YAML::LoadFile(path);
+    return YAML::Load(ReadInputFile(path));  // ReadInputFile records the read (input_log.h)
   } catch (const YAML::Exception& e) {
     throw InputError(path, "", static_cast<int>(e.mark.line) + 1, "a readable YAML file");
   }

@@ -3,3 +3,4 @@
 smc_add_runner_tests()
 # The Makefile's `run` target (issue 8, item 10), on a stand-in build folder (hermetic).
 add_test(NAME make_run_output COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_run_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(make_run_output PROPERTIES ENVIRONMENT SMC_NO_STORE=1)
