@@ -1,4 +1,4 @@
-add_library(smc_report provenance.cc git_state.cc report_dir.cc report_marker.cc atomic_fs.cc markdown.cc)
+add_library(smc_report provenance.cc git_state.cc report_dir.cc report_marker.cc atomic_fs.cc owned_temporary.cc markdown.cc)
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)  # SHA-1 of blobs (git_state.cc)
 target_link_libraries(smc_report PUBLIC nlohmann_json::nlohmann_json PRIVATE Ceres::ceres Eigen3::Eigen yaml-cpp PkgConfig::NETTLE)
 target_compile_definitions(smc_report PRIVATE SMC_SOURCE_ROOT="${SMC_SOURCE_ROOT}"

@@ -4,7 +4,6 @@
 #include <sys/file.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -20,26 +19,6 @@ namespace {
 [[noreturn]] void Fail(const std::string& what, const fs::path& path, int err) {
   throw OutputIoError("cannot " + what + " " + path.string() + ": " + std::strerror(err));
 }
-
-bool ProcessGone(long pid) {
-  if (pid <= 0) return false;
-  return kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
-}
-
-// The PID of a temporary name `prefix` + digits (+ `suffix`), or 0.
-long PidOf(const std::string& name, const std::string& prefix, const std::string& suffix) {
-  if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
-      name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
-    return 0;
-  const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
-  if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos)
-    return 0;
-  return std::stol(digits);
-}
-
-}  // namespace
-
-namespace {
 
 // Creates `path` and writes all of `content`; returns the open descriptor.
 int CreateAndWrite(const fs::path& path, const std::string& content) {
@@ -134,50 +113,18 @@ FolderLock::~FolderLock() {
   if (fd_ >= 0) close(fd_);  // releases the lock
 }
 
-fs::path TemporaryFor(const fs::path& target) {
-  return target.parent_path() /
-         ("." + target.filename().string() + ".smc-tmp-" + std::to_string(getpid()));
-}
-
-void RemoveStaleTemporaries(const fs::path& target) {
-  const std::string name = target.filename().string();
-  const std::string hidden = "." + name + ".smc-tmp-";
-  const std::string saved = "." + name + ".smc-old-";
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(target.parent_path(), ec)) {
-    const std::string n = e.path().filename().string();
-    const long pid_saved = PidOf(n, saved, "");
-    if (pid_saved && ProcessGone(pid_saved)) {
-      // A killed fallback replacement (no RENAME_EXCHANGE): the old report is put back
-      // when the new one never arrived, else it is removed.
-      std::error_code ignore;
-      if (!fs::exists(target, ignore)) fs::rename(e.path(), target, ignore);
-      else fs::remove_all(e.path(), ignore);
-      continue;
-    }
-    const long pid = std::max({PidOf(n, hidden, ""), PidOf(n, name + ".tmp-", ""),
-                               PidOf(n, name + ".old.tmp-", "")});
-    if (pid && pid != getpid() && ProcessGone(pid)) {
-      std::error_code ignore;
-      fs::remove_all(e.path(), ignore);
-    }
-  }
-}
-
-void Exchange(const fs::path& from, const fs::path& to) {
+void Exchange(const fs::path& from, const fs::path& to, const fs::path& aside) {
   if (renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_EXCHANGE) == 0) return;
   if (errno != EINVAL && errno != ENOSYS) Fail("replace", to, errno);
-  // The file system has no atomic exchange: move the old one aside under a name the next
-  // run restores from if this one is killed before the second rename.
-  const fs::path saved = to.parent_path() /
-                         ("." + to.filename().string() + ".smc-old-" + std::to_string(getpid()));
-  if (rename(to.c_str(), saved.c_str()) != 0) Fail("replace", to, errno);
+  // The file system has no atomic exchange: move the old one aside into the temporary
+  // (owned_temporary.h), from which the next run restores it if this one is killed before
+  // the second rename.
+  if (rename(to.c_str(), aside.c_str()) != 0) Fail("replace", to, errno);
   if (rename(from.c_str(), to.c_str()) != 0) {
     const int err = errno;
-    rename(saved.c_str(), to.c_str());
+    rename(aside.c_str(), to.c_str());
     Fail("replace", to, err);
   }
-  if (rename(saved.c_str(), from.c_str()) != 0) Fail("replace", to, errno);
 }
 
 void RenameNoReplace(const fs::path& from, const fs::path& to) {

@@ -1,7 +1,7 @@
 #pragma once
 // The low-level steps of an atomic report commit (report_dir.h explains the protocol):
-// durable writes, a lock on a folder, the atomic exchange, the removal of what killed
-// runs left behind, and the test hook that stops the process between the steps.
+// durable writes, a lock on a folder, the atomic exchange and the test hook that stops the
+// process between the steps (the temporaries and their proof: owned_temporary.h).
 // Every failure the system reports is an OutputIoError naming the path and the reason.
 #include <filesystem>
 #include <functional>
@@ -47,16 +47,10 @@ class FolderLock {
   int fd_ = -1;
 };
 
-// The temporary sibling of `target` owned by this process: `.NAME.smc-tmp-PID`.
-fs::path TemporaryFor(const fs::path& target);
-
-// Removes the temporaries of `target` (this tool's names, current and older ones:
-// `.NAME.smc-tmp-PID`, `NAME.tmp-PID`, `NAME.old.tmp-PID`) whose process no longer
-// runs. Call with the parent's lock held.
-void RemoveStaleTemporaries(const fs::path& target);
-
-// Atomically swaps `from` and `to` (both exist): renameat2(RENAME_EXCHANGE).
-void Exchange(const fs::path& from, const fs::path& to);
+// Atomically swaps `from` and `to` (both exist): renameat2(RENAME_EXCHANGE). Where the file
+// system has none, `to` is moved to `aside` (inside the temporary of owned_temporary.h)
+// and `from` renamed to `to`: then `aside` holds the old one.
+void Exchange(const fs::path& from, const fs::path& to, const fs::path& aside);
 // rename() that refuses to replace an existing `to` (renameat2 RENAME_NOREPLACE).
 void RenameNoReplace(const fs::path& from, const fs::path& to);
 

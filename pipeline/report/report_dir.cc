@@ -1,8 +1,11 @@
 #include "pipeline/report/report_dir.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -10,6 +13,7 @@
 #include <set>
 
 #include "pipeline/report/atomic_fs.h"
+#include "pipeline/report/owned_temporary.h"
 
 namespace smc::report {
 namespace fs = std::filesystem;
@@ -27,6 +31,17 @@ fs::path Target(const std::string& given) {
   if (given.empty() || leaf.empty() || leaf == "." || leaf == ".." || p == p.root_path())
     throw OutputRefused("output path '" + given + "': a folder path that names a folder");
   return p;
+}
+
+// The first component of `target`'s parents that exists and is not a folder, or "".
+std::string FileOnThePath(const fs::path& target) {
+  std::error_code ec;
+  for (fs::path p = target.parent_path(); !p.empty() && p != p.root_path(); p = p.parent_path()) {
+    const auto st = fs::status(p, ec);
+    if (fs::is_directory(st)) return "";
+    if (fs::exists(st)) return p.string();
+  }
+  return "";
 }
 
 std::string ReadSmall(const fs::path& file, std::uintmax_t largest) {
@@ -107,6 +122,8 @@ std::set<std::string> Owned(FolderKind kind, std::set<std::string> listed,
 // else why not. `owned` receives the files of the old report, which the commit removes.
 std::string Refusal(const fs::path& target, const std::string& given,
                     const std::vector<std::string>* will_write, std::set<std::string>* owned) {
+  if (const std::string file = FileOnThePath(target); !file.empty())
+    return "output path " + given + ": " + file + " exists and is not a folder";
   std::error_code ec;
   const auto st = fs::symlink_status(target, ec);
   if (ec && ec != std::errc::no_such_file_or_directory)
@@ -139,19 +156,6 @@ std::string Refusal(const fs::path& target, const std::string& given,
 
 [[noreturn]] void Refuse(const std::string& why) {
   throw OutputRefused("refusing to write the report: " + why + "; nothing was written");
-}
-
-// After the exchange `old` holds the previous report: remove the files it owned, then the
-// folder. Anything else (it arrived after the check) is kept, never removed.
-void RemoveOldReport(const fs::path& old, const std::set<std::string>& owned, const fs::path& target) {
-  std::error_code ec;
-  for (const std::string& name : owned) fs::remove(old / name, ec);
-  if (fs::remove(old, ec) || !fs::exists(fs::symlink_status(old, ec))) return;
-  const fs::path kept = target.parent_path() /
-                        (target.filename().string() + ".smc-kept-" + std::to_string(getpid()));
-  fs::rename(old, kept, ec);
-  std::cerr << "smc_repro: " << target.string() << " received files smc_repro did not write while it "
-            << "was replaced; they are kept in " << (ec ? old : kept).string() << "\n";
 }
 
 std::vector<std::string> Names(const std::vector<std::pair<std::string, std::string>>& files) {
@@ -203,6 +207,8 @@ void ReportDir::CheckTarget(const std::string& out_dir) const {
 
 void CheckFileTarget(const std::string& path, const std::string& own_prefix) {
   const fs::path target = Target(path);
+  if (const std::string file = FileOnThePath(target); !file.empty())
+    throw OutputRefused("refusing to write " + path + ": " + file + " exists and is not a folder; nothing was written");
   std::error_code ec;
   const auto st = fs::symlink_status(target, ec);
   if (!fs::exists(st)) return;
@@ -226,35 +232,29 @@ void ReportDir::Commit(const std::string& out_dir) const {
   const std::string why = Refusal(target, out_dir, &names, &owned);  // again, under the lock
   if (!why.empty()) Refuse(why);
   fs_ops::RemoveStaleTemporaries(target);
-  const fs::path tmp = fs_ops::TemporaryFor(target);
+  // Its destructor removes what the temporary owns: this run's files before the exchange,
+  // the old report's after it (owned_temporary.h).
+  fs_ops::OwnedTemporary tmp(target, names, owned);
+  const fs::path report = tmp.report();
+  if (mkdir(report.c_str(), 0755) != 0)
+    throw OutputIoError("cannot create folder " + report.string() + ": " + std::strerror(errno));
+  std::vector<fs_ops::FileToWrite> writes;
+  for (const auto& [name, content] : files_) writes.push_back({report / name, &content});
+  fs_ops::WriteFilesSynced(writes, [] { fs_ops::StopPoint("temp_partial"); });
+  fs_ops::StopPoint("temp_written");
+  fs_ops::WriteFileSynced(report / kReportMarker, MarkerText(names));
+  fs_ops::SyncFolder(report);
+  fs_ops::StopPoint("temp_marked");
   std::error_code ec;
-  fs::remove_all(tmp, ec);
-  if (!fs::create_directory(tmp, ec) || ec)
-    throw OutputIoError("cannot create folder " + tmp.string() + ": " + ec.message());
-  bool exchanged = false;
-  try {
-    std::vector<fs_ops::FileToWrite> writes;
-    for (const auto& [name, content] : files_) writes.push_back({tmp / name, &content});
-    fs_ops::WriteFilesSynced(writes, [] { fs_ops::StopPoint("temp_partial"); });
-    fs_ops::StopPoint("temp_written");
-    fs_ops::WriteFileSynced(tmp / kReportMarker, MarkerText(names));
-    fs_ops::SyncFolder(tmp);
-    fs_ops::StopPoint("temp_marked");
-    if (fs::exists(fs::symlink_status(target, ec))) {
-      fs_ops::Exchange(tmp, target);  // tmp now holds the old report
-      exchanged = true;
-      fs_ops::SyncFolder(parent);
-      fs_ops::StopPoint("exchanged");
-    } else {
-      fs_ops::RenameNoReplace(tmp, target);
-      fs_ops::SyncFolder(parent);
-    }
-  } catch (...) {
-    if (exchanged) RemoveOldReport(tmp, owned, target);
-    else fs::remove_all(tmp, ec);  // only this run's files
-    throw;
+  if (fs::exists(fs::symlink_status(target, ec))) {
+    fs_ops::Exchange(report, target, tmp.aside());  // `report` (or `aside`) now holds the old report
+    fs_ops::SyncFolder(parent);
+    fs_ops::StopPoint("exchanged");
+  } else {
+    fs_ops::RenameNoReplace(report, target);
+    fs_ops::SyncFolder(parent);
   }
-  if (exchanged) RemoveOldReport(tmp, owned, target);
+  tmp.Dispose();
   fs_ops::StopPoint("removed");
 }
 
@@ -264,19 +264,13 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
   fs_ops::CreateFolders(parent);
   fs_ops::FolderLock lock(parent);
   fs_ops::RemoveStaleTemporaries(target);
-  const fs::path tmp = fs_ops::TemporaryFor(target);
+  fs_ops::OwnedTemporary tmp(target, {"file"}, {});
+  fs_ops::WriteFileSynced(tmp.file(), content);
+  fs_ops::StopPoint("file_written");
   std::error_code ec;
-  fs::remove(tmp, ec);
-  try {
-    fs_ops::WriteFileSynced(tmp, content);
-    fs_ops::StopPoint("file_written");
-    fs::rename(tmp, target, ec);
-    if (ec) throw OutputIoError("cannot replace " + path + ": " + ec.message());
-    fs_ops::SyncFolder(parent);
-  } catch (...) {
-    fs::remove(tmp, ec);
-    throw;
-  }
+  fs::rename(tmp.file(), target, ec);
+  if (ec) throw OutputIoError("cannot replace " + path + ": " + ec.message());
+  fs_ops::SyncFolder(parent);
 }
 
 }  // namespace smc::report

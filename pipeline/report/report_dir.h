@@ -20,19 +20,23 @@
 //
 // Commit, in order (each step is a point the test hook below can stop at):
 //   1. lock: flock() on the parent folder serialises concurrent writers of that folder;
-//      the target is checked again; stale temporaries of killed runs (their process is
-//      gone; only this tool writes them) are removed;
-//   2. write every file into the hidden sibling `.NAME.smc-tmp-PID`, each fsync'ed
-//      (step "temp_partial" after the first file, "temp_written" after the last);
+//      the target is checked again; the leftovers of killed runs that are proved to be
+//      this tool's (owned_temporary.h: a token in their name and in their proof) are
+//      removed, or the old report they moved aside restored; anything that merely looks
+//      like a temporary is left alone and named on stderr;
+//   2. make the temporary `.NAME.smc-tmp-PID-TOKEN/` (mkdir) and its proof, which lists the
+//      new report's files and the old report's; write every file into its `report/`, each
+//      fsync'ed (step "temp_partial" after the first file, "temp_written" after the last);
 //   3. write the marker listing them, fsync the folder ("temp_marked");
 //   4. swap it in with renameat2(RENAME_EXCHANGE) (or a plain rename when there was no
-//      folder), fsync the parent ("exchanged": the old report now has the temporary name);
-//   5. remove from the old report the files it owned, one by one, then the empty folder
+//      folder), fsync the parent ("exchanged": the old report is now the temporary's
+//      `report/`);
+//   5. remove from the old report the files it owned, one by one, then the empty folders
 //      ("removed"), unlock. Should anything else have appeared in the old folder after the
 //      check (the lock is advisory), that folder is kept as `NAME.smc-kept-PID`, said on
-//      stderr, and never removed.
+//      stderr, and never removed; the next run after a kill does the same.
 // A kill at any instant leaves the old report or the new one, complete; the next commit
-// removes what the killed one left behind.
+// removes what the killed one left behind, and only what its proof lists.
 //
 // Test hook: with SMC_TEST_STOP_AT=<step> in the environment the process prints
 // "smc test hook: stopped at <step>" on stderr and stops itself (SIGSTOP) at that step.
@@ -88,8 +92,9 @@ void CheckReportTarget(const std::string& dir);
 // `own_prefix` (a file this tool wrote, e.g. reports/index.md).
 void CheckFileTarget(const std::string& path, const std::string& own_prefix);
 
-// Writes one file through a fsync'ed temporary sibling and a rename (under the parent's
-// lock; stale temporaries of this name are removed). Checks nothing about ownership.
+// Writes one file through a fsync'ed file in an owned temporary and a rename (under the
+// parent's lock; proved leftovers of this name are removed). Checks nothing about the
+// target's ownership (CheckFileTarget does).
 void WriteFileAtomically(const std::string& path, const std::string& content);
 
 }  // namespace smc::report

@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "pipeline/report/atomic_fs.h"
+#include "pipeline/report/owned_temporary.h"
 #include "pipeline/report/report_dir.h"
 #include "pipeline/report/report_marker.h"
 #include "tests/support/kill_at_step.h"
@@ -265,25 +266,135 @@ pid_t DeadPid() {
   return pid;
 }
 
-TEST_F(ReportDirTest, StaleTemporariesOfDeadRunsAreRemovedLiveOnesKept) {
+// Only what a run can prove it made is removed (owned_temporary.h): anything that merely
+// looks like a temporary by its name is left alone, byte for byte, and named on stderr.
+TEST_F(ReportDirTest, LookAlikesOfTemporariesAreLeftAloneAndNamed) {
   Report("old", 1).Commit((root_ / "r").string());
   const std::string dead = std::to_string(DeadPid());
-  for (const std::string& n : {".r.smc-tmp-" + dead, "r.tmp-" + dead, "r.old.tmp-" + dead}) {
+  const std::string token(32, 'a');
+  const std::vector<std::string> lookalikes = {".r.smc-tmp-" + dead, "r.tmp-" + dead, "r.tmp-99999999",
+                                               "r.old.tmp-" + dead, ".r.smc-old-" + dead,
+                                               ".r.smc-tmp-" + dead + "-" + token};
+  for (const std::string& n : lookalikes) {
     fs::create_directories(root_ / n);
-    std::ofstream(root_ / n / "x") << "stale";
+    std::ofstream(root_ / n / "thesis.tex") << "my thesis";
   }
-  const fs::path live = root_ / (".r.smc-tmp-" + std::to_string(getppid()));
-  fs::create_directories(live);
+  // A proof that does not match its folder's name (another token) proves nothing.
+  std::ofstream(root_ / (".r.smc-tmp-" + dead + "-" + token) / fs_ops::kTemporaryProof)
+      << "smc_repro temporary folder: made by the process below for the target below; the next smc_repro "
+         "run writing that target removes only the files listed here.\ntoken " << std::string(32, 'b')
+      << "\npid " << dead << "\ntarget r\nold-folder none\nnew thesis.tex\n";
+  std::ofstream(root_ / ("r.md.tmp-" + dead)) << "a file";
+  const Tree before = Snapshot(root_);
+  testing::internal::CaptureStderr();
   Report("new", 1).Commit((root_ / "r").string());
-  EXPECT_FALSE(fs::exists(root_ / (".r.smc-tmp-" + dead)));
-  EXPECT_FALSE(fs::exists(root_ / ("r.tmp-" + dead)));
-  EXPECT_FALSE(fs::exists(root_ / ("r.old.tmp-" + dead)));
-  EXPECT_TRUE(fs::exists(live));  // another running process may be writing it
+  const std::string err = testing::internal::GetCapturedStderr();
+  Tree after = Snapshot(root_), old_tree = before;
+  for (Tree* t : {&after, &old_tree})
+    for (auto it = t->begin(); it != t->end();) it = it->first.rfind("r/", 0) == 0 || it->first == "r" ? t->erase(it) : std::next(it);
+  EXPECT_EQ(after, old_tree);  // every look-alike, byte for byte
+  EXPECT_EQ(Snapshot(root_ / "r"), Expected("new", 1));
+  for (const std::string& n : lookalikes)
+    EXPECT_NE(err.find("left alone " + (root_ / n).string() + ": its name looks like a temporary"),
+              std::string::npos) << n << "\n" << err;
+}
+
+TEST_F(ReportDirTest, AnOldReportAsideIsNeverAdoptedWithoutProof) {
+  // `.NAME.smc-old-PID` of a dead process, the target absent: not renamed into its place.
+  const std::string dead = std::to_string(DeadPid());
+  const fs::path aside = root_ / (".r.smc-old-" + dead);
+  fs::create_directories(aside);
+  std::ofstream(aside / "draft.md") << "mine";
+  Report("new", 1).Commit((root_ / "r").string());
+  EXPECT_EQ(Snapshot(root_ / "r"), Expected("new", 1));
+  EXPECT_EQ(Snapshot(aside), (Tree{{"draft.md", "mine"}}));
+}
+
+TEST_F(ReportDirTest, AReportNamedLikeATemporaryKeepsItsReport) {
+  // A scenario named `r.tmp-4000000` is a report of its own, never a temporary of `r`.
+  Report("other", 2).Commit((root_ / "r.tmp-4000000").string());
+  Report("new", 1).Commit((root_ / "r").string());
+  Report("new", 1).Commit((root_ / "r").string());
+  EXPECT_EQ(Snapshot(root_ / "r.tmp-4000000"), Expected("other", 2));
+}
+
+TEST_F(ReportDirTest, IndexTemporariesOfTheUserAreLeftAlone) {
+  std::ofstream(root_ / "index.md.tmp-4100000") << "my draft";
+  WriteFileAtomically((root_ / "index.md").string(), "# Ours\n");
+  WriteFileAtomically((root_ / "index.md").string(), "# Ours\nagain\n");
+  EXPECT_EQ(Snapshot(root_), (Tree{{"index.md", "# Ours\nagain\n"}, {"index.md.tmp-4100000", "my draft"}}));
+}
+
+TEST_F(ReportDirTest, AProvedTemporaryOfALiveProcessIsKept) {
+  // A child makes its temporary and stops: while it lives, another run leaves it alone.
+  const fs::path r = root_ / "r";
+  Report("old", 1).Commit(r.string());
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setenv("SMC_TEST_STOP_AT", "temp_written", 1);
+    Report("new", 1).Commit(r.string());
+    _exit(0);
+  }
+  int status = 0;
+  waitpid(pid, &status, WUNTRACED);
+  ASSERT_TRUE(WIFSTOPPED(status));
+  // The lock is the child's: look without it, as a run of another folder would.
+  fs_ops::RemoveStaleTemporaries(r);
+  std::size_t temporaries = 0;
+  for (const auto& e : fs::directory_iterator(root_))
+    temporaries += e.path().filename().string().rfind(".r.smc-tmp-" + std::to_string(pid) + "-", 0) == 0;
+  EXPECT_EQ(temporaries, 1u);
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  Report("next", 1).Commit(r.string());  // now its process is gone: removed
+  ExpectOnly("r");
+}
+
+TEST_F(ReportDirTest, AnOldReportMovedAsideByAKilledRunIsRestored) {
+  // Without RENAME_EXCHANGE the old report is moved into the temporary's old/ first; a run
+  // killed before the second rename leaves no report: the next one puts it back (proved).
+  const fs::path r = root_ / "r";
+  Report("old", 2).Commit(r.string());
+  const pid_t pid = fork();
+  if (pid == 0) {
+    auto* tmp = new fs_ops::OwnedTemporary(r, {"file0.txt"}, {"file0.txt", "file1.txt"});
+    fs::rename(r, tmp->aside());
+    _exit(0);  // killed: no destructor
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_FALSE(fs::exists(r));
+  testing::internal::CaptureStderr();
+  fs_ops::RemoveStaleTemporaries(r);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(Snapshot(r), Expected("old", 2));
+  EXPECT_NE(err.find("restored the previous " + r.string()), std::string::npos) << err;
+  ExpectOnly("r");
+}
+
+TEST_F(ReportDirTest, AFileLandingInTheOldReportBeforeAKillIsKept) {
+  // Killed right after the exchange: the old report is the temporary's report/. A file
+  // saved into it meanwhile is not the old report's: the next run keeps it.
+  const fs::path r = root_ / "r";
+  Report("old", 2).Commit(r.string());
+  pid_t child = 0;
+  ASSERT_TRUE(test_support::KillAtStep("exchanged", [&] { Report("new", 1).Commit(r.string()); }, &child));
+  fs::path old_report;
+  for (const auto& e : fs::directory_iterator(root_))
+    if (e.path().filename().string().rfind(".r.smc-tmp-", 0) == 0) old_report = e.path() / "report";
+  ASSERT_TRUE(fs::exists(old_report / "file1.txt"));
+  std::ofstream(old_report / "late.md") << "late notes";
+  Report("next", 1).Commit(r.string());
+  EXPECT_EQ(Snapshot(r), Expected("next", 1));
+  const fs::path kept = root_ / ("r.smc-kept-" + std::to_string(child));
+  EXPECT_EQ(Snapshot(kept), (Tree{{"late.md", "late notes"}}));
 }
 
 // Runs `commit` in a child stopped by the test hook at `step`, then kills it with SIGKILL.
 // Returns false when the child never reached the step (it finished instead).
-constexpr auto KillAt = &test_support::KillAtStep;
+bool KillAt(const std::string& step, const std::function<void()>& child) {
+  return test_support::KillAtStep(step, child);
+}
 
 TEST_F(ReportDirTest, KillAtEachStepLeavesOldOrNewComplete) {
   for (const std::string& step : std::vector<std::string>{"temp_partial", "temp_written", "temp_marked", "exchanged", "removed"}) {

@@ -15,14 +15,16 @@ namespace smc::test_support {
 
 // Forks; the child sets SMC_TEST_STOP_AT=step and runs `child` (which may exec), then exits.
 // Returns true when the child stopped at the step (and was then killed), false when it ended
-// without reaching it.
-inline bool KillAtStep(const std::string& step, const std::function<void()>& child) {
+// without reaching it. `child_pid` (if given) receives the child's PID.
+inline bool KillAtStep(const std::string& step, const std::function<void()>& child,
+                       pid_t* child_pid = nullptr) {
   const pid_t pid = fork();
   if (pid == 0) {
     setenv("SMC_TEST_STOP_AT", step.c_str(), 1);
     child();
     _exit(0);
   }
+  if (child_pid) *child_pid = pid;
   int status = 0;
   waitpid(pid, &status, WUNTRACED);
   const bool stopped = WIFSTOPPED(status);
