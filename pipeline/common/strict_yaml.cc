@@ -1,6 +1,8 @@
 #include "pipeline/common/strict_yaml.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 
 #include <yaml-cpp/depthguard.h>
 
@@ -30,7 +32,14 @@ YAML::Node LoadYamlFile(const std::string& path) {
 YAML::Node ParseYamlText(const std::string& text, const std::string& path) {
   YAML::Node doc;
   try {
-    doc = YAML::Load(text);
+    // Every document is read, so that a second one is refused rather than ignored.
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1) {
+      const int line = docs[1].Mark().line >= 0 ? docs[1].Mark().line + 1 : 0;
+      throw InputError(path, "", line,
+                       "one YAML document (a second one starts here; a scenario or model is one document)");
+    }
+    if (!docs.empty()) doc = docs[0];
   } catch (const YAML::DeepRecursion& e) {
     throw InputError(path, "", e.mark.line >= 0 ? e.mark.line + 1 : 0,
                      "nesting at most " + std::to_string(kMaxYamlDepth) +
@@ -127,8 +136,24 @@ double YamlMap::NumberOr(const std::string& key, double fallback) {
 
 int YamlMap::Integer(const std::string& key) {
   const double v = Number(key);
-  if (v != std::floor(v) || std::abs(v) > 1e9) Fail(key, "a whole number, got " + node_[key].Scalar());
+  if (v != std::floor(v) || std::abs(v) > 1e9)
+    Fail(key, "a whole number from -1000000000 to 1000000000, got " + node_[key].Scalar());
   return static_cast<int>(v);
+}
+
+std::uint64_t YamlMap::Unsigned(const std::string& key) {
+  const YAML::Node child = Require(key);
+  const std::string expected = "a whole number from 0 to 18446744073709551615 (2^64 - 1), written in digits";
+  const std::string& tag = child.Tag();
+  if (!child.IsScalar() || (tag != "?" && tag != "" && tag != "tag:yaml.org,2002:int"))
+    Fail(key, expected + ", got " + Describe(child));
+  const std::string& text = child.Scalar();
+  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+    Fail(key, expected + ", got '" + text + "'");
+  errno = 0;
+  const unsigned long long v = std::strtoull(text.c_str(), nullptr, 10);
+  if (errno == ERANGE) Fail(key, expected + ", got '" + text + "' (out of range)");
+  return v;
 }
 
 std::string YamlMap::String(const std::string& key) {

@@ -4,6 +4,7 @@
 // non-finite number or a matrix of the wrong size. Errors are InputError with
 // the file, the dotted key path and the 1-based line.
 #include <Eigen/Dense>
+#include <cstdint>
 #include <optional>
 #include <set>
 #include <string>
@@ -30,7 +31,9 @@ class YamlMap {
   double Number(const std::string& key);
   std::optional<double> OptionalNumber(const std::string& key);
   double NumberOr(const std::string& key, double fallback);
-  int Integer(const std::string& key);
+  int Integer(const std::string& key);  // within [-1e9, 1e9]
+  // A whole number over the full range of std::uint64_t, in digits (a seed).
+  std::uint64_t Unsigned(const std::string& key);
   std::string String(const std::string& key);
   // A text usable as one path component (a report folder name): letters, digits, '_',
   // '-', '.', at most 64 characters, not starting with '.' (so not '.' or '..').

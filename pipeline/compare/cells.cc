@@ -41,6 +41,7 @@ std::string FormatNumber(double value, int decimals, std::string_view nan_text) 
 }
 
 std::string FormatPercent(double percent) {
+  if (std::isnan(percent)) return "failed";  // a deviation of a number that failed (docs/conventions.md)
   if (std::isinf(percent)) return "inf";
   char buf[32];
   if (std::abs(percent) >= 1e15) std::snprintf(buf, sizeof buf, "%.6g", percent);

@@ -23,6 +23,7 @@ CellComparison CompareCell(const Printed& published, double reproduced, double t
 // `nan_text`: "failed" by default (NaN marks a run or solve that failed); callers where NaN
 // marks a number that does not exist (a statistic of no members) pass "n/a".
 std::string FormatNumber(double value, int decimals, std::string_view nan_text = "failed");
+// A deviation in percent, two decimals; "inf", and NaN (a failed number) as "failed".
 std::string FormatPercent(double percent);
 
 }  // namespace smc::compare

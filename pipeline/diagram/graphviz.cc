@@ -4,6 +4,9 @@
 #include <graphviz/gvc.h>
 
 #include <mutex>
+#include <string>
+
+#include "pipeline/common/address_space.h"
 
 namespace smc::diagram {
 namespace {
@@ -33,8 +36,14 @@ void Resolve(void* library, const char* name, Fn& fn, std::string& failure) {
 GraphvizApi LoadGraphviz() {
   GraphvizApi api;
   void* library = nullptr;
-  for (const char* name : {"libgvc.so.6", SMC_GVC_LIBRARY})
+  std::string why;
+  for (const char* name : {"libgvc.so.6", SMC_GVC_LIBRARY}) {
     if ((library = dlopen(name, RTLD_NOW | RTLD_LOCAL)) != nullptr) break;
+    if (const char* e = dlerror()) why = e;
+  }
+  if (library == nullptr && (why.find("failed to map segment") != std::string::npos ||
+                             why.find("Cannot allocate memory") != std::string::npos))
+    throw ResourceError("cannot load Graphviz: " + why);  // exit status 3, not a missing package
   if (library == nullptr) {
     api.failure = "Graphviz: cannot load libgvc.so.6 (install the Debian package libgvc6)";
     return api;
@@ -79,6 +88,9 @@ GVC_t* Context() {
 RenderedImage RenderDot(const std::string& dot, ImageFormat format) {
   RenderedImage out;
   const std::lock_guard<std::mutex> lock(GraphvizMutex());
+  // Under an address-space limit, the headroom of Graphviz, pango and fontconfig (which
+  // segfault or abort when an allocation or a thread fails inside them) is checked first.
+  const AddressSpaceGate gate(kGraphvizAddressSpace, "Graphviz (pango, cairo, fontconfig) for a diagram");
   const GraphvizApi& gv = Gv();
   if (!gv.failure.empty()) {
     out.message = gv.failure;

@@ -19,10 +19,11 @@ namespace smc::diff {
 
 namespace {
 
-// Keys whose values say where and when a report was made, not what it found.
+// Keys whose values say where and when a report was made, or how it was executed (the
+// workers, the members computed in this process, the speed), not what it found.
 bool IsProvenanceKey(const std::string& key) {
   static const std::set<std::string> keys = {"provenance", "git_revision", "host",          "started_utc",
-                                             "libraries",  "wall_time_s",  "process_time_s"};
+                                             "libraries",  "wall_time_s",  "process_time_s", "execution"};
   return keys.count(key) > 0;
 }
 
@@ -33,19 +34,31 @@ struct ReportInfo {
   std::vector<std::string> provenance_values;
 };
 
-void CollectProvenance(const json& j, std::vector<std::string>* out) {
-  if (j.is_object() || j.is_array()) {
-    for (const auto& v : j) CollectProvenance(v, out);
-  } else if (j.is_string()) {
-    out->push_back(j.get<std::string>());
+// Every string under `j` (iteratively: a result.json may be deep).
+void CollectProvenance(const json& root, std::vector<std::string>* out) {
+  std::vector<const json*> todo = {&root};
+  while (!todo.empty()) {
+    const json* j = todo.back();
+    todo.pop_back();
+    if (j->is_object() || j->is_array()) {
+      for (const auto& v : *j) todo.push_back(&v);
+    } else if (j->is_string()) {
+      out->push_back(j->get<std::string>());
+    }
   }
 }
 
-void CollectProvenanceValues(const json& j, std::vector<std::string>* out) {
-  if (!j.is_object()) return;
-  for (auto it = j.begin(); it != j.end(); ++it) {
-    if (IsProvenanceKey(it.key())) CollectProvenance(it.value(), out);
-    else CollectProvenanceValues(it.value(), out);
+// The strings under every provenance key of `j`, wherever it sits.
+void CollectProvenanceValues(const json& root, std::vector<std::string>* out) {
+  std::vector<const json*> todo = {&root};
+  while (!todo.empty()) {
+    const json* j = todo.back();
+    todo.pop_back();
+    if (!j->is_object()) continue;
+    for (auto it = j->begin(); it != j->end(); ++it) {
+      if (IsProvenanceKey(it.key())) CollectProvenance(it.value(), out);
+      else todo.push_back(&it.value());
+    }
   }
 }
 
@@ -116,14 +129,28 @@ std::pair<std::string, std::string> DifferingSpans(const std::string& a, const s
 
 // ---- result.json -------------------------------------------------------------------
 
-void Flatten(const json& j, const std::string& path, const std::string& key, std::vector<std::pair<std::string, const json*>>* out) {
-  if (IsProvenanceKey(key)) return;
-  if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it) Flatten(it.value(), path + "/" + it.key(), it.key(), out);
-  } else if (j.is_array()) {
-    for (size_t i = 0; i < j.size(); ++i) Flatten(j[i], path + "/" + std::to_string(i), key, out);
-  } else {
-    out->emplace_back(path, &j);
+// The leaves of `root` by their JSON paths, in document order, without the provenance;
+// iterative, so a deep file cannot exhaust the stack.
+void Flatten(const json& root, std::vector<std::pair<std::string, const json*>>* out) {
+  struct Item {
+    const json* j;
+    std::string path;
+  };
+  std::vector<Item> todo = {{&root, ""}};
+  while (!todo.empty()) {
+    Item item = std::move(todo.back());
+    todo.pop_back();
+    const json& j = *item.j;
+    if (j.is_object()) {
+      std::vector<Item> children;
+      for (auto it = j.begin(); it != j.end(); ++it)
+        if (!IsProvenanceKey(it.key())) children.push_back({&it.value(), item.path + "/" + it.key()});
+      todo.insert(todo.end(), std::make_move_iterator(children.rbegin()), std::make_move_iterator(children.rend()));
+    } else if (j.is_array()) {
+      for (size_t i = j.size(); i-- > 0;) todo.push_back({&j[i], item.path + "/" + std::to_string(i)});
+    } else {
+      out->emplace_back(std::move(item.path), &j);
+    }
   }
 }
 
@@ -142,8 +169,8 @@ std::string LastKey(const std::string& path, const std::string& fallback) {
 
 void DiffJson(const std::string& file, const json& a, const json& b, const std::string& kind, TreeDiff* d) {
   std::vector<std::pair<std::string, const json*>> fa, fb;
-  Flatten(a, "", "", &fa);
-  Flatten(b, "", "", &fb);
+  Flatten(a, &fa);
+  Flatten(b, &fb);
   std::map<std::string, const json*> mb(fb.begin(), fb.end());
   std::set<std::string> in_a;
   for (const auto& [path, va] : fa) {
@@ -249,16 +276,49 @@ void DiffRows(const std::string& file, const std::vector<Row>& a, const std::vec
   ReportUnmatched(file, a, b, removed, added, d);
 }
 
-bool IsBinary(const std::string& file, const std::string& content) {
-  return fs::path(file).extension() == ".png" || content.find('\0') != std::string::npos;
+// The files the diff reads as text (cell by cell); any other file is compared byte for byte,
+// and a PNG by what its header says (the pixels depend on the rasteriser).
+bool IsText(const std::string& ext) {
+  static const std::set<std::string> text = {".json", ".csv", ".md", ".svg", ".dot", ".txt", ".jsonl"};
+  return text.count(ext) > 0;
+}
+
+// "" when `bytes` is a PNG (signature and IHDR), else why not; *size receives its IHDR.
+std::string PngHeader(const std::string& bytes, std::string* size) {
+  static const std::string signature("\x89PNG\r\n\x1a\n", 8);
+  if (bytes.compare(0, 8, signature) != 0) return "not a PNG (no PNG signature)";
+  if (bytes.size() < 33 || bytes.compare(12, 4, "IHDR") != 0) return "not a PNG (no IHDR header)";
+  *size = bytes.substr(16, 13);  // width, height, depth, colour type, methods
+  return "";
 }
 
 void DiffFile(const fs::path& old_dir, const fs::path& new_dir, const std::string& file, TreeDiff* d) {
   const std::string a = ReadFile(old_dir / file), b = ReadFile(new_dir / file);
-  if (IsBinary(file, a) || IsBinary(file, b)) return;
+  const std::string ext = fs::path(file).extension().string();
+  const auto changed = [&](const std::string& why) {
+    d->changes.push_back({file, "(whole file)", "<old bytes>", "<new bytes> (" + why + ")", "", Change::Type::kText});
+  };
+  if (ext == ".png") {
+    if (a == b) return;
+    std::string sa, sb;
+    const std::string wa = PngHeader(a, &sa), wb = PngHeader(b, &sb);
+    if (!wa.empty() || !wb.empty()) return changed("old: " + (wa.empty() ? "a PNG" : wa) + "; new: " + (wb.empty() ? "a PNG" : wb));
+    if (sa != sb) return changed("a PNG of another size or format (IHDR differs)");
+    return;  // the pixels depend on the rasteriser; the plotted numbers are in the CSV beside
+  }
+  if (!IsText(ext)) {
+    ++d->cells_compared;
+    if (a != b) changed("the bytes differ (a file the diff does not read as text is compared byte for byte)");
+    return;
+  }
+  if (a.find('\0') != std::string::npos || b.find('\0') != std::string::npos) {
+    ++d->cells_compared;
+    if (a != b) changed("a NUL byte in a text file (" + std::string(a.find('\0') != std::string::npos ? "old" : "new") +
+                        " side): not a report this tool wrote, or torn");
+    return;
+  }
   const ReportInfo ia = ReadReportInfo(old_dir, file), ib = ReadReportInfo(new_dir, file);
   const std::string kind = ib.kind.empty() ? ia.kind : ib.kind;
-  const std::string ext = fs::path(file).extension().string();
   if (ext == ".json") {
     DiffJson(file, ParseJson(old_dir / file), ParseJson(new_dir / file), kind, d);
   } else if (ext == ".csv") {

@@ -12,7 +12,10 @@
 //   within tolerance, text exactly; the provenance values of the report's result.json are
 //   masked first (table.md prints the revision, time and host). The markers .smc-report
 //   (the list of a folder's files) are left out.
-// - binary files (*.png): compared by presence only; the plotted data is in the CSV beside.
+// - a text file holding a NUL byte: equal only when byte-identical; *.png: both PNGs of the
+//   same size and format (the pixels depend on the rasteriser; the plotted data is in the
+//   CSV beside); any other file: byte for byte. The execution facts of result.json
+//   (`execution`: workers, members computed here) are ignored like the provenance.
 // - a file present on one side only is a change ("added file" / "removed file"), and so is
 //   a cell or row present on one side only; a changed row is shown old -> new where it differs.
 #include <string>

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "pipeline/common/data_file.h"
 #include "pipeline/common/input_error.h"
 #include "pipeline/report/report_marker.h"
 
@@ -27,21 +28,33 @@ std::vector<std::string> ListFiles(const std::string& dir) {
 }
 
 std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), "file", 0, "a readable file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return ReadDataFile(path.string(), kMaxDiffedFileBytes, "file");
 }
 
 nlohmann::json ParseJson(const fs::path& path) {
   const std::string text = ReadFile(path);
+  const auto line_at = [&](std::size_t byte) {
+    const size_t upto = std::min<size_t>(byte, text.size());
+    return 1 + int(std::count(text.begin(), text.begin() + long(upto), '\n'));
+  };
+  // Refused before parsing: the walks over a JSON tree (dump, comparison) recurse.
+  if (const std::size_t at = JsonTooDeepAt(text, kMaxJsonDepth); at != std::string::npos)
+    throw InputError(path.string(), "json", line_at(at),
+                     "JSON nested at most " + std::to_string(kMaxJsonDepth) + " levels deep");
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
-    const size_t upto = std::min<size_t>(e.byte, text.size());
-    const int line = 1 + int(std::count(text.begin(), text.begin() + long(upto), '\n'));
-    throw InputError(path.string(), "json", line, std::string("valid JSON (") + e.what() + ")");
+    throw InputError(path.string(), "json", line_at(e.byte), std::string("valid JSON (") + e.what() + ")");
+  } catch (const nlohmann::json::exception& e) {
+    // e.g. a number beyond the range of a double (1e999999): name the line it is on.
+    const std::string what = e.what();
+    int line = 0;
+    const auto quote = what.find('\'');
+    if (quote != std::string::npos) {
+      const std::string token = what.substr(quote + 1, what.find('\'', quote + 1) - quote - 1);
+      if (const auto pos = text.find(token); !token.empty() && pos != std::string::npos) line = line_at(pos);
+    }
+    throw InputError(path.string(), "json", line, "valid JSON whose numbers are within the range of a double (" + what + ")");
   }
 }
 

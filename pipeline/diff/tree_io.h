@@ -1,6 +1,7 @@
 #pragma once
 // Reading a report tree for the diff: its files, and its files' text and JSON.
 // Every failure is bad input (InputError naming the file).
+#include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -19,9 +20,13 @@ inline constexpr const char* kStudiesFolder = "studies";
 // diff compares one by one; docs/report_diff.md).
 std::vector<std::string> ListFiles(const std::string& dir);
 
+// A regular file of at most kMaxDiffedFileBytes (common/data_file.h: a FIFO or a device is
+// refused, never read).
+inline constexpr std::uint64_t kMaxDiffedFileBytes = 1ull << 30;
 std::string ReadFile(const std::filesystem::path& path);
 
-// InputError (file, "json", line, "valid JSON (...)") on a syntax error.
+// InputError (file, "json", line, what) on a syntax error, a number beyond the range of a
+// double (1e999999), or nesting deeper than kMaxJsonDepth (common/data_file.h).
 nlohmann::json ParseJson(const std::filesystem::path& path);
 
 }  // namespace smc::diff

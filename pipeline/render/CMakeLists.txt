@@ -7,5 +7,5 @@ target_compile_definitions(smc_render PRIVATE SMC_OSMESA_LIBRARY="${osmesa_libra
 # The PNG bands are compressed on threads.
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
-target_link_libraries(smc_render PRIVATE Freetype::Freetype PNG::PNG ZLIB::ZLIB Threads::Threads
+target_link_libraries(smc_render PRIVATE smc_common Freetype::Freetype PNG::PNG ZLIB::ZLIB Threads::Threads
                       ${CMAKE_DL_LIBS})

@@ -1,14 +1,17 @@
 #include "pipeline/render/figure.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <future>
 #include <system_error>
 #include <limits>
 #include <mutex>
 
+#include "pipeline/common/address_space.h"
 #include "pipeline/render/osmesa_api.h"
 #include "pipeline/render/text.h"
 
@@ -670,7 +673,21 @@ void DrawPanelGl(const Panel& panel, const PanelLayout& pl, const Sizes& z, int 
 // Draws the figure's lines and frames into image.rgba, which OSMesa fills whole
 // (top row first, OSMESA_Y_UP = 0) when the drawing finishes. Alpha is masked after
 // the opaque clear: blending leaves the figure opaque and the colours are unaffected.
+// Set once a figure has been drawn (OSMesa loaded, llvmpipe's threads started).
+std::atomic<bool> g_drawn{false};
+
 void DrawGl(const FigureSpec& spec, const FigureLayout& layout, const Sizes& z, Image& image) {
+  // Under an address-space limit, the headroom llvmpipe needs is checked first (it crashes
+  // or aborts when an allocation or a thread fails inside it; common/address_space.h). The
+  // warm-up is waited for before: it takes the same gate.
+  if (!t_in_warm_up) WaitForWarmUp();
+  const AddressSpaceGate gate(g_drawn ? kOsMesaLaterAddressSpace : kOsMesaAddressSpace,
+                              g_drawn ? "OSMesa for a figure" : "OSMesa and llvmpipe for the first figure");
+  struct Drawn {
+    ~Drawn() {
+      if (!std::uncaught_exceptions()) g_drawn = true;
+    }
+  } drawn;
   const internal::OsMesaApi& gl = GL();
   const int W = spec.width, H = spec.height;
   ContextPool::Lease context(ContextPool::Instance());

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "pipeline/common/address_space.h"
 #include "pipeline/render/figure.h"
 
 namespace smc::render::internal {
@@ -23,12 +24,19 @@ void Resolve(void* library, const char* name, Fn& fn) {
 OsMesaApi Load() {
   void* library = nullptr;
   std::string tried;
+  std::string why;
   for (const char* name : kLibraries) {
     if ((library = dlopen(name, RTLD_NOW | RTLD_LOCAL)) != nullptr) break;
     tried += std::string(tried.empty() ? "" : ", ") + name;
+    if (const char* e = dlerror()) why = e;
   }
+  // Out of memory or address space is a resource failure (exit status 3), not a missing
+  // package: dlopen says "failed to map segment" or "Cannot allocate memory".
+  if (library == nullptr && (why.find("failed to map segment") != std::string::npos ||
+                             why.find("Cannot allocate memory") != std::string::npos))
+    throw ResourceError("cannot load OSMesa: " + why);
   if (library == nullptr)
-    throw RenderError("Cannot load OSMesa (tried " + tried +
+    throw RenderError("Cannot load OSMesa (tried " + tried + ": " + why +
                       "); install the Debian package libosmesa6.");
   OsMesaApi api{};
   Resolve(library, "OSMesaCreateContextExt", api.CreateContextExt);

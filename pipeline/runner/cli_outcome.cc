@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <iostream>
 #include <new>
+#include <system_error>
 
+#include "pipeline/common/address_space.h"
 #include "pipeline/common/input_error.h"
 #include "pipeline/common/one_line.h"
 #include "pipeline/common/progress.h"
@@ -18,8 +20,38 @@
 namespace smc::runner {
 namespace {
 
+constexpr std::size_t kLongestMessage = 2000;
+
+// A message as the terminal may show it, on one line: control characters (an ESC sequence
+// copied from a scenario, a line break) as visible \xNN escapes, bytes that are not UTF-8 text as \xNN too, and at most
+// kLongestMessage bytes (the quoted content of a binary file is cut).
+std::string Printable(const std::string& text) {
+  std::string out;
+  char buf[8];
+  for (std::size_t i = 0; i < text.size() && out.size() < kLongestMessage; ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 || c == 0x7f || c >= 0x80) {
+      // A well-formed UTF-8 sequence passes unchanged.
+      std::size_t len = c >= 0xf5 ? 0 : c >= 0xf0 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 ? 2 : 0;
+      for (std::size_t k = 1; len && k < len; ++k)
+        if (i + k >= text.size() || (static_cast<unsigned char>(text[i + k]) & 0xc0) != 0x80) len = 0;
+      if (len) {
+        out.append(text, i, len);
+        i += len - 1;
+        continue;
+      }
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      out += buf;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  if (out.size() >= kLongestMessage) out += "... (cut at " + std::to_string(kLongestMessage) + " bytes)";
+  return out;
+}
+
 int Error(int code, const std::string& text) {
-  Milestone("error: " + WithoutAddresses(text));
+  Milestone("error: " + Printable(WithoutAddresses(text)));
   return code;
 }
 
@@ -47,23 +79,35 @@ Outcome Announce(const std::string& name, const JobOutput& o, const std::string&
   return r;
 }
 
+int ExitForCurrentException(const std::string& prefix) {
+  try {
+    throw;
+  } catch (const InputError& e) {
+    return Error(kExitBadInput, prefix + e.what());
+  } catch (const report::OutputRefused& e) {
+    return Error(kExitBadInput, prefix + e.what());
+  } catch (const report::OutputIoError& e) {
+    return Error(kExitIo, prefix + e.what());
+  } catch (const std::filesystem::filesystem_error& e) {
+    return Error(kExitIo, prefix + e.what());
+  } catch (const ResourceError& e) {
+    return Error(kExitIo, prefix + e.what());
+  } catch (const std::bad_alloc&) {
+    return Error(kExitIo, prefix + "out of memory (std::bad_alloc: the address space or the memory is exhausted)");
+  } catch (const std::system_error& e) {  // e.g. a thread that cannot be started
+    return Error(kExitIo, prefix + "the system refused a resource: " + e.what());
+  } catch (const std::exception& e) {
+    return Error(kExitFailure, prefix + "internal failure: " + e.what());
+  } catch (...) {
+    return Error(kExitFailure, prefix + "internal failure (an unknown exception)");
+  }
+}
+
 int Guarded(const std::function<int()>& body) {
   try {
     return body();
-  } catch (const InputError& e) {
-    return Error(kExitBadInput, e.what());
-  } catch (const report::OutputRefused& e) {
-    return Error(kExitBadInput, e.what());
-  } catch (const report::OutputIoError& e) {
-    return Error(kExitIo, e.what());
-  } catch (const std::filesystem::filesystem_error& e) {
-    return Error(kExitIo, e.what());
-  } catch (const std::bad_alloc&) {
-    return Error(kExitIo, "out of memory");
-  } catch (const std::exception& e) {
-    return Error(kExitFailure, std::string("internal failure: ") + e.what());
   } catch (...) {
-    return Error(kExitFailure, "internal failure (an unknown exception)");
+    return ExitForCurrentException();
   }
 }
 

@@ -47,6 +47,10 @@ void Milestone(const std::string& line);
 // Runs `body`; InputError and OutputRefused -> 2, OutputIoError, filesystem errors and
 // bad_alloc -> 3, any other exception -> 1; each with "error: ..." on stderr.
 int Guarded(const std::function<int()>& body);
+// The same for the exception being handled (call inside a catch block): prints
+// "error: <prefix><what>" and returns its exit status. The commands that must act before
+// they end (an MPI rank aborts the others with it) use it; Guarded is built on it.
+int ExitForCurrentException(const std::string& prefix = "");
 
 // Ends the process with `exit_code` once the command is done: flushes stdout and stderr,
 // then std::_Exit, skipping the static destructors of the libraries loaded on demand

@@ -439,9 +439,7 @@ void AddDesignDiagrams(JobOutput& out, const ensemble::PreparedEnsemble& e, cons
   const ensemble::MemberPlant nominal = ensemble::NominalPlant(e.plan, e.plan.cases[c]);
   for (std::size_t d = 0; d < e.plan.designs.size(); ++d) {
     if (!e.designs[c][d].ok) continue;
-    std::string stem = "diagram_" + e.plan.designs[d].label;
-    for (char& ch : stem)
-      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-') ch = '_';
+    const std::string stem = scenario::DesignFileStem(e.plan.designs[d].label);
     AddLoopDiagram(out, ensemble::MemberProblem(e.plan, e.designs[c][d], nominal), report_name, stem);
   }
 }
@@ -633,6 +631,14 @@ void AddEnsembleSpeed(JobOutput& out, std::uint64_t members_run, std::uint64_t r
   if (members_run == 0 || !(cpu_s > 0.0)) {
     out.provenance["members_per_second_per_core"] = nullptr;
     out.provenance["member_runs_per_second_per_core"] = nullptr;
+    // The same line as a measured speed (a timing: the diff masks it), so that a report merged
+    // from shards reads like one computed here.
+    const std::string sentence =
+        "Speed (a timing, not a result): not measured in this process (" +
+        std::string(members_run == 0 ? "no member was computed here: merged from members files"
+                                     : "no CPU time was measured") + ").";
+    out.provenance["ensemble_speed"] = sentence;
+    out.markdown += "\n" + sentence + "\n";
     return;
   }
   const double rate = static_cast<double>(members_run) / cpu_s;

@@ -27,12 +27,12 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
 // simulations). Adds `members_per_second_per_core`, `member_runs_per_second_per_core` and the
 // sentence `ensemble_speed` to out.provenance (result.json's provenance, which smc_repro diff
 // never compares) and that sentence to table.md, where the diff masks it as a provenance
-// string. No members run or no CPU time: the numbers are null and no sentence is added.
+// string. No members run or no CPU time: the numbers are null and the sentence says so.
 void AddEnsembleSpeed(JobOutput& out, std::uint64_t members_run, std::uint64_t runs_per_member,
                       double cpu_s, int threads);
 std::uint64_t RunsPerMember(const ensemble::PreparedEnsemble& e);  // cases x designs
 
-// `smc_repro ensemble`: the scenario's members (or `members` when > 0) on `threads` local
+// `smc_repro ensemble`: the scenario's members (or `members` when given, >= 1) on `threads` local
 // threads (0: DefaultEnsembleThreads), one shard of them ("i/n": members
 // [floor(i N / n), floor((i + 1) N / n)) into <out>/shard-i-of-n.jsonl), or under MPI (`mpi`,
 // or started by mpirun / srun) every rank its share, gathered on rank 0 which writes the
@@ -53,7 +53,7 @@ struct EnsembleCommand {
   std::string scenario_file, out_dir, shard, checkpoint;
   SpeedOverrides speed;
   int threads = 0;
-  long long members = 0;
+  long long members = -1;  // --members; -1: the scenario's count
   bool mpi = false, rerun_failed = false, quiet = false;
 };
 int RunEnsembleCommand(const EnsembleCommand& command);

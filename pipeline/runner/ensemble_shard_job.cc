@@ -14,6 +14,8 @@
 #include "pipeline/common/parallel_map.h"
 #include "pipeline/ensemble/mpi_members.h"
 #include "pipeline/ensemble/shards.h"
+#include "pipeline/report/report_dir.h"
+#include "pipeline/runner/cli_outcome.h"
 #include "pipeline/runner/ensemble_job.h"
 #include "pipeline/runner/periscope_ensemble_job.h"
 
@@ -71,7 +73,9 @@ Loaded Load(const std::string& file, long long members_override, const SpeedOver
   ApplySpeedOverrides(l, speed, resolved, l.overrides);
   periscope::Session session;  // this command's (one scenario)
   ResolvePeriscopeEnsemble(l.s, l.spec, session);
-  if (members_override < 0) throw InputError(file, "--members", 0, "a positive member count");
+  if (members_override == 0 || members_override < -1)
+    throw InputError("command line", "--members", 0,
+                     "a member count >= 1 (got " + std::to_string(members_override) + ")");
   if (members_override > 0) {
     l.spec.plan.members = static_cast<std::uint64_t>(members_override);
     l.spec.full_size_members = std::max(l.spec.full_size_members, l.spec.plan.members);
@@ -88,7 +92,7 @@ Loaded Load(const std::string& file, long long members_override, const SpeedOver
 
 ensemble::MembersFileHeader Header(const Loaded& l, std::uint64_t shard, std::uint64_t shards) {
   return {l.s.name, ensemble::Fingerprint(l.s.resolved().dump()), l.spec.plan.seed,
-          l.spec.plan.members, shard, shards};
+          l.spec.plan.members, shard, shards, l.spec.plan.cases.size(), l.spec.plan.designs.size()};
 }
 
 // "members 120/1000 (12 %), 3.1 s elapsed, about 22 s left", at most once a second and at
@@ -135,12 +139,14 @@ std::vector<MemberResult> RunRange(const ensemble::PreparedEnsemble& e, ensemble
   Progress progress(todo.size(), prefix, quiet);
   std::mutex mutex;
   std::vector<MemberResult> fresh = ParallelMap(todo, threads, [&](std::uint64_t i) {
+    if (writer && writer->failed()) return MemberResult{};  // the write failure ends the run
     MemberResult r = ensemble::RunMember(e, i);
     if (writer) writer->Append(r);
     const std::lock_guard<std::mutex> lock(mutex);
     progress.Done();
     return r;
   });
+  if (writer) writer->Close();  // every member on disk (an OutputIoError when not)
   done.insert(done.end(), fresh.begin(), fresh.end());
   std::sort(done.begin(), done.end(),
             [](const MemberResult& a, const MemberResult& b) { return a.member < b.member; });
@@ -169,10 +175,34 @@ void Finish(const Loaded& l, JobOutput& out, report::Provenance prov,
 
 }  // namespace
 
+// The command line's combinations that mean nothing, refused (exit 2) before anything runs.
+void CheckEnsembleFlags(const EnsembleCommand& c, bool mpi) {
+  if (mpi && !c.shard.empty())
+    throw InputError("command line", "--shard", 0, "either MPI ranks or --shard, not both");
+  if (!c.shard.empty() && !c.checkpoint.empty())
+    throw InputError("command line", "--checkpoint", 0,
+                     "no --checkpoint with --shard (a shard's file, <out>/shard-i-of-n.jsonl, is its own checkpoint)");
+  if (c.rerun_failed && c.shard.empty() && c.checkpoint.empty())
+    throw InputError("command line", "--rerun-failed", 0,
+                     "a members file to re-run failed members of: --checkpoint FILE or --shard i/n");
+}
+
+// The members file of this process: the shard's output, or the checkpoint asked for (one per
+// rank), or "" (none).
+std::string MembersFilePath(const EnsembleCommand& c, const std::string& out_dir, bool mpi,
+                            std::uint64_t shard, std::uint64_t shards) {
+  const std::string of = std::to_string(shard) + "-of-" + std::to_string(shards);
+  if (!c.shard.empty()) return (fs::path(out_dir) / ("shard-" + of + ".jsonl")).string();
+  if (!c.checkpoint.empty()) return mpi ? c.checkpoint + ".rank-" + of : c.checkpoint;
+  return "";
+}
+
 int RunEnsembleCommand(const EnsembleCommand& c) {
   const report::Provenance prov = report::CollectProvenance();
   const auto wall0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
+  const bool mpi = c.mpi || ensemble::LaunchedByMpi();
+  CheckEnsembleFlags(c, mpi);
   Loaded l = Load(c.scenario_file, c.members, c.speed);
   const int threads = c.threads > 0 ? c.threads : DefaultEnsembleThreads();
   std::uint64_t shard = 0, shards = 1;
@@ -180,21 +210,28 @@ int RunEnsembleCommand(const EnsembleCommand& c) {
     try {
       ensemble::ParseShard(c.shard, &shard, &shards);
     } catch (const std::invalid_argument& e) {
-      throw InputError(c.scenario_file, "--shard", 0, e.what());
+      throw InputError("command line", "--shard", 0, e.what());
     }
   }
-  const bool mpi = c.mpi || ensemble::LaunchedByMpi();
-  if (mpi && !c.shard.empty())
-    throw InputError(c.scenario_file, "--shard", 0, "either MPI ranks or --shard, not both");
+  const std::string out_dir = c.out_dir.empty() ? (fs::path("reports") / l.s.name).string() : c.out_dir;
+  // The report's folder is checked before anything is computed (again when it is committed).
+  if (c.shard.empty()) report::CheckReportTarget(out_dir);
   ensemble::MpiContext ctx;
   if (mpi) {
     ctx = ensemble::MpiStart();
     shard = static_cast<std::uint64_t>(ctx.rank);
     shards = static_cast<std::uint64_t>(ctx.size);
   }
-  const std::string out_dir = c.out_dir.empty() ? (fs::path("reports") / l.s.name).string() : c.out_dir;
   const std::string prefix = shards > 1 ? "[" + std::to_string(shard) + "/" + std::to_string(shards) + "] " : "";
   try {
+    // The members file is opened (created, or checked and resumed) before the designs are
+    // prepared: a file of another run, or one that cannot be written, costs no computing.
+    const std::string file = MembersFilePath(c, out_dir, mpi, shard, shards);
+    std::vector<MemberResult> done;
+    std::unique_ptr<ensemble::MembersWriter> writer;
+    if (!file.empty())
+      writer = std::make_unique<ensemble::MembersWriter>(file, Header(l, shard, shards),
+                                                         c.rerun_failed, &done);
     const ensemble::PreparedEnsemble e = ensemble::PrepareEnsemble(l.spec.plan);
     if (!e.ok()) {
       std::cerr << "error: " << l.s.file << ": a design could not be prepared: " << e.Failures() << "\n";
@@ -202,17 +239,6 @@ int RunEnsembleCommand(const EnsembleCommand& c) {
       return 1;
     }
     const ensemble::ShardRange range = ensemble::ShardMembers(l.spec.plan.members, shard, shards);
-    // The members file: the shard's output, or the checkpoint asked for (one per rank).
-    std::string file;
-    if (!c.shard.empty())
-      file = (fs::path(out_dir) / ("shard-" + std::to_string(shard) + "-of-" + std::to_string(shards) + ".jsonl")).string();
-    else if (!c.checkpoint.empty())
-      file = mpi ? c.checkpoint + ".rank-" + std::to_string(shard) + "-of-" + std::to_string(shards) : c.checkpoint;
-    std::vector<MemberResult> done;
-    std::unique_ptr<ensemble::MembersWriter> writer;
-    if (!file.empty())
-      writer = std::make_unique<ensemble::MembersWriter>(file, Header(l, shard, shards),
-                                                         c.rerun_failed, &done);
     const std::vector<MemberResult> mine =
         RunRange(e, range, std::move(done), threads, writer.get(), prefix, c.quiet);
     if (!c.shard.empty()) {
@@ -232,10 +258,11 @@ int RunEnsembleCommand(const EnsembleCommand& c) {
     }
     ensemble::MpiStop(ctx);
     return 0;
-  } catch (const std::exception& ex) {
-    std::cerr << "error: " << prefix << ex.what() << "\n";
-    if (mpi) ensemble::MpiAbort(ctx, 2);
-    return 2;
+  } catch (...) {
+    // The exit status of the failure (cli_outcome.h), the same for every rank.
+    const int code = ExitForCurrentException(prefix);
+    if (mpi) ensemble::MpiAbort(ctx, code);
+    return code;
   }
 }
 
@@ -244,31 +271,15 @@ int MergeEnsembleCommand(const std::string& scenario_file, const std::vector<std
   const report::Provenance prov = report::CollectProvenance();
   const auto wall0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
+  if (files.empty()) throw InputError(scenario_file, "shards", 0, "at least one shard file");
   std::vector<ensemble::MembersFile> shards;
-  for (const std::string& f : files) {
-    try {
-      shards.push_back(ensemble::ReadMembersFile(f));
-    } catch (const std::invalid_argument& e) {
-      throw InputError(f, "--shards", 0, e.what());
-    }
-  }
-  if (shards.empty()) throw InputError(scenario_file, "--shards", 0, "at least one shard file");
+  for (const std::string& f : files) shards.push_back(ensemble::ReadMembersFile(f));
   Loaded l = Load(scenario_file, static_cast<long long>(shards[0].header.members), speed);
-  const std::string fp = ensemble::Fingerprint(l.s.resolved().dump());
-  if (shards[0].header.fingerprint != fp)
-    throw InputError(files[0], "--shards", 0,
-                     "shards of this scenario as it is now (fingerprint " + fp + ", the shard has " +
-                         shards[0].header.fingerprint +
-                         ": the scenario, or the --wave-loads / --sea-redraw given, changed since)");
-  std::vector<MemberResult> all;
-  try {
-    all = ensemble::MergeMembers(shards);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(files[0], "--shards", 0, e.what());
-  }
+  const std::string out_dir = out_dir_in.empty() ? (fs::path("reports") / l.s.name).string() : out_dir_in;
+  report::CheckReportTarget(out_dir);  // before anything is computed
+  const std::vector<MemberResult> all = ensemble::MergeMembers(files, shards, Header(l, 0, 1));
   const ensemble::PreparedEnsemble e = ensemble::PrepareEnsemble(l.spec.plan);
   if (!e.ok()) throw InputError(scenario_file, "ensemble", 0, "designs that prepare: " + e.Failures());
-  const std::string out_dir = out_dir_in.empty() ? (fs::path("reports") / l.s.name).string() : out_dir_in;
   JobOutput out = AssembleEnsembleReport(l.s, l.spec, e, all);
   Finish(l, out, prov, std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(),
          double(std::clock() - cpu0) / CLOCKS_PER_SEC, 0, 1, RunsPerMember(e));

@@ -115,7 +115,7 @@ int MergeReplicates(const std::string& dir, const std::vector<std::string>& file
   std::vector<scenario::Scenario> scenarios;
   for (const auto& f : ScenarioFiles(dir)) scenarios.push_back(scenario::LoadScenario(f));
   periscope::Session session;
-  session.PreloadReplicates(runner::ReadReplicateShards(files, runner::ReplicateTasks(scenarios)), true);
+  session.PreloadReplicates(runner::ReadReplicateShards(files, runner::ReplicateTasks(scenarios), scenarios), true);
   try {
     // No result store: the reports rest on the shard files, which the store does not follow.
     return Reproduce(dir, out.empty() ? "reports" : out, 2, strict, session,

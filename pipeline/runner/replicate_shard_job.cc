@@ -8,7 +8,9 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 
+#include "pipeline/common/data_file.h"
 #include "pipeline/common/input_error.h"
 #include "pipeline/common/parallel_map.h"
 #include "pipeline/report/report_dir.h"
@@ -63,6 +65,32 @@ periscope::ReplicateSearch SearchFromJson(const nlohmann::json& j) {
   r.best_seen_x = j.at("best_seen_x").get<std::vector<double>>();
   r.status = j.at("status").get<std::string>();
   return r;
+}
+
+// "" when the record `r` of task `t` is one a search of `o` can have produced, else why not.
+std::string InvalidSearch(const periscope::ReplicateSearch& r, const ReplicateTask& t,
+                          const scenario::OptimisationScenario& o) {
+  const std::size_t variables = periscope::VariableNames(o.initial[t.case_index].scheme).size();
+  const int most = o.setup.options.max_evaluations;
+  if (r.protocol != t.protocol || r.replicate != t.replicate)
+    return std::string("search.protocol and search.replicate those of the record (") + periscope::ToString(t.protocol) + ", " +
+           std::to_string(t.replicate) + ")";
+  if (!(r.evaluations >= 0 && r.evaluations <= most))
+    return "search.evaluations from 0 to the search's max_evaluations " + std::to_string(most) + ", got " +
+           std::to_string(r.evaluations);
+  if (!(r.best_seen_index >= -1 && r.best_seen_index < r.evaluations))
+    return "search.best_seen_index from -1 to evaluations - 1 (" + std::to_string(r.evaluations - 1) + "), got " +
+           std::to_string(r.best_seen_index);
+  if (r.best_seen_index >= 0 && r.best_seen_x.size() != variables)
+    return "search.best_seen_x of " + std::to_string(variables) + " design variables, got " +
+           std::to_string(r.best_seen_x.size());
+  if (r.best_seen_index < 0 && !r.best_seen_x.empty())
+    return "no search.best_seen_x when nothing was seen (best_seen_index -1)";
+  for (double x : r.best_seen_x)
+    if (!std::isfinite(x)) return "finite search.best_seen_x";
+  if (r.ok && (r.best_seen_index < 0 || !(r.first_draw_rms_ft > 0) || !std::isfinite(r.best_seen_rms_ft)))
+    return "an ok search to have a first draw and a best seen RMS";
+  return "";
 }
 
 // The calibrated sea of a case, as Session::CalibrateAndOptimise gives it to the tables.
@@ -176,27 +204,32 @@ int RunReplicateShardCommand(const ReplicateShardCommand& c) {
 }
 
 std::map<std::string, periscope::ReplicateSearch> ReadReplicateShards(const std::vector<std::string>& files,
-                                                                      const std::vector<ReplicateTask>& tasks) {
-  std::map<std::string, std::string> expected;  // task name -> "" (seen: the file)
-  for (const auto& t : tasks) expected[t.Name()] = "";
+                                                                      const std::vector<ReplicateTask>& tasks,
+                                                                      const std::vector<scenario::Scenario>& scenarios) {
+  std::map<std::string, std::pair<std::size_t, std::string>> expected;  // task name -> (task, file seen in)
+  for (std::size_t k = 0; k < tasks.size(); ++k) expected[tasks[k].Name()] = {k, ""};
   std::map<std::string, periscope::ReplicateSearch> saved;
   for (const std::string& f : files) {
-    std::ifstream in(f);
-    if (!in) throw InputError(f, "file", 0, "a readable shard file of `smc_repro replicates`");
+    std::istringstream in(ReadDataFile(f, 1ull << 30, "file"));
     std::string line;
     int n = 0;
     while (std::getline(in, line)) {
       ++n;
       if (line.empty()) continue;
+      if (JsonTooDeepAt(line, 4) != std::string::npos)
+        throw InputError(f, "search", n, "a replicate record (nested deeper than one is)");
       nlohmann::json j;
       try {
         j = nlohmann::json::parse(line);
-      } catch (const nlohmann::json::parse_error& e) {
+      } catch (const nlohmann::json::exception& e) {
         throw InputError(f, "json", n, std::string("one JSON object per line (") + e.what() + ")");
       }
       if (n == 1) {
-        if (!j.contains("replicate_searches_file"))
+        if (!j.is_object() || !j.contains("replicate_searches_file"))
           throw InputError(f, "replicate_searches_file", 1, "the header line of a shard file of `smc_repro replicates`");
+        if (!j.contains("tasks") || !j.at("tasks").is_number_unsigned() || j.at("tasks").get<std::uint64_t>() != tasks.size())
+          throw InputError(f, "tasks", 1, "a shard of these scenarios' " + std::to_string(tasks.size()) +
+                                              " replicate searches, got " + (j.contains("tasks") ? j.at("tasks").dump() : "none"));
         continue;
       }
       try {
@@ -208,10 +241,15 @@ std::map<std::string, periscope::ReplicateSearch> ReadReplicateShards(const std:
         if (it == expected.end())
           throw InputError(f, "replicate", n, "a search the scenarios ask for (table case protocol replicate '" +
                                                   t.Name() + "' is not one of them)");
-        if (!it->second.empty())
-          throw InputError(f, "replicate", n, "each search once ('" + t.Name() + "' is also in " + it->second + ")");
-        it->second = f;
-        saved[j.at("key").get<std::string>()] = SearchFromJson(j.at("search"));
+        if (!it->second.second.empty())
+          throw InputError(f, "replicate", n, "each search once ('" + t.Name() + "' is also in " + it->second.second + ")");
+        it->second.second = f;
+        const ReplicateTask& task = tasks[it->second.first];
+        const periscope::ReplicateSearch r = SearchFromJson(j.at("search"));
+        const auto& o = scenarios[task.scenario].Spec<scenario::OptimisationScenario>();
+        if (const std::string why = InvalidSearch(r, task, o); !why.empty())
+          throw InputError(f, "search", n, "a replicate record of this search: " + why);
+        saved[j.at("key").get<std::string>()] = r;
       } catch (const nlohmann::json::exception& e) {
         throw InputError(f, "search", n, std::string("a replicate record (") + e.what() + ")");
       } catch (const std::invalid_argument& e) {
@@ -219,8 +257,8 @@ std::map<std::string, periscope::ReplicateSearch> ReadReplicateShards(const std:
       }
     }
   }
-  for (const auto& [name, file] : expected)
-    if (file.empty())
+  for (const auto& [name, seen] : expected)
+    if (seen.second.empty())
       throw InputError(files.empty() ? "shard files" : files.front(), "replicate", 0,
                        "shard files that cover every search of the scenarios (missing: table case protocol replicate '" +
                            name + "')");

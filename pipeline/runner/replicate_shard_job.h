@@ -58,8 +58,12 @@ struct ReplicateShardCommand {
 int RunReplicateShardCommand(const ReplicateShardCommand& c);
 
 // The saved searches of shard files, keyed by ReplicateKey, after checking that they cover
-// `tasks` exactly (InputError naming the file and the first missing, extra or doubled task).
+// `tasks` (of `scenarios`) exactly and that every record is one its search can have produced
+// (protocol and replicate, evaluations within the search's bound, the best seen index and
+// design of the right size): InputError naming the file, the line and what was expected.
+// Only regular files are read (a FIFO or a device is refused).
 std::map<std::string, periscope::ReplicateSearch> ReadReplicateShards(const std::vector<std::string>& files,
-                                                                      const std::vector<ReplicateTask>& tasks);
+                                                                      const std::vector<ReplicateTask>& tasks,
+                                                                      const std::vector<scenario::Scenario>& scenarios);
 
 }  // namespace smc::runner

@@ -1,9 +1,11 @@
 #include "pipeline/scenario/common_spec.h"
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 
 #include "pipeline/common/strict_yaml.h"
+#include "pipeline/compare/reference.h"
 #include "pipeline/scenario/yaml_defaults.h"
 
 namespace smc::scenario {
@@ -115,12 +117,25 @@ Disturbance ParseDisturbance(YamlMap map) {
   return d;
 }
 
-Comparison ParseCompare(YamlMap map) {
+Comparison ParseCompare(YamlMap map, const compare::Reference& reference) {
   Comparison c;
   c.table = map.String("table");
+  if (!reference.Has(c.table + ".columns"))
+    map.Fail("table", "a table of " + reference.file() + " with columns, e.g. table13 (got '" + c.table + "')");
+  // The keys a tolerance may be given for: the table's columns but the first (the row's
+  // key) and its single numbers (eta_crit); any other key is a misspelling, never a default.
+  std::vector<std::string> allowed;
+  const YAML::Node columns = reference.At(c.table + ".columns");
+  for (std::size_t i = 1; columns.IsSequence() && i < columns.size(); ++i) allowed.push_back(columns[i].Scalar());
+  for (const auto& kv : reference.At(c.table))
+    if (kv.second.IsScalar() && kv.first.Scalar() != "columns") allowed.push_back(kv.first.Scalar());
+  std::string listed;
+  for (const auto& a : allowed) listed += (listed.empty() ? "" : ", ") + a;
   YamlMap tol = map.Map("tolerance_percent");
   for (const auto& kv : tol.node()) {
     const std::string key = kv.first.Scalar();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+      tol.Fail(key, "a quantity of " + c.table + " (" + listed + "), got the unknown key '" + key + "'");
     const double v = tol.Number(key);
     if (v < 0) tol.Fail(key, "a non-negative tolerance in percent");
     c.tolerance[key] = v;

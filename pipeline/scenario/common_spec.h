@@ -14,6 +14,10 @@ namespace smc {
 class YamlMap;  // pipeline/common/strict_yaml.h (only the parsers' .cc files need it)
 }
 
+namespace smc::compare {
+class Reference;  // pipeline/compare/reference.h
+}
+
 namespace smc::scenario {
 
 // `controller.variant`: basic (Eq. 150-152), feedforward_nonlinear (S_f of Eq. 190 from the
@@ -47,8 +51,9 @@ Variant ParseVariant(YamlMap& map, const std::string& key, const std::vector<Var
 ControllerSpec ParseController(YamlMap& map, const SuboffModel& model);
 // disturbance: {F_d, M_d}; finished.
 Disturbance ParseDisturbance(YamlMap map);
-// compare: {table, tolerance_percent: {column: percent}}; finished.
-Comparison ParseCompare(YamlMap map);
+// compare: {table, tolerance_percent: {column: percent}}; finished. `table` must be a table of
+// `reference` and every tolerance key one of its quantities (an unknown key is an error).
+Comparison ParseCompare(YamlMap map, const compare::Reference& reference);
 // planes: [stern] or [bow, stern] (kBow / kStern).
 std::vector<int> ParsePlanes(YamlMap& map);
 // law: {source, ...} for n states and m planes (scenarios/README.md); finished.

@@ -18,7 +18,7 @@ DiagramSpec ParseSpec<DiagramSpec>(const Scenario& s, YamlMap& root) {
   d.of_file = (std::filesystem::path(s.file).parent_path() / of).lexically_normal().string();
   if (!std::filesystem::exists(d.of_file))
     m.Fail("of", "an existing scenario file, '" + d.of_file + "' is missing");
-  auto drawn = std::make_shared<Scenario>(LoadScenario(d.of_file));
+  auto drawn = std::make_shared<Scenario>(LoadReferencedScenario(d.of_file, m, "of"));
   if (drawn->kind() != Kind::kSimulation && drawn->kind() != Kind::kApproach)
     m.Fail("of", "a scenario of kind simulation or approach, '" + of + "' is of kind " +
                      ToString(drawn->kind()));

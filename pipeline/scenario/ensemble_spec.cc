@@ -4,6 +4,7 @@
 #include "pipeline/scenario/integrator_spec.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -15,6 +16,13 @@
 #include "pipeline/scenario/yaml_defaults.h"
 
 namespace smc::scenario {
+std::string DesignFileStem(const std::string& label) {
+  std::string stem = "diagram_" + label;
+  for (char& ch : stem)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-') ch = '_';
+  return stem;
+}
+
 namespace {
 
 using ensemble::SpreadDistribution;
@@ -47,8 +55,12 @@ std::vector<ensemble::DesignSpec> ForEachDesign(YamlMap& root, const std::string
   ForEachItem(root, "designs", true, expected, [&](YamlMap& d, size_t) {
     ensemble::DesignSpec ds;
     ds.label = d.String("label");
-    for (const auto& prev : out)
+    for (const auto& prev : out) {
       if (prev.label == ds.label) d.Fail("label", "a label no other design has");
+      if (DesignFileStem(prev.label) == DesignFileStem(ds.label))
+        d.Fail("label", "a label whose file name no other design's has ('" + ds.label + "' and '" + prev.label +
+                            "' both give " + DesignFileStem(ds.label) + ".svg)");
+    }
     fill(d, ds);
     out.push_back(ds);
   });
@@ -118,6 +130,8 @@ std::vector<ensemble::PlantCase> ParseCases(YamlMap& root, bool periscope) {
               [&](YamlMap& c, size_t) {
                 ensemble::PlantCase pc;
                 pc.label = c.String("label");
+                for (const auto& prev : out)
+                  if (prev.label == pc.label) c.Fail("label", "a label no other case has");
                 if (!periscope) {  // periscope members: the loads are the design's trim and the sea
                   YamlMap d = c.Map("disturbance");
                   pc.F_d_ft_s2 = d.Number("F_d");
@@ -331,9 +345,7 @@ EnsembleSpec ParseSpec<EnsembleSpec>(const Scenario& s, YamlMap& scenario_root) 
   const int members = root.Integer("members");
   if (members < 1 || members > 10'000'000) root.Fail("members", "a member count in [1, 10^7]");
   p.members = static_cast<std::uint64_t>(members);
-  const int seed = root.Integer("seed");
-  if (seed < 0) root.Fail("seed", "a non-negative integer seed");
-  p.seed = static_cast<std::uint64_t>(seed);
+  p.seed = root.Unsigned("seed");
   const int full = root.Integer("full_size_members");
   if (full < members) root.Fail("full_size_members", "at least `members`");
   spec.full_size_members = static_cast<std::uint64_t>(full);

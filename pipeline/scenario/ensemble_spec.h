@@ -91,4 +91,8 @@ EnsembleSpec ParseSpec<EnsembleSpec>(const Scenario& header, YamlMap& root);
 // with the estimate (a member count given on the command line is checked with it too).
 std::string EnsembleSizeProblem(const EnsembleSpec& spec, std::uint64_t members);
 
+// The file stem of a design's block diagram in the report (diagram_<label>, every character
+// but letters, digits, '_' and '-' as '_'): two designs whose stems agree are refused.
+std::string DesignFileStem(const std::string& label);
+
 }  // namespace smc::scenario

@@ -19,12 +19,11 @@ std::vector<periscope::Case> ParseCases(YamlMap& w) {
   const int n = w.Integer("components");
   if (n < 1 || n > 4096) w.Fail("components", "an integer number of wave components in [1, 4096]");
   ro.components = n;
-  const int seed_base = w.Integer("seed_base");
-  if (seed_base < 0) w.Fail("seed_base", "a non-negative integer");
+  const std::uint64_t seed_base = w.Unsigned("seed_base");
   ro.band_low_over_peak = w.NumberOr("band_low_over_peak", 0.5);
   ro.band_high_over_peak = w.NumberOr("band_high_over_peak", 4.0);
   ro.jitter_fraction = w.NumberOr("jitter_fraction", 0.8);
-  if (const std::string why = ro.Validate(); !why.empty()) w.Fail("band_low_over_peak", why);
+  if (const std::string why = ro.Validate(); !why.empty()) w.Fail(RealisationKey(ro), why);
   const bool slowly_varying = ParseSecondOrder(w);
   std::vector<periscope::Case> all = periscope::ChapterCases(ro, std::uint64_t(seed_base));
   for (auto& c : all) c.slowly_varying_suction = slowly_varying;

@@ -31,6 +31,14 @@ periscope::SpreadOptions ParseSpread(YamlMap& root) {
   return periscope::SpreadOptions{m, static_cast<std::uint64_t>(stride)};
 }
 
+std::string RealisationKey(const waves::RealisationOptions& o) {
+  if (o.components < 1) return "components";
+  if (!(o.band_low_over_peak > 0.0)) return "band_low_over_peak";
+  if (!(o.band_high_over_peak > o.band_low_over_peak && std::isfinite(o.band_high_over_peak)))
+    return "band_high_over_peak";
+  return "jitter_fraction";
+}
+
 periscope::Case ParsePeriscopeCase(YamlMap& m) {
   const std::string name =
       m.Choice("case", {"ss3_head", "ss3_beam", "ss4_head", "ss4_beam"});
@@ -38,14 +46,12 @@ periscope::Case ParsePeriscopeCase(YamlMap& m) {
   const int n = m.Integer("components");
   if (n < 1 || n > 4096) m.Fail("components", "an integer number of wave components in [1, 4096]");
   c.realisation.components = n;
-  const int seed = m.Integer("seed");
-  if (seed < 0) m.Fail("seed", "a non-negative integer seed");
-  c.realisation.seed = static_cast<std::uint64_t>(seed);
+  c.realisation.seed = m.Unsigned("seed");
   c.realisation.band_low_over_peak = m.NumberOr("band_low_over_peak", 0.5);
   c.realisation.band_high_over_peak = m.NumberOr("band_high_over_peak", 4.0);
   c.realisation.jitter_fraction = m.NumberOr("jitter_fraction", 0.8);
   if (const std::string why = c.realisation.Validate(); !why.empty())
-    m.Fail("band_low_over_peak", why);
+    m.Fail(RealisationKey(c.realisation), why);
   c.slowly_varying_suction = ParseSecondOrder(m);
   m.Finish();
   return c;

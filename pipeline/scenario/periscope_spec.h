@@ -24,6 +24,9 @@ periscope::Case ParsePeriscopeCase(YamlMap& map);
 // Optional `second_order: mean | slowly_varying` (default mean): the second-order wave force
 // as its mean alone or with its slowly varying part (waves::WaveFieldOptions).
 bool ParseSecondOrder(YamlMap& map);
+// The key of a realisation's options that its Validate() sentence is about (components,
+// band_low_over_peak, band_high_over_peak or jitter_fraction), for YamlMap::Fail.
+std::string RealisationKey(const waves::RealisationOptions& o);
 
 // {z_cmd_ft, start: trimmed|rest, settle_s, t_end_s, sample_dt_s, rtol, atol (opt),
 //  max_step_s, max_steps (opt), envelope_pitch_deg (opt)}

@@ -1,5 +1,6 @@
 #include "pipeline/scenario/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -28,6 +29,9 @@ nlohmann::json YamlToJson(const YAML::Node& node) {
     try {
       size_t used = 0;
       const double v = std::stod(s, &used);
+      // A whole number past 2^53 (a seed) stays exact.
+      if (used == s.size() && v > 9007199254740992.0 && s.find_first_not_of("0123456789") == std::string::npos)
+        return static_cast<std::uint64_t>(std::stoull(s));
       if (used == s.size() && std::isfinite(v)) return v;
     } catch (const std::exception&) {
     }
@@ -67,6 +71,8 @@ Kind ParseKind(YamlMap& root) {
 Kind ParseCommon(YamlMap& root, const std::string& path, Scenario& s) {
   s.file = path;
   s.name = root.PathComponent("name");
+  if (s.name == "index.md")
+    root.Fail("name", "a name other than index.md (reproduce writes the reports' index as <out>/index.md)");
   const Kind kind = ParseKind(root);
   s.description = root.String("description");
   s.model_file = RelativeToScenario(path, root.String("model"));
@@ -86,7 +92,7 @@ Kind ParseCommon(YamlMap& root, const std::string& path, Scenario& s) {
   }
   if (root.Has("compare")) {
     if (s.reference_file.empty()) root.Fail("reference", "a reference file to compare against");
-    s.compare = ParseCompare(root.Map("compare"));
+    s.compare = ParseCompare(root.Map("compare"), *s.reference_tables);
   }
   return kind;
 }
@@ -126,7 +132,44 @@ const compare::Reference& Scenario::reference() const {
   return *reference_tables;
 }
 
+namespace {
+
+// The scenarios being loaded on this thread, outermost first (their canonical paths).
+thread_local std::vector<std::string> loading;
+
+std::string Canonical(const std::string& path) {
+  std::error_code ec;
+  const fs::path p = fs::weakly_canonical(fs::path(path), ec);
+  return ec ? fs::absolute(path).lexically_normal().string() : p.string();
+}
+
+// Marks `path` as being loaded for the lifetime of the object.
+class Loading {
+ public:
+  explicit Loading(const std::string& path) { loading.push_back(Canonical(path)); }
+  ~Loading() { loading.pop_back(); }
+  Loading(const Loading&) = delete;
+  Loading& operator=(const Loading&) = delete;
+};
+
+}  // namespace
+
+Scenario LoadReferencedScenario(const std::string& path, YamlMap& from, const std::string& key) {
+  const std::string canonical = Canonical(path);
+  const auto again = std::find(loading.begin(), loading.end(), canonical);
+  if (again != loading.end()) {
+    std::string chain;
+    for (auto it = again; it != loading.end(); ++it) chain += fs::path(*it).filename().string() + " -> ";
+    from.Fail(key, "a scenario that does not refer back to one being loaded (a cycle: " + chain +
+                       fs::path(canonical).filename().string() + ")");
+  }
+  if (loading.size() > static_cast<std::size_t>(kMaxScenarioReferences))
+    from.Fail(key, "scenario references at most " + std::to_string(kMaxScenarioReferences) + " deep");
+  return LoadScenario(path);
+}
+
 Scenario LoadScenario(const std::string& path) {
+  const Loading guard(path);
   YAML::Node doc = LoadYamlFile(path);
   YamlMap root(doc, path, "");
   Scenario s;
@@ -142,7 +185,7 @@ Scenario LoadScenario(const std::string& path) {
 }
 
 Scenario LoadNamedScenario(const std::string& path, Kind kind, YamlMap& from, const std::string& key) {
-  Scenario s = LoadScenario(path);
+  Scenario s = LoadReferencedScenario(path, from, key);
   if (s.kind() != kind)
     from.Fail(key, "a scenario of kind " + ToString(kind) + ", '" + path + "' is of kind " +
                        ToString(s.kind()));

@@ -75,6 +75,12 @@ Scenario LoadScenario(const std::string& path);
 
 // LoadScenario(path) for a scenario named by another one's `key` (sources, sea_from): an
 // InputError at that key when it is not of kind `kind`.
+// Any scenario that another names (diagram.of, sea_from, sources, summary_from) is loaded
+// through LoadReferencedScenario: a chain of references that comes back to a scenario
+// being loaded is an InputError at `key` of `from`, naming the chain
+// ("a.yaml -> b.yaml -> a.yaml"); so is a chain deeper than kMaxScenarioReferences.
+inline constexpr int kMaxScenarioReferences = 16;
+Scenario LoadReferencedScenario(const std::string& path, YamlMap& from, const std::string& key);
 Scenario LoadNamedScenario(const std::string& path, Kind kind, YamlMap& from, const std::string& key);
 
 }  // namespace smc::scenario

@@ -172,11 +172,78 @@ TEST_F(Trees, ReportMarkersAreLeftOut) {
   EXPECT_FALSE(DiffTrees(Old(), New()).Equal());
 }
 
-TEST_F(Trees, ImagesAreComparedByPresenceOnly) {
-  Write("old", "t/figure28.png", std::string("\x89PNG\0old", 8));
-  Write("new", "t/figure28.png", std::string("\x89PNG\0new", 8));
+// A PNG of `w` x `h` pixels (signature and IHDR) followed by `pixels` (not a decodable image:
+// the diff reads only the header).
+std::string Png(int w, int h, const std::string& pixels) {
+  std::string s("\x89PNG\r\n\x1a\n", 8);
+  s += std::string("\0\0\0\x0dIHDR", 8);
+  for (int v : {w, h}) s += {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+  s += std::string("\x08\x06\0\0\0", 5);
+  return s + pixels;
+}
+
+TEST_F(Trees, ImagesAreComparedByTheirHeaderNotTheirPixels) {
+  Write("old", "t/figure28.png", Png(640, 480, "old pixels"));
+  Write("new", "t/figure28.png", Png(640, 480, "new pixels"));
   EXPECT_TRUE(DiffTrees(Old(), New()).Equal());
+  Write("new", "t/figure28.png", Png(640, 481, "new pixels"));  // another size
+  EXPECT_FALSE(DiffTrees(Old(), New()).Equal());
+  Write("new", "t/figure28.png", std::string(Png(640, 480, "").size() + 10, '\0'));  // zero-filled
+  EXPECT_FALSE(DiffTrees(Old(), New()).Equal());
+  Write("new", "t/figure28.png", Png(640, 480, "new pixels"));
   Write("old", "t/figure29.png", "x");
+  EXPECT_FALSE(DiffTrees(Old(), New()).Equal());
+}
+
+// Issue 22, item 5: a NUL byte in a text file is a change (and equal only when identical),
+// any other file is compared byte for byte, and the execution facts are timing.
+TEST_F(Trees, ANulByteInATextFileIsAChangeNotBinary) {
+  Write("old", "t/table.csv", "quantity,value\nw_ss,1.000\n");
+  Write("new", "t/table.csv", std::string("quantity,value\nw_ss,2.000\n") + '\0');
+  TreeDiff d = DiffTrees(Old(), New());
+  ASSERT_FALSE(d.Equal());
+  EXPECT_TRUE(Has(FormatDiff(d), "a NUL byte in a text file (new side)")) << FormatDiff(d);
+  Write("old", "t/table.csv", std::string(20, '\0'));
+  Write("new", "t/table.csv", std::string(20, '\0'));
+  EXPECT_TRUE(DiffTrees(Old(), New()).Equal());  // byte-identical
+  Write("new", "t/table.md", "# x\n");
+  Write("old", "t/table.md", std::string(4, '\0'));  // zero-filled by a crash
+  EXPECT_FALSE(DiffTrees(Old(), New()).Equal());
+}
+
+TEST_F(Trees, FilesTheDiffDoesNotReadAsTextAreComparedByteForByte) {
+  Write("old", "t/notes.bin", "abc");
+  Write("new", "t/notes.bin", "abc");
+  EXPECT_TRUE(DiffTrees(Old(), New()).Equal());
+  Write("new", "t/notes.bin", "abd");
+  const TreeDiff d = DiffTrees(Old(), New());
+  ASSERT_FALSE(d.Equal());
+  EXPECT_TRUE(Has(FormatDiff(d), "compared byte for byte")) << FormatDiff(d);
+}
+
+TEST_F(Trees, TheExecutionFactsAreTimingLikeTheProvenance) {
+  Write("old", "t/result.json",
+        "{\"scenario\": {\"kind\": \"ensemble\"}, \"execution\": {\"members_computed_here\": 5, \"workers\": 1}, \"x\": 1}");
+  Write("new", "t/result.json",
+        "{\"scenario\": {\"kind\": \"ensemble\"}, \"execution\": {\"members_computed_here\": 0, \"workers\": 5}, \"x\": 1}");
+  EXPECT_TRUE(DiffTrees(Old(), New()).Equal());
+}
+
+TEST_F(Trees, ADeepOrOutOfRangeResultJsonIsBadInputNamingTheLine) {
+  Write("old", "t/result.json", std::string(50000, '[') + std::string(50000, ']'));
+  Write("new", "t/result.json", "[]");
+  EXPECT_THROW(DiffTrees(Old(), New()), InputError);
+  Write("old", "t/result.json", "{\n\"x\": 1e999999}");
+  try {
+    DiffTrees(Old(), New());
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_TRUE(Has(e.what(), "within the range of a double")) << e.what();
+  }
+  // 200 levels (within the bound) are compared, without recursion.
+  Write("old", "t/result.json", std::string(200, '[') + "1" + std::string(200, ']'));
+  Write("new", "t/result.json", std::string(200, '[') + "2" + std::string(200, ']'));
   EXPECT_FALSE(DiffTrees(Old(), New()).Equal());
 }
 

@@ -79,7 +79,10 @@ TEST(MemberJson, NonFiniteNumbersSurviveShardsAndMerge) {
   h.seed = 3;
   h.members = 2;
   h.shards = 2;
+  h.cases = 1;
+  h.designs = 1;
   std::vector<MembersFile> files;
+  std::vector<std::string> paths;
   for (std::uint64_t shard = 0; shard < 2; ++shard) {
     h.shard = shard;
     const std::string path = (dir / ("shard" + std::to_string(shard) + ".jsonl")).string();
@@ -87,13 +90,17 @@ TEST(MemberJson, NonFiniteNumbersSurviveShardsAndMerge) {
     {
       MembersWriter w(path, h, false, &done);
       w.Append(Member(shard));
+      w.Close();
     }
     EXPECT_TRUE(done.empty());
     files.push_back(ReadMembersFile(path));
+    paths.push_back(path);
     ASSERT_EQ(files.back().members.size(), 1u);
     EXPECT_FALSE(files.back().torn_last_line);
   }
-  const std::vector<MemberResult> merged = MergeMembers(files);
+  h.shard = 0;
+  h.shards = 1;
+  const std::vector<MemberResult> merged = MergeMembers(paths, files, h);
   ASSERT_EQ(merged.size(), 2u);
   for (std::uint64_t i = 0; i < 2; ++i) {
     ExpectNonFiniteKept(merged[i], i);
