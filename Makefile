@@ -87,16 +87,21 @@ FUZZ_CONFIGURE = CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_
   -DSMC_FUZZ=ON -DSMC_WERROR=OFF -DCMAKE_C_FLAGS="$(FUZZ_FLAGS)" -DCMAKE_CXX_FLAGS="$(FUZZ_FLAGS)" \
   -DCMAKE_EXE_LINKER_FLAGS="$(FUZZ_FLAGS)" >/dev/null
 
-# Fuzz the scenario and model loaders for FUZZ_SECONDS each; new inputs go to
-# $(FUZZ_BUILD)/corpus-*, crashes to $(FUZZ_BUILD)/crash-*. Copy a crash into
+# Fuzz each of FUZZ_TARGETS for FUZZ_SECONDS (the scenario and model loaders, the members-file
+# readers of merge (shard) and of a resume (checkpoint), and result.json in diff); new inputs
+# go to $(FUZZ_BUILD)/corpus-*, crashes to $(FUZZ_BUILD)/crash-*, and each target's last line
+# (its execution count) to $(FUZZ_BUILD)/fuzz-<target>.log. Copy a crash into
 # fuzz/corpus/<target>/ when it is fixed: `make test` replays that corpus.
+FUZZ_TARGETS ?= scenario model shard checkpoint result_json
 fuzz: setup
 	@$(FUZZ_CONFIGURE)
-	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target scenario_fuzzer model_fuzzer
-	@for t in scenario model; do mkdir -p $(FUZZ_BUILD)/corpus-$$t; \
+	@cmake --build $(FUZZ_BUILD) -j $(JOBS) --target $(addsuffix _fuzzer,$(FUZZ_TARGETS))
+	@for t in $(FUZZ_TARGETS); do mkdir -p $(FUZZ_BUILD)/corpus-$$t; \
 	  ASAN_OPTIONS=detect_leaks=0 $(FUZZ_BUILD)/fuzz/$${t}_fuzzer -max_total_time=$(FUZZ_SECONDS) \
 	    -timeout=20 -rss_limit_mb=4096 -artifact_prefix=$(FUZZ_BUILD)/crash-$$t- \
-	    $(FUZZ_BUILD)/corpus-$$t fuzz/corpus/$$t || exit 1; done
+	    $(FUZZ_BUILD)/corpus-$$t fuzz/corpus/$$t > $(FUZZ_BUILD)/fuzz-$$t.log 2>&1; status=$$?; \
+	  grep -E "^#[0-9]+.*DONE|^Done [0-9]+ runs|ERROR|SUMMARY" $(FUZZ_BUILD)/fuzz-$$t.log | sed "s/^/$$t: /"; \
+	  test $$status -eq 0 || { tail -40 $(FUZZ_BUILD)/fuzz-$$t.log; exit 1; }; done
 
 # The test suite under AddressSanitizer (leaks included) and UndefinedBehaviorSanitizer, in
 # the same build (SANITIZE_TESTS=regex runs a part of it). Leaks that third-party libraries

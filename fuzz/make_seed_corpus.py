@@ -1,12 +1,18 @@
 #!/usr/bin/env python3
-"""Regenerates the seed corpus fuzz/corpus/{scenario,model}/ from the repository:
+"""Regenerates the seed corpus fuzz/corpus/{scenario,model,shard,checkpoint,result_json}/ from
+the repository:
 the shipped scenarios and model, every scenario-error case of the test suite (the
 from/to replacements of tests/scenario/*_test.cc applied to their scenario), and the
-hostile inputs of the strict-YAML and command-line tests. Files under fuzz/corpus/*/crash-*
+hostile inputs of the strict-YAML and command-line tests; members files (shards and
+checkpoints) of the harnesses' 2-case, 2-design, 4-member run (fuzz_targets.cc CorpusHeader),
+valid ones and every hostile case of issue 22; result.json files of the shipped reports,
+alone and paired (split by a 0xff byte) with an edited copy, and hostile ones. Files under
+fuzz/corpus/*/crash-*
 (inputs that crashed the fuzzer once, kept after the fix) are left as they are.
 Run from the repository root: python3 fuzz/make_seed_corpus.py"""
 import glob
 import hashlib
+import json
 import os
 import re
 
@@ -27,12 +33,119 @@ def literals(text):
     return [cxx(m) for m in LIT.findall(text)]
 
 
-def save(kind, name, text):
+def save(kind, name, text, ext=".yaml"):
     d = os.path.join(ROOT, "fuzz", "corpus", kind)
     os.makedirs(d, exist_ok=True)
-    digest = hashlib.sha1(text.encode()).hexdigest()[:10]
-    with open(os.path.join(d, f"{name}-{digest}.yaml"), "w", encoding="utf-8") as f:
-        f.write(text)
+    data = text if isinstance(text, bytes) else text.encode("utf-8", "surrogateescape")
+    digest = hashlib.sha1(data).hexdigest()[:10]
+    with open(os.path.join(d, f"{name}-{digest}{ext}"), "wb") as f:
+        f.write(data)
+
+
+# ---- members files (pipeline/ensemble/shards.h, version 2) ----------------------------
+MASK = (1 << 64) - 1
+
+
+def splitmix64(x):
+    x = (x + 0x9E3779B97F4A7C15) & MASK
+    x = ((x ^ (x >> 30)) * 0xBF58476D1CE4E5B9) & MASK
+    x = ((x ^ (x >> 27)) * 0x94D049BB133111EB) & MASK
+    return x ^ (x >> 31)
+
+
+def fingerprint(text):  # ensemble::Fingerprint
+    h = 0
+    for c in text.encode():
+        h = splitmix64(h ^ c)
+    return "%016x" % h
+
+
+def dump(obj):  # nlohmann's dump: sorted keys, no spaces
+    return json.dumps(obj, sort_keys=True, separators=(",", ":"), ensure_ascii=False)
+
+
+def header(members=4, shard=0, shards=1, cases=2, designs=2, fp=None, seed=1):
+    return {"cases": cases, "designs": designs, "ensemble_members_file": 2,
+            "fingerprint": fp or fingerprint("fuzz"), "members": members, "scenario": "fuzz",
+            "seed": seed, "shard": shard, "shards": shards}
+
+
+def record(i, status="ok"):
+    r = {"status": status, "diverged": False, "broached": False, "settled": True,
+         "eta_crit": 0.0625, "rhs_evaluations": 100 + i}
+    for k, v in [("rms_about_command_ft", 0.5 + i), ("rms_about_mean_ft", 0.25), ("mean_error_ft", -0.125),
+                 ("max_abs_error_ft", 1.5), ("within_fraction", 0.75), ("saturation_fraction", 0.0),
+                 ("rms_plane_rate_rad_s", 0.015625), ("max_abs_pitch_rad", 0.03125), ("time_to_reach_s", "inf"),
+                 ("overshoot_ft", None), ("steady_error_ft", 0.0), ("min_depth_ft", "-inf")]:
+        r[k] = v
+    return r
+
+
+def member(i, cases=2, designs=2, status="ok"):
+    factors = {"A": [[1.0, 1.0, 1.0, 1.0], [1.0, 1.0, 1.0, 1.0]], "B": [[1.0, 1.0], [1.0, 1.0]], "trim": 0.0}
+    return {"member": i, "cases": [{"factors": factors, "designs": [record(i, status) for _ in range(designs)]}
+                                   for _ in range(cases)]}
+
+
+def member_line(m, fp=None):
+    text = dump(m)
+    m = dict(m)
+    m["check"] = fingerprint((fp or fingerprint("fuzz")) + "\n" + text)
+    return dump(m)
+
+
+def members_file(lines, hdr=None):
+    return dump(hdr or header()) + "\n" + "".join(l + "\n" for l in lines)
+
+
+def members_corpus():
+    good = [member_line(member(i)) for i in range(4)]
+    other_fp = fingerprint("fuzz, seed 2")
+    cases = {
+        "valid": members_file(good),
+        "valid_unordered": members_file([good[2], good[0], good[3], good[1]]),
+        "valid_failed": members_file(good[:2] + [member_line(member(2, status="max steps exceeded"))]),
+        "torn": members_file(good[:3])[:-1] + good[3][:40],
+        "header_only": members_file([]),
+        "members_zero": members_file([], header(members=0)),
+        "shard_past_end": members_file([], header(shard=2, shards=2)),
+        "version_1": members_file(good).replace('"ensemble_members_file":2', '"ensemble_members_file":1', 1),
+        "empty_cases": members_file([member_line(member(0, cases=0))]),
+        "empty_designs": members_file([member_line(member(0, designs=0))]),
+        "more_cases": members_file([member_line(member(0, cases=3))]),
+        "other_run_line": members_file([good[0], member_line(member(1), other_fp)]),
+        "no_check": members_file([dump(member(0))]),
+        "outside_range": members_file([member_line(member(7))]),
+        "duplicate": members_file([good[0], good[0]]),
+        "deep": members_file([]) + "[" * 50000 + "\n",
+        "huge_number": members_file([member_line(member(0)).replace("0.5", "1e999999", 1)]),
+        "empty": "",
+        "binary": "\x00\x01\x02\n\xff\xfe",
+    }
+    for kind in ("shard", "checkpoint"):
+        for name, text in cases.items():
+            save(kind, name, text, ".jsonl")
+
+
+def result_json_corpus():
+    for path in sorted(glob.glob(os.path.join(ROOT, "reports", "*", "result.json"))):
+        text = read(os.path.relpath(path, ROOT))
+        if len(text) > 12000:
+            continue
+        name = os.path.basename(os.path.dirname(path))
+        save("result_json", "shipped_" + name, text, ".json")
+        edited = re.sub(r"(\d\.\d{3})\d", r"\g<1>9", text, count=3)
+        save("result_json", "pair_" + name, text.encode() + b"\xff" + edited.encode(), ".json")
+    for name, text in {
+        "deep": "[" * 50000 + "]" * 50000,
+        "deep_object": '{"a":' * 20000 + "1" + "}" * 20000,
+        "huge_number": '{"scenario": {"kind": "simulation"}, "x": 1e999999}',
+        "nul": '{"a": "x\u0000y", "b": 1}\x00',
+        "not_json": "\x00" * 64,
+        "execution": '{"execution": {"workers": 1, "members_computed_here": 3}, "x": 1}\xff'
+                     '{"execution": {"workers": 5, "members_computed_here": 0}, "x": 1}',
+    }.items():
+        save("result_json", "hostile_" + name, text.encode("latin-1") if isinstance(text, str) else text, ".json")
 
 
 def variant(base, frm, to):
@@ -41,7 +154,7 @@ def variant(base, frm, to):
 
 
 def main():
-    for kind in ("scenario", "model"):
+    for kind in ("scenario", "model", "shard", "checkpoint", "result_json"):
         for f in glob.glob(os.path.join(ROOT, "fuzz", "corpus", kind, "*")):
             if not os.path.basename(f).startswith("crash-"):
                 os.remove(f)
@@ -97,6 +210,22 @@ def main():
         "list_root": "- 1\n- 2\n",
         "binary": "\x00\x01\x02name: x\n",
     }
+    # Issue 22: references that come back (cycles), a second document, misspelt or unknown keys.
+    t16 = read("scenarios/table16.yaml")
+    hostile["cycle_sea_from"] = t16.replace("sea_from: table15.yaml", "sea_from: fuzz_input.yaml", 1)
+    hostile["cycle_diagram_of"] = read("scenarios/figure27.yaml").replace("of: figure28.yaml", "of: fuzz_input.yaml", 1)
+    hostile["cycle_sources"] = read("scenarios/figure37.yaml").replace("sources: [table15.yaml]",
+                                                                        "sources: [fuzz_input.yaml]", 1)
+    hostile["cycle_summary_from"] = read("scenarios/robustness_periscope.yaml").replace(
+        "summary_from: table18.yaml", "summary_from: fuzz_input.yaml", 1)
+    hostile["second_document"] = t13 + "---\nname: second\n"
+    hostile["misspelt_tolerance"] = t13.replace("w_ss: 3,", "wss: 0.0001,", 1)
+    hostile["seed_past_2_53"] = read("scenarios/robustness_stern.yaml").replace(
+        "seed: 20261214", "seed: 18446744073709551615", 1)
+    hostile["seed_past_2_64"] = read("scenarios/robustness_stern.yaml").replace(
+        "seed: 20261214", "seed: 18446744073709551616", 1)
+    hostile["name_index_md"] = t13.replace("name: table13", "name: index.md", 1)
+    hostile["escape_sequence"] = t13.replace("name: table13", "name: \"\x1b[31mred\x1b[0m\"", 1)
     f28 = read("scenarios/figure28.yaml")
     hostile["tiny_sample_step"] = re.sub(r"sample_dt_s: .*", "sample_dt_s: 1e-9", f28, count=1)
     hostile["huge_duration"] = re.sub(r"duration_s: .*", "duration_s: 1e7", f28, count=1)
@@ -114,6 +243,10 @@ def main():
     for name, text in {"empty": "", "deep": "A: " + "[" * 64 + "]" * 64 + "\n",
                        "scalar_root": "x\n"}.items():
         save("model", "hostile_" + name, text)
+
+
+    members_corpus()
+    result_json_corpus()
 
 
 if __name__ == "__main__":

@@ -1,6 +1,8 @@
 // Every input of the committed seed corpus (fuzz/corpus/{scenario,model}: the scenario-error
-// cases of the test suite, the shipped scenarios and every crash the fuzzer ever found) is
-// loaded: accepted or refused with an InputError, never another exception or a crash.
+// cases of the test suite, the shipped scenarios and every crash the fuzzer ever found;
+// fuzz/corpus/{shard,checkpoint,result_json}: members files and result.json files, valid and
+// hostile) is loaded: accepted or refused with the error of bad input, never another
+// exception or a crash.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -34,6 +36,18 @@ TEST(CorpusReplay, ScenarioLoaderNeverFailsOtherThanByInputError) {
 
 TEST(CorpusReplay, ModelLoaderNeverFailsOtherThanByInputError) {
   EXPECT_GT(Replay("model", &LoadModelBytes), 5);
+}
+
+TEST(CorpusReplay, ShardReaderNeverFailsOtherThanByInputError) {
+  EXPECT_GT(Replay("shard", &ReadShardBytes), 15);
+}
+
+TEST(CorpusReplay, CheckpointResumeNeverFailsOtherThanByInputError) {
+  EXPECT_GT(Replay("checkpoint", &ResumeCheckpointBytes), 15);
+}
+
+TEST(CorpusReplay, ResultJsonDiffNeverFailsOtherThanByInputError) {
+  EXPECT_GT(Replay("result_json", &DiffResultJsonBytes), 10);
 }
 
 }  // namespace
