@@ -9,7 +9,7 @@ RUNNER    = $(BUILD)/pipeline/smc_repro
 SCENARIO ?=
 OUT      ?=
 
-.PHONY: all setup configure build test reproduce check run bench bench-process build-time clean fuzz sanitize
+.PHONY: all setup configure build test reproduce check run watch bench bench-process build-time clean fuzz sanitize
 
 all: build
 
@@ -61,6 +61,11 @@ run: configure
 	@test -n "$(SCENARIO)" || { echo "usage: make run SCENARIO=scenarios/NAME.yaml [OUT=dir]" >&2; exit 2; }
 	@$(QUIET_BUILD) smc_repro
 	@$(RUNNER) run --scenario $(SCENARIO) $(if $(OUT),--out $(OUT),)
+
+# Keeps reports/ up to date while scenarios/ and models/ are edited (docs/result_store.md).
+watch: configure
+	@$(QUIET_BUILD) smc_repro
+	@$(RUNNER) watch --scenarios scenarios --out $(or $(OUT),reports) --jobs $(JOBS)
 
 # smc_bench is not in the default build (a benchmark, not a test): built here.
 bench: build

@@ -168,6 +168,7 @@ std::optional<StoredRun> ReportStore::Lookup(const LoadedScenario& l) const {
                                                        {"computed_at_revision", revision}});
     run.reused = true;
     run.key = key;
+    run.job_reads = ReadsFrom(c.value("job_reads", nlohmann::json::object()));
     run.why = "reused (computed at revision " + revision + ", key " + key.substr(0, 12) + ")";
     return run;
   }
@@ -182,7 +183,12 @@ StoredRun ReportStore::Run(const LoadedScenario& l, periscope::Session& session)
 StoredRun ReportStore::Compute(const LoadedScenario& l, periscope::Session& session) const {
   StoredRun run;
   if (!store_) {
-    run.output = RunJob(l.scenario, session);
+    InputLog log;
+    {
+      const ScopedInputLog attach(&log);  // what it read (smc_repro watch follows those files)
+      run.output = RunJob(l.scenario, session);
+    }
+    run.job_reads = log.reads();
     run.why = "computed (no store)";
     return run;
   }
@@ -194,6 +200,7 @@ StoredRun ReportStore::Compute(const LoadedScenario& l, periscope::Session& sess
     run.output = RunJob(l.scenario, session);
   }
   const Reads job_reads = log.reads();
+  run.job_reads = job_reads;
   const std::string slot_key = SlotKey(l);
   run.key = EntryKey(slot_key, job_reads);
   run.output = WithStoreProvenance(std::move(run.output), {{"reused", false}, {"key", run.key}});

@@ -53,6 +53,7 @@ struct StoredRun {
   bool reused = false;
   std::string why;  // "reused (stored at revision R)" or why it was computed
   std::string key;  // the entry's key ("" without a store)
+  std::map<std::string, std::string> job_reads;  // the files the job read (path -> SHA-256)
 };
 
 class ReportStore {
