@@ -8,8 +8,12 @@ JOBS     ?= 2
 RUNNER    = $(BUILD)/pipeline/smc_repro
 SCENARIO ?=
 OUT      ?=
+SCENARIOS ?= scenarios
+# The result store of run and reproduce (docs/result_store.md); empty: the build's, build/store.
+STORE    ?=
+STORE_FLAG = $(if $(STORE),--store $(STORE),)
 
-.PHONY: all setup configure build test reproduce check run watch bench bench-process build-time clean fuzz sanitize
+.PHONY: all setup configure build test reproduce check run watch bench bench-process bench-store build-time clean fuzz sanitize
 
 all: build
 
@@ -49,7 +53,7 @@ test: build
 REPRODUCE_START := $(if $(filter reproduce,$(MAKECMDGOALS)),$(shell date +%s.%N))
 reproduce: configure
 	@$(QUIET_BUILD) smc_repro
-	@$(RUNNER) reproduce --scenarios scenarios --out $(or $(OUT),reports) --jobs $(JOBS)
+	@$(RUNNER) reproduce --scenarios $(SCENARIOS) --out $(or $(OUT),reports) --jobs $(JOBS) $(STORE_FLAG)
 	@echo "make reproduce: $$(awk "BEGIN { printf \"%.1f\", $$(date +%s.%N) - $(REPRODUCE_START) }") s wall time"
 
 check: build
@@ -60,22 +64,27 @@ check: build
 run: configure
 	@test -n "$(SCENARIO)" || { echo "usage: make run SCENARIO=scenarios/NAME.yaml [OUT=dir]" >&2; exit 2; }
 	@$(QUIET_BUILD) smc_repro
-	@$(RUNNER) run --scenario $(SCENARIO) $(if $(OUT),--out $(OUT),)
+	@$(RUNNER) run --scenario $(SCENARIO) $(if $(OUT),--out $(OUT),) $(STORE_FLAG)
 
 # Keeps reports/ up to date while scenarios/ and models/ are edited (docs/result_store.md).
 watch: configure
 	@$(QUIET_BUILD) smc_repro
-	@$(RUNNER) watch --scenarios scenarios --out $(or $(OUT),reports) --jobs $(JOBS)
+	@$(RUNNER) watch --scenarios $(SCENARIOS) --out $(or $(OUT),reports) --jobs $(JOBS) $(STORE_FLAG)
 
 # smc_bench is not in the default build (a benchmark, not a test): built here.
 bench: build
 	@$(QUIET_BUILD) smc_bench
 	@$(BUILD)/pipeline/smc_bench
+	@bash scripts/bench_store.sh $(BUILD)
 
 # Only issue 12's whole-process timings (seconds instead of minutes).
 bench-process: build
 	@$(QUIET_BUILD) smc_bench
 	@$(BUILD)/pipeline/smc_bench whole-process
+
+# Only issue 24's result-store and watch timings (scripts/bench_store.sh).
+bench-store: build
+	@bash scripts/bench_store.sh $(BUILD)
 
 build-time:
 	@bash scripts/build_time.sh

@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "pipeline/common/input_error.h"
+#include "pipeline/common/input_log.h"
 
 namespace smc {
 namespace {
@@ -68,6 +69,7 @@ std::string ReadDataFile(const std::string& path, std::uint64_t max_bytes, const
     throw;
   }
   close(fd);
+  NoteInputRead(path, text);  // a dependency of what reads it (input_log.h)
   return text;
 }
 
