@@ -65,7 +65,11 @@ int Run(const std::string& scenario_file, std::string out_dir, bool strict,
   }
   if (store.enabled()) runner::Milestone(s.name + ": " + run->why);
   const runner::JobOutput& o = run->output;
-  o.files.Commit(out_dir);
+  if (run->reused) {
+    runner::CommitUnlessInPlace(out_dir, o);  // an unchanged report already there stays
+  } else {
+    o.files.Commit(out_dir);
+  }
   std::cout << s.name << ": " << o.summary << "\nreport: " << out_dir << "/table.md\n";
   return runner::Announce(s.name, o, out_dir).ExitCode(strict);
 }

@@ -223,6 +223,35 @@ StoredRun ReportStore::Compute(const LoadedScenario& l, periscope::Session& sess
   return run;
 }
 
+bool AlreadyInPlace(const std::string& dir, const JobOutput& o) {
+  std::error_code ec;
+  if (!fs::is_directory(fs::symlink_status(dir, ec))) return false;
+  std::size_t entries = 0;
+  for (auto it = fs::directory_iterator(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) ++entries;
+  if (ec || entries != o.files.files().size() + 1 || !fs::is_regular_file(fs::path(dir) / ".smc-report", ec))
+    return false;
+  for (const auto& [name, content] : o.files.files()) {
+    const fs::path file = fs::path(dir) / name;
+    if (!fs::is_regular_file(fs::symlink_status(file, ec))) return false;
+    std::ifstream in(file, std::ios::binary);
+    const std::string on_disk((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (on_disk == content) continue;
+    if (name != "result.json") return false;
+    nlohmann::json a = nlohmann::json::parse(on_disk, nullptr, false), b = nlohmann::json::parse(content, nullptr, false);
+    if (a.is_discarded() || b.is_discarded() || !a.is_object() || !b.is_object()) return false;
+    if (a.contains("provenance") && a["provenance"].is_object()) a["provenance"].erase("store");
+    if (b.contains("provenance") && b["provenance"].is_object()) b["provenance"].erase("store");
+    if (a != b) return false;
+  }
+  return true;
+}
+
+bool CommitUnlessInPlace(const std::string& dir, const JobOutput& o) {
+  if (AlreadyInPlace(dir, o)) return false;
+  o.files.Commit(dir);
+  return true;
+}
+
 std::string EncodeJobOutput(const JobOutput& o) {
   const nlohmann::json meta = {
       {"result", o.result},         {"title", o.title},

@@ -79,6 +79,14 @@ class ReportStore {
   std::optional<store::Store> store_;
 };
 
+// True when `dir` already holds exactly this report: the same files (and its marker) and no
+// other entry, each byte for byte the same, except result.json's provenance.store (whether it
+// was reused). Such a report is not rewritten: its files are already the stored bytes.
+bool AlreadyInPlace(const std::string& dir, const JobOutput& o);
+
+// Commits `o` into `dir` unless AlreadyInPlace; true when it wrote.
+bool CommitUnlessInPlace(const std::string& dir, const JobOutput& o);
+
 // The report's files and counts as bytes, and back (nullopt when `bytes` is not such a
 // record); exact: Decode(Encode(o)) has o's files, title, summary, figures and counts.
 std::string EncodeJobOutput(const JobOutput& o);

@@ -53,8 +53,9 @@ void CheckUniqueNames(const std::vector<scenario::Scenario>& scenarios) {
 
 int Reproduce(const std::string& dir, const std::string& out, int jobs, bool strict,
               periscope::Session& session, const ReportStore& store) {
-  std::vector<LoadedScenario> loaded;
-  for (const auto& f : ScenarioFiles(dir)) loaded.push_back(LoadScenarioRecorded(f));
+  // Loaded on `jobs` threads (the first bad file in the folder's order is the error, as one by
+  // one).
+  const std::vector<LoadedScenario> loaded = ParallelMap(ScenarioFiles(dir), jobs, LoadScenarioRecorded);
   std::vector<scenario::Scenario> scenarios;
   for (const auto& l : loaded) scenarios.push_back(l.scenario);
   CheckUniqueNames(scenarios);
@@ -81,7 +82,11 @@ int Reproduce(const std::string& dir, const std::string& out, int jobs, bool str
   Outcome all;
   for (size_t i = 0; i < scenarios.size(); ++i) {
     const std::string report = (fs::path(out) / scenarios[i].name).string();
-    outputs[i].files.Commit(report);
+    if (runs[i].reused) {
+      CommitUnlessInPlace(report, outputs[i]);  // an unchanged report already there stays
+    } else {
+      outputs[i].files.Commit(report);
+    }
     all.Add(Announce(scenarios[i].name, outputs[i], report));
     std::cout << scenarios[i].name << ": " << outputs[i].summary << "\n";
   }

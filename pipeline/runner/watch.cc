@@ -210,7 +210,7 @@ class Watcher {
     const fs::path target = fs::path(options_.out) / name;
     std::string summary;
     try {
-      summary = CommitAndCompare(target, r.run->output);
+      summary = CommitAndCompare(target, r.run->output, r.run->reused);
     } catch (const std::exception& e) {
       out_ << "error: " << w.file << ": " << e.what() << " (still watching)\n";
       return;
@@ -228,7 +228,8 @@ class Watcher {
   }
 
   // Commits the report and says how it differs from the one it replaced.
-  std::string CommitAndCompare(const fs::path& target, const JobOutput& o) {
+  std::string CommitAndCompare(const fs::path& target, const JobOutput& o, bool reused) {
+    if (reused && AlreadyInPlace(target.string(), o)) return "no cell changed (the report in place is the stored one)";
     std::error_code ec;
     fs::remove_all(scratch_, ec);
     const bool had_report = report::IsReportFolder(target.string());

@@ -107,6 +107,15 @@ TEST(StoreCli, ReusedReportEqualsRecomputedCellForCell) {
   EXPECT_FALSE(computed["provenance"]["store"]["reused"].get<bool>());
   EXPECT_EQ(computed["provenance"]["store"]["key"], reused["provenance"]["store"]["key"]);
   EXPECT_FALSE(nlohmann::json::parse(Read(dir / "fresh" / "table13" / "result.json"))["provenance"].contains("store"));
+
+  // Reused again into the same folder: a report already in place is left as it is, one whose file
+  // was altered is rewritten from the store.
+  const fs::path table = dir / "second" / "table13" / "table.md";
+  const auto written = fs::last_write_time(table);
+  std::ofstream(dir / "second" / "figure28" / "table.md", std::ios::trunc) << "edited by hand\n";
+  ASSERT_EQ(Reproduce(dir, "second", StoreArgs(dir)).status, 0);
+  EXPECT_EQ(fs::last_write_time(table), written) << "an unchanged report in place is not rewritten";
+  EXPECT_EQ(Read(dir / "second" / "figure28" / "table.md"), Read(dir / "first" / "figure28" / "table.md"));
 }
 
 TEST(StoreCli, AChangedInputRecomputesExactlyTheReportsThatReadIt) {
