@@ -14,6 +14,10 @@ const char* ToString(ClaimVerdict verdict) {
   return "?";
 }
 
+bool ComparesCases(ClaimKind kind) {
+  return kind == ClaimKind::kBeamHarderThanHead || kind == ClaimKind::kSeaState4HarderThan3;
+}
+
 ClaimVerdict JudgeClaim(std::optional<bool> thesis, std::optional<bool> reproduced) {
   if (!thesis || !reproduced) return ClaimVerdict::kNotChecked;
   return *thesis == *reproduced ? ClaimVerdict::kAgrees : ClaimVerdict::kDiffers;

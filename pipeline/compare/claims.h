@@ -20,11 +20,25 @@ ClaimVerdict JudgeClaim(std::optional<bool> thesis, std::optional<bool> reproduc
 // a < b, or unknown when either is not finite (NaN marks a missing number).
 std::optional<bool> Below(double a, double b);
 
+// What a claim states (table18_claims.h lists them): the kind, never the prose, classifies it.
+enum class ClaimKind {
+  kOther,                     // a claim of no kind below (e.g. the approach's)
+  kFullStateBelowSlidingMode, // in one case, the full-state row's RMS below the sliding mode row's
+  kBeamHarderThanHead,        // across cases: RMS(head) < RMS(beam) in one sea state
+  kSeaState4HarderThan3,      // across cases: RMS(sea state 3) < RMS(sea state 4) in one heading
+  kOptimisationLowers,        // in one case, the optimised RMS below the initial
+  kMeanDepthRemoved,          // in one case, |mean depth - command| <= tolerance
+};
+// True for the kinds that compare two sea cases (which a per-case calibration can decide by its
+// scales rather than by the seas).
+bool ComparesCases(ClaimKind kind);
+
 struct Claim {
   std::string what;   // the statement, e.g. "beam seas harder than head (full_state)"
   std::string where;  // the case (or sea state, or heading) it is checked in
   std::optional<bool> thesis, reproduced, over_realisations;
   bool counted = true;  // false: a self-check of the pipeline, not a claim of the chapter
+  ClaimKind kind = ClaimKind::kOther;
 };
 
 struct ClaimCount {

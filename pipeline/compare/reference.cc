@@ -56,6 +56,17 @@ Printed Reference::Parse(const YAML::Node& node) {
 
 Printed Reference::Number(const std::string& dotted) const { return Parse(At(dotted)); }
 
+double Reference::Value(const std::string& dotted) const {
+  if (!Has(dotted)) return NAN;
+  const Printed p = Number(dotted);
+  return p.present ? p.value : NAN;
+}
+
+double PrintedRmsRatio(const Reference& ref, const std::string& table, const std::string& case_name) {
+  return ref.Value(table + ".optimized.rms_error_ft." + case_name) /
+         ref.Value(table + ".initial.rms_error_ft." + case_name);
+}
+
 std::vector<std::vector<Printed>> Reference::Matrix(const std::string& dotted) const {
   const YAML::Node node = At(dotted);
   std::vector<std::vector<Printed>> out;

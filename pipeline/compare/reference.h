@@ -27,6 +27,8 @@ class Reference {
   YAML::Node At(const std::string& dotted) const;
   bool Has(const std::string& dotted) const;
   Printed Number(const std::string& dotted) const;
+  // The printed number's value; NaN when the cell is absent or unreadable.
+  double Value(const std::string& dotted) const;
   static Printed Parse(const YAML::Node& node);
   std::vector<std::vector<Printed>> Matrix(const std::string& dotted) const;
   // "a+bi" strings as printed in Tables 15-17.
@@ -37,5 +39,10 @@ class Reference {
   std::string file_;
   YAML::Node root_;
 };
+
+// The printed ratio optimised / initial RMS error of `table` (e.g. "table15") in case `case_name`
+// (`<table>.optimized.rms_error_ft.<case>` / `<table>.initial.rms_error_ft.<case>`); NaN when
+// either is absent or unreadable.
+double PrintedRmsRatio(const Reference& ref, const std::string& table, const std::string& case_name);
 
 }  // namespace smc::compare

@@ -16,11 +16,11 @@ int IndexOf(const std::vector<SeaCase>& cases, int sea_state, Heading heading) {
 }
 
 // "RMS(a) < RMS(b)" for one row between two cases, on every side.
-Claim RowBelow(const std::string& what, const std::string& where,
+Claim RowBelow(ClaimKind kind, const std::string& what, const std::string& where,
                const std::vector<SchemeResult>& row, int a, int b) {
   return {what, where, Below(row[a].published_rms_ft, row[b].published_rms_ft),
           Below(row[a].rms_ft, row[b].rms_ft),
-          Below(row[a].realisations_rms_ft, row[b].realisations_rms_ft), true};
+          Below(row[a].realisations_rms_ft, row[b].realisations_rms_ft), true, kind};
 }
 
 void FullStateBelowSlidingMode(const Table18Results& r, std::vector<Claim>& out) {
@@ -29,7 +29,8 @@ void FullStateBelowSlidingMode(const Table18Results& r, std::vector<Claim>& out)
       const SchemeResult &f = v.full_state[c], &m = v.sliding_mode[c];
       out.push_back({"full state below sliding mode (" + v.name + ")", r.cases[c].name,
                      Below(f.published_rms_ft, m.published_rms_ft), Below(f.rms_ft, m.rms_ft),
-                     Below(f.realisations_rms_ft, m.realisations_rms_ft), true});
+                     Below(f.realisations_rms_ft, m.realisations_rms_ft), true,
+                     ClaimKind::kFullStateBelowSlidingMode});
     }
 }
 
@@ -38,18 +39,20 @@ void SeasHarder(const std::vector<SeaCase>& cases, const std::string& label,
   for (const int ss : {3, 4}) {
     const int h = IndexOf(cases, ss, Heading::kHead), b = IndexOf(cases, ss, Heading::kBeam);
     if (h >= 0 && b >= 0)
-      out.push_back(RowBelow("beam seas harder than head (" + label + ")", "ss" + std::to_string(ss), row, h, b));
+      out.push_back(RowBelow(ClaimKind::kBeamHarderThanHead, "beam seas harder than head (" + label + ")", "ss" + std::to_string(ss), row, h, b));
   }
   for (const Heading hd : {Heading::kHead, Heading::kBeam}) {
     const int a = IndexOf(cases, 3, hd), b = IndexOf(cases, 4, hd);
-    if (a >= 0 && b >= 0) out.push_back(RowBelow("sea state 4 harder than 3 (" + label + ")", ToString(hd), row, a, b));
+    if (a >= 0 && b >= 0)
+      out.push_back(RowBelow(ClaimKind::kSeaState4HarderThan3, "sea state 4 harder than 3 (" + label + ")",
+                             ToString(hd), row, a, b));
   }
 }
 
 // Optimisation lowers the RMS: printed in Tables 15-17; paired over the realisations.
 Claim Lowers(const std::string& label, const std::string& where, const SchemeResult& s) {
   Claim c{"optimisation lowers the RMS error (" + label + ")", where, std::nullopt,
-          Below(s.rms_ft, s.initial_rms_ft), std::nullopt, true};
+          Below(s.rms_ft, s.initial_rms_ft), std::nullopt, true, ClaimKind::kOptimisationLowers};
   if (s.published_initial_rms_ft && s.published_optimised_rms_ft)
     c.thesis = *s.published_optimised_rms_ft < *s.published_initial_rms_ft;
   if (s.realisations_paired_ratio) c.over_realisations = *s.realisations_paired_ratio < 1.0;
@@ -67,7 +70,7 @@ void MeanDepthRemoved(const Table18Results& r, const VariantRows& v, std::vector
     out.push_back({"mean depth error removed, abs(mean - command) <= " + FormatNumber(tol, 2) +
                        " ft (" + v.sliding_mode_label + ")",
                    r.cases[c].name, removed(s.published_mean_depth_ft), removed(s.mean_depth_ft),
-                   removed(s.realisations_mean_depth_ft), true});
+                   removed(s.realisations_mean_depth_ft), true, ClaimKind::kMeanDepthRemoved});
   }
 }
 

@@ -95,13 +95,27 @@ Spread PairedRmsRatio(const DesignSpread& a, const DesignSpread& b) {
   return Summarise(PairedRmsRatios(a, b));
 }
 
-std::string Locate(double value, const Spread& s) {
-  if (s.n == 0 || !std::isfinite(value)) return "not comparable";
-  if (value < s.min) return "below the minimum";
-  if (value > s.max) return "above the maximum";
-  if (value < s.p10) return "between the minimum and the 10th percentile";
-  if (value > s.p90) return "between the 90th percentile and the maximum";
-  return "between the 10th and 90th percentiles";
+Placement Place(double value, const Spread& s) {
+  if (s.n == 0 || !std::isfinite(value)) return Placement::kNotComparable;
+  if (value < s.min) return Placement::kBelowMinimum;
+  if (value > s.max) return Placement::kAboveMaximum;
+  if (value < s.p10) return Placement::kMinimumToP10;
+  if (value > s.p90) return Placement::kP90ToMaximum;
+  return Placement::kP10ToP90;
 }
+
+const char* ToString(Placement placement) {
+  switch (placement) {
+    case Placement::kNotComparable: return "not comparable";
+    case Placement::kBelowMinimum: return "below the minimum";
+    case Placement::kMinimumToP10: return "between the minimum and the 10th percentile";
+    case Placement::kP10ToP90: return "between the 10th and 90th percentiles";
+    case Placement::kP90ToMaximum: return "between the 90th percentile and the maximum";
+    case Placement::kAboveMaximum: return "above the maximum";
+  }
+  return "not comparable";
+}
+
+std::string Locate(double value, const Spread& s) { return ToString(Place(value, s)); }
 
 }  // namespace smc::periscope

@@ -61,9 +61,14 @@ std::vector<double> PairedRmsRatios(const DesignSpread& a, const DesignSpread& b
 // Summarise(PairedRmsRatios(a, b)): over the members where both ran.
 Spread PairedRmsRatio(const DesignSpread& a, const DesignSpread& b);
 
-// Where `value` lies against the spread: "below the minimum", "between the minimum and the
-// 10th percentile", "between the 10th and 90th percentiles", "between the 90th percentile and
-// the maximum", "above the maximum"; "not comparable" when n == 0 or value is not finite.
+// Where a value lies against a spread (kNotComparable when n == 0 or the value is not finite).
+enum class Placement { kNotComparable, kBelowMinimum, kMinimumToP10, kP10ToP90, kP90ToMaximum, kAboveMaximum };
+Placement Place(double value, const Spread& s);
+// "not comparable", "below the minimum", "between the minimum and the 10th percentile",
+// "between the 10th and 90th percentiles", "between the 90th percentile and the maximum",
+// "above the maximum".
+const char* ToString(Placement placement);
+// ToString(Place(value, s)).
 std::string Locate(double value, const Spread& s);
 
 }  // namespace smc::periscope

@@ -15,6 +15,7 @@
 #include "pipeline/compare/reference.h"
 #include "pipeline/periscope/optimise_design.h"
 #include "pipeline/periscope/realisation_spread.h"
+#include "pipeline/periscope/table_study.h"
 #include "pipeline/render/figure.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/cli_outcome.h"
@@ -28,6 +29,7 @@
 #include "pipeline/runner/spread_report.h"
 #include "pipeline/scenario/optimisation_spec.h"
 #include "pipeline/scenario/periscope_spec.h"
+#include "pipeline/scenario/study_spec.h"
 
 namespace smc::runner {
 namespace {
@@ -130,12 +132,7 @@ struct Published {
     if (!p.present) return "n/a (unreadable)";
     return decimals < 0 ? p.text : FormatNumber(p.value, decimals);
   }
-  double Value(const std::string& key) const {  // NaN when absent or unreadable
-    const std::string k = base + key + "." + c;
-    if (!ref->Has(k)) return NAN;
-    const compare::Printed p = ref->Number(k);
-    return p.present ? p.value : NAN;
-  }
+  double Value(const std::string& key) const { return ref->Value(base + key + "." + c); }  // NaN: absent
   std::string Row(const std::string& key, int row) const {
     const std::string k = base + key + "." + c;
     if (!ref->Has(k)) return "n/a";
@@ -195,27 +192,20 @@ nlohmann::json DesignSpreadJson(const periscope::DesignSpread& d) {
           {"members", members}};
 }
 
-struct CaseRun {
-  std::string case_name;  // the sea case (periscope::Case name), e.g. ss3_head
-  periscope::CaseOptimum opt;
-  periscope::Design printed_optimised;
-  periscope::Evaluation printed_eval;
-  periscope::ErrorMetrics printed_metrics;
-  bool has_printed = false;
-  // Realisation spread (scenario `realisation_spread`), at the reporting protocol.
-  bool has_spread = false;
-  std::vector<std::uint64_t> spread_seeds;
-  periscope::DesignSpread spread_initial, spread_optimised, spread_printed;
-  const periscope::ReplicateStudy* replicates = nullptr;  // scenario `replicates` (issue 11)
-  // Issue 11 item 3: redraw replicate 0's best-seen design over the realisation spread.
-  std::optional<periscope::OutOfSample> out_of_sample;
-};
+using CaseRun = periscope::TableCaseResult;
+
+// The printed optimum of a case, or a default one (empty design, unevaluated) when the scenario
+// declares none: the table's printed-optimum column then reads as it always has.
+const periscope::PrintedOptimum& PrintedOf(const CaseRun& r) {
+  static const periscope::PrintedOptimum kNone;
+  return r.printed ? *r.printed : kNone;
+}
 
 // "lies <where>" of a published number in a spread (realisation_spread.h Locate).
-std::string Lies(double v, const periscope::Spread& s) {
-  const std::string w = periscope::Locate(v, s);
-  return w == "not comparable" ? std::string("cannot be placed (no realisation of that design ran)")
-                               : "lies " + w;
+std::string Lies(periscope::Placement p) {
+  return p == periscope::Placement::kNotComparable
+             ? std::string("cannot be placed (no realisation of that design ran)")
+             : std::string("lies ") + periscope::ToString(p);
 }
 
 // " (10th-90th percentiles a to b)" of a spread, empty when nothing ran.
@@ -226,12 +216,12 @@ std::string Band(const periscope::Spread& s, int decimals) {
 }
 
 // The spread's opening sentence and its table (mean +- sd [min, max] per design).
-std::string SpreadTableMarkdown(const CaseRun& r) {
-  const std::size_t m = r.spread_seeds.size();
+std::string SpreadTableMarkdown(const periscope::CaseSpreads& sp) {
+  const std::size_t m = sp.seeds.size();
   std::ostringstream md;
   md << "\n**Realisation spread.** The designs again in " << m
-     << " realisations of this case's sea (seeds " << r.spread_seeds.front() << ", "
-     << r.spread_seeds[1] << ", ..., " << r.spread_seeds.back()
+     << " realisations of this case's sea (seeds " << sp.seeds.front() << ", " << sp.seeds[1] << ", ..., "
+     << sp.seeds.back()
      << "; the same N, band, calibrated scales and reporting protocol). Member 0 is the realisation "
         "of the table above (calibrated on and optimised in); the others are out of sample. Each cell "
         "is mean +- sd [min, max] over the realisations that ran.\n\n";
@@ -240,65 +230,60 @@ std::string SpreadTableMarkdown(const CaseRun& r) {
     t.Row({name, SpreadText(d.mean_depth_ft, 2), SpreadText(d.rms_error_ft, 3),
            SpreadText(d.max_error_ft, 2), std::to_string(d.failed) + " of " + std::to_string(m)});
   };
-  row("printed initial", r.spread_initial);
-  row("pipeline optimised", r.spread_optimised);
-  if (r.has_printed) row("printed optimised", r.spread_printed);
+  row("printed initial", sp.initial);
+  row("pipeline optimised", sp.optimised);
+  if (sp.printed) row("printed optimised", *sp.printed);
   md << t.Markdown() << "\n";
   return md.str();
 }
 
 // Where the published initial mean depth and RMS lie over the realisations.
-std::string PublishedInitialLine(const CaseRun& r, const Published& pi, nlohmann::json& j) {
+std::string PublishedInitialLine(const periscope::CaseSpreads& sp, const Published& pi, nlohmann::json& j) {
   const double pub_rms0 = pi.Value("rms_error_ft"), pub_mean0 = pi.Value("mean_depth_ft");
-  const periscope::DesignSpread& d = r.spread_initial;
+  const periscope::DesignSpread& d = sp.initial;
   std::ostringstream md;
   md << "- Against the printed initial design over the realisations: the published mean depth "
-     << FormatNumber(pub_mean0, 2) << " ft " << Lies(pub_mean0, d.mean_depth_ft) << Band(d.mean_depth_ft, 2)
-     << "; the published RMS error " << FormatNumber(pub_rms0, 3) << " ft "
-     << Lies(pub_rms0, d.rms_error_ft) << Band(d.rms_error_ft, 3) << ".\n";
-  j["published_initial_rms_lies"] = periscope::Locate(pub_rms0, d.rms_error_ft);
-  j["published_initial_mean_depth_lies"] = periscope::Locate(pub_mean0, d.mean_depth_ft);
+     << FormatNumber(pub_mean0, 2) << " ft " << Lies(sp.published_initial_mean_depth) << Band(d.mean_depth_ft, 2)
+     << "; the published RMS error " << FormatNumber(pub_rms0, 3) << " ft " << Lies(sp.published_initial_rms)
+     << Band(d.rms_error_ft, 3) << ".\n";
+  j["published_initial_rms_lies"] = periscope::ToString(sp.published_initial_rms);
+  j["published_initial_mean_depth_lies"] = periscope::ToString(sp.published_initial_mean_depth);
   return md.str();
 }
 
 // The printed optimised design over the realisations, and the paired ratio against the
 // printed initial design beside the published one.
-std::string PrintedOptimisedLines(const CaseRun& r, const Published& pi, const Published& po,
-                                  nlohmann::json& j) {
-  const double pub_rms0 = pi.Value("rms_error_ft"), pub_rms1 = po.Value("rms_error_ft");
-  const periscope::Spread ratio = periscope::PairedRmsRatio(r.spread_initial, r.spread_printed);
-  const double pub_ratio = pub_rms1 / pub_rms0;
+std::string PrintedOptimisedLines(const CaseRun& r, const Published& po, nlohmann::json& j) {
+  const periscope::CaseSpreads& sp = *r.spreads;
+  const double pub_rms1 = po.Value("rms_error_ft"), pub_ratio = r.published_ratio;
+  const periscope::Spread& ratio = sp.printed_ratio;
   std::ostringstream md;
   md << "- Against the printed optimised design over the realisations: the published RMS error "
-     << FormatNumber(pub_rms1, 3) << " ft " << Lies(pub_rms1, r.spread_printed.rms_error_ft)
-     << Band(r.spread_printed.rms_error_ft, 3) << ".\n";
+     << FormatNumber(pub_rms1, 3) << " ft " << Lies(sp.published_optimised_rms) << Band(sp.printed->rms_error_ft, 3)
+     << ".\n";
   md << "- Paired, realisation by realisation: RMS of the printed optimised design / RMS of the printed "
         "initial design = "
-     << SpreadText(ratio, 3) << " (n = " << ratio.n << "); the thesis printed "
-     << FormatNumber(pub_ratio, 3) << ", which " << Lies(pub_ratio, ratio) << ".";
-  if (ratio.n > 0 && pub_ratio < ratio.min)
-    md << " The published reduction is larger than the printed design change gives in any of the "
-       << ratio.n << " realisations of the rebuilt sea: here it cannot come from the change of design alone.";
+     << SpreadText(ratio, 3) << " (n = " << ratio.n << "); the thesis printed " << FormatNumber(pub_ratio, 3)
+     << ", which " << Lies(sp.published_ratio) << ".";
+  if (sp.published_reduction_beyond_design())
+    md << " The published reduction is larger than the printed design change gives in any of the " << ratio.n
+       << " realisations of the rebuilt sea: here it cannot come from the change of design alone.";
   md << "\n";
-  j["printed_optimised"] = DesignSpreadJson(r.spread_printed);
+  j["printed_optimised"] = DesignSpreadJson(*sp.printed);
   j["paired_rms_ratio_printed_optimised_over_initial"] = SpreadJson(ratio);
   j["published_rms_ratio"] = JsonNumber(pub_ratio);
-  j["published_ratio_lies"] = periscope::Locate(pub_ratio, ratio);
+  j["published_ratio_lies"] = periscope::ToString(sp.published_ratio);
   return md.str();
 }
 
 // The pipeline's optimum paired with the initial design: in sample (member 0) and out of
 // sample (members 1 ..).
-std::string PipelineOptimumLine(const CaseRun& r, nlohmann::json& j) {
-  const std::vector<double> ratios = periscope::PairedRmsRatios(r.spread_initial, r.spread_optimised);
-  const double in_sample = ratios.front();
-  const std::vector<double> out_of_sample(ratios.begin() + 1, ratios.end());
-  const periscope::Spread oos = periscope::Summarise(out_of_sample);
-  int better = 0;
-  for (double x : out_of_sample) better += x < 1.0;  // NaN (a run failed) counts as not lower
+std::string PipelineOptimumLine(const periscope::CaseSpreads& sp, nlohmann::json& j) {
+  const double in_sample = sp.pipeline_ratio_in_sample;
+  const periscope::Spread& oos = sp.pipeline_ratio_out_of_sample;
   j["pipeline_optimum_rms_ratio_in_sample"] = JsonNumber(in_sample);
   j["pipeline_optimum_rms_ratio_out_of_sample"] = SpreadJson(oos);
-  j["pipeline_optimum_better_out_of_sample"] = better;
+  j["pipeline_optimum_better_out_of_sample"] = sp.pipeline_lower_out_of_sample;
   if (!std::isfinite(in_sample) && oos.n == 0)
     return "- The pipeline's optimum cannot be paired with the printed initial design: the two never ran in "
            "the same realisation.\n";
@@ -306,79 +291,21 @@ std::string PipelineOptimumLine(const CaseRun& r, nlohmann::json& j) {
   md << "- The pipeline's optimum, paired: RMS optimised / initial = "
      << (std::isfinite(in_sample) ? FormatNumber(in_sample, 3) : std::string("n/a (a run failed)"))
      << " in the realisation it was optimised in, " << SpreadText(oos, 3) << " in the " << oos.n
-     << " others where both ran (lower in " << better << " of them).\n";
+     << " others where both ran (lower in " << sp.pipeline_lower_out_of_sample << " of them).\n";
   return md.str();
 }
 
 // The realisation-spread paragraph of one case (realisation_spread.h) and its JSON.
-std::string SpreadMarkdown(const CaseRun& r, const Published& pi, const Published& po,
-                           nlohmann::json* json) {
-  nlohmann::json j = {{"realisations", r.spread_seeds.size()}, {"seeds", r.spread_seeds},
-                      {"printed_initial", DesignSpreadJson(r.spread_initial)},
-                      {"pipeline_optimised", DesignSpreadJson(r.spread_optimised)}};
-  std::string md = SpreadTableMarkdown(r) + PublishedInitialLine(r, pi, j);
-  if (r.has_printed) md += PrintedOptimisedLines(r, pi, po, j);
-  md += PipelineOptimumLine(r, j);
+std::string SpreadMarkdown(const CaseRun& r, const Published& pi, const Published& po, nlohmann::json* json) {
+  const periscope::CaseSpreads& sp = *r.spreads;
+  nlohmann::json j = {{"realisations", sp.seeds.size()}, {"seeds", sp.seeds},
+                      {"printed_initial", DesignSpreadJson(sp.initial)},
+                      {"pipeline_optimised", DesignSpreadJson(sp.optimised)}};
+  std::string md = SpreadTableMarkdown(sp) + PublishedInitialLine(sp, pi, j);
+  if (sp.printed) md += PrintedOptimisedLines(r, po, j);
+  md += PipelineOptimumLine(sp, j);
   *json = j;
   return md;
-}
-
-// Redraw replicate 0's best-seen design over the case's realisation spread, paired with the
-// initial design there (nullopt without a redraw search that saw a feasible design).
-std::optional<periscope::OutOfSample> BestSeenOutOfSample(const scenario::Scenario& s,
-                                                          const scenario::OptimisationScenario& o,
-                                                          const CaseRun& r, const periscope::Design& initial,
-                                                          periscope::Session& session) {
-  for (const auto& d : r.replicates->protocols) {
-    if (d.protocol != periscope::SeaPerEvaluation::kRedraw || d.searches.empty()) continue;
-    const auto best = periscope::BestSeenDesign(d.searches[0], initial);
-    if (!best) return std::nullopt;
-    const std::vector<periscope::SeaCase> members = session.SpreadMembers(s.model, r.opt.sea, o.spread);
-    const periscope::DesignSpread& spread =
-        session.Spread(s.model, members, *best, o.setup.reporting, o.setup.objective);
-    return periscope::BestSeenOutOfSample(d.searches[0], r.spread_initial, spread);
-  }
-  return std::nullopt;
-}
-
-std::vector<CaseRun> RunCases(const scenario::Scenario& s, const scenario::OptimisationScenario& o,
-                              bool evaluate_printed, periscope::Session& session) {
-  std::vector<std::size_t> idx(o.sea.cases.size());
-  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-  return ParallelMap(idx, o.threads, [&](std::size_t i) {
-    const periscope::Case& c = o.sea.cases[i];
-    const periscope::CaseCalibration cal = scenario::CaseCalibrationOf(o.sea, c.name);
-    periscope::OptimisationSetup setup = o.setup;
-    setup.label = "table" + std::to_string(o.table ? o.table : o.figure - 22) + " " + c.name +
-                  " " + periscope::ToString(o.scheme);
-    CaseRun r;
-    r.case_name = c.name;
-    r.opt = session.CalibrateAndOptimise(s.model, c, cal, o.initial[i], setup);
-    if (evaluate_printed && !o.printed_optimised.empty()) {
-      r.printed_optimised = o.printed_optimised[i];
-      r.printed_eval = periscope::Evaluate(s.model, r.opt.sea, r.printed_optimised, o.setup.reporting);
-      r.printed_metrics = periscope::Score(r.printed_eval, o.setup.objective);
-      r.has_printed = true;
-    }
-    if (evaluate_printed && o.spread.realisations > 0) {
-      const std::vector<periscope::SeaCase> members =
-          session.SpreadMembers(s.model, r.opt.sea, o.spread);
-      for (const auto& m : members) r.spread_seeds.push_back(m.spec.realisation.seed);
-      const periscope::OptimisedDesign& od = *r.opt.optimum;
-      auto spread = [&](const periscope::Design& d) {
-        return session.Spread(s.model, members, d, o.setup.reporting, o.setup.objective);
-      };
-      r.spread_initial = spread(od.initial);
-      r.spread_optimised = spread(od.optimised);
-      if (r.has_printed) r.spread_printed = spread(r.printed_optimised);
-      r.has_spread = true;
-    }
-    if (evaluate_printed && o.replicates.replicates > 0)
-      r.replicates = &session.Replicates(s.model, r.opt.sea, o.initial[i], o.setup, o.replicates);
-    if (r.replicates && r.has_spread)
-      r.out_of_sample = BestSeenOutOfSample(s, o, r, o.initial[i], session);
-    return r;
-  });
 }
 
 std::string ObjectiveWords(periscope::ObjectiveKind k) {
@@ -403,15 +330,15 @@ std::string ProtocolWords(const periscope::Protocol& p) {
 void AddDesignRows(report::Table& t, const scenario::OptimisationScenario& o, const CaseRun& r,
                    const Published& pi, const Published& po) {
   static const char* const kStateNames[] = {"w", "q", "theta", "z", "zI"};
-  const periscope::OptimisedDesign& od = *r.opt.optimum;
+  const periscope::OptimisedDesign& od = *r.optimum.optimum;
   const bool integral = periscope::HasIntegral(o.scheme);
-  const periscope::Design &d0 = od.initial, &d1 = od.optimised, &dp = r.printed_optimised;
+  const periscope::Design &d0 = od.initial, &d1 = od.optimised, &dp = PrintedOf(r).design;
   static const char* const kSRows[] = {"S, theta row", "S, z row", "S, zI row"};
   for (int k = 0; k < (integral ? 3 : 2); ++k)
     t.Row({kSRows[k], pi.Row("S_lower", k), RowText(d0.S_lower, k, 4), po.Row("S_lower", k),
            RowText(d1.S_lower, k, 4), RowText(dp.S_lower, k, 4), "input / design"});
   const Eigen::MatrixXd K0 = od.initial_report.K.transpose(), K1 = od.optimised_report.K.transpose(),
-                        Kp = r.printed_eval.K.transpose();
+                        Kp = PrintedOf(r).evaluation.K.transpose();
   for (int k = 0; k < (integral ? 5 : 4); ++k)
     t.Row({std::string("K^T, ") + kStateNames[k] + " row", pi.Row("K_T", k), RowText(K0, k, 3),
            po.Row("K_T", k), RowText(K1, k, 3), RowText(Kp, k, 3), "from S (Eq. 129)"});
@@ -436,11 +363,11 @@ std::string SaturationText(const periscope::Evaluation& e) {
 // the initial), planes at their limit, and the sliding-surface eigenvalues.
 void AddPerformanceRows(report::Table& t, const scenario::OptimisationScenario& o, const CaseRun& r,
                         const Published& pi, const Published& po) {
-  const periscope::OptimisedDesign& od = *r.opt.optimum;
-  const periscope::ErrorMetrics &m0 = od.initial_metrics, &m1 = od.optimised_metrics,
-                                &mp = r.printed_metrics;
+  const periscope::OptimisedDesign& od = *r.optimum.optimum;
+  const periscope::Evaluation& ep = PrintedOf(r).evaluation;
+  const periscope::ErrorMetrics &m0 = od.initial_metrics, &m1 = od.optimised_metrics, &mp = PrintedOf(r).metrics;
   const std::string calib_or_pred = o.table != 15 ? "prediction"
-                                    : r.opt.calibration->ok() ? "calibrated"
+                                    : r.calibrated() ? "calibrated"
                                                                    : "calibration target (not met)";
   t.Row({"mean depth (ft)", pi.Num("mean_depth_ft"), FormatNumber(m0.mean_depth_ft, 2),
          po.Num("mean_depth_ft"), FormatNumber(m1.mean_depth_ft, 2), FormatNumber(mp.mean_depth_ft, 2),
@@ -455,9 +382,9 @@ void AddPerformanceRows(report::Table& t, const scenario::OptimisationScenario& 
          FormatNumber(m1.max_error_ft, 2) + Percent(m1.max_error_ft, m0.max_error_ft),
          FormatNumber(mp.max_error_ft, 2) + Percent(mp.max_error_ft, m0.max_error_ft), "prediction"});
   t.Row({"planes at their limit (% of window)", "not printed", SaturationText(od.initial_report),
-         "not printed", SaturationText(od.optimised_report), SaturationText(r.printed_eval), "diagnostic"});
+         "not printed", SaturationText(od.optimised_report), SaturationText(ep), "diagnostic"});
   t.Row({"sliding-surface eigenvalues", pi.Eig(), EigText(od.initial_report.eigenvalues), po.Eig(),
-         EigText(od.optimised_report.eigenvalues), EigText(r.printed_eval.eigenvalues), "from S"});
+         EigText(od.optimised_report.eigenvalues), EigText(ep.eigenvalues), "from S"});
 }
 
 // A case's table: published beside reproduced (tables first; prose follows).
@@ -473,8 +400,8 @@ report::Table CaseTable(const scenario::OptimisationScenario& o, const CaseRun& 
 // The optimiser's and the sea's lines under a case's table.
 std::string SearchLines(const scenario::OptimisationScenario& o, const periscope::Case& sea,
                         const CaseRun& r) {
-  const periscope::OptimisedDesign& od = *r.opt.optimum;
-  const periscope::CalibrationResult& cal = *r.opt.calibration;
+  const periscope::OptimisedDesign& od = *r.optimum.optimum;
+  const periscope::CalibrationResult& cal = *r.optimum.calibration;
   std::ostringstream md;
   md << "- Optimiser: " << od.optimiser.status << ", " << od.optimiser.evaluations << " evaluations ("
      << od.optimiser.failed_evaluations << " failed, penalised), chosen " << od.optimiser.chosen
@@ -489,33 +416,30 @@ std::string SearchLines(const scenario::OptimisationScenario& o, const periscope
   return md.str();
 }
 
-// Whether the printed optimised design beats the printed initial one in the rebuilt sea.
-bool PrintedBeatsInitial(const CaseRun& r) {
-  const periscope::OptimisedDesign& od = *r.opt.optimum;
-  return r.has_printed && r.printed_eval.ok() && od.initial_report.ok() &&
-         r.printed_metrics.rms_error_ft < od.initial_metrics.rms_error_ft;
-}
-
 // The line that says why the printed optimum does not beat the printed initial design
 // (empty when it does, or when no printed optimum is evaluated).
 std::string PrintedVerdictLine(const CaseRun& r) {
-  if (!r.has_printed || PrintedBeatsInitial(r)) return "";
-  const periscope::OptimisedDesign& od = *r.opt.optimum;
+  if (!r.printed) return "";
+  const periscope::PrintedOptimum& p = *r.printed;
+  const periscope::OptimisedDesign& od = *r.optimum.optimum;
   std::ostringstream md;
-  if (!r.printed_eval.ok()) {
-    md << "- The printed optimised design FAILS in the rebuilt sea ("
-       << periscope::ToString(r.printed_eval.status) << ": " << r.printed_eval.message
-       << "): the rebuilt sea differs from the thesis's in a way that matters for the optimum.\n";
-  } else if (!od.initial_report.ok()) {
-    md << "- The printed initial design fails in the rebuilt sea ("
-       << periscope::ToString(od.initial_report.status) << "), so the printed optimum (RMS "
-       << FormatNumber(r.printed_metrics.rms_error_ft, 3) << " ft) cannot be compared with it.\n";
-  } else {
-    md << "- The printed optimised design does NOT beat the printed initial design in the "
-          "rebuilt sea (RMS "
-       << FormatNumber(r.printed_metrics.rms_error_ft, 3) << " ft vs "
-       << FormatNumber(od.initial_metrics.rms_error_ft, 3)
-       << " ft): the rebuilt sea differs from the thesis's in a way that matters for the optimum.\n";
+  switch (p.verdict) {
+    case periscope::PrintedVerdict::kBeatsInitial: return "";
+    case periscope::PrintedVerdict::kPrintedFails:
+      md << "- The printed optimised design FAILS in the rebuilt sea (" << periscope::ToString(p.evaluation.status)
+         << ": " << p.evaluation.message
+         << "): the rebuilt sea differs from the thesis's in a way that matters for the optimum.\n";
+      break;
+    case periscope::PrintedVerdict::kInitialFails:
+      md << "- The printed initial design fails in the rebuilt sea (" << periscope::ToString(od.initial_report.status)
+         << "), so the printed optimum (RMS " << FormatNumber(p.metrics.rms_error_ft, 3)
+         << " ft) cannot be compared with it.\n";
+      break;
+    case periscope::PrintedVerdict::kDoesNotBeat:
+      md << "- The printed optimised design does NOT beat the printed initial design in the rebuilt sea (RMS "
+         << FormatNumber(p.metrics.rms_error_ft, 3) << " ft vs " << FormatNumber(od.initial_metrics.rms_error_ft, 3)
+         << " ft): the rebuilt sea differs from the thesis's in a way that matters for the optimum.\n";
+      break;
   }
   return md.str();
 }
@@ -523,15 +447,15 @@ std::string PrintedVerdictLine(const CaseRun& r) {
 // What the case's studies add: the realisation spread, the replicate searches and the
 // committed full-size studies (their JSON into `spread_json` and `replicate_json`).
 std::string StudyMarkdown(const scenario::OptimisationScenario& o, const CaseRun& r,
-                          const Published& pi, const Published& po,
+                          const periscope::CalibrationCount& calibration, const Published& pi, const Published& po,
                           const std::optional<FullStudy>& full_study,
                           const std::optional<FullStudy>& full_study_sqp, nlohmann::json& spread_json,
                           nlohmann::json& replicate_json) {
   std::ostringstream md;
-  if (r.has_spread) md << SpreadMarkdown(r, pi, po, &spread_json);
-  const double printed_ratio = po.Value("rms_error_ft") / pi.Value("rms_error_ft");
+  if (r.spreads) md << SpreadMarkdown(r, pi, po, &spread_json);
+  const double printed_ratio = r.published_ratio;
   if (r.replicates) {
-    md << ReplicateMarkdown(*r.replicates, printed_ratio, &replicate_json);
+    md << ReplicateMarkdown(*r.replicates, printed_ratio, *r.replicate_verdict, calibration, &replicate_json);
     if (r.out_of_sample)
       md << OutOfSampleMarkdown(*r.out_of_sample, printed_ratio, &replicate_json["out_of_sample_best_seen"]);
   }
@@ -547,20 +471,20 @@ std::string StudyMarkdown(const scenario::OptimisationScenario& o, const CaseRun
 
 nlohmann::json CaseJson(const scenario::OptimisationScenario& o, const periscope::Case& sea,
                         const CaseRun& r, nlohmann::json spread_json, nlohmann::json replicate_json) {
-  const periscope::OptimisedDesign& od = *r.opt.optimum;
+  const periscope::OptimisedDesign& od = *r.optimum.optimum;
   return {{"case", r.case_name},
           {"sea", {{"components", sea.realisation.components}, {"seed", sea.realisation.seed},
                    {"sea_state", sea.sea_state}, {"heading_deg", sea.heading_deg}}},
-          {"calibration", CalibrationJson(*r.opt.calibration, o.sea.calibration_protocol)},
+          {"calibration", CalibrationJson(*r.optimum.calibration, o.sea.calibration_protocol)},
           {"calibration_mode", periscope::ToString(o.sea.calibration_mode)},
           {"initial", EvaluatedJson(od.initial, od.initial_report, od.initial_metrics)},
           {"optimised", EvaluatedJson(od.optimised, od.optimised_report, od.optimised_metrics)},
           {"optimiser", OptimiserJson(od, o.setup.max_real_eigenvalue)},
           {"search_protocol", SearchProtocolJson(od, o.setup)},
           {"printed_optimised_in_rebuilt_sea",
-           r.has_printed ? EvaluatedJson(r.printed_optimised, r.printed_eval, r.printed_metrics)
-                         : nlohmann::json(nullptr)},
-          {"printed_optimised_beats_initial", PrintedBeatsInitial(r)},
+           r.printed ? EvaluatedJson(r.printed->design, r.printed->evaluation, r.printed->metrics)
+                     : nlohmann::json(nullptr)},
+          {"printed_optimised_beats_initial", r.printed && r.printed->beats_initial()},
           {"realisation_spread", std::move(spread_json)},
           {"replicates", std::move(replicate_json)},
           {"labels", {{"initial_mean_and_rms", o.table == 15 ? "calibrated" : "prediction"},
@@ -647,31 +571,29 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
   // The committed full-size replicate studies the scenario names (full_study.h; issue 11).
   const std::optional<FullStudy> full_study = OptionalFullStudy(o.full_study, s.name);
   const std::optional<FullStudy> full_study_sqp = OptionalFullStudy(o.full_study_sqp, s.name);  // items 5, 7
-  const std::vector<CaseRun> runs = RunCases(s, o, true, session);
+  const periscope::TableStudy study = periscope::RunTableStudy(s.model, scenario::TableStudyOf(o, &ref), session);
   std::ostringstream md;
   nlohmann::json cases = nlohmann::json::array();
   std::string summary, trace_csv = TraceCsvHeader(periscope::VariableNames(o.scheme));
   std::string replicates_csv = ReplicatesCsvHeader();
-  bool all_better = true;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const CaseRun& r = runs[i];
-    const periscope::OptimisedDesign& od = *r.opt.optimum;
+  for (std::size_t i = 0; i < study.cases.size(); ++i) {
+    const CaseRun& r = study.cases[i];
+    const periscope::OptimisedDesign& od = *r.optimum.optimum;
     const std::string& c = r.case_name;
     const Published pi{&ref, table + ".initial.", c}, po{&ref, table + ".optimized.", c};
-    NoteCalibration(out, *r.opt.calibration);
+    NoteCalibration(out, *r.optimum.calibration);
     if (!od.optimised_report.ok()) out.solver_failures = true;
-    if (r.has_printed && !PrintedBeatsInitial(r)) all_better = false;
     nlohmann::json spread_json = nullptr, replicate_json = nullptr;
     md << "## " << c << "\n\n" << CaseTable(o, r, pi, po).Markdown() << "\n"
        << SearchLines(o, o.sea.cases[i], r) << PrintedVerdictLine(r)
-       << StudyMarkdown(o, r, pi, po, full_study, full_study_sqp, spread_json, replicate_json);
+       << StudyMarkdown(o, r, study.calibration, pi, po, full_study, full_study_sqp, spread_json, replicate_json);
     if (r.replicates) replicates_csv += ReplicatesCsvRows(o.table, *r.replicates);
     cases.push_back(CaseJson(o, o.sea.cases[i], r, spread_json, replicate_json));
     trace_csv += TraceCsvRows(c, 0, od, opt::ToString(o.setup.options.algorithm));
     summary += (summary.empty() ? "" : "; ") + CaseSummary(c, od, pi, po);
   }
   out.title = s.name + ": Table " + std::to_string(o.table) + ", optimised " + SchemeWords(o.scheme);
-  out.markdown = HeadMarkdown(s, o, all_better) + md.str();
+  out.markdown = HeadMarkdown(s, o, study.printed_beats_initial_everywhere) + md.str();
   out.files.Add("evaluations.csv", trace_csv);
   if (o.replicates.replicates > 0) out.files.Add("replicates.csv", replicates_csv);
   out.result["optimisation"] = OptimisationJson(o, std::move(cases));
@@ -704,13 +626,6 @@ render::FigureSpec OptimisedResponseFigure(const scenario::OptimisationScenario&
   return f;
 }
 
-// The run of the named case (std::logic_error when the scenario did not run it).
-const CaseRun& RunOfCase(const std::vector<CaseRun>& runs, const std::string& case_name) {
-  for (const CaseRun& r : runs)
-    if (r.case_name == case_name) return r;
-  throw std::logic_error("optimisation: no run of case " + case_name);
-}
-
 // The figure's prose: which design, at which protocol, and its numbers over the window.
 std::string OptimisedFigureMarkdown(const scenario::OptimisationScenario& o, const std::string& fig,
                                     const periscope::ErrorMetrics& m, const periscope::OptimisedDesign& od) {
@@ -731,18 +646,17 @@ JobOutput FigureJob(const scenario::Scenario& s, const scenario::OptimisationSce
                     periscope::Session& session) {
   JobOutput out;
   const std::string fig = "figure" + std::to_string(o.figure);
-  const std::vector<CaseRun> runs = RunCases(s, o, false, session);
-  const CaseRun& run = RunOfCase(runs, o.figure_case);
-  const periscope::OptimisedDesign& od = *run.opt.optimum;
-  const periscope::Evaluation e =
-      periscope::Evaluate(s.model, run.opt.sea, od.optimised, o.setup.reporting, true);
+  const periscope::OptimisedResponse run =
+      periscope::RunOptimisedResponse(s.model, scenario::TableStudyOf(o, nullptr), o.figure_case, session);
+  const periscope::OptimisedDesign& od = *run.optimum.optimum;
+  const periscope::Evaluation& e = run.evaluation;
   const std::string what = SchemeWords(o.scheme);
   out.title = s.name + ": Figure " + std::to_string(o.figure) + ", optimised " + what + ", " + o.figure_case;
   out.result["figure"] = {{"figure", o.figure}, {"case", o.figure_case},
                           {"scheme", periscope::ToString(o.scheme)},
-                          {"optimised", EvaluatedJson(od.optimised, e, periscope::Score(e, o.setup.objective))},
+                          {"optimised", EvaluatedJson(od.optimised, e, run.metrics)},
                           {"optimiser", OptimiserJson(od, o.setup.max_real_eigenvalue)},
-                          {"calibration", CalibrationJson(*run.opt.calibration, o.sea.calibration_protocol)}};
+                          {"calibration", CalibrationJson(*run.optimum.calibration, o.sea.calibration_protocol)}};
   if (!e.samples || !e.ok()) {
     out.solver_failures = true;
     out.summary = fig + ": the optimised design failed at the reporting protocol: " + e.message;
@@ -754,9 +668,9 @@ JobOutput FigureJob(const scenario::Scenario& s, const scenario::OptimisationSce
   out.files.Add(fig + ".png", render::EncodePng(render::RenderFigure(f)));
   out.files.Add(fig + ".csv", PeriscopeSamplesCsv(smp, false));
   out.figures = {fig + ".png"};
-  const periscope::ErrorMetrics m = periscope::Score(e, o.setup.objective);
+  const periscope::ErrorMetrics& m = run.metrics;
   out.markdown = OptimisedFigureMarkdown(o, fig, m, od);
-  AddLoopDiagram(out, periscope::BuildScheme(s.model, run.opt.sea, od.optimised, o.setup.reporting).problem, s.name);
+  AddLoopDiagram(out, run.scheme.problem, s.name);
   out.summary = fig + ": " + o.figure_case + " RMS " + FormatNumber(m.rms_error_ft, 3) + " ft, mean " +
                 FormatNumber(m.mean_depth_ft, 2) + " ft (" + od.optimiser.status + ")";
   return out;

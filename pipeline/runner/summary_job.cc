@@ -1,7 +1,8 @@
 // Table 18: optimised RMS depth error of the six schemes (three sliding mode, Tables 15-17; three
 // full-state, Chapter IV rebuilt) in the four sea cases, published beside reproduced, and the
-// chapter's claims checked case by case. Each optimisation is the one the tables compute (the
-// process-wide cache of optimise_design.h): Table 18 adds only the full-state rows.
+// chapter's claims checked case by case. The study is the periscope stage's (comparison_study.h):
+// each sliding mode optimisation is the one the tables compute, shared through the Session, so
+// Table 18 adds only the full-state rows.
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -11,6 +12,7 @@
 #include "pipeline/compare/cells.h"
 #include "pipeline/compare/reference.h"
 #include "pipeline/compare/table18_claims.h"
+#include "pipeline/periscope/comparison_study.h"
 #include "pipeline/periscope/optimise_design.h"
 #include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/report/markdown.h"
@@ -19,6 +21,7 @@
 #include "pipeline/runner/replicate_report.h"
 #include "pipeline/runner/spread_report.h"
 #include "pipeline/scenario/optimisation_spec.h"
+#include "pipeline/scenario/study_spec.h"
 
 namespace smc::runner {
 namespace {
@@ -26,28 +29,12 @@ namespace {
 using compare::FormatNumber;
 using periscope::Scheme;
 
-struct Row {
-  std::string key;    // table18.rows key
-  std::string label;  // as printed
-  Scheme scheme;
-  periscope::OptimisationSetup setup;
-  std::vector<periscope::Design> initial;  // per case
-  int threads;
-};
+using Row = scenario::Table18Row;
+using scenario::FullStateRow;
+using scenario::SlidingModeRow;
+constexpr int kVariants = scenario::kTable18Variants;
 
-// The rows of Table 18 in printed order: for each law variant k (0 basic, 1 feedforward,
-// 2 integral; its sliding mode optimum is that of Table 15 + k) the full-state row, then the
-// sliding mode row. Rows are named through these two, never by position.
-constexpr int kVariants = 3;
-std::size_t FullStateRow(int k) { return 2 * static_cast<std::size_t>(k); }
-std::size_t SlidingModeRow(int k) { return 2 * static_cast<std::size_t>(k) + 1; }
-
-struct Cell {
-  periscope::CaseOptimum opt;
-  // Over the realisation spread (scenario `realisation_spread`), at the reporting protocol.
-  const periscope::DesignSpread* initial_spread = nullptr;
-  const periscope::DesignSpread* optimised_spread = nullptr;
-};
+using Cell = periscope::ComparisonCell;
 
 std::string MeanSd(const periscope::Spread& s, int d) {
   if (s.n == 0) return "failed";
@@ -66,86 +53,24 @@ std::string CalibrationModeWords(periscope::CalibrationMode m) {
 }
 
 // Issue 11, item 7: the printed ratios of Tables 15-17 placed in their replicate studies (the
-// tables' own, through the process-wide cache of replicates.h). "" when no table runs replicates.
-std::string ProtocolVerdicts(const scenario::Scenario& s, const scenario::SummaryScenario& sc,
-                             const compare::Reference& ref, const std::vector<Row>& rows,
-                             const std::vector<Cell>& cells, periscope::Session& session,
-                             nlohmann::json* json) {
-  const std::size_t nc = sc.sea.cases.size();
+// tables' own, shared through the Session). "" when no table runs replicates.
+std::string ProtocolVerdicts(const scenario::SummaryScenario& sc, const periscope::ComparisonStudy& study,
+                             const std::vector<periscope::ComparisonRowSpec>& rows, nlohmann::json* json) {
   std::vector<PlacedRatio> placed;
   if (!sc.protocol_verdict) return "";
   for (int k = 0; k < kVariants; ++k) {
     const scenario::OptimisationScenario& t = sc.sources[k];
-    if (t.replicates.replicates == 0) continue;
     const std::size_t r = SlidingModeRow(k);
-    for (std::size_t c = 0; c < nc; ++c) {
-      const std::string name = sc.sea.cases[c].name, table = "table" + std::to_string(15 + k);
-      const std::string ki = table + ".initial.rms_error_ft." + name, ko = table + ".optimized.rms_error_ft." + name;
-      const double printed = ref.Has(ki) && ref.Has(ko) && ref.Number(ki).present && ref.Number(ko).present
-                                 ? ref.Number(ko).value / ref.Number(ki).value
-                                 : NAN;
-      placed.push_back({15 + k, name, printed,
-                        &session.Replicates(s.model, cells[r * nc + c].opt.sea, rows[r].initial[c],
-                                            t.setup, t.replicates),
+    for (std::size_t c = 0; c < sc.sea.cases.size(); ++c) {
+      const Cell& cell = study.at(r, c);
+      if (!cell.replicates) continue;
+      placed.push_back({t.table, sc.sea.cases[c].name, rows[r].published_ratio[c], cell.replicates,
                         t.full_study,  // the committed full-size study, when named (full_study.h)
-                        periscope::ToString(t.sea.calibration_mode), t.full_study_sqp});
+                        periscope::ToString(t.sea.calibration_mode), t.full_study_sqp, *cell.replicate_verdict});
     }
   }
   if (placed.empty()) return "";
-  return ProtocolVerdictSection(placed, json);
-}
-
-// The rows of Table 18 in printed order (FullStateRow(k), SlidingModeRow(k) per variant k).
-std::vector<Row> TableRows(const scenario::Scenario& s, const scenario::SummaryScenario& sc) {
-  const std::vector<periscope::Case>& cases = sc.sea.cases;
-  const char* smc_keys[] = {"basic_sliding_mode", "sliding_mode_disturbance_feedforward",
-                            "sliding_mode_integral"};
-  const char* fs_keys[] = {"full_state", "full_state_feedforward", "full_state_integral"};
-  std::vector<Row> rows;
-  for (int k = 0; k < kVariants; ++k) {
-    Row f{fs_keys[k], fs_keys[k], sc.full_state[k].scheme, sc.setup, {}, sc.threads};
-    f.setup.objective = sc.full_state[k].objective;
-    f.initial.assign(cases.size(), sc.full_state[k].initial);
-    const scenario::OptimisationScenario& t = sc.sources[k];
-    Row m{smc_keys[k], smc_keys[k], t.scheme, t.setup, {}, t.threads};
-    for (const auto& c : cases)
-      for (std::size_t j = 0; j < t.sea.cases.size(); ++j)
-        if (t.sea.cases[j].name == c.name) m.initial.push_back(t.initial[j]);
-    if (m.initial.size() != cases.size())
-      throw InputError(s.file, "sources", 0, "table scenarios that optimise every case of " + sc.sea.file);
-    rows.push_back(f);  // FullStateRow(k)
-    rows.push_back(m);  // SlidingModeRow(k)
-  }
-  return rows;
-}
-
-// Every (row, case) optimised (the tables' own optima, through the session), and its spread.
-std::vector<Cell> OptimiseCells(const scenario::Scenario& s, const scenario::SummaryScenario& sc,
-                                const std::vector<Row>& rows, periscope::Session& session) {
-  const std::vector<periscope::Case>& cases = sc.sea.cases;
-  std::vector<std::pair<std::size_t, std::size_t>> jobs;  // (row, case)
-  for (std::size_t r = 0; r < rows.size(); ++r)
-    for (std::size_t c = 0; c < cases.size(); ++c) jobs.push_back({r, c});
-  return ParallelMap(jobs, sc.threads, [&](const std::pair<std::size_t, std::size_t>& j) {
-    const Row& row = rows[j.first];
-    const periscope::Case& c = cases[j.second];
-    periscope::OptimisationSetup setup = row.setup;
-    setup.label = "table18 " + c.name + " " + periscope::ToString(row.scheme);
-    Cell cell{session.CalibrateAndOptimise(
-        s.model, c, scenario::CaseCalibrationOf(sc.sea, c.name), row.initial[j.second], setup)};
-    if (sc.spread.realisations > 0) {
-      const auto members = session.SpreadMembers(s.model, cell.opt.sea, sc.spread);
-      // The initial design's spread serves the claim "optimisation lowers the RMS error", a claim
-      // of the sliding mode tables (and computed there already); the full-state rows print no
-      // initial RMS, so their self-check stays on the one realisation.
-      if (periscope::IsSlidingMode(row.scheme))
-        cell.initial_spread = &session.Spread(s.model, members, cell.opt.optimum->initial,
-                                              setup.reporting, setup.objective);
-      cell.optimised_spread = &session.Spread(s.model, members, cell.opt.optimum->optimised,
-                                              setup.reporting, setup.objective);
-    }
-    return cell;
-  });
+  return ProtocolVerdictSection(placed, study.calibration, json);
 }
 
 // The optimised rows and cells with their published values, read by name.
@@ -153,20 +78,17 @@ struct Table18 {
   const scenario::SummaryScenario& sc;
   const compare::Reference& ref;
   std::vector<Row> rows;
-  std::vector<Cell> cells;  // rows x cases, row-major
+  periscope::ComparisonStudy study;  // rows x cases
   const std::vector<periscope::Case>& cases() const { return sc.sea.cases; }
   bool spread() const { return sc.spread.realisations > 0; }
-  const Cell& cell(std::size_t r, std::size_t c) const { return cells[r * cases().size() + c]; }
-  const periscope::OptimisedDesign& at(std::size_t r, std::size_t c) const { return *cell(r, c).opt.optimum; }
+  const Cell& cell(std::size_t r, std::size_t c) const { return study.at(r, c); }
+  const periscope::OptimisedDesign& at(std::size_t r, std::size_t c) const { return *cell(r, c).optimum.optimum; }
   compare::Printed published(std::size_t r, std::size_t c) const {
     const std::string k = "table18.rows." + rows[r].key + "." + cases()[c].name;
     return ref.Has(k) ? ref.Number(k) : compare::Printed{};
   }
   // The reproduced RMS of the optimised design, NaN when its run failed.
-  double reproduced(std::size_t r, std::size_t c) const {
-    const periscope::OptimisedDesign& od = at(r, c);
-    return od.optimised_report.ok() ? od.optimised_metrics.rms_error_ft : NAN;
-  }
+  double reproduced(std::size_t r, std::size_t c) const { return cell(r, c).optimised_rms_ft(); }
 };
 
 // Columns: scheme, objective, then per case published / `what` / factor.
@@ -184,7 +106,7 @@ nlohmann::json Metrics(const periscope::ErrorMetrics& m) {
 }
 
 nlohmann::json CellJson(const Cell& cell, const compare::Printed& p, double factor) {
-  const periscope::OptimisedDesign& od = *cell.opt.optimum;
+  const periscope::OptimisedDesign& od = *cell.optimum.optimum;
   return {{"published_rms_error_ft", p.present ? nlohmann::json(p.value) : nlohmann::json(nullptr)},
           {"initial", Metrics(od.initial_metrics)},
           {"optimised", Metrics(od.optimised_metrics)},
@@ -193,7 +115,7 @@ nlohmann::json CellJson(const Cell& cell, const compare::Printed& p, double fact
           {"evaluations", od.optimiser.evaluations},
           {"constraint_met", od.constraint_met},
           {"flag", od.flag},
-          {"calibration_converged", cell.opt.calibration->ok()}};
+          {"calibration_converged", cell.optimum.calibration->ok()}};
 }
 
 // The table of optimised RMS, published beside reproduced; its rows in result.json.
@@ -272,10 +194,7 @@ compare::SchemeResult SchemeInCase(const Table18& t, std::size_t r, std::size_t 
   const periscope::DesignSpread& d = *cell.optimised_spread;
   if (d.rms_error_ft.n) s.realisations_rms_ft = d.rms_error_ft.mean;
   if (d.mean_depth_ft.n) s.realisations_mean_depth_ft = d.mean_depth_ft.mean;
-  if (cell.initial_spread) {  // paired: the mean of RMS(optimised) / RMS(initial)
-    const periscope::Spread q = periscope::PairedRmsRatio(*cell.initial_spread, d);
-    if (q.n) s.realisations_paired_ratio = q.mean;
-  }
+  s.realisations_paired_ratio = cell.paired_ratio_mean;  // the mean of RMS(optimised) / RMS(initial)
   return s;
 }
 
@@ -291,9 +210,9 @@ compare::Table18Results ClaimInputs(const Table18& t) {
     v.name = pair_names[k];
     v.full_state_label = t.rows[f].label;
     v.sliding_mode_label = t.rows[m].label;
-    v.claims_mean_depth = k > 0;  // Tables 16-17: feedforward and integral remove the mean error
+    v.claims_mean_depth = periscope::ClaimsMeanDepthRemoved(t.rows[m].scheme);
     v.z_cmd_ft = t.sc.sources[k].setup.reporting.z_cmd_ft;
-    const std::string table = "table" + std::to_string(15 + k) + ".";
+    const std::string table = "table" + std::to_string(t.sc.sources[k].table) + ".";
     for (std::size_t c = 0; c < t.cases().size(); ++c) {
       const std::string& name = t.cases()[c].name;
       v.full_state.push_back(SchemeInCase(t, f, c));
@@ -413,8 +332,9 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
                                periscope::Session& session) {
   JobOutput out;
   const compare::Reference& ref = s.reference();  // parsed once, at load
-  Table18 t{sc, ref, TableRows(s, sc), {}};
-  t.cells = OptimiseCells(s, sc, t.rows, session);
+  Table18 t{sc, ref, scenario::Table18Rows(s, sc), {}};
+  const periscope::ComparisonSpec spec = scenario::ComparisonStudyOf(sc, ref, t.rows);
+  t.study = periscope::RunComparisonStudy(s.model, spec, session);
   nlohmann::json jrows = nlohmann::json::array();
   const report::Table reproduced = ReproducedTable(t, jrows, out);
   const report::Table spread = SpreadTable(t, jrows);
@@ -430,10 +350,9 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
   std::vector<CalibrationStudy> calibration_studies;  // issue 11, items 6-7 (calibration_study.h)
   for (const std::string& f : sc.calibration_studies) calibration_studies.push_back(ReadCalibrationStudy(f));
   nlohmann::json calibration_json;
-  md += CalibrationStudiesSection(claims, periscope::ToString(sc.sea.calibration_mode), calibration_studies,
-                                  &calibration_json);
+  md += CalibrationStudiesSection(claims, t.study.calibration, calibration_studies, &calibration_json);
   nlohmann::json verdict_json;
-  md += "\n" + ProtocolVerdicts(s, sc, ref, t.rows, t.cells, session, &verdict_json);
+  md += "\n" + ProtocolVerdicts(sc, t.study, spec.rows, &verdict_json);
   if (!verdict_json.is_null()) out.result["protocol_verdict"] = verdict_json;
   out.title = s.name + ": Table 18, optimised RMS depth error, sliding mode vs full-state feedback";
   out.markdown = md;

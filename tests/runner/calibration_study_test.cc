@@ -30,6 +30,7 @@ nlohmann::json ResultJson(const std::string& mode, bool reversed) {
         const double reproduced = smc && reversed ? 10.0 - c : 2.0 + c;
         r["cases"][kCases[c]] = {{"published_rms_error_ft", published},
                                  {"optimised", {{"rms_error_ft", reproduced}}},
+                                 {"calibration_converged", c == 3},
                                  {"realisation_spread", {{"rms_error_ft_mean", reproduced}}}};
       }
       rows.push_back(r);
@@ -64,7 +65,7 @@ TEST(CalibrationStudy, ReadsTheCrossCaseClaimsOfTheStudyAndJudgesThemAsTheReport
   // The report's own claims (here: those of the `none` inputs judged directly) beside both studies.
   const std::vector<compare::Claim> own = compare::Table18Claims(ClaimInputsFromResult(ResultJson("per_case", true)));
   nlohmann::json j;
-  const std::string md = CalibrationStudiesSection(own, "per_case", {s, n}, &j);
+  const std::string md = CalibrationStudiesSection(own, {periscope::CalibrationMode::kPerCase, 1, 4}, {s, n}, &j);
   EXPECT_NE(md.find("calibration `per_case` (this report)"), std::string::npos) << md;
   EXPECT_NE(md.find("calibration `shared` (commit 0123456789ab)"), std::string::npos) << md;
   EXPECT_NE(md.find("12 of 24 under `per_case` (this report); 24 of 24 under `shared`, from the committed study at "
@@ -85,10 +86,10 @@ TEST(CalibrationStudy, AMissingFolderIsASentenceAndAMalformedStudyIsBadInput) {
   const CalibrationStudy s = ReadCalibrationStudy(missing);
   EXPECT_FALSE(s.present);
   nlohmann::json j;
-  const std::string md = CalibrationStudiesSection({}, "per_case", {s}, &j);
+  const std::string md = CalibrationStudiesSection({}, {periscope::CalibrationMode::kPerCase, 1, 4}, {s}, &j);
   EXPECT_NE(md.find("(`" + missing + "`) is not in this checkout: no verdict from it here"), std::string::npos) << md;
   EXPECT_TRUE(j.at("studies").empty());
-  EXPECT_EQ(CalibrationStudiesSection({}, "per_case", {}, &j), "");
+  EXPECT_EQ(CalibrationStudiesSection({}, {}, {}, &j), "");
 
   const auto no_commit = WriteStudy("no_commit", R"({"replicates": 1})", ResultJson("shared", false));
   EXPECT_THROW(ReadCalibrationStudy(no_commit.string()), InputError);
@@ -113,10 +114,27 @@ TEST(CalibrationStudy, AMissingFolderIsASentenceAndAMalformedStudyIsBadInput) {
 }
 
 TEST(CalibrationStudy, OnlyCountedClaimsThatCompareCasesAreCrossCase) {
-  EXPECT_TRUE(IsCrossCaseClaim({"beam seas harder than head (full_state)", "ss3", {}, {}, {}, true}));
-  EXPECT_TRUE(IsCrossCaseClaim({"sea state 4 harder than 3 (sliding_mode_integral)", "beam", {}, {}, {}, true}));
-  EXPECT_FALSE(IsCrossCaseClaim({"full state below sliding mode (basic)", "ss3_head", {}, {}, {}, true}));
-  EXPECT_FALSE(IsCrossCaseClaim({"beam seas harder than head (x)", "ss3", {}, {}, {}, false}));
+  using compare::ClaimKind;
+  EXPECT_TRUE(IsCrossCaseClaim({"beam seas harder than head (full_state)", "ss3", {}, {}, {}, true,
+                                ClaimKind::kBeamHarderThanHead}));
+  EXPECT_TRUE(IsCrossCaseClaim({"sea state 4 harder than 3 (sliding_mode_integral)", "beam", {}, {}, {}, true,
+                                ClaimKind::kSeaState4HarderThan3}));
+  EXPECT_FALSE(IsCrossCaseClaim({"full state below sliding mode (basic)", "ss3_head", {}, {}, {}, true,
+                                 ClaimKind::kFullStateBelowSlidingMode}));
+  EXPECT_FALSE(IsCrossCaseClaim({"beam seas harder than head (x)", "ss3", {}, {}, {}, false,
+                                 ClaimKind::kBeamHarderThanHead}));
+  // The kind classifies a claim, never its words.
+  EXPECT_FALSE(IsCrossCaseClaim({"beam seas harder than head (worded so)", "ss3", {}, {}, {}, true,
+                                 ClaimKind::kOptimisationLowers}));
+  EXPECT_TRUE(IsCrossCaseClaim({"reworded", "ss3", {}, {}, {}, true, ClaimKind::kBeamHarderThanHead}));
+  // Table18Claims gives each claim its kind.
+  const auto claims = compare::Table18Claims(ClaimInputsFromResult(ResultJson("per_case", false)));
+  int cross = 0;
+  for (const compare::Claim& c : claims) {
+    cross += IsCrossCaseClaim(c);
+    EXPECT_EQ(compare::ComparesCases(c.kind), c.what.find("harder than") != std::string::npos) << c.what;
+  }
+  EXPECT_EQ(cross, 24);
 }
 
 // The committed studies of the repository (reports/studies/calibration_*/, README: every claim that

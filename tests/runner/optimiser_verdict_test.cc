@@ -35,13 +35,14 @@ periscope::ReplicateStudy Study(const std::string& optimiser, const std::vector<
 std::filesystem::path WriteStudy(const std::string& name, const std::string& commit,
                                  const periscope::ReplicateStudy& a, double printed_ratio) {
   nlohmann::json rep;
-  ReplicateMarkdown(a, printed_ratio, &rep);
+  ReplicateMarkdown(a, printed_ratio, periscope::BestPlacing(printed_ratio, a), {}, &rep);
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("smc_optimiser_verdict_" + std::to_string(::getpid())) / name;
   std::filesystem::create_directories(dir / "table15");
   std::ofstream(dir / "study.json") << nlohmann::json{{"commit", commit}, {"replicates", 4}}.dump();
   std::ofstream(dir / "table15/result.json")
       << nlohmann::json{{"optimisation", {{"cases", {{{"case", "ss3_head"}, {"calibration_mode", "per_case"},
+                                                      {"calibration", {{"converged", false}}},
                                                       {"replicates", rep}}}}}}}.dump();
   return dir;
 }
@@ -67,9 +68,9 @@ TEST(OptimiserVerdict, ATable15CaseGivesThePercentilesPerOptimiserAndWhetherTheV
 
   // Table 18: the same per table and case, counted.
   const periscope::ReplicateStudy own = Study("cobyla", {0.1, 0.3}, {0.5, 0.6});
-  PlacedRatio p{15, "ss3_head", 0.2, &own, cobyla.string(), "per_case", sqp.string()};
+  PlacedRatio p{15, "ss3_head", 0.2, &own, cobyla.string(), "per_case", sqp.string(), periscope::BestPlacing(0.2, own)};
   nlohmann::json t18;
-  const std::string sec = ProtocolVerdictSection({p}, &t18);
+  const std::string sec = ProtocolVerdictSection({p}, {}, &t18);
   EXPECT_NE(sec.find("### The verdict per optimiser"), std::string::npos) << sec;
   EXPECT_NE(sec.find("| 15 | ss3_head | 0.200 | COBYLA | 50 | 0 | fixed | SQP | 0 | 50 | redraw | yes |"), std::string::npos)
       << sec;
@@ -104,7 +105,9 @@ TEST(OptimiserVerdict, TheSameVerdictDoesNotDependAndOutsideEverySearchOfBothIsU
   const periscope::ReplicateStudy own = Study("cobyla", {0.5, 0.6}, {0.5, 0.6});
   nlohmann::json t18;
   const std::string sec =
-      ProtocolVerdictSection({PlacedRatio{15, "ss3_head", 0.1, &own, cobyla.string(), "shared", sqp.string()}}, &t18);
+      ProtocolVerdictSection(
+          {PlacedRatio{15, "ss3_head", 0.1, &own, cobyla.string(), "shared", sqp.string(), periscope::BestPlacing(0.1, own)}},
+          {}, &t18);
   EXPECT_NE(sec.find("No protocol explains the printed ratio under either optimiser in 1 (Table 15 ss3_head)"),
             std::string::npos)
       << sec;
@@ -122,7 +125,8 @@ TEST(OptimiserVerdict, ANamedButAbsentSqpStudyIsASentence) {
   // Table 18 without both studies: no per-optimiser section.
   const periscope::ReplicateStudy own = Study("cobyla", {0.5, 0.6}, {0.5, 0.6});
   nlohmann::json t18;
-  const std::string sec = ProtocolVerdictSection({PlacedRatio{15, "ss3_head", 0.1, &own, "", "per_case", missing}}, &t18);
+  const std::string sec = ProtocolVerdictSection(
+      {PlacedRatio{15, "ss3_head", 0.1, &own, "", "per_case", missing, periscope::BestPlacing(0.1, own)}}, {}, &t18);
   EXPECT_EQ(sec.find("The verdict per optimiser"), std::string::npos) << sec;
   EXPECT_FALSE(t18.contains("per_optimiser"));
 }

@@ -110,7 +110,9 @@ TEST(ProtocolReport, Table18SectionCountsTheProtocolThatPlacesEachPrintedRatio) 
                  DistributionOfRatios(SeaPerEvaluation::kRedraw, {0.1, 0.3})};
   b.protocols = a.protocols;
   nlohmann::json j;
-  const std::string md = ProtocolVerdictSection({{15, "ss3_head", 0.2, &a, "", "per_case", ""}, {15, "ss3_beam", 0.05, &b, "", "per_case", ""}}, &j);
+  const std::string md = ProtocolVerdictSection({{15, "ss3_head", 0.2, &a, "", "per_case", "", periscope::BestPlacing(0.2, a)},
+                                                 {15, "ss3_beam", 0.05, &b, "", "per_case", "", periscope::BestPlacing(0.05, b)}},
+                                                {periscope::CalibrationMode::kPerCase, 0, 2}, &j);
   EXPECT_EQ(j.at("placed_by_redraw"), 1);
   EXPECT_EQ(j.at("unexplained"), 1);
   EXPECT_EQ(j.at("rows")[0].at("verdict"), "redraw");
@@ -129,12 +131,13 @@ TEST(ProtocolReport, TheFullSizeStudyIsReadBackFromItsResultJsonAndCited) {
   a.protocols = {DistributionOfRatios(SeaPerEvaluation::kFixed, {0.9, 1.0, 0.95, 0.97}),
                  DistributionOfRatios(SeaPerEvaluation::kRedraw, {0.1, 0.3, 0.15, 0.25})};
   nlohmann::json rep;
-  ReplicateMarkdown(a, 0.2, &rep);
+  ReplicateMarkdown(a, 0.2, periscope::BestPlacing(0.2, a), {periscope::CalibrationMode::kPerCase, 1, 1}, &rep);
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("smc_full_study_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir / "table15");
   std::ofstream(dir / "study.json") << R"({"commit": "abcdef1234567890", "replicates": 4})";
   std::ofstream(dir / "table15/result.json")
       << nlohmann::json{{"optimisation", {{"cases", {{{"case", "ss3_head"}, {"calibration_mode", "per_case"},
+                                                      {"calibration", {{"converged", true}}},
                                                       {"replicates", rep}}}}}}}.dump();
   const FullStudy st = ReadFullStudy(dir.string(), "table15");
   ASSERT_EQ(st.cases.size(), 1u);
@@ -151,7 +154,8 @@ TEST(ProtocolReport, TheFullSizeStudyIsReadBackFromItsResultJsonAndCited) {
   EXPECT_EQ(j.at("percentile_redraw"), 50.0);
   // Table 18: the same from the study, beside the reduced run's section.
   nlohmann::json t18;
-  const std::string sec = ProtocolVerdictSection({{15, "ss3_head", 0.2, &a, dir.string(), "per_case", ""}}, &t18);
+  const std::string sec = ProtocolVerdictSection(
+      {{15, "ss3_head", 0.2, &a, dir.string(), "per_case", "", periscope::BestPlacing(0.2, a)}}, {}, &t18);
   EXPECT_NE(sec.find("### The verdict from the full-size study at commit abcdef123456"), std::string::npos) << sec;
   EXPECT_EQ(t18.at("full_study").at("placed_by_redraw"), 1);
   EXPECT_EQ(t18.at("full_study").at("rows")[0].at("percentile_fixed"), 0.0);

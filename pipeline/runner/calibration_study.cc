@@ -1,0 +1,88 @@
+// Report form of the committed calibration-mode studies (calibration_study.h).
+#include "pipeline/runner/calibration_study.h"
+
+#include <sstream>
+
+#include "pipeline/report/markdown.h"
+
+namespace smc::runner {
+namespace {
+
+// "from the committed study at commit e7fec23de4d5 (`../reports/studies/calibration_shared`)"
+std::string CalibrationStudyLabel(const CalibrationStudy& s) {
+  return "from the committed study at commit " + s.commit.substr(0, 12) + " (`" + s.folder + "`)";
+}
+
+std::string ClaimCell(const compare::Claim* c) {
+  if (!c) return "not in the study";
+  const char* r = c->reproduced ? (*c->reproduced ? "yes" : "no") : "failed";
+  return std::string(r) + ", " + compare::ToString(compare::JudgeClaim(c->thesis, c->reproduced));
+}
+
+report::Table CrossCaseTable(const std::vector<compare::Claim>& mine, const std::string& own_mode,
+                             const std::vector<CalibrationStudy>& studies) {
+  std::vector<std::string> header = {"claim", "where", "thesis", "calibration `" + own_mode + "` (this report)"};
+  for (const CalibrationStudy& s : studies)
+    if (s.present) header.push_back("calibration `" + s.calibration_mode + "` (commit " + s.commit.substr(0, 12) + ")");
+  report::Table t(header);
+  for (const compare::Claim& c : mine) {
+    std::vector<std::string> row = {c.what, c.where, c.thesis ? (*c.thesis ? "yes" : "no") : "not printed",
+                                    ClaimCell(&c)};
+    for (const CalibrationStudy& s : studies)
+      if (s.present) row.push_back(ClaimCell(studies::FindClaim(s.cross_case, c)));
+    t.Row(row);
+  }
+  return t;
+}
+
+// "- Limits: ...; under `per_case` the calibration meets its targets in <k> case(s) of <n>, under
+// `shared` ...; each verdict rests on one realisation per case."
+std::string LimitsLine(const periscope::CalibrationCount& own, const std::vector<CalibrationStudy>& studies) {
+  std::string line = "- Limits: the sea is rebuilt (Chapter III is not in the seed); under `" +
+                     std::string(periscope::ToString(own.mode)) + "` (this report) " +
+                     periscope::CalibrationCountWords(own);
+  for (const CalibrationStudy& s : studies)
+    if (s.present) line += ", under `" + s.calibration_mode + "` " + periscope::CalibrationCountWords(s.calibration);
+  return line + "; each verdict rests on one realisation per case.\n";
+}
+
+}  // namespace
+
+std::string CalibrationStudiesSection(const std::vector<compare::Claim>& own,
+                                      const periscope::CalibrationCount& own_calibration,
+                                      const std::vector<CalibrationStudy>& studies, nlohmann::json* json) {
+  if (studies.empty()) return "";
+  const std::string own_mode = periscope::ToString(own_calibration.mode);
+  const std::vector<compare::Claim> mine = CrossCaseClaims(own);
+  const compare::ClaimCount mine_count = compare::CountClaims(mine, false);
+  std::ostringstream md;
+  md << "\n### The claims that compare cases, by calibration mode (issue 11, item 6)\n\n"
+        "A claim across cases (beam seas harder than head, sea state 4 harder than 3) compares the wave-force "
+        "scales as much as the seas when each case has its own (`per_case`). Beside this report's verdicts "
+        "(calibration `"
+     << own_mode << "`), the same claims judged with the same rules on the optimised RMS that the committed "
+                    "calibration studies wrote (their table18/result.json; one realisation per case, nothing "
+                    "recomputed here). Cell: does the reproduction satisfy the claim, and does that agree with "
+                    "the thesis.\n\n";
+  md << CrossCaseTable(mine, own_mode, studies).Markdown() << "\n- Claims that compare cases agreeing with the thesis: "
+     << mine_count.agree << " of " << mine_count.total << " under `" << own_mode << "` (this report)";
+  nlohmann::json j = {{"own", {{"calibration_mode", own_mode}, {"agree", mine_count.agree}, {"checked", mine_count.total}}},
+                      {"studies", nlohmann::json::array()}};
+  for (const CalibrationStudy& s : studies) {
+    if (!s.present) continue;
+    md << "; " << s.count.agree << " of " << s.count.total << " under `" << s.calibration_mode << "`, "
+       << CalibrationStudyLabel(s);
+    j["studies"].push_back({{"source", s.folder}, {"commit", s.commit}, {"calibration_mode", s.calibration_mode},
+                            {"agree", s.count.agree}, {"checked", s.count.total}});
+  }
+  md << ".\n";
+  for (const CalibrationStudy& s : studies)
+    if (!s.present)
+      md << "- The calibration study named by `calibration_studies` (`" << s.folder
+         << "`) is not in this checkout: no verdict from it here.\n";
+  md << LimitsLine(own_calibration, studies);
+  *json = j;
+  return md.str();
+}
+
+}  // namespace smc::runner
