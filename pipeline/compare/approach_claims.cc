@@ -25,4 +25,11 @@ ApproachVerdicts JudgeApproach(const ApproachPrinted& printed, double commanded_
   return v;
 }
 
+int CountOnPrintedSide(const std::vector<double>& mean_depths_ft, double printed_mean_depth_ft,
+                       double commanded_depth_ft) {
+  int n = 0;
+  for (double z : mean_depths_ft) n += OnPrintedSideOfCommand(z, printed_mean_depth_ft, commanded_depth_ft);
+  return n;
+}
+
 }  // namespace smc::compare

@@ -9,6 +9,8 @@
 //      both lie deeper (or both shallower) than the commanded depth.
 // The tolerances are the scenario's (approach claims); the report (runner/approach_job.cc)
 // prints the verdicts beside the thesis's words.
+#include <vector>
+
 namespace smc::compare {
 
 // What the chapter prints about the approach, and how far a reproduction may be from it.
@@ -39,6 +41,9 @@ struct ApproachVerdicts {
 // (printed mean - command) have the same sign, both nonzero.
 bool OnPrintedSideOfCommand(double mean_depth_ft, double printed_mean_depth_ft,
                             double commanded_depth_ft);
+// How many of `mean_depths_ft` (e.g. over the sea's realisations) are OnPrintedSideOfCommand.
+int CountOnPrintedSide(const std::vector<double>& mean_depths_ft, double printed_mean_depth_ft,
+                       double commanded_depth_ft);
 
 ApproachVerdicts JudgeApproach(const ApproachPrinted& printed, double commanded_depth_ft,
                                const ApproachReproduced& run);

@@ -49,4 +49,32 @@ std::string FormatPercent(double percent) {
   return buf;
 }
 
+CoefficientComparison CompareCoefficient(const Printed& printed, double reproduced, double tolerance_percent,
+                                         bool identity) {
+  CoefficientComparison c;
+  c.cell = CompareCell(printed, reproduced, tolerance_percent);
+  c.rounds_to_print = std::abs(reproduced - printed.value) <= printed.HalfUnit();
+  if (c.rounds_to_print) c.cell.within = true;
+  c.structural = printed.value == 0.0 || identity;
+  if (c.structural && std::abs(reproduced - printed.value) < 1e-9)
+    c.verdict = CoefficientVerdict::kStructural;
+  else if (!c.cell.within)
+    c.verdict = c.structural ? CoefficientVerdict::kStructuralDiffers : CoefficientVerdict::kExceeds;
+  else
+    c.verdict = c.rounds_to_print && c.cell.deviation_percent > tolerance_percent ? CoefficientVerdict::kRoundsToPrinted
+                                                                                  : CoefficientVerdict::kAgrees;
+  return c;
+}
+
+std::string CoefficientFlag(CoefficientVerdict verdict) {
+  switch (verdict) {
+    case CoefficientVerdict::kAgrees: return "ok";
+    case CoefficientVerdict::kRoundsToPrinted: return "ok (rounds to the printed digit)";
+    case CoefficientVerdict::kExceeds: return "EXCEEDS";
+    case CoefficientVerdict::kStructuralDiffers: return "structural zero differs";
+    case CoefficientVerdict::kStructural: break;
+  }
+  return "";
+}
+
 }  // namespace smc::compare

@@ -80,4 +80,11 @@ bool EigenvalueMisprinted(double error, double tolerance, double rounding_bound)
   return error > tolerance && error > rounding_bound + 1e-4;
 }
 
+std::vector<std::complex<double>> UnstableEigenvalues(const std::vector<std::complex<double>>& eigenvalues) {
+  std::vector<std::complex<double>> out;
+  for (const auto& e : eigenvalues)
+    if (e.real() > 0) out.push_back(e);
+  return out;
+}
+
 }  // namespace smc::design

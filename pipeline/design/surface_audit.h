@@ -13,6 +13,7 @@
 // digit (h_ij); to first order, with central differences of step 1e-7,
 //   bound(K_rc) = sum_ij |dK_rc / dS2_ij| h_ij,   bound(lambda_k) = sum_ij |dlambda_k / dS2_ij| h_ij.
 #include <Eigen/Dense>
+#include <complex>
 #include <string>
 #include <vector>
 
@@ -59,5 +60,9 @@ GainCellCheck CheckGainCell(double K_reproduced, double K_via_printed_Ks, double
 // A printed eigenvalue is flagged when its error exceeds both the tolerance and its
 // rounding bound (+1e-4).
 bool EigenvalueMisprinted(double error, double tolerance, double rounding_bound);
+
+// The eigenvalues with a positive real part: an unstable sliding surface, which breaks the
+// optimisation's own constraint max Re(eig) < E < 0 (Eq. 221, 229, 234).
+std::vector<std::complex<double>> UnstableEigenvalues(const std::vector<std::complex<double>>& eigenvalues);
 
 }  // namespace smc::design

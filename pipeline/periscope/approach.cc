@@ -119,4 +119,22 @@ ApproachResult RunApproach(const SuboffModel& model, const SeaCase& sea, const D
   return res;
 }
 
+ApproachSpread RunApproachSpread(const SuboffModel& model, const std::vector<SeaCase>& members,
+                                 const Design& design, const ApproachSpec& spec, const ApproachResult& run) {
+  ApproachSpread sp;
+  for (std::size_t j = 0; j < members.size(); ++j) {
+    const ApproachResult x = j == 0 ? run : RunApproach(model, members[j], design, spec);
+    sp.members.push_back({members[j].spec.realisation.seed, x.ok, x.mean_depth_ft, x.max_theta_deg,
+                          x.ok && x.no_overshoot});
+    if (!x.ok) continue;
+    ++sp.ran;
+    sp.no_overshoot += x.no_overshoot;
+    sp.mean_depth_ft.push_back(x.mean_depth_ft);
+    sp.max_theta_deg.push_back(x.max_theta_deg);
+  }
+  sp.mean_depth = Summarise(sp.mean_depth_ft);
+  sp.max_theta = Summarise(sp.max_theta_deg);
+  return sp;
+}
+
 }  // namespace smc::periscope

@@ -10,7 +10,11 @@
 //   - the mean depth at periscope depth over [mean_from_s, t_end_s] (printed: 50.75 ft).
 #include <string>
 
+#include <cstdint>
+#include <vector>
+
 #include "pipeline/periscope/evaluate.h"
+#include "pipeline/periscope/realisation_spread.h"
 
 namespace smc::periscope {
 
@@ -69,5 +73,24 @@ BuiltScheme BuildApproach(const SuboffModel& model, const SeaCase& sea, const De
 
 ApproachResult RunApproach(const SuboffModel& model, const SeaCase& sea, const Design& design,
                            const ApproachSpec& spec);
+
+// One member of the approach over a realisation spread (realisation_spread.h).
+struct ApproachMember {
+  std::uint64_t seed = 0;
+  bool ok = false;
+  double mean_depth_ft = 0.0, max_theta_deg = 0.0;  // as ApproachResult; meaningless unless ok
+  bool no_overshoot = false;
+};
+// The approach in every member of the spread of its calibrated sea: member 0 IS the sea of
+// `run` (same seed, scales and field) and reuses it; the others are run in order.
+struct ApproachSpread {
+  std::vector<ApproachMember> members;
+  int ran = 0;           // members that ran to the end
+  int no_overshoot = 0;  // of those
+  std::vector<double> mean_depth_ft, max_theta_deg;  // of those, in member order
+  Spread mean_depth, max_theta;                      // Summarise of the two
+};
+ApproachSpread RunApproachSpread(const SuboffModel& model, const std::vector<SeaCase>& members,
+                                 const Design& design, const ApproachSpec& spec, const ApproachResult& run);
 
 }  // namespace smc::periscope

@@ -171,35 +171,14 @@ nlohmann::json ApproachJson(const scenario::Scenario& s, const periscope::SeaCas
                       {"mean_depth_as_printed", v.mean_depth_as_printed}}}};
 }
 
-// The same approach over the realisations of the sea: what each member found.
-struct ApproachSpread {
-  std::vector<double> means, trims;
-  int ran = 0, no_overshoot = 0, deeper = 0;
+nlohmann::json ApproachMembersJson(const periscope::ApproachSpread& sp) {
   nlohmann::json members = nlohmann::json::array();
-};
-
-ApproachSpread RunSpread(const scenario::Scenario& s, const scenario::ApproachScenario& spec,
-                         const std::vector<periscope::SeaCase>& members,
-                         const periscope::ApproachResult& r) {
-  const periscope::ApproachSpec& a = spec.approach;
-  ApproachSpread sp;
-  for (std::size_t j = 0; j < members.size(); ++j) {
-    const periscope::SeaCase& m = members[j];
-    // Member 0 is the sea of the run above (same seed, scales and field): reuse that run.
-    const periscope::ApproachResult x = j == 0 ? r : periscope::RunApproach(s.model, m, spec.design, a);
-    sp.members.push_back({{"seed", m.spec.realisation.seed}, {"ok", x.ok},
-                          {"mean_depth_ft", x.ok ? JsonNumber(x.mean_depth_ft) : nullptr},
-                          {"max_theta_deg", x.ok ? JsonNumber(x.max_theta_deg) : nullptr},
-                          {"no_overshoot", x.ok && x.no_overshoot}});
-    if (!x.ok) continue;
-    ++sp.ran;
-    sp.means.push_back(x.mean_depth_ft);
-    sp.trims.push_back(x.max_theta_deg);
-    sp.no_overshoot += x.no_overshoot;
-    sp.deeper += compare::OnPrintedSideOfCommand(x.mean_depth_ft, spec.claims.mean_depth_ft,
-                                                 a.target_depth_ft);
-  }
-  return sp;
+  for (const periscope::ApproachMember& x : sp.members)
+    members.push_back({{"seed", x.seed}, {"ok", x.ok},
+                       {"mean_depth_ft", x.ok ? JsonNumber(x.mean_depth_ft) : nullptr},
+                       {"max_theta_deg", x.ok ? JsonNumber(x.max_theta_deg) : nullptr},
+                       {"no_overshoot", x.no_overshoot}});
+  return members;
 }
 
 // "## Over N realisations of the sea" and result.json's realisation_spread.
@@ -207,10 +186,11 @@ std::string SpreadSection(const scenario::Scenario& s, const scenario::ApproachS
                           const periscope::SeaCase& sea, const periscope::ApproachResult& r,
                           periscope::Session& session, JobOutput& out) {
   const std::vector<periscope::SeaCase> members = session.SpreadMembers(s.model, sea, spec.spread);
-  const ApproachSpread sp = RunSpread(s, spec, members, r);
+  const periscope::ApproachSpread sp = periscope::RunApproachSpread(s.model, members, spec.design, spec.approach, r);
   const scenario::ApproachClaims& claim = spec.claims;
   const double printed_offset = claim.mean_depth_ft - spec.approach.target_depth_ft;
-  const periscope::Spread ms = periscope::Summarise(sp.means), ts = periscope::Summarise(sp.trims);
+  const int deeper = compare::CountOnPrintedSide(sp.mean_depth_ft, claim.mean_depth_ft, spec.approach.target_depth_ft);
+  const periscope::Spread &ms = sp.mean_depth, &ts = sp.max_theta;
   auto text = [](const periscope::Spread& x, int d) { return SpreadText(x, d, "n/a (no run succeeded)"); };
   const std::string ran = std::to_string(sp.ran);
   report::Table st({"observation", "thesis", "over the realisations", "the thesis value lies"});
@@ -220,7 +200,7 @@ std::string SpreadSection(const scenario::Scenario& s, const scenario::ApproachS
   st.Row({"mean depth at periscope depth (ft)", FormatNumber(claim.mean_depth_ft, 2), text(ms, 2),
           periscope::Locate(claim.mean_depth_ft, ms)});
   st.Row({"on the printed side of the command", printed_offset > 0 ? "deeper" : "shallower",
-          std::to_string(sp.deeper) + " of " + ran + " runs", "-"});
+          std::to_string(deeper) + " of " + ran + " runs", "-"});
   std::ostringstream o;
   o << "## Over " << members.size() << " realisations of the sea\n\n"
     << "The same approach in " << members.size() << " realisations of the case's sea (seeds "
@@ -230,7 +210,7 @@ std::string SpreadSection(const scenario::Scenario& s, const scenario::ApproachS
     << st.Markdown() << "\n";
   out.result["approach"]["realisation_spread"] = {
       {"realisations", members.size()}, {"ran", sp.ran}, {"no_overshoot", sp.no_overshoot},
-      {"on_printed_side", sp.deeper}, {"members", sp.members},
+      {"on_printed_side", deeper}, {"members", ApproachMembersJson(sp)},
       {"mean_depth_ft", {{"mean", JsonNumber(ms.mean)}, {"min", JsonNumber(ms.min)}, {"max", JsonNumber(ms.max)}}},
       {"max_theta_deg", {{"mean", JsonNumber(ts.mean)}, {"min", JsonNumber(ts.min)}, {"max", JsonNumber(ts.max)}}}};
   return o.str();

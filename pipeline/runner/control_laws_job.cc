@@ -98,32 +98,17 @@ struct LawComparison {
   int compared = 0, exceeding = 0;
 };
 
-// The flag of one compared cell.
-std::string CellFlag(const compare::CellComparison& cc, bool structural, bool rounds_to_print,
-                     double tolerance_percent) {
-  if (!cc.within) return structural ? "structural zero differs" : "EXCEEDS";
-  return rounds_to_print && cc.deviation_percent > tolerance_percent
-             ? "ok (rounds to the printed digit)"
-             : "ok";
-}
-
-// Compares printed entry [r][c] of matrix `name` with the reproduced value v.
+// Compares printed entry [r][c] of matrix `name` with the reproduced value v (compare::
+// CompareCoefficient: the normalised 1 of S is structural).
 void CompareEntry(LawComparison& lc, const std::string& name, const std::string& entry,
                   const Printed& p, double v, double tolerance_percent) {
-  auto cc = compare::CompareCell(p, v, tolerance_percent);
-  // A coefficient printed with one or two significant figures carries no more than
-  // its last digit: reproducing that digit is agreement too.
-  const bool rounds_to_print = std::abs(v - p.value) <= p.HalfUnit();
-  if (rounds_to_print) cc.within = true;
-  // an exact identity/zero entry of the printed form is not a printed coefficient
-  const bool structural = p.value == 0.0 || (name == "S" && p.text == "1");
-  if (!structural && !rounds_to_print) lc.worst_percent = std::max(lc.worst_percent, cc.deviation_percent);
-  lc.compared += !structural;
-  lc.exceeding += !structural && !cc.within;
-  if (structural && std::abs(v - p.value) < 1e-9) return;
-  lc.cells.Row({name, entry, p.text, FormatNumber(v, 4),
-                structural ? "" : FormatPercent(cc.deviation_percent),
-                CellFlag(cc, structural, rounds_to_print, tolerance_percent)});
+  const compare::CoefficientComparison cc = compare::CompareCoefficient(p, v, tolerance_percent, name == "S" && p.text == "1");
+  if (cc.counted() && !cc.rounds_to_print) lc.worst_percent = std::max(lc.worst_percent, cc.cell.deviation_percent);
+  lc.compared += cc.counted();
+  lc.exceeding += cc.counted() && !cc.cell.within;
+  if (cc.verdict == compare::CoefficientVerdict::kStructural) return;
+  lc.cells.Row({name, entry, p.text, FormatNumber(v, 4), cc.structural ? "" : FormatPercent(cc.cell.deviation_percent),
+                compare::CoefficientFlag(cc.verdict)});
 }
 
 // Every printed entry of one matrix (S^T, K or Ks) against the reproduced one.

@@ -103,9 +103,8 @@ void CheckEigenvalues(const design::SurfaceAudit& a, const std::vector<std::comp
                            " (error " + FormatNumber(err, 4) + ")");
     }
   }
-  for (const auto& e : eig_pub)
-    if (e.real() > 0)
-      f.problems.push_back("the printed optimum has an unstable sliding-surface eigenvalue " +
+  for (const auto& e : design::UnstableEigenvalues(eig_pub))
+    f.problems.push_back("the printed optimum has an unstable sliding-surface eigenvalue " +
                            FormatComplex(e) + ": it breaks its own constraint real(eig) < E");
 }
 

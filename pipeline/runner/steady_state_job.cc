@@ -1,6 +1,5 @@
 // Tables 13-14: steady states and the critical gain, as printed / consistent / linear.
 #include <cmath>
-#include <cstdlib>
 #include <map>
 
 #include "pipeline/common/units.h"
@@ -9,6 +8,7 @@
 #include "pipeline/report/markdown.h"
 #include "pipeline/report/json_number.h"
 #include "pipeline/runner/job.h"
+#include "pipeline/steady_state/deviation.h"
 #include "pipeline/steady_state/rounding.h"
 #include "pipeline/steady_state/steady_state.h"
 
@@ -26,16 +26,18 @@ struct Column {
   std::string key;    // reference column name
   int decimals;
   double (*get)(const Row&);
+  steady::Cell cell;  // the stage's name of the quantity
 };
 
 const std::vector<Column>& Columns() {
+  using steady::Cell;
   static const std::vector<Column> cols = {
-      {"w_ss", 4, [](const Row& r) { return r.w_ft_s; }},
-      {"q_ss", 4, [](const Row& r) { return r.q_rad_s; }},
-      {"theta_ss_deg", 4, [](const Row& r) { return r.theta_rad * kRadToDeg; }},
-      {"z_ss", 4, [](const Row& r) { return r.z_ft; }},
-      {"delta_ss", 4, [](const Row& r) { return r.delta_rad; }},
-      {"zdot_ss", 4, [](const Row& r) { return r.zdot_ft_s; }},
+      {"w_ss", 4, [](const Row& r) { return r.w_ft_s; }, Cell::kW},
+      {"q_ss", 4, [](const Row& r) { return r.q_rad_s; }, Cell::kQ},
+      {"theta_ss_deg", 4, [](const Row& r) { return r.theta_rad * kRadToDeg; }, Cell::kTheta},
+      {"z_ss", 4, [](const Row& r) { return r.z_ft; }, Cell::kZ},
+      {"delta_ss", 4, [](const Row& r) { return r.delta_rad; }, Cell::kDelta},
+      {"zdot_ss", 4, [](const Row& r) { return r.zdot_ft_s; }, Cell::kZdot},
   };
   return cols;
 }
@@ -60,25 +62,6 @@ nlohmann::json RowJson(const Row& r) {
   return j;
 }
 
-// Why as printed and consistent part, in the thesis's terms.
-std::string Why(const std::string& key, const Row& printed, const Row& consistent, double F_d) {
-  if (printed.drifting && consistent.drifting && printed.sign_sigma != consistent.sign_sigma &&
-      printed.sign_sigma != 0)
-    return "printed for sign(sigma) = " + std::to_string(printed.sign_sigma) +
-           ", but the drift (z' " + (consistent.zdot_ft_s > 0 ? "> 0" : "< 0") +
-           ") drives sigma to " + (consistent.sign_sigma > 0 ? "+inf" : "-inf") +
-           ": the physically consistent steady state is the other saturated branch";
-  if (key == "delta_ss" && F_d != 0.0)
-    return "Eq. 177 drops the cos(theta) on F_d that Eq. 169 has (cos " +
-           FormatNumber(printed.theta_rad * kRadToDeg, 1) + " deg = " +
-           FormatNumber(std::cos(printed.theta_rad), 4) + ")";
-  if (key == "zdot_ss" || key == "w_ss")
-    return "Eq. 183 takes w = u tan(theta) + z' where Eq. 172 gives u tan(theta) + z'/cos(theta)";
-  if (key == "z_ss") return "z follows delta through the law (Eq. 178)";
-  return "the two modes solve different equations (see the mode notes)";
-}
-
-
 // The rounding intervals' moved solves (about 60 steady-state and critical-gain solves for
 // Table 13, most of the report's computation) run on both cores of the target machine.
 constexpr int kRoundingThreads = 2;
@@ -93,15 +76,10 @@ steady::RoundingResult AsPrintedRounding(const scenario::Scenario& s, const stea
 }
 
 // The interval of a report column (theta in degrees, as the table prints it).
-steady::Interval IntervalOf(const std::array<steady::Interval, steady::kCells>& row,
-                            const std::string& key) {
-  using steady::Cell;
-  if (key == "theta_ss_deg")
-    return {row[int(Cell::kTheta)].low * kRadToDeg, row[int(Cell::kTheta)].high * kRadToDeg,
-            row[int(Cell::kTheta)].dominant};
-  const Cell c = key == "w_ss" ? Cell::kW : key == "q_ss" ? Cell::kQ : key == "z_ss" ? Cell::kZ
-                 : key == "delta_ss" ? Cell::kDelta : Cell::kZdot;
-  return row[int(c)];
+steady::Interval IntervalOf(const std::array<steady::Interval, steady::kCells>& row, steady::Cell cell) {
+  const steady::Interval& i = row[int(cell)];
+  if (cell == steady::Cell::kTheta) return {i.low * kRadToDeg, i.high * kRadToDeg, i.dominant};
+  return i;
 }
 
 // "[low, high]" ("inf" cells have no width).
@@ -157,13 +135,6 @@ std::string RoundingNote(const steady::RoundingResult& r, const RoundingCount& n
 std::string RoundingVerdict(bool inside) {
   return inside ? "agrees within the rounding of the printed coefficients"
                 : "outside the rounding interval: a real difference";
-}
-
-// The rows of one eta/eta_crit ratio, found by their mode (SolveAll solves every mode per ratio).
-const Row& RowOf(const steady::Result& res, std::size_t ratio, Mode mode) {
-  for (std::size_t j = 3 * ratio; j < 3 * ratio + 3 && j < res.rows.size(); ++j)
-    if (res.rows[j].mode == mode) return res.rows[j];
-  std::abort();  // SolveAll returns the three modes of every ratio
 }
 
 // What every compared cell reads: the reproduction, the rounding study and the reference.
@@ -291,7 +262,9 @@ std::string CellFlag(const Comparison& cmp, const SteadyCell& x) {
     const double gap = both_inf ? 0.0 : 100.0 * std::abs(x.vp - x.vc) / scale;
     const bool parts = pub.value == 0.0 ? std::abs(x.vp - x.vc) > pub.HalfUnit()
                                         : gap > cmp.Tolerance(x.col.key);
-    if (parts) flag += "; PARTS from consistent: " + Why(x.col.key, x.p, x.c, cmp.rq.F_d);
+    if (parts)
+      flag += "; PARTS from consistent: " +
+              steady::PartsWords(steady::WhyPart(x.col.cell, x.p, x.c, cmp.rq.F_d), x.p, x.c);
   }
   return flag;
 }
@@ -330,15 +303,27 @@ void CellRow(const Comparison& cmp, const SteadyCell& x, ComparisonTables& t, Jo
   t.json.push_back(CellJson(rounding, x, flag));
 }
 
+// The row of a ratio and mode, or a failed row that says it is missing (a cell then reads
+// SOLVER FAILED with that status, never a number).
+const Row& RowOrMissing(const steady::Result& res, std::size_t ratio, Mode mode) {
+  static const Row kMissing = [] {
+    Row r;
+    r.status = "no row of this mode in the solved result";
+    return r;
+  }();
+  const Row* row = steady::RowOf(res, ratio, mode);
+  return row ? *row : kMissing;
+}
+
 // Every column of every eta/eta_crit ratio (Eq. 174-184), matched to the printed row.
 void CellRows(const Comparison& cmp, const std::vector<double>& ratios, ComparisonTables& t,
               JobOutput& out) {
   std::vector<std::vector<compare::Printed>> pub_rows;
   if (cmp.ref) pub_rows = cmp.ref->Matrix(cmp.table + ".rows");
   for (size_t i = 0; i < ratios.size(); ++i) {
-    const Row& p = RowOf(cmp.res, i, Mode::kAsPrinted);
-    const Row& c = RowOf(cmp.res, i, Mode::kConsistent);
-    const Row& l = RowOf(cmp.res, i, Mode::kLinear);
+    const Row& p = RowOrMissing(cmp.res, i, Mode::kAsPrinted);
+    const Row& c = RowOrMissing(cmp.res, i, Mode::kConsistent);
+    const Row& l = RowOrMissing(cmp.res, i, Mode::kLinear);
     const std::vector<compare::Printed>* pub = nullptr;
     for (const auto& pr : pub_rows)
       if (!pr.empty() && std::abs(pr[0].value - ratios[i]) < 1e-9) pub = &pr;
@@ -348,7 +333,7 @@ void CellRows(const Comparison& cmp, const std::vector<double>& ratios, Comparis
                    p.ok ? col.get(p) : NAN, c.ok ? col.get(c) : NAN, l.ok ? col.get(l) : NAN,
                    {}, {}, false};
       x.cp = compare::CompareCell(x.published, x.vp, cmp.Tolerance(col.key));
-      x.span = cmp.rounding.ok ? IntervalOf(cmp.rounding.rows[i], col.key)
+      x.span = cmp.rounding.ok ? IntervalOf(cmp.rounding.rows[i], col.cell)
                                : steady::Interval{x.vp, x.vp, ""};
       x.inside = cmp.rounding.ok && p.ok && x.published.present &&
                  steady::InsideRounding(x.published.value, x.published.HalfUnit(), x.span);
