@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "models/model_loader.h"
@@ -88,7 +90,11 @@ TEST(RealisationSpread, MemberZeroIsTheCaseAndOthersDiffer) {
   for (int j = 1; j < 4; ++j) distinct += std::abs(s.members[j].rms_error_ft - alone.rms_error_ft) > 1e-6;
   EXPECT_EQ(distinct, 3);
   EXPECT_EQ(s.rms_error_ft.n, 4);
-  EXPECT_GE(s.rms_error_ft.max, s.rms_error_ft.min);
+  double lo = s.members[0].rms_error_ft, hi = lo;
+  for (const ErrorMetrics& m : s.members) lo = std::min(lo, m.rms_error_ft), hi = std::max(hi, m.rms_error_ft);
+  EXPECT_EQ(s.rms_error_ft.min, lo);
+  EXPECT_EQ(s.rms_error_ft.max, hi);
+  EXPECT_LT(s.rms_error_ft.min, s.rms_error_ft.max);  // distinct realisations (above)
   // Deterministic: the same inputs give the same numbers.
   const DesignSpread again =
       EvaluateSpread(Model6kt(), members, d, Settle50To150sRtol1e5(), ObjectiveKind::kRmsAboutMean);

@@ -62,7 +62,8 @@ TEST(OptimisationJob, ResultJsonHoldsTheDesignsMetricsStatusAndCalibration) {
   }
   EXPECT_TRUE(c.at("optimiser").at("status").get<std::string>().rfind("NLOPT_", 0) == 0);
   EXPECT_LE(c.at("optimiser").at("evaluations").get<int>(), 6);
-  EXPECT_GE(c.at("optimiser").at("evaluations").get<int>(), 1);
+  // Every evaluation of the search is in its trace, the first one the initial design.
+  EXPECT_EQ(c.at("search_protocol").at("evaluations"), c.at("optimiser").at("evaluations"));
   EXPECT_TRUE(c.at("calibration").contains("inputs"));
   EXPECT_TRUE(c.at("calibration").at("inputs").contains("target"));
   EXPECT_TRUE(c.contains("printed_optimised_in_rebuilt_sea"));

@@ -21,7 +21,7 @@ namespace {
 
 // The verdicts in column `column` (1-based between the bars) of the claims table of table.md.
 struct ClaimVerdicts {
-  int agrees = 0, differs = 0;
+  int agrees = 0, differs = 0, not_checked = 0;
 };
 ClaimVerdicts CountVerdicts(const std::string& markdown, int column) {
   ClaimVerdicts v;
@@ -38,6 +38,7 @@ ClaimVerdicts CountVerdicts(const std::string& markdown, int column) {
     const std::string c = cells[column];
     if (c == " agrees ") ++v.agrees;
     if (c == " DIFFERS ") ++v.differs;
+    if (c == " not checked ") ++v.not_checked;
   }
   return v;
 }
@@ -112,7 +113,8 @@ TEST(SummaryJob, RowsFactorsSpreadAndClaimsOnReducedScenarios) {
     EXPECT_LE(c.at("evaluations").get<int>(), 3);
     const auto& sp = c.at("realisation_spread");
     EXPECT_EQ(sp.at("realisations"), 3);
-    EXPECT_LE(sp.at("failed").get<int>(), 3);
+    // A mean over the realisations exists exactly when some realisation ran.
+    EXPECT_EQ(sp.at("rms_error_ft_mean").is_number(), sp.at("failed").get<int>() < 3) << r.at("row");
     if (c.at("optimised").at("rms_error_ft").is_number() && sp.at("rms_error_ft_mean").is_number()) {
       // The mean over the realisations includes member 0, the realisation of the optimum.
       EXPECT_LE(sp.at("rms_error_ft_min").get<double>(), c.at("optimised").at("rms_error_ft").get<double>() + 1e-12);
@@ -122,10 +124,10 @@ TEST(SummaryJob, RowsFactorsSpreadAndClaimsOnReducedScenarios) {
   // One case: three "full state below sliding mode", three "optimisation lowers", two "mean
   // depth error removed" claims; no head/beam or sea-state pairs.
   const int checked = cmp.at("claims_checked").get<int>();
-  EXPECT_GE(checked, 1);
-  EXPECT_LE(checked, 8);
   // The counts are those of the verdict columns of the claims table (one row per claim).
   const ClaimVerdicts one = CountVerdicts(o.markdown, 5), over = CountVerdicts(o.markdown, 7);
+  EXPECT_EQ(one.agrees + one.differs + one.not_checked, 8);
+  EXPECT_EQ(over.agrees + over.differs + over.not_checked, 8);
   EXPECT_EQ(cmp.at("claims_agree").get<int>(), one.agrees);
   EXPECT_EQ(checked, one.agrees + one.differs);
   const auto& ens = cmp.at("over_realisations");
