@@ -3,8 +3,10 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 
 #include "pipeline/common/yaml_limits.h"
 
@@ -23,6 +25,23 @@ std::string Describe(const YAML::Node& node) {
   return "a mapping";
 }
 
+// Where each document of a YAML stream starts (the events of their content are ignored).
+struct DocumentStarts : YAML::EventHandler {
+  int documents = 0;
+  YAML::Mark second;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (documents++ == 1) second = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
 }  // namespace
 
 YAML::Node LoadYamlFile(const std::string& path) {
@@ -32,14 +51,18 @@ YAML::Node LoadYamlFile(const std::string& path) {
 YAML::Node ParseYamlText(const std::string& text, const std::string& path) {
   YAML::Node doc;
   try {
-    // Every document is read, so that a second one is refused rather than ignored.
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1) {
-      const int line = docs[1].Mark().line >= 0 ? docs[1].Mark().line + 1 : 0;
+    doc = YAML::Load(text);
+    // A second document is refused rather than ignored. Not YAML::LoadAll: on some malformed
+    // input (",nnameame: ble13\nki: t", found by the fuzzer) its parser yields empty
+    // documents forever; here the parser is asked for two documents at most.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts starts;
+    if (parser.HandleNextDocument(starts) && parser.HandleNextDocument(starts)) {
+      const int line = starts.second.line >= 0 ? starts.second.line + 1 : 0;
       throw InputError(path, "", line,
                        "one YAML document (a second one starts here; a scenario or model is one document)");
     }
-    if (!docs.empty()) doc = docs[0];
   } catch (const YAML::DeepRecursion& e) {
     throw InputError(path, "", e.mark.line >= 0 ? e.mark.line + 1 : 0,
                      "nesting at most " + std::to_string(kMaxYamlDepth) +

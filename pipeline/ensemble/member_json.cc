@@ -1,5 +1,7 @@
 #include "pipeline/ensemble/member_json.h"
 
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 
 #include "pipeline/report/json_number.h"
@@ -16,6 +18,20 @@ double Get(const json& j, const char* key) {
   const std::optional<double> v = report::FromJsonNumber(j.at(key));
   if (!v) throw std::invalid_argument(std::string("member record: '") + key + "' is not a number");
   return *v;
+}
+
+// A whole number of `j[key]` in [lo, hi]: never a cast of a double (1e300 as an integer is
+// undefined behaviour) nor a negative number as unsigned.
+template <typename T>
+T Whole(const json& j, const char* key) {
+  if (!j.contains(key)) throw std::invalid_argument(std::string("member record: missing '") + key + "'");
+  const json& v = j.at(key);
+  const bool fits = v.is_number_unsigned()   ? v.get<std::uint64_t>() <= std::uint64_t(std::numeric_limits<T>::max())
+                    : v.is_number_integer() ? std::numeric_limits<T>::is_signed &&
+                                                  v.get<std::int64_t>() >= std::int64_t(std::numeric_limits<T>::min())
+                                            : false;
+  if (!fits) throw std::invalid_argument(std::string("member record: '") + key + "' is not a whole number in range");
+  return v.get<T>();
 }
 
 // The double fields of MemberMetrics, by name (one table for both directions).
@@ -72,7 +88,7 @@ Record RecordFromJson(const json& j) {
   r.metrics.broached = j.at("broached").get<bool>();
   r.metrics.settled = j.at("settled").get<bool>();
   r.eta_crit = Get(j, "eta_crit");
-  r.rhs_evaluations = j.at("rhs_evaluations").get<long>();
+  r.rhs_evaluations = Whole<long>(j, "rhs_evaluations");
   ForEachNumber(r.metrics, [&](const char* k, double& v) { v = Get(j, k); });
   return r;
 }
@@ -94,8 +110,8 @@ json ToJson(const MemberResult& m) {
 MemberResult MemberFromJson(const json& j) {
   try {
     MemberResult m;
-    m.member = j.at("member").get<std::uint64_t>();
-    if (j.contains("sea_seed")) m.sea_seed = j.at("sea_seed").get<std::uint64_t>();
+    m.member = Whole<std::uint64_t>(j, "member");
+    if (j.contains("sea_seed")) m.sea_seed = Whole<std::uint64_t>(j, "sea_seed");
     for (const json& c : j.at("cases")) {
       m.factors.push_back(FactorsFromJson(c.at("factors")));
       std::vector<Record> row;

@@ -254,6 +254,19 @@ std::string MemberLine(const MembersFileHeader& header, const MemberResult& m) {
 MembersWriter::MembersWriter(const std::string& path, const MembersFileHeader& header,
                              bool rerun_failed, std::vector<MemberResult>* done)
     : path_(path), header_(header) {
+  try {
+    Open(rerun_failed, done);
+  } catch (...) {
+    // A refused or failed file leaves no descriptor open (the fuzzer ran out of them).
+    if (fd_ >= 0) close(fd_);
+    fd_ = -1;
+    throw;
+  }
+}
+
+void MembersWriter::Open(bool rerun_failed, std::vector<MemberResult>* done) {
+  const std::string& path = path_;
+  const MembersFileHeader& header = header_;
   done->clear();
   struct stat lst {}, st {};
   const bool present = lstat(path.c_str(), &lst) == 0;
@@ -322,10 +335,10 @@ MembersWriter::MembersWriter(const std::string& path, const MembersFileHeader& h
       close(fresh);
       IoFail("replace", path, err);
     }
-    report::fs_ops::SyncFolder(real.parent_path());
     close(fd_);
     fd_ = fresh;
     size_ = kept.size();
+    report::fs_ops::SyncFolder(real.parent_path());
     return;
   }
   if (f.torn_last_line) {  // cut the torn line off, in place

@@ -101,6 +101,8 @@ class MembersWriter {
   const std::string& path() const { return path_; }
 
  private:
+  void Open(bool rerun_failed, std::vector<MemberResult>* already_done);
+
   std::string path_;
   MembersFileHeader header_;
   bool resumed_ = false;

@@ -45,6 +45,20 @@ nlohmann::json SearchJson(const periscope::ReplicateSearch& r) {
           {"best_seen_seed", r.best_seen_seed}, {"best_seen_x", r.best_seen_x}, {"status", r.status}};
 }
 
+// A whole number of `j[key]` within T's range (a double or an out-of-range number is refused:
+// casting it would be undefined behaviour).
+template <typename T>
+T WholeOf(const nlohmann::json& j, const char* key) {
+  const nlohmann::json& v = j.at(key);
+  const bool fits = v.is_number_unsigned()   ? v.get<std::uint64_t>() <= std::uint64_t(std::numeric_limits<T>::max())
+                    : v.is_number_integer() ? std::numeric_limits<T>::is_signed &&
+                                                  v.get<std::int64_t>() >= std::int64_t(std::numeric_limits<T>::min()) &&
+                                                  v.get<std::int64_t>() <= std::int64_t(std::numeric_limits<T>::max())
+                                            : false;
+  if (!fits) throw std::invalid_argument(std::string("'") + key + "' is not a whole number in range, got " + v.dump());
+  return v.get<T>();
+}
+
 periscope::ReplicateSearch SearchFromJson(const nlohmann::json& j) {
   periscope::ReplicateSearch r;
   const std::string p = j.at("protocol").get<std::string>();
@@ -52,16 +66,16 @@ periscope::ReplicateSearch SearchFromJson(const nlohmann::json& j) {
       p != periscope::ToString(periscope::SeaPerEvaluation::kRedraw))
     throw std::invalid_argument("protocol '" + p + "' is neither fixed nor redraw");
   r.protocol = p == "redraw" ? periscope::SeaPerEvaluation::kRedraw : periscope::SeaPerEvaluation::kFixed;
-  r.replicate = j.at("replicate").get<int>();
-  r.stream_seed = j.at("stream_seed").get<std::uint64_t>();
+  r.replicate = WholeOf<int>(j, "replicate");
+  r.stream_seed = WholeOf<std::uint64_t>(j, "stream_seed");
   r.ok = j.at("ok").get<bool>();
   r.first_draw_rms_ft = Number(j.at("first_draw_rms_ft"));
   r.best_seen_rms_ft = Number(j.at("best_seen_rms_ft"));
   r.ratio = Number(j.at("ratio"));
   r.scaled_distance = Number(j.at("scaled_distance"));
-  r.evaluations = j.at("evaluations").get<int>();
-  r.best_seen_index = j.at("best_seen_index").get<int>();
-  r.best_seen_seed = j.at("best_seen_seed").get<std::uint64_t>();
+  r.evaluations = WholeOf<int>(j, "evaluations");
+  r.best_seen_index = WholeOf<int>(j, "best_seen_index");
+  r.best_seen_seed = WholeOf<std::uint64_t>(j, "best_seen_seed");
   r.best_seen_x = j.at("best_seen_x").get<std::vector<double>>();
   r.status = j.at("status").get<std::string>();
   return r;
@@ -233,10 +247,10 @@ std::map<std::string, periscope::ReplicateSearch> ReadReplicateShards(const std:
         continue;
       }
       try {
-        const ReplicateTask t{j.at("table").get<int>(), j.at("case").get<std::string>(),
+        const ReplicateTask t{WholeOf<int>(j, "table"), j.at("case").get<std::string>(),
                               j.at("protocol").get<std::string>() == "redraw" ? periscope::SeaPerEvaluation::kRedraw
                                                                              : periscope::SeaPerEvaluation::kFixed,
-                              j.at("replicate").get<int>()};
+                              WholeOf<int>(j, "replicate")};
         const auto it = expected.find(t.Name());
         if (it == expected.end())
           throw InputError(f, "replicate", n, "a search the scenarios ask for (table case protocol replicate '" +

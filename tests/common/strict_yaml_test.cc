@@ -109,5 +109,28 @@ TEST(StrictYaml, PathComponentRule) {
     EXPECT_NE(name_error(bad).find("t.yaml:1: key 'name'"), std::string::npos) << bad;
 }
 
+// Issue 22: a second document is an error (it was ignored); the input on which yaml-cpp's
+// LoadAll never ends (found by the fuzzer) ends in an error at once.
+TEST(StrictYaml, ASecondDocumentIsRefusedWhereItStarts) {
+  EXPECT_NE(ErrorOf("a: 1\n---\nb: 2\n").find("key '<root>': one YAML document"), std::string::npos)
+      << ErrorOf("a: 1\n---\nb: 2\n");
+  EXPECT_EQ(ErrorOf("---\na: 1\n...\n"), "");  // one document with its markers
+  EXPECT_NE(ErrorOf(",nnameame: ble13\nki: t"), "");
+}
+
+TEST(StrictYaml, WholeNumbersOverTheFullUnsignedRangeOrTheirStatedBound) {
+  const auto seed = [](const std::string& v) {
+    std::uint64_t got = 0;
+    const std::string e = ErrorOf("seed: " + v + "\n", [&](YamlMap& m) { got = m.Unsigned("seed"); });
+    return e.empty() ? std::to_string(got) : e;
+  };
+  EXPECT_EQ(seed("18446744073709551615"), "18446744073709551615");
+  EXPECT_EQ(seed("9007199254740993"), "9007199254740993");  // 2^53 + 1, exact
+  for (const std::string bad : {"18446744073709551616", "-1", "1.5", "1e3", "\"7\"", "0x10"})
+    EXPECT_NE(seed(bad).find("a whole number from 0 to 18446744073709551615"), std::string::npos) << bad;
+  EXPECT_NE(ErrorOf("n: 2000000000\n", [](YamlMap& m) { m.Integer("n"); }).find("from -1000000000 to 1000000000"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace smc

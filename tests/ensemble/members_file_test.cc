@@ -12,6 +12,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "pipeline/common/input_error.h"
@@ -166,6 +167,27 @@ TEST_F(MembersFileTest, MemberLinesAreValidatedAgainstTheHeader) {
   EXPECT_NE(Refusal(good + "\n" + MemberLine(h, Sample(3)) + "\n").find("f.jsonl:3"), std::string::npos);
 }
 
+TEST_F(MembersFileTest, AWholeNumberFieldHoldingADoubleOrANegativeNumberIsRefused) {
+  // With a valid check (as a crafted file could have): 1e300 or -1 as a member index or a
+  // step count is refused, never cast (a cast of an out-of-range double is undefined).
+  const MembersFileHeader h = TwoByTwo();
+  const std::string good = Text(h, {});
+  for (const auto& [key, value] : std::vector<std::pair<std::string, nlohmann::json>>{
+           {"member", 1e300}, {"member", -1}, {"member", 2.5}, {"sea_seed", -3}}) {
+    SCOPED_TRACE(key + " = " + value.dump());
+    nlohmann::json j = ToJson(Sample(1));
+    j[key] = value;
+    const std::string check = Fingerprint(h.fingerprint + "\n" + j.dump());
+    j["check"] = check;
+    EXPECT_NE(Refusal(good + j.dump() + "\n").find("'" + key + "' is not a whole number in range"), std::string::npos);
+  }
+  nlohmann::json j = ToJson(Sample(1));
+  j["cases"][0]["designs"][0]["rhs_evaluations"] = 1e300;
+  const std::string check = Fingerprint(h.fingerprint + "\n" + j.dump());
+  j["check"] = check;
+  EXPECT_NE(Refusal(good + j.dump() + "\n").find("'rhs_evaluations' is not a whole number"), std::string::npos);
+}
+
 TEST_F(MembersFileTest, OnlyALastLineWithoutItsNewlineIsTorn) {
   const MembersFileHeader h = TwoByTwo();
   const std::string good = Text(h, {Sample(0)});
@@ -176,6 +198,21 @@ TEST_F(MembersFileTest, OnlyALastLineWithoutItsNewlineIsTorn) {
   EXPECT_EQ(f.good_bytes, good.size());
   // A complete last line that is bad is an error, not a torn line.
   EXPECT_NE(Refusal(good + line.substr(0, line.size() / 2) + "\n").find("f.jsonl:3"), std::string::npos);
+}
+
+TEST_F(MembersFileTest, ARefusedFileLeavesNoDescriptorOpen) {
+  // Found by the checkpoint fuzzer: every refused resume leaked its descriptor.
+  const auto open_fds = [] { return std::distance(fs::directory_iterator("/proc/self/fd"), fs::directory_iterator{}); };
+  const fs::path p = dir_ / "ck.jsonl";
+  std::ofstream(p, std::ios::binary) << Text(TwoByTwo(), {Sample(0)});
+  MembersFileHeader other = TwoByTwo();
+  other.seed = 99;
+  const auto before = open_fds();
+  for (int i = 0; i < 50; ++i) {
+    std::vector<MemberResult> done;
+    EXPECT_THROW({ MembersWriter w(p.string(), other, false, &done); }, InputError);
+  }
+  EXPECT_EQ(open_fds(), before);
 }
 
 TEST_F(MembersFileTest, FifosAndDevicesAreRefusedWithoutReading) {

@@ -1,0 +1,2 @@
+,nnameame: ble13
+ki: t
