@@ -196,12 +196,6 @@ std::string AuditMarkdown(const scenario::AuditSpec& spec, const AuditTables& t)
 
 }  // namespace
 
-std::string FormatComplex(const std::complex<double>& z, int decimals) {
-  std::string s = FormatNumber(z.real(), decimals);
-  if (std::abs(z.imag()) < 0.5 * std::pow(10.0, -decimals)) return s;
-  return s + (z.imag() < 0 ? "-" : "+") + FormatNumber(std::abs(z.imag()), decimals) + "i";
-}
-
 JobOutput RunGainAudit(const scenario::Scenario& s, const scenario::AuditSpec& spec) {
   JobOutput out;
   const compare::Reference& ref = s.reference();  // parsed once, at load

@@ -1,27 +1,17 @@
 #pragma once
-// JSON forms of Eigen matrices (row lists) and eigenvalue lists ([re, im] pairs).
+// JSON forms of Eigen matrices (row lists) and eigenvalue lists ([re, im] pairs), and a complex
+// number as the tables print it.
 #include <Eigen/Dense>
 #include <complex>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 namespace smc::runner {
 
-inline nlohmann::json Rows(const Eigen::MatrixXd& m) {
-  nlohmann::json out = nlohmann::json::array();
-  for (int r = 0; r < m.rows(); ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
-    out.push_back(row);
-  }
-  return out;
-}
+nlohmann::json Rows(const Eigen::MatrixXd& m);
 
-inline nlohmann::json Eigen(const std::vector<std::complex<double>>& ev) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const auto& e : ev) out.push_back({e.real(), e.imag()});
-  return out;
-}
+nlohmann::json Eigen(const std::vector<std::complex<double>>& ev);
 
 std::string FormatComplex(const std::complex<double>& z, int decimals = 4);
 
