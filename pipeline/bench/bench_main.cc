@@ -116,8 +116,8 @@ std::string ComparisonStudyOnly(const scenario::Scenario& sc, periscope::Session
   std::string d;
   for (int k = 0; k < scenario::kTable18Variants; ++k)
     for (std::size_t c = 0; c < m.sea.cases.size(); ++c)
-      d += OptimiserDetail(*study.at(scenario::FullStateRow(k), c).optimum.optimum,
-                           rows[scenario::FullStateRow(k)].key + "." + m.sea.cases[c].name);
+      d += OptimiserDetail(*study.at(scenario::Table18FullStateRow(k), c).optimum.optimum,
+                           rows[scenario::Table18FullStateRow(k)].key + "." + m.sea.cases[c].name);
   return d;
 }
 

@@ -1,6 +1,6 @@
 add_library(smc_periscope trim_wave_disturbance.cc periscope_case.cc evaluate.cc calibration.cc
             approach.cc optimise_design.cc realisation_spread.cc replicates.cc
-            session.cc table_study.cc comparison_study.cc)
+            session.cc table_study.cc comparison_study.cc ensemble_designs.cc)
 target_link_libraries(smc_periscope PUBLIC smc_simulate smc_waves smc_design smc_models smc_optimise
                       Eigen3::Eigen)
 

@@ -30,8 +30,8 @@ using compare::FormatNumber;
 using periscope::Scheme;
 
 using Row = scenario::Table18Row;
-using scenario::FullStateRow;
-using scenario::SlidingModeRow;
+std::size_t FullStateRow(int k) { return scenario::Table18FullStateRow(k); }
+std::size_t SlidingModeRow(int k) { return scenario::Table18SlidingModeRow(k); }
 constexpr int kVariants = scenario::kTable18Variants;
 
 using Cell = periscope::ComparisonCell;

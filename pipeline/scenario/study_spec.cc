@@ -6,6 +6,70 @@
 #include "pipeline/common/input_error.h"
 
 namespace smc::scenario {
+namespace {
+
+std::size_t CaseIndex(const SeaSpec& sea, const std::string& name, const std::string& file) {
+  for (std::size_t j = 0; j < sea.cases.size(); ++j)
+    if (sea.cases[j].name == name) return j;
+  throw InputError(file, "ensemble.periscope.case", 0, "a case optimised in " + sea.file);
+}
+
+// A design taken as it is.
+periscope::DesignRequest Given(const periscope::Design& design) {
+  periscope::DesignRequest r;
+  r.design = design;
+  return r;
+}
+
+// The optimum of `initial` in the case of `sea`, as a request.
+periscope::DesignRequest OptimumRequest(const Scenario& s, const SeaSpec& sea, const std::string& case_name,
+                                        const periscope::Design& initial, periscope::OptimisationSetup setup) {
+  setup.label = s.name + " " + case_name + " " + periscope::ToString(initial.scheme);
+  return {initial, true, sea.cases[CaseIndex(sea, case_name, s.file)], CaseCalibrationOf(sea, case_name), setup};
+}
+
+EnsembleDesign FromTable(const Scenario& s, const PeriscopeEnsembleSpec& p, const MimoDesignRef& r) {
+  const OptimisationScenario& t = p.summary.sources[r.table - 15];
+  const std::size_t j = CaseIndex(t.sea, p.case_name, s.file);
+  const std::string where = "Table " + std::to_string(r.table) + ", ";
+  if (r.design == "initial") return {Given(t.initial[j]), where + "printed initial"};
+  if (r.design == "printed_optimised") {
+    if (t.printed_optimised.empty())
+      throw InputError(s.file, "ensemble.designs", 0,
+                       "a table scenario with printed_optimised_designs (table " + std::to_string(r.table) + ")");
+    return {Given(t.printed_optimised[j]), where + "printed optimised"};
+  }
+  return {OptimumRequest(s, t.sea, p.case_name, t.initial[j], t.setup), where + "the pipeline's optimum"};
+}
+
+EnsembleDesign FromFullState(const Scenario& s, const PeriscopeEnsembleSpec& p, const MimoDesignRef& r) {
+  for (const FullStateRow& row : p.summary.full_state) {
+    if (row.scheme != r.scheme) continue;
+    const std::string where = std::string("Table 18 ") + periscope::ToString(r.scheme) + ", ";
+    if (r.design == "initial") return {Given(row.initial), where + "initial LQR weights"};
+    periscope::OptimisationSetup setup = p.summary.setup;
+    setup.objective = row.objective;
+    return {OptimumRequest(s, p.summary.sea, p.case_name, row.initial, setup), where + "the pipeline's optimum"};
+  }
+  throw InputError(s.file, "ensemble.designs", 0, "a full-state row of table 18");
+}
+
+}  // namespace
+
+EnsembleSea PeriscopeEnsembleSea(const Scenario& s, const PeriscopeEnsembleSpec& p) {
+  const OptimisationScenario& t15 = p.summary.sources[0];
+  const std::size_t j = CaseIndex(t15.sea, p.case_name, s.file);
+  return {t15.sea.cases[j], CaseCalibrationOf(t15.sea, p.case_name)};
+}
+
+std::vector<EnsembleDesign> PeriscopeEnsembleDesigns(const Scenario& s, const PeriscopeEnsembleSpec& p) {
+  std::vector<EnsembleDesign> out;
+  for (const MimoDesignRef& r : p.designs)
+    out.push_back(r.table == 0    ? EnsembleDesign{Given(r.declared), "declared in the scenario"}
+                  : r.table == 18 ? FromFullState(s, p, r)
+                                  : FromTable(s, p, r));
+  return out;
+}
 
 periscope::PublishedCase PublishedCaseOf(const compare::Reference& ref, const std::string& table,
                                          const std::string& case_name) {
@@ -55,8 +119,8 @@ std::vector<Table18Row> Table18Rows(const Scenario& s, const SummaryScenario& sc
         if (t.sea.cases[j].name == c.name) m.initial.push_back(t.initial[j]);
     if (m.initial.size() != cases.size())
       throw InputError(s.file, "sources", 0, "table scenarios that optimise every case of " + sc.sea.file);
-    rows.push_back(f);  // FullStateRow(k)
-    rows.push_back(m);  // SlidingModeRow(k)
+    rows.push_back(f);  // Table18FullStateRow(k)
+    rows.push_back(m);  // Table18SlidingModeRow(k)
   }
   return rows;
 }
@@ -72,7 +136,7 @@ periscope::ComparisonSpec ComparisonStudyOf(const SummaryScenario& sc, const com
   for (int k = 0; k < kTable18Variants && sc.protocol_verdict; ++k) {
     const OptimisationScenario& t = sc.sources[k];
     if (t.replicates.replicates == 0) continue;
-    periscope::ComparisonRowSpec& row = spec.rows[SlidingModeRow(k)];
+    periscope::ComparisonRowSpec& row = spec.rows[Table18SlidingModeRow(k)];
     row.replicates = t.replicates;
     for (const periscope::Case& c : sc.sea.cases)
       row.published_ratio.push_back(compare::PrintedRmsRatio(ref, "table" + std::to_string(t.table), c.name));

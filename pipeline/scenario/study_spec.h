@@ -10,7 +10,9 @@
 
 #include "pipeline/compare/reference.h"
 #include "pipeline/periscope/comparison_study.h"
+#include "pipeline/periscope/ensemble_designs.h"
 #include "pipeline/periscope/table_study.h"
+#include "pipeline/scenario/ensemble_spec.h"
 #include "pipeline/scenario/optimisation_spec.h"
 #include "pipeline/scenario/scenario.h"
 
@@ -36,11 +38,11 @@ struct Table18Row {
 
 // The rows in printed order: for each law variant k (0 basic, 1 feedforward, 2 integral; its
 // sliding mode row is that of sources[k]) the full-state row, then the sliding mode row. Rows are
-// named through FullStateRow / SlidingModeRow, never by position. InputError naming the scenario
-// when a source does not optimise every case of the summary's sea.
+// named through Table18FullStateRow / Table18SlidingModeRow, never by position. InputError naming
+// the scenario when a source does not optimise every case of the summary's sea.
 inline constexpr int kTable18Variants = 3;
-inline std::size_t FullStateRow(int k) { return 2 * static_cast<std::size_t>(k); }
-inline std::size_t SlidingModeRow(int k) { return 2 * static_cast<std::size_t>(k) + 1; }
+inline std::size_t Table18FullStateRow(int k) { return 2 * static_cast<std::size_t>(k); }
+inline std::size_t Table18SlidingModeRow(int k) { return 2 * static_cast<std::size_t>(k) + 1; }
 std::vector<Table18Row> Table18Rows(const Scenario& s, const SummaryScenario& sc);
 
 // The study of Table 18: every row in every case (the sliding mode cells are the tables' own
@@ -48,5 +50,20 @@ std::vector<Table18Row> Table18Rows(const Scenario& s, const SummaryScenario& sc
 // replicate searches with its table's printed ratios to place.
 periscope::ComparisonSpec ComparisonStudyOf(const SummaryScenario& sc, const compare::Reference& ref,
                                             const std::vector<Table18Row>& rows);
+
+// A periscope ensemble (`ensemble.periscope`): the case whose calibrated sea its members meet
+// (that of the Table 15 initial design of the case, as every table's), and each design of the plan
+// as a request with the words saying where it comes from. InputError naming the scenario when a
+// named case or design does not exist (e.g. a table without printed optimised designs).
+struct EnsembleSea {
+  periscope::Case sea;
+  periscope::CaseCalibration calibration;
+};
+EnsembleSea PeriscopeEnsembleSea(const Scenario& s, const PeriscopeEnsembleSpec& p);
+struct EnsembleDesign {
+  periscope::DesignRequest request;
+  std::string source;  // e.g. "Table 16, the pipeline's optimum"
+};
+std::vector<EnsembleDesign> PeriscopeEnsembleDesigns(const Scenario& s, const PeriscopeEnsembleSpec& p);
 
 }  // namespace smc::scenario

@@ -7,6 +7,7 @@
 #include "pipeline/common/input_error.h"
 #include "pipeline/scenario/ensemble_spec.h"
 #include "pipeline/scenario/scenario.h"
+#include "pipeline/scenario/study_spec.h"
 #include "tests/ensemble/reduced_ensemble.h"
 
 namespace smc::ensemble {
@@ -102,6 +103,47 @@ TEST(PeriscopeSpec, WaveLoadsAndSeaRedrawAreDeclaredChoices) {
   EXPECT_NE(ErrorOf("loads", with("    wave_loads: fast\n")).find("wave_loads"), std::string::npos);
   EXPECT_NE(ErrorOf("redraw", with("    sea_per_member: false\n    sea_redraw: phases\n")).find("sea_redraw"),
             std::string::npos);
+}
+
+// Which design a reference names is the scenario's (scenario/study_spec.h) and costs nothing: a
+// printed design is taken as it is, an optimum is a request in the case's calibrated sea, and
+// the sea is that of the Table 15 initial design of the case. Computing them is the stage's.
+TEST(PeriscopeSpec, TheDesignsAreRequestsNamedByTheScenario) {
+  const auto load = [](const std::string& name, const std::string& design) {
+    return scenario::LoadScenario(
+        WriteFile(TempDir("periscope_designs_" + name) / "s.yaml", PeriscopeYaml("blanket: 0.1", "within", design)));
+  };
+  const auto case_index = [](const scenario::SeaSpec& sea) {
+    for (std::size_t j = 0; j < sea.cases.size(); ++j)
+      if (sea.cases[j].name == "ss3_head") return j;
+    return sea.cases.size();
+  };
+  const scenario::Scenario printed = load("printed", "{table: 16, design: printed_optimised}");
+  const scenario::PeriscopeEnsembleSpec& p = printed.Spec<scenario::EnsembleSpec>().periscope;
+  const scenario::OptimisationScenario& t16 = p.summary.sources[1];
+  const std::size_t j16 = case_index(t16.sea);
+  ASSERT_LT(j16, t16.printed_optimised.size());
+  const std::vector<scenario::EnsembleDesign> d = scenario::PeriscopeEnsembleDesigns(printed, p);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_FALSE(d[0].request.optimised);
+  EXPECT_EQ(periscope::DesignKey(d[0].request.design), periscope::DesignKey(t16.printed_optimised[j16]));
+  EXPECT_EQ(d[0].source, "Table 16, printed optimised");
+
+  const scenario::EnsembleSea sea = scenario::PeriscopeEnsembleSea(printed, p);
+  const scenario::OptimisationScenario& t15 = p.summary.sources[0];
+  EXPECT_EQ(sea.sea.name, "ss3_head");
+  EXPECT_EQ(periscope::DesignKey(sea.calibration.design), periscope::DesignKey(t15.initial[case_index(t15.sea)]));
+
+  const scenario::Scenario optimum =
+      load("optimum", "{table: 18, scheme: full_state_integral, design: optimised}");
+  const scenario::PeriscopeEnsembleSpec& q = optimum.Spec<scenario::EnsembleSpec>().periscope;
+  const std::vector<scenario::EnsembleDesign> o = scenario::PeriscopeEnsembleDesigns(optimum, q);
+  ASSERT_EQ(o.size(), 1u);
+  EXPECT_TRUE(o[0].request.optimised);
+  EXPECT_EQ(o[0].request.design.scheme, periscope::Scheme::kFullStateIntegral);
+  EXPECT_EQ(o[0].request.sea.name, "ss3_head");
+  EXPECT_EQ(o[0].source, "Table 18 full_state_integral, the pipeline's optimum");
+  EXPECT_EQ(o[0].request.setup.label, optimum.name + " ss3_head full_state_integral");
 }
 
 }  // namespace
