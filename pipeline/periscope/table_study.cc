@@ -87,6 +87,7 @@ TableCaseResult RunTableCase(const SuboffModel& model, const TableStudySpec& spe
   TableCaseResult r;
   r.case_name = c.sea.name;
   r.published_ratio = c.published.rms_ratio;
+  r.calibrated_on_initial = DesignKey(c.calibration.design) == DesignKey(c.initial);
   r.optimum = session.CalibrateAndOptimise(model, c.sea, c.calibration, c.initial,
                                            LabelledSetup(spec, c.sea.name));
   if (c.printed_optimised) r.printed = EvaluatePrinted(model, spec, *c.printed_optimised, r.optimum);

@@ -101,6 +101,9 @@ struct TableCaseResult {
   std::optional<Verdict> replicate_verdict;    // the published ratio placed among the replicates
   std::optional<OutOfSample> out_of_sample;    // with replicates, a spread and a redraw search
   double published_ratio = std::numeric_limits<double>::quiet_NaN();  // PublishedCase::rms_ratio
+  // The case's initial design is the design its sea is calibrated on (Table 15): its initial mean
+  // depth and RMS are the calibration's targets, not predictions.
+  bool calibrated_on_initial = false;
   bool calibrated() const { return optimum.calibration->ok(); }
 };
 

@@ -361,14 +361,13 @@ std::string SaturationText(const periscope::Evaluation& e) {
 
 // The performance rows of a case's table: mean depth, RMS and max error (with their share of
 // the initial), planes at their limit, and the sliding-surface eigenvalues.
-void AddPerformanceRows(report::Table& t, const scenario::OptimisationScenario& o, const CaseRun& r,
-                        const Published& pi, const Published& po) {
+void AddPerformanceRows(report::Table& t, const CaseRun& r, const Published& pi, const Published& po) {
   const periscope::OptimisedDesign& od = *r.optimum.optimum;
   const periscope::Evaluation& ep = PrintedOf(r).evaluation;
   const periscope::ErrorMetrics &m0 = od.initial_metrics, &m1 = od.optimised_metrics, &mp = PrintedOf(r).metrics;
-  const std::string calib_or_pred = o.table != 15 ? "prediction"
-                                    : r.calibrated() ? "calibrated"
-                                                                   : "calibration target (not met)";
+  const std::string calib_or_pred = !r.calibrated_on_initial ? "prediction"
+                                    : r.calibrated()            ? "calibrated"
+                                                                : "calibration target (not met)";
   t.Row({"mean depth (ft)", pi.Num("mean_depth_ft"), FormatNumber(m0.mean_depth_ft, 2),
          po.Num("mean_depth_ft"), FormatNumber(m1.mean_depth_ft, 2), FormatNumber(mp.mean_depth_ft, 2),
          calib_or_pred + " (initial), prediction (others)"});
@@ -393,7 +392,7 @@ report::Table CaseTable(const scenario::OptimisationScenario& o, const CaseRun& 
   report::Table t({"quantity", "published initial", "reproduced initial", "published optimised",
                    "reproduced optimised", "printed optimised in rebuilt sea", "label"});
   AddDesignRows(t, o, r, pi, po);
-  AddPerformanceRows(t, o, r, pi, po);
+  AddPerformanceRows(t, r, pi, po);
   return t;
 }
 
@@ -487,7 +486,7 @@ nlohmann::json CaseJson(const scenario::OptimisationScenario& o, const periscope
           {"printed_optimised_beats_initial", r.printed && r.printed->beats_initial()},
           {"realisation_spread", std::move(spread_json)},
           {"replicates", std::move(replicate_json)},
-          {"labels", {{"initial_mean_and_rms", o.table == 15 ? "calibrated" : "prediction"},
+          {"labels", {{"initial_mean_and_rms", r.calibrated_on_initial ? "calibrated" : "prediction"},
                       {"everything_else", "prediction"}}}};
 }
 
