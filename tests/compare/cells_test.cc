@@ -94,5 +94,31 @@ TEST(FormatNumber, NaNTakesTheCallersTextAndNothingElseDoes) {
   EXPECT_EQ(FormatPercent(INFINITY), "inf");
 }
 
+// The control laws' agreement rule (CompareCoefficient): within the tolerance, or reproducing
+// the printed digit; structural entries are not counted.
+TEST(CompareCoefficient, ThePrintedDigitAgreesAndStructuralEntriesAreNotCounted) {
+  const CoefficientComparison within = CompareCoefficient(Cell("-0.0985"), -0.0990, 1.0, false);
+  EXPECT_EQ(within.verdict, CoefficientVerdict::kAgrees);
+  EXPECT_TRUE(within.counted());
+  // 0.0006 printed, 0.00064 reproduced: 6.7 % off, but the printed digit is reproduced.
+  const CoefficientComparison digit = CompareCoefficient(Cell("0.0006"), 0.00064, 2.0, false);
+  EXPECT_TRUE(digit.rounds_to_print);
+  EXPECT_TRUE(digit.cell.within);
+  EXPECT_EQ(digit.verdict, CoefficientVerdict::kRoundsToPrinted);
+  EXPECT_EQ(CoefficientFlag(digit.verdict), "ok (rounds to the printed digit)");
+  const CoefficientComparison off = CompareCoefficient(Cell("0.0006"), 0.00070, 2.0, false);
+  EXPECT_EQ(off.verdict, CoefficientVerdict::kExceeds);
+  EXPECT_FALSE(off.cell.within);
+  EXPECT_EQ(CoefficientFlag(off.verdict), "EXCEEDS");
+  // An exact zero (or the normalised 1 of S) is structural: silent when it matches.
+  const CoefficientComparison zero = CompareCoefficient(Cell("0"), 0.0, 2.0, false);
+  EXPECT_FALSE(zero.counted());
+  EXPECT_EQ(zero.verdict, CoefficientVerdict::kStructural);
+  EXPECT_EQ(CoefficientFlag(zero.verdict), "");
+  EXPECT_EQ(CompareCoefficient(Cell("0"), 0.7, 2.0, false).verdict, CoefficientVerdict::kStructuralDiffers);
+  EXPECT_EQ(CompareCoefficient(Cell("1"), 1.0, 2.0, true).verdict, CoefficientVerdict::kStructural);
+  EXPECT_FALSE(CompareCoefficient(Cell("1"), 1.0, 2.0, true).counted());
+}
+
 }  // namespace
 }  // namespace smc::compare

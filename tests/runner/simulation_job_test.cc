@@ -108,6 +108,12 @@ TEST(SimulationJob, IntegralLawCriticalGainsMatchTheThesisWithinThreePercent) {
     EXPECT_NEAR(f.eta_crit_consistent.value, printed, 0.03 * printed) << "figure " << n;
     ASSERT_TRUE(f.published_eta_crit.has_value());
     EXPECT_DOUBLE_EQ(*f.published_eta_crit, printed);
+    // The tolerance judgement is the stage's field: the checked mode against the published value.
+    const steady::EtaCrit& checked = f.EtaCritOf(f.spec.checked_eta_crit_mode);
+    ASSERT_TRUE(f.eta_crit_check.compared);
+    EXPECT_DOUBLE_EQ(f.eta_crit_check.deviation_percent, 100.0 * (checked.value - printed) / printed);
+    EXPECT_EQ(f.eta_crit_check.within,
+              std::abs(f.eta_crit_check.deviation_percent) <= f.spec.eta_crit_tolerance_percent);
   }
 }
 
