@@ -33,6 +33,24 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
+# SMC_PYTHON: the Python module smc_depth (python/, issue 23), pybind11 over the stages. The
+# stage libraries are then compiled position-independent (-fPIC, with
+# -fno-semantic-interposition so that calls inside a library are inlined as before): they are
+# linked into the shared module as well as into the programs. The interpreter is Debian's
+# /usr/bin/python3 when there is one (its numpy, pytest and nbconvert are the packages
+# scripts/setup.sh installs); -DPython3_EXECUTABLE=... chooses another.
+option(SMC_PYTHON "Build the Python module smc_depth (pybind11)" ON)
+if(SMC_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python of the module smc_depth and its tests")
+  endif()
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-semantic-interposition>)
+endif()
+
 # Repository root, for tests that read scenarios/, models/ and reference/.
 set(SMC_SOURCE_ROOT ${PROJECT_SOURCE_DIR})
 
@@ -94,6 +112,9 @@ endfunction()
 add_subdirectory(models)
 add_subdirectory(pipeline)
 add_subdirectory(tests)
+if(SMC_PYTHON)
+  add_subdirectory(python)
+endif()
 option(SMC_FUZZ "libFuzzer harnesses (clang; make fuzz)" OFF)
 if(SMC_FUZZ)
   add_subdirectory(fuzz)

@@ -71,11 +71,16 @@ watch: configure
 	@$(QUIET_BUILD) smc_repro
 	@$(RUNNER) watch --scenarios $(SCENARIOS) --out $(or $(OUT),reports) --jobs $(JOBS) $(STORE_FLAG)
 
-# smc_bench is not in the default build (a benchmark, not a test): built here.
+# smc_bench is not in the default build (a benchmark, not a test): built here. Then the
+# result store's timings and the Python module's 1000-s simulation against SciPy's solve_ivp
+# (python/bench/, issue 23); all run, and the status is 1 when one misses its targets.
 bench: build
 	@$(QUIET_BUILD) smc_bench
-	@$(BUILD)/pipeline/smc_bench
-	@bash scripts/bench_store.sh $(BUILD)
+	@status=0; $(BUILD)/pipeline/smc_bench || status=1; \
+	  bash scripts/bench_store.sh $(BUILD) || status=1; \
+	  if [ -x $(BUILD)/python/smc-python ]; then \
+	    $(BUILD)/python/smc-python python/bench/bench_vs_solve_ivp.py || status=1; fi; \
+	  exit $$status
 
 # Only issue 12's whole-process timings (seconds instead of minutes).
 bench-process: build
@@ -92,13 +97,15 @@ build-time:
 # make fuzz and make sanitize share one build folder, $(FUZZ_BUILD): clang, -O1 -g1,
 # AddressSanitizer and UndefinedBehaviorSanitizer everywhere, and libFuzzer's coverage
 # instrumentation (fuzzer-no-link; the fuzzers need it in the loaders they link, the tests
-# only run a little slower). One sanitizer build instead of two on a shared machine.
+# only run a little slower). One sanitizer build instead of two on a shared machine. Without the
+# Python module (SMC_PYTHON=OFF): an ASan-instrumented extension cannot be loaded by Debian's
+# uninstrumented interpreter.
 FUZZ_SECONDS ?= 60
 FUZZ_BUILD   ?= build-fuzz
 FUZZ_FLAGS    = -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 FUZZ_CONFIGURE = CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-  -DSMC_FUZZ=ON -DSMC_WERROR=OFF -DCMAKE_C_FLAGS="$(FUZZ_FLAGS)" -DCMAKE_CXX_FLAGS="$(FUZZ_FLAGS)" \
+  -DSMC_FUZZ=ON -DSMC_PYTHON=OFF -DSMC_WERROR=OFF -DCMAKE_C_FLAGS="$(FUZZ_FLAGS)" -DCMAKE_CXX_FLAGS="$(FUZZ_FLAGS)" \
   -DCMAKE_EXE_LINKER_FLAGS="$(FUZZ_FLAGS)" >/dev/null
 
 # Fuzz each of FUZZ_TARGETS for FUZZ_SECONDS (the scenario and model loaders, the members-file

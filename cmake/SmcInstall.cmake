@@ -52,5 +52,7 @@ add_test(NAME example_install
                  -DGENERATOR=${CMAKE_GENERATOR} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
                  -DCXX_COMPILER=${CMAKE_CXX_COMPILER} "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
                  "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+                 "-DPYTHON=$<$<BOOL:${SMC_PYTHON}>:${Python3_EXECUTABLE}>"
+                 "-DPYTHON_SITE=$<$<BOOL:${SMC_PYTHON}>:${SMC_PYTHON_INSTALL_DIR}>"
                  -P ${PROJECT_SOURCE_DIR}/cmake/ExampleInstallTest.cmake)
 set_tests_properties(example_install PROPERTIES TIMEOUT 600)

@@ -11,6 +11,11 @@ PACKAGES=(
   openmpi-bin libopenmpi-dev
   ninja-build nettle-dev
   libgraphviz-dev
+  # The Python module smc_depth (python/, issue 23): pybind11 and Python's headers to build it,
+  # NumPy to use it, pytest and the notebook's kernel, nbconvert and matplotlib to test it,
+  # SciPy for the solve_ivp baseline of make bench, pandas for the members as a DataFrame.
+  pybind11-dev python3-dev python3-numpy python3-pytest
+  jupyter-nbconvert python3-ipykernel python3-matplotlib python3-scipy python3-pandas
 )
 
 # One dpkg-query for all packages; a package it does not know is missing too.

@@ -16,11 +16,8 @@ Eigen::MatrixXd DesignB(const SuboffModel& model, const std::vector<int>& planes
   return integral ? AugmentIntegralB(B) : B;
 }
 
-namespace {
-
-// LQR u = -R^-1 B^T X x; returned as K with u = K x.
-SurfaceDesign Lqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
-                  const Eigen::MatrixXd& R) {
+SurfaceDesign DesignLqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                        const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R) {
   SurfaceDesign d;
   d.method = "lqr";
   const Eigen::MatrixXd Rinv = R.inverse();
@@ -36,8 +33,6 @@ SurfaceDesign Lqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eige
   d.ok = true;
   return d;
 }
-
-}  // namespace
 
 std::string ToString(LawSource source) {
   switch (source) {
@@ -67,7 +62,7 @@ BuiltLaw BuildLaw(const SuboffModel& model, const LawRequest& rq) {
   } else if (s.source == LawSource::kLqr) {
     Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(s.Q_diag.data(), n);
     Eigen::VectorXd r = Eigen::Map<const Eigen::VectorXd>(s.R_diag.data(), m);
-    out.design = Lqr(A, B, q.asDiagonal(), r.asDiagonal());
+    out.design = DesignLqr(A, B, q.asDiagonal(), r.asDiagonal());
   } else {
     out.message = "unknown law source '" + ToString(s.source) + "'";
     return out;

@@ -49,4 +49,10 @@ Eigen::MatrixXd DesignB(const SuboffModel& model, const std::vector<int>& planes
 
 BuiltLaw BuildLaw(const SuboffModel& model, const LawRequest& request);
 
+// LQR state feedback (Chapter IV, rebuilt): u = K x with K = -R^-1 B^T X, X the stabilising
+// solution of A^T X + X A - X B R^-1 B^T X + Q = 0 (SLICOT SB02MD); `eigenvalues` are those of
+// A + B K, S and Ks are empty. Q is n x n, R m x m, both symmetric positive definite.
+SurfaceDesign DesignLqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                        const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R);
+
 }  // namespace smc::design

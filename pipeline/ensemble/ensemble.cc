@@ -6,6 +6,7 @@
 #include <mutex>
 #include <numbers>
 
+#include "pipeline/common/cancellation.h"
 #include "pipeline/common/not_a_number.h"
 #include "pipeline/common/parallel_map.h"
 #include "pipeline/common/units.h"
@@ -232,6 +233,7 @@ PreparedEnsemble PrepareEnsemble(const EnsemblePlan& plan) {
 }
 
 MemberResult RunMember(const PreparedEnsemble& e, std::uint64_t member) {
+  ThrowIfCancelled();  // a cancelled ensemble starts no more members (cancellation.h)
   if (e.plan.periscope) return RunPeriscopeMember(e, member);
   MemberResult out;
   out.member = member;

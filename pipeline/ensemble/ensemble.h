@@ -110,7 +110,9 @@ struct MemberResult {
 
 MemberResult RunMember(const PreparedEnsemble& e, std::uint64_t member);
 
-// Members [first, last) on `threads` local threads, in member order. `done` (may be empty)
+// Members [first, last) on `threads` local threads, in member order. A cancel request
+// (pipeline/common/cancellation.h) stops the members in progress at their next integrator
+// step and starts no new one: RunMember and RunMembers then throw smc::Cancelled. `done` (may be empty)
 // is called once per finished member, from the worker thread, serialised by a mutex.
 std::vector<MemberResult> RunMembers(const PreparedEnsemble& e, std::uint64_t first,
                                      std::uint64_t last, int threads,

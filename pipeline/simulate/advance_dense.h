@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <utility>
 
+#include "pipeline/common/cancellation.h"
 #include "pipeline/simulate/integrator.h"
 
 namespace smc::sim {
@@ -34,6 +35,8 @@ namespace smc::sim {
 //    evaluates a segment's right-hand side across its discontinuity.
 // On kOk, *x = x(t_to). On a failure, *x is the last state that passed the finite
 // check (for kNonFiniteState the state before the failing step) at t_stopped_s.
+// Before every step it polls the process-wide cancel request (pipeline/common/cancellation.h)
+// and throws smc::Cancelled when one was made (Ctrl-C in the Python module).
 template <std::size_t N, class System, class Guard, class Sampler>
 SegmentOutcome AdvanceDense(System&& system, std::array<double, N>* x, double t_from, double t_to,
                             const IntegratorOptions& options, const SampleGrid& grid,
@@ -64,6 +67,7 @@ SegmentOutcome AdvanceDense(System&& system, std::array<double, N>* x, double t_
   const double min_step_s = options.min_step_s();
   State x_at;
   while (true) {
+    ThrowIfCancelled();
     if (counters->steps >= options.max_steps) {
       *x = dense.current_state();
       return {RunStatus::kMaxStepsExceeded, dense.current_time()};
