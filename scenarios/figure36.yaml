@@ -42,7 +42,7 @@ calibration:
     b_max: 32.0
     b_points: 4              # b = b_max (j / 3)^2, j = 0..3
     refine_starts: 2
-    max_iterations: 20       # simulations per refinement (as table15.yaml)
+  max_iterations: 20         # simulations per refinement (as table15.yaml)
 approach:
   start_depth_ft: 140.0
   target_depth_ft: 50.0

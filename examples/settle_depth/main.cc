@@ -44,15 +44,15 @@ int Run(const std::string& model_path) {
   const smc::steady::Request request{model, built.law, 0.0, kMomentDisturbance_rad_s2, {}, -1};
   const smc::steady::EtaCrit eta_crit =
       smc::steady::CriticalGain(request, smc::steady::Mode::kConsistent);
-  if (!eta_crit.ok) {
-    std::printf("critical gain failed: %s\n", eta_crit.status.c_str());
+  if (!eta_crit.ok()) {
+    std::printf("critical gain failed: %s\n", eta_crit.message.c_str());
     return 1;
   }
   const double eta = kEtaOverEtaCrit * eta_crit.value;
   const smc::steady::Row steady =
       smc::steady::SolveSteadyState(request, smc::steady::Mode::kConsistent, eta);
-  if (!steady.ok) {
-    std::printf("steady state failed: %s\n", steady.status.c_str());
+  if (!steady.ok()) {
+    std::printf("steady state failed: %s\n", steady.message.c_str());
     return 1;
   }
 

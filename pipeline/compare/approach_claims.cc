@@ -5,6 +5,8 @@
 
 namespace smc::compare {
 
+std::string ApproachPrinted::Validate() const { return schema::Validate(*this); }
+
 bool OnPrintedSideOfCommand(double mean_depth_ft, double printed_mean_depth_ft,
                             double commanded_depth_ft) {
   return (mean_depth_ft - commanded_depth_ft) * (printed_mean_depth_ft - commanded_depth_ft) > 0.0;

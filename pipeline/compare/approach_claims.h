@@ -9,7 +9,11 @@
 //      both lie deeper (or both shallower) than the commanded depth.
 // The tolerances are the scenario's (approach claims); the report (runner/approach_job.cc)
 // prints the verdicts beside the thesis's words.
+#include <cmath>
+#include <string>
 #include <vector>
+
+#include "pipeline/common/schema.h"
 
 namespace smc::compare {
 
@@ -19,6 +23,24 @@ struct ApproachPrinted {
   double max_trim_tolerance_deg = 0.0;
   double mean_depth_ft = 0.0;
   double mean_depth_tolerance_ft = 0.0;
+
+  // "" when valid, otherwise a sentence naming the field, its value and the rule.
+  std::string Validate() const;
+
+  // The one field list (pipeline/common/schema.h): rules, YAML keys (`chapter_claims`), JSON.
+  static constexpr const char* kSchemaName = "ApproachPrinted";
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using schema::Check;
+    a->Visit("max_trim_deg", &max_trim_deg, Check([&] { return std::isfinite(max_trim_deg); }, "a finite angle in deg"));
+    a->Visit("max_trim_tolerance_deg", &max_trim_tolerance_deg,
+             Check([&] { return max_trim_tolerance_deg >= 0.0 && std::isfinite(max_trim_tolerance_deg); },
+                   "a non-negative tolerance in deg"));
+    a->Visit("mean_depth_ft", &mean_depth_ft, Check([&] { return std::isfinite(mean_depth_ft); }, "a finite depth in ft"));
+    a->Visit("mean_depth_tolerance_ft", &mean_depth_tolerance_ft,
+             Check([&] { return mean_depth_tolerance_ft >= 0.0 && std::isfinite(mean_depth_tolerance_ft); },
+                   "a non-negative tolerance in ft"));
+  }
 };
 
 // What one reproduced approach run gives for the four observations.

@@ -38,7 +38,7 @@ PreparedDesign PrepareMimo(const EnsemblePlan& plan, const PlantCase& c, const D
   }
   const periscope::SeaCase calm{plan.periscope->sea, nullptr};
   const periscope::BuiltScheme b = BuildPeriscopeLoop(plan.nominal, calm, d.mimo, *plan.periscope);
-  if (!b.ok) {
+  if (!b.ok()) {
     p.message = d.label + " (" + c.label + "): " + ToString(b.status) + ": " + b.message;
     return p;
   }
@@ -67,10 +67,10 @@ PreparedDesign Prepare(const EnsemblePlan& plan, const PlantCase& c, const Desig
   const steady::Request rq{plan.nominal, p.law, c.F_d_ft_s2, c.M_d_rad_s2, {}, -1};
   if (OneSternSlidingMode(p.law)) {
     const steady::EtaCrit ec = steady::CriticalGain(rq, steady::Mode::kConsistent);
-    if (ec.ok) p.nominal_eta_crit = ec.value;
+    if (ec.ok()) p.nominal_eta_crit = ec.value;
     if (d.eta_over_eta_crit >= 0) {
-      if (!ec.ok) {
-        p.message = d.label + " (" + c.label + "): nominal eta_crit not solved: " + ec.status;
+      if (!ec.ok()) {
+        p.message = d.label + " (" + c.label + "): nominal eta_crit not solved: " + ec.message;
         return p;
       }
       p.law.eta = Eigen::VectorXd::Constant(1, d.eta_over_eta_crit * ec.value);
@@ -84,9 +84,9 @@ PreparedDesign Prepare(const EnsemblePlan& plan, const PlantCase& c, const Desig
     const double eta = p.law.eta(0);
     const steady::Row settled =
         steady::SolveSteadyState(rq, steady::Mode::kConsistent, 2.0 * p.nominal_eta_crit);
-    if (!settled.ok || !(eta > 0)) {
+    if (!settled.ok() || !(eta > 0)) {
       p.message = d.label + " (" + c.label + "): S_f (Eq. 190) not available: " +
-                  (settled.ok ? "eta must be positive" : settled.status);
+                  (settled.ok() ? "eta must be positive" : settled.message);
       return p;
     }
     p.feedforward.kind = sim::FeedforwardKind::kConstantOffset;
@@ -106,7 +106,7 @@ Record RunOne(const EnsemblePlan& plan, const PreparedDesign& d, const MemberPla
   if (plan.member_critical_gain && OneSternSlidingMode(d.law)) {
     const steady::Request rq{plant.model, d.law, plant.F_d_ft_s2, plant.M_d_rad_s2, {}, -1};
     const steady::EtaCrit ec = steady::CriticalGain(rq, steady::Mode::kConsistent);
-    if (ec.ok) r.eta_crit = ec.value;
+    if (ec.ok()) r.eta_crit = ec.value;
   }
   return r;
 }
@@ -125,8 +125,9 @@ Record RunMimo(const EnsemblePlan& plan, const DesignSpec& d, const periscope::S
   r.eta_crit = kNaN;
   const PeriscopeSetup& setup = *plan.periscope;
   periscope::BuiltScheme b = BuildPeriscopeLoop(plan.nominal, sea, d.mimo, setup);
-  if (!b.ok) {  // built on the nominal model once already (PrepareMimo): not expected
-    r.metrics.status = std::string("design_failed: ") + b.message;
+  if (!b.ok()) {  // built on the nominal model once already (PrepareMimo): not expected
+    r.metrics.status = MemberStatus::kDesignFailed;
+    r.metrics.message = b.message;
     r.metrics.diverged = true;
     return r;
   }
@@ -137,7 +138,7 @@ Record RunMimo(const EnsemblePlan& plan, const DesignSpec& d, const periscope::S
   r.metrics = ComputeMemberMetrics(run, b.problem, plan.metrics);
   if (left) {  // no samples: every number NaN, diverged
     r.metrics = ComputeMemberMetrics(sim::SimulationResult{}, b.problem, plan.metrics);
-    r.metrics.status = "left_envelope";
+    r.metrics.status = MemberStatus::kLeftEnvelope;
     return r;
   }
   if (setup.approach && !r.metrics.diverged) {

@@ -74,7 +74,7 @@ MemberFactors FactorsFromJson(const json& j) {
 }
 
 json RecordJson(const Record& r) {
-  json j = {{"status", r.metrics.status}, {"diverged", r.metrics.diverged},
+  json j = {{"status", r.metrics.StatusText()}, {"diverged", r.metrics.diverged},
             {"broached", r.metrics.broached}, {"settled", r.metrics.settled},
             {"eta_crit", JsonNumber(r.eta_crit)}, {"rhs_evaluations", r.rhs_evaluations}};
   ForEachNumber(r.metrics, [&](const char* k, double v) { j[k] = JsonNumber(v); });
@@ -83,7 +83,7 @@ json RecordJson(const Record& r) {
 
 Record RecordFromJson(const json& j) {
   Record r;
-  r.metrics.status = j.at("status").get<std::string>();
+  r.metrics.SetStatusText(j.at("status").get<std::string>());
   r.metrics.diverged = j.at("diverged").get<bool>();
   r.metrics.broached = j.at("broached").get<bool>();
   r.metrics.settled = j.at("settled").get<bool>();

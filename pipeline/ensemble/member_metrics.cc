@@ -1,5 +1,7 @@
 #include "pipeline/ensemble/member_metrics.h"
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -68,12 +70,56 @@ bool BroachIsScored(const MetricOptions& o) { return o.broach_depth_ft > -1e299;
 
 }  // namespace
 
+const char* ToString(MemberStatus status) {
+  switch (status) {
+    case MemberStatus::kOk: return "ok";
+    case MemberStatus::kDesignFailed: return "design_failed";
+    case MemberStatus::kRunFailed: return "run_failed";
+    case MemberStatus::kTooFewSamples: return "too_few_samples";
+    case MemberStatus::kDiverged: return "diverged";
+    case MemberStatus::kEmptyWindow: return "empty_window";
+    case MemberStatus::kLeftEnvelope: return "left_envelope";
+  }
+  return "?";
+}
+
+std::string MemberMetrics::StatusText() const {
+  if (status == MemberStatus::kRunFailed) return message;
+  if (status == MemberStatus::kDesignFailed) return "design_failed: " + message;
+  return ToString(status);
+}
+
+void MemberMetrics::SetStatusText(const std::string& text) {
+  message.clear();
+  const std::string design = "design_failed: ";
+  if (text.rfind(design, 0) == 0) {
+    status = MemberStatus::kDesignFailed;
+    message = text.substr(design.size());
+    return;
+  }
+  for (MemberStatus s : {MemberStatus::kOk, MemberStatus::kTooFewSamples, MemberStatus::kDiverged,
+                         MemberStatus::kEmptyWindow, MemberStatus::kLeftEnvelope})
+    if (text == ToString(s)) {
+      status = s;
+      return;
+    }
+  for (sim::RunStatus r : {sim::RunStatus::kNonFiniteState, sim::RunStatus::kPitchPast90Deg,
+                           sim::RunStatus::kStepSizeCollapse, sim::RunStatus::kMaxStepsExceeded})
+    if (text == sim::ToString(r)) {
+      status = MemberStatus::kRunFailed;
+      message = text;
+      return;
+    }
+  throw std::invalid_argument("member status '" + text + "' is none of the statuses a member has");
+}
+
 MemberMetrics ComputeMemberMetrics(const sim::SimulationResult& run, const sim::Problem& problem,
                                    const MetricOptions& o) {
   MemberMetrics m;
   const sim::Samples& s = run.samples;
   if (!run.ok() || s.size() < 2) {
-    m.status = run.ok() ? "too_few_samples" : sim::ToString(run.status);
+    m.status = run.ok() ? MemberStatus::kTooFewSamples : MemberStatus::kRunFailed;
+    if (!run.ok()) m.message = sim::ToString(run.status);
     m.diverged = true;
     SetAllNaN(m);
     m.broached = BroachIsScored(o);  // left the model's range: no claim that it stayed below
@@ -105,7 +151,7 @@ MemberMetrics ComputeMemberMetrics(const sim::SimulationResult& run, const sim::
     ++n;
   }
   if (m.diverged || n == 0) {
-    m.status = m.diverged ? "diverged" : "empty_window";
+    m.status = m.diverged ? MemberStatus::kDiverged : MemberStatus::kEmptyWindow;
     m.diverged = true;
     SetAllNaN(m);
     m.broached = m.broached || BroachIsScored(o);

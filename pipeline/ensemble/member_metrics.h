@@ -38,8 +38,27 @@ struct MetricOptions {
   double divergence_ft = 1000.0;
 };
 
+// How a member's run went (the status shape of docs/conventions.md: a code, a message, ok()).
+enum class MemberStatus {
+  kOk,
+  kDesignFailed,   // the design could not be built on the nominal model (message: why)
+  kRunFailed,      // the simulation stopped (message: its sim::RunStatus, e.g. "step size collapse")
+  kTooFewSamples,  // the run kept fewer than two samples
+  kDiverged,       // depth left the divergence band
+  kEmptyWindow,    // no sample inside the scoring window
+  kLeftEnvelope,   // |theta| beyond the protocol's envelope (periscope members)
+};
+const char* ToString(MemberStatus status);  // ok | design_failed | run_failed | too_few_samples | ...
+
 struct MemberMetrics {
-  std::string status = "ok";  // RunStatus of the simulation, or "diverged"
+  MemberStatus status = MemberStatus::kOk;
+  std::string message;  // kDesignFailed: why; kRunFailed: the run's status; otherwise empty
+  bool ok() const { return status == MemberStatus::kOk; }
+  // The status as a member line spells it: "ok", "diverged", ..., the run's status itself
+  // ("step size collapse") for kRunFailed and "design_failed: <why>" for kDesignFailed.
+  std::string StatusText() const;
+  // The inverse of StatusText; std::invalid_argument naming an unknown text.
+  void SetStatusText(const std::string& text);
   bool diverged = false;
   bool broached = false;
   bool settled = false;

@@ -240,7 +240,9 @@ bool MemberFailed(const MemberResult& m) {
   const std::string max_steps = sim::ToString(sim::RunStatus::kMaxStepsExceeded);
   for (const auto& row : m.records)
     for (const Record& r : row)
-      if (r.metrics.status == collapse || r.metrics.status == max_steps) return true;
+      if (r.metrics.status == MemberStatus::kRunFailed &&
+          (r.metrics.message == collapse || r.metrics.message == max_steps))
+        return true;
   return false;
 }
 

@@ -226,26 +226,7 @@ std::string StopSentence(nlopt::result code, const Options& o) {
 
 const char* ToString(Algorithm a) { return a == Algorithm::kSlsqp ? "sqp" : "cobyla"; }
 
-std::string Options::Validate() const {
-  if (!(fd_step_scaled > 0.0) || !std::isfinite(fd_step_scaled))
-    return "Options.fd_step_scaled is " + Num(fd_step_scaled, 6) + "; it must be finite and > 0.";
-  if (max_evaluations < 1)
-    return "Options.max_evaluations is " + std::to_string(max_evaluations) +
-           "; it must be at least 1.";
-  if (!(xtol_rel_scaled >= 0.0) || !std::isfinite(xtol_rel_scaled))
-    return "Options.xtol_rel_scaled is " + Num(xtol_rel_scaled, 6) + "; it must be finite and >= 0.";
-  if (!(ftol_rel >= 0.0) || !std::isfinite(ftol_rel))
-    return "Options.ftol_rel is " + Num(ftol_rel, 6) + "; it must be finite and >= 0.";
-  if (!(initial_step_scaled > 0.0) || !std::isfinite(initial_step_scaled))
-    return "Options.initial_step_scaled is " + Num(initial_step_scaled, 6) +
-           "; it must be finite and > 0.";
-  if (!(constraint_tolerance >= 0.0) || !std::isfinite(constraint_tolerance))
-    return "Options.constraint_tolerance is " + Num(constraint_tolerance, 6) +
-           "; it must be finite and >= 0.";
-  if (!std::isfinite(failure_penalty))
-    return "Options.failure_penalty is " + Num(failure_penalty, 6) + "; it must be finite.";
-  return "";
-}
+std::string Options::Validate() const { return schema::Validate(*this); }
 
 std::string ResultCodeName(int nlopt_code) {
   switch (static_cast<nlopt::result>(nlopt_code)) {
@@ -276,6 +257,151 @@ std::string ResultCodeName(int nlopt_code) {
   }
 }
 
+namespace {
+
+// The NLopt problem of a run: the algorithm, the bounds in z, the callbacks and the stops.
+void SetUp(nlopt::opt& opt, Run& run, std::vector<ConstraintData>& constraint_data) {
+  const size_t n = run.variables.size();
+  const Options& options = run.options;
+  std::vector<double> lb(n, -HUGE_VAL), ub(n, HUGE_VAL);
+  for (size_t i = 0; i < n; ++i) {
+    const Variable& v = run.variables[i];
+    if (v.lower) lb[i] = (*v.lower - v.initial) / v.scale;
+    if (v.upper) ub[i] = (*v.upper - v.initial) / v.scale;
+  }
+  run.lb = lb;
+  run.ub = ub;
+  opt.set_lower_bounds(lb);
+  opt.set_upper_bounds(ub);
+  opt.set_min_objective(ObjectiveThunk, &run);
+  constraint_data.resize(run.constraints.size());
+  for (size_t j = 0; j < run.constraints.size(); ++j) {
+    constraint_data[j] = {&run, j};
+    opt.add_inequality_constraint(ConstraintThunk, &constraint_data[j], options.constraint_tolerance);
+  }
+  opt.set_maxeval(options.max_evaluations);
+  opt.set_xtol_abs(options.xtol_rel_scaled);
+  opt.set_ftol_rel(options.ftol_rel);
+  opt.set_initial_step(options.initial_step_scaled);
+}
+
+// How NLopt's run ended: its code, and a sentence when it ended by an exception.
+struct Stop {
+  nlopt::result code = nlopt::FAILURE;
+  std::string failure_text;
+};
+
+Stop Optimize(nlopt::opt& opt, Run& run, std::vector<double>& z, double& f_nlopt) {
+  Stop stop;
+  try {
+    stop.code = opt.optimize(z, f_nlopt);
+  } catch (const nlopt::roundoff_limited&) {
+    stop = {nlopt::ROUNDOFF_LIMITED, "COBYLA stopped: rounding errors limited progress."};
+  } catch (const nlopt::forced_stop&) {
+    stop = {nlopt::FORCED_STOP, "COBYLA was stopped."};
+    if (run.budget_spent && !run.error) stop = {nlopt::MAXEVAL_REACHED, ""};
+  } catch (const std::bad_alloc&) {
+    stop = {nlopt::OUT_OF_MEMORY, "NLopt ran out of memory."};
+  } catch (const std::invalid_argument& e) {
+    stop = {nlopt::INVALID_ARGS, std::string("NLopt rejected its arguments: ") + e.what()};
+  } catch (const std::runtime_error& e) {
+    stop = {nlopt::FAILURE, std::string("NLopt failed: ") + e.what()};
+  }
+  return stop;
+}
+
+OptimiserStatus StatusOf(nlopt::result code) {
+  switch (code) {
+    case nlopt::SUCCESS:
+    case nlopt::STOPVAL_REACHED:
+    case nlopt::FTOL_REACHED:
+    case nlopt::XTOL_REACHED: return OptimiserStatus::kConverged;
+    case nlopt::MAXEVAL_REACHED: return OptimiserStatus::kMaxEvaluations;
+    case nlopt::MAXTIME_REACHED:
+    case nlopt::ROUNDOFF_LIMITED:
+    case nlopt::FORCED_STOP: return OptimiserStatus::kStopped;
+    default: return OptimiserStatus::kFailed;
+  }
+}
+
+// NLopt returns a vertex of its simplex and that vertex's f, both from a point it evaluated;
+// the vertex's coordinates are updated by sums, so they may differ from the evaluated x by
+// rounding. The evaluated point with exactly that f nearest to the returned x (nearest overall
+// if no f matches); then the answer: NLopt's point, or the best feasible one when it is better.
+void ChoosePoint(const Run& run, const std::vector<double>& z_nlopt, double f_nlopt, Result& r) {
+  const size_t n = run.variables.size();
+  auto distance = [&](const EvaluationRecord& e) {
+    double d = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+      const double dz = (e.x[i] - run.variables[i].initial) / run.variables[i].scale - z_nlopt[i];
+      d += dz * dz;
+    }
+    return d;
+  };
+  const EvaluationRecord* match = nullptr;
+  for (int pass = 0; pass < 2 && match == nullptr; ++pass)
+    for (const EvaluationRecord& e : run.history)
+      if ((pass == 1 || e.value == f_nlopt) && (match == nullptr || distance(e) < distance(*match)))
+        match = &e;
+  if (match != nullptr) {
+    r.nlopt_point = MakePoint(*match);
+  } else {
+    r.nlopt_point.x = run.Unscale(z_nlopt);
+    r.nlopt_point.value = f_nlopt;
+  }
+  if (run.best_feasible) r.best_feasible = MakePoint(run.history[*run.best_feasible]);
+  const bool take_nlopt =
+      r.nlopt_point.feasible && (!r.best_feasible || r.nlopt_point.value <= r.best_feasible->value);
+  const Point& chosen = (take_nlopt || !r.best_feasible) ? r.nlopt_point : *r.best_feasible;
+  r.chosen = (take_nlopt || !r.best_feasible) ? "nlopt" : "best_feasible";
+  r.x = chosen.x;
+  r.value = chosen.value;
+  r.constraints = chosen.constraints;
+  r.feasible = chosen.feasible;
+}
+
+// What stopped and what was chosen, in sentences.
+std::string ResultMessage(const Result& r, const Stop& stop, const Options& options) {
+  std::string m = stop.failure_text.empty() ? StopSentence(stop.code, options) : stop.failure_text;
+  if (!r.nlopt_point.feasible && r.best_feasible)
+    m += " NLopt's final point is not feasible (" +
+         (r.nlopt_point.ok ? "max constraint " + Num(r.nlopt_point.max_constraint, 6) +
+                                 " > tolerance " + Num(options.constraint_tolerance, 6)
+                           : std::string("its evaluation failed")) +
+         "); the best feasible evaluated point is reported instead.";
+  else if (r.chosen == "best_feasible")
+    m += " An earlier evaluated point was better than NLopt's final one and is reported.";
+  if (!r.feasible) m += " No evaluated point satisfied every constraint.";
+  if (r.failed_evaluations > 0)
+    m += " " + std::to_string(r.failed_evaluations) + " of " + std::to_string(r.evaluations) +
+         " evaluations failed (first: " + r.first_failure_status + ") and were penalised.";
+  return m;
+}
+
+void ReportFinished(const Run& run, const Result& r) {
+  Progress p;
+  p.evaluations = r.evaluations;
+  if (r.best_feasible) p.best_feasible_value = r.best_feasible->value;
+  if (!run.history.empty()) {
+    p.last_value = run.history.back().value;
+    p.last_ok = run.history.back().ok;
+  }
+  p.finished = true;
+  run.progress(p);
+}
+
+}  // namespace
+
+const char* ToString(OptimiserStatus status) {
+  switch (status) {
+    case OptimiserStatus::kConverged: return "converged";
+    case OptimiserStatus::kMaxEvaluations: return "max_evaluations";
+    case OptimiserStatus::kStopped: return "stopped";
+    case OptimiserStatus::kFailed: return "failed";
+  }
+  return "?";
+}
+
 Result Minimise(const std::vector<Variable>& variables, const Objective& objective,
                 const std::vector<Constraint>& constraints, const Options& options,
                 const std::function<void(const Progress&)>& progress) {
@@ -289,64 +415,19 @@ Result Minimise(const std::vector<Variable>& variables, const Objective& objecti
   const size_t n = variables.size();
   Run run{variables, objective, constraints, options, progress, {}, {}, 0, {}, {}, {}, {}, {}, false};
   run.history.reserve(static_cast<size_t>(options.max_evaluations));
-
   nlopt::opt opt(options.algorithm == Algorithm::kSlsqp ? nlopt::LD_SLSQP : nlopt::LN_COBYLA,
                  static_cast<unsigned>(n));
-  std::vector<double> lb(n, -HUGE_VAL), ub(n, HUGE_VAL);
-  for (size_t i = 0; i < n; ++i) {
-    const Variable& v = variables[i];
-    if (v.lower) lb[i] = (*v.lower - v.initial) / v.scale;
-    if (v.upper) ub[i] = (*v.upper - v.initial) / v.scale;
-  }
-  run.lb = lb;
-  run.ub = ub;
-  opt.set_lower_bounds(lb);
-  opt.set_upper_bounds(ub);
-  opt.set_min_objective(ObjectiveThunk, &run);
-  std::vector<ConstraintData> constraint_data(constraints.size());
-  for (size_t j = 0; j < constraints.size(); ++j) {
-    constraint_data[j] = {&run, j};
-    opt.add_inequality_constraint(ConstraintThunk, &constraint_data[j],
-                                  options.constraint_tolerance);
-  }
-  opt.set_maxeval(options.max_evaluations);
-  opt.set_xtol_abs(options.xtol_rel_scaled);
-  opt.set_ftol_rel(options.ftol_rel);
-  opt.set_initial_step(options.initial_step_scaled);
-
+  std::vector<ConstraintData> constraint_data;
+  SetUp(opt, run, constraint_data);
   std::vector<double> z(n, 0.0);
   double f_nlopt = HUGE_VAL;
-  nlopt::result code = nlopt::FAILURE;
-  std::string failure_text;
-  try {
-    code = opt.optimize(z, f_nlopt);
-  } catch (const nlopt::roundoff_limited&) {
-    code = nlopt::ROUNDOFF_LIMITED;
-    failure_text = "COBYLA stopped: rounding errors limited progress.";
-  } catch (const nlopt::forced_stop&) {
-    code = nlopt::FORCED_STOP;
-    failure_text = "COBYLA was stopped.";
-    if (run.budget_spent && !run.error) {
-      code = nlopt::MAXEVAL_REACHED;
-      failure_text = "";
-    }
-  } catch (const std::bad_alloc&) {
-    code = nlopt::OUT_OF_MEMORY;
-    failure_text = "NLopt ran out of memory.";
-  } catch (const std::invalid_argument& e) {
-    code = nlopt::INVALID_ARGS;
-    failure_text = std::string("NLopt rejected its arguments: ") + e.what();
-  } catch (const std::runtime_error& e) {
-    code = nlopt::FAILURE;
-    failure_text = std::string("NLopt failed: ") + e.what();
-  }
+  const Stop stop = Optimize(opt, run, z, f_nlopt);
   if (run.error) std::rethrow_exception(run.error);
 
   Result r;
-  r.nlopt_code = static_cast<int>(code);
-  r.status = ResultCodeName(code);
-  r.converged = code == nlopt::SUCCESS || code == nlopt::STOPVAL_REACHED ||
-                code == nlopt::FTOL_REACHED || code == nlopt::XTOL_REACHED;
+  r.nlopt_code = static_cast<int>(stop.code);
+  r.nlopt_status = ResultCodeName(stop.code);
+  r.status = StatusOf(stop.code);
   r.evaluations = static_cast<int>(run.history.size());
   r.failed_evaluations = run.failed;
   r.first_failure_status = run.first_failure_status;
@@ -354,75 +435,16 @@ Result Minimise(const std::vector<Variable>& variables, const Objective& objecti
     r.initial_ok = run.history.front().ok;
     r.initial_value = run.history.front().value;
   }
-
-  // NLopt returns a vertex of its simplex and that vertex's f, both from a point it
-  // evaluated; the vertex's coordinates are updated by sums, so they may differ
-  // from the evaluated x by rounding. Take the evaluated point with exactly that f
-  // nearest to the returned x (nearest overall if no f matches).
-  const std::vector<double> z_nlopt = z;
-  auto distance = [&](const EvaluationRecord& e) {
-    double d = 0.0;
-    for (size_t i = 0; i < n; ++i) {
-      const double dz = (e.x[i] - variables[i].initial) / variables[i].scale - z_nlopt[i];
-      d += dz * dz;
-    }
-    return d;
-  };
-  const EvaluationRecord* match = nullptr;
-  for (int pass = 0; pass < 2 && match == nullptr; ++pass)
-    for (const EvaluationRecord& e : run.history)
-      if ((pass == 1 || e.value == f_nlopt) && (match == nullptr || distance(e) < distance(*match)))
-        match = &e;
-  if (match != nullptr) {
-    r.nlopt_point = MakePoint(*match);
-  } else {
-    r.nlopt_point.x = run.Unscale(z);
-    r.nlopt_point.value = f_nlopt;
-  }
-  if (run.best_feasible) r.best_feasible = MakePoint(run.history[*run.best_feasible]);
-
-  const bool take_nlopt =
-      r.nlopt_point.feasible && (!r.best_feasible || r.nlopt_point.value <= r.best_feasible->value);
-  const Point& chosen = (take_nlopt || !r.best_feasible) ? r.nlopt_point : *r.best_feasible;
-  r.chosen = (take_nlopt || !r.best_feasible) ? "nlopt" : "best_feasible";
-  r.x = chosen.x;
-  r.value = chosen.value;
-  r.constraints = chosen.constraints;
-  r.feasible = chosen.feasible;
-
-  r.message = failure_text.empty() ? StopSentence(code, options) : failure_text;
-  if (!r.nlopt_point.feasible && r.best_feasible)
-    r.message += " NLopt's final point is not feasible (" +
-                 (r.nlopt_point.ok ? "max constraint " + Num(r.nlopt_point.max_constraint, 6) +
-                                         " > tolerance " + Num(options.constraint_tolerance, 6)
-                                   : std::string("its evaluation failed")) +
-                 "); the best feasible evaluated point is reported instead.";
-  else if (r.chosen == "best_feasible")
-    r.message += " An earlier evaluated point was better than NLopt's final one and is reported.";
-  if (!r.feasible) r.message += " No evaluated point satisfied every constraint.";
-  if (r.failed_evaluations > 0)
-    r.message += " " + std::to_string(r.failed_evaluations) + " of " +
-                 std::to_string(r.evaluations) +
-                 " evaluations failed (first: " + r.first_failure_status + ") and were penalised.";
-
-  if (progress) {
-    Progress p;
-    p.evaluations = r.evaluations;
-    if (r.best_feasible) p.best_feasible_value = r.best_feasible->value;
-    if (!run.history.empty()) {
-      p.last_value = run.history.back().value;
-      p.last_ok = run.history.back().ok;
-    }
-    p.finished = true;
-    progress(p);
-  }
+  ChoosePoint(run, z, f_nlopt, r);
+  r.message = ResultMessage(r, stop, options);
+  if (progress) ReportFinished(run, r);
   r.history = std::move(run.history);
   return r;
 }
 
 std::string Result::BriefReport() const {
   std::ostringstream s;
-  s << status << (converged ? " (converged)" : " (not converged)") << ", " << evaluations
+  s << nlopt_status << (ok() ? " (converged)" : " (not converged)") << ", " << evaluations
     << " evaluations, " << failed_evaluations << " failed\n";
   s << "objective " << (initial_ok ? Num(initial_value, 6) : "failed") << " -> " << Num(value, 6)
     << (feasible ? ", feasible" : ", INFEASIBLE") << " (" << chosen << " point)\n";

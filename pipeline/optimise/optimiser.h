@@ -42,7 +42,7 @@
 //   best feasible one, otherwise the best feasible one; when no evaluated point was
 //   feasible it is NLopt's point with feasible = false. Both are kept in the Result.
 //
-// Second algorithm: SQP (issue 11, item 5)
+// Second algorithm: SQP (docs/periscope_depth.md)
 //   Options::algorithm = kSlsqp runs NLopt's SLSQP (NLOPT_LD_SLSQP, Kraft 1988), sequential
 //   quadratic programming as MATLAB's CONSTR that the thesis used, with forward-difference
 //   gradients in z: each gradient costs n more evaluations of the objective at
@@ -58,11 +58,14 @@
 //   bit-identical Results, and several Minimise calls may run in parallel threads
 //   provided the objective and constraints they are given are themselves safe to
 //   call concurrently (each call of Minimise calls its own functions serially).
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "pipeline/common/schema.h"
 
 namespace smc::opt {
 
@@ -87,6 +90,33 @@ struct Options {
   double failure_penalty = 1e6;       // f assigned to a failed evaluation, finite
   // "" when valid, otherwise one sentence naming the field, its value and the rule.
   std::string Validate() const;
+
+  // The one field list (pipeline/common/schema.h): rules, YAML keys, cache key, JSON.
+  static constexpr const char* kSchemaName = "Options";
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using schema::Check;
+    auto finite_at_least = [](double v, double lo) { return v >= lo && std::isfinite(v); };
+    a->Choice("algorithm", &algorithm, {{Algorithm::kCobyla, "cobyla"}, {Algorithm::kSlsqp, "sqp"}});
+    a->Visit("fd_step_scaled", &fd_step_scaled,
+             Check([&] { return fd_step_scaled > 0.0 && std::isfinite(fd_step_scaled); },
+                   "a positive step in scaled variables"));
+    a->Visit("max_evaluations", &max_evaluations,
+             Check([&] { return max_evaluations >= 1; }, "an evaluation budget of at least 1"));
+    a->Visit("xtol_rel_scaled", &xtol_rel_scaled,
+             Check([&] { return finite_at_least(xtol_rel_scaled, 0.0); },
+                   "a finite final trust radius >= 0 in scaled variables"));
+    a->Visit("ftol_rel", &ftol_rel,
+             Check([&] { return finite_at_least(ftol_rel, 0.0); }, "a finite relative tolerance >= 0 (0: none)"));
+    a->Visit("initial_step_scaled", &initial_step_scaled,
+             Check([&] { return initial_step_scaled > 0.0 && std::isfinite(initial_step_scaled); },
+                   "a positive initial trust radius in scaled variables"));
+    a->Visit("constraint_tolerance", &constraint_tolerance,
+             Check([&] { return finite_at_least(constraint_tolerance, 0.0); },
+                   "a finite tolerance >= 0 on the constraints"));
+    a->Visit("failure_penalty", &failure_penalty,
+             Check([&] { return std::isfinite(failure_penalty); }, "a finite penalty"));
+  }
 };
 
 // What one evaluation of the objective returns.
@@ -130,11 +160,21 @@ struct Point {
   bool feasible = false;
 };
 
+// How a search ended (the status shape of docs/conventions.md: a code, a message, ok()).
+enum class OptimiserStatus {
+  kConverged,       // NLopt's SUCCESS, STOPVAL, FTOL or XTOL reached
+  kMaxEvaluations,  // the evaluation budget was spent first (MAXEVAL_REACHED)
+  kStopped,         // stopped otherwise (ROUNDOFF_LIMITED, FORCED_STOP, MAXTIME_REACHED)
+  kFailed,          // NLopt failed (FAILURE, INVALID_ARGS, OUT_OF_MEMORY)
+};
+const char* ToString(OptimiserStatus status);  // converged | max_evaluations | stopped | failed
+
 struct Result {
-  int nlopt_code = 0;      // nlopt::result value
-  std::string status;      // its name, e.g. "NLOPT_XTOL_REACHED"
-  bool converged = false;  // SUCCESS, STOPVAL, FTOL or XTOL reached
-  std::string message;     // one or more sentences: what stopped, what was chosen
+  OptimiserStatus status = OptimiserStatus::kFailed;
+  std::string message;       // one or more sentences: what stopped, what was chosen
+  bool ok() const { return status == OptimiserStatus::kConverged; }
+  int nlopt_code = 0;        // nlopt::result value
+  std::string nlopt_status;  // its name, e.g. "NLOPT_XTOL_REACHED" (ResultCodeName)
 
   // The answer: see "Best feasible point" above.
   std::vector<double> x;

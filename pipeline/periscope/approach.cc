@@ -8,13 +8,7 @@
 
 namespace smc::periscope {
 
-std::string ApproachSpec::Validate() const {
-  if (!(step_time_s >= 0.0 && mean_from_s > step_time_s && t_end_s > mean_from_s))
-    return "approach: need 0 <= step_time_s < mean_from_s < t_end_s.";
-  if (!(sample_dt_s > 0.0 && rtol > 0.0 && rtol < 1.0 && atol > 0.0 && max_step_s >= 0.0))
-    return "approach: need sample_dt_s > 0, 0 < rtol < 1, atol > 0, max_step_s >= 0.";
-  return "";
-}
+std::string ApproachSpec::Validate() const { return schema::Validate(*this); }
 
 BuiltScheme BuildApproach(const SuboffModel& model, const SeaCase& sea, const Design& design,
                           const ApproachSpec& spec) {
@@ -31,7 +25,7 @@ BuiltScheme BuildApproach(const SuboffModel& model, const SeaCase& sea, const De
   pr.max_step_s = spec.max_step_s;
   pr.max_steps = 1'000'000;
   BuiltScheme b = BuildScheme(model, sea, d, pr);
-  if (b.ok)
+  if (b.ok())
     b.problem.depth_commands = {{0.0, spec.start_depth_ft}, {spec.step_time_s, spec.target_depth_ft}};
   return b;
 }
@@ -92,7 +86,7 @@ ApproachResult RunApproach(const SuboffModel& model, const SeaCase& sea, const D
     return res;
   }
   const BuiltScheme b = BuildApproach(model, sea, design, spec);
-  if (!b.ok) {
+  if (!b.ok()) {
     res.message = std::string(ToString(b.status)) + ": " + b.message;
     return res;
   }

@@ -8,6 +8,7 @@
 //     (overshoot_ft <= wave_band_ft);
 //   - the largest trim angle during the approach (printed: about 10 deg);
 //   - the mean depth at periscope depth over [mean_from_s, t_end_s] (printed: 50.75 ft).
+#include <cmath>
 #include <string>
 
 #include <cstdint>
@@ -28,8 +29,33 @@ struct ApproachSpec {
   double sample_dt_s = 0.25;
   double rtol = 1e-6, atol = 1e-8, max_step_s = 0.5;
 
-  // "" when valid, otherwise a sentence naming the fields and the rule they break.
+  // "" when valid, otherwise a sentence naming the field, its value and the rule it breaks.
   std::string Validate() const;
+
+  // The one field list (pipeline/common/schema.h): rules, YAML keys, cache key, JSON.
+  static constexpr const char* kSchemaName = "ApproachSpec";
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using schema::Check;
+    auto finite = [](double v) { return std::isfinite(v); };
+    a->Visit("start_depth_ft", &start_depth_ft,
+             Check([&] { return finite(start_depth_ft); }, "a finite depth in ft"));
+    a->Visit("target_depth_ft", &target_depth_ft,
+             Check([&] { return finite(target_depth_ft); }, "a finite depth in ft"));
+    a->Visit("step_time_s", &step_time_s,
+             Check([&] { return step_time_s >= 0.0; }, "a non-negative step time in s"));
+    a->Visit("t_end_s", &t_end_s,
+             Check([&] { return t_end_s > mean_from_s && finite(t_end_s); }, "a finite run end in s after mean_from_s"));
+    a->Visit("mean_from_s", &mean_from_s,
+             Check([&] { return mean_from_s > step_time_s; }, "a window start in s after step_time_s"));
+    a->Visit("trim", &trim, schema::kInline);
+    a->Visit("sample_dt_s", &sample_dt_s,
+             Check([&] { return sample_dt_s > 0.0 && sample_dt_s < t_end_s; }, "a positive spacing in s, shorter than the run"));
+    a->Visit("rtol", &rtol, Check([&] { return rtol > 0.0 && rtol < 1.0; }, "a relative tolerance with 0 < rtol < 1"));
+    a->Visit("atol", &atol, Check([&] { return atol > 0.0 && finite(atol); }, "a positive absolute tolerance"));
+    a->Visit("max_step_s", &max_step_s,
+             Check([&] { return max_step_s >= 0.0 && finite(max_step_s); }, "a non-negative step bound in s (0: none)"));
+  }
 };
 
 struct ApproachResult {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "pipeline/optimise/optimiser.h"
+#include "pipeline/periscope/optimise_design.h"
 #include "pipeline/common/number_text.h"
 
 namespace smc::periscope {
@@ -114,47 +115,59 @@ void ForCoarseGrid(const CalibrationOptions& o, Visit&& visit) {
 
 }  // namespace
 
-std::string CalibrationOptions::Validate() const {
-  auto bad = [](const std::string& field, double v, const std::string& rule) {
-    return "CalibrationOptions." + field + " = " + Num(v, 6) + ": " + rule + ".";
-  };
-  if (!(mean_tolerance_ft > 0)) return bad("mean_tolerance_ft", mean_tolerance_ft, "must be > 0");
-  if (!(rms_tolerance_ft > 0)) return bad("rms_tolerance_ft", rms_tolerance_ft, "must be > 0");
-  if (!(a_min > 0)) return bad("a_min", a_min, "must be > 0");
-  if (!(a_max > a_min) || !std::isfinite(a_max)) return bad("a_max", a_max, "must be finite and > a_min");
-  if (a_points < 2) return bad("a_points", a_points, "must be >= 2");
-  if (!(b_max > 0) || !std::isfinite(b_max)) return bad("b_max", b_max, "must be finite and > 0");
-  if (b_points < 2) return bad("b_points", b_points, "must be >= 2");
-  if (refine_starts < 0) return bad("refine_starts", refine_starts, "must be >= 0");
-  if (max_iterations < 1) return bad("max_iterations", max_iterations, "must be >= 1");
-  if (!(start.first_order >= a_min && start.first_order <= a_max))
-    return bad("start.first_order", start.first_order, "must lie in [a_min, a_max]");
-  if (!(start.suction >= 0 && start.suction <= b_max))
-    return bad("start.suction", start.suction, "must lie in [0, b_max]");
-  return "";
+std::string CalibrationOptions::Validate() const { return schema::Validate(*this); }
+
+namespace {
+
+// COBYLA's settings for one local refinement (step 2 of the header): at most max_iterations
+// evaluations, a unit first step in the scaled variables.
+opt::Options RefinementOptions(const CalibrationOptions& o) {
+  opt::Options mo;
+  mo.max_evaluations = o.max_iterations;
+  mo.initial_step_scaled = 1.0;
+  mo.xtol_rel_scaled = 1e-3;
+  mo.ftol_rel = 0.0;
+  mo.failure_penalty = 1e12;
+  return mo;
 }
 
-CalibrationResult CalibrateWith(const CalibrationEvaluator& evaluate,
-                                const CalibrationTarget& target,
-                                const CalibrationOptions& options) {
-  if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);
-  const double cpu0 = ThreadCpuSeconds();
-  const CalibrationOptions& o = options;
-  CalibrationResult res;
-  res.target = target;
-  res.options = options;
+// The refinement's variables from `start`: log a on [log a_min, log a_max] and b on [0, b_max],
+// each scaled by half a grid step.
+std::vector<opt::Variable> RefinementVariables(const WaveScales& start, const CalibrationOptions& o) {
+  const double log_a_min = std::log(o.a_min), log_a_max = std::log(o.a_max);
+  const double log_a_step = (log_a_max - log_a_min) / (o.a_points - 1);  // the grid's step
+  const double b_scale = o.b_max / (o.b_points - 1) / 2.0;
+  return {{"log_first_order_scale", std::log(start.first_order), log_a_step / 2.0, log_a_min, log_a_max},
+          {"suction_scale", start.suction, b_scale, 0.0, o.b_max}};
+}
 
-  auto met = [&](const CalibrationIterate& p) {
-    return p.status == "ok" &&
-           std::abs(p.mean_depth_ft - target.mean_depth_ft) <= o.mean_tolerance_ft &&
+// Indices of `path` by mismatch, lowest first (ties: the lower index).
+template <class Point>
+std::vector<std::size_t> ByMismatch(const std::vector<Point>& path) {
+  std::vector<std::size_t> order(path.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t x, std::size_t y) { return path[x].mismatch < path[y].mismatch; });
+  return order;
+}
+
+// The search of one case (CalibrateWith): every evaluated point goes into res.path.
+struct CaseSearch {
+  const CalibrationEvaluator& evaluate;
+  const CalibrationTarget& target;
+  const CalibrationOptions& o;
+  CalibrationResult& res;
+
+  bool Met(const CalibrationIterate& p) const {
+    return p.status == "ok" && std::abs(p.mean_depth_ft - target.mean_depth_ft) <= o.mean_tolerance_ft &&
            std::abs(p.rms_about_mean_ft - target.rms_about_mean_ft) <= o.rms_tolerance_ft;
-  };
-  auto eval = [&](double a, double b, const std::string& phase) -> const CalibrationIterate& {
+  }
+
+  const CalibrationIterate& Eval(double a, double b, const std::string& phase) {
     CalibrationIterate p = evaluate(WaveScales{a, b});
     p.scales = WaveScales{a, b};
     p.phase = phase;
-    const bool ok = p.status == "ok" && std::isfinite(p.mean_depth_ft) &&
-                    std::isfinite(p.rms_about_mean_ft);
+    const bool ok = p.status == "ok" && std::isfinite(p.mean_depth_ft) && std::isfinite(p.rms_about_mean_ft);
     if (!ok) {
       if (p.status == "ok") p.status = "non-finite mean or RMS";
       p.mean_depth_ft = p.rms_about_mean_ft = NAN;
@@ -168,52 +181,27 @@ CalibrationResult CalibrateWith(const CalibrationEvaluator& evaluate,
     ++res.evaluations;
     res.path.push_back(std::move(p));
     return res.path.back();
-  };
+  }
 
-  // 1. Coarse grid and the start point.
-  const double log_a_min = std::log(o.a_min), log_a_max = std::log(o.a_max);
-  const double log_a_step = (log_a_max - log_a_min) / (o.a_points - 1);  // the grid's step, also the search's
-  ForCoarseGrid(o, [&](double a, double b) { eval(a, b, "grid"); });
-  eval(o.start.first_order, o.start.suction, "start");
-
-  auto best_index = [&]() {
+  std::size_t BestIndex() const {
     std::size_t k = 0;
     for (std::size_t i = 1; i < res.path.size(); ++i)
       if (res.path[i].mismatch < res.path[k].mismatch) k = i;
     return k;
-  };
+  }
 
-  // 2. Refine from the best grid points (distinct cells, lowest J first, ties by index).
-  std::vector<std::size_t> order(res.path.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-    return res.path[x].mismatch < res.path[y].mismatch;
-  });
-  const double b_scale = o.b_max / (o.b_points - 1) / 2.0;
-  for (int k = 0; k < o.refine_starts && k < static_cast<int>(order.size()); ++k) {
-    const CalibrationIterate s = res.path[order[k]];
-    if (!std::isfinite(s.mismatch) || met(res.path[best_index()])) break;
-    ++res.iterations;
-    const std::string phase = "refine " + std::to_string(k + 1);
-    std::vector<opt::Variable> vars = {
-        {"log_first_order_scale", std::log(s.scales.first_order), log_a_step / 2.0, log_a_min,
-         log_a_max},
-        {"suction_scale", s.scales.suction, b_scale, 0.0, o.b_max}};
-    opt::Options mo;
-    mo.max_evaluations = o.max_iterations;
-    mo.initial_step_scaled = 1.0;
-    mo.xtol_rel_scaled = 1e-3;
-    mo.ftol_rel = 0.0;
-    mo.failure_penalty = 1e12;
+  // One COBYLA refinement from `start` (phase "refine <k>"), ended early at the first point
+  // inside the tolerance box. The box is four constraints, linear in the normalised errors:
+  // COBYLA's linear models of them give Newton-like steps towards the box, J ranks the points.
+  // Minimise computes the constraints right after the objective at the same x (optimiser.h),
+  // so they read the point just recorded.
+  void Refine(const WaveScales& start, int k) {
+    const std::string phase = "refine " + std::to_string(k);
     auto objective = [&](const std::vector<double>& x) {
-      const CalibrationIterate& p = eval(std::exp(x[0]), x[1], phase);
-      if (met(p)) throw TargetsMet{};
+      const CalibrationIterate& p = Eval(std::exp(x[0]), x[1], phase);
+      if (Met(p)) throw TargetsMet{};
       return opt::Evaluation{std::isfinite(p.mismatch), p.mismatch, p.status};
     };
-    // The tolerance box as four constraints, linear in the normalised errors: COBYLA's linear
-    // models of them give Newton-like steps towards the box, J ranks the points.
-    // Minimise computes the constraints right after the objective at the same x (optimiser.h),
-    // so they read the point just recorded.
     auto err = [&](int which) {
       const CalibrationIterate& p = res.path.back();
       return which == 0 ? (p.mean_depth_ft - target.mean_depth_ft) / o.mean_tolerance_ft
@@ -224,38 +212,66 @@ CalibrationResult CalibrateWith(const CalibrationEvaluator& evaluate,
       for (double sign : {1.0, -1.0})
         box.push_back([&err, w, sign](const std::vector<double>&) { return sign * err(w) - 1.0; });
     try {
-      opt::Minimise(vars, objective, box, mo);
+      opt::Minimise(RefinementVariables(start, o), objective, box, RefinementOptions(o));
     } catch (const TargetsMet&) {
     }
   }
 
-  // 3. The best evaluated point.
-  const CalibrationIterate& best = res.path[best_index()];
-  res.scales = best.scales;
-  res.achieved_mean_depth_ft = best.mean_depth_ft;
-  res.achieved_rms_about_mean_ft = best.rms_about_mean_ft;
-  res.mismatch = best.mismatch;
-  res.status = met(best)                      ? CalibrationStatus::kTargetsMet
-               : std::isfinite(best.mismatch) ? CalibrationStatus::kTargetsNotMet
-                                              : CalibrationStatus::kEverySimulationFailed;
-  std::ostringstream m;
-  if (res.status == CalibrationStatus::kEverySimulationFailed) {
-    m << "Not converged: every one of the " << res.evaluations
-      << " simulations failed (first: " << res.path.front().status << ").";
-  } else if (res.ok()) {
-    m << "Converged: a = " << Num(best.scales.first_order, 6) << ", b = "
-      << Num(best.scales.suction, 6) << " give mean depth " << Num(best.mean_depth_ft, 6)
-      << " ft (target " << Num(target.mean_depth_ft, 6) << ") and RMS "
-      << Num(best.rms_about_mean_ft, 5) << " ft (target " << Num(target.rms_about_mean_ft, 5)
-      << ").";
-  } else {
-    m << WhyNotMet(res.path, best, target, o);
+  // Step 3: the best evaluated point, its status and the message.
+  void Conclude() {
+    const CalibrationIterate& best = res.path[BestIndex()];
+    res.scales = best.scales;
+    res.achieved_mean_depth_ft = best.mean_depth_ft;
+    res.achieved_rms_about_mean_ft = best.rms_about_mean_ft;
+    res.mismatch = best.mismatch;
+    res.status = Met(best)                      ? CalibrationStatus::kTargetsMet
+                 : std::isfinite(best.mismatch) ? CalibrationStatus::kTargetsNotMet
+                                                : CalibrationStatus::kEverySimulationFailed;
+    std::ostringstream m;
+    if (res.status == CalibrationStatus::kEverySimulationFailed) {
+      m << "Not converged: every one of the " << res.evaluations
+        << " simulations failed (first: " << res.path.front().status << ").";
+    } else if (res.ok()) {
+      m << "Converged: a = " << Num(best.scales.first_order, 6) << ", b = "
+        << Num(best.scales.suction, 6) << " give mean depth " << Num(best.mean_depth_ft, 6)
+        << " ft (target " << Num(target.mean_depth_ft, 6) << ") and RMS "
+        << Num(best.rms_about_mean_ft, 5) << " ft (target " << Num(target.rms_about_mean_ft, 5)
+        << ").";
+    } else {
+      m << WhyNotMet(res.path, best, target, o);
+    }
+    m << " Grid " << o.a_points << " x " << o.b_points << " (a log-spaced in [" << Num(o.a_min, 4)
+      << ", " << Num(o.a_max, 4) << "], b in [0, " << Num(o.b_max, 4) << "]), " << res.iterations
+      << " COBYLA refinements; " << res.evaluations << " simulations (" << res.failed_evaluations
+      << " failed).";
+    res.message = m.str();
   }
-  m << " Grid " << o.a_points << " x " << o.b_points << " (a log-spaced in [" << Num(o.a_min, 4)
-    << ", " << Num(o.a_max, 4) << "], b in [0, " << Num(o.b_max, 4) << "]), " << res.iterations
-    << " COBYLA refinements; " << res.evaluations << " simulations (" << res.failed_evaluations
-    << " failed).";
-  res.message = m.str();
+};
+
+}  // namespace
+
+CalibrationResult CalibrateWith(const CalibrationEvaluator& evaluate,
+                                const CalibrationTarget& target,
+                                const CalibrationOptions& options) {
+  if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);
+  const double cpu0 = ThreadCpuSeconds();
+  CalibrationResult res;
+  res.target = target;
+  res.options = options;
+  CaseSearch search{evaluate, target, options, res};
+  // 1. Coarse grid and the start point.
+  ForCoarseGrid(options, [&](double a, double b) { search.Eval(a, b, "grid"); });
+  search.Eval(options.start.first_order, options.start.suction, "start");
+  // 2. Refine from the best grid points (distinct cells, lowest J first, ties by index).
+  const std::vector<std::size_t> order = ByMismatch(res.path);
+  for (int k = 0; k < options.refine_starts && k < static_cast<int>(order.size()); ++k) {
+    const CalibrationIterate s = res.path[order[k]];
+    if (!std::isfinite(s.mismatch) || search.Met(res.path[search.BestIndex()])) break;
+    ++res.iterations;
+    search.Refine(s.scales, k + 1);
+  }
+  // 3. The best evaluated point.
+  search.Conclude();
   res.cpu_s = ThreadCpuSeconds() - cpu0;
   return res;
 }
@@ -299,29 +315,10 @@ std::string ModelKey(const SuboffModel& m) {
 std::string CalibrationKey(const SuboffModel& model, const SeaCase& sea, const Design& d,
                            const Protocol& p, const CalibrationTarget& t,
                            const CalibrationOptions& o) {
-  std::ostringstream k;
-  k.precision(17);
-  const auto& r = sea.spec.realisation;
-  k << "model " << ModelKey(model) << "; case " << sea.spec.name << " "
-    << sea.spec.sea_state << " " << sea.spec.heading_deg << " N " << r.components << " seed "
-    << r.seed << " band " << r.band_low_over_peak << " " << r.band_high_over_peak << " "
-    << r.jitter_fraction << " second_order "
-    << (sea.spec.slowly_varying_suction ? "slowly_varying" : "mean") << " field " << (sea.field ? "yes" : "none") << "; design "
-    << ToString(d.scheme) << " S";
-  for (Eigen::Index i = 0; i < d.S_lower.size(); ++i) k << " " << d.S_lower(i);
-  k << " eta " << d.eta(0) << " " << d.eta(1) << " phi " << d.phi(0) << " " << d.phi(1) << " Q";
-  for (double q : d.log10_Q) k << " " << q;
-  k << " R " << d.R_diag(0) << " " << d.R_diag(1) << " HF " << d.trim.heavy_klb << " "
-    << d.trim.shift_aft_klb << " wco " << d.w_co_rad_s << "; protocol " << p.z_cmd_ft << " "
-    << (p.start == StartCondition::kTrimmed ? "trimmed" : "rest") << " " << p.settle_s << " "
-    << p.t_end_s << " " << p.sample_dt_s << " " << p.rtol << " " << p.atol << " "
-    << p.max_step_s << " " << p.max_steps << " " << p.envelope_pitch_deg << " "
-    << p.envelope_min_depth_ft << "; target " << t.mean_depth_ft << " " << t.rms_about_mean_ft
-    << "; options " << o.start.first_order << " " << o.start.suction << " "
-    << o.mean_tolerance_ft << " " << o.rms_tolerance_ft << " " << o.a_min << " " << o.a_max
-    << " " << o.a_points << " " << o.b_max << " " << o.b_points << " " << o.refine_starts << " "
-    << o.max_iterations;
-  return k.str();
+  SeaCase unscaled = sea;  // the scales are the unknowns: sea.spec.scales is not an input
+  unscaled.spec.scales = WaveScales{};
+  return "model " + ModelKey(model) + "; case " + CaseKey(unscaled) + "; design " + DesignKey(d) +
+         "; protocol " + schema::Key(p) + "; target " + schema::Key(t) + "; options " + schema::Key(o);
 }
 
 const char* ToString(CalibrationStatus status) {
@@ -375,16 +372,17 @@ struct SharedPoint {
 
 }  // namespace
 
-SharedCalibrationResult CalibrateSharedWith(const std::vector<CalibrationEvaluator>& evaluators,
-                                            const std::vector<CalibrationTarget>& targets,
-                                            const std::vector<std::string>& names,
-                                            const CalibrationOptions& o) {
-  if (const std::string why = o.Validate(); !why.empty()) throw std::invalid_argument(why);
-  if (evaluators.empty() || evaluators.size() != targets.size() || names.size() != targets.size())
-    throw std::invalid_argument("CalibrateSharedWith: one evaluator, target and name per case.");
-  SharedCalibrationResult res;
+namespace {
+
+// The search of one pair for every case (CalibrateSharedWith): every point into `path`.
+struct SharedSearch {
+  const std::vector<CalibrationEvaluator>& evaluators;
+  const std::vector<CalibrationTarget>& targets;
+  const CalibrationOptions& o;
+  SharedCalibrationResult& res;
   std::vector<SharedPoint> path;
-  auto eval = [&](double a, double b) -> const SharedPoint& {
+
+  const SharedPoint& Eval(double a, double b) {
     SharedPoint p;
     p.scales = WaveScales{a, b};
     bool failed = false;
@@ -401,41 +399,23 @@ SharedCalibrationResult CalibrateSharedWith(const std::vector<CalibrationEvaluat
     ++res.evaluations;
     path.push_back(std::move(p));
     return path.back();
-  };
-  const double log_a_min = std::log(o.a_min), log_a_max = std::log(o.a_max);
-  const double log_a_step = (log_a_max - log_a_min) / (o.a_points - 1);  // the grid's step, also the search's
-  ForCoarseGrid(o, [&](double a, double b) { eval(a, b); });
-  eval(o.start.first_order, o.start.suction);
-  std::vector<std::size_t> order(path.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t x, std::size_t y) { return path[x].mismatch < path[y].mismatch; });
-  const double b_scale = o.b_max / (o.b_points - 1) / 2.0;
-  std::vector<WaveScales> starts;
-  for (int k = 0; k < o.refine_starts && k < static_cast<int>(order.size()); ++k)
-    if (std::isfinite(path[order[k]].mismatch)) starts.push_back(path[order[k]].scales);
-  for (const WaveScales& st : starts) {
-    std::vector<opt::Variable> vars = {
-        {"log_first_order_scale", std::log(st.first_order), log_a_step / 2.0, log_a_min, log_a_max},
-        {"suction_scale", st.suction, b_scale, 0.0, o.b_max}};
-    opt::Options mo;
-    mo.max_evaluations = o.max_iterations;
-    mo.initial_step_scaled = 1.0;
-    mo.xtol_rel_scaled = 1e-3;
-    mo.ftol_rel = 0.0;
-    mo.failure_penalty = 1e12;
-    auto all_met = [&](const SharedPoint& p) {
-      for (std::size_t c = 0; c < targets.size(); ++c)
-        if (!CaseMet(p.cases[c], targets[c], o)) return false;
-      return true;
-    };
+  }
+
+  bool AllMet(const SharedPoint& p) const {
+    for (std::size_t c = 0; c < targets.size(); ++c)
+      if (!CaseMet(p.cases[c], targets[c], o)) return false;
+    return true;
+  }
+
+  // One COBYLA refinement from `start` with every case's tolerance box as constraints (as
+  // CalibrateWith does for one): Newton-like steps where the cases agree; where they cannot all
+  // be met the lowest J_shared seen is kept anyway. True when it ended inside every box.
+  bool Refine(const WaveScales& start) {
     auto objective = [&](const std::vector<double>& x) {
-      const SharedPoint& p = eval(std::exp(x[0]), x[1]);
-      if (all_met(p)) throw TargetsMet{};
+      const SharedPoint& p = Eval(std::exp(x[0]), x[1]);
+      if (AllMet(p)) throw TargetsMet{};
       return opt::Evaluation{std::isfinite(p.mismatch), p.mismatch, ""};
     };
-    // Every case's tolerance box as constraints (as CalibrateWith does for one): Newton-like steps
-    // where the cases agree; where they cannot all be met the lowest J_shared seen is kept anyway.
     auto err = [&](std::size_t c, int which) {
       const CalibrationIterate& p = path.back().cases[c];
       return which == 0 ? (p.mean_depth_ft - targets[c].mean_depth_ft) / o.mean_tolerance_ft
@@ -447,43 +427,71 @@ SharedCalibrationResult CalibrateSharedWith(const std::vector<CalibrationEvaluat
         for (double sign : {1.0, -1.0})
           box.push_back([&err, c, w, sign](const std::vector<double>&) { return sign * err(c, w) - 1.0; });
     try {
-      opt::Minimise(vars, objective, box, mo);
+      opt::Minimise(RefinementVariables(start, o), objective, box, RefinementOptions(o));
     } catch (const TargetsMet&) {
-      break;
+      return true;
     }
+    return false;
   }
+};
+
+// What the shared pair `bp` gives case c (a CalibrationResult of that case, path empty).
+CalibrationResult SharedCase(const SharedPoint& bp, std::size_t c, const std::string& name,
+                             const CalibrationTarget& target, const CalibrationOptions& o,
+                             int evaluations, const std::string& shared_sentence) {
+  const CalibrationIterate& it = bp.cases[c];
+  CalibrationResult cr;
+  cr.case_name = name;
+  cr.target = target;
+  cr.options = o;
+  cr.scales = bp.scales;
+  cr.achieved_mean_depth_ft = it.mean_depth_ft;
+  cr.achieved_rms_about_mean_ft = it.rms_about_mean_ft;
+  cr.mismatch = it.mismatch;
+  cr.status = CaseStatus(it, target, o);
+  cr.evaluations = evaluations;
+  std::ostringstream cm;
+  cm << shared_sentence << " Here it gives mean depth " << Num(it.mean_depth_ft, 5) << " ft (target "
+     << Num(target.mean_depth_ft, 5) << ") and RMS " << Num(it.rms_about_mean_ft, 4) << " ft (target "
+     << Num(target.rms_about_mean_ft, 4) << "): " << (cr.ok() ? "both targets met." : "not both within tolerance.");
+  cr.message = cm.str();
+  return cr;
+}
+
+}  // namespace
+
+SharedCalibrationResult CalibrateSharedWith(const std::vector<CalibrationEvaluator>& evaluators,
+                                            const std::vector<CalibrationTarget>& targets,
+                                            const std::vector<std::string>& names,
+                                            const CalibrationOptions& o) {
+  if (const std::string why = o.Validate(); !why.empty()) throw std::invalid_argument(why);
+  if (evaluators.empty() || evaluators.size() != targets.size() || names.size() != targets.size())
+    throw std::invalid_argument("CalibrateSharedWith: one evaluator, target and name per case.");
+  SharedCalibrationResult res;
+  SharedSearch search{evaluators, targets, o, res, {}};
+  ForCoarseGrid(o, [&](double a, double b) { search.Eval(a, b); });
+  search.Eval(o.start.first_order, o.start.suction);
+  const std::vector<std::size_t> order = ByMismatch(search.path);
+  std::vector<WaveScales> starts;
+  for (int k = 0; k < o.refine_starts && k < static_cast<int>(order.size()); ++k)
+    if (std::isfinite(search.path[order[k]].mismatch)) starts.push_back(search.path[order[k]].scales);
+  for (const WaveScales& st : starts)
+    if (search.Refine(st)) break;
   std::size_t best = 0;
-  for (std::size_t i = 1; i < path.size(); ++i)
-    if (path[i].mismatch < path[best].mismatch) best = i;
-  const SharedPoint& bp = path[best];
+  for (std::size_t i = 1; i < search.path.size(); ++i)
+    if (search.path[i].mismatch < search.path[best].mismatch) best = i;
+  const SharedPoint& bp = search.path[best];
   res.scales = bp.scales;
   res.mismatch = bp.mismatch;
-  bool every_case_met = std::isfinite(bp.mismatch);
   std::ostringstream m;
   m << "Shared calibration: one pair a = " << Num(bp.scales.first_order, 5) << ", b = "
     << Num(bp.scales.suction, 5) << " for the " << names.size() << " cases (lowest sum of the "
     << "cases' normalised mismatches over " << res.evaluations << " points, each a simulation of "
     << "every case).";
+  bool every_case_met = std::isfinite(bp.mismatch);
   for (std::size_t c = 0; c < names.size(); ++c) {
-    const CalibrationIterate& it = bp.cases[c];
-    CalibrationResult cr;
-    cr.case_name = names[c];
-    cr.target = targets[c];
-    cr.options = o;
-    cr.scales = bp.scales;
-    cr.achieved_mean_depth_ft = it.mean_depth_ft;
-    cr.achieved_rms_about_mean_ft = it.rms_about_mean_ft;
-    cr.mismatch = it.mismatch;
-    cr.status = CaseStatus(it, targets[c], o);
-    every_case_met = every_case_met && cr.ok();
-    cr.evaluations = res.evaluations;
-    std::ostringstream cm;
-    cm << m.str() << " Here it gives mean depth " << Num(it.mean_depth_ft, 5) << " ft (target "
-       << Num(targets[c].mean_depth_ft, 5) << ") and RMS " << Num(it.rms_about_mean_ft, 4)
-       << " ft (target " << Num(targets[c].rms_about_mean_ft, 4) << "): "
-       << (cr.ok() ? "both targets met." : "not both within tolerance.");
-    cr.message = cm.str();
-    res.cases.push_back(std::move(cr));
+    res.cases.push_back(SharedCase(bp, c, names[c], targets[c], o, res.evaluations, m.str()));
+    every_case_met = every_case_met && res.cases.back().ok();
   }
   res.status = every_case_met                ? CalibrationStatus::kTargetsMet
                : std::isfinite(bp.mismatch) ? CalibrationStatus::kTargetsNotMet

@@ -50,6 +50,17 @@ namespace smc::periscope {
 struct CalibrationTarget {
   double mean_depth_ft = 0.0;      // printed mean depth of the initial design
   double rms_about_mean_ft = 0.0;  // printed RMS error (about the mean, Table 15)
+
+  // The one field list (pipeline/common/schema.h): rules, YAML keys, cache key, JSON.
+  static constexpr const char* kSchemaName = "CalibrationTarget";
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using schema::Check;
+    a->Visit("mean_depth_ft", &mean_depth_ft,
+             Check([&] { return mean_depth_ft > 0.0 && std::isfinite(mean_depth_ft); }, "a positive mean depth in ft"));
+    a->Visit("rms_about_mean_ft", &rms_about_mean_ft,
+             Check([&] { return rms_about_mean_ft > 0.0 && std::isfinite(rms_about_mean_ft); }, "a positive RMS in ft"));
+  }
 };
 
 struct CalibrationOptions {
@@ -67,6 +78,34 @@ struct CalibrationOptions {
 
   // "" when valid, otherwise a sentence naming the field, its value and the rule.
   std::string Validate() const;
+
+  // The one field list (pipeline/common/schema.h): rules, YAML keys, cache key, JSON. In a
+  // scenario the grid and the number of refinements are the map `search`; `start` is set by
+  // the scenario's parser (not a key).
+  static constexpr const char* kSchemaName = "CalibrationOptions";
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using schema::Check;
+    auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
+    a->Visit("mean_tolerance_ft", &mean_tolerance_ft,
+             Check([&] { return positive(mean_tolerance_ft); }, "a positive tolerance in ft"));
+    a->Visit("rms_tolerance_ft", &rms_tolerance_ft,
+             Check([&] { return positive(rms_tolerance_ft); }, "a positive tolerance in ft"));
+    a->Group("search", [&](auto* g) {
+      g->Visit("a_min", &a_min, Check([&] { return positive(a_min); }, "a positive first-order scale"));
+      g->Visit("a_max", &a_max,
+               Check([&] { return a_max > a_min && std::isfinite(a_max); }, "a finite first-order scale > a_min"));
+      g->Visit("a_points", &a_points, Check([&] { return a_points >= 2; }, "an integer >= 2"));
+      g->Visit("b_max", &b_max, Check([&] { return positive(b_max); }, "a positive suction scale"));
+      g->Visit("b_points", &b_points, Check([&] { return b_points >= 2; }, "an integer >= 2"));
+      g->Visit("refine_starts", &refine_starts, Check([&] { return refine_starts >= 0; }, "an integer >= 0"));
+    });
+    a->Visit("max_iterations", &max_iterations, Check([&] { return max_iterations >= 1; }, "an integer >= 1"));
+    a->Visit("start", &start, schema::kDerived,
+             Check([&] { return start.first_order >= a_min && start.first_order <= a_max &&
+                                start.suction >= 0.0 && start.suction <= b_max; },
+                   "a point inside the search box [a_min, a_max] x [0, b_max]"));
+  }
 };
 
 struct CalibrationIterate {
@@ -106,7 +145,7 @@ struct CalibrationResult {
   double cpu_s = 0.0;  // process CPU time of the calibration (provenance, not a result)
 };
 
-// Calibration modes (issue 11, item 6), so that a claim across cases compares seas, not fits:
+// Calibration modes (docs/periscope_depth.md), so that a claim across cases compares seas, not fits:
 //   kPerCase  each case its own (a, b), as above (the default);
 //   kShared   one pair (a, b) for every case at once: the same grid and COBYLA refinement on
 //             J_shared(a, b) = sum over cases of J_c(a, b) (each J_c as above; no tolerance box),

@@ -147,21 +147,7 @@ Design FromVector(const Design& base, const std::vector<double>& v) {
   return d;
 }
 
-std::string Protocol::Validate() const {
-  auto bad = [](const std::string& s) { return "Protocol." + s; };
-  if (!std::isfinite(z_cmd_ft)) return bad("z_cmd_ft must be finite.");
-  if (!(settle_s >= 0.0 && t_end_s > settle_s && std::isfinite(t_end_s)))
-    return bad("settle_s and t_end_s must satisfy 0 <= settle_s < t_end_s < inf.");
-  if (!(sample_dt_s > 0.0 && sample_dt_s < t_end_s - settle_s))
-    return bad("sample_dt_s must satisfy 0 < sample_dt_s < t_end_s - settle_s.");
-  if (!(rtol > 0.0 && rtol < 1.0)) return bad("rtol must satisfy 0 < rtol < 1.");
-  if (!(atol > 0.0)) return bad("atol must be > 0.");
-  if (!(max_step_s >= 0.0)) return bad("max_step_s must be >= 0 (0: none).");
-  if (max_steps < 1) return bad("max_steps must be >= 1.");
-  if (!(envelope_pitch_deg > 0.0 && envelope_pitch_deg < 35.0))
-    return bad("envelope_pitch_deg must satisfy 0 < value < 35 (the wave table's range).");
-  return "";
-}
+std::string Protocol::Validate() const { return schema::Validate(*this); }
 
 SeaCase MakeSeaCase(const SuboffModel& model, const Case& spec) {
   return SeaCase{spec, BuildWaveField(model, spec)};
@@ -179,112 +165,109 @@ std::optional<Eigen::VectorXd> LinearSteadyError(const BuiltScheme& b, const Eig
   return e;
 }
 
-BuiltScheme BuildScheme(const SuboffModel& model, const SeaCase& sea, const Design& design,
-                        const Protocol& protocol) {
-  if (const std::string why = protocol.Validate(); !why.empty())
-    return Fail(EvalStatus::kInvalidInput, why);
-  if (const std::string why = sea.spec.Validate(); !why.empty())
-    return Fail(EvalStatus::kInvalidInput, why);
-  const Scheme sc = design.scheme;
-  const bool integral = HasIntegral(sc);
-  const bool ff = HasFeedforward(sc);
+namespace {
+
+// The design's own inputs of a scheme ("" when valid).
+std::string DesignInputError(const Design& design) {
+  const bool integral = HasIntegral(design.scheme);
   const int n = integral ? 5 : 4;
   if (!std::isfinite(design.trim.heavy_klb) || !std::isfinite(design.trim.shift_aft_klb))
-    return Fail(EvalStatus::kInvalidInput, "Design.trim: H and F must be finite.");
-  if (ff && !(design.w_co_rad_s > 0.0 && std::isfinite(design.w_co_rad_s)))
-    return Fail(EvalStatus::kInvalidInput, "Design.w_co_rad_s = " +
-                                               std::to_string(design.w_co_rad_s) +
-                                               " must satisfy 0 < w_co < inf.");
-  const std::vector<int> planes = {kBow, kStern};
-  const Eigen::MatrixXd A = design::DesignA(model, integral);
-  const Eigen::MatrixXd B = design::DesignB(model, planes, integral);
-  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(n, 2);
-  E(0, 0) = 1.0;
-  E(1, 1) = 1.0;
-
-  BuiltScheme b;
-  sim::Problem& p = b.problem;
-  p.model = model;
-  ControlLaw& law = p.law;
-  law.name = ToString(sc);
-  law.planes = planes;
-  law.delta_max_rad = model.delta_max_rad;
-  b.E_cl = Eigen::MatrixXd::Zero(n, 2);
-
-  if (IsSlidingMode(sc)) {
+    return "Design.trim: H and F must be finite.";
+  if (HasFeedforward(design.scheme) && !(design.w_co_rad_s > 0.0 && std::isfinite(design.w_co_rad_s)))
+    return "Design.w_co_rad_s = " + std::to_string(design.w_co_rad_s) + " must satisfy 0 < w_co < inf.";
+  if (IsSlidingMode(design.scheme)) {
     if (design.S_lower.rows() != n - 2 || design.S_lower.cols() != 2 || !AllFinite(design.S_lower))
-      return Fail(EvalStatus::kInvalidInput,
-                  "Design.S_lower must be a finite " + std::to_string(n - 2) +
-                      " x 2 matrix (rows theta, z" + (integral ? ", zI" : "") + ").");
+      return "Design.S_lower must be a finite " + std::to_string(n - 2) + " x 2 matrix (rows theta, z" +
+             (integral ? ", zI" : "") + ").";
     if (!(design.eta.array() >= 0.0).all() || !design.eta.allFinite())
-      return Fail(EvalStatus::kInvalidInput, "Design.eta must be finite and non-negative.");
+      return "Design.eta must be finite and non-negative.";
     if (!(design.phi.array() > 0.0).all() || !design.phi.allFinite())
-      return Fail(EvalStatus::kInvalidInput, "Design.phi must be finite and positive.");
-    Eigen::MatrixXd S(n, 2);
-    S.topRows(2).setIdentity();
-    S.bottomRows(n - 2) = design.S_lower;
-    const design::SurfaceDesign gd = design::GainsFromSurface(A, B, S);
-    if (!gd.ok || !gd.K.allFinite() || !gd.Ks.allFinite())
-      return Fail(EvalStatus::kDesignFailed, "GainsFromSurface: " + gd.message);
-    law.family = LawFamily::kSlidingMode;
-    law.S = S;
-    law.K = gd.K;
-    law.Ks = gd.Ks;
-    law.eta = design.eta;
-    law.phi = design.phi;
-    b.eigenvalues = gd.eigenvalues;
-    const Eigen::MatrixXd L = (design.eta.array() / design.phi.array()).matrix().asDiagonal();
-    b.A_cl = A + B * (gd.K + gd.Ks * L * S.transpose());
-    if (ff) {
-      // Eq. 223-224: G = S_z^T [G_F, G_M], [G_F, G_M] the z row of -A_cl^-1 E.
-      const Eigen::FullPivLU<Eigen::MatrixXd> lu(b.A_cl);
-      if (!lu.isInvertible())
-        return Fail(EvalStatus::kDesignFailed,
-                    "the linear loop inside the boundary layer is singular (eta = 0?): no "
-                    "feedforward gain (Eq. 223).");
-      const Eigen::RowVector2d g = (-lu.solve(E)).row(kZ);
-      b.feedforward_gain = S.row(kZ).transpose() * g;
-      b.E_cl = B * gd.Ks * L * b.feedforward_gain;
-    }
-  } else {
-    if (static_cast<int>(design.log10_Q.size()) != n)
-      return Fail(EvalStatus::kInvalidInput,
-                  "Design.log10_Q must have " + std::to_string(n) + " entries.");
-    design::LawRequest rq;
-    rq.planes = planes;
-    rq.integral = integral;
-    rq.family = LawFamily::kStateFeedback;
-    rq.delta_max_rad = model.delta_max_rad;
-    rq.spec.source = design::LawSource::kLqr;
-    for (double l : design.log10_Q) {
-      if (!std::isfinite(l) || std::abs(l) > 12.0)
-        return Fail(EvalStatus::kInvalidInput, "Design.log10_Q entries must lie in [-12, 12].");
-      rq.spec.Q_diag.push_back(std::pow(10.0, l));
-    }
-    if (!(design.R_diag.array() > 0.0).all())
-      return Fail(EvalStatus::kInvalidInput, "Design.R_diag must be positive.");
-    rq.spec.R_diag = {design.R_diag(0), design.R_diag(1)};
-    const design::BuiltLaw bl = design::BuildLaw(model, rq);
-    if (!bl.ok || !bl.law.K.allFinite())
-      return Fail(EvalStatus::kDesignFailed, "LQR: " + bl.message);
-    law = bl.law;
-    law.name = ToString(sc);
-    b.eigenvalues = bl.design.eigenvalues;
-    b.A_cl = A + B * law.K;
-    if (ff) {
-      // u = K e - B1^-1 d_f: the feedforward enters the control directly (control_law.h).
-      const Eigen::Matrix2d B1 = B.topRows(2);
-      b.feedforward_gain = -B1.inverse();
-      b.E_cl = B * b.feedforward_gain;
-    }
+      return "Design.phi must be finite and positive.";
+    return "";
   }
-  SortEigenvalues(&b.eigenvalues);
-  b.max_real_eigenvalue = MaxReal(b.eigenvalues);
-  b.S = law.family == LawFamily::kSlidingMode && IsSlidingMode(sc) ? law.S : Eigen::MatrixXd();
-  b.K = law.K;
-  b.Ks = IsSlidingMode(sc) ? law.Ks : Eigen::MatrixXd();
+  if (static_cast<int>(design.log10_Q.size()) != n)
+    return "Design.log10_Q must have " + std::to_string(n) + " entries.";
+  for (double l : design.log10_Q)
+    if (!std::isfinite(l) || std::abs(l) > 12.0) return "Design.log10_Q entries must lie in [-12, 12].";
+  if (!(design.R_diag.array() > 0.0).all()) return "Design.R_diag must be positive.";
+  return "";
+}
 
-  if (ff) {
+// The sliding mode law of the design (K, Ks from S, Eq. 129, 149) and its linear loop inside
+// the boundary layer (Eq. 223-224 for the feedforward gain); false with b's status when it fails.
+bool SlidingModeLaw(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& E,
+                    const Design& design, BuiltScheme& b) {
+  const int n = static_cast<int>(A.rows());
+  ControlLaw& law = b.problem.law;
+  Eigen::MatrixXd S(n, 2);
+  S.topRows(2).setIdentity();
+  S.bottomRows(n - 2) = design.S_lower;
+  const design::SurfaceDesign gd = design::GainsFromSurface(A, B, S);
+  if (!gd.ok || !gd.K.allFinite() || !gd.Ks.allFinite()) {
+    b = Fail(EvalStatus::kDesignFailed, "GainsFromSurface: " + gd.message);
+    return false;
+  }
+  law.family = LawFamily::kSlidingMode;
+  law.S = S;
+  law.K = gd.K;
+  law.Ks = gd.Ks;
+  law.eta = design.eta;
+  law.phi = design.phi;
+  b.eigenvalues = gd.eigenvalues;
+  const Eigen::MatrixXd L = (design.eta.array() / design.phi.array()).matrix().asDiagonal();
+  b.A_cl = A + B * (gd.K + gd.Ks * L * S.transpose());
+  if (!HasFeedforward(design.scheme)) return true;
+  // Eq. 223-224: G = S_z^T [G_F, G_M], [G_F, G_M] the z row of -A_cl^-1 E.
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(b.A_cl);
+  if (!lu.isInvertible()) {
+    b = Fail(EvalStatus::kDesignFailed,
+             "the linear loop inside the boundary layer is singular (eta = 0?): no feedforward gain "
+             "(Eq. 223).");
+    return false;
+  }
+  const Eigen::RowVector2d g = (-lu.solve(E)).row(kZ);
+  b.feedforward_gain = S.row(kZ).transpose() * g;
+  b.E_cl = B * gd.Ks * L * b.feedforward_gain;
+  return true;
+}
+
+// The full-state law of the design (LQR on 10^log10_Q, R; Chapter IV rebuilt) and its loop;
+// false with b's status when it fails.
+bool StateFeedbackLaw(const SuboffModel& model, const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                      const Design& design, BuiltScheme& b) {
+  design::LawRequest rq;
+  rq.planes = b.problem.law.planes;
+  rq.integral = HasIntegral(design.scheme);
+  rq.family = LawFamily::kStateFeedback;
+  rq.delta_max_rad = model.delta_max_rad;
+  rq.spec.source = design::LawSource::kLqr;
+  for (double l : design.log10_Q) rq.spec.Q_diag.push_back(std::pow(10.0, l));
+  rq.spec.R_diag = {design.R_diag(0), design.R_diag(1)};
+  const design::BuiltLaw bl = design::BuildLaw(model, rq);
+  if (!bl.ok || !bl.law.K.allFinite()) {
+    b = Fail(EvalStatus::kDesignFailed, "LQR: " + bl.message);
+    return false;
+  }
+  ControlLaw& law = b.problem.law;
+  law = bl.law;
+  law.name = ToString(design.scheme);
+  b.eigenvalues = bl.design.eigenvalues;
+  b.A_cl = A + B * law.K;
+  if (HasFeedforward(design.scheme)) {
+    // u = K e - B1^-1 d_f: the feedforward enters the control directly (control_law.h).
+    const Eigen::Matrix2d B1 = B.topRows(2);
+    b.feedforward_gain = -B1.inverse();
+    b.E_cl = B * b.feedforward_gain;
+  }
+  return true;
+}
+
+// The run of a built law: feedforward filter, trim and waves, the command and the start (the
+// linear steady state under the start's disturbance when trimmed).
+void SetUpRun(const SuboffModel& model, const SeaCase& sea, const Design& design,
+              const Protocol& protocol, BuiltScheme& b) {
+  sim::Problem& p = b.problem;
+  if (HasFeedforward(design.scheme)) {
     p.feedforward.kind = sim::FeedforwardKind::kFilteredDisturbanceGain;
     p.feedforward.gain = b.feedforward_gain;
     p.feedforward.cutoff_rad_s = design.w_co_rad_s;
@@ -296,16 +279,53 @@ BuiltScheme BuildScheme(const SuboffModel& model, const SeaCase& sea, const Desi
   p.depth_commands = {sim::DepthCommand{0.0, protocol.z_cmd_ft}};
   p.initial_plant = {0.0, 0.0, 0.0, protocol.z_cmd_ft, 0.0};
   p.initial_integral_ft_s = 0.0;
-  if (protocol.start == StartCondition::kTrimmed) {
-    const Eigen::Vector2d d0 = source->SteadyAccelerations(protocol.z_cmd_ft, 0.0);
-    if (const auto e = LinearSteadyError(b, d0)) {
-      p.initial_plant = {(*e)(kW), 0.0, (*e)(kTheta), protocol.z_cmd_ft + (*e)(kZ), 0.0};
-      if (integral) p.initial_integral_ft_s = (*e)(4);
-    } else {
-      b.message = "linear loop singular: started at rest. ";
-    }
+  if (protocol.start != StartCondition::kTrimmed) return;
+  const Eigen::Vector2d d0 = source->SteadyAccelerations(protocol.z_cmd_ft, 0.0);
+  if (const auto e = LinearSteadyError(b, d0)) {
+    p.initial_plant = {(*e)(kW), 0.0, (*e)(kTheta), protocol.z_cmd_ft + (*e)(kZ), 0.0};
+    if (HasIntegral(design.scheme)) p.initial_integral_ft_s = (*e)(4);
+  } else {
+    b.message = "linear loop singular: started at rest. ";
   }
-  b.ok = true;
+}
+
+}  // namespace
+
+BuiltScheme BuildScheme(const SuboffModel& model, const SeaCase& sea, const Design& design,
+                        const Protocol& protocol) {
+  if (const std::string why = protocol.Validate(); !why.empty())
+    return Fail(EvalStatus::kInvalidInput, why);
+  if (const std::string why = sea.spec.Validate(); !why.empty())
+    return Fail(EvalStatus::kInvalidInput, why);
+  if (const std::string why = DesignInputError(design); !why.empty())
+    return Fail(EvalStatus::kInvalidInput, why);
+  const Scheme sc = design.scheme;
+  const bool integral = HasIntegral(sc);
+  const int n = integral ? 5 : 4;
+  const std::vector<int> planes = {kBow, kStern};
+  const Eigen::MatrixXd A = design::DesignA(model, integral);
+  const Eigen::MatrixXd B = design::DesignB(model, planes, integral);
+  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(n, 2);
+  E(0, 0) = 1.0;
+  E(1, 1) = 1.0;
+
+  BuiltScheme b;
+  b.problem.model = model;
+  ControlLaw& law = b.problem.law;
+  law.name = ToString(sc);
+  law.planes = planes;
+  law.delta_max_rad = model.delta_max_rad;
+  b.E_cl = Eigen::MatrixXd::Zero(n, 2);
+  const bool built = IsSlidingMode(sc) ? SlidingModeLaw(A, B, E, design, b)
+                                       : StateFeedbackLaw(model, A, B, design, b);
+  if (!built) return b;
+  SortEigenvalues(&b.eigenvalues);
+  b.max_real_eigenvalue = MaxReal(b.eigenvalues);
+  b.S = law.family == LawFamily::kSlidingMode && IsSlidingMode(sc) ? law.S : Eigen::MatrixXd();
+  b.K = law.K;
+  b.Ks = IsSlidingMode(sc) ? law.Ks : Eigen::MatrixXd();
+  SetUpRun(model, sea, design, protocol, b);
+  b.status = EvalStatus::kOk;
   return b;
 }
 
@@ -328,7 +348,7 @@ Evaluation Evaluate(const SuboffModel& model, const SeaCase& sea, const Design& 
   ev.metrics.mean_depth_ft = ev.metrics.rms_about_mean_ft = ev.metrics.rms_about_command_ft =
       ev.metrics.max_abs_about_mean_ft = ev.metrics.max_abs_about_command_ft = NAN;
   const BuiltScheme b = BuildScheme(model, sea, design, protocol);
-  if (!b.ok) {
+  if (!b.ok()) {
     ev.status = b.status;
     ev.message = b.message;
     return ev;

@@ -111,8 +111,37 @@ struct Protocol {
   double envelope_pitch_deg = 30.0;  // |theta| beyond: left the model's range
   double envelope_min_depth_ft = 0.0;  // z at or above: broached
 
-  // "" when valid, otherwise a sentence naming the field and the rule it breaks.
+  // "" when valid, otherwise a sentence naming the field, its value and the rule it breaks.
   std::string Validate() const;
+
+  // The one field list (pipeline/common/schema.h): rules, YAML keys, cache key, JSON.
+  static constexpr const char* kSchemaName = "Protocol";
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using schema::Check;
+    a->Visit("z_cmd_ft", &z_cmd_ft, Check([&] { return std::isfinite(z_cmd_ft); }, "a finite commanded depth in ft"));
+    a->Choice("start", &start, {{StartCondition::kTrimmed, "trimmed"}, {StartCondition::kRest, "rest"}});
+    a->Visit("settle_s", &settle_s,
+             Check([&] { return settle_s >= 0.0; }, "a non-negative settling time in s"));
+    a->Visit("t_end_s", &t_end_s,
+             Check([&] { return t_end_s > settle_s && std::isfinite(t_end_s); },
+                   "a finite run end in s after settle_s"));
+    a->Visit("sample_dt_s", &sample_dt_s,
+             Check([&] { return sample_dt_s > 0.0 && sample_dt_s < t_end_s - settle_s; },
+                   "a positive spacing in s, shorter than the window t_end_s - settle_s"));
+    a->Visit("rtol", &rtol, Check([&] { return rtol > 0.0 && rtol < 1.0; }, "a relative tolerance with 0 < rtol < 1"));
+    a->Visit("atol", &atol, Check([&] { return atol > 0.0 && std::isfinite(atol); }, "a positive absolute tolerance"));
+    a->Visit("max_step_s", &max_step_s,
+             Check([&] { return max_step_s >= 0.0 && std::isfinite(max_step_s); },
+                   "a non-negative step bound in s (0: none)"));
+    a->Visit("max_steps", &max_steps, Check([&] { return max_steps >= 1; }, "a positive step count"));
+    a->Visit("envelope_pitch_deg", &envelope_pitch_deg,
+             Check([&] { return envelope_pitch_deg > 0.0 && envelope_pitch_deg < 35.0; },
+                   "a pitch limit in deg with 0 < value < 35 (the wave table's range)"));
+    a->Visit("envelope_min_depth_ft", &envelope_min_depth_ft,
+             Check([&] { return std::isfinite(envelope_min_depth_ft); },
+                   "a finite depth in ft (at or above it the boat has broached)"));
+  }
 };
 
 // One case ready to evaluate: its definition (with scales) and the shared wave field.
@@ -133,9 +162,9 @@ const char* ToString(EvalStatus status);
 
 // The closed loop as built (and its linearisation inside the boundary layer).
 struct BuiltScheme {
-  bool ok = false;
-  EvalStatus status = EvalStatus::kOk;  // kInvalidInput or kDesignFailed when !ok
+  EvalStatus status = EvalStatus::kDesignFailed;  // kOk, kInvalidInput or kDesignFailed
   std::string message;
+  bool ok() const { return status == EvalStatus::kOk; }
   sim::Problem problem;
   // Sliding-surface eigenvalues (sliding mode, GainsFromSurface) or closed-loop eigenvalues of
   // A + B K (full state), sorted by real part.

@@ -12,30 +12,11 @@
 #include "pipeline/common/number_text.h"
 
 namespace smc::periscope {
-namespace {
 
-
-}  // namespace
-
-std::string ProtocolKey(const Protocol& p) {
-  return "{z_cmd " + Num(p.z_cmd_ft, 17) + " start " +
-         (p.start == StartCondition::kTrimmed ? "trimmed" : "rest") + " settle " +
-         Num(p.settle_s, 17) + " t_end " + Num(p.t_end_s, 17) + " dt " + Num(p.sample_dt_s, 17) + " rtol " +
-         Num(p.rtol, 17) + " atol " + Num(p.atol, 17) + " max_step " + Num(p.max_step_s, 17) +
-         " max_steps " + std::to_string(p.max_steps) + " env " + Num(p.envelope_pitch_deg, 17) + " " +
-         Num(p.envelope_min_depth_ft, 17) + "}";
-}
+std::string ProtocolKey(const Protocol& p) { return schema::Key(p); }
 
 std::string CaseKey(const SeaCase& sea) {
-  const Case& c = sea.spec;
-  const auto& r = c.realisation;
-  return "{case " + c.name + " ss " + std::to_string(c.sea_state) + " heading " +
-         Num(c.heading_deg, 17) + " N " + std::to_string(r.components) + " seed " +
-         std::to_string(r.seed) + " band " + Num(r.band_low_over_peak, 17) + " " +
-         Num(r.band_high_over_peak, 17) + " jitter " + Num(r.jitter_fraction, 17) + " scales " +
-         Num(c.scales.first_order, 17) + " " + Num(c.scales.suction, 17) + " second_order " +
-         (c.slowly_varying_suction ? "slowly_varying" : "mean") + " waves " +
-         (sea.field ? "yes" : "none") + "}";
+  return schema::Key(sea.spec) + (sea.field ? " waves" : " no waves");
 }
 
 std::string DesignKey(const Design& d) {
@@ -46,13 +27,9 @@ std::string DesignKey(const Design& d) {
   return k;
 }
 
-namespace {
+std::string OptimisationSetup::Validate() const { return schema::Validate(*this); }
 
-std::string OptionsKey(const opt::Options& o) {
-  return std::string("{") + opt::ToString(o.algorithm) + " fd " + Num(o.fd_step_scaled, 17) + " maxeval " + std::to_string(o.max_evaluations) + " xtol " + Num(o.xtol_rel_scaled, 17) +
-         " ftol " + Num(o.ftol_rel, 17) + " step " + Num(o.initial_step_scaled, 17) + " ctol " +
-         Num(o.constraint_tolerance, 17) + " penalty " + Num(o.failure_penalty, 17) + "}";
-}
+namespace {
 
 // Scale and bounds of one design variable (optimise_design.h).
 opt::Variable MakeVariable(const std::string& name, double x0) {
@@ -215,7 +192,7 @@ OptimisedDesign OptimiseDesign(const SuboffModel& model, const SeaCase& sea, con
   const opt::Constraint constraint = [&, last](const std::vector<double>& x) {
     if (x == last->x && last->built) return last->max_real - setup.max_real_eigenvalue;
     const BuiltScheme b = BuildScheme(model, sea, FromVector(initial, x), setup.search);
-    if (!b.ok) return std::numeric_limits<double>::infinity();
+    if (!b.ok()) return std::numeric_limits<double>::infinity();
     return b.max_real_eigenvalue - setup.max_real_eigenvalue;
   };
   std::function<void(const opt::Progress&)> progress;
@@ -231,7 +208,7 @@ OptimisedDesign OptimiseDesign(const SuboffModel& model, const SeaCase& sea, con
   out.initial_metrics = Score(out.initial_report, setup.objective);
   out.optimised_metrics = Score(out.optimised_report, setup.objective);
   const BuiltScheme b = BuildScheme(model, sea, out.optimised, setup.reporting);
-  out.constraint_met = b.ok && b.max_real_eigenvalue < setup.max_real_eigenvalue;
+  out.constraint_met = b.ok() && b.max_real_eigenvalue < setup.max_real_eigenvalue;
   if (!out.optimiser.feasible)
     out.flag = out.optimiser.failed_evaluations == out.optimiser.evaluations
                    ? "every evaluated design failed in simulation (a failed point counts as "
@@ -241,7 +218,7 @@ OptimisedDesign OptimiseDesign(const SuboffModel& model, const SeaCase& sea, con
   else if (!out.constraint_met)
     out.flag = "the optimised design breaks the constraint max Re(eig) < " +
                Num(setup.max_real_eigenvalue, 17) + " (" +
-               (b.ok ? "max Re = " + Num(b.max_real_eigenvalue, 17) : b.message) + ").";
+               (b.ok() ? "max Re = " + Num(b.max_real_eigenvalue, 17) : b.message) + ").";
   if (!out.optimised_report.ok())
     out.flag += std::string(out.flag.empty() ? "" : " ") +
                 "The optimised design fails at the reporting protocol: " +
@@ -251,10 +228,7 @@ OptimisedDesign OptimiseDesign(const SuboffModel& model, const SeaCase& sea, con
 
 std::string OptimisationKey(const SeaCase& sea, const Design& initial,
                             const OptimisationSetup& setup) {
-  return "optimise " + CaseKey(sea) + " " + DesignKey(initial) +
-         " objective " + ToString(setup.objective) + " E " + Num(setup.max_real_eigenvalue, 17) +
-         " search " + ProtocolKey(setup.search) + " reporting " + ProtocolKey(setup.reporting) +
-         " options " + OptionsKey(setup.options) + " sea " + ToString(setup.sea_per_evaluation);
+  return "optimise " + CaseKey(sea) + " " + DesignKey(initial) + " " + schema::Key(setup);
 }
 
 }  // namespace smc::periscope

@@ -33,6 +33,7 @@
 // numbers as one after another. periscope::Session (session.h) keeps each optimisation keyed by
 // a string of every input (ModelKey, OptimisationKey), so the report jobs of one command
 // compute each optimisation once (calibrations likewise).
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -47,7 +48,7 @@ namespace smc::periscope {
 enum class ObjectiveKind { kRmsAboutMean, kRmsAboutCommand };
 const char* ToString(ObjectiveKind kind);  // rms_about_mean | rms_about_command
 
-// Protocol of the search (issue 11, item 1): which realisation of the sea each evaluation meets.
+// Protocol of the search (docs/periscope_depth.md): which realisation of the sea each evaluation meets.
 //   kFixed   every evaluation in the case's one realisation (the search is deterministic);
 //   kRedraw  evaluation k (0-based, in the order the optimiser asks) in the realisation with
 //            seed EvaluationSeed(s, k), s the seed of the case as given, the same N, band and
@@ -63,7 +64,7 @@ const char* ToString(SeaPerEvaluation p);  // fixed | redraw
 // splitmix64 mix of (s, k) (independent of the s + j * stride seeds of the realisation spread).
 std::uint64_t EvaluationSeed(std::uint64_t stream_seed, int evaluation);
 
-// One evaluation of a search (item 2 of issue 11), in the order the optimiser asked for it.
+// One evaluation of a search (docs/periscope_depth.md), in the order the optimiser asked for it.
 struct TraceEntry {
   int index = 0;
   std::uint64_t seed = 0;          // realisation it ran in
@@ -84,6 +85,27 @@ struct OptimisationSetup {
   SeaPerEvaluation sea_per_evaluation = SeaPerEvaluation::kFixed;
   // Progress label ("table15 ss3_head smc_basic"); empty: no progress line. Not in the key.
   std::string label;
+
+  // "" when valid, otherwise a sentence naming the field, its value and the rule.
+  std::string Validate() const;
+
+  // The one field list (pipeline/common/schema.h): rules, YAML keys, cache key, JSON. In a
+  // scenario the optimiser's options sit in the same map (`optimisation`), `algorithm` as
+  // `optimiser`.
+  static constexpr const char* kSchemaName = "OptimisationSetup";
+  template <class Archive>
+  void Serialize(Archive* a) {
+    a->Choice("objective", &objective,
+              {{ObjectiveKind::kRmsAboutMean, "rms_about_mean"}, {ObjectiveKind::kRmsAboutCommand, "rms_about_command"}});
+    a->Visit("max_real_eigenvalue", &max_real_eigenvalue,
+             schema::Check([&] { return std::isfinite(max_real_eigenvalue); }, "a finite bound E on max Re(eig)"));
+    a->Visit("search_protocol", &search);
+    a->Visit("reporting_protocol", &reporting);
+    a->Visit("options", &options, schema::kInline);
+    a->Choice("sea_per_evaluation", &sea_per_evaluation,
+              {{SeaPerEvaluation::kFixed, "fixed"}, {SeaPerEvaluation::kRedraw, "redraw"}});
+    a->Visit("label", &label, schema::kNotInKey | schema::kDerived);
+  }
 };
 
 // The three numbers of Tables 15-17 for one evaluation, about the mean (kRmsAboutMean) or
@@ -119,14 +141,14 @@ std::vector<opt::Variable> DesignVariables(const Design& initial);
 OptimisedDesign OptimiseDesign(const SuboffModel& model, const SeaCase& sea, const Design& initial,
                                const OptimisationSetup& setup);
 
-// Cache keys: every input of a protocol, a case (realisation, scales, second order; whether
-// it has a wave field) and a design, as text (numbers to 17 digits).
+// Cache keys: every input of a protocol and a case (schema::Key of their field lists; the case's
+// also whether it has a wave field) and a design, as text (numbers to 17 digits).
 std::string ProtocolKey(const Protocol& protocol);
 std::string CaseKey(const SeaCase& sea);
 std::string DesignKey(const Design& design);
 
-// Every input but the model that determines the result, as text (numbers to 17 digits;
-// setup.label is left out). Session::Optimisation prefixes ModelKey.
+// Every input but the model that determines the result, as text (numbers to 17 digits; the
+// setup's schema::Key, which leaves setup.label out). Session::Optimisation prefixes ModelKey.
 std::string OptimisationKey(const SeaCase& sea, const Design& initial, const OptimisationSetup& setup);
 // How a report calibrates one case (Session::CalibrationOf, session.h).
 // A case calibrated together with the others (CalibrationMode::kShared).

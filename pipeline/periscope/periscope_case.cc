@@ -7,12 +7,12 @@
 
 namespace smc::periscope {
 
-std::string Case::Validate() const {
-  if (sea_state != 3 && sea_state != 4)
-    return "Case " + name + ": sea_state = " + std::to_string(sea_state) + " must be 3 or 4.";
-  if (!(scales.first_order >= 0.0) || !(scales.suction >= 0.0))
-    return "Case " + name + ": wave scales must be finite and non-negative.";
-  return realisation.Validate();
+std::string Case::Validate() const { return schema::Validate(*this); }
+
+const schema::Names<std::string>& Case::CaseNames() {
+  static const schema::Names<std::string> names = {
+      {"ss3_head", "ss3_head"}, {"ss3_beam", "ss3_beam"}, {"ss4_head", "ss4_head"}, {"ss4_beam", "ss4_beam"}};
+  return names;
 }
 
 Case CaseByName(const std::string& name) {

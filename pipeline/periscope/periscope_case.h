@@ -3,6 +3,7 @@
 // or beam (90 deg) seas, at six knots. One case is one fixed realisation of the sea (seed, N
 // components, band), so every controller compared within a case meets the same waves, and its
 // calibrated wave-force scales (docs/rebuilt.md).
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -24,8 +25,26 @@ struct Case {
   // (true; waves::WaveFieldOptions::slowly_varying_suction).
   bool slowly_varying_suction = false;
 
-  // "" when valid, otherwise a sentence naming the field that is out of range.
+  // "" when valid, otherwise a sentence naming the field, its value and the rule.
   std::string Validate() const;
+
+  // The one field list (pipeline/common/schema.h): rules, YAML keys, cache key, JSON. In a
+  // scenario the case is named (`case`), and its sea state and heading follow from the name.
+  static constexpr const char* kSchemaName = "Case";
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using schema::Check;
+    a->Choice("name", &name, CaseNames());
+    a->Visit("sea_state", &sea_state, schema::kDerived,
+             Check([&] { return sea_state == 3 || sea_state == 4; }, "sea state 3 or 4"));
+    a->Visit("heading_deg", &heading_deg, schema::kDerived,
+             Check([&] { return std::isfinite(heading_deg); }, "a finite heading in deg"));
+    a->Visit("realisation", &realisation, schema::kInline);
+    a->Visit("scales", &scales, schema::kDerived);
+    a->Choice("second_order", &slowly_varying_suction, {{false, "mean"}, {true, "slowly_varying"}});
+  }
+  // The four case names of the chapter, as a Choice of the schema.
+  static const schema::Names<std::string>& CaseNames();
 };
 
 // The four cases of the chapter, with the given realisation options and seed_base + index as

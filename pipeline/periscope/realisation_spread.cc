@@ -7,14 +7,7 @@
 
 namespace smc::periscope {
 
-std::string SpreadOptions::Validate() const {
-  if (realisations < 2)
-    return "SpreadOptions.realisations = " + std::to_string(realisations) +
-           ": must be >= 2 (member 0 is the case's own realisation).";
-  if (seed_stride < 1)
-    return "SpreadOptions.seed_stride = " + std::to_string(seed_stride) + ": must be >= 1.";
-  return "";
-}
+std::string SpreadOptions::Validate() const { return schema::Validate(*this); }
 
 std::vector<Case> EnsembleMembers(const Case& spec, const SpreadOptions& options) {
   if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);

@@ -25,10 +25,21 @@
 namespace smc::periscope {
 
 struct SpreadOptions {
-  int realisations = 16;            // M >= 2 (member 0 = the case's realisation)
+  int realisations = 16;            // M in [2, 256] (member 0 = the case's realisation)
   std::uint64_t seed_stride = 1000;  // >= 1
   // "" when valid, otherwise a sentence naming the field, its value and the rule.
   std::string Validate() const;
+
+  // The one field list (pipeline/common/schema.h): rules, YAML keys, cache key, JSON.
+  static constexpr const char* kSchemaName = "SpreadOptions";
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using schema::Check;
+    a->Visit("realisations", &realisations,
+             Check([&] { return realisations >= 2 && realisations <= 256; },
+                   "an integer in [2, 256] (member 0 is the case's own realisation)"));
+    a->Visit("seed_stride", &seed_stride, Check([&] { return seed_stride >= 1; }, "a positive integer"));
+  }
 };
 
 // The M member cases of `spec` (see above).

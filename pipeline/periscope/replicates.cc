@@ -29,7 +29,7 @@ ReplicateSearch FromOptimum(const OptimisedDesign& od, SeaPerEvaluation protocol
   r.replicate = replicate;
   r.stream_seed = stream_seed;
   r.evaluations = static_cast<int>(od.trace.size());
-  r.status = od.optimiser.status;
+  r.status = od.optimiser.nlopt_status;
   r.first_draw_rms_ft = od.trace.empty() ? kNaN : od.trace.front().rms_error_ft;
   r.best_seen_index = od.best_seen;
   if (od.best_seen >= 0) {
@@ -49,14 +49,7 @@ ReplicateSearch FromOptimum(const OptimisedDesign& od, SeaPerEvaluation protocol
 
 }  // namespace
 
-std::string ReplicateOptions::Validate() const {
-  if (replicates < 0 || replicates > 4096)
-    return "ReplicateOptions.replicates = " + std::to_string(replicates) + ": must lie in [0, 4096].";
-  if (protocols.empty()) return "ReplicateOptions.protocols is empty: name fixed, redraw or both.";
-  if (threads < 1 || threads > 64)
-    return "ReplicateOptions.threads = " + std::to_string(threads) + ": must lie in [1, 64].";
-  return "";
-}
+std::string ReplicateOptions::Validate() const { return schema::Validate(*this); }
 
 std::uint64_t ReplicateSeed(std::uint64_t case_seed, int replicate) {
   if (replicate == 0) return case_seed;
@@ -84,11 +77,7 @@ std::vector<double> Ratios(const ProtocolDistribution& d) {
   return v;
 }
 
-std::string ReplicateOptionsKey(const ReplicateOptions& o) {
-  std::string k = "R " + std::to_string(o.replicates);
-  for (SeaPerEvaluation p : o.protocols) k += std::string(" ") + ToString(p);
-  return k;
-}
+std::string ReplicateOptionsKey(const ReplicateOptions& o) { return schema::Key(o); }
 
 namespace {
 

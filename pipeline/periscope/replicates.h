@@ -1,5 +1,5 @@
 #pragma once
-// Replicate searches (issue 11, items 3, 4 and 7): which protocol of the search could have
+// Replicate searches (docs/periscope_depth.md): which protocol of the search could have
 // produced a printed ratio "optimised RMS / initial RMS" of Tables 15-17.
 //
 // One replicate r of a case is one whole optimisation of the table's initial design, in the
@@ -42,6 +42,21 @@ struct ReplicateOptions {
   int threads = 2;     // searches in parallel (results do not depend on it)
   // "" when valid, otherwise a sentence naming the field, its value and the rule.
   std::string Validate() const;
+
+  // The one field list (pipeline/common/schema.h): rules, YAML keys, cache key, JSON. In a
+  // scenario `replicates` is the key `count`, and the thread count the optimisation's.
+  static constexpr const char* kSchemaName = "ReplicateOptions";
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using schema::Check;
+    a->Visit("replicates", &replicates,
+             Check([&] { return replicates >= 0 && replicates <= 4096; }, "an integer in [0, 4096]"));
+    a->ChoiceList("protocols", &protocols,
+                  {{SeaPerEvaluation::kFixed, "fixed"}, {SeaPerEvaluation::kRedraw, "redraw"}},
+                  Check([&] { return !protocols.empty(); }, "a list of fixed and/or redraw"));
+    a->Visit("threads", &threads, schema::kNotInKey | schema::kDerived,
+             Check([&] { return threads >= 1 && threads <= 64; }, "an integer in [1, 64]"));
+  }
 };
 
 // s for r = 0, otherwise a splitmix64 mix of (s, r) distinct from every EvaluationSeed(s, k).
@@ -118,7 +133,7 @@ struct Verdict {
 };
 Verdict BestPlacing(double printed_ratio, const ReplicateStudy& study);
 
-// Out of sample (issue 11, item 3): the best-seen design of a `redraw` search re-evaluated in the
+// Out of sample (docs/periscope_depth.md): the best-seen design of a `redraw` search re-evaluated in the
 // M realisations of a realisation spread (realisation_spread.h), paired with the initial design in
 // the same realisations at the reporting protocol:
 //   ratios[j]        RMS(best seen, realisation j) / RMS(initial, realisation j)  (NaN: a run failed)

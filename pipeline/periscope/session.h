@@ -1,5 +1,5 @@
 #pragma once
-// The state shared by the report jobs of one `smc_repro reproduce` or `run` (issue 9, item 3):
+// The state shared by the report jobs of one `smc_repro reproduce` or `run` (pipeline/periscope/session.h):
 // wave fields, calibrations, optimisations, realisation spreads and replicate studies, each
 // computed once per session and shared by every job that needs it (Tables 15-18, Figures 34-39
 // meet the same calibrated seas and optima). The command owns one Session and passes it down

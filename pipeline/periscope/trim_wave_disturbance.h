@@ -18,9 +18,11 @@
 // (the table is 500 times faster than the quadrature beyond it) and finite. A run that reaches
 // either bound has left the model's range; Evaluate reports it as a status.
 #include <Eigen/Dense>
+#include <cmath>
 #include <memory>
 
 #include "models/suboff_model.h"
+#include "pipeline/common/schema.h"
 #include "pipeline/simulate/disturbance.h"
 #include "pipeline/waves/wave_field.h"
 
@@ -29,11 +31,30 @@ namespace smc::periscope {
 struct TrimLoads {
   double heavy_klb = 0.0;          // H, ballast added at the centre of buoyancy
   double shift_aft_klb = 0.0;      // F, ballast moved forward to aft
+
+  static constexpr const char* kSchemaName = "TrimLoads";  // pipeline/common/schema.h
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using schema::Check;
+    a->Visit("heavy_klb", &heavy_klb, Check([&] { return std::isfinite(heavy_klb); }, "a finite load in klb"));
+    a->Visit("shift_aft_klb", &shift_aft_klb,
+             Check([&] { return std::isfinite(shift_aft_klb); }, "a finite load in klb"));
+  }
 };
 
 struct WaveScales {
   double first_order = 1.0;  // a
   double suction = 1.0;      // b
+
+  static constexpr const char* kSchemaName = "WaveScales";  // pipeline/common/schema.h
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using schema::Check;
+    a->Visit("first_order", &first_order,
+             Check([&] { return first_order >= 0.0 && std::isfinite(first_order); }, "a finite scale >= 0"));
+    a->Visit("suction", &suction,
+             Check([&] { return suction >= 0.0 && std::isfinite(suction); }, "a finite scale >= 0"));
+  }
 };
 
 // [force_down (lb), moment_bow_up (lb ft)] of the trim alone.

@@ -100,16 +100,14 @@ render::FigureSpec StateFigure(const sim::Samples& s) {
 // The chapter's four observations of the approach, judged by compare/approach_claims.h.
 compare::ApproachVerdicts JudgeApproachRun(const periscope::ApproachResult& r,
                                            const periscope::ApproachSpec& a,
-                                           const scenario::ApproachClaims& claim) {
-  const compare::ApproachPrinted printed{claim.max_trim_deg, claim.max_trim_tolerance_deg,
-                                         claim.mean_depth_ft, claim.mean_depth_tolerance_ft};
-  return compare::JudgeApproach(printed, a.target_depth_ft,
+                                           const compare::ApproachPrinted& claim) {
+  return compare::JudgeApproach(claim, a.target_depth_ft,
                                 {r.no_overshoot, r.max_theta_deg, r.mean_depth_ft});
 }
 
 // The four observations, thesis beside reproduced, with their verdicts.
 report::Table ChecksTable(const periscope::ApproachResult& r, const periscope::ApproachSpec& a,
-                          const scenario::ApproachClaims& claim, const compare::ApproachVerdicts& v) {
+                          const compare::ApproachPrinted& claim, const compare::ApproachVerdicts& v) {
   report::Table t({"claim", "thesis", "reproduced", "verdict"});
   auto verdict = [](bool ok) { return std::string(ok ? "agrees" : "DIFFERS"); };
   t.Row({"no overshoot on reaching periscope depth", "no overshoot",
@@ -187,7 +185,7 @@ std::string SpreadSection(const scenario::Scenario& s, const scenario::ApproachS
                           periscope::Session& session, JobOutput& out) {
   const std::vector<periscope::SeaCase> members = session.SpreadMembers(s.model, sea, spec.spread);
   const periscope::ApproachSpread sp = periscope::RunApproachSpread(s.model, members, spec.design, spec.approach, r);
-  const scenario::ApproachClaims& claim = spec.claims;
+  const compare::ApproachPrinted& claim = spec.claims;
   const double printed_offset = claim.mean_depth_ft - spec.approach.target_depth_ft;
   const int deeper = compare::CountOnPrintedSide(sp.mean_depth_ft, claim.mean_depth_ft, spec.approach.target_depth_ft);
   const periscope::Spread &ms = sp.mean_depth, &ts = sp.max_theta;
@@ -258,7 +256,7 @@ std::string ApproachTitle(int figure) {
 
 // The report's one-line summary: the run's numbers beside the printed ones, the verdicts.
 std::string ApproachSummary(const std::string& fig, const periscope::ApproachResult& r,
-                            const scenario::ApproachClaims& claim, const compare::ApproachVerdicts& checks) {
+                            const compare::ApproachPrinted& claim, const compare::ApproachVerdicts& checks) {
   return fig + ": mean depth at PD " + FormatNumber(r.mean_depth_ft, 2) + " ft (printed " +
          FormatNumber(claim.mean_depth_ft, 2) + "), max trim " + FormatNumber(r.max_theta_deg, 1) +
          " deg (about " + FormatNumber(claim.max_trim_deg, 0) + "), overshoot " +
@@ -289,7 +287,7 @@ JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScena
     return out;
   }
   const sim::Samples& smp = r.run.samples;
-  const scenario::ApproachClaims& claim = spec.claims;
+  const compare::ApproachPrinted& claim = spec.claims;
   const compare::ApproachVerdicts checks = JudgeApproachRun(r, a, claim);
   out.cells_compared = compare::ApproachVerdicts::kObservations;
   out.cells_exceeding = compare::ApproachVerdicts::kObservations - checks.agree;

@@ -48,7 +48,7 @@ DrawnLoop FromApproach(const scenario::DiagramSpec& d, periscope::Session& sessi
                           a.calibration.target, a.calibration.options);
   sea.spec.scales = cal.scales;
   const periscope::BuiltScheme b = periscope::BuildApproach(of.model, sea, a.design, a.approach);
-  if (!b.ok) {
+  if (!b.ok()) {
     out.message = std::string(periscope::ToString(b.status)) + ": " + b.message;
     return out;
   }

@@ -1,4 +1,5 @@
 // kind: ensemble: runs every member on local threads and reports (ensemble_job.h).
+#include "pipeline/common/input_error.h"
 #include "pipeline/runner/ensemble_job.h"
 
 #include <algorithm>
@@ -116,14 +117,18 @@ json SpreadJson(const ensemble::SpreadSpec& s) {
           {"trim", s.trim}};
 }
 
-void CheckMembers(const std::vector<ensemble::MemberResult>& members, std::uint64_t n) {
+// The members a report is assembled from (run here, merged from shards, read from a
+// checkpoint) are input: a missing or misplaced one is bad input (exit 2), not a failure.
+void CheckMembers(const std::vector<ensemble::MemberResult>& members, std::uint64_t n,
+                  const std::string& scenario_file) {
   if (members.size() != n)
-    throw std::invalid_argument("ensemble: " + std::to_string(members.size()) + " members given, " +
-                                std::to_string(n) + " expected");
+    throw InputError(scenario_file, "ensemble.members", 0,
+                     std::to_string(n) + " members, " + std::to_string(members.size()) + " given");
   for (std::uint64_t i = 0; i < n; ++i)
     if (members[i].member != i)
-      throw std::invalid_argument("ensemble: member " + std::to_string(i) + " missing (found " +
-                                  std::to_string(members[i].member) + " in its place)");
+      throw InputError(scenario_file, "ensemble.members", 0,
+                       "member " + std::to_string(i) + " at position " + std::to_string(i) + ", found " +
+                           std::to_string(members[i].member) + " in its place");
 }
 
 // The mean of a metric (and its interval) times k, e.g. radians to degrees.
@@ -586,7 +591,7 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
                                  const ensemble::PreparedEnsemble& e,
                                  const std::vector<ensemble::MemberResult>& members) {
   const auto& plan = e.plan;
-  CheckMembers(members, plan.members);
+  CheckMembers(members, plan.members, s.file);
   JobOutput out;
   out.title = s.name + ": ensemble of " + std::to_string(plan.members) + " members";
   const std::vector<CaseAggregate> agg = ensemble::Aggregate(e, members, spec.within_required_fraction);

@@ -2,7 +2,7 @@
 // 233-234) and Figures 37-39 (the optimised responses in sea state 3 head seas). The sea of
 // each case is the rebuilt wave model (Chapter III not in the seed) with the scales calibrated
 // on the Table 15 initial design; each calibration and each optimisation is computed once per
-// process (optimise_design.h), so the tables, Table 18 and the figures share them.
+// command in its periscope::Session (session.h), so the tables, Table 18 and the figures share them.
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -106,8 +106,8 @@ nlohmann::json OptimiserJson(const periscope::OptimisedDesign& od, double E) {
     vars.push_back({{"name", v.name}, {"initial", v.initial}, {"scale", v.scale},
                     {"lower", v.lower ? nlohmann::json(*v.lower) : nlohmann::json(nullptr)},
                     {"upper", v.upper ? nlohmann::json(*v.upper) : nlohmann::json(nullptr)}});
-  return {{"status", r.status},
-          {"converged", r.converged},
+  return {{"status", r.nlopt_status},
+          {"converged", r.ok()},
           {"message", r.message},
           {"evaluations", r.evaluations},
           {"failed_evaluations", r.failed_evaluations},
@@ -402,7 +402,7 @@ std::string SearchLines(const scenario::OptimisationScenario& o, const periscope
   const periscope::OptimisedDesign& od = *r.optimum.optimum;
   const periscope::CalibrationResult& cal = *r.optimum.calibration;
   std::ostringstream md;
-  md << "- Optimiser: " << od.optimiser.status << ", " << od.optimiser.evaluations << " evaluations ("
+  md << "- Optimiser: " << od.optimiser.nlopt_status << ", " << od.optimiser.evaluations << " evaluations ("
      << od.optimiser.failed_evaluations << " failed, penalised), chosen " << od.optimiser.chosen
      << "; constraint max Re(eig) < " << o.setup.max_real_eigenvalue << ": "
      << (!od.optimiser.feasible ? "no feasible point was found"
@@ -631,11 +631,11 @@ std::string OptimisedFigureMarkdown(const scenario::OptimisationScenario& o, con
   std::ostringstream md;
   md << "![](" << fig << ".png)\n\n"
      << "The optimised design of `" << o.source_file << "` in case " << o.figure_case
-     << " (computed once per process and shared with that table), run at the reporting protocol: "
+     << " (computed once per command and shared with that table), run at the reporting protocol: "
      << ProtocolWords(o.setup.reporting) << ". Over the window: mean depth " << FormatNumber(m.mean_depth_ft, 2)
      << " ft, RMS error " << FormatNumber(m.rms_error_ft, 3) << " ft, max error "
      << FormatNumber(m.max_error_ft, 2) << " ft (" << ObjectiveWords(o.setup.objective)
-     << "; predictions). Optimiser " << od.optimiser.status << ", " << od.optimiser.evaluations
+     << "; predictions). Optimiser " << od.optimiser.nlopt_status << ", " << od.optimiser.evaluations
      << " evaluations. Data in " << fig << ".csv (theta in deg, q rad/s, planes rad). Waves: the rebuilt "
         "model (Chapter III not in the seed), calibrated on the Table 15 initial design.\n";
   return md.str();
@@ -671,7 +671,7 @@ JobOutput FigureJob(const scenario::Scenario& s, const scenario::OptimisationSce
   out.markdown = OptimisedFigureMarkdown(o, fig, m, od);
   AddLoopDiagram(out, run.scheme.problem, s.name);
   out.summary = fig + ": " + o.figure_case + " RMS " + FormatNumber(m.rms_error_ft, 3) + " ft, mean " +
-                FormatNumber(m.mean_depth_ft, 2) + " ft (" + od.optimiser.status + ")";
+                FormatNumber(m.mean_depth_ft, 2) + " ft (" + od.optimiser.nlopt_status + ")";
   return out;
 }
 

@@ -61,9 +61,9 @@ report::Table EtaCritTable(const PreparedFigure& f, JobOutput& out) {
                FormatNumber(spec.eta_crit_tolerance_percent, 1) + " % of the published value";
       }
     }
-    if (!c.ok) note = "not solved: " + c.status;
+    if (!c.ok()) note = "not solved: " + c.message;
     if (mode == steady::ToString(spec.eta_crit_mode)) note += std::string(note.empty() ? "" : "; ") + "the runs use this one";
-    crit.Row({mode, c.ok ? FormatNumber(c.value, 5) : "-",
+    crit.Row({mode, c.ok() ? FormatNumber(c.value, 5) : "-",
               f.published_eta_crit ? f.published_eta_crit_text : "", dev, note});
   };
   crit_row("consistent", f.eta_crit_consistent);
@@ -210,14 +210,14 @@ void AddRun(const scenario::SimulationSpec& spec, const PreparedRun& pr, const R
 }
 
 nlohmann::json EtaCritJson(const steady::EtaCrit& c) {
-  return c.ok ? nlohmann::json(c.value) : nlohmann::json(c.status);
+  return c.ok() ? nlohmann::json(c.value) : nlohmann::json(c.message);
 }
 
 // result.json "simulation_setup": law, disturbance, critical gains, integrator, tolerances.
 nlohmann::json SetupJson(const PreparedFigure& f) {
   const scenario::SimulationSpec& spec = f.spec;
   const ControlLaw& law = f.law.law;
-  const scenario::CrossCheckSpec& tol = spec.crosscheck;
+  const sim::CrossCheckTolerance& tol = spec.crosscheck;
   return {
       {"law", {{"S", law.S.col(0).transpose().eval()}, {"K", law.K.row(0).eval()},
                {"Ks", law.Ks(0, 0)}, {"phi", law.phi(0)}, {"delta_max_rad", law.delta_max_rad}}},
@@ -288,7 +288,7 @@ std::string LawProse(const ControlLaw& law, const scenario::SimulationSpec& spec
   return md;
 }
 
-std::string RunsProse(const scenario::CrossCheckSpec& tol) {
+std::string RunsProse(const sim::CrossCheckTolerance& tol) {
   return "## Runs and their steady-state cross-check\n\n"
          "Final state at the end of each run. A run with eta >= eta_crit must settle on the "
          "consistent steady state (w, q = 0, theta, delta, z) within " + Sci(tol.relative) +

@@ -46,9 +46,9 @@ nlohmann::json RowJson(const Row& r) {
   nlohmann::json j = {{"mode", steady::ToString(r.mode)},
                       {"eta_over_eta_crit", r.eta_over_eta_crit},
                       {"eta", r.eta},
-                      {"ok", r.ok},
-                      {"status", r.status}};
-  if (!r.ok) return j;  // a failed solve carries its status, never numbers
+                      {"ok", r.ok()},
+                      {"status", r.message}};
+  if (!r.ok()) return j;  // a failed solve carries its status, never numbers
   j["w_ss"] = r.w_ft_s;
   j["q_ss"] = r.q_rad_s;
   j["theta_ss_deg"] = r.theta_rad * kRadToDeg;
@@ -179,7 +179,7 @@ nlohmann::json SteadyJson(const ControlLaw& law, const steady::Request& rq,
                           const steady::Result& res, JobOutput& out) {
   nlohmann::json ss;
   auto crit_json = [](const steady::EtaCrit& c) -> nlohmann::json {
-    if (!c.ok) return {{"status", c.status}};
+    if (!c.ok()) return {{"status", c.message}};
     return c.value;
   };
   ss["eta_crit"] = {{"as_printed", crit_json(res.eta_crit_as_printed)},
@@ -190,7 +190,7 @@ nlohmann::json SteadyJson(const ControlLaw& law, const steady::Request& rq,
   ss["disturbance"] = {{"F_d", rq.F_d}, {"M_d", rq.M_d}};
   for (const Row& r : res.rows) {
     ss["rows"].push_back(RowJson(r));
-    if (!r.ok) out.solver_failures = true;
+    if (!r.ok()) out.solver_failures = true;
   }
   return ss;
 }
@@ -246,16 +246,16 @@ struct SteadyCell {
 
 // The flag of a cell: its verdict, what explains a difference, and where the modes part.
 std::string CellFlag(const Comparison& cmp, const SteadyCell& x) {
-  std::string flag = x.p.ok ? x.cp.Verdict() : "SOLVER FAILED: " + x.p.status;
-  if (x.p.ok && x.cp.has_published && !x.cp.within)
+  std::string flag = x.p.ok() ? x.cp.Verdict() : "SOLVER FAILED: " + x.p.message;
+  if (x.p.ok() && x.cp.has_published && !x.cp.within)
     flag += x.inside ? ": the thesis's own formulas with the printed coefficients give this "
                        "value; the gap is the rounding of the printed A, B and K (3-4 digits, "
                        "docs/steady_states.md): the published value is inside the rounding interval"
                      : ": the thesis's own formulas with the printed coefficients give this "
                        "value, and the published one lies outside its rounding interval";
-  if (!x.c.ok) flag += "; consistent solve failed: " + x.c.status;
+  if (!x.c.ok()) flag += "; consistent solve failed: " + x.c.message;
   // Where as printed and consistent part by more than the tolerance, say why.
-  if (x.p.ok && x.c.ok && x.published.present) {
+  if (x.p.ok() && x.c.ok() && x.published.present) {
     const compare::Printed& pub = x.published;
     const double scale = pub.infinite ? 1.0 : std::max(std::abs(pub.value), 1e-12);
     const bool both_inf = std::isinf(x.vp) && std::isinf(x.vc) && (x.vp > 0) == (x.vc > 0);
@@ -277,7 +277,7 @@ nlohmann::json CellJson(const steady::RoundingResult& rounding, const SteadyCell
                          {"consistent", report::JsonNumber(x.vc)},
                          {"within", x.cp.within},
                          {"flag", flag}};
-  if (rounding.ok && x.p.ok) {
+  if (rounding.ok && x.p.ok()) {
     cell["rounding_interval"] = IntervalJson(x.span);
     if (x.published.present) cell["inside_rounding"] = x.inside;
   }
@@ -297,9 +297,9 @@ void CellRow(const Comparison& cmp, const SteadyCell& x, ComparisonTables& t, Jo
   t.cells.Row({FormatNumber(x.ratio, 1), x.col.key, x.published.present ? x.published.text : "",
                FormatNumber(x.vp, d), x.cp.has_published ? FormatPercent(x.cp.deviation_percent) : "",
                FormatNumber(x.vc, d), FormatNumber(x.vl, d), flag,
-               rounding.ok && x.p.ok ? IntervalText(x.span, d) : "",
-               rounding.ok && x.p.ok && x.published.present ? RoundingVerdict(x.inside) : ""});
-  t.rounding_count.Add(rounding.ok && x.p.ok && x.published.present, x.inside, x.span.dominant);
+               rounding.ok && x.p.ok() ? IntervalText(x.span, d) : "",
+               rounding.ok && x.p.ok() && x.published.present ? RoundingVerdict(x.inside) : ""});
+  t.rounding_count.Add(rounding.ok && x.p.ok() && x.published.present, x.inside, x.span.dominant);
   t.json.push_back(CellJson(rounding, x, flag));
 }
 
@@ -330,12 +330,12 @@ void CellRows(const Comparison& cmp, const std::vector<double>& ratios, Comparis
     for (size_t k = 0; k < Columns().size(); ++k) {
       const Column& col = Columns()[k];
       SteadyCell x{col, ratios[i], p, c, l, pub ? (*pub)[k + 1] : compare::Printed{},
-                   p.ok ? col.get(p) : NAN, c.ok ? col.get(c) : NAN, l.ok ? col.get(l) : NAN,
+                   p.ok() ? col.get(p) : NAN, c.ok() ? col.get(c) : NAN, l.ok() ? col.get(l) : NAN,
                    {}, {}, false};
       x.cp = compare::CompareCell(x.published, x.vp, cmp.Tolerance(col.key));
       x.span = cmp.rounding.ok ? IntervalOf(cmp.rounding.rows[i], col.cell)
                                : steady::Interval{x.vp, x.vp, ""};
-      x.inside = cmp.rounding.ok && p.ok && x.published.present &&
+      x.inside = cmp.rounding.ok && p.ok() && x.published.present &&
                  steady::InsideRounding(x.published.value, x.published.HalfUnit(), x.span);
       CellRow(cmp, x, t, out);
     }

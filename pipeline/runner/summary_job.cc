@@ -111,7 +111,7 @@ nlohmann::json CellJson(const Cell& cell, const compare::Printed& p, double fact
           {"initial", Metrics(od.initial_metrics)},
           {"optimised", Metrics(od.optimised_metrics)},
           {"factor_reproduced_over_published", JsonNumber(factor)},
-          {"optimiser_status", od.optimiser.status},
+          {"optimiser_status", od.optimiser.nlopt_status},
           {"evaluations", od.optimiser.evaluations},
           {"constraint_met", od.constraint_met},
           {"flag", od.flag},

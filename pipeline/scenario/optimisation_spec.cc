@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "pipeline/common/schema_yaml.h"
 #include "pipeline/common/strict_yaml.h"
 #include "pipeline/scenario/periscope_spec.h"
 #include "pipeline/scenario/scenario.h"
@@ -14,19 +15,15 @@ using periscope::Scheme;
 
 const std::vector<std::string> kCaseNames = {"ss3_head", "ss3_beam", "ss4_head", "ss4_beam"};
 
+// waves: a periscope::Case's fields but its name (the list `cases`), the seed `seed_base`
+// (case k of the chapter's four has seed seed_base + k, periscope_case.h).
 std::vector<periscope::Case> ParseCases(YamlMap& w) {
-  waves::RealisationOptions ro;
-  const int n = w.Integer("components");
-  if (n < 1 || n > 4096) w.Fail("components", "an integer number of wave components in [1, 4096]");
-  ro.components = n;
-  const std::uint64_t seed_base = w.Unsigned("seed_base");
-  ro.band_low_over_peak = w.NumberOr("band_low_over_peak", 0.5);
-  ro.band_high_over_peak = w.NumberOr("band_high_over_peak", 4.0);
-  ro.jitter_fraction = w.NumberOr("jitter_fraction", 0.8);
-  if (const std::string why = ro.Validate(); !why.empty()) w.Fail(RealisationKey(ro), why);
-  const bool slowly_varying = ParseSecondOrder(w);
-  std::vector<periscope::Case> all = periscope::ChapterCases(ro, std::uint64_t(seed_base));
-  for (auto& c : all) c.slowly_varying_suction = slowly_varying;
+  periscope::Case every;
+  schema::Read(w, &every, {.required = {"components", "seed_base"}, .keys = {{"seed", "seed_base"}},
+                           .skip = {"name"}});
+  CheckComponents(w, every.realisation.components);
+  std::vector<periscope::Case> all = periscope::ChapterCases(every.realisation, every.realisation.seed);
+  for (auto& c : all) c.slowly_varying_suction = every.slowly_varying_suction;
   std::vector<periscope::Case> cases;
   for (const std::string& name : w.Strings("cases")) {
     bool found = false;
@@ -73,28 +70,22 @@ SeaSpec ParseSea(YamlMap& root, const std::string& file) {
   YamlMap c = root.Map("calibration");
   YamlMap p = c.Map("protocol");
   sea.calibration_protocol = ParsePeriscopeProtocol(p);
-  sea.calibration_options.mean_tolerance_ft = c.Number("mean_tolerance_ft");
-  sea.calibration_options.rms_tolerance_ft = c.Number("rms_tolerance_ft");
-  if (!(sea.calibration_options.mean_tolerance_ft > 0))
-    c.Fail("mean_tolerance_ft", "a positive tolerance in ft");
-  if (!(sea.calibration_options.rms_tolerance_ft > 0))
-    c.Fail("rms_tolerance_ft", "a positive tolerance in ft");
-  sea.calibration_options.max_iterations = c.Integer("max_iterations");
+  // Its search starts at CalibrationOptions' own start (a = b = 1), not at the box's centre.
+  schema::Read(c, &sea.calibration_options,
+               {.required = {"mean_tolerance_ft", "rms_tolerance_ft", "max_iterations"}});
   if (c.Has("mode")) {
     const std::string mode = c.Choice("mode", {"per_case", "shared", "none"});
     sea.calibration_mode = mode == "shared" ? periscope::CalibrationMode::kShared
                            : mode == "none" ? periscope::CalibrationMode::kNone
                                             : periscope::CalibrationMode::kPerCase;
   }
-  if (sea.calibration_options.max_iterations < 1) c.Fail("max_iterations", "an integer >= 1");
   YamlMap designs = c.Map("designs");
   for (const auto& sc : sea.cases) {
     YamlMap d = designs.Map(sc.name);
     CalibrationCase cc;
     cc.design = ParseSmcDesign(d, Scheme::kSmcBasic);
-    cc.target.mean_depth_ft = d.Number("mean_depth_ft");
-    cc.target.rms_about_mean_ft = d.Number("rms_error_ft");
-    if (!(cc.target.rms_about_mean_ft > 0)) d.Fail("rms_error_ft", "a positive RMS in ft");
+    schema::Read(d, &cc.target, {.required = {"mean_depth_ft", "rms_error_ft"},
+                                 .keys = {{"rms_about_mean_ft", "rms_error_ft"}}});
     d.Finish();
     sea.calibration[sc.name] = cc;
   }
@@ -109,38 +100,20 @@ periscope::ObjectiveKind ParseObjective(YamlMap& m, const std::string& key) {
              : periscope::ObjectiveKind::kRmsAboutCommand;
 }
 
-// Issue 11: optional `optimiser: cobyla | sqp` (with `fd_step_scaled` for sqp) and
-// `sea_per_evaluation: fixed | redraw` (optimise_design.h); defaults cobyla and fixed.
-void ParseSearchChoices(YamlMap& o, periscope::OptimisationSetup* s) {
-  if (o.Has("optimiser"))
-    s->options.algorithm = o.Choice("optimiser", {"cobyla", "sqp"}) == "sqp" ? opt::Algorithm::kSlsqp
-                                                                             : opt::Algorithm::kCobyla;
-  s->options.fd_step_scaled = o.NumberOr("fd_step_scaled", s->options.fd_step_scaled);
-  if (!(s->options.fd_step_scaled > 0)) o.Fail("fd_step_scaled", "a positive step in scaled variables");
-  if (o.Has("sea_per_evaluation"))
-    s->sea_per_evaluation = o.Choice("sea_per_evaluation", {"fixed", "redraw"}) == "redraw"
-                                ? periscope::SeaPerEvaluation::kRedraw
-                                : periscope::SeaPerEvaluation::kFixed;
-}
-
-// optimisation: {[objective], max_real_eigenvalue, search_protocol, reporting_protocol,
-//                max_evaluations, xtol_rel_scaled, initial_step_scaled, threads,
-//                [optimiser, fd_step_scaled, sea_per_evaluation]}
+// optimisation: the fields of periscope::OptimisationSetup and of its opt::Options in one map
+// (`algorithm` is `optimiser`), and `threads`:
+//   {objective, max_real_eigenvalue, search_protocol, reporting_protocol, max_evaluations,
+//    xtol_rel_scaled, initial_step_scaled, threads, and optionally sea_per_evaluation, optimiser
+//    (cobyla | sqp), fd_step_scaled (sqp), ftol_rel, constraint_tolerance, failure_penalty}
+// Without an objective (Table 18's full-state rows name one per row) `objective` is not a key.
 periscope::OptimisationSetup ParseSetup(YamlMap& o, bool with_objective, int* threads) {
   periscope::OptimisationSetup s;
-  if (with_objective) s.objective = ParseObjective(o, "objective");
-  s.max_real_eigenvalue = o.Number("max_real_eigenvalue");
-  YamlMap sp = o.Map("search_protocol");
-  s.search = ParsePeriscopeProtocol(sp);
-  YamlMap rp = o.Map("reporting_protocol");
-  s.reporting = ParsePeriscopeProtocol(rp);
-  s.options.max_evaluations = o.Integer("max_evaluations");
-  s.options.xtol_rel_scaled = o.Number("xtol_rel_scaled");
-  s.options.initial_step_scaled = o.Number("initial_step_scaled");
-  s.options.ftol_rel = o.NumberOr("ftol_rel", s.options.ftol_rel);
-  ParseSearchChoices(o, &s);
-  const std::string why = s.options.Validate();
-  if (!why.empty()) o.Fail("max_evaluations", why);
+  schema::ReadOptions how{.required = {"objective", "max_real_eigenvalue", "search_protocol",
+                                       "reporting_protocol", "max_evaluations", "xtol_rel_scaled",
+                                       "initial_step_scaled"},
+                          .keys = {{"algorithm", "optimiser"}}};
+  if (!with_objective) how.skip = {"objective"};
+  schema::Read(o, &s, how);
   *threads = o.Integer("threads");
   if (*threads < 1 || *threads > 64) o.Fail("threads", "an integer in [1, 64]");
   o.Finish();
@@ -160,14 +133,8 @@ periscope::ReplicateOptions ParseReplicates(YamlMap& root, int threads, std::str
   periscope::ReplicateOptions r{0, {}, threads};
   if (!root.Has("replicates")) return r;
   YamlMap m = root.Map("replicates");
-  r.replicates = m.Integer("count");
-  if (r.replicates < 1 || r.replicates > 4096) m.Fail("count", "an integer in [1, 4096]");
-  for (const std::string& p : m.Strings("protocols")) {
-    if (p != "fixed" && p != "redraw") m.Fail("protocols", "a list of fixed and/or redraw");
-    r.protocols.push_back(p == "redraw" ? periscope::SeaPerEvaluation::kRedraw
-                                        : periscope::SeaPerEvaluation::kFixed);
-  }
-  if (r.protocols.empty()) m.Fail("protocols", "a list of fixed and/or redraw");
+  schema::Read(m, &r, {.required = {"count", "protocols"}, .keys = {{"replicates", "count"}}});
+  if (r.replicates < 1) m.Fail("count", "an integer in [1, 4096]");  // 0: the section is absent
   if (m.Has("full_study")) {
     // Not checked here: a copy of the scenarios elsewhere may lack the study (full_study.h).
     *full_study = RelativeToScenario(root.file(), m.String("full_study"));

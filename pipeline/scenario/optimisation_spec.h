@@ -39,7 +39,7 @@ struct SeaSpec {
   periscope::Protocol calibration_protocol;
   periscope::CalibrationOptions calibration_options;
   std::map<std::string, CalibrationCase> calibration;  // by case name
-  // Optional `calibration.mode: per_case | shared | none` (calibration.h; issue 11, item 6).
+  // Optional `calibration.mode: per_case | shared | none` (calibration.h; docs/periscope_depth.md).
   periscope::CalibrationMode calibration_mode = periscope::CalibrationMode::kPerCase;
 };
 
@@ -62,15 +62,15 @@ struct OptimisationScenario {
   // optimised and the printed optimised designs evaluated over that ensemble of each case's sea
   // (realisation_spread.h); realisations = 0 when the section is absent.
   periscope::SpreadOptions spread{0, 1000};
-  // Optional `replicates: {count, protocols: [fixed, redraw]}` (a table; issue 11, items 3-4):
+  // Optional `replicates: {count, protocols: [fixed, redraw]}` (a table; docs/periscope_depth.md):
   // R replicate searches per case and protocol (replicates.h); count = 0 when absent.
   periscope::ReplicateOptions replicates{0, {}, 2};
-  // Optional `replicates.full_study: <folder>` (issue 11, item 7): the committed full-size study
+  // Optional `replicates.full_study: <folder>` (docs/periscope_depth.md): the committed full-size study
   // (runner/full_study.h) whose numbers this table's report cites beside its reduced R; the path
   // resolved against the scenario file, "" when absent. Not an input of any computation; a folder
   // without study.json is named in the report as absent.
   std::string full_study;
-  // Optional `replicates.full_study_sqp: <folder>` (issue 11, items 5 and 7): the same study under
+  // Optional `replicates.full_study_sqp: <folder>` (docs/periscope_depth.md): the same study under
   // `optimiser: sqp` (reports/studies/replicates_sqp_r64/), cited beside full_study with the verdict
   // per optimiser (runner/full_study.h); resolved and treated as full_study.
   std::string full_study_sqp;
@@ -97,10 +97,10 @@ struct SummaryScenario {
   // Optional `realisation_spread`: every optimised (and initial) design of the table also over
   // that ensemble of each case's sea, and the claims checked on its means; 0 when absent.
   periscope::SpreadOptions spread{0, 1000};
-  // Optional `protocol_verdict: true` (issue 11, item 7): the printed ratios of the sources placed
+  // Optional `protocol_verdict: true` (docs/periscope_depth.md): the printed ratios of the sources placed
   // in their replicate studies (the sources' `replicates`).
   bool protocol_verdict = false;
-  // Optional `calibration_studies: [<folder>, ...]` (issue 11, items 6 and 7): committed studies of
+  // Optional `calibration_studies: [<folder>, ...]` (docs/periscope_depth.md): committed studies of
   // Tables 15-18 under other calibration modes (reports/studies/calibration_shared/, _none/) whose
   // verdicts on the claims that compare cases the report cites (runner/calibration_study.h).
   // Resolved against the scenario's folder; not checked here (a copy elsewhere may lack them).

@@ -10,6 +10,7 @@
 //   figure:       35 (path) or 36 (state parameters)
 #include <string>
 
+#include "pipeline/compare/approach_claims.h"
 #include "pipeline/periscope/approach.h"
 #include "pipeline/periscope/calibration.h"
 #include "pipeline/periscope/evaluate.h"
@@ -18,18 +19,20 @@
 
 namespace smc::scenario {
 
-// waves: {case: ss3_head, components: 32, seed: 3, band_low_over_peak: 0.5 (opt),
-//         band_high_over_peak: 4.0 (opt), jitter_fraction: 0.8 (opt)}
-periscope::Case ParsePeriscopeCase(YamlMap& map);
-// Optional `second_order: mean | slowly_varying` (default mean): the second-order wave force
-// as its mean alone or with its slowly varying part (waves::WaveFieldOptions).
-bool ParseSecondOrder(YamlMap& map);
-// The key of a realisation's options that its Validate() sentence is about (components,
-// band_low_over_peak, band_high_over_peak or jitter_fraction), for YamlMap::Fail.
-std::string RealisationKey(const waves::RealisationOptions& o);
+// Each section below is read from the struct's schema (pipeline/common/schema_yaml.h): the
+// struct's fields under their names, the optional ones written back with their defaults.
 
-// {z_cmd_ft, start: trimmed|rest, settle_s, t_end_s, sample_dt_s, rtol, atol (opt),
-//  max_step_s, max_steps (opt), envelope_pitch_deg (opt)}
+// waves: periscope::Case {case: ss3_head, components: 32, seed: 3, band_low_over_peak: 0.5 (opt),
+//         band_high_over_peak: 4.0 (opt), jitter_fraction: 0.8 (opt), second_order: mean (opt)}
+// (second_order: mean | slowly_varying, the second-order wave force as its mean alone or with
+// its slowly varying part, waves::WaveFieldOptions).
+periscope::Case ParsePeriscopeCase(YamlMap& map);
+// The resource bound on a sea's wave components (a scenario's, not the stage's).
+inline constexpr int kMaxWaveComponents = 4096;
+void CheckComponents(YamlMap& map, int components);
+
+// periscope::Protocol {z_cmd_ft, start: trimmed|rest, settle_s, t_end_s, sample_dt_s, rtol,
+//  atol (opt), max_step_s, max_steps (opt), envelope_pitch_deg (opt), envelope_min_depth_ft (opt)}
 periscope::Protocol ParsePeriscopeProtocol(YamlMap& map);
 
 // The per-case part of a calibration block (docs/rebuilt.md): the initial design the wave
@@ -47,10 +50,11 @@ struct CaseCalibrationSpec {
 // block of a four-case scenario as for the single block of Figures 35-36.
 CaseCalibrationSpec ParseCaseCalibration(YamlMap& map);
 
-// Reads mean_tolerance_ft, rms_tolerance_ft (> 0) and the optional `search` map
-//   search: {a_min, a_max, a_points, b_max, b_points, refine_starts, max_iterations} (each opt.,
-//            defaults of CalibrationOptions)
-// from `map`; the caller finishes `map`.
+// Reads periscope::CalibrationOptions: mean_tolerance_ft, rms_tolerance_ft (> 0), the optional
+// max_iterations and the optional `search` map
+//   search: {a_min, a_max, a_points, b_max, b_points, refine_starts} (each opt., defaults of
+//            CalibrationOptions)
+// from `map`, and starts the search at the box's centre; the caller finishes `map`.
 periscope::CalibrationOptions ParseCalibrationOptions(YamlMap& map);
 
 struct CalibrationSpec {
@@ -63,8 +67,8 @@ struct CalibrationSpec {
 //               rms_tolerance_ft, search: {...} (opt.)}  (finished)
 CalibrationSpec ParseCalibration(YamlMap& map);
 
-// approach: {start_depth_ft, target_depth_ft, step_time_s, t_end_s, mean_from_s, heavy_klb,
-//            shift_aft_klb, sample_dt_s, rtol, atol (opt), max_step_s}
+// approach: periscope::ApproachSpec {start_depth_ft, target_depth_ft, step_time_s, t_end_s,
+//            mean_from_s, heavy_klb, shift_aft_klb, sample_dt_s, rtol, atol (opt), max_step_s}
 periscope::ApproachSpec ParseApproach(YamlMap& map);
 
 // Optional `realisation_spread: {realisations (2..256), seed_stride (>= 1)}` at the root of a
@@ -74,19 +78,12 @@ periscope::SpreadOptions ParseSpread(YamlMap& root);
 // controller: {scheme: smc_basic, S_lower: [[..], [..]], eta: [e1, e2], phi: [p1, p2]}
 periscope::Design ParseSmcController(YamlMap& map);
 
-// chapter_claims: what the chapter reports for the approach (Figures 35-36), the targets of
-// the report's checks: {max_trim_deg, max_trim_tolerance_deg, mean_depth_ft,
-// mean_depth_tolerance_ft}.
-struct ApproachClaims {
-  double max_trim_deg = 0.0;
-  double max_trim_tolerance_deg = 0.0;
-  double mean_depth_ft = 0.0;
-  double mean_depth_tolerance_ft = 0.0;
-};
-
 struct ApproachScenario {
   static constexpr Kind kKind = Kind::kApproach;
-  ApproachClaims claims;
+  // chapter_claims: what the chapter reports for the approach (Figures 35-36), the targets of
+  // the report's checks: {max_trim_deg, max_trim_tolerance_deg, mean_depth_ft,
+  // mean_depth_tolerance_ft} (compare/approach_claims.h).
+  compare::ApproachPrinted claims;
   int figure = 35;
   periscope::Case sea_case;
   CalibrationSpec calibration;

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "pipeline/common/schema_yaml.h"
 #include "pipeline/common/strict_yaml.h"
 #include "pipeline/compare/reference.h"
 #include "pipeline/scenario/scenario.h"
@@ -124,14 +125,7 @@ SimulationSpec ParseSpec<SimulationSpec>(const Scenario& s, YamlMap& root) {
   }
   {
     YamlMap cc = root.Map("crosscheck");
-    spec.crosscheck.relative = cc.Number("relative");
-    if (!(spec.crosscheck.relative > 0 && spec.crosscheck.relative < 1))
-      cc.Fail("relative", "a relative tolerance with 0 < relative < 1");
-    spec.crosscheck.absolute = cc.Number("absolute");
-    if (!(spec.crosscheck.absolute > 0)) cc.Fail("absolute", "a positive absolute tolerance");
-    spec.crosscheck.drift_window_fraction = cc.Number("drift_window_fraction");
-    if (!(spec.crosscheck.drift_window_fraction > 0 && spec.crosscheck.drift_window_fraction < 1))
-      cc.Fail("drift_window_fraction", "a fraction of the run with 0 < fraction < 1");
+    schema::Read(cc, &spec.crosscheck, {.required = {"relative", "absolute", "drift_window_fraction"}});
     cc.Finish();
   }
   {

@@ -19,6 +19,7 @@
 
 #include "pipeline/scenario/common_spec.h"
 #include "pipeline/scenario/kind.h"
+#include "pipeline/simulate/crosscheck.h"
 #include "pipeline/simulate/integrator.h"
 #include "pipeline/steady_state/steady_state.h"
 
@@ -33,12 +34,6 @@ struct SimulationRun {
   double eta_over_eta_crit = 0.0;
   Variant variant = Variant::kBasic;  // the controller's unless overridden
   std::string label;    // ASCII, for CSV and JSON (generated when absent)
-};
-
-struct CrossCheckSpec {  // Eq. 174-184 steady states vs the end of each run
-  double relative = 1e-3;
-  double absolute = 1e-4;               // near-zero targets
-  double drift_window_fraction = 0.2;   // last part of the run fitted for the drift rate
 };
 
 struct FigureSpecYaml {
@@ -61,7 +56,7 @@ struct SimulationSpec {
   steady::Mode checked_eta_crit_mode = steady::Mode::kAsPrinted;
   double eta_crit_tolerance_percent = 3.0;
   std::vector<SimulationRun> runs;
-  CrossCheckSpec crosscheck;
+  sim::CrossCheckTolerance crosscheck;  // Eq. 174-184 steady states vs the end of each run
   FigureSpecYaml figure;
 };
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "pipeline/common/not_a_number.h"
@@ -127,8 +128,11 @@ CrossCheckTarget ClassifyTarget(const SteadyStateValues& steady, double eta, dou
   return t;
 }
 
+std::string CrossCheckTolerance::Validate() const { return schema::Validate(*this); }
+
 CrossCheck CrossCheckRun(const SimulationResult& result, const CrossCheckTarget& target,
                          const CrossCheckTolerance& tol, double delta_max_rad) {
+  if (const std::string why = tol.Validate(); !why.empty()) throw std::invalid_argument(why);
   CrossCheck c;
   c.settled_from_s = kNaN;
   c.measured_rate = kNaN;

@@ -13,9 +13,11 @@
 // A run that has not settled by its end is "too_short" when its deviation is still
 // shrinking (its largest value over the last drift window is under half of that over the
 // window before), otherwise "fail" (it settles elsewhere or keeps oscillating).
+#include <cmath>
 #include <optional>
 #include <string>
 
+#include "pipeline/common/schema.h"
 #include "pipeline/simulate/metrics.h"
 #include "pipeline/simulate/simulate.h"
 #include "pipeline/simulate/steady_values.h"
@@ -29,6 +31,23 @@ struct CrossCheckTolerance {
   double relative = 1e-3;
   double absolute = 1e-4;              // near-zero targets
   double drift_window_fraction = 0.2;  // last part of the run fitted for the drift rate
+
+  // "" when valid, otherwise a sentence naming the field, its value and the rule.
+  std::string Validate() const;
+
+  // The one field list (pipeline/common/schema.h): rules, YAML keys (`crosscheck`), JSON.
+  static constexpr const char* kSchemaName = "CrossCheckTolerance";
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using schema::Check;
+    a->Visit("relative", &relative,
+             Check([&] { return relative > 0.0 && relative < 1.0; }, "a relative tolerance with 0 < relative < 1"));
+    a->Visit("absolute", &absolute,
+             Check([&] { return absolute > 0.0 && std::isfinite(absolute); }, "a positive absolute tolerance"));
+    a->Visit("drift_window_fraction", &drift_window_fraction,
+             Check([&] { return drift_window_fraction > 0.0 && drift_window_fraction < 1.0; },
+                   "a fraction of the run with 0 < fraction < 1"));
+  }
 };
 
 // What a run must end on.

@@ -12,6 +12,8 @@
 #include <cstddef>
 #include <string>
 
+#include "pipeline/common/schema.h"
+
 namespace smc::sim {
 
 struct IntegratorOptions {
@@ -26,9 +28,34 @@ struct IntegratorOptions {
   double min_step_relative = 1e-9;
 
   // Empty when valid; otherwise one sentence naming the field, its value and the
-  // constraint it breaks.
+  // constraint it breaks (schema::Validate).
   std::string Validate() const;
   double min_step_s() const { return min_step_relative * t_end_s; }
+
+  // The one field list (pipeline/common/schema.h): rules, YAML keys, cache key, JSON.
+  static constexpr const char* kSchemaName = "IntegratorOptions";
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using schema::Check;
+    a->Visit("t_end_s", &t_end_s,
+             Check([&] { return t_end_s > 0.0 && std::isfinite(t_end_s); }, "a positive run length in s"));
+    a->Visit("sample_dt_s", &sample_dt_s,
+             Check([&] { return sample_dt_s > 0.0 && sample_dt_s <= t_end_s; },
+                   "a positive output spacing in s, at most the run length"));
+    a->Visit("rtol", &rtol, Check([&] { return rtol > 0.0 && rtol < 1.0; }, "a relative tolerance with 0 < rtol < 1"));
+    a->Visit("atol", &atol,
+             Check([&] { return atol > 0.0 && std::isfinite(atol); }, "a positive absolute tolerance"));
+    a->Visit("initial_step_s", &initial_step_s,
+             Check([&] { return initial_step_s > 0.0 && initial_step_s <= t_end_s; },
+                   "a positive first trial step in s, at most the run length"));
+    a->Visit("max_step_s", &max_step_s,
+             Check([&] { return max_step_s >= 0.0 && std::isfinite(max_step_s); },
+                   "a non-negative step bound in s (0: none)"));
+    a->Visit("max_steps", &max_steps, Check([&] { return max_steps > 0; }, "a positive step count"));
+    a->Visit("min_step_relative", &min_step_relative,
+             Check([&] { return min_step_relative > 0.0 && min_step_relative < 1.0; },
+                   "a fraction of the run length with 0 < min_step_relative < 1"));
+  }
 };
 
 enum class RunStatus {

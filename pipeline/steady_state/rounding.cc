@@ -71,15 +71,15 @@ struct ModeSolution {
 ModeSolution SolveMode(const Request& rq, Mode mode) {
   ModeSolution out;
   const EtaCrit crit = CriticalGain(rq, mode);
-  if (!crit.ok) {
-    out.status = "critical gain: " + crit.status;
+  if (!crit.ok()) {
+    out.status = "critical gain: " + crit.message;
     return out;
   }
   out.eta_crit = crit.value;
   for (double ratio : rq.eta_over_eta_crit) {
     Row r = SolveSteadyState(rq, mode, ratio * crit.value);
-    if (!r.ok) {
-      out.status = r.status;
+    if (!r.ok()) {
+      out.status = r.message;
       return out;
     }
     out.rows.push_back(r);

@@ -1,5 +1,5 @@
 #pragma once
-// Rounding intervals of the steady-state cells (Tables 13-14, item 8 of issue 11).
+// Rounding intervals of the steady-state cells (Tables 13-14, docs/steady_states.md).
 //
 // The thesis printed its coefficients (A and B of Eq. 185, S and K of Eq. 186-187) to
 // three or four digits. Every reproduced cell is a function of them, so each cell spans

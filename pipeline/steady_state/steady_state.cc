@@ -241,7 +241,7 @@ Row AsPrinted(const Request& rq, double eta, double eta_crit) {
   double theta = lin.theta;
   const SolveReport r174 = SolveWithCeres<Eq174, 1, 1>(Eq174{m, v.plane(), rq.F_d, rq.M_d}, &theta);
   if (!r174.ok) {
-    row.status = "Eq. 174: " + r174.status;
+    row.message = "Eq. 174: " + r174.status;
     return row;
   }
   const double w = m.speed_ft_s * std::tan(theta);                                   // Eq. 175
@@ -253,8 +253,8 @@ Row AsPrinted(const Request& rq, double eta, double eta_crit) {
     row.theta_rad = theta;
     row.delta_rad = delta;
     row.iterations = r174.iterations;
-    row.status = "Eq. 174-178: " + r174.status;
-    row.ok = true;
+    row.message = "Eq. 174-178: " + r174.status;
+    row.status = SolveStatus::kSolved;
     if (settled) {
       SettleFromLaw(v, row);
     } else {  // integral law below critical: Eq. 199, zI winds up
@@ -263,7 +263,7 @@ Row AsPrinted(const Request& rq, double eta, double eta_crit) {
       row.z_ft = (delta - lin_part - eta * v.Ks() * row.sign_sigma) / v.K(3);
       row.zI_ft_s = row.sign_sigma * v.S(4) > 0 ? kInf : -kInf;
       row.sigma = row.sign_sigma * kInf;
-      row.status = "Eq. 174-177, 199: " + r174.status;
+      row.message = "Eq. 174-177, 199: " + r174.status;
     }
     return row;
   }
@@ -273,7 +273,7 @@ Row AsPrinted(const Request& rq, double eta, double eta_crit) {
   double p[2] = {theta, 0.0};
   const SolveReport r181 =
       SolveWithCeres<Eq181, 2, 2>(Eq181{m, law, rq.F_d, rq.M_d, row.sign_sigma}, p);
-  row.status = "Eq. 181-184: " + r181.status;
+  row.message = "Eq. 181-184: " + r181.status;
   row.iterations = r181.iterations;
   if (!r181.ok) return row;
   row.theta_rad = p[0];
@@ -283,99 +283,118 @@ Row AsPrinted(const Request& rq, double eta, double eta_crit) {
   row.drifting = true;
   row.z_ft = row.zdot_ft_s > 0 ? kInf : -kInf;
   row.sigma = row.sign_sigma * kInf;
-  row.ok = true;
+  row.status = SolveStatus::kSolved;
   return row;
 }
 
-Row Consistent(const Request& rq, double eta, double eta_crit) {
+// Consistent mode, eta >= eta_crit: the unsaturated equilibrium under the law (Eq. 169-178),
+// from the law-independent force balance closed by the law.
+Row ConsistentSettled(const Request& rq, double eta, const LinearSettled& lin) {
   const LawView v{rq.law};
   const SuboffModel& m = rq.model;
-  Row row = Base(Mode::kConsistent, eta);
-  const LinearSettled lin = LinearForceBalance(m, v.plane(), rq.F_d, rq.M_d);
   const ControlLaw law = WithEta(rq.law, eta);
-  if (eta >= eta_crit && eta > 0.0) {
-    double p[4] = {lin.w, lin.theta, lin.delta, 0.0};
-    {  // start from the law-independent balance, then close the loop
-      double b[3] = {lin.w, lin.theta, lin.delta};
-      SolveWithCeres<ForceBalance, 3, 3>(ForceBalance{m, v.plane(), rq.F_d, rq.M_d}, b);
-      Row guess = Base(Mode::kConsistent, eta);
-      guess.w_ft_s = b[0];
-      guess.theta_rad = b[1];
-      guess.delta_rad = b[2];
-      SettleFromLaw(v, guess);
-      p[0] = b[0];
-      p[1] = b[1];
-      p[2] = b[2];
-      p[3] = v.integral() ? guess.zI_ft_s : guess.z_ft;
-    }
-    const SolveReport r = SolveWithCeres<UnderLaw<4>, 4, 4>(
-        UnderLaw<4>{m, law, rq.F_d, rq.M_d, 0, v.integral()}, p);
-    row.status = r.status;
-    row.iterations = r.iterations;
-    if (!r.ok) return row;
-    row.w_ft_s = p[0];
-    row.theta_rad = p[1];
-    row.delta_rad = p[2];
-    if (v.integral()) {
-      row.z_ft = 0.0;
-      row.zI_ft_s = p[3];
-    } else {
-      row.z_ft = p[3];
-    }
-    double e[5] = {p[0], 0.0, p[1], v.integral() ? 0.0 : p[3], v.integral() ? p[3] : 0.0};
-    double sigma[1];
-    SlidingSurfaces(law, e, static_cast<const double*>(nullptr), sigma);
-    row.sigma = sigma[0];
-    if (std::abs(row.sigma / v.phi()) > 1.0 + 1e-9) {
-      row.status += "; |sigma/phi| > 1: not on the unsaturated branch";
-      return row;
-    }
-    row.ok = true;
-    row.max_equation_residual = EquationResidual(m, law, rq.F_d, rq.M_d, row);
+  Row row = Base(Mode::kConsistent, eta);
+  double p[4] = {lin.w, lin.theta, lin.delta, 0.0};
+  {  // start from the law-independent balance, then close the loop
+    double b[3] = {lin.w, lin.theta, lin.delta};
+    SolveWithCeres<ForceBalance, 3, 3>(ForceBalance{m, v.plane(), rq.F_d, rq.M_d}, b);
+    Row guess = Base(Mode::kConsistent, eta);
+    guess.w_ft_s = b[0];
+    guess.theta_rad = b[1];
+    guess.delta_rad = b[2];
+    SettleFromLaw(v, guess);
+    p[0] = b[0];
+    p[1] = b[1];
+    p[2] = b[2];
+    p[3] = v.integral() ? guess.zI_ft_s : guess.z_ft;
+  }
+  const SolveReport r = SolveWithCeres<UnderLaw<4>, 4, 4>(
+      UnderLaw<4>{m, law, rq.F_d, rq.M_d, 0, v.integral()}, p);
+  row.message = r.status;
+  row.iterations = r.iterations;
+  if (!r.ok) return row;
+  row.w_ft_s = p[0];
+  row.theta_rad = p[1];
+  row.delta_rad = p[2];
+  if (v.integral()) {
+    row.z_ft = 0.0;
+    row.zI_ft_s = p[3];
+  } else {
+    row.z_ft = p[3];
+  }
+  double e[5] = {p[0], 0.0, p[1], v.integral() ? 0.0 : p[3], v.integral() ? p[3] : 0.0};
+  double sigma[1];
+  SlidingSurfaces(law, e, static_cast<const double*>(nullptr), sigma);
+  row.sigma = sigma[0];
+  if (std::abs(row.sigma / v.phi()) > 1.0 + 1e-9) {
+    row.message += "; |sigma/phi| > 1: not on the unsaturated branch";
+    row.status = SolveStatus::kOffBranch;
     return row;
   }
+  row.status = SolveStatus::kSolved;
+  row.max_equation_residual = EquationResidual(m, law, rq.F_d, rq.M_d, row);
+  return row;
+}
+
+// Consistent mode, eta < eta_crit: the saturated law with sign(sigma) = `sign` (Eq. 180-184;
+// with the integral law z settles and zI winds up, Eq. 198-199). The candidate is kSolved only
+// when the drift (or windup) it produces has that sign; `tried` gets a line either way.
+Row SaturatedCandidate(const Request& rq, double eta, const LinearSettled& lin, int sign,
+                       std::string& tried) {
+  const LawView v{rq.law};
+  const SuboffModel& m = rq.model;
+  const ControlLaw law = WithEta(rq.law, eta);
+  Row cand = Base(Mode::kConsistent, eta);
+  cand.sign_sigma = eta > 0.0 ? sign : 0;
+  SolveReport r;
+  bool consistent = false;
+  if (v.integral()) {
+    double p[4] = {lin.w, lin.theta, lin.delta, 0.0};
+    r = SolveWithCeres<UnderLaw<4>, 4, 4>(UnderLaw<4>{m, law, rq.F_d, rq.M_d, sign, false}, p);
+    cand.w_ft_s = p[0];
+    cand.theta_rad = p[1];
+    cand.delta_rad = p[2];
+    cand.z_ft = p[3];
+    cand.zI_ft_s = Sign(cand.z_ft) > 0 ? kInf : -kInf;
+    consistent = eta == 0.0 || Sign(v.S(4) * cand.z_ft) == sign;
+    tried += " sign " + std::to_string(sign) + ": " + r.status +
+             (consistent ? "" : " (sign inconsistent with the windup)") + ";";
+  } else {
+    double p[3] = {lin.w, lin.theta, lin.delta};
+    r = SolveWithCeres<UnderLaw<3>, 3, 3>(UnderLaw<3>{m, law, rq.F_d, rq.M_d, sign, false}, p);
+    cand.w_ft_s = p[0];
+    cand.theta_rad = p[1];
+    cand.delta_rad = p[2];
+    cand.zdot_ft_s = p[0] * std::cos(p[1]) - m.speed_ft_s * std::sin(p[1]);  // Eq. 172
+    cand.drifting = true;
+    cand.z_ft = cand.zdot_ft_s > 0 ? kInf : -kInf;
+    consistent = eta == 0.0 || Sign(v.S(3) * cand.zdot_ft_s) == sign;
+    tried += " sign " + std::to_string(sign) + ": " + r.status +
+             (consistent ? "" : " (sign inconsistent with the drift)") + ";";
+  }
+  if (!r.ok || !consistent) return cand;
+  cand.sigma = sign * kInf;
+  cand.iterations = r.iterations;
+  cand.message = r.status + (eta > 0.0 ? ", sign(sigma) = " + std::to_string(sign) +
+                                            " follows from the drift"
+                                      : std::string(", linear part of the law alone"));
+  cand.status = SolveStatus::kSolved;
+  cand.max_equation_residual = EquationResidual(m, law, rq.F_d, rq.M_d, cand);
+  return cand;
+}
+
+Row Consistent(const Request& rq, double eta, double eta_crit) {
+  const LinearSettled lin = LinearForceBalance(rq.model, LawView{rq.law}.plane(), rq.F_d, rq.M_d);
+  if (eta >= eta_crit && eta > 0.0) return ConsistentSettled(rq, eta, lin);
   // Saturated: try both signs, keep the one the drift itself produces.
   std::string tried;
   for (int sign : {+1, -1}) {
-    Row cand = Base(Mode::kConsistent, eta);
-    cand.sign_sigma = eta > 0.0 ? sign : 0;
-    SolveReport r;
-    if (v.integral()) {
-      double p[4] = {lin.w, lin.theta, lin.delta, 0.0};
-      r = SolveWithCeres<UnderLaw<4>, 4, 4>(UnderLaw<4>{m, law, rq.F_d, rq.M_d, sign, false}, p);
-      cand.w_ft_s = p[0];
-      cand.theta_rad = p[1];
-      cand.delta_rad = p[2];
-      cand.z_ft = p[3];
-      cand.zI_ft_s = Sign(cand.z_ft) > 0 ? kInf : -kInf;
-      const bool consistent = eta == 0.0 || Sign(v.S(4) * cand.z_ft) == sign;
-      tried += " sign " + std::to_string(sign) + ": " + r.status +
-               (consistent ? "" : " (sign inconsistent with the windup)") + ";";
-      if (!r.ok || !consistent) continue;
-    } else {
-      double p[3] = {lin.w, lin.theta, lin.delta};
-      r = SolveWithCeres<UnderLaw<3>, 3, 3>(UnderLaw<3>{m, law, rq.F_d, rq.M_d, sign, false}, p);
-      cand.w_ft_s = p[0];
-      cand.theta_rad = p[1];
-      cand.delta_rad = p[2];
-      cand.zdot_ft_s = p[0] * std::cos(p[1]) - m.speed_ft_s * std::sin(p[1]);  // Eq. 172
-      cand.drifting = true;
-      cand.z_ft = cand.zdot_ft_s > 0 ? kInf : -kInf;
-      const bool consistent = eta == 0.0 || Sign(v.S(3) * cand.zdot_ft_s) == sign;
-      tried += " sign " + std::to_string(sign) + ": " + r.status +
-               (consistent ? "" : " (sign inconsistent with the drift)") + ";";
-      if (!r.ok || !consistent) continue;
-    }
-    cand.sigma = sign * kInf;
-    cand.iterations = r.iterations;
-    cand.status = r.status + (eta > 0.0 ? ", sign(sigma) = " + std::to_string(sign) +
-                                              " follows from the drift"
-                                        : std::string(", linear part of the law alone"));
-    cand.ok = true;
-    cand.max_equation_residual = EquationResidual(m, law, rq.F_d, rq.M_d, cand);
-    return cand;
+    Row cand = SaturatedCandidate(rq, eta, lin, sign, tried);
+    if (cand.ok()) return cand;
   }
-  row.status = "no saturated steady state with a self-consistent sign:" + tried;
+  Row row = Base(Mode::kConsistent, eta);
+  row.status = SolveStatus::kNoConsistentSign;
+  row.message = "no saturated steady state with a self-consistent sign:" + tried;
   return row;
 }
 
@@ -384,8 +403,8 @@ Row Linear(const Request& rq, double eta, double eta_crit) {
   const SuboffModel& m = rq.model;
   Row row = Base(Mode::kLinear, eta);
   const LinearSettled lin = LinearForceBalance(m, v.plane(), rq.F_d, rq.M_d);
-  row.ok = true;
-  row.status = "closed form (Eq. 158-168)";
+  row.status = SolveStatus::kSolved;
+  row.message = "closed form (Eq. 158-168)";
   if ((eta >= eta_crit && eta > 0.0) || v.integral()) {
     row.w_ft_s = lin.w;
     row.theta_rad = lin.theta;
@@ -428,12 +447,23 @@ Row Linear(const Request& rq, double eta, double eta_crit) {
     row.sigma = sign * kInf;
     return row;
   }
-  row.ok = false;
-  row.status = "linear saturated branch: no self-consistent sign";
+  row.status = SolveStatus::kNoConsistentSign;
+  row.message = "linear saturated branch: no self-consistent sign";
   return row;
 }
 
 }  // namespace
+
+const char* ToString(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::kSolved: return "solved";
+    case SolveStatus::kNotConverged: return "not_converged";
+    case SolveStatus::kOffBranch: return "off_branch";
+    case SolveStatus::kNoConsistentSign: return "no_consistent_sign";
+    case SolveStatus::kCriticalGainFailed: return "critical_gain_failed";
+  }
+  return "?";
+}
 
 std::string ToString(Mode mode) {
   switch (mode) {
@@ -451,31 +481,32 @@ EtaCrit CriticalGain(const Request& rq, Mode mode) {
   const LinearSettled lin = LinearForceBalance(m, v.plane(), rq.F_d, rq.M_d);
   if (mode == Mode::kLinear) {
     out.value = CritFrom(v, lin.w, lin.theta, lin.delta);  // Eq. 163
-    out.ok = true;
-    out.status = "closed form (Eq. 163)";
+    out.status = SolveStatus::kSolved;
+    out.message = "closed form (Eq. 163)";
     return out;
   }
   if (mode == Mode::kAsPrinted) {
     const Row row = AsPrinted(rq, kInf, 0.0);
-    out.ok = row.ok;
     out.status = row.status;
-    if (row.ok) out.value = CritFrom(v, row.w_ft_s, row.theta_rad, row.delta_rad);
+    out.message = row.message;
+    if (row.ok()) out.value = CritFrom(v, row.w_ft_s, row.theta_rad, row.delta_rad);
     return out;
   }
   double b[3] = {lin.w, lin.theta, lin.delta};
   const SolveReport r =
       SolveWithCeres<ForceBalance, 3, 3>(ForceBalance{m, v.plane(), rq.F_d, rq.M_d}, b);
-  out.ok = r.ok;
-  out.status = r.status;
+  out.status = r.ok ? SolveStatus::kSolved : SolveStatus::kNotConverged;
+  out.message = r.status;
   if (r.ok) out.value = CritFrom(v, b[0], b[1], b[2]);
   return out;
 }
 
 Row SolveSteadyState(const Request& rq, Mode mode, double eta) {
   const EtaCrit crit = CriticalGain(rq, mode);
-  if (!crit.ok) {
+  if (!crit.ok()) {
     Row row = Base(mode, eta);
-    row.status = "critical gain: " + crit.status;
+    row.status = SolveStatus::kCriticalGainFailed;
+    row.message = "critical gain: " + crit.message;
     return row;
   }
   switch (mode) {
@@ -497,13 +528,14 @@ Result SolveAll(const Request& rq) {
                             : mode == Mode::kConsistent ? out.eta_crit_consistent
                                                         : out.eta_crit_linear;
       Row row = Base(mode, ratio * crit.value);
-      if (crit.ok) {
+      if (crit.ok()) {
         const double eta = ratio * crit.value;
         row = mode == Mode::kAsPrinted    ? AsPrinted(rq, eta, crit.value)
               : mode == Mode::kConsistent ? Consistent(rq, eta, crit.value)
                                           : Linear(rq, eta, crit.value);
       } else {
-        row.status = "critical gain: " + crit.status;
+        row.status = SolveStatus::kCriticalGainFailed;
+        row.message = "critical gain: " + crit.message;
       }
       row.eta_over_eta_crit = ratio;
       out.rows.push_back(row);

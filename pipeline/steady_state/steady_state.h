@@ -37,12 +37,24 @@ struct Request {
   int as_printed_sign_sigma = -1;  // the thesis's sign(sigma) on the saturated branch
 };
 
+// How a steady state or a critical gain was found, or why not (the status shape of
+// docs/conventions.md: a code, a message, ok()).
+enum class SolveStatus {
+  kSolved,              // a root of the equations (or a closed form)
+  kNotConverged,        // Ceres failed or left a residual above 1e-11
+  kOffBranch,           // the root lies off the branch it was solved on (|sigma / phi| > 1)
+  kNoConsistentSign,    // no saturated branch whose sign(sigma) the drift itself produces
+  kCriticalGainFailed,  // the row's eta is a multiple of an eta_crit that was not solved
+};
+const char* ToString(SolveStatus status);  // solved | not_converged | off_branch | ...
+
 struct Row {
   Mode mode = Mode::kConsistent;
   double eta_over_eta_crit = 0.0;
   double eta = 0.0;
-  bool ok = false;
-  std::string status;       // solver status in words (Ceres termination, branch checks)
+  SolveStatus status = SolveStatus::kNotConverged;
+  std::string message;      // the solve in words (Ceres termination, branch checks)
+  bool ok() const { return status == SolveStatus::kSolved; }
   bool drifting = false;    // z -> +-inf at z'_ss
   double w_ft_s = 0.0, q_rad_s = 0.0, theta_rad = 0.0;
   double z_ft = 0.0;        // +-inf when drifting
@@ -57,8 +69,9 @@ struct Row {
 
 struct EtaCrit {
   double value = 0.0;
-  bool ok = false;
-  std::string status;
+  SolveStatus status = SolveStatus::kNotConverged;
+  std::string message;  // the solve in words
+  bool ok() const { return status == SolveStatus::kSolved; }
 };
 
 struct Result {

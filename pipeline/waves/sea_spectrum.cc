@@ -24,18 +24,7 @@ double Uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11)
 
 }  // namespace
 
-std::string SeaState::Validate() const {
-  std::ostringstream msg;
-  if (!(std::isfinite(hs_m) && hs_m > 0.0)) {
-    msg << "sea state hs_m = " << hs_m << ": the significant height must be finite and > 0";
-  } else if (!(std::isfinite(modal_period_s) && modal_period_s > 0.0)) {
-    msg << "sea state modal_period_s = " << modal_period_s
-        << ": the modal period must be finite and > 0";
-  } else {
-    return "";
-  }
-  return msg.str();
-}
+std::string SeaState::Validate() const { return schema::Validate(*this); }
 
 SeaState SeaStateByNumber(int number) {
   switch (number) {
@@ -63,21 +52,7 @@ double SpectrumCumulativeFraction(const SeaState& sea, double omega_rad_s) {
 
 double SpectrumVarianceM2(const SeaState& sea) { return sea.hs_m * sea.hs_m / 16.0; }
 
-std::string RealisationOptions::Validate() const {
-  std::ostringstream msg;
-  if (components < 1) {
-    msg << "realisation components = " << components << ": need at least 1";
-  } else if (!(band_low_over_peak > 0.0 && band_high_over_peak > band_low_over_peak &&
-               std::isfinite(band_high_over_peak))) {
-    msg << "realisation band [" << band_low_over_peak << ", " << band_high_over_peak
-        << "] omega_p: need 0 < band_low_over_peak < band_high_over_peak < inf";
-  } else if (!(jitter_fraction >= 0.0 && jitter_fraction <= 1.0)) {
-    msg << "realisation jitter_fraction = " << jitter_fraction << ": need 0 <= it <= 1";
-  } else {
-    return "";
-  }
-  return msg.str();
-}
+std::string RealisationOptions::Validate() const { return schema::Validate(*this); }
 
 std::vector<WaveComponent> RealiseSea(const SeaState& sea, const RealisationOptions& options,
                                       double gravity_ft_s2) {

@@ -33,12 +33,14 @@
 // (x >> 11) 2^-53 in [0, 1) (portable, unlike std::uniform_real_distribution). For component
 // i = 0 .. N-1 in order of frequency, the first draw is the frequency jitter, the second the
 // phase.
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include "pipeline/common/schema.h"
 #include "pipeline/common/units.h"
 
 namespace smc::waves {
@@ -54,6 +56,19 @@ struct SeaState {
   double PeakFrequencyRadS() const { return 2.0 * kPi / modal_period_s; }  // omega_p
   // "" when valid, otherwise a sentence naming the field, its value and the rule.
   std::string Validate() const;
+
+  // The one field list (pipeline/common/schema.h): rules, cache key, JSON.
+  static constexpr const char* kSchemaName = "SeaState";
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using schema::Check;
+    a->Visit("number", &number);
+    a->Visit("hs_m", &hs_m,
+             Check([&] { return hs_m > 0.0 && std::isfinite(hs_m); }, "a finite significant height > 0 in m"));
+    a->Visit("modal_period_s", &modal_period_s,
+             Check([&] { return modal_period_s > 0.0 && std::isfinite(modal_period_s); },
+                   "a finite modal period > 0 in s"));
+  }
 };
 
 // Bales (1983) most probable North Atlantic sea states 3 and 4. Any other number throws
@@ -82,6 +97,23 @@ struct RealisationOptions {
   double jitter_fraction = 0.8;      // frequency uniform in this central part of its bin
   // "" when valid, otherwise a sentence naming the field, its value and the rule.
   std::string Validate() const;
+
+  // The one field list (pipeline/common/schema.h): rules, YAML keys, cache key, JSON.
+  static constexpr const char* kSchemaName = "RealisationOptions";
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using schema::Check;
+    a->Visit("components", &components,
+             Check([&] { return components >= 1; }, "a number of wave components >= 1"));
+    a->Visit("seed", &seed);
+    a->Visit("band_low_over_peak", &band_low_over_peak,
+             Check([&] { return band_low_over_peak > 0.0; }, "a positive lower band edge omega_lo / omega_p"));
+    a->Visit("band_high_over_peak", &band_high_over_peak,
+             Check([&] { return band_high_over_peak > band_low_over_peak && std::isfinite(band_high_over_peak); },
+                   "a finite upper band edge omega_hi / omega_p above band_low_over_peak"));
+    a->Visit("jitter_fraction", &jitter_fraction,
+             Check([&] { return jitter_fraction >= 0.0 && jitter_fraction <= 1.0; }, "a fraction in [0, 1]"));
+  }
 };
 
 // The N components (ordered by frequency). g in ft/s^2. Throws std::invalid_argument on an

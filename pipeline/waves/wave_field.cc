@@ -30,27 +30,7 @@ double CosHeading(double heading_deg) {
 
 }  // namespace
 
-std::string WaveFieldOptions::Validate() const {
-  std::ostringstream msg;
-  if (!std::isfinite(heading_deg)) {
-    msg << "wave heading_deg = " << heading_deg << ": must be finite";
-  } else if (speed_ft_s && !std::isfinite(*speed_ft_s)) {
-    msg << "wave speed_ft_s = " << *speed_ft_s << ": must be finite";
-  } else if (!(std::isfinite(first_order_scale) && first_order_scale >= 0.0)) {
-    msg << "wave first_order_scale = " << first_order_scale << ": must be finite and >= 0";
-  } else if (!(std::isfinite(suction_scale) && suction_scale >= 0.0)) {
-    msg << "wave suction_scale = " << suction_scale << ": must be finite and >= 0";
-  } else if (!(table_max_pitch_deg > 0.0 && table_max_pitch_deg < 90.0)) {
-    msg << "wave table_max_pitch_deg = " << table_max_pitch_deg << ": need 0 < it < 90";
-  } else if (table_points < 2) {
-    msg << "wave table_points = " << table_points << ": need at least 2";
-  } else if (second_order_stations < 3 || second_order_stations % 2 == 0) {
-    msg << "wave second_order_stations = " << second_order_stations << ": need an odd number >= 3";
-  } else {
-    return realisation.Validate();
-  }
-  return msg.str();
-}
+std::string WaveFieldOptions::Validate() const { return schema::Validate(*this); }
 
 WaveField::WaveField(const SuboffModel& model, const SeaState& sea, const WaveFieldOptions& options,
                      const BuildProgress& progress)
@@ -84,6 +64,21 @@ WaveField::WaveField(HullProfile hull, std::vector<WaveComponent> components,
 }
 
 void WaveField::Build(const BuildProgress& progress) {
+  BuildComponents();
+  BuildStations();
+  const double s_max = std::sin(options_.table_max_pitch_deg * kDegToRad);
+  s_points_ = options_.table_points;
+  s_min_ = -s_max;
+  s_step_ = 2.0 * s_max / (s_points_ - 1);
+  BuildNodePhases(progress);
+  const std::size_t n = constants_.size();
+  const std::size_t blocks = (static_cast<std::size_t>(s_points_) + kRowsPerBlock - 1) / kRowsPerBlock;
+  table_ = std::make_shared<Table>();
+  table_->values.reset(new double[static_cast<std::size_t>(s_points_) * table::kFields * n]);
+  table_->built.reset(new std::once_flag[blocks]);
+}
+
+void WaveField::BuildComponents() {
   const double cos_mu = CosHeading(options_.heading_deg);
   constants_.clear();
   for (const WaveComponent& c : components_) {
@@ -98,28 +93,6 @@ void WaveField::Build(const BuildProgress& progress) {
                 c.wavenumber_per_ft * c.amplitude_ft * c.amplitude_ft;
     constants_.push_back(k);
   }
-
-  stations_.clear();
-  station_cos_.clear();
-  station_sin_.clear();
-  orbital_.clear();
-  if (options_.slowly_varying_suction) {
-    const int m = options_.second_order_stations;
-    const double h = hull_.length_ft() / (m - 1);
-    for (int j = 0; j < m; ++j) {
-      const double x = hull_.x_aft_ft() + j * h;
-      const double simpson = (j == 0 || j == m - 1) ? 1.0 : (j % 2 ? 4.0 : 2.0);
-      stations_.push_back({x, simpson * h / 3.0 * hull_.SectionAreaFt2(x)});
-    }
-    for (std::size_t i = 0; i < constants_.size(); ++i) {
-      orbital_.push_back(components_[i].omega_rad_s * components_[i].amplitude_ft);
-      for (const Station& st : stations_) {
-        station_cos_.push_back(std::cos(constants_[i].kx * st.x_ft));
-        station_sin_.push_back(std::sin(constants_[i].kx * st.x_ft));
-      }
-    }
-  }
-
   k_.clear();
   encounter_.clear();
   phase_.clear();
@@ -132,13 +105,32 @@ void WaveField::Build(const BuildProgress& progress) {
     first_order_.push_back(c.first_order);
     suction_.push_back(c.suction);
   }
+}
 
-  const double s_max = std::sin(options_.table_max_pitch_deg * kDegToRad);
-  s_points_ = options_.table_points;
-  s_min_ = -s_max;
-  s_step_ = 2.0 * s_max / (s_points_ - 1);
+void WaveField::BuildStations() {
+  stations_.clear();
+  station_cos_.clear();
+  station_sin_.clear();
+  orbital_.clear();
+  if (!options_.slowly_varying_suction) return;
+  const int m = options_.second_order_stations;
+  const double h = hull_.length_ft() / (m - 1);
+  for (int j = 0; j < m; ++j) {
+    const double x = hull_.x_aft_ft() + j * h;
+    const double simpson = (j == 0 || j == m - 1) ? 1.0 : (j % 2 ? 4.0 : 2.0);
+    stations_.push_back({x, simpson * h / 3.0 * hull_.SectionAreaFt2(x)});
+  }
+  for (std::size_t i = 0; i < constants_.size(); ++i) {
+    orbital_.push_back(components_[i].omega_rad_s * components_[i].amplitude_ft);
+    for (const Station& st : stations_) {
+      station_cos_.push_back(std::cos(constants_[i].kx * st.x_ft));
+      station_sin_.push_back(std::sin(constants_[i].kx * st.x_ft));
+    }
+  }
+}
 
-  // exp(i kx_i x_j) at the nodes, [node][component]; the rows are built on first use.
+// exp(i kx_i x_j) at the nodes, [node][component]; the table rows are built on first use.
+void WaveField::BuildNodePhases(const BuildProgress& progress) {
   const std::vector<double>& x = hull_.nodes_ft();
   const std::size_t n = constants_.size();
   std::vector<double> phase(x.size()), sn(x.size()), cs(x.size());
@@ -160,10 +152,6 @@ void WaveField::Build(const BuildProgress& progress) {
     }
     if (progress) progress(i + 1, n);
   }
-  const std::size_t blocks = (static_cast<std::size_t>(s_points_) + kRowsPerBlock - 1) / kRowsPerBlock;
-  table_ = std::make_shared<Table>();
-  table_->values.reset(new double[static_cast<std::size_t>(s_points_) * table::kFields * n]);
-  table_->built.reset(new std::once_flag[blocks]);
 }
 
 // exp of each element of arg into out: libm, or the array kernel (fast_math.h).

@@ -129,8 +129,34 @@ struct WaveFieldOptions {
   bool vectorised_loads = false;
 
   // "" when valid, otherwise a sentence naming the field, its value and the rule (the
-  // realisation's sentence when only that is out of range).
+  // realisation's sentence when it is that which is out of range).
   std::string Validate() const;
+
+  // The one field list (pipeline/common/schema.h): rules, cache key, JSON.
+  static constexpr const char* kSchemaName = "WaveFieldOptions";
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using schema::Check;
+    auto finite_non_negative = [](double v) { return v >= 0.0 && std::isfinite(v); };
+    a->Visit("heading_deg", &heading_deg,
+             Check([&] { return std::isfinite(heading_deg); }, "a finite heading in deg"));
+    a->Visit("speed_ft_s", &speed_ft_s,
+             Check([&] { return !speed_ft_s || std::isfinite(*speed_ft_s); }, "a finite speed in ft/s or none"));
+    a->Visit("realisation", &realisation);
+    a->Visit("first_order_scale", &first_order_scale,
+             Check([&] { return finite_non_negative(first_order_scale); }, "a finite scale >= 0"));
+    a->Visit("suction_scale", &suction_scale,
+             Check([&] { return finite_non_negative(suction_scale); }, "a finite scale >= 0"));
+    a->Visit("slowly_varying_suction", &slowly_varying_suction);
+    a->Visit("second_order_stations", &second_order_stations,
+             Check([&] { return second_order_stations >= 3 && second_order_stations % 2 == 1; },
+                   "an odd number of stations >= 3"));
+    a->Visit("table_max_pitch_deg", &table_max_pitch_deg,
+             Check([&] { return table_max_pitch_deg > 0.0 && table_max_pitch_deg < 90.0; },
+                   "a pitch range in deg with 0 < value < 90"));
+    a->Visit("table_points", &table_points, Check([&] { return table_points >= 2; }, "at least 2 points"));
+    a->Visit("vectorised_loads", &vectorised_loads);
+  }
 };
 
 // Progress of a wave field's construction: components_done of components_total set up
@@ -153,7 +179,7 @@ class WaveField {
             const BuildProgress& progress = {});
 
   // The same hull, options and components with the phases phi_i replaced by `phases_rad` (one
-  // per component, in order; issue 10 item 7, ensemble members that redraw only the phases).
+  // per component, in order; docs/robustness.md, ensemble members that redraw only the phases).
   // The station integrals I_n, J_n depend on the wavenumbers, not the phases, so the new field
   // shares this field's table (its blocks built once, by whichever field needs them first;
   // the values are the same either way): it costs the per-component constants only, and its
@@ -195,6 +221,9 @@ class WaveField {
   using Interpolation = table::Hermite;  // where s falls: rows m, m + 1 and the weights
 
   void Build(const BuildProgress& progress);
+  void BuildComponents();                            // constants_ and their flat arrays
+  void BuildStations();                              // the slowly varying part's stations
+  void BuildNodePhases(const BuildProgress& progress);  // exp(i kx_i x_j) at the hull nodes
   // false when s lies beyond the table (the caller uses the quadrature).
   bool Interpolate(double s, Interpolation* at) const;
   static constexpr std::size_t kRowsPerBlock = 16;  // rows built together (one exact exp)

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   const periscope::SeaCase sea = periscope::MakeSeaCase(model, periscope::ChapterCases(ro, 1)[0]);
   const periscope::BuiltScheme b = periscope::BuildScheme(
       model, sea, periscope::PrintedInitialDesign(periscope::Scheme::kSmcFeedforward), {});
-  if (!b.ok) return std::fprintf(stderr, "%s\n", b.message.c_str()), 1;
+  if (!b.ok()) return std::fprintf(stderr, "%s\n", b.message.c_str()), 1;
   auto t0 = std::chrono::steady_clock::now();
   const std::string dot = diagram::ToDot(diagram::DescribeLoop(b.problem), "diagram_demo");
   const double describe_ms = MsSince(t0);

@@ -49,7 +49,7 @@ const periscope::SeaCase& Sea() {  // ss3_head with its wave field, unit scales
 sim::Problem PeriscopeProblem(periscope::Scheme scheme) {
   const periscope::BuiltScheme b = periscope::BuildScheme(
       Model(), Sea(), periscope::PrintedInitialDesign(scheme), periscope::Protocol{});
-  EXPECT_TRUE(b.ok) << b.message;
+  EXPECT_TRUE(b.ok()) << b.message;
   return b.problem;
 }
 
@@ -132,7 +132,7 @@ TEST(DescribeLoop, WhatDoesNotRunIsNotDrawn) {
   periscope::SeaCase calm{Sea().spec, nullptr};
   periscope::BuiltScheme b = periscope::BuildScheme(
       Model(), calm, periscope::PrintedInitialDesign(periscope::Scheme::kFullState), periscope::Protocol{});
-  ASSERT_TRUE(b.ok) << b.message;
+  ASSERT_TRUE(b.ok()) << b.message;
   const LoopDiagram d = DescribeLoop(b.problem);
   EXPECT_TRUE(d.Has("trim"));
   for (const char* id : {"waves", "suction", "surface", "boundary_layer", "switching"})

@@ -15,6 +15,7 @@
 #include "pipeline/ensemble/aggregate.h"
 #include "pipeline/ensemble/bootstrap.h"
 #include "pipeline/ensemble/member_json.h"
+#include "pipeline/runner/cli_outcome.h"
 #include "pipeline/runner/ensemble_job.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/scenario/ensemble_spec.h"
@@ -92,8 +93,22 @@ TEST(EnsembleJob, ReportFromMembers) {
   EXPECT_EQ(c0["designs"][0]["probabilities"]["diverged"]["n"], 4);
   EXPECT_EQ(c0["pairs"].size(), 1u);
   EXPECT_NE(out.markdown.find("Paired comparison"), std::string::npos);
-  ms.pop_back();
-  EXPECT_THROW(runner::AssembleEnsembleReport(s, spec, e, ms), std::invalid_argument);
+  ms.pop_back();  // a member missing from the input: bad input, exit status 2 (not 1, "internal")
+  EXPECT_THROW(runner::AssembleEnsembleReport(s, spec, e, ms), InputError);
+  EXPECT_EQ(runner::Guarded([&] {
+              runner::AssembleEnsembleReport(s, spec, e, ms);
+              return 0;
+            }),
+            runner::kExitBadInput);
+  std::swap(ms[0], ms[1]);
+  ms.push_back(RunMembers(e, 3, 4, 1).front());
+  try {
+    runner::AssembleEnsembleReport(s, spec, e, ms);
+    ADD_FAILURE() << "misplaced members were assembled";
+  } catch (const InputError& err) {
+    EXPECT_EQ(err.key(), "ensemble.members");
+    EXPECT_NE(std::string(err.what()).find("member 0 at position 0, found 1"), std::string::npos) << err.what();
+  }
 }
 
 // The design diagrams are drawn on the nominal plant of the case named by diagram_case (the
@@ -131,7 +146,7 @@ TEST(EnsembleJob, DiagramsShowTheNamedCase) {
   }
 }
 
-// Bootstrap intervals (issue 10, item 3) beside the exact quantile intervals: in result.json,
+// Bootstrap intervals (docs/robustness.md) beside the exact quantile intervals: in result.json,
 // table.csv and table.md; the RMS's bootstrap interval of the mean brackets its mean.
 TEST(EnsembleJob, ReportCarriesBootstrapIntervals) {
   const scenario::Scenario s = Load("bootstrap", ReducedEnsembleYaml(8));
@@ -153,7 +168,7 @@ std::string ReadText(const std::filesystem::path& p) {
   return ss.str();
 }
 
-// Speed (issue 10, item 7): members per second per core in result.json's provenance and as
+// Speed (docs/robustness.md): members per second per core in result.json's provenance and as
 // table.md's last line; two runs of one ensemble differ in it, and smc_repro diff, which
 // never compares a timing, finds the two reports equal.
 TEST(EnsembleJob, SpeedIsInTheProvenanceAndNeverCompared) {
@@ -175,7 +190,7 @@ TEST(EnsembleJob, SpeedIsInTheProvenanceAndNeverCompared) {
   EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0) << ReadText(root / "diff.log");
 }
 
-// Block diagrams (issue 13): one per design, drawn from the loop the members run; the sliding
+// Block diagrams (pipeline/diagram/): one per design, drawn from the loop the members run; the sliding
 // mode design has its surface and switching term, the state-feedback baseline has neither.
 TEST(EnsembleJob, ReportCarriesOneDiagramPerDesignFromTheMembersLoop) {
   const scenario::Scenario s = Load("diagrams", ReducedEnsembleYaml(2));

@@ -95,12 +95,16 @@ TEST(MemberMetrics, DivergenceIsCountedNotAveraged) {
   auto run = Synthetic(100, 1, [](double t) { return t * t * t; }, [](double) { return 0.0; });
   const MemberMetrics m = ComputeMemberMetrics(run, SternProblem(), MetricOptions{});
   EXPECT_TRUE(m.diverged);
-  EXPECT_EQ(m.status, "diverged");
+  EXPECT_EQ(m.status, MemberStatus::kDiverged);
+  EXPECT_EQ(m.StatusText(), "diverged");
+  EXPECT_FALSE(m.ok());
   EXPECT_TRUE(std::isnan(m.rms_about_command_ft));
   run.status = sim::RunStatus::kPitchPast90Deg;
   const MemberMetrics s = ComputeMemberMetrics(run, SternProblem(), MetricOptions{});
   EXPECT_TRUE(s.diverged);
-  EXPECT_EQ(s.status, std::string(sim::ToString(sim::RunStatus::kPitchPast90Deg)));
+  EXPECT_EQ(s.status, MemberStatus::kRunFailed);
+  EXPECT_EQ(s.message, std::string(sim::ToString(sim::RunStatus::kPitchPast90Deg)));
+  EXPECT_EQ(s.StatusText(), s.message);  // the member line spells the run's own status
 }
 
 // A diverged member never shallower than the broach depth still counts as broached when a

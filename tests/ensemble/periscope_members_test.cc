@@ -1,4 +1,4 @@
-// Periscope-depth ensemble members (issue 10, items 1 and 4): two-plane designs of Tables
+// Periscope-depth ensemble members (docs/robustness.md): two-plane designs of Tables
 // 15-18 on member plants in per-member seas (pipeline/ensemble/periscope_members.h).
 #include "pipeline/ensemble/periscope_members.h"
 
@@ -82,7 +82,8 @@ TEST(PeriscopeMembers, NominalPlantInTheCaseSeaIsTheTableEvaluation) {
         periscope::Evaluate(model, sea, e.plan.designs[d].mimo, e.plan.periscope->protocol);
     ASSERT_TRUE(ev.ok()) << ev.message;
     const MemberMetrics& r = m.records[0][d].metrics;
-    ASSERT_FALSE(r.diverged) << r.status;
+    ASSERT_FALSE(r.diverged) << r.StatusText();
+    EXPECT_TRUE(r.ok()) << r.StatusText();
     EXPECT_NEAR(r.rms_about_mean_ft, ev.metrics.rms_about_mean_ft, 1e-9 * ev.metrics.rms_about_mean_ft);
     EXPECT_NEAR(r.rms_about_command_ft, ev.metrics.rms_about_command_ft,
                 1e-9 * ev.metrics.rms_about_command_ft);
@@ -116,7 +117,7 @@ TEST(PeriscopeMembers, SameNumbersOnAnyThreadCountAndThroughJson) {
   }
 }
 
-// The declared speed choices (issue 10, item 7): with phases_only a member's sea has the case's
+// The declared speed choices (docs/robustness.md): with phases_only a member's sea has the case's
 // frequencies and amplitudes and the phases of its own realisation, its table shared with the
 // case's field; the numbers are the same on any thread count and member by member; vectorised
 // loads give another sample of the same runs (never the libm numbers bit for bit).
@@ -200,7 +201,7 @@ TEST(PeriscopeMembers, SternDesignsAreRefusedInAPeriscopeEnsemble) {
   EXPECT_FALSE(PrepareEnsemble(p).ok());
 }
 
-// Issue 11 item 3: a redraw search's best-seen design out of sample, paired with the initial.
+// docs/periscope_depth.md: a redraw search's best-seen design out of sample, paired with the initial.
 TEST(BestSeenOutOfSample, PairsTheTwoSpreadsAndStatesTheSurvivingGain) {
   periscope::DesignSpread initial, best;
   for (double x : {2.0, 1.0, 4.0, 1.0}) initial.members.push_back({0.0, x, 0.0});

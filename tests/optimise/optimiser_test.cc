@@ -39,8 +39,10 @@ TEST(Minimise, SmoothQuadraticReachesKnownMinimum) {
   o.xtol_rel_scaled = 1e-7;
   o.ftol_rel = 0.0;
   const Result r = Minimise({Free("a", 0.0), Free("b", 0.0)}, Smooth(ShiftedQuadratic), {}, o);
-  EXPECT_EQ(r.status, "NLOPT_XTOL_REACHED") << r.BriefReport();
-  EXPECT_TRUE(r.converged);
+  EXPECT_EQ(r.nlopt_status, "NLOPT_XTOL_REACHED") << r.BriefReport();
+  EXPECT_TRUE(r.ok());
+  EXPECT_EQ(r.status, OptimiserStatus::kConverged);
+  EXPECT_STREQ(ToString(r.status), "converged");
   EXPECT_TRUE(r.feasible);
   EXPECT_NEAR(r.x[0], 3.0, 1e-5);
   EXPECT_NEAR(r.x[1], -1.0, 1e-5);
@@ -57,7 +59,7 @@ TEST(Minimise, ConstrainedOptimumOnTheConstraint) {
   o.xtol_rel_scaled = 1e-7;
   o.ftol_rel = 0.0;  // stop on x alone, so x is accurate to about xtol
   const Result r = Minimise({Free("x", 2.0), Free("y", 0.0)}, Smooth(SumOfSquares), {HalfPlane}, o);
-  EXPECT_EQ(r.status, "NLOPT_XTOL_REACHED") << r.BriefReport();
+  EXPECT_EQ(r.nlopt_status, "NLOPT_XTOL_REACHED") << r.BriefReport();
   EXPECT_TRUE(r.feasible);
   EXPECT_NEAR(r.x[0], 0.5, 1e-5);
   EXPECT_NEAR(r.x[1], 0.5, 1e-5);
@@ -77,7 +79,7 @@ TEST(Minimise, BoundsAreRespectedAndActive) {
   v[0].upper = 2.0;
   v[1].lower = 0.0;
   const Result r = Minimise(v, Smooth(ShiftedQuadratic), {}, o);
-  EXPECT_TRUE(r.converged) << r.BriefReport();
+  EXPECT_TRUE(r.ok()) << r.BriefReport();
   EXPECT_NEAR(r.x[0], 2.0, 1e-6);
   EXPECT_NEAR(r.x[1], 0.0, 1e-6);
   for (const EvaluationRecord& e : r.history) {
@@ -97,7 +99,7 @@ TEST(Minimise, ScalesMakeBadlyScaledVariablesConverge) {
   o.xtol_rel_scaled = 1e-6;
   const Result scaled =
       Minimise({Free("big", 1e4, 1e4), Free("small", 1e-3, 1e-3)}, Smooth(BadlyScaled), {}, o);
-  EXPECT_TRUE(scaled.converged) << scaled.BriefReport();
+  EXPECT_TRUE(scaled.ok()) << scaled.BriefReport();
   EXPECT_NEAR(scaled.x[0], 2.5e4, 1e4 * 1e-4);
   EXPECT_NEAR(scaled.x[1], 3e-3, 1e-3 * 1e-4);
   EXPECT_LT(scaled.value, 1e-8);
@@ -139,7 +141,7 @@ TEST(Minimise, FailedEvaluationsArePenalisedCountedAndNeverChosen) {
   }
   EXPECT_EQ(failed_in_history, r.failed_evaluations);
   // Default ftol_rel = 1e-6 stops on f: x is then good to about sqrt(ftol_rel).
-  EXPECT_TRUE(r.converged) << r.BriefReport();
+  EXPECT_TRUE(r.ok()) << r.BriefReport();
   EXPECT_TRUE(r.feasible);
   EXPECT_NEAR(r.x[0], 1.5, 1e-3);
   EXPECT_NEAR(r.x[1], 0.0, 1e-3);
@@ -200,9 +202,10 @@ TEST(Minimise, MaxEvaluationsReached) {
   Options o;
   o.max_evaluations = 25;
   const Result r = Minimise({Free("x", -1.2), Free("y", 1.0)}, Smooth(Rosenbrock), {}, o);
-  EXPECT_EQ(r.status, "NLOPT_MAXEVAL_REACHED");
+  EXPECT_EQ(r.nlopt_status, "NLOPT_MAXEVAL_REACHED");
+  EXPECT_EQ(r.status, OptimiserStatus::kMaxEvaluations);
   EXPECT_EQ(r.nlopt_code, 5);
-  EXPECT_FALSE(r.converged);
+  EXPECT_FALSE(r.ok());
   EXPECT_EQ(r.evaluations, 25);
   EXPECT_EQ(r.history.size(), 25u);
   EXPECT_LT(r.value, r.initial_value);
@@ -247,6 +250,7 @@ TEST(Minimise, NoFeasiblePointIsReported) {
 
 void ExpectIdentical(const Result& a, const Result& b) {
   EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.nlopt_status, b.nlopt_status);
   EXPECT_EQ(a.evaluations, b.evaluations);
   EXPECT_EQ(a.x, b.x);  // exact: bit-identical doubles
   EXPECT_EQ(a.value, b.value);
@@ -301,16 +305,16 @@ TEST(Options, ValidateNamesTheField) {
     return o.Validate();
   };
   EXPECT_EQ(message([](Options& o) { o.max_evaluations = 0; }),
-            "Options.max_evaluations is 0; it must be at least 1.");
+            "Options.max_evaluations = 0: expected an evaluation budget of at least 1.");
   EXPECT_NE(message([](Options& o) { o.xtol_rel_scaled = -1; }).find("Options.xtol_rel_scaled"),
             std::string::npos);
   EXPECT_NE(message([](Options& o) { o.ftol_rel = NAN; }).find("Options.ftol_rel"),
             std::string::npos);
   EXPECT_EQ(message([](Options& o) { o.initial_step_scaled = 0; }),
-            "Options.initial_step_scaled is 0; it must be finite and > 0.");
+            "Options.initial_step_scaled = 0: expected a positive initial trust radius in scaled variables.");
   EXPECT_NE(message([](Options& o) {
               o.constraint_tolerance = -1e-3;
-            }).find("Options.constraint_tolerance is -0.001"),
+            }).find("Options.constraint_tolerance = -0.001"),
             std::string::npos);
   EXPECT_NE(
       message([](Options& o) { o.failure_penalty = INFINITY; }).find("Options.failure_penalty"),
@@ -329,7 +333,7 @@ TEST(Minimise, BadInputThrowsNamingTheCulprit) {
   EXPECT_EQ(InvalidArgumentText([&] {
               Minimise({Free("x", 0), Free("y", 0)}, f, {}, bad);
             }),
-            "Options.max_evaluations is -3; it must be at least 1.");
+            "Options.max_evaluations = -3: expected an evaluation budget of at least 1.");
   EXPECT_EQ(InvalidArgumentText([&] {
               Minimise({Free("eta1", 0, 0.0), Free("y", 0)}, f, {}, {});
             }),

@@ -55,8 +55,9 @@ TEST(Sqp, MaxEvaluationsCountsTheDifferencesAndIsNeverPassed) {
   const Result r = Minimise({Free("x", -1.2), Free("y", 1.0)}, rosenbrock, {}, o);
   EXPECT_LE(r.evaluations, 20);
   EXPECT_GE(r.evaluations, 18);  // stops only when the next gradient would not fit
-  EXPECT_EQ(r.status, "NLOPT_MAXEVAL_REACHED");
-  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.nlopt_status, "NLOPT_MAXEVAL_REACHED");
+  EXPECT_EQ(r.status, OptimiserStatus::kMaxEvaluations);
+  EXPECT_FALSE(r.ok());
 }
 
 TEST(Sqp, RespectsBoundsWithBackwardDifferencesAtTheUpperBound) {

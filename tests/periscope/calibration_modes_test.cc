@@ -1,4 +1,4 @@
-// Calibration modes (issue 11, item 6): one pair of scales shared by every case, or none.
+// Calibration modes (docs/periscope_depth.md): one pair of scales shared by every case, or none.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -24,7 +24,10 @@ TEST(OptimiseDesign, FeasibleAndNoWorseThanTheInitialDesign) {
   EXPECT_TRUE(r.flag.empty()) << r.flag;
   EXPECT_LE(r.optimiser.value, r.optimiser.initial_value);
   EXPECT_LE(r.optimiser.evaluations, 14);
-  EXPECT_FALSE(r.optimiser.status.empty());
+  EXPECT_FALSE(r.optimiser.nlopt_status.empty());
+  // The code follows NLopt's: the budget of 14 evaluations, or a tolerance reached before it.
+  EXPECT_STREQ(opt::ToString(r.optimiser.status),
+               r.optimiser.nlopt_status == "NLOPT_MAXEVAL_REACHED" ? "max_evaluations" : "converged");
   ASSERT_TRUE(r.optimised_report.ok()) << r.optimised_report.message;
   EXPECT_LT(r.optimised_report.max_real_eigenvalue, -0.01);
   EXPECT_EQ(r.variables.size(), VariableNames(Scheme::kSmcBasic).size());

@@ -87,7 +87,7 @@ TEST(Feedforward, GainZeroesTheLinearSteadyDepthError) {
                                         PrintedInitialDesign(Scheme::kSmcBasic), Settle100To250s());
   const BuiltScheme ff = BuildScheme(
       Model6kt(), Ss3Head32(), PrintedInitialDesign(Scheme::kSmcFeedforward), Settle100To250s());
-  ASSERT_TRUE(basic.ok && ff.ok);
+  ASSERT_TRUE(basic.ok() && ff.ok());
   const auto eb = LinearSteadyError(basic, d);
   const auto ef = LinearSteadyError(ff, d);
   ASSERT_TRUE(eb && ef);
@@ -102,7 +102,7 @@ TEST(Feedforward, FullStateCancelsAConstantDisturbance) {
   BuiltScheme b =
       BuildScheme(Model6kt(), Ss3Head32(), PrintedInitialDesign(Scheme::kFullStateFeedforward),
                   Settle100To250s());
-  ASSERT_TRUE(b.ok) << b.message;
+  ASSERT_TRUE(b.ok()) << b.message;
   const Eigen::Vector2d d(0.01, -0.0003);  // needs planes -B1^-1 d inside +-0.4 rad
   const auto e = LinearSteadyError(b, d);
   ASSERT_TRUE(e);

@@ -64,7 +64,7 @@ TEST(DiagramJob, TheApproachHasWavesTrimAndTheDepthStep) {
   // Unit wave-force scales (the report uses the calibrated ones): the blocks do not depend on it.
   const periscope::SeaCase sea = periscope::MakeSeaCase(s.model, a.sea_case);
   const periscope::BuiltScheme b = periscope::BuildApproach(s.model, sea, a.design, a.approach);
-  ASSERT_TRUE(b.ok) << b.message;
+  ASSERT_TRUE(b.ok()) << b.message;
   const diagram::LoopDiagram d = diagram::DescribeLoop(b.problem);
   for (const char* id : {"waves", "suction", "trim", "loads", "surface", "limit"}) EXPECT_TRUE(d.Has(id)) << id;
   EXPECT_FALSE(d.Has("filter") || d.Has("integral") || d.Has("disturbance"));

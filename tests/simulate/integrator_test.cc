@@ -194,7 +194,7 @@ TEST(SimulateOptions, ValidateNamesTheField) {
   };
   EXPECT_NE(message([](auto& o) { o.t_end_s = 0; }).find("t_end_s = 0"), std::string::npos);
   EXPECT_NE(message([](auto& o) { o.sample_dt_s = -1; }).find("sample_dt_s"), std::string::npos);
-  EXPECT_NE(message([](auto& o) { o.rtol = 1.5; }).find("rtol = 1.5 must satisfy 0 < rtol < 1"),
+  EXPECT_NE(message([](auto& o) { o.rtol = 1.5; }).find("rtol = 1.5: expected a relative tolerance with 0 < rtol < 1"),
             std::string::npos);
   EXPECT_NE(message([](auto& o) { o.rtol = NAN; }).find("rtol"), std::string::npos);
   EXPECT_NE(message([](auto& o) { o.atol = 0; }).find("atol"), std::string::npos);

@@ -57,7 +57,8 @@ TEST(SteadyState, ConsistentSettledRowsSatisfyTheEquationsTo1e10) {
       for (const Row& r : res.rows) {
         if (r.mode != Mode::kConsistent) continue;
         ++checked;
-        ASSERT_TRUE(r.ok) << r.status;
+        ASSERT_TRUE(r.ok()) << r.message;
+        EXPECT_EQ(r.status, SolveStatus::kSolved);
         EXPECT_LT(SettledResidual(m, law, rq, r), 1e-10) << "integral " << integral << " F " << F;
       }
       EXPECT_EQ(checked, 3);
@@ -73,7 +74,8 @@ TEST(SteadyState, ConsistentDriftingRowsBalanceForcesAndDriftAtZdot) {
   for (const Row& r : SolveAll(rq).rows) {
     if (r.mode != Mode::kConsistent) continue;
     ++checked;
-    ASSERT_TRUE(r.ok) << r.status;
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(r.status, SolveStatus::kSolved);
     EXPECT_TRUE(r.drifting);
     EXPECT_LT(r.max_equation_residual, 1e-10);
     const double zdot = r.w_ft_s * std::cos(r.theta_rad) - m.speed_ft_s * std::sin(r.theta_rad);
@@ -96,13 +98,25 @@ TEST(SteadyState, AsPrintedThetaIsLawIndependentAndMatchesConsistent) {
   EXPECT_NEAR(res.eta_crit_as_printed.value, res.eta_crit_consistent.value, 1e-12);
 }
 
+TEST(SteadyState, StatusesAreSpeltByToString) {
+  EXPECT_STREQ(ToString(SolveStatus::kSolved), "solved");
+  EXPECT_STREQ(ToString(SolveStatus::kNotConverged), "not_converged");
+  EXPECT_STREQ(ToString(SolveStatus::kOffBranch), "off_branch");
+  EXPECT_STREQ(ToString(SolveStatus::kNoConsistentSign), "no_consistent_sign");
+  EXPECT_STREQ(ToString(SolveStatus::kCriticalGainFailed), "critical_gain_failed");
+  const Row unsolved;
+  EXPECT_FALSE(unsolved.ok());  // a row is unsolved until a solve says otherwise
+  const EtaCrit none;
+  EXPECT_FALSE(none.ok());
+}
+
 TEST(SteadyState, LinearModeIsTheLinearClosedForm) {
   // With the linear model: A x + B delta + d = 0, q = 0, z' = w - u theta = 0.
   const SuboffModel m = Model();
   const ControlLaw law = PrintedLaw(m, false);
   const Request rq{m, law, 0.05, 0.0, {2.0}, -1};
   const Row r = SolveSteadyState(rq, Mode::kLinear, 2.0 * CriticalGain(rq, Mode::kLinear).value);
-  ASSERT_TRUE(r.ok);
+  ASSERT_TRUE(r.ok());
   const double w = r.w_ft_s, th = r.theta_rad, d = r.delta_rad;
   EXPECT_NEAR(m.A(0, 0) * w + m.A(0, 2) * th + m.B(0, kStern) * d + 0.05, 0.0, 1e-14);
   EXPECT_NEAR(m.A(1, 0) * w + m.A(1, 2) * th + m.B(1, kStern) * d, 0.0, 1e-14);

@@ -22,12 +22,12 @@ std::string ThrownMessage(F f) { return test_support::InvalidArgumentText(f); }
 TEST(SeaState, ValidateNamesTheFieldAndRealiseSeaReportsIt) {
   EXPECT_EQ(SeaStateByNumber(3).Validate(), "");
   const SeaState flat{0, 0.0, 7.5};
-  const std::string why = "sea state hs_m = 0: the significant height must be finite and > 0";
+  const std::string why = "SeaState.hs_m = 0: expected a finite significant height > 0 in m.";
   EXPECT_EQ(flat.Validate(), why);
   EXPECT_EQ(ThrownMessage([&] { RealiseSea(flat, RealisationOptions{}, units::kStandardGravityFtS2); }), why);
   const SeaState no_period{0, 1.0, NAN};
   EXPECT_EQ(no_period.Validate(),
-            "sea state modal_period_s = nan: the modal period must be finite and > 0");
+            "SeaState.modal_period_s = nan: expected a finite modal period > 0 in s.");
 }
 
 TEST(RealisationOptions, ValidateNamesTheFieldAndRealiseSeaReportsIt) {
@@ -35,25 +35,26 @@ TEST(RealisationOptions, ValidateNamesTheFieldAndRealiseSeaReportsIt) {
   RealisationOptions o;
   o.band_high_over_peak = o.band_low_over_peak;
   const std::string why =
-      "realisation band [0.5, 0.5] omega_p: need 0 < band_low_over_peak < band_high_over_peak < inf";
+      "RealisationOptions.band_high_over_peak = 0.5: expected a finite upper band edge omega_hi / omega_p "
+      "above band_low_over_peak.";
   EXPECT_EQ(o.Validate(), why);
   EXPECT_EQ(ThrownMessage([&] { RealiseSea(SeaStateByNumber(3), o, units::kStandardGravityFtS2); }), why);
   o = RealisationOptions{};
   o.jitter_fraction = 1.5;
-  EXPECT_EQ(o.Validate(), "realisation jitter_fraction = 1.5: need 0 <= it <= 1");
+  EXPECT_EQ(o.Validate(), "RealisationOptions.jitter_fraction = 1.5: expected a fraction in [0, 1].");
 }
 
 TEST(WaveFieldOptions, ValidateNamesTheFieldOrTheRealisations) {
   EXPECT_EQ(WaveFieldOptions{}.Validate(), "");
   WaveFieldOptions o;
   o.second_order_stations = 48;
-  EXPECT_EQ(o.Validate(), "wave second_order_stations = 48: need an odd number >= 3");
+  EXPECT_EQ(o.Validate(), "WaveFieldOptions.second_order_stations = 48: expected an odd number of stations >= 3.");
   o = WaveFieldOptions{};
   o.suction_scale = -1.0;
-  EXPECT_EQ(o.Validate(), "wave suction_scale = -1: must be finite and >= 0");
+  EXPECT_EQ(o.Validate(), "WaveFieldOptions.suction_scale = -1: expected a finite scale >= 0.");
   o = WaveFieldOptions{};
   o.realisation.components = 0;
-  EXPECT_EQ(o.Validate(), "realisation components = 0: need at least 1");
+  EXPECT_EQ(o.Validate(), "RealisationOptions.components = 0: expected a number of wave components >= 1.");
 }
 
 }  // namespace
