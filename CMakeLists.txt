@@ -16,7 +16,7 @@ option(SMC_WERROR "Treat compiler warnings as errors" ON)
 # OFF by default, and in the Makefile, because ccache does not cache a
 # translation unit that uses a precompiled header (without sloppiness=pch_defines,time_macros),
 # and because it saves nothing on top of the unity builds (SMC_UNITY) in a clean build without
-# ccache either (551 s CPU with it, 515 s without; issue 9, item 6).
+# ccache either (551 s CPU with it, 515 s without; docs/building.md).
 option(SMC_PCH "Precompile the heavy third-party headers" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -63,18 +63,18 @@ include(GoogleTest)
 # builds. They assert on what the stages compute; the stages they link keep -O3. -O1 took a
 # quarter to a third less compile time than -O3 on these GoogleTest sources, and -O0 a fifth
 # less again than -O1 on runner_test's unity translation units, while ctest runs as fast
-# (the time is in the stages; issue 9, item 6). Empty: compiled like the stages.
+# (the time is in the stages; docs/building.md). Empty: compiled like the stages.
 set(SMC_TEST_OPTIMISATION -O0 CACHE STRING "Optimisation flag of the test programs' sources (Release)")
 
 # SMC_REPORT_OPTIMISATION: the optimisation flag, in Release builds, of the code that reads
 # scenarios and writes reports (smc_scenario, smc_runner, smc_repro's main.cc): it runs once
-# per report, in milliseconds, and -O1 compiles it in a third less time than -O3 (issue 9,
+# per report, in milliseconds, and -O1 compiles it in a third less time than -O3 (docs/building.md,
 # item 6). The stages that compute keep -O3. Empty: compiled like the stages.
 set(SMC_REPORT_OPTIMISATION -O1 CACHE STRING "Optimisation flag of the scenario and report code (Release)")
 
 # SMC_UNITY: unity builds (CMake's UNITY_BUILD): up to SMC_UNITY_BATCH sources are compiled as
 # one translation unit, so GoogleTest, Eigen, JSON and YAML are parsed, and their inline
-# functions compiled, once per batch instead of once per file (issue 9, item 6). For the test
+# functions compiled, once per batch instead of once per file (docs/building.md). For the test
 # programs (smc_add_test), smc_scenario, smc_runner (in named groups) and the stages (smc_ensemble
 # and smc_periscope in batches of 5); a source whose compile time is its own stays alone
 # (dense_decompositions.cc, utkin.cc, simulate.cc: touching it recompiles it only). The stages
@@ -93,6 +93,12 @@ function(smc_unity target)
   endif()
 endfunction()
 
+# Every test runs in a scratch folder of the build tree, never in the source tree: a test that
+# writes a relative path, or a regression that falls back to the default reports/, cannot touch
+# the repository (docs/building.md, "Tests").
+set(SMC_TEST_SCRATCH ${PROJECT_BINARY_DIR}/test-scratch)
+file(MAKE_DIRECTORY ${SMC_TEST_SCRATCH})
+
 # One line per test executable: smc_add_test(name source... LIBS lib...)
 function(smc_add_test name)
   cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
@@ -105,7 +111,7 @@ function(smc_add_test name)
   target_compile_definitions(${name} PRIVATE SMC_SOURCE_ROOT="${SMC_SOURCE_ROOT}")
   # SMC_NO_STORE: no test reads or fills the build's result store (a test of the store names
   # its own with --store).
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${SMC_TEST_SCRATCH} DISCOVERY_TIMEOUT 60
                        TEST_PREFIX "${name}." PROPERTIES ENVIRONMENT SMC_NO_STORE=1)
 endfunction()
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <utility>
 
 namespace smc {
 
@@ -18,8 +19,14 @@ ProgressBoard& ProgressBoard::For(std::FILE* stream) {
   return *b;
 }
 
-ProgressBoard::ProgressBoard(std::FILE* stream)
-    : stream_(stream), terminal_(stream != nullptr && isatty(fileno(stream)) == 1) {}
+ProgressBoard::ProgressBoard(std::FILE* stream, Clock clock)
+    : stream_(stream),
+      terminal_(stream != nullptr && isatty(fileno(stream)) == 1),
+      clock_(std::move(clock)) {}
+
+std::chrono::steady_clock::time_point ProgressBoard::Now() const {
+  return clock_ ? clock_() : std::chrono::steady_clock::now();
+}
 
 void ProgressBoard::Redraw(const std::string& permanent) {
   std::string out;
@@ -31,7 +38,7 @@ void ProgressBoard::Redraw(const std::string& permanent) {
   }
   std::fputs(out.c_str(), stream_);
   std::fflush(stream_);
-  last_draw_ = std::chrono::steady_clock::now();
+  last_draw_ = Now();
 }
 
 void ProgressBoard::Update(const std::string& label, const std::string& text) {
@@ -41,7 +48,7 @@ void ProgressBoard::Update(const std::string& label, const std::string& text) {
   const bool fresh = it == live_.end();
   if (fresh) live_.emplace_back(label, text);
   else it->second = text;
-  if (fresh || std::chrono::steady_clock::now() - last_draw_ > std::chrono::milliseconds(100))
+  if (fresh || Now() - last_draw_ > std::chrono::milliseconds(100))
     Redraw("");
 }
 
@@ -65,14 +72,14 @@ TaskProgress::TaskProgress(ProgressBoard& board, std::string label, std::size_t 
       total_(total),
       quiet_s_(quiet_s),
       time_left_(time_left),
-      start_(std::chrono::steady_clock::now()) {}
+      start_(board.Now()) {}
 
 std::string TaskProgress::Text(std::size_t done) const {
   const int percent = total_ > 0 ? static_cast<int>(100.0 * double(done) / double(total_)) : 100;
   std::string text = label_ + ": " + std::to_string(done) + "/" + std::to_string(total_) + " " +
                      unit_ + " (" + std::to_string(percent) + " %)";
   if (time_left_ && done > 0 && done <= total_) {
-    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start_;
+    const std::chrono::duration<double> elapsed = board_.Now() - start_;
     const double left_s = elapsed.count() / double(done) * double(total_ - done);
     text += ", about " + std::to_string(static_cast<long long>(std::lround(left_s))) + " s left";
   }
@@ -81,7 +88,7 @@ std::string TaskProgress::Text(std::size_t done) const {
 
 void TaskProgress::Step(std::size_t done) {
   if (!shown_) {
-    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start_;
+    const std::chrono::duration<double> elapsed = board_.Now() - start_;
     if (elapsed.count() < quiet_s_) return;
     shown_ = true;
   }
@@ -98,7 +105,7 @@ void TaskProgress::Step(std::size_t done) {
 
 void TaskProgress::Finish(const std::string& summary) {
   if (!shown_) {
-    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start_;
+    const std::chrono::duration<double> elapsed = board_.Now() - start_;
     shown_ = elapsed.count() >= quiet_s_;
   }
   if (shown_) board_.Finish(label_, label_ + ": " + summary);

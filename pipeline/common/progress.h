@@ -6,6 +6,7 @@
 // Every write is one call under a mutex, so lines of parallel tasks never mix.
 #include <chrono>
 #include <cstdio>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -14,11 +15,16 @@ namespace smc {
 
 class ProgressBoard {
  public:
+  // What a board and its tasks read the time from: the redraw throttle and a task's quiet
+  // period and estimate. Empty: std::chrono::steady_clock::now (tests pass a clock they move).
+  using Clock = std::function<std::chrono::steady_clock::time_point()>;
+
   // The board of a stream (one per stream for the process).
   static ProgressBoard& For(std::FILE* stream);
 
-  explicit ProgressBoard(std::FILE* stream);
+  explicit ProgressBoard(std::FILE* stream, Clock clock = {});
   bool terminal() const { return terminal_; }
+  std::chrono::steady_clock::time_point Now() const;
   // The live line of task `label` (terminal only; at most 10 redraws a second).
   void Update(const std::string& label, const std::string& text);
   // Ends task `label`: its live line is replaced by the permanent `text` (every stream).
@@ -31,14 +37,15 @@ class ProgressBoard {
 
   std::FILE* stream_;
   bool terminal_;
+  Clock clock_;
   std::mutex mutex_;
   std::vector<std::pair<std::string, std::string>> live_;  // label, text
   std::size_t drawn_ = 0;                                  // live lines on screen
   std::chrono::steady_clock::time_point last_draw_{};
 };
 
-// Progress of one long computation of `total` steps (a wave-field table build) on a board.
-// Nothing is shown until it has run for `quiet_s` seconds (short computations stay silent).
+// Progress of one long computation of `total` steps (a wave-field table build) on a board, timed
+// by the board's clock. Nothing is shown until it has run for `quiet_s` seconds (short computations stay silent).
 // Then, on a terminal, a live line "label: done/total unit (p %)"; on anything else one
 // permanent line per milestone: each quarter of the steps (25, 50, 75 %) and the end.
 // Step() may be called as often as wanted (it is cheap; redraws are throttled by the board).

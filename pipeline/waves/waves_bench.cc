@@ -13,15 +13,12 @@
 #include "pipeline/common/units.h"
 #include "pipeline/waves/wave_field.h"
 
-int main(int argc, char** argv) {
-  using smc::waves::WaveField;
-  using smc::waves::WaveFieldOptions;
-  const smc::SuboffModel model =
-      smc::LoadModel(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml");
-  WaveFieldOptions base;
-  if (argc > 1) base.realisation.components = std::atoi(argv[1]);
-  if (argc > 2) base.realisation.seed = std::strtoull(argv[2], nullptr, 10);
+namespace {
 
+using smc::waves::WaveField;
+using smc::waves::WaveFieldOptions;
+
+void PrintHull(const smc::SuboffModel& model) {
   const auto hull =
       smc::waves::HullProfile::SuboffForHeaveInertia(model.hull, model.disturbance_inertia(0, 0));
   const double rho = model.hull.water_density_slug_ft3;
@@ -34,6 +31,10 @@ int main(int argc, char** argv) {
   std::printf("prismatic coefficient V / (pi R^2 L) = %.4f\n",
               hull.volume_ft3() / (smc::waves::kPi * hull.max_radius_ft() * hull.max_radius_ft() *
                                    hull.length_ft()));
+}
+
+// The RMS loads and accelerations at 55 ft over 600 s, and the mean suction, in each case.
+void PrintCases(const smc::SuboffModel& model, const WaveFieldOptions& base) {
   std::printf("N = %d, seed = %llu, u = %.4f ft/s, depth 55 ft, theta 0, 600 s at 0.1 s\n",
               base.realisation.components, static_cast<unsigned long long>(base.realisation.seed),
               model.speed_ft_s);
@@ -65,33 +66,36 @@ int main(int argc, char** argv) {
                   std::sqrt(md2 / steps), suction / steps / 1e3, build_ms);
     }
   }
+}
 
-  // Timing: varying t, depth and pitch so nothing is hoisted out of the loop. A first pass
-  // builds the table rows the calls need (rows are built on first use); the timed passes then
-  // compare the vectorised Loads() with the per-component libm sum LoadsReferenceSum().
+// Process (CPU) time in microseconds, not wall time: the machine is shared.
+double CpuMicroseconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return 1e6 * ts.tv_sec + 1e-3 * ts.tv_nsec;
+}
+
+// Timing: varying t, depth and pitch so nothing is hoisted out of the loop. A first pass
+// builds the table rows the calls need (rows are built on first use); the timed passes then
+// compare the vectorised Loads() with the per-component libm sum LoadsReferenceSum().
+void PrintTimes(const smc::SuboffModel& model, const WaveFieldOptions& base) {
   const WaveField field(model, smc::waves::SeaStateByNumber(4), base);
   WaveFieldOptions vectorised_options = base;
   vectorised_options.vectorised_loads = true;
   const WaveField vectorised(model, smc::waves::SeaStateByNumber(4), vectorised_options);
   const int calls = 2000000;
   double sink = 0.0;
-  // Process (CPU) time, not wall time: the machine is shared.
-  auto cpu_us = [] {
-    timespec ts{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return 1e6 * ts.tv_sec + 1e-3 * ts.tv_nsec;
-  };
   auto time_calls = [&](const WaveField& f) {
-    const double t0 = cpu_us();
+    const double t0 = CpuMicroseconds();
     for (int i = 0; i < calls; ++i) {
       const double t = 1e-3 * i;
       const smc::waves::WaveLoads l = f.Loads(t, 50.0 + 1e-6 * i, 0.1 * std::sin(1e-4 * i));
       sink += l.force_down_lb + l.moment_bow_up_lb_ft + l.suction_up_lb;
     }
-    return (cpu_us() - t0) / calls;
+    return (CpuMicroseconds() - t0) / calls;
   };
   auto time_build = [&](const WaveFieldOptions& o) {  // the whole table (every block)
-    const double t0 = cpu_us();
+    const double t0 = CpuMicroseconds();
     const WaveField f(model, smc::waves::SeaStateByNumber(4), o);
     for (int m = 0; m < o.table_points; ++m) {
       const double s = -std::sin(o.table_max_pitch_deg * smc::units::kDegToRad) +
@@ -99,7 +103,7 @@ int main(int argc, char** argv) {
                            (o.table_points - 1);
       sink += f.Loads(0.0, 50.0, std::asin(std::min(1.0, std::max(-1.0, s)))).suction_up_lb;
     }
-    return (cpu_us() - t0) / 1e3;
+    return (CpuMicroseconds() - t0) / 1e3;
   };
   const double first_us = time_calls(field);  // builds the table blocks of |theta| <= 5.7 deg
   const double us = time_calls(field);
@@ -107,16 +111,27 @@ int main(int argc, char** argv) {
   const double vec_us = time_calls(vectorised);
   const double build_ms = time_build(base), vec_build_ms = time_build(vectorised_options);
   const int qcalls = 20000;
-  const double q0 = cpu_us();
-  for (int i = 0; i < qcalls; ++i) {
-    sink += field.LoadsByQuadrature(1e-3 * i, 50.0, 0.05).force_down_lb;
-  }
-  const double qus = cpu_us() - q0;
+  const double q0 = CpuMicroseconds();
+  for (int i = 0; i < qcalls; ++i) sink += field.LoadsByQuadrature(1e-3 * i, 50.0, 0.05).force_down_lb;
+  const double qus = CpuMicroseconds() - q0;
   std::printf(
       "CPU time per Loads() call (N = %d): libm %.3f us (first pass, building the table blocks "
       "of |theta| <= 5.7 deg: %.3f us), vectorised %.3f us; LoadsByQuadrature(): %.1f us\n"
       "CPU time of the whole table (%d rows): libm %.1f ms, vectorised %.1f ms (checksum %g)\n",
       base.realisation.components, us, first_us, vec_us, qus / qcalls, base.table_points,
       build_ms, vec_build_ms, sink);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const smc::SuboffModel model =
+      smc::LoadModel(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml");
+  WaveFieldOptions base;
+  if (argc > 1) base.realisation.components = std::atoi(argv[1]);
+  if (argc > 2) base.realisation.seed = std::strtoull(argv[2], nullptr, 10);
+  PrintHull(model);
+  PrintCases(model, base);
+  PrintTimes(model, base);
   return 0;
 }

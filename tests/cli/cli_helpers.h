@@ -11,6 +11,8 @@
 #include <map>
 #include <string>
 
+#include "tests/support/scratch_dir.h"
+
 namespace smc::cli_test {
 namespace fs = std::filesystem;
 
@@ -40,7 +42,7 @@ inline Result Repro(const std::string& shell_args, const fs::path& scratch,
 
 // A fresh temporary folder per test.
 inline fs::path Scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("smc_cli_" + std::to_string(getpid()) + "_" + name);
+  const fs::path d = test_support::TempPath("cli_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -124,7 +124,7 @@ INSTANTIATE_TEST_SUITE_P(Names, UnsafeName,
                          [](const auto& info) { return info.param.label; });
 
 TEST_F(CliOutput, FolderAsScenarioIsBadInput) {
-  const Result r = Repro("run --scenario " + dir_.string(), dir_);
+  const Result r = Repro("run --scenario " + dir_.string() + " --out " + (dir_ / "out").string(), dir_);
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_NE(r.err.find("a file, got a folder"), std::string::npos) << r.err;
 }

@@ -1,4 +1,4 @@
-// Progress on stderr (issue 8, item 10; pipeline/common/progress.h): on a terminal (a pty
+// Progress on stderr (README.md, running a scenario; pipeline/common/progress.h): on a terminal (a pty
 // here) every task in progress has its own line (four optimisations show four lines, not
 // one line overwritten by four) and a finished task leaves one permanent line; on anything
 // else (a file) only one line per milestone is written.
@@ -161,14 +161,30 @@ TEST(TerminalProgress, NotATerminalGetsOneLinePerFinishedOptimisation) {
             "  [ss4_beam basic] eval 50  best 0.25  last 0.5\n");  // f stays open (see Pty)
 }
 
+// A clock the test moves by hand (ProgressBoard::Clock): no test waits for real time.
+struct ManualClock {
+  std::chrono::steady_clock::time_point now{};
+  ProgressBoard::Clock Clock() {
+    return [this] { return now; };
+  }
+  void Advance(double s) {
+    now += std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(s));
+  }
+};
+
 // What a TaskProgress of 8 components on a file (not a terminal) prints when every step is
 // reported and then "built", with `quiet_s` seconds of silence allowed before the first line.
-std::string EightStepsOnAFile(const std::string& name, double quiet_s) {
+// Each step takes `step_s` seconds of the board's clock.
+std::string EightStepsOnAFile(const std::string& name, double quiet_s, double step_s = 0.0) {
   std::FILE* f = std::tmpfile();
   if (f == nullptr) return "<no temporary file>";
-  ProgressBoard board(f);
+  ManualClock clock;
+  ProgressBoard board(f, clock.Clock());
   TaskProgress p(board, name, 8, "components", quiet_s);
-  for (size_t i = 1; i <= 8; ++i) p.Step(i);
+  for (size_t i = 1; i <= 8; ++i) {
+    clock.Advance(step_s);
+    p.Step(i);
+  }
   p.Finish("built");
   const std::string out = ReadBack(f);
   std::fclose(f);
@@ -183,37 +199,57 @@ TEST(TaskProgress, NotATerminalGetsOneLinePerQuarterAndTheEnd) {
             "wave field ss4_head (seed 3): built\n");
 }
 
-// With time_left (ensemble members in `run` / `reproduce`): each line ends with the estimate.
+// With time_left (ensemble members in `run` / `reproduce`): each line ends with the estimate,
+// elapsed / done x left: 10 s a member, so 60 s left after 2 of 8.
 TEST(TaskProgress, TimeLeftEndsEachLine) {
   std::FILE* f = std::tmpfile();
   ASSERT_NE(f, nullptr);
-  ProgressBoard board(f);
+  ManualClock clock;
+  ProgressBoard board(f, clock.Clock());
   TaskProgress p(board, "robustness_periscope", 8, "members", 0.0, true);
-  for (size_t i = 1; i <= 8; ++i) p.Step(i);
+  for (size_t i = 1; i <= 8; ++i) {
+    clock.Advance(10.0);
+    p.Step(i);
+  }
   p.Finish("8 members run");
   const std::string out = ReadBack(f);
   std::fclose(f);
   EXPECT_EQ(out,
-            "robustness_periscope: 2/8 members (25 %), about 0 s left\n"
-            "robustness_periscope: 4/8 members (50 %), about 0 s left\n"
-            "robustness_periscope: 6/8 members (75 %), about 0 s left\n"
+            "robustness_periscope: 2/8 members (25 %), about 60 s left\n"
+            "robustness_periscope: 4/8 members (50 %), about 40 s left\n"
+            "robustness_periscope: 6/8 members (75 %), about 20 s left\n"
             "robustness_periscope: 8 members run\n");
 }
 
 TEST(TaskProgress, ShortWorkIsSilent) {
   EXPECT_EQ(EightStepsOnAFile("wave field", 3600.0), "");
+  EXPECT_EQ(EightStepsOnAFile("wave field", 1.0, 0.1), "");  // 0.8 s in all: under the quiet second
+}
+
+TEST(TaskProgress, TheFirstLineComesAfterTheQuietPeriod) {
+  // 1 s a step, 2.5 s of quiet: step 3 is the first past it, so the 25 % line (step 2) is never
+  // written and the first line is the one of step 3.
+  EXPECT_EQ(EightStepsOnAFile("wave field", 2.5, 1.0),
+            "wave field: 3/8 components (37 %)\n"
+            "wave field: 4/8 components (50 %)\n"
+            "wave field: 6/8 components (75 %)\n"
+            "wave field: built\n");
 }
 
 TEST(TaskProgress, TerminalShowsALiveLineReplacedByTheEnd) {
   Pty pty;
-  ProgressBoard board(pty.file());
+  ManualClock clock;
+  ProgressBoard board(pty.file(), clock.Clock());
   ASSERT_TRUE(board.terminal());
   TaskProgress p(board, "wave field ss3_head (seed 0)", 400, "components", 0.0);
   p.Step(1);
   std::vector<std::string> screen = Screen(pty.Drain());
   ASSERT_EQ(screen.size(), 1u);
   EXPECT_EQ(screen[0], "wave field ss3_head (seed 0): 1/400 components (0 %)");
-  std::this_thread::sleep_for(std::chrono::milliseconds(150));  // past the board's redraw throttle
+  const std::string drawn = pty.Drain();
+  p.Step(100);  // within the board's redraw throttle (10 a second): not drawn
+  EXPECT_EQ(pty.Drain(), drawn);
+  clock.Advance(0.15);  // past it
   p.Step(200);
   screen = Screen(pty.Drain());
   ASSERT_EQ(screen.size(), 1u);

@@ -9,6 +9,7 @@
 
 #include "pipeline/common/strict_yaml.h"
 #include "pipeline/common/yaml_limits.h"
+#include "tests/support/scratch_dir.h"
 
 namespace smc {
 namespace {
@@ -85,7 +86,7 @@ TEST(StrictYaml, AliasBombIsRefused) {
 }
 
 TEST(StrictYaml, FolderMissingAndNonRegularFiles) {
-  const fs::path d = fs::temp_directory_path() / ("smc_yaml_" + std::to_string(getpid()));
+  const fs::path d = test_support::TempPath("yaml");
   fs::create_directories(d);
   try {
     LoadYamlFile(d.string());

@@ -7,6 +7,8 @@
 #include <string>
 #include <unistd.h>
 
+#include "tests/support/scratch_dir.h"
+
 namespace smc::diff {
 
 // Whether `text` contains `part`.
@@ -18,8 +20,7 @@ class Trees : public testing::Test {
  protected:
   void SetUp() override {
     const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-    root_ = std::filesystem::temp_directory_path() /
-            ("smc_diff_test_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    root_ = test_support::TempPath("diff_test_" + std::string(info->name()));
     std::filesystem::remove_all(root_);
   }
   void TearDown() override { std::filesystem::remove_all(root_); }

@@ -29,7 +29,7 @@ using test_support::RunRepro;
 using test_support::EnsembleReportNumbers;
 
 // Runs `yaml` on 1 thread, 2 threads, 3 shards merged (in any order) and mpirun -np 2, and
-// expects the same numbers from each (issue 10, item 5).
+// expects the same numbers from each (docs/robustness.md).
 void ExpectIdenticalOnThreadsShardsAndMpiRanks(const std::string& name, const std::string& yaml) {
   const fs::path dir = TempDir(name);
   const std::string s = WriteFile(dir / "s.yaml", yaml);
@@ -151,7 +151,7 @@ TEST(EnsembleCli, FailedMembersAreKeptAndRerunOnlyOnRequest) {
   const MembersFile f = ReadMembersFile((dir / "shard-0-of-1.jsonl").string());
   ASSERT_EQ(f.members.size(), 3u);
   EXPECT_TRUE(MemberFailed(f.members[0]));
-  EXPECT_EQ(f.members[0].records[0][0].metrics.status, "max steps exceeded");
+  EXPECT_EQ(f.members[0].records[0][0].metrics.StatusText(), "max steps exceeded");
   ASSERT_EQ(RunRepro(args, dir / "b.log"), 0);
   EXPECT_NE(ReadWhole(dir / "b.log").find("3 members already done, 0 to run (0 failed"),
             std::string::npos)
@@ -176,7 +176,7 @@ TEST(EnsembleCli, FailedPeriscopeMembersAreKeptAndRerunOnlyOnRequest) {
   const MembersFile f = ReadMembersFile((dir / "shard-0-of-1.jsonl").string());
   ASSERT_EQ(f.members.size(), 2u);
   EXPECT_TRUE(MemberFailed(f.members[0]));
-  EXPECT_EQ(f.members[0].records[0][0].metrics.status, "max steps exceeded");
+  EXPECT_EQ(f.members[0].records[0][0].metrics.StatusText(), "max steps exceeded");
   ASSERT_EQ(RunRepro(args, dir / "b.log"), 0);
   EXPECT_NE(ReadWhole(dir / "b.log").find("2 members already done, 0 to run (0 failed"),
             std::string::npos)
@@ -202,7 +202,8 @@ TEST(EnsembleCli, MergeRefusesMissingMembersAndBadShards) {
             std::string::npos)
       << ReadWhole(dir / "m.log");
   EXPECT_FALSE(fs::exists(dir / "r"));
-  EXPECT_EQ(RunRepro("ensemble --shard 3/3 --scenario " + s, dir / "b.log"), 2);
+  EXPECT_EQ(RunRepro("ensemble --shard 3/3 --scenario " + s + " --out " + (dir / "b").string(), dir / "b.log"), 2);
+  EXPECT_FALSE(fs::exists(dir / "b"));
   EXPECT_NE(ReadWhole(dir / "b.log").find("0 <= i < n"), std::string::npos)
       << ReadWhole(dir / "b.log");
 }

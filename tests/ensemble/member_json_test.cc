@@ -13,6 +13,7 @@
 
 #include "pipeline/ensemble/shards.h"
 #include "tests/support/model_fixture.h"
+#include "tests/support/scratch_dir.h"
 
 namespace smc::ensemble {
 namespace {
@@ -22,7 +23,7 @@ using test_support::kNaN;
 
 MemberResult Member(std::uint64_t index) {
   Record r;
-  r.metrics.status = "ok";
+  r.metrics.status = MemberStatus::kOk;
   r.metrics.time_to_reach_s = kInf;  // any field may hold an infinity
   r.metrics.min_depth_ft = -kInf;
   r.metrics.overshoot_ft = kNaN;  // no value
@@ -58,6 +59,28 @@ TEST(MemberJson, WritesInfinitiesAsStringsAndNaNAsNull) {
   ExpectNonFiniteKept(MemberFromJson(j), 0);
 }
 
+TEST(MemberJson, StatusesRoundTripAndAnUnknownOneIsRefused) {
+  for (const std::string text : {"ok", "diverged", "too_few_samples", "empty_window", "left_envelope",
+                                 "step size collapse", "design_failed: S^T B singular"}) {
+    nlohmann::json j = ToJson(Member(0));
+    j["cases"][0]["designs"][0]["status"] = text;
+    const MemberMetrics m = MemberFromJson(j).records[0][0].metrics;
+    EXPECT_EQ(m.StatusText(), text);
+    EXPECT_EQ(m.ok(), text == "ok");
+  }
+  MemberMetrics collapse;
+  collapse.SetStatusText("step size collapse");
+  EXPECT_EQ(collapse.status, MemberStatus::kRunFailed);
+  EXPECT_EQ(collapse.message, "step size collapse");
+  MemberMetrics design;
+  design.SetStatusText("design_failed: S^T B singular");
+  EXPECT_EQ(design.status, MemberStatus::kDesignFailed);
+  EXPECT_EQ(design.message, "S^T B singular");
+  nlohmann::json j = ToJson(Member(0));
+  j["cases"][0]["designs"][0]["status"] = "fine";
+  EXPECT_THROW(MemberFromJson(j), std::invalid_argument);
+}
+
 TEST(MemberJson, RefusesAStringThatIsNotAnInfinity) {
   nlohmann::json j = ToJson(Member(0));
   j["cases"][0]["designs"][0]["overshoot_ft"] = "nan";
@@ -71,7 +94,7 @@ TEST(MemberJson, RefusesAStringThatIsNotAnInfinity) {
 
 TEST(MemberJson, NonFiniteNumbersSurviveShardsAndMerge) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::path(::testing::TempDir()) / "member_json_test_shards";
+  const fs::path dir = test_support::TempPath("member_json_test_shards");
   fs::remove_all(dir);
   MembersFileHeader h;
   h.scenario = "inf_round_trip";

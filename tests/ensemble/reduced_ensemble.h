@@ -7,6 +7,8 @@
 #include <fstream>
 #include <string>
 
+#include "tests/support/scratch_dir.h"
+
 namespace smc::test_support {
 
 inline std::string ReducedEnsembleYaml(int members, const std::string& spread = "blanket: 0.2") {
@@ -69,14 +71,7 @@ inline std::string ReducedPeriscopeYaml(int members) {
          "    - {label: full_state, mimo: {table: 18, scheme: full_state, design: initial}}\n";
 }
 
-// <temp>/smc_ensemble_<pid>_<name>: one per test process, so that test runs of several
-// build folders on one machine never share (or remove) each other's files.
-inline std::filesystem::path TempPath(const std::string& name) {
-  return std::filesystem::temp_directory_path() /
-         ("smc_ensemble_" + std::to_string(getpid()) + "_" + name);
-}
-
-// TempPath(name), emptied.
+// TempPath(name) (scratch_dir.h), emptied.
 inline std::filesystem::path TempDir(const std::string& name) {
   const auto dir = TempPath(name);
   std::filesystem::remove_all(dir);

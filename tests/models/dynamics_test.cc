@@ -6,6 +6,7 @@
 #include "models/model_loader.h"
 #include "models/suboff_model.h"
 #include "pipeline/common/input_error.h"
+#include "tests/support/scratch_dir.h"
 
 namespace smc {
 namespace {
@@ -72,7 +73,7 @@ TEST(Dynamics, DisturbanceInertiaReproducesTheSeedsLoadPairs) {
 }
 
 TEST(ModelLoader, UnknownKeyNamesFileKeyAndLine) {
-  const std::string path = testing::TempDir() + "/bad_model.yaml";
+  const std::string path = test_support::TempPath("bad_model.yaml").string();
   std::string text;
   {
     std::ifstream in(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml");
@@ -92,7 +93,7 @@ TEST(ModelLoader, UnknownKeyNamesFileKeyAndLine) {
 }
 
 TEST(ModelLoader, WrongMatrixSizeIsAnError) {
-  const std::string path = testing::TempDir() + "/bad_model2.yaml";
+  const std::string path = test_support::TempPath("bad_model2.yaml").string();
   std::string text;
   {
     std::ifstream in(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml");

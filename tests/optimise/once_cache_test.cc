@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <chrono>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -17,15 +16,18 @@ TEST(OnceCache, ComputesOnceUnderConcurrency) {
   std::atomic<int> computations{0};
   std::atomic<bool> go{false};
   constexpr int kThreads = 8;
+  std::atomic<int> arrived{0};
   std::vector<const std::vector<double>*> got(kThreads, nullptr);
   std::vector<std::thread> threads;
   for (int t = 0; t < kThreads; ++t)
     threads.emplace_back([&, t] {
       while (!go) std::this_thread::yield();
+      ++arrived;
       got[t] = &cache.Get("ss3_head basic", [&] {
         ++computations;
-        // Keep the first computation running while the others arrive.
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        // The first computation runs until every thread has come to the cache (no sleep: the
+        // others are then in Get, waiting, or about to find the key taken).
+        while (arrived < kThreads) std::this_thread::yield();
         return std::vector<double>{0.3412, 1.0};
       });
     });

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
 #include <cmath>
 
 #include "models/model_loader.h"
@@ -89,12 +88,18 @@ TEST(RealisationSpread, MemberZeroIsTheCaseAndOthersDiffer) {
   int distinct = 0;
   for (int j = 1; j < 4; ++j) distinct += std::abs(s.members[j].rms_error_ft - alone.rms_error_ft) > 1e-6;
   EXPECT_EQ(distinct, 3);
+  // The summary is of these members: n, extremes and mean recomputed here.
   EXPECT_EQ(s.rms_error_ft.n, 4);
-  double lo = s.members[0].rms_error_ft, hi = lo;
-  for (const ErrorMetrics& m : s.members) lo = std::min(lo, m.rms_error_ft), hi = std::max(hi, m.rms_error_ft);
+  double lo = s.members[0].rms_error_ft, hi = lo, sum = 0.0;
+  for (const ErrorMetrics& m : s.members) {
+    lo = std::min(lo, m.rms_error_ft);
+    hi = std::max(hi, m.rms_error_ft);
+    sum += m.rms_error_ft;
+  }
   EXPECT_EQ(s.rms_error_ft.min, lo);
   EXPECT_EQ(s.rms_error_ft.max, hi);
-  EXPECT_LT(s.rms_error_ft.min, s.rms_error_ft.max);  // distinct realisations (above)
+  EXPECT_NEAR(s.rms_error_ft.mean, sum / 4.0, 1e-12);
+  EXPECT_LT(s.rms_error_ft.min, s.rms_error_ft.max);  // the 3 distinct members above
   // Deterministic: the same inputs give the same numbers.
   const DesignSpread again =
       EvaluateSpread(Model6kt(), members, d, Settle50To150sRtol1e5(), ObjectiveKind::kRmsAboutMean);

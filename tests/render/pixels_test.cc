@@ -1,7 +1,7 @@
 // The renderer's pixels stay those of the reference rendering: a figure exercising
 // every drawing path (solid, dashed, gaps, isolated points, sharp turns, a reversed
 // axis, fixed and automatic ranges, legends, Greek text, the title) is hashed and
-// compared with the hash recorded from the renderer before its speed work (issue 12).
+// compared with the hash recorded from the renderer before its speed work (docs/building.md).
 // The hash belongs to this toolchain (Mesa 22.3 llvmpipe, FreeType 2.12, DejaVu 2.37).
 #include <gtest/gtest.h>
 
@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "pipeline/render/figure.h"
+#include "tests/support/scratch_dir.h"
 
 namespace smc::render {
 namespace {
@@ -74,7 +75,7 @@ TEST(RenderPixelsTest, ASecondRenderingInTheSameProcessGivesTheSamePixels) {
 TEST(RenderPixelsTest, PngRoundTripKeepsEveryPixel) {
   const Image image = RenderFigure(EveryDrawingPath());
   const std::string bytes = EncodePng(image);
-  const std::string path = testing::TempDir() + "/render_pixels_roundtrip.png";
+  const std::string path = test_support::TempPath("render_pixels_roundtrip.png").string();
   WritePng(image, path);
   const Image back = ReadPng(path);
   EXPECT_EQ(back.width, image.width);

@@ -2,6 +2,7 @@
 // through the states a working tree goes through (clean, edited, touched, staged,
 // deleted, committed) and ReadGitState is compared with `git status` each time.
 #include "pipeline/report/git_state.h"
+#include "tests/support/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -21,7 +22,7 @@ const std::vector<std::string> kPaths = {"pipeline", "CMakeLists.txt"};
 class GitStateTest : public testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::path(testing::TempDir()) / ("git_state_test_" + std::to_string(::getpid()));
+    root_ = test_support::TempPath("git_state_test");
     fs::remove_all(root_);
     fs::create_directories(root_ / "pipeline" / "stage");
     Git("init -q");

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include "pipeline/report/report_dir.h"
 #include "pipeline/report/report_marker.h"
 #include "tests/support/kill_at_step.h"
+#include "tests/support/scratch_dir.h"
 
 namespace smc::report {
 namespace {
@@ -41,9 +43,8 @@ Tree Snapshot(const fs::path& dir) {
 class ReportDirTest : public testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("smc_report_dir_test_" + std::to_string(getpid()) + "_" +
-             testing::UnitTest::GetInstance()->current_test_info()->name());
+    root_ = test_support::TempPath(std::string("report_dir_test_") +
+                                   testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(root_);
     fs::create_directories(root_);
   }
@@ -460,21 +461,50 @@ TEST_F(ReportDirTest, AFileArrivingDuringTheReplacementIsKept) {
   EXPECT_EQ(Snapshot(kept), (Tree{{"late.md", "late notes"}}));
 }
 
+// Whether this process waits for a file lock: /proc/locks marks a blocked request "->", with
+// the pid of its process.
+bool ThisProcessWaitsForALock() {
+  std::ifstream locks("/proc/locks");
+  const std::string pid = " " + std::to_string(getpid()) + " ";
+  for (std::string line; std::getline(locks, line);)
+    if (line.find("->") != std::string::npos && line.find(pid) != std::string::npos) return true;
+  return false;
+}
+
 TEST_F(ReportDirTest, ConcurrentWritersAreSerialisedByTheLock) {
-  // Another process holds the folder's lock for 0.5 s; a commit waits for it.
-  const fs::path flag = root_ / "locked";
+  // Another process holds the folder's lock until told to let go. A commit is seen waiting for
+  // it, unfinished, and ends after the release: no sleep decides the order.
+  int held[2], release[2];
+  ASSERT_EQ(pipe(held), 0);
+  ASSERT_EQ(pipe(release), 0);
   const pid_t holder = fork();
   if (holder == 0) {
-    fs_ops::FolderLock held(root_);
-    std::ofstream(flag) << "1";
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    fs_ops::FolderLock lock(root_);
+    char c = 1;
+    if (write(held[1], &c, 1) != 1 || read(release[0], &c, 1) != 1) _exit(1);
     _exit(0);
   }
-  while (!fs::exists(flag)) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  Report("mine", 2).Commit((root_ / "r").string());
+  char c = 0;
+  ASSERT_EQ(read(held[0], &c, 1), 1);  // the holder has the lock
+  std::atomic<bool> committed{false};
+  std::thread writer([&] {
+    Report("mine", 2).Commit((root_ / "r").string());
+    committed = true;
+  });
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  bool waiting = false;
+  while (!(waiting = ThisProcessWaitsForALock()) && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::yield();
+  EXPECT_TRUE(waiting) << "the commit was not seen waiting for the lock in /proc/locks";
+  EXPECT_FALSE(committed) << "the commit did not wait for the lock";
+  ASSERT_EQ(write(release[1], &c, 1), 1);
+  writer.join();
   int status = 0;
-  EXPECT_EQ(waitpid(holder, &status, WNOHANG), holder) << "the commit did not wait for the lock";
+  EXPECT_EQ(waitpid(holder, &status, 0), holder);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_TRUE(committed);
   EXPECT_EQ(Snapshot(root_ / "r"), Expected("mine", 2));
+  for (int fd : {held[0], held[1], release[0], release[1]}) close(fd);
 }
 
 TEST_F(ReportDirTest, ManyConcurrentWritersEndWithOneCompleteReport) {

@@ -11,6 +11,7 @@
 #include "pipeline/common/input_error.h"
 #include "pipeline/compare/table18_claims.h"
 #include "pipeline/runner/calibration_study.h"
+#include "tests/support/scratch_dir.h"
 
 namespace smc::runner {
 namespace {
@@ -40,7 +41,7 @@ nlohmann::json ResultJson(const std::string& mode, bool reversed) {
 
 std::filesystem::path WriteStudy(const std::string& name, const std::string& study_json, const nlohmann::json& result) {
   const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("smc_calibration_study_" + std::to_string(::getpid())) / name;
+      test_support::TempPath("calibration_study") / name;
   std::filesystem::create_directories(dir / "table18");
   std::ofstream(dir / "study.json") << study_json;
   std::ofstream(dir / "table18" / "result.json") << result.dump();
@@ -82,7 +83,7 @@ TEST(CalibrationStudy, ReadsTheCrossCaseClaimsOfTheStudyAndJudgesThemAsTheReport
 }
 
 TEST(CalibrationStudy, AMissingFolderIsASentenceAndAMalformedStudyIsBadInput) {
-  const std::string missing = (std::filesystem::temp_directory_path() / "smc_no_such_calibration_study").string();
+  const std::string missing = test_support::TempPath("no_such_calibration_study").string();
   const CalibrationStudy s = ReadCalibrationStudy(missing);
   EXPECT_FALSE(s.present);
   nlohmann::json j;
@@ -142,7 +143,9 @@ TEST(CalibrationStudy, OnlyCountedClaimsThatCompareCasesAreCrossCase) {
 TEST(CalibrationStudy, TheCommittedStudiesReadBack) {
   for (const char* mode : {"shared", "none"}) {
     const std::string folder = std::string(SMC_SOURCE_ROOT) + "/reports/studies/calibration_" + mode;
-    if (!std::filesystem::exists(folder)) GTEST_SKIP() << folder << " not in this checkout";
+    // Committed with the repository (reports/studies/): a checkout without it is broken, not
+    // a reason to skip.
+    ASSERT_TRUE(std::filesystem::exists(folder)) << folder << " is missing from this checkout";
     const CalibrationStudy s = ReadCalibrationStudy(folder);
     ASSERT_TRUE(s.present) << folder;
     EXPECT_EQ(s.calibration_mode, mode);

@@ -12,6 +12,7 @@
 #include "pipeline/runner/full_study.h"
 #include "pipeline/runner/replicate_report.h"
 #include "tests/support/replicate_fixtures.h"
+#include "tests/support/scratch_dir.h"
 
 namespace smc::runner {
 namespace {
@@ -37,7 +38,7 @@ std::filesystem::path WriteStudy(const std::string& name, const std::string& com
   nlohmann::json rep;
   ReplicateMarkdown(a, printed_ratio, periscope::BestPlacing(printed_ratio, a), {}, &rep);
   const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("smc_optimiser_verdict_" + std::to_string(::getpid())) / name;
+      test_support::TempPath("optimiser_verdict") / name;
   std::filesystem::create_directories(dir / "table15");
   std::ofstream(dir / "study.json") << nlohmann::json{{"commit", commit}, {"replicates", 4}}.dump();
   std::ofstream(dir / "table15/result.json")
@@ -117,7 +118,7 @@ TEST(OptimiserVerdict, TheSameVerdictDoesNotDependAndOutsideEverySearchOfBothIsU
 
 TEST(OptimiserVerdict, ANamedButAbsentSqpStudyIsASentence) {
   nlohmann::json j;
-  const std::string missing = (std::filesystem::temp_directory_path() / "smc_no_such_sqp_study").string();
+  const std::string missing = test_support::TempPath("no_such_sqp_study").string();
   EXPECT_FALSE(OptionalFullStudy(missing, "table15"));
   const std::string md = SqpStudyCaseMarkdown(std::nullopt, std::nullopt, missing, "ss3_head", &j);
   EXPECT_NE(md.find("`replicates.full_study_sqp` (`" + missing + "`) is not in this checkout"), std::string::npos) << md;

@@ -14,6 +14,7 @@
 #include "pipeline/runner/replicate_report.h"
 #include "tests/runner/reduced_scenarios.h"
 #include "tests/support/replicate_fixtures.h"
+#include "tests/support/scratch_dir.h"
 
 namespace smc::runner {
 namespace {
@@ -132,7 +133,7 @@ TEST(ProtocolReport, TheFullSizeStudyIsReadBackFromItsResultJsonAndCited) {
                  DistributionOfRatios(SeaPerEvaluation::kRedraw, {0.1, 0.3, 0.15, 0.25})};
   nlohmann::json rep;
   ReplicateMarkdown(a, 0.2, periscope::BestPlacing(0.2, a), {periscope::CalibrationMode::kPerCase, 1, 1}, &rep);
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("smc_full_study_" + std::to_string(::getpid()));
+  const std::filesystem::path dir = test_support::TempPath("full_study");
   std::filesystem::create_directories(dir / "table15");
   std::ofstream(dir / "study.json") << R"({"commit": "abcdef1234567890", "replicates": 4})";
   std::ofstream(dir / "table15/result.json")

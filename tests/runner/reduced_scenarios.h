@@ -5,6 +5,8 @@
 #include <fstream>
 #include <string>
 
+#include "tests/support/scratch_dir.h"
+
 namespace smc::test_support {
 
 // settle 50 s, window to 150 s, rtol 1e-4: cheap enough for a test, long enough to settle.
@@ -18,10 +20,10 @@ inline const char* kReducedProtocol = R"(
     max_step_s: 1.0
 )";
 
-// Writes `text` to <temp>/<folder>/<name> and returns the path.
+// Writes `text` to TempPath(folder)/<name> (scratch_dir.h) and returns the path.
 inline std::filesystem::path WriteScenario(const std::string& folder, const std::string& name,
                                            const std::string& text) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / folder;
+  const std::filesystem::path dir = TempPath(folder);
   std::filesystem::create_directories(dir);
   const std::filesystem::path p = dir / name;
   std::ofstream(p) << text;

@@ -17,6 +17,7 @@
 #include "pipeline/runner/replicate_shard_job.h"
 #include "tests/runner/reduced_scenarios.h"
 #include "tests/support/run_repro.h"
+#include "tests/support/scratch_dir.h"
 
 namespace smc::runner {
 namespace {
@@ -46,7 +47,7 @@ fs::path ScenarioFolder(const std::string& name) {
       " H_F_klb: [20, 0]}\n"
       "printed_optimised_designs:\n  ss3_head: {S_lower: [[-0.0816, 1.7244], [0.0205, -0.1203]], eta: [0.0488, 0.0510],"
       " phi: [1, 1], H_F_klb: [19.9, 0]}\n";
-  const fs::path dir = fs::temp_directory_path() / ("smc_replicate_shard_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir = test_support::TempPath("replicate_shard_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir / "scenarios");
   std::ofstream(dir / "scenarios/t15.yaml") << text;
@@ -143,7 +144,8 @@ TEST(ReplicateShards, ShardFilesThatMissOrDoubleASearchAreBadInput) {
       << ReadWhole(dir / "m2.log");
   EXPECT_FALSE(fs::exists(dir / "m1"));
   EXPECT_FALSE(fs::exists(dir / "m2"));
-  EXPECT_EQ(RunRepro("replicates --shard 2/2 --scenarios " + sc, dir / "bad.log"), 2);
+  EXPECT_EQ(RunRepro("replicates --shard 2/2 --scenarios " + sc + " --out " + (dir / "bad").string(), dir / "bad.log"), 2);
+  EXPECT_FALSE(fs::exists(dir / "bad"));
   EXPECT_NE(ReadWhole(dir / "bad.log").find("--shard"), std::string::npos)
       << ReadWhole(dir / "bad.log");
   fs::remove_all(dir);

@@ -11,6 +11,7 @@
 
 #include "pipeline/render/figure.h"
 #include "pipeline/runner/simulation_job.h"
+#include "tests/support/scratch_dir.h"
 
 namespace smc::runner {
 namespace {
@@ -103,7 +104,7 @@ TEST(SimulationJob, IntegralLawCriticalGainsMatchTheThesisWithinThreePercent) {
   for (auto [n, printed] : {std::pair{32, 0.0484}, std::pair{33, 0.0466}}) {
     const PreparedFigure f = PrepareFigure(Figure(n));
     ASSERT_TRUE(f.ok) << f.message;
-    ASSERT_TRUE(f.eta_crit_consistent.ok) << f.eta_crit_consistent.status;
+    ASSERT_TRUE(f.eta_crit_consistent.ok()) << f.eta_crit_consistent.message;
     EXPECT_EQ(f.law.law.states(), 5);
     EXPECT_NEAR(f.eta_crit_consistent.value, printed, 0.03 * printed) << "figure " << n;
     ASSERT_TRUE(f.published_eta_crit.has_value());
@@ -193,7 +194,7 @@ TEST(SimulationJob, FigureHasEveryCurveInsideThePlot) {
   for (const auto& [name, bytes] : out.files.files())
     if (name == "figure29.png") png = bytes;
   ASSERT_FALSE(png.empty());
-  const fs::path path = fs::temp_directory_path() / "smc_simulation_job_test_figure29.png";
+  const fs::path path = test_support::TempPath("simulation_job_test_figure29.png");
   std::ofstream(path, std::ios::binary) << png;
   const render::Image image = render::ReadPng(path.string());
   fs::remove(path);

@@ -9,12 +9,14 @@
 #include <fstream>
 #include <string>
 
+#include "tests/support/scratch_dir.h"
+
 namespace smc::scenario::copies {
 
-// <temp>/smc_<folder>_<pid>/scenarios, created with the links beside it.
+// TempPath(folder)/scenarios (scratch_dir.h), created with the links beside it.
 inline std::filesystem::path ScenarioCopyDir(const std::string& folder) {
   namespace fs = std::filesystem;
-  const fs::path root = fs::temp_directory_path() / ("smc_" + folder + "_" + std::to_string(getpid()));
+  const fs::path root = test_support::TempPath(folder);
   fs::create_directories(root / "scenarios");
   for (const char* linked : {"models", "reference"}) {
     const fs::path link = root / linked;

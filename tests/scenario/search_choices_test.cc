@@ -1,4 +1,4 @@
-// The scenario keys of issue 11: optimisation.optimiser, fd_step_scaled, sea_per_evaluation and
+// The scenario keys of the search choices (docs/periscope_depth.md): optimisation.optimiser, fd_step_scaled, sea_per_evaluation and
 // calibration.mode (scenarios/README_periscope.md), from the variants and as bad input.
 #include <gtest/gtest.h>
 
@@ -8,6 +8,7 @@
 #include "pipeline/common/input_error.h"
 #include "pipeline/scenario/optimisation_spec.h"
 #include "pipeline/scenario/scenario.h"
+#include "tests/support/scratch_dir.h"
 
 namespace smc::scenario {
 namespace {
@@ -74,7 +75,7 @@ std::string Table15Variant(const std::string& name, const std::string& from,
   replace("model: ../models", "model: " + kRoot + "/models");
   replace("reference: ../reference", "reference: " + kRoot + "/reference");
   replace(from, to);
-  const fs::path dir = fs::temp_directory_path() / "smc_search_choices_test";
+  const fs::path dir = test_support::TempPath("search_choices_test");
   fs::create_directories(dir);
   const std::string path = (dir / (name + ".yaml")).string();
   std::ofstream(path) << text;

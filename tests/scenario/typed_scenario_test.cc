@@ -8,6 +8,7 @@
 
 #include "pipeline/common/input_error.h"
 #include "pipeline/scenario/scenario.h"
+#include "tests/support/scratch_dir.h"
 
 namespace smc::scenario {
 namespace {
@@ -68,7 +69,7 @@ std::string Copy(const std::string& base, const std::string& from, const std::st
   const auto pos = text.find(from);
   EXPECT_NE(pos, std::string::npos) << from;
   if (pos != std::string::npos) text.replace(pos, from.size(), to);
-  const fs::path dir = fs::temp_directory_path() / "smc_typed_scenario_test";
+  const fs::path dir = test_support::TempPath("typed_scenario_test");
   fs::create_directories(dir);
   const std::string path = (dir / (base + ".yaml")).string();
   std::ofstream(path) << text;
