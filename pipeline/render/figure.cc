@@ -178,10 +178,16 @@ AxisLayout ResolveAxis(const Axis& axis, const DataRange& data, double length_px
       lo = hi - 2 * half;
     }
   }
-  const double target = std::clamp(length_px / preferred_spacing_px, 2.0, 10.0);
-  double step = NiceStepAtLeast((hi - lo) / target);
   AxisLayout out;
   out.reversed = axis.reversed;
+  if (!axis.categories.empty()) {
+    out.min = lo, out.max = hi, out.tick_step = 1.0;
+    for (const auto& [at, text] : axis.categories)
+      if (at >= lo && at <= hi) out.ticks.push_back(at), out.labels.push_back(text);
+    return out;
+  }
+  const double target = std::clamp(length_px / preferred_spacing_px, 2.0, 10.0);
+  double step = NiceStepAtLeast((hi - lo) / target);
   for (int attempt = 0; attempt < 30; ++attempt) {
     out.tick_step = step;
     out.min = axis.min ? *axis.min : std::floor(lo / step + 1e-9) * step;
@@ -196,6 +202,8 @@ AxisLayout ResolveAxis(const Axis& axis, const DataRange& data, double length_px
     for (double k = std::ceil(out.min / step - 1e-9); k * step <= out.max + step * 1e-9; k += 1) {
       out.ticks.push_back(std::abs(k) < 0.5 ? 0.0 : k * step);
     }
+    out.labels.clear();
+    for (double t : out.ticks) out.labels.push_back(FormatTick(t, step));
     const double spacing = step / (out.max - out.min) * length_px;
     if (out.ticks.size() <= 2 || spacing >= min_spacing_px(out)) break;
     step = NiceStepAtLeast(step * 1.01);
@@ -217,8 +225,21 @@ int FitSize(Font& font, const std::string& text, int size_px, double max_width) 
 
 int MaxLabelWidth(Font& font, const AxisLayout& a, int size_px) {
   int w = 0;
-  for (double t : a.ticks) w = std::max(w, font.Width(FormatTick(t, a.tick_step), size_px));
+  for (const std::string& label : a.labels) w = std::max(w, font.Width(label, a.label_px ? a.label_px : size_px));
   return w;
+}
+
+// Category labels wider than the room between their ticks (length_px over the range) are
+// drawn smaller, down to 10 px.
+void FitCategoryLabels(const Axis& axis, double length_px, int tick_px, double gap_px, Font& font,
+                       AxisLayout& a) {
+  if (axis.categories.empty() || a.ticks.size() < 2) return;
+  double room = length_px;
+  for (std::size_t k = 1; k < a.ticks.size(); ++k)
+    room = std::min(room, std::abs(a.ticks[k] - a.ticks[k - 1]) / (a.max - a.min) * length_px);
+  a.label_px = tick_px;
+  for (const std::string& label : a.labels)
+    a.label_px = std::min(a.label_px, FitSize(font, label, tick_px, room - gap_px));
 }
 
 bool SegmentHitsRect(double x0, double y0, double x1, double y1, const PixelRect& r) {
@@ -301,44 +322,77 @@ struct Margins {
   double top = 0, bottom = 0, left = 0, right = 0;
 };
 
-// Lays out a validated spec.
-FigureLayout Layout(const FigureSpec& spec, const Sizes& z, Font& font) {
-  FigureLayout out;
-  const double W = spec.width, H = spec.height;
-  const double band_h = spec.title.empty() ? z.pad : font.LineHeight(z.title_px) + 2 * z.pad;
-  out.title_band = {0, 0, W, spec.title.empty() ? 0 : band_h};
-  const double cell_w = (W - 2 * z.pad) / spec.cols, cell_h = (H - band_h - z.pad) / spec.rows;
-  const int tick_line = font.LineHeight(z.tick_px), label_line = font.LineHeight(z.label_px);
+// Panels in a row share top and bottom margins, panels in a column share left and right ones,
+// so that frames line up across the figure.
+void ShareMargins(std::vector<Margins>& m, int cols, double Margins::*member, bool by_row) {
+  const std::size_t n = m.size(), c = static_cast<std::size_t>(cols);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      const bool same = by_row ? (i / c == j / c) : (i % c == j % c);
+      if (same) m[i].*member = std::max(m[i].*member, m[j].*member);
+    }
+}
 
-  const std::size_t n = spec.panels.size();
-  out.panels.resize(n);
-  std::vector<Margins> m(n);
-  std::vector<std::pair<DataRange, DataRange>> data(n);
-  for (std::size_t i = 0; i < n; ++i) {
+// Each panel's cell and its top and bottom margins (titles, tick labels, axis title).
+void PlaceCells(const FigureSpec& spec, const Sizes& z, Font& font, double band_h,
+                FigureLayout& out, std::vector<Margins>& m) {
+  const double cell_w = (spec.width - 2 * z.pad) / spec.cols;
+  const double cell_h = (spec.height - band_h - z.pad) / spec.rows;
+  const int tick_line = font.LineHeight(z.tick_px), label_line = font.LineHeight(z.label_px);
+  for (std::size_t i = 0; i < spec.panels.size(); ++i) {
     const Panel& p = spec.panels[i];
     const int row = static_cast<int>(i) / spec.cols, col = static_cast<int>(i) % spec.cols;
     out.panels[i].cell = {z.pad + col * cell_w, band_h + row * cell_h, z.pad + (col + 1) * cell_w,
                           band_h + (row + 1) * cell_h};
-    data[i] = PanelData(p);
     m[i].top = p.title.empty()
                    ? z.pad + 0.5 * tick_line
                    : font.LineHeight(z.panel_title_px) + z.gap + z.frame_w + 0.5 * z.pad;
     m[i].bottom =
         z.frame_w + z.gap + tick_line + (p.x.title.empty() ? 0 : z.gap + label_line) + z.pad;
   }
-  // Panels in a row share top and bottom margins, panels in a column share left and
-  // right ones, so that frames line up across the figure.
-  auto share = [&](auto member, bool by_row) {
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::size_t j = 0; j < n; ++j) {
-        const bool same =
-            by_row ? (i / spec.cols == j / spec.cols) : (i % spec.cols == j % spec.cols);
-        if (same) m[i].*member = std::max(m[i].*member, m[j].*member);
+  ShareMargins(m, spec.cols, &Margins::top, true);
+  ShareMargins(m, spec.cols, &Margins::bottom, true);
+}
+
+// The x axes, twice: the first pass widens the right margins so that the last tick label
+// does not overhang the cell, the second resolves the axes in the final widths.
+void ResolveXAxes(const FigureSpec& spec, const Sizes& z, Font& font,
+                  const std::vector<std::pair<DataRange, DataRange>>& data, FigureLayout& out,
+                  std::vector<Margins>& m) {
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t i = 0; i < spec.panels.size(); ++i) {
+      const Panel& p = spec.panels[i];
+      PanelLayout& pl = out.panels[i];
+      if (pass == 0) m[i].right = 2 * z.pad;
+      const double plot_w = pl.cell.right - pl.cell.left - m[i].left - m[i].right;
+      pl.x = ResolveAxis(p.x, data[i].first, plot_w, 150 * z.s, false, [&](const AxisLayout& a) {
+        return MaxLabelWidth(font, a, z.tick_px) + 2.0 * z.tick_px;
+      });
+      FitCategoryLabels(p.x, plot_w, z.tick_px, z.tick_px, font, pl.x);
+      if (pass == 0 && !pl.x.ticks.empty()) {
+        const std::size_t last = pl.x.reversed ? 0 : pl.x.ticks.size() - 1;
+        const double last_frac = Fraction(pl.x, pl.x.ticks[last]);
+        const int size = pl.x.label_px ? pl.x.label_px : z.tick_px;
+        const double overhang = 0.5 * font.Width(pl.x.labels[last], size) - (1 - last_frac) * plot_w;
+        m[i].right = std::max(m[i].right, z.pad + overhang);
       }
     }
-  };
-  share(&Margins::top, true);
-  share(&Margins::bottom, true);
+    if (pass == 0) ShareMargins(m, spec.cols, &Margins::right, false);
+  }
+}
+
+// Lays out a validated spec.
+FigureLayout Layout(const FigureSpec& spec, const Sizes& z, Font& font) {
+  FigureLayout out;
+  const double band_h = spec.title.empty() ? z.pad : font.LineHeight(z.title_px) + 2 * z.pad;
+  out.title_band = {0, 0, static_cast<double>(spec.width), spec.title.empty() ? 0 : band_h};
+  const int tick_line = font.LineHeight(z.tick_px), label_line = font.LineHeight(z.label_px);
+  const std::size_t n = spec.panels.size();
+  out.panels.resize(n);
+  std::vector<Margins> m(n);
+  std::vector<std::pair<DataRange, DataRange>> data(n);
+  for (std::size_t i = 0; i < n; ++i) data[i] = PanelData(spec.panels[i]);
+  PlaceCells(spec, z, font, band_h, out, m);
 
   const double y_min_gap = 1.6 * tick_line;
   for (std::size_t i = 0; i < n; ++i) {
@@ -350,26 +404,8 @@ FigureLayout Layout(const FigureSpec& spec, const Sizes& z, Font& font) {
     m[i].left = z.pad + (p.y.title.empty() ? 0 : label_line + z.gap) +
                 MaxLabelWidth(font, pl.y, z.tick_px) + z.gap + z.frame_w;
   }
-  share(&Margins::left, false);
-  for (int pass = 0; pass < 2; ++pass) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const Panel& p = spec.panels[i];
-      PanelLayout& pl = out.panels[i];
-      if (pass == 0) m[i].right = 2 * z.pad;
-      const double plot_w = pl.cell.right - pl.cell.left - m[i].left - m[i].right;
-      pl.x = ResolveAxis(p.x, data[i].first, plot_w, 150 * z.s, false, [&](const AxisLayout& a) {
-        return MaxLabelWidth(font, a, z.tick_px) + 2.0 * z.tick_px;
-      });
-      if (pass == 0 && !pl.x.ticks.empty()) {
-        const double last = pl.x.reversed ? pl.x.ticks.front() : pl.x.ticks.back();
-        const double last_frac = Fraction(pl.x, last);
-        const double overhang = 0.5 * font.Width(FormatTick(last, pl.x.tick_step), z.tick_px) -
-                                (1 - last_frac) * plot_w;
-        m[i].right = std::max(m[i].right, z.pad + overhang);
-      }
-    }
-    if (pass == 0) share(&Margins::right, false);
-  }
+  ShareMargins(m, spec.cols, &Margins::left, false);
+  ResolveXAxes(spec, z, font, data, out, m);
   for (std::size_t i = 0; i < n; ++i) {
     PanelLayout& pl = out.panels[i];
     pl.plot = {pl.cell.left + m[i].left, pl.cell.top + m[i].top, pl.cell.right - m[i].right,
@@ -722,14 +758,14 @@ void DrawPanelText(const Panel& panel, const PanelLayout& pl, const Sizes& z, Fo
                    Image& image) {
   const PixelRect& p = pl.plot;
   const double below = p.bottom + z.frame_w + z.gap;
-  for (double t : pl.x.ticks) {
-    const double px = DataToPixel(pl, t, pl.y.min)[0];
-    internal::DrawText(font.Rasterize(FormatTick(t, pl.x.tick_step), z.tick_px), px, below,
-                       HAlign::kCentre, VAlign::kTop, false, kTickText, image);
+  for (std::size_t k = 0; k < pl.x.ticks.size(); ++k) {
+    const double px = DataToPixel(pl, pl.x.ticks[k], pl.y.min)[0];
+    internal::DrawText(font.Rasterize(pl.x.labels[k], pl.x.label_px ? pl.x.label_px : z.tick_px), px,
+                       below, HAlign::kCentre, VAlign::kTop, false, kTickText, image);
   }
-  for (double t : pl.y.ticks) {
-    const double py = DataToPixel(pl, pl.x.min, t)[1];
-    internal::DrawText(font.Rasterize(FormatTick(t, pl.y.tick_step), z.tick_px),
+  for (std::size_t k = 0; k < pl.y.ticks.size(); ++k) {
+    const double py = DataToPixel(pl, pl.x.min, pl.y.ticks[k])[1];
+    internal::DrawText(font.Rasterize(pl.y.labels[k], pl.y.label_px ? pl.y.label_px : z.tick_px),
                        p.left - z.frame_w - z.gap, py, HAlign::kRight, VAlign::kCentre, false,
                        kTickText, image);
   }

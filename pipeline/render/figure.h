@@ -56,6 +56,10 @@ struct Axis {
   std::string title;  // with units, e.g. "Depth (ft)"
   std::optional<double> min, max;
   bool reversed = false;  // e.g. depth positive down, plotted growing downward
+  // Categories instead of numbers: when not empty, the ticks are exactly these positions
+  // (those inside the range), each labelled with its text, e.g. a case's name under its group
+  // of points. Labels too wide for their spacing are drawn smaller (down to 10 px).
+  std::vector<std::pair<double, std::string>> categories = {};
 };
 
 struct Panel {
@@ -130,6 +134,8 @@ struct AxisLayout {
   bool reversed = false;
   double tick_step = 0.1;
   std::vector<double> ticks;
+  std::vector<std::string> labels;  // one per tick: the number, or the category's text
+  int label_px = 0;                 // size of the tick labels (0: the figure's tick size)
 };
 
 // Where one panel lands in the image. plot is the frame's inside: data points

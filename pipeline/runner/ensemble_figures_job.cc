@@ -86,9 +86,12 @@ EnsembleFigure Probabilities(const std::string& name, const ensemble::EnsemblePl
                              const std::vector<ensemble::CaseAggregate>& agg) {
   EnsembleFigure f;
   f.stem = name + "_probabilities";
-  f.spec.title = name + ": probabilities with Wilson 95 % intervals (x: case 1 .. " +
-                 std::to_string(plan.cases.size()) + " as in table.md)";
-  f.spec.rows = 1, f.spec.cols = 3;
+  f.spec.title = name + ": probabilities with Wilson 95 % intervals";
+  // One panel per quantity, one under the other, each case named under its group of designs.
+  f.spec.rows = 3, f.spec.cols = 1;
+  f.spec.height = 1500;
+  std::vector<std::pair<double, std::string>> cases;
+  for (std::size_t c = 0; c < plan.cases.size(); ++c) cases.emplace_back(double(c + 1), plan.cases[c].label);
   f.csv = "quantity,case,design,k,n,estimate,low95,high95\n";
   const std::size_t nd = plan.designs.size();
   for (const char* q : {"settled", "within", "not diverged"}) {
@@ -97,6 +100,7 @@ EnsembleFigure Probabilities(const std::string& name, const ensemble::EnsemblePl
     p.x.title = "case";
     p.y.title = "probability";
     p.x.min = 0.0, p.x.max = double(plan.cases.size()) + 1.0;  // the cases clear of the frame
+    p.x.categories = cases;
     p.legend = std::string(q) == "settled";  // one legend for the three panels (same designs)
     p.y.min = 0.0, p.y.max = 1.0;
     for (std::size_t d = 0; d < nd; ++d) {

@@ -1,4 +1,5 @@
 #include "pipeline/render/figure.h"
+#include "tests/support/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -166,6 +167,37 @@ TEST(RenderTest, AutomaticRangeUsesNiceTicksThatCoverTheData) {
   EXPECT_GT(panel.y.max, 41.9);
 }
 
+TEST(RenderTest, CategoryTicksAreTheCategoriesLabelledByTheirNames) {
+  FigureSpec spec = OnePanel({Horizontal("a", 3)});
+  spec.panels[0].x = {"case", 0.0, 5.0, false,
+                      {{1.0, "moment, 10 %"}, {2.0, "moment, 20 %"}, {3.0, "force, 10 %"}, {4.0, "force, 20 %"}}};
+  const FigureLayout layout = LayoutFigure(spec);
+  const PanelLayout& panel = layout.panels[0];
+  EXPECT_EQ(panel.x.ticks, (std::vector<double>{1, 2, 3, 4}));
+  EXPECT_EQ(panel.x.labels,
+            (std::vector<std::string>{"moment, 10 %", "moment, 20 %", "force, 10 %", "force, 20 %"}));
+  ASSERT_EQ(panel.y.labels.size(), panel.y.ticks.size());  // numbers as before
+  EXPECT_EQ(panel.y.labels.front(), "0");
+  EXPECT_EQ(panel.y.labels.back(), "10");
+  // Each name is drawn under its tick.
+  const Image image = RenderFigure(spec);
+  for (double t : panel.x.ticks) {
+    const double px = DataToPixel(panel, t, panel.y.min)[0];
+    const PixelRect under{px - 10, panel.plot.bottom + 4, px + 10, panel.plot.bottom + 40};
+    EXPECT_GT(NonWhiteIn(image, under), 0) << "no label under x = " << t;
+  }
+  // Names too wide for the room between their ticks are drawn smaller, down to 10 px.
+  FigureSpec crowded = spec;
+  crowded.panels[0].x.max = 13.0;
+  crowded.panels[0].x.categories.clear();
+  for (int k = 1; k <= 12; ++k)
+    crowded.panels[0].x.categories.push_back({double(k), "sea case number " + std::to_string(k)});
+  const PanelLayout crowded_panel = LayoutFigure(crowded).panels[0];
+  EXPECT_GT(panel.x.label_px, 0);
+  EXPECT_LT(crowded_panel.x.label_px, panel.x.label_px);
+  EXPECT_GE(crowded_panel.x.label_px, 10);
+}
+
 TEST(RenderTest, PanelsInAColumnShareTheirFrameEdges) {
   FigureSpec spec = OnePanel({Horizontal("a", 5)});
   spec.rows = 2;
@@ -233,7 +265,7 @@ TEST(RenderTest, BadSpecsAreErrors) {
 
 TEST(RenderTest, WritePngWritesAFileThatLibpngReadsBack) {
   const Image image = RenderFigure(OnePanel({Horizontal("a", 5)}));
-  const std::string path = testing::TempDir() + "/render_test_roundtrip.png";
+  const std::string path = test_support::TempPath("render_test_roundtrip.png").string();
   WritePng(image, path);
   std::ifstream file(path, std::ios::binary);
   char signature[8] = {};
@@ -253,7 +285,7 @@ TEST(RenderTest, WritePngWritesAFileThatLibpngReadsBack) {
 TEST(RenderTest, EncodePngKeepsTheAlphaOfAnImageThatIsNotOpaque) {
   Image image{7, 5, PixelBytes(7 * 5 * 4)};
   for (std::size_t i = 0; i < image.rgba.size(); ++i) image.rgba[i] = static_cast<uint8_t>(37 * i + 11);
-  const std::string path = testing::TempDir() + "/render_test_alpha.png";
+  const std::string path = test_support::TempPath("render_test_alpha.png").string();
   WritePng(image, path);
   const Image back = ReadPng(path);
   std::remove(path.c_str());
@@ -276,7 +308,7 @@ TEST(RenderTest, EncodePngRoundTripsImagesOfAnyHeightThroughItsBands) {
       Image image{13, height, PixelBytes(13 * static_cast<std::size_t>(height) * 4)};
       for (std::size_t i = 0; i < image.rgba.size(); ++i)
         image.rgba[i] = static_cast<uint8_t>((i % 4 == 3 && opaque) ? 255 : (i * i + 7 * i) % 251);
-      const std::string path = testing::TempDir() + "/render_test_bands.png";
+      const std::string path = test_support::TempPath("render_test_bands.png").string();
       WritePng(image, path);
       const Image back = ReadPng(path);
       std::remove(path.c_str());

@@ -54,8 +54,16 @@ TEST(EnsembleFigures, ProbabilitiesHaveOneLegendAndBarsInsideTheFrame) {
   EXPECT_TRUE(f.spec.panels[0].legend);
   EXPECT_FALSE(f.spec.panels[1].legend);
   EXPECT_FALSE(f.spec.panels[2].legend);
+  EXPECT_EQ(f.spec.rows, 3);  // one panel under the other: room for the cases' names
+  const ensemble::EnsemblePlan plan = PlanOf(cases, designs);
   for (const render::Panel& p : f.spec.panels) {
     ASSERT_TRUE(p.x.min && p.x.max);
+    // Each case is named under its group of designs, at x = 1 .. cases (not "case 1 .. n").
+    ASSERT_EQ(p.x.categories.size(), cases);
+    for (std::size_t c = 0; c < cases; ++c) {
+      EXPECT_EQ(p.x.categories[c].first, double(c + 1));
+      EXPECT_EQ(p.x.categories[c].second, plan.cases[c].label);
+    }
     ASSERT_EQ(p.series.size(), designs);
     for (const render::Series& s : p.series)
       for (double x : s.x) {
