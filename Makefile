@@ -82,7 +82,7 @@ bench: build
 	    $(BUILD)/python/smc-python python/bench/bench_vs_solve_ivp.py || status=1; fi; \
 	  exit $$status
 
-# Only issue 12's whole-process timings (seconds instead of minutes).
+# Only the whole-process timings of make bench (seconds instead of minutes; docs/building.md).
 bench-process: build
 	@$(QUIET_BUILD) smc_bench
 	@$(BUILD)/pipeline/smc_bench whole-process

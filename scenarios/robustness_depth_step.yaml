@@ -1,7 +1,7 @@
 name: robustness_depth_step
 kind: ensemble
 description: >-
-  Robustness of the approach to periscope depth (Figures 35-36; issue 10, item 4): a step in
+  Robustness of the approach to periscope depth (Figures 35-36; docs/robustness.md): a step in
   commanded depth from 140 ft to 50 ft at t = 20 s in sea state 3 head seas, trimmed 25 klb
   heavy with no moment correction, for the basic two-plane sliding mode law of Figure 35 (the
   printed Table 15 initial design of ss3_head, Eq. 216-219) and the pipeline's Table 15 optimum,

@@ -1,7 +1,7 @@
 name: robustness_periscope
 kind: ensemble
 description: >-
-  Robustness at periscope depth (issue 10, item 4): sea state 3 head seas at six knots, the
+  Robustness at periscope depth (docs/robustness.md): sea state 3 head seas at six knots, the
   printed optimised two-plane (bow and stern) sliding mode designs of Tables 15-17 (basic,
   feedforward, integral), the pipeline's own optima of those tables and the three full-state
   baselines of Table 18 (rebuilt LQR, the pipeline's optima), each designed on the nominal

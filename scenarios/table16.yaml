@@ -39,7 +39,7 @@ optimisation:
 realisation_spread:
   realisations: 16
   seed_stride: 1000
-# Replicate searches (replicates.h; issue 11): R whole optimisations per case and protocol, each
+# Replicate searches (replicates.h; docs/periscope_depth.md): R whole optimisations per case and protocol, each
 # with its own stream of realisations (fixed: one sea per search; redraw: a fresh sea per
 # evaluation), and where the printed ratio optimised / initial RMS falls among them. make
 # reproduce runs a reduced R; the full-size study (R = 64) is scenarios/variants/replicates/.

@@ -42,11 +42,11 @@ claims:
 realisation_spread:
   realisations: 16
   seed_stride: 1000
-# Which protocol of the search produced the printed ratios (issue 11): the printed ratio
+# Which protocol of the search produced the printed ratios (docs/periscope_depth.md): the printed ratio
 # optimised / initial RMS of every case of Tables 15-17 placed in that table's replicate searches
 # (their `replicates` sections).
 protocol_verdict: true
-# The committed studies of Tables 15-18 under calibration.mode shared and none (issue 11, item 6):
+# The committed studies of Tables 15-18 under calibration.mode shared and none (docs/periscope_depth.md):
 # their verdicts on the claims that compare cases are cited beside this table's per_case ones, read
 # from their table18/result.json, never recomputed here (runner/calibration_study.h; their README.md).
 calibration_studies: [../reports/studies/calibration_shared, ../reports/studies/calibration_none]

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The full-size replicate study of issue 11 (Tables 15-17 x 4 cases x R searches per protocol,
+# The full-size replicate study (docs/periscope_depth.md; Tables 15-17 x 4 cases x R searches per protocol,
 # Table 18's verdict over them) as shards: on MPI ranks, or as n independent processes (a
 # scheduler's array, several machines), then one merge into the reports. The merged reports
 # equal those of one threaded `smc_repro reproduce` of the same folder bit for bit

@@ -1,5 +1,5 @@
 #pragma once
-// Issue 10, item 7: the cost of periscope-depth ensemble members in waves, for make bench.
+// docs/robustness.md: the cost of periscope-depth ensemble members in waves, for make bench.
 // Each member is Table 15's ss3_head case (its calibrated wave scales) in its own sea
 // realisation, the seed drawn from the member's sea stream (ensemble::Stream::kSea, keyed on
 // (seed, member)), run with the optimised Table 15 design over the reporting protocol

@@ -86,7 +86,7 @@ Timing Time(const std::vector<std::string>& argv, int repetitions) {
 struct Command {
   std::string name;
   std::vector<std::string> argv;
-  double target_ms, before_ms;  // before: measured before issue 12's work
+  double target_ms, before_ms;  // before: measured before the speed work (docs/building.md)
   int repetitions;
   const Command* subtract = nullptr;  // report the time added to this command's
 };

@@ -1,5 +1,5 @@
 #pragma once
-// Whole-process timings for make bench (issue 12): the wall time a user waits for
+// Whole-process timings for make bench (docs/building.md): the wall time a user waits for
 // `smc_repro run`, `smc_repro --help` and `make run` when nothing needs building,
 // each beside the time measured before the issue's work, on this 2-core machine.
 namespace smc::bench {

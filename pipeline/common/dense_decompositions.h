@@ -1,7 +1,7 @@
 #pragma once
 // The dynamic-size Eigen decompositions the stages use, compiled once (dense_decompositions.cc)
 // instead of in every translation unit that calls them: EigenSolver and JacobiSVD alone cost
-// several seconds of compile time per translation unit at -O3 (issue 9, item 6). Each
+// several seconds of compile time per translation unit at -O3 (docs/building.md). Each
 // function runs the decomposition exactly as a caller constructing it inline would (same
 // options), so the results are the same to the bit.
 #include <Eigen/Dense>

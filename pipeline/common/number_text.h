@@ -1,5 +1,5 @@
 #pragma once
-// Numbers as text in messages, cache keys and report prose: the one helper (issue 9, item 4)
+// Numbers as text in messages, cache keys and report prose: the one helper (docs/conventions.md)
 // that stages and jobs use instead of a local copy. It lives in common/ because the lowest
 // layer (the resource-bound messages of common/, the optimiser's and calibrations' messages)
 // needs it as much as the reports do. Two spellings, both printf's:

@@ -10,7 +10,7 @@
 namespace smc::diff {
 
 // The top-level folder of a report tree that holds committed studies (reports/studies/: the
-// full-size replicate study of issue 11 and the like). `reproduce` never writes it, so the
+// full-size replicate study of docs/periscope_depth.md, and the like). `reproduce` never writes it, so the
 // diff skips it on both sides (docs/report_diff.md "Studies").
 inline constexpr const char* kStudiesFolder = "studies";
 

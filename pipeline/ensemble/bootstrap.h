@@ -1,5 +1,5 @@
 #pragma once
-// Bootstrap intervals for the mean and the sd of an ensemble metric (issue 10, item 3), beside
+// Bootstrap intervals for the mean and the sd of an ensemble metric (docs/robustness.md), beside
 // the exact order-statistic intervals of the quantiles (statistics.h).
 //
 // Poisson bootstrap (Hanley & MacGibbon 2006; Chamandy et al. 2012): resample b gives member i

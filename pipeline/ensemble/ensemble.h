@@ -87,7 +87,7 @@ struct PreparedEnsemble {
 PreparedEnsemble PrepareEnsemble(const EnsemblePlan& plan);
 
 // The closed loop that design `d` runs on `plant` (what RunMember integrates); the ensemble
-// report draws its block diagrams from it (issue 13).
+// report draws its block diagrams from it (pipeline/diagram/).
 sim::Problem MemberProblem(const EnsemblePlan& plan, const PreparedDesign& d,
                            const MemberPlant& plant);
 

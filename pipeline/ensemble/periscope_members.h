@@ -1,5 +1,5 @@
 #pragma once
-// Periscope-depth members (issue 10, items 1 and 4): the two-plane (bow and stern) designs of
+// Periscope-depth members (docs/robustness.md): the two-plane (bow and stern) designs of
 // Tables 15-18 and Figures 35-36 run on a member's plant in the member's own sea.
 //
 // A member of a periscope ensemble meets
@@ -38,7 +38,7 @@ namespace smc::ensemble {
 struct PeriscopeSetup {
   periscope::Case sea;           // calibrated scales; realisation.seed replaced per member
   bool sea_per_member = true;
-  // Declared speed choices (issue 10, item 7; scenario keys wave_loads and sea_redraw). Both
+  // Declared speed choices (docs/robustness.md; scenario keys wave_loads and sea_redraw). Both
   // false for the committed reports.
   //   vectorised_loads  the members' wave loads by the array kernels (waves::WaveFieldOptions::
   //                     vectorised_loads: within 1e-13 of each load's scale of the libm sum,

@@ -1,5 +1,5 @@
 #pragma once
-// CPU time spent by the threads that ran an ensemble's members (issue 10, item 7: members per
+// CPU time spent by the threads that ran an ensemble's members (docs/robustness.md: members per
 // second per core). Process time is not that measure: `smc_repro reproduce` runs two reports
 // at once in one process. Mark() is called by each worker after each member (RunMembers'
 // `done` callback, already serialised); the total is, per thread, its CPU time at its last

@@ -1,4 +1,4 @@
-// PNG files. Writing, tuned for speed over size (issue 12, item 2): the rows unfiltered
+// PNG files. Writing, tuned for speed over size (docs/building.md): the rows unfiltered
 // (filter type None: on these figures, mostly flat colour, it compresses better than Up and
 // costs nothing), 8-bit RGB when every pixel is opaque (a reader gets alpha 255 back) and
 // RGBA otherwise, compressed by zlib at level 1, framed by the few lines below (IHDR, one

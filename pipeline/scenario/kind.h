@@ -18,8 +18,8 @@ enum class Kind {
   kApproach,           // Figures 35-36             periscope_spec.h
   kOptimisation,       // Tables 15-17, Fig. 37-39  optimisation_spec.h
   kComparisonSummary,  // Table 18                  optimisation_spec.h
-  kEnsemble,           // Monte Carlo over plants   ensemble_spec.h (issue 10)
-  kBlockDiagram,       // Figures 27, 34            diagram_spec.h (issue 13)
+  kEnsemble,           // Monte Carlo over plants   ensemble_spec.h (docs/robustness.md)
+  kBlockDiagram,       // Figures 27, 34            diagram_spec.h (pipeline/diagram/)
 };
 
 // The `kind:` spelling, e.g. "steady_state".

@@ -1,5 +1,5 @@
 #pragma once
-// Array exp and sincos for the wave loads (issue 10, item 7): branch-free loops over plain
+// Array exp and sincos for the wave loads (docs/robustness.md): branch-free loops over plain
 // arrays that the compiler vectorises (SSE2 on x86-64, two doubles per instruction), in
 // place of one libm call per wave component. Same algorithms as fdlibm (Sun, 1993):
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Run-time choice of the instruction set of the wave kernels (issue 10, item 7): fast_math.h
+// Run-time choice of the instruction set of the wave kernels (docs/robustness.md): fast_math.h
 // and table_kernels.h are compiled for SSE2 (every x86-64), AVX2 and AVX-512F, and each call
 // runs the widest one this CPU supports. The three give BIT-IDENTICAL results: the kernels are
 // element-wise (component by component) with every sum in the same order, and the library is

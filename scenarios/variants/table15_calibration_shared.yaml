@@ -1,11 +1,12 @@
 name: table15_calibration_shared
 kind: optimisation
 description: >-
-  VARIANT of table15 (not part of make reproduce): one pair of wave-force scales fitted to the four cases at once (issue 11, item 6).
+  VARIANT of table15 (not part of make reproduce): one pair of wave-force scales fitted to the four cases at once (docs/periscope_depth.md).
   Table 15: basic MIMO sliding mode (Eq. 209-219) optimised in each sea case (Eq. 220-221):
   design variables the theta and z rows of S, eta1, eta2, H and F; objective the RMS of depth
   about its own mean; constraint real(eig(A22 - A21 S2^T)) < E. Waves: the rebuilt model
-  (Chapter III is not in the seed) with scales calibrated per case on the Table 15 initial design.
+  (Chapter III is not in the seed) with one pair of scales calibrated on the Table 15 initial
+  designs of the four cases together.
 model: ../../models/suboff_6kt.yaml
 reference: ../../reference/thesis_tables.yaml
 table: 15

@@ -1,7 +1,7 @@
 name: table15_sqp
 kind: optimisation
 description: >-
-  VARIANT of table15 (not part of make reproduce): NLopt SLSQP with forward-difference gradients in place of COBYLA (issue 11, item 5).
+  VARIANT of table15 (not part of make reproduce): NLopt SLSQP with forward-difference gradients in place of COBYLA (docs/periscope_depth.md).
   Table 15: basic MIMO sliding mode (Eq. 209-219) optimised in each sea case (Eq. 220-221):
   design variables the theta and z rows of S, eta1, eta2, H and F; objective the RMS of depth
   about its own mean; constraint real(eig(A22 - A21 S2^T)) < E. Waves: the rebuilt model

@@ -1,4 +1,4 @@
-// Resource bounds (issue 8, item 5): a simulation, periscope protocol or ensemble past its
+// Resource bounds (scenarios/README.md, resource bounds): a simulation, periscope protocol or ensemble past its
 // bounds is bad input before anything runs: exit 2, the key and line, the estimate, and
 // nothing written. The bound follows the section's limit_samples (raised, the same
 // scenario passes `check`). Ensembles count members x cases x designs runs.

@@ -1,4 +1,4 @@
-// Failure output is clean and deterministic (issue 8, item 7). Table 13 under an absurd
+// Failure output is clean and deterministic (README.md, exit status). Table 13 under an absurd
 // moment (M_d = 1.7e308) makes Ceres fail on an infinite initial guess, and Ceres names
 // the parameter block by its address ("ParameterBlock: %p with size 1 has at least one
 // invalid value", over several lines). Two runs give byte-identical reports apart from

@@ -1,4 +1,4 @@
-// The whole command, end to end (issue 8, "tests for every point"): a duplicate key in a
+// The whole command, end to end (docs/output_folders.md): a duplicate key in a
 // scenario or in its model is bad input naming both lines (exit 2, nothing written), and a
 // kill -9 of smc_repro itself at each step of replacing a report (report_dir.h test hook
 // SMC_TEST_STOP_AT) leaves the old report or the new one, complete; the next run removes

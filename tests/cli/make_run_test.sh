@@ -1,6 +1,6 @@
 #!/bin/bash
 # `make run` shows the run's own output, and the build's only when the build does work
-# (issue 8, item 10). Hermetic: BUILD is a temporary folder whose build.ninja "builds" a
+# (README.md, running a scenario). Hermetic: BUILD is a temporary folder whose build.ninja "builds" a
 # stand-in smc_repro, so the Makefile's filter is exercised without touching the real build.
 # Usage: make_run_test.sh SOURCE_DIR
 set -u

@@ -1,4 +1,4 @@
-// The `periscope:` section of an ensemble scenario (issue 10, items 1 and 4): what it accepts
+// The `periscope:` section of an ensemble scenario (docs/robustness.md): what it accepts
 // and the errors it gives (file, key, what was expected).
 #include <gtest/gtest.h>
 
@@ -84,7 +84,7 @@ TEST(PeriscopeSpec, RefusesATrimSpreadAnUnknownTableAndNoOvershootWithoutAnAppro
   EXPECT_EQ(ErrorOf("approach", PeriscopeYaml("blanket: 0.1", "no_overshoot", ok, true)), "");
 }
 
-// The declared speed choices of the members (issue 10, item 7): libm and full redraws by
+// The declared speed choices of the members (docs/robustness.md): libm and full redraws by
 // default (the committed reports), the others only as named, phases only with a sea per member.
 TEST(PeriscopeSpec, WaveLoadsAndSeaRedrawAreDeclaredChoices) {
   const std::string ok = "{table: 15, design: initial}";

@@ -1,4 +1,4 @@
-# One test program for the periscope stage (one link instead of eight; issue 9, item 6).
+# One test program for the periscope stage (one link instead of eight; docs/building.md).
 smc_add_test(periscope_test periscope_test.cc calibration_test.cc optimise_design_test.cc
              realisation_spread_test.cc search_protocol_test.cc calibration_modes_test.cc
              replicates_test.cc session_test.cc options_validate_test.cc table_study_test.cc

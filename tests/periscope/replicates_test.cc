@@ -1,4 +1,4 @@
-// Replicate searches (replicates.h; issue 11, items 3-4).
+// Replicate searches (replicates.h; docs/periscope_depth.md).
 #include "pipeline/periscope/replicates.h"
 #include "pipeline/periscope/session.h"
 

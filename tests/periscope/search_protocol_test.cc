@@ -1,4 +1,4 @@
-// Protocol of the search (issue 11, items 1, 2, 5): sea fixed or redrawn per evaluation, the
+// Protocol of the search (docs/periscope_depth.md): sea fixed or redrawn per evaluation, the
 // evaluation trace, and SLSQP beside COBYLA.
 #include <gtest/gtest.h>
 

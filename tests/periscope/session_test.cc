@@ -1,4 +1,4 @@
-// The session (session.h; issue 9, item 3): entries keyed on content, not on a path;
+// The session (session.h; pipeline/periscope/session.h): entries keyed on content, not on a path;
 // computed once per session; two sessions share nothing.
 #include "pipeline/periscope/session.h"
 

@@ -72,7 +72,7 @@ TEST(Rounding, NoCoefficientsGiveTheValueItself) {
 
 // Every corner of the rounding box (each printed coefficient at +- half a unit) lies inside
 // the interval: the first-order span widened to the corners its signs point to. Table 14,
-// eta = 0, z': the cancellation of issue 11, item 8.
+// eta = 0, z': the cancellation of docs/steady_states.md.
 TEST(Rounding, EveryCornerOfTheRoundingBoxLiesInsideTheInterval) {
   const Request base = Table14Request();
   const auto coeffs = Table14Coefficients();

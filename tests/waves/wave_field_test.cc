@@ -326,7 +326,7 @@ TEST(WavesLoads, SameSeedSameLoadsOtherSeedOtherLoads) {
   }
 }
 
-// Ensemble members that redraw only the phases share the case's table (issue 10, item 7): the
+// Ensemble members that redraw only the phases share the case's table (docs/robustness.md): the
 // loads of WithPhases equal, bit for bit, those of a field built from the same components with
 // the new phases, and the base field's own loads are unchanged by the sharing.
 TEST(WavesLoads, WithPhasesEqualsAFieldBuiltWithThosePhases) {
@@ -506,7 +506,7 @@ TEST(WavesLoads, InvalidOptionsNameTheField) {
 namespace smc::waves {
 namespace {
 
-// A long build reports its progress (issue 8, item 5): once per component, in order, and the
+// A long build reports its progress (scenarios/README.md, resource bounds): once per component, in order, and the
 // field is the same as without a listener.
 TEST(WaveFieldBuild, ReportsEveryComponentInOrder) {
   const SuboffModel model = Model6kt();

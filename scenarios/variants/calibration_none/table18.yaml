@@ -1,7 +1,7 @@
 name: table18
 kind: comparison_summary
 description: >-
-  VARIANT of issue 11, item 6 (not part of make reproduce): calibration mode none.
+  VARIANT (not part of make reproduce; calibration modes, docs/periscope_depth.md): calibration mode none.
   Table 18: optimised RMS depth error of basic, feedforward and integral sliding mode (the optima
   of Tables 15-17) and of full-state feedback with the same variants (Chapter IV is not in the
   seed: rebuilt as LQR on the same model), in the four sea cases; the chapter's claims checked.

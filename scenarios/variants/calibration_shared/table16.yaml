@@ -1,7 +1,7 @@
 name: table16
 kind: optimisation
 description: >-
-  VARIANT of issue 11, item 6 (not part of make reproduce): calibration mode shared.
+  VARIANT (not part of make reproduce; calibration modes, docs/periscope_depth.md): calibration mode shared.
   Table 16: MIMO sliding mode with disturbance feedforward inside the sliding surfaces
   (Eq. 222-227) optimised in each sea case (Eq. 228-229): design variables the theta and z rows
   of S, eta1, eta2, H, F and the filter cut-off w_co; objective the RMS of depth about the

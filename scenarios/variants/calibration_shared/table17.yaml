@@ -1,7 +1,7 @@
 name: table17
 kind: optimisation
 description: >-
-  VARIANT of issue 11, item 6 (not part of make reproduce): calibration mode shared.
+  VARIANT (not part of make reproduce; calibration modes, docs/periscope_depth.md): calibration mode shared.
   Table 17: MIMO sliding mode with integral control on depth (Eq. 230-232, states w, q, theta,
   z, zI) optimised in each sea case (Eq. 233-234): design variables the theta, z and zI rows of
   S, eta1, eta2, H and F; objective the RMS of depth about the commanded depth; constraint

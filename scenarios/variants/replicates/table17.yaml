@@ -1,7 +1,7 @@
 name: table17
 kind: optimisation
 description: >-
-  FULL-SIZE replicate study of issue 11 (R = 64 searches per case and protocol; not part of make
+  FULL-SIZE replicate study (docs/periscope_depth.md; R = 64 searches per case and protocol; not part of make
   reproduce, see scenarios/README_periscope.md "Replicate searches").
   Table 17: MIMO sliding mode with integral control on depth (Eq. 230-232, states w, q, theta,
   z, zI) optimised in each sea case (Eq. 233-234): design variables the theta, z and zI rows of
@@ -41,7 +41,7 @@ optimisation:
 realisation_spread:
   realisations: 16
   seed_stride: 1000
-# Replicate searches (replicates.h; issue 11): R whole optimisations per case and protocol, each
+# Replicate searches (replicates.h; docs/periscope_depth.md): R whole optimisations per case and protocol, each
 # with its own stream of realisations (fixed: one sea per search; redraw: a fresh sea per
 # evaluation), and where the printed ratio optimised / initial RMS falls among them. make
 # reproduce runs a reduced R; the full-size study (R = 64) is scenarios/variants/replicates/.

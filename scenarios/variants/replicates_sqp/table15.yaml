@@ -1,7 +1,7 @@
 name: table15
 kind: optimisation
 description: >-
-  FULL-SIZE replicate study of issue 11 under optimiser: sqp (R = 64 searches per case and protocol;
+  FULL-SIZE replicate study (docs/periscope_depth.md) under optimiser: sqp (R = 64 searches per case and protocol;
   not part of make reproduce; reports/studies/replicates_sqp_r64/README.md).
   Table 15: basic MIMO sliding mode (Eq. 209-219) optimised in each sea case (Eq. 220-221):
   design variables the theta and z rows of S, eta1, eta2, H and F; objective the RMS of depth
@@ -58,7 +58,7 @@ optimisation:
 realisation_spread:
   realisations: 16
   seed_stride: 1000
-# Replicate searches (replicates.h; issue 11): R whole optimisations per case and protocol, each
+# Replicate searches (replicates.h; docs/periscope_depth.md): R whole optimisations per case and protocol, each
 # with its own stream of realisations (fixed: one sea per search; redraw: a fresh sea per
 # evaluation), and where the printed ratio optimised / initial RMS falls among them. make
 # reproduce runs a reduced R; the full-size study (R = 64) is scenarios/variants/replicates/.

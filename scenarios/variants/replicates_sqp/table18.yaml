@@ -1,7 +1,7 @@
 name: table18
 kind: comparison_summary
 description: >-
-  FULL-SIZE replicate study of issue 11 under optimiser: sqp (R = 64 searches per case and protocol;
+  FULL-SIZE replicate study (docs/periscope_depth.md) under optimiser: sqp (R = 64 searches per case and protocol;
   not part of make reproduce; reports/studies/replicates_sqp_r64/README.md).
   Table 18: optimised RMS depth error of basic, feedforward and integral sliding mode (the optima
   of Tables 15-17) and of full-state feedback with the same variants (Chapter IV is not in the
@@ -44,7 +44,7 @@ claims:
 realisation_spread:
   realisations: 16
   seed_stride: 1000
-# Which protocol of the search produced the printed ratios (issue 11): the printed ratio
+# Which protocol of the search produced the printed ratios (docs/periscope_depth.md): the printed ratio
 # optimised / initial RMS of every case of Tables 15-17 placed in that table's replicate searches
 # (their `replicates` sections).
 protocol_verdict: true
