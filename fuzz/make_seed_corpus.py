@@ -5,7 +5,7 @@ the shipped scenarios and model, every scenario-error case of the test suite (th
 from/to replacements of tests/scenario/*_test.cc applied to their scenario), and the
 hostile inputs of the strict-YAML and command-line tests; members files (shards and
 checkpoints) of the harnesses' 2-case, 2-design, 4-member run (fuzz_targets.cc CorpusHeader),
-valid ones and every hostile case of issue 22; result.json files of the shipped reports,
+valid ones and every hostile case (README.md, exit status); result.json files of the shipped reports,
 alone and paired (split by a 0xff byte) with an edited copy, and hostile ones. Files under
 fuzz/corpus/*/crash-*
 (inputs that crashed the fuzzer once, kept after the fix) are left as they are.
@@ -210,7 +210,7 @@ def main():
         "list_root": "- 1\n- 2\n",
         "binary": "\x00\x01\x02name: x\n",
     }
-    # Issue 22: references that come back (cycles), a second document, misspelt or unknown keys.
+    # Hostile inputs (README.md, exit status): references that come back (cycles), a second document, misspelt or unknown keys.
     t16 = read("scenarios/table16.yaml")
     hostile["cycle_sea_from"] = t16.replace("sea_from: table15.yaml", "sea_from: fuzz_input.yaml", 1)
     hostile["cycle_diagram_of"] = read("scenarios/figure27.yaml").replace("of: figure28.yaml", "of: fuzz_input.yaml", 1)

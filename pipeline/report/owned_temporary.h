@@ -1,5 +1,5 @@
 #pragma once
-// Temporaries whose ownership is proved, never guessed from a name (issue 22).
+// Temporaries whose ownership is proved, never guessed from a name (docs/output_folders.md).
 //
 // Everything this tool writes beside a target (a report folder, reports/index.md, a shard
 // or checkpoint file) is first written inside a temporary folder of its own, beside the

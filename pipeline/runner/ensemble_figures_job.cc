@@ -99,7 +99,8 @@ EnsembleFigure Probabilities(const std::string& name, const ensemble::EnsemblePl
     p.title = std::string("P(") + q + ")";
     p.x.title = "case";
     p.y.title = "probability";
-    p.x.min = 0.0, p.x.max = double(plan.cases.size()) + 1.0;  // the cases clear of the frame
+    // The cases clear of the frame, and room on the right for the legend of the first panel.
+    p.x.min = 0.0, p.x.max = double(plan.cases.size()) + 1.6;
     p.x.categories = cases;
     p.legend = std::string(q) == "settled";  // one legend for the three panels (same designs)
     p.y.min = 0.0, p.y.max = 1.0;

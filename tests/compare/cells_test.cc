@@ -83,7 +83,7 @@ TEST(FormatNumber, FixedDecimalsInfinitiesAndFailures) {
   EXPECT_EQ(FormatNumber(NAN, 2), "failed");
   EXPECT_EQ(FormatNumber(1e20, 2), "1e+20");  // %.6g beyond 1e15, never 20 digits
   EXPECT_EQ(FormatPercent(2.345), "2.35");
-  EXPECT_EQ(FormatPercent(NAN), "failed");  // never "nan" in a cell (issue 22)
+  EXPECT_EQ(FormatPercent(NAN), "failed");  // never "nan" in a cell (docs/conventions.md, numbers as text)
 }
 
 TEST(FormatNumber, NaNTakesTheCallersTextAndNothingElseDoes) {

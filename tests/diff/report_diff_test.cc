@@ -195,7 +195,7 @@ TEST_F(Trees, ImagesAreComparedByTheirHeaderNotTheirPixels) {
   EXPECT_FALSE(DiffTrees(Old(), New()).Equal());
 }
 
-// Issue 22, item 5: a NUL byte in a text file is a change (and equal only when identical),
+// A NUL byte in a text file is a change (and equal only when identical),
 // any other file is compared byte for byte, and the execution facts are timing.
 TEST_F(Trees, ANulByteInATextFileIsAChangeNotBinary) {
   Write("old", "t/table.csv", "quantity,value\nw_ss,1.000\n");

@@ -19,6 +19,7 @@
 #include "pipeline/ensemble/member_json.h"
 #include "pipeline/ensemble/shards.h"
 #include "pipeline/report/report_dir.h"
+#include "tests/support/scratch_dir.h"
 
 namespace smc::ensemble {
 namespace {
@@ -44,7 +45,7 @@ MemberResult Sample(std::uint64_t index, std::size_t cases = 2, std::size_t desi
     m.factors.push_back(MemberFactors{});
     std::vector<Record> row(designs);
     for (std::size_t d = 0; d < designs; ++d) {
-      row[d].metrics.status = "ok";
+      row[d].metrics.status = MemberStatus::kOk;
       row[d].metrics.rms_about_command_ft = 0.5 + double(index) + 0.1 * double(c) + 0.01 * double(d);
     }
     m.records.push_back(row);
@@ -60,8 +61,8 @@ std::string ReadBytes(const fs::path& p) {
 class MembersFileTest : public testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(testing::TempDir()) /
-           ("members_file_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = test_support::TempPath("members_file_" +
+                                  std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -302,7 +303,7 @@ TEST_F(MembersFileTest, RerunningFailedMembersKeepsALinkALinkAndTheFileBesideIt)
   fs::create_directories(real.parent_path());
   const MembersFileHeader h = TwoByTwo();
   MemberResult failed = Sample(1);
-  failed.records[0][0].metrics.status = "max steps exceeded";
+  failed.records[0][0].metrics.SetStatusText("max steps exceeded");
   std::ofstream(real, std::ios::binary) << Text(h, {Sample(0), failed});
   fs::create_symlink(real, link);
   std::ofstream(dir_ / "ck.jsonl.tmp") << "mine";

@@ -1,2 +1,2 @@
-# Issue 22's hostile inputs replayed through smc_repro as a process (in runner_test).
+# The hostile inputs (README.md, exit status) replayed through smc_repro as a process (in runner_test).
 smc_add_runner_tests()

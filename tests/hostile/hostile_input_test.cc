@@ -1,4 +1,4 @@
-// Issue 22's hostile inputs, replayed through smc_repro as a process: each case builds its
+// The hostile inputs (README.md, exit status), replayed through smc_repro as a process: each case builds its
 // files in a scratch "home" (the user's files), runs the command, and checks the documented
 // exit status (never 133, 134 or 139: no abort, no signal), the sentence on stderr, and that
 // every file of the user's is byte for byte what it was (a checksum of every file before and
@@ -492,7 +492,7 @@ TEST_F(Hostile, Item6_TheRightKeyAndLineAndWholeNumbersOverTheFullRange) {
   const std::string jitter = Scenario("jitter", "table15", "  components: 32\n", "  components: 32\n  jitter_fraction: 2\n");
   Expect("check --scenario " + jitter, 2,
          "jitter.yaml:" + LineOf(jitter, "jitter_fraction") +
-             ": key 'waves.jitter_fraction': realisation jitter_fraction = 2");
+             ": key 'waves.jitter_fraction': a fraction in [0, 1]");
   const std::string big = Scenario("big", "robustness_stern", "seed: 20261214", "seed: 18446744073709551615");
   const Result r = Smc("check --scenario " + big);
   EXPECT_EQ(r.status, 0) << r.err;

@@ -10,13 +10,14 @@
 
 #include "pipeline/common/content_digest.h"
 #include "pipeline/store/code_identity.h"
+#include "tests/support/scratch_dir.h"
 
 namespace smc::store {
 namespace {
 namespace fs = std::filesystem;
 
 fs::path Scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("smc_store_" + std::to_string(getpid()) + "_" + name);
+  const fs::path d = test_support::TempPath("store_" + name);
   fs::remove_all(d);
   return d;
 }
