@@ -70,11 +70,11 @@ RunTarget MakeTarget(const steady::Request& rq, double eta, Variant variant,
                      double eta_crit, std::optional<double> z_settled_override) {
   RunTarget t;
   t.row = steady::SolveSteadyState(rq, steady::Mode::kConsistent, eta);
-  if (t.row.ok)
+  if (t.row.ok())
     static_cast<sim::CrossCheckTarget&>(t) = sim::ClassifyTarget(
         Values(t.row), eta, eta_crit, variant == Variant::kIntegral, z_settled_override);
-  t.ok = t.row.ok;
-  t.status = t.row.status;
+  t.ok = t.row.ok();
+  t.status = t.row.message;
   return t;
 }
 
@@ -119,15 +119,15 @@ PreparedRun PrepareRun(const scenario::Scenario& s, const PreparedFigure& f,
   r.problem = RunProblem(s, spec, law, r.eta, std::move(source));
   std::optional<sim::FeedforwardOffset> ff;
   if (run.variant == Variant::kFeedforwardNonlinear) {
-    if (!in.settled.ok) {
-      r.target.status = "settled branch for S_f not solved: " + in.settled.status;
+    if (!in.settled.ok()) {
+      r.target.status = "settled branch for S_f not solved: " + in.settled.message;
       return r;
     }
     ff = sim::NonlinearFeedforward(law, r.eta, Values(in.settled));
     r.feedforward_S_f = ff->S_f;
   } else if (run.variant == Variant::kFeedforwardLinear) {
     std::optional<sim::SteadyStateValues> settled;
-    if (in.settled.ok) settled = Values(in.settled);
+    if (in.settled.ok()) settled = Values(in.settled);
     ff = sim::LinearFeedforward(law, r.eta, Values(in.unit_F), Values(in.unit_M),
                                 spec.disturbance.F_d_ft_s2, spec.disturbance.M_d_rad_s2, settled);
     r.feedforward_G = ff->G;
@@ -152,7 +152,7 @@ void ReadPublishedEtaCrit(const scenario::Scenario& s, PreparedFigure& f) {
 // The checked critical gain against the published one (scenario `eta_crit_tolerance_percent`).
 void CheckEtaCrit(PreparedFigure& f) {
   const steady::EtaCrit& c = f.EtaCritOf(f.spec.checked_eta_crit_mode);
-  if (!c.ok || !f.published_eta_crit) return;
+  if (!c.ok() || !f.published_eta_crit) return;
   f.eta_crit_check.compared = true;
   f.eta_crit_check.deviation_percent = EtaCritDeviationPercent(c, f.published_eta_crit);
   f.eta_crit_check.within = std::abs(f.eta_crit_check.deviation_percent) <= f.spec.eta_crit_tolerance_percent;
@@ -167,7 +167,7 @@ const steady::EtaCrit& PreparedFigure::EtaCritOf(steady::Mode mode) const {
 }
 
 double EtaCritDeviationPercent(const steady::EtaCrit& c, std::optional<double> published) {
-  if (!c.ok || !published) return std::numeric_limits<double>::quiet_NaN();
+  if (!c.ok() || !published) return std::numeric_limits<double>::quiet_NaN();
   return 100.0 * (c.value - *published) / *published;
 }
 
@@ -185,10 +185,6 @@ std::string CrossCheckDetail(const CrossCheck& c, const sim::SimulationResult& r
     case CrossCheckFinding::kNotSettled: return NotSettledDetail(c);
   }
   return "?";
-}
-
-sim::CrossCheckTolerance Tolerance(const scenario::CrossCheckSpec& spec) {
-  return {spec.relative, spec.absolute, spec.drift_window_fraction};
 }
 
 PreparedFigure PrepareFigure(const scenario::Scenario& s) {
@@ -216,8 +212,8 @@ PreparedFigure PrepareFigure(const scenario::Scenario& s, const scenario::Simula
   CheckEtaCrit(f);
   const steady::EtaCrit& used =
       spec.eta_crit_mode == steady::Mode::kConsistent ? f.eta_crit_consistent : f.eta_crit_as_printed;
-  if (!used.ok) {
-    f.message = "critical gain (" + steady::ToString(spec.eta_crit_mode) + ") not solved: " + used.status;
+  if (!used.ok()) {
+    f.message = "critical gain (" + steady::ToString(spec.eta_crit_mode) + ") not solved: " + used.message;
     return f;
   }
   f.eta_crit = used.value;
@@ -235,7 +231,7 @@ std::vector<RunOutcome> SimulateFigure(const PreparedFigure& figure) {
   for (const PreparedRun& r : figure.runs) {
     RunOutcome o;
     o.result = sim::Simulate(r.problem, figure.spec.integrator);
-    o.check = sim::CrossCheckRun(o.result, r.target, Tolerance(figure.spec.crosscheck),
+    o.check = sim::CrossCheckRun(o.result, r.target, figure.spec.crosscheck,
                                  r.problem.law.delta_max_rad);
     o.check_detail = CrossCheckDetail(o.check, o.result, r.target);
     out.push_back(std::move(o));

@@ -84,8 +84,6 @@ std::vector<RunOutcome> SimulateFigure(const PreparedFigure& figure);
 std::string CrossCheckDetail(const sim::CrossCheck& check, const sim::SimulationResult& result,
                              const RunTarget& target);
 
-// The simulate stage's tolerances from the scenario's crosscheck section.
-sim::CrossCheckTolerance Tolerance(const scenario::CrossCheckSpec& spec);
 
 // The figure (1600 x 1000, path in the x_e-depth plane) as drawn in the report.
 render::FigureSpec PathFigure(const PreparedFigure& figure, const std::vector<RunOutcome>& runs);

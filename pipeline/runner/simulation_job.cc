@@ -51,7 +51,7 @@ report::Table EtaCritTable(const PreparedFigure& f, JobOutput& out) {
   report::Table crit({"eta_crit", "value", "published", "deviation %", "note"});
   auto crit_row = [&](const std::string& mode, const steady::EtaCrit& c) {
     std::string dev, note;
-    if (c.ok && f.published_eta_crit) {
+    if (c.ok() && f.published_eta_crit) {
       dev = compare::FormatPercent(response::EtaCritDeviationPercent(c, f.published_eta_crit));
       if (mode == steady::ToString(spec.checked_eta_crit_mode) && f.eta_crit_check.compared) {
         const bool within = f.eta_crit_check.within;

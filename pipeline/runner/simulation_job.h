@@ -20,7 +20,6 @@ using response::PrepareFigure;
 using response::RunOutcome;
 using response::RunTarget;
 using response::SimulateFigure;
-using response::Tolerance;
 using sim::CrossCheck;
 using sim::CrossCheckStatus;
 

@@ -308,7 +308,7 @@ void CellRow(const Comparison& cmp, const SteadyCell& x, ComparisonTables& t, Jo
 const Row& RowOrMissing(const steady::Result& res, std::size_t ratio, Mode mode) {
   static const Row kMissing = [] {
     Row r;
-    r.status = "no row of this mode in the solved result";
+    r.message = "no row of this mode in the solved result";
     return r;
   }();
   const Row* row = steady::RowOf(res, ratio, mode);
