@@ -277,17 +277,7 @@ void MembersWriter::Open(bool rerun_failed, std::vector<MemberResult>* done) {
     throw report::OutputRefused(path + " is a symbolic link to nothing (" + std::strerror(errno) +
                                 "); give the members file itself or a link to it");
   if (!present) {
-    if (const auto dir = fs::path(path).parent_path(); !dir.empty()) report::fs_ops::CreateFolders(dir);
-    fd_ = open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_APPEND | O_CLOEXEC, 0644);
-    if (fd_ < 0) IoFail("create", path, errno);
-    if (flock(fd_, LOCK_EX | LOCK_NB) != 0) IoFail("lock", path, errno);
-    const std::string text = HeaderJson(header).dump() + "\n";
-    if (!WriteAll(fd_, text) || fsync(fd_) != 0) {
-      const int err = errno;
-      unlink(path.c_str());  // made just now (O_EXCL): this run's own
-      IoFail("write", path, err);
-    }
-    size_ = text.size();
+    Create(path, header);
     return;
   }
   resumed_ = true;
@@ -319,34 +309,50 @@ void MembersWriter::Open(bool rerun_failed, std::vector<MemberResult>* done) {
     kept += MemberLine(header, m) + "\n";
     done->push_back(m);
   }
-  if (rerun_ > 0) {
-    // Failed members dropped: the file is rewritten whole, through a temporary of this
-    // tool's beside the file itself (a link is followed, and stays a link).
-    std::error_code ec;
-    const fs::path real = fs::canonical(path, ec);
-    if (ec) IoFail("resolve", path, ec.value());
-    report::fs_ops::FolderLock lock(real.parent_path());
-    report::fs_ops::RemoveStaleTemporaries(real);
-    report::fs_ops::OwnedTemporary tmp(real, {"file"}, {});
-    report::fs_ops::WriteFileSynced(tmp.file(), kept);
-    if (chmod(tmp.file().c_str(), st.st_mode & 07777) != 0) IoFail("write", tmp.file().string(), errno);
-    const int fresh = open(tmp.file().c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-    if (fresh < 0) IoFail("open", tmp.file().string(), errno);
-    if (flock(fresh, LOCK_EX | LOCK_NB) != 0 || rename(tmp.file().c_str(), real.c_str()) != 0) {
-      const int err = errno;
-      close(fresh);
-      IoFail("replace", path, err);
-    }
-    close(fd_);
-    fd_ = fresh;
-    size_ = kept.size();
-    report::fs_ops::SyncFolder(real.parent_path());
+  if (rerun_ > 0) {  // failed members dropped: the file is rewritten whole
+    Rewrite(path, kept, st.st_mode & 07777);
     return;
   }
   if (f.torn_last_line) {  // cut the torn line off, in place
     if (ftruncate(fd_, static_cast<off_t>(f.good_bytes)) != 0 || fsync(fd_) != 0) IoFail("write", path, errno);
   }
   size_ = f.good_bytes;
+}
+
+void MembersWriter::Create(const std::string& path, const MembersFileHeader& header) {
+  if (const auto dir = fs::path(path).parent_path(); !dir.empty()) report::fs_ops::CreateFolders(dir);
+  fd_ = open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_APPEND | O_CLOEXEC, 0644);
+  if (fd_ < 0) IoFail("create", path, errno);
+  if (flock(fd_, LOCK_EX | LOCK_NB) != 0) IoFail("lock", path, errno);
+  const std::string text = HeaderJson(header).dump() + "\n";
+  if (!WriteAll(fd_, text) || fsync(fd_) != 0) {
+    const int err = errno;
+    unlink(path.c_str());  // made just now (O_EXCL): this run's own
+    IoFail("write", path, err);
+  }
+  size_ = text.size();
+}
+
+void MembersWriter::Rewrite(const std::string& path, const std::string& kept, unsigned mode) {
+  std::error_code ec;
+  const fs::path real = fs::canonical(path, ec);
+  if (ec) IoFail("resolve", path, ec.value());
+  report::fs_ops::FolderLock lock(real.parent_path());
+  report::fs_ops::RemoveStaleTemporaries(real);
+  report::fs_ops::OwnedTemporary tmp(real, {"file"}, {});
+  report::fs_ops::WriteFileSynced(tmp.file(), kept);
+  if (chmod(tmp.file().c_str(), mode) != 0) IoFail("write", tmp.file().string(), errno);
+  const int fresh = open(tmp.file().c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fresh < 0) IoFail("open", tmp.file().string(), errno);
+  if (flock(fresh, LOCK_EX | LOCK_NB) != 0 || rename(tmp.file().c_str(), real.c_str()) != 0) {
+    const int err = errno;
+    close(fresh);
+    IoFail("replace", path, err);
+  }
+  close(fd_);
+  fd_ = fresh;
+  size_ = kept.size();
+  report::fs_ops::SyncFolder(real.parent_path());
 }
 
 MembersWriter::~MembersWriter() {

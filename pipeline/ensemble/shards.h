@@ -102,6 +102,10 @@ class MembersWriter {
 
  private:
   void Open(bool rerun_failed, std::vector<MemberResult>* already_done);
+  void Create(const std::string& path, const MembersFileHeader& header);  // a new file, locked
+  // The members file rewritten whole as `kept` (failed members dropped), through a temporary of
+  // this tool's beside the file itself (a link is followed, and stays a link); mode as `mode`.
+  void Rewrite(const std::string& path, const std::string& kept, unsigned mode);
 
   std::string path_;
   MembersFileHeader header_;
