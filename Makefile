@@ -87,7 +87,7 @@ bench-process: build
 	@$(QUIET_BUILD) smc_bench
 	@$(BUILD)/pipeline/smc_bench whole-process
 
-# Only issue 24's result-store and watch timings (scripts/bench_store.sh).
+# Only the result-store and watch timings (scripts/bench_store.sh, docs/result_store.md).
 bench-store: build
 	@bash scripts/bench_store.sh $(BUILD)
 

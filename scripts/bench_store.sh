@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The result store and `watch` against issue 24's targets (docs/result_store.md), on a copy of
+# The result store and `watch` against its targets (docs/result_store.md), on a copy of
 # scenarios/, models/ and reference/ in a temporary folder, with a store of its own:
 #   1. a second `make reproduce` with nothing changed            (target: 3 s wall)
 #   2. `make reproduce` after one stern-plane figure's scenario changes (target: 4 s), and
@@ -31,7 +31,7 @@ reproduce() {  # make reproduce on the copy, its log in $tmp/log; prints the wal
 computed() { grep -E '^[a-z0-9_]+ \([a-z_]+\): computed' "$tmp/log" | cut -d' ' -f1 | tr '\n' ' '; }
 edit() { sed -i "s|$2|$3|" "$tmp/scenarios/$1"; }
 
-echo "== result store and watch (issue 24), on a copy of the scenarios, $(nproc) cores"
+echo "== result store and watch (docs/result_store.md), on a copy of the scenarios, $(nproc) cores"
 first=$(reproduce)
 echo "first make reproduce (everything computed):            ${first} s"
 second=$(reproduce)

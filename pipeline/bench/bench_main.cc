@@ -91,7 +91,7 @@ std::string LawsOnly(const scenario::Scenario& s) {
 
 // " case:STATUS/evaluations" for every optimisation of a study.
 std::string OptimiserDetail(const periscope::OptimisedDesign& od, const std::string& name) {
-  return " " + name + ":" + od.optimiser.status.substr(6) + "/" + std::to_string(od.optimiser.evaluations);
+  return " " + name + ":" + od.optimiser.nlopt_status.substr(6) + "/" + std::to_string(od.optimiser.evaluations);
 }
 
 // A table's study (periscope/table_study.h) without its replicate searches (timed below).
@@ -168,7 +168,7 @@ void AddStageItems(BenchInputs& in, std::vector<Item>& items) {
 }
 
 void AddFigureItems(BenchInputs& in, std::vector<Item>& items) {
-  // Issue 12 item 2: the per-figure cost of drawing (OSMesa context warm: the first figure
+  // The per-figure cost of drawing (OSMesa context warm: the first figure
   // of a process also pays for loading OSMesa) and of PNG encoding, at most about 10 ms together.
   items.push_back({"figure28 drawing (1600 x 1000, context warm)", 10, 20, [&in] {
                      return std::to_string(render::RenderFigure(in.f28_figure).rgba.size()) + " bytes of RGBA";
@@ -202,7 +202,7 @@ void AddTableItems(BenchInputs& in, std::vector<Item>& items) {
 }
 
 void AddEnsembleItems(BenchInputs& in, std::vector<Item>& items) {
-  // Issue 10: 10^4 stern-plane members of robustness_stern's first case and design (1000 s
+  // Robustness (docs/robustness.md): 10^4 stern-plane members of robustness_stern's first case and design (1000 s
   // each) on 2 threads; the target is 2 s wall on 2 cores, i.e. 4 s of process time. Five
   // runs: the median and the least wall time, the CPU per run and the load average (the
   // machine is shared: wall time above CPU / 2 is other processes' load).
@@ -242,7 +242,7 @@ void AddEnsembleItems(BenchInputs& in, std::vector<Item>& items) {
 }
 
 void AddWaveItems(BenchInputs& in, std::vector<Item>& items) {
-  // Issue 10: periscope-depth members in waves, each in its own sea, Table 15's optimised
+  // Robustness (docs/robustness.md): periscope-depth members in waves, each in its own sea, Table 15's optimised
   // ss3_head design over the 400-s reporting protocol, on 2 threads: the libm loads of the
   // committed reports, then the declared speed choices of ensemble::PeriscopeSetup
   // (wave_loads: vectorised; sea_redraw: phases, one shared table). 200 members are run and
@@ -278,7 +278,7 @@ void AddWaveItems(BenchInputs& in, std::vector<Item>& items) {
 }
 
 void AddReplicateItems(BenchInputs& in, std::vector<Item>& items) {
-  // Issue 11: the cost of one replicate search of the full-size studies (replicates.h), Table 15
+  // Replicate searches (docs/periscope_depth.md): the cost of one replicate search of the full-size studies (replicates.h), Table 15
   // ss3_head in its calibrated sea, per protocol and per optimiser: COBYLA as
   // scenarios/table15.yaml, SQP as the SQP study's scenario. The calibration is the session's,
   // made by the items above in a full run (with a filter, the first item here pays for it).

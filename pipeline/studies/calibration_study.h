@@ -1,5 +1,5 @@
 #pragma once
-// The committed calibration-mode studies (issue 11, items 6 and 7), cited by the shipped Table 18.
+// The committed calibration-mode studies (docs/periscope_depth.md, calibration modes), cited by the shipped Table 18.
 //
 // A study folder (reports/studies/calibration_shared/, calibration_none/) is the output of
 // `smc_repro reproduce` on scenarios/variants/calibration_<mode>/ plus study.json

@@ -1,5 +1,5 @@
 #pragma once
-// The committed full-size replicate study (replicates.h; issue 11, items 4 and 7), read back by
+// The committed full-size replicate study (replicates.h; docs/periscope_depth.md), read back by
 // the Table 15-18 reports of `make reproduce`, which run the replicates at a reduced R only.
 //
 // A study folder (reports/studies/replicates_r64/) is the output of `smc_repro reproduce` (or
