@@ -38,8 +38,9 @@ With eta >= eta_crit depth settles (zdot = 0) at z; below it the switching term 
 z and sigma are +-inf and depth drifts at zdot (drifting is True).)doc")
       .def_property_readonly("mode", [](const steady::Row& r) { return steady::ToString(r.mode); })
       .def_readonly("eta", &steady::Row::eta)
-      .def_readonly("ok", &steady::Row::ok)
-      .def_readonly("status", &steady::Row::status)
+      .def_property_readonly("ok", &steady::Row::ok)
+      // The solve in words (steady::Row::message); its code is steady::SolveStatus.
+      .def_readonly("status", &steady::Row::message)
       .def_readonly("drifting", &steady::Row::drifting)
       .def_readonly("w", &steady::Row::w_ft_s, "ft/s")
       .def_readonly("q", &steady::Row::q_rad_s, "rad/s")
@@ -58,7 +59,7 @@ z and sigma are +-inf and depth drifts at zdot (drifting is True).)doc")
                       "SteadyState(mode='%s', eta=%.6g, %s, w=%.6g ft/s, theta=%.6g deg, z=%.6g ft, "
                       "delta=%.6g rad, zdot=%.6g ft/s, sigma=%.6g)",
                       steady::ToString(r.mode).c_str(), r.eta,
-                      r.ok ? (r.drifting ? "drifting" : "settled") : ("failed: " + r.status).c_str(), r.w_ft_s,
+                      r.ok() ? (r.drifting ? "drifting" : "settled") : ("failed: " + r.message).c_str(), r.w_ft_s,
                       r.theta_rad * 180.0 / M_PI, r.z_ft, r.delta_rad, r.zdot_ft_s, r.sigma);
         return std::string(buf);
       });
@@ -90,7 +91,7 @@ A solver failure is a SteadyState with ok False and its status (never an excepti
         const steady::Request rq = RequestFor(model, law, F_d, M_d, -1);
         const steady::Mode md = ModeNamed(mode);
         const steady::EtaCrit c = Released([&] { return steady::CriticalGain(rq, md); });
-        if (!c.ok) ThrowSolver("eta_crit (" + mode + "): " + c.status);
+        if (!c.ok()) ThrowSolver("eta_crit (" + mode + "): " + c.message);
         return c.value;
       },
       py::arg("model"), py::arg("law"), py::arg("F_d"), py::arg("M_d"), py::arg("mode") = "consistent",
