@@ -9,7 +9,7 @@ namespace {
 
 Row Drifting(int sign_sigma, double zdot_ft_s) {
   Row r;
-  r.ok = true;
+  r.status = SolveStatus::kSolved;
   r.drifting = true;
   r.sign_sigma = sign_sigma;
   r.zdot_ft_s = zdot_ft_s;
