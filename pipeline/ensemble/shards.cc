@@ -126,22 +126,6 @@ MemberResult MemberFromLine(std::string_view line, const MembersFileHeader& h, c
   return m;
 }
 
-// Writes all of `text` at the end of `fd`; false (errno set) on a failure.
-bool WriteAll(int fd, const std::string& text) {
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) return false;
-    if (n == 0) {
-      errno = EIO;
-      return false;
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  return true;
-}
-
 [[noreturn]] void IoFail(const std::string& what, const std::string& path, int err) {
   throw OutputIoError("cannot " + what + " " + path + ": " + std::strerror(err));
 }
@@ -325,7 +309,7 @@ void MembersWriter::Create(const std::string& path, const MembersFileHeader& hea
   if (fd_ < 0) IoFail("create", path, errno);
   if (flock(fd_, LOCK_EX | LOCK_NB) != 0) IoFail("lock", path, errno);
   const std::string text = HeaderJson(header).dump() + "\n";
-  if (!WriteAll(fd_, text) || fsync(fd_) != 0) {
+  if (!report::fs_ops::WriteAll(fd_, text) || fsync(fd_) != 0) {
     const int err = errno;
     unlink(path.c_str());  // made just now (O_EXCL): this run's own
     IoFail("write", path, err);
@@ -368,7 +352,7 @@ void MembersWriter::Append(const MemberResult& m) {
   const std::string line = MemberLine(header_, m) + "\n";
   const std::lock_guard<std::mutex> lock(mutex_);
   if (!failure_.empty()) throw OutputIoError(failure_);
-  if (!WriteAll(fd_, line)) {
+  if (!report::fs_ops::WriteAll(fd_, line)) {
     const int err = errno;
     // Keep the file a sequence of complete lines: cut off what part of this line was written.
     ftruncate(fd_, static_cast<off_t>(size_));

@@ -20,24 +20,6 @@ namespace {
   throw OutputIoError("cannot " + what + " " + path.string() + ": " + std::strerror(err));
 }
 
-// Creates `path` and writes all of `content`; returns the open descriptor.
-int CreateAndWrite(const fs::path& path, const std::string& content) {
-  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) Fail("create", path, errno);
-  size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = write(fd, content.data() + done, content.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const int err = errno;
-      close(fd);
-      Fail("write", path, err);
-    }
-    done += static_cast<size_t>(n);
-  }
-  return fd;
-}
-
 // fsync and close; a failure of either is the write's.
 void SyncAndClose(int fd, const fs::path& path) {
   if (fsync(fd) != 0) {
@@ -49,6 +31,32 @@ void SyncAndClose(int fd, const fs::path& path) {
 }
 
 }  // namespace
+
+bool WriteAll(int fd, std::string_view text) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return false;
+    if (n == 0) {
+      errno = EIO;
+      return false;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+int CreateAndWrite(const fs::path& path, const std::string& content) {
+  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) Fail("create", path, errno);
+  if (!WriteAll(fd, content)) {
+    const int err = errno;
+    close(fd);
+    Fail("write", path, err);
+  }
+  return fd;
+}
 
 void WriteFileSynced(const fs::path& path, const std::string& content) {
   SyncAndClose(CreateAndWrite(path, content), path);

@@ -6,10 +6,19 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace smc::report::fs_ops {
 namespace fs = std::filesystem;
+
+// Writes all of `text` at `fd`'s position (again after EINTR or a short write); false, with
+// errno set, on a failure (EIO when write() returns 0).
+bool WriteAll(int fd, std::string_view text);
+
+// Creates `path` (O_EXCL, 0644) and writes all of `content`; returns the open descriptor.
+// A failure closes it and throws OutputIoError naming the path and the reason.
+int CreateAndWrite(const fs::path& path, const std::string& content);
 
 // Creates `path` (O_EXCL), writes all of `content`, fsyncs and closes it.
 void WriteFileSynced(const fs::path& path, const std::string& content);

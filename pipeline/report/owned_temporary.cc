@@ -37,21 +37,6 @@ bool IsLive(const std::string& token) {
   return LiveTokens().count(token) > 0;
 }
 
-std::string RandomToken() {
-  unsigned char bytes[16];
-  std::size_t got = 0;
-  while (got < sizeof bytes) {
-    const ssize_t n = getrandom(bytes + got, sizeof bytes - got, 0);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw OutputIoError(std::string("cannot draw a random token: ") + std::strerror(errno));
-    got += static_cast<std::size_t>(n);
-  }
-  static const char* hex = "0123456789abcdef";
-  std::string t;
-  for (unsigned char b : bytes) t += {hex[b >> 4], hex[b & 15]};
-  return t;
-}
-
 // "DEV:INO" of a folder (not following a symlink), "" when it is not one.
 std::string FolderIdentity(const fs::path& p) {
   struct stat st {};
@@ -208,6 +193,21 @@ bool LooksLikeTemporary(const std::string& name, const std::string& target) {
 
 }  // namespace
 
+std::string RandomToken() {
+  unsigned char bytes[16];
+  std::size_t got = 0;
+  while (got < sizeof bytes) {
+    const ssize_t n = getrandom(bytes + got, sizeof bytes - got, 0);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw OutputIoError(std::string("cannot draw a random token: ") + std::strerror(errno));
+    got += static_cast<std::size_t>(n);
+  }
+  static const char* hex = "0123456789abcdef";
+  std::string t;
+  for (unsigned char b : bytes) t += {hex[b >> 4], hex[b & 15]};
+  return t;
+}
+
 OwnedTemporary::OwnedTemporary(const fs::path& target, const std::vector<std::string>& new_files,
                                const std::set<std::string>& old_files)
     : target_(target) {
@@ -235,19 +235,7 @@ OwnedTemporary::OwnedTemporary(const fs::path& target, const std::vector<std::st
     // alone (and named on stderr), never removed.
     const std::string text = ProofText(p);
     const fs::path proof = folder_ / kTemporaryProof;
-    const int fd = open(proof.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-    if (fd < 0) throw OutputIoError("cannot create " + proof.string() + ": " + std::strerror(errno));
-    std::size_t done = 0;
-    while (done < text.size()) {
-      const ssize_t n = write(fd, text.data() + done, text.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n < 0) {
-        const int err = errno;
-        close(fd);
-        throw OutputIoError("cannot write " + proof.string() + ": " + std::strerror(err));
-      }
-      done += static_cast<std::size_t>(n);
-    }
+    const int fd = fs_ops::CreateAndWrite(proof, text);
     if (close(fd) != 0) throw OutputIoError("cannot write " + proof.string() + ": " + std::strerror(errno));
   } catch (...) {
     Dispose();

@@ -33,6 +33,10 @@ namespace fs = std::filesystem;
 
 inline constexpr const char* kTemporaryProof = ".smc-temporary";
 
+// 32 hex digits from getrandom(2): the token of a temporary, and of the result store's marker
+// and temporaries (pipeline/store/store.cc). OutputIoError when the system gives none.
+std::string RandomToken();
+
 // A temporary folder of this process beside `target` (see above); removed (only what it
 // owns) by Dispose or by the destructor.
 class OwnedTemporary {

@@ -15,6 +15,7 @@
 
 #include "pipeline/common/content_digest.h"
 #include "pipeline/report/atomic_fs.h"
+#include "pipeline/report/owned_temporary.h"
 #include "pipeline/report/report_dir.h"
 
 namespace smc::store {
@@ -24,23 +25,6 @@ namespace fs = std::filesystem;
 constexpr std::string_view kMarkerName = ".smc-store";
 constexpr std::string_view kMarkerHeading = "smc_repro result store 1\n";
 constexpr std::string_view kMagic = "smc-store-entry 1\n";
-
-std::string RandomToken() {
-  unsigned char bytes[16] = {0};
-  std::ifstream urandom("/dev/urandom", std::ios::binary);
-  urandom.read(reinterpret_cast<char*>(bytes), sizeof bytes);
-  std::string token;
-  static constexpr char kHex[] = "0123456789abcdef";
-  for (const unsigned char b : bytes) {
-    token += kHex[b >> 4];
-    token += kHex[b & 15];
-  }
-  // Without /dev/urandom the pid and the clock still make the name unique enough: O_EXCL
-  // guards the rest.
-  if (!urandom) token = std::to_string(getpid()) + "-" +
-                        std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
-  return token;
-}
 
 std::string ReadPrefix(const fs::path& path, std::size_t n) {
   std::ifstream in(path, std::ios::binary);
@@ -58,7 +42,7 @@ bool IsOwnMarker(const fs::path& marker) {
 }
 
 void CreateMarker(const fs::path& dir) {
-  const std::string text = std::string(kMarkerHeading) + "token " + RandomToken() +
+  const std::string text = std::string(kMarkerHeading) + "token " + report::fs_ops::RandomToken() +
                            "\nThis folder is a result store of smc_repro (docs/result_store.md): it "
                            "may be removed whole, or pruned with `smc_repro store prune`.\n";
   try {
@@ -169,13 +153,14 @@ std::optional<std::string> Store::Get(const std::string& key, std::string* probl
 std::string Store::Put(const std::string& key, std::string_view payload) const {
   if (!IsKey(key)) return "not a store key: " + key;
   const fs::path final_path(EntryPath(key));
-  const fs::path tmp = fs::path(dir_) / "tmp" / (key + "." + std::to_string(getpid()) + "." + RandomToken());
+  fs::path tmp;
   try {
+    tmp = fs::path(dir_) / "tmp" / (key + "." + std::to_string(getpid()) + "." + report::fs_ops::RandomToken());
     report::fs_ops::CreateFolders(final_path.parent_path());
     report::fs_ops::WriteFileSynced(tmp, EntryText(key, payload));
   } catch (const std::exception& e) {
     std::error_code ec;
-    if (fs::exists(tmp, ec)) fs::remove(tmp, ec);  // our own O_EXCL temporary
+    if (!tmp.empty() && fs::exists(tmp, ec)) fs::remove(tmp, ec);  // our own O_EXCL temporary
     return e.what();
   }
   if (std::rename(tmp.c_str(), final_path.c_str()) != 0) {

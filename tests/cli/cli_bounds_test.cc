@@ -5,14 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/cli/cli_helpers.h"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define SMC_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SMC_ASAN 1
-#endif
-#endif
+#include "tests/support/sanitizer.h"
 
 namespace smc::cli_test {
 namespace {

@@ -22,16 +22,7 @@
 #include "tests/ensemble/reduced_ensemble.h"
 #include "tests/runner/reduced_scenarios.h"
 #include "tests/support/kill_at_step.h"
-
-#ifndef SMC_ASAN
-#if defined(__SANITIZE_ADDRESS__)
-#define SMC_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SMC_ASAN 1
-#endif
-#endif
-#endif
+#include "tests/support/sanitizer.h"
 
 namespace smc::hostile {
 namespace {
