@@ -9,7 +9,7 @@ set(SMC_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/smc_depth)
 # NO_EXTRAS: no link-time optimisation of the module (the stages it links are not LTO objects)
 # and no stripping; hidden visibility is set below.
 pybind11_add_module(smc_depth_core MODULE NO_EXTRAS module.cc bind_support.cc interrupt.cc
-                    bind_model.cc bind_design.cc bind_steady.cc bind_simulate.cc)
+                    bind_model.cc bind_design.cc bind_steady.cc bind_simulate.cc bind_scenario.cc)
 set_target_properties(smc_depth_core PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${SMC_PYTHON_PACKAGE_DIR}
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
@@ -55,3 +55,15 @@ add_test(NAME python_pytest
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(python_pytest PROPERTIES ENVIRONMENT "${smc_python_env};MPLBACKEND=Agg" TIMEOUT 600)
 
+
+# ctest: the notebook examples/notebooks/chapter.ipynb run top to bottom, headless, by
+# jupyter-nbconvert (Debian's, on the same interpreter: its python3 kernel), against this
+# build's module; the executed copy (with its figures) goes to build/python/notebooks/, the
+# committed notebook stays without outputs (tests/python/test_notebook.py checks that).
+add_test(NAME python_notebook
+         COMMAND ${CMAKE_BINARY_DIR}/python/smc-python -m nbconvert --to notebook --execute
+                 --ExecutePreprocessor.timeout=900 --output-dir ${CMAKE_BINARY_DIR}/python/notebooks
+                 ${PROJECT_SOURCE_DIR}/examples/notebooks/chapter.ipynb
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(python_notebook PROPERTIES TIMEOUT 1200
+                     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")

@@ -8,6 +8,7 @@ void BindModel(pybind11::module_& m);     // bind_model.cc: Model, load_model
 void BindDesign(pybind11::module_& m);    // bind_design.cc: Design, Law, design_utkin, lqr, ...
 void BindSteady(pybind11::module_& m);    // bind_steady.cc: SteadyState, steady_state, eta_crit
 void BindSimulate(pybind11::module_& m);  // bind_simulate.cc: Simulation, simulate
+void BindScenario(pybind11::module_& m);  // bind_scenario.cc: _run_scenario, _ensemble
 
 }  // namespace smc::py_binding
 

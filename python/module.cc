@@ -28,5 +28,6 @@ PYBIND11_MODULE(_core, m) {
   smc::py_binding::BindDesign(m);
   smc::py_binding::BindSteady(m);
   smc::py_binding::BindSimulate(m);
+  smc::py_binding::BindScenario(m);
   m.attr("SOURCE_ROOT") = SMC_SOURCE_ROOT;
 }

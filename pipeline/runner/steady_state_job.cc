@@ -69,7 +69,7 @@ constexpr int kRoundingThreads = 2;
 // Item 8 of issue 11: the interval each as-printed cell spans under the rounding of the
 // printed coefficients (pipeline/steady_state/rounding.h).
 steady::RoundingResult AsPrintedRounding(const scenario::Scenario& s, const steady::Request& rq) {
-  const steady::PrintedText text = steady::ReadPrintedText(s.model_file, s.file);
+  const steady::PrintedText text = steady::ReadPrintedText(s.model_file, s.file, s.source_text.get());
   return steady::RoundingIntervals(rq, Mode::kAsPrinted,
                                    steady::RoundedCoefficients(text, rq.law.planes.at(0)),
                                    kRoundingThreads);

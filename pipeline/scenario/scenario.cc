@@ -168,9 +168,11 @@ Scenario LoadReferencedScenario(const std::string& path, YamlMap& from, const st
   return LoadScenario(path);
 }
 
-Scenario LoadScenario(const std::string& path) {
+namespace {
+
+// A scenario from its parsed document (LoadScenario, LoadScenarioText).
+Scenario FromDocument(YAML::Node doc, const std::string& path) {
   const Loading guard(path);
-  YAML::Node doc = LoadYamlFile(path);
   YamlMap root(doc, path, "");
   Scenario s;
   const Kind kind = ParseCommon(root, path, s);
@@ -181,6 +183,16 @@ Scenario LoadScenario(const std::string& path) {
   resolved["model"] = s.model_file;
   if (!s.reference_file.empty()) resolved["reference"] = s.reference_file;
   s.resolved_json = std::make_shared<const nlohmann::json>(std::move(resolved));
+  return s;
+}
+
+}  // namespace
+
+Scenario LoadScenario(const std::string& path) { return FromDocument(LoadYamlFile(path), path); }
+
+Scenario LoadScenarioText(const std::string& text, const std::string& path) {
+  Scenario s = FromDocument(ParseYamlText(text, path), path);
+  s.source_text = std::make_shared<const std::string>(text);
   return s;
 }
 

@@ -68,10 +68,18 @@ struct Scenario {
   }
 
   std::shared_ptr<const nlohmann::json> resolved_json;  // set by LoadScenario
+  // The text of a scenario given in memory (LoadScenarioText), null for a file: what a job
+  // that reads the scenario's printed digits (steady_state/rounding.h) reads instead of `file`.
+  std::shared_ptr<const std::string> source_text;
 };
 
 // Throws InputError (file, key, line, expectation) on any defect.
 Scenario LoadScenario(const std::string& path);
+// The same rules for a scenario already in memory (YAML or JSON text; the Python module's
+// scenarios given as dicts): `path` names it in messages, and its folder is the one the
+// scenario's relative paths (model, reference, sources) are resolved against; no file is read
+// at `path` itself.
+Scenario LoadScenarioText(const std::string& text, const std::string& path);
 
 // LoadScenario(path) for a scenario named by another one's `key` (sources, sea_from): an
 // InputError at that key when it is not of kind `kind`.

@@ -9,6 +9,7 @@
 #include "pipeline/common/dense_decompositions.h"
 #include "pipeline/common/input_error.h"
 #include "pipeline/common/parallel_map.h"
+#include "pipeline/common/strict_yaml.h"
 #include "pipeline/common/yaml_limits.h"
 
 namespace smc::steady {
@@ -101,12 +102,13 @@ Interval Widen(Interval i, double v) {
 
 }  // namespace
 
-PrintedText ReadPrintedText(const std::string& model_file, const std::string& scenario_file) {
+PrintedText ReadPrintedText(const std::string& model_file, const std::string& scenario_file,
+                            const std::string* scenario_text) {
   PrintedText t;
   const YAML::Node model = LoadFile(model_file);
   t.A = MatrixText(model["A"]);
   t.B = MatrixText(model["B"]);
-  const YAML::Node scenario = LoadFile(scenario_file);
+  const YAML::Node scenario = scenario_text ? ParseYamlText(*scenario_text, scenario_file) : LoadFile(scenario_file);
   const YAML::Node law = scenario["controller"] ? scenario["controller"]["law"] : YAML::Node();
   if (law && law.IsMap() && law["source"] && law["source"].Scalar() == "printed") {
     const auto S = MatrixText(law["S_T"]);

@@ -43,8 +43,11 @@ struct PrintedText {
 };
 
 // Reads the printed text of `A`, `B` (model file) and `controller.law.S_T`, `controller.law.K`
-// (scenario file, when the law is printed). InputError on an unreadable file.
-PrintedText ReadPrintedText(const std::string& model_file, const std::string& scenario_file);
+// (scenario file, when the law is printed). InputError on an unreadable file. With
+// `scenario_text` (a scenario given in memory, scenario.h source_text) that text is read
+// instead of the scenario file.
+PrintedText ReadPrintedText(const std::string& model_file, const std::string& scenario_file,
+                            const std::string* scenario_text = nullptr);
 
 // The coefficients that rounding moves, from their printed text (see the header comment).
 std::vector<PrintedCoefficient> RoundedCoefficients(const PrintedText& text, int plane);

@@ -153,3 +153,25 @@ def simulate(model: Model, law: Law, disturbance: ArrayLike = ..., t_end: float 
              disturbance_gain: ArrayLike | None = ..., filter_cutoff: float | None = ...,
              sample_dt: float = ..., rtol: float = ..., atol: float = ..., initial_step: float = ...,
              max_step: float = ..., max_steps: int = ...) -> Simulation: ...
+
+Scenario = str | Any  # a scenario file (str or os.PathLike) or its content as a dict
+
+def run_scenario(scenario: Scenario | dict[str, Any], out: str | Any | None = ..., *,
+                 base_dir: str | Any | None = ...) -> dict[str, Any]: ...
+
+class EnsembleResult:
+    result: dict[str, Any]
+    aggregates: dict[str, Any]
+    summary: str
+    members_jsonl: list[str]
+    members: Any  # pandas.DataFrame, or dict[str, numpy.ndarray] without pandas (as_frame=False)
+    @property
+    def cases(self) -> list[str]: ...
+    @property
+    def designs(self) -> list[str]: ...
+    def statistics(self, metric: str, case: str | None = ..., design: str | None = ...) -> dict[str, Any]: ...
+    def __len__(self) -> int: ...
+
+def ensemble(scenario: Scenario | dict[str, Any], members: int | None = ..., threads: int | None = ..., *,
+             out: str | Any | None = ..., base_dir: str | Any | None = ...,
+             as_frame: bool = ...) -> EnsembleResult: ...
