@@ -230,6 +230,12 @@ bool MemberFailed(const MemberResult& m) {
   return false;
 }
 
+std::string MembersFileText(const MembersFileHeader& header, const std::vector<MemberResult>& members) {
+  std::string text = HeaderJson(header).dump() + "\n";
+  for (const MemberResult& m : members) text += MemberLine(header, m) + "\n";
+  return text;
+}
+
 std::string MemberLine(const MembersFileHeader& header, const MemberResult& m) {
   json j = ToJson(m);
   const std::string check = LineCheck(header.fingerprint, j.dump());

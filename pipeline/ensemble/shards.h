@@ -71,6 +71,9 @@ bool MemberFailed(const MemberResult& m);
 
 // The member line as written (with its check, without the newline).
 std::string MemberLine(const MembersFileHeader& header, const MemberResult& m);
+// A whole members file: the header line, then one line per member (the result store keeps an
+// ensemble's members so; ParseMembersFile reads it back).
+std::string MembersFileText(const MembersFileHeader& header, const std::vector<MemberResult>& members);
 
 // Appends finished members to a members file, creating it with its header when absent
 // (O_EXCL) and checking its header when present. A symbolic link is written through (it

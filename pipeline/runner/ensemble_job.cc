@@ -632,7 +632,7 @@ std::uint64_t RunsPerMember(const ensemble::PreparedEnsemble& e) {
 }
 
 void AddEnsembleSpeed(JobOutput& out, std::uint64_t members_run, std::uint64_t runs_per_member,
-                      double cpu_s, int threads) {
+                      double cpu_s, int threads, const std::string& none_computed_because) {
   if (members_run == 0 || !(cpu_s > 0.0)) {
     out.provenance["members_per_second_per_core"] = nullptr;
     out.provenance["member_runs_per_second_per_core"] = nullptr;
@@ -640,8 +640,8 @@ void AddEnsembleSpeed(JobOutput& out, std::uint64_t members_run, std::uint64_t r
     // from shards reads like one computed here.
     const std::string sentence =
         "Speed (a timing, not a result): not measured in this process (" +
-        std::string(members_run == 0 ? "no member was computed here: merged from members files"
-                                     : "no CPU time was measured") + ").";
+        (members_run == 0 ? "no member was computed here: " + none_computed_because
+                          : std::string("no CPU time was measured")) + ").";
     out.provenance["ensemble_speed"] = sentence;
     out.markdown += "\n" + sentence + "\n";
     return;

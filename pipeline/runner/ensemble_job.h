@@ -9,6 +9,7 @@
 
 #include "pipeline/ensemble/ensemble.h"
 #include "pipeline/runner/job.h"
+#include "pipeline/runner/report_store.h"
 #include "pipeline/scenario/ensemble_spec.h"
 
 namespace smc::runner {
@@ -29,7 +30,8 @@ JobOutput AssembleEnsembleReport(const scenario::Scenario& s, const scenario::En
 // never compares) and that sentence to table.md, where the diff masks it as a provenance
 // string. No members run or no CPU time: the numbers are null and the sentence says so.
 void AddEnsembleSpeed(JobOutput& out, std::uint64_t members_run, std::uint64_t runs_per_member,
-                      double cpu_s, int threads);
+                      double cpu_s, int threads,
+                      const std::string& none_computed_because = "merged from members files");
 std::uint64_t RunsPerMember(const ensemble::PreparedEnsemble& e);  // cases x designs
 
 // `smc_repro ensemble`: the scenario's members (or `members` when given, >= 1) on `threads` local
@@ -52,6 +54,9 @@ struct SpeedOverrides {
 struct EnsembleCommand {
   std::string scenario_file, out_dir, shard, checkpoint;
   SpeedOverrides speed;
+  // A local run (no --shard, --checkpoint or MPI) keeps its members in the result store and
+  // takes them from there when the same members were run before (report_store.h).
+  StoreChoice store{false, ""};
   int threads = 0;
   long long members = -1;  // --members; -1: the scenario's count
   bool mpi = false, rerun_failed = false, quiet = false;

@@ -95,6 +95,35 @@ ensemble::MembersFileHeader Header(const Loaded& l, std::uint64_t shard, std::ui
           l.spec.plan.members, shard, shards, l.spec.plan.cases.size(), l.spec.plan.designs.size()};
 }
 
+// The store key of an ensemble's members: its resolved scenario (the member count and speed
+// choices included: the header's fingerprint), seed and shape.
+std::string MembersKey(const Loaded& l) {
+  const ensemble::MembersFileHeader h = Header(l, 0, 1);
+  return ResultKey("ensemble-members", {h.fingerprint, std::to_string(h.seed), std::to_string(h.members),
+                                        std::to_string(h.cases), std::to_string(h.designs)});
+}
+
+// The members kept under `key`, when they are this run's (every member, its header the run's);
+// otherwise none, with a sentence on stderr when an entry was there but unusable.
+std::vector<MemberResult> StoredMembers(const store::Store& st, const std::string& key, const Loaded& l,
+                                        bool quiet) {
+  std::string problem;
+  const std::optional<std::string> text = st.Get(key, &problem);
+  if (!problem.empty()) std::cerr << "store: " << problem << "\n";
+  if (!text) return {};
+  const ensemble::MembersFileHeader want = Header(l, 0, 1);
+  try {
+    ensemble::MembersFile f = ensemble::ParseMembersFile(st.dir() + "/entries/" + key, *text);
+    if (f.torn_last_line || f.members.size() != want.members || !ensemble::OtherRun(f.header, want, true).empty())
+      throw std::invalid_argument("not every member of this run");
+    if (!quiet) std::cerr << l.s.name << ": " << f.members.size() << " members from the result store (" << st.dir() << ")\n";
+    return std::move(f.members);
+  } catch (const std::exception& e) {
+    std::cerr << "store: the members under " << key << " cannot be used (" << e.what() << "); they are recomputed\n";
+    return {};
+  }
+}
+
 // "members 120/1000 (12 %), 3.1 s elapsed, about 22 s left", at most once a second and at
 // the end.
 class Progress {
@@ -156,14 +185,14 @@ std::vector<MemberResult> RunRange(const ensemble::PreparedEnsemble& e, ensemble
 // Adds table.md's header and result.json (scenario, provenance, execution) as RunJob does.
 void Finish(const Loaded& l, JobOutput& out, report::Provenance prov,
             double wall_s, double cpu_s, std::uint64_t members_run, int workers,
-            std::uint64_t runs_per_member) {
+            std::uint64_t runs_per_member, const std::string& none_computed_because = "merged from members files") {
   const scenario::Scenario& s = l.s;
   prov.wall_time_s = wall_s;
   prov.process_time_s = cpu_s;
   if (!l.overrides.empty()) out.provenance["command_line_overrides"] = l.overrides;
   nlohmann::json result = out.result;
   result["scenario"] = s.resolved();
-  AddEnsembleSpeed(out, members_run, runs_per_member, cpu_s, workers);
+  AddEnsembleSpeed(out, members_run, runs_per_member, cpu_s, workers, none_computed_because);
   result["provenance"] = report::ToJson(prov);
   result["provenance"].update(out.provenance);
   result["execution"] = {{"members_computed_here", members_run}, {"workers", workers}};
@@ -239,8 +268,17 @@ int RunEnsembleCommand(const EnsembleCommand& c) {
       return 1;
     }
     const ensemble::ShardRange range = ensemble::ShardMembers(l.spec.plan.members, shard, shards);
+    // A local run: its members from the store when the same members were run before.
+    const std::optional<store::Store> st = file.empty() && !mpi ? OpenStore(c.store) : std::nullopt;
+    const std::string members_key = st ? MembersKey(l) : "";
+    if (st) done = StoredMembers(*st, members_key, l, c.quiet);
+    const std::size_t reused = done.size();
     const std::vector<MemberResult> mine =
         RunRange(e, range, std::move(done), threads, writer.get(), prefix, c.quiet);
+    if (st && mine.size() > reused) {
+      const std::string problem = st->Put(members_key, ensemble::MembersFileText(Header(l, 0, 1), mine));
+      if (!problem.empty()) std::cerr << "store: could not keep the members (" << problem << "); the run goes on\n";
+    }
     if (!c.shard.empty()) {
       std::cout << l.s.name << ": shard " << shard << "/" << shards << ", members [" << range.first
                 << ", " << range.last << ") in " << file << "\njoin the shards with: smc_repro merge --scenario "
@@ -252,7 +290,8 @@ int RunEnsembleCommand(const EnsembleCommand& c) {
       JobOutput out = AssembleEnsembleReport(l.s, l.spec, e, all);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
       Finish(l, out, prov, wall, double(std::clock() - cpu0) / CLOCKS_PER_SEC,
-             range.last - range.first, threads * int(shards), RunsPerMember(e));
+             range.last - range.first - reused, threads * int(shards), RunsPerMember(e),
+             "every member was taken from the result store");
       out.files.Commit(out_dir);
       std::cout << l.s.name << ": " << out.summary << "\nreport: " << out_dir << "/table.md\n";
     }

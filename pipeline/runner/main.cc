@@ -149,6 +149,7 @@ int main(int argc, char** argv) {
   ensemble->add_flag("--quiet", ens.quiet, "no progress lines");
   ensemble->add_option("--wave-loads", ens.speed.wave_loads, "libm | vectorised: overrides the scenario's wave_loads");
   ensemble->add_option("--sea-redraw", ens.speed.sea_redraw, "realisation | phases: overrides the scenario's sea_redraw");
+  add_store_options(ensemble);
   std::vector<std::string> shard_files;
   auto* merge = app.add_subcommand("merge", "join ensemble shard files into the report");
   std::string merge_scenarios;
@@ -186,7 +187,10 @@ int main(int argc, char** argv) {
     if (*merge && scenario_file.empty())
       throw InputError("command line", "--scenario", 0, "--scenario FILE (ensemble shards) or --scenarios DIR (replicate shards)");
     if (diff_command.Chosen()) return diff_command.Run(std::cout);
-    if (*ensemble) return runner::RunEnsembleCommand(ens);
+    if (*ensemble) {
+      ens.store = store_choice;
+      return runner::RunEnsembleCommand(ens);
+    }
     if (*merge) return runner::MergeEnsembleCommand(scenario_file, shard_files, out_dir, merge_speed);
     if (*check) {
       const scenario::Scenario s = scenario::LoadScenario(scenario_file);

@@ -128,6 +128,17 @@ StoreChoice StoreChoiceFrom(const std::string& store_flag, bool no_store_flag) {
   return c;
 }
 
+std::optional<store::Store> OpenStore(const StoreChoice& choice) {
+  if (!choice.enabled) return std::nullopt;
+  return store::Store::Open(choice.dir.empty() ? SMC_DEFAULT_STORE_DIR : choice.dir);
+}
+
+std::string ResultKey(std::string_view kind, const std::vector<std::string>& parts) {
+  Sha256 h = CodeHash(kind);
+  for (const std::string& p : parts) h.Field(p);
+  return h.Hex();
+}
+
 LoadedScenario LoadScenarioRecorded(const std::string& file) {
   InputLog log;
   LoadedScenario l;
@@ -139,9 +150,7 @@ LoadedScenario LoadScenarioRecorded(const std::string& file) {
   return l;
 }
 
-ReportStore::ReportStore(const StoreChoice& choice) {
-  if (choice.enabled) store_ = store::Store::Open(choice.dir.empty() ? SMC_DEFAULT_STORE_DIR : choice.dir);
-}
+ReportStore::ReportStore(const StoreChoice& choice) : store_(OpenStore(choice)) {}
 
 const std::string& ReportStore::dir() const {
   static const std::string none;

@@ -25,6 +25,8 @@
 // computed it.
 #include <map>
 #include <optional>
+#include <string_view>
+#include <vector>
 #include <string>
 
 #include "pipeline/runner/job.h"
@@ -39,6 +41,13 @@ struct StoreChoice {
   std::string dir;  // "" = the default
 };
 StoreChoice StoreChoiceFrom(const std::string& store_flag, bool no_store_flag);
+
+// The store of `choice` (nullopt when it is off); StoreRefused as store::Store::Open.
+std::optional<store::Store> OpenStore(const StoreChoice& choice);
+
+// A key of the store for a result other than a report (an ensemble's members): SHA-256 of the
+// code identity, the libraries, `kind` and `parts`.
+std::string ResultKey(std::string_view kind, const std::vector<std::string>& parts);
 
 // A scenario loaded with the reads that loading it made.
 struct LoadedScenario {

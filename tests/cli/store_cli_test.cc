@@ -244,3 +244,34 @@ TEST(StoreCli, PruneRemovesOnlyTheStoresEntries) {
 
 }  // namespace
 }  // namespace smc::cli_test
+
+namespace smc::cli_test {
+namespace {
+
+// `smc_repro ensemble`, run locally, keeps its members in the store: the same run again takes
+// them from there (and gives the same report); another member count is another entry.
+TEST(StoreCli, AnEnsemblesMembersAreKeptAndTakenBack) {
+  const fs::path dir = Scratch("store_ensemble");
+  const std::string scenario = Variant(dir, "robustness_stern.yaml", "robustness_stern");
+  ASSERT_FALSE(scenario.empty());
+  const auto run = [&](const std::string& out, const std::string& members) {
+    return Repro("ensemble --scenario " + scenario + " --members " + members + " --threads 2 --out " +
+                     (dir / out / "robustness_stern").string() + " " + StoreArgs(dir),
+                 dir, kStoreOn);
+  };
+  const Result first = run("a", "12");
+  ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_EQ(first.err.find("from the result store"), std::string::npos) << first.err;
+  const Result second = run("b", "12");
+  ASSERT_EQ(second.status, 0) << second.err;
+  EXPECT_NE(second.err.find("12 members from the result store"), std::string::npos) << second.err;
+  const diff::TreeDiff d = diff::DiffTrees((dir / "a").string(), (dir / "b").string());
+  EXPECT_TRUE(d.Equal()) << diff::FormatDiff(d);
+  EXPECT_EQ(Read(dir / "a" / "robustness_stern" / "members.jsonl"), Read(dir / "b" / "robustness_stern" / "members.jsonl"));
+  const Result other = run("c", "13");
+  ASSERT_EQ(other.status, 0) << other.err;
+  EXPECT_EQ(other.err.find("from the result store"), std::string::npos) << other.err;
+}
+
+}  // namespace
+}  // namespace smc::cli_test
