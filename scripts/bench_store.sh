@@ -47,7 +47,8 @@ echo "make reproduce after table15.yaml changed:             ${table} s  (comput
 watch_pid=$!
 for _ in $(seq 600); do grep -q 'watch: watching' "$tmp/watch.log" && break; sleep 0.05; done
 latencies=()
-for dt in 0.5 0.25 0.5; do
+# Values not computed before (0.5 and 0.25 are in the store by now): each save is computed.
+for dt in 0.2 0.4 0.3; do
   before=$(md5sum "$tmp/out/figure28/result.json" | cut -d' ' -f1)
   sed "s|sample_dt_s: [0-9.]*|sample_dt_s: $dt|" "$tmp/scenarios/figure28.yaml" >"$tmp/f28.new"
   t0=$(now)
