@@ -6,7 +6,9 @@
 #      which reports it recomputed (only figure28, and figure27, its diagram)
 #   3. which reports `make reproduce` recomputes after table15.yaml changes (Table 15 and what
 #      depends on it, nothing else)
-#   4. in `smc_repro watch`, the time from a save of figure28.yaml to its regenerated report
+#   4. `smc_repro run table16.yaml` in a fresh store, and after `run table15.yaml` in another
+#      process (Table 15's calibrations taken from the store)
+#   5. in `smc_repro watch`, the time from a save of figure28.yaml to its regenerated report
 #      (target: 1 s), three saves
 # Usage: bench_store.sh BUILD_DIR (called by `make bench`, after the build).
 set -euo pipefail
@@ -42,6 +44,20 @@ echo "make reproduce after figure28.yaml changed:            ${figure} s  (targe
 edit table15.yaml 'max_evaluations: 120' 'max_evaluations: 119'
 table=$(reproduce)
 echo "make reproduce after table15.yaml changed:             ${table} s  (computed: $(computed))"
+
+# A report's calibrations and optima across processes (the Session's entries in the store): Table 16
+# alone in a fresh store, then Table 15 and Table 16, one process after the other, in another.
+run() {  # smc_repro run of scenario $1 with the store $tmp/$2; prints the wall time
+  local t0; t0=$(now)
+  mkdir -p "$tmp/run/$2"
+  "$repro" run "$tmp/scenarios/$1.yaml" --out "$tmp/run/$2/$1" --store "$tmp/$2" >"$tmp/run.log" 2>&1
+  seconds "$t0" "$(now)"
+}
+alone=$(run table16 store_alone)
+run table15 store_after >/dev/null
+after=$(run table16 store_after)
+echo "run table16 in a fresh store:                          ${alone} s"
+echo "run table16 after run table15 (another process):       ${after} s  (its calibrations from the store)"
 
 "$repro" watch --scenarios "$tmp/scenarios" --out "$tmp/out" --store "$tmp/store" >"$tmp/watch.log" 2>&1 &
 watch_pid=$!

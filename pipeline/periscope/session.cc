@@ -3,6 +3,19 @@
 #include <stdexcept>
 
 namespace smc::periscope {
+namespace {
+
+// The entry of `key` from `store` when it holds a usable one, otherwise computed (and kept).
+template <class T, class Compute>
+T StoredOr(const SessionStore* store, const std::string& key, const Compute& compute) {
+  T value;
+  if (store && store->Find(key, &value)) return value;
+  value = compute();
+  if (store) store->Keep(key, value);
+  return value;
+}
+
+}  // namespace
 
 SeaCase Session::Sea(const SuboffModel& model, const Case& spec) {
   Case unit = spec;
@@ -15,8 +28,11 @@ const CalibrationResult& Session::Calibration(const SuboffModel& model, const Se
                                               const Design& initial, const Protocol& protocol,
                                               const CalibrationTarget& target,
                                               const CalibrationOptions& options) {
-  return calibrations_.Get(CalibrationKey(model, sea, initial, protocol, target, options), [&] {
-    return Calibrate(model, sea, initial, protocol, target, options);
+  const std::string key = CalibrationKey(model, sea, initial, protocol, target, options);
+  return calibrations_.Get(key, [&] {
+    return StoredOr<CalibrationResult>(store_.load(), "calibration " + key, [&] {
+      return Calibrate(model, sea, initial, protocol, target, options);
+    });
   });
 }
 
@@ -26,15 +42,22 @@ const SharedCalibrationResult& Session::SharedCalibration(
   std::string key = "shared";
   for (const auto& m : members)
     key += " | " + CalibrationKey(model, m.sea, m.design, protocol, m.target, options);
-  return shared_calibrations_.Get(key, [&] { return CalibrateShared(model, members, protocol, options); });
+  return shared_calibrations_.Get(key, [&] {
+    return StoredOr<SharedCalibrationResult>(store_.load(), key, [&] {
+      return CalibrateShared(model, members, protocol, options);
+    });
+  });
 }
 
 const CalibrationResult& Session::Uncalibrated(const SuboffModel& model, const SeaCase& sea,
                                                const Design& initial, const Protocol& protocol,
                                                const CalibrationTarget& target,
                                                const CalibrationOptions& options) {
-  return uncalibrated_.Get(CalibrationKey(model, sea, initial, protocol, target, options), [&] {
-    return periscope::Uncalibrated(model, sea, initial, protocol, target, options);
+  const std::string key = CalibrationKey(model, sea, initial, protocol, target, options);
+  return uncalibrated_.Get(key, [&] {
+    return StoredOr<CalibrationResult>(store_.load(), "uncalibrated " + key, [&] {
+      return periscope::Uncalibrated(model, sea, initial, protocol, target, options);
+    });
   });
 }
 
@@ -56,7 +79,10 @@ const CalibrationResult& Session::CalibrationOf(const SuboffModel& model, const 
 const OptimisedDesign& Session::Optimisation(const SuboffModel& model, const SeaCase& sea,
                                              const Design& initial, const OptimisationSetup& setup) {
   const std::string key = ModelKey(model) + "; " + OptimisationKey(sea, initial, setup);
-  return optimisations_.Get(key, [&] { return OptimiseDesign(model, sea, initial, setup); });
+  return optimisations_.Get(key, [&] {
+    return StoredOr<OptimisedDesign>(store_.load(), "optimum " + key,
+                                     [&] { return OptimiseDesign(model, sea, initial, setup); });
+  });
 }
 
 CaseOptimum Session::CalibrateAndOptimise(const SuboffModel& model, const Case& spec,

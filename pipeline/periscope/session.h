@@ -12,6 +12,7 @@
 // a job sees depends neither on the number of threads nor on which job asked first.
 // Thread-safe: concurrent callers of one key wait for the first (opt::OnceCache). A returned
 // reference lives as long as the Session.
+#include <atomic>
 #include <cstddef>
 #include <map>
 #include <memory>
@@ -26,6 +27,7 @@
 #include "pipeline/periscope/optimise_design.h"
 #include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/periscope/replicates.h"
+#include "pipeline/periscope/session_store.h"
 
 namespace smc::periscope {
 
@@ -92,6 +94,11 @@ class Session {
   // How many preloaded searches RunReplicate has taken so far (for the merge's coverage check).
   std::size_t preloaded_replicates_used() const;
 
+  // Calibrations (per case, shared, uncalibrated) and optima are then looked up in `store` before
+  // they are computed, and kept there after (session_store.h); nullptr, the default: in memory
+  // only. Not owned: it must outlive the Session's use of it.
+  void UseStore(const SessionStore* store) { store_.store(store); }
+
   // Entries computed (or being computed) so far, per kind (for tests).
   std::size_t wave_fields() const { return fields_.Size(); }
   std::size_t calibrations() const {
@@ -113,6 +120,7 @@ class Session {
   bool preloaded_required_ = false;
   mutable std::mutex preloaded_mutex_;
   mutable std::set<std::string> preloaded_used_;
+  std::atomic<const SessionStore*> store_{nullptr};
 };
 
 }  // namespace smc::periscope

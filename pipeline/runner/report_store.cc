@@ -10,6 +10,7 @@
 #include "pipeline/common/input_log.h"
 #include "pipeline/report/provenance.h"
 #include "pipeline/runner/cli_outcome.h"
+#include "pipeline/runner/session_entries.h"
 #include "pipeline/store/code_identity.h"
 
 namespace smc::runner {
@@ -150,7 +151,9 @@ LoadedScenario LoadScenarioRecorded(const std::string& file) {
   return l;
 }
 
-ReportStore::ReportStore(const StoreChoice& choice) : store_(OpenStore(choice)) {}
+ReportStore::ReportStore(const StoreChoice& choice) : store_(OpenStore(choice)) {
+  if (store_) session_entries_ = std::make_shared<const SessionEntries>(*store_);
+}
 
 const std::string& ReportStore::dir() const {
   static const std::string none;
@@ -202,6 +205,7 @@ StoredRun ReportStore::Compute(const LoadedScenario& l, periscope::Session& sess
     return run;
   }
   run.why = "computed: " + WhyComputed(*store_, l);
+  session.UseStore(session_entries_.get());
   InputLog log;
   const std::size_t untracked_before = UntrackedInputReads();
   {

@@ -24,6 +24,7 @@
 // {"reused": false, "key"}); the table.md header keeps the revision, time and host that
 // computed it.
 #include <map>
+#include <memory>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -33,6 +34,8 @@
 #include "pipeline/store/store.h"
 
 namespace smc::runner {
+
+class SessionEntries;  // session_entries.h
 
 // Where the store is: --store DIR, otherwise the build's default (SMC_DEFAULT_STORE_DIR, under
 // build/); off with --no-store or SMC_NO_STORE=1 (or any value but "" and "0").
@@ -81,11 +84,13 @@ class ReportStore {
   // Only the look-up (nullopt: it must be computed), for a caller that wants to know before
   // starting work (e.g. the renderer warm-up of `run`).
   std::optional<StoredRun> Lookup(const LoadedScenario& loaded) const;
-  // RunJob(loaded.scenario, session), with the files it read recorded, and stored.
+  // RunJob(loaded.scenario, session), with the files it read recorded, and stored. With a
+  // store, the session takes its calibrations and optima from it too (session_entries.h).
   StoredRun Compute(const LoadedScenario& loaded, periscope::Session& session) const;
 
  private:
   std::optional<store::Store> store_;
+  std::shared_ptr<const SessionEntries> session_entries_;  // null without a store
 };
 
 // True when `dir` already holds exactly this report: the same files (and its marker) and no
