@@ -19,7 +19,7 @@ std::shared_ptr<const waves::WaveField> Field(const SuboffModel& nominal, const 
                                               bool vectorised_loads) {
   waves::WaveFieldOptions o = periscope::WaveFieldOptionsOf(spec);
   o.vectorised_loads = vectorised_loads;
-  return std::make_shared<const waves::WaveField>(nominal, waves::SeaStateByNumber(spec.sea_state), o);
+  return std::make_shared<const waves::WaveField>(nominal, periscope::SeaStateOf(spec.sea_state, spec.structure.sea_state_periods), o);
 }
 
 }  // namespace
@@ -39,7 +39,7 @@ periscope::SeaCase MemberSea(const SuboffModel& nominal, const PeriscopeSetup& s
     const std::shared_ptr<const waves::WaveField> base =
         phase_base ? phase_base : PhaseBaseField(nominal, setup);
     std::vector<double> phases;
-    for (const waves::WaveComponent& c : waves::RealiseSea(waves::SeaStateByNumber(spec.sea_state),
+    for (const waves::WaveComponent& c : waves::RealiseSea(periscope::SeaStateOf(spec.sea_state, spec.structure.sea_state_periods),
                                                            spec.realisation, nominal.hull.gravity_ft_s2))
       phases.push_back(c.phase_rad);
     return {spec, base->WithPhases(phases)};

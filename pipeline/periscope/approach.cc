@@ -24,7 +24,7 @@ BuiltScheme BuildApproach(const SuboffModel& model, const SeaCase& sea, const De
   pr.atol = spec.atol;
   pr.max_step_s = spec.max_step_s;
   pr.max_steps = 1'000'000;
-  BuiltScheme b = BuildScheme(model, sea, d, pr);
+  BuiltScheme b = BuildScheme(model, sea, d, pr, spec.target_depth_ft);
   if (b.ok())
     b.problem.depth_commands = {{0.0, spec.start_depth_ft}, {spec.step_time_s, spec.target_depth_ft}};
   return b;

@@ -335,7 +335,13 @@ std::string CalibrationResult::BriefReport() const {
 }
 
 const char* ToString(CalibrationMode mode) {
-  return mode == CalibrationMode::kShared ? "shared" : mode == CalibrationMode::kNone ? "none" : "per_case";
+  switch (mode) {
+    case CalibrationMode::kShared: return "shared";
+    case CalibrationMode::kNone: return "none";
+    case CalibrationMode::kJoint: return "joint";
+    case CalibrationMode::kPerCase: break;
+  }
+  return "per_case";
 }
 
 namespace {

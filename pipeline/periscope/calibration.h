@@ -124,6 +124,14 @@ enum class CalibrationStatus {
 };
 const char* ToString(CalibrationStatus status);  // targets_met | targets_not_met | every_simulation_failed
 
+// One target of a joint calibration (joint_calibration.h) at the chosen scales.
+struct JointFit {
+  int table = 15;  // the printed table of the design
+  double target_mean_depth_ft = 0.0, target_rms_ft = 0.0;
+  double achieved_mean_depth_ft = 0.0, achieved_rms_ft = 0.0;  // NaN when the run failed
+  std::string status;  // "ok" or why not
+};
+
 struct CalibrationResult {
   CalibrationStatus status = CalibrationStatus::kTargetsNotMet;
   std::string message;  // sentences: what was found; when !ok(), which target is out of reach
@@ -143,6 +151,7 @@ struct CalibrationResult {
   int failed_evaluations = 0;
   std::vector<CalibrationIterate> path;  // every evaluated point, in order
   double cpu_s = 0.0;  // process CPU time of the calibration (provenance, not a result)
+  std::vector<JointFit> joint;  // mode joint: every target at `scales`; empty otherwise
 };
 
 // Calibration modes (docs/periscope_depth.md), so that a claim across cases compares seas, not fits:
@@ -151,8 +160,10 @@ struct CalibrationResult {
 //             J_shared(a, b) = sum over cases of J_c(a, b) (each J_c as above; no tolerance box),
 //             converged when every case meets both its targets at the chosen pair;
 //   kNone     a = b = 1: the rebuilt wave physics alone, not fitted to anything.
-enum class CalibrationMode { kPerCase, kShared, kNone };
-const char* ToString(CalibrationMode mode);  // per_case | shared | none
+//   kJoint    per case one pair fitted to the initial designs of Tables 15, 16 and 17 of the case
+//             together (joint_calibration.h; issue 20).
+enum class CalibrationMode { kPerCase, kShared, kNone, kJoint };
+const char* ToString(CalibrationMode mode);  // per_case | shared | none | joint
 
 // One simulation of the initial design at the given scales: the dependency the algorithm sees
 // (tests inject a closed-form landscape). Must be deterministic.

@@ -265,7 +265,7 @@ bool StateFeedbackLaw(const SuboffModel& model, const Eigen::MatrixXd& A, const 
 // The run of a built law: feedforward filter, trim and waves, the command and the start (the
 // linear steady state under the start's disturbance when trimmed).
 void SetUpRun(const SuboffModel& model, const SeaCase& sea, const Design& design,
-              const Protocol& protocol, BuiltScheme& b) {
+              const Protocol& protocol, std::optional<double> periscope_depth_ft, BuiltScheme& b) {
   sim::Problem& p = b.problem;
   if (HasFeedforward(design.scheme)) {
     p.feedforward.kind = sim::FeedforwardKind::kFilteredDisturbanceGain;
@@ -273,9 +273,23 @@ void SetUpRun(const SuboffModel& model, const SeaCase& sea, const Design& design
     p.feedforward.cutoff_rad_s = design.w_co_rad_s;
     p.feedforward.filter_starts_at_disturbance = true;
   }
+  const SeaStructure& st = sea.spec.structure;  // issue 20, docs/sea_study.md
+  std::optional<double> fixed_suction_depth_ft;
+  if (st.suction_depth == SuctionDepth::kAtCommand)  // H2
+    fixed_suction_depth_ft = periscope_depth_ft.value_or(protocol.z_cmd_ft);
   auto source = std::make_shared<const TrimWaveDisturbance>(
-      model, sea.field, design.trim, sea.spec.scales, protocol.envelope_pitch_deg);
+      model, sea.field, design.trim, sea.spec.scales, protocol.envelope_pitch_deg,
+      fixed_suction_depth_ft);
   p.disturbance = source;
+  if (HasFeedforward(design.scheme) && st.feedforward_input == FeedforwardInput::kSteady)  // H3: trim and mean suction only
+    p.feedforward.input = std::make_shared<const TrimWaveDisturbance>(
+        model, sea.field, design.trim, WaveScales{0.0, sea.spec.scales.suction},
+        protocol.envelope_pitch_deg, fixed_suction_depth_ft);
+  if (st.law_measures == LawMeasures::kWaterRelative && sea.field)  // H1
+    p.water_motion = std::make_shared<const WaterMotion>(sea.field, sea.spec.scales.first_order,
+                                                         protocol.envelope_pitch_deg);
+  p.control_hold_s = st.control_hold_s;                                          // H4
+  p.plane_rate_limit_rad_s = st.plane_rate_limit_deg_s * units::kDegToRad;      // H5
   p.depth_commands = {sim::DepthCommand{0.0, protocol.z_cmd_ft}};
   p.initial_plant = {0.0, 0.0, 0.0, protocol.z_cmd_ft, 0.0};
   p.initial_integral_ft_s = 0.0;
@@ -292,7 +306,7 @@ void SetUpRun(const SuboffModel& model, const SeaCase& sea, const Design& design
 }  // namespace
 
 BuiltScheme BuildScheme(const SuboffModel& model, const SeaCase& sea, const Design& design,
-                        const Protocol& protocol) {
+                        const Protocol& protocol, std::optional<double> periscope_depth_ft) {
   if (const std::string why = protocol.Validate(); !why.empty())
     return Fail(EvalStatus::kInvalidInput, why);
   if (const std::string why = sea.spec.Validate(); !why.empty())
@@ -324,7 +338,7 @@ BuiltScheme BuildScheme(const SuboffModel& model, const SeaCase& sea, const Desi
   b.S = law.family == LawFamily::kSlidingMode && IsSlidingMode(sc) ? law.S : Eigen::MatrixXd();
   b.K = law.K;
   b.Ks = IsSlidingMode(sc) ? law.Ks : Eigen::MatrixXd();
-  SetUpRun(model, sea, design, protocol, b);
+  SetUpRun(model, sea, design, protocol, periscope_depth_ft, b);
   b.status = EvalStatus::kOk;
   return b;
 }

@@ -179,9 +179,14 @@ struct BuiltScheme {
 // The integrator settings of a protocol's run (horizon, sampling, tolerances, step bounds).
 sim::IntegratorOptions ProtocolIntegrator(const Protocol& protocol);
 
-// Builds the problem (plant start included) for the design in the case.
+// Builds the problem (plant start included) for the design in the case, with the case's
+// structure (sea_structure.h: what the law measures, the suction, the feedforward's input, the
+// hold and the rate limit). periscope_depth_ft is the depth at which a suction fixed by
+// SuctionDepth::kAtCommand is evaluated (protocol.z_cmd_ft when not given; the approach gives
+// its target depth).
 BuiltScheme BuildScheme(const SuboffModel& model, const SeaCase& sea, const Design& design,
-                        const Protocol& protocol);
+                        const Protocol& protocol,
+                        std::optional<double> periscope_depth_ft = std::nullopt);
 
 // Linear steady error e_ss = -A_cl^-1 (E_cl + [I2; 0]) d under a constant disturbance d
 // (filtered and raw equal); nullopt when A_cl is singular.

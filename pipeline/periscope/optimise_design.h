@@ -157,6 +157,35 @@ struct CalibrationPeer {
   Design design;
   CalibrationTarget target;
 };
+// The weights and targets of a joint calibration (joint_calibration.h; issue 20).
+struct JointOptions {
+  double mean_scale_ft = 0.5;         // > 0
+  double rms_log_scale = 0.22314355;  // ln 1.25, > 0
+  std::string Validate() const;
+
+  // The one field list (pipeline/common/schema.h): `calibration.joint` of a table scenario.
+  static constexpr const char* kSchemaName = "JointOptions";
+  template <class Archive>
+  void Serialize(Archive* a) {
+    using schema::Check;
+    a->Visit("mean_scale_ft", &mean_scale_ft,
+             Check([&] { return mean_scale_ft > 0.0 && std::isfinite(mean_scale_ft); },
+                   "a finite mean-depth scale in ft > 0"));
+    a->Visit("rms_log_scale", &rms_log_scale,
+             Check([&] { return rms_log_scale > 0.0 && std::isfinite(rms_log_scale); },
+                   "a finite scale of ln(RMS) > 0"));
+  }
+};
+
+// One printed initial design of a case and what it must meet.
+struct JointTarget {
+  int table = 15;  // 15, 16 or 17: which printed table the design and numbers come from
+  Design design;
+  ObjectiveKind objective = ObjectiveKind::kRmsAboutMean;
+  double mean_depth_ft = 0.0;
+  double rms_ft = 0.0;  // > 0
+};
+
 struct CaseCalibration {
   Design design;  // Table 15 initial design of the case
   CalibrationTarget target;
@@ -164,5 +193,9 @@ struct CaseCalibration {
   CalibrationOptions options;
   CalibrationMode mode = CalibrationMode::kPerCase;  // calibration.h
   std::vector<CalibrationPeer> peers;  // kShared: every case of the fit, this one included
+  // kJoint: the printed initial designs the case's pair is fitted to (Tables 15-17, or the
+  // tables of a cross-validation fold), the first being Table 15's, and their weights.
+  std::vector<JointTarget> joint_targets;
+  JointOptions joint_options;
 };
 }  // namespace smc::periscope

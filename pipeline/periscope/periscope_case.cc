@@ -45,6 +45,8 @@ waves::WaveFieldOptions WaveFieldOptionsOf(const Case& c) {
   o.heading_deg = c.heading_deg;
   o.realisation = c.realisation;
   o.slowly_varying_suction = c.slowly_varying_suction;
+  // H7: the incident-pressure part alone, half of Taylor's (rho A + m33) with m33 = rho A.
+  if (c.structure.first_order_force == FirstOrderForce::kFroudeKrylov) o.first_order_scale = 0.5;
   return o;
 }
 
@@ -56,7 +58,7 @@ std::shared_ptr<const waves::WaveField> BuildWaveField(const SuboffModel& model,
                         "wave field " + c.name + " (seed " + std::to_string(c.realisation.seed) + ")",
                         static_cast<std::size_t>(c.realisation.components), "components");
   auto field = std::make_shared<const waves::WaveField>(
-      model, waves::SeaStateByNumber(c.sea_state), o,
+      model, SeaStateOf(c.sea_state, c.structure.sea_state_periods), o,
       [&](std::size_t done, std::size_t) { progress.Step(done); });
   progress.Finish("built");
   return field;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "models/suboff_model.h"
+#include "pipeline/periscope/sea_structure.h"
 #include "pipeline/periscope/trim_wave_disturbance.h"
 #include "pipeline/waves/wave_field.h"
 
@@ -24,6 +25,8 @@ struct Case {
   // Second-order force: the mean suction alone (false) or with its slowly varying part
   // (true; waves::WaveFieldOptions::slowly_varying_suction).
   bool slowly_varying_suction = false;
+  // The structural options of the sea (issue 20, docs/sea_study.md); the baseline by default.
+  SeaStructure structure;
 
   // "" when valid, otherwise a sentence naming the field, its value and the rule.
   std::string Validate() const;
@@ -42,6 +45,7 @@ struct Case {
     a->Visit("realisation", &realisation, schema::kInline);
     a->Visit("scales", &scales, schema::kDerived);
     a->Choice("second_order", &slowly_varying_suction, {{false, "mean"}, {true, "slowly_varying"}});
+    a->Visit("structure", &structure);  // waves.structure (docs/sea_study.md), baseline by default
   }
   // The four case names of the chapter, as a Choice of the schema.
   static const schema::Names<std::string>& CaseNames();

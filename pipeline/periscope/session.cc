@@ -61,12 +61,28 @@ const CalibrationResult& Session::Uncalibrated(const SuboffModel& model, const S
   });
 }
 
+const CalibrationResult& Session::JointCalibration(const SuboffModel& model, const SeaCase& sea,
+                                                   const std::vector<JointTarget>& targets,
+                                                   const Protocol& protocol,
+                                                   const CalibrationOptions& options,
+                                                   const JointOptions& joint) {
+  return joint_calibrations_.Get(JointCalibrationKey(model, sea, targets, protocol, options, joint), [&] {
+    return CalibrateJoint(model, sea, targets, protocol, options, joint);
+  });
+}
+
 const CalibrationResult& Session::CalibrationOf(const SuboffModel& model, const SeaCase& sea,
                                                 const CaseCalibration& c) {
   if (c.mode == CalibrationMode::kNone)
     return Uncalibrated(model, sea, c.design, c.protocol, c.target, c.options);
   if (c.mode == CalibrationMode::kPerCase)
     return Calibration(model, sea, c.design, c.protocol, c.target, c.options);
+  if (c.mode == CalibrationMode::kJoint) {
+    if (c.joint_targets.empty())
+      throw std::invalid_argument("Session::CalibrationOf: case " + sea.spec.name +
+                                  " has calibration mode joint but no joint targets.");
+    return JointCalibration(model, sea, c.joint_targets, c.protocol, c.options, c.joint_options);
+  }
   std::vector<SharedCalibrationMember> members;
   for (const CalibrationPeer& p : c.peers) members.push_back({Sea(model, p.spec), p.design, p.target});
   const SharedCalibrationResult& shared = SharedCalibration(model, members, c.protocol, c.options);
@@ -110,6 +126,12 @@ const DesignSpread& Session::Spread(const SuboffModel& model, const std::vector<
                     ProtocolKey(protocol) + " " + ToString(objective);
   for (const SeaCase& m : members) key += " " + CaseKey(m);
   return spreads_.Get(key, [&] { return EvaluateSpread(model, members, design, protocol, objective); });
+}
+
+const SeaScore& Session::Score(const SuboffModel& model, const SeaScoreSetup& setup,
+                               const PrintedScoreValues& printed) {
+  return scores_.Get(SeaScoreKey(model, setup, printed),
+                     [&] { return ScoreSea(model, *this, setup, printed); });
 }
 
 const ReplicateStudy& Session::Replicates(const SuboffModel& model, const SeaCase& sea,

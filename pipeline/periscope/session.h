@@ -24,10 +24,12 @@
 
 #include "pipeline/optimise/once_cache.h"
 #include "pipeline/periscope/calibration.h"
+#include "pipeline/periscope/joint_calibration.h"
 #include "pipeline/periscope/optimise_design.h"
 #include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/periscope/replicates.h"
 #include "pipeline/periscope/session_store.h"
+#include "pipeline/periscope/sea_score.h"
 
 namespace smc::periscope {
 
@@ -59,6 +61,12 @@ class Session {
                                         const Design& initial, const Protocol& protocol,
                                         const CalibrationTarget& target,
                                         const CalibrationOptions& options);
+  // CalibrateJoint (joint_calibration.h) once per JointCalibrationKey.
+  const CalibrationResult& JointCalibration(const SuboffModel& model, const SeaCase& sea,
+                                            const std::vector<JointTarget>& targets,
+                                            const Protocol& protocol,
+                                            const CalibrationOptions& options,
+                                            const JointOptions& joint);
   // The calibration of `c.mode` of the case of `sea` (for kShared, the peers' seas via Sea).
   const CalibrationResult& CalibrationOf(const SuboffModel& model, const SeaCase& sea,
                                          const CaseCalibration& c);
@@ -78,6 +86,10 @@ class Session {
   // EvaluateSpread once per (model, members, design, protocol, objective).
   const DesignSpread& Spread(const SuboffModel& model, const std::vector<SeaCase>& members,
                              const Design& design, const Protocol& protocol, ObjectiveKind objective);
+
+  // ScoreSea (sea_score.h) once per SeaScoreKey: the Table 15-18 reports of one sea share it.
+  const SeaScore& Score(const SuboffModel& model, const SeaScoreSetup& setup,
+                        const PrintedScoreValues& printed);
 
   // RunReplicateStudy (replicates.h) once per (model, case, setup, options).
   const ReplicateStudy& Replicates(const SuboffModel& model, const SeaCase& sea,
@@ -102,7 +114,8 @@ class Session {
   // Entries computed (or being computed) so far, per kind (for tests).
   std::size_t wave_fields() const { return fields_.Size(); }
   std::size_t calibrations() const {
-    return calibrations_.Size() + shared_calibrations_.Size() + uncalibrated_.Size();
+    return calibrations_.Size() + shared_calibrations_.Size() + uncalibrated_.Size() +
+           joint_calibrations_.Size();
   }
   std::size_t optimisations() const { return optimisations_.Size(); }
   std::size_t spreads() const { return spreads_.Size(); }
@@ -113,9 +126,11 @@ class Session {
   opt::OnceCache<CalibrationResult> calibrations_;
   opt::OnceCache<SharedCalibrationResult> shared_calibrations_;
   opt::OnceCache<CalibrationResult> uncalibrated_;
+  opt::OnceCache<CalibrationResult> joint_calibrations_;
   opt::OnceCache<OptimisedDesign> optimisations_;
   opt::OnceCache<DesignSpread> spreads_;
   opt::OnceCache<ReplicateStudy> replicates_;
+  opt::OnceCache<SeaScore> scores_;
   std::map<std::string, ReplicateSearch> preloaded_;
   bool preloaded_required_ = false;
   mutable std::mutex preloaded_mutex_;

@@ -20,6 +20,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "models/suboff_model.h"
 #include "pipeline/common/schema.h"
@@ -63,9 +64,13 @@ Eigen::Vector2d TrimForceMoment(const SuboffModel& model, const TrimLoads& trim)
 class TrimWaveDisturbance final : public sim::DisturbanceSource {
  public:
   // waves may be null (trim only). Immutable and thread-safe.
+  // fixed_suction_depth_ft (issue 20, H2 of docs/sea_study.md): when set, the suction force and
+  // moment are those at that depth and level trim, constant; otherwise at the boat's depth and
+  // pitch (the default).
   TrimWaveDisturbance(const SuboffModel& model, std::shared_ptr<const waves::WaveField> waves,
                       const TrimLoads& trim, const WaveScales& scales,
-                      double envelope_pitch_deg = 30.0);
+                      double envelope_pitch_deg = 30.0,
+                      std::optional<double> fixed_suction_depth_ft = std::nullopt);
   Eigen::Vector2d Accelerations(double t_s, const double* plant_state) const override;
   // The net [force_down lb, moment_bow_up lb ft] behind Accelerations.
   Eigen::Vector2d ForceMoment(double t_s, double depth_ft, double theta_rad) const;
@@ -83,6 +88,8 @@ class TrimWaveDisturbance final : public sim::DisturbanceSource {
   Eigen::Vector2d trim_;
   WaveScales scales_;
   double envelope_pitch_rad_;
+  bool fixed_suction_ = false;                                   // H2
+  Eigen::Vector2d suction_ = Eigen::Vector2d::Zero();            // [up lb, bow up lb ft] when fixed
 };
 
 }  // namespace smc::periscope

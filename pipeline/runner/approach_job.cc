@@ -271,8 +271,10 @@ JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScena
   const std::string fig = "figure" + std::to_string(spec.figure);
   periscope::SeaCase sea = periscope::MakeSeaCase(s.model, spec.sea_case);
   const periscope::CalibrationResult cal =
-      session.Calibration(s.model, sea, spec.calibration.design, spec.calibration.protocol,
-                          spec.calibration.target, spec.calibration.options);
+      spec.sea_calibration  // sea_from: that sea's calibration, in its mode (issue 20)
+          ? session.CalibrationOf(s.model, sea, *spec.sea_calibration)
+          : session.Calibration(s.model, sea, spec.calibration.design, spec.calibration.protocol,
+                                spec.calibration.target, spec.calibration.options);
   out.result["calibration"] = CalibrationJson(cal);
   NoteCalibration(out, cal);
   sea.spec.scales = cal.scales;

@@ -44,8 +44,10 @@ DrawnLoop FromApproach(const scenario::DiagramSpec& d, periscope::Session& sessi
   const scenario::ApproachScenario& a = of.Spec<scenario::ApproachScenario>();
   periscope::SeaCase sea = periscope::MakeSeaCase(of.model, a.sea_case);
   const periscope::CalibrationResult& cal =
-      session.Calibration(of.model, sea, a.calibration.design, a.calibration.protocol,
-                          a.calibration.target, a.calibration.options);
+      a.sea_calibration  // sea_from: that sea's calibration, in its mode (issue 20)
+          ? session.CalibrationOf(of.model, sea, *a.sea_calibration)
+          : session.Calibration(of.model, sea, a.calibration.design, a.calibration.protocol,
+                                a.calibration.target, a.calibration.options);
   sea.spec.scales = cal.scales;
   const periscope::BuiltScheme b = periscope::BuildApproach(of.model, sea, a.design, a.approach);
   if (!b.ok()) {

@@ -29,6 +29,7 @@ JobOutput RunKind(const scenario::Scenario& s, periscope::Session& session) {
           [&](const SummaryScenario& spec) { return RunComparisonSummary(s, spec, session); },
           [&](const EnsembleSpec& spec) { return RunEnsemble(s, spec, session); },
           [&](const DiagramSpec& spec) { return RunBlockDiagram(s, spec, session); },
+          [&](const SeaStudySpec& spec) { return RunSeaStudy(s, spec, session); },
       },
       s.spec);
 }

@@ -47,6 +47,8 @@ JobOutput RunEnsemble(const scenario::Scenario& s, const scenario::EnsembleSpec&
                       periscope::Session& session);  // ensemble_job.cc (issue 10)
 JobOutput RunBlockDiagram(const scenario::Scenario& s, const scenario::DiagramSpec& spec,
                           periscope::Session& session);  // diagram_job.cc (Figures 27, 34)
+JobOutput RunSeaStudy(const scenario::Scenario& s, const scenario::SeaStudySpec& spec,
+                      periscope::Session& session);  // sea_study_job.cc (issue 20)
 
 // The kind's job; adds result.json with the resolved scenario and provenance.
 // `session` (owned by the command: one per `smc_repro reproduce` or `run`) holds what jobs

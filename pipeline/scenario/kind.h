@@ -20,6 +20,7 @@ enum class Kind {
   kComparisonSummary,  // Table 18                  optimisation_spec.h
   kEnsemble,           // Monte Carlo over plants   ensemble_spec.h (docs/robustness.md)
   kBlockDiagram,       // Figures 27, 34            diagram_spec.h (pipeline/diagram/)
+  kSeaStudy,           // the sea of Tables 15-18   sea_study_spec.h (docs/sea_study.md)
 };
 
 // The `kind:` spelling, e.g. "steady_state".

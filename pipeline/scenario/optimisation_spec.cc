@@ -23,7 +23,10 @@ std::vector<periscope::Case> ParseCases(YamlMap& w) {
                            .skip = {"name"}});
   CheckComponents(w, every.realisation.components);
   std::vector<periscope::Case> all = periscope::ChapterCases(every.realisation, every.realisation.seed);
-  for (auto& c : all) c.slowly_varying_suction = every.slowly_varying_suction;
+  for (auto& c : all) {
+    c.slowly_varying_suction = every.slowly_varying_suction;
+    c.structure = every.structure;  // docs/sea_study.md
+  }
   std::vector<periscope::Case> cases;
   for (const std::string& name : w.Strings("cases")) {
     bool found = false;
@@ -62,6 +65,71 @@ periscope::Design ParseSmcDesign(YamlMap& m, Scheme scheme) {
   return d;
 }
 
+// Issue 20: `designs_table16`, `designs_table17` (the printed initial designs of those tables with
+// their printed mean depth and RMS about the command, copied from the tables) and `joint`
+// (the weights of the joint fit); required for mode joint, optional otherwise.
+void ParseJointDesigns(YamlMap& c, SeaSpec* sea) {
+  const bool joint = sea->calibration_mode == periscope::CalibrationMode::kJoint;
+  for (const auto& sc : sea->cases) {
+    const CalibrationCase& t15 = sea->calibration.at(sc.name);
+    sea->joint_targets[sc.name].push_back({15, t15.design, periscope::ObjectiveKind::kRmsAboutMean,
+                                           t15.target.mean_depth_ft, t15.target.rms_about_mean_ft});
+  }
+  bool any = false;
+  for (const int table : {16, 17}) {
+    const std::string key = "designs_table" + std::to_string(table);
+    if (!c.Has(key)) {
+      if (joint) c.Fail(key, "the printed Table " + std::to_string(table) +
+                                 " initial designs per case with mean_depth_ft and rms_error_ft "
+                                 "(calibration mode joint fits them)");
+      continue;
+    }
+    any = true;
+    YamlMap ds = c.Map(key);
+    const Scheme scheme = table == 16 ? Scheme::kSmcFeedforward : Scheme::kSmcIntegral;
+    for (const auto& sc : sea->cases) {
+      YamlMap d = ds.Map(sc.name);
+      periscope::JointTarget t;
+      t.table = table;
+      t.design = ParseSmcDesign(d, scheme);
+      t.objective = periscope::ObjectiveKind::kRmsAboutCommand;
+      t.mean_depth_ft = d.Number("mean_depth_ft");
+      t.rms_ft = d.Number("rms_error_ft");
+      if (!(t.rms_ft > 0)) d.Fail("rms_error_ft", "a positive RMS in ft");
+      d.Finish();
+      sea->joint_targets[sc.name].push_back(t);
+    }
+    for (const auto& kv : ds.node()) {  // cases declared, not run (reduced scenarios)
+      bool listed = false;
+      for (const auto& sc : sea->cases) listed |= sc.name == kv.first.Scalar();
+      if (!listed) ds.Raw(kv.first.Scalar());
+    }
+    ds.Finish();
+  }
+  if (!any) sea->joint_targets.clear();
+  if (c.Has("joint")) {
+    YamlMap j = c.Map("joint");
+    schema::Read(j, &sea->joint_options, {.required = {"mean_scale_ft", "rms_log_scale"}});
+    j.Finish();
+  }
+}
+
+// Optional `score: {realisations, seed_stride, cross_validate, approach_from}`: how the sea is
+// scored against the printed initial designs of Tables 15-17 and Figure 35 (sea_score.h).
+void ParseSeaScore(YamlMap& c, const std::string& file, SeaSpec* sea) {
+  if (!c.Has("score")) return;
+  YamlMap m = c.Map("score");
+  sea->score.present = true;
+  schema::Read(m, &sea->score, {.required = {"realisations", "seed_stride", "cross_validate"}});
+  if (sea->score.cross_validate && sea->joint_targets.empty())
+    m.Fail("cross_validate", "false, or designs_table16 and designs_table17 in the calibration");
+  if (!sea->score.approach_from.empty()) {
+    sea->score.approach_from = RelativeToScenario(file, sea->score.approach_from);
+    sea->score.approach = LoadApproachScoreSetup(sea->score.approach_from, m, "approach_from");
+  }
+  m.Finish();
+}
+
 SeaSpec ParseSea(YamlMap& root, const std::string& file) {
   SeaSpec sea;
   sea.file = file;
@@ -74,10 +142,11 @@ SeaSpec ParseSea(YamlMap& root, const std::string& file) {
   schema::Read(c, &sea.calibration_options,
                {.required = {"mean_tolerance_ft", "rms_tolerance_ft", "max_iterations"}});
   if (c.Has("mode")) {
-    const std::string mode = c.Choice("mode", {"per_case", "shared", "none"});
+    const std::string mode = c.Choice("mode", {"per_case", "shared", "none", "joint"});
     sea.calibration_mode = mode == "shared" ? periscope::CalibrationMode::kShared
                            : mode == "none" ? periscope::CalibrationMode::kNone
-                                            : periscope::CalibrationMode::kPerCase;
+                           : mode == "joint" ? periscope::CalibrationMode::kJoint
+                                             : periscope::CalibrationMode::kPerCase;
   }
   YamlMap designs = c.Map("designs");
   for (const auto& sc : sea.cases) {
@@ -90,6 +159,8 @@ SeaSpec ParseSea(YamlMap& root, const std::string& file) {
     sea.calibration[sc.name] = cc;
   }
   designs.Finish();
+  ParseJointDesigns(c, &sea);
+  ParseSeaScore(c, file, &sea);
   c.Finish();
   return sea;
 }
@@ -150,7 +221,10 @@ periscope::ReplicateOptions ParseReplicates(YamlMap& root, int threads, std::str
 periscope::CaseCalibration CaseCalibrationOf(const SeaSpec& sea, const std::string& case_name) {
   const CalibrationCase& cc = sea.calibration.at(case_name);
   periscope::CaseCalibration c{cc.design, cc.target, sea.calibration_protocol,
-                               sea.calibration_options, sea.calibration_mode, {}};
+                               sea.calibration_options, sea.calibration_mode, {}, {}, {}};
+  if (const auto it = sea.joint_targets.find(case_name); it != sea.joint_targets.end())
+    c.joint_targets = it->second;
+  c.joint_options = sea.joint_options;
   if (sea.calibration_mode == periscope::CalibrationMode::kShared)
     for (const periscope::Case& k : sea.cases) {
       const CalibrationCase& kc = sea.calibration.at(k.name);

@@ -15,6 +15,7 @@
 //     for the sliding mode rows (and the sea), and `full_state` for the three rebuilt
 //     full-state rows (Chapter IV).
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@
 #include "pipeline/periscope/optimise_design.h"
 #include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/periscope/replicates.h"
+#include "pipeline/periscope/sea_score.h"
 #include "pipeline/scenario/kind.h"
 
 namespace smc::scenario {
@@ -41,6 +43,29 @@ struct SeaSpec {
   std::map<std::string, CalibrationCase> calibration;  // by case name
   // Optional `calibration.mode: per_case | shared | none` (calibration.h; docs/periscope_depth.md).
   periscope::CalibrationMode calibration_mode = periscope::CalibrationMode::kPerCase;
+  // Issue 20: per case the printed initial designs the joint calibration fits, Table 15's first
+  // (from `designs`), then `designs_table16` and `designs_table17` when declared (empty when
+  // not), and the weights of the fit (`joint`).
+  std::map<std::string, std::vector<periscope::JointTarget>> joint_targets;
+  periscope::JointOptions joint_options;
+  // `calibration.score` (optional), how the sea is scored (sea_score.h, docs/sea_study.md).
+  struct Score {
+    bool present = false;  // whether the scenario declares it
+    periscope::SpreadOptions spread{16, 1000};
+    bool cross_validate = false;
+    std::string approach_from;  // a Figure 35 scenario (its approach and controller); "" none
+    std::optional<periscope::ApproachScoreSetup> approach;  // read from it (LoadApproachScoreSetup)
+
+    // The one field list (pipeline/common/schema.h); approach_from as the scenario states it
+    // (the parser resolves it against the scenario's folder).
+    static constexpr const char* kSchemaName = "SeaScore";
+    template <class Archive>
+    void Serialize(Archive* a) {
+      a->Visit("spread", &spread, schema::kInline);
+      a->Visit("cross_validate", &cross_validate);
+      a->Visit("approach_from", &approach_from);
+    }
+  } score;
 };
 
 // The calibration inputs of one case of `sea` (its peers too when the mode is shared).

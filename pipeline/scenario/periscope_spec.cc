@@ -1,5 +1,9 @@
 #include "pipeline/scenario/periscope_spec.h"
 
+#include "pipeline/scenario/common_spec.h"
+#include "pipeline/scenario/optimisation_spec.h"
+#include "pipeline/scenario/scenario.h"
+
 #include <cmath>
 
 #include "pipeline/common/resource_bounds.h"
@@ -112,15 +116,57 @@ periscope::Design ParseSmcController(YamlMap& m) {
   return d;
 }
 
+periscope::ApproachScoreSetup LoadApproachScoreSetup(const std::string& path, YamlMap& from,
+                                                     const std::string& key) {
+  YAML::Node doc;
+  try {
+    doc = LoadYamlFile(path);
+  } catch (const InputError& e) {
+    from.Fail(key, "a readable Figure 35 scenario; " + std::string(e.what()));
+  }
+  YamlMap root(doc, path, "");
+  periscope::ApproachScoreSetup a;
+  if (root.Has("case")) {
+    a.case_name = root.Choice("case", {"ss3_head", "ss3_beam", "ss4_head", "ss4_beam"});
+  } else {
+    YamlMap w = root.Map("waves");
+    a.case_name = w.Choice("case", {"ss3_head", "ss3_beam", "ss4_head", "ss4_beam"});
+  }
+  YamlMap ap = root.Map("approach");
+  a.spec = ParseApproach(ap);
+  YamlMap ct = root.Map("controller");
+  a.design = ParseSmcController(ct);
+  return a;
+}
+
 template <>
-ApproachScenario ParseSpec<ApproachScenario>(const Scenario&, YamlMap& root) {
+ApproachScenario ParseSpec<ApproachScenario>(const Scenario& header, YamlMap& root) {
   ApproachScenario a;
   a.figure = root.Integer("figure");
   if (a.figure != 35 && a.figure != 36) root.Fail("figure", "35 (path) or 36 (state parameters)");
-  YamlMap w = root.Map("waves");
-  a.sea_case = ParsePeriscopeCase(w);
-  YamlMap c = root.Map("calibration");
-  a.calibration = ParseCalibration(c);
+  if (root.Has("sea_from")) {  // issue 20: the sea (cases, structure, calibration) of a table
+    const std::string src = RelativeToScenario(header.file, root.String("sea_from"));
+    const OptimisationScenario t =
+        LoadNamedScenario(src, Kind::kOptimisation, root, "sea_from").Spec<OptimisationScenario>();
+    if (t.table == 0) root.Fail("sea_from", "a table scenario (with 'table:'), not a figure");
+    const std::string name = root.Choice("case", {"ss3_head", "ss3_beam", "ss4_head", "ss4_beam"});
+    bool found = false;
+    for (const periscope::Case& k : t.sea.cases)
+      if (k.name == name) {
+        a.sea_case = k;
+        found = true;
+      }
+    if (!found) root.Fail("case", "a case of the sea of " + src);
+    const periscope::CaseCalibration cc = CaseCalibrationOf(t.sea, name);
+    a.calibration = {cc.design, cc.target, cc.protocol, cc.options};
+    a.sea_calibration = cc;
+    a.sea_from = src;
+  } else {
+    YamlMap w = root.Map("waves");
+    a.sea_case = ParsePeriscopeCase(w);
+    YamlMap c = root.Map("calibration");
+    a.calibration = ParseCalibration(c);
+  }
   YamlMap ap = root.Map("approach");
   a.approach = ParseApproach(ap);
   YamlMap ct = root.Map("controller");

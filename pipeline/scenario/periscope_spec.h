@@ -8,13 +8,16 @@
 //   approach:     the depth step of Figures 35-36
 //   controller:   a basic MIMO sliding mode law (S_lower, eta, phi)
 //   figure:       35 (path) or 36 (state parameters)
+#include <optional>
 #include <string>
 
 #include "pipeline/compare/approach_claims.h"
 #include "pipeline/periscope/approach.h"
 #include "pipeline/periscope/calibration.h"
 #include "pipeline/periscope/evaluate.h"
+#include "pipeline/periscope/optimise_design.h"
 #include "pipeline/periscope/realisation_spread.h"
+#include "pipeline/periscope/sea_score.h"
 #include "pipeline/scenario/kind.h"
 
 namespace smc::scenario {
@@ -90,8 +93,20 @@ struct ApproachScenario {
   periscope::ApproachSpec approach;
   periscope::Design design;
   periscope::SpreadOptions spread{0, 1000};  // the approach also in those realisations
+  // Issue 20, `sea_from: tableNN.yaml` with `case:` in place of `waves` and `calibration`: the
+  // case of that table's sea, calibrated as that sea is (any mode); empty otherwise.
+  std::optional<periscope::CaseCalibration> sea_calibration;
+  std::string sea_from;  // the table scenario, resolved ("" without sea_from)
 };
-// figure, waves, calibration, approach, controller, realisation_spread (opt.), chapter_claims.
+// Issue 20: the `approach` and `controller` sections of a Figure 35 scenario and its case
+// (`case:` with sea_from, else `waves.case`), read alone (the rest of that file is parsed when it
+// runs itself): what the score of a sea runs (sea_score.h). A missing or unreadable file is an
+// InputError on `key` of `from`.
+periscope::ApproachScoreSetup LoadApproachScoreSetup(const std::string& path, YamlMap& from,
+                                                     const std::string& key);
+
+// figure, waves and calibration (or sea_from and case), approach, controller, realisation_spread
+// (opt.), chapter_claims.
 template <>
 ApproachScenario ParseSpec<ApproachScenario>(const Scenario& header, YamlMap& root);
 

@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-static_assert(std::variant_size_v<KindSpec> == static_cast<std::size_t>(Kind::kBlockDiagram) + 1,
+static_assert(std::variant_size_v<KindSpec> == static_cast<std::size_t>(Kind::kSeaStudy) + 1,
               "KindSpec has one alternative per Kind");
 
 // YAML -> JSON (numbers stay numbers, .inf stays a string).
@@ -116,7 +116,7 @@ const std::vector<std::string>& KindNames() {
   static const std::vector<std::string> names = {"steady_state", "control_laws", "gain_audit",
                                                  "simulation",   "approach",     "optimisation",
                                                  "comparison_summary", "ensemble",
-                                                 "block_diagram"};
+                                                 "block_diagram", "sea_study"};
   return names;
 }
 

@@ -26,6 +26,7 @@
 #include "pipeline/scenario/kind.h"
 #include "pipeline/scenario/optimisation_spec.h"
 #include "pipeline/scenario/periscope_spec.h"
+#include "pipeline/scenario/sea_study_spec.h"
 #include "pipeline/scenario/simulation_spec.h"
 #include "pipeline/scenario/steady_state_spec.h"
 
@@ -38,7 +39,7 @@ namespace smc::scenario {
 // In the order of Kind (checked at compile time in scenario.cc).
 using KindSpec = std::variant<SteadyStateSpec, ControlLawsSpec, AuditSpec, SimulationSpec,
                               ApproachScenario, OptimisationScenario, SummaryScenario,
-                              EnsembleSpec, DiagramSpec>;
+                              EnsembleSpec, DiagramSpec, SeaStudySpec>;
 
 struct Scenario {
   std::string name;

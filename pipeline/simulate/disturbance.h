@@ -16,6 +16,16 @@ class DisturbanceSource {
   virtual Eigen::Vector2d Accelerations(double t_s, const double* plant_state) const = 0;
 };
 
+// The water's own motion along the hull, [heave velocity (ft/s, down positive), pitch rate
+// (rad/s, bow up positive)], for a law that measures the boat's velocities relative to the water
+// rather than to the earth (issue 20, hypothesis H1 of docs/sea_study.md). Immutable, as above.
+class WaterMotionSource {
+ public:
+  virtual ~WaterMotionSource() = default;
+  // plant_state points to [w, q, theta, z, x_e].
+  virtual Eigen::Vector2d WaterVelocity(double t_s, const double* plant_state) const = 0;
+};
+
 class ConstantDisturbance final : public DisturbanceSource {
  public:
   ConstantDisturbance(double F_d_ft_s2, double M_d_rad_s2) : d_(F_d_ft_s2, M_d_rad_s2) {}

@@ -1,5 +1,6 @@
 #include "pipeline/simulate/simulate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -26,16 +27,23 @@ std::string SizeMismatch(const char* field, const Eigen::MatrixXd& m, long rows,
 }
 
 struct LoopValues {
-  double planes[2] = {0.0, 0.0};  // [bow, stern], clipped
+  double planes[2] = {0.0, 0.0};  // [bow, stern], commanded and clipped
   double sigma[2] = {0.0, 0.0};   // per control (sliding mode only)
   Eigen::Vector2d d = Eigen::Vector2d::Zero();
+  Eigen::Vector2d d_in = Eigen::Vector2d::Zero();  // what the feedforward sees (gain kinds)
 };
 
 // The control evaluation of the header, shared by the right-hand side and the samples.
 void EvaluateLoop(const Problem& p, double t, double z_cmd, const SimState& x, bool want_sigma,
                   LoopValues* out) {
   out->d = p.disturbance->Accelerations(t, x.data());
-  const double e[5] = {x[kW], x[kQ], x[kTheta], x[kZ] - z_cmd, x[kZIntegral]};
+  double w = x[kW], q = x[kQ];
+  if (p.water_motion) {  // H1: velocities relative to the water
+    const Eigen::Vector2d v = p.water_motion->WaterVelocity(t, x.data());
+    w -= v[0];
+    q -= v[1];
+  }
+  const double e[5] = {w, q, x[kTheta], x[kZ] - z_cmd, x[kZIntegral]};
   const Feedforward& ff = p.feedforward;
   double offset[2] = {0.0, 0.0};
   const double* offset_ptr = nullptr;
@@ -47,9 +55,10 @@ void EvaluateLoop(const Problem& p, double t, double z_cmd, const SimState& x, b
       break;
     case FeedforwardKind::kDisturbanceGain:
     case FeedforwardKind::kFilteredDisturbanceGain: {
+      out->d_in = ff.input ? ff.input->Accelerations(t, x.data()) : out->d;
       const bool filtered = ff.kind == FeedforwardKind::kFilteredDisturbanceGain;
-      const double F = filtered ? x[kFdFiltered] : out->d[0];
-      const double M = filtered ? x[kMdFiltered] : out->d[1];
+      const double F = filtered ? x[kFdFiltered] : out->d_in[0];
+      const double M = filtered ? x[kMdFiltered] : out->d_in[1];
       for (int j = 0; j < p.law.controls(); ++j) offset[j] = ff.gain(j, 0) * F + ff.gain(j, 1) * M;
       offset_ptr = offset;
       break;
@@ -58,6 +67,36 @@ void EvaluateLoop(const Problem& p, double t, double z_cmd, const SimState& x, b
   PlaneCommands(p.law, e, offset_ptr, out->planes);
   if (want_sigma && p.law.family == LawFamily::kSlidingMode)
     SlidingSurfaces(p.law, e, offset_ptr, out->sigma);
+}
+
+// The plane angles the plant feels: the rate-limited plane states (H5), else the held command
+// (H4, `held` not null), else the command of this evaluation.
+const double* PlantPlanes(const Problem& p, const SimState& x, const double* held,
+                          const LoopValues& v) {
+  if (p.has_plane_states()) return &x[kBowPlaneState];
+  return held ? held : v.planes;
+}
+
+// The derivatives of the simulated state (plant, zI, filter, plane states).
+void Derivatives(const Problem& p, double t, double z_cmd, const SimState& s, const double* held,
+                 SimState& ds) {
+  LoopValues v;
+  EvaluateLoop(p, t, z_cmd, s, false, &v);
+  VerticalPlaneDerivatives(p.model, s.data(), PlantPlanes(p, s, held, v), v.d.data(), ds.data());
+  ds[kZIntegral] = p.has_integral() ? s[kZ] - z_cmd : 0.0;  // Eq. 194, 230
+  const double w_co = p.feedforward.cutoff_rad_s;
+  ds[kFdFiltered] = p.has_filter() ? w_co * (v.d_in[0] - s[kFdFiltered]) : 0.0;  // Eq. 222-227
+  ds[kMdFiltered] = p.has_filter() ? w_co * (v.d_in[1] - s[kMdFiltered]) : 0.0;
+  for (int j = 0; j < 2; ++j) {
+    const int i = kBowPlaneState + j;
+    if (!p.has_plane_states()) {
+      ds[i] = 0.0;
+      continue;
+    }
+    const double target = held ? held[j] : v.planes[j];
+    const double r = p.plane_rate_limit_rad_s;
+    ds[i] = std::clamp((target - s[i]) / p.plane_servo_time_constant_s, -r, r);  // H5
+  }
 }
 
 void ReserveSamples(const Problem& p, std::size_t n, Samples* s) {
@@ -74,9 +113,11 @@ void ReserveSamples(const Problem& p, std::size_t n, Samples* s) {
     for (int j = 0; j < p.law.controls(); ++j) s->sigma[j].reserve(n);
 }
 
-void RecordSample(const Problem& p, double t, double z_cmd, const SimState& x, Samples* s) {
+void RecordSample(const Problem& p, double t, double z_cmd, const SimState& x, const double* held,
+                  Samples* s) {
   LoopValues v;
   EvaluateLoop(p, t, z_cmd, x, true, &v);
+  const double* planes = PlantPlanes(p, x, held, v);
   s->t_s.push_back(t);
   s->w_ft_s.push_back(x[kW]);
   s->q_rad_s.push_back(x[kQ]);
@@ -84,8 +125,8 @@ void RecordSample(const Problem& p, double t, double z_cmd, const SimState& x, S
   s->z_ft.push_back(x[kZ]);
   s->x_e_ft.push_back(x[kXe]);
   s->z_cmd_ft.push_back(z_cmd);
-  s->delta_bow_rad.push_back(v.planes[kBow]);
-  s->delta_stern_rad.push_back(v.planes[kStern]);
+  s->delta_bow_rad.push_back(planes[kBow]);
+  s->delta_stern_rad.push_back(planes[kStern]);
   s->F_d_ft_s2.push_back(v.d[0]);
   s->M_d_rad_s2.push_back(v.d[1]);
   if (p.has_integral()) s->z_integral_ft_s.push_back(x[kZIntegral]);
@@ -104,6 +145,71 @@ std::vector<double> SegmentBounds(const Problem& p, double t_end) {
     if (c.t_start_s > bounds.back() && c.t_start_s < t_end) bounds.push_back(c.t_start_s);
   bounds.push_back(t_end);
   return bounds;
+}
+
+// H4 (docs/sea_study.md): one command segment [t_from, t_to] by fixed-step classical
+// Runge-Kutta 4 with the plane command held. The command is computed from the state at every
+// t = k h (k integer) and at t_from, and held until the next; a step ends at the next of those
+// times, the next sample time or t_to, so that every sample is a step end (exact, no
+// interpolation). Samples, guard, counters and statuses as AdvanceDense (advance_dense.h).
+template <class Guard>
+SegmentOutcome AdvanceHeld(const Problem& p, double z_cmd, SimState* x, double t_from, double t_to,
+                           const IntegratorOptions& options, const SampleGrid& grid,
+                           bool sample_t_to, std::size_t* next_sample,
+                           IntegrationCounters* counters, Guard&& guard, Samples* samples) {
+  if (!AllFinite(*x)) return {RunStatus::kNonFiniteState, t_from};
+  if (const RunStatus g = guard(*x); g != RunStatus::kOk) return {g, t_from};
+  const double h = p.control_hold_s;
+  const double eps = 1e-9 * h;
+  double held[2];
+  auto hold = [&](double t) {
+    LoopValues v;
+    EvaluateLoop(p, t, z_cmd, *x, false, &v);
+    held[0] = v.planes[0];
+    held[1] = v.planes[1];
+  };
+  auto sample_due = [&](double t) {  // every grid time <= t (< t_to unless sample_t_to)
+    while (*next_sample < grid.size()) {
+      const double tk = grid.time(*next_sample);
+      if (tk > t + eps || (!sample_t_to && tk >= t_to - eps)) break;
+      RecordSample(p, tk, z_cmd, *x, held, samples);
+      ++*next_sample;
+    }
+  };
+  auto rhs = [&](const SimState& s, double t, SimState& ds) {
+    ++counters->rhs_evaluations;
+    Derivatives(p, t, z_cmd, s, held, ds);
+  };
+  double t = t_from;
+  hold(t);
+  long k_next = static_cast<long>(std::floor(t_from / h + 1e-9)) + 1;  // next hold time k h
+  while (true) {
+    sample_due(t);
+    if (t >= t_to - eps) return {RunStatus::kOk, t_to};
+    if (counters->steps >= options.max_steps) return {RunStatus::kMaxStepsExceeded, t};
+    double t_next = std::min(static_cast<double>(k_next) * h, t_to);
+    if (*next_sample < grid.size()) t_next = std::min(t_next, std::max(grid.time(*next_sample), t + eps));
+    const double dt = t_next - t;
+    SimState k1, k2, k3, k4, y;
+    rhs(*x, t, k1);
+    for (std::size_t i = 0; i < kSimStates; ++i) y[i] = (*x)[i] + 0.5 * dt * k1[i];
+    rhs(y, t + 0.5 * dt, k2);
+    for (std::size_t i = 0; i < kSimStates; ++i) y[i] = (*x)[i] + 0.5 * dt * k2[i];
+    rhs(y, t + 0.5 * dt, k3);
+    for (std::size_t i = 0; i < kSimStates; ++i) y[i] = (*x)[i] + dt * k3[i];
+    rhs(y, t + dt, k4);
+    for (std::size_t i = 0; i < kSimStates; ++i)
+      y[i] = (*x)[i] + dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    ++counters->steps;
+    if (!AllFinite(y)) return {RunStatus::kNonFiniteState, t};
+    *x = y;
+    t = t_next >= t_to - eps ? t_to : t_next;
+    if (const RunStatus g = guard(*x); g != RunStatus::kOk) return {g, t};
+    if (t >= static_cast<double>(k_next) * h - eps) {
+      hold(t);
+      ++k_next;
+    }
+  }
 }
 
 }  // namespace
@@ -166,6 +272,15 @@ std::string ValidateProblem(const Problem& p) {
       !(ff.cutoff_rad_s > 0.0 && std::isfinite(ff.cutoff_rad_s)))
     return "Problem.feedforward.cutoff_rad_s = " + std::to_string(ff.cutoff_rad_s) +
            " must satisfy 0 < w_co < inf.";
+  if (!(p.control_hold_s >= 0.0 && std::isfinite(p.control_hold_s)))
+    return "Problem.control_hold_s = " + std::to_string(p.control_hold_s) +
+           " must be finite and >= 0 (0: the continuous law).";
+  if (!(p.plane_rate_limit_rad_s >= 0.0 && std::isfinite(p.plane_rate_limit_rad_s)))
+    return "Problem.plane_rate_limit_rad_s = " + std::to_string(p.plane_rate_limit_rad_s) +
+           " must be finite and >= 0 (0: no rate limit).";
+  if (!(p.plane_servo_time_constant_s > 0.0 && std::isfinite(p.plane_servo_time_constant_s)))
+    return "Problem.plane_servo_time_constant_s = " +
+           std::to_string(p.plane_servo_time_constant_s) + " must be finite and > 0.";
   return "";
 }
 
@@ -188,14 +303,18 @@ SimulationResult Simulate(const Problem& p, const IntegratorOptions& options) {
   for (int i = 0; i < kPlantStates; ++i) x[i] = p.initial_plant[i];
   if (p.has_integral()) x[kZIntegral] = p.initial_integral_ft_s;
   if (p.has_filter() && p.feedforward.filter_starts_at_disturbance) {
-    const Eigen::Vector2d d0 = p.disturbance->Accelerations(0.0, x.data());
+    const DisturbanceSource& in = p.feedforward.input ? *p.feedforward.input : *p.disturbance;
+    const Eigen::Vector2d d0 = in.Accelerations(0.0, x.data());
     x[kFdFiltered] = d0[0];
     x[kMdFiltered] = d0[1];
   }
+  if (p.has_plane_states()) {  // H5: the planes start where the law commands them
+    LoopValues v;
+    EvaluateLoop(p, 0.0, p.DepthCommandAt(0.0), x, false, &v);
+    x[kBowPlaneState] = v.planes[kBow];
+    x[kSternPlaneState] = v.planes[kStern];
+  }
 
-  const bool integral = p.has_integral();
-  const bool filter = p.has_filter();
-  const double w_co = p.feedforward.cutoff_rad_s;
   auto guard = [](const SimState& s) {
     return std::abs(s[kTheta]) >= 0.5 * std::numbers::pi ? RunStatus::kPitchPast90Deg
                                                          : RunStatus::kOk;
@@ -207,18 +326,20 @@ SimulationResult Simulate(const Problem& p, const IntegratorOptions& options) {
   const std::vector<double> bounds = SegmentBounds(p, options.t_end_s);
   for (std::size_t seg = 0; seg + 1 < bounds.size(); ++seg) {
     const double z_cmd = p.DepthCommandAt(bounds[seg]);
-    auto rhs = [&](const SimState& s, SimState& ds, double t) {
-      LoopValues v;
-      EvaluateLoop(p, t, z_cmd, s, false, &v);
-      VerticalPlaneDerivatives(p.model, s.data(), v.planes, v.d.data(), ds.data());
-      ds[kZIntegral] = integral ? s[kZ] - z_cmd : 0.0;                    // Eq. 194, 230
-      ds[kFdFiltered] = filter ? w_co * (v.d[0] - s[kFdFiltered]) : 0.0;  // Eq. 222-227
-      ds[kMdFiltered] = filter ? w_co * (v.d[1] - s[kMdFiltered]) : 0.0;
-    };
-    auto sample = [&](double t, const SimState& s) { RecordSample(p, t, z_cmd, s, &r.samples); };
     const bool final_segment = seg + 2 == bounds.size();
-    outcome = AdvanceDense(rhs, &x, bounds[seg], bounds[seg + 1], options, grid, final_segment,
-                           &next_sample, &counters, guard, sample);
+    if (p.control_hold_s > 0.0) {
+      outcome = AdvanceHeld(p, z_cmd, &x, bounds[seg], bounds[seg + 1], options, grid,
+                            final_segment, &next_sample, &counters, guard, &r.samples);
+    } else {
+      auto rhs = [&](const SimState& s, SimState& ds, double t) {
+        Derivatives(p, t, z_cmd, s, nullptr, ds);
+      };
+      auto sample = [&](double t, const SimState& s) {
+        RecordSample(p, t, z_cmd, s, nullptr, &r.samples);
+      };
+      outcome = AdvanceDense(rhs, &x, bounds[seg], bounds[seg + 1], options, grid, final_segment,
+                             &next_sample, &counters, guard, sample);
+    }
     if (outcome.status != RunStatus::kOk) break;
   }
 

@@ -6,10 +6,20 @@
 // Simulated state (fixed capacity kSimStates; the controller's memory lives here
 // and nowhere else):
 //   [0..4] plant [w, q, theta, z, x_e]                    (suboff_model.h)
-//   [5]    zI,  zI' = z - z_cmd(t)                        (Eq. 194, 230; only when the law has 5
-//   states) [6..7] d_f = [F_d_f, M_d_f],  d_f' = w_co (d - d_f)   (Eq. 222-227; only with
-//   kFilteredDisturbanceGain)
+//   [5]    zI,  zI' = z - z_cmd(t)              (Eq. 194, 230; only when the law has 5 states)
+//   [6..7] d_f = [F_d_f, M_d_f],  d_f' = w_co (d_in - d_f)   (Eq. 222-227; only with
+//          kFilteredDisturbanceGain; d_in = d, or Feedforward::input when set)
+//   [8..9] the plane angles [bow, stern] when they follow their commands through a rate limit
+//          (plane_rate_limit_rad_s > 0): delta' = clip((delta_cmd - delta) / tau, +-rate)
 // Unused entries have zero derivative and stay at zero.
+//
+// Options of the sea study (issue 20, docs/sea_study.md), each off by default:
+//   water_motion (H1)           the law sees e_w = w - w_water, e_q = q - q_water;
+//   Feedforward::input (H3)     what the feedforward sees, instead of the plant's disturbance;
+//   control_hold_s (H4)         > 0: fixed-step classical Runge-Kutta 4, the plane command
+//                               computed at t = k h (and at each command change) and held
+//                               until the next; steps also end at the sample times;
+//   plane_rate_limit_rad_s (H5) > 0: the planes are states, as above.
 //
 // Control evaluation at time t (the same function at every RHS call and sample):
 //   d      = disturbance.Accelerations(t, plant)                     [F_d, M_d]
@@ -36,7 +46,9 @@ namespace smc::sim {
 constexpr int kZIntegral = 5;
 constexpr int kFdFiltered = 6;
 constexpr int kMdFiltered = 7;
-constexpr std::size_t kSimStates = 8;
+constexpr int kBowPlaneState = 8;
+constexpr int kSternPlaneState = 9;
+constexpr std::size_t kSimStates = 10;
 using SimState = std::array<double, kSimStates>;
 
 // z_cmd(t) = z_cmd_ft of the last entry with t_start_s <= t (of the first entry before it).
@@ -57,8 +69,10 @@ struct Feedforward {
   Eigen::VectorXd sigma_offset;  // S_f, one entry per control (kConstantOffset)
   Eigen::MatrixXd gain;          // G, controls x 2, columns [F_d, M_d] (gain kinds)
   double cutoff_rad_s = 0.0;     // w_co > 0 (kFilteredDisturbanceGain)
-  // d_f(0) = d(0, plant(0)) (the filter has been running) when true, else 0.
+  // d_f(0) = d_in(0, plant(0)) (the filter has been running) when true, else 0.
   bool filter_starts_at_disturbance = true;
+  // What the gain kinds see (H3 of docs/sea_study.md); null: the plant's disturbance.
+  std::shared_ptr<const DisturbanceSource> input;
 };
 
 // Immutable description of one run.
@@ -71,9 +85,15 @@ struct Problem {
   Feedforward feedforward;
   // Shared because it is immutable and typically common to a batch of runs.
   std::shared_ptr<const DisturbanceSource> disturbance;
+  // The sea study's options (see the header comment; all off by default).
+  std::shared_ptr<const WaterMotionSource> water_motion;  // H1; null: earth-relative
+  double control_hold_s = 0.0;               // H4; 0: adaptive Dormand-Prince, continuous law
+  double plane_rate_limit_rad_s = 0.0;       // H5; 0: the planes are where they are commanded
+  double plane_servo_time_constant_s = 0.1;  // H5: tau inside the rate limit, > 0
 
   bool has_integral() const { return law.states() == 5; }
   bool has_filter() const { return feedforward.kind == FeedforwardKind::kFilteredDisturbanceGain; }
+  bool has_plane_states() const { return plane_rate_limit_rad_s > 0.0; }
   double DepthCommandAt(double t_s) const;
 };
 

@@ -286,6 +286,37 @@ WaveLoads WaveField::LoadsReferenceSum(double t_s, double depth_ft, double theta
   return out;
 }
 
+OrbitalMotion WaveField::Orbital(double t_s, double depth_ft, double theta_rad) const {
+  const double s = std::sin(theta_rad);
+  Interpolation at;
+  OrbitalMotion out;
+  if (!Interpolate(s, &at)) return out;
+  const std::size_t n = constants_.size();
+  constexpr std::size_t kChunk = 32;
+  double i0_re[kChunk], i0_im[kChunk], i1_re[kChunk], i1_im[kChunk], j0[kChunk], j1[kChunk];
+  double up = 0.0, rot = 0.0;
+  for (std::size_t base = 0; base < n; base += kChunk) {
+    const std::size_t len = std::min(kChunk, n - base);
+    table::Interpolate(at, k_.data(), base, len, {i0_re, i0_im, i1_re, i1_im, j0, j1});
+    for (std::size_t l = 0; l < len; ++l) {
+      const Component& c = constants_[base + l];
+      const WaveComponent& w = components_[base + l];
+      const double amp = w.omega_rad_s * w.amplitude_ft * std::exp(-c.k * depth_ft);
+      const double chi = c.encounter_rad_s * t_s + c.phase_rad;
+      const double cs = std::cos(chi), sn = std::sin(chi);
+      up -= amp * (cs * i0_im[l] + sn * i0_re[l]);
+      rot -= amp * (cs * i1_im[l] + sn * i1_re[l]);
+    }
+  }
+  double second_moment = 0.0;
+  const std::vector<double>& x = hull_.nodes_ft();
+  const std::vector<double>& wa = hull_.area_weights_ft3();
+  for (std::size_t j = 0; j < x.size(); ++j) second_moment += wa[j] * x[j] * x[j];
+  out.heave_up_ft_s = up / hull_.volume_ft3();
+  out.pitch_bow_up_rad_s = rot / second_moment;
+  return out;
+}
+
 void WaveField::AddFluctuation(double t_s, double depth_ft, double s, WaveLoads* loads) const {
   const std::size_t m = stations_.size();
   // V, W and the diagonal sum per station (see the header), accumulated component by component;

@@ -108,6 +108,18 @@ struct WaveLoads {
   double TotalMomentBowUpLbFt() const { return moment_bow_up_lb_ft + SecondOrderMomentBowUpLbFt(); }
 };
 
+// The incident orbital motion the hull sees (issue 20, hypothesis H1 of docs/sea_study.md):
+// the vertical fluid velocity at the axis, v_up(x, t) = -sum_i omega_i a_i exp(-k_i d(x))
+// sin(psi_i(x, t)) (whose time derivative at a fixed point is a_up above), fitted along the hull
+// as v_up(x) = heave_up + pitch_bow_up x in the volume-weighted least-squares sense:
+//   heave_up = integral A v_up dx / V,   pitch_bow_up = integral x A v_up dx / integral x^2 A dx
+// (the origin is the centroid of the volume). From the same station integrals as the loads:
+//   integral x^n A v_up dx = -sum_i omega_i a_i exp(-k_i z) Im[exp(i chi_i) I_n,i(s)].
+struct OrbitalMotion {
+  double heave_up_ft_s = 0.0;       // upward positive
+  double pitch_bow_up_rad_s = 0.0;  // bow up positive
+};
+
 struct WaveFieldOptions {
   double heading_deg = kHeadSeasDeg;  // mu: 180 head seas, 90 beam seas
   std::optional<double> speed_ft_s;   // u; from the model when not set
@@ -194,6 +206,9 @@ class WaveField {
   WaveLoads LoadsReferenceSum(double t_s, double depth_ft, double theta_rad) const;
   // The same by direct quadrature over the hull (reference; also used beyond the table).
   WaveLoads LoadsByQuadrature(double t_s, double depth_ft, double theta_rad) const;
+  // The orbital motion above at time t_s for the origin at depth_ft and pitch theta_rad, summed
+  // component by component with libm; zero beyond the tabulated pitch range. Thread-safe.
+  OrbitalMotion Orbital(double t_s, double depth_ft, double theta_rad) const;
   // [F_d (ft/s^2), M_d (rad/s^2)] of the net loads through model.DisturbanceFromLoads.
   static Eigen::Vector2d Disturbance(const SuboffModel& model, const WaveLoads& loads);
 
