@@ -82,12 +82,24 @@ std::optional<OutOfSample> RedrawOutOfSample(const SuboffModel& model, const Tab
   return std::nullopt;
 }
 
+// Whether the case's calibration was fitted to its initial design (issue 20): none fits nothing,
+// per_case and shared the Table 15 design, joint each design of its targets (Tables 15-17).
+bool InitialIsFitted(const CaseCalibration& cal, const Design& initial) {
+  if (cal.mode == CalibrationMode::kNone) return false;
+  if (cal.mode == CalibrationMode::kJoint) {
+    for (const JointTarget& t : cal.joint_targets)
+      if (DesignKey(t.design) == DesignKey(initial)) return true;
+    return false;
+  }
+  return DesignKey(cal.design) == DesignKey(initial);
+}
+
 TableCaseResult RunTableCase(const SuboffModel& model, const TableStudySpec& spec, const TableCaseSpec& c,
                              Session& session) {
   TableCaseResult r;
   r.case_name = c.sea.name;
   r.published_ratio = c.published.rms_ratio;
-  r.calibrated_on_initial = DesignKey(c.calibration.design) == DesignKey(c.initial);
+  r.calibrated_on_initial = InitialIsFitted(c.calibration, c.initial);
   r.optimum = session.CalibrateAndOptimise(model, c.sea, c.calibration, c.initial,
                                            LabelledSetup(spec, c.sea.name));
   if (c.printed_optimised) r.printed = EvaluatePrinted(model, spec, *c.printed_optimised, r.optimum);
@@ -123,7 +135,8 @@ std::string CalibrationCountWords(const CalibrationCount& count) {
 }
 
 std::optional<CalibrationMode> CalibrationModeNamed(const std::string& name) {
-  for (CalibrationMode m : {CalibrationMode::kPerCase, CalibrationMode::kShared, CalibrationMode::kNone})
+  for (CalibrationMode m : {CalibrationMode::kPerCase, CalibrationMode::kShared, CalibrationMode::kNone,
+                            CalibrationMode::kJoint})
     if (name == ToString(m)) return m;
   return std::nullopt;
 }

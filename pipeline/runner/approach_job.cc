@@ -16,6 +16,8 @@
 #include "pipeline/runner/cli_outcome.h"
 #include "pipeline/runner/diagram_job.h"
 #include "pipeline/runner/job.h"
+#include "pipeline/runner/sea_score_report.h"
+#include "pipeline/scenario/sea_study_spec.h"
 #include "pipeline/runner/samples_csv.h"
 #include "pipeline/runner/spread_report.h"
 #include "pipeline/scenario/periscope_spec.h"
@@ -235,7 +237,11 @@ std::string SetupProse(const scenario::Scenario& s, const scenario::ApproachScen
      << " ft is an assumption of models/suboff_6kt.yaml (unused here since F = 0).\n"
      << "- Waves: rebuilt model (Chapter III not in the seed; docs/rebuilt.md), case "
      << sea.spec.name << ", N = " << sea.spec.realisation.components << " components, seed "
-     << sea.spec.realisation.seed << "; scales calibrated on the Table 15 initial design: "
+     << sea.spec.realisation.seed << (spec.sea_calibration
+                                           ? "; the sea of `" + spec.sea_from + "` (calibration `" +
+                                                 periscope::ToString(spec.sea_calibration->mode) +
+                                                 "`, structure `" + sea.spec.structure.Describe() + "`): "
+                                           : std::string("; scales calibrated on the Table 15 initial design: "))
      << cal.message << "\n"
      << "- Integration: Dormand-Prince 4(5), rtol " << a.rtol << ", atol " << a.atol
      << ", max step " << a.max_step_s << " s; " << r.run.steps << " steps, "
@@ -300,7 +306,17 @@ JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScena
   out.figures = {fig + ".png"};
   const std::string spread_md =
       spec.spread.realisations > 0 ? SpreadSection(s, spec, sea, r, session, out) : std::string();
-  out.markdown = "![](" + fig + ".png)\n\n" + "## Checks against the chapter\n\n" +
+  std::string score_md;  // issue 20: the held-out score of the sea, when it comes from a table's
+  if (spec.sea && spec.sea->score.present && !spec.sea->joint_targets.empty()) {
+    std::vector<std::string> names;
+    for (const periscope::Case& c : spec.sea->cases) names.push_back(c.name);
+    const periscope::SeaScore& score =
+        session.Score(s.model, scenario::SeaScoreSetupOf(*spec.sea, 2),
+                      periscope::PrintedScoreValuesFrom(s.reference(), names));
+    out.result["sea_score"] = SeaScoreJson(score);
+    score_md = SeaScoreMarkdown(score, false);
+  }
+  out.markdown = "![](" + fig + ".png)\n\n" + score_md + "## Checks against the chapter\n\n" +
                  ChecksTable(r, a, claim, checks).Markdown() + "\n" + spread_md + SetupProse(s, spec, sea, cal, r, fig);
   AddLoopDiagram(out, periscope::BuildApproach(s.model, sea, spec.design, a).problem, s.name);
   out.summary = ApproachSummary(fig, r, claim, checks);

@@ -23,9 +23,11 @@ using studies::Table18RowPairs;
 
 // Table 18's section: each claim that compares cases under this report's calibration (`own`,
 // its claims; `own_calibration`, its mode and how many cases met their targets) and under each
-// study's, with the counts; JSON of the same into *json. "" when no study is named.
+// study's, with the counts (and, issue 20, every claim check: own_all_agree of own_all_checked beside
+// each study's); JSON of the same into *json. "" when no study is named.
 std::string CalibrationStudiesSection(const std::vector<compare::Claim>& own,
                                       const periscope::CalibrationCount& own_calibration,
-                                      const std::vector<CalibrationStudy>& studies, nlohmann::json* json);
+                                      const std::vector<CalibrationStudy>& studies, nlohmann::json* json,
+                                      int own_all_agree = 0, int own_all_checked = 0);
 
 }  // namespace smc::runner

@@ -26,6 +26,8 @@
 #include "pipeline/runner/matrix_json.h"
 #include "pipeline/runner/replicate_report.h"
 #include "pipeline/runner/search_report.h"
+#include "pipeline/runner/sea_score_report.h"
+#include "pipeline/scenario/sea_study_spec.h"
 #include "pipeline/runner/spread_report.h"
 #include "pipeline/scenario/optimisation_spec.h"
 #include "pipeline/scenario/periscope_spec.h"
@@ -37,6 +39,26 @@ namespace {
 using compare::FormatNumber;
 using periscope::Scheme;
 constexpr double kDeg = units::kRadToDeg;
+
+std::string FittedWords(const scenario::SeaSpec& sea) {
+  switch (sea.calibration_mode) {
+    case periscope::CalibrationMode::kNone:
+      return "- Labels: calibration `none`: the wave scales are 1, fitted to nothing, so every reproduced "
+             "number is a PREDICTION.\n";
+    case periscope::CalibrationMode::kJoint:
+      return "- Labels: calibration `joint`: per case one pair of wave scales fitted to the initial designs of "
+             "Tables 15, 16 and 17 together, so their initial mean depth and RMS error are CALIBRATED (their "
+             "held-out values, from the leave-one-table-out fits, are in the section on the sea below); "
+             "every other reproduced number is a PREDICTION.\n";
+    case periscope::CalibrationMode::kShared:
+      return "- Labels: calibration `shared`: one pair of wave scales for all cases fitted to the Table 15 "
+             "initial designs, so the initial Table 15 mean depth and RMS error are CALIBRATED; every other "
+             "reproduced number is a PREDICTION.\n";
+    case periscope::CalibrationMode::kPerCase: break;
+  }
+  return "- Labels: the initial Table 15 mean depth and RMS error are CALIBRATED (the wave scales are "
+         "fitted to them); every other reproduced number is a PREDICTION.\n";
+}
 
 nlohmann::json DesignJson(const periscope::Design& d) {
   nlohmann::json j = {{"scheme", periscope::ToString(d.scheme)},
@@ -514,8 +536,7 @@ std::string HeadMarkdown(const scenario::Scenario& s, const scenario::Optimisati
        << "- Reporting protocol (all numbers below): " << ProtocolWords(o.setup.reporting) << ".\n"
        << "- Initial designs: the printed initial values of Table " << o.table
        << ", declared in the scenario file. Published columns from the reference file.\n"
-       << "- Labels: the initial Table 15 mean depth and RMS error are CALIBRATED (the wave scales are "
-          "fitted to them); every other reproduced number is a PREDICTION.\n"
+       << FittedWords(o.sea)
        << "- Rebuilt parts (not in the seed): the wave model (Chapter III, docs/rebuilt.md), the "
           "trim model and the lever arm of F (" << s.model.trim_shift_lever_ft
        << " ft, models file), and the full-state controllers of Table 18 (Chapter IV).\n"
@@ -555,6 +576,19 @@ std::string CaseSummary(const std::string& case_name, const periscope::Optimised
          pi.Num("rms_error_ft") + " -> " + po.Num("rms_error_ft") + ")";
 }
 
+// Issue 20: the held-out score of the table's sea (computed once per session for Tables 15-18),
+// next to the calibration it describes; "" when the sea declares no `calibration.score`.
+std::string SeaScoreSection(const scenario::Scenario& s, const scenario::OptimisationScenario& o,
+                            periscope::Session& session, JobOutput& out) {
+  if (!o.sea.score.present || o.sea.joint_targets.empty()) return "";
+  std::vector<std::string> names;
+  for (const periscope::Case& c : o.sea.cases) names.push_back(c.name);
+  const periscope::SeaScore& score = session.Score(
+      s.model, scenario::SeaScoreSetupOf(o.sea, o.threads), periscope::PrintedScoreValuesFrom(s.reference(), names));
+  out.result["sea_score"] = SeaScoreJson(score);
+  return SeaScoreMarkdown(score, false);
+}
+
 nlohmann::json OptimisationJson(const scenario::OptimisationScenario& o, nlohmann::json cases) {
   return {{"table", o.table}, {"scheme", periscope::ToString(o.scheme)},
           {"objective", periscope::ToString(o.setup.objective)},
@@ -592,7 +626,7 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
     summary += (summary.empty() ? "" : "; ") + CaseSummary(c, od, pi, po);
   }
   out.title = s.name + ": Table " + std::to_string(o.table) + ", optimised " + SchemeWords(o.scheme);
-  out.markdown = HeadMarkdown(s, o, study.printed_beats_initial_everywhere) + md.str();
+  out.markdown = HeadMarkdown(s, o, study.printed_beats_initial_everywhere) + SeaScoreSection(s, o, session, out) + md.str();
   out.files.Add("evaluations.csv", trace_csv);
   if (o.replicates.replicates > 0) out.files.Add("replicates.csv", replicates_csv);
   out.result["optimisation"] = OptimisationJson(o, std::move(cases));
@@ -669,6 +703,15 @@ JobOutput FigureJob(const scenario::Scenario& s, const scenario::OptimisationSce
   out.figures = {fig + ".png"};
   const periscope::ErrorMetrics& m = run.metrics;
   out.markdown = OptimisedFigureMarkdown(o, fig, m, od);
+  if (o.full_sea && o.full_sea->score.present && !o.full_sea->joint_targets.empty()) {  // issue 20
+    std::vector<std::string> names;
+    for (const periscope::Case& c : o.full_sea->cases) names.push_back(c.name);
+    const periscope::SeaScore& score =
+        session.Score(s.model, scenario::SeaScoreSetupOf(*o.full_sea, o.threads),
+                      periscope::PrintedScoreValuesFrom(s.reference(), names));
+    out.result["sea_score"] = SeaScoreJson(score);
+    out.markdown += "\n" + SeaScoreMarkdown(score, false);
+  }
   AddLoopDiagram(out, run.scheme.problem, s.name);
   out.summary = fig + ": " + o.figure_case + " RMS " + FormatNumber(m.rms_error_ft, 3) + " ft, mean " +
                 FormatNumber(m.mean_depth_ft, 2) + " ft (" + od.optimiser.nlopt_status + ")";

@@ -12,6 +12,8 @@
 #include "pipeline/compare/cells.h"
 #include "pipeline/compare/reference.h"
 #include "pipeline/compare/table18_claims.h"
+#include "pipeline/runner/sea_score_report.h"
+#include "pipeline/scenario/sea_study_spec.h"
 #include "pipeline/periscope/comparison_study.h"
 #include "pipeline/periscope/optimise_design.h"
 #include "pipeline/periscope/realisation_spread.h"
@@ -47,6 +49,9 @@ std::string CalibrationModeWords(periscope::CalibrationMode m) {
     return ": one pair of wave-force scales for every case, so a claim across cases compares the seas";
   if (m == periscope::CalibrationMode::kNone)
     return ": unit scales, the rebuilt wave physics alone, so a claim across cases compares the seas";
+  if (m == periscope::CalibrationMode::kJoint)
+    return ": each case its own scales, fitted to its Table 15, 16 and 17 initial designs together, so a claim "
+           "across cases compares calibrations as much as seas";
   return ": each case its own scales, so a claim across cases (e.g. sea state 4 harder than 3) compares "
          "calibrations as much as seas; scenarios/variants/calibration_shared/ and calibration_none/ check them "
          "under one shared pair and under none";
@@ -344,13 +349,24 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
   if (t.spread()) ens = compare::CountClaims(claims, true);
   const report::Table claims_table = ClaimsTable(claims, t.spread(), sc.spread.realisations);
 
-  std::string md = TableProse(sc, reproduced);
+  std::string md;
+  if (sc.sea.score.present && !sc.sea.joint_targets.empty()) {  // issue 20: the sea's held-out score
+    std::vector<std::string> names;
+    for (const periscope::Case& c : sc.sea.cases) names.push_back(c.name);
+    const periscope::SeaScore& score =
+        session.Score(s.model, scenario::SeaScoreSetupOf(sc.sea, sc.threads),
+                      periscope::PrintedScoreValuesFrom(ref, names));
+    out.result["sea_score"] = SeaScoreJson(score);
+    md += SeaScoreMarkdown(score, true);
+  }
+  md += TableProse(sc, reproduced);
   if (t.spread()) md += SpreadProse(sc, spread);
   md += ClaimsProse(sc, claims_table, one, SelfChecks(claims), ens);
   std::vector<CalibrationStudy> calibration_studies;  // issue 11, items 6-7 (calibration_study.h)
   for (const std::string& f : sc.calibration_studies) calibration_studies.push_back(ReadCalibrationStudy(f));
   nlohmann::json calibration_json;
-  md += CalibrationStudiesSection(claims, t.study.calibration, calibration_studies, &calibration_json);
+  md += CalibrationStudiesSection(claims, t.study.calibration, calibration_studies, &calibration_json,
+                                  sc.sea.score.present ? one.agree : 0, sc.sea.score.present ? one.total : 0);
   nlohmann::json verdict_json;
   md += "\n" + ProtocolVerdicts(sc, t.study, spec.rows, &verdict_json);
   if (!verdict_json.is_null()) out.result["protocol_verdict"] = verdict_json;
@@ -358,6 +374,9 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
   out.markdown = md;
   out.result["comparison"] = {{"rows", jrows}, {"claims_agree", one.agree}, {"claims_checked", one.total},
                               {"calibration_mode", periscope::ToString(sc.sea.calibration_mode)}};
+  if (sc.sea.score.present)  // issue 20: the structure of a scored sea (read back by calibration_study.h)
+    out.result["comparison"]["sea_structure"] =
+        sc.sea.cases.empty() ? std::string("baseline") : sc.sea.cases.front().structure.Describe();
   if (!calibration_json.is_null()) out.result["comparison"]["calibration_studies"] = calibration_json;
   if (ens)
     out.result["comparison"]["over_realisations"] = {{"realisations", sc.spread.realisations},

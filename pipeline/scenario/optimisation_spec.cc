@@ -255,6 +255,7 @@ OptimisationScenario ParseSpec<OptimisationScenario>(const Scenario& s, YamlMap&
     if (!found) root.Fail("case", "a case that " + src + " optimises");
     o.scheme = t.scheme;
     o.sea = t.sea;
+    o.full_sea = std::make_shared<const SeaSpec>(t.sea);
     std::erase_if(o.sea.cases, [&](const periscope::Case& c) { return c.name != o.figure_case; });
     o.setup = t.setup;
     o.threads = t.threads;

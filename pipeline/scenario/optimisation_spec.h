@@ -15,6 +15,7 @@
 //     for the sliding mode rows (and the sea), and `full_state` for the three rebuilt
 //     full-state rows (Chapter IV).
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -100,6 +101,7 @@ struct OptimisationScenario {
   // per optimiser (runner/full_study.h); resolved and treated as full_study.
   std::string full_study_sqp;
   std::string source_file;                 // a figure: the table scenario it shows
+  std::shared_ptr<const SeaSpec> full_sea;  // a figure: its table's whole sea (the score, issue 20)
   std::string figure_case;                 // a figure: the case shown
 };
 template <>

@@ -161,6 +161,7 @@ ApproachScenario ParseSpec<ApproachScenario>(const Scenario& header, YamlMap& ro
     a.calibration = {cc.design, cc.target, cc.protocol, cc.options};
     a.sea_calibration = cc;
     a.sea_from = src;
+    a.sea = std::make_shared<const SeaSpec>(t.sea);
   } else {
     YamlMap w = root.Map("waves");
     a.sea_case = ParsePeriscopeCase(w);

@@ -8,6 +8,7 @@
 //   approach:     the depth step of Figures 35-36
 //   controller:   a basic MIMO sliding mode law (S_lower, eta, phi)
 //   figure:       35 (path) or 36 (state parameters)
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -19,6 +20,7 @@
 #include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/periscope/sea_score.h"
 #include "pipeline/scenario/kind.h"
+#include "pipeline/scenario/optimisation_spec.h"
 
 namespace smc::scenario {
 
@@ -97,6 +99,7 @@ struct ApproachScenario {
   // case of that table's sea, calibrated as that sea is (any mode); empty otherwise.
   std::optional<periscope::CaseCalibration> sea_calibration;
   std::string sea_from;  // the table scenario, resolved ("" without sea_from)
+  std::shared_ptr<const SeaSpec> sea;  // that table's sea (its score: sea_score.h), with sea_from
 };
 // Issue 20: the `approach` and `controller` sections of a Figure 35 scenario and its case
 // (`case:` with sea_from, else `waves.case`), read alone (the rest of that file is parsed when it

@@ -116,6 +116,10 @@ CalibrationStudy ReadCalibrationStudy(const std::string& folder) {
     s.calibration_mode = r.at("comparison").at("calibration_mode").get<std::string>();
     s.calibration = CalibrationCountOf(r, s.calibration_mode);
     s.cross_case = CrossCaseClaims(compare::Table18Claims(ClaimInputsFromResult(r)));
+    s.all_agree = r.at("comparison").value("claims_agree", 0);  // 0 of 0: a study that wrote no count
+    s.all_checked = r.at("comparison").value("claims_checked", 0);
+    if (r.at("comparison").contains("sea_structure"))
+      s.structure = r.at("comparison").at("sea_structure").get<std::string>();
   } catch (const std::exception& e) {  // nlohmann::json's, or a case not of the chapter
     throw InputError((m.contains("commit") ? result : meta).string(), "calibration_studies", 0,
                      std::string("a calibration study: study.json with its commit, table18/result.json with "

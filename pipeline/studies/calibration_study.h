@@ -44,6 +44,10 @@ struct CalibrationStudy {
   periscope::CalibrationCount calibration;
   std::vector<compare::Claim> cross_case;
   compare::ClaimCount count;  // over cross_case, one realisation per case
+  // Issue 20: every claim check of the study's Table 18 (comparison.claims_agree / claims_checked)
+  // and the structure of its sea (comparison.sea_structure; "baseline" when its report has none).
+  int all_agree = 0, all_checked = 0;
+  std::string structure = "baseline";
 };
 
 // A case as the Table 18 claims read it: its name, sea state and heading (head or beam seas).
