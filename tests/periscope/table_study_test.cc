@@ -49,8 +49,9 @@ TEST(TableStudy, VerdictsCountsAndPlacementsAreTheFieldsTheyAreComputedFrom) {
   EXPECT_EQ(study.calibration.mode, CalibrationMode::kNone);
   EXPECT_EQ(study.calibration.cases, 1);
   EXPECT_EQ(study.calibration.met, r.optimum.calibration->ok() ? 1 : 0);
-  // Its initial design is the one its sea is calibrated on: its initial numbers are the targets.
-  EXPECT_TRUE(r.calibrated_on_initial);
+  // Its initial design is the one its sea's calibration names, but under mode none nothing is
+  // fitted (issue 20): its initial numbers are predictions, not targets.
+  EXPECT_FALSE(r.calibrated_on_initial);
   // The printed optimum judged against the printed initial design in the same sea.
   ASSERT_TRUE(r.printed);
   const bool both_ran = r.printed->evaluation.ok() && od.initial_report.ok();
