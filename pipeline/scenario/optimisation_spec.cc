@@ -120,12 +120,14 @@ void ParseSeaScore(YamlMap& c, const std::string& file, SeaSpec* sea) {
   if (!c.Has("score")) return;
   YamlMap m = c.Map("score");
   sea->score.present = true;
-  schema::Read(m, &sea->score, {.required = {"realisations", "seed_stride", "cross_validate"}});
-  if (sea->score.cross_validate && sea->joint_targets.empty())
+  SeaSpec::ScoreOptions& o = sea->score.options;
+  schema::Read(m, &o, {.required = {"realisations", "seed_stride", "cross_validate"}, .skip = {"approach_from"}});
+  if (m.Has("approach_from")) o.approach_from = m.String("approach_from");
+  if (o.cross_validate && sea->joint_targets.empty())
     m.Fail("cross_validate", "false, or designs_table16 and designs_table17 in the calibration");
-  if (!sea->score.approach_from.empty()) {
-    sea->score.approach_from = RelativeToScenario(file, sea->score.approach_from);
-    sea->score.approach = LoadApproachScoreSetup(sea->score.approach_from, m, "approach_from");
+  if (!o.approach_from.empty()) {
+    o.approach_from = RelativeToScenario(file, o.approach_from);
+    sea->score.approach = LoadApproachScoreSetup(o.approach_from, m, "approach_from");
   }
   m.Finish();
 }

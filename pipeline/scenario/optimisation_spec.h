@@ -50,22 +50,26 @@ struct SeaSpec {
   std::map<std::string, std::vector<periscope::JointTarget>> joint_targets;
   periscope::JointOptions joint_options;
   // `calibration.score` (optional), how the sea is scored (sea_score.h, docs/sea_study.md).
-  struct Score {
-    bool present = false;  // whether the scenario declares it
+  struct ScoreOptions {
     periscope::SpreadOptions spread{16, 1000};
     bool cross_validate = false;
     std::string approach_from;  // a Figure 35 scenario (its approach and controller); "" none
-    std::optional<periscope::ApproachScoreSetup> approach;  // read from it (LoadApproachScoreSetup)
 
     // The one field list (pipeline/common/schema.h); approach_from as the scenario states it
-    // (the parser resolves it against the scenario's folder).
-    static constexpr const char* kSchemaName = "SeaScore";
+    // (the parser resolves it against the scenario's folder). approach_from is optional with no
+    // default value (a strict text key cannot be empty), so the parser reads it (skip).
+    static constexpr const char* kSchemaName = "ScoreOptions";
     template <class Archive>
     void Serialize(Archive* a) {
       a->Visit("spread", &spread, schema::kInline);
       a->Visit("cross_validate", &cross_validate);
       a->Visit("approach_from", &approach_from);
     }
+  };
+  struct Score {
+    bool present = false;  // whether the scenario declares it
+    ScoreOptions options;  // approach_from resolved
+    std::optional<periscope::ApproachScoreSetup> approach;  // read from it (LoadApproachScoreSetup)
   } score;
 };
 

@@ -14,8 +14,8 @@ periscope::SeaScoreSetup SeaScoreSetupOf(const SeaSpec& sea, int threads) {
   periscope::SeaScoreSetup s;
   s.cases = sea.cases;
   s.protocol = sea.calibration_protocol;
-  s.spread = sea.score.spread;
-  s.cross_validate = sea.score.cross_validate;
+  s.spread = sea.score.options.spread;
+  s.cross_validate = sea.score.options.cross_validate;
   s.approach = sea.score.approach;
   s.threads = threads;
   periscope::ScoredTable t15{15, periscope::ObjectiveKind::kRmsAboutMean, {}};
@@ -71,11 +71,7 @@ SeaStudySpec ParseSpec<SeaStudySpec>(const Scenario& header, YamlMap& root) {
   if (!late.empty()) root.Fail("added_after_scores", "names of hypotheses listed under hypotheses");
   hs.Finish();
   YamlMap sc = root.Map("score");
-  const int r = sc.Integer("realisations");
-  if (r < 2 || r > 256) sc.Fail("realisations", "an integer in [2, 256]");
-  const int stride = sc.Integer("seed_stride");
-  if (stride < 1) sc.Fail("seed_stride", "a positive integer");
-  o.spread = periscope::SpreadOptions{r, std::uint64_t(stride)};
+  schema::Read(sc, &o.spread, {.required = {"realisations", "seed_stride"}});
   if (sc.Has("approach_from"))
     o.approach = LoadApproachScoreSetup(RelativeToScenario(header.file, sc.String("approach_from")),
                                         sc, "approach_from");

@@ -57,8 +57,8 @@ Settled Settle(Scheme scheme, std::shared_ptr<const sim::DisturbanceSource> sour
   design.trim = {0.0, 0.0};
   Settled s;
   s.built = BuildScheme(Model6kt(), Calm(), design, RestAtCommand());
-  EXPECT_TRUE(s.built.ok) << s.built.message;
-  if (!s.built.ok) return s;
+  EXPECT_TRUE(s.built.ok()) << s.built.message;
+  if (!s.built.ok()) return s;
   s.built.problem.disturbance = source;
   s.built.problem.feedforward.filter_starts_at_disturbance = filter_starts_at_disturbance;
   s.run = sim::Simulate(s.built.problem, ProtocolIntegrator(RestAtCommand()));

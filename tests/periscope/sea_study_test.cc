@@ -103,7 +103,7 @@ TEST(SeaStructure, SuctionAtCommandIsConstant) {
   const SeaCase sea = Sea16(st);
   Protocol p;
   const BuiltScheme b = BuildScheme(Model6kt(), sea, PrintedInitialDesign(Scheme::kSmcBasic), p);
-  ASSERT_TRUE(b.ok) << b.message;
+  ASSERT_TRUE(b.ok()) << b.message;
   const auto* src = dynamic_cast<const TrimWaveDisturbance*>(b.problem.disturbance.get());
   ASSERT_NE(src, nullptr);
   EXPECT_EQ(src->SteadyAccelerations(40.0, 0.1), src->SteadyAccelerations(55.0, 0.0));
@@ -121,7 +121,7 @@ TEST(SeaStructure, OptionsReachTheProblem) {
   st.control_hold_s = 0.1;
   st.plane_rate_limit_deg_s = 5.0;
   const BuiltScheme b = BuildScheme(Model6kt(), Sea16(st), PrintedInitialDesign(Scheme::kSmcFeedforward), Protocol{});
-  ASSERT_TRUE(b.ok) << b.message;
+  ASSERT_TRUE(b.ok()) << b.message;
   EXPECT_NE(b.problem.feedforward.input, nullptr);
   EXPECT_NE(b.problem.water_motion, nullptr);
   EXPECT_EQ(b.problem.control_hold_s, 0.1);

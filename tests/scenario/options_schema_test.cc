@@ -56,6 +56,20 @@ TEST(OptionsSchema, Case) {
             (Fields{"sea_state", "heading_deg", "scales.first_order", "scales.suction"}));
 }
 
+TEST(OptionsSchema, SeaStructure) {  // waves.structure (docs/sea_study.md)
+  EXPECT_EQ(ExpectEveryFieldReaches(periscope::SeaStructure{}), Fields{});
+}
+
+TEST(OptionsSchema, JointOptions) {  // calibration.joint
+  EXPECT_EQ(ExpectEveryFieldReaches(periscope::JointOptions{}), Fields{});
+}
+
+TEST(OptionsSchema, ScoreOptions) {  // calibration.score
+  // approach_from is optional without a default (read by the parser when stated).
+  EXPECT_EQ(ExpectEveryFieldReaches(scenario::SeaSpec::ScoreOptions{}, {.skip = {"approach_from"}}),
+            Fields{"approach_from"});
+}
+
 TEST(OptionsSchema, RealisationOptions) {
   EXPECT_EQ(ExpectEveryFieldReaches(waves::RealisationOptions{}), Fields{});
 }
