@@ -17,10 +17,11 @@ using namespace periscope;
 // come back with it at its default): the sizes below are those of the fields encoded here
 // (GCC, libstdc++, x86-64, the platform of CI). A guard, not a proof: a change that keeps the
 // size (a field replaced by one as large) is caught only where the codec names the field.
-static_assert(sizeof(CalibrationResult) == 416, "CalibrationResult changed: extend session_codec.cc");
+static_assert(sizeof(CalibrationResult) == 432, "CalibrationResult changed: extend session_codec.cc");
 static_assert(sizeof(SharedCalibrationResult) == 96, "SharedCalibrationResult changed: extend session_codec.cc");
 static_assert(sizeof(OptimisedDesign) == 2224, "OptimisedDesign changed: extend session_codec.cc");
 static_assert(sizeof(CalibrationIterate) == 104, "CalibrationIterate changed: extend session_codec.cc");
+static_assert(sizeof(JointFit) == 72, "JointFit changed: extend session_codec.cc");
 static_assert(sizeof(CalibrationOptions) == 80, "CalibrationOptions changed: extend session_codec.cc");
 static_assert(sizeof(Design) == 144, "Design changed: extend session_codec.cc");
 static_assert(sizeof(Evaluation) == 656, "Evaluation changed: extend session_codec.cc");
@@ -185,9 +186,28 @@ CalibrationIterate IterateOf(const Json& j) {
   return i;
 }
 
+Json JointFitJson(const JointFit& f) {
+  return {{"table", f.table},
+          {"target_ft", Numbers({f.target_mean_depth_ft, f.target_rms_ft})},
+          {"achieved_ft", Numbers({f.achieved_mean_depth_ft, f.achieved_rms_ft})},
+          {"status", f.status}};
+}
+JointFit JointFitOf(const Json& j) {
+  JointFit f;
+  f.table = int(Int(j, "table"));
+  const Eigen::Vector2d target = PairOf(j, "target_ft"), achieved = PairOf(j, "achieved_ft");
+  f.target_mean_depth_ft = target[0];
+  f.target_rms_ft = target[1];
+  f.achieved_mean_depth_ft = achieved[0];
+  f.achieved_rms_ft = achieved[1];
+  f.status = Text(j, "status");
+  return f;
+}
+
 Json CalibrationJson(const CalibrationResult& r) {
-  Json path = Json::array();
+  Json path = Json::array(), joint = Json::array();
   for (const CalibrationIterate& i : r.path) path.push_back(IterateJson(i));
+  for (const JointFit& f : r.joint) joint.push_back(JointFitJson(f));
   return {{"status", int(r.status)}, {"message", r.message}, {"case_name", r.case_name},
           {"design", DesignJson(r.design)},
           {"target_ft", Numbers({r.target.mean_depth_ft, r.target.rms_about_mean_ft})},
@@ -195,7 +215,7 @@ Json CalibrationJson(const CalibrationResult& r) {
           {"achieved_ft", Numbers({r.achieved_mean_depth_ft, r.achieved_rms_about_mean_ft})},
           {"mismatch", report::JsonNumber(r.mismatch)}, {"iterations", r.iterations},
           {"evaluations", r.evaluations}, {"failed_evaluations", r.failed_evaluations},
-          {"path", path}, {"cpu_s", report::JsonNumber(r.cpu_s)}};
+          {"path", path}, {"cpu_s", report::JsonNumber(r.cpu_s)}, {"joint", joint}};
 }
 CalibrationResult CalibrationOf(const Json& j) {
   CalibrationResult r;
@@ -215,6 +235,7 @@ CalibrationResult CalibrationOf(const Json& j) {
   r.failed_evaluations = int(Int(j, "failed_evaluations"));
   for (const Json& i : Array(j, "path")) r.path.push_back(IterateOf(i));
   r.cpu_s = Num(j, "cpu_s");
+  for (const Json& f : Array(j, "joint")) r.joint.push_back(JointFitOf(f));
   return r;
 }
 

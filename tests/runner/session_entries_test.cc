@@ -97,6 +97,20 @@ TEST(SessionCodec, EveryDoubleComesBackBitForBitAndTheTextByteForByte) {
   EXPECT_EQ(back->design.S_lower, r.design.S_lower);
 }
 
+TEST(SessionCodec, AJointCalibrationsFitsComeBackEachTarget) {
+  CalibrationResult r = CalibrateWith(test_support::SmoothLandscape, kTarget, TinyGrid());
+  r.joint = {{15, 51.5, 1.48, 53.1, 0.19, "ok"}, {17, 55.0, 0.467, std::nan(""), std::nan(""), "diverged"}};
+  std::string why;
+  const std::optional<CalibrationResult> back = DecodeCalibration(EncodeCalibration(r), &why);
+  ASSERT_TRUE(back) << why;
+  ASSERT_EQ(back->joint.size(), 2u);
+  EXPECT_EQ(back->joint[1].table, 17);
+  EXPECT_EQ(back->joint[0].achieved_rms_ft, 0.19);
+  EXPECT_TRUE(std::isnan(back->joint[1].achieved_mean_depth_ft));
+  EXPECT_EQ(back->joint[1].status, "diverged");
+  EXPECT_EQ(EncodeCalibration(*back), EncodeCalibration(r));
+}
+
 TEST(SessionCodec, SharedCalibrationsAndOptimaRoundTripByteForByte) {
   const SharedCalibrationResult shared = CalibrateSharedWith(
       {test_support::SmoothLandscape, test_support::SmoothLandscape}, {kTarget, {55.1, 0.7}}, {"a", "b"}, TinyGrid());
