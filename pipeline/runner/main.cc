@@ -89,55 +89,81 @@ int PruneStore(const runner::StoreChoice& choice, double keep_days, double max_m
   return runner::kExitDone;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  runner::QuietLibraries(argv[0]);
-  CLI::App app{"Reproduce the sliding mode depth-control chapter from scenario files"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", std::function<std::string()>(runner::VersionText));  // only when asked: provenance reads the git index
-  app.footer(runner::HelpFooter());
+// Every option of every command, filled by CLI11 while parsing.
+struct CommandLine {
   std::string scenario_file, out_dir, scenarios_dir = "scenarios";
   int jobs = 2;
   bool strict = false;
   std::string store_dir;
   bool no_store = false;
-  const auto add_store_options = [&](CLI::App* command) {
-    command->add_option("--store", store_dir, "result store folder (default: the build's, under build/)");
-    command->add_flag("--no-store", no_store, "compute everything, keep nothing (also SMC_NO_STORE=1)");
-  };
-  auto* run = app.add_subcommand("run", "run one scenario");
-  run->add_option("--scenario", scenario_file, "scenario YAML file")->required();
-  run->add_option("--out", out_dir, "report folder (default reports/<scenario name>)");
-  run->add_flag("--strict", strict, "exit 1 also when a calibration did not converge");
-  add_store_options(run);
-  auto* reproduce = app.add_subcommand("reproduce", "run every scenario and write reports/index.md");
-  reproduce->add_option("--scenarios", scenarios_dir, "folder of scenario files")->capture_default_str();
-  reproduce->add_option("--out", out_dir, "reports folder (default reports)");
-  reproduce->add_option("--jobs", jobs, "parallel runs")->check(CLI::Range(1, 64))->capture_default_str();
-  reproduce->add_flag("--strict", strict, "exit 1 also when a calibration did not converge");
-  add_store_options(reproduce);
   runner::WatchOptions watch_options;
-  auto* watch = app.add_subcommand("watch", "keep the reports of a scenario folder up to date: re-run what a save changes");
-  watch->add_option("--scenarios", watch_options.scenarios_dir, "folder of scenario files")->capture_default_str();
-  watch->add_option("--out", watch_options.out, "reports folder")->capture_default_str();
-  watch->add_option("--jobs", watch_options.jobs, "parallel runs")->check(CLI::Range(1, 64))->capture_default_str();
-  watch->add_flag("--poll", watch_options.poll, "poll the folders instead of inotify");
-  watch->add_option("--passes", watch_options.max_passes, "end after N passes after the first (0: until Ctrl-C)")
+  double keep_days = -1.0, max_mib = 0.0;
+  runner::EnsembleCommand ens;  // kind ensemble: threads, shards, MPI (ensemble_job.h)
+  std::vector<std::string> shard_files;
+  std::string merge_scenarios;
+  runner::SpeedOverrides merge_speed;
+  runner::ReplicateShardCommand rep;  // replicate searches of Tables 15-17 (replicate_shard_job.h)
+};
+
+// The subcommands, to ask which one was chosen.
+struct Commands {
+  CLI::App* run = nullptr;
+  CLI::App* reproduce = nullptr;
+  CLI::App* watch = nullptr;
+  CLI::App* prune = nullptr;
+  CLI::App* check = nullptr;
+  CLI::App* ensemble = nullptr;
+  CLI::App* merge = nullptr;
+  CLI::App* replicates = nullptr;
+};
+
+void AddStoreOptions(CLI::App* command, CommandLine& c) {
+  command->add_option("--store", c.store_dir, "result store folder (default: the build's, under build/)");
+  command->add_flag("--no-store", c.no_store, "compute everything, keep nothing (also SMC_NO_STORE=1)");
+}
+
+// run, reproduce and watch: the commands that regenerate reports from scenario files.
+void AddReportCommands(CLI::App& app, CommandLine& c, Commands& cmd) {
+  cmd.run = app.add_subcommand("run", "run one scenario");
+  cmd.run->add_option("--scenario", c.scenario_file, "scenario YAML file")->required();
+  cmd.run->add_option("--out", c.out_dir, "report folder (default reports/<scenario name>)");
+  cmd.run->add_flag("--strict", c.strict, "exit 1 also when a calibration did not converge");
+  AddStoreOptions(cmd.run, c);
+  cmd.reproduce = app.add_subcommand("reproduce", "run every scenario and write reports/index.md");
+  cmd.reproduce->add_option("--scenarios", c.scenarios_dir, "folder of scenario files")->capture_default_str();
+  cmd.reproduce->add_option("--out", c.out_dir, "reports folder (default reports)");
+  cmd.reproduce->add_option("--jobs", c.jobs, "parallel runs")->check(CLI::Range(1, 64))->capture_default_str();
+  cmd.reproduce->add_flag("--strict", c.strict, "exit 1 also when a calibration did not converge");
+  AddStoreOptions(cmd.reproduce, c);
+  runner::WatchOptions& w = c.watch_options;
+  cmd.watch = app.add_subcommand("watch", "keep the reports of a scenario folder up to date: re-run what a save changes");
+  cmd.watch->add_option("--scenarios", w.scenarios_dir, "folder of scenario files")->capture_default_str();
+  cmd.watch->add_option("--out", w.out, "reports folder")->capture_default_str();
+  cmd.watch->add_option("--jobs", w.jobs, "parallel runs")->check(CLI::Range(1, 64))->capture_default_str();
+  cmd.watch->add_flag("--poll", w.poll, "poll the folders instead of inotify");
+  cmd.watch->add_option("--passes", w.max_passes, "end after N passes after the first (0: until Ctrl-C)")
       ->check(CLI::NonNegativeNumber);
-  add_store_options(watch);
+  AddStoreOptions(cmd.watch, c);
+}
+
+// store prune and check.
+void AddStoreAndCheckCommands(CLI::App& app, CommandLine& c, Commands& cmd) {
   auto* store_command = app.add_subcommand("store", "manage the result store");
   store_command->require_subcommand(1);
-  auto* prune = store_command->add_subcommand("prune", "remove entries by age and size");
-  double keep_days = -1.0, max_mib = 0.0;
-  prune->add_option("--store", store_dir, "result store folder (default: the build's)");
-  prune->add_option("--keep-days", keep_days, "remove entries not used for more than N days")->check(CLI::NonNegativeNumber);
-  prune->add_option("--max-mib", max_mib, "then the least recently used until the store fits M MiB")->check(CLI::PositiveNumber);
-  auto* check = app.add_subcommand("check", "parse a scenario and print the resolved form");
-  check->add_option("--scenario", scenario_file, "scenario YAML file")->required();
-  diff::DiffCommand diff_command(app);  // smc_repro diff OLD NEW (pipeline/diff/)
-  runner::EnsembleCommand ens;  // kind ensemble: threads, shards, MPI (ensemble_job.h)
-  auto* ensemble = app.add_subcommand("ensemble", "run an ensemble scenario (threads, --shard i/n, mpirun)");
+  cmd.prune = store_command->add_subcommand("prune", "remove entries by age and size");
+  cmd.prune->add_option("--store", c.store_dir, "result store folder (default: the build's)");
+  cmd.prune->add_option("--keep-days", c.keep_days, "remove entries not used for more than N days")
+      ->check(CLI::NonNegativeNumber);
+  cmd.prune->add_option("--max-mib", c.max_mib, "then the least recently used until the store fits M MiB")
+      ->check(CLI::PositiveNumber);
+  cmd.check = app.add_subcommand("check", "parse a scenario and print the resolved form");
+  cmd.check->add_option("--scenario", c.scenario_file, "scenario YAML file")->required();
+}
+
+void AddEnsembleCommand(CLI::App& app, CommandLine& c, Commands& cmd) {
+  runner::EnsembleCommand& ens = c.ens;
+  CLI::App* ensemble = cmd.ensemble =
+      app.add_subcommand("ensemble", "run an ensemble scenario (threads, --shard i/n, mpirun)");
   ensemble->add_option("--scenario", ens.scenario_file, "ensemble scenario YAML file")->required();
   ensemble->add_option("--out", ens.out_dir, "report (or shard) folder (default reports/<name>)");
   ensemble->add_option("--threads", ens.threads, "local threads (default 2)")->check(CLI::Range(1, 256));
@@ -149,53 +175,79 @@ int main(int argc, char** argv) {
   ensemble->add_flag("--quiet", ens.quiet, "no progress lines");
   ensemble->add_option("--wave-loads", ens.speed.wave_loads, "libm | vectorised: overrides the scenario's wave_loads");
   ensemble->add_option("--sea-redraw", ens.speed.sea_redraw, "realisation | phases: overrides the scenario's sea_redraw");
-  add_store_options(ensemble);
-  std::vector<std::string> shard_files;
-  auto* merge = app.add_subcommand("merge", "join ensemble shard files into the report");
-  std::string merge_scenarios;
-  merge->add_option("--scenario", scenario_file, "the ensemble scenario of the shards");
-  merge->add_option("--scenarios", merge_scenarios, "or: the folder of the replicate shards' scenarios");
-  merge->add_option("--out", out_dir, "report folder (default reports/<name>)");
-  runner::SpeedOverrides merge_speed;
-  merge->add_option("--wave-loads", merge_speed.wave_loads, "the --wave-loads the shards ran with");
-  merge->add_option("--sea-redraw", merge_speed.sea_redraw, "the --sea-redraw the shards ran with");
-  merge->add_option("shards", shard_files, "shard files (shard-i-of-n.jsonl, replicates-shard-i-of-n.jsonl)")->required();
-  runner::ReplicateShardCommand rep;  // replicate searches of Tables 15-17 (replicate_shard_job.h)
-  auto* replicates = app.add_subcommand("replicates", "run the replicate searches of a scenario folder (--shard i/n, mpirun)");
-  replicates->add_option("--scenarios", rep.scenarios_dir, "folder of scenario files")->capture_default_str();
-  replicates->add_option("--out", rep.out_dir, "folder of the shard file (default .)");
-  replicates->add_option("--shard", rep.shard, "i/n: run shard i of n into <out>/replicates-shard-i-of-n.jsonl");
-  replicates->add_option("--threads", rep.threads, "local threads (default 2)")->check(CLI::Range(1, 256));
+  AddStoreOptions(ensemble, c);
+}
+
+// merge (ensemble or replicate shards) and replicates.
+void AddShardCommands(CLI::App& app, CommandLine& c, Commands& cmd) {
+  cmd.merge = app.add_subcommand("merge", "join ensemble shard files into the report");
+  cmd.merge->add_option("--scenario", c.scenario_file, "the ensemble scenario of the shards");
+  cmd.merge->add_option("--scenarios", c.merge_scenarios, "or: the folder of the replicate shards' scenarios");
+  cmd.merge->add_option("--out", c.out_dir, "report folder (default reports/<name>)");
+  cmd.merge->add_option("--wave-loads", c.merge_speed.wave_loads, "the --wave-loads the shards ran with");
+  cmd.merge->add_option("--sea-redraw", c.merge_speed.sea_redraw, "the --sea-redraw the shards ran with");
+  cmd.merge->add_option("shards", c.shard_files, "shard files (shard-i-of-n.jsonl, replicates-shard-i-of-n.jsonl)")
+      ->required();
+  runner::ReplicateShardCommand& rep = c.rep;
+  cmd.replicates =
+      app.add_subcommand("replicates", "run the replicate searches of a scenario folder (--shard i/n, mpirun)");
+  cmd.replicates->add_option("--scenarios", rep.scenarios_dir, "folder of scenario files")->capture_default_str();
+  cmd.replicates->add_option("--out", rep.out_dir, "folder of the shard file (default .)");
+  cmd.replicates->add_option("--shard", rep.shard, "i/n: run shard i of n into <out>/replicates-shard-i-of-n.jsonl");
+  cmd.replicates->add_option("--threads", rep.threads, "local threads (default 2)")->check(CLI::Range(1, 256));
+}
+
+// Runs the chosen command; its exit status (cli_outcome.h).
+int RunChosen(const CommandLine& c, const Commands& cmd, const diff::DiffCommand& diff_command) {
+  const runner::StoreChoice store_choice = runner::StoreChoiceFrom(c.store_dir, c.no_store);
+  if (*cmd.run) return Run(c.scenario_file, c.out_dir, c.strict, store_choice);
+  if (*cmd.reproduce) {
+    periscope::Session session;  // shared by every job of this command
+    return runner::Reproduce(c.scenarios_dir, c.out_dir.empty() ? "reports" : c.out_dir, c.jobs, c.strict, session,
+                             runner::ReportStore(store_choice));
+  }
+  if (*cmd.watch) return runner::RunWatch(c.watch_options, runner::ReportStore(store_choice), std::cout);
+  if (*cmd.prune) return PruneStore(runner::StoreChoiceFrom(c.store_dir, false), c.keep_days, c.max_mib);
+  if (*cmd.replicates) return runner::RunReplicateShardCommand(c.rep);
+  if (*cmd.merge && !c.merge_scenarios.empty())
+    return MergeReplicates(c.merge_scenarios, c.shard_files, c.out_dir, c.strict);
+  if (*cmd.merge && c.scenario_file.empty())
+    throw InputError("command line", "--scenario", 0,
+                     "--scenario FILE (ensemble shards) or --scenarios DIR (replicate shards)");
+  if (diff_command.Chosen()) return diff_command.Run(std::cout);
+  if (*cmd.ensemble) {
+    runner::EnsembleCommand ens = c.ens;
+    ens.store = store_choice;
+    return runner::RunEnsembleCommand(ens);
+  }
+  if (*cmd.merge) return runner::MergeEnsembleCommand(c.scenario_file, c.shard_files, c.out_dir, c.merge_speed);
+  if (*cmd.check) {
+    const scenario::Scenario s = scenario::LoadScenario(c.scenario_file);
+    std::cout << s.resolved().dump(2) << "\n";
+  }
+  return runner::kExitDone;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  runner::QuietLibraries(argv[0]);
+  CLI::App app{"Reproduce the sliding mode depth-control chapter from scenario files"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::function<std::string()>(runner::VersionText));  // only when asked: provenance reads the git index
+  app.footer(runner::HelpFooter());
+  CommandLine c;
+  Commands cmd;
+  AddReportCommands(app, c, cmd);
+  AddStoreAndCheckCommands(app, c, cmd);
+  diff::DiffCommand diff_command(app);  // smc_repro diff OLD NEW (pipeline/diff/)
+  AddEnsembleCommand(app, c, cmd);
+  AddShardCommands(app, c, cmd);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? runner::kExitDone : runner::kExitBadInput;
   }
-  runner::EndProcess(runner::Guarded([&]() -> int {
-    const runner::StoreChoice store_choice = runner::StoreChoiceFrom(store_dir, no_store);
-    if (*run) return Run(scenario_file, out_dir, strict, store_choice);
-    if (*reproduce) {
-      periscope::Session session;  // shared by every job of this command
-      return runner::Reproduce(scenarios_dir, out_dir.empty() ? "reports" : out_dir, jobs, strict, session,
-                       runner::ReportStore(store_choice));
-    }
-    if (*watch) return runner::RunWatch(watch_options, runner::ReportStore(store_choice), std::cout);
-    if (*prune) return PruneStore(runner::StoreChoiceFrom(store_dir, false), keep_days, max_mib);
-    if (*replicates) return runner::RunReplicateShardCommand(rep);
-    if (*merge && !merge_scenarios.empty()) return MergeReplicates(merge_scenarios, shard_files, out_dir, strict);
-    if (*merge && scenario_file.empty())
-      throw InputError("command line", "--scenario", 0, "--scenario FILE (ensemble shards) or --scenarios DIR (replicate shards)");
-    if (diff_command.Chosen()) return diff_command.Run(std::cout);
-    if (*ensemble) {
-      ens.store = store_choice;
-      return runner::RunEnsembleCommand(ens);
-    }
-    if (*merge) return runner::MergeEnsembleCommand(scenario_file, shard_files, out_dir, merge_speed);
-    if (*check) {
-      const scenario::Scenario s = scenario::LoadScenario(scenario_file);
-      std::cout << s.resolved().dump(2) << "\n";
-    }
-    return runner::kExitDone;
-  }));
+  runner::EndProcess(runner::Guarded([&]() -> int { return RunChosen(c, cmd, diff_command); }));
 }
