@@ -1,6 +1,5 @@
 // Tables 13-14: steady states and the critical gain, as printed / consistent / linear.
 #include <cmath>
-#include <map>
 
 #include "pipeline/common/units.h"
 #include "pipeline/compare/cells.h"
@@ -66,8 +65,8 @@ nlohmann::json RowJson(const Row& r) {
 // Table 13, most of the report's computation) run on both cores of the target machine.
 constexpr int kRoundingThreads = 2;
 
-// Item 8 of issue 11: the interval each as-printed cell spans under the rounding of the
-// printed coefficients (pipeline/steady_state/rounding.h).
+// The interval each as-printed cell spans under the rounding of the printed coefficients
+// (pipeline/steady_state/rounding.h, docs/steady_states.md).
 steady::RoundingResult AsPrintedRounding(const scenario::Scenario& s, const steady::Request& rq) {
   const steady::PrintedText text = steady::ReadPrintedText(s.model_file, s.file, s.source_text.get());
   return steady::RoundingIntervals(rq, Mode::kAsPrinted,
@@ -93,23 +92,20 @@ nlohmann::json IntervalJson(const steady::Interval& i) {
   return {{"low", report::JsonNumber(i.low)}, {"high", report::JsonNumber(i.high)}, {"dominant", i.dominant}};
 }
 
-struct RoundingCount {
-  int inside = 0, outside = 0;
-  std::map<std::string, int> dominant;  // how many compared cells each coefficient moves most
-  void Add(bool compared, bool in, const std::string& most) {
-    if (!compared) return;
-    (in ? inside : outside) += 1;
-    if (!most.empty()) ++dominant[most];
-  }
-  std::string Dominant() const {
-    std::string best;
-    for (const auto& [name, n] : dominant)
-      if (best.empty() || n > dominant.at(best)) best = name;
-    return best.empty() ? "" : best + " (in " + std::to_string(dominant.at(best)) + " of them)";
-  }
-};
+// "A(q,w) (in 21 of them); A(q,w) is printed as 0.0006, one significant digit, so its
+// rounding alone is +-8 %." for the coefficient that moves most compared cells.
+std::string DominantText(const steady::RoundingResult& r, const steady::RoundingTally& n) {
+  const std::string most = n.MostDominant();
+  const std::string cells =
+      most + " (in " + std::to_string(n.cells_moved_most.at(most)) + " of them)";
+  const steady::CoefficientPrecision* p = r.PrecisionOf(most);
+  if (!p || p->significant_digits != 1) return cells + ".";
+  return cells + "; " + most + " is printed as " + p->printed +
+         ", one significant digit, so its rounding alone is +-" +
+         FormatNumber(p->half_unit_percent, 0) + " %.";
+}
 
-std::string RoundingNote(const steady::RoundingResult& r, const RoundingCount& n) {
+std::string RoundingNote(const steady::RoundingResult& r, const steady::RoundingTally& n) {
   if (!r.ok) return "\nRounding intervals not computed: " + r.status + ".\n";
   return "\n**Rounding intervals.** `rounding interval` is the span of each as-printed cell when "
          "the " + std::to_string(r.coefficients) +
@@ -123,12 +119,9 @@ std::string RoundingNote(const steady::RoundingResult& r, const RoundingCount& n
          "rounding of the printed coefficients; outside it is a real difference. " +
          std::to_string(n.inside) + " published cells inside, " + std::to_string(n.outside) +
          " outside." +
-         (n.Dominant().empty() ? std::string()
-                               : " The coefficient whose rounding moves a cell most: " + n.Dominant() +
-                                     (n.Dominant().rfind("A(q,w)", 0) == 0
-                                          ? "; A(q,w) is printed as 0.0006, one significant digit, "
-                                            "so its rounding alone is +-8 %."
-                                          : ".")) +
+         (n.MostDominant().empty()
+              ? std::string()
+              : " The coefficient whose rounding moves a cell most: " + DominantText(r, n)) +
          "\n";
 }
 
@@ -161,7 +154,7 @@ struct ComparisonTables {
                        "deviation %", "Consistent", "Linear", "flag", "rounding interval",
                        "rounding"}};
   nlohmann::json json = nlohmann::json::array();
-  RoundingCount rounding_count;
+  steady::RoundingTally rounding_count;
 };
 
 JobOutput LawNotBuilt(const scenario::Scenario& s, const design::BuiltLaw& built) {
@@ -224,7 +217,7 @@ void EtaCritRow(const Comparison& cmp, ComparisonTables& t, JobOutput& out) {
                          {"as_printed", res.eta_crit_as_printed.value},
                          {"consistent", res.eta_crit_consistent.value},
                          {"deviation_percent", cp.deviation_percent}, {"within", cp.within}};
-  t.rounding_count.Add(rounding.ok && pub.present, inside, span.dominant);
+  if (rounding.ok && pub.present) t.rounding_count.Add(inside, span.dominant);
   if (rounding.ok) {
     cell["rounding_interval"] = IntervalJson(span);
     cell["inside_rounding"] = inside;
@@ -299,7 +292,8 @@ void CellRow(const Comparison& cmp, const SteadyCell& x, ComparisonTables& t, Jo
                FormatNumber(x.vc, d), FormatNumber(x.vl, d), flag,
                rounding.ok && x.p.ok() ? IntervalText(x.span, d) : "",
                rounding.ok && x.p.ok() && x.published.present ? RoundingVerdict(x.inside) : ""});
-  t.rounding_count.Add(rounding.ok && x.p.ok() && x.published.present, x.inside, x.span.dominant);
+  if (rounding.ok && x.p.ok() && x.published.present)
+    t.rounding_count.Add(x.inside, x.span.dominant);
   t.json.push_back(CellJson(rounding, x, flag));
 }
 

@@ -123,7 +123,7 @@ std::vector<PrintedCoefficient> RoundedCoefficients(const PrintedText& text, int
   std::vector<PrintedCoefficient> out;
   auto add = [&](std::string name, const std::string& printed, auto shift) {
     const double h = HalfUnitOfText(printed);
-    if (h > 0.0) out.push_back({std::move(name), h, shift});
+    if (h > 0.0) out.push_back({std::move(name), h, shift, printed});
   };
   // Rows w', q' of A (Eq. 185); rows theta', z' are kinematics, but for u = -A(z,theta).
   for (int i = 0; i < 2 && i < static_cast<int>(text.A.size()); ++i)
@@ -272,8 +272,43 @@ RoundingResult RoundingIntervals(const Request& rq, Mode mode,
                                    [](const ModeSolution& s) { return s.eta_crit; })
                         : Interval{base.eta_crit, base.eta_crit, ""};
   out.coefficients = static_cast<int>(n_c);
+  for (const PrintedCoefficient& c : coefficients)
+    if (!c.printed.empty()) out.precision.push_back(PrecisionOf(c.name, c.printed));
   out.ok = true;
   return out;
+}
+
+CoefficientPrecision PrecisionOf(const std::string& name, const std::string& printed) {
+  CoefficientPrecision p{name, printed, 0, 0.0};
+  const double half_unit = HalfUnitOfText(printed);
+  if (half_unit == 0.0) return p;
+  const std::string mantissa = printed.substr(0, printed.find_first_of("eE"));
+  bool leading = true;  // zeros before the first nonzero digit are not significant
+  for (char ch : mantissa) {
+    if (ch < '0' || ch > '9') continue;
+    if (ch != '0') leading = false;
+    if (!leading) ++p.significant_digits;
+  }
+  p.half_unit_percent = 100.0 * half_unit / std::abs(std::strtod(printed.c_str(), nullptr));
+  return p;
+}
+
+const CoefficientPrecision* RoundingResult::PrecisionOf(const std::string& name) const {
+  for (const CoefficientPrecision& p : precision)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+void RoundingTally::Add(bool published_inside, const std::string& dominant) {
+  (published_inside ? inside : outside) += 1;
+  if (!dominant.empty()) ++cells_moved_most[dominant];
+}
+
+std::string RoundingTally::MostDominant() const {
+  std::string best;
+  for (const auto& [name, n] : cells_moved_most)
+    if (best.empty() || n > cells_moved_most.at(best)) best = name;
+  return best;
 }
 
 bool InsideRounding(double published, double published_half_unit, const Interval& i) {

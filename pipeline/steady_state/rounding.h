@@ -20,6 +20,7 @@
 // u. The disturbance (a scenario input) and phi (recovered, not printed) are not moved.
 #include <array>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -33,7 +34,18 @@ struct PrintedCoefficient {
   double half_unit = 0.0;
   // Adds `offset` to the coefficient; a move of B or S keeps Ks = -(S^T B)^-1 (Eq. 151).
   std::function<void(Request&, double offset)> shift;
+  std::string printed;  // the printed text ("0.0006"); "" for a coefficient built by hand
 };
+
+// How precisely one moved coefficient is printed.
+struct CoefficientPrecision {
+  std::string name, printed;
+  int significant_digits = 0;      // of the printed text: 0.0006 has 1, -0.0680 has 3
+  double half_unit_percent = 0.0;  // half a unit of its last digit relative to its value, %
+};
+
+// The precision of a printed decimal text ("" or a text that is not a nonzero number: 0 digits).
+CoefficientPrecision PrecisionOf(const std::string& name, const std::string& printed);
 
 // The printed numbers of the model and the law as text, "" where not printed. Row-major
 // A (4x4), B (4x2, columns bow, stern), S_T and K of the one-control law.
@@ -70,6 +82,19 @@ struct RoundingResult {
   Interval eta_crit;
   std::vector<std::array<Interval, kCells>> rows;  // one per request.eta_over_eta_crit
   int coefficients = 0;              // how many were moved
+  std::vector<CoefficientPrecision> precision;  // of each moved coefficient with a printed text
+  // The precision of the coefficient `name`; null if it was not moved or has no printed text.
+  const CoefficientPrecision* PrecisionOf(const std::string& name) const;
+};
+
+// The published cells set against their rounding intervals.
+struct RoundingTally {
+  int inside = 0, outside = 0;
+  std::map<std::string, int> cells_moved_most;  // per coefficient: the compared cells it moves most
+  // Counts one compared cell: whether its published value is inside, and its dominant coefficient.
+  void Add(bool published_inside, const std::string& dominant);
+  // The coefficient that moves the most compared cells ("" if none; on a tie the first by name).
+  std::string MostDominant() const;
 };
 
 // Intervals of every cell of `mode` under the rounding of `coefficients`. The moved solves

@@ -1,4 +1,4 @@
-// Tables 13-14: every steady-state cell with its rounding interval (issue 11, item 8).
+// Tables 13-14: every steady-state cell with its rounding interval (docs/steady_states.md).
 #include <gtest/gtest.h>
 
 #include "pipeline/runner/job.h"
@@ -30,7 +30,10 @@ TEST_P(RoundingIntervals, EveryPublishedCellIsPlacedAgainstAnIntervalAroundTheRe
     EXPECT_GE(hi, v);
   }
   EXPECT_EQ(placed, 31);
-  EXPECT_NE(out.markdown.find("Rounding intervals"), std::string::npos);
+  // Golden text: the dominant coefficient's precision is computed from its printed text.
+  EXPECT_NE(out.markdown.find("moves a cell most: A(q,w) (in 21 of them); A(q,w) is printed as "
+                              "0.0006, one significant digit, so its rounding alone is +-8 %."),
+            std::string::npos);
 }
 
 INSTANTIATE_TEST_SUITE_P(Published, RoundingIntervals, testing::Values("table13", "table14"));

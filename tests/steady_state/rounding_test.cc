@@ -50,6 +50,45 @@ TEST(Rounding, MovesEveryNonzeroPrintedCoefficientByHalfItsLastDigit) {
   EXPECT_DOUBLE_EQ(half("u"), 5e-5);        // 10.1269
 }
 
+// Significant digits and the relative half unit come from the printed text.
+TEST(Rounding, PrecisionCountsSignificantDigitsOfThePrintedText) {
+  const CoefficientPrecision aqw = PrecisionOf("A(q,w)", "0.0006");
+  EXPECT_EQ(aqw.significant_digits, 1);
+  EXPECT_NEAR(aqw.half_unit_percent, 100.0 * 5e-5 / 6e-4, 1e-9);  // 8.3 %
+  EXPECT_EQ(PrecisionOf("A(q,q)", "-0.0680").significant_digits, 3);  // trailing zero counts
+  EXPECT_EQ(PrecisionOf("u", "10.1269").significant_digits, 6);
+  EXPECT_EQ(PrecisionOf("x", "8.6e5").significant_digits, 2);
+  EXPECT_EQ(PrecisionOf("zero", "0.0").significant_digits, 0);  // exact: not a rounded number
+  EXPECT_EQ(PrecisionOf("none", "").significant_digits, 0);
+}
+
+// The result carries the precision of every moved coefficient, looked up by name.
+TEST(Rounding, ResultCarriesThePrecisionOfEachMovedCoefficient) {
+  const RoundingResult r =
+      RoundingIntervals(Table14Request(), Mode::kAsPrinted, Table14Coefficients());
+  ASSERT_TRUE(r.ok) << r.status;
+  EXPECT_EQ(r.precision.size(), 15u);
+  const CoefficientPrecision* aqw = r.PrecisionOf("A(q,w)");
+  ASSERT_NE(aqw, nullptr);
+  EXPECT_EQ(aqw->printed, "0.0006");
+  EXPECT_EQ(aqw->significant_digits, 1);
+  EXPECT_EQ(r.PrecisionOf("A(z,z)"), nullptr);  // a structural zero is not moved
+}
+
+TEST(Rounding, TallyCountsInsideOutsideAndTheMostDominantCoefficient) {
+  RoundingTally t;
+  EXPECT_EQ(t.MostDominant(), "");
+  t.Add(true, "B(q)");
+  t.Add(false, "A(q,w)");
+  EXPECT_EQ(t.MostDominant(), "A(q,w)");  // a tie: the first by name
+  t.Add(true, "B(q)");
+  t.Add(true, "");
+  EXPECT_EQ(t.inside, 3);
+  EXPECT_EQ(t.outside, 1);
+  EXPECT_EQ(t.MostDominant(), "B(q)");
+  EXPECT_EQ(t.cells_moved_most.at("B(q)"), 2);
+}
+
 TEST(Rounding, ShiftsKeepKsTheInverseOfSTransposeB) {
   const Request base = Table14Request();
   for (const auto& c : Table14Coefficients()) {
