@@ -1,6 +1,6 @@
 // Renders the loop of the chapter's periscope-depth feedforward design (the largest diagram) and
 // reports the cost of each step (a benchmark, not a test): diagram_demo [out_prefix] [repeats]
-// writes out_prefix.dot, .svg and .png.
+// writes out_prefix.dot, .svg and .png (default: diagram_demo.* in the working folder).
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -22,7 +22,7 @@ double MsSince(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string prefix = argc > 1 ? argv[1] : "/tmp/diagram_demo";
+  const std::string prefix = argc > 1 ? argv[1] : "diagram_demo";
   const int repeats = argc > 2 ? std::stoi(argv[2]) : 20;
   const SuboffModel model = LoadModel(std::string(SMC_SOURCE_ROOT) + "/models/suboff_6kt.yaml");
   waves::RealisationOptions ro;

@@ -1,5 +1,6 @@
 // Renders a sample two-panel figure to a PNG and reports the process time of
 // RenderFigure (a benchmark, not a test): render_demo [out.png] [repeats]
+// (default: render_sample.png in the working folder, never a shared /tmp name).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,7 +12,7 @@
 using namespace smc::render;
 
 int main(int argc, char** argv) {
-  const std::string path = argc > 1 ? argv[1] : "/tmp/render_sample.png";
+  const std::string path = argc > 1 ? argv[1] : "render_sample.png";
   const int repeats = argc > 2 ? std::stoi(argv[2]) : 5;
   constexpr int kPoints = 2000;
   FigureSpec spec;
