@@ -3,16 +3,17 @@
 // else; a broken save prints the error and the watch goes on; SIGTERM ends it with exit 0. Every
 // wait is bounded. Run with inotify and with the polling fallback.
 #include <gtest/gtest.h>
+#include <poll.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <thread>
 
 #include "tests/cli/cli_helpers.h"
 
@@ -35,7 +36,8 @@ fs::path WatchFixture(const std::string& name) {
   return dir;
 }
 
-// A watch process whose stdout and stderr go to files of `dir`.
+// A watch process whose stdout comes through a pipe (each wait blocks on it, no sleeping poll)
+// and whose stderr goes to a file of `dir`.
 class WatchProcess {
  public:
   WatchProcess(const fs::path& dir, bool poll) : dir_(dir) {
@@ -46,9 +48,14 @@ class WatchProcess {
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
+    int pipe_fds[2];
+    if (pipe(pipe_fds) != 0) return;
+    read_fd_ = pipe_fds[0];
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, (dir / "watch.out").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, pipe_fds[1], 1);
+    posix_spawn_file_actions_addclose(&actions, pipe_fds[0]);
+    posix_spawn_file_actions_addclose(&actions, pipe_fds[1]);
     posix_spawn_file_actions_addopen(&actions, 2, (dir / "watch.err").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     std::vector<std::string> env_text;
     for (char** e = environ; *e; ++e)
@@ -58,23 +65,30 @@ class WatchProcess {
     env.push_back(nullptr);
     spawned_ = posix_spawn(&pid_, bin.c_str(), &actions, nullptr, argv.data(), env.data()) == 0;
     posix_spawn_file_actions_destroy(&actions);
+    close(pipe_fds[1]);
   }
   ~WatchProcess() {
     if (pid_ > 0) {
       kill(pid_, SIGKILL);
       waitpid(pid_, nullptr, 0);
     }
+    if (read_fd_ >= 0) close(read_fd_);
   }
   bool spawned() const { return spawned_; }
-  std::string Out() const { return Read(dir_ / "watch.out"); }
+  // Everything stdout has written so far.
+  std::string Out() const {
+    Drain(0ms);
+    return out_;
+  }
   // Waits (at most `limit`) until stdout holds `text` at or after `from`; its position or npos.
   std::size_t WaitFor(const std::string& text, std::size_t from, std::chrono::seconds limit = 60s) const {
     const auto end = std::chrono::steady_clock::now() + limit;
     for (;;) {
-      const std::string out = Out();
-      if (const std::size_t at = out.find(text, from); at != std::string::npos) return at;
-      if (std::chrono::steady_clock::now() > end) return std::string::npos;
-      std::this_thread::sleep_for(20ms);
+      if (const std::size_t at = out_.find(text, from); at != std::string::npos) return at;
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+          end - std::chrono::steady_clock::now());
+      if (ended_ || left <= 0ms) return std::string::npos;
+      Drain(left);
     }
   }
   int Stop() {
@@ -82,13 +96,34 @@ class WatchProcess {
     int status = 0;
     waitpid(pid_, &status, 0);
     pid_ = -1;
+    Drain(0ms);  // what it wrote before it ended
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
 
  private:
+  // Appends what the pipe holds, waiting at most `first` for the first bytes (0: none).
+  void Drain(std::chrono::milliseconds first) const {
+    if (read_fd_ < 0 || ended_) return;
+    pollfd p{read_fd_, POLLIN, 0};
+    int wait_ms = static_cast<int>(first.count());
+    while (poll(&p, 1, wait_ms) > 0) {
+      char buf[4096];
+      const ssize_t n = read(read_fd_, buf, sizeof buf);
+      if (n <= 0) {  // end of file: the process closed its stdout
+        ended_ = true;
+        return;
+      }
+      out_.append(buf, static_cast<std::size_t>(n));
+      wait_ms = 0;
+    }
+  }
+
   fs::path dir_;
   pid_t pid_ = -1;
   bool spawned_ = false;
+  int read_fd_ = -1;
+  mutable std::string out_;
+  mutable bool ended_ = false;
 };
 
 void Rewrite(const fs::path& file, const std::string& from, const std::string& to) {
