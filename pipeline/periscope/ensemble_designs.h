@@ -1,9 +1,9 @@
 #pragma once
-// The two-plane designs of a periscope ensemble (scenario `ensemble.periscope`; issue 10, items 1
-// and 4), resolved through the Session so that the ensembles meet the very calibrations and
-// optima of Tables 15-18: a design taken as it is (declared in the scenario, or a printed design
-// of a table), or the pipeline's optimum of an initial design in a case's calibrated sea; and the
-// wave-force scales of the ensemble's case (the calibration alone, no optimisation).
+// The two-plane designs of a periscope ensemble (scenario `ensemble.periscope`;
+// docs/robustness.md), resolved through the Session so that the ensembles meet the very
+// calibrations and optima of Tables 15-18: a design taken as it is (declared in the scenario, or a
+// printed design of a table), or the pipeline's optimum of an initial design in a case's calibrated
+// sea; and the wave-force scales of the ensemble's case (the calibration alone, no optimisation).
 #include <string>
 
 #include "models/suboff_model.h"

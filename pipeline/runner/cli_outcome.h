@@ -55,8 +55,8 @@ int ExitForCurrentException(const std::string& prefix = "");
 // Ends the process with `exit_code` once the command is done: flushes stdout and stderr,
 // then std::_Exit, skipping the static destructors of the libraries loaded on demand
 // (OSMesa's llvmpipe joins its rasteriser threads and LLVM tears down its globals: 10-60 ms
-// of a figure's whole-process time, issue 12). Nothing is lost by it: every report file is
-// committed (fsync'ed and renamed) before the command returns, MPI is finalised by the
+// of a figure's whole-process time, make bench-process). Nothing is lost by it: every report
+// file is committed (fsync'ed and renamed) before the command returns, MPI is finalised by the
 // command that started it, and no thread of a job outlives the job. Builds with a sanitizer
 // exit normally, so that LeakSanitizer's end-of-process check still runs.
 [[noreturn]] void EndProcess(int exit_code);

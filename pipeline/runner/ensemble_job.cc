@@ -437,7 +437,7 @@ json EtaJson(const ControlLaw& law) {
 
 // diagram_<label>.svg (and .dot) of each design's loop on the nominal plant of the case
 // labelled `case_label` (the scenario's diagram_case), drawn from the same sim::Problem the
-// members run (ensemble::MemberProblem; issue 13).
+// members run (ensemble::MemberProblem; pipeline/diagram/).
 void AddDesignDiagrams(JobOutput& out, const ensemble::PreparedEnsemble& e, const std::string& case_label,
                        const std::string& report_name) {
   const std::size_t c = ensemble::CaseIndex(e.plan, case_label);

@@ -39,7 +39,7 @@ std::string ListOrNone(const std::vector<std::string>& v) {
 std::string InParentheses(const std::vector<std::string>& v) { return v.empty() ? "" : " (" + ListOrNone(v) + ")"; }
 
 // "- Calibration mode of every verdict above: `per_case` ...": which wave-force scales the searches
-// ran in (issue 11, item 6). "" when no mode is known.
+// ran in (docs/periscope_depth.md). "" when no mode is known.
 std::string CalibrationModeLine(const std::vector<std::string>& modes, const std::string& whose) {
   std::vector<std::string> distinct;
   for (const std::string& m : modes)
@@ -101,8 +101,9 @@ StudyVerdictRows FullStudyRows(const std::vector<PlacedRatio>& placed, const std
   return v;
 }
 
-// Table 18 (issue 11, item 7): the same verdict from the committed full-size study, per table and
-// case, read from the study's own result.json files (full_study.h). "" when no table names one.
+// Table 18 (docs/periscope_depth.md): the same verdict from the committed full-size study, per
+// table and case, read from the study's own result.json files (full_study.h). "" when no
+// table names one.
 std::string FullStudyVerdictSection(const std::vector<PlacedRatio>& placed, nlohmann::json* json,
                                     std::string PlacedRatio::*folder) {
   const std::map<int, FullStudy> studies = ReadPlacedStudies(placed, folder);
@@ -165,7 +166,7 @@ void AddOptimiserRow(const PlacedRatio& p, const std::vector<StudyCase>& per, Op
   v.rows.push_back(jr);
 }
 
-// Table 18 (issue 11, items 5 and 7): per table and case, the percentile of the printed ratio under
+// Table 18 (docs/periscope_depth.md): per table and case, the percentile of the printed ratio under
 // fixed and redraw in each optimiser's full-size study (full_study: COBYLA, full_study_sqp: SQP),
 // whether the verdict depends on the optimiser, and the cases no protocol explains under any.
 // "" unless both studies are present for some table.

@@ -1,5 +1,5 @@
 #pragma once
-// Report forms of the replicate searches (replicates.h; issue 11, items 3, 4 and 7): per case the
+// Report forms of the replicate searches (replicates.h; docs/periscope_depth.md): per case the
 // distributions over replicates under each protocol, where the printed ratio falls, the verdict in
 // words, and replicates.csv; in Table 18 the verdicts of every table and case, from this run and
 // from the committed full-size studies (studies/full_study.h).
@@ -25,7 +25,7 @@ std::string ReplicateMarkdown(const periscope::ReplicateStudy& st, double printe
                               const periscope::Verdict& verdict, const periscope::CalibrationCount& calibration,
                               nlohmann::json* json);
 
-// Issue 11 item 3: how much of a redraw search's in-search gain survives out of sample.
+// How much of a redraw search's in-search gain survives out of sample (docs/periscope_depth.md).
 std::string OutOfSampleMarkdown(const periscope::OutOfSample& o, double printed_ratio, nlohmann::json* json);
 
 // One printed ratio of Tables 15-17 and its replicate study, for Table 18's verdict section.

@@ -1,5 +1,5 @@
 #pragma once
-// The replicate searches of Tables 15-17 (issue 11, items 4 and 9) as ensemble-style members,
+// The replicate searches of Tables 15-17 (docs/periscope_depth.md) as ensemble-style members,
 // split over shards or MPI ranks, and merged back into the reports without searching again.
 //
 // A member ("task") is one replicate search r >= 1 of one table scenario, case and protocol

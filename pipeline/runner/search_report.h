@@ -1,5 +1,6 @@
 #pragma once
-// Report forms of the search protocol (issue 11): the evaluation trace of every search as CSV
+// Report forms of the search protocol (docs/periscope_depth.md): the evaluation trace of every
+// search as CSV
 // (evaluations.csv of Tables 15-17) and the protocol in words and JSON.
 #include <nlohmann/json.hpp>
 #include <string>

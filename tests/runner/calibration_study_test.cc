@@ -1,5 +1,5 @@
-// Issue 11, items 6-7: Table 18 cites the committed calibration studies' verdicts on the claims
-// that compare cases (runner/calibration_study.h), read from their table18/result.json.
+// Table 18 cites the committed calibration studies' verdicts on the claims that compare cases
+// (runner/calibration_study.h), read from their table18/result.json.
 #include <gtest/gtest.h>
 
 #include <unistd.h>

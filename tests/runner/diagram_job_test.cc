@@ -1,6 +1,6 @@
-// Block diagrams drawn from what runs (issue 13): the loops of the chapter's scenarios, built by
-// their own stages, have the blocks of their composition; Figure 27's report carries PNG, SVG
-// and DOT; a simulation report with two variants carries one diagram per distinct loop; a
+// Block diagrams drawn from what runs (pipeline/diagram/): the loops of the chapter's scenarios,
+// built by their own stages, have the blocks of their composition; Figure 27's report carries PNG,
+// SVG and DOT; a simulation report with two variants carries one diagram per distinct loop; a
 // diagram scenario that points at the wrong kind is an input error naming the key.
 #include <gtest/gtest.h>
 

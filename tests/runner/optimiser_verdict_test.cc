@@ -1,4 +1,4 @@
-// Issue 11, items 5 and 7: the verdict per optimiser, from two committed full-size studies (COBYLA
+// The verdict per optimiser (docs/periscope_depth.md), from two committed full-size studies (COBYLA
 // named by `replicates.full_study`, SQP by `replicates.full_study_sqp`; runner/full_study.h), in the
 // Table 15-17 paragraphs and in Table 18's section.
 #include <gtest/gtest.h>

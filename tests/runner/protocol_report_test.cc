@@ -1,5 +1,6 @@
-// Tables 15-17 reports of issue 11 on a reduced scenario: the evaluation trace (evaluations.csv),
-// the search protocol in result.json, and the replicate searches with their verdict.
+// Tables 15-17 reports (docs/periscope_depth.md) on a reduced scenario: the evaluation trace
+// (evaluations.csv), the search protocol in result.json, and the replicate searches with their
+// verdict.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -122,7 +123,7 @@ TEST(ProtocolReport, Table18SectionCountsTheProtocolThatPlacesEachPrintedRatio) 
 }
 
 
-// Issue 11, item 7: a committed full-size study (full_study.h) read back from the result.json its
+// A committed full-size study (full_study.h) read back from the result.json its
 // own run wrote (here: written by the same ReplicateMarkdown), cited per case and in Table 18.
 TEST(ProtocolReport, TheFullSizeStudyIsReadBackFromItsResultJsonAndCited) {
   using periscope::SeaPerEvaluation;

@@ -1,6 +1,6 @@
 // `smc_repro replicates --shard i/n` + `smc_repro merge --scenarios` (replicate_shard_job.h;
-// issue 11, item 9) as processes, on a reduced Table 15 (one case, R = 3, 5 evaluations, short
-// protocol): the merged report equals the threaded `reproduce` bit for bit (every replicate
+// docs/periscope_depth.md) as processes, on a reduced Table 15 (one case, R = 3, 5 evaluations,
+// short protocol): the merged report equals the threaded `reproduce` bit for bit (every replicate
 // number, the table, result.json but its provenance), for 2 shards in any order and for
 // mpirun -np 2; shard files that miss or double a search are bad input (exit 2, nothing written).
 #include <gtest/gtest.h>
