@@ -110,8 +110,8 @@ TEST(StrictYaml, PathComponentRule) {
     EXPECT_NE(name_error(bad).find("t.yaml:1: key 'name'"), std::string::npos) << bad;
 }
 
-// Issue 22: a second document is an error (it was ignored); the input on which yaml-cpp's
-// LoadAll never ends (found by the fuzzer) ends in an error at once.
+// A second document is an error (it was ignored); the input on which yaml-cpp's LoadAll never
+// ends (found by the fuzzer) ends in an error at once.
 TEST(StrictYaml, ASecondDocumentIsRefusedWhereItStarts) {
   EXPECT_NE(ErrorOf("a: 1\n---\nb: 2\n").find("key '<root>': one YAML document"), std::string::npos)
       << ErrorOf("a: 1\n---\nb: 2\n");
