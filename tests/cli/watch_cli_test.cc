@@ -2,6 +2,7 @@
 // rewritten figure28.yaml gives a regenerated Figure 28 (and Figure 27, its diagram) and nothing
 // else; a broken save prints the error and the watch goes on; SIGTERM ends it with exit 0. Every
 // wait is bounded. Run with inotify and with the polling fallback.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <poll.h>
 #include <signal.h>
@@ -93,10 +94,13 @@ class WatchProcess {
   }
   int Stop() {
     kill(pid_, SIGTERM);
+    // What it writes until it closes its stdout (at most 60 s), read before waiting for it so
+    // that a full pipe cannot hold it.
+    const auto end = std::chrono::steady_clock::now() + 60s;
+    while (!ended_ && std::chrono::steady_clock::now() < end) Drain(100ms);
     int status = 0;
     waitpid(pid_, &status, 0);
     pid_ = -1;
-    Drain(0ms);  // what it wrote before it ended
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
 
