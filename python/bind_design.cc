@@ -250,10 +250,10 @@ void CheckLaw(const ControlLaw& law) {
   if (const std::string why = sim::ValidateProblem(p); !why.empty()) ThrowInput("law", why);
 }
 
-void BindDesign(py::module_& m) {
-  BindDesignClass(m);
-  BindLawClass(m);
+namespace {
 
+// design_utkin, lqr and gains_from_surface: the designs of a plant given as A and B.
+void BindPlantDesigns(py::module_& m) {
   m.def(
       "design_utkin",
       [](const py::handle& A_in, const py::handle& B_in, const py::object& Q_in, const py::object& poles_in,
@@ -305,7 +305,10 @@ positive definite. Returns a Design with K and the eigenvalues of A + B K (S, Ks
       py::arg("A"), py::arg("B"), py::arg("S"),
       "K = -(S^T B)^-1 S^T A, Ks = -(S^T B)^-1 (Eq. 129, 149) and the sliding-surface "
       "eigenvalues of a given surface S (n x m; a printed law).");
+}
 
+// build_law: the scenarios' law builder on a model.
+void BindBuildLaw(py::module_& m) {
   m.def(
       "build_law",
       [](const SuboffModel& model, const py::handle& planes, const std::string& source, const py::object& Q,
@@ -355,6 +358,15 @@ B columns of `planes` (augmented with zI' = z when integral, Eq. 194, 200):
   source='lqr'        LQR state feedback with Q's and R's diagonals (rebuilt, Chapter IV)
   source='printed'    a printed surface S_T (m x n) and, optionally, its printed K; Ks from S
 eta, phi: per control (Eq. 147-149); delta_max: the model's by default (Eq. 188).)doc");
+}
+
+}  // namespace
+
+void BindDesign(py::module_& m) {
+  BindDesignClass(m);
+  BindLawClass(m);
+  BindPlantDesigns(m);
+  BindBuildLaw(m);
 }
 
 }  // namespace smc::py_binding
