@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 
@@ -30,6 +31,22 @@ std::mutex& GateMutex() {
 std::string MiB(std::uint64_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
 
 }  // namespace
+
+unsigned LlvmpipeThreads(const char* lp_num_threads, long online_cpus) {
+  constexpr unsigned kMaxThreads = 32;  // Mesa's LP_MAX_THREADS
+  long threads = online_cpus > 0 ? online_cpus : 1;
+  if (lp_num_threads != nullptr && *lp_num_threads != '\0') {
+    char* end = nullptr;
+    errno = 0;
+    const long set = std::strtol(lp_num_threads, &end, 10);
+    if (errno == 0 && *end == '\0' && set >= 0) threads = set;
+  }
+  return static_cast<unsigned>(threads < static_cast<long>(kMaxThreads) ? threads : kMaxThreads);
+}
+
+std::uint64_t OsMesaFirstFigureAddressSpace(unsigned rasteriser_threads) {
+  return kOsMesaBaseAddressSpace + rasteriser_threads * kOsMesaPerThreadAddressSpace;
+}
 
 bool AddressSpaceLimited() {
   rlimit limit{};

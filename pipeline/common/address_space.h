@@ -19,14 +19,26 @@ class ResourceError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// What a first use of each library added to smc_repro's mapped address space (VmSize at the
-// end of `run` of figure28 / figure27 against table13 on Debian 12, Mesa 22.3 llvmpipe with
-// its rasteriser threads and their malloc arenas, Graphviz 2.42 with pango, cairo and
-// fontconfig and the threads pango starts), with a margin: 650 MiB and 30 MiB (plus a thread's
-// stack and arena), measured; below these, the libraries crashed or aborted under a limit.
-inline constexpr std::uint64_t kOsMesaAddressSpace = 768ull << 20;   // the first figure
+// What a first use of each library added to smc_repro's mapped address space, measured as
+// the VmPeak of `run --no-store` of figure28 against table13 on Debian 12 (Mesa 22.3
+// llvmpipe, Graphviz 2.42 with pango, cairo and fontconfig), with a margin. llvmpipe starts
+// one rasteriser thread per CPU, and each thread maps its stack (8 MiB) and, at its first
+// allocation, a malloc arena (64 MiB, mapped as 128 MiB and trimmed): the first figure took
+// 518, 650, 938 and 1185 MiB with 1, 2, 4 and 8 threads (LP_NUM_THREADS). Below these, the
+// libraries crashed or aborted under a limit. A later figure reuses the context and its
+// threads: 30 MiB (plus a thread's stack and arena); a diagram about 30 MiB and pango's threads.
+inline constexpr std::uint64_t kOsMesaBaseAddressSpace = 512ull << 20;     // the first figure ...
+inline constexpr std::uint64_t kOsMesaPerThreadAddressSpace = 144ull << 20;  // ... per rasteriser thread
 inline constexpr std::uint64_t kOsMesaLaterAddressSpace = 96ull << 20;  // each later figure
 inline constexpr std::uint64_t kGraphvizAddressSpace = 128ull << 20;  // each diagram
+
+// The rasteriser threads llvmpipe starts for a context: LP_NUM_THREADS when it is a whole
+// number (0: none, the drawing thread rasterises), else one per online CPU; at most 32
+// (Mesa's LP_MAX_THREADS). `lp_num_threads` is the variable's value or nullptr.
+unsigned LlvmpipeThreads(const char* lp_num_threads, long online_cpus);
+
+// The address space the first figure needs with `rasteriser_threads` llvmpipe threads.
+std::uint64_t OsMesaFirstFigureAddressSpace(unsigned rasteriser_threads);
 
 // Under an address-space limit only (nothing is done without one): holds one process-wide
 // lock for its lifetime, so that two libraries never count the same headroom, and throws

@@ -8,6 +8,7 @@
 #include <exception>
 #include <future>
 #include <system_error>
+#include <unistd.h>
 #include <limits>
 #include <mutex>
 
@@ -717,7 +718,9 @@ void DrawGl(const FigureSpec& spec, const FigureLayout& layout, const Sizes& z, 
   // or aborts when an allocation or a thread fails inside it; common/address_space.h). The
   // warm-up is waited for before: it takes the same gate.
   if (!t_in_warm_up) WaitForWarmUp();
-  const AddressSpaceGate gate(g_drawn ? kOsMesaLaterAddressSpace : kOsMesaAddressSpace,
+  const AddressSpaceGate gate(g_drawn ? kOsMesaLaterAddressSpace
+                                      : OsMesaFirstFigureAddressSpace(
+                                            LlvmpipeThreads(std::getenv("LP_NUM_THREADS"), sysconf(_SC_NPROCESSORS_ONLN))),
                               g_drawn ? "OSMesa for a figure" : "OSMesa and llvmpipe for the first figure");
   struct Drawn {
     ~Drawn() {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/common/address_space.h"
 #include "pipeline/common/input_error.h"
 #include "pipeline/common/one_line.h"
 #include "pipeline/common/parallel_map.h"
@@ -18,6 +19,28 @@
 
 namespace smc {
 namespace {
+
+TEST(AddressSpace, LlvmpipeThreadsFollowLpNumThreadsOrTheCpusUpTo32) {
+  EXPECT_EQ(LlvmpipeThreads(nullptr, 2), 2u);
+  EXPECT_EQ(LlvmpipeThreads(nullptr, 96), 32u);
+  EXPECT_EQ(LlvmpipeThreads(nullptr, -1), 1u);  // sysconf failed: at least one
+  EXPECT_EQ(LlvmpipeThreads("8", 2), 8u);
+  EXPECT_EQ(LlvmpipeThreads("0", 2), 0u);
+  EXPECT_EQ(LlvmpipeThreads("64", 2), 32u);
+  EXPECT_EQ(LlvmpipeThreads("", 4), 4u);
+  EXPECT_EQ(LlvmpipeThreads("eight", 4), 4u);  // not a number: Mesa's default
+  EXPECT_EQ(LlvmpipeThreads("-3", 4), 4u);
+}
+
+TEST(AddressSpace, TheFirstFigureNeedsMoreWithEachRasteriserThread) {
+  // Measured: 518, 650, 938 and 1185 MiB with 1, 2, 4 and 8 threads (address_space.h).
+  const double measured_mib[] = {518, 650, 938, 1185};
+  const unsigned threads[] = {1, 2, 4, 8};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_GT(static_cast<double>(OsMesaFirstFigureAddressSpace(threads[i]) >> 20), measured_mib[i]) << threads[i];
+  }
+  EXPECT_EQ(OsMesaFirstFigureAddressSpace(3) - OsMesaFirstFigureAddressSpace(2), kOsMesaPerThreadAddressSpace);
+}
 
 TEST(OneLine, FoldsWhitespaceRemovesAddressesAndCuts) {
   EXPECT_EQ(OneLine("  solver\n\tfailed:   step  \r\n"), "solver failed: step");

@@ -519,12 +519,16 @@ TEST_F(Hostile, Item6_UnderAnAddressSpaceLimitFiguresAndDiagramsFailCleanly) {
   // Without the headroom check these limits ended in fontconfig's segfault (139, via pango in
   // Graphviz) or GLib's "Error creating thread" (133) for figure28, whose diagram is laid out
   // while llvmpipe starts; an ensemble's diagrams after its threads the same.
+  // llvmpipe starts a rasteriser thread per CPU, each with its stack and malloc arena: a
+  // machine with more CPUs than this one is what LP_NUM_THREADS=8 and 32 stand for (the
+  // 8-thread ensemble at 850 MiB segfaulted while the headroom was a 2-CPU constant).
   const std::string f28 = Scenario("f28", "figure28"), ens = Ensemble("s.yaml", 4);
-  for (const int mib : {100, 200, 300, 500, 550, 700, 750, 850}) {
+  for (const std::string threads : {"", "export LP_NUM_THREADS=8; ", "export LP_NUM_THREADS=32; "})
+  for (const int mib : {100, 200, 300, 500, 550, 700, 750, 850, 1100, 1500}) {
     for (const std::string& args : {"run --scenario " + f28 + " --out out", "ensemble --quiet --scenario " + ens + " --out out"}) {
-      SCOPED_TRACE(std::to_string(mib) + " MiB: " + args);
+      SCOPED_TRACE(threads + std::to_string(mib) + " MiB: " + args);
       fs::remove_all(home_ / "out");
-      const Result r = Smc(args, "ulimit -v " + std::to_string(mib * 1024) + "; ");
+      const Result r = Smc(args, threads + "ulimit -v " + std::to_string(mib * 1024) + "; ");
       EXPECT_TRUE(r.status == 0 || r.status == 3) << r.status << "\n" << r.err;
       if (r.status == 3) {
         EXPECT_TRUE(r.err.find("address space") != std::string::npos ||
@@ -535,6 +539,11 @@ TEST_F(Hostile, Item6_UnderAnAddressSpaceLimitFiguresAndDiagramsFailCleanly) {
       }
     }
   }
+  // The headroom asked for 8 threads is what they take, not a refusal of every limit.
+  fs::remove_all(home_ / "out");
+  const Result eight = Smc("run --no-store --scenario " + f28 + " --out out", "export LP_NUM_THREADS=8; ulimit -v " +
+                                                                               std::to_string(2500 * 1024) + "; ");
+  EXPECT_EQ(eight.status, 0) << eight.err;
 }
 
 // ---- 7. Other files it reads back ------------------------------------------------------------------------
