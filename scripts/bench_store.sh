@@ -50,7 +50,7 @@ echo "make reproduce after table15.yaml changed:             ${table} s  (comput
 run() {  # smc_repro run of scenario $1 with the store $tmp/$2; prints the wall time
   local t0; t0=$(now)
   mkdir -p "$tmp/run/$2"
-  "$repro" run "$tmp/scenarios/$1.yaml" --out "$tmp/run/$2/$1" --store "$tmp/$2" >"$tmp/run.log" 2>&1
+  "$repro" run --scenario "$tmp/scenarios/$1.yaml" --out "$tmp/run/$2/$1" --store "$tmp/$2" >"$tmp/run.log" 2>&1
   seconds "$t0" "$(now)"
 }
 alone=$(run table16 store_alone)
