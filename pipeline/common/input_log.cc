@@ -37,15 +37,21 @@ ScopedInputLog::~ScopedInputLog() {
 
 InputLog* CurrentInputLog() { return current_log; }
 
-void NoteInputRead(const std::string& path, std::string_view bytes) {
+namespace {
+void Note(const std::string& path, const std::string& digest) {
   if (current_log) {
     std::error_code ec;
     const std::filesystem::path absolute = std::filesystem::absolute(path, ec);
-    current_log->Add(ec ? path : absolute.lexically_normal().string(), Sha256Hex(bytes));
+    current_log->Add(ec ? path : absolute.lexically_normal().string(), digest);
   } else if (attached_logs.load() > 0) {
     ++untracked_reads;
   }
 }
+}  // namespace
+
+void NoteInputRead(const std::string& path, std::string_view bytes) { Note(path, Sha256Hex(bytes)); }
+
+void NoteInputAbsent(const std::string& path) { Note(path, ""); }
 
 std::size_t UntrackedInputReads() { return untracked_reads.load(); }
 

@@ -47,6 +47,11 @@ InputLog* CurrentInputLog();
 // thread's log, if any).
 void NoteInputRead(const std::string& path, std::string_view bytes);
 
+// Records that `path` was looked for and is not there (or is not a regular file): a dependency
+// too, with the empty digest that the store gives a file it cannot read, so a result computed
+// without the file is not reused once the file appears (a committed study added later).
+void NoteInputAbsent(const std::string& path);
+
 // Reads noted on a thread with no log while some ScopedInputLog was alive (process-wide).
 std::size_t UntrackedInputReads();
 

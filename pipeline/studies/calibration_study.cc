@@ -107,7 +107,10 @@ CalibrationStudy ReadCalibrationStudy(const std::string& folder) {
   CalibrationStudy s;
   s.folder = folder;
   const fs::path meta = fs::path(folder) / "study.json";
-  if (!fs::is_regular_file(meta)) return s;
+  if (!fs::is_regular_file(meta)) {
+    NoteInputAbsent(meta.string());  // its later arrival changes the report (result store)
+    return s;
+  }
   const fs::path result = fs::path(folder) / "table18" / "result.json";
   const nlohmann::json m = ReadCalibrationJson(meta);
   const nlohmann::json r = ReadCalibrationJson(result);

@@ -99,7 +99,10 @@ FullStudy ReadFullStudy(const std::string& folder, const std::string& table_name
 }
 
 bool FullStudyPresent(const std::string& folder) {
-  return fs::is_regular_file(fs::path(folder) / "study.json");
+  const fs::path meta = fs::path(folder) / "study.json";
+  if (fs::is_regular_file(meta)) return true;
+  NoteInputAbsent(meta.string());  // its later arrival changes the report (result store)
+  return false;
 }
 
 std::optional<FullStudy> OptionalFullStudy(const std::string& folder, const std::string& table_name) {
