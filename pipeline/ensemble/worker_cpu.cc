@@ -1,14 +1,8 @@
 #include "pipeline/ensemble/worker_cpu.h"
 
-#include <ctime>
+#include "pipeline/common/cpu_clock.h"
 
 namespace smc::ensemble {
-
-double ThreadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 WorkerCpu::WorkerCpu() : owner_(std::this_thread::get_id()), owner_start_s_(ThreadCpuSeconds()) {}
 

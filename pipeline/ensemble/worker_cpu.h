@@ -23,6 +23,4 @@ class WorkerCpu {
   std::map<std::thread::id, double> last_s_;
 };
 
-double ThreadCpuSeconds();  // CPU time of the calling thread
-
 }  // namespace smc::ensemble

@@ -11,18 +11,14 @@
 
 #include "pipeline/optimise/optimiser.h"
 #include "pipeline/periscope/optimise_design.h"
+#include "pipeline/common/cpu_clock.h"
 #include "pipeline/common/number_text.h"
+#include "pipeline/periscope/calibration_refinement.h"
 
 namespace smc::periscope {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-double ThreadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 
 // Thrown by the refinement objective at the first point meeting both tolerances: it ends the
@@ -117,11 +113,7 @@ void ForCoarseGrid(const CalibrationOptions& o, Visit&& visit) {
 
 std::string CalibrationOptions::Validate() const { return schema::Validate(*this); }
 
-namespace {
-
-// COBYLA's settings for one local refinement (step 2 of the header): at most max_iterations
-// evaluations, a unit first step in the scaled variables.
-opt::Options RefinementOptions(const CalibrationOptions& o) {
+opt::Options CalibrationRefinementOptions(const CalibrationOptions& o) {
   opt::Options mo;
   mo.max_evaluations = o.max_iterations;
   mo.initial_step_scaled = 1.0;
@@ -130,6 +122,8 @@ opt::Options RefinementOptions(const CalibrationOptions& o) {
   mo.failure_penalty = 1e12;
   return mo;
 }
+
+namespace {
 
 // The refinement's variables from `start`: log a on [log a_min, log a_max] and b on [0, b_max],
 // each scaled by half a grid step.
@@ -212,7 +206,7 @@ struct CaseSearch {
       for (double sign : {1.0, -1.0})
         box.push_back([&err, w, sign](const std::vector<double>&) { return sign * err(w) - 1.0; });
     try {
-      opt::Minimise(RefinementVariables(start, o), objective, box, RefinementOptions(o));
+      opt::Minimise(RefinementVariables(start, o), objective, box, CalibrationRefinementOptions(o));
     } catch (const TargetsMet&) {
     }
   }
@@ -433,7 +427,7 @@ struct SharedSearch {
         for (double sign : {1.0, -1.0})
           box.push_back([&err, c, w, sign](const std::vector<double>&) { return sign * err(c, w) - 1.0; });
     try {
-      opt::Minimise(RefinementVariables(start, o), objective, box, RefinementOptions(o));
+      opt::Minimise(RefinementVariables(start, o), objective, box, CalibrationRefinementOptions(o));
     } catch (const TargetsMet&) {
       return true;
     }

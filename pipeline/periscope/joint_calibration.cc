@@ -9,19 +9,15 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pipeline/common/cpu_clock.h"
 #include "pipeline/common/number_text.h"
+#include "pipeline/periscope/calibration_refinement.h"
 #include "pipeline/optimise/optimiser.h"
 
 namespace smc::periscope {
 namespace {
 
 constexpr double kJointInf = std::numeric_limits<double>::infinity();
-
-double ThreadCpuSecondsNow() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 double JointMismatch(const JointPoint& p, const std::vector<JointTarget>& targets,
                      const JointOptions& j) {
@@ -54,7 +50,7 @@ CalibrationResult CalibrateJointWith(const JointEvaluator& evaluate,
   if (targets.empty()) throw std::invalid_argument("CalibrateJointWith: no targets.");
   for (const JointTarget& t : targets)
     if (!(t.rms_ft > 0.0)) throw std::invalid_argument("CalibrateJointWith: a target RMS <= 0.");
-  const double cpu0 = ThreadCpuSecondsNow();
+  const double cpu0 = ThreadCpuSeconds();
   CalibrationResult res;
   res.design = targets.front().design;
   res.target = {targets.front().mean_depth_ft, targets.front().rms_ft};
@@ -98,12 +94,7 @@ CalibrationResult CalibrateJointWith(const JointEvaluator& evaluate,
     std::vector<opt::Variable> vars = {
         {"log_first_order_scale", std::log(st.first_order), log_a_step / 2.0, log_a_min, log_a_max},
         {"suction_scale", st.suction, b_scale, 0.0, o.b_max}};
-    opt::Options mo;
-    mo.max_evaluations = o.max_iterations;
-    mo.initial_step_scaled = 1.0;
-    mo.xtol_rel_scaled = 1e-3;
-    mo.ftol_rel = 0.0;
-    mo.failure_penalty = 1e12;
+    const opt::Options mo = CalibrationRefinementOptions(o);
     auto objective = [&](const std::vector<double>& x) {
       const JointPoint& p = eval(std::exp(x[0]), x[1]);
       return opt::Evaluation{std::isfinite(p.mismatch), p.mismatch, ""};
@@ -154,7 +145,7 @@ CalibrationResult CalibrateJointWith(const JointEvaluator& evaluate,
     res.achieved_mean_depth_ft = res.joint.front().achieved_mean_depth_ft;
     res.achieved_rms_about_mean_ft = res.joint.front().achieved_rms_ft;
   }
-  res.cpu_s = ThreadCpuSecondsNow() - cpu0;
+  res.cpu_s = ThreadCpuSeconds() - cpu0;
   return res;
 }
 

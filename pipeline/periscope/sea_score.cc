@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "pipeline/common/cpu_clock.h"
 #include "pipeline/common/number_text.h"
 #include "pipeline/common/parallel_map.h"
 #include "pipeline/compare/reference.h"
@@ -15,12 +16,6 @@
 
 namespace smc::periscope {
 namespace {
-
-double CpuNow() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 double Required(const compare::Reference& r, const std::string& dotted) {
   const compare::Printed p = r.Number(dotted);
@@ -193,7 +188,7 @@ std::string SeaScoreSetup::Validate() const {
 SeaScore ScoreSea(const SuboffModel& model, Session& session, const SeaScoreSetup& setup,
                   const PrintedScoreValues& printed) {
   if (const std::string why = setup.Validate(); !why.empty()) throw std::invalid_argument(why);
-  const double cpu0 = CpuNow();
+  const double cpu0 = ProcessCpuSeconds();
   SeaScore s;
   s.mode = setup.calibrations.at(setup.cases.front().name).mode;
   s.structure = setup.cases.front().structure.Describe();
@@ -224,7 +219,7 @@ SeaScore ScoreSea(const SuboffModel& model, Session& session, const SeaScoreSetu
     const std::string it = item;
     *group = GroupOf(s.cells, [&](const SeaCell& c) { return initial_rms(c) && !c.fitted && c.item == it; });
   }
-  s.cpu_s = CpuNow() - cpu0;
+  s.cpu_s = ProcessCpuSeconds() - cpu0;
   return s;
 }
 

@@ -7,16 +7,11 @@
 #include <set>
 #include <stdexcept>
 
+#include "pipeline/common/cpu_clock.h"
 #include "pipeline/periscope/session.h"
 
 namespace smc::periscope {
 namespace {
-
-double StudyCpuNow() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 int FittedScales(CalibrationMode m, std::size_t cases) {
   switch (m) {
@@ -74,7 +69,7 @@ SeaStudy RunSeaStudy(const SuboffModel& model, Session& session, const SeaStudyS
                      const PrintedScoreValues& printed) {
   if (setup.candidates.empty()) throw std::invalid_argument("RunSeaStudy: no candidates.");
   if (const std::string why = setup.base.Validate(); !why.empty()) throw std::invalid_argument(why);
-  const double cpu0 = StudyCpuNow();
+  const double cpu0 = ProcessCpuSeconds();
   SeaStudy study;
   std::set<std::string> structures;
   for (const SeaCandidate& cand : setup.candidates) {
@@ -122,7 +117,7 @@ SeaStudy RunSeaStudy(const SuboffModel& model, Session& session, const SeaStudyS
   for (std::size_t i = 0; i < study.seas.size(); ++i) study.seas[i].rank = static_cast<int>(i + 1);
   study.tried = static_cast<int>(study.seas.size());
   study.hypotheses = static_cast<int>(structures.size());
-  study.cpu_s = StudyCpuNow() - cpu0;
+  study.cpu_s = ProcessCpuSeconds() - cpu0;
   return study;
 }
 
