@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "pipeline/common/units.h"
+#include "pipeline/control/compact_law.h"
 #include "pipeline/simulate/advance_dense.h"
 
 namespace smc::sim {
@@ -34,8 +35,9 @@ struct LoopValues {
 };
 
 // The control evaluation of the header, shared by the right-hand side and the samples.
-void EvaluateLoop(const Problem& p, double t, double z_cmd, const SimState& x, bool want_sigma,
-                  LoopValues* out) {
+// `law` is p.law in fixed-size arrays (the same numbers as PlaneCommands(p.law, ...)).
+void EvaluateLoop(const Problem& p, const CompactLaw& law, double t, double z_cmd,
+                  const SimState& x, bool want_sigma, LoopValues* out) {
   out->d = p.disturbance->Accelerations(t, x.data());
   double w = x[kW], q = x[kQ];
   if (p.water_motion) {  // H1: velocities relative to the water
@@ -64,9 +66,7 @@ void EvaluateLoop(const Problem& p, double t, double z_cmd, const SimState& x, b
       break;
     }
   }
-  PlaneCommands(p.law, e, offset_ptr, out->planes);
-  if (want_sigma && p.law.family == LawFamily::kSlidingMode)
-    SlidingSurfaces(p.law, e, offset_ptr, out->sigma);
+  law.PlaneCommands(e, offset_ptr, out->planes, want_sigma ? out->sigma : nullptr);
 }
 
 // The plane angles the plant feels: the rate-limited plane states (H5), else the held command
@@ -78,10 +78,10 @@ const double* PlantPlanes(const Problem& p, const SimState& x, const double* hel
 }
 
 // The derivatives of the simulated state (plant, zI, filter, plane states).
-void Derivatives(const Problem& p, double t, double z_cmd, const SimState& s, const double* held,
-                 SimState& ds) {
+void Derivatives(const Problem& p, const CompactLaw& law, double t, double z_cmd,
+                 const SimState& s, const double* held, SimState& ds) {
   LoopValues v;
-  EvaluateLoop(p, t, z_cmd, s, false, &v);
+  EvaluateLoop(p, law, t, z_cmd, s, false, &v);
   VerticalPlaneDerivatives(p.model, s.data(), PlantPlanes(p, s, held, v), v.d.data(), ds.data());
   ds[kZIntegral] = p.has_integral() ? s[kZ] - z_cmd : 0.0;  // Eq. 194, 230
   const double w_co = p.feedforward.cutoff_rad_s;
@@ -113,10 +113,10 @@ void ReserveSamples(const Problem& p, std::size_t n, Samples* s) {
     for (int j = 0; j < p.law.controls(); ++j) s->sigma[j].reserve(n);
 }
 
-void RecordSample(const Problem& p, double t, double z_cmd, const SimState& x, const double* held,
-                  Samples* s) {
+void RecordSample(const Problem& p, const CompactLaw& law, double t, double z_cmd,
+                  const SimState& x, const double* held, Samples* s) {
   LoopValues v;
-  EvaluateLoop(p, t, z_cmd, x, true, &v);
+  EvaluateLoop(p, law, t, z_cmd, x, true, &v);
   const double* planes = PlantPlanes(p, x, held, v);
   s->t_s.push_back(t);
   s->w_ft_s.push_back(x[kW]);
@@ -153,8 +153,9 @@ std::vector<double> SegmentBounds(const Problem& p, double t_end) {
 // times, the next sample time or t_to, so that every sample is a step end (exact, no
 // interpolation). Samples, guard, counters and statuses as AdvanceDense (advance_dense.h).
 template <class Guard>
-SegmentOutcome AdvanceHeld(const Problem& p, double z_cmd, SimState* x, double t_from, double t_to,
-                           const IntegratorOptions& options, const SampleGrid& grid,
+SegmentOutcome AdvanceHeld(const Problem& p, const CompactLaw& law, double z_cmd, SimState* x,
+                           double t_from, double t_to, const IntegratorOptions& options,
+                           const SampleGrid& grid,
                            bool sample_t_to, std::size_t* next_sample,
                            IntegrationCounters* counters, Guard&& guard, Samples* samples) {
   if (!AllFinite(*x)) return {RunStatus::kNonFiniteState, t_from};
@@ -164,7 +165,7 @@ SegmentOutcome AdvanceHeld(const Problem& p, double z_cmd, SimState* x, double t
   double held[2];
   auto hold = [&](double t) {
     LoopValues v;
-    EvaluateLoop(p, t, z_cmd, *x, false, &v);
+    EvaluateLoop(p, law, t, z_cmd, *x, false, &v);
     held[0] = v.planes[0];
     held[1] = v.planes[1];
   };
@@ -172,13 +173,13 @@ SegmentOutcome AdvanceHeld(const Problem& p, double z_cmd, SimState* x, double t
     while (*next_sample < grid.size()) {
       const double tk = grid.time(*next_sample);
       if (tk > t + eps || (!sample_t_to && tk >= t_to - eps)) break;
-      RecordSample(p, tk, z_cmd, *x, held, samples);
+      RecordSample(p, law, tk, z_cmd, *x, held, samples);
       ++*next_sample;
     }
   };
   auto rhs = [&](const SimState& s, double t, SimState& ds) {
     ++counters->rhs_evaluations;
-    Derivatives(p, t, z_cmd, s, held, ds);
+    Derivatives(p, law, t, z_cmd, s, held, ds);
   };
   double t = t_from;
   hold(t);
@@ -291,63 +292,11 @@ std::string SimulationResult::BriefReport() const {
   return out.str();
 }
 
-SimulationResult Simulate(const Problem& p, const IntegratorOptions& options) {
-  if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);
-  if (const std::string why = ValidateProblem(p); !why.empty()) throw std::invalid_argument(why);
+namespace {
 
-  const SampleGrid grid(options.sample_dt_s, options.t_end_s);
-  SimulationResult r;
-  ReserveSamples(p, grid.size(), &r.samples);
-
-  SimState x{};
-  for (int i = 0; i < kPlantStates; ++i) x[i] = p.initial_plant[i];
-  if (p.has_integral()) x[kZIntegral] = p.initial_integral_ft_s;
-  if (p.has_filter() && p.feedforward.filter_starts_at_disturbance) {
-    const DisturbanceSource& in = p.feedforward.input ? *p.feedforward.input : *p.disturbance;
-    const Eigen::Vector2d d0 = in.Accelerations(0.0, x.data());
-    x[kFdFiltered] = d0[0];
-    x[kMdFiltered] = d0[1];
-  }
-  if (p.has_plane_states()) {  // H5: the planes start where the law commands them
-    LoopValues v;
-    EvaluateLoop(p, 0.0, p.DepthCommandAt(0.0), x, false, &v);
-    x[kBowPlaneState] = v.planes[kBow];
-    x[kSternPlaneState] = v.planes[kStern];
-  }
-
-  auto guard = [](const SimState& s) {
-    return std::abs(s[kTheta]) >= 0.5 * std::numbers::pi ? RunStatus::kPitchPast90Deg
-                                                         : RunStatus::kOk;
-  };
-
-  IntegrationCounters counters;
-  std::size_t next_sample = 0;
-  SegmentOutcome outcome;
-  const std::vector<double> bounds = SegmentBounds(p, options.t_end_s);
-  for (std::size_t seg = 0; seg + 1 < bounds.size(); ++seg) {
-    const double z_cmd = p.DepthCommandAt(bounds[seg]);
-    const bool final_segment = seg + 2 == bounds.size();
-    if (p.control_hold_s > 0.0) {
-      outcome = AdvanceHeld(p, z_cmd, &x, bounds[seg], bounds[seg + 1], options, grid,
-                            final_segment, &next_sample, &counters, guard, &r.samples);
-    } else {
-      auto rhs = [&](const SimState& s, SimState& ds, double t) {
-        Derivatives(p, t, z_cmd, s, nullptr, ds);
-      };
-      auto sample = [&](double t, const SimState& s) {
-        RecordSample(p, t, z_cmd, s, nullptr, &r.samples);
-      };
-      outcome = AdvanceDense(rhs, &x, bounds[seg], bounds[seg + 1], options, grid, final_segment,
-                             &next_sample, &counters, guard, sample);
-    }
-    if (outcome.status != RunStatus::kOk) break;
-  }
-
-  r.status = outcome.status;
-  r.t_stopped_s = outcome.t_stopped_s;
-  r.steps = counters.steps;
-  r.rhs_evaluations = counters.rhs_evaluations;
-  r.final_state = x;
+// The sentence of SimulationResult::message: how the run ended and when (x: the final state).
+std::string StopMessage(const SimulationResult& r, const SimState& x,
+                        const IntegratorOptions& options) {
   std::ostringstream msg;
   msg.precision(6);
   switch (r.status) {
@@ -369,7 +318,70 @@ SimulationResult Simulate(const Problem& p, const IntegratorOptions& options) {
       msg << options.max_steps << " steps taken by t = " << r.t_stopped_s << " s.";
       break;
   }
-  r.message = msg.str();
+  return msg.str();
+}
+
+}  // namespace
+
+SimulationResult Simulate(const Problem& p, const IntegratorOptions& options) {
+  if (const std::string why = options.Validate(); !why.empty()) throw std::invalid_argument(why);
+  if (const std::string why = ValidateProblem(p); !why.empty()) throw std::invalid_argument(why);
+
+  const SampleGrid grid(options.sample_dt_s, options.t_end_s);
+  const CompactLaw law(p.law);  // after ValidateProblem: sizes within the fixed arrays
+  SimulationResult r;
+  ReserveSamples(p, grid.size(), &r.samples);
+
+  SimState x{};
+  for (int i = 0; i < kPlantStates; ++i) x[i] = p.initial_plant[i];
+  if (p.has_integral()) x[kZIntegral] = p.initial_integral_ft_s;
+  if (p.has_filter() && p.feedforward.filter_starts_at_disturbance) {
+    const DisturbanceSource& in = p.feedforward.input ? *p.feedforward.input : *p.disturbance;
+    const Eigen::Vector2d d0 = in.Accelerations(0.0, x.data());
+    x[kFdFiltered] = d0[0];
+    x[kMdFiltered] = d0[1];
+  }
+  if (p.has_plane_states()) {  // H5: the planes start where the law commands them
+    LoopValues v;
+    EvaluateLoop(p, law, 0.0, p.DepthCommandAt(0.0), x, false, &v);
+    x[kBowPlaneState] = v.planes[kBow];
+    x[kSternPlaneState] = v.planes[kStern];
+  }
+
+  auto guard = [](const SimState& s) {
+    return std::abs(s[kTheta]) >= 0.5 * std::numbers::pi ? RunStatus::kPitchPast90Deg
+                                                         : RunStatus::kOk;
+  };
+
+  IntegrationCounters counters;
+  std::size_t next_sample = 0;
+  SegmentOutcome outcome;
+  const std::vector<double> bounds = SegmentBounds(p, options.t_end_s);
+  for (std::size_t seg = 0; seg + 1 < bounds.size(); ++seg) {
+    const double z_cmd = p.DepthCommandAt(bounds[seg]);
+    const bool final_segment = seg + 2 == bounds.size();
+    if (p.control_hold_s > 0.0) {
+      outcome = AdvanceHeld(p, law, z_cmd, &x, bounds[seg], bounds[seg + 1], options, grid,
+                            final_segment, &next_sample, &counters, guard, &r.samples);
+    } else {
+      auto rhs = [&](const SimState& s, SimState& ds, double t) {
+        Derivatives(p, law, t, z_cmd, s, nullptr, ds);
+      };
+      auto sample = [&](double t, const SimState& s) {
+        RecordSample(p, law, t, z_cmd, s, nullptr, &r.samples);
+      };
+      outcome = AdvanceDense(rhs, &x, bounds[seg], bounds[seg + 1], options, grid, final_segment,
+                             &next_sample, &counters, guard, sample);
+    }
+    if (outcome.status != RunStatus::kOk) break;
+  }
+
+  r.status = outcome.status;
+  r.t_stopped_s = outcome.t_stopped_s;
+  r.steps = counters.steps;
+  r.rhs_evaluations = counters.rhs_evaluations;
+  r.final_state = x;
+  r.message = StopMessage(r, x, options);
   return r;
 }
 

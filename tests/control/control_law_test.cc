@@ -5,6 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <random>
+
+#include "pipeline/control/compact_law.h"
+
 namespace smc {
 namespace {
 
@@ -106,6 +111,50 @@ TEST(ControlLaw, FeedforwardEntersTheSurfaceForSlidingModeAndTheControlForStateF
   PlaneCommands(sf, e, offset, planes);
   EXPECT_DOUBLE_EQ(planes[kBow], 0.25);       // u = K e + u_ff
   EXPECT_DOUBLE_EQ(planes[kStern], 0.0);
+}
+
+// CompactLaw (compact_law.h), the simulator's copy of a law in fixed arrays, gives bit for bit
+// the planes and surfaces of PlaneCommands<double> on random laws and errors: 1 and 2
+// controls, 4 and 5 states, sliding mode and state feedback, with and without an offset.
+ControlLaw RandomLaw(std::mt19937_64& rng, int controls, int states, LawFamily family) {
+  std::uniform_real_distribution<double> any(-3.0, 3.0), positive(0.1, 2.0);
+  ControlLaw law;
+  law.family = family;
+  law.planes = controls == 2 ? std::vector<int>{kBow, kStern} : std::vector<int>{kStern};
+  law.S = Eigen::MatrixXd::NullaryExpr(states, controls, [&] { return any(rng); });
+  law.K = Eigen::MatrixXd::NullaryExpr(controls, states, [&] { return any(rng); });
+  law.Ks = Eigen::MatrixXd::NullaryExpr(controls, controls, [&] { return any(rng); });
+  law.eta = Eigen::VectorXd::NullaryExpr(controls, [&] { return positive(rng); });
+  law.phi = Eigen::VectorXd::NullaryExpr(controls, [&] { return positive(rng); });
+  law.delta_max_rad = positive(rng);
+  return law;
+}
+
+bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+TEST(CompactLaw, GivesBitForBitThePlanesAndSurfacesOfPlaneCommands) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> any(-3.0, 3.0);
+  for (LawFamily family : {LawFamily::kSlidingMode, LawFamily::kStateFeedback})
+    for (int controls : {1, 2})
+      for (int states : {4, 5})
+        for (int trial = 0; trial < 200; ++trial) {
+          const ControlLaw law = RandomLaw(rng, controls, states, family);
+          const CompactLaw compact(law);
+          double e[5], offset[2] = {any(rng), any(rng)};
+          for (double& v : e) v = any(rng);
+          const double* offsets[2] = {nullptr, offset};
+          for (const double* off : offsets) {
+            double planes[2], planes_compact[2], sigma[2] = {0.0, 0.0}, sigma_compact[2] = {0.0, 0.0};
+            PlaneCommands(law, e, off, planes);
+            if (family == LawFamily::kSlidingMode) SlidingSurfaces(law, e, off, sigma);
+            compact.PlaneCommands(e, off, planes_compact, sigma_compact);
+            for (int j = 0; j < 2; ++j) {
+              EXPECT_TRUE(SameBits(planes[j], planes_compact[j])) << planes[j] << " vs " << planes_compact[j];
+              EXPECT_TRUE(SameBits(sigma[j], sigma_compact[j])) << sigma[j] << " vs " << sigma_compact[j];
+            }
+          }
+        }
 }
 
 }  // namespace
