@@ -213,6 +213,41 @@ SegmentOutcome AdvanceHeld(const Problem& p, const CompactLaw& law, double z_cmd
   }
 }
 
+// One command segment of the continuous law by AdvanceDense, integrating the first N entries
+// of the simulated state (N = kSimStates, or kPlantStates when nothing else moves). The
+// entries past N have zero derivative, so they stay where *x holds them; leaving them out
+// changes no number: their error terms are 0 in odeint's max-norm and the interpolant of a
+// constant entry is that entry.
+template <std::size_t N, class Guard>
+SegmentOutcome AdvanceContinuous(const Problem& p, const CompactLaw& law, double z_cmd,
+                                 SimState* x, double t_from, double t_to,
+                                 const IntegratorOptions& options, const SampleGrid& grid,
+                                 bool sample_t_to, std::size_t* next_sample,
+                                 IntegrationCounters* counters, Guard&& guard, Samples* samples) {
+  static_assert(N <= kSimStates);
+  using State = std::array<double, N>;
+  SimState full = *x;  // the entries past N, held for every widened evaluation
+  auto widen = [&full](const State& s) -> const SimState& {
+    std::copy(s.begin(), s.end(), full.begin());
+    return full;
+  };
+  auto rhs = [&](const State& s, State& ds, double t) {
+    SimState dfull;
+    Derivatives(p, law, t, z_cmd, widen(s), nullptr, dfull);
+    std::copy(dfull.begin(), dfull.begin() + N, ds.begin());
+  };
+  auto sample = [&](double t, const State& s) {
+    RecordSample(p, law, t, z_cmd, widen(s), nullptr, samples);
+  };
+  auto guard_n = [&](const State& s) { return guard(widen(s)); };
+  State y;
+  std::copy(x->begin(), x->begin() + N, y.begin());
+  const SegmentOutcome out = AdvanceDense(rhs, &y, t_from, t_to, options, grid, sample_t_to,
+                                          next_sample, counters, guard_n, sample);
+  std::copy(y.begin(), y.end(), x->begin());
+  return out;
+}
+
 }  // namespace
 
 double Problem::DepthCommandAt(double t_s) const {
@@ -363,15 +398,14 @@ SimulationResult Simulate(const Problem& p, const IntegratorOptions& options) {
     if (p.control_hold_s > 0.0) {
       outcome = AdvanceHeld(p, law, z_cmd, &x, bounds[seg], bounds[seg + 1], options, grid,
                             final_segment, &next_sample, &counters, guard, &r.samples);
-    } else {
-      auto rhs = [&](const SimState& s, SimState& ds, double t) {
-        Derivatives(p, law, t, z_cmd, s, nullptr, ds);
-      };
-      auto sample = [&](double t, const SimState& s) {
-        RecordSample(p, law, t, z_cmd, s, nullptr, &r.samples);
-      };
-      outcome = AdvanceDense(rhs, &x, bounds[seg], bounds[seg + 1], options, grid, final_segment,
-                             &next_sample, &counters, guard, sample);
+    } else if (p.has_integral() || p.has_filter() || p.has_plane_states()) {
+      outcome = AdvanceContinuous<kSimStates>(p, law, z_cmd, &x, bounds[seg], bounds[seg + 1],
+                                              options, grid, final_segment, &next_sample,
+                                              &counters, guard, &r.samples);
+    } else {  // only the plant's states move: the integrator carries those alone
+      outcome = AdvanceContinuous<kPlantStates>(p, law, z_cmd, &x, bounds[seg], bounds[seg + 1],
+                                                options, grid, final_segment, &next_sample,
+                                                &counters, guard, &r.samples);
     }
     if (outcome.status != RunStatus::kOk) break;
   }
