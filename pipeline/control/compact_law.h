@@ -3,7 +3,10 @@
 // its PlaneCommands gives bit for bit the numbers of smc::PlaneCommands<double> (control_law.h;
 // Eq. 129, 147, 149, 188) with the same operations in the same order, without the per-call
 // Eigen indexing, std::vector lookups and sizes that made the generic template about a third of
-// a Python simulate call. Ks(j, k) eta(k) is the same product the template forms, formed once.
+// a Python simulate call. Ks(j, k) eta(k) is the same product the template forms, formed once;
+// a power-of-two phi divides by multiplying with its exact inverse (the same rounded number).
+#include <cmath>
+
 #include "pipeline/control/control_law.h"
 
 namespace smc {
@@ -21,6 +24,8 @@ class CompactLaw {
       if (!sliding_) continue;
       for (int i = 0; i < states_; ++i) S_column_[j][i] = law.S(i, j);
       phi_[j] = law.phi(j);
+      phi_is_power_of_two_[j] = HasExactInverse(phi_[j]);
+      inverse_phi_[j] = 1.0 / phi_[j];
       for (int k = 0; k < controls_; ++k) Ks_eta_[j][k] = law.Ks(j, k) * law.eta(k);
     }
   }
@@ -29,40 +34,59 @@ class CompactLaw {
   // nullptr) receives sigma = S^T e + offset (sliding mode only).
   void PlaneCommands(const double* e, const double* offset, double* planes_out,
                      double* sigma_out) const {
+    switch (states_ * 2 + controls_ - 9) {  // (4, 1) (4, 2) (5, 1) (5, 2) -> 0 1 2 3
+      case 0: return Evaluate<4, 1>(e, offset, planes_out, sigma_out);
+      case 1: return Evaluate<4, 2>(e, offset, planes_out, sigma_out);
+      case 2: return Evaluate<5, 1>(e, offset, planes_out, sigma_out);
+      default: return Evaluate<5, 2>(e, offset, planes_out, sigma_out);
+    }
+  }
+
+ private:
+  // The evaluation for `kStates` states and `kControls` controls, fixed at compile time so
+  // that the loops unroll; the operations and their order are those of the generic template.
+  template <int kStates, int kControls>
+  void Evaluate(const double* e, const double* offset, double* planes_out,
+                double* sigma_out) const {
     double sigma[2] = {0.0, 0.0};
     double u[2] = {0.0, 0.0};
-    if (sliding_) SlidingSurfaces(e, offset, sigma);
-    for (int j = 0; j < controls_; ++j) {
+    if (sliding_) {
+      for (int j = 0; j < kControls; ++j) {
+        double s = offset ? offset[j] : 0.0;
+        for (int i = 0; i < kStates; ++i) s += S_column_[j][i] * e[i];
+        sigma[j] = s;
+      }
+    }
+    for (int j = 0; j < kControls; ++j) {
       double v = 0.0;
-      for (int i = 0; i < states_; ++i) v += K_[j][i] * e[i];
+      for (int i = 0; i < kStates; ++i) v += K_[j][i] * e[i];
       u[j] = v;
     }
     if (sliding_) {
       double sat[2] = {0.0, 0.0};
-      for (int k = 0; k < controls_; ++k) sat[k] = SatSign(sigma[k] / phi_[k]);
-      for (int j = 0; j < controls_; ++j) {
+      for (int k = 0; k < kControls; ++k)
+        sat[k] = SatSign(phi_is_power_of_two_[k] ? sigma[k] * inverse_phi_[k] : sigma[k] / phi_[k]);
+      for (int j = 0; j < kControls; ++j) {
         double sw = 0.0;
-        for (int k = 0; k < controls_; ++k) sw += Ks_eta_[j][k] * sat[k];
+        for (int k = 0; k < kControls; ++k) sw += Ks_eta_[j][k] * sat[k];
         u[j] += sw;
       }
     } else if (offset) {
-      for (int j = 0; j < controls_; ++j) u[j] += offset[j];
+      for (int j = 0; j < kControls; ++j) u[j] += offset[j];
     }
     planes_out[kBow] = 0.0;
     planes_out[kStern] = 0.0;
-    for (int j = 0; j < controls_; ++j)
+    for (int j = 0; j < kControls; ++j)
       planes_out[plane_of_control_[j]] = ClipPlane(u[j], delta_max_rad_);
     if (sigma_out && sliding_)
-      for (int j = 0; j < controls_; ++j) sigma_out[j] = sigma[j];
+      for (int j = 0; j < kControls; ++j) sigma_out[j] = sigma[j];
   }
 
- private:
-  void SlidingSurfaces(const double* e, const double* offset, double* sigma) const {
-    for (int j = 0; j < controls_; ++j) {
-      double s = offset ? offset[j] : 0.0;
-      for (int i = 0; i < states_; ++i) s += S_column_[j][i] * e[i];
-      sigma[j] = s;
-    }
+  // phi = 2^k with 2^-k a normal number: sigma * 2^-k is the same correctly rounded number as
+  // sigma / 2^k (both round the same real), without the division's latency (phi = 1 included).
+  static bool HasExactInverse(double phi) {
+    int exponent = 0;
+    return std::frexp(phi, &exponent) == 0.5 && std::isnormal(1.0 / phi);
   }
 
   bool sliding_;
@@ -72,6 +96,8 @@ class CompactLaw {
   double K_[2][5] = {};
   double S_column_[2][5] = {};  // S_column_[j] = column j of S
   double phi_[2] = {1.0, 1.0};
+  bool phi_is_power_of_two_[2] = {true, true};
+  double inverse_phi_[2] = {1.0, 1.0};
   double Ks_eta_[2][2] = {};
 };
 

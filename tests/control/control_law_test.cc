@@ -157,5 +157,31 @@ TEST(CompactLaw, GivesBitForBitThePlanesAndSurfacesOfPlaneCommands) {
         }
 }
 
+// A power-of-two phi (1 included) is applied by its exact inverse in CompactLaw: still bit for
+// bit PlaneCommands<double>, with sigma / phi inside the boundary layer (|sigma / phi| < 1).
+TEST(CompactLaw, GivesBitForBitThePlanesOfPlaneCommandsForPowerOfTwoPhi) {
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> any(-3.0, 3.0);
+  for (double phi : {1.0, 0.5, 2.0, 0.25, 4.0, 0.0009765625, 1024.0})
+    for (int controls : {1, 2})
+      for (int states : {4, 5})
+        for (int trial = 0; trial < 100; ++trial) {
+          ControlLaw law = RandomLaw(rng, controls, states, LawFamily::kSlidingMode);
+          law.phi = Eigen::VectorXd::Constant(controls, phi);
+          const CompactLaw compact(law);
+          double e[5];
+          for (double& v : e) v = any(rng) * phi / 50.0;  // |sigma| < phi mostly
+          double planes[2], planes_compact[2], sigma[2] = {0.0, 0.0}, sigma_compact[2];
+          const double* no_offset = nullptr;
+          PlaneCommands(law, e, no_offset, planes);
+          SlidingSurfaces(law, e, no_offset, sigma);
+          compact.PlaneCommands(e, no_offset, planes_compact, sigma_compact);
+          for (int j = 0; j < controls; ++j) {
+            EXPECT_TRUE(SameBits(planes[j], planes_compact[j])) << planes[j] << " vs " << planes_compact[j];
+            EXPECT_TRUE(SameBits(sigma[j], sigma_compact[j])) << sigma[j] << " vs " << sigma_compact[j];
+          }
+        }
+}
+
 }  // namespace
 }  // namespace smc
