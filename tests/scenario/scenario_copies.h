@@ -19,9 +19,12 @@ inline std::filesystem::path ScenarioCopyDir(const std::string& folder) {
   const fs::path root = test_support::TempPath(folder);
   fs::create_directories(root / "scenarios");
   for (const char* linked : {"models", "reference"}) {
-    const fs::path link = root / linked;
-    if (!fs::exists(fs::symlink_status(link)))
-      fs::create_directory_symlink(fs::path(SMC_SOURCE_ROOT) / linked, link);
+    const fs::path link = root / linked, target = fs::path(SMC_SOURCE_ROOT) / linked;
+    // A folder of the same name left by another checkout's run (its pid reused, e.g. in
+    // another container sharing the temporary folder) links elsewhere: link this checkout.
+    if (fs::is_symlink(fs::symlink_status(link)) && fs::read_symlink(link) != target)
+      fs::remove(link);
+    if (!fs::exists(fs::symlink_status(link))) fs::create_directory_symlink(target, link);
   }
   return root / "scenarios";
 }
