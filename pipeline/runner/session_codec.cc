@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "pipeline/report/json_number.h"
+#include "pipeline/runner/codec_fields.h"
 
 namespace smc::runner {
 namespace {
@@ -34,68 +35,7 @@ static_assert(sizeof(ErrorMetrics) == 24, "ErrorMetrics changed: extend session_
 static_assert(sizeof(smc::sim::DepthMetrics) == 48, "smc::sim::DepthMetrics changed: extend session_codec.cc");
 #endif
 
-// A field that is missing or not what it should be (the sentence of Decode*'s `why`).
-class BadField : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-const Json& At(const Json& o, const char* name) {
-  if (!o.is_object() || !o.contains(name)) throw BadField(std::string("no field ") + name);
-  return o.at(name);
-}
-double Num(const Json& o, const char* name) {
-  const std::optional<double> v = report::FromJsonNumber(At(o, name));
-  if (!v) throw BadField(std::string(name) + " is not a number");
-  return *v;
-}
-long long Int(const Json& o, const char* name) {
-  const Json& j = At(o, name);
-  if (!j.is_number_integer()) throw BadField(std::string(name) + " is not an integer");
-  return j.get<long long>();
-}
-std::uint64_t Unsigned(const Json& o, const char* name) {
-  const Json& j = At(o, name);
-  if (!j.is_number_unsigned()) throw BadField(std::string(name) + " is not an unsigned integer");
-  return j.get<std::uint64_t>();
-}
-bool Bool(const Json& o, const char* name) {
-  const Json& j = At(o, name);
-  if (!j.is_boolean()) throw BadField(std::string(name) + " is not true or false");
-  return j.get<bool>();
-}
-std::string Text(const Json& o, const char* name) {
-  const Json& j = At(o, name);
-  if (!j.is_string()) throw BadField(std::string(name) + " is not a string");
-  return j.get<std::string>();
-}
-const Json& Array(const Json& o, const char* name) {
-  const Json& j = At(o, name);
-  if (!j.is_array()) throw BadField(std::string(name) + " is not an array");
-  return j;
-}
-template <class E>
-E Enum(const Json& o, const char* name, int count) {
-  const long long v = Int(o, name);
-  if (v < 0 || v >= count) throw BadField(std::string(name) + " is not a known value");
-  return static_cast<E>(v);
-}
-
-Json Numbers(const std::vector<double>& v) {
-  Json a = Json::array();
-  for (double x : v) a.push_back(report::JsonNumber(x));
-  return a;
-}
-std::vector<double> NumbersOf(const Json& a, const char* name) {
-  std::vector<double> v;
-  for (const Json& x : a) {
-    const std::optional<double> d = report::FromJsonNumber(x);
-    if (!d) throw BadField(std::string(name) + " holds something that is not a number");
-    v.push_back(*d);
-  }
-  return v;
-}
-std::vector<double> NumVec(const Json& o, const char* name) { return NumbersOf(Array(o, name), name); }
+using namespace codec_fields;  // At, Num, Int, ..., Numbers, NumVec (codec_fields.h)
 
 Json MatrixJson(const Eigen::MatrixXd& m) {
   std::vector<double> data(m.data(), m.data() + m.size());
@@ -385,13 +325,6 @@ TraceEntry TraceOf(const Json& j) {
           Num(j, "rms_error_ft"), Num(j, "mean_depth_ft"), Text(j, "status")};
 }
 
-Json MetricsJson(const ErrorMetrics& m) { return Numbers({m.mean_depth_ft, m.rms_error_ft, m.max_error_ft}); }
-ErrorMetrics MetricsOf(const Json& o, const char* name) {
-  const std::vector<double> v = NumVec(o, name);
-  if (v.size() != 3) throw BadField(std::string(name) + " is not three numbers");
-  return {v[0], v[1], v[2]};
-}
-
 Json OptimumJson(const OptimisedDesign& d) {
   Json variables = Json::array(), trace = Json::array();
   for (const opt::Variable& v : d.variables) variables.push_back(VariableJson(v));
@@ -423,19 +356,6 @@ OptimisedDesign OptimumOf(const Json& j) {
   for (const Json& t : Array(j, "trace")) d.trace.push_back(TraceOf(t));
   d.best_seen = int(Int(j, "best_seen"));
   return d;
-}
-
-// The text of `j` as a decoded value, or nullopt with `*why` (a torn entry, a bad field).
-template <class T, class Of>
-std::optional<T> Decode(const std::string& text, std::string* why, const Of& of) {
-  const Json j = Json::parse(text, nullptr, false);
-  try {
-    if (j.is_discarded()) throw BadField("it is not JSON (a torn or foreign entry)");
-    return of(j);
-  } catch (const std::exception& e) {  // BadField, or nlohmann's on a value out of range
-    if (why) *why = e.what();
-    return std::nullopt;
-  }
 }
 
 }  // namespace
