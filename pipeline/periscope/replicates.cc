@@ -108,17 +108,18 @@ ReplicateSearch RunReplicate(const SuboffModel& model, const SeaCase& sea, const
                              Session& session) {
   const OptimisationSetup s = ReplicateSetup(setup, protocol);
   SeaCase stream = ReplicateStream(sea, replicate);
-  if (replicate > 0) {
-    if (auto saved = session.PreloadedReplicate(ReplicateKey(model, sea, initial, setup, protocol, replicate)))
-      return *saved;
-  }
   if (replicate == 0) {  // the table's own search (fixed) or its redraw twin: the session's
     const OptimisedDesign& od = session.Optimisation(model, stream, initial, s);
     return FromOptimum(od, protocol, replicate, stream.spec.realisation.seed);
   }
-  stream.field = BuildWaveField(model, stream.spec);
-  const OptimisedDesign od = OptimiseDesign(model, stream, initial, s);
-  return FromOptimum(od, protocol, replicate, stream.spec.realisation.seed);
+  // r >= 1: saved by a shard (PreloadReplicates), else in the session's store, else searched.
+  const std::string key = ReplicateKey(model, sea, initial, setup, protocol, replicate);
+  if (auto saved = session.PreloadedReplicate(key)) return *saved;
+  return StoredOr<ReplicateSearch>(session.store(), key, [&] {
+    stream.field = BuildWaveField(model, stream.spec);
+    const OptimisedDesign od = OptimiseDesign(model, stream, initial, s);
+    return FromOptimum(od, protocol, replicate, stream.spec.realisation.seed);
+  });
 }
 
 ReplicateStudy RunReplicateStudy(const SuboffModel& model, const SeaCase& sea, const Design& initial,

@@ -3,20 +3,6 @@
 #include <stdexcept>
 
 namespace smc::periscope {
-namespace {
-
-// The entry of `key` from `store` when it holds a usable one, otherwise computed (and kept).
-template <class T, class Compute>
-T StoredOr(const SessionStore* store, const std::string& key, const Compute& compute) {
-  T value;
-  if (store && store->Find(key, &value)) return value;
-  value = compute();
-  if (store) store->Keep(key, value);
-  return value;
-}
-
-}  // namespace
-
 SeaCase Session::Sea(const SuboffModel& model, const Case& spec) {
   Case unit = spec;
   unit.scales = WaveScales{};
@@ -119,13 +105,22 @@ std::vector<SeaCase> Session::SpreadMembers(const SuboffModel& model, const SeaC
   return out;
 }
 
+std::string SpreadKey(const SuboffModel& model, const std::vector<SeaCase>& members, const Design& design,
+                      const Protocol& protocol, ObjectiveKind objective) {
+  std::string key = "spread " + ModelKey(model) + " " + DesignKey(design) + " " + ProtocolKey(protocol) + " " +
+                    ToString(objective);
+  for (const SeaCase& m : members) key += " " + CaseKey(m);
+  return key;
+}
+
 const DesignSpread& Session::Spread(const SuboffModel& model, const std::vector<SeaCase>& members,
                                     const Design& design, const Protocol& protocol,
                                     ObjectiveKind objective) {
-  std::string key = "spread " + ModelKey(model) + " " + DesignKey(design) + " " +
-                    ProtocolKey(protocol) + " " + ToString(objective);
-  for (const SeaCase& m : members) key += " " + CaseKey(m);
-  return spreads_.Get(key, [&] { return EvaluateSpread(model, members, design, protocol, objective); });
+  const std::string key = SpreadKey(model, members, design, protocol, objective);
+  return spreads_.Get(key, [&] {
+    return StoredOr<DesignSpread>(store_.load(), key,
+                                  [&] { return EvaluateSpread(model, members, design, protocol, objective); });
+  });
 }
 
 const SeaScore& Session::Score(const SuboffModel& model, const SeaScoreSetup& setup,

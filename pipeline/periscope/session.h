@@ -40,6 +40,11 @@ struct CaseOptimum {
   const OptimisedDesign* optimum = nullptr;        // lives as long as the Session
 };
 
+// The Session's key of a realisation spread ("spread " + ModelKey, DesignKey, ProtocolKey, the
+// objective and every member's CaseKey): Session::Spread's entry and its store key.
+std::string SpreadKey(const SuboffModel& model, const std::vector<SeaCase>& members, const Design& design,
+                      const Protocol& protocol, ObjectiveKind objective);
+
 class Session {
  public:
   // The case's sea (scales as in `spec`) with its wave field, built with unit scales once per
@@ -106,10 +111,13 @@ class Session {
   // How many preloaded searches RunReplicate has taken so far (for the merge's coverage check).
   std::size_t preloaded_replicates_used() const;
 
-  // Calibrations (per case, shared, uncalibrated) and optima are then looked up in `store` before
-  // they are computed, and kept there after (session_store.h); nullptr, the default: in memory
-  // only. Not owned: it must outlive the Session's use of it.
+  // Calibrations (per case, shared, uncalibrated), optima, realisation spreads and replicate
+  // searches r >= 1 (RunReplicate) are then looked up in `store` before they are computed, and
+  // kept there after (session_store.h); nullptr, the default: in memory only. Not owned: it must
+  // outlive the Session's use of it.
   void UseStore(const SessionStore* store) { store_.store(store); }
+  // The store of UseStore, or nullptr.
+  const SessionStore* store() const { return store_.load(); }
 
   // Entries computed (or being computed) so far, per kind (for tests).
   std::size_t wave_fields() const { return fields_.Size(); }

@@ -1,7 +1,8 @@
 #pragma once
 // The Session's entries (periscope/session.h) as JSON text, for the result store
-// (session_entries.h): a calibration (per case or uncalibrated), a shared calibration and an
-// optimised design, every field of the structs. Numbers are written as result.json writes them
+// (session_entries.h): a calibration (per case or uncalibrated), a shared calibration, an
+// optimised design (session_codec.cc), a realisation spread and a replicate search
+// (study_codec.cc), every field of the structs. Numbers are written as result.json writes them
 // (report/json_number.h: a finite double as the shortest JSON number that reads back to the same
 // double, +-infinity as "inf"/"-inf", NaN as null), so Decode(Encode(x)) has x's numbers bit for
 // bit (NaN stays NaN) and Encode(Decode(Encode(x))) == Encode(x), byte for byte.
@@ -15,6 +16,8 @@
 
 #include "pipeline/periscope/calibration.h"
 #include "pipeline/periscope/optimise_design.h"
+#include "pipeline/periscope/realisation_spread.h"
+#include "pipeline/periscope/replicates.h"
 
 namespace smc::runner {
 
@@ -27,5 +30,11 @@ std::optional<periscope::SharedCalibrationResult> DecodeSharedCalibration(const 
 
 std::string EncodeOptimisedDesign(const periscope::OptimisedDesign& r);
 std::optional<periscope::OptimisedDesign> DecodeOptimisedDesign(const std::string& text, std::string* why);
+
+std::string EncodeDesignSpread(const periscope::DesignSpread& d);
+std::optional<periscope::DesignSpread> DecodeDesignSpread(const std::string& text, std::string* why);
+
+std::string EncodeReplicateSearch(const periscope::ReplicateSearch& r);
+std::optional<periscope::ReplicateSearch> DecodeReplicateSearch(const std::string& text, std::string* why);
 
 }  // namespace smc::runner

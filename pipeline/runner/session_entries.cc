@@ -67,6 +67,12 @@ bool SessionEntries::Find(const std::string& key, periscope::SharedCalibrationRe
 bool SessionEntries::Find(const std::string& key, periscope::OptimisedDesign* out) const {
   return FindAs(*this, key, out, DecodeOptimisedDesign);
 }
+bool SessionEntries::Find(const std::string& key, periscope::DesignSpread* out) const {
+  return FindAs(*this, key, out, DecodeDesignSpread);
+}
+bool SessionEntries::Find(const std::string& key, periscope::ReplicateSearch* out) const {
+  return FindAs(*this, key, out, DecodeReplicateSearch);
+}
 void SessionEntries::Keep(const std::string& key, const periscope::CalibrationResult& value) const {
   Put(key, EncodeCalibration(value));
 }
@@ -76,6 +82,12 @@ void SessionEntries::Keep(const std::string& key, const periscope::SharedCalibra
 void SessionEntries::Keep(const std::string& key, const periscope::OptimisedDesign& value) const {
   if (value.initial_report.samples || value.optimised_report.samples) return;  // not stored (codec)
   Put(key, EncodeOptimisedDesign(value));
+}
+void SessionEntries::Keep(const std::string& key, const periscope::DesignSpread& value) const {
+  Put(key, EncodeDesignSpread(value));
+}
+void SessionEntries::Keep(const std::string& key, const periscope::ReplicateSearch& value) const {
+  Put(key, EncodeReplicateSearch(value));
 }
 
 }  // namespace smc::runner

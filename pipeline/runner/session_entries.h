@@ -1,8 +1,8 @@
 #pragma once
 // The Session's entries in the result store (periscope/session_store.h, docs/result_store.md):
-// calibrations and optima computed by one process are taken back by the next, so a report that
-// is recomputed (its scenario changed) still reuses every calibration and optimum whose inputs
-// did not change. ReportStore (report_store.h) hands one to the Session of the jobs it computes.
+// calibrations, optima, realisation spreads and replicate searches computed by one process are
+// taken back by the next, so a report that is recomputed (its scenario changed) still reuses
+// every one of them whose inputs did not change. ReportStore (report_store.h) hands one to the Session of the jobs it computes.
 //
 // The store key of an entry is ResultKey("session-entry", {the Session's key}): SHA-256 of the
 // code identity (the binary's build id), the libraries and the Session's content key. The
@@ -24,9 +24,13 @@ class SessionEntries : public periscope::SessionStore {
   bool Find(const std::string& key, periscope::CalibrationResult* out) const override;
   bool Find(const std::string& key, periscope::SharedCalibrationResult* out) const override;
   bool Find(const std::string& key, periscope::OptimisedDesign* out) const override;
+  bool Find(const std::string& key, periscope::DesignSpread* out) const override;
+  bool Find(const std::string& key, periscope::ReplicateSearch* out) const override;
   void Keep(const std::string& key, const periscope::CalibrationResult& value) const override;
   void Keep(const std::string& key, const periscope::SharedCalibrationResult& value) const override;
   void Keep(const std::string& key, const periscope::OptimisedDesign& value) const override;
+  void Keep(const std::string& key, const periscope::DesignSpread& value) const override;
+  void Keep(const std::string& key, const periscope::ReplicateSearch& value) const override;
 
   // The store key of the Session's `key` (for tests: they corrupt an entry).
   static std::string StoreKey(const std::string& key);
