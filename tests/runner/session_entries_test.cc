@@ -37,7 +37,11 @@ class Counting : public SessionStore {
   bool Find(const std::string& k, OptimisedDesign* o) const override { return Count(inner_.Find(k, o)); }
   void Keep(const std::string& k, const CalibrationResult& v) const override { inner_.Keep(k, v); }
   void Keep(const std::string& k, const SharedCalibrationResult& v) const override { inner_.Keep(k, v); }
+  bool Find(const std::string& k, DesignSpread* o) const override { return Count(inner_.Find(k, o)); }
+  bool Find(const std::string& k, ReplicateSearch* o) const override { return Count(inner_.Find(k, o)); }
   void Keep(const std::string& k, const OptimisedDesign& v) const override { inner_.Keep(k, v); }
+  void Keep(const std::string& k, const DesignSpread& v) const override { inner_.Keep(k, v); }
+  void Keep(const std::string& k, const ReplicateSearch& v) const override { inner_.Keep(k, v); }
   int found() const { return found_; }
 
  private:
