@@ -4,45 +4,13 @@ description: >-
   Figure 35: path of the
   basic MIMO sliding mode law (Eq. 216-219) on a step in commanded depth from 140 ft to
   periscope depth (50 ft), sea state 3 head seas, trimmed 25 klb heavy with no moment
-  correction. Wave forces: the rebuilt model (Chapter III is not in the seed) with the
-  ss3_head scales calibrated on the Table 15 initial design (docs/rebuilt.md).
+  correction. Wave forces: the rebuilt model (Chapter III is not in the seed) in the sea of
+  table15.yaml (H4a / none, docs/sea_study.md).
 model: ../models/suboff_6kt.yaml
 reference: ../reference/thesis_tables.yaml
 figure: 35
-waves:
-  case: ss3_head
-  components: 32             # wave components (speed: see scenarios/README_periscope.md)
-  seed: 1
-calibration:
-  # The one calibration of docs/rebuilt.md: the wave-force scales (a first order, b >= 0
-  # suction) that make this initial design meet this target in this sea (format:
-  # scenarios/README_periscope.md).
-  design:                    # printed Table 15 initial values, ss3_head
-    S_lower: [[-0.0985, 1.7281], [0.0170, -0.0985]]   # rows theta, z
-    eta: [0.05, 0.05]
-    H_klb: 20.0
-    F_klb: 0.0
-  target:                    # printed Table 15 initial values, ss3_head
-    mean_depth_ft: 53.46
-    rms_error_ft: 1.48       # about the mean
-  protocol:
-    z_cmd_ft: 55.0
-    start: trimmed
-    settle_s: 100.0
-    t_end_s: 400.0
-    sample_dt_s: 0.5
-    rtol: 1.0e-6
-    max_step_s: 1.0
-  mean_tolerance_ft: 0.01    # as table15.yaml: one calibration per case, shared
-  rms_tolerance_ft: 0.01
-  search:                    # coarse grid, then COBYLA from the best cells (calibration.h)
-    a_min: 0.25
-    a_max: 16.0
-    a_points: 10             # log-spaced
-    b_max: 32.0
-    b_points: 4              # b = b_max (j / 3)^2, j = 0..3
-    refine_starts: 2
-  max_iterations: 20         # simulations per refinement (as table15.yaml)
+sea_from: table15.yaml       # the chapter's sea (structure, calibration none: docs/sea_study.md)
+case: ss3_head               # seed 1, as Table 15's ss3_head
 approach:
   start_depth_ft: 140.0
   target_depth_ft: 50.0

@@ -49,4 +49,6 @@ protocol_verdict: true
 # The committed studies of Tables 15-18 under calibration.mode shared and none (docs/periscope_depth.md):
 # their verdicts on the claims that compare cases are cited beside this table's per_case ones, read
 # from their table18/result.json, never recomputed here (runner/calibration_study.h; their README.md).
-calibration_studies: [../reports/studies/calibration_shared, ../reports/studies/calibration_none]
+# sea_per_case is the sea of the reports before issue 20 (per_case, baseline structure;
+# scenarios/variants/sea_per_case): its claim count is the old sea's, this report's the new one's.
+calibration_studies: [../reports/studies/sea_per_case, ../reports/studies/calibration_shared, ../reports/studies/calibration_none]
