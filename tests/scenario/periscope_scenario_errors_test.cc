@@ -9,6 +9,7 @@
 #include "pipeline/scenario/optimisation_spec.h"
 #include "pipeline/scenario/scenario.h"
 #include "tests/scenario/scenario_copies.h"
+#include "tests/support/referenced_scenarios.h"
 
 namespace smc::scenario {
 namespace {
@@ -25,10 +26,8 @@ std::string Variant(const std::string& base, const std::string& name, const std:
   const fs::path dir = copies::ScenarioCopyDir("periscope_scenario_errors");
   const std::string path = (dir / (name + ".yaml")).string();
   std::ofstream(path) << text;
-  // sea_from / sources name sibling scenarios: copy them beside the variant
-  for (const char* sibling : {"table15.yaml", "table16.yaml", "table17.yaml"})
-    fs::copy_file(fs::path(SMC_SOURCE_ROOT) / "scenarios" / sibling, dir / sibling,
-                  fs::copy_options::overwrite_existing);
+  // The scenarios the variant names (sea_from, sources, approach_from), beside it.
+  test_support::CopyReferencedScenarios(fs::path(SMC_SOURCE_ROOT) / "scenarios" / (base + ".yaml"), path);
   return path;
 }
 
