@@ -8,6 +8,7 @@
 #include "pipeline/common/input_error.h"
 #include "pipeline/scenario/optimisation_spec.h"
 #include "pipeline/scenario/scenario.h"
+#include "tests/support/referenced_scenarios.h"
 #include "tests/support/scratch_dir.h"
 
 namespace smc::scenario {
@@ -24,7 +25,13 @@ TEST(SearchChoices, DefaultsAreTodaysProtocol) {
   const OptimisationScenario o = Parse(kRoot + "/scenarios/table15.yaml");
   EXPECT_EQ(o.setup.options.algorithm, opt::Algorithm::kCobyla);
   EXPECT_EQ(o.setup.sea_per_evaluation, periscope::SeaPerEvaluation::kFixed);
-  EXPECT_EQ(o.sea.calibration_mode, periscope::CalibrationMode::kPerCase);
+  // The chapter's sea is the one the sea study chose (docs/sea_study.md): no calibration, the
+  // law's output held over 0.1-s steps; a scenario that does not say keeps the old per_case.
+  EXPECT_EQ(o.sea.calibration_mode, periscope::CalibrationMode::kNone);
+  ASSERT_EQ(o.sea.cases.size(), 4u);
+  for (const auto& c : o.sea.cases) EXPECT_DOUBLE_EQ(c.structure.control_hold_s, 0.1) << c.name;
+  const OptimisationScenario old_sea = Parse(kRoot + "/scenarios/variants/sea_per_case/table15.yaml");
+  EXPECT_EQ(old_sea.sea.calibration_mode, periscope::CalibrationMode::kPerCase);
   EXPECT_EQ(o.replicates.replicates, 2);  // make reproduce's reduced study
   ASSERT_EQ(o.replicates.protocols.size(), 2u);
   EXPECT_EQ(o.replicates.protocols[1], periscope::SeaPerEvaluation::kRedraw);
@@ -79,6 +86,11 @@ std::string Table15Variant(const std::string& name, const std::string& from,
   fs::create_directories(dir);
   const std::string path = (dir / (name + ".yaml")).string();
   std::ofstream(path) << text;
+  // The scenarios it names (calibration.score.approach_from, that one's sea_from), beside it.
+  test_support::CopyReferencedScenarios(kRoot + "/scenarios/table15.yaml", path, [](std::string s) {
+    for (std::size_t p; (p = s.find(": ../")) != std::string::npos;) s.replace(p, 5, ": " + kRoot + "/");
+    return s;
+  });
   return path;
 }
 
@@ -104,7 +116,7 @@ TEST(SearchChoices, UnknownChoicesNameTheKeyAndTheAllowedValues) {
   ExpectKeyError(Table15Variant("bad_step", "  threads: 2", "  threads: 2\n  fd_step_scaled: -1"),
                  "optimisation.fd_step_scaled", "positive");
   ExpectKeyError(
-      Table15Variant("bad_mode", "  max_iterations: 20", "  max_iterations: 20\n  mode: sometimes"),
+      Table15Variant("bad_mode", "  mode: none", "  mode: sometimes"),
       "calibration.mode", "shared");
 }
 
