@@ -77,9 +77,20 @@ TEST_F(CliBounds, OutOfMemoryIsAResourceFailure) {
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
+// The periscope-depth protocol of the chapter's sea (table15.yaml's calibration.protocol, which
+// Tables 16-18 and Figures 35-39 share): refused in the table, and in a figure taking that sea.
 TEST_F(CliBounds, PeriscopeProtocolPastTheBoundIsBadInput) {
-  ExpectRefused(Variant(dir_, "p_dt", "figure35", "    sample_dt_s: 0.5", "    sample_dt_s: 1.0e-9"),
-                "sample_dt_s': a run of at most 1e+06 output samples");
+  const std::string protocol_dt = "    sample_dt_s: 0.5";
+  const int line = LineOf("table15", protocol_dt);
+  ASSERT_GT(line, 0);
+  ExpectRefused(VariantWithReferences(dir_, "p_dt", "table15", protocol_dt, "    sample_dt_s: 1.0e-9"),
+                "p_dt.yaml:" + std::to_string(line) +
+                    ": key 'calibration.protocol.sample_dt_s': a run of at most 1e+06 output samples");
+  // Figure 35 whose sea_from names that table.
+  const std::string f35 = VariantWithReferences(dir_, "f35_p_dt", "figure35", "sea_from: table15.yaml",
+                                                "sea_from: p_dt.yaml");
+  ExpectRefused(f35, "p_dt.yaml:" + std::to_string(line) +
+                         ": key 'calibration.protocol.sample_dt_s': a run of at most 1e+06 output samples");
 }
 
 TEST_F(CliBounds, EnsembleMemberRunPastTheBoundIsBadInput) {

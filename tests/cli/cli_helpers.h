@@ -11,6 +11,7 @@
 #include <map>
 #include <string>
 
+#include "tests/support/referenced_scenarios.h"
 #include "tests/support/scratch_dir.h"
 
 namespace smc::cli_test {
@@ -50,11 +51,16 @@ inline fs::path Scratch(const std::string& name) {
 
 // scenarios/<base>.yaml with `from` replaced by `to` (when from is not empty), written as
 // dir/<file>.yaml.
-inline std::string Variant(const fs::path& dir, const std::string& file, const std::string& base,
-                           const std::string& from = "", const std::string& to = "") {
-  std::string text = Read(fs::path(SMC_SOURCE_ROOT) / "scenarios" / (base + ".yaml"));
+// A shipped scenario's text with its "../" paths (model, reference) made absolute.
+inline std::string WithAbsolutePaths(std::string text) {
   const std::string root = std::string(SMC_SOURCE_ROOT) + "/";
   for (std::size_t p; (p = text.find(": ../")) != std::string::npos;) text.replace(p, 5, ": " + root);
+  return text;
+}
+
+inline std::string Variant(const fs::path& dir, const std::string& file, const std::string& base,
+                           const std::string& from = "", const std::string& to = "") {
+  std::string text = WithAbsolutePaths(Read(fs::path(SMC_SOURCE_ROOT) / "scenarios" / (base + ".yaml")));
   if (!from.empty()) {
     const auto pos = text.find(from);
     if (pos == std::string::npos) return "";
@@ -63,6 +69,27 @@ inline std::string Variant(const fs::path& dir, const std::string& file, const s
   const fs::path path = dir / (file + ".yaml");
   std::ofstream(path) << text;
   return path.string();
+}
+
+// Variant, and beside it the scenarios it names (sea_from, sources, approach_from:
+// referenced_scenarios.h), their paths made absolute too.
+inline std::string VariantWithReferences(const fs::path& dir, const std::string& file,
+                                         const std::string& base, const std::string& from = "",
+                                         const std::string& to = "") {
+  const std::string path = Variant(dir, file, base, from, to);
+  if (!path.empty())
+    test_support::CopyReferencedScenarios(fs::path(SMC_SOURCE_ROOT) / "scenarios" / (base + ".yaml"),
+                                          path, WithAbsolutePaths);
+  return path;
+}
+
+// The 1-based line of the first line of scenarios/<base>.yaml holding `needle`; 0 if none.
+inline int LineOf(const std::string& base, const std::string& needle) {
+  std::ifstream in(fs::path(SMC_SOURCE_ROOT) / "scenarios" / (base + ".yaml"));
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n)
+    if (line.find(needle) != std::string::npos) return n;
+  return 0;
 }
 
 // table.md without its provenance sentence (revision, time, host).
