@@ -1,29 +1,51 @@
 // `run` and `reproduce` agree on a calibration that does not converge: a note on stderr
 // (which case, which solver, why), exit 0; --strict makes both exit 1. The report records
-// it (result.json summary.not_converged). A reduced Figure 35 whose calibration cannot
-// meet an impossibly tight target keeps it cheap and certain.
+// it (result.json summary.not_converged). A reduced Figure 35 in a per_case sea whose
+// calibration cannot meet an impossibly tight target keeps it cheap and certain.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+
+#include <utility>
+#include <vector>
 
 #include "tests/cli/cli_helpers.h"
 
 namespace smc::cli_test {
 namespace {
 
-std::string ReducedUnreachable(const fs::path& dir) {
-  std::string path = Variant(dir, "figure35", "figure35");
-  std::string t = Read(path);
-  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
-           {"components: 32", "components: 12"}, {"a_points: 10", "a_points: 2"},
-           {"b_points: 4", "b_points: 2"}, {"refine_starts: 2", "refine_starts: 0"},
-           {"realisations: 16", "realisations: 2"},
-           {"mean_tolerance_ft: 0.01", "mean_tolerance_ft: 1.0e-9"}}) {
-    const auto pos = t.find(from);
+// `text` with each (from, to) applied once; "" when a `from` is not there.
+std::string Edited(std::string text, const std::vector<std::pair<std::string, std::string>>& edits) {
+  for (const auto& [from, to] : edits) {
+    const auto pos = text.find(from);
     if (pos == std::string::npos) return "";
-    t.replace(pos, from.size(), to);
+    text.replace(pos, from.size(), to);
   }
-  std::ofstream(path) << t;
+  return text;
+}
+
+// Figure 35 in the old sea, whose wave scales are calibrated per case
+// (scenarios/variants/sea_per_case/table15.yaml, calibration.mode absent: per_case), reduced:
+// 12 components, a 2 x 2 grid without refinement, 2 realisations, and a mean-depth tolerance
+// no calibration can meet. The default sea (calibration.mode none) calibrates nothing.
+std::string ReducedUnreachable(const fs::path& dir) {
+  const std::string root = std::string(SMC_SOURCE_ROOT) + "/";
+  const fs::path sea = dir / "per_case_sea.yaml";
+  std::string s = Edited(Read(fs::path(root) / "scenarios/variants/sea_per_case/table15.yaml"),
+                         {{": ../../../", ": " + root}, {": ../../../", ": " + root},
+                          {"components: 32", "components: 12"},
+                          {"mean_tolerance_ft: 0.01", "mean_tolerance_ft: 1.0e-9"},
+                          {"  max_iterations: 20", "  max_iterations: 20\n"
+                                                   "  search: {a_points: 2, b_points: 2, refine_starts: 0}"}});
+  if (s.empty() || s.find("mode:") != std::string::npos) return "";  // per_case by default
+  std::ofstream(sea) << s;
+  // sea_from names the sea by its absolute path, so that the copy under one/ below finds it too.
+  const std::string path = Variant(dir, "figure35", "figure35", "sea_from: table15.yaml",
+                                   "sea_from: " + sea.string());
+  if (path.empty()) return "";
+  const std::string f = Edited(Read(path), {{"realisations: 16", "realisations: 2"}});
+  if (f.empty()) return "";
+  std::ofstream(path) << f;
   return path;
 }
 
