@@ -152,12 +152,23 @@ TEST(OptionsSchema, TheResolvedScenarioHoldsEveryFieldTheRunUses) {
   const scenario::Scenario f35 = scenario::LoadScenario(Scenarios() + "figure35.yaml");
   const auto& a = f35.Spec<scenario::ApproachScenario>();
   const nlohmann::json& ra = f35.resolved();
-  ExpectResolvedHolds(ra["waves"], a.sea_case, {.keys = {{"name", "case"}}});
   ExpectResolvedHolds(ra["approach"], a.approach);
-  ExpectResolvedHolds(ra["calibration"], a.calibration.options);
-  ExpectResolvedHolds(ra["calibration"]["target"], a.calibration.target,
-                      {.keys = {{"rms_about_mean_ft", "rms_error_ft"}}});
   ExpectResolvedHolds(ra["chapter_claims"], a.claims);
+  // Figure 35 takes its sea from a table (sea_from): its resolved form names that table and the
+  // case, and the table's resolved form holds the case, the calibration and its target.
+  ASSERT_FALSE(a.sea_from.empty());
+  EXPECT_EQ(ra["sea_from"], "table15.yaml");
+  EXPECT_EQ(ra["case"], a.sea_case.name);
+  const scenario::Scenario sea = scenario::LoadScenario(a.sea_from);
+  const nlohmann::json& rs = sea.resolved();
+  const auto& cases = sea.Spec<scenario::OptimisationScenario>().sea.cases;
+  ASSERT_FALSE(cases.empty());
+  ASSERT_EQ(cases.front().name, a.sea_case.name);  // case 0: its seed is seed_base
+  ExpectResolvedHolds(rs["waves"], a.sea_case, {.keys = {{"seed", "seed_base"}}, .skip = {"name"}});
+  ExpectResolvedHolds(rs["calibration"]["protocol"], a.calibration.protocol);
+  ExpectResolvedHolds(rs["calibration"], a.calibration.options);
+  ExpectResolvedHolds(rs["calibration"]["designs"][a.sea_case.name], a.calibration.target,
+                      {.keys = {{"rms_about_mean_ft", "rms_error_ft"}}});
 
   const scenario::Scenario f28 = scenario::LoadScenario(Scenarios() + "figure28.yaml");
   const auto& s = f28.Spec<scenario::SimulationSpec>();
