@@ -81,6 +81,18 @@ ReportInfo ReadReportInfo(const fs::path& tree, const std::string& file) {
   return info;
 }
 
+// The provenance values of both reports, each once, longest first (as MaskProvenance needs:
+// a value inside a longer one is masked after it).
+std::vector<std::string> BothSides(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  std::vector<std::string> all(a);
+  all.insert(all.end(), b.begin(), b.end());
+  std::sort(all.begin(), all.end(), [](const std::string& x, const std::string& y) {
+    return x.size() != y.size() ? x.size() > y.size() : x < y;
+  });
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  return all;
+}
+
 // Replaces each whole-word occurrence of a provenance value by "<provenance>".
 std::string MaskProvenance(std::string text, const std::vector<std::string>& values) {
   auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
@@ -319,14 +331,17 @@ void DiffFile(const fs::path& old_dir, const fs::path& new_dir, const std::strin
   }
   const ReportInfo ia = ReadReportInfo(old_dir, file), ib = ReadReportInfo(new_dir, file);
   const std::string kind = ib.kind.empty() ? ia.kind : ib.kind;
+  // Both texts are masked with the provenance of both sides: a value that is one side's
+  // revision (a committed study cited at the commit the old report was made at) is masked on
+  // both, or it would read as a change on one. The result.json leaves still compare it exactly.
+  const std::vector<std::string> masks = BothSides(ia.provenance_values, ib.provenance_values);
   if (ext == ".json") {
     DiffJson(file, ParseJson(old_dir / file), ParseJson(new_dir / file), kind, d);
   } else if (ext == ".csv") {
-    DiffRows(file, CsvRows((old_dir / file).string(), MaskProvenance(a, ia.provenance_values)),
-             CsvRows((new_dir / file).string(), MaskProvenance(b, ib.provenance_values)), kind, d);
+    DiffRows(file, CsvRows((old_dir / file).string(), MaskProvenance(a, masks)),
+             CsvRows((new_dir / file).string(), MaskProvenance(b, masks)), kind, d);
   } else {
-    DiffRows(file, TextRows(MaskProvenance(a, ia.provenance_values)), TextRows(MaskProvenance(b, ib.provenance_values)),
-             kind, d);
+    DiffRows(file, TextRows(MaskProvenance(a, masks)), TextRows(MaskProvenance(b, masks)), kind, d);
   }
 }
 

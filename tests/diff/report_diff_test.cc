@@ -33,6 +33,20 @@ TEST_F(Trees, ProvenanceIsIgnoredInJsonAndMaskedInText) {
   EXPECT_TRUE(d.Equal()) << FormatDiff(d);
 }
 
+// A committed study cited at the very commit the old report was made at, and cited the same in
+// a report made at a later revision, is no change; a study cited at another commit still is.
+TEST_F(Trees, ACitedCommitEqualToOneSidesRevisionIsMaskedOnBothSides) {
+  Write("old", "t/result.json", Result("comparison_summary", "1.5", "ok", "c3d7b7c4108f", "vm"));
+  Write("new", "t/result.json", Result("comparison_summary", "1.5", "ok", "12de51d0a1b2", "vm"));
+  Write("old", "t/table.md", "Revision c3d7b7c4108f, host vm.\n\nper_case (commit c3d7b7c4108f): 11 of 24\n");
+  Write("new", "t/table.md", "Revision 12de51d0a1b2, host vm.\n\nper_case (commit c3d7b7c4108f): 11 of 24\n");
+  EXPECT_TRUE(DiffTrees(Old(), New()).Equal()) << FormatDiff(DiffTrees(Old(), New()));
+  Write("new", "t/table.md", "Revision 12de51d0a1b2, host vm.\n\nper_case (commit e7fec23de4d5): 11 of 24\n");
+  const TreeDiff d = DiffTrees(Old(), New());
+  EXPECT_FALSE(d.Equal());
+  EXPECT_TRUE(Has(FormatDiff(d), "e7fec23de4d5")) << FormatDiff(d);
+}
+
 TEST_F(Trees, ANumberIsHeldToTheClassOfItsReportKind) {
   // 1e-5 relative: inside optimiser_path (1e-3), outside converged_solver (1e-7).
   Write("old", "opt/result.json", Result("optimisation", "1.098"));
