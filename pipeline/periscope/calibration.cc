@@ -320,12 +320,14 @@ const char* ToString(CalibrationStatus status) {
     case CalibrationStatus::kTargetsMet: return "targets_met";
     case CalibrationStatus::kTargetsNotMet: return "targets_not_met";
     case CalibrationStatus::kEverySimulationFailed: return "every_simulation_failed";
+    case CalibrationStatus::kUncalibrated: return "uncalibrated";
   }
   return "unknown";
 }
 
 std::string CalibrationResult::BriefReport() const {
-  return std::string(ok() ? "converged" : "NOT converged") + "; " + message;
+  const char* state = ok() ? "converged" : status == CalibrationStatus::kUncalibrated ? "uncalibrated" : "NOT converged";
+  return std::string(state) + "; " + message;
 }
 
 const char* ToString(CalibrationMode mode) {
@@ -551,7 +553,8 @@ CalibrationResult Uncalibrated(const SuboffModel& model, const SeaCase& sea, con
     r.achieved_mean_depth_ft = p.mean_depth_ft;
     r.achieved_rms_about_mean_ft = p.rms_about_mean_ft;
     r.mismatch = CaseMismatch(p, target, options);
-    r.status = CaseStatus(p, target, options);
+    // Nothing was fitted, so no target can be missed; a failed run is still a failure.
+    r.status = p.status == "ok" ? CalibrationStatus::kUncalibrated : CalibrationStatus::kEverySimulationFailed;
     r.evaluations = 1;
     r.failed_evaluations = p.status == "ok" ? 0 : 1;
     r.message = "No calibration (mode none): unit scales a = b = 1, the rebuilt wave physics "

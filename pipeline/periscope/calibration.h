@@ -121,8 +121,10 @@ enum class CalibrationStatus {
   kTargetsMet,             // both targets met within tolerance at `scales` ("converged")
   kTargetsNotMet,          // the best point misses a target; the message says which and why
   kEverySimulationFailed,  // no evaluated point simulated (the message names the first failure)
+  kUncalibrated,           // mode none: no fit was asked for; unit scales, and the run simulated
 };
-const char* ToString(CalibrationStatus status);  // targets_met | targets_not_met | every_simulation_failed
+// targets_met | targets_not_met | every_simulation_failed | uncalibrated
+const char* ToString(CalibrationStatus status);
 
 // One target of a joint calibration (joint_calibration.h) at the chosen scales.
 struct JointFit {
@@ -137,7 +139,11 @@ struct CalibrationResult {
   std::string message;  // sentences: what was found; when !ok(), which target is out of reach
                         // and why
   bool ok() const { return status == CalibrationStatus::kTargetsMet; }
-  // "converged; <message>" or "NOT converged; <message>" (the reports' sea lines).
+  // A fit was asked for and missed (a target or every simulation): what stderr notes and
+  // `--strict` exits 1 on. An uncalibrated sea (mode none) has not failed.
+  bool failed() const { return !ok() && status != CalibrationStatus::kUncalibrated; }
+  // "converged; <message>", "NOT converged; <message>" or "uncalibrated; <message>" (the
+  // reports' sea lines).
   std::string BriefReport() const;
   std::string case_name;
   Design design;  // the initial design calibrated against

@@ -111,7 +111,7 @@ CalibrationResult CalibrateJointWith(const JointEvaluator& evaluate,
   res.mismatch = bp.mismatch;
   bool all_met = std::isfinite(bp.mismatch);
   std::ostringstream m;
-  m << "Joint calibration (issue 20): one pair a = " << Num(bp.scales.first_order, 5)
+  m << "Joint calibration: one pair a = " << Num(bp.scales.first_order, 5)
     << ", b = " << Num(bp.scales.suction, 5) << " fitted to " << targets.size()
     << " printed initial designs of this case at once (" << 2 * targets.size()
     << " targets, 2 scales; J = " << Num(bp.mismatch, 4) << ", each target counted in units of "

@@ -37,6 +37,7 @@ nlohmann::json CalibrationJson(const periscope::CalibrationResult& c) {
                     {"rms_about_mean_ft", it.rms_about_mean_ft},
                     {"status", it.status}});
   return {{"converged", c.ok()},
+          {"status", periscope::ToString(c.status)},
           {"message", c.message},
           {"case", c.case_name},
           {"design",
@@ -216,6 +217,20 @@ std::string SpreadSection(const scenario::Scenario& s, const scenario::ApproachS
   return o.str();
 }
 
+// The integrator of the approach: the sea structure's control hold (H4, sea_structure.h)
+// replaces the adaptive Dormand-Prince by fixed Runge-Kutta 4 steps with the command held.
+std::string ApproachIntegratorWords(const periscope::ApproachSpec& a, double control_hold_s) {
+  std::ostringstream o;
+  if (control_hold_s > 0.0) {
+    o << "classical Runge-Kutta 4 over fixed steps of " << control_hold_s
+      << " s with the plane command held over each (waves.structure control_hold_s)";
+  } else {
+    o << "Dormand-Prince 4(5), rtol " << a.rtol << ", atol " << a.atol << ", max step " << a.max_step_s << " s";
+  }
+  return o.str();
+}
+
+
 std::string SetupProse(const scenario::Scenario& s, const scenario::ApproachScenario& spec,
                        const periscope::SeaCase& sea, const periscope::CalibrationResult& cal,
                        const periscope::ApproachResult& r, const std::string& fig) {
@@ -243,8 +258,8 @@ std::string SetupProse(const scenario::Scenario& s, const scenario::ApproachScen
                                                  "`, structure `" + sea.spec.structure.Describe() + "`): "
                                            : std::string("; scales calibrated on the Table 15 initial design: "))
      << cal.message << "\n"
-     << "- Integration: Dormand-Prince 4(5), rtol " << a.rtol << ", atol " << a.atol
-     << ", max step " << a.max_step_s << " s; " << r.run.steps << " steps, "
+     << "- Integration: " << ApproachIntegratorWords(a, sea.spec.structure.control_hold_s) << "; "
+     << r.run.steps << " steps, "
      << r.run.rhs_evaluations << " right-hand-side evaluations; samples every " << a.sample_dt_s
      << " s in " << fig << ".csv (theta in deg, q in rad/s, planes in rad, F_d ft/s^2, "
      << "M_d rad/s^2).\n"

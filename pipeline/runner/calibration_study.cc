@@ -64,7 +64,7 @@ std::string CalibrationStudiesSection(const std::vector<compare::Claim>& own,
   const std::vector<compare::Claim> mine = CrossCaseClaims(own);
   const compare::ClaimCount mine_count = compare::CountClaims(mine, false);
   std::ostringstream md;
-  md << "\n### The claims that compare cases, by calibration mode (issue 11, item 6)\n\n"
+  md << "\n### The claims that compare cases, by calibration mode\n\n"
         "A claim across cases (beam seas harder than head, sea state 4 harder than 3) compares the "
         "wave-force "
         "scales as much as the seas when each case has its own (`per_case`). Beside this report's "

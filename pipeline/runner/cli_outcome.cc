@@ -60,7 +60,7 @@ int Error(int code, const std::string& text) {
 void Milestone(const std::string& line) { ProgressBoard::For(stderr).Print(line); }
 
 void NoteCalibration(JobOutput& out, const periscope::CalibrationResult& cal) {
-  if (cal.ok()) return;
+  if (!cal.failed()) return;
   out.not_converged.push_back(
       "case " + cal.case_name +
       ": the calibration of the wave-force scales (grid search, then NLopt COBYLA) did not "

@@ -105,6 +105,7 @@ nlohmann::json EvaluatedJson(const periscope::Design& d, const periscope::Evalua
 nlohmann::json CalibrationJson(const periscope::CalibrationResult& c,
                                const periscope::Protocol& p) {
   return {{"converged", c.ok()},
+          {"status", periscope::ToString(c.status)},
           {"message", c.message},
           {"case", c.case_name},
           {"inputs",
@@ -336,14 +337,27 @@ std::string ObjectiveWords(periscope::ObjectiveKind k) {
              : "RMS of depth about the commanded depth over the window (Eq. 228, 233)";
 }
 
-std::string ProtocolWords(const periscope::Protocol& p) {
+// The integrator the runs of `sea` use: the sea structure's control hold (H4, sea_structure.h)
+// replaces the adaptive Dormand-Prince and its rtol by fixed Runge-Kutta 4 steps.
+std::string IntegratorWords(const periscope::Protocol& p, const scenario::SeaSpec& sea) {
+  const double hold_s = sea.cases.empty() ? 0.0 : sea.cases.front().structure.control_hold_s;
+  std::ostringstream o;
+  if (hold_s > 0.0) {
+    o << "classical Runge-Kutta 4 over fixed steps of " << hold_s
+      << " s with the plane command held over each (waves.structure control_hold_s)";
+  } else {
+    o << "Dormand-Prince rtol " << p.rtol << ", max step " << p.max_step_s << " s";
+  }
+  return o.str();
+}
+
+std::string ProtocolWords(const periscope::Protocol& p, const scenario::SeaSpec& sea) {
   std::ostringstream o;
   o << "command " << p.z_cmd_ft << " ft, start "
     << (p.start == periscope::StartCondition::kTrimmed ? "trimmed (linear closed-loop steady state)"
                                                        : "at rest at the command")
     << ", transient 0-" << p.settle_s << " s not counted, window " << p.settle_s << "-" << p.t_end_s
-    << " s sampled every " << p.sample_dt_s << " s, Dormand-Prince rtol " << p.rtol << ", max step "
-    << p.max_step_s << " s";
+    << " s sampled every " << p.sample_dt_s << " s, " << IntegratorWords(p, sea);
   return o.str();
 }
 
@@ -530,10 +544,10 @@ std::string HeadMarkdown(const scenario::Scenario& s, const scenario::Optimisati
                          bool all_better) {
   std::ostringstream head;
   head << SearchParagraph(o)
-       << "- Search protocol: " << ProtocolWords(o.setup.search) << ".\n"
+       << "- Search protocol: " << ProtocolWords(o.setup.search, o.sea) << ".\n"
        << "- Every evaluation of each search (index, seed of its realisation, design, RMS, mean depth, "
           "feasibility, status; the best feasible one seen marked) is in `evaluations.csv`.\n"
-       << "- Reporting protocol (all numbers below): " << ProtocolWords(o.setup.reporting) << ".\n"
+       << "- Reporting protocol (all numbers below): " << ProtocolWords(o.setup.reporting, o.sea) << ".\n"
        << "- Initial designs: the printed initial values of Table " << o.table
        << ", declared in the scenario file. Published columns from the reference file.\n"
        << FittedWords(o.sea)
@@ -666,7 +680,7 @@ std::string OptimisedFigureMarkdown(const scenario::OptimisationScenario& o, con
   md << "![](" << fig << ".png)\n\n"
      << "The optimised design of `" << o.source_file << "` in case " << o.figure_case
      << " (computed once per command and shared with that table), run at the reporting protocol: "
-     << ProtocolWords(o.setup.reporting) << ". Over the window: mean depth " << FormatNumber(m.mean_depth_ft, 2)
+     << ProtocolWords(o.setup.reporting, o.sea) << ". Over the window: mean depth " << FormatNumber(m.mean_depth_ft, 2)
      << " ft, RMS error " << FormatNumber(m.rms_error_ft, 3) << " ft, max error "
      << FormatNumber(m.max_error_ft, 2) << " ft (" << ObjectiveWords(o.setup.objective)
      << "; predictions). Optimiser " << od.optimiser.nlopt_status << ", " << od.optimiser.evaluations

@@ -188,7 +188,7 @@ std::string OptimiserVerdictSection(const std::vector<PlacedRatio>& placed, nloh
   }
   if (v.rows.empty()) return "";
   std::ostringstream md;
-  md << "### The verdict per optimiser (issue 11, items 5 and 7)\n\n"
+  md << "### The verdict per optimiser\n\n"
      << "Optimiser A: " << v.label_a << ". Optimiser B: " << v.label_b
      << ". Both are read from the studies' committed result.json files, not recomputed here; percentile = mid-rank "
         "of the printed ratio among that protocol's searches.\n\n"
@@ -337,7 +337,7 @@ std::string ProtocolVerdictSection(const std::vector<PlacedRatio>& placed,
                                    const periscope::CalibrationCount& calibration, nlohmann::json* json) {
   StudyVerdictRows v = PlacedRows(placed);
   std::ostringstream md;
-  md << "## Which protocol of the search produced the printed ratios (issue 11)\n\n"
+  md << "## Which protocol of the search produced the printed ratios\n\n"
         "Each printed ratio optimised / initial RMS of Tables 15-17 placed in the distribution of R replicate "
         "searches per case (the tables' `replicates` paragraphs; replicates.h): under `fixed` (one realisation "
         "per search, the control) and `redraw` (a fresh realisation per evaluation, best seen / first draw). "

@@ -114,7 +114,7 @@ std::string SeaGroupText(const SeaScore& s, const SeaGroup& g) {
 
 std::string SeaScoreMarkdown(const SeaScore& s, bool cells) {
   std::ostringstream o;
-  o << "## The sea and its held-out score (issue 20)\n\n";
+  o << "## The sea and its held-out score (docs/sea_study.md)\n\n";
   o << "Sea: calibration `" << periscope::ToString(s.mode) << "`, structure `" << s.structure
     << "`, chosen by the rule of docs/sea_study.md (held-out prediction; the study is "
        "reports/studies/sea_study/). Every number here is computed from this sea's runs of the "

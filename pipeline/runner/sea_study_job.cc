@@ -23,7 +23,7 @@ JobOutput RunSeaStudy(const scenario::Scenario& s, const scenario::SeaStudySpec&
   for (const periscope::Case& c : spec.sea.cases) names.push_back(c.name);
   const periscope::PrintedScoreValues printed = periscope::PrintedScoreValuesFrom(s.reference(), names);
   const periscope::SeaStudy study = periscope::RunSeaStudy(s.model, session, setup, printed);
-  out.title = "Sea study: which sea of Tables 15-18 predicts best out of sample (issue 20)";
+  out.title = "Sea study: which sea of Tables 15-18 predicts best out of sample";
   std::ostringstream md;
   md << "The sea, its cases, designs and calibration inputs are those of `" << spec.sea_from
      << "`; each candidate sets the structure (docs/sea_study.md, hypotheses H1-H7) and the "

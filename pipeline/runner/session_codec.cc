@@ -159,7 +159,7 @@ Json CalibrationJson(const CalibrationResult& r) {
 }
 CalibrationResult CalibrationOf(const Json& j) {
   CalibrationResult r;
-  r.status = Enum<CalibrationStatus>(j, "status", 3);
+  r.status = Enum<CalibrationStatus>(j, "status", 4);
   r.message = Text(j, "message");
   r.case_name = Text(j, "case_name");
   r.design = DesignOf(j, "design");

@@ -84,5 +84,21 @@ TEST(CliOutcome, CalibrationNotConvergedIsANoteAndStrictMakesItAFailure) {
   fs::remove_all(dir);
 }
 
+
+// The default sea (calibration.mode none) fits nothing, so it has no calibration to miss:
+// no note, and --strict exits 0. Its reports say "uncalibrated", never "NOT converged".
+TEST(CliOutcome, AnUncalibratedSeaIsNotANonConvergence) {
+  const fs::path dir = Scratch("uncalibrated");
+  const std::string s = VariantWithReferences(dir, "figure35", "figure35", "realisations: 16", "realisations: 2");
+  ASSERT_FALSE(s.empty());
+  const Result r = Repro("run --strict --scenario " + s + " --out " + (dir / "r").string(), dir);
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err.find("did not converge"), std::string::npos) << r.err;
+  const auto j = nlohmann::json::parse(Read(dir / "r" / "result.json"));
+  EXPECT_TRUE(j.at("summary").at("not_converged").empty());
+  EXPECT_EQ(j.at("calibration").at("status"), "uncalibrated") << j.at("calibration").dump(1).substr(0, 400);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace smc::cli_test

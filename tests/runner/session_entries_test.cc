@@ -191,6 +191,16 @@ TEST(SessionEntries, TheSessionReturnsWhatTheStoreHolds) {
   EXPECT_EQ(s.Uncalibrated(Model6kt(), sea, Initial(), Short(), kTarget, TinyGrid()).scales.first_order, 1.0);
 }
 
+TEST(SessionEntries, AnUncalibratedSeaIsNeitherConvergedNorFailed) {
+  Session s;
+  const CalibrationResult& u = s.Uncalibrated(Model6kt(), CheapSea(0), Initial(), Short(), kTarget, TinyGrid());
+  EXPECT_EQ(u.status, CalibrationStatus::kUncalibrated);
+  EXPECT_FALSE(u.ok());
+  EXPECT_FALSE(u.failed());
+  EXPECT_EQ(u.BriefReport().rfind("uncalibrated; ", 0), 0u) << u.BriefReport();
+  EXPECT_STREQ(ToString(u.status), "uncalibrated");
+}
+
 TEST(SessionEntries, ACorruptedOrTruncatedEntryIsRecomputedAndReplaced) {
   Stored st("corrupted");
   const SeaCase sea = CheapSea(0);
