@@ -674,8 +674,20 @@ render::FigureSpec OptimisedResponseFigure(const scenario::OptimisationScenario&
 }
 
 // The figure's prose: which design, at which protocol, and its numbers over the window.
+// How the figure's waves were scaled, in the sea's calibration mode.
+std::string FigureSeaWords(const scenario::SeaSpec& sea) {
+  switch (sea.calibration_mode) {
+    case periscope::CalibrationMode::kNone: return "unit wave scales, fitted to nothing (calibration `none`)";
+    case periscope::CalibrationMode::kShared: return "one pair of wave scales for all cases, calibrated on the Table 15 initial designs";
+    case periscope::CalibrationMode::kJoint: return "wave scales calibrated per case on the Tables 15-17 initial designs together";
+    case periscope::CalibrationMode::kPerCase: break;
+  }
+  return "wave scales calibrated per case on the Table 15 initial design";
+}
+
 std::string OptimisedFigureMarkdown(const scenario::OptimisationScenario& o, const std::string& fig,
-                                    const periscope::ErrorMetrics& m, const periscope::OptimisedDesign& od) {
+                                    const periscope::ErrorMetrics& m, const periscope::OptimisedDesign& od,
+                                    const periscope::Evaluation& e) {
   std::ostringstream md;
   md << "![](" << fig << ".png)\n\n"
      << "The optimised design of `" << o.source_file << "` in case " << o.figure_case
@@ -683,9 +695,11 @@ std::string OptimisedFigureMarkdown(const scenario::OptimisationScenario& o, con
      << ProtocolWords(o.setup.reporting, o.sea) << ". Over the window: mean depth " << FormatNumber(m.mean_depth_ft, 2)
      << " ft, RMS error " << FormatNumber(m.rms_error_ft, 3) << " ft, max error "
      << FormatNumber(m.max_error_ft, 2) << " ft (" << ObjectiveWords(o.setup.objective)
-     << "; predictions). Optimiser " << od.optimiser.nlopt_status << ", " << od.optimiser.evaluations
-     << " evaluations. Data in " << fig << ".csv (theta in deg, q rad/s, planes rad). Waves: the rebuilt "
-        "model (Chapter III not in the seed), calibrated on the Table 15 initial design.\n";
+     << "; predictions). A plane is at its limit in " << FormatNumber(100 * e.plane_saturation_fraction, 3)
+     << " % of the window's samples. Optimiser "
+     << od.optimiser.nlopt_status << ", " << od.optimiser.evaluations << " evaluations. Data in " << fig
+     << ".csv (theta in deg, q rad/s, planes rad). Waves: the rebuilt model (Chapter III not in the seed), "
+     << FigureSeaWords(o.sea) << ".\n";
   return md.str();
 }
 
@@ -716,7 +730,7 @@ JobOutput FigureJob(const scenario::Scenario& s, const scenario::OptimisationSce
   out.files.Add(fig + ".csv", PeriscopeSamplesCsv(smp, false));
   out.figures = {fig + ".png"};
   const periscope::ErrorMetrics& m = run.metrics;
-  out.markdown = OptimisedFigureMarkdown(o, fig, m, od);
+  out.markdown = OptimisedFigureMarkdown(o, fig, m, od, e);
   if (o.full_sea && o.full_sea->score.present && !o.full_sea->joint_targets.empty()) {  // issue 20
     std::vector<std::string> names;
     for (const periscope::Case& c : o.full_sea->cases) names.push_back(c.name);
