@@ -42,31 +42,37 @@ bool TargetMet(const ErrorMetrics& m, const JointTarget& t, const CalibrationOpt
 
 std::string JointOptions::Validate() const { return schema::Validate(*this); }
 
-CalibrationResult CalibrateJointWith(const JointEvaluator& evaluate,
-                                     const std::vector<JointTarget>& targets,
-                                     const CalibrationOptions& o, const JointOptions& j) {
+namespace {
+
+void CheckJointInputs(const std::vector<JointTarget>& targets, const CalibrationOptions& o,
+                      const JointOptions& j) {
   if (const std::string why = o.Validate(); !why.empty()) throw std::invalid_argument(why);
   if (const std::string why = j.Validate(); !why.empty()) throw std::invalid_argument(why);
   if (targets.empty()) throw std::invalid_argument("CalibrateJointWith: no targets.");
   for (const JointTarget& t : targets)
     if (!(t.rms_ft > 0.0)) throw std::invalid_argument("CalibrateJointWith: a target RMS <= 0.");
-  const double cpu0 = ThreadCpuSeconds();
-  CalibrationResult res;
-  res.design = targets.front().design;
-  res.target = {targets.front().mean_depth_ft, targets.front().rms_ft};
-  res.options = o;
+}
+
+// Every point the joint search evaluated, in order, and its counts.
+struct JointSearch {
   std::vector<JointPoint> path;
+  int evaluations = 0, failed_evaluations = 0, iterations = 0;
+};
+
+// 1. The coarse grid of CalibrateWith and the start point; 2. COBYLA on (log a, b) from the
+// best points (lowest J first, ties by index).
+JointSearch SearchJoint(const JointEvaluator& evaluate, const std::vector<JointTarget>& targets,
+                        const CalibrationOptions& o, const JointOptions& j) {
+  JointSearch s;
   auto eval = [&](double a, double b) -> const JointPoint& {
     JointPoint p = evaluate(WaveScales{a, b});
     p.scales = WaveScales{a, b};
     p.mismatch = JointMismatch(p, targets, j);
-    res.failed_evaluations += !std::isfinite(p.mismatch);
-    ++res.evaluations;
-    path.push_back(std::move(p));
-    return path.back();
+    s.failed_evaluations += !std::isfinite(p.mismatch);
+    ++s.evaluations;
+    s.path.push_back(std::move(p));
+    return s.path.back();
   };
-
-  // 1. The coarse grid of CalibrateWith and the start point.
   const double log_a_min = std::log(o.a_min), log_a_max = std::log(o.a_max);
   const double log_a_step = (log_a_max - log_a_min) / (o.a_points - 1);
   for (int i = 0; i < o.a_points; ++i) {
@@ -78,16 +84,15 @@ CalibrationResult CalibrateJointWith(const JointEvaluator& evaluate,
   }
   eval(o.start.first_order, o.start.suction);
 
-  // 2. COBYLA on (log a, b) from the best points (lowest J first, ties by index).
-  std::vector<std::size_t> order(path.size());
+  std::vector<std::size_t> order(s.path.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t x, std::size_t y) { return path[x].mismatch < path[y].mismatch; });
+                   [&](std::size_t x, std::size_t y) { return s.path[x].mismatch < s.path[y].mismatch; });
   std::vector<WaveScales> starts;
   for (int k = 0; k < o.refine_starts && k < static_cast<int>(order.size()); ++k)
-    if (std::isfinite(path[order[k]].mismatch)) starts.push_back(path[order[k]].scales);
+    if (std::isfinite(s.path[order[k]].mismatch)) starts.push_back(s.path[order[k]].scales);
   for (const WaveScales& st : starts) {
-    ++res.iterations;
+    ++s.iterations;
     // The suction's step relative to its start (at least 0.25): the mean depth is steep in b, so
     // a step of half a grid cell (b_max / 6) leaves COBYLA in a narrow valley.
     const double b_scale = std::max(0.25, 0.5 * st.suction);
@@ -101,12 +106,16 @@ CalibrationResult CalibrateJointWith(const JointEvaluator& evaluate,
     };
     opt::Minimise(vars, objective, {}, mo);
   }
+  return s;
+}
 
-  // 3. The evaluated point of lowest J.
+// 3. The evaluated point of lowest J: res's scales, fits, status and message.
+void ReportJoint(const JointSearch& s, const std::vector<JointTarget>& targets, const CalibrationOptions& o,
+                 const JointOptions& j, CalibrationResult& res) {
   std::size_t best = 0;
-  for (std::size_t i = 1; i < path.size(); ++i)
-    if (path[i].mismatch < path[best].mismatch) best = i;
-  const JointPoint& bp = path[best];
+  for (std::size_t i = 1; i < s.path.size(); ++i)
+    if (s.path[i].mismatch < s.path[best].mismatch) best = i;
+  const JointPoint& bp = s.path[best];
   res.scales = bp.scales;
   res.mismatch = bp.mismatch;
   bool all_met = std::isfinite(bp.mismatch);
@@ -145,6 +154,24 @@ CalibrationResult CalibrateJointWith(const JointEvaluator& evaluate,
     res.achieved_mean_depth_ft = res.joint.front().achieved_mean_depth_ft;
     res.achieved_rms_about_mean_ft = res.joint.front().achieved_rms_ft;
   }
+}
+
+}  // namespace
+
+CalibrationResult CalibrateJointWith(const JointEvaluator& evaluate,
+                                     const std::vector<JointTarget>& targets,
+                                     const CalibrationOptions& o, const JointOptions& j) {
+  CheckJointInputs(targets, o, j);
+  const double cpu0 = ThreadCpuSeconds();
+  CalibrationResult res;
+  res.design = targets.front().design;
+  res.target = {targets.front().mean_depth_ft, targets.front().rms_ft};
+  res.options = o;
+  const JointSearch search = SearchJoint(evaluate, targets, o, j);
+  res.evaluations = search.evaluations;
+  res.failed_evaluations = search.failed_evaluations;
+  res.iterations = search.iterations;
+  ReportJoint(search, targets, o, j, res);
   res.cpu_s = ThreadCpuSeconds() - cpu0;
   return res;
 }
