@@ -874,6 +874,11 @@ Image RenderFigure(const FigureSpec& spec, const RenderOptions& options) {
 RendererWarmUp::~RendererWarmUp() { WaitForWarmUp(); }
 
 RendererWarmUp PrepareRenderer() {
+  // Under an address-space limit there is no warm-up thread: its stack and malloc arena,
+  // mapped while a diagram's Graphviz runs under its headroom (common/address_space.h), could
+  // take that headroom (GLib's "Error creating thread", exit status 133, seen at ulimit -v 300
+  // MiB). The first figure loads OSMesa itself, under its own headroom check.
+  if (AddressSpaceLimited()) return {};
   WarmUp& w = TheWarmUp();
   std::lock_guard<std::mutex> lock(w.mutex);
   if (w.done.valid()) return {};
