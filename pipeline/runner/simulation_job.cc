@@ -12,6 +12,7 @@
 #include <memory>
 #include <numbers>
 
+#include "pipeline/common/address_space.h"
 #include "pipeline/common/units.h"
 #include "pipeline/compare/cells.h"
 #include "pipeline/compare/reference.h"
@@ -383,15 +384,27 @@ JobOutput RunSimulation(const scenario::Scenario& s, const scenario::SimulationS
   // diagram.svg of the loops as run (diagram_job.h) is laid out by Graphviz meanwhile; its
   // files and markdown are appended after the figure's, as before. Both threads end before
   // the job does, also when it throws (the handle's and the future's destructors wait).
+  // Under an address-space limit the diagram is laid out alone, after the figure: the runs,
+  // the drawing and the PNG's threads, mapped beside Graphviz while it used its headroom
+  // (common/address_space.h), made pango's thread creation abort (exit status 133 at ulimit -v
+  // 300 MiB, 1 run in about 10 under load).
+  const bool alone = AddressSpaceLimited();
   const render::RendererWarmUp warm_up = render::PrepareRenderer();
   JobOutput diagrams;
-  std::future<void> laid_out = std::async(std::launch::async, [&] {
-    LowerThisThreadsPriority();
-    AddLoopDiagrams(diagrams, figure, s.name);
-  });
+  std::future<void> laid_out;
+  if (!alone) {
+    laid_out = std::async(std::launch::async, [&] {
+      LowerThisThreadsPriority();
+      AddLoopDiagrams(diagrams, figure, s.name);
+    });
+  }
   if (overlap) runs = SimulateFigure(figure);
   JobOutput out = AssembleFigureReport(s, figure, runs);
-  laid_out.get();
+  if (alone) {
+    AddLoopDiagrams(diagrams, figure, s.name);
+  } else {
+    laid_out.get();
+  }
   for (const auto& [name, content] : diagrams.files.files()) out.files.Add(name, content);
   out.markdown += diagrams.markdown;
   return out;
