@@ -73,16 +73,10 @@ JointSearch SearchJoint(const JointEvaluator& evaluate, const std::vector<JointT
     s.path.push_back(std::move(p));
     return s.path.back();
   };
-  const double log_a_min = std::log(o.a_min), log_a_max = std::log(o.a_max);
-  const double log_a_step = (log_a_max - log_a_min) / (o.a_points - 1);
-  for (int i = 0; i < o.a_points; ++i) {
-    const double a = i == o.a_points - 1 ? o.a_max : std::exp(log_a_min + i * log_a_step);
-    for (int k = 0; k < o.b_points; ++k) {
-      const double f = static_cast<double>(k) / (o.b_points - 1);
-      eval(a, o.b_max * f * f);
-    }
-  }
+  ForCoarseGrid(o, [&](double a, double b) { eval(a, b); });
   eval(o.start.first_order, o.start.suction);
+  const double log_a_min = std::log(o.a_min), log_a_max = std::log(o.a_max);
+  const double log_a_step = (log_a_max - log_a_min) / (o.a_points - 1);  // the grid's step
 
   std::vector<std::size_t> order(s.path.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
