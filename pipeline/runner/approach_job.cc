@@ -222,8 +222,7 @@ std::string SpreadSection(const scenario::Scenario& s, const scenario::ApproachS
 std::string ApproachIntegratorWords(const periscope::ApproachSpec& a, double control_hold_s) {
   std::ostringstream o;
   if (control_hold_s > 0.0) {
-    o << "classical Runge-Kutta 4 over fixed steps of " << control_hold_s
-      << " s with the plane command held over each (waves.structure control_hold_s)";
+    o << HeldControlIntegratorWords(control_hold_s);
   } else {
     o << "Dormand-Prince 4(5), rtol " << a.rtol << ", atol " << a.atol << ", max step " << a.max_step_s << " s";
   }

@@ -343,8 +343,7 @@ std::string IntegratorWords(const periscope::Protocol& p, const scenario::SeaSpe
   const double hold_s = sea.cases.empty() ? 0.0 : sea.cases.front().structure.control_hold_s;
   std::ostringstream o;
   if (hold_s > 0.0) {
-    o << "classical Runge-Kutta 4 over fixed steps of " << hold_s
-      << " s with the plane command held over each (waves.structure control_hold_s)";
+    o << HeldControlIntegratorWords(hold_s);
   } else {
     o << "Dormand-Prince rtol " << p.rtol << ", max step " << p.max_step_s << " s";
   }

@@ -112,6 +112,13 @@ std::string SeaGroupText(const SeaScore& s, const SeaGroup& g) {
   return o.str();
 }
 
+std::string HeldControlIntegratorWords(double control_hold_s) {
+  std::ostringstream o;
+  o << "classical Runge-Kutta 4 over fixed steps of " << control_hold_s
+    << " s with the plane command held over each (waves.structure control_hold_s)";
+  return o.str();
+}
+
 std::string SeaScoreMarkdown(const SeaScore& s, bool cells) {
   std::ostringstream o;
   o << "## The sea and its held-out score (docs/sea_study.md)\n\n";

@@ -23,6 +23,11 @@ std::string SeaGroupText(const periscope::SeaScore& s, const periscope::SeaGroup
 // (with `cells`) the table of cells. `what` names the report's calibration in words.
 std::string SeaScoreMarkdown(const periscope::SeaScore& s, bool cells);
 
+// The integrator of a sea whose structure holds the plane command over fixed steps (H4,
+// control_hold_s > 0; sea_structure.h): "classical Runge-Kutta 4 over fixed steps of 0.1 s with
+// the plane command held over each (waves.structure control_hold_s)".
+std::string HeldControlIntegratorWords(double control_hold_s);
+
 // The study: the ranking table of every candidate, with the count tried.
 std::string SeaStudyMarkdown(const periscope::SeaStudy& study);
 nlohmann::json SeaStudyJson(const periscope::SeaStudy& study);
