@@ -4,6 +4,10 @@ add_library(smc_periscope trim_wave_disturbance.cc periscope_case.cc evaluate.cc
             joint_calibration.cc sea_score.cc sea_study.cc)
 target_link_libraries(smc_periscope PUBLIC smc_simulate smc_waves smc_design smc_models smc_optimise smc_compare
                       Eigen3::Eigen)
+# The report forms of the stage's results (*_report.cc): markdown tables and sentences built
+# from result fields; the runner's jobs assemble them into reports.
+add_library(smc_periscope_report table_study_report.cc)
+target_link_libraries(smc_periscope_report PUBLIC smc_periscope smc_report smc_compare)
 
 # Unity batches of 5 sources (SMC_UNITY): a touched source recompiles its batch only.
 smc_unity(smc_periscope 5)

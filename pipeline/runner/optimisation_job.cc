@@ -16,6 +16,7 @@
 #include "pipeline/periscope/optimise_design.h"
 #include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/periscope/table_study.h"
+#include "pipeline/periscope/table_study_report.h"
 #include "pipeline/render/figure.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/cli_outcome.h"
@@ -38,27 +39,10 @@ namespace {
 
 using compare::FormatNumber;
 using periscope::Scheme;
+using periscope::ObjectiveWords;
+using periscope::PublishedCells;
+using periscope::SchemeWords;
 constexpr double kDeg = units::kRadToDeg;
-
-std::string FittedWords(const scenario::SeaSpec& sea) {
-  switch (sea.calibration_mode) {
-    case periscope::CalibrationMode::kNone:
-      return "- Labels: calibration `none`: the wave scales are 1, fitted to nothing, so every reproduced "
-             "number is a PREDICTION.\n";
-    case periscope::CalibrationMode::kJoint:
-      return "- Labels: calibration `joint`: per case one pair of wave scales fitted to the initial designs of "
-             "Tables 15, 16 and 17 together, so their initial mean depth and RMS error are CALIBRATED (their "
-             "held-out values, from the leave-one-table-out fits, are in the section on the sea below); "
-             "every other reproduced number is a PREDICTION.\n";
-    case periscope::CalibrationMode::kShared:
-      return "- Labels: calibration `shared`: one pair of wave scales for all cases fitted to the Table 15 "
-             "initial designs, so the initial Table 15 mean depth and RMS error are CALIBRATED; every other "
-             "reproduced number is a PREDICTION.\n";
-    case periscope::CalibrationMode::kPerCase: break;
-  }
-  return "- Labels: the initial Table 15 mean depth and RMS error are CALIBRATED (the wave scales are "
-         "fitted to them); every other reproduced number is a PREDICTION.\n";
-}
 
 nlohmann::json DesignJson(const periscope::Design& d) {
   nlohmann::json j = {{"scheme", periscope::ToString(d.scheme)},
@@ -143,66 +127,6 @@ nlohmann::json OptimiserJson(const periscope::OptimisedDesign& od, double E) {
                           {"flag", od.flag}}}};
 }
 
-// Printed numbers of a table cell as text ("n/a" when absent or unreadable).
-struct Published {
-  const compare::Reference* ref;
-  std::string base;  // e.g. "table15.initial."
-  std::string c;     // case
-  std::string Num(const std::string& key, int decimals = -1) const {
-    const std::string k = base + key + "." + c;
-    if (!ref->Has(k)) return "n/a";
-    const compare::Printed p = ref->Number(k);
-    if (!p.present) return "n/a (unreadable)";
-    return decimals < 0 ? p.text : FormatNumber(p.value, decimals);
-  }
-  double Value(const std::string& key) const { return ref->Value(base + key + "." + c); }  // NaN: absent
-  std::string Row(const std::string& key, int row) const {
-    const std::string k = base + key + "." + c;
-    if (!ref->Has(k)) return "n/a";
-    const auto m = ref->Matrix(k);
-    if (row >= int(m.size())) return "n/a";
-    std::string s;
-    for (const auto& p : m[row]) s += (s.empty() ? "" : ", ") + (p.present ? p.text : "?");
-    return s;
-  }
-  std::string Eig() const {
-    const std::string k = base + "eigenvalues." + c;
-    if (!ref->Has(k)) return "n/a";
-    std::string s;
-    for (const auto& item : ref->At(k)) s += (s.empty() ? "" : ", ") + item.Scalar();
-    return s;
-  }
-  std::string List(const std::string& key) const {
-    const std::string k = base + key + "." + c;
-    if (!ref->Has(k)) return "n/a";
-    std::string s;
-    for (const auto& item : ref->At(k)) s += (s.empty() ? "" : " / ") + item.Scalar();
-    return s;
-  }
-};
-
-std::string RowText(const Eigen::MatrixXd& m, int row, int decimals) {
-  if (row >= m.rows()) return "n/a";
-  std::string s;
-  for (int j = 0; j < m.cols(); ++j) s += (j ? ", " : "") + FormatNumber(m(row, j), decimals);
-  return s;
-}
-
-std::string EigText(const std::vector<periscope::Complex>& ev) {
-  std::string s;
-  for (const auto& e : ev) {
-    s += (s.empty() ? "" : ", ") + FormatNumber(e.real(), 4);
-    if (std::abs(e.imag()) > 1e-9)
-      s += (e.imag() > 0 ? "+" : "-") + FormatNumber(std::abs(e.imag()), 4) + "i";
-  }
-  return s.empty() ? "n/a" : s;
-}
-
-std::string Percent(double v, double ref) {
-  if (!std::isfinite(v) || !std::isfinite(ref) || ref == 0) return "";
-  return " (" + FormatNumber(100.0 * v / ref, 0) + " %)";
-}
-
 nlohmann::json DesignSpreadJson(const periscope::DesignSpread& d) {
   nlohmann::json members = nlohmann::json::array();
   for (std::size_t j = 0; j < d.members.size(); ++j) {
@@ -216,13 +140,6 @@ nlohmann::json DesignSpreadJson(const periscope::DesignSpread& d) {
 }
 
 using CaseRun = periscope::TableCaseResult;
-
-// The printed optimum of a case, or a default one (empty design, unevaluated) when the scenario
-// declares none: the table's printed-optimum column then reads as it always has.
-const periscope::PrintedOptimum& PrintedOf(const CaseRun& r) {
-  static const periscope::PrintedOptimum kNone;
-  return r.printed ? *r.printed : kNone;
-}
 
 // "lies <where>" of a published number in a spread (realisation_spread.h Locate).
 std::string Lies(periscope::Placement p) {
@@ -261,7 +178,7 @@ std::string SpreadTableMarkdown(const periscope::CaseSpreads& sp) {
 }
 
 // Where the published initial mean depth and RMS lie over the realisations.
-std::string PublishedInitialLine(const periscope::CaseSpreads& sp, const Published& pi, nlohmann::json& j) {
+std::string PublishedInitialLine(const periscope::CaseSpreads& sp, const PublishedCells& pi, nlohmann::json& j) {
   const double pub_rms0 = pi.Value("rms_error_ft"), pub_mean0 = pi.Value("mean_depth_ft");
   const periscope::DesignSpread& d = sp.initial;
   std::ostringstream md;
@@ -276,7 +193,7 @@ std::string PublishedInitialLine(const periscope::CaseSpreads& sp, const Publish
 
 // The printed optimised design over the realisations, and the paired ratio against the
 // printed initial design beside the published one.
-std::string PrintedOptimisedLines(const CaseRun& r, const Published& po, nlohmann::json& j) {
+std::string PrintedOptimisedLines(const CaseRun& r, const PublishedCells& po, nlohmann::json& j) {
   const periscope::CaseSpreads& sp = *r.spreads;
   const double pub_rms1 = po.Value("rms_error_ft"), pub_ratio = r.published_ratio;
   const periscope::Spread& ratio = sp.printed_ratio;
@@ -319,7 +236,7 @@ std::string PipelineOptimumLine(const periscope::CaseSpreads& sp, nlohmann::json
 }
 
 // The realisation-spread paragraph of one case (realisation_spread.h) and its JSON.
-std::string SpreadMarkdown(const CaseRun& r, const Published& pi, const Published& po, nlohmann::json* json) {
+std::string SpreadMarkdown(const CaseRun& r, const PublishedCells& pi, const PublishedCells& po, nlohmann::json* json) {
   const periscope::CaseSpreads& sp = *r.spreads;
   nlohmann::json j = {{"realisations", sp.seeds.size()}, {"seeds", sp.seeds},
                       {"printed_initial", DesignSpreadJson(sp.initial)},
@@ -329,12 +246,6 @@ std::string SpreadMarkdown(const CaseRun& r, const Published& pi, const Publishe
   md += PipelineOptimumLine(sp, j);
   *json = j;
   return md;
-}
-
-std::string ObjectiveWords(periscope::ObjectiveKind k) {
-  return k == periscope::ObjectiveKind::kRmsAboutMean
-             ? "RMS of depth about its own mean over the window (Eq. 220)"
-             : "RMS of depth about the commanded depth over the window (Eq. 228, 233)";
 }
 
 // The integrator the runs of `sea` use: the sea structure's control hold (H4, sea_structure.h)
@@ -360,128 +271,10 @@ std::string ProtocolWords(const periscope::Protocol& p, const scenario::SeaSpec&
   return o.str();
 }
 
-// The design rows of a case's table: S, K^T, eta, H / F and (feedforward) w_co, published
-// beside reproduced for the initial and optimised designs and the printed optimum.
-void AddDesignRows(report::Table& t, const scenario::OptimisationScenario& o, const CaseRun& r,
-                   const Published& pi, const Published& po) {
-  static const char* const kStateNames[] = {"w", "q", "theta", "z", "zI"};
-  const periscope::OptimisedDesign& od = *r.optimum.optimum;
-  const bool integral = periscope::HasIntegral(o.scheme);
-  const periscope::Design &d0 = od.initial, &d1 = od.optimised, &dp = PrintedOf(r).design;
-  static const char* const kSRows[] = {"S, theta row", "S, z row", "S, zI row"};
-  for (int k = 0; k < (integral ? 3 : 2); ++k)
-    t.Row({kSRows[k], pi.Row("S_lower", k), RowText(d0.S_lower, k, 4), po.Row("S_lower", k),
-           RowText(d1.S_lower, k, 4), RowText(dp.S_lower, k, 4), "input / design"});
-  const Eigen::MatrixXd K0 = od.initial_report.K.transpose(), K1 = od.optimised_report.K.transpose(),
-                        Kp = PrintedOf(r).evaluation.K.transpose();
-  for (int k = 0; k < (integral ? 5 : 4); ++k)
-    t.Row({std::string("K^T, ") + kStateNames[k] + " row", pi.Row("K_T", k), RowText(K0, k, 3),
-           po.Row("K_T", k), RowText(K1, k, 3), RowText(Kp, k, 3), "from S (Eq. 129)"});
-  auto pair = [](double a, double b, int d) { return FormatNumber(a, d) + " / " + FormatNumber(b, d); };
-  t.Row({"eta1 / eta2", pi.List("eta"), pair(d0.eta(0), d0.eta(1), 4), po.List("eta"),
-         pair(d1.eta(0), d1.eta(1), 4), pair(dp.eta(0), dp.eta(1), 4), "design"});
-  t.Row({"H / F (klb)", pi.List("H_F_klb"), pair(d0.trim.heavy_klb, d0.trim.shift_aft_klb, 1),
-         po.List("H_F_klb"), pair(d1.trim.heavy_klb, d1.trim.shift_aft_klb, 2),
-         pair(dp.trim.heavy_klb, dp.trim.shift_aft_klb, 1), "design"});
-  if (periscope::HasFeedforward(o.scheme))
-    t.Row({"w_co (rad/s)", pi.Num("w_co_rad_s"), FormatNumber(d0.w_co_rad_s, 3), po.Num("w_co_rad_s"),
-           FormatNumber(d1.w_co_rad_s, 3), FormatNumber(dp.w_co_rad_s, 3), "design"});
-}
-
-std::string SaturationText(const periscope::Evaluation& e) {
-  return std::isfinite(e.plane_saturation_fraction)
-             ? FormatNumber(100.0 * e.plane_saturation_fraction, 0) + " %"
-             : std::string("n/a");
-}
-
-// The performance rows of a case's table: mean depth, RMS and max error (with their share of
-// the initial), planes at their limit, and the sliding-surface eigenvalues.
-void AddPerformanceRows(report::Table& t, const CaseRun& r, const Published& pi, const Published& po) {
-  const periscope::OptimisedDesign& od = *r.optimum.optimum;
-  const periscope::Evaluation& ep = PrintedOf(r).evaluation;
-  const periscope::ErrorMetrics &m0 = od.initial_metrics, &m1 = od.optimised_metrics, &mp = PrintedOf(r).metrics;
-  const std::string calib_or_pred = !r.calibrated_on_initial ? "prediction"
-                                    : r.calibrated()            ? "calibrated"
-                                                                : "calibration target (not met)";
-  t.Row({"mean depth (ft)", pi.Num("mean_depth_ft"), FormatNumber(m0.mean_depth_ft, 2),
-         po.Num("mean_depth_ft"), FormatNumber(m1.mean_depth_ft, 2), FormatNumber(mp.mean_depth_ft, 2),
-         calib_or_pred + " (initial), prediction (others)"});
-  t.Row({"RMS error (ft, % of initial)", pi.Num("rms_error_ft"), FormatNumber(m0.rms_error_ft, 3),
-         po.Num("rms_error_ft") + " (" + po.Num("rms_percent_of_initial") + " %)",
-         FormatNumber(m1.rms_error_ft, 3) + Percent(m1.rms_error_ft, m0.rms_error_ft),
-         FormatNumber(mp.rms_error_ft, 3) + Percent(mp.rms_error_ft, m0.rms_error_ft),
-         calib_or_pred + " (initial), prediction (others)"});
-  t.Row({"max error (ft, % of initial)", pi.Num("max_error_ft"), FormatNumber(m0.max_error_ft, 2),
-         po.Num("max_error_ft") + " (" + po.Num("max_percent_of_initial") + " %)",
-         FormatNumber(m1.max_error_ft, 2) + Percent(m1.max_error_ft, m0.max_error_ft),
-         FormatNumber(mp.max_error_ft, 2) + Percent(mp.max_error_ft, m0.max_error_ft), "prediction"});
-  t.Row({"planes at their limit (% of window)", "not printed", SaturationText(od.initial_report),
-         "not printed", SaturationText(od.optimised_report), SaturationText(ep), "diagnostic"});
-  t.Row({"sliding-surface eigenvalues", pi.Eig(), EigText(od.initial_report.eigenvalues), po.Eig(),
-         EigText(od.optimised_report.eigenvalues), EigText(ep.eigenvalues), "from S"});
-}
-
-// A case's table: published beside reproduced (tables first; prose follows).
-report::Table CaseTable(const scenario::OptimisationScenario& o, const CaseRun& r,
-                        const Published& pi, const Published& po) {
-  report::Table t({"quantity", "published initial", "reproduced initial", "published optimised",
-                   "reproduced optimised", "printed optimised in rebuilt sea", "label"});
-  AddDesignRows(t, o, r, pi, po);
-  AddPerformanceRows(t, r, pi, po);
-  return t;
-}
-
-// The optimiser's and the sea's lines under a case's table.
-std::string SearchLines(const scenario::OptimisationScenario& o, const periscope::Case& sea,
-                        const CaseRun& r) {
-  const periscope::OptimisedDesign& od = *r.optimum.optimum;
-  const periscope::CalibrationResult& cal = *r.optimum.calibration;
-  std::ostringstream md;
-  md << "- Optimiser: " << od.optimiser.nlopt_status << ", " << od.optimiser.evaluations << " evaluations ("
-     << od.optimiser.failed_evaluations << " failed, penalised), chosen " << od.optimiser.chosen
-     << "; constraint max Re(eig) < " << o.setup.max_real_eigenvalue << ": "
-     << (!od.optimiser.feasible ? "no feasible point was found"
-                                : (od.constraint_met ? "met" : "NOT MET"))
-     << (od.flag.empty() ? "" : " — " + od.flag) << "\n";
-  md << "- Sea: N = " << sea.realisation.components << ", seed " << sea.realisation.seed
-     << "; calibration mode " << periscope::ToString(o.sea.calibration_mode) << ", scales a = "
-     << FormatNumber(cal.scales.first_order, 4) << ", b = " << FormatNumber(cal.scales.suction, 4)
-     << " (" << cal.BriefReport() << ")\n";
-  return md.str();
-}
-
-// The line that says why the printed optimum does not beat the printed initial design
-// (empty when it does, or when no printed optimum is evaluated).
-std::string PrintedVerdictLine(const CaseRun& r) {
-  if (!r.printed) return "";
-  const periscope::PrintedOptimum& p = *r.printed;
-  const periscope::OptimisedDesign& od = *r.optimum.optimum;
-  std::ostringstream md;
-  switch (p.verdict) {
-    case periscope::PrintedVerdict::kBeatsInitial: return "";
-    case periscope::PrintedVerdict::kPrintedFails:
-      md << "- The printed optimised design FAILS in the rebuilt sea (" << periscope::ToString(p.evaluation.status)
-         << ": " << p.evaluation.message
-         << "): the rebuilt sea differs from the thesis's in a way that matters for the optimum.\n";
-      break;
-    case periscope::PrintedVerdict::kInitialFails:
-      md << "- The printed initial design fails in the rebuilt sea (" << periscope::ToString(od.initial_report.status)
-         << "), so the printed optimum (RMS " << FormatNumber(p.metrics.rms_error_ft, 3)
-         << " ft) cannot be compared with it.\n";
-      break;
-    case periscope::PrintedVerdict::kDoesNotBeat:
-      md << "- The printed optimised design does NOT beat the printed initial design in the rebuilt sea (RMS "
-         << FormatNumber(p.metrics.rms_error_ft, 3) << " ft vs " << FormatNumber(od.initial_metrics.rms_error_ft, 3)
-         << " ft): the rebuilt sea differs from the thesis's in a way that matters for the optimum.\n";
-      break;
-  }
-  return md.str();
-}
-
 // What the case's studies add: the realisation spread, the replicate searches and the
 // committed full-size studies (their JSON into `spread_json` and `replicate_json`).
 std::string StudyMarkdown(const scenario::OptimisationScenario& o, const CaseRun& r,
-                          const periscope::CalibrationCount& calibration, const Published& pi, const Published& po,
+                          const periscope::CalibrationCount& calibration, const PublishedCells& pi, const PublishedCells& po,
                           const std::optional<FullStudy>& full_study,
                           const std::optional<FullStudy>& full_study_sqp, nlohmann::json& spread_json,
                           nlohmann::json& replicate_json) {
@@ -549,7 +342,7 @@ std::string HeadMarkdown(const scenario::Scenario& s, const scenario::Optimisati
        << "- Reporting protocol (all numbers below): " << ProtocolWords(o.setup.reporting, o.sea) << ".\n"
        << "- Initial designs: the printed initial values of Table " << o.table
        << ", declared in the scenario file. Published columns from the reference file.\n"
-       << FittedWords(o.sea)
+       << periscope::CalibrationLabelsLine(o.sea.calibration_mode)
        << "- Rebuilt parts (not in the seed): the wave model (Chapter III, docs/rebuilt.md), the "
           "trim model and the lever arm of F (" << s.model.trim_shift_lever_ft
        << " ft, models file), and the full-state controllers of Table 18 (Chapter IV).\n"
@@ -572,21 +365,6 @@ std::string HeadMarkdown(const scenario::Scenario& s, const scenario::Optimisati
                         "sea differs from the thesis's in a way that matters for the optimum.\n")
        << "\n";
   return head.str();
-}
-
-// The words of a scheme in titles ("basic sliding mode", ...).
-std::string SchemeWords(Scheme scheme) {
-  return scheme == Scheme::kSmcBasic       ? "basic sliding mode"
-         : scheme == Scheme::kSmcFeedforward ? "sliding mode with disturbance feedforward"
-                                             : "sliding mode with integral control";
-}
-
-// One case's part of the summary line: RMS initial -> optimised, beside the published pair.
-std::string CaseSummary(const std::string& case_name, const periscope::OptimisedDesign& od,
-                        const Published& pi, const Published& po) {
-  return case_name + " RMS " + FormatNumber(od.initial_metrics.rms_error_ft, 2) + " -> " +
-         FormatNumber(od.optimised_metrics.rms_error_ft, 3) + " ft (published " +
-         pi.Num("rms_error_ft") + " -> " + po.Num("rms_error_ft") + ")";
 }
 
 // Issue 20: the held-out score of the table's sea (computed once per session for Tables 15-18),
@@ -626,17 +404,18 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
     const CaseRun& r = study.cases[i];
     const periscope::OptimisedDesign& od = *r.optimum.optimum;
     const std::string& c = r.case_name;
-    const Published pi{&ref, table + ".initial.", c}, po{&ref, table + ".optimized.", c};
+    const PublishedCells pi{&ref, table + ".initial.", c}, po{&ref, table + ".optimized.", c};
     NoteCalibration(out, *r.optimum.calibration);
     if (!od.optimised_report.ok()) out.solver_failures = true;
     nlohmann::json spread_json = nullptr, replicate_json = nullptr;
-    md << "## " << c << "\n\n" << CaseTable(o, r, pi, po).Markdown() << "\n"
-       << SearchLines(o, o.sea.cases[i], r) << PrintedVerdictLine(r)
+    md << "## " << c << "\n\n" << periscope::CaseTable(o.scheme, r, pi, po).Markdown() << "\n"
+       << periscope::SearchLines(o.setup.max_real_eigenvalue, o.sea.calibration_mode, o.sea.cases[i], r)
+       << periscope::PrintedVerdictLine(r)
        << StudyMarkdown(o, r, study.calibration, pi, po, full_study, full_study_sqp, spread_json, replicate_json);
     if (r.replicates) replicates_csv += ReplicatesCsvRows(o.table, *r.replicates);
     cases.push_back(CaseJson(o, o.sea.cases[i], r, spread_json, replicate_json));
     trace_csv += TraceCsvRows(c, 0, od, opt::ToString(o.setup.options.algorithm));
-    summary += (summary.empty() ? "" : "; ") + CaseSummary(c, od, pi, po);
+    summary += (summary.empty() ? "" : "; ") + periscope::CaseSummary(r, pi, po);
   }
   out.title = s.name + ": Table " + std::to_string(o.table) + ", optimised " + SchemeWords(o.scheme);
   out.markdown = HeadMarkdown(s, o, study.printed_beats_initial_everywhere) + SeaScoreSection(s, o, session, out) + md.str();
@@ -673,17 +452,6 @@ render::FigureSpec OptimisedResponseFigure(const scenario::OptimisationScenario&
 }
 
 // The figure's prose: which design, at which protocol, and its numbers over the window.
-// How the figure's waves were scaled, in the sea's calibration mode.
-std::string FigureSeaWords(const scenario::SeaSpec& sea) {
-  switch (sea.calibration_mode) {
-    case periscope::CalibrationMode::kNone: return "unit wave scales, fitted to nothing (calibration `none`)";
-    case periscope::CalibrationMode::kShared: return "one pair of wave scales for all cases, calibrated on the Table 15 initial designs";
-    case periscope::CalibrationMode::kJoint: return "wave scales calibrated per case on the Tables 15-17 initial designs together";
-    case periscope::CalibrationMode::kPerCase: break;
-  }
-  return "wave scales calibrated per case on the Table 15 initial design";
-}
-
 std::string OptimisedFigureMarkdown(const scenario::OptimisationScenario& o, const std::string& fig,
                                     const periscope::ErrorMetrics& m, const periscope::OptimisedDesign& od,
                                     const periscope::Evaluation& e) {
@@ -698,7 +466,7 @@ std::string OptimisedFigureMarkdown(const scenario::OptimisationScenario& o, con
      << " % of the window's samples. Optimiser "
      << od.optimiser.nlopt_status << ", " << od.optimiser.evaluations << " evaluations. Data in " << fig
      << ".csv (theta in deg, q rad/s, planes rad). Waves: the rebuilt model (Chapter III not in the seed), "
-     << FigureSeaWords(o.sea) << ".\n";
+     << periscope::FigureSeaWords(o.sea.calibration_mode) << ".\n";
   return md.str();
 }
 
