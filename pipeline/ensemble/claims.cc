@@ -129,4 +129,43 @@ std::vector<ComparisonRow> JudgeComparison(const EnsemblePlan& plan, Metric quan
   return rows;
 }
 
+const char* ToString(ClaimKind k) {
+  return k == ClaimKind::kProbabilityAtLeast ? "probability_at_least" : "paired_lower";
+}
+
+ClaimResult Judge(const ClaimSpec& spec, const EnsemblePlan& plan,
+                  const std::vector<CaseAggregate>& agg, const std::vector<MemberResult>& members) {
+  ClaimResult r{spec, {}, {}, {}};
+  if (spec.kind == ClaimKind::kProbabilityAtLeast) {
+    r.claim_rows = JudgeClaim(plan, spec.quantity, spec.at_least, spec.designs, agg);
+    for (const ClaimRow& row : r.claim_rows) r.count.Add(row.verdict);
+  } else {
+    r.comparison_rows = JudgeComparison(plan, spec.metric, spec.design, spec.designs, spec.at_least, members);
+    for (const ComparisonRow& row : r.comparison_rows) r.count.Add(row.verdict);
+  }
+  return r;
+}
+
+namespace {
+void AddCount(VerdictCount& total, const VerdictCount& n) {
+  total.holds += n.holds, total.fails += n.fails, total.undecided += n.undecided;
+}
+}  // namespace
+
+EnsembleVerdicts JudgeAll(const EnsemblePlan& plan, const std::vector<ClaimSpec>& claims,
+                          const std::vector<ClaimSpec>& comparisons,
+                          const std::vector<CaseAggregate>& agg,
+                          const std::vector<MemberResult>& members) {
+  EnsembleVerdicts v;
+  for (const ClaimSpec& c : claims) {
+    v.claims.push_back(Judge(c, plan, agg, members));
+    AddCount(v.claim_count, v.claims.back().count);
+  }
+  for (const ClaimSpec& c : comparisons) {
+    v.comparisons.push_back(Judge(c, plan, agg, members));
+    AddCount(v.comparison_count, v.comparisons.back().count);
+  }
+  return v;
+}
+
 }  // namespace smc::ensemble

@@ -9,7 +9,7 @@
 //               high < at_least. A diverged run (NaN) loses; members where both diverged
 //               are left out;
 // otherwise (or with no member) undecided at this member count. The report
-// (runner/ensemble_job.cc) only words these results and counts their verdicts.
+// (ensemble_report.h) only words these results.
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -64,18 +64,52 @@ Verdict ComparisonVerdict(const Proportion& p, double at_least);  // low > at_le
 Proportion PairedLower(const std::vector<MemberResult>& members, std::size_t c, std::size_t a,
                        std::size_t b, Metric quantity);
 
-// One claim (scenario ClaimSpec: P(quantity) >= at_least for each design labelled in
-// `designs`) over every case: rows case by case, the named designs in the plan's order.
-// `agg`: Aggregate(...) of the plan's members, one per case.
+// One claim (P(quantity) >= at_least for each design labelled in `designs`) over every case:
+// rows case by case, the named designs in the plan's order. `agg`: Aggregate(...), per case.
 std::vector<ClaimRow> JudgeClaim(const EnsemblePlan& plan, ClaimQuantity quantity,
                                  double at_least, const std::vector<std::string>& designs,
                                  const std::vector<CaseAggregate>& agg);
 
-// One comparison (scenario ComparisonSpec: design `design` has the lower `quantity` than each
-// design in `against`) over every case: rows case by case, then in `against` order.
+// One comparison (`design` has the lower `quantity` than each design in `against`) over
+// every case: rows case by case, then in `against` order.
 std::vector<ComparisonRow> JudgeComparison(const EnsemblePlan& plan, Metric quantity,
                                            const std::string& design,
                                            const std::vector<std::string>& against, double at_least,
                                            const std::vector<MemberResult>& members);
+
+// A claim as the scenario declares it (`claims:` are kProbabilityAtLeast, `comparisons:`
+// kPairedLower), owned by this stage: its kind, the metric and the comparison's threshold.
+enum class ClaimKind { kProbabilityAtLeast, kPairedLower };
+const char* ToString(ClaimKind k);  // probability_at_least | paired_lower
+struct ClaimSpec {
+  ClaimKind kind = ClaimKind::kProbabilityAtLeast;
+  std::string text;                                     // the chapter's words
+  ClaimQuantity quantity = ClaimQuantity::kSettled;     // kProbabilityAtLeast
+  Metric metric = Metric::kRmsAboutCommandFt;           // kPairedLower (lower is better)
+  std::string design;                                   // kPairedLower: design A
+  std::vector<std::string> designs;  // kProbabilityAtLeast: the designs; kPairedLower: against
+  double at_least = 0.9;
+};
+
+// A claim judged: its rows (claim_rows for kProbabilityAtLeast, comparison_rows for
+// kPairedLower), each with its verdict, and their count.
+struct ClaimResult {
+  ClaimSpec spec;
+  std::vector<ClaimRow> claim_rows;
+  std::vector<ComparisonRow> comparison_rows;
+  VerdictCount count;
+};
+ClaimResult Judge(const ClaimSpec& spec, const EnsemblePlan& plan,
+                  const std::vector<CaseAggregate>& agg, const std::vector<MemberResult>& members);
+
+// Every claim and comparison of a scenario judged, with the counts the summary states.
+struct EnsembleVerdicts {
+  std::vector<ClaimResult> claims, comparisons;
+  VerdictCount claim_count, comparison_count;
+};
+EnsembleVerdicts JudgeAll(const EnsemblePlan& plan, const std::vector<ClaimSpec>& claims,
+                          const std::vector<ClaimSpec>& comparisons,
+                          const std::vector<CaseAggregate>& agg,
+                          const std::vector<MemberResult>& members);
 
 }  // namespace smc::ensemble

@@ -276,19 +276,20 @@ void CheckLabel(YamlMap& c, const std::string& key, const std::string& label,
   c.Fail(key, "labels of the ensemble's designs, got '" + label + "'");
 }
 
-std::vector<ComparisonSpec> ParseComparisons(YamlMap& root,
+std::vector<ClaimSpec> ParseComparisons(YamlMap& root,
                                              const std::vector<ensemble::DesignSpec>& designs) {
-  std::vector<ComparisonSpec> out;
+  std::vector<ClaimSpec> out;
   if (!root.Has("comparisons")) return out;
   ForEachItem(root, "comparisons", false, "a list of {text, quantity, design, against, at_least}",
               [&](YamlMap& c, size_t) {
-                ComparisonSpec cmp;
+                ClaimSpec cmp;
+                cmp.kind = ensemble::ClaimKind::kPairedLower;
                 cmp.text = c.String("text");
-                cmp.quantity = *ensemble::MetricNamed(c.Choice("quantity", ensemble::AggregatedMetricNames()));
+                cmp.metric = *ensemble::MetricNamed(c.Choice("quantity", ensemble::AggregatedMetricNames()));
                 cmp.design = c.String("design");
                 CheckLabel(c, "design", cmp.design, designs);
-                cmp.against = c.Strings("against");
-                for (const std::string& b : cmp.against) {
+                cmp.designs = c.Strings("against");
+                for (const std::string& b : cmp.designs) {
                   CheckLabel(c, "against", b, designs);
                   if (b == cmp.design) c.Fail("against", "designs other than `design`");
                 }

@@ -15,15 +15,9 @@
 
 namespace smc::scenario {
 
-// A claim of the chapter checked against a probability of the ensemble, per case and design:
-// it holds when the Wilson 95 % interval of P(quantity) lies at or above `at_least`, fails
-// when it lies below, and is undecided at this member count otherwise.
-struct ClaimSpec {
-  std::string text;                  // the chapter's words
-  ensemble::ClaimQuantity quantity = ensemble::ClaimQuantity::kSettled;  // claims.h
-  double at_least = 0.9;
-  std::vector<std::string> designs;  // design labels the claim is about
-};
+// A claim of the chapter (`claims:`, kind kProbabilityAtLeast) or a paired comparison
+// (`comparisons:`, kind kPairedLower), as the ensemble stage judges it (ensemble/claims.h).
+using ClaimSpec = ensemble::ClaimSpec;
 
 // Where a two-plane design of a periscope ensemble comes from (`mimo:` of a design):
 //   {table: 15|16|17, design: initial | printed_optimised | optimised}
@@ -50,19 +44,6 @@ struct PeriscopeEnsembleSpec {
   std::vector<MimoDesignRef> designs;  // parallel to plan.designs
 };
 
-// A paired comparison of the chapter (`comparisons:`): on the same member (plant and sea),
-// design A's `quantity` (an aggregated metric of member_metrics.h, lower is better) is below
-// that of each design in `against`; a diverged run loses, members where both diverged are
-// left out. It holds when the Wilson 95 % interval of P(A lower) lies above `at_least`,
-// fails when it lies below, and is undecided otherwise.
-struct ComparisonSpec {
-  std::string text;
-  ensemble::Metric quantity = ensemble::Metric::kRmsAboutCommandFt;  // aggregate.h
-  std::string design;
-  std::vector<std::string> against;
-  double at_least = 0.5;
-};
-
 struct EnsembleSpec {
   static constexpr Kind kKind = Kind::kEnsemble;
   ensemble::EnsemblePlan plan;
@@ -71,9 +52,9 @@ struct EnsembleSpec {
   // `diagram_case`: the case (a `cases` label) on whose nominal plant each design's block
   // diagram is drawn; the first case when the key is absent (written back into `resolved`).
   std::string diagram_case;
-  std::vector<ClaimSpec> claims;
+  std::vector<ClaimSpec> claims;  // kind kProbabilityAtLeast
   RunLimits limits;  // of ensemble.simulation (limit_samples, limit_steps)
-  std::vector<ComparisonSpec> comparisons;
+  std::vector<ClaimSpec> comparisons;  // kind kPairedLower
   PeriscopeEnsembleSpec periscope;
 };
 

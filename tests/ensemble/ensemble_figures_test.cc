@@ -1,13 +1,13 @@
-// The probability figure of an ensemble report (pipeline/runner/ensemble_figures.h): one
+// The probability figure of an ensemble report (pipeline/ensemble/ensemble_figures.h): one
 // legend for its three panels, and every case's bars clear of the panel frame.
-#include "pipeline/runner/ensemble_figures.h"
+#include "pipeline/ensemble/ensemble_figures.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-namespace smc::runner {
+namespace smc::ensemble {
 namespace {
 
 ensemble::EnsemblePlan PlanOf(std::size_t cases, std::size_t designs) {
@@ -91,4 +91,4 @@ TEST(EnsembleFigures, DataSpellsAMissingNumberAsTheTableCsvDoes) {
 }
 
 }  // namespace
-}  // namespace smc::runner
+}  // namespace smc::ensemble

@@ -1,13 +1,14 @@
-// Figures of kind ensemble (ensemble_figures.h). (The _job suffix puts it into smc_runner.)
+// Figures of kind ensemble (ensemble_figures.h).
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "pipeline/compare/cells.h"
-#include "pipeline/runner/ensemble_figures.h"
+#include "pipeline/ensemble/ensemble_figures.h"
 
-namespace smc::runner {
+namespace smc::ensemble {
 namespace {
+namespace figure_forms {  // (a unity batch shares one anonymous namespace)
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -52,8 +53,8 @@ render::Panel CasePanel(const std::string& case_label, const std::string& x_titl
   return p;
 }
 
-EnsembleFigure Ecdf(const std::string& name, const ensemble::EnsemblePlan& plan,
-                    const std::vector<ensemble::CaseAggregate>& agg) {
+EnsembleFigure Ecdf(const std::string& name, const EnsemblePlan& plan,
+                    const std::vector<CaseAggregate>& agg) {
   EnsembleFigure f = CaseGridFigure(name + "_ecdf",
                                     name + ": empirical CDF of the RMS depth error about the command",
                                     "case,design,rms_about_command_ft,ecdf\n", plan.cases.size());
@@ -82,8 +83,8 @@ EnsembleFigure Ecdf(const std::string& name, const ensemble::EnsemblePlan& plan,
   return f;
 }
 
-EnsembleFigure Probabilities(const std::string& name, const ensemble::EnsemblePlan& plan,
-                             const std::vector<ensemble::CaseAggregate>& agg) {
+EnsembleFigure Probabilities(const std::string& name, const EnsemblePlan& plan,
+                             const std::vector<CaseAggregate>& agg) {
   EnsembleFigure f;
   f.stem = name + "_probabilities";
   f.spec.title = name + ": probabilities with Wilson 95 % intervals";
@@ -109,7 +110,7 @@ EnsembleFigure Probabilities(const std::string& name, const ensemble::EnsemblePl
       s.label = plan.designs[d].label;
       for (std::size_t c = 0; c < plan.cases.size(); ++c) {
         const auto& a = agg[c].designs[d];
-        ensemble::Proportion pr = std::string(q) == "settled" ? a.settled
+        Proportion pr = std::string(q) == "settled" ? a.settled
                                   : std::string(q) == "within" ? a.within
                                                                : a.diverged;
         if (std::string(q) == "not diverged")
@@ -129,8 +130,8 @@ EnsembleFigure Probabilities(const std::string& name, const ensemble::EnsemblePl
   return f;
 }
 
-EnsembleFigure Convergence(const std::string& name, const ensemble::EnsemblePlan& plan,
-                           const std::vector<ensemble::CaseAggregate>& agg) {
+EnsembleFigure Convergence(const std::string& name, const EnsemblePlan& plan,
+                           const std::vector<CaseAggregate>& agg) {
   EnsembleFigure f = CaseGridFigure(
       name + "_convergence",
       name + ": running mean RMS about the command against the member count (95 % interval)",
@@ -161,11 +162,13 @@ EnsembleFigure Convergence(const std::string& name, const ensemble::EnsemblePlan
   return f;
 }
 
+}  // namespace figure_forms
 }  // namespace
 
-std::vector<EnsembleFigure> EnsembleFigures(const std::string& name, const ensemble::EnsemblePlan& plan,
-                                            const std::vector<ensemble::CaseAggregate>& agg) {
+std::vector<EnsembleFigure> EnsembleFigures(const std::string& name, const EnsemblePlan& plan,
+                                            const std::vector<CaseAggregate>& agg) {
+  using namespace figure_forms;
   return {Ecdf(name, plan, agg), Probabilities(name, plan, agg), Convergence(name, plan, agg)};
 }
 
-}  // namespace smc::runner
+}  // namespace smc::ensemble

@@ -1,5 +1,5 @@
 #pragma once
-// The figures of an ensemble report (ensemble_job.h), as render::FigureSpec plus the
+// The figures of an ensemble report (runner/ensemble_job.h), as render::FigureSpec plus the
 // plotted numbers as CSV:
 //   ecdf         empirical CDF of the RMS depth error about the command, one panel per
 //                case, one curve per design (a diverged member has no RMS: its curve
@@ -14,7 +14,7 @@
 #include "pipeline/ensemble/aggregate.h"
 #include "pipeline/render/figure.h"
 
-namespace smc::runner {
+namespace smc::ensemble {
 
 struct EnsembleFigure {
   std::string stem;  // file stem: <name>_ecdf, ...
@@ -22,7 +22,7 @@ struct EnsembleFigure {
   std::string csv;
 };
 
-std::vector<EnsembleFigure> EnsembleFigures(const std::string& name, const ensemble::EnsemblePlan& plan,
-                                            const std::vector<ensemble::CaseAggregate>& aggregates);
+std::vector<EnsembleFigure> EnsembleFigures(const std::string& name, const EnsemblePlan& plan,
+                                            const std::vector<CaseAggregate>& aggregates);
 
-}  // namespace smc::runner
+}  // namespace smc::ensemble
