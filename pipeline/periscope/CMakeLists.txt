@@ -11,3 +11,9 @@ target_link_libraries(smc_periscope_report PUBLIC smc_periscope smc_report smc_c
 
 # Unity batches of 5 sources (SMC_UNITY): a touched source recompiles its batch only.
 smc_unity(smc_periscope 5)
+# The Session's entries in the result store (session_entries.h): the codecs of the stage's result
+# types (session_codec.h) and the SessionStore (session_store.h) over pipeline/store. A library of
+# its own so that the stage does not link the store; the runner hands one to its Sessions. No
+# unity batches: each source keeps its file-local helpers (codec_fields.h's readers) to itself.
+add_library(smc_periscope_store session_codec.cc study_codec.cc session_entries.cc)
+target_link_libraries(smc_periscope_store PUBLIC smc_periscope smc_store nlohmann_json::nlohmann_json)

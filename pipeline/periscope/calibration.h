@@ -122,6 +122,7 @@ enum class CalibrationStatus {
   kTargetsNotMet,          // the best point misses a target; the message says which and why
   kEverySimulationFailed,  // no evaluated point simulated (the message names the first failure)
   kUncalibrated,           // mode none: no fit was asked for; unit scales, and the run simulated
+  kLast = kUncalibrated,   // the last of them (the result store decodes 0..kLast: session_codec.cc)
 };
 // targets_met | targets_not_met | every_simulation_failed | uncalibrated
 const char* ToString(CalibrationStatus status);

@@ -1,8 +1,9 @@
 #pragma once
 // Where a Session (session.h) may keep its entries beyond one process: an interface the
 // Session consults before computing an entry and fills after, implemented by the result store
-// (pipeline/runner/session_entries.h, docs/result_store.md). The periscope stage does not know
-// the store: the runner hands one in (Session::UseStore). Without one the Session is purely in
+// (pipeline/periscope/session_entries.h, docs/result_store.md). The periscope stage does not know
+// the store (the implementation is a library of its own, smc_periscope_store): the runner hands
+// one in (Session::UseStore). Without one the Session is purely in
 // memory (--no-store, SMC_NO_STORE=1, make check).
 //
 // `key` is the Session's content key of the entry, prefixed by its kind ("calibration ",

@@ -3,11 +3,11 @@ file(GLOB job_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_job.cc)
 # The report forms shared by several jobs (*_report.cc and the committed studies' forms).
 set(report_sources calibration_study.cc full_study.cc matrix_json.cc replicate_report.cc samples_csv.cc search_report.cc
     spread_report.cc sea_score_report.cc)
-add_library(smc_runner job.cc cli_outcome.cc report_store.cc session_codec.cc study_codec.cc session_entries.cc reproduce.cc watch.cc
+add_library(smc_runner job.cc cli_outcome.cc report_store.cc reproduce.cc watch.cc
             ${report_sources} ${job_sources})
 target_link_libraries(smc_runner PUBLIC smc_scenario smc_steady_state smc_design smc_compare smc_report
-                      smc_simulate smc_render smc_waves smc_periscope smc_periscope_report smc_response smc_studies smc_diagram smc_store
-                      smc_diff NLopt::nlopt Threads::Threads)
+                      smc_simulate smc_render smc_waves smc_periscope smc_periscope_report smc_response smc_studies
+                      smc_diagram smc_store smc_periscope_store smc_diff NLopt::nlopt Threads::Threads)
 # The result store of `run` and `reproduce` (report_store.h): under build/ unless --store says.
 target_compile_definitions(smc_runner PRIVATE SMC_DEFAULT_STORE_DIR="${CMAKE_BINARY_DIR}/store")
 

@@ -10,8 +10,8 @@
 #include "pipeline/common/input_log.h"
 #include "pipeline/report/provenance.h"
 #include "pipeline/runner/cli_outcome.h"
-#include "pipeline/runner/session_entries.h"
-#include "pipeline/store/code_identity.h"
+#include "pipeline/periscope/session_entries.h"
+#include "pipeline/store/result_key.h"
 
 namespace smc::runner {
 namespace {
@@ -41,13 +41,7 @@ void AddReads(Sha256& h, const Reads& reads) {
   for (const auto& [path, digest] : reads) h.Field(path).Field(digest);
 }
 
-// The code and what it links at run time: the build id and the library versions.
-Sha256 CodeHash(std::string_view what) {
-  Sha256 h;
-  h.Field("smc_repro report store 1").Field(store::CodeIdentity())
-      .Field(report::CollectProvenance().libraries.dump()).Field(what);
-  return h;
-}
+using store::CodeHash;  // the build id, the library versions, then `what` (store/result_key.h)
 
 std::string NameKey(const scenario::Scenario& s) { return CodeHash("name").Field(s.file).Hex(); }
 
@@ -134,12 +128,6 @@ std::optional<store::Store> OpenStore(const StoreChoice& choice) {
   return store::Store::Open(choice.dir.empty() ? SMC_DEFAULT_STORE_DIR : choice.dir);
 }
 
-std::string ResultKey(std::string_view kind, const std::vector<std::string>& parts) {
-  Sha256 h = CodeHash(kind);
-  for (const std::string& p : parts) h.Field(p);
-  return h.Hex();
-}
-
 LoadedScenario LoadScenarioRecorded(const std::string& file) {
   InputLog log;
   LoadedScenario l;
@@ -152,7 +140,7 @@ LoadedScenario LoadScenarioRecorded(const std::string& file) {
 }
 
 ReportStore::ReportStore(const StoreChoice& choice) : store_(OpenStore(choice)) {
-  if (store_) session_entries_ = std::make_shared<const SessionEntries>(*store_);
+  if (store_) session_entries_ = std::make_shared<const periscope::SessionEntries>(*store_);
 }
 
 const std::string& ReportStore::dir() const {

@@ -31,11 +31,14 @@
 #include <string>
 
 #include "pipeline/runner/job.h"
+#include "pipeline/store/result_key.h"
 #include "pipeline/store/store.h"
 
-namespace smc::runner {
+namespace smc::periscope {
+class SessionEntries;  // periscope/session_entries.h
+}  // namespace smc::periscope
 
-class SessionEntries;  // session_entries.h
+namespace smc::runner {
 
 // Where the store is: --store DIR, otherwise the build's default (SMC_DEFAULT_STORE_DIR, under
 // build/); off with --no-store or SMC_NO_STORE=1 (or any value but "" and "0").
@@ -49,8 +52,8 @@ StoreChoice StoreChoiceFrom(const std::string& store_flag, bool no_store_flag);
 std::optional<store::Store> OpenStore(const StoreChoice& choice);
 
 // A key of the store for a result other than a report (an ensemble's members): SHA-256 of the
-// code identity, the libraries, `kind` and `parts`.
-std::string ResultKey(std::string_view kind, const std::vector<std::string>& parts);
+// code identity, the libraries, `kind` and `parts` (store/result_key.h).
+using store::ResultKey;
 
 // A scenario loaded with the reads that loading it made.
 struct LoadedScenario {
@@ -85,12 +88,12 @@ class ReportStore {
   // starting work (e.g. the renderer warm-up of `run`).
   std::optional<StoredRun> Lookup(const LoadedScenario& loaded) const;
   // RunJob(loaded.scenario, session), with the files it read recorded, and stored. With a
-  // store, the session takes its calibrations and optima from it too (session_entries.h).
+  // store, the session takes its calibrations and optima from it too (periscope/session_entries.h).
   StoredRun Compute(const LoadedScenario& loaded, periscope::Session& session) const;
 
  private:
   std::optional<store::Store> store_;
-  std::shared_ptr<const SessionEntries> session_entries_;  // null without a store
+  std::shared_ptr<const periscope::SessionEntries> session_entries_;  // null without a store
 };
 
 // True when `dir` already holds exactly this report: the same files (and its marker) and no

@@ -19,22 +19,22 @@
 #include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/periscope/replicates.h"
 
-namespace smc::runner {
+namespace smc::periscope {
 
-std::string EncodeCalibration(const periscope::CalibrationResult& r);
-std::optional<periscope::CalibrationResult> DecodeCalibration(const std::string& text, std::string* why);
+std::string EncodeCalibration(const CalibrationResult& r);
+std::optional<CalibrationResult> DecodeCalibration(const std::string& text, std::string* why);
 
-std::string EncodeSharedCalibration(const periscope::SharedCalibrationResult& r);
-std::optional<periscope::SharedCalibrationResult> DecodeSharedCalibration(const std::string& text,
+std::string EncodeSharedCalibration(const SharedCalibrationResult& r);
+std::optional<SharedCalibrationResult> DecodeSharedCalibration(const std::string& text,
                                                                           std::string* why);
 
-std::string EncodeOptimisedDesign(const periscope::OptimisedDesign& r);
-std::optional<periscope::OptimisedDesign> DecodeOptimisedDesign(const std::string& text, std::string* why);
+std::string EncodeOptimisedDesign(const OptimisedDesign& r);
+std::optional<OptimisedDesign> DecodeOptimisedDesign(const std::string& text, std::string* why);
 
-std::string EncodeDesignSpread(const periscope::DesignSpread& d);
-std::optional<periscope::DesignSpread> DecodeDesignSpread(const std::string& text, std::string* why);
+std::string EncodeDesignSpread(const DesignSpread& d);
+std::optional<DesignSpread> DecodeDesignSpread(const std::string& text, std::string* why);
 
-std::string EncodeReplicateSearch(const periscope::ReplicateSearch& r);
-std::optional<periscope::ReplicateSearch> DecodeReplicateSearch(const std::string& text, std::string* why);
+std::string EncodeReplicateSearch(const ReplicateSearch& r);
+std::optional<ReplicateSearch> DecodeReplicateSearch(const std::string& text, std::string* why);
 
-}  // namespace smc::runner
+}  // namespace smc::periscope

@@ -15,7 +15,7 @@
 #include "pipeline/periscope/optimise_design.h"
 #include "pipeline/report/json_number.h"
 
-namespace smc::runner::codec_fields {
+namespace smc::periscope::codec_fields {
 
 using Json = nlohmann::json;
 
@@ -106,4 +106,4 @@ std::optional<T> Decode(const std::string& text, std::string* why, const Of& of)
   }
 }
 
-}  // namespace smc::runner::codec_fields
+}  // namespace smc::periscope::codec_fields

@@ -1,13 +1,18 @@
-#include "pipeline/runner/session_entries.h"
+#include "pipeline/periscope/session_entries.h"
 
-#include "pipeline/runner/cli_outcome.h"
-#include "pipeline/runner/report_store.h"
-#include "pipeline/runner/session_codec.h"
+#include <cstdio>
 
-namespace smc::runner {
+#include "pipeline/common/progress.h"
+#include "pipeline/periscope/session_codec.h"
+#include "pipeline/store/result_key.h"
+
+namespace smc::periscope {
 namespace {
 
 constexpr std::string_view kMagic = "smc-session-entry 1\n";
+
+// One line on stderr, written at once (as the runner's Milestone: parallel jobs do not mix lines).
+void Milestone(const std::string& line) { ProgressBoard::For(stderr).Print(line); }
 
 // What the entry is, for the sentences on stderr: its kind (the Session key's first word) and
 // the start of its store key.
@@ -35,7 +40,7 @@ bool FindAs(const SessionEntries& entries, const std::string& key, T* out, const
 
 }  // namespace
 
-std::string SessionEntries::StoreKey(const std::string& key) { return ResultKey("session-entry", {key}); }
+std::string SessionEntries::StoreKey(const std::string& key) { return store::ResultKey("session-entry", {key}); }
 
 std::optional<std::string> SessionEntries::ValueText(const std::string& key) const {
   std::string problem;
@@ -58,36 +63,36 @@ void SessionEntries::Put(const std::string& key, const std::string& value_text) 
   if (!problem.empty()) Milestone("store: could not keep " + Named(key) + " (" + problem + "); the run goes on");
 }
 
-bool SessionEntries::Find(const std::string& key, periscope::CalibrationResult* out) const {
+bool SessionEntries::Find(const std::string& key, CalibrationResult* out) const {
   return FindAs(*this, key, out, DecodeCalibration);
 }
-bool SessionEntries::Find(const std::string& key, periscope::SharedCalibrationResult* out) const {
+bool SessionEntries::Find(const std::string& key, SharedCalibrationResult* out) const {
   return FindAs(*this, key, out, DecodeSharedCalibration);
 }
-bool SessionEntries::Find(const std::string& key, periscope::OptimisedDesign* out) const {
+bool SessionEntries::Find(const std::string& key, OptimisedDesign* out) const {
   return FindAs(*this, key, out, DecodeOptimisedDesign);
 }
-bool SessionEntries::Find(const std::string& key, periscope::DesignSpread* out) const {
+bool SessionEntries::Find(const std::string& key, DesignSpread* out) const {
   return FindAs(*this, key, out, DecodeDesignSpread);
 }
-bool SessionEntries::Find(const std::string& key, periscope::ReplicateSearch* out) const {
+bool SessionEntries::Find(const std::string& key, ReplicateSearch* out) const {
   return FindAs(*this, key, out, DecodeReplicateSearch);
 }
-void SessionEntries::Keep(const std::string& key, const periscope::CalibrationResult& value) const {
+void SessionEntries::Keep(const std::string& key, const CalibrationResult& value) const {
   Put(key, EncodeCalibration(value));
 }
-void SessionEntries::Keep(const std::string& key, const periscope::SharedCalibrationResult& value) const {
+void SessionEntries::Keep(const std::string& key, const SharedCalibrationResult& value) const {
   Put(key, EncodeSharedCalibration(value));
 }
-void SessionEntries::Keep(const std::string& key, const periscope::OptimisedDesign& value) const {
+void SessionEntries::Keep(const std::string& key, const OptimisedDesign& value) const {
   if (value.initial_report.samples || value.optimised_report.samples) return;  // not stored (codec)
   Put(key, EncodeOptimisedDesign(value));
 }
-void SessionEntries::Keep(const std::string& key, const periscope::DesignSpread& value) const {
+void SessionEntries::Keep(const std::string& key, const DesignSpread& value) const {
   Put(key, EncodeDesignSpread(value));
 }
-void SessionEntries::Keep(const std::string& key, const periscope::ReplicateSearch& value) const {
+void SessionEntries::Keep(const std::string& key, const ReplicateSearch& value) const {
   Put(key, EncodeReplicateSearch(value));
 }
 
-}  // namespace smc::runner
+}  // namespace smc::periscope

@@ -1,57 +1,32 @@
-// The Session's entries in the result store (runner/session_entries.h, session_codec.h,
+// The Session's entries in the result store (periscope/session_entries.h, session_codec.h,
 // periscope/session_store.h): the codec gives every number back bit for bit and its own text
 // byte for byte; a stored calibration or optimum is taken back by another Session and equals a
 // recomputed one; a corrupted or truncated entry is recomputed (and replaced); another value of
 // any key field is another entry.
-#include "pipeline/runner/session_entries.h"
+#include "pipeline/periscope/session_entries.h"
 
 #include <gtest/gtest.h>
-#include <atomic>
 #include <bit>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 
 #include "pipeline/periscope/session.h"
-#include "pipeline/runner/session_codec.h"
+#include "pipeline/periscope/session_codec.h"
 #include "tests/support/calibration_landscape.h"
+#include "tests/support/counting_store.h"
 #include "tests/support/periscope_fixtures.h"
 #include "tests/support/scratch_dir.h"
 
-// A namespace of its own: runner_test compiles its sources in unity batches.
-namespace smc::runner::session_entries_test {
+// A namespace of its own: periscope_test compiles its sources in unity batches.
+namespace smc::periscope::session_entries_test {
 namespace {
 namespace fs = std::filesystem;
-using namespace periscope;
 using test_support::CheapSea;
 using test_support::CheapSetup;
 using test_support::Model6kt;
-
-// A SessionStore that counts the entries found in the one it wraps.
-class Counting : public SessionStore {
- public:
-  explicit Counting(const SessionEntries& inner) : inner_(inner) {}
-  bool Find(const std::string& k, CalibrationResult* o) const override { return Count(inner_.Find(k, o)); }
-  bool Find(const std::string& k, SharedCalibrationResult* o) const override { return Count(inner_.Find(k, o)); }
-  bool Find(const std::string& k, OptimisedDesign* o) const override { return Count(inner_.Find(k, o)); }
-  void Keep(const std::string& k, const CalibrationResult& v) const override { inner_.Keep(k, v); }
-  void Keep(const std::string& k, const SharedCalibrationResult& v) const override { inner_.Keep(k, v); }
-  bool Find(const std::string& k, DesignSpread* o) const override { return Count(inner_.Find(k, o)); }
-  bool Find(const std::string& k, ReplicateSearch* o) const override { return Count(inner_.Find(k, o)); }
-  void Keep(const std::string& k, const OptimisedDesign& v) const override { inner_.Keep(k, v); }
-  void Keep(const std::string& k, const DesignSpread& v) const override { inner_.Keep(k, v); }
-  void Keep(const std::string& k, const ReplicateSearch& v) const override { inner_.Keep(k, v); }
-  int found() const { return found_; }
-
- private:
-  bool Count(bool hit) const {
-    if (hit) ++found_;
-    return hit;
-  }
-  const SessionEntries& inner_;
-  mutable std::atomic<int> found_{0};
-};
 
 // Five simulations: a 2 x 2 grid and the start, no refinement.
 CalibrationOptions TinyGrid() {
@@ -147,6 +122,38 @@ TEST(SessionCodec, ABadValueIsRefusedWithTheFieldNamed) {
   EXPECT_FALSE(DecodeOptimisedDesign(good, &why));  // a calibration is not an optimum
 }
 
+// `text` (an encoded entry) with its status set to `status`.
+std::string WithStatus(const std::string& text, int status) {
+  nlohmann::json j = nlohmann::json::parse(text);
+  j["status"] = status;
+  return j.dump();
+}
+
+TEST(SessionCodec, EveryCalibrationStatusDecodesAndNoOtherValue) {
+  const CalibrationResult cal = CalibrateWith(test_support::SmoothLandscape, kTarget, TinyGrid());
+  const std::string good = EncodeCalibration(cal);
+  const int last = int(CalibrationStatus::kLast);
+  for (int v = 0; v <= last; ++v) {
+    const std::optional<CalibrationResult> back = DecodeCalibration(WithStatus(good, v), nullptr);
+    ASSERT_TRUE(back) << v;
+    EXPECT_EQ(int(back->status), v);
+  }
+  std::string why;
+  EXPECT_FALSE(DecodeCalibration(WithStatus(good, last + 1), &why));
+  EXPECT_NE(why.find("status is not a known value"), std::string::npos) << why;
+  EXPECT_FALSE(DecodeCalibration(WithStatus(good, -1), &why));
+  // A shared calibration holds any status but kUncalibrated (mode none fits nothing).
+  const std::string shared = EncodeSharedCalibration(CalibrateSharedWith(
+      {test_support::SmoothLandscape}, {kTarget}, {"a"}, TinyGrid()));
+  for (int v = 0; v <= last; ++v) {
+    const std::optional<SharedCalibrationResult> back = DecodeSharedCalibration(WithStatus(shared, v), nullptr);
+    EXPECT_EQ(back.has_value(), v != int(CalibrationStatus::kUncalibrated)) << v;
+    if (back) {
+      EXPECT_EQ(int(back->status), v);
+    }
+  }
+}
+
 struct Stored {
   test_support::ScratchDir dir;
   SessionEntries entries;
@@ -167,7 +174,7 @@ TEST(SessionEntries, AStoredCalibrationAndOptimumAreTakenBackAndEqualRecomputedO
     first_opt = EncodeOptimisedDesign(a.Optimisation(Model6kt(), sea, Initial(), CheapSetup(3, 1e-4)));
   }
   Session b;  // another process in effect: nothing in memory
-  const Counting counting(st.entries);
+  const test_support::CountingStore counting(st.entries);
   b.UseStore(&counting);
   EXPECT_EQ(WithoutCpu(b.Calibration(Model6kt(), sea, Initial(), Short(), kTarget, TinyGrid())), first_cal);
   EXPECT_EQ(EncodeOptimisedDesign(b.Optimisation(Model6kt(), sea, Initial(), CheapSetup(3, 1e-4))), first_opt);
@@ -263,4 +270,4 @@ TEST(SessionEntries, AnotherValueOfAnyKeyFieldMisses) {
 }
 
 }  // namespace
-}  // namespace smc::runner::session_entries_test
+}  // namespace smc::periscope::session_entries_test

@@ -1,4 +1,4 @@
-// Realisation spreads and replicate searches in the result store (runner/study_codec.cc,
+// Realisation spreads and replicate searches in the result store (periscope/study_codec.cc,
 // session_entries.h, periscope/session_store.h): the codec gives every field back (doubles bit
 // for bit, NaN as NaN) and its own text byte for byte; a stored spread or search is taken back by
 // another Session and equals a recomputed one; a corrupted or truncated entry is recomputed (and
@@ -6,7 +6,6 @@
 // spreads and searches equals one computed without the store.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <bit>
 #include <cmath>
 #include <filesystem>
@@ -15,55 +14,23 @@
 
 #include "pipeline/periscope/session.h"
 #include "pipeline/runner/job.h"
-#include "pipeline/runner/session_codec.h"
-#include "pipeline/runner/session_entries.h"
+#include "pipeline/periscope/session_codec.h"
+#include "pipeline/periscope/session_entries.h"
 #include "tests/runner/reduced_scenarios.h"
+#include "tests/support/counting_store.h"
 #include "tests/support/periscope_fixtures.h"
 #include "tests/support/scratch_dir.h"
 
-namespace smc::runner::study_entries_test {
+namespace smc::periscope::study_entries_test {
 namespace {
 namespace fs = std::filesystem;
-using namespace periscope;
+using runner::JobOutput;
+using runner::RunJob;
 using test_support::CheapSea;
 using test_support::CheapSetup;
 using test_support::Model6kt;
 
 std::uint64_t Bits(double v) { return std::bit_cast<std::uint64_t>(v); }
-
-// A SessionStore that counts the spreads and replicate searches found in the one it wraps.
-class Counting : public SessionStore {
- public:
-  explicit Counting(const SessionEntries& inner) : inner_(inner) {}
-  bool Find(const std::string& k, CalibrationResult* o) const override { return inner_.Find(k, o); }
-  bool Find(const std::string& k, SharedCalibrationResult* o) const override {
-    return inner_.Find(k, o);
-  }
-  bool Find(const std::string& k, OptimisedDesign* o) const override { return inner_.Find(k, o); }
-  bool Find(const std::string& k, DesignSpread* o) const override {
-    return Count(inner_.Find(k, o), &spreads_);
-  }
-  bool Find(const std::string& k, ReplicateSearch* o) const override {
-    return Count(inner_.Find(k, o), &searches_);
-  }
-  void Keep(const std::string& k, const CalibrationResult& v) const override { inner_.Keep(k, v); }
-  void Keep(const std::string& k, const SharedCalibrationResult& v) const override {
-    inner_.Keep(k, v);
-  }
-  void Keep(const std::string& k, const OptimisedDesign& v) const override { inner_.Keep(k, v); }
-  void Keep(const std::string& k, const DesignSpread& v) const override { inner_.Keep(k, v); }
-  void Keep(const std::string& k, const ReplicateSearch& v) const override { inner_.Keep(k, v); }
-  int spreads() const { return spreads_; }
-  int searches() const { return searches_; }
-
- private:
-  static bool Count(bool hit, std::atomic<int>* n) {
-    if (hit) ++*n;
-    return hit;
-  }
-  const SessionEntries& inner_;
-  mutable std::atomic<int> spreads_{0}, searches_{0};
-};
 
 struct Stored {
   test_support::ScratchDir dir;
@@ -230,7 +197,7 @@ TEST(StudyEntries, AStoredSpreadAndSearchAreTakenBackAndEqualRecomputedOnes) {
   }
   for (const bool with_store : {true, false}) {  // another process in effect; then no store
     Session b;
-    const Counting counting(st.entries);
+    const test_support::CountingStore counting(st.entries);
     if (with_store) b.UseStore(&counting);
     ExpectSameDesignSpread(
         b.Spread(Model6kt(), Members(b), Initial(), Short(), ObjectiveKind::kRmsAboutMean),
@@ -415,7 +382,7 @@ TEST(StudyEntries, AReportComputedWithReusedSpreadsAndSearchesEqualsARecomputedO
     first = Said(RunJob(s, a));
   }
   Session b;  // another process in effect: the spreads and searches from the store
-  const Counting counting(st.entries);
+  const test_support::CountingStore counting(st.entries);
   b.UseStore(&counting);
   EXPECT_EQ(Said(RunJob(s, b)), first);
   EXPECT_GE(counting.spreads(), 3);   // the initial, optimised and printed designs' spreads
@@ -424,4 +391,4 @@ TEST(StudyEntries, AReportComputedWithReusedSpreadsAndSearchesEqualsARecomputedO
 }
 
 }  // namespace
-}  // namespace smc::runner::study_entries_test
+}  // namespace smc::periscope::study_entries_test

@@ -5,16 +5,15 @@
 // members, a failed count among them, a spread's n among the members).
 #include <cstdint>
 
-#include "pipeline/runner/codec_fields.h"
-#include "pipeline/runner/session_codec.h"
+#include "pipeline/periscope/codec_fields.h"
+#include "pipeline/periscope/session_codec.h"
 
-namespace smc::runner {
-// A named namespace, not an anonymous one: the runner's sources may be compiled in unity batches
+namespace smc::periscope {
+// A named namespace, not an anonymous one: the sources may be compiled in unity batches
 // with session_codec.cc.
 namespace study_codec {
 
 using namespace codec_fields;
-using namespace periscope;
 
 #if defined(__x86_64__) && defined(__GLIBCXX__)
 // As in session_codec.cc: a field added to one of these must be added here too.
@@ -118,20 +117,20 @@ ReplicateSearch SearchOf(const Json& j) {
 
 }  // namespace study_codec
 
-std::string EncodeDesignSpread(const periscope::DesignSpread& d) {
+std::string EncodeDesignSpread(const DesignSpread& d) {
   return study_codec::DesignSpreadJson(d).dump();
 }
-std::optional<periscope::DesignSpread> DecodeDesignSpread(const std::string& text,
+std::optional<DesignSpread> DecodeDesignSpread(const std::string& text,
                                                           std::string* why) {
-  return codec_fields::Decode<periscope::DesignSpread>(text, why, study_codec::DesignSpreadOf);
+  return codec_fields::Decode<DesignSpread>(text, why, study_codec::DesignSpreadOf);
 }
 
-std::string EncodeReplicateSearch(const periscope::ReplicateSearch& r) {
+std::string EncodeReplicateSearch(const ReplicateSearch& r) {
   return study_codec::SearchJson(r).dump();
 }
-std::optional<periscope::ReplicateSearch> DecodeReplicateSearch(const std::string& text,
+std::optional<ReplicateSearch> DecodeReplicateSearch(const std::string& text,
                                                                 std::string* why) {
-  return codec_fields::Decode<periscope::ReplicateSearch>(text, why, study_codec::SearchOf);
+  return codec_fields::Decode<ReplicateSearch>(text, why, study_codec::SearchOf);
 }
 
-}  // namespace smc::runner
+}  // namespace smc::periscope

@@ -1,17 +1,16 @@
-#include "pipeline/runner/session_codec.h"
+#include "pipeline/periscope/session_codec.h"
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "pipeline/report/json_number.h"
-#include "pipeline/runner/codec_fields.h"
+#include "pipeline/periscope/codec_fields.h"
 
-namespace smc::runner {
+namespace smc::periscope {
 namespace {
 
 using Json = nlohmann::json;
-using namespace periscope;
 
 #if defined(__x86_64__) && defined(__GLIBCXX__)
 // A field added to one of these structs must be added to the codec too (or a stored entry would
@@ -36,6 +35,13 @@ static_assert(sizeof(smc::sim::DepthMetrics) == 48, "smc::sim::DepthMetrics chan
 #endif
 
 using namespace codec_fields;  // At, Num, Int, ..., Numbers, NumVec (codec_fields.h)
+
+// The statuses an entry may hold, from the enum: a calibration any CalibrationStatus, a shared
+// calibration any but kUncalibrated (mode none calibrates nothing, so it has no shared fit).
+constexpr int kCalibrationStatuses = int(CalibrationStatus::kLast) + 1;
+constexpr int kSharedCalibrationStatuses = int(CalibrationStatus::kUncalibrated);
+static_assert(CalibrationStatus::kLast == CalibrationStatus::kUncalibrated,
+              "a new CalibrationStatus: may a shared calibration have it? (kSharedCalibrationStatuses)");
 
 Json MatrixJson(const Eigen::MatrixXd& m) {
   std::vector<double> data(m.data(), m.data() + m.size());
@@ -159,7 +165,7 @@ Json CalibrationJson(const CalibrationResult& r) {
 }
 CalibrationResult CalibrationOf(const Json& j) {
   CalibrationResult r;
-  r.status = Enum<CalibrationStatus>(j, "status", 4);
+  r.status = Enum<CalibrationStatus>(j, "status", kCalibrationStatuses);
   r.message = Text(j, "message");
   r.case_name = Text(j, "case_name");
   r.design = DesignOf(j, "design");
@@ -188,7 +194,7 @@ Json SharedJson(const SharedCalibrationResult& r) {
 }
 SharedCalibrationResult SharedOf(const Json& j) {
   SharedCalibrationResult r;
-  r.status = Enum<CalibrationStatus>(j, "status", 3);
+  r.status = Enum<CalibrationStatus>(j, "status", kSharedCalibrationStatuses);
   r.message = Text(j, "message");
   r.scales = ScalesOf(j, "scales");
   r.mismatch = Num(j, "mismatch");
@@ -375,4 +381,4 @@ std::optional<OptimisedDesign> DecodeOptimisedDesign(const std::string& text, st
   return Decode<OptimisedDesign>(text, why, OptimumOf);
 }
 
-}  // namespace smc::runner
+}  // namespace smc::periscope
