@@ -10,10 +10,8 @@
 //
 //   smc_repro replicates --scenarios DIR --shard i/n --out SHARDS [--threads N]
 //     calibrates each case (as the tables do), runs the tasks of shard i and writes
-//     SHARDS/replicates-shard-i-of-n.jsonl: a header line {"replicate_searches_file": 1,
-//     "shard", "shards", "tasks"} and one line per task {"table", "case", "protocol",
-//     "replicate", "key", "search"} (the ReplicateSearch in full; doubles round-trip exactly,
-//     NaN as null). Under mpirun / srun without --shard, rank r of K runs shard r of K.
+//     SHARDS/replicates-shard-i-of-n.jsonl (format: ensemble/replicate_shard_file.h). Under
+//     mpirun / srun without --shard (ensemble::ParseShardText), rank r of K runs shard r of K.
 //   smc_repro merge --scenarios DIR --out REPORTS SHARDS/replicates-shard-*.jsonl
 //     checks that the files cover every task of DIR exactly once, preloads them into the
 //     session (Session::PreloadReplicates, required) and runs `reproduce` on DIR: the tables and
@@ -45,9 +43,6 @@ struct ReplicateTask {
 // Every task of the table scenarios of `scenarios` that run replicates, in task order (above).
 std::vector<ReplicateTask> ReplicateTasks(const std::vector<scenario::Scenario>& scenarios);
 
-// "i/n" with 0 <= i < n <= 4096; InputError (--shard) otherwise.
-void ParseShardText(const std::string& text, int* shard, int* shards);
-
 struct ReplicateShardCommand {
   std::string scenarios_dir = "scenarios";
   std::string out_dir;   // folder of the shard file (default: the current folder)
@@ -60,8 +55,7 @@ int RunReplicateShardCommand(const ReplicateShardCommand& c);
 // The saved searches of shard files, keyed by ReplicateKey, after checking that they cover
 // `tasks` (of `scenarios`) exactly and that every record is one its search can have produced
 // (protocol and replicate, evaluations within the search's bound, the best seen index and
-// design of the right size): InputError naming the file, the line and what was expected.
-// Only regular files are read (a FIFO or a device is refused).
+// design of the right size): ensemble::ReadReplicateShardFiles with these tasks' bounds.
 std::map<std::string, periscope::ReplicateSearch> ReadReplicateShards(const std::vector<std::string>& files,
                                                                       const std::vector<ReplicateTask>& tasks,
                                                                       const std::vector<scenario::Scenario>& scenarios);

@@ -151,14 +151,5 @@ TEST(ReplicateShards, ShardFilesThatMissOrDoubleASearchAreBadInput) {
   fs::remove_all(dir);
 }
 
-TEST(ReplicateShards, AShardIsIOfNWithIBelowN) {
-  int i = -1, n = -1;
-  ParseShardText("3/8", &i, &n);
-  EXPECT_EQ(i, 3);
-  EXPECT_EQ(n, 8);
-  for (const char* bad : {"8/8", "-1/2", "1/0", "a/b", "1/", "/2", "1/2x"})
-    EXPECT_ANY_THROW(ParseShardText(bad, &i, &n)) << bad;
-}
-
 }  // namespace
 }  // namespace smc::runner
