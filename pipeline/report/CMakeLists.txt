@@ -1,6 +1,10 @@
-add_library(smc_report provenance.cc git_state.cc report_dir.cc report_marker.cc atomic_fs.cc owned_temporary.cc markdown.cc)
+add_library(smc_report provenance.cc git_state.cc report_dir.cc report_marker.cc atomic_fs.cc owned_temporary.cc markdown.cc
+            matrix_json.cc samples_csv.cc)
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)  # SHA-1 of blobs (git_state.cc)
-target_link_libraries(smc_report PUBLIC nlohmann_json::nlohmann_json PRIVATE Ceres::ceres Eigen3::Eigen yaml-cpp PkgConfig::NETTLE)
+# matrix_json.h, samples_csv.h: matrices as JSON and a run's samples as CSV, numbers as the tables
+# print them (compare/cells.h).
+target_link_libraries(smc_report PUBLIC nlohmann_json::nlohmann_json Eigen3::Eigen smc_simulate
+                      PRIVATE smc_compare Ceres::ceres yaml-cpp PkgConfig::NETTLE)
 target_compile_definitions(smc_report PRIVATE SMC_SOURCE_ROOT="${SMC_SOURCE_ROOT}"
                            SMC_PROVENANCE_RECORDS="${CMAKE_BINARY_DIR}/provenance")
 

@@ -1,10 +1,7 @@
 # One job file per scenario kind (*_job.cc) plus the dispatch in job.cc.
 file(GLOB job_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_job.cc)
-# The report forms shared by several jobs (*_report.cc and the committed studies' forms).
-set(report_sources calibration_study.cc full_study.cc matrix_json.cc replicate_report.cc samples_csv.cc search_report.cc
-    spread_report.cc sea_score_report.cc)
 add_library(smc_runner job.cc cli_outcome.cc report_store.cc reproduce.cc watch.cc
-            ${report_sources} ${job_sources})
+            ${job_sources})
 target_link_libraries(smc_runner PUBLIC smc_scenario smc_steady_state smc_design smc_compare smc_report
                       smc_simulate smc_render smc_waves smc_periscope smc_periscope_report smc_response smc_studies
                       smc_diagram smc_store smc_periscope_store smc_diff NLopt::nlopt Threads::Threads)
@@ -27,8 +24,7 @@ if(SMC_UNITY)
       "summary_job.cc approach_job.cc control_laws_job.cc ensemble_figures_job.cc"
       "steady_state_job.cc optimisation_job.cc ensemble_shard_job.cc diagram_job.cc"
       "ensemble_job.cc simulation_job.cc replicate_shard_job.cc job.cc"
-      "gain_audit_job.cc periscope_ensemble_job.cc cli_outcome.cc report_store.cc reproduce.cc watch.cc"
-      "replicate_report.cc full_study.cc calibration_study.cc search_report.cc spread_report.cc matrix_json.cc samples_csv.cc")
+      "gain_audit_job.cc periscope_ensemble_job.cc cli_outcome.cc report_store.cc reproduce.cc watch.cc")
     string(REPLACE " " ";" files "${group}")
     list(GET files 0 first)
     string(REPLACE ".cc" "" name "${first}")

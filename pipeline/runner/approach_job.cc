@@ -17,13 +17,20 @@
 #include "pipeline/runner/cli_outcome.h"
 #include "pipeline/runner/diagram_job.h"
 #include "pipeline/runner/job.h"
-#include "pipeline/runner/sea_score_report.h"
+#include "pipeline/studies/sea_score_report.h"
 #include "pipeline/scenario/sea_study_spec.h"
-#include "pipeline/runner/samples_csv.h"
-#include "pipeline/runner/spread_report.h"
+#include "pipeline/report/samples_csv.h"
+#include "pipeline/studies/spread_report.h"
 #include "pipeline/scenario/periscope_spec.h"
 
 namespace smc::runner {
+using report::JsonNumber;
+using report::PeriscopeSamplesCsv;
+using report::Scaled;
+using studies::HeldControlIntegratorWords;
+using studies::SeaScoreJson;
+using studies::SeaScoreMarkdown;
+using studies::SpreadText;
 namespace {
 
 using compare::FormatNumber;

@@ -7,9 +7,12 @@
 #include "pipeline/compare/reference.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/job.h"
-#include "pipeline/runner/matrix_json.h"
+#include "pipeline/report/matrix_json.h"
 
 namespace smc::runner {
+using report::Eigen;
+using report::FormatComplex;
+using report::Rows;
 namespace {
 
 using compare::FormatNumber;

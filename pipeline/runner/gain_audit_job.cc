@@ -13,9 +13,12 @@
 #include "pipeline/design/surface_audit.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/job.h"
-#include "pipeline/runner/matrix_json.h"
+#include "pipeline/report/matrix_json.h"
 
 namespace smc::runner {
+using report::Eigen;
+using report::FormatComplex;
+using report::Rows;
 namespace {
 
 using compare::FormatNumber;

@@ -6,10 +6,14 @@
 #include "pipeline/common/number_text.h"
 #include "pipeline/periscope/sea_study.h"
 #include "pipeline/runner/job.h"
-#include "pipeline/runner/sea_score_report.h"
+#include "pipeline/studies/sea_score_report.h"
 #include "pipeline/scenario/sea_study_spec.h"
 
 namespace smc::runner {
+using studies::SeaScoreMarkdown;
+using studies::SeaStudyCsv;
+using studies::SeaStudyJson;
+using studies::SeaStudyMarkdown;
 
 JobOutput RunSeaStudy(const scenario::Scenario& s, const scenario::SeaStudySpec& spec,
                       periscope::Session& session) {

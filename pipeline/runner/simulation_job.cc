@@ -19,9 +19,10 @@
 #include "pipeline/report/json_number.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/diagram_job.h"
-#include "pipeline/runner/samples_csv.h"
+#include "pipeline/report/samples_csv.h"
 
 namespace smc::runner {
+using report::CsvNumber;
 namespace {
 
 using compare::FormatNumber;

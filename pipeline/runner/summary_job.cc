@@ -12,21 +12,29 @@
 #include "pipeline/compare/cells.h"
 #include "pipeline/compare/reference.h"
 #include "pipeline/compare/table18_claims.h"
-#include "pipeline/runner/sea_score_report.h"
+#include "pipeline/studies/sea_score_report.h"
 #include "pipeline/scenario/sea_study_spec.h"
 #include "pipeline/periscope/comparison_report.h"
 #include "pipeline/periscope/comparison_study.h"
 #include "pipeline/periscope/optimise_design.h"
 #include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/report/markdown.h"
-#include "pipeline/runner/calibration_study.h"
+#include "pipeline/studies/calibration_study_report.h"
 #include "pipeline/runner/job.h"
-#include "pipeline/runner/replicate_report.h"
-#include "pipeline/runner/spread_report.h"
+#include "pipeline/studies/replicate_report.h"
+#include "pipeline/studies/spread_report.h"
 #include "pipeline/scenario/optimisation_spec.h"
 #include "pipeline/scenario/study_spec.h"
 
 namespace smc::runner {
+using studies::CalibrationStudiesSection;
+using studies::CalibrationStudy;
+using studies::ClaimSeaCase;
+using studies::PlacedRatio;
+using studies::ProtocolVerdictSection;
+using studies::ReadCalibrationStudy;
+using studies::SeaScoreJson;
+using studies::SeaScoreMarkdown;
 namespace {
 
 

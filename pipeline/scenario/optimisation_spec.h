@@ -96,13 +96,13 @@ struct OptimisationScenario {
   // R replicate searches per case and protocol (replicates.h); count = 0 when absent.
   periscope::ReplicateOptions replicates{0, {}, 2};
   // Optional `replicates.full_study: <folder>` (docs/periscope_depth.md): the committed full-size study
-  // (runner/full_study.h) whose numbers this table's report cites beside its reduced R; the path
+  // (studies/full_study_report.h) whose numbers this table's report cites beside its reduced R; the path
   // resolved against the scenario file, "" when absent. Not an input of any computation; a folder
   // without study.json is named in the report as absent.
   std::string full_study;
   // Optional `replicates.full_study_sqp: <folder>` (docs/periscope_depth.md): the same study under
   // `optimiser: sqp` (reports/studies/replicates_sqp_r64/), cited beside full_study with the verdict
-  // per optimiser (runner/full_study.h); resolved and treated as full_study.
+  // per optimiser (studies/full_study_report.h); resolved and treated as full_study.
   std::string full_study_sqp;
   std::string source_file;                 // a figure: the table scenario it shows
   std::shared_ptr<const SeaSpec> full_sea;  // a figure: its table's whole sea (the score, issue 20)
@@ -133,7 +133,7 @@ struct SummaryScenario {
   bool protocol_verdict = false;
   // Optional `calibration_studies: [<folder>, ...]` (docs/periscope_depth.md): committed studies of
   // Tables 15-18 under other calibration modes (reports/studies/calibration_shared/, _none/) whose
-  // verdicts on the claims that compare cases the report cites (runner/calibration_study.h).
+  // verdicts on the claims that compare cases the report cites (studies/calibration_study_report.h).
   // Resolved against the scenario's folder; not checked here (a copy elsewhere may lack them).
   std::vector<std::string> calibration_studies;
 };

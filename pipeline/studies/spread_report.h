@@ -7,7 +7,7 @@
 #include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/report/json_number.h"
 
-namespace smc::runner {
+namespace smc::studies {
 
 using report::JsonNumber;  // the one encoding of a number in result.json
 
@@ -16,4 +16,4 @@ std::string SpreadText(const periscope::Spread& s, int decimals, const std::stri
 
 nlohmann::json SpreadJson(const periscope::Spread& s);
 
-}  // namespace smc::runner
+}  // namespace smc::studies

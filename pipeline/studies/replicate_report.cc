@@ -1,5 +1,5 @@
 // Report forms of the replicate searches (replicate_report.h).
-#include "pipeline/runner/replicate_report.h"
+#include "pipeline/studies/replicate_report.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +8,9 @@
 
 #include "pipeline/compare/cells.h"
 #include "pipeline/report/markdown.h"
-#include "pipeline/runner/spread_report.h"
+#include "pipeline/studies/spread_report.h"
 
-namespace smc::runner {
+namespace smc::studies {
 namespace {
 
 using compare::FormatNumber;
@@ -369,4 +369,4 @@ std::string ProtocolVerdictSection(const std::vector<PlacedRatio>& placed,
   return md.str();
 }
 
-}  // namespace smc::runner
+}  // namespace smc::studies

@@ -12,12 +12,18 @@
 
 #include "pipeline/common/input_error.h"
 #include "pipeline/runner/job.h"
-#include "pipeline/runner/replicate_report.h"
+#include "pipeline/studies/replicate_report.h"
 #include "tests/runner/reduced_scenarios.h"
 #include "tests/support/replicate_fixtures.h"
 #include "tests/support/scratch_dir.h"
 
 namespace smc::runner {
+using studies::FullStudy;
+using studies::FullStudyCase;
+using studies::FullStudyCaseMarkdown;
+using studies::ProtocolVerdictSection;
+using studies::ReadFullStudy;
+using studies::ReplicateMarkdown;
 namespace {
 
 using test_support::kReducedProtocol;

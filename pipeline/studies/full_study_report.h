@@ -9,17 +9,7 @@
 
 #include "pipeline/studies/full_study.h"
 
-namespace smc::runner {
-
-using studies::FullStudy;
-using studies::FullStudyCase;
-using studies::FullStudyProtocol;
-using studies::FullStudyPresent;
-using studies::NoProtocolExplains;
-using studies::OptionalFullStudy;
-using studies::ReadFullStudy;
-using studies::StudyCase;
-using studies::VerdictDependsOnOptimiser;
+namespace smc::studies {
 
 // A printed ratio's percentile in result.json: the number, or null when it was not placed.
 nlohmann::json PercentileJson(double percentile);
@@ -49,4 +39,4 @@ std::string SqpStudyCaseMarkdown(const std::optional<FullStudy>& first, const st
                                  const std::string& sqp_folder, const std::string& case_name,
                                  nlohmann::json* replicate_json);
 
-}  // namespace smc::runner
+}  // namespace smc::studies

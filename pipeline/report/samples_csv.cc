@@ -1,5 +1,5 @@
 // The plotted data of the figures as CSV (samples_csv.h).
-#include "pipeline/runner/samples_csv.h"
+#include "pipeline/report/samples_csv.h"
 
 #include <cmath>
 #include <cstddef>
@@ -8,7 +8,7 @@
 #include "pipeline/common/units.h"
 #include "pipeline/compare/cells.h"
 
-namespace smc::runner {
+namespace smc::report {
 
 std::string CsvNumber(double v, int digits, std::string_view nan_text) {
   return std::isfinite(v) ? Num(v, digits) : compare::FormatNumber(v, 0, nan_text);
@@ -34,4 +34,4 @@ std::vector<double> Scaled(const std::vector<double>& v, double k) {
   return out;
 }
 
-}  // namespace smc::runner
+}  // namespace smc::report

@@ -1,5 +1,5 @@
 // The verdict per optimiser (docs/periscope_depth.md), from two committed full-size studies (COBYLA
-// named by `replicates.full_study`, SQP by `replicates.full_study_sqp`; runner/full_study.h), in the
+// named by `replicates.full_study`, SQP by `replicates.full_study_sqp`; studies/full_study_report.h), in the
 // Table 15-17 paragraphs and in Table 18's section.
 #include <gtest/gtest.h>
 
@@ -9,12 +9,12 @@
 #include <fstream>
 #include <string>
 
-#include "pipeline/runner/full_study.h"
-#include "pipeline/runner/replicate_report.h"
+#include "pipeline/studies/full_study_report.h"
+#include "pipeline/studies/replicate_report.h"
 #include "tests/support/replicate_fixtures.h"
 #include "tests/support/scratch_dir.h"
 
-namespace smc::runner {
+namespace smc::studies {
 namespace {
 
 using periscope::SeaPerEvaluation;
@@ -133,4 +133,4 @@ TEST(OptimiserVerdict, ANamedButAbsentSqpStudyIsASentence) {
 }
 
 }  // namespace
-}  // namespace smc::runner
+}  // namespace smc::studies

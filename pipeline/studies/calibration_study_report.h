@@ -10,16 +10,7 @@
 #include "pipeline/periscope/table_study.h"
 #include "pipeline/studies/calibration_study.h"
 
-namespace smc::runner {
-
-using studies::CalibrationStudy;
-using studies::ClaimInputsFromResult;
-using studies::ClaimSeaCase;
-using studies::CrossCaseClaims;
-using studies::IsCrossCaseClaim;
-using studies::ReadCalibrationStudy;
-using studies::Table18RowPair;
-using studies::Table18RowPairs;
+namespace smc::studies {
 
 // Table 18's section: each claim that compares cases under this report's calibration (`own`,
 // its claims; `own_calibration`, its mode and how many cases met their targets) and under each
@@ -30,4 +21,4 @@ std::string CalibrationStudiesSection(const std::vector<compare::Claim>& own,
                                       const std::vector<CalibrationStudy>& studies, nlohmann::json* json,
                                       int own_all_agree = 0, int own_all_checked = 0);
 
-}  // namespace smc::runner
+}  // namespace smc::studies

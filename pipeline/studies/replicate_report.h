@@ -9,9 +9,9 @@
 
 #include "pipeline/periscope/replicates.h"
 #include "pipeline/periscope/table_study.h"
-#include "pipeline/runner/full_study.h"
+#include "pipeline/studies/full_study_report.h"
 
-namespace smc::runner {
+namespace smc::studies {
 
 std::string ReplicatesCsvHeader();
 std::string ReplicatesCsvRows(int table, const periscope::ReplicateStudy& st);
@@ -47,4 +47,4 @@ struct PlacedRatio {
 std::string ProtocolVerdictSection(const std::vector<PlacedRatio>& placed,
                                    const periscope::CalibrationCount& calibration, nlohmann::json* json);
 
-}  // namespace smc::runner
+}  // namespace smc::studies

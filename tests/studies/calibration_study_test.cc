@@ -1,5 +1,5 @@
 // Table 18 cites the committed calibration studies' verdicts on the claims that compare cases
-// (runner/calibration_study.h), read from their table18/result.json.
+// (studies/calibration_study_report.h), read from their table18/result.json.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -10,10 +10,10 @@
 
 #include "pipeline/common/input_error.h"
 #include "pipeline/compare/table18_claims.h"
-#include "pipeline/runner/calibration_study.h"
+#include "pipeline/studies/calibration_study_report.h"
 #include "tests/support/scratch_dir.h"
 
-namespace smc::runner {
+namespace smc::studies {
 namespace {
 
 const std::vector<std::string> kCases = {"ss3_head", "ss3_beam", "ss4_head", "ss4_beam"};
@@ -155,4 +155,4 @@ TEST(CalibrationStudy, TheCommittedStudiesReadBack) {
 }
 
 }  // namespace
-}  // namespace smc::runner
+}  // namespace smc::studies

@@ -1,11 +1,11 @@
 // Report form of the committed calibration-mode studies (calibration_study.h).
-#include "pipeline/runner/calibration_study.h"
+#include "pipeline/studies/calibration_study_report.h"
 
 #include <sstream>
 
 #include "pipeline/report/markdown.h"
 
-namespace smc::runner {
+namespace smc::studies {
 namespace {
 
 // "from the committed study at commit e7fec23de4d5 (`../reports/studies/calibration_shared`)"
@@ -125,4 +125,4 @@ std::string CalibrationStudiesSection(const std::vector<compare::Claim>& own,
   return md.str();
 }
 
-}  // namespace smc::runner
+}  // namespace smc::studies

@@ -8,7 +8,7 @@
 #include "pipeline/periscope/sea_score.h"
 #include "pipeline/periscope/sea_study.h"
 
-namespace smc::runner {
+namespace smc::studies {
 
 nlohmann::json SeaCellJson(const periscope::SeaCell& c);
 nlohmann::json SeaGroupJson(const periscope::SeaScore& s, const periscope::SeaGroup& g);
@@ -33,4 +33,4 @@ std::string SeaStudyMarkdown(const periscope::SeaStudy& study);
 nlohmann::json SeaStudyJson(const periscope::SeaStudy& study);
 std::string SeaStudyCsv(const periscope::SeaStudy& study);
 
-}  // namespace smc::runner
+}  // namespace smc::studies

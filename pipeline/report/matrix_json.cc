@@ -1,11 +1,11 @@
 // JSON forms of matrices and eigenvalues, and complex numbers as text (matrix_json.h).
-#include "pipeline/runner/matrix_json.h"
+#include "pipeline/report/matrix_json.h"
 
 #include <cmath>
 
 #include "pipeline/compare/cells.h"
 
-namespace smc::runner {
+namespace smc::report {
 
 using compare::FormatNumber;
 
@@ -31,4 +31,4 @@ std::string FormatComplex(const std::complex<double>& z, int decimals) {
   return s + (z.imag() < 0 ? "-" : "+") + FormatNumber(std::abs(z.imag()), decimals) + "i";
 }
 
-}  // namespace smc::runner
+}  // namespace smc::report

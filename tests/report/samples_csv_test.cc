@@ -1,12 +1,12 @@
-// The plotted data of the figures (pipeline/runner/samples_csv.h): finite numbers at their
+// The plotted data of the figures (pipeline/report/samples_csv.h): finite numbers at their
 // significant digits, a non-finite one spelled as every table cell spells it.
-#include "pipeline/runner/samples_csv.h"
+#include "pipeline/report/samples_csv.h"
 
 #include <gtest/gtest.h>
 
 #include <limits>
 
-namespace smc::runner {
+namespace smc::report {
 namespace {
 
 TEST(SamplesCsv, NumbersAtTheirDigitsNonFiniteAsTheTables) {
@@ -39,4 +39,4 @@ TEST(SamplesCsv, APeriscopeRunWritesOneRowPerSample) {
 }
 
 }  // namespace
-}  // namespace smc::runner
+}  // namespace smc::report

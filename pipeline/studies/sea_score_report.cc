@@ -1,4 +1,4 @@
-#include "pipeline/runner/sea_score_report.h"
+#include "pipeline/studies/sea_score_report.h"
 
 #include <cmath>
 #include <sstream>
@@ -6,7 +6,7 @@
 #include "pipeline/common/number_text.h"
 #include "pipeline/report/json_number.h"
 
-namespace smc::runner {
+namespace smc::studies {
 namespace {
 
 using periscope::SeaCell;
@@ -238,4 +238,4 @@ std::string SeaStudyCsv(const periscope::SeaStudy& study) {
   return o.str();
 }
 
-}  // namespace smc::runner
+}  // namespace smc::studies

@@ -8,7 +8,7 @@
 
 #include "pipeline/simulate/simulate.h"
 
-namespace smc::runner {
+namespace smc::report {
 
 // A number of a figure's data: `digits` significant digits ("%.*g", Num); a non-finite one
 // spelled as every table cell spells it (compare::FormatNumber, docs/conventions.md): inf,
@@ -22,4 +22,4 @@ std::string PeriscopeSamplesCsv(const sim::Samples& s, bool with_wave_loads);
 // v * k, element by element (radians to degrees for a plot).
 std::vector<double> Scaled(const std::vector<double>& v, double k);
 
-}  // namespace smc::runner
+}  // namespace smc::report

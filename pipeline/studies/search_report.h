@@ -8,7 +8,7 @@
 
 #include "pipeline/periscope/optimise_design.h"
 
-namespace smc::runner {
+namespace smc::studies {
 
 // Header of the trace CSV for a scheme's variables.
 std::string TraceCsvHeader(const std::vector<std::string>& variable_names);
@@ -22,4 +22,4 @@ std::string OptimiserWords(const periscope::OptimisationSetup& setup);
 
 nlohmann::json SearchProtocolJson(const periscope::OptimisedDesign& od, const periscope::OptimisationSetup& setup);
 
-}  // namespace smc::runner
+}  // namespace smc::studies

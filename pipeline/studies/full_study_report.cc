@@ -1,5 +1,5 @@
 // Report forms of the committed full-size replicate studies (full_study.h).
-#include "pipeline/runner/full_study.h"
+#include "pipeline/studies/full_study_report.h"
 
 #include <algorithm>
 #include <cctype>
@@ -9,7 +9,7 @@
 #include "pipeline/compare/cells.h"
 #include "pipeline/report/markdown.h"
 
-namespace smc::runner {
+namespace smc::studies {
 namespace {
 
 using compare::FormatNumber;
@@ -125,4 +125,4 @@ std::string SqpStudyCaseMarkdown(const std::optional<FullStudy>& first, const st
   return md;
 }
 
-}  // namespace smc::runner
+}  // namespace smc::studies

@@ -1,11 +1,11 @@
 // Report forms of a realisation spread (spread_report.h).
-#include "pipeline/runner/spread_report.h"
+#include "pipeline/studies/spread_report.h"
 
 #include <cmath>
 
 #include "pipeline/compare/cells.h"
 
-namespace smc::runner {
+namespace smc::studies {
 
 std::string SpreadText(const periscope::Spread& s, int decimals, const std::string& none) {
   using compare::FormatNumber;
@@ -24,4 +24,4 @@ nlohmann::json SpreadJson(const periscope::Spread& s) {
           {"max", JsonNumber(s.max)}};
 }
 
-}  // namespace smc::runner
+}  // namespace smc::studies

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace smc::runner {
+namespace smc::report {
 
 nlohmann::json Rows(const Eigen::MatrixXd& m);
 
@@ -15,4 +15,4 @@ nlohmann::json Eigen(const std::vector<std::complex<double>>& ev);
 
 std::string FormatComplex(const std::complex<double>& z, int decimals = 4);
 
-}  // namespace smc::runner
+}  // namespace smc::report

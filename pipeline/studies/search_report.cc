@@ -1,12 +1,12 @@
 // Report forms of the search protocol (search_report.h).
-#include "pipeline/runner/search_report.h"
+#include "pipeline/studies/search_report.h"
 
 #include <cmath>
 #include <sstream>
 
-#include "pipeline/runner/spread_report.h"
+#include "pipeline/studies/spread_report.h"
 
-namespace smc::runner {
+namespace smc::studies {
 
 // Header of the trace CSV for a scheme's variables.
 std::string TraceCsvHeader(const std::vector<std::string>& variable_names) {
@@ -77,4 +77,4 @@ nlohmann::json SearchProtocolJson(const periscope::OptimisedDesign& od,
   return j;
 }
 
-}  // namespace smc::runner
+}  // namespace smc::studies
