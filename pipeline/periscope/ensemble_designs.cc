@@ -14,4 +14,12 @@ WaveScales CalibratedScales(const SuboffModel& model, const Case& sea, const Cas
   return session.CalibrationOf(model, session.Sea(model, sea), calibration).scales;
 }
 
+ResolvedEnsemble ResolveEnsemble(const SuboffModel& model, const Case& sea, const CaseCalibration& calibration,
+                                 const std::vector<DesignRequest>& requests, Session& session) {
+  ResolvedEnsemble e;
+  e.scales = CalibratedScales(model, sea, calibration, session);
+  for (const DesignRequest& r : requests) e.designs.push_back(ResolveDesign(model, r, session));
+  return e;
+}
+
 }  // namespace smc::periscope

@@ -5,6 +5,7 @@
 // printed design of a table), or the pipeline's optimum of an initial design in a case's calibrated
 // sea; and the wave-force scales of the ensemble's case (the calibration alone, no optimisation).
 #include <string>
+#include <vector>
 
 #include "models/suboff_model.h"
 #include "pipeline/periscope/session.h"
@@ -25,5 +26,14 @@ Design ResolveDesign(const SuboffModel& model, const DesignRequest& request, Ses
 // The calibrated wave-force scales of `sea` (Session::CalibrationOf).
 WaveScales CalibratedScales(const SuboffModel& model, const Case& sea, const CaseCalibration& calibration,
                             Session& session);
+
+// A periscope ensemble's sea and designs: the calibrated scales of `sea` and the design of every
+// request, in request order (the ensemble's one entry point into the stage).
+struct ResolvedEnsemble {
+  WaveScales scales;
+  std::vector<Design> designs;
+};
+ResolvedEnsemble ResolveEnsemble(const SuboffModel& model, const Case& sea, const CaseCalibration& calibration,
+                                 const std::vector<DesignRequest>& requests, Session& session);
 
 }  // namespace smc::periscope

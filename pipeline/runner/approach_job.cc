@@ -10,6 +10,7 @@
 #include "pipeline/compare/cells.h"
 #include "pipeline/periscope/approach.h"
 #include "pipeline/periscope/approach_report.h"
+#include "pipeline/periscope/approach_study.h"
 #include "pipeline/periscope/calibration.h"
 #include "pipeline/periscope/realisation_spread.h"
 #include "pipeline/render/figure.h"
@@ -79,23 +80,30 @@ render::FigureSpec StateFigure(const sim::Samples& s) {
   return f;
 }
 
-// The chapter's four observations of the approach, judged by compare/approach_claims.h.
-compare::ApproachVerdicts JudgeApproachRun(const periscope::ApproachResult& r,
-                                           const periscope::ApproachSpec& a,
-                                           const compare::ApproachPrinted& claim) {
-  return compare::JudgeApproach(claim, a.target_depth_ft,
-                                {r.no_overshoot, r.max_theta_deg, r.mean_depth_ft});
+// The experiment of the scenario (approach_study.h).
+periscope::ApproachStudySpec ApproachStudyOf(const scenario::ApproachScenario& spec) {
+  periscope::ApproachStudySpec a;
+  a.sea_case = spec.sea_case;
+  a.sea_calibration = spec.sea_calibration;  // sea_from: that sea's calibration, in its mode (issue 20)
+  a.calibration.design = spec.calibration.design;
+  a.calibration.target = spec.calibration.target;
+  a.calibration.protocol = spec.calibration.protocol;
+  a.calibration.options = spec.calibration.options;
+  a.design = spec.design;
+  a.approach = spec.approach;
+  a.claims = spec.claims;
+  a.spread = spec.spread;
+  return a;
 }
 
 // "## Over N realisations of the sea" and result.json's realisation_spread.
-std::string SpreadSection(const scenario::Scenario& s, const scenario::ApproachScenario& spec,
-                          const periscope::SeaCase& sea, const periscope::ApproachResult& r,
-                          periscope::Session& session, JobOutput& out) {
-  const std::vector<periscope::SeaCase> members = session.SpreadMembers(s.model, sea, spec.spread);
-  const periscope::ApproachSpread sp = periscope::RunApproachSpread(s.model, members, spec.design, spec.approach, r);
+std::string SpreadSection(const scenario::ApproachScenario& spec, const periscope::ApproachSpreadStudy& study,
+                          JobOutput& out) {
+  const periscope::ApproachSpread& sp = study.spread;
+  const std::vector<std::uint64_t>& seeds = study.seeds;
   const compare::ApproachPrinted& claim = spec.claims;
   const double printed_offset = claim.mean_depth_ft - spec.approach.target_depth_ft;
-  const int deeper = compare::CountOnPrintedSide(sp.mean_depth_ft, claim.mean_depth_ft, spec.approach.target_depth_ft);
+  const int deeper = study.on_printed_side;
   const periscope::Spread &ms = sp.mean_depth, &ts = sp.max_theta;
   auto text = [](const periscope::Spread& x, int d) { return SpreadText(x, d, "n/a (no run succeeded)"); };
   const std::string ran = std::to_string(sp.ran);
@@ -108,14 +116,14 @@ std::string SpreadSection(const scenario::Scenario& s, const scenario::ApproachS
   st.Row({"on the printed side of the command", printed_offset > 0 ? "deeper" : "shallower",
           std::to_string(deeper) + " of " + ran + " runs", "-"});
   std::ostringstream o;
-  o << "## Over " << members.size() << " realisations of the sea\n\n"
-    << "The same approach in " << members.size() << " realisations of the case's sea (seeds "
-    << members.front().spec.realisation.seed << ", " << members[1].spec.realisation.seed << ", ..., "
-    << members.back().spec.realisation.seed << "; the same calibrated scales; member 0 is the run above), "
+  o << "## Over " << seeds.size() << " realisations of the sea\n\n"
+    << "The same approach in " << seeds.size() << " realisations of the case's sea (seeds "
+    << seeds.front() << ", " << seeds[1] << ", ..., "
+    << seeds.back() << "; the same calibrated scales; member 0 is the run above), "
     << sp.ran << " of which ran to the end: mean +- sd [min, max].\n\n"
     << st.Markdown() << "\n";
   out.result["approach"]["realisation_spread"] = {
-      {"realisations", members.size()}, {"ran", sp.ran}, {"no_overshoot", sp.no_overshoot},
+      {"realisations", seeds.size()}, {"ran", sp.ran}, {"no_overshoot", sp.no_overshoot},
       {"on_printed_side", deeper}, {"members", periscope::ApproachMembersJson(sp)},
       {"mean_depth_ft", {{"mean", JsonNumber(ms.mean)}, {"min", JsonNumber(ms.min)}, {"max", JsonNumber(ms.max)}}},
       {"max_theta_deg", {{"mean", JsonNumber(ts.mean)}, {"min", JsonNumber(ts.min)}, {"max", JsonNumber(ts.max)}}}};
@@ -140,17 +148,13 @@ JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScena
                       periscope::Session& session) {
   JobOutput out;
   const std::string fig = "figure" + std::to_string(spec.figure);
-  periscope::SeaCase sea = periscope::MakeSeaCase(s.model, spec.sea_case);
-  const periscope::CalibrationResult cal =
-      spec.sea_calibration  // sea_from: that sea's calibration, in its mode (issue 20)
-          ? session.CalibrationOf(s.model, sea, *spec.sea_calibration)
-          : session.Calibration(s.model, sea, spec.calibration.design, spec.calibration.protocol,
-                                spec.calibration.target, spec.calibration.options);
+  const periscope::ApproachStudy study = periscope::RunApproachStudy(s.model, ApproachStudyOf(spec), session);
+  const periscope::CalibrationResult& cal = *study.calibration;
+  const periscope::SeaCase& sea = study.sea;
   out.result["calibration"] = periscope::ApproachCalibrationJson(cal);
   NoteCalibration(out, cal);
-  sea.spec.scales = cal.scales;
   const periscope::ApproachSpec& a = spec.approach;
-  const periscope::ApproachResult r = periscope::RunApproach(s.model, sea, spec.design, a);
+  const periscope::ApproachResult& r = study.run;
   out.title = s.name + ": " + periscope::ApproachTitle(spec.figure);
   if (!r.ok) {
     out.solver_failures = true;
@@ -161,7 +165,7 @@ JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScena
   }
   const sim::Samples& smp = r.run.samples;
   const compare::ApproachPrinted& claim = spec.claims;
-  const compare::ApproachVerdicts checks = JudgeApproachRun(r, a, claim);
+  const compare::ApproachVerdicts& checks = study.verdicts;
   out.cells_compared = compare::ApproachVerdicts::kObservations;
   out.cells_exceeding = compare::ApproachVerdicts::kObservations - checks.agree;
   out.result["approach"] = periscope::ApproachJson(s.model.trim_shift_lever_ft, sea, a, r, checks);
@@ -169,8 +173,7 @@ JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScena
   out.files.Add(fig + ".png", render::EncodePng(render::RenderFigure(f)));
   out.files.Add(fig + ".csv", PeriscopeSamplesCsv(smp, true));
   out.figures = {fig + ".png"};
-  const std::string spread_md =
-      spec.spread.realisations > 0 ? SpreadSection(s, spec, sea, r, session, out) : std::string();
+  const std::string spread_md = study.spread ? SpreadSection(spec, *study.spread, out) : std::string();
   std::string score_md;  // issue 20: the held-out score of the sea, when it comes from a table's
   if (spec.sea && spec.sea->score.present && !spec.sea->joint_targets.empty()) {
     std::vector<std::string> names;
@@ -187,7 +190,7 @@ JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScena
                                                 spec.sea_calibration ? &*spec.sea_calibration : nullptr, spec.sea_from,
                                                 &cal, &r, ApproachIntegratorWords(a, sea.spec.structure.control_hold_s),
                                                 fig});
-  AddLoopDiagram(out, periscope::BuildApproach(s.model, sea, spec.design, a).problem, s.name);
+  AddLoopDiagram(out, study.loop, s.name);
   out.summary = periscope::ApproachSummary(fig, r, claim, checks);
   return out;
 }

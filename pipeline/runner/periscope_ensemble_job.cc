@@ -15,11 +15,16 @@ void ResolvePeriscopeEnsemble(const scenario::Scenario& s, scenario::EnsembleSpe
   scenario::PeriscopeEnsembleSpec& p = spec.periscope;
   if (!p.enabled) return;
   const scenario::EnsembleSea sea = scenario::PeriscopeEnsembleSea(s, p);
-  p.setup.sea.scales = periscope::CalibratedScales(s.model, sea.sea, sea.calibration, session);
-  spec.plan.periscope = std::make_shared<ensemble::PeriscopeSetup>(p.setup);
   const std::vector<scenario::EnsembleDesign> designs = scenario::PeriscopeEnsembleDesigns(s, p);
-  for (std::size_t d = 0; d < spec.plan.designs.size() && d < designs.size(); ++d) {
-    const periscope::Design design = periscope::ResolveDesign(s.model, designs[d].request, session);
+  std::vector<periscope::DesignRequest> requests;
+  for (std::size_t d = 0; d < spec.plan.designs.size() && d < designs.size(); ++d)
+    requests.push_back(designs[d].request);
+  const periscope::ResolvedEnsemble resolved =
+      periscope::ResolveEnsemble(s.model, sea.sea, sea.calibration, requests, session);
+  p.setup.sea.scales = resolved.scales;
+  spec.plan.periscope = std::make_shared<ensemble::PeriscopeSetup>(p.setup);
+  for (std::size_t d = 0; d < requests.size(); ++d) {
+    const periscope::Design& design = resolved.designs[d];
     spec.plan.designs[d].mimo = design;
     spec.plan.designs[d].source =
         designs[d].source + ", " + p.case_name + " (" + periscope::ToString(design.scheme) + ")";
