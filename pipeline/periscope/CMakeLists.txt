@@ -7,7 +7,7 @@ target_link_libraries(smc_periscope PUBLIC smc_simulate smc_waves smc_design smc
 # The report forms of the stage's results (*_report.cc): markdown tables and sentences built
 # from result fields; the runner's jobs assemble them into reports.
 add_library(smc_periscope_report table_study_report.cc comparison_report.cc approach_report.cc)
-target_link_libraries(smc_periscope_report PUBLIC smc_periscope smc_report smc_compare)
+target_link_libraries(smc_periscope_report PUBLIC smc_periscope smc_report smc_compare smc_studies)
 
 # Unity batches of 5 sources (SMC_UNITY): a touched source recompiles its batch only.
 smc_unity(smc_periscope 5)

@@ -6,6 +6,7 @@
 
 #include "pipeline/compare/cells.h"
 #include "pipeline/report/json_number.h"
+#include "pipeline/studies/calibration_study.h"
 
 namespace smc::periscope {
 
@@ -75,7 +76,59 @@ std::string YesNo(std::optional<bool> v, const char* none) {
   return v ? std::string(*v ? "yes" : "no") : std::string(none);
 }
 
+std::optional<double> PrintedValue(const compare::Printed& p) {
+  return p.present ? std::optional<double>(p.value) : std::nullopt;
+}
+
+// One row in one case as the claims read it (compare/table18_claims.h).
+compare::SchemeResult SchemeInCase(const ComparisonView& t, std::size_t r, std::size_t c) {
+  const OptimisedDesign& od = t.at(r, c);
+  const ComparisonCell& cell = t.cell(r, c);
+  compare::SchemeResult s;
+  const compare::Printed p = t.published(r, c);
+  s.published_rms_ft = p.present ? p.value : NAN;
+  s.rms_ft = t.reproduced(r, c);
+  s.initial_rms_ft = od.initial_report.ok() ? od.initial_metrics.rms_error_ft : NAN;
+  if (od.optimised_report.ok()) s.mean_depth_ft = od.optimised_metrics.mean_depth_ft;
+  if (!t.spread()) return s;
+  const DesignSpread& d = *cell.optimised_spread;
+  if (d.rms_error_ft.n) s.realisations_rms_ft = d.rms_error_ft.mean;
+  if (d.mean_depth_ft.n) s.realisations_mean_depth_ft = d.mean_depth_ft.mean;
+  s.realisations_paired_ratio = cell.paired_ratio_mean;  // the mean of RMS(optimised) / RMS(initial)
+  return s;
+}
+
 }  // namespace
+
+compare::Table18Results ComparisonClaimInputs(const ComparisonView& t, const std::vector<ClaimVariant>& variants,
+                                              double mean_depth_tolerance_ft) {
+  compare::Table18Results in;
+  for (const Case& c : t.cases) in.cases.push_back(studies::ClaimSeaCase(c));
+  in.mean_depth_tolerance_ft = mean_depth_tolerance_ft;
+  for (const ClaimVariant& k : variants) {
+    const std::size_t f = k.full_state_row, m = k.sliding_mode_row;
+    compare::VariantRows v;
+    v.name = k.name;
+    v.full_state_label = t.rows[f].label;
+    v.sliding_mode_label = t.rows[m].label;
+    v.claims_mean_depth = ClaimsMeanDepthRemoved(t.rows[m].scheme);
+    v.z_cmd_ft = k.z_cmd_ft;
+    const std::string table = "table" + std::to_string(k.table) + ".";
+    for (std::size_t c = 0; c < t.cases.size(); ++c) {
+      const std::string& name = t.cases[c].name;
+      v.full_state.push_back(SchemeInCase(t, f, c));
+      compare::SchemeResult s = SchemeInCase(t, m, c);
+      s.published_initial_rms_ft = PrintedValue(t.ref->Number(table + "initial.rms_error_ft." + name));
+      s.published_optimised_rms_ft = PrintedValue(t.ref->Number(table + "optimized.rms_error_ft." + name));
+      const std::string mean_key = table + "optimized.mean_depth_ft." + name;
+      if (v.claims_mean_depth && t.ref->Has(mean_key))
+        s.published_mean_depth_ft = PrintedValue(t.ref->Number(mean_key));
+      v.sliding_mode.push_back(s);
+    }
+    in.variants.push_back(v);
+  }
+  return in;
+}
 
 compare::Printed ComparisonView::published(std::size_t r, std::size_t c) const {
   const std::string k = "table18.rows." + rows[r].key + "." + cases[c].name;

@@ -39,6 +39,20 @@ struct ComparisonView {
   double reproduced(std::size_t r, std::size_t c) const { return cell(r, c).optimised_rms_ft(); }
 };
 
+// One law variant of Table 18 as the claims pair it: its two rows, its name, and its table's
+// reporting command and number (for the printed cells of Tables 15-17).
+struct ClaimVariant {
+  std::string name;  // basic | feedforward | integral
+  std::size_t full_state_row = 0, sliding_mode_row = 0;
+  double z_cmd_ft = 0;
+  int table = 0;  // 15, 16, 17
+};
+// What the claims are checked on (compare/table18_claims.h): every row in every case, beside
+// the published cells of Table 18 and of Tables 15-17 (the mean depth only where the scheme
+// claims its error removed, ClaimsMeanDepthRemoved).
+compare::Table18Results ComparisonClaimInputs(const ComparisonView& t, const std::vector<ClaimVariant>& variants,
+                                              double mean_depth_tolerance_ft);
+
 // The table of optimised RMS, published beside reproduced, with a factor per case; its rows
 // into `jrows`. `*solver_failed` is set when an optimised design's run failed.
 report::Table ReproducedTable(const ComparisonView& t, nlohmann::json& jrows, bool* solver_failed);

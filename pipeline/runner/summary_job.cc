@@ -37,7 +37,6 @@ using studies::SeaScoreJson;
 using studies::SeaScoreMarkdown;
 namespace {
 
-
 using Row = scenario::Table18Row;
 std::size_t FullStateRow(int k) { return scenario::Table18FullStateRow(k); }
 std::size_t SlidingModeRow(int k) { return scenario::Table18SlidingModeRow(k); }
@@ -66,20 +65,18 @@ std::string ProtocolVerdicts(const scenario::SummaryScenario& sc, const periscop
   return ProtocolVerdictSection(placed, study.calibration, json);
 }
 
-// The summary's scenario beside the study's view (rows named, published cells read by name).
-struct Table18 {
-  const scenario::SummaryScenario& sc;
-  const compare::Reference& ref;
-  std::vector<Row> rows;
-  periscope::ComparisonView view;
-  const std::vector<periscope::Case>& cases() const { return sc.sea.cases; }
-  bool spread() const { return view.spread(); }
-  const Cell& cell(std::size_t r, std::size_t c) const { return view.cell(r, c); }
-  const periscope::OptimisedDesign& at(std::size_t r, std::size_t c) const { return view.at(r, c); }
-  compare::Printed published(std::size_t r, std::size_t c) const { return view.published(r, c); }
-  double reproduced(std::size_t r, std::size_t c) const { return view.reproduced(r, c); }
-};
+// The law variants as the claims pair them (rows named through Table18FullStateRow /
+// Table18SlidingModeRow, never by position).
+std::vector<periscope::ClaimVariant> ClaimVariants(const scenario::SummaryScenario& sc) {
+  const char* names[] = {"basic", "feedforward", "integral"};
+  std::vector<periscope::ClaimVariant> v;
+  for (int k = 0; k < kVariants; ++k)
+    v.push_back({names[k], FullStateRow(k), SlidingModeRow(k), sc.sources[k].setup.reporting.z_cmd_ft,
+                 sc.sources[k].table});
+  return v;
+}
 
+// The study with its rows named and its published cells read by name.
 periscope::ComparisonView ViewOf(const scenario::SummaryScenario& sc, const compare::Reference& ref,
                                  const std::vector<Row>& rows, const periscope::ComparisonStudy& study) {
   periscope::ComparisonView v;
@@ -91,59 +88,6 @@ periscope::ComparisonView ViewOf(const scenario::SummaryScenario& sc, const comp
   return v;
 }
 
-std::optional<double> PrintedValue(const compare::Printed& p) {
-  return p.present ? std::optional<double>(p.value) : std::nullopt;
-}
-
-// One row in one case as the claims read it (compare/table18_claims.h).
-compare::SchemeResult SchemeInCase(const Table18& t, std::size_t r, std::size_t c) {
-  const periscope::OptimisedDesign& od = t.at(r, c);
-  const Cell& cell = t.cell(r, c);
-  compare::SchemeResult s;
-  const compare::Printed p = t.published(r, c);
-  s.published_rms_ft = p.present ? p.value : NAN;
-  s.rms_ft = t.reproduced(r, c);
-  s.initial_rms_ft = od.initial_report.ok() ? od.initial_metrics.rms_error_ft : NAN;
-  if (od.optimised_report.ok()) s.mean_depth_ft = od.optimised_metrics.mean_depth_ft;
-  if (!t.spread()) return s;
-  const periscope::DesignSpread& d = *cell.optimised_spread;
-  if (d.rms_error_ft.n) s.realisations_rms_ft = d.rms_error_ft.mean;
-  if (d.mean_depth_ft.n) s.realisations_mean_depth_ft = d.mean_depth_ft.mean;
-  s.realisations_paired_ratio = cell.paired_ratio_mean;  // the mean of RMS(optimised) / RMS(initial)
-  return s;
-}
-
-// What the claims are checked on: every row in every case, and Tables 15-17's printed cells.
-compare::Table18Results ClaimInputs(const Table18& t) {
-  const char* pair_names[] = {"basic", "feedforward", "integral"};
-  compare::Table18Results in;
-  for (const periscope::Case& c : t.cases()) in.cases.push_back(ClaimSeaCase(c));
-  in.mean_depth_tolerance_ft = t.sc.mean_depth_tolerance_ft;
-  for (int k = 0; k < kVariants; ++k) {
-    const std::size_t f = FullStateRow(k), m = SlidingModeRow(k);
-    compare::VariantRows v;
-    v.name = pair_names[k];
-    v.full_state_label = t.rows[f].label;
-    v.sliding_mode_label = t.rows[m].label;
-    v.claims_mean_depth = periscope::ClaimsMeanDepthRemoved(t.rows[m].scheme);
-    v.z_cmd_ft = t.sc.sources[k].setup.reporting.z_cmd_ft;
-    const std::string table = "table" + std::to_string(t.sc.sources[k].table) + ".";
-    for (std::size_t c = 0; c < t.cases().size(); ++c) {
-      const std::string& name = t.cases()[c].name;
-      v.full_state.push_back(SchemeInCase(t, f, c));
-      compare::SchemeResult s = SchemeInCase(t, m, c);
-      s.published_initial_rms_ft = PrintedValue(t.ref.Number(table + "initial.rms_error_ft." + name));
-      s.published_optimised_rms_ft = PrintedValue(t.ref.Number(table + "optimized.rms_error_ft." + name));
-      const std::string mean_key = table + "optimized.mean_depth_ft." + name;
-      if (v.claims_mean_depth && t.ref.Has(mean_key))
-        s.published_mean_depth_ft = PrintedValue(t.ref.Number(mean_key));
-      v.sliding_mode.push_back(s);
-    }
-    in.variants.push_back(v);
-  }
-  return in;
-}
-
 }  // namespace
 
 JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::SummaryScenario& sc,
@@ -153,15 +97,16 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
   const std::vector<Row> rows = scenario::Table18Rows(s, sc);
   const periscope::ComparisonSpec spec = scenario::ComparisonStudyOf(sc, ref, rows);
   const periscope::ComparisonStudy study = periscope::RunComparisonStudy(s.model, spec, session);
-  const Table18 t{sc, ref, rows, ViewOf(sc, ref, rows, study)};
+  const periscope::ComparisonView view = ViewOf(sc, ref, rows, study);
   nlohmann::json jrows = nlohmann::json::array();
-  const report::Table reproduced = periscope::ReproducedTable(t.view, jrows, &out.solver_failures);
-  const report::Table spread = periscope::SpreadTable(t.view, jrows);
-  const std::vector<compare::Claim> claims = compare::Table18Claims(ClaimInputs(t));
+  const report::Table reproduced = periscope::ReproducedTable(view, jrows, &out.solver_failures);
+  const report::Table spread = periscope::SpreadTable(view, jrows);
+  const std::vector<compare::Claim> claims =
+      compare::Table18Claims(periscope::ComparisonClaimInputs(view, ClaimVariants(sc), sc.mean_depth_tolerance_ft));
   const compare::ClaimCount one = compare::CountClaims(claims, false);
   std::optional<compare::ClaimCount> ens;
-  if (t.spread()) ens = compare::CountClaims(claims, true);
-  const report::Table claims_table = periscope::ClaimsTable(claims, t.spread(), sc.spread.realisations);
+  if (view.spread()) ens = compare::CountClaims(claims, true);
+  const report::Table claims_table = periscope::ClaimsTable(claims, view.spread(), sc.spread.realisations);
 
   std::string md;
   if (sc.sea.score.present && !sc.sea.joint_targets.empty()) {  // issue 20: the sea's held-out score
@@ -174,7 +119,7 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
     md += SeaScoreMarkdown(score, true);
   }
   md += periscope::TableProse(sc.setup, reproduced);
-  if (t.spread()) md += periscope::SpreadProse(sc.spread.realisations, sc.spread.seed_stride, spread);
+  if (view.spread()) md += periscope::SpreadProse(sc.spread.realisations, sc.spread.seed_stride, spread);
   md += periscope::ClaimsProse({sc.sea.calibration_mode, sc.mean_depth_tolerance_ft, sc.spread.realisations, one,
                                 periscope::SelfChecks(claims), ens},
                                claims_table);
@@ -201,7 +146,7 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
                                                      {"claims_checked", ens->total}};
   out.cells_compared = one.total;
   out.cells_exceeding = one.total - one.agree;
-  out.summary = periscope::ComparisonSummaryLine(t.view, SlidingModeRow(0), FullStateRow(0), one, ens);
+  out.summary = periscope::ComparisonSummaryLine(view, SlidingModeRow(0), FullStateRow(0), one, ens);
   return out;
 }
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "pipeline/periscope/approach_report.h"
@@ -52,6 +53,50 @@ TEST(ComparisonReport, TheClaimCountSentenceIsTheCount) {
   s.over_realisations = compare::ClaimCount{4, 6, 0};
   EXPECT_NE(ClaimsProse(s, empty).find("Over the 8 realisations"), std::string::npos);
   EXPECT_NE(ClaimsProse(s, empty).find(": 4 of 6 checks agree; 0 not checked.\n"), std::string::npos);
+}
+
+// Two rows (full state, sliding mode with feedforward) in one case, numbers made up: the claims'
+// inputs carry the cells' numbers and the published ones, the mean depth only where claimed.
+TEST(ComparisonReport, TheClaimInputsAreTheCellsAndThePublishedNumbers) {
+  const compare::Reference ref(std::string(SMC_SOURCE_ROOT) + "/reference/thesis_tables.yaml");
+  CalibrationResult calibration;
+  OptimisedDesign full, sliding;
+  full.optimised_metrics.rms_error_ft = 0.9;
+  sliding.optimised_metrics.rms_error_ft = 1.1;
+  sliding.optimised_metrics.mean_depth_ft = 50.2;
+  sliding.initial_metrics.rms_error_ft = 1.6;
+  sliding.optimised_report.status = EvalStatus::kOk;
+  full.optimised_report.status = EvalStatus::kSimulationFailed;  // a failed run: no reproduced RMS
+  ComparisonStudy study;
+  study.case_count = 1;
+  study.cells.resize(2);
+  study.cells[0].optimum = {&calibration, {}, &full};
+  study.cells[1].optimum = {&calibration, {}, &sliding};
+  ComparisonView v;
+  v.ref = &ref;
+  v.rows = {{"full_state_feedforward", "full state ff", Scheme::kFullStateFeedforward, ObjectiveKind::kRmsAboutCommand},
+            {"sliding_mode_disturbance_feedforward", "smc ff", Scheme::kSmcFeedforward,
+             ObjectiveKind::kRmsAboutCommand}};
+  Case c;
+  c.name = "ss3_head";
+  c.sea_state = 3;
+  v.cases = {c};
+  v.study = &study;
+  const compare::Table18Results in = ComparisonClaimInputs(v, {{"feedforward", 0, 1, 50.0, 16}}, 0.5);
+  ASSERT_EQ(in.variants.size(), 1u);
+  const compare::VariantRows& r = in.variants[0];
+  EXPECT_EQ(in.mean_depth_tolerance_ft, 0.5);
+  EXPECT_EQ(r.full_state_label, "full state ff");
+  EXPECT_EQ(r.claims_mean_depth, ClaimsMeanDepthRemoved(Scheme::kSmcFeedforward));
+  EXPECT_TRUE(r.claims_mean_depth);
+  EXPECT_EQ(r.z_cmd_ft, 50.0);
+  EXPECT_TRUE(std::isnan(r.full_state[0].rms_ft));
+  EXPECT_EQ(r.sliding_mode[0].rms_ft, 1.1);
+  EXPECT_EQ(r.sliding_mode[0].mean_depth_ft, 50.2);
+  EXPECT_EQ(r.sliding_mode[0].published_rms_ft, ref.Value("table18.rows.sliding_mode_disturbance_feedforward.ss3_head"));
+  ASSERT_TRUE(r.sliding_mode[0].published_optimised_rms_ft);
+  EXPECT_EQ(*r.sliding_mode[0].published_optimised_rms_ft, ref.Value("table16.optimized.rms_error_ft.ss3_head"));
+  EXPECT_FALSE(r.full_state[0].published_mean_depth_ft);  // the full-state row claims nothing of its mean
 }
 
 TEST(ApproachReport, TheChecksTableAndSummaryFollowTheVerdicts) {
