@@ -21,7 +21,7 @@ target_compile_options(smc_repro PRIVATE $<$<CONFIG:Release>:${SMC_REPORT_OPTIMI
 if(SMC_UNITY)
   set_target_properties(smc_runner PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
   foreach(group IN ITEMS
-      "summary_job.cc approach_job.cc control_laws_job.cc ensemble_figures_job.cc"
+      "summary_job.cc approach_job.cc control_laws_job.cc"
       "steady_state_job.cc optimisation_job.cc ensemble_shard_job.cc diagram_job.cc"
       "ensemble_job.cc simulation_job.cc replicate_shard_job.cc job.cc"
       "gain_audit_job.cc periscope_ensemble_job.cc cli_outcome.cc report_store.cc reproduce.cc watch.cc")

@@ -11,6 +11,7 @@
 #include "pipeline/runner/job.h"
 #include "pipeline/runner/report_store.h"
 #include "pipeline/scenario/ensemble_spec.h"
+#include "pipeline/scenario/ensemble_speed_spec.h"
 
 namespace smc::runner {
 
@@ -42,15 +43,10 @@ std::uint64_t RunsPerMember(const ensemble::PreparedEnsemble& e);  // cases x de
 // (per rank: FILE.rank-r-of-K). Resuming skips the members already there; rerun_failed
 // re-runs those with a numerical failure. Progress and the time left go to stderr.
 // Returns the exit status; bad input is an InputError (exit 2 in main).
-// The declared speed choices of a periscope ensemble (scenario keys ensemble.periscope.
-// wave_loads and sea_redraw) from the command line (--wave-loads libm|vectorised, --sea-redraw
-// realisation|phases), overriding the scenario's; "" keeps it. The resolved scenario (and so
+// --wave-loads / --sea-redraw (scenario/ensemble_speed_spec.h): the resolved scenario (and so
 // the shard fingerprint) holds the values used, the provenance `command_line_overrides` says
-// which came from the command line. A bad value, or either flag on a stern-plane ensemble, is
-// an InputError naming the flag.
-struct SpeedOverrides {
-  std::string wave_loads, sea_redraw;
-};
+// which came from the command line.
+using SpeedOverrides = scenario::EnsembleSpeedOverrides;
 struct EnsembleCommand {
   std::string scenario_file, out_dir, shard, checkpoint;
   SpeedOverrides speed;

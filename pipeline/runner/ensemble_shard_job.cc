@@ -30,46 +30,13 @@ struct Loaded {
   nlohmann::json overrides = nlohmann::json::object();  // flag -> value (SpeedOverrides)
 };
 
-// One override: its value checked against `allowed` (the first meaning false), written into
-// the resolved scenario, the flag recorded in `overrides`. Returns the choice (index 1 true).
-bool Override(const std::string& file, const char* flag, const char* key, const std::string& value,
-              const char* expected, const std::vector<std::string>& allowed, bool current,
-              nlohmann::json& periscope_json, nlohmann::json& overrides) {
-  if (value.empty()) return current;
-  if (std::find(allowed.begin(), allowed.end(), value) == allowed.end())
-    throw InputError("command line", flag, 0, "expected " + std::string(expected) + " (got '" + value + "')");
-  if (periscope_json.is_null())
-    throw InputError(file, flag, 0,
-                     "expected a periscope ensemble (ensemble.periscope): stern-plane members have no wave loads");
-  periscope_json[key] = value;
-  overrides[flag] = value;
-  return value == allowed[1];
-}
-
-// --wave-loads / --sea-redraw into the setup and the resolved scenario (ensemble_job.h).
-void ApplySpeedOverrides(Loaded& l, const SpeedOverrides& o, nlohmann::json& resolved,
-                         nlohmann::json& overrides) {
-  nlohmann::json& pj = resolved["ensemble"]["periscope"];
-  ensemble::PeriscopeSetup& setup = l.spec.periscope.setup;
-  setup.vectorised_loads = Override(l.s.file, "--wave-loads", "wave_loads", o.wave_loads,
-                                    "libm or vectorised", {"libm", "vectorised"},
-                                    setup.vectorised_loads, pj, overrides);
-  setup.phases_only = Override(l.s.file, "--sea-redraw", "sea_redraw", o.sea_redraw,
-                               "realisation or phases", {"realisation", "phases"},
-                               setup.phases_only, pj, overrides);
-  if (pj.is_null()) resolved["ensemble"].erase("periscope");
-  if (setup.phases_only && !setup.sea_per_member)
-    throw InputError(l.s.file, "--sea-redraw", 0,
-                     "expected realisation when sea_per_member is false (phases are redrawn per member)");
-}
-
 Loaded Load(const std::string& file, long long members_override, const SpeedOverrides& speed = {}) {
   Loaded l{scenario::LoadScenario(file), {}};
   if (l.s.kind() != scenario::Kind::kEnsemble)
     throw InputError(file, "kind", 0, "kind ensemble for `smc_repro ensemble` / `merge`");
   l.spec = l.s.Spec<scenario::EnsembleSpec>();
   nlohmann::json resolved = l.s.resolved();
-  ApplySpeedOverrides(l, speed, resolved, l.overrides);
+  scenario::ApplyEnsembleSpeedOverrides(l.s.file, speed, l.spec.periscope.setup, resolved, l.overrides);
   periscope::Session session;  // this command's (one scenario)
   ResolvePeriscopeEnsemble(l.s, l.spec, session);
   if (members_override == 0 || members_override < -1)
