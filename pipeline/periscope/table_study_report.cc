@@ -5,10 +5,15 @@
 #include <sstream>
 
 #include "pipeline/compare/cells.h"
+#include "pipeline/report/json_number.h"
+#include "pipeline/studies/spread_report.h"
 
 namespace smc::periscope {
 
 using compare::FormatNumber;
+using report::JsonNumber;
+using studies::SpreadJson;
+using studies::SpreadText;
 
 namespace {
 
@@ -103,7 +108,134 @@ void AddPerformanceRows(report::Table& t, const TableCaseResult& r, const Publis
          EigText(od.optimised_report.eigenvalues), EigText(ep.eigenvalues), "from S"});
 }
 
+nlohmann::json DesignSpreadJson(const DesignSpread& d) {
+  nlohmann::json members = nlohmann::json::array();
+  for (std::size_t j = 0; j < d.members.size(); ++j) {
+    nlohmann::json m = MetricsJson(d.members[j]);
+    m["status"] = d.status[j];
+    members.push_back(m);
+  }
+  return {{"failed", d.failed}, {"mean_depth_ft", SpreadJson(d.mean_depth_ft)},
+          {"rms_error_ft", SpreadJson(d.rms_error_ft)}, {"max_error_ft", SpreadJson(d.max_error_ft)},
+          {"members", members}};
+}
+
+
+
+// "lies <where>" of a published number in a spread (realisation_spread.h Locate).
+std::string Lies(Placement p) {
+  return p == Placement::kNotComparable
+             ? std::string("cannot be placed (no realisation of that design ran)")
+             : std::string("lies ") + ToString(p);
+}
+
+// " (10th-90th percentiles a to b)" of a spread, empty when nothing ran.
+std::string Band(const Spread& s, int decimals) {
+  return s.n ? " (10th-90th percentiles " + FormatNumber(s.p10, decimals) + " to " +
+                   FormatNumber(s.p90, decimals) + ")"
+             : std::string();
+}
+
+// The spread's opening sentence and its table (mean +- sd [min, max] per design).
+std::string SpreadTableMarkdown(const CaseSpreads& sp) {
+  const std::size_t m = sp.seeds.size();
+  std::ostringstream md;
+  md << "\n**Realisation spread.** The designs again in " << m
+     << " realisations of this case's sea (seeds " << sp.seeds.front() << ", " << sp.seeds[1] << ", ..., "
+     << sp.seeds.back()
+     << "; the same N, band, calibrated scales and reporting protocol). Member 0 is the realisation "
+        "of the table above (calibrated on and optimised in); the others are out of sample. Each cell "
+        "is mean +- sd [min, max] over the realisations that ran.\n\n";
+  report::Table t({"design", "mean depth (ft)", "RMS error (ft)", "max error (ft)", "failed runs"});
+  auto row = [&](const std::string& name, const DesignSpread& d) {
+    t.Row({name, SpreadText(d.mean_depth_ft, 2), SpreadText(d.rms_error_ft, 3),
+           SpreadText(d.max_error_ft, 2), std::to_string(d.failed) + " of " + std::to_string(m)});
+  };
+  row("printed initial", sp.initial);
+  row("pipeline optimised", sp.optimised);
+  if (sp.printed) row("printed optimised", *sp.printed);
+  md << t.Markdown() << "\n";
+  return md.str();
+}
+
+// Where the published initial mean depth and RMS lie over the realisations.
+std::string PublishedInitialLine(const CaseSpreads& sp, const PublishedCells& pi, nlohmann::json& j) {
+  const double pub_rms0 = pi.Value("rms_error_ft"), pub_mean0 = pi.Value("mean_depth_ft");
+  const DesignSpread& d = sp.initial;
+  std::ostringstream md;
+  md << "- Against the printed initial design over the realisations: the published mean depth "
+     << FormatNumber(pub_mean0, 2) << " ft " << Lies(sp.published_initial_mean_depth) << Band(d.mean_depth_ft, 2)
+     << "; the published RMS error " << FormatNumber(pub_rms0, 3) << " ft " << Lies(sp.published_initial_rms)
+     << Band(d.rms_error_ft, 3) << ".\n";
+  j["published_initial_rms_lies"] = ToString(sp.published_initial_rms);
+  j["published_initial_mean_depth_lies"] = ToString(sp.published_initial_mean_depth);
+  return md.str();
+}
+
+// The printed optimised design over the realisations, and the paired ratio against the
+// printed initial design beside the published one.
+std::string PrintedOptimisedLines(const TableCaseResult& r, const PublishedCells& po, nlohmann::json& j) {
+  const CaseSpreads& sp = *r.spreads;
+  const double pub_rms1 = po.Value("rms_error_ft"), pub_ratio = r.published_ratio;
+  const Spread& ratio = sp.printed_ratio;
+  std::ostringstream md;
+  md << "- Against the printed optimised design over the realisations: the published RMS error "
+     << FormatNumber(pub_rms1, 3) << " ft " << Lies(sp.published_optimised_rms) << Band(sp.printed->rms_error_ft, 3)
+     << ".\n";
+  md << "- Paired, realisation by realisation: RMS of the printed optimised design / RMS of the printed "
+        "initial design = "
+     << SpreadText(ratio, 3) << " (n = " << ratio.n << "); the thesis printed " << FormatNumber(pub_ratio, 3)
+     << ", which " << Lies(sp.published_ratio) << ".";
+  if (sp.published_reduction_beyond_design())
+    md << " The published reduction is larger than the printed design change gives in any of the " << ratio.n
+       << " realisations of the rebuilt sea: here it cannot come from the change of design alone.";
+  md << "\n";
+  j["printed_optimised"] = DesignSpreadJson(*sp.printed);
+  j["paired_rms_ratio_printed_optimised_over_initial"] = SpreadJson(ratio);
+  j["published_rms_ratio"] = JsonNumber(pub_ratio);
+  j["published_ratio_lies"] = ToString(sp.published_ratio);
+  return md.str();
+}
+
+// The pipeline's optimum paired with the initial design: in sample (member 0) and out of
+// sample (members 1 ..).
+std::string PipelineOptimumLine(const CaseSpreads& sp, nlohmann::json& j) {
+  const double in_sample = sp.pipeline_ratio_in_sample;
+  const Spread& oos = sp.pipeline_ratio_out_of_sample;
+  j["pipeline_optimum_rms_ratio_in_sample"] = JsonNumber(in_sample);
+  j["pipeline_optimum_rms_ratio_out_of_sample"] = SpreadJson(oos);
+  j["pipeline_optimum_better_out_of_sample"] = sp.pipeline_lower_out_of_sample;
+  if (!std::isfinite(in_sample) && oos.n == 0)
+    return "- The pipeline's optimum cannot be paired with the printed initial design: the two never ran in "
+           "the same realisation.\n";
+  std::ostringstream md;
+  md << "- The pipeline's optimum, paired: RMS optimised / initial = "
+     << (std::isfinite(in_sample) ? FormatNumber(in_sample, 3) : std::string("n/a (a run failed)"))
+     << " in the realisation it was optimised in, " << SpreadText(oos, 3) << " in the " << oos.n
+     << " others where both ran (lower in " << sp.pipeline_lower_out_of_sample << " of them).\n";
+  return md.str();
+}
+
 }  // namespace
+
+nlohmann::json MetricsJson(const ErrorMetrics& m) {
+  return {{"mean_depth_ft", JsonNumber(m.mean_depth_ft)},
+          {"rms_error_ft", JsonNumber(m.rms_error_ft)},
+          {"max_error_ft", JsonNumber(m.max_error_ft)}};
+}
+
+// The realisation-spread paragraph of one case (realisation_spread.h) and its JSON.
+std::string SpreadMarkdown(const TableCaseResult& r, const PublishedCells& pi, const PublishedCells& po, nlohmann::json* json) {
+  const CaseSpreads& sp = *r.spreads;
+  nlohmann::json j = {{"realisations", sp.seeds.size()}, {"seeds", sp.seeds},
+                      {"printed_initial", DesignSpreadJson(sp.initial)},
+                      {"pipeline_optimised", DesignSpreadJson(sp.optimised)}};
+  std::string md = SpreadTableMarkdown(sp) + PublishedInitialLine(sp, pi, j);
+  if (sp.printed) md += PrintedOptimisedLines(r, po, j);
+  md += PipelineOptimumLine(sp, j);
+  *json = j;
+  return md;
+}
 
 report::Table CaseTable(Scheme scheme, const TableCaseResult& r, const PublishedCells& pi,
                         const PublishedCells& po) {

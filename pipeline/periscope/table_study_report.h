@@ -3,6 +3,7 @@
 // beside reproduced, and the sentences under it, each built from a field of the study's result
 // (TableCaseResult, PrintedVerdict, CalibrationResult::BriefReport) in one place. The runner's
 // optimisation job (pipeline/runner/optimisation_job.cc) only assembles them into the report.
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "pipeline/compare/reference.h"
@@ -29,6 +30,14 @@ struct PublishedCells {
 // optimised designs and the printed optimum in the rebuilt sea.
 report::Table CaseTable(Scheme scheme, const TableCaseResult& r, const PublishedCells& pi,
                         const PublishedCells& po);
+
+// A run's mean depth, RMS and max error in result.json.
+nlohmann::json MetricsJson(const ErrorMetrics& m);
+
+// The realisation-spread paragraph of one case (a table of the three designs over the members,
+// where the published numbers lie among them, the paired ratios) and its JSON into `*json`.
+std::string SpreadMarkdown(const TableCaseResult& r, const PublishedCells& pi, const PublishedCells& po,
+                           nlohmann::json* json);
 
 // The optimiser's and the sea's lines under a case's table (status, evaluations, the constraint
 // max Re(eig) < E met or not, the calibrated scales and the calibration's BriefReport).

@@ -65,6 +65,9 @@ using periscope::Scheme;
 using periscope::ObjectiveWords;
 using periscope::PublishedCells;
 using periscope::SchemeWords;
+using periscope::MetricsJson;
+using periscope::SpreadMarkdown;
+using CaseRun = periscope::TableCaseResult;
 constexpr double kDeg = units::kRadToDeg;
 
 nlohmann::json DesignJson(const periscope::Design& d) {
@@ -83,12 +86,6 @@ nlohmann::json DesignJson(const periscope::Design& d) {
   const auto x = periscope::ToVector(d);
   for (std::size_t i = 0; i < names.size(); ++i) j["variables"][names[i]] = x[i];
   return j;
-}
-
-nlohmann::json MetricsJson(const periscope::ErrorMetrics& m) {
-  return {{"mean_depth_ft", JsonNumber(m.mean_depth_ft)},
-          {"rms_error_ft", JsonNumber(m.rms_error_ft)},
-          {"max_error_ft", JsonNumber(m.max_error_ft)}};
 }
 
 nlohmann::json EvaluatedJson(const periscope::Design& d, const periscope::Evaluation& e,
@@ -148,127 +145,6 @@ nlohmann::json OptimiserJson(const periscope::OptimisedDesign& od, double E) {
           {"variables", vars},
           {"constraint", {{"max_real_eigenvalue_below", E}, {"met", od.constraint_met},
                           {"flag", od.flag}}}};
-}
-
-nlohmann::json DesignSpreadJson(const periscope::DesignSpread& d) {
-  nlohmann::json members = nlohmann::json::array();
-  for (std::size_t j = 0; j < d.members.size(); ++j) {
-    nlohmann::json m = MetricsJson(d.members[j]);
-    m["status"] = d.status[j];
-    members.push_back(m);
-  }
-  return {{"failed", d.failed}, {"mean_depth_ft", SpreadJson(d.mean_depth_ft)},
-          {"rms_error_ft", SpreadJson(d.rms_error_ft)}, {"max_error_ft", SpreadJson(d.max_error_ft)},
-          {"members", members}};
-}
-
-using CaseRun = periscope::TableCaseResult;
-
-// "lies <where>" of a published number in a spread (realisation_spread.h Locate).
-std::string Lies(periscope::Placement p) {
-  return p == periscope::Placement::kNotComparable
-             ? std::string("cannot be placed (no realisation of that design ran)")
-             : std::string("lies ") + periscope::ToString(p);
-}
-
-// " (10th-90th percentiles a to b)" of a spread, empty when nothing ran.
-std::string Band(const periscope::Spread& s, int decimals) {
-  return s.n ? " (10th-90th percentiles " + FormatNumber(s.p10, decimals) + " to " +
-                   FormatNumber(s.p90, decimals) + ")"
-             : std::string();
-}
-
-// The spread's opening sentence and its table (mean +- sd [min, max] per design).
-std::string SpreadTableMarkdown(const periscope::CaseSpreads& sp) {
-  const std::size_t m = sp.seeds.size();
-  std::ostringstream md;
-  md << "\n**Realisation spread.** The designs again in " << m
-     << " realisations of this case's sea (seeds " << sp.seeds.front() << ", " << sp.seeds[1] << ", ..., "
-     << sp.seeds.back()
-     << "; the same N, band, calibrated scales and reporting protocol). Member 0 is the realisation "
-        "of the table above (calibrated on and optimised in); the others are out of sample. Each cell "
-        "is mean +- sd [min, max] over the realisations that ran.\n\n";
-  report::Table t({"design", "mean depth (ft)", "RMS error (ft)", "max error (ft)", "failed runs"});
-  auto row = [&](const std::string& name, const periscope::DesignSpread& d) {
-    t.Row({name, SpreadText(d.mean_depth_ft, 2), SpreadText(d.rms_error_ft, 3),
-           SpreadText(d.max_error_ft, 2), std::to_string(d.failed) + " of " + std::to_string(m)});
-  };
-  row("printed initial", sp.initial);
-  row("pipeline optimised", sp.optimised);
-  if (sp.printed) row("printed optimised", *sp.printed);
-  md << t.Markdown() << "\n";
-  return md.str();
-}
-
-// Where the published initial mean depth and RMS lie over the realisations.
-std::string PublishedInitialLine(const periscope::CaseSpreads& sp, const PublishedCells& pi, nlohmann::json& j) {
-  const double pub_rms0 = pi.Value("rms_error_ft"), pub_mean0 = pi.Value("mean_depth_ft");
-  const periscope::DesignSpread& d = sp.initial;
-  std::ostringstream md;
-  md << "- Against the printed initial design over the realisations: the published mean depth "
-     << FormatNumber(pub_mean0, 2) << " ft " << Lies(sp.published_initial_mean_depth) << Band(d.mean_depth_ft, 2)
-     << "; the published RMS error " << FormatNumber(pub_rms0, 3) << " ft " << Lies(sp.published_initial_rms)
-     << Band(d.rms_error_ft, 3) << ".\n";
-  j["published_initial_rms_lies"] = periscope::ToString(sp.published_initial_rms);
-  j["published_initial_mean_depth_lies"] = periscope::ToString(sp.published_initial_mean_depth);
-  return md.str();
-}
-
-// The printed optimised design over the realisations, and the paired ratio against the
-// printed initial design beside the published one.
-std::string PrintedOptimisedLines(const CaseRun& r, const PublishedCells& po, nlohmann::json& j) {
-  const periscope::CaseSpreads& sp = *r.spreads;
-  const double pub_rms1 = po.Value("rms_error_ft"), pub_ratio = r.published_ratio;
-  const periscope::Spread& ratio = sp.printed_ratio;
-  std::ostringstream md;
-  md << "- Against the printed optimised design over the realisations: the published RMS error "
-     << FormatNumber(pub_rms1, 3) << " ft " << Lies(sp.published_optimised_rms) << Band(sp.printed->rms_error_ft, 3)
-     << ".\n";
-  md << "- Paired, realisation by realisation: RMS of the printed optimised design / RMS of the printed "
-        "initial design = "
-     << SpreadText(ratio, 3) << " (n = " << ratio.n << "); the thesis printed " << FormatNumber(pub_ratio, 3)
-     << ", which " << Lies(sp.published_ratio) << ".";
-  if (sp.published_reduction_beyond_design())
-    md << " The published reduction is larger than the printed design change gives in any of the " << ratio.n
-       << " realisations of the rebuilt sea: here it cannot come from the change of design alone.";
-  md << "\n";
-  j["printed_optimised"] = DesignSpreadJson(*sp.printed);
-  j["paired_rms_ratio_printed_optimised_over_initial"] = SpreadJson(ratio);
-  j["published_rms_ratio"] = JsonNumber(pub_ratio);
-  j["published_ratio_lies"] = periscope::ToString(sp.published_ratio);
-  return md.str();
-}
-
-// The pipeline's optimum paired with the initial design: in sample (member 0) and out of
-// sample (members 1 ..).
-std::string PipelineOptimumLine(const periscope::CaseSpreads& sp, nlohmann::json& j) {
-  const double in_sample = sp.pipeline_ratio_in_sample;
-  const periscope::Spread& oos = sp.pipeline_ratio_out_of_sample;
-  j["pipeline_optimum_rms_ratio_in_sample"] = JsonNumber(in_sample);
-  j["pipeline_optimum_rms_ratio_out_of_sample"] = SpreadJson(oos);
-  j["pipeline_optimum_better_out_of_sample"] = sp.pipeline_lower_out_of_sample;
-  if (!std::isfinite(in_sample) && oos.n == 0)
-    return "- The pipeline's optimum cannot be paired with the printed initial design: the two never ran in "
-           "the same realisation.\n";
-  std::ostringstream md;
-  md << "- The pipeline's optimum, paired: RMS optimised / initial = "
-     << (std::isfinite(in_sample) ? FormatNumber(in_sample, 3) : std::string("n/a (a run failed)"))
-     << " in the realisation it was optimised in, " << SpreadText(oos, 3) << " in the " << oos.n
-     << " others where both ran (lower in " << sp.pipeline_lower_out_of_sample << " of them).\n";
-  return md.str();
-}
-
-// The realisation-spread paragraph of one case (realisation_spread.h) and its JSON.
-std::string SpreadMarkdown(const CaseRun& r, const PublishedCells& pi, const PublishedCells& po, nlohmann::json* json) {
-  const periscope::CaseSpreads& sp = *r.spreads;
-  nlohmann::json j = {{"realisations", sp.seeds.size()}, {"seeds", sp.seeds},
-                      {"printed_initial", DesignSpreadJson(sp.initial)},
-                      {"pipeline_optimised", DesignSpreadJson(sp.optimised)}};
-  std::string md = SpreadTableMarkdown(sp) + PublishedInitialLine(sp, pi, j);
-  if (sp.printed) md += PrintedOptimisedLines(r, po, j);
-  md += PipelineOptimumLine(sp, j);
-  *json = j;
-  return md;
 }
 
 // The integrator the runs of `sea` use: the sea structure's control hold (H4, sea_structure.h)

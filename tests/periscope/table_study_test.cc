@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "pipeline/periscope/table_study_report.h"
 #include "tests/periscope/printed_designs.h"
 #include "tests/support/periscope_fixtures.h"
 
@@ -91,6 +92,22 @@ TEST(TableStudy, ThePrintedRatioInsideTheSpreadIsPlacedThere) {
   const TableStudy again = RunTableStudy(Model6kt(), CheapStudy(0.5 * (q.p10 + q.p90)), session);
   EXPECT_EQ(again.cases[0].spreads->published_ratio, Placement::kP10ToP90);
   EXPECT_FALSE(again.cases[0].spreads->published_reduction_beyond_design());
+}
+
+// The spread paragraph's placements are the fields (table_study_report.h SpreadMarkdown).
+TEST(TableStudy, TheSpreadParagraphStatesThePlacementFields) {
+  Session session;
+  const TableStudy study = RunTableStudy(Model6kt(), CheapStudy(1e-3), session);
+  const TableCaseResult& r = study.cases[0];
+  const compare::Reference ref(std::string(SMC_SOURCE_ROOT) + "/reference/thesis_tables.yaml");
+  const PublishedCells pi{&ref, "table15.initial.", r.case_name}, po{&ref, "table15.optimized.", r.case_name};
+  nlohmann::json j;
+  const std::string md = SpreadMarkdown(r, pi, po, &j);
+  EXPECT_EQ(j["published_ratio_lies"], ToString(r.spreads->published_ratio));
+  EXPECT_EQ(j["pipeline_optimum_better_out_of_sample"], r.spreads->pipeline_lower_out_of_sample);
+  EXPECT_EQ(j["realisations"], r.spreads->seeds.size());
+  ASSERT_TRUE(r.spreads->published_reduction_beyond_design());
+  EXPECT_NE(md.find("here it cannot come from the change of design alone"), std::string::npos);  // golden
 }
 
 // Golden text: the words of a count (the one place the reports take them from).
