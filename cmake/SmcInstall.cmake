@@ -24,8 +24,11 @@ foreach(stage IN LISTS smc_exported_stages)
   else()
     set(header_dir pipeline/${stage})
   endif()
+  # The report forms and comparisons (smc_design_forms, smc_steady_state_forms) stay out.
   install(DIRECTORY ${header_dir}/ DESTINATION include/smc_depth_control/${header_dir}
-          FILES_MATCHING PATTERN "*.h")
+          FILES_MATCHING PATTERN "*.h"
+          PATTERN "*_report.h" EXCLUDE PATTERN "comparison.h" EXCLUDE
+          PATTERN "law_comparison.h" EXCLUDE PATTERN "case_audit.h" EXCLUDE)
 endforeach()
 add_library(smc::headers ALIAS smc_headers)
 
