@@ -6,7 +6,7 @@ target_link_libraries(smc_runner PUBLIC smc_scenario smc_steady_state smc_design
                       smc_simulate smc_render smc_waves smc_periscope smc_periscope_report smc_response smc_studies
                       smc_diagram smc_store smc_periscope_store smc_diff NLopt::nlopt Threads::Threads)
 # The stages' comparisons and report forms that the jobs call (kept out of the installed stages).
-target_link_libraries(smc_runner PUBLIC smc_steady_state_forms)
+target_link_libraries(smc_runner PUBLIC smc_steady_state_forms smc_design_forms)
 # The result store of `run` and `reproduce` (report_store.h): under build/ unless --store says.
 target_compile_definitions(smc_runner PRIVATE SMC_DEFAULT_STORE_DIR="${CMAKE_BINARY_DIR}/store")
 

@@ -3,14 +3,14 @@
 // A cell agrees within the relative tolerance, or within what the rounding of the
 // printed S (half a unit of each printed digit, propagated to first order) and of
 // the printed cell allows; a cell that agrees neither way is flagged as a misprint.
-// The gains, eigenvalues, bounds and cell verdicts are the design stage's
-// (pipeline/design/surface_audit.h); this file reads the printed numbers and reports.
+// The gains, eigenvalues, bounds, cell verdicts and each case's flag are the design stage's
+// (pipeline/design/case_audit.h); this file reads the printed numbers and words the findings.
 #include <cmath>
 
 #include "pipeline/compare/cells.h"
 #include "pipeline/compare/reference.h"
 #include "pipeline/design/law_builder.h"
-#include "pipeline/design/surface_audit.h"
+#include "pipeline/design/case_audit.h"
 #include "pipeline/report/markdown.h"
 #include "pipeline/runner/job.h"
 #include "pipeline/report/matrix_json.h"
@@ -24,7 +24,6 @@ namespace {
 using compare::FormatNumber;
 using compare::FormatPercent;
 using compare::Printed;
-using PrintedMatrix = std::vector<std::vector<Printed>>;
 
 const std::vector<std::string>& StateNames(bool integral) {
   static const std::vector<std::string> four = {"w", "q", "theta", "z"};
@@ -40,91 +39,66 @@ Eigen::MatrixXd PrintedKs(const compare::Reference& ref) {
   return Ks_printed;
 }
 
-// The printed lower rows S2 of a surface and half a unit of each printed entry.
-design::SurfaceAudit AuditSurface(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
-                                  const Eigen::MatrixXd& Ks_printed, const PrintedMatrix& lower) {
-  const int m = 2, n = static_cast<int>(A.rows());
-  Eigen::MatrixXd low(n - m, m), half(n - m, m);
-  for (int i = 0; i < n - m; ++i)
-    for (int j = 0; j < m; ++j) {
-      low(i, j) = lower[i][j].value;
-      half(i, j) = lower[i][j].HalfUnit();
-    }
-  return design::AuditPrintedSurface(A, B, Ks_printed, low, half);
+std::string FlagText(design::CaseFlag flag) {
+  switch (flag) {
+    case design::CaseFlag::kMisprint: return "MISPRINT";
+    case design::CaseFlag::kOkWithPrintedKs: return "ok with the printed Ks";
+    case design::CaseFlag::kOk: return "ok";
+  }
+  return "?";
 }
 
-// One table/stage/case: what was printed and what the audit found, cell by cell.
-struct CaseFindings {
-  std::vector<std::string> problems, notes;  // misprints; cells explained by the printed Ks
-  double worst_K_percent = 0.0, worst_eigenvalue_error = 0.0;
-  nlohmann::json K_published = nlohmann::json::array();
-  std::string Flag() const {
-    return !problems.empty() ? "MISPRINT" : (notes.empty() ? "ok" : "ok with the printed Ks");
-  }
-};
-
-void CheckKCells(const design::SurfaceAudit& a, const PrintedMatrix& K_pub, bool integral,
-                 double tolerance_percent, JobOutput& out, CaseFindings& f) {
-  for (size_t r = 0; r < K_pub.size(); ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (size_t c = 0; c < K_pub[r].size(); ++c) {
-      const Printed& p = K_pub[r][c];
-      row.push_back(p.value);
-      const int ri = static_cast<int>(r), ci = static_cast<int>(c);
-      const double v = a.K_T(ri, ci), alt = a.K_T_printed_Ks(ri, ci);
-      const design::GainCellCheck k = design::CheckGainCell(
-          v, alt, p.value, p.HalfUnit(), a.K_T_rounding_bound(ri, ci), tolerance_percent);
-      if (p.value != 0.0) f.worst_K_percent = std::max(f.worst_K_percent, k.deviation_percent);
-      ++out.cells_compared;
-      const std::string cell = "K_T[" + StateNames(integral)[r] + "][" + (c ? "stern" : "bow") +
-                               "] printed " + p.text;
-      if (k.verdict == design::GainCellVerdict::kAgreesThroughPrintedKs)
-        f.notes.push_back(cell + ": " + FormatNumber(v, 4) + " (" +
-                          FormatPercent(k.deviation_percent) + " %) from the decoded B, " +
-                          FormatNumber(alt, 4) + " with the printed Ks of Eq. 217");
-      if (k.verdict == design::GainCellVerdict::kMisprint) {
-        ++out.cells_exceeding;
-        f.problems.push_back(cell + ", the printed S gives " + FormatNumber(v, 4) + " (" +
-                             FormatPercent(k.deviation_percent) + " %; rounding allows +-" +
-                             FormatNumber(k.rounding_allowance, 4) + ")");
-      }
-    }
-    f.K_published.push_back(row);
-  }
+std::string CellName(const design::GainCellFinding& k, bool integral) {
+  return "K_T[" + StateNames(integral)[k.row] + "][" + (k.col ? "stern" : "bow") + "] printed " +
+         k.printed.text;
 }
 
-void CheckEigenvalues(const design::SurfaceAudit& a, const std::vector<std::complex<double>>& eig_pub,
-                      double tolerance, JobOutput& out, CaseFindings& f) {
-  for (size_t k = 0; k < eig_pub.size() && k < a.eigenvalues.size(); ++k) {
-    const double err = std::abs(a.eigenvalues[k] - eig_pub[k]);
-    f.worst_eigenvalue_error = std::max(f.worst_eigenvalue_error, err);
-    ++out.cells_compared;
-    if (design::EigenvalueMisprinted(err, tolerance, a.eigenvalue_rounding_bound[k])) {
-      ++out.cells_exceeding;
-      f.problems.push_back("eigenvalue " + FormatComplex(eig_pub[k]) +
-                           " printed, the printed S gives " + FormatComplex(a.eigenvalues[k]) +
-                           " (error " + FormatNumber(err, 4) + ")");
-    }
-  }
-  for (const auto& e : design::UnstableEigenvalues(eig_pub))
-    f.problems.push_back("the printed optimum has an unstable sliding-surface eigenvalue " +
-                           FormatComplex(e) + ": it breaks its own constraint real(eig) < E");
+// The misprints of a case in words: K cells, eigenvalues, then unstable printed eigenvalues.
+std::vector<std::string> Problems(const design::CaseAudit& f, bool integral) {
+  std::vector<std::string> out;
+  for (const auto& k : f.misprinted_cells)
+    out.push_back(CellName(k, integral) + ", the printed S gives " + FormatNumber(k.reproduced, 4) +
+                  " (" + FormatPercent(k.check.deviation_percent) + " %; rounding allows +-" +
+                  FormatNumber(k.check.rounding_allowance, 4) + ")");
+  for (const auto& e : f.misprinted_eigenvalues)
+    out.push_back("eigenvalue " + FormatComplex(e.printed) + " printed, the printed S gives " +
+                  FormatComplex(e.reproduced) + " (error " + FormatNumber(e.error, 4) + ")");
+  for (const auto& e : f.unstable_printed)
+    out.push_back("the printed optimum has an unstable sliding-surface eigenvalue " +
+                  FormatComplex(e) + ": it breaks its own constraint real(eig) < E");
+  return out;
 }
 
-nlohmann::json CaseJson(nlohmann::json j, const design::SurfaceAudit& a, const CaseFindings& f,
-                        const std::vector<std::complex<double>>& eig_pub) {
+// The cells that agree only through the printed Ks of Eq. 217, in words.
+std::vector<std::string> Notes(const design::CaseAudit& f, bool integral) {
+  std::vector<std::string> out;
+  for (const auto& k : f.through_printed_Ks)
+    out.push_back(CellName(k, integral) + ": " + FormatNumber(k.reproduced, 4) + " (" +
+                  FormatPercent(k.check.deviation_percent) + " %) from the decoded B, " +
+                  FormatNumber(k.via_printed_Ks, 4) + " with the printed Ks of Eq. 217");
+  return out;
+}
+
+nlohmann::json CaseJson(nlohmann::json j, const design::CaseAudit& f, bool integral) {
+  const design::SurfaceAudit& a = f.audit;
   j["K_T"] = Rows(a.K_T);
-  j["K_T_published"] = f.K_published;
+  nlohmann::json K_published = nlohmann::json::array();
+  for (const auto& row : f.K_printed) {
+    nlohmann::json r = nlohmann::json::array();
+    for (const Printed& p : row) r.push_back(p.value);
+    K_published.push_back(r);
+  }
+  j["K_T_published"] = K_published;
   j["K_T_rounding_bound"] = Rows(a.K_T_rounding_bound);
   j["max_deviation_percent"] = f.worst_K_percent;
   j["eigenvalues"] = Eigen(a.eigenvalues);
   nlohmann::json ep = nlohmann::json::array();
-  for (const auto& e : eig_pub) ep.push_back({e.real(), e.imag()});
+  for (const auto& e : f.eigenvalues_printed) ep.push_back({e.real(), e.imag()});
   j["eigenvalues_published"] = ep;
   j["max_eigenvalue_error"] = f.worst_eigenvalue_error;
-  j["flag"] = f.Flag();
-  j["problems"] = f.problems;
-  j["explained_by_rounding_of_B"] = f.notes;
+  j["flag"] = FlagText(f.Flag());
+  j["problems"] = Problems(f, integral);
+  j["explained_by_rounding_of_B"] = Notes(f, integral);
   j["K_T_with_printed_Ks"] = Rows(a.K_T_printed_Ks);
   return j;
 }
@@ -158,27 +132,27 @@ void AuditOneCase(const compare::Reference& ref, const scenario::AuditSpec& spec
   const auto lower = ref.Matrix(base + ".S_lower." + kase);
   const auto K_pub = ref.Matrix(base + ".K_T." + kase);
   const auto eig_pub = ref.Eigenvalues(base + ".eigenvalues." + kase);
-  const design::SurfaceAudit a = AuditSurface(t.A, t.B, t.Ks_printed, lower);
+  const design::CaseAudit f = design::AuditCase(t.A, t.B, t.Ks_printed, lower, K_pub, eig_pub,
+                                                spec.K_tolerance_percent, spec.eigenvalue_tolerance);
   nlohmann::json j = {{"table", t.table}, {"stage", stage}, {"case", kase}};
-  if (!a.ok) {
-    j["flag"] = "not evaluated: " + a.message;
+  if (!f.audit.ok) {
+    j["flag"] = "not evaluated: " + f.audit.message;
     out.solver_failures = true;
     tables.audit.push_back(j);
     return;
   }
-  CaseFindings f;
-  CheckKCells(a, K_pub, t.integral, spec.K_tolerance_percent, out, f);
-  CheckEigenvalues(a, eig_pub, spec.eigenvalue_tolerance, out, f);
+  out.cells_compared += f.cells_compared;
+  out.cells_exceeding += f.cells_exceeding;
   const std::string heading = t.table + " " + stage + " " + kase;
-  tables.explained_by_B += static_cast<int>(f.notes.size());
-  if (!f.notes.empty()) tables.b_details += Bullet(heading, f.notes);
-  if (!f.problems.empty()) {
+  tables.explained_by_B += static_cast<int>(f.through_printed_Ks.size());
+  if (!f.through_printed_Ks.empty()) tables.b_details += Bullet(heading, Notes(f, t.integral));
+  if (f.Problems() > 0) {
     ++tables.flagged;
-    tables.details += Bullet(heading, f.problems);
+    tables.details += Bullet(heading, Problems(f, t.integral));
   }
-  tables.audit.push_back(CaseJson(j, a, f, eig_pub));
+  tables.audit.push_back(CaseJson(j, f, t.integral));
   tables.summary.Row({t.table, stage, kase, FormatPercent(f.worst_K_percent),
-                      FormatNumber(f.worst_eigenvalue_error, 4), f.Flag()});
+                      FormatNumber(f.worst_eigenvalue_error, 4), FlagText(f.Flag())});
 }
 
 std::string AuditMarkdown(const scenario::AuditSpec& spec, const AuditTables& t) {
