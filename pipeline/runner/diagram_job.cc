@@ -3,12 +3,12 @@
 
 #include <map>
 
+#include "pipeline/diagram/diagram_report.h"
 #include "pipeline/diagram/dot.h"
 #include "pipeline/diagram/graphviz.h"
 #include "pipeline/diagram/loop_diagram.h"
 #include "pipeline/periscope/approach.h"
 #include "pipeline/periscope/calibration.h"
-#include "pipeline/report/markdown.h"
 #include "pipeline/scenario/diagram_spec.h"
 #include "pipeline/scenario/periscope_spec.h"
 
@@ -62,32 +62,6 @@ DrawnLoop FromApproach(const scenario::DiagramSpec& d, periscope::Session& sessi
   return out;
 }
 
-nlohmann::json DiagramJson(const diagram::LoopDiagram& d) {
-  nlohmann::json blocks = nlohmann::json::array(), signals = nlohmann::json::array();
-  for (const auto& b : d.blocks)
-    blocks.push_back({{"id", b.id}, {"title", b.title}, {"math", b.math},
-                      {"equations", b.equations}, {"simulink", b.simulink}});
-  for (const auto& s : d.signals)
-    signals.push_back({{"from", s.from}, {"to", s.to}, {"label", s.label}, {"feedback", s.feedback}});
-  return {{"name", d.name}, {"blocks", blocks}, {"signals", signals}};
-}
-
-// A table cell: one line, no column separator.
-std::string Cell(const std::string& s) {
-  std::string out;
-  for (char c : s) out += c == '\n' ? std::string("; ") : c == '|' ? std::string("\\|") : std::string(1, c);
-  return out;
-}
-
-std::string CaptionTable(const diagram::LoopDiagram& d) {
-  report::Table t({"block", "computes", "chapter", "SIMULINK block it stands for"});
-  for (const auto& b : d.blocks)
-    if (b.shape != diagram::BlockShape::kBranch)
-      t.Row({b.title, Cell(b.math), b.equations.empty() ? "-" : b.equations,
-           b.simulink.empty() ? "- (not in the figure)" : b.simulink});
-  return t.Markdown();
-}
-
 }  // namespace
 
 void AddLoopDiagram(JobOutput& out, const sim::Problem& problem, const std::string& report_name,
@@ -106,8 +80,7 @@ void AddLoopDiagram(JobOutput& out, const sim::Problem& problem, const std::stri
   }
   out.files.Add(stem + ".dot", dot);
   out.files.Add(stem + ".svg", svg.bytes);
-  out.markdown += "\nBlock diagram of the loop as run (" + d.name + "): [" + stem + ".svg](" + stem +
-                  ".svg), DOT source " + stem + ".dot; drawn from the simulator's own problem.\n";
+  out.markdown += diagram::LoopDiagramLink(d.name, stem);
 }
 
 void AddLoopDiagrams(JobOutput& out, const PreparedFigure& figure, const std::string& report_name) {
@@ -136,7 +109,7 @@ JobOutput RunBlockDiagram(const scenario::Scenario& s, const scenario::DiagramSp
   const diagram::LoopDiagram d = diagram::DescribeLoop(loop.problem);
   const std::string dot = diagram::ToDot(d, spec.title);
   out.files.Add(fig + ".dot", dot);
-  out.result["diagram"] = DiagramJson(d);
+  out.result["diagram"] = diagram::DiagramJson(d);
   out.result["diagram"]["drawn_from"] = {{"scenario", spec.of_file}, {"run", spec.run}};
   std::string md;
   for (const auto format : {diagram::ImageFormat::kPng, diagram::ImageFormat::kSvg}) {
@@ -153,17 +126,7 @@ JobOutput RunBlockDiagram(const scenario::Scenario& s, const scenario::DiagramSp
       md += "![](" + name + ")\n\n";
     }
   }
-  md += "*" + spec.title + ".* Redrawn from what runs: " + loop.drawn_from +
-        ". Every block is there because the problem makes it run (pipeline/diagram/loop_diagram.h); "
-        "signals carry their symbols and units, blocks the chapter's equation numbers. The same "
-        "drawing as " + fig + ".svg; its Graphviz source is " + fig + ".dot.\n\n" +
-        "## Blocks and the chapter's SIMULINK blocks\n\n" + CaptionTable(d) +
-        "\nThe SIMULINK block names are those legible in the OCR of Figure 34 (Wave Forces, Sum, "
-        "Integrator, sub dynamics, delta, trim control, To Workspace, Sliding mode Control Law, "
-        "Commanded State); the inside of the Sliding mode Control Law is Figure 27, whose block "
-        "names the OCR does not keep, so those blocks are mapped by the equation they implement "
-        "(Eq. 149). To Workspace (the logging of the states) has no block here: the samples go to "
-        "the report of `" + spec.of_file + "`.\n";
+  md += diagram::BlockDiagramProse(d, spec.title, loop.drawn_from, fig, spec.of_file);
   out.markdown = md;
   out.summary = fig + ": " + d.name + ", " + std::to_string(d.blocks.size()) + " blocks, " +
                 std::to_string(d.signals.size()) + " signals, drawn from " + spec.of_file;
