@@ -9,8 +9,8 @@
 //                   sim::Problem, its feedforward offset (Eq. 190 or 191-193) and the steady state
 //                   it must end on;
 //   SimulateFigure  integrates every run and cross-checks it (pipeline/simulate/crosscheck.h).
-// PathFigure draws the runs as the report shows them (no rendering). The report itself is the
-// runner's (runner/simulation_job.h).
+// PathFigure draws the runs as the report shows them (no rendering). The report's forms are
+// figure_report.h; the job (runner/simulation_job.h) renders the figure and stores the report.
 #include <Eigen/Dense>
 #include <limits>
 #include <optional>

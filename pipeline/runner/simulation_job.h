@@ -1,8 +1,9 @@
 #pragma once
 // Figures 28-33: the report of the stern-plane law's responses to a constant disturbance. The
 // experiment (the law, the critical gains, the runs and their cross-checks) is the response
-// stage's (pipeline/response/response.h); this job formats what it returns:
-//   AssembleFigureReport  the markdown, result.json numbers, CSV and the PNG.
+// stage's (pipeline/response/response.h) and so are its forms (response/figure_report.h); this
+// job renders and stores what they return:
+//   AssembleFigureReport  the PNG, the CSV, and the forms' markdown and result.json numbers.
 // RunSimulation (job.h) is PrepareFigure, SimulateFigure and AssembleFigureReport in a row.
 #include <vector>
 
