@@ -84,7 +84,7 @@ render::FigureSpec StateFigure(const sim::Samples& s) {
 periscope::ApproachStudySpec ApproachStudyOf(const scenario::ApproachScenario& spec) {
   periscope::ApproachStudySpec a;
   a.sea_case = spec.sea_case;
-  a.sea_calibration = spec.sea_calibration;  // sea_from: that sea's calibration, in its mode (issue 20)
+  a.sea_calibration = spec.sea_calibration;  // sea_from: that sea's calibration, in its mode (docs/sea_study.md)
   a.calibration.design = spec.calibration.design;
   a.calibration.target = spec.calibration.target;
   a.calibration.protocol = spec.calibration.protocol;
@@ -174,7 +174,7 @@ JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScena
   out.files.Add(fig + ".csv", PeriscopeSamplesCsv(smp, true));
   out.figures = {fig + ".png"};
   const std::string spread_md = study.spread ? SpreadSection(spec, *study.spread, out) : std::string();
-  std::string score_md;  // issue 20: the held-out score of the sea, when it comes from a table's
+  std::string score_md;  // the held-out score of the sea (docs/sea_study.md), when it comes from a table's
   if (spec.sea && spec.sea->score.present && !spec.sea->joint_targets.empty()) {
     std::vector<std::string> names;
     for (const periscope::Case& c : spec.sea->cases) names.push_back(c.name);

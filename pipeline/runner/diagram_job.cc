@@ -44,7 +44,7 @@ DrawnLoop FromApproach(const scenario::DiagramSpec& d, periscope::Session& sessi
   const scenario::ApproachScenario& a = of.Spec<scenario::ApproachScenario>();
   periscope::SeaCase sea = periscope::MakeSeaCase(of.model, a.sea_case);
   const periscope::CalibrationResult& cal =
-      a.sea_calibration  // sea_from: that sea's calibration, in its mode (issue 20)
+      a.sea_calibration  // sea_from: that sea's calibration, in its mode (docs/sea_study.md)
           ? session.CalibrationOf(of.model, sea, *a.sea_calibration)
           : session.Calibration(of.model, sea, a.calibration.design, a.calibration.protocol,
                                 a.calibration.target, a.calibration.options);

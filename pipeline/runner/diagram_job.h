@@ -1,5 +1,5 @@
 #pragma once
-// Block diagrams of the loops as run (issue 13):
+// Block diagrams of the loops as run (pipeline/diagram/, docs/README.md):
 //   - RunBlockDiagram (job.h), kind block_diagram: Figures 27 and 34, the loop of another
 //     scenario's run drawn from the sim::Problem that scenario's stage builds: figureNN.png,
 //     figureNN.svg, figureNN.dot, and table.md mapping each block to the chapter's equation and

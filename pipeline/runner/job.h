@@ -44,11 +44,11 @@ JobOutput RunOptimisation(const scenario::Scenario& s, const scenario::Optimisat
 JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::SummaryScenario& spec,
                                periscope::Session& session);  // summary_job.cc (Table 18)
 JobOutput RunEnsemble(const scenario::Scenario& s, const scenario::EnsembleSpec& spec,
-                      periscope::Session& session);  // ensemble_job.cc (issue 10)
+                      periscope::Session& session);  // ensemble_job.cc (docs/robustness.md)
 JobOutput RunBlockDiagram(const scenario::Scenario& s, const scenario::DiagramSpec& spec,
                           periscope::Session& session);  // diagram_job.cc (Figures 27, 34)
 JobOutput RunSeaStudy(const scenario::Scenario& s, const scenario::SeaStudySpec& spec,
-                      periscope::Session& session);  // sea_study_job.cc (issue 20)
+                      periscope::Session& session);  // sea_study_job.cc (docs/sea_study.md)
 
 // The kind's job; adds result.json with the resolved scenario and provenance.
 // `session` (owned by the command: one per `smc_repro reproduce` or `run`) holds what jobs

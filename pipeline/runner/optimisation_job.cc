@@ -185,7 +185,7 @@ std::string StudyMarkdown(const scenario::OptimisationScenario& o, const CaseRun
     if (r.out_of_sample)
       md << OutOfSampleMarkdown(*r.out_of_sample, printed_ratio, &replicate_json["out_of_sample_best_seen"]);
   }
-  if (const FullStudyCase* fc = full_study ? full_study->Find(r.case_name) : nullptr)  // issue 11, item 7
+  if (const FullStudyCase* fc = full_study ? full_study->Find(r.case_name) : nullptr)  // studies/full_study.h
     md << FullStudyCaseMarkdown(*full_study, *fc, &replicate_json["full_study"]);
   else if (!o.full_study.empty() && !full_study)
     md << "\n- The full-size study named by `replicates.full_study` (`" << o.full_study
@@ -291,7 +291,7 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
   JobOutput out;
   const std::string table = "table" + std::to_string(o.table);
   const compare::Reference& ref = s.reference();  // parsed once, at load
-  // The committed full-size replicate studies the scenario names (full_study.h; issue 11).
+  // The committed full-size replicate studies the scenario names (studies/full_study.h; docs/periscope_depth.md).
   const std::optional<FullStudy> full_study = OptionalFullStudy(o.full_study, s.name);
   const std::optional<FullStudy> full_study_sqp = OptionalFullStudy(o.full_study_sqp, s.name);  // items 5, 7
   const periscope::TableStudy study = periscope::RunTableStudy(s.model, scenario::TableStudyOf(o, &ref), session);
@@ -397,7 +397,7 @@ JobOutput FigureJob(const scenario::Scenario& s, const scenario::OptimisationSce
   out.figures = {fig + ".png"};
   const periscope::ErrorMetrics& m = run.metrics;
   out.markdown = OptimisedFigureMarkdown(o, fig, m, od, e);
-  if (o.full_sea && o.full_sea->score.present && !o.full_sea->joint_targets.empty()) {  // issue 20
+  if (o.full_sea && o.full_sea->score.present && !o.full_sea->joint_targets.empty()) {  // docs/sea_study.md
     std::vector<std::string> names;
     for (const periscope::Case& c : o.full_sea->cases) names.push_back(c.name);
     const periscope::SeaScore& score =

@@ -1,4 +1,4 @@
-// Kind sea_study (issue 20; docs/sea_study.md): every candidate sea of Tables 15-18 scored on the
+// Kind sea_study (docs/sea_study.md): every candidate sea of Tables 15-18 scored on the
 // printed initial designs of Tables 15-17 and Figure 35 and ranked by held-out prediction
 // (periscope/sea_study.h computes; this file only writes the report).
 #include <sstream>

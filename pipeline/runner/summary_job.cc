@@ -109,7 +109,7 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
   const report::Table claims_table = periscope::ClaimsTable(claims, view.spread(), sc.spread.realisations);
 
   std::string md;
-  if (sc.sea.score.present && !sc.sea.joint_targets.empty()) {  // issue 20: the sea's held-out score
+  if (sc.sea.score.present && !sc.sea.joint_targets.empty()) {  // the sea's held-out score (docs/sea_study.md)
     std::vector<std::string> names;
     for (const periscope::Case& c : sc.sea.cases) names.push_back(c.name);
     const periscope::SeaScore& score =
@@ -123,7 +123,7 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
   md += periscope::ClaimsProse({sc.sea.calibration_mode, sc.mean_depth_tolerance_ft, sc.spread.realisations, one,
                                 periscope::SelfChecks(claims), ens},
                                claims_table);
-  std::vector<CalibrationStudy> calibration_studies;  // issue 11, items 6-7 (calibration_study.h)
+  std::vector<CalibrationStudy> calibration_studies;  // docs/periscope_depth.md (studies/calibration_study.h)
   for (const std::string& f : sc.calibration_studies) calibration_studies.push_back(ReadCalibrationStudy(f));
   nlohmann::json calibration_json;
   md += CalibrationStudiesSection(claims, study.calibration, calibration_studies, &calibration_json,
@@ -135,7 +135,7 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
   out.markdown = md;
   out.result["comparison"] = {{"rows", jrows}, {"claims_agree", one.agree}, {"claims_checked", one.total},
                               {"calibration_mode", periscope::ToString(sc.sea.calibration_mode)}};
-  if (sc.sea.score.present)  // issue 20: the structure of a scored sea (read back by calibration_study.h)
+  if (sc.sea.score.present)  // the structure of a scored sea (docs/sea_study.md) (read back by calibration_study.h)
     out.result["comparison"]["sea_structure"] =
         sc.sea.cases.empty() ? std::string("baseline") : sc.sea.cases.front().structure.Describe();
   if (!calibration_json.is_null()) out.result["comparison"]["calibration_studies"] = calibration_json;
