@@ -29,8 +29,6 @@ using report::JsonNumber;
 using report::PeriscopeSamplesCsv;
 using report::Scaled;
 using studies::HeldControlIntegratorWords;
-using studies::SeaScoreJson;
-using studies::SeaScoreMarkdown;
 using studies::SpreadText;
 namespace {
 
@@ -174,16 +172,8 @@ JobOutput RunApproach(const scenario::Scenario& s, const scenario::ApproachScena
   out.files.Add(fig + ".csv", PeriscopeSamplesCsv(smp, true));
   out.figures = {fig + ".png"};
   const std::string spread_md = study.spread ? SpreadSection(spec, *study.spread, out) : std::string();
-  std::string score_md;  // the held-out score of the sea (docs/sea_study.md), when it comes from a table's
-  if (spec.sea && spec.sea->score.present && !spec.sea->joint_targets.empty()) {
-    std::vector<std::string> names;
-    for (const periscope::Case& c : spec.sea->cases) names.push_back(c.name);
-    const periscope::SeaScore& score =
-        session.Score(s.model, scenario::SeaScoreSetupOf(*spec.sea, 2),
-                      periscope::PrintedScoreValuesFrom(s.reference(), names));
-    out.result["sea_score"] = SeaScoreJson(score);
-    score_md = SeaScoreMarkdown(score, false);
-  }
+  // The held-out score of the sea (docs/sea_study.md), when it comes from a table's.
+  const std::string score_md = spec.sea ? SeaScoreSection(s, *spec.sea, 2, false, session, out) : std::string();
   out.markdown = "![](" + fig + ".png)\n\n" + score_md + "## Checks against the chapter\n\n" +
                  periscope::ApproachChecksTable(r, a, claim, checks).Markdown() + "\n" + spread_md +
                  periscope::ApproachSetupProse({&spec.design, &a, s.model.trim_shift_lever_ft, &sea,

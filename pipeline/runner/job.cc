@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "pipeline/common/one_line.h"
+#include "pipeline/periscope/sea_score.h"
+#include "pipeline/studies/sea_score_report.h"
 
 namespace smc::runner {
 namespace {
@@ -76,6 +78,17 @@ JobOutput RunJob(const scenario::Scenario& s, periscope::Session& session) {
   out.files.Add("table.md", ReportHeader(s, out.title, prov) + out.markdown);
   out.files.Add("result.json", result.dump(2) + "\n");
   return out;
+}
+
+std::string SeaScoreSection(const scenario::Scenario& s, const scenario::SeaSpec& sea, int threads, bool cells,
+                            periscope::Session& session, JobOutput& out) {
+  if (!sea.score.present || sea.joint_targets.empty()) return "";
+  std::vector<std::string> names;
+  for (const periscope::Case& c : sea.cases) names.push_back(c.name);
+  const periscope::SeaScore& score = session.Score(s.model, scenario::SeaScoreSetupOf(sea, threads),
+                                                   periscope::PrintedScoreValuesFrom(s.reference(), names));
+  out.result["sea_score"] = studies::SeaScoreJson(score);
+  return studies::SeaScoreMarkdown(score, cells);
 }
 
 }  // namespace smc::runner

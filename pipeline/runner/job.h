@@ -57,6 +57,12 @@ JobOutput RunJob(const scenario::Scenario& s, periscope::Session& session);
 // RunJob with a session of its own (nothing shared with other calls).
 JobOutput RunJob(const scenario::Scenario& s);
 
+// The held-out score of the sea a periscope job runs in (docs/sea_study.md; scored once per
+// session): its JSON goes into out.result["sea_score"] and its markdown is returned, with the
+// per-cell table when `cells`; "" when the sea declares no `calibration.score`.
+std::string SeaScoreSection(const scenario::Scenario& s, const scenario::SeaSpec& sea, int threads, bool cells,
+                            periscope::Session& session, JobOutput& out);
+
 // Markdown header common to every table.md: title, description, provenance, inputs.
 std::string ReportHeader(const scenario::Scenario& s, const std::string& title,
                          const report::Provenance& p);

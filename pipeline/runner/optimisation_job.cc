@@ -50,8 +50,6 @@ using studies::OutOfSampleMarkdown;
 using studies::ReplicateMarkdown;
 using studies::ReplicatesCsvHeader;
 using studies::ReplicatesCsvRows;
-using studies::SeaScoreJson;
-using studies::SeaScoreMarkdown;
 using studies::SearchProtocolJson;
 using studies::SpreadJson;
 using studies::SpreadText;
@@ -266,19 +264,6 @@ std::string HeadMarkdown(const scenario::Scenario& s, const scenario::Optimisati
   return head.str();
 }
 
-// Issue 20: the held-out score of the table's sea (computed once per session for Tables 15-18),
-// next to the calibration it describes; "" when the sea declares no `calibration.score`.
-std::string SeaScoreSection(const scenario::Scenario& s, const scenario::OptimisationScenario& o,
-                            periscope::Session& session, JobOutput& out) {
-  if (!o.sea.score.present || o.sea.joint_targets.empty()) return "";
-  std::vector<std::string> names;
-  for (const periscope::Case& c : o.sea.cases) names.push_back(c.name);
-  const periscope::SeaScore& score = session.Score(
-      s.model, scenario::SeaScoreSetupOf(o.sea, o.threads), periscope::PrintedScoreValuesFrom(s.reference(), names));
-  out.result["sea_score"] = SeaScoreJson(score);
-  return SeaScoreMarkdown(score, false);
-}
-
 nlohmann::json OptimisationJson(const scenario::OptimisationScenario& o, nlohmann::json cases) {
   return {{"table", o.table}, {"scheme", periscope::ToString(o.scheme)},
           {"objective", periscope::ToString(o.setup.objective)},
@@ -317,7 +302,7 @@ JobOutput TableJob(const scenario::Scenario& s, const scenario::OptimisationScen
     summary += (summary.empty() ? "" : "; ") + periscope::CaseSummary(r, pi, po);
   }
   out.title = s.name + ": Table " + std::to_string(o.table) + ", optimised " + SchemeWords(o.scheme);
-  out.markdown = HeadMarkdown(s, o, study.printed_beats_initial_everywhere) + SeaScoreSection(s, o, session, out) + md.str();
+  out.markdown = HeadMarkdown(s, o, study.printed_beats_initial_everywhere) + SeaScoreSection(s, o.sea, o.threads, false, session, out) + md.str();
   out.files.Add("evaluations.csv", trace_csv);
   if (o.replicates.replicates > 0) out.files.Add("replicates.csv", replicates_csv);
   out.result["optimisation"] = OptimisationJson(o, std::move(cases));
@@ -397,14 +382,9 @@ JobOutput FigureJob(const scenario::Scenario& s, const scenario::OptimisationSce
   out.figures = {fig + ".png"};
   const periscope::ErrorMetrics& m = run.metrics;
   out.markdown = OptimisedFigureMarkdown(o, fig, m, od, e);
-  if (o.full_sea && o.full_sea->score.present && !o.full_sea->joint_targets.empty()) {  // docs/sea_study.md
-    std::vector<std::string> names;
-    for (const periscope::Case& c : o.full_sea->cases) names.push_back(c.name);
-    const periscope::SeaScore& score =
-        session.Score(s.model, scenario::SeaScoreSetupOf(*o.full_sea, o.threads),
-                      periscope::PrintedScoreValuesFrom(s.reference(), names));
-    out.result["sea_score"] = SeaScoreJson(score);
-    out.markdown += "\n" + SeaScoreMarkdown(score, false);
+  if (o.full_sea) {  // the figure's table's whole sea (docs/sea_study.md)
+    const std::string score_md = SeaScoreSection(s, *o.full_sea, o.threads, false, session, out);
+    if (!score_md.empty()) out.markdown += "\n" + score_md;
   }
   AddLoopDiagram(out, run.scheme.problem, s.name);
   out.summary = fig + ": " + o.figure_case + " RMS " + FormatNumber(m.rms_error_ft, 3) + " ft, mean " +

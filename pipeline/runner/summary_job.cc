@@ -12,7 +12,6 @@
 #include "pipeline/compare/cells.h"
 #include "pipeline/compare/reference.h"
 #include "pipeline/compare/table18_claims.h"
-#include "pipeline/studies/sea_score_report.h"
 #include "pipeline/scenario/sea_study_spec.h"
 #include "pipeline/periscope/comparison_report.h"
 #include "pipeline/periscope/comparison_study.h"
@@ -33,8 +32,6 @@ using studies::ClaimSeaCase;
 using studies::PlacedRatio;
 using studies::ProtocolVerdictSection;
 using studies::ReadCalibrationStudy;
-using studies::SeaScoreJson;
-using studies::SeaScoreMarkdown;
 namespace {
 
 using Row = scenario::Table18Row;
@@ -108,16 +105,7 @@ JobOutput RunComparisonSummary(const scenario::Scenario& s, const scenario::Summ
   if (view.spread()) ens = compare::CountClaims(claims, true);
   const report::Table claims_table = periscope::ClaimsTable(claims, view.spread(), sc.spread.realisations);
 
-  std::string md;
-  if (sc.sea.score.present && !sc.sea.joint_targets.empty()) {  // the sea's held-out score (docs/sea_study.md)
-    std::vector<std::string> names;
-    for (const periscope::Case& c : sc.sea.cases) names.push_back(c.name);
-    const periscope::SeaScore& score =
-        session.Score(s.model, scenario::SeaScoreSetupOf(sc.sea, sc.threads),
-                      periscope::PrintedScoreValuesFrom(ref, names));
-    out.result["sea_score"] = SeaScoreJson(score);
-    md += SeaScoreMarkdown(score, true);
-  }
+  std::string md = SeaScoreSection(s, sc.sea, sc.threads, true, session, out);  // docs/sea_study.md
   md += periscope::TableProse(sc.setup, reproduced);
   if (view.spread()) md += periscope::SpreadProse(sc.spread.realisations, sc.spread.seed_stride, spread);
   md += periscope::ClaimsProse({sc.sea.calibration_mode, sc.mean_depth_tolerance_ft, sc.spread.realisations, one,

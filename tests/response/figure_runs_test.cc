@@ -10,29 +10,16 @@
 
 #include "pipeline/response/figure_report.h"
 #include "pipeline/response/response.h"
+#include "tests/support/figure_runs.h"
 
 namespace smc::response {
 namespace {
 
 using sim::CrossCheckStatus;
 
-scenario::Scenario Figure(int n) {
-  return scenario::LoadScenario(std::string(SMC_SOURCE_ROOT) + "/scenarios/figure" +
-                                std::to_string(n) + ".yaml");
-}
-
-struct Simulated {
-  scenario::Scenario s;
-  PreparedFigure figure;
-  std::vector<RunOutcome> runs;
-};
-
-Simulated SimulateScenario(int n) {
-  Simulated out{Figure(n), {}, {}};
-  out.figure = PrepareFigure(out.s);
-  out.runs = SimulateFigure(out.figure);
-  return out;
-}
+using test_support::Figure;
+using test_support::Simulated;
+using test_support::SimulateScenario;
 
 // Figure 32 at eta/eta_crit = 4: with the decoded coefficients the integral law under the
 // moment disturbance keeps oscillating with the planes at +-0.4 rad (it also does at

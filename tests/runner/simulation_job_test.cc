@@ -11,29 +11,16 @@
 
 #include "pipeline/render/figure.h"
 #include "pipeline/runner/simulation_job.h"
+#include "tests/support/figure_runs.h"
 #include "tests/support/scratch_dir.h"
 
 namespace smc::runner {
 namespace {
 namespace fs = std::filesystem;
 
-scenario::Scenario Figure(int n) {
-  return scenario::LoadScenario(std::string(SMC_SOURCE_ROOT) + "/scenarios/figure" +
-                                std::to_string(n) + ".yaml");
-}
-
-struct Simulated {
-  scenario::Scenario s;
-  PreparedFigure figure;
-  std::vector<RunOutcome> runs;
-};
-
-Simulated SimulateScenario(int n) {
-  Simulated out{Figure(n), {}, {}};
-  out.figure = PrepareFigure(out.s);
-  out.runs = SimulateFigure(out.figure);
-  return out;
-}
+using test_support::Figure;
+using test_support::Simulated;
+using test_support::SimulateScenario;
 
 TEST(SimulationJob, ReportHoldsEveryRunTheCsvAndTheFigure) {
   const scenario::Scenario s = Figure(28);
